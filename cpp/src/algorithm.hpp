@@ -1,0 +1,27 @@
+// What an algorithm file provides to the registry.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "delaunay.hpp"
+#include "recurve/reconstruct.hpp"
+
+namespace recurve {
+
+struct AlgorithmOutput {
+  std::vector<Edge> edges;  // over vertex ids of the DelaunayGraph, any order, first < second
+  std::vector<std::string> warnings;
+};
+
+struct Algorithm {
+  AlgorithmInfo info;
+  bool needsTriangles = false;
+  AlgorithmOutput (*run)(const DelaunayGraph& graph, const Params& params) = nullptr;
+};
+
+// A parameter's value, or the fallback when absent.
+double paramOr(const Params& params, const std::string& name, double fallback);
+bool hasParam(const Params& params, const std::string& name);
+
+}  // namespace recurve

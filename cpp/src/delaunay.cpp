@@ -1,0 +1,144 @@
+#include "delaunay.hpp"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+
+namespace recurve {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<std::int32_t, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+
+std::vector<std::pair<Kernel::Point_2, std::uint32_t>> cgalPoints(
+    const std::vector<Point>& points) {
+  std::vector<std::pair<Kernel::Point_2, std::uint32_t>> out;
+  out.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out.emplace_back(Kernel::Point_2(points[i].x, points[i].y), static_cast<std::uint32_t>(i));
+  }
+  return out;
+}
+
+// Fills the vertex id maps. Only called when the triangulation has fewer vertices than
+// input points, so the common duplicate-free case pays no sort.
+void mergeDuplicates(const std::vector<Point>& points, DelaunayGraph& g) {
+  const std::size_t n = points.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Point &p = points[a], &q = points[b];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    return a < b;
+  });
+  std::vector<std::uint32_t> first(n);
+  for (std::size_t k = 0; k < n;) {
+    std::size_t end = k + 1;
+    while (end < n && points[order[end]].x == points[order[k]].x &&
+           points[order[end]].y == points[order[k]].y) {
+      ++end;
+    }
+    for (std::size_t j = k; j < end; ++j) first[order[j]] = order[k];
+    k = end;
+  }
+  g.vertexOf.assign(n, 0);
+  g.inputIndex.clear();
+  g.points.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (first[i] == i) {
+      g.vertexOf[i] = static_cast<std::uint32_t>(g.inputIndex.size());
+      g.inputIndex.push_back(i);
+      g.points.push_back(points[i]);
+    } else {
+      g.vertexOf[i] = g.vertexOf[first[i]];
+    }
+  }
+  g.duplicates = n - g.inputIndex.size();
+}
+
+}  // namespace
+
+double squaredDistance(const Point& a, const Point& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return dx * dx + dy * dy;
+}
+
+std::size_t delaunayOnly(const std::vector<Point>& points) {
+  auto input = cgalPoints(points);
+  Triangulation dt;
+  dt.insert(input.begin(), input.end());
+  return dt.number_of_vertices();
+}
+
+DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles) {
+  DelaunayGraph g;
+  const std::size_t n = points.size();
+  Triangulation dt;
+  {
+    auto input = cgalPoints(points);
+    dt.insert(input.begin(), input.end());
+  }
+  if (dt.number_of_vertices() == n) {
+    g.points = points;
+    g.inputIndex.resize(n);
+    std::iota(g.inputIndex.begin(), g.inputIndex.end(), 0u);
+    g.vertexOf = g.inputIndex;
+  } else {
+    mergeDuplicates(points, g);
+    // The surviving vertex of a duplicate group may carry any member's index.
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+      v->info() = g.vertexOf[v->info()];
+    }
+  }
+  g.dimension = dt.dimension();
+  const std::size_t m = g.points.size();
+
+  g.edges.reserve(3 * m);
+  std::vector<std::uint32_t> degree(m + 1, 0);
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    std::uint32_t a = e->first->vertex(Triangulation::cw(e->second))->info();
+    std::uint32_t b = e->first->vertex(Triangulation::ccw(e->second))->info();
+    if (a > b) std::swap(a, b);
+    g.edges.emplace_back(a, b);
+    ++degree[a];
+    ++degree[b];
+  }
+  g.adjOffset.assign(m + 1, 0);
+  for (std::size_t v = 0; v < m; ++v) g.adjOffset[v + 1] = g.adjOffset[v] + degree[v];
+  g.adj.resize(g.adjOffset[m]);
+  g.adjEdge.resize(g.adjOffset[m]);
+  std::vector<std::uint32_t> fill(g.adjOffset.begin(), g.adjOffset.end() - 1);
+  for (std::uint32_t id = 0; id < g.edges.size(); ++id) {
+    const auto [a, b] = g.edges[id];
+    g.adj[fill[a]] = b;
+    g.adjEdge[fill[a]++] = id;
+    g.adj[fill[b]] = a;
+    g.adjEdge[fill[b]++] = id;
+  }
+
+  if (withTriangles && g.dimension == 2) {
+    std::int32_t next = 0;
+    for (auto f = dt.all_faces_begin(); f != dt.all_faces_end(); ++f) {
+      f->info() = dt.is_infinite(f) ? -1 : next++;
+    }
+    g.triangles.reserve(next);
+    g.triangleNeighbors.reserve(next);
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+      g.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+      g.triangleNeighbors.push_back(
+          {f->neighbor(0)->info(), f->neighbor(1)->info(), f->neighbor(2)->info()});
+    }
+  }
+  return g;
+}
+
+}  // namespace recurve

@@ -1,0 +1,120 @@
+// The algorithm registry and the shared reconstruct() pipeline: validate, triangulate,
+// run the algorithm, map back to caller indices, extract polylines, fill stats.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "algorithm.hpp"
+#include "recurve/polylines.hpp"
+#include "recurve/reconstruct.hpp"
+#include "validation.hpp"
+
+// Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` and one
+// entry in this list.
+#define RECURVE_ALGORITHMS(X) X(cncur)
+
+namespace recurve {
+
+#define RECURVE_DECLARE(name) const Algorithm& name##Algorithm();
+RECURVE_ALGORITHMS(RECURVE_DECLARE)
+#undef RECURVE_DECLARE
+
+namespace {
+
+const std::vector<const Algorithm*>& registry() {
+#define RECURVE_ENTRY(name) &name##Algorithm(),
+  static const std::vector<const Algorithm*> all{RECURVE_ALGORITHMS(RECURVE_ENTRY)};
+#undef RECURVE_ENTRY
+  return all;
+}
+
+const Algorithm& findAlgorithm(const std::string& id) {
+  for (const Algorithm* a : registry()) {
+    if (a->info.id == id) return *a;
+  }
+  std::string known;
+  for (const Algorithm* a : registry()) known += (known.empty() ? "" : ", ") + a->info.id;
+  throw Error("unknown algorithm '" + id + "' (known: " + known + ")");
+}
+
+void checkParams(const AlgorithmInfo& info, const Params& params) {
+  for (const auto& entry : params) {
+    const std::string& name = entry.first;
+    const double value = entry.second;
+    auto it = std::find_if(info.params.begin(), info.params.end(),
+                           [&](const ParamInfo& p) { return p.name == name; });
+    if (it == info.params.end()) {
+      throw Error("unknown parameter '" + name + "' for algorithm '" + info.id + "'");
+    }
+    if (!std::isfinite(value) || value < it->min || value > it->max) {
+      throw Error("parameter '" + name + "' of '" + info.id + "' must be within [" +
+                  std::to_string(it->min) + ", " + std::to_string(it->max) + "]");
+    }
+  }
+}
+
+// Sorts edges by (first, second) in linear time: bucket by first, then sort each small
+// bucket. Removes duplicates.
+void sortEdges(std::size_t n, std::vector<Edge>& edges) {
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (const auto& e : edges) ++start[e.first + 1];
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Edge> sorted(edges.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& e : edges) sorted[fill[e.first]++] = e;
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1]);
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  edges = std::move(sorted);
+}
+
+}  // namespace
+
+double paramOr(const Params& params, const std::string& name, double fallback) {
+  auto it = params.find(name);
+  return it == params.end() ? fallback : it->second;
+}
+
+bool hasParam(const Params& params, const std::string& name) { return params.count(name) != 0; }
+
+const std::vector<AlgorithmInfo>& algorithms() {
+  static const std::vector<AlgorithmInfo> infos = [] {
+    std::vector<AlgorithmInfo> out;
+    for (const Algorithm* a : registry()) out.push_back(a->info);
+    return out;
+  }();
+  return infos;
+}
+
+Result reconstruct(const std::vector<Point>& points, const Options& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const Algorithm& algorithm = findAlgorithm(options.algorithm);
+  checkParams(algorithm.info, options.params);
+  validatePoints(points);
+
+  const DelaunayGraph graph = triangulate(points, algorithm.needsTriangles);
+  AlgorithmOutput out = algorithm.run(graph, options.params);
+
+  Result result;
+  result.edges.reserve(out.edges.size());
+  for (auto [a, b] : out.edges) {
+    a = graph.inputIndex[a];
+    b = graph.inputIndex[b];
+    if (a == b) continue;
+    result.edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  sortEdges(points.size(), result.edges);
+  result.polylines = extractPolylines(points.size(), result.edges);
+  result.warnings = std::move(out.warnings);
+  result.stats.points = points.size();
+  result.stats.duplicatesMerged = graph.duplicates;
+  result.stats.edges = result.edges.size();
+  result.stats.curves = result.polylines.size();
+  result.stats.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace recurve
