@@ -11,7 +11,8 @@
 
 // Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` and one
 // entry in this list.
-#define RECURVE_ALGORITHMS(X) X(cncur)
+#define RECURVE_ALGORITHMS(X) \
+  X(cncur)
 
 namespace recurve {
 

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Brings a fresh machine to a built tree: system packages, npm packages, native and wasm
+# builds (incremental). Called by `npm start`, `npm test`, `npm run bench` and `npm run eval`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make ccache emscripten libcgal-dev libboost-dev libgmp-dev libmpfr-dev
+          googletest libgtest-dev chromium)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) == 0 ]]; then
+    echo "setup: installing ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+  else
+    echo "setup: missing system packages. Install them with:"
+    echo "  sudo apt-get install -y ${missing[*]}"
+    exit 1
+  fi
+fi
+
+# npm ci when node_modules is missing or older than the lock file.
+if [[ ! -f node_modules/.package-lock.json || package-lock.json -nt node_modules/.package-lock.json ]]; then
+  echo "setup: npm ci"
+  npm ci --no-audit --no-fund --loglevel=error
+fi
+
+jobs=$(nproc)
+if [[ ! -f build/native/CMakeCache.txt ]]; then
+  cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build build/native -j"$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\]' || true
+test -x build/native/recurve || { echo "setup: native build failed"; exit 1; }
+
+# Debian's em++ loads acorn from the system node modules.
+export NODE_PATH=/usr/share/nodejs
+if [[ ! -f build/wasm/CMakeCache.txt ]]; then
+  emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build build/wasm -j"$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\]' || true
+generated=web/src/core/generated
+mkdir -p "$generated"
+for f in recurve.mjs recurve.wasm; do
+  test -f "build/wasm/$f" || { echo "setup: wasm build failed"; exit 1; }
+  cmp -s "build/wasm/$f" "$generated/$f" || cp "build/wasm/$f" "$generated/$f"
+done

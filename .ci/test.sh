@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The whole test pipeline, after .ci/setup.sh has built everything.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+status=0
+echo "== C++ (GoogleTest via ctest)"
+ctest --test-dir build/native --output-on-failure -j2 || status=1
+echo "== Web units and the wasm module in Node (Vitest)"
+npx vitest run --config web/vite.config.ts || status=1
+echo "== End to end in headless Chromium (node --test)"
+npx vite build --config web/vite.config.ts --logLevel warn || status=1
+node --test --test-concurrency=1 tests/e2e/ || status=1
+exit $status
