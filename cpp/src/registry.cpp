@@ -12,7 +12,11 @@
 // Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` and one
 // entry in this list.
 #define RECURVE_ALGORITHMS(X) \
-  X(cncur)
+  X(cncur)                    \
+  X(crust)                    \
+  X(nnCrust)                  \
+  X(otr)                      \
+  X(alpha)
 
 namespace recurve {
 

@@ -1,0 +1,90 @@
+// Alpha shape: the boundary of CGAL's regularized Alpha_shape_2, the union of Delaunay
+// triangles whose circumradius is at most the alpha radius, isolated edges and points
+// removed. Without an alpha the smallest one giving a single solid component that covers
+// every sample is used (CGAL's find_optimal_alpha(1)).
+#include <CGAL/Alpha_shape_2.h>
+#include <CGAL/Alpha_shape_face_base_2.h>
+#include <CGAL/Alpha_shape_vertex_base_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "algorithm.hpp"
+
+namespace recurve {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Alpha_shape_vertex_base_2<
+    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>>;
+using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
+
+double boundingBoxDiagonal(const std::vector<Point>& points) {
+  double xmin = points[0].x, xmax = xmin, ymin = points[0].y, ymax = ymin;
+  for (const Point& p : points) {
+    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  }
+  return std::hypot(xmax - xmin, ymax - ymin);
+}
+
+AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params) {
+  AlgorithmOutput out;
+  if (g.dimension < 2) {
+    if (g.vertexCount() > 1) {
+      out.warnings.push_back("input is collinear: the alpha shape has no area, so no boundary");
+    }
+    return out;
+  }
+  std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
+  samples.reserve(g.vertexCount());
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
+    samples.emplace_back(Kernel::Point_2(g.points[v].x, g.points[v].y), v);
+  }
+  try {
+    Triangulation dt(samples.begin(), samples.end());
+    AlphaShape shape(dt, 0, AlphaShape::REGULARIZED);
+    if (hasParam(params, "alpha")) {
+      // The parameter is a radius relative to the data; CGAL's alpha is a squared radius.
+      const double radius = params.at("alpha") * boundingBoxDiagonal(g.points);
+      shape.set_alpha(radius * radius);
+    } else {
+      shape.set_alpha(*shape.find_optimal_alpha(1));
+    }
+    for (auto e = shape.alpha_shape_edges_begin(); e != shape.alpha_shape_edges_end(); ++e) {
+      const std::uint32_t a = e->first->vertex(AlphaShape::cw(e->second))->info();
+      const std::uint32_t b = e->first->vertex(AlphaShape::ccw(e->second))->info();
+      out.edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  } catch (const CGAL::Failure_exception& e) {
+    throw Error(std::string("alpha: CGAL failed: ") + e.what());
+  }
+  return out;
+}
+
+}  // namespace
+
+const Algorithm& alphaAlgorithm() {
+  static const Algorithm algorithm{
+      {"alpha",
+       "Alpha shape",
+       "Boundary of CGAL's regularized alpha shape: the outline of the Delaunay triangles "
+       "smaller than the alpha disc; unset alpha = CGAL's optimal alpha.",
+       {{"alpha", "α radius",
+         "Radius of the carving disc as a fraction of the bounding-box diagonal (CGAL's "
+         "alpha is its squared absolute value); unset = smallest alpha giving one solid "
+         "component.",
+         0.05, 0.0, 10.0, true}}},
+      false,
+      runAlphaShape};
+  return algorithm;
+}
+
+}  // namespace recurve
