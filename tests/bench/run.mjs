@@ -1,0 +1,63 @@
+// npm run bench: reconstruct() and the Delaunay triangulation alone on points along a
+// closed curve, native (the CLI's `bench`) and wasm (the module in Node), in one run.
+// Usage: node tests/bench/run.mjs [--sizes 1000,10000] [--algorithms cncur,sigdt]
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const args = process.argv.slice(2);
+const option = (name, fallback) => {
+  const i = args.indexOf(`--${name}`);
+  return i >= 0 ? args[i + 1] : fallback;
+};
+const sizes = option('sizes', '1000,10000,100000,1000000').split(',').map(Number);
+// Slow global baselines stop at the size given here; the rest run at every size.
+const limits = { otr: 1e4, crust: 1e5, alpha: 1e5 };
+
+const { default: createModule } = await import(path.join(root, 'web/src/core/generated/recurve.mjs'));
+const wasm = await createModule({
+  wasmBinary: fs.readFileSync(path.join(root, 'web/src/core/generated/recurve.wasm')),
+});
+const known = wasm.algorithms().map((a) => a.id);
+const algorithms = option('algorithms', known.join(',')).split(',');
+for (const id of algorithms) if (!known.includes(id)) throw new Error(`unknown algorithm ${id}`);
+
+// Warm up: V8 compiles wasm lazily (baseline tier first), which would bias the small sizes.
+for (const id of algorithms) wasm.benchmark(2e4, id, {}, 2);
+
+const rows = [];
+for (const n of sizes) {
+  for (const id of algorithms) {
+    if (n > (limits[id] ?? Infinity)) continue;
+    const repeats = n >= 1e6 ? 1 : 3;
+    const nativeLine = execFileSync(
+      path.join(root, 'build/native/recurve'),
+      ['bench', '--sizes', String(n), '--algorithms', id, '--repeats', String(repeats)],
+      { encoding: 'utf8' },
+    );
+    const native = JSON.parse(nativeLine.trim());
+    const web = wasm.benchmark(n, id, {}, repeats);
+    if (web.error) throw new Error(`${id} at ${n}: ${web.error}`);
+    rows.push({ n, id, native, web });
+    const ms = (v) => (v < 10 ? v.toFixed(2) : v.toFixed(0));
+    console.error(`${id} n=${n}: native ${ms(native.reconstructMilliseconds)} ms, wasm ${ms(web.reconstructMilliseconds)} ms`);
+  }
+}
+
+const fmt = (v) => (v < 10 ? v.toFixed(2) : v < 100 ? v.toFixed(1) : v.toFixed(0));
+const cpu = (os.cpus()[0]?.model ?? 'unknown CPU').trim();
+console.log(`Machine: ${cpu}, ${os.cpus().length} cores, ${os.type()} ${os.release()}, Node ${process.version}; ${new Date().toISOString().slice(0, 10)}`);
+console.log(`Command: npm run bench${args.length ? ' -- ' + args.join(' ') : ''} (best of 3 runs, 1 at 1e6)`);
+console.log('');
+console.log('| algorithm | points | native ms | wasm ms | wasm/native | Delaunay-only native ms | algorithm/Delaunay (native) | algorithm/Delaunay (wasm) |');
+console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
+for (const { n, id, native, web } of rows) {
+  console.log(
+    `| ${id} | ${n.toExponential(0).replace('+', '')} | ${fmt(native.reconstructMilliseconds)} | ${fmt(web.reconstructMilliseconds)} | ` +
+      `${(web.reconstructMilliseconds / native.reconstructMilliseconds).toFixed(2)} | ${fmt(native.delaunayMilliseconds)} | ` +
+      `${(native.reconstructMilliseconds / native.delaunayMilliseconds).toFixed(2)} | ${(web.reconstructMilliseconds / web.delaunayMilliseconds).toFixed(2)} |`,
+  );
+}
