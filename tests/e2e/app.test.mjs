@@ -1,0 +1,81 @@
+// Issue 2: the app opens on a reconstructed example, and points clicked along a circle
+// reconstruct to one closed curve.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import {
+  canvasBox,
+  launchBrowser,
+  openPage,
+  parseStats,
+  screenshot,
+  startServer,
+  stats,
+  waitForStats,
+} from './harness.mjs';
+
+let server;
+let browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+test('opens on the default example, already reconstructed', async () => {
+  const { context, page, errors } = await openPage(browser, server.url);
+  const text = await waitForStats(page, (s) => / curves? · /.test(s));
+  const s = parseStats(text);
+  assert.ok(s.points > 0 && s.curves >= 1, text);
+  assert.match(await page.getByTestId('param-delta-value').textContent(), /^1\.8$/);
+  await screenshot(page, 'app-default-light');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('clicking points along a circle gives one closed curve', async () => {
+  const { context, page, errors } = await openPage(browser, server.url);
+  await waitForStats(page, (s) => / curves? · /.test(s));
+  await page.getByTestId('clear').click();
+  await waitForStats(page, (s) => s.startsWith('0 points'));
+  const box = await canvasBox(page);
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  const n = 40;
+  for (let i = 0; i < n; ++i) {
+    const t = (2 * Math.PI * i) / n;
+    await page.mouse.click(cx + 220 * Math.cos(t), cy + 220 * Math.sin(t));
+  }
+  const text = await waitForStats(page, (s) => s.startsWith(`${n} points`));
+  assert.deepEqual(parseStats(text), { points: n, edges: n, curves: 1 });
+  assert.match(text, /^40 points · 40 edges · 1 curve · [\d.]+ m?s$/);
+  await screenshot(page, 'issue2-clicked-circle');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the dark theme follows the system', async () => {
+  const { context, page } = await openPage(browser, server.url, { colorScheme: 'dark' });
+  await waitForStats(page, (s) => / curves? · /.test(s));
+  const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  assert.equal(background, 'rgb(18, 20, 26)');
+  await screenshot(page, 'app-default-dark');
+  await context.close();
+});
+
+test('a core that fails to load is reported on the page, not a blank page', async () => {
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  // Serve a corrupt WebAssembly binary.
+  await context.route(/\.wasm$/, (route) =>
+    route.fulfill({ status: 200, contentType: 'application/wasm', body: 'not wasm at all' }),
+  );
+  await page.goto(server.url);
+  const fatal = page.getByTestId('fatal');
+  await fatal.waitFor({ timeout: 20_000 });
+  assert.match(await fatal.textContent(), /could not start/);
+  await screenshot(page, 'app-core-failed');
+  await context.close();
+});

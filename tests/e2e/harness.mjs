@@ -1,0 +1,87 @@
+// Shared set-up for the browser tests: the built dist/ served by Vite's preview server on
+// a free loopback port, Debian's Chromium through playwright-core, and a fresh browser
+// context (own storage) per test.
+import { mkdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { preview } from 'vite';
+
+const repoRoot = fileURLToPath(new URL('../..', import.meta.url));
+export const resultsDir = `${repoRoot}test-results`;
+mkdirSync(resultsDir, { recursive: true });
+
+export async function startServer() {
+  const server = await preview({
+    configFile: `${repoRoot}web/vite.config.ts`,
+    logLevel: 'warn',
+    preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false },
+  });
+  const address = server.httpServer.address();
+  const url = `http://127.0.0.1:${address.port}/`;
+  return { url, close: () => new Promise((resolve) => server.httpServer.close(resolve)) };
+}
+
+export async function launchBrowser() {
+  return chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: [
+      '--headless',
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+      '--disable-quic',
+    ],
+  });
+}
+
+/** A fresh context and page; collects page errors so tests can assert there were none. */
+export async function openPage(browser, url, options = {}) {
+  const context = await browser.newContext({
+    viewport: options.viewport ?? { width: 1200, height: 800 },
+    colorScheme: options.colorScheme ?? 'light',
+    deviceScaleFactor: options.deviceScaleFactor ?? 1,
+    hasTouch: options.hasTouch ?? false,
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(String(error)));
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
+  return { context, page, errors };
+}
+
+export async function stats(page) {
+  return (await page.getByTestId('stats').textContent()) ?? '';
+}
+
+/** Waits until the stats text satisfies the predicate; returns it. */
+export async function waitForStats(page, predicate, timeout = 20_000) {
+  const started = Date.now();
+  let last = '';
+  while (Date.now() - started < timeout) {
+    last = await stats(page);
+    if (predicate(last)) return last;
+    await page.waitForTimeout(50);
+  }
+  throw new Error(`stats never matched; last: "${last}"`);
+}
+
+export function parseStats(text) {
+  const number = (label) => {
+    const m = text.match(new RegExp(`([\\d,]+) ${label}`));
+    return m ? Number(m[1].replaceAll(',', '')) : NaN;
+  };
+  return { points: number('points?'), edges: number('edges?'), curves: number('curves?') };
+}
+
+export async function screenshot(page, name) {
+  await page.screenshot({ path: `${resultsDir}/${name}.png` });
+}
+
+/** The canvas's position, for clicking at canvas-relative coordinates. */
+export async function canvasBox(page) {
+  return page.getByTestId('canvas').boundingBox();
+}

@@ -1,0 +1,167 @@
+// Issue 2's reconstruction cases through the real wasm module in Node, via the typed
+// engine wrapper the app uses.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { Engine, RecurveError } from '../../web/src/core/engine';
+import type { RecurveModule } from '../../web/src/core/types';
+import { arc, chainEdges, circle, edgeKeys, ellipse, shuffle, toXY } from './shapes';
+import { loadEngine } from './wasmModule';
+
+let engine: Engine;
+beforeAll(async () => {
+  engine = await loadEngine();
+});
+
+const cncur = { algorithm: 'cncur' };
+
+describe('engine over the wasm module', () => {
+  it('lists CNCUR with its optional δ parameter', () => {
+    const info = engine.algorithms().find((a) => a.id === 'cncur');
+    expect(info?.name).toBe('CNCUR');
+    const delta = info?.params.find((p) => p.name === 'delta');
+    expect(delta?.optional).toBe(true);
+    expect(delta!.min).toBeLessThan(delta!.max);
+  });
+
+  it('reconstructs a shuffled circle as one closed polyline through neighbours', () => {
+    const n = 200;
+    const s = shuffle(circle(n), 11);
+    const r = engine.reconstruct(s.xy, cncur);
+    expect(r.polylines).toHaveLength(1);
+    expect(r.polylines[0].closed).toBe(true);
+    expect(new Set(r.polylines[0].indices).size).toBe(n);
+    expect(edgeKeys(r.edges, (i) => s.original[i])).toEqual(chainEdges(n, true));
+    expect(r.stats).toMatchObject({ points: n, edges: n, curves: 1, duplicatesMerged: 0 });
+    expect(r.stats.milliseconds).toBeGreaterThanOrEqual(0);
+  });
+
+  it('reconstructs an ellipse exactly', () => {
+    const n = 150;
+    const s = shuffle(ellipse(n, 3, 1), 3);
+    const r = engine.reconstruct(s.xy, cncur);
+    expect(edgeKeys(r.edges, (i) => s.original[i])).toEqual(chainEdges(n, true));
+    expect(r.polylines.map((p) => p.closed)).toEqual([true]);
+  });
+
+  it('finds two closed curves for two disjoint circles', () => {
+    const a = circle(80, 1, 0, 0);
+    const b = circle(60, 0.7, 4, 0);
+    const s = shuffle([...a, ...b], 5);
+    const r = engine.reconstruct(s.xy, cncur);
+    expect(r.polylines).toHaveLength(2);
+    expect(r.polylines.every((p) => p.closed)).toBe(true);
+    const expected = new Set([...chainEdges(80, true), ...chainEdges(60, true, 80)]);
+    expect(edgeKeys(r.edges, (i) => s.original[i])).toEqual(expected);
+  });
+
+  it('gives one open polyline ending at the arc ends when δ is set', () => {
+    const n = 60;
+    const s = shuffle(arc(n, Math.PI), 9);
+    const r = engine.reconstruct(s.xy, { algorithm: 'cncur', params: { delta: 1.8 } });
+    expect(r.polylines).toHaveLength(1);
+    const line = r.polylines[0];
+    expect(line.closed).toBe(false);
+    const ends = [s.original[line.indices[0]], s.original[line.indices[line.indices.length - 1]]];
+    expect(ends.sort((x, y) => x - y)).toEqual([0, n - 1]);
+    expect(edgeKeys(r.edges, (i) => s.original[i])).toEqual(chainEdges(n, false));
+  });
+
+  it('gives a single path for collinear points', () => {
+    const points: [number, number][] = [0, 3, 1, 4, 2].map((t) => [t, 2 * t]);
+    const r = engine.reconstruct(toXY(points), cncur);
+    expect(r.polylines).toHaveLength(1);
+    expect(r.polylines[0].closed).toBe(false);
+    // Sorted along the line the indices run 0, 2, 4, 1, 3.
+    expect(edgeKeys(r.edges)).toEqual(new Set(['0-2', '2-4', '1-4', '1-3']));
+  });
+
+  it('merges exact duplicates into their first occurrence', () => {
+    const points = circle(40);
+    const withDuplicates = [...points, points[5], points[17]];
+    const r = engine.reconstruct(toXY(withDuplicates), cncur);
+    expect(r.stats.duplicatesMerged).toBe(2);
+    expect(r.stats.points).toBe(42);
+    expect(edgeKeys(r.edges)).toEqual(chainEdges(40, true));
+  });
+
+  it('throws a RecurveError naming the index of a NaN point', () => {
+    const xy = toXY(circle(10));
+    xy[2 * 6 + 1] = Number.NaN;
+    let caught: unknown;
+    try {
+      engine.reconstruct(xy, cncur);
+    } catch (error) {
+      caught = error;
+    }
+    expect(caught).toBeInstanceOf(RecurveError);
+    expect((caught as RecurveError).index).toBe(6);
+    expect((caught as RecurveError).message).toMatch(/6/);
+  });
+
+  it('handles 0, 1 and 2 points', () => {
+    expect(engine.reconstruct(new Float64Array(0), cncur).edges).toHaveLength(0);
+    const one = engine.reconstruct(toXY([[1, 2]]), cncur);
+    expect(one.edges).toHaveLength(0);
+    expect(one.stats.points).toBe(1);
+    const two = engine.reconstruct(
+      toXY([
+        [0, 0],
+        [1, 1],
+      ]),
+      cncur,
+    );
+    expect(Array.from(two.edges)).toEqual([0, 1]);
+    expect(two.polylines).toHaveLength(1);
+    expect(two.polylines[0].closed).toBe(false);
+  });
+
+  it('reports core errors for an unknown algorithm and an out-of-range parameter', () => {
+    const xy = toXY(circle(10));
+    expect(() => engine.reconstruct(xy, { algorithm: 'no-such' })).toThrow(/unknown algorithm/);
+    expect(() => engine.reconstruct(xy, { algorithm: 'cncur', params: { delta: -3 } })).toThrow(
+      RecurveError,
+    );
+  });
+
+  it('stays usable after an error', () => {
+    const bad = toXY(circle(10));
+    bad[0] = Infinity;
+    expect(() => engine.reconstruct(bad, cncur)).toThrow(RecurveError);
+    expect(engine.reconstruct(toXY(circle(10)), cncur).stats.curves).toBe(1);
+  });
+});
+
+describe('engine error path (wrapper only)', () => {
+  function fakeModule(reply: unknown): RecurveModule {
+    return {
+      reconstruct: () => reply as never,
+      algorithms: () => [],
+    };
+  }
+
+  it('turns {error, index} into a RecurveError carrying both', () => {
+    const e = new Engine(fakeModule({ error: 'point 3 is bad', index: 3 }));
+    expect(() => e.reconstruct(new Float64Array(8), cncur)).toThrow(
+      expect.objectContaining({ name: 'RecurveError', message: 'point 3 is bad', index: 3 }),
+    );
+  });
+
+  it('maps index -1 to null', () => {
+    const e = new Engine(fakeModule({ error: 'nope', index: -1 }));
+    expect(() => e.reconstruct(new Float64Array(0), cncur)).toThrow(
+      expect.objectContaining({ index: null }),
+    );
+  });
+
+  it('rejects an odd-length coordinate array before calling the core', () => {
+    let called = false;
+    const e = new Engine({
+      reconstruct: () => {
+        called = true;
+        return { error: 'x', index: -1 };
+      },
+      algorithms: () => [],
+    });
+    expect(() => e.reconstruct(new Float64Array(3), cncur)).toThrow(/odd length/);
+    expect(called).toBe(false);
+  });
+});

@@ -1,0 +1,205 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { deflateRaw, toBase64Url } from '../../web/src/ui/bytes';
+import {
+  decodeHash,
+  decodePoints,
+  encodeHash,
+  encodePoints,
+  LinkError,
+  linkLimits,
+} from '../../web/src/ui/url';
+import { random } from './shapes';
+
+/** A drawing of `n` points laid along hand-drawn-like strokes, in drawing order. */
+function strokes(n: number, seed = 3): Float64Array {
+  const rand = random(seed);
+  const xy = new Float64Array(2 * n);
+  let x = 400;
+  let y = 300;
+  let heading = 0;
+  for (let i = 0; i < n; ++i) {
+    if (i % 250 === 0) {
+      x = 100 + 800 * rand();
+      y = 100 + 500 * rand();
+    }
+    heading += (rand() - 0.5) * 0.35;
+    x += 9 * Math.cos(heading);
+    y += 9 * Math.sin(heading);
+    xy[2 * i] = x;
+    xy[2 * i + 1] = y;
+  }
+  return xy;
+}
+
+async function payloadOf(bytes: number[]): Promise<string> {
+  return toBase64Url(await deflateRaw(Uint8Array.from(bytes)));
+}
+
+describe('share links: points', () => {
+  it('round-trips points within the quantisation step', async () => {
+    const xy = strokes(500);
+    const decoded = await decodePoints(await encodePoints(xy, 16));
+    expect(decoded.length).toBe(xy.length);
+    let extent = 0;
+    for (let i = 0; i < xy.length; ++i) extent = Math.max(extent, Math.abs(xy[i]));
+    const step = 1000 / 65535;
+    for (let i = 0; i < xy.length; ++i) expect(Math.abs(decoded[i] - xy[i])).toBeLessThan(step);
+  });
+
+  it('keeps more precision with more bits', async () => {
+    const xy = strokes(200);
+    const err = async (bits: number) => {
+      const d = await decodePoints(await encodePoints(xy, bits));
+      return Math.max(...Array.from(xy, (v, i) => Math.abs(v - d[i])));
+    };
+    expect(await err(24)).toBeLessThan((await err(12)) / 100);
+  });
+
+  it('encodes 0, 1 and identical points', async () => {
+    expect(await decodePoints(await encodePoints(new Float64Array(0)))).toEqual(
+      new Float64Array(0),
+    );
+    const one = Float64Array.of(3.5, -2);
+    expect(await decodePoints(await encodePoints(one))).toEqual(one);
+    const same = Float64Array.of(1, 1, 1, 1);
+    expect(await decodePoints(await encodePoints(same))).toEqual(same);
+  });
+
+  it('fits a 2,000-point drawing in a link under 8,000 characters', async () => {
+    const hash = await encodeHash({
+      algorithm: 'cncur',
+      params: { delta: 1.8 },
+      view: { cx: 500, cy: 300, span: 800 },
+      points: strokes(2000),
+    });
+    expect(hash.length).toBeLessThan(8000);
+  });
+});
+
+describe('share links: hash', () => {
+  it('round-trips an example link', async () => {
+    const state = { example: 'blob', algorithm: 'cncur', params: { delta: 1.8 } };
+    const hash = await encodeHash(state);
+    expect(hash).toBe('#ex=blob&alg=cncur&p.delta=1.8');
+    expect(await decodeHash(hash)).toEqual(state);
+  });
+
+  it('round-trips algorithm, parameters, view and points', async () => {
+    const points = strokes(300);
+    const hash = await encodeHash({
+      algorithm: 'cncur',
+      params: {},
+      view: { cx: 1.25, cy: -3, span: 42 },
+      points,
+    });
+    const back = await decodeHash(hash);
+    expect(back?.algorithm).toBe('cncur');
+    expect(back?.params).toEqual({});
+    expect(back?.view).toEqual({ cx: 1.25, cy: -3, span: 42 });
+    expect(back?.points?.length).toBe(points.length);
+  });
+
+  it('treats an empty hash as no state', async () => {
+    expect(await decodeHash('')).toBeNull();
+    expect(await decodeHash('#')).toBeNull();
+  });
+
+  const malformed: [string, string][] = [
+    ['garbage', '#hello'],
+    ['unknown field', '#ex=blob&alg=cncur&zzz=1'],
+    ['no algorithm', '#ex=blob'],
+    ['bad number', '#ex=blob&alg=cncur&p.delta=1.8x'],
+    ['infinite number', '#ex=blob&alg=cncur&p.delta=1e999'],
+    ['bad view', '#ex=blob&alg=cncur&view=1,2'],
+    ['markup in a name', '#ex=<img src=x>&alg=cncur'],
+    ['unknown version', '#v=7&alg=cncur&pts=AAAA'],
+    ['not base64url', '#v=1&alg=cncur&pts=@@@@'],
+    ['not deflate', '#v=1&alg=cncur&pts=AAAAAAAA'],
+    ['example and points', '#ex=blob&v=1&alg=cncur&pts=AAAA'],
+  ];
+  for (const [what, hash] of malformed) {
+    it(`rejects a link with ${what} with a LinkError`, async () => {
+      await expect(decodeHash(hash)).rejects.toBeInstanceOf(LinkError);
+    });
+  }
+
+  it('rejects a truncated link', async () => {
+    const hash = await encodeHash({ algorithm: 'cncur', params: {}, points: strokes(400) });
+    await expect(decodeHash(hash.slice(0, hash.length - 40))).rejects.toThrow(LinkError);
+  });
+
+  it('refuses a point count over the cap before allocating', async () => {
+    // Version 1, 16 bits, count = 10,000,000 as a varint, then a tiny box.
+    const count = [0x80, 0xad, 0xe2, 0x04];
+    const box = new Uint8Array(new Float64Array([0, 0, 1]).buffer);
+    const payload = await payloadOf([1, 16, ...count, ...box, 0, 0]);
+    await expect(decodeHash(`#v=1&alg=cncur&pts=${payload}`)).rejects.toThrow(/10,000,000 points/);
+  });
+
+  it('refuses a deflate bomb without inflating it all', async () => {
+    const huge = new Uint8Array(64 * 1024 * 1024);
+    huge[0] = 1;
+    huge[1] = 16;
+    const payload = toBase64Url(await deflateRaw(huge));
+    expect(payload.length).toBeLessThan(200_000);
+    await expect(decodePoints(payload)).rejects.toThrow(/more data than the app accepts/);
+  });
+
+  it('rejects a hash over the length cap', async () => {
+    await expect(decodeHash('#' + 'a'.repeat(linkLimits.maxHashChars + 1))).rejects.toThrow(
+      LinkError,
+    );
+  });
+
+  it('never throws anything but a LinkError on random payloads', async () => {
+    await fc.assert(
+      fc.asyncProperty(fc.uint8Array({ maxLength: 200 }), async (bytes) => {
+        const payload = toBase64Url(await deflateRaw(bytes));
+        try {
+          await decodePoints(payload);
+        } catch (error) {
+          expect(error).toBeInstanceOf(LinkError);
+        }
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('never throws anything but a LinkError on random hash text', async () => {
+    await fc.assert(
+      fc.asyncProperty(fc.string({ maxLength: 120 }), async (text) => {
+        try {
+          await decodeHash(text);
+        } catch (error) {
+          expect(error).toBeInstanceOf(LinkError);
+        }
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('round-trips random point sets within the step', async () => {
+    await fc.assert(
+      fc.asyncProperty(
+        fc.array(
+          fc.tuple(
+            fc.double({ min: -1e6, max: 1e6, noNaN: true }),
+            fc.double({ min: -1e6, max: 1e6, noNaN: true }),
+          ),
+          { maxLength: 50 },
+        ),
+        async (pairs) => {
+          const xy = Float64Array.from(pairs.flat());
+          const back = await decodePoints(await encodePoints(xy, 20));
+          expect(back.length).toBe(xy.length);
+          const extent = 2e6;
+          for (let i = 0; i < xy.length; ++i) {
+            expect(Math.abs(back[i] - xy[i])).toBeLessThanOrEqual(extent / (2 ** 20 - 1));
+          }
+        },
+      ),
+      { numRuns: 100 },
+    );
+  });
+});

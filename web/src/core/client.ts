@@ -1,0 +1,231 @@
+// The asynchronous API the UI uses. One worker runs one request at a time; per channel
+// only the newest request is kept, so a burst of edits never builds a queue of stale
+// work. A newer request on the same channel supersedes the running one (its result is
+// dropped), and if that run is already long the worker is restarted to cancel it.
+import { RecurveError } from './engine';
+import { unpackReconstruction } from './pack';
+import type { WorkerReply, WorkerRequest } from './protocol';
+import type { AlgorithmInfo, Reconstruction, ReconstructOptions } from './types';
+
+export interface WorkerLike {
+  postMessage(message: WorkerRequest, transfer: Transferable[]): void;
+  terminate(): void;
+  onmessage: ((event: MessageEvent<WorkerReply>) => void) | null;
+  onerror: ((event: ErrorEvent) => void) | null;
+}
+
+export type Outcome =
+  | {
+      status: 'done';
+      result: Reconstruction;
+      /** Flat pairs of caller indices, when requested and supported. */
+      delaunayEdges: Uint32Array | null;
+      /** Round trip seen by the page, including transfer. */
+      elapsedMs: number;
+    }
+  | { status: 'superseded' };
+
+export interface RequestOptions {
+  /** Requests on different channels do not supersede each other. */
+  channel?: string;
+  delaunay?: boolean;
+}
+
+export interface ClientOptions {
+  /** A superseded run older than this is cancelled by restarting the worker. */
+  cancelAfterMs?: number;
+  now?: () => number;
+}
+
+interface Job {
+  id: number;
+  channel: string;
+  xy: Float64Array;
+  options: ReconstructOptions;
+  delaunay: boolean;
+  startedAt: number;
+  stale: boolean;
+  resolve(outcome: Outcome): void;
+  reject(error: Error): void;
+}
+
+const superseded: Outcome = { status: 'superseded' };
+
+export function createDefaultWorker(): WorkerLike {
+  return new Worker(new URL('./worker.ts', import.meta.url), {
+    type: 'module',
+  }) as unknown as WorkerLike;
+}
+
+export class RecurveClient {
+  algorithms: AlgorithmInfo[] = [];
+  hasDelaunay = false;
+  /** Called with true when work starts and false when the worker is idle. */
+  onBusyChange: ((busy: boolean) => void) | null = null;
+
+  private worker!: WorkerLike;
+  private ready = false;
+  private broken: string | null = null;
+  private nextId = 1;
+  private running: Job | null = null;
+  private readonly waiting = new Map<string, Job>();
+  private readonly cancelAfterMs: number;
+  private readonly now: () => number;
+  private readonly createWorker: () => WorkerLike;
+  private firstReady!: Promise<void>;
+  private busy = false;
+
+  private constructor(createWorker: () => WorkerLike, options: ClientOptions) {
+    this.createWorker = createWorker;
+    this.cancelAfterMs = options.cancelAfterMs ?? 300;
+    this.now = options.now ?? (() => performance.now());
+    this.spawn();
+  }
+
+  /** Starts the worker and resolves once the core is loaded. */
+  static async start(
+    createWorker: () => WorkerLike = createDefaultWorker,
+    options: ClientOptions = {},
+  ): Promise<RecurveClient> {
+    const client = new RecurveClient(createWorker, options);
+    await client.firstReady;
+    return client;
+  }
+
+  /** The points are copied, so the caller may keep editing its array. */
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request: RequestOptions = {},
+  ): Promise<Outcome> {
+    if (this.broken) return Promise.reject(new RecurveError(this.broken));
+    const channel = request.channel ?? 'main';
+    return new Promise<Outcome>((resolve, reject) => {
+      const job: Job = {
+        id: this.nextId++,
+        channel,
+        xy: xy.slice(),
+        options: { algorithm: options.algorithm, params: { ...(options.params ?? {}) } },
+        delaunay: request.delaunay ?? false,
+        startedAt: 0,
+        stale: false,
+        resolve,
+        reject,
+      };
+      this.waiting.get(channel)?.resolve(superseded);
+      this.waiting.set(channel, job);
+      const running = this.running;
+      if (running && running.channel === channel) {
+        running.stale = true;
+        if (this.now() - running.startedAt > this.cancelAfterMs) this.restart();
+      }
+      this.pump();
+    });
+  }
+
+  dispose(): void {
+    this.worker.terminate();
+    this.running?.resolve(superseded);
+    for (const job of this.waiting.values()) job.resolve(superseded);
+    this.running = null;
+    this.waiting.clear();
+    this.setBusy(false);
+  }
+
+  private spawn(): void {
+    this.ready = false;
+    this.worker = this.createWorker();
+    this.firstReady ??= new Promise<void>((resolve, reject) => {
+      this.onFirstReady = resolve;
+      this.onFirstFailure = reject;
+    });
+    this.worker.onmessage = (event) => this.receive(event.data);
+    this.worker.onerror = (event) => {
+      event.preventDefault?.();
+      this.fail(`the reconstruction worker failed: ${event.message || 'unknown error'}`);
+    };
+  }
+
+  private onFirstReady: (() => void) | null = null;
+  private onFirstFailure: ((error: Error) => void) | null = null;
+
+  /** Cancels the running job by replacing the worker. */
+  private restart(): void {
+    this.worker.onmessage = null;
+    this.worker.onerror = null;
+    this.worker.terminate();
+    this.running?.resolve(superseded);
+    this.running = null;
+    this.spawn();
+  }
+
+  private fail(message: string): void {
+    this.broken = message;
+    const error = new RecurveError(message);
+    this.running?.reject(error);
+    for (const job of this.waiting.values()) job.reject(error);
+    this.running = null;
+    this.waiting.clear();
+    this.onFirstFailure?.(error);
+    this.onFirstFailure = null;
+    this.setBusy(false);
+  }
+
+  private receive(reply: WorkerReply): void {
+    if (reply.kind === 'ready') {
+      this.algorithms = reply.algorithms;
+      this.hasDelaunay = reply.hasDelaunay;
+      this.ready = true;
+      this.onFirstReady?.();
+      this.onFirstReady = null;
+      this.onFirstFailure = null;
+      this.pump();
+      return;
+    }
+    if (reply.kind === 'fatal') {
+      this.fail(reply.message);
+      return;
+    }
+    const job = this.running;
+    if (!job || job.id !== reply.id) return;
+    this.running = null;
+    if (job.stale) job.resolve(superseded);
+    else if (reply.kind === 'result') {
+      job.resolve({
+        status: 'done',
+        result: unpackReconstruction(reply.result),
+        delaunayEdges: reply.result.delaunayEdges,
+        elapsedMs: this.now() - job.startedAt,
+      });
+    } else {
+      job.reject(new RecurveError(reply.message, reply.index));
+    }
+    this.pump();
+  }
+
+  private pump(): void {
+    if (this.ready && !this.running && this.waiting.size > 0) {
+      // The main channel (what the person sees) goes first.
+      const channel = this.waiting.has('main') ? 'main' : this.waiting.keys().next().value!;
+      const job = this.waiting.get(channel)!;
+      this.waiting.delete(channel);
+      job.startedAt = this.now();
+      this.running = job;
+      const request: WorkerRequest = {
+        kind: 'reconstruct',
+        id: job.id,
+        xy: job.xy,
+        options: job.options,
+        delaunay: job.delaunay,
+      };
+      this.worker.postMessage(request, [job.xy.buffer]);
+    }
+    this.setBusy(this.running !== null || this.waiting.size > 0);
+  }
+
+  private setBusy(busy: boolean): void {
+    if (busy === this.busy) return;
+    this.busy = busy;
+    this.onBusyChange?.(busy);
+  }
+}

@@ -1,0 +1,86 @@
+// A typed, synchronous wrapper over a loaded wasm module. Everything that crosses the
+// boundary goes through here; the UI never calls the module directly.
+import type {
+  AlgorithmInfo,
+  Polyline,
+  RawError,
+  RawResult,
+  Reconstruction,
+  ReconstructOptions,
+  RecurveModule,
+} from './types';
+
+/** A problem reported by the core, with the message it gave. */
+export class RecurveError extends Error {
+  /** 0-based index of the offending point, or null when the problem is not tied to one. */
+  readonly index: number | null;
+
+  constructor(message: string, index: number | null = null) {
+    super(message);
+    this.name = 'RecurveError';
+    this.index = index;
+  }
+}
+
+function isRawError(value: unknown): value is RawError {
+  return typeof value === 'object' && value !== null && 'error' in value;
+}
+
+function throwIfError<T>(value: T | RawError): T {
+  if (isRawError(value)) {
+    throw new RecurveError(String(value.error), value.index >= 0 ? value.index : null);
+  }
+  return value;
+}
+
+/** Splits the module's flat polyline arrays into one view per polyline (no copies). */
+export function splitPolylines(raw: RawResult): Polyline[] {
+  const count = raw.polylineClosed.length;
+  const out: Polyline[] = new Array(count);
+  for (let k = 0; k < count; ++k) {
+    out[k] = {
+      indices: raw.polylineIndices.subarray(raw.polylineOffsets[k], raw.polylineOffsets[k + 1]),
+      closed: raw.polylineClosed[k] === 1,
+    };
+  }
+  return out;
+}
+
+export class Engine {
+  private readonly module: RecurveModule;
+  private cachedAlgorithms: AlgorithmInfo[] | null = null;
+
+  constructor(module: RecurveModule) {
+    this.module = module;
+  }
+
+  algorithms(): AlgorithmInfo[] {
+    this.cachedAlgorithms ??= this.module.algorithms();
+    return this.cachedAlgorithms;
+  }
+
+  /** Throws RecurveError with the core's message for bad points or options. */
+  reconstruct(xy: Float64Array, options: ReconstructOptions): Reconstruction {
+    if (xy.length % 2 !== 0) {
+      throw new RecurveError(`coordinate array has odd length ${xy.length}`);
+    }
+    const raw = throwIfError(this.module.reconstruct(xy, options.algorithm, options.params ?? {}));
+    return {
+      edges: raw.edges,
+      polylines: splitPolylines(raw),
+      stats: { ...raw.stats },
+      warnings: [...raw.warnings],
+    };
+  }
+
+  /** Whether the module can return the Delaunay triangulation's edges. */
+  hasDelaunay(): boolean {
+    return typeof this.module.delaunayEdges === 'function';
+  }
+
+  /** Delaunay edges over caller indices as flat pairs; empty when unsupported. */
+  delaunayEdges(xy: Float64Array): Uint32Array {
+    if (!this.module.delaunayEdges) return new Uint32Array(0);
+    return throwIfError(this.module.delaunayEdges(xy));
+  }
+}

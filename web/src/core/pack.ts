@@ -1,0 +1,41 @@
+// Flattening a Reconstruction for postMessage and rebuilding it on the other side.
+import type { PackedReconstruction } from './protocol';
+import type { Reconstruction } from './types';
+
+export function packReconstruction(
+  r: Reconstruction,
+  delaunayEdges: Uint32Array | null,
+): { packed: PackedReconstruction; transfer: ArrayBuffer[] } {
+  const offsets = new Uint32Array(r.polylines.length + 1);
+  let total = 0;
+  for (let k = 0; k < r.polylines.length; ++k) {
+    total += r.polylines[k].indices.length;
+    offsets[k + 1] = total;
+  }
+  const indices = new Uint32Array(total);
+  const closed = new Uint8Array(r.polylines.length);
+  r.polylines.forEach((line, k) => {
+    indices.set(line.indices, offsets[k]);
+    closed[k] = line.closed ? 1 : 0;
+  });
+  const packed: PackedReconstruction = {
+    edges: r.edges,
+    polylineOffsets: offsets,
+    polylineIndices: indices,
+    polylineClosed: closed,
+    stats: r.stats,
+    warnings: r.warnings,
+    delaunayEdges,
+  };
+  const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
+  if (delaunayEdges) transfer.push(delaunayEdges.buffer);
+  return { packed, transfer: transfer as ArrayBuffer[] };
+}
+
+export function unpackReconstruction(p: PackedReconstruction): Reconstruction {
+  const polylines = Array.from(p.polylineClosed, (closed, k) => ({
+    indices: p.polylineIndices.subarray(p.polylineOffsets[k], p.polylineOffsets[k + 1]),
+    closed: closed === 1,
+  }));
+  return { edges: p.edges, polylines, stats: p.stats, warnings: p.warnings };
+}

@@ -1,0 +1,82 @@
+// Types shared by the engine, the worker, the client and the UI. They describe what the
+// wasm module returns (plain JS objects with copied typed arrays) and what the UI sees.
+
+export interface ParamInfo {
+  name: string;
+  label: string;
+  description: string;
+  defaultValue: number;
+  min: number;
+  max: number;
+  /** Absent means "off" (e.g. CNCUR's δ): the UI shows an on/off toggle. */
+  optional: boolean;
+}
+
+export interface AlgorithmInfo {
+  id: string;
+  name: string;
+  description: string;
+  params: ParamInfo[];
+}
+
+export interface Stats {
+  points: number;
+  duplicatesMerged: number;
+  edges: number;
+  curves: number;
+  milliseconds: number;
+}
+
+export interface Polyline {
+  /** Caller indices along the chain; a closed chain does not repeat its first index. */
+  indices: Uint32Array;
+  closed: boolean;
+}
+
+export interface Reconstruction {
+  /** Flat pairs [i0, j0, i1, j1, ...] of caller indices, i < j, sorted. */
+  edges: Uint32Array;
+  polylines: Polyline[];
+  stats: Stats;
+  warnings: string[];
+}
+
+export interface ReconstructOptions {
+  algorithm: string;
+  /** Parameter values by name; an absent optional parameter is "off". */
+  params?: Record<string, number>;
+}
+
+/** What the module's reconstruct() returns on success. */
+export interface RawResult {
+  edges: Uint32Array;
+  polylineOffsets: Uint32Array;
+  polylineIndices: Uint32Array;
+  polylineClosed: Uint8Array;
+  stats: Stats;
+  warnings: string[];
+}
+
+/** What module functions return when the core reports a problem. */
+export interface RawError {
+  error: string;
+  /** 0-based index of the offending point, or -1. */
+  index: number;
+}
+
+/** The loaded embind module, as far as this front end uses it. */
+export interface RecurveModule {
+  reconstruct(
+    xy: Float64Array,
+    algorithm: string,
+    params: Record<string, number>,
+  ): RawResult | RawError;
+  algorithms(): AlgorithmInfo[];
+  /** Delaunay edges over caller indices (flat pairs); present once the binding exists. */
+  delaunayEdges?(xy: Float64Array): Uint32Array | RawError;
+}
+
+export type ModuleFactory = (options: {
+  wasmBinary?: ArrayBuffer | Uint8Array;
+  locateFile?: (path: string) => string;
+}) => Promise<RecurveModule>;

@@ -1,0 +1,27 @@
+// Entry point: start the worker-hosted core, then the app. If the core cannot start,
+// say so on the page instead of leaving it blank.
+import { RecurveClient } from './core/client';
+import { App } from './ui/app';
+import { el } from './ui/dom';
+
+async function main(): Promise<void> {
+  const root = document.getElementById('app')!;
+  let client: RecurveClient;
+  try {
+    client = await RecurveClient.start();
+  } catch (error) {
+    root.replaceChildren(
+      el('div', { class: 'fatal', role: 'alert', 'data-testid': 'fatal' }, [
+        el('h1', { text: 'Recurve could not start' }),
+        el('p', { text: error instanceof Error ? error.message : String(error) }),
+        el('p', { text: 'This browser needs WebAssembly and module workers.' }),
+      ]),
+    );
+    return;
+  }
+  const app = new App(root, client);
+  await app.start();
+  document.body.dataset.ready = 'true';
+}
+
+void main();

@@ -1,0 +1,172 @@
+// The drawing being edited: its points plus an undo/redo history. Every edit is one
+// command; a stroke or a drag passes a group token so that all its moves merge into a
+// single undo step.
+import { PointStore } from './points';
+
+type Command =
+  | { kind: 'add'; start: number; xy: Float64Array; group: number }
+  | { kind: 'move'; index: number; from: [number, number]; to: [number, number]; group: number }
+  | { kind: 'remove'; indices: Uint32Array; xy: Float64Array }
+  | { kind: 'replace'; before: Float64Array; after: Float64Array; label: string };
+
+/** Undo history is bounded by steps and by stored coordinates (imports keep copies). */
+const maxSteps = 500;
+const maxStoredNumbers = 16_000_000;
+
+function storedNumbers(c: Command): number {
+  switch (c.kind) {
+    case 'add':
+    case 'remove':
+      return c.xy.length;
+    case 'move':
+      return 4;
+    case 'replace':
+      return c.before.length + c.after.length;
+  }
+}
+
+export class Drawing {
+  readonly points = new PointStore();
+  /** Increases on every change, including undo and redo. */
+  version = 0;
+  private undoStack: Command[] = [];
+  private redoStack: Command[] = [];
+  private readonly listeners = new Set<() => void>();
+
+  onChange(listener: () => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  get canUndo(): boolean {
+    return this.undoStack.length > 0;
+  }
+
+  get canRedo(): boolean {
+    return this.redoStack.length > 0;
+  }
+
+  /** Appends points. Calls with the same non-zero group merge into one undo step. */
+  add(xy: ArrayLike<number>, group = 0): void {
+    if (xy.length === 0) return;
+    const start = this.points.count;
+    this.points.append(xy);
+    const top = this.undoStack[this.undoStack.length - 1];
+    if (group !== 0 && top?.kind === 'add' && top.group === group && this.redoStack.length === 0) {
+      const merged = new Float64Array(top.xy.length + xy.length);
+      merged.set(top.xy);
+      merged.set(xy, top.xy.length);
+      top.xy = merged;
+      this.redoStack = [];
+      this.changed();
+      return;
+    }
+    this.push({ kind: 'add', start, xy: Float64Array.from(xy), group });
+  }
+
+  /** Moves one point. Calls with the same non-zero group merge into one undo step. */
+  move(index: number, x: number, y: number, group = 0): void {
+    if (index < 0 || index >= this.points.count) return;
+    const from: [number, number] = [this.points.x(index), this.points.y(index)];
+    this.points.set(index, x, y);
+    const top = this.undoStack[this.undoStack.length - 1];
+    if (group !== 0 && top?.kind === 'move' && top.group === group && top.index === index) {
+      top.to = [x, y];
+      this.redoStack = [];
+      this.changed();
+      return;
+    }
+    this.push({ kind: 'move', index, from, to: [x, y], group });
+  }
+
+  /** Deletes the given points (any order, duplicates ignored). */
+  remove(indices: Iterable<number>): void {
+    const sorted = Uint32Array.from(new Set(indices))
+      .filter((i) => i < this.points.count)
+      .sort();
+    if (sorted.length === 0) return;
+    const xy = this.points.removeSorted(sorted);
+    this.push({ kind: 'remove', indices: sorted, xy });
+  }
+
+  /** Replaces all points (import, example, clear) as one undoable step. */
+  replace(xy: Float64Array, label: string): void {
+    const before = this.points.snapshot();
+    this.points.replace(xy);
+    this.push({ kind: 'replace', before, after: Float64Array.from(xy), label });
+  }
+
+  clear(): void {
+    if (this.points.count > 0) this.replace(new Float64Array(0), 'clear');
+  }
+
+  /** Replaces the points and forgets the history (a fresh start, e.g. on load). */
+  reset(xy: Float64Array): void {
+    this.points.replace(xy);
+    this.undoStack = [];
+    this.redoStack = [];
+    this.changed();
+  }
+
+  undo(): boolean {
+    const c = this.undoStack.pop();
+    if (!c) return false;
+    switch (c.kind) {
+      case 'add':
+        this.points.truncate(c.start);
+        break;
+      case 'move':
+        this.points.set(c.index, c.from[0], c.from[1]);
+        break;
+      case 'remove':
+        this.points.insertSorted(c.indices, c.xy);
+        break;
+      case 'replace':
+        this.points.replace(c.before);
+        break;
+    }
+    this.redoStack.push(c);
+    this.changed();
+    return true;
+  }
+
+  redo(): boolean {
+    const c = this.redoStack.pop();
+    if (!c) return false;
+    switch (c.kind) {
+      case 'add':
+        this.points.append(c.xy);
+        break;
+      case 'move':
+        this.points.set(c.index, c.to[0], c.to[1]);
+        break;
+      case 'remove':
+        this.points.removeSorted(c.indices);
+        break;
+      case 'replace':
+        this.points.replace(c.after);
+        break;
+    }
+    this.undoStack.push(c);
+    this.changed();
+    return true;
+  }
+
+  private push(c: Command): void {
+    this.undoStack.push(c);
+    this.redoStack = [];
+    let total = this.undoStack.reduce((sum, entry) => sum + storedNumbers(entry), 0);
+    while (
+      this.undoStack.length > 1 &&
+      (this.undoStack.length > maxSteps || total > maxStoredNumbers)
+    ) {
+      total -= storedNumbers(this.undoStack.shift()!);
+    }
+    this.changed();
+  }
+
+  private changed(): void {
+    ++this.version;
+    for (const listener of this.listeners) listener();
+  }
+}

@@ -1,0 +1,333 @@
+// Point files in and out. Import: .xy/.txt (x y per line), .csv with or without a
+// header, .p2d (optional count line, then x y), and the `N 2 0 0` header format with
+// `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
+import type { Reconstruction } from '../core/types';
+
+export class FileFormatError extends Error {
+  readonly file: string;
+  /** 1-based line, or null for whole-file problems. */
+  readonly line: number | null;
+
+  constructor(file: string, line: number | null, message: string) {
+    super(line === null ? `${file}: ${message}` : `${file}:${line}: ${message}`);
+    this.name = 'FileFormatError';
+    this.file = file;
+    this.line = line;
+  }
+}
+
+/** Files above this size are refused before they are read. */
+export const maxFileBytes = 32 * 1024 * 1024;
+export const importExtensions = ['.xy', '.txt', '.csv', '.p2d', '.node', '.pts'];
+
+export type PointFormat = 'xy' | 'csv' | 'p2d' | 'indexed';
+
+export interface ParsedFile {
+  xy: Float64Array;
+  format: PointFormat;
+}
+
+const decimal = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/;
+
+function extensionOf(name: string): string {
+  const dot = name.lastIndexOf('.');
+  return dot < 0 ? '' : name.slice(dot).toLowerCase();
+}
+
+class Lines {
+  private readonly text: string;
+  private pos = 0;
+  number = 0;
+
+  constructor(text: string) {
+    this.text = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
+  }
+
+  /** The next line without its terminator (LF, CRLF or CR), or null at the end. */
+  next(): string | null {
+    if (this.pos >= this.text.length) return null;
+    let end = this.pos;
+    const t = this.text;
+    while (end < t.length && t.charCodeAt(end) !== 10 && t.charCodeAt(end) !== 13) ++end;
+    const line = t.slice(this.pos, end);
+    this.pos = end + (t.charCodeAt(end) === 13 && t.charCodeAt(end + 1) === 10 ? 2 : 1);
+    ++this.number;
+    return line;
+  }
+}
+
+function isSkippable(line: string): boolean {
+  const trimmed = line.trim();
+  return trimmed === '' || trimmed.startsWith('#');
+}
+
+/** Checks that text looks like text (a binary file has NUL or many control bytes). */
+function checkText(file: string, text: string): void {
+  const sample = text.slice(0, 4096);
+  let control = 0;
+  for (let i = 0; i < sample.length; ++i) {
+    const c = sample.charCodeAt(i);
+    if (c === 0)
+      throw new FileFormatError(file, null, 'this is a binary file, not a text point list');
+    if (c < 32 && c !== 9 && c !== 10 && c !== 13) ++control;
+    if (c === 0xfffd) ++control;
+  }
+  if (control > sample.length / 20) {
+    throw new FileFormatError(file, null, 'this is a binary file, not a text point list');
+  }
+}
+
+class Builder {
+  private data = new Float64Array(1024);
+  count = 0;
+
+  push(x: number, y: number): void {
+    if (2 * this.count + 2 > this.data.length) {
+      const grown = new Float64Array(this.data.length * 2);
+      grown.set(this.data);
+      this.data = grown;
+    }
+    this.data[2 * this.count] = x;
+    this.data[2 * this.count + 1] = y;
+    ++this.count;
+  }
+
+  result(): Float64Array {
+    return this.data.slice(0, 2 * this.count);
+  }
+}
+
+function number(file: string, line: number, token: string, what: string): number {
+  if (!decimal.test(token)) {
+    throw new FileFormatError(file, line, `${what} “${token.slice(0, 30)}” is not a number`);
+  }
+  const value = Number(token);
+  if (!Number.isFinite(value)) {
+    throw new FileFormatError(file, line, `${what} “${token.slice(0, 30)}” is out of range`);
+  }
+  return value;
+}
+
+function tokens(line: string): string[] {
+  return line.trim().split(/[\s,;]+/);
+}
+
+function parseIndexed(file: string, lines: Lines, header: string[]): Float64Array {
+  const headerLine = lines.number;
+  const n = number(file, headerLine, header[0], 'the point count');
+  const attributes = number(file, headerLine, header[2], 'the attribute count');
+  const markers = number(file, headerLine, header[3], 'the marker flag');
+  if (!Number.isInteger(n) || n < 0) throw new FileFormatError(file, headerLine, 'bad point count');
+  const out = new Builder();
+  const columns = 3 + attributes + (markers ? 1 : 0);
+  for (let line = lines.next(); line !== null; line = lines.next()) {
+    if (isSkippable(line)) continue;
+    if (out.count === n) {
+      throw new FileFormatError(
+        file,
+        lines.number,
+        `more than the ${n} points the header announces`,
+      );
+    }
+    const t = tokens(line);
+    if (t.length !== columns) {
+      throw new FileFormatError(
+        file,
+        lines.number,
+        `expected ${columns} values (index x y…), found ${t.length}`,
+      );
+    }
+    number(file, lines.number, t[0], 'the index');
+    out.push(number(file, lines.number, t[1], 'x'), number(file, lines.number, t[2], 'y'));
+  }
+  if (out.count !== n) {
+    throw new FileFormatError(
+      file,
+      lines.number,
+      `the header announces ${n} points but the file has ${out.count}`,
+    );
+  }
+  return out.result();
+}
+
+function parseCsv(file: string, lines: Lines): Float64Array {
+  const out = new Builder();
+  let xColumn = 0;
+  let yColumn = 1;
+  let first = true;
+  for (let line = lines.next(); line !== null; line = lines.next()) {
+    if (isSkippable(line)) continue;
+    const cells = line.split(/[,;\t]/).map((c) => c.trim().replace(/^"(.*)"$/, '$1'));
+    if (first) {
+      first = false;
+      if (!cells.slice(0, 2).every((c) => decimal.test(c))) {
+        // A header: use columns named x and y if present, else the first two.
+        const names = cells.map((c) => c.toLowerCase());
+        if (names.includes('x') && names.includes('y')) {
+          xColumn = names.indexOf('x');
+          yColumn = names.indexOf('y');
+        }
+        continue;
+      }
+    }
+    if (cells.length <= Math.max(xColumn, yColumn)) {
+      throw new FileFormatError(
+        file,
+        lines.number,
+        `expected at least ${Math.max(xColumn, yColumn) + 1} columns`,
+      );
+    }
+    out.push(
+      number(file, lines.number, cells[xColumn], 'x'),
+      number(file, lines.number, cells[yColumn], 'y'),
+    );
+  }
+  return out.result();
+}
+
+function parsePairs(file: string, lines: Lines, allowCount: boolean): Float64Array {
+  const out = new Builder();
+  let announced: number | null = null;
+  let first = true;
+  for (let line = lines.next(); line !== null; line = lines.next()) {
+    if (isSkippable(line)) continue;
+    const t = tokens(line);
+    if (first && allowCount && t.length === 1) {
+      announced = number(file, lines.number, t[0], 'the point count');
+      first = false;
+      continue;
+    }
+    first = false;
+    if (t.length !== 2) {
+      throw new FileFormatError(
+        file,
+        lines.number,
+        `expected two numbers “x y”, found ${t.length} values`,
+      );
+    }
+    out.push(number(file, lines.number, t[0], 'x'), number(file, lines.number, t[1], 'y'));
+  }
+  if (announced !== null && announced !== out.count) {
+    throw new FileFormatError(
+      file,
+      lines.number,
+      `the first line announces ${announced} points but the file has ${out.count}`,
+    );
+  }
+  return out.result();
+}
+
+/** Parses a point file's text; the format comes from the extension and the first line. */
+export function parsePointFile(file: string, text: string): ParsedFile {
+  checkText(file, text);
+  const ext = extensionOf(file);
+  // The first data line decides between the `N 2 0 0` header format and the others.
+  const probe = new Lines(text);
+  let firstLine: string | null = null;
+  for (let line = probe.next(); line !== null; line = probe.next()) {
+    if (!isSkippable(line)) {
+      firstLine = line;
+      break;
+    }
+  }
+  if (firstLine === null) throw new FileFormatError(file, null, 'the file holds no points');
+  const head = tokens(firstLine);
+  const lines = new Lines(text);
+  if (head.length === 4 && head[1] === '2' && head.every((t) => /^\d+$/.test(t))) {
+    while (lines.number < probe.number) lines.next();
+    return { xy: parseIndexed(file, lines, head), format: 'indexed' };
+  }
+  let xy: Float64Array;
+  let format: PointFormat;
+  if (ext === '.csv') {
+    xy = parseCsv(file, lines);
+    format = 'csv';
+  } else if (ext === '.p2d') {
+    xy = parsePairs(file, lines, true);
+    format = 'p2d';
+  } else {
+    xy = parsePairs(file, lines, false);
+    format = 'xy';
+  }
+  if (xy.length === 0) throw new FileFormatError(file, null, 'the file holds no points');
+  return { xy, format };
+}
+
+/** Shortest text that reads back as the same double. */
+function num(v: number): string {
+  return String(v);
+}
+
+export function exportXY(xy: Float64Array): string {
+  const lines: string[] = ['# x y (Recurve)'];
+  for (let i = 0; i < xy.length; i += 2) lines.push(`${num(xy[i])} ${num(xy[i + 1])}`);
+  return lines.join('\n') + '\n';
+}
+
+export interface CurveExport {
+  algorithm: string;
+  params: Record<string, number>;
+}
+
+export function exportJSON(xy: Float64Array, r: Reconstruction | null, meta: CurveExport): string {
+  const points: [number, number][] = [];
+  for (let i = 0; i < xy.length; i += 2) points.push([xy[i], xy[i + 1]]);
+  return JSON.stringify(
+    {
+      format: 'recurve-curves',
+      version: 1,
+      algorithm: meta.algorithm,
+      params: meta.params,
+      points,
+      polylines: (r?.polylines ?? []).map((p) => ({
+        closed: p.closed,
+        indices: Array.from(p.indices),
+        points: Array.from(p.indices, (i) => [xy[2 * i], xy[2 * i + 1]]),
+      })),
+      stats: r?.stats ?? null,
+    },
+    null,
+    1,
+  );
+}
+
+/** An SVG of the curves (and the points) with y pointing up, as in the app. */
+export function exportSVG(
+  xy: Float64Array,
+  r: Reconstruction | null,
+  colours: { closed: string; open: string; point: string },
+): string {
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  for (let i = 0; i < xy.length; i += 2) {
+    minX = Math.min(minX, xy[i]);
+    maxX = Math.max(maxX, xy[i]);
+    minY = Math.min(minY, xy[i + 1]);
+    maxY = Math.max(maxY, xy[i + 1]);
+  }
+  if (!Number.isFinite(minX)) [minX, minY, maxX, maxY] = [0, 0, 1, 1];
+  const size = Math.max(maxX - minX, maxY - minY) || 1;
+  const scale = 1000 / size;
+  const pad = 20;
+  const w = (maxX - minX) * scale + 2 * pad;
+  const h = (maxY - minY) * scale + 2 * pad;
+  const sx = (x: number) => ((x - minX) * scale + pad).toFixed(2);
+  const sy = (y: number) => ((maxY - y) * scale + pad).toFixed(2);
+  const out: string[] = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${w.toFixed(0)}" height="${h.toFixed(0)}" viewBox="0 0 ${w.toFixed(2)} ${h.toFixed(2)}">`,
+    `<g fill="none" stroke-width="2" stroke-linejoin="round" stroke-linecap="round">`,
+  ];
+  for (const p of r?.polylines ?? []) {
+    const coords = Array.from(p.indices, (i) => `${sx(xy[2 * i])},${sy(xy[2 * i + 1])}`).join(' ');
+    const tag = p.closed ? 'polygon' : 'polyline';
+    out.push(`<${tag} stroke="${p.closed ? colours.closed : colours.open}" points="${coords}"/>`);
+  }
+  out.push('</g>', `<g fill="${colours.point}">`);
+  for (let i = 0; i < xy.length; i += 2) {
+    out.push(`<circle cx="${sx(xy[i])}" cy="${sy(xy[i + 1])}" r="2"/>`);
+  }
+  out.push('</g>', '</svg>');
+  return out.join('\n') + '\n';
+}

@@ -1,0 +1,84 @@
+// Small geometric helpers for the tools, in screen space.
+import type { Viewport } from './viewport';
+
+/** Index of the point nearest to (sx, sy) within `radius` CSS pixels, or -1. */
+export function nearestPoint(
+  xy: Float64Array,
+  view: Viewport,
+  sx: number,
+  sy: number,
+  radius: number,
+): number {
+  let best = -1;
+  let bestD = radius * radius;
+  for (let i = 0; i < xy.length; i += 2) {
+    const dx = view.toScreenX(xy[i]) - sx;
+    const dy = view.toScreenY(xy[i + 1]) - sy;
+    const d = dx * dx + dy * dy;
+    if (d <= bestD) {
+      bestD = d;
+      best = i / 2;
+    }
+  }
+  return best;
+}
+
+/** Even-odd test of (x, y) against a closed polygon given as flat [x0, y0, x1, y1, ...]. */
+export function insidePolygon(polygon: ArrayLike<number>, x: number, y: number): boolean {
+  let inside = false;
+  const n = polygon.length / 2;
+  for (let i = 0, j = n - 1; i < n; j = i++) {
+    const xi = polygon[2 * i];
+    const yi = polygon[2 * i + 1];
+    const xj = polygon[2 * j];
+    const yj = polygon[2 * j + 1];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
+}
+
+/** Indices of the points whose screen position lies inside the screen-space polygon. */
+export function pointsInside(xy: Float64Array, view: Viewport, polygon: number[]): number[] {
+  if (polygon.length < 6) return [];
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  for (let i = 0; i < polygon.length; i += 2) {
+    minX = Math.min(minX, polygon[i]);
+    maxX = Math.max(maxX, polygon[i]);
+    minY = Math.min(minY, polygon[i + 1]);
+    maxY = Math.max(maxY, polygon[i + 1]);
+  }
+  const out: number[] = [];
+  for (let i = 0; i < xy.length; i += 2) {
+    const sx = view.toScreenX(xy[i]);
+    const sy = view.toScreenY(xy[i + 1]);
+    if (sx < minX || sx > maxX || sy < minY || sy > maxY) continue;
+    if (insidePolygon(polygon, sx, sy)) out.push(i / 2);
+  }
+  return out;
+}
+
+/**
+ * Lays points at an even `spacing` along a pointer path. `carry` is the distance already
+ * travelled since the last laid point; returns the new points and the new carry.
+ */
+export function layAlong(
+  from: [number, number],
+  to: [number, number],
+  spacing: number,
+  carry: number,
+): { points: [number, number][]; carry: number } {
+  const dx = to[0] - from[0];
+  const dy = to[1] - from[1];
+  const length = Math.hypot(dx, dy);
+  const points: [number, number][] = [];
+  let travelled = spacing - carry;
+  while (travelled <= length) {
+    const f = travelled / length;
+    points.push([from[0] + f * dx, from[1] + f * dy]);
+    travelled += spacing;
+  }
+  return { points, carry: length - (travelled - spacing) };
+}

@@ -1,0 +1,132 @@
+// File import (picker and drag-and-drop) and export (.xy, SVG, JSON, PNG). A failed
+// import reports file and line and leaves the drawing as it was.
+import type { App } from './app';
+import { download, el } from './dom';
+import {
+  exportJSON,
+  exportSVG,
+  exportXY,
+  FileFormatError,
+  importExtensions,
+  maxFileBytes,
+  parsePointFile,
+} from './files';
+import { plural } from './format';
+import { currentPalette } from './theme';
+
+export class FileActions {
+  /** The drop overlay shown while a file is dragged over the page. */
+  readonly element = el(
+    'div',
+    { class: 'drop-overlay', 'data-testid': 'drop-overlay', hidden: true },
+    [el('div', { class: 'sheet', text: 'Drop a point file to import it' })],
+  );
+  private readonly app: App;
+  private readonly picker = el('input', {
+    type: 'file',
+    accept: importExtensions.join(','),
+    'data-testid': 'import-input',
+    hidden: true,
+  });
+
+  constructor(app: App) {
+    this.app = app;
+    this.element.append(this.picker);
+    this.picker.addEventListener('change', () => {
+      const file = this.picker.files?.[0];
+      this.picker.value = '';
+      if (file) void this.importFile(file);
+    });
+    let depth = 0;
+    const hasFiles = (e: DragEvent) => e.dataTransfer?.types.includes('Files') ?? false;
+    window.addEventListener('dragenter', (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      ++depth;
+      this.element.hidden = false;
+    });
+    window.addEventListener('dragover', (e) => {
+      if (hasFiles(e)) e.preventDefault();
+    });
+    window.addEventListener('dragleave', () => {
+      depth = Math.max(0, depth - 1);
+      if (depth === 0) this.element.hidden = true;
+    });
+    window.addEventListener('drop', (e) => {
+      e.preventDefault();
+      depth = 0;
+      this.element.hidden = true;
+      const file = e.dataTransfer?.files[0];
+      if (file) void this.importFile(file);
+    });
+  }
+
+  act(action: string): void {
+    const app = this.app;
+    const xy = app.drawing.points.view();
+    const fresh = app.resultVersion === app.drawing.version ? app.result : null;
+    const palette = currentPalette();
+    switch (action) {
+      case 'import':
+        this.picker.click();
+        break;
+      case 'export-xy':
+        download('recurve-points.xy', new Blob([exportXY(xy)], { type: 'text/plain' }));
+        break;
+      case 'export-svg':
+        download(
+          'recurve-curves.svg',
+          new Blob(
+            [
+              exportSVG(xy, fresh, {
+                closed: palette.closed[0],
+                open: palette.open[0],
+                point: palette.point,
+              }),
+            ],
+            {
+              type: 'image/svg+xml',
+            },
+          ),
+        );
+        break;
+      case 'export-json':
+        download(
+          'recurve-curves.json',
+          new Blob(
+            [exportJSON(xy, fresh, { algorithm: app.algorithm, params: app.currentParams() })],
+            {
+              type: 'application/json',
+            },
+          ),
+        );
+        break;
+      case 'export-png':
+        app.canvas.toBlob((blob) => blob && download('recurve.png', blob), 'image/png');
+        break;
+    }
+  }
+
+  async importFile(file: File): Promise<void> {
+    const status = this.app.status;
+    if (file.size > maxFileBytes) {
+      const mb = (n: number) => `${(n / 1024 / 1024).toFixed(1)} MB`;
+      status.showMessage(
+        `${file.name}: ${mb(file.size)} is over the ${mb(maxFileBytes)} import limit; the drawing was left as it was.`,
+      );
+      return;
+    }
+    try {
+      const parsed = parsePointFile(file.name, await file.text());
+      this.app.importPoints(parsed.xy, `import ${file.name}`);
+      status.showMessage(
+        `Imported ${plural(parsed.xy.length / 2, 'point')} from ${file.name}.`,
+        'note',
+      );
+    } catch (error) {
+      const message =
+        error instanceof FileFormatError ? error.message : `${file.name}: ${String(error)}`;
+      status.showMessage(`${message}. The drawing was left as it was.`, 'error');
+    }
+  }
+}

@@ -1,0 +1,50 @@
+// Keyboard shortcuts: one table drives both the key handling and the help overlay.
+import type { ShortcutHelp } from './panels/help';
+
+export interface Shortcut extends ShortcutHelp {
+  /** Returns true when the event matches. */
+  match(e: KeyboardEvent): boolean;
+  run(): void;
+}
+
+const mod = (e: KeyboardEvent) => e.ctrlKey || e.metaKey;
+export const key =
+  (k: string, opts: { mod?: boolean; shift?: boolean } = {}) =>
+  (e: KeyboardEvent) =>
+    e.key.toLowerCase() === k.toLowerCase() &&
+    mod(e) === (opts.mod ?? false) &&
+    (opts.shift === undefined || e.shiftKey === opts.shift) &&
+    !e.altKey;
+
+function isTyping(target: EventTarget | null): boolean {
+  return (
+    target instanceof HTMLElement &&
+    (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')
+  );
+}
+
+/** Listens on window; typing in a form field is left alone (except Escape). */
+export function installShortcuts(
+  shortcuts: () => Shortcut[],
+  space: (held: boolean) => void,
+): void {
+  window.addEventListener('keydown', (e) => {
+    if (e.key === ' ' && !isTyping(e.target)) {
+      space(true);
+      e.preventDefault();
+      return;
+    }
+    if (isTyping(e.target) && e.key !== 'Escape') return;
+    for (const s of shortcuts()) {
+      if (s.match(e)) {
+        e.preventDefault();
+        s.run();
+        return;
+      }
+    }
+  });
+  window.addEventListener('keyup', (e) => {
+    if (e.key === ' ') space(false);
+  });
+  window.addEventListener('blur', () => space(false));
+}

@@ -1,0 +1,54 @@
+// The `?` overlay listing every keyboard shortcut.
+import { el } from '../dom';
+
+export interface ShortcutHelp {
+  keys: string;
+  action: string;
+}
+
+export class HelpOverlay {
+  readonly element: HTMLElement;
+
+  constructor(shortcuts: ShortcutHelp[]) {
+    const rows = shortcuts.map((s) =>
+      el('tr', {}, [el('td', {}, [el('kbd', { text: s.keys })]), el('td', { text: s.action })]),
+    );
+    const close = el('button', { class: 'close', text: 'Close', 'data-testid': 'help-close' });
+    close.addEventListener('click', () => this.hide());
+    this.element = el(
+      'div',
+      {
+        class: 'overlay',
+        'data-testid': 'help',
+        hidden: true,
+        role: 'dialog',
+        'aria-label': 'Keyboard shortcuts',
+      },
+      [
+        el('div', { class: 'sheet' }, [
+          el('h2', { text: 'Keyboard shortcuts' }),
+          el('p', {
+            text: 'Click to add points, drag with the stroke tool to draw, drag a point with the move tool, and drag a lasso with the erase tool. Wheel or pinch zooms; space-drag, middle-drag or two fingers pan. Drop a point file anywhere to import it.',
+          }),
+          el('table', {}, [el('tbody', {}, rows)]),
+          close,
+        ]),
+      ],
+    );
+    this.element.addEventListener('click', (e) => {
+      if (e.target === this.element) this.hide();
+    });
+  }
+
+  get visible(): boolean {
+    return !this.element.hidden;
+  }
+
+  toggle(): void {
+    this.element.hidden = !this.element.hidden;
+  }
+
+  hide(): void {
+    this.element.hidden = true;
+  }
+}

@@ -1,0 +1,180 @@
+// The top toolbar: tools, history, view, algorithm and its parameters, and the menus
+// for examples, layers, files, sharing and help. It only raises actions; the app acts.
+import type { AlgorithmInfo } from '../../core/types';
+import { el } from '../dom';
+import type { Layers } from '../render';
+import type { ToolId } from '../tools';
+import { ParamControls } from './params';
+
+export type Action =
+  | 'undo'
+  | 'redo'
+  | 'fit'
+  | 'clear'
+  | 'examples'
+  | 'import'
+  | 'export-xy'
+  | 'export-svg'
+  | 'export-json'
+  | 'export-png'
+  | 'share'
+  | 'help';
+
+export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
+  { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
+  { id: 'stroke', label: 'Stroke', key: 'S', hint: 'Drag to lay points along a stroke' },
+  { id: 'move', label: 'Move', key: 'M', hint: 'Drag a point to move it' },
+  { id: 'erase', label: 'Erase', key: 'E', hint: 'Click a point or drag a lasso to delete' },
+  { id: 'pan', label: 'Pan', key: 'H', hint: 'Drag to pan the view' },
+];
+
+export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
+  { id: 'points', label: 'Points', key: 'P' },
+  { id: 'delaunay', label: 'Delaunay triangulation', key: 'D' },
+  { id: 'graph', label: 'Intermediate graph', key: 'G' },
+  { id: 'result', label: 'Result curves', key: 'R' },
+  { id: 'truth', label: 'Ground truth', key: 'T' },
+];
+
+function button(label: string, testid: string, title: string): HTMLButtonElement {
+  return el('button', { type: 'button', text: label, 'data-testid': testid, title });
+}
+
+export class Toolbar {
+  readonly element: HTMLElement;
+  readonly params = new ParamControls();
+  onAction: ((action: Action) => void) | null = null;
+  onTool: ((tool: ToolId) => void) | null = null;
+  onAlgorithm: ((id: string) => void) | null = null;
+  onLayer: ((layer: keyof Layers, on: boolean) => void) | null = null;
+  onSpacing: ((px: number) => void) | null = null;
+
+  private readonly toolButtons = new Map<ToolId, HTMLButtonElement>();
+  private readonly actionButtons = new Map<Action, HTMLButtonElement>();
+  private readonly layerBoxes = new Map<keyof Layers, HTMLInputElement>();
+  private readonly algorithm = el('select', {
+    'data-testid': 'algorithm',
+    'aria-label': 'Algorithm',
+  });
+  private readonly spacing = el('input', {
+    type: 'range',
+    min: 4,
+    max: 60,
+    step: 1,
+    'data-testid': 'spacing',
+    'aria-label': 'Stroke spacing',
+  });
+  private readonly spacingValue = el('output', {
+    class: 'param-value',
+    'data-testid': 'spacing-value',
+  });
+  private readonly spacingControl: HTMLElement;
+
+  constructor(algorithms: AlgorithmInfo[]) {
+    const tools = el('div', { class: 'group tools', role: 'toolbar', 'aria-label': 'Tools' });
+    for (const t of toolInfo) {
+      const b = button(t.label, `tool-${t.id}`, `${t.hint} (${t.key})`);
+      b.addEventListener('click', () => this.onTool?.(t.id));
+      this.toolButtons.set(t.id, b);
+      tools.append(b);
+    }
+    const action = (a: Action, label: string, title: string) => {
+      const b = button(label, a, title);
+      b.addEventListener('click', () => this.onAction?.(a));
+      this.actionButtons.set(a, b);
+      return b;
+    };
+    const history = el('div', { class: 'group' }, [
+      action('undo', 'Undo', 'Undo (Ctrl+Z)'),
+      action('redo', 'Redo', 'Redo (Shift+Ctrl+Z)'),
+      action('fit', 'Fit', 'Show all points (F)'),
+      action('clear', 'Clear', 'Delete all points (undoable)'),
+    ]);
+    for (const a of algorithms) {
+      this.algorithm.append(el('option', { value: a.id, text: a.name, title: a.description }));
+    }
+    this.algorithm.addEventListener('change', () => this.onAlgorithm?.(this.algorithm.value));
+    this.spacing.addEventListener('input', () => {
+      this.spacingValue.textContent = `${this.spacing.value} px`;
+      this.onSpacing?.(Number(this.spacing.value));
+    });
+    this.spacingControl = el(
+      'label',
+      { class: 'param', title: 'Distance between the points of a stroke' },
+      [el('span', { class: 'param-label', text: 'Spacing' }), this.spacing, this.spacingValue],
+    );
+    const layerList = el('div', { class: 'menu-body' });
+    for (const l of layerInfo) {
+      const box = el('input', { type: 'checkbox', 'data-testid': `layer-${l.id}` });
+      box.addEventListener('change', () => this.onLayer?.(l.id, box.checked));
+      this.layerBoxes.set(l.id, box);
+      layerList.append(el('label', { class: 'check' }, [box, `${l.label} (${l.key})`]));
+    }
+    const exportList = el('div', { class: 'menu-body' }, [
+      action('export-xy', 'Points (.xy)', 'Download the points as text'),
+      action('export-svg', 'Curves (SVG)', 'Download the curves as SVG'),
+      action('export-json', 'Curves (JSON)', 'Download the polylines with indices and coordinates'),
+      action('export-png', 'Picture (PNG)', 'Download the canvas as PNG'),
+    ]);
+    const menus = el('div', { class: 'group' }, [
+      action('examples', 'Examples', 'Open the examples gallery'),
+      el('details', { class: 'menu', 'data-testid': 'layers-menu' }, [
+        el('summary', { text: 'Layers' }),
+        layerList,
+      ]),
+      action('import', 'Import', 'Import a point file (or drop one on the page)'),
+      el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
+        el('summary', { text: 'Export' }),
+        exportList,
+      ]),
+      action('share', 'Share', 'Copy a link to this drawing'),
+      action('help', '?', 'Keyboard shortcuts (?)'),
+    ]);
+    this.element = el('header', { class: 'toolbar' }, [
+      el('h1', { class: 'brand', text: 'Recurve' }),
+      tools,
+      history,
+      el('div', { class: 'group algorithm' }, [this.algorithm, this.params.element]),
+      this.spacingControl,
+      menus,
+    ]);
+    // Close an open menu when another one opens or a choice is made.
+    for (const menu of this.element.querySelectorAll('details')) {
+      menu.addEventListener('toggle', () => {
+        if (!menu.open) return;
+        for (const other of this.element.querySelectorAll('details'))
+          if (other !== menu) other.open = false;
+      });
+      menu
+        .querySelectorAll('button')
+        .forEach((b) => b.addEventListener('click', () => (menu.open = false)));
+    }
+  }
+
+  setTool(tool: ToolId): void {
+    for (const [id, b] of this.toolButtons) b.setAttribute('aria-pressed', String(id === tool));
+    this.spacingControl.hidden = tool !== 'stroke';
+  }
+
+  setAlgorithm(id: string): void {
+    this.algorithm.value = id;
+  }
+
+  setHistory(canUndo: boolean, canRedo: boolean): void {
+    this.actionButtons.get('undo')!.disabled = !canUndo;
+    this.actionButtons.get('redo')!.disabled = !canRedo;
+  }
+
+  setLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void {
+    for (const [id, box] of this.layerBoxes) {
+      box.checked = layers[id];
+      box.disabled = available[id] === false;
+      box.parentElement!.title = box.disabled ? 'Not available for this drawing or algorithm' : '';
+    }
+  }
+
+  setSpacing(px: number): void {
+    this.spacing.value = String(px);
+    this.spacingValue.textContent = `${px} px`;
+  }
+}

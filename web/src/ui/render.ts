@@ -1,0 +1,268 @@
+// Draws the scene on a high-DPI canvas. Each layer is batched into one path per colour
+// (a handful of fill/stroke calls however many points), polylines skip vertices that
+// land on the same pixel, and above a threshold points are plotted straight into pixel
+// memory, so 1e6 points redraw in tens of milliseconds.
+import type { Reconstruction } from '../core/types';
+import type { Palette } from './theme';
+import type { Viewport } from './viewport';
+
+export interface Layers {
+  points: boolean;
+  delaunay: boolean;
+  graph: boolean;
+  result: boolean;
+  truth: boolean;
+}
+
+export interface Scene {
+  xy: Float64Array;
+  result: Reconstruction | null;
+  delaunay: Uint32Array | null;
+  graph: Uint32Array | null;
+  truth: Uint32Array | null;
+  /** 1 for selected points, or null. */
+  selection: Uint8Array | null;
+  layers: Layers;
+  /** Lasso outline in CSS pixels, while the person draws one. */
+  lasso: number[] | null;
+  /** Index of the point under the pointer in the move/erase tools, or -1. */
+  hover: number;
+}
+
+/** Above this many points, dots are plotted into an ImageData instead of a path. */
+const pixelPlotThreshold = 20_000;
+
+export class Renderer {
+  readonly canvas: HTMLCanvasElement;
+  private readonly ctx: CanvasRenderingContext2D;
+  private dpr = 1;
+  private dotLayer: HTMLCanvasElement | null = null;
+  /** Duration of the last full draw, so the app can choose cheaper gesture frames. */
+  lastDrawMs = 0;
+
+  constructor(canvas: HTMLCanvasElement) {
+    this.canvas = canvas;
+    const ctx = canvas.getContext('2d');
+    if (!ctx) throw new Error('this browser has no 2D canvas');
+    this.ctx = ctx;
+  }
+
+  /** Matches the backing store to the CSS size and device pixel ratio. */
+  resize(cssWidth: number, cssHeight: number): void {
+    this.dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
+    const w = Math.max(1, Math.round(cssWidth * this.dpr));
+    const h = Math.max(1, Math.round(cssHeight * this.dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+  }
+
+  draw(scene: Scene, view: Viewport, palette: Palette): void {
+    const started = performance.now();
+    const ctx = this.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = palette.background;
+    ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
+    const { xy, layers } = scene;
+    if (layers.delaunay && scene.delaunay) {
+      this.strokeEdges(scene.delaunay, xy, view, palette.delaunay, 1);
+    }
+    if (layers.graph && scene.graph) this.strokeEdges(scene.graph, xy, view, palette.graph, 1.5);
+    if (layers.truth && scene.truth) {
+      ctx.setLineDash([4, 4]);
+      this.strokeEdges(scene.truth, xy, view, palette.truth, 1.5);
+      ctx.setLineDash([]);
+    }
+    if (layers.result && scene.result) this.drawCurves(scene.result, xy, view, palette);
+    if (layers.points) this.drawPoints(xy, view, palette.point);
+    if (scene.selection) this.drawSelection(xy, scene.selection, view, palette.pointSelected);
+    if (scene.hover >= 0 && 2 * scene.hover < xy.length) {
+      ctx.strokeStyle = palette.pointSelected;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(
+        view.toScreenX(xy[2 * scene.hover]),
+        view.toScreenY(xy[2 * scene.hover + 1]),
+        7,
+        0,
+        7,
+      );
+      ctx.stroke();
+    }
+    if (scene.lasso && scene.lasso.length >= 4) {
+      ctx.strokeStyle = palette.lasso;
+      ctx.lineWidth = 1.5;
+      ctx.setLineDash([5, 4]);
+      ctx.beginPath();
+      ctx.moveTo(scene.lasso[0], scene.lasso[1]);
+      for (let i = 2; i < scene.lasso.length; i += 2)
+        ctx.lineTo(scene.lasso[i], scene.lasso[i + 1]);
+      ctx.closePath();
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    this.lastDrawMs = performance.now() - started;
+  }
+
+  private strokeEdges(
+    edges: Uint32Array,
+    xy: Float64Array,
+    view: Viewport,
+    colour: string,
+    width: number,
+  ): void {
+    const ctx = this.ctx;
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = width;
+    ctx.beginPath();
+    for (let k = 0; k + 1 < edges.length; k += 2) {
+      const a = 2 * edges[k];
+      const b = 2 * edges[k + 1];
+      ctx.moveTo(view.toScreenX(xy[a]), view.toScreenY(xy[a + 1]));
+      ctx.lineTo(view.toScreenX(xy[b]), view.toScreenY(xy[b + 1]));
+    }
+    ctx.stroke();
+  }
+
+  private drawCurves(r: Reconstruction, xy: Float64Array, view: Viewport, palette: Palette): void {
+    const ctx = this.ctx;
+    // One path per palette colour: closed curves in cool colours, open ones in warm
+    // colours, consecutive components in different shades.
+    const groups = new Map<string, number[]>();
+    r.polylines.forEach((line, k) => {
+      const colours = line.closed ? palette.closed : palette.open;
+      const colour = colours[k % colours.length];
+      let list = groups.get(colour);
+      if (!list) groups.set(colour, (list = []));
+      list.push(k);
+    });
+    ctx.lineWidth = 2.25;
+    for (const [colour, lines] of groups) {
+      ctx.strokeStyle = colour;
+      ctx.beginPath();
+      for (const k of lines)
+        this.tracePolyline(r.polylines[k].indices, r.polylines[k].closed, xy, view);
+      ctx.stroke();
+    }
+    // Open ends: a ring at both ends of every open polyline.
+    ctx.strokeStyle = palette.openEnd;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    for (const line of r.polylines) {
+      if (line.closed || line.indices.length === 0) continue;
+      for (const i of [line.indices[0], line.indices[line.indices.length - 1]]) {
+        const sx = view.toScreenX(xy[2 * i]);
+        const sy = view.toScreenY(xy[2 * i + 1]);
+        ctx.moveTo(sx + 6, sy);
+        ctx.arc(sx, sy, 6, 0, 2 * Math.PI);
+      }
+    }
+    ctx.stroke();
+  }
+
+  /** Adds one polyline to the current path, skipping vertices within half a pixel. */
+  private tracePolyline(
+    indices: Uint32Array,
+    closed: boolean,
+    xy: Float64Array,
+    view: Viewport,
+  ): void {
+    const ctx = this.ctx;
+    const n = indices.length;
+    if (n === 0) return;
+    let lastX = view.toScreenX(xy[2 * indices[0]]);
+    let lastY = view.toScreenY(xy[2 * indices[0] + 1]);
+    ctx.moveTo(lastX, lastY);
+    for (let k = 1; k < n; ++k) {
+      const sx = view.toScreenX(xy[2 * indices[k]]);
+      const sy = view.toScreenY(xy[2 * indices[k] + 1]);
+      if (k < n - 1 && Math.abs(sx - lastX) < 0.5 && Math.abs(sy - lastY) < 0.5) continue;
+      ctx.lineTo(sx, sy);
+      lastX = sx;
+      lastY = sy;
+    }
+    if (closed) ctx.closePath();
+  }
+
+  private drawPoints(xy: Float64Array, view: Viewport, colour: string): void {
+    const n = xy.length / 2;
+    if (n > pixelPlotThreshold) {
+      this.plotPoints(xy, view, colour);
+      return;
+    }
+    const ctx = this.ctx;
+    const r = n > 3000 ? 1.5 : 2.75;
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    for (let i = 0; i < xy.length; i += 2) {
+      const sx = view.toScreenX(xy[i]);
+      const sy = view.toScreenY(xy[i + 1]);
+      if (n > 3000) ctx.rect(sx - r, sy - r, 2 * r, 2 * r);
+      else {
+        ctx.moveTo(sx + r, sy);
+        ctx.arc(sx, sy, r, 0, 2 * Math.PI);
+      }
+    }
+    ctx.fill();
+  }
+
+  /** Plots 2x2 device-pixel dots into an ImageData, then draws it in one call. */
+  private plotPoints(xy: Float64Array, view: Viewport, colour: string): void {
+    const w = this.canvas.width;
+    const h = this.canvas.height;
+    this.dotLayer ??= document.createElement('canvas');
+    const layer = this.dotLayer;
+    if (layer.width !== w || layer.height !== h) {
+      layer.width = w;
+      layer.height = h;
+    }
+    const lctx = layer.getContext('2d')!;
+    const image = lctx.createImageData(w, h);
+    const pixels = new Uint32Array(image.data.buffer);
+    const rgba = colourToRGBA(lctx, colour);
+    const dpr = this.dpr;
+    for (let i = 0; i < xy.length; i += 2) {
+      const px = Math.floor(view.toScreenX(xy[i]) * dpr);
+      const py = Math.floor(view.toScreenY(xy[i + 1]) * dpr);
+      if (px < 0 || py < 0 || px >= w - 1 || py >= h - 1) continue;
+      const o = py * w + px;
+      pixels[o] = rgba;
+      pixels[o + 1] = rgba;
+      pixels[o + w] = rgba;
+      pixels[o + w + 1] = rgba;
+    }
+    lctx.putImageData(image, 0, 0);
+    const ctx = this.ctx;
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(layer, 0, 0);
+    ctx.restore();
+  }
+
+  private drawSelection(xy: Float64Array, selection: Uint8Array, view: Viewport, colour: string) {
+    const ctx = this.ctx;
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    const n = Math.min(selection.length, xy.length / 2);
+    for (let i = 0; i < n; ++i) {
+      if (!selection[i]) continue;
+      ctx.rect(view.toScreenX(xy[2 * i]) - 2.5, view.toScreenY(xy[2 * i + 1]) - 2.5, 5, 5);
+    }
+    ctx.fill();
+  }
+}
+
+/** A CSS colour as a little-endian RGBA word for a Uint32Array over ImageData. */
+function colourToRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
+  ctx.save();
+  ctx.fillStyle = colour;
+  ctx.fillRect(0, 0, 1, 1);
+  const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+  ctx.clearRect(0, 0, 1, 1);
+  ctx.restore();
+  return ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
+}

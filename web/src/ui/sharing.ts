@@ -1,0 +1,175 @@
+// Keeps the URL hash in step with the state (debounced, history.replaceState) and runs
+// the Share dialog. For custom points the link uses the fewest bits of precision whose
+// quantised points reconstruct to exactly the same edges.
+import type { App } from './app';
+import { download, el } from './dom';
+import { exportXY } from './files';
+import { decodeHash, encodeHash, linkLimits } from './url';
+
+export type LinkResult = { kind: 'link'; hash: string } | { kind: 'too-large'; reason: string };
+
+const precisions = [12, 16, 20, 24];
+/** Beyond this many points no precision fits the share cap, so skip encoding. */
+const hopelessPoints = 40_000;
+
+function sameEdges(a: Uint32Array, b: Uint32Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+export class Sharing {
+  readonly element: HTMLElement;
+  private readonly app: App;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private token = 0;
+  private readonly linkField = el('input', {
+    type: 'text',
+    readonly: true,
+    'data-testid': 'share-link',
+    'aria-label': 'Link',
+  });
+  private readonly note = el('p', { 'data-testid': 'share-note' });
+  private readonly copyButton = el('button', {
+    type: 'button',
+    text: 'Copy link',
+    'data-testid': 'share-copy',
+  });
+  private readonly downloadButton = el('button', {
+    type: 'button',
+    text: 'Download the points (.xy)',
+    'data-testid': 'share-download',
+  });
+
+  constructor(app: App) {
+    this.app = app;
+    const close = el('button', { type: 'button', class: 'close', text: 'Close' });
+    close.addEventListener('click', () => this.hide());
+    this.copyButton.addEventListener('click', () => void this.copy());
+    this.downloadButton.addEventListener('click', () => {
+      download(
+        'recurve-points.xy',
+        new Blob([exportXY(this.app.drawing.points.view())], { type: 'text/plain' }),
+      );
+    });
+    this.element = el(
+      'div',
+      {
+        class: 'overlay',
+        'data-testid': 'share',
+        hidden: true,
+        role: 'dialog',
+        'aria-label': 'Share',
+      },
+      [
+        el('div', { class: 'sheet' }, [
+          el('h2', { text: 'Share' }),
+          this.note,
+          this.linkField,
+          el('div', { class: 'row' }, [this.copyButton, this.downloadButton, close]),
+        ]),
+      ],
+    );
+    this.element.addEventListener('click', (e) => {
+      if (e.target === this.element) this.hide();
+    });
+  }
+
+  hide(): void {
+    this.element.hidden = true;
+  }
+
+  /** Rewrites the hash a little after the last change. */
+  schedule(): void {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = setTimeout(() => void this.write(), 400);
+  }
+
+  /** Brings the hash up to date now; null if a newer write took over. */
+  async write(): Promise<LinkResult | null> {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    const token = ++this.token;
+    const link = await this.link();
+    if (token !== this.token || !link) return null;
+    const url = new URL(location.href);
+    url.hash = link.kind === 'link' ? link.hash : '';
+    if (url.href !== location.href)
+      history.replaceState(null, '', link.kind === 'link' ? url.href : url.pathname + url.search);
+    return link;
+  }
+
+  async share(): Promise<void> {
+    let link: LinkResult | null = null;
+    while (!link) link = await this.write();
+    this.element.hidden = false;
+    if (link.kind === 'link') {
+      this.linkField.hidden = false;
+      this.copyButton.hidden = false;
+      this.linkField.value = location.href;
+      this.note.textContent = `${location.href.length.toLocaleString('en')} characters. Anyone opening it sees these points, this algorithm and these curves.`;
+      this.downloadButton.hidden = true;
+      await this.copy();
+    } else {
+      this.linkField.hidden = true;
+      this.copyButton.hidden = true;
+      this.downloadButton.hidden = false;
+      this.note.textContent = `${link.reason} Download the points as a file instead, and import it on the other side.`;
+    }
+  }
+
+  private async copy(): Promise<void> {
+    this.linkField.select();
+    try {
+      await navigator.clipboard.writeText(this.linkField.value);
+      this.app.status.showMessage('Link copied.', 'note');
+    } catch {
+      this.app.status.showMessage(
+        'Copy the selected link (the browser did not allow copying).',
+        'note',
+      );
+    }
+  }
+
+  private async link(): Promise<LinkResult | null> {
+    const app = this.app;
+    const state = app.snapshotState();
+    if (state.example !== undefined) return { kind: 'link', hash: await encodeHash(state) };
+    const count = app.drawing.points.count;
+    const tooLarge = (detail: string): LinkResult => ({
+      kind: 'too-large',
+      reason: `This drawing (${count.toLocaleString('en')} points) is too large for a link (${detail}).`,
+    });
+    if (count > hopelessPoints)
+      return tooLarge(
+        `the limit is about ${linkLimits.maxShareChars.toLocaleString('en')} characters`,
+      );
+    const version = app.drawing.version;
+    const reference = app.resultVersion === version ? app.result : null;
+    let hash = '';
+    for (const bits of precisions) {
+      hash = await encodeHash(state, bits);
+      if (
+        location.origin.length + location.pathname.length + hash.length >
+        linkLimits.maxShareChars
+      ) {
+        return tooLarge(
+          `${hash.length.toLocaleString('en')} characters, over ${linkLimits.maxShareChars.toLocaleString('en')}`,
+        );
+      }
+      if (!reference) break;
+      const quantised = (await decodeHash(hash))!.points!;
+      const outcome = await app.client
+        .reconstruct(
+          quantised,
+          { algorithm: state.algorithm, params: state.params },
+          { channel: 'link' },
+        )
+        .catch(() => null);
+      if (app.drawing.version !== version) return null;
+      if (outcome?.status === 'superseded') return null;
+      if (outcome?.status === 'done' && sameEdges(outcome.result.edges, reference.edges)) break;
+    }
+    return { kind: 'link', hash };
+  }
+}

@@ -1,0 +1,58 @@
+// Colours for the canvas, for the light and the dark theme (the page follows the
+// system through prefers-color-scheme; the canvas asks which one is active).
+
+export interface Palette {
+  background: string;
+  grid: string;
+  point: string;
+  pointSelected: string;
+  delaunay: string;
+  graph: string;
+  truth: string;
+  closed: string[];
+  open: string[];
+  openEnd: string;
+  lasso: string;
+}
+
+const light: Palette = {
+  background: '#fbfbfd',
+  grid: '#eceef3',
+  point: '#1f2430',
+  pointSelected: '#e11d48',
+  delaunay: 'rgba(100, 116, 139, 0.35)',
+  graph: 'rgba(147, 51, 234, 0.45)',
+  truth: 'rgba(22, 163, 74, 0.55)',
+  closed: ['#2563eb', '#0891b2', '#4f46e5', '#0d9488', '#1d4ed8', '#0e7490'],
+  open: ['#ea580c', '#db2777', '#ca8a04', '#dc2626', '#c2410c', '#be185d'],
+  openEnd: '#f97316',
+  lasso: '#e11d48',
+};
+
+const dark: Palette = {
+  background: '#12141a',
+  grid: '#1c1f27',
+  point: '#e7e9ee',
+  pointSelected: '#fb7185',
+  delaunay: 'rgba(148, 163, 184, 0.3)',
+  graph: 'rgba(192, 132, 252, 0.5)',
+  truth: 'rgba(74, 222, 128, 0.5)',
+  closed: ['#60a5fa', '#22d3ee', '#818cf8', '#2dd4bf', '#93c5fd', '#67e8f9'],
+  open: ['#fb923c', '#f472b6', '#facc15', '#f87171', '#fdba74', '#f9a8d4'],
+  openEnd: '#fdba74',
+  lasso: '#fb7185',
+};
+
+export function isDark(): boolean {
+  return typeof matchMedia === 'function' && matchMedia('(prefers-color-scheme: dark)').matches;
+}
+
+export function currentPalette(): Palette {
+  return isDark() ? dark : light;
+}
+
+/** Calls `listener` when the system switches between light and dark. */
+export function onThemeChange(listener: () => void): void {
+  if (typeof matchMedia !== 'function') return;
+  matchMedia('(prefers-color-scheme: dark)').addEventListener('change', listener);
+}

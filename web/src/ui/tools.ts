@@ -1,0 +1,220 @@
+// Pointer input on the canvas: the editing tools plus pan and zoom. Pointer events
+// cover mouse, pen and touch alike; two touching fingers pinch-zoom and pan.
+import type { Drawing } from './drawing';
+import { layAlong, nearestPoint, pointsInside } from './geometry';
+import type { Viewport } from './viewport';
+
+export type ToolId = 'add' | 'stroke' | 'move' | 'erase' | 'pan';
+
+export interface ToolHost {
+  readonly canvas: HTMLCanvasElement;
+  readonly viewport: Viewport;
+  readonly drawing: Drawing;
+  /** Distance between stroke points, in CSS pixels. */
+  strokeSpacing(): number;
+  setLasso(lasso: number[] | null): void;
+  setHover(index: number): void;
+  /** The view moved (pan or zoom). */
+  viewChanged(): void;
+  /** A redraw without data change (lasso, hover). */
+  requestDraw(): void;
+}
+
+/** Hit radius for picking a point, in CSS pixels. */
+const pickRadius = 12;
+/** A press that moves less than this is a click. */
+const clickSlop = 5;
+/** Hover highlighting scans every point; skip it for huge drawings. */
+const hoverLimit = 200_000;
+
+type Gesture =
+  | { kind: 'none' }
+  | { kind: 'click'; x: number; y: number }
+  | { kind: 'pan'; x: number; y: number }
+  | { kind: 'stroke'; group: number; last: [number, number]; carry: number }
+  | { kind: 'move'; index: number; group: number }
+  | { kind: 'erase'; x: number; y: number; lasso: number[]; target: number }
+  | { kind: 'pinch' };
+
+let nextGroup = 1;
+
+export class ToolController {
+  tool: ToolId = 'add';
+  /** Held space bar: drag pans whatever the tool. */
+  spaceHeld = false;
+  private gesture: Gesture = { kind: 'none' };
+  private readonly pointers = new Map<number, [number, number]>();
+  private pinchStart: { distance: number; mid: [number, number] } | null = null;
+  private readonly host: ToolHost;
+
+  constructor(host: ToolHost) {
+    this.host = host;
+    const c = host.canvas;
+    c.addEventListener('pointerdown', (e) => this.down(e));
+    c.addEventListener('pointermove', (e) => this.move(e));
+    c.addEventListener('pointerup', (e) => this.up(e));
+    c.addEventListener('pointercancel', (e) => this.cancel(e));
+    c.addEventListener('wheel', (e) => this.wheel(e), { passive: false });
+    c.addEventListener('contextmenu', (e) => e.preventDefault());
+  }
+
+  private local(e: PointerEvent | WheelEvent): [number, number] {
+    const rect = this.host.canvas.getBoundingClientRect();
+    return [e.clientX - rect.left, e.clientY - rect.top];
+  }
+
+  private down(e: PointerEvent): void {
+    const p = this.local(e);
+    this.pointers.set(e.pointerId, p);
+    this.host.canvas.setPointerCapture?.(e.pointerId);
+    e.preventDefault();
+    if (this.pointers.size === 2) {
+      // A second finger turns whatever was happening into a pinch; a stroke in progress
+      // stays as drawn so far.
+      this.host.setLasso(null);
+      this.gesture = { kind: 'pinch' };
+      this.pinchStart = this.pinchState();
+      return;
+    }
+    if (this.pointers.size > 2) return;
+    const { viewport, drawing } = this.host;
+    if (e.button === 1 || e.button === 2 || this.spaceHeld || this.tool === 'pan') {
+      this.gesture = { kind: 'pan', x: p[0], y: p[1] };
+      return;
+    }
+    if (e.button !== 0) return;
+    switch (this.tool) {
+      case 'add':
+        this.gesture = { kind: 'click', x: p[0], y: p[1] };
+        break;
+      case 'stroke': {
+        const group = nextGroup++;
+        drawing.add(viewport.toWorld(p[0], p[1]), group);
+        this.gesture = { kind: 'stroke', group, last: p, carry: 0 };
+        break;
+      }
+      case 'move': {
+        const index = nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius);
+        this.gesture =
+          index >= 0
+            ? { kind: 'move', index, group: nextGroup++ }
+            : { kind: 'pan', x: p[0], y: p[1] };
+        break;
+      }
+      case 'erase': {
+        const target = nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius);
+        this.gesture = { kind: 'erase', x: p[0], y: p[1], lasso: [p[0], p[1]], target };
+        break;
+      }
+    }
+  }
+
+  private move(e: PointerEvent): void {
+    const p = this.local(e);
+    if (this.pointers.has(e.pointerId)) this.pointers.set(e.pointerId, p);
+    const { viewport, drawing } = this.host;
+    const g = this.gesture;
+    switch (g.kind) {
+      case 'none':
+        if ((this.tool === 'move' || this.tool === 'erase') && drawing.points.count <= hoverLimit) {
+          this.host.setHover(nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius));
+        }
+        return;
+      case 'click':
+        if (Math.hypot(p[0] - g.x, p[1] - g.y) > clickSlop) {
+          // Dragging with the add tool pans, which is what touch users expect.
+          this.gesture = { kind: 'pan', x: p[0], y: p[1] };
+          viewport.pan(p[0] - g.x, p[1] - g.y);
+          this.host.viewChanged();
+        }
+        return;
+      case 'pan':
+        viewport.pan(p[0] - g.x, p[1] - g.y);
+        g.x = p[0];
+        g.y = p[1];
+        this.host.viewChanged();
+        return;
+      case 'stroke': {
+        const laid = layAlong(g.last, p, this.host.strokeSpacing(), g.carry);
+        g.carry = laid.carry;
+        g.last = p;
+        if (laid.points.length > 0) {
+          const xy: number[] = [];
+          for (const [sx, sy] of laid.points) xy.push(...viewport.toWorld(sx, sy));
+          drawing.add(xy, g.group);
+        }
+        return;
+      }
+      case 'move': {
+        const [x, y] = viewport.toWorld(p[0], p[1]);
+        drawing.move(g.index, x, y, g.group);
+        return;
+      }
+      case 'erase':
+        g.lasso.push(p[0], p[1]);
+        if (Math.hypot(p[0] - g.x, p[1] - g.y) > clickSlop) this.host.setLasso(g.lasso);
+        return;
+      case 'pinch':
+        this.pinch();
+        return;
+    }
+  }
+
+  private up(e: PointerEvent): void {
+    const p = this.local(e);
+    this.pointers.delete(e.pointerId);
+    const { viewport, drawing } = this.host;
+    const g = this.gesture;
+    if (g.kind === 'pinch') {
+      if (this.pointers.size === 0) this.gesture = { kind: 'none' };
+      else {
+        const [rest] = this.pointers.values();
+        this.gesture = { kind: 'pan', x: rest[0], y: rest[1] };
+      }
+      return;
+    }
+    this.gesture = { kind: 'none' };
+    if (g.kind === 'click') {
+      drawing.add(viewport.toWorld(g.x, g.y));
+    } else if (g.kind === 'erase') {
+      this.host.setLasso(null);
+      const moved = Math.hypot(p[0] - g.x, p[1] - g.y) > clickSlop || g.lasso.length > 8;
+      if (moved) drawing.remove(pointsInside(drawing.points.view(), viewport, g.lasso));
+      else if (g.target >= 0) drawing.remove([g.target]);
+      this.host.setHover(-1);
+    }
+  }
+
+  private cancel(e: PointerEvent): void {
+    this.pointers.delete(e.pointerId);
+    if (this.gesture.kind === 'erase') this.host.setLasso(null);
+    this.gesture = { kind: 'none' };
+  }
+
+  private wheel(e: WheelEvent): void {
+    e.preventDefault();
+    const [sx, sy] = this.local(e);
+    // Pixel-mode trackpads send small deltas, line-mode mice larger ones.
+    const delta = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
+    this.host.viewport.zoomAt(sx, sy, Math.exp(-delta * 0.0015));
+    this.host.viewChanged();
+  }
+
+  private pinchState(): { distance: number; mid: [number, number] } {
+    const [a, b] = [...this.pointers.values()];
+    return {
+      distance: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])),
+      mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2],
+    };
+  }
+
+  private pinch(): void {
+    if (this.pointers.size < 2 || !this.pinchStart) return;
+    const now = this.pinchState();
+    const view = this.host.viewport;
+    view.pan(now.mid[0] - this.pinchStart.mid[0], now.mid[1] - this.pinchStart.mid[1]);
+    view.zoomAt(now.mid[0], now.mid[1], now.distance / this.pinchStart.distance);
+    this.pinchStart = now;
+    this.host.viewChanged();
+  }
+}

@@ -1,0 +1,238 @@
+// Share links: the whole state in the URL hash.
+//   #ex=<id>&alg=<id>&p.<name>=<value>&view=<cx>,<cy>,<span>        a gallery example
+//   #v=1&pts=<payload>&alg=...&p.<name>=...&view=...                  custom points
+// The payload is the points quantised on their bounding box (`bits` per coordinate),
+// delta-encoded as zigzag varints, deflate-raw compressed and base64url encoded.
+// Decoding checks every field and caps sizes before allocating, so a hostile link
+// can only produce a LinkError.
+import {
+  ByteReader,
+  ByteWriter,
+  deflateRaw,
+  fromBase64Url,
+  inflateRaw,
+  toBase64Url,
+} from './bytes';
+
+export class LinkError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'LinkError';
+  }
+}
+
+export interface ViewState {
+  cx: number;
+  cy: number;
+  span: number;
+}
+
+export interface ShareState {
+  /** A gallery example id, or absent for custom points. */
+  example?: string;
+  points?: Float64Array;
+  algorithm: string;
+  params: Record<string, number>;
+  view?: ViewState;
+}
+
+export const linkLimits = {
+  /** Longest hash the decoder looks at. */
+  maxHashChars: 4_000_000,
+  /** Most points a link may carry. */
+  maxPoints: 1_000_000,
+  /** Hashes longer than this are not written; the app offers a file instead. */
+  maxShareChars: 32_000,
+};
+
+const payloadVersion = 1;
+const minBits = 8;
+const maxBits = 30;
+/** Bytes before the deltas: version, bits, count (<= 5 bytes), three float64s. */
+const maxHeaderBytes = 2 + 5 + 24;
+
+const fail = (message: string): never => {
+  throw new LinkError(`This link is damaged: ${message}.`);
+};
+
+export async function encodePoints(xy: Float64Array, bits = 16): Promise<string> {
+  const n = xy.length / 2;
+  let minX = 0;
+  let minY = 0;
+  let extent = 0;
+  if (n > 0) {
+    let maxX = -Infinity;
+    let maxY = -Infinity;
+    minX = Infinity;
+    minY = Infinity;
+    for (let i = 0; i < xy.length; i += 2) {
+      minX = Math.min(minX, xy[i]);
+      maxX = Math.max(maxX, xy[i]);
+      minY = Math.min(minY, xy[i + 1]);
+      maxY = Math.max(maxY, xy[i + 1]);
+    }
+    extent = Math.max(maxX - minX, maxY - minY);
+  }
+  const levels = 2 ** bits - 1;
+  const step = extent > 0 ? extent / levels : 1;
+  const w = new ByteWriter();
+  w.byte(payloadVersion);
+  w.byte(bits);
+  w.varint(n);
+  w.float64(minX);
+  w.float64(minY);
+  w.float64(extent);
+  let px = 0;
+  let py = 0;
+  for (let i = 0; i < xy.length; i += 2) {
+    const qx = Math.min(levels, Math.max(0, Math.round((xy[i] - minX) / step)));
+    const qy = Math.min(levels, Math.max(0, Math.round((xy[i + 1] - minY) / step)));
+    w.signed(qx - px);
+    w.signed(qy - py);
+    px = qx;
+    py = qy;
+  }
+  return toBase64Url(await deflateRaw(w.bytes()));
+}
+
+export async function decodePoints(payload: string): Promise<Float64Array> {
+  const compressed = fromBase64Url(payload);
+  if (!compressed) fail('the point data is not valid base64url');
+  // Each point costs at least two bytes and at most ten.
+  const maxBytes = maxHeaderBytes + 10 * linkLimits.maxPoints;
+  let raw: Uint8Array | null;
+  try {
+    raw = await inflateRaw(compressed!, maxBytes);
+  } catch {
+    return fail('the point data does not decompress (truncated or corrupt)');
+  }
+  if (!raw) {
+    throw new LinkError(
+      `This link holds more data than the app accepts (over ${linkLimits.maxPoints.toLocaleString('en')} points).`,
+    );
+  }
+  const r = new ByteReader(raw, fail);
+  const version = r.byte();
+  if (version !== payloadVersion) {
+    throw new LinkError(
+      `This link uses point format ${version}, which this version of the app does not know.`,
+    );
+  }
+  const bits = r.byte();
+  if (bits < minBits || bits > maxBits) fail(`unsupported precision of ${bits} bits`);
+  const n = r.varint();
+  if (n > linkLimits.maxPoints) {
+    throw new LinkError(
+      `This link claims ${n.toLocaleString('en')} points; links can hold at most ${linkLimits.maxPoints.toLocaleString('en')}.`,
+    );
+  }
+  const minX = r.float64();
+  const minY = r.float64();
+  const extent = r.float64();
+  if (![minX, minY, extent].every(Number.isFinite) || extent < 0) fail('bad bounding box');
+  if (r.remaining < 2 * n) fail(`it claims ${n} points but holds fewer`);
+  const levels = 2 ** bits - 1;
+  const step = extent > 0 ? extent / levels : 0;
+  const xy = new Float64Array(2 * n);
+  let qx = 0;
+  let qy = 0;
+  for (let i = 0; i < n; ++i) {
+    qx += r.signed();
+    qy += r.signed();
+    if (qx < 0 || qx > levels || qy < 0 || qy > levels) fail(`point ${i} lies outside its box`);
+    xy[2 * i] = minX + qx * step;
+    xy[2 * i + 1] = minY + qy * step;
+  }
+  if (r.remaining !== 0) fail('unexpected bytes after the points');
+  return xy;
+}
+
+const idPattern = /^[A-Za-z0-9_-]{1,64}$/;
+const numberPattern = /^-?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i;
+
+function formatNumber(value: number): string {
+  return String(Number(value.toPrecision(12)));
+}
+
+function parseNumber(text: string, what: string): number {
+  if (!numberPattern.test(text)) fail(`${what} is not a number`);
+  const value = Number(text);
+  if (!Number.isFinite(value)) fail(`${what} is out of range`);
+  return value;
+}
+
+/** The hash (with its leading '#') for a state; `bits` sets the points' precision. */
+export async function encodeHash(state: ShareState, bits = 16): Promise<string> {
+  const parts: string[] = [];
+  if (state.example !== undefined) parts.push(`ex=${state.example}`);
+  else parts.push(`v=${payloadVersion}`);
+  parts.push(`alg=${state.algorithm}`);
+  for (const name of Object.keys(state.params).sort()) {
+    parts.push(`p.${name}=${formatNumber(state.params[name])}`);
+  }
+  if (state.view) {
+    const { cx, cy, span } = state.view;
+    parts.push(`view=${[cx, cy, span].map(formatNumber).join(',')}`);
+  }
+  if (state.example === undefined) {
+    parts.push(`pts=${await encodePoints(state.points ?? new Float64Array(0), bits)}`);
+  }
+  return `#${parts.join('&')}`;
+}
+
+/** Parses a hash; null when it holds no state. Throws LinkError for anything malformed. */
+export async function decodeHash(hash: string): Promise<ShareState | null> {
+  const text = hash.startsWith('#') ? hash.slice(1) : hash;
+  if (text.length === 0) return null;
+  if (text.length > linkLimits.maxHashChars) {
+    throw new LinkError('This link is too long for the app to open.');
+  }
+  const fields = new Map<string, string>();
+  for (const part of text.split('&')) {
+    if (part === '') continue;
+    const eq = part.indexOf('=');
+    if (eq <= 0) fail(`“${part.slice(0, 20)}” is not a name=value field`);
+    const name = part.slice(0, eq);
+    if (fields.has(name)) fail(`field ${name.slice(0, 20)} appears twice`);
+    fields.set(name, part.slice(eq + 1));
+  }
+  const state: ShareState = { algorithm: '', params: {} };
+  let hasPoints = false;
+  for (const [name, value] of fields) {
+    if (name === 'ex') {
+      if (!idPattern.test(value)) fail('bad example name');
+      state.example = value;
+    } else if (name === 'v') {
+      if (value !== String(payloadVersion)) {
+        throw new LinkError(
+          `This link has version ${value.slice(0, 12)}, which this version of the app does not know.`,
+        );
+      }
+    } else if (name === 'alg') {
+      if (!idPattern.test(value)) fail('bad algorithm name');
+      state.algorithm = value;
+    } else if (name === 'view') {
+      const parts = value.split(',');
+      if (parts.length !== 3) fail('the view needs three numbers');
+      const [cx, cy, span] = parts.map((p) => parseNumber(p, 'the view'));
+      if (!(span > 0)) fail('the view has no size');
+      state.view = { cx, cy, span };
+    } else if (name === 'pts') {
+      hasPoints = true;
+    } else if (name.startsWith('p.')) {
+      const param = name.slice(2);
+      if (!idPattern.test(param)) fail('bad parameter name');
+      state.params[param] = parseNumber(value, `parameter ${param}`);
+    } else {
+      fail(`unknown field “${name.slice(0, 20)}”`);
+    }
+  }
+  if (!state.algorithm) fail('no algorithm');
+  if (state.example !== undefined && hasPoints) fail('both an example and points');
+  if (state.example === undefined && !hasPoints) fail('no points and no example');
+  if (hasPoints) {
+    if (!fields.has('v')) fail('no version');
+    state.points = await decodePoints(fields.get('pts')!);
+  }
+  return state;
+}

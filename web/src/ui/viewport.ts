@@ -1,0 +1,98 @@
+// The mapping between world coordinates (y up, as in point files) and CSS pixels on the
+// canvas (y down): screen = (x * scale + offsetX, -y * scale + offsetY).
+
+export interface Bounds {
+  minX: number;
+  minY: number;
+  maxX: number;
+  maxY: number;
+}
+
+export class Viewport {
+  scale = 100;
+  offsetX = 0;
+  offsetY = 0;
+  width = 1;
+  height = 1;
+
+  resize(width: number, height: number): void {
+    // Keep the world point at the centre where it was.
+    const [cx, cy] = this.toWorld(this.width / 2, this.height / 2);
+    this.width = Math.max(1, width);
+    this.height = Math.max(1, height);
+    this.centerOn(cx, cy);
+  }
+
+  toScreenX(x: number): number {
+    return x * this.scale + this.offsetX;
+  }
+
+  toScreenY(y: number): number {
+    return -y * this.scale + this.offsetY;
+  }
+
+  toWorld(sx: number, sy: number): [number, number] {
+    return [(sx - this.offsetX) / this.scale, -(sy - this.offsetY) / this.scale];
+  }
+
+  centerOn(x: number, y: number): void {
+    this.offsetX = this.width / 2 - x * this.scale;
+    this.offsetY = this.height / 2 + y * this.scale;
+  }
+
+  /** Shows `bounds` with `margin` CSS pixels around it; a point or nothing keeps the zoom. */
+  fit(bounds: Bounds | null, margin = 40): void {
+    if (!bounds) return;
+    const w = bounds.maxX - bounds.minX;
+    const h = bounds.maxY - bounds.minY;
+    const availableW = Math.max(1, this.width - 2 * margin);
+    const availableH = Math.max(1, this.height - 2 * margin);
+    if (w > 0 || h > 0) {
+      this.scale = Math.min(w > 0 ? availableW / w : Infinity, h > 0 ? availableH / h : Infinity);
+    }
+    this.centerOn((bounds.minX + bounds.maxX) / 2, (bounds.minY + bounds.maxY) / 2);
+  }
+
+  pan(dx: number, dy: number): void {
+    this.offsetX += dx;
+    this.offsetY += dy;
+  }
+
+  /** Zooms by `factor` keeping the world point under (sx, sy) in place. */
+  zoomAt(sx: number, sy: number, factor: number): void {
+    const next = Math.min(1e12, Math.max(1e-12, this.scale * factor));
+    const applied = next / this.scale;
+    this.offsetX = sx - (sx - this.offsetX) * applied;
+    this.offsetY = sy - (sy - this.offsetY) * applied;
+    this.scale = next;
+  }
+
+  /** The view as a window-size-independent description: centre and the world size of
+   * the shorter canvas side. */
+  describe(): { cx: number; cy: number; span: number } {
+    const [cx, cy] = this.toWorld(this.width / 2, this.height / 2);
+    return { cx, cy, span: Math.min(this.width, this.height) / this.scale };
+  }
+
+  restore(view: { cx: number; cy: number; span: number }): void {
+    this.scale = Math.min(this.width, this.height) / view.span;
+    this.centerOn(view.cx, view.cy);
+  }
+}
+
+export function boundsOf(xy: Float64Array): Bounds | null {
+  if (xy.length < 2) return null;
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  for (let i = 0; i < xy.length; i += 2) {
+    const x = xy[i];
+    const y = xy[i + 1];
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+  }
+  return Number.isFinite(minX + maxX + minY + maxY) ? { minX, minY, maxX, maxY } : null;
+}
