@@ -1,0 +1,158 @@
+// The worker client's scheduling with a fake worker: only the newest request per channel
+// is computed, stale results are dropped, long stale runs are cancelled.
+import { describe, expect, it } from 'vitest';
+import { RecurveClient, type WorkerLike } from '../../web/src/core/client';
+import { RecurveError } from '../../web/src/core/engine';
+import type { ReconstructRequest, WorkerReply, WorkerRequest } from '../../web/src/core/protocol';
+
+class FakeWorker implements WorkerLike {
+  onmessage: ((event: MessageEvent<WorkerReply>) => void) | null = null;
+  onerror: ((event: ErrorEvent) => void) | null = null;
+  received: ReconstructRequest[] = [];
+  terminated = false;
+
+  postMessage(message: WorkerRequest): void {
+    this.received.push(message);
+  }
+
+  terminate(): void {
+    this.terminated = true;
+  }
+
+  reply(message: WorkerReply): void {
+    this.onmessage?.({ data: message } as MessageEvent<WorkerReply>);
+  }
+
+  ready(): void {
+    this.reply({
+      kind: 'ready',
+      algorithms: [{ id: 'cncur', name: 'CNCUR', description: '', params: [] }],
+      hasDelaunay: true,
+    });
+  }
+
+  /** Answers the request with the given id with an empty result for `points`. */
+  answer(id: number, points: number): void {
+    this.reply({
+      kind: 'result',
+      id,
+      result: {
+        edges: new Uint32Array(0),
+        polylineOffsets: Uint32Array.of(0),
+        polylineIndices: new Uint32Array(0),
+        polylineClosed: new Uint8Array(0),
+        stats: { points, duplicatesMerged: 0, edges: 0, curves: 0, milliseconds: 1 },
+        warnings: [],
+        delaunayEdges: null,
+      },
+    });
+  }
+}
+
+async function startClient(now: () => number = () => 0) {
+  const workers: FakeWorker[] = [];
+  const create = () => {
+    const w = new FakeWorker();
+    workers.push(w);
+    return w;
+  };
+  const starting = RecurveClient.start(create, { cancelAfterMs: 300, now });
+  workers[0].ready();
+  return { client: await starting, workers };
+}
+
+const options = { algorithm: 'cncur' };
+const xy = (n: number) => new Float64Array(2 * n);
+
+describe('RecurveClient', () => {
+  it('starts once the worker reports ready, with the algorithm list', async () => {
+    const { client } = await startClient();
+    expect(client.algorithms.map((a) => a.id)).toEqual(['cncur']);
+    expect(client.hasDelaunay).toBe(true);
+  });
+
+  it('fails to start when the worker cannot load the core', async () => {
+    const w = new FakeWorker();
+    const starting = RecurveClient.start(() => w);
+    w.reply({ kind: 'fatal', message: 'no wasm' });
+    await expect(starting).rejects.toThrow('no wasm');
+  });
+
+  it('computes only the newest of a burst and drops the stale result', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const first = client.reconstruct(xy(1), options);
+    const middle = [2, 3, 4].map((n) => client.reconstruct(xy(n), options));
+    const last = client.reconstruct(xy(5), options);
+    // Only the first went to the worker; the others wait, and only the newest survives.
+    expect(w.received).toHaveLength(1);
+    for (const m of middle) expect(await m).toEqual({ status: 'superseded' });
+    w.answer(w.received[0].id, 1);
+    expect(await first).toEqual({ status: 'superseded' });
+    expect(w.received).toHaveLength(2);
+    expect(w.received[1].xy.length).toBe(10);
+    w.answer(w.received[1].id, 5);
+    const outcome = await last;
+    expect(outcome.status).toBe('done');
+    if (outcome.status === 'done') expect(outcome.result.stats.points).toBe(5);
+  });
+
+  it('keeps channels independent', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const main = client.reconstruct(xy(1), options);
+    const link = client.reconstruct(xy(2), options, { channel: 'link' });
+    w.answer(w.received[0].id, 1);
+    expect((await main).status).toBe('done');
+    w.answer(w.received[1].id, 2);
+    expect((await link).status).toBe('done');
+  });
+
+  it('rejects with a RecurveError carrying the core message and index', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const pending = client.reconstruct(xy(3), options);
+    w.reply({
+      kind: 'error',
+      id: w.received[0].id,
+      message: 'point 2 has a non-finite coordinate',
+      index: 2,
+    });
+    await expect(pending).rejects.toEqual(
+      expect.objectContaining({ name: 'RecurveError', index: 2 }),
+    );
+    await expect(pending).rejects.toBeInstanceOf(RecurveError);
+  });
+
+  it('cancels a long stale run by restarting the worker', async () => {
+    let clock = 0;
+    const { client, workers } = await startClient(() => clock);
+    const slow = client.reconstruct(xy(1_000), options);
+    clock = 1_000;
+    const fresh = client.reconstruct(xy(2), options);
+    expect(workers[0].terminated).toBe(true);
+    expect(await slow).toEqual({ status: 'superseded' });
+    expect(workers).toHaveLength(2);
+    workers[1].ready();
+    expect(workers[1].received).toHaveLength(1);
+    workers[1].answer(workers[1].received[0].id, 2);
+    expect((await fresh).status).toBe('done');
+  });
+
+  it('copies the points, leaving the caller’s array usable', async () => {
+    const { client } = await startClient();
+    const mine = Float64Array.of(1, 2, 3, 4);
+    void client.reconstruct(mine, options);
+    expect(Array.from(mine)).toEqual([1, 2, 3, 4]);
+  });
+
+  it('reports busy while work is outstanding', async () => {
+    const { client, workers } = await startClient();
+    const states: boolean[] = [];
+    client.onBusyChange = (b) => states.push(b);
+    const p = client.reconstruct(xy(1), options);
+    workers[0].answer(workers[0].received[0].id, 1);
+    await p;
+    expect(states).toEqual([true, false]);
+  });
+});

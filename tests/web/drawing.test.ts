@@ -1,0 +1,130 @@
+import { describe, expect, it } from 'vitest';
+import { Drawing } from '../../web/src/ui/drawing';
+import { PointStore } from '../../web/src/ui/points';
+
+const coords = (d: Drawing) => Array.from(d.points.view());
+
+describe('PointStore', () => {
+  it('grows past its initial capacity and keeps every point', () => {
+    const s = new PointStore();
+    for (let i = 0; i < 1000; ++i) s.append([i, -i]);
+    expect(s.count).toBe(1000);
+    expect([s.x(999), s.y(999)]).toEqual([999, -999]);
+  });
+
+  it('removes and re-inserts points at their former positions', () => {
+    const s = new PointStore([0, 0, 1, 1, 2, 2, 3, 3, 4, 4]);
+    const removed = s.removeSorted(Uint32Array.of(1, 3));
+    expect(Array.from(s.view())).toEqual([0, 0, 2, 2, 4, 4]);
+    s.insertSorted(Uint32Array.of(1, 3), removed);
+    expect(Array.from(s.view())).toEqual([0, 0, 1, 1, 2, 2, 3, 3, 4, 4]);
+  });
+
+  it('rejects an odd number of coordinates', () => {
+    expect(() => new PointStore().append([1, 2, 3])).toThrow();
+  });
+});
+
+describe('Drawing undo/redo', () => {
+  it('undoes and redoes single adds', () => {
+    const d = new Drawing();
+    d.add([1, 2]);
+    d.add([3, 4]);
+    expect(d.points.count).toBe(2);
+    d.undo();
+    expect(coords(d)).toEqual([1, 2]);
+    d.redo();
+    expect(coords(d)).toEqual([1, 2, 3, 4]);
+  });
+
+  it('makes a stroke (one group) a single undo step', () => {
+    const d = new Drawing();
+    d.add([0, 0]);
+    d.add([1, 1], 7);
+    d.add([2, 2, 3, 3], 7);
+    d.add([4, 4], 7);
+    expect(d.points.count).toBe(5);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0]);
+    d.redo();
+    expect(d.points.count).toBe(5);
+  });
+
+  it('makes a drag (one group) a single move step back to the start', () => {
+    const d = new Drawing();
+    d.add([0, 0, 5, 5]);
+    d.move(1, 6, 6, 3);
+    d.move(1, 7, 7, 3);
+    d.move(1, 8, 9, 3);
+    expect(coords(d)).toEqual([0, 0, 8, 9]);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0, 5, 5]);
+    d.redo();
+    expect(coords(d)).toEqual([0, 0, 8, 9]);
+  });
+
+  it('undoes a removal, restoring order', () => {
+    const d = new Drawing();
+    d.add([0, 0, 1, 1, 2, 2, 3, 3]);
+    d.remove([2, 0, 2]);
+    expect(coords(d)).toEqual([1, 1, 3, 3]);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0, 1, 1, 2, 2, 3, 3]);
+  });
+
+  it('covers replace (import) and clear', () => {
+    const d = new Drawing();
+    d.add([1, 1]);
+    d.replace(Float64Array.of(9, 9, 8, 8), 'import');
+    d.clear();
+    expect(d.points.count).toBe(0);
+    d.undo();
+    expect(coords(d)).toEqual([9, 9, 8, 8]);
+    d.undo();
+    expect(coords(d)).toEqual([1, 1]);
+    expect(d.canUndo).toBe(true);
+    d.undo();
+    expect(d.canUndo).toBe(false);
+    expect(d.undo()).toBe(false);
+  });
+
+  it('drops the redo branch on a new edit', () => {
+    const d = new Drawing();
+    d.add([1, 1]);
+    d.add([2, 2]);
+    d.undo();
+    d.add([3, 3]);
+    expect(d.canRedo).toBe(false);
+    expect(coords(d)).toEqual([1, 1, 3, 3]);
+  });
+
+  it('reset forgets the history', () => {
+    const d = new Drawing();
+    d.add([1, 1]);
+    d.reset(Float64Array.of(5, 5));
+    expect(d.canUndo).toBe(false);
+    expect(coords(d)).toEqual([5, 5]);
+  });
+
+  it('notifies listeners and bumps the version on every change', () => {
+    const d = new Drawing();
+    let calls = 0;
+    d.onChange(() => ++calls);
+    const v0 = d.version;
+    d.add([1, 1]);
+    d.undo();
+    d.redo();
+    expect(calls).toBe(3);
+    expect(d.version).toBe(v0 + 3);
+  });
+
+  it('ignores moves of points that do not exist and empty removals', () => {
+    const d = new Drawing();
+    d.add([1, 1]);
+    d.move(5, 0, 0);
+    d.remove([9]);
+    expect(coords(d)).toEqual([1, 1]);
+    d.undo();
+    expect(d.points.count).toBe(0);
+  });
+});

@@ -1,0 +1,125 @@
+import { describe, expect, it } from 'vitest';
+import {
+  exportJSON,
+  exportSVG,
+  exportXY,
+  FileFormatError,
+  parsePointFile,
+} from '../../web/src/ui/files';
+
+const pts = (text: string, name = 'a.xy') => Array.from(parsePointFile(name, text).xy);
+
+function errorOf(name: string, text: string): FileFormatError {
+  try {
+    parsePointFile(name, text);
+  } catch (error) {
+    expect(error).toBeInstanceOf(FileFormatError);
+    return error as FileFormatError;
+  }
+  throw new Error('expected an error');
+}
+
+describe('point file import', () => {
+  it('reads x y lines with whitespace or commas, comments and blank lines', () => {
+    expect(pts('# header\n1 2\n\n3.5,\t-4e2\n  5   6  \n')).toEqual([1, 2, 3.5, -400, 5, 6]);
+    expect(parsePointFile('a.txt', '1 2\n').format).toBe('xy');
+  });
+
+  it('accepts a BOM and CRLF or CR line endings', () => {
+    expect(pts('\ufeff1 2\r\n3 4\r5 6')).toEqual([1, 2, 3, 4, 5, 6]);
+  });
+
+  it('reads CSV with a header, using the x and y columns', () => {
+    const r = parsePointFile('p.csv', 'id,y,x\n0,2,1\n1,4,3\n');
+    expect(r.format).toBe('csv');
+    expect(Array.from(r.xy)).toEqual([1, 2, 3, 4]);
+  });
+
+  it('reads CSV without a header', () => {
+    expect(pts('1,2\n3,4\n', 'p.csv')).toEqual([1, 2, 3, 4]);
+  });
+
+  it('reads .p2d with and without a count line', () => {
+    expect(pts('2\n1 2\n3 4\n', 'c.p2d')).toEqual([1, 2, 3, 4]);
+    expect(pts('1 2\n3 4\n', 'c.p2d')).toEqual([1, 2, 3, 4]);
+    expect(errorOf('c.p2d', '3\n1 2\n3 4\n').message).toMatch(
+      /announces 3 points but the file has 2/,
+    );
+  });
+
+  it('reads the N 2 0 0 header format with index x y lines, whatever the extension', () => {
+    const r = parsePointFile('shape.txt', '# a comment\n3 2 0 0\n1 0.5 0.25\n2 1 1\n3 -1 2\n');
+    expect(r.format).toBe('indexed');
+    expect(Array.from(r.xy)).toEqual([0.5, 0.25, 1, 1, -1, 2]);
+  });
+
+  it('reads the header format with attributes and boundary markers', () => {
+    expect(pts('2 2 1 1\n0 1 2 9 0\n1 3 4 9 1\n', 'b.node')).toEqual([1, 2, 3, 4]);
+  });
+
+  it('names the file and line of a bad number', () => {
+    const e = errorOf('data.xy', '1 2\n3 4\n5 abc\n');
+    expect(e.message).toBe('data.xy:3: y “abc” is not a number');
+    expect(e.line).toBe(3);
+  });
+
+  it('refuses non-finite values, three columns, and a short indexed file', () => {
+    expect(errorOf('a.xy', '1 2\nNaN 3\n').line).toBe(2);
+    expect(errorOf('a.xy', '1 1e999\n').message).toMatch(/a.xy:1: .*out of range/);
+    expect(errorOf('a.xy', '1 2 3\n').message).toMatch(/a.xy:1: expected two numbers/);
+    expect(errorOf('n.txt', '3 2 0 0\n1 0 0\n2 1 1\n').message).toMatch(
+      /announces 3 points but the file has 2/,
+    );
+  });
+
+  it('refuses a binary file and an empty file', () => {
+    expect(errorOf('img.png', '\u0089PNG\r\n\u001a\n\u0000\u0000').message).toMatch(
+      /img.png: this is a binary file/,
+    );
+    expect(errorOf('empty.xy', '# nothing\n\n').message).toMatch(
+      /empty.xy: the file holds no points/,
+    );
+  });
+
+  it('keeps markup in an error as plain text content', () => {
+    expect(errorOf('x.xy', '<b>bold</b> 2\n').message).toBe(
+      'x.xy:1: x “<b>bold</b>” is not a number',
+    );
+  });
+});
+
+describe('export', () => {
+  const xy = Float64Array.of(0, 0, 1, 0, 0.1 + 0.2, 1);
+  const result = {
+    edges: Uint32Array.of(0, 1, 0, 2, 1, 2),
+    polylines: [{ indices: Uint32Array.of(0, 1, 2), closed: true }],
+    stats: { points: 3, duplicatesMerged: 0, edges: 3, curves: 1, milliseconds: 0.1 },
+    warnings: [],
+  };
+
+  it('writes .xy that reads back to the same doubles', () => {
+    expect(Array.from(parsePointFile('back.xy', exportXY(xy)).xy)).toEqual(Array.from(xy));
+  });
+
+  it('writes JSON polylines with indices and coordinates', () => {
+    const doc = JSON.parse(exportJSON(xy, result, { algorithm: 'cncur', params: { delta: 1.8 } }));
+    expect(doc.algorithm).toBe('cncur');
+    expect(doc.polylines[0]).toEqual({
+      closed: true,
+      indices: [0, 1, 2],
+      points: [
+        [0, 0],
+        [1, 0],
+        [0.1 + 0.2, 1],
+      ],
+    });
+    expect(doc.points).toHaveLength(3);
+  });
+
+  it('writes SVG with one polygon per closed curve and a circle per point', () => {
+    const svg = exportSVG(xy, result, { closed: '#00f', open: '#f80', point: '#000' });
+    expect(svg.startsWith('<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
+    expect(svg.match(/<polygon /g)).toHaveLength(1);
+    expect(svg.match(/<circle /g)).toHaveLength(3);
+  });
+});

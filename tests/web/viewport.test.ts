@@ -1,0 +1,100 @@
+import { describe, expect, it } from 'vitest';
+import { insidePolygon, layAlong, nearestPoint, pointsInside } from '../../web/src/ui/geometry';
+import { boundsOf, Viewport } from '../../web/src/ui/viewport';
+
+function view(): Viewport {
+  const v = new Viewport();
+  v.resize(800, 600);
+  return v;
+}
+
+describe('viewport', () => {
+  it('maps world to screen with y up, and back', () => {
+    const v = view();
+    v.scale = 10;
+    v.centerOn(0, 0);
+    expect([v.toScreenX(1), v.toScreenY(1)]).toEqual([410, 290]);
+    expect(v.toWorld(410, 290)).toEqual([1, 1]);
+  });
+
+  it('fits bounds inside the margin, centred', () => {
+    const v = view();
+    v.fit({ minX: -1, minY: -2, maxX: 3, maxY: 2 }, 50);
+    expect(v.scale).toBeCloseTo(125); // min((800-100)/4, (600-100)/4)
+    const [x, y] = v.toWorld(400, 300);
+    expect(x).toBeCloseTo(1);
+    expect(y).toBeCloseTo(0);
+  });
+
+  it('keeps the zoom for a single point', () => {
+    const v = view();
+    v.scale = 7;
+    v.fit({ minX: 5, minY: 5, maxX: 5, maxY: 5 });
+    expect(v.scale).toBe(7);
+    expect(v.toWorld(400, 300)).toEqual([5, 5]);
+  });
+
+  it('zooms about the pointer, keeping the world point under it', () => {
+    const v = view();
+    const before = v.toWorld(123, 456);
+    v.zoomAt(123, 456, 2.5);
+    const after = v.toWorld(123, 456);
+    expect(after[0]).toBeCloseTo(before[0]);
+    expect(after[1]).toBeCloseTo(before[1]);
+  });
+
+  it('describes and restores a view independently of the window size', () => {
+    const a = view();
+    a.fit({ minX: 0, minY: 0, maxX: 10, maxY: 10 });
+    const d = a.describe();
+    const b = new Viewport();
+    b.resize(400, 400);
+    b.restore(d);
+    expect(b.toWorld(200, 200)[0]).toBeCloseTo(5);
+    expect(b.describe().span).toBeCloseTo(d.span);
+  });
+
+  it('finds bounds, or none for no points', () => {
+    expect(boundsOf(Float64Array.of(1, 5, -2, 3))).toEqual({ minX: -2, minY: 3, maxX: 1, maxY: 5 });
+    expect(boundsOf(new Float64Array(0))).toBeNull();
+  });
+});
+
+describe('tool geometry', () => {
+  it('picks the nearest point within the radius', () => {
+    const v = view();
+    v.scale = 1;
+    v.centerOn(400, -300); // world (x, -y) equals screen (x, y)
+    const xy = Float64Array.of(100, -100, 110, -100, 300, -300);
+    expect(nearestPoint(xy, v, 108, 100, 10)).toBe(1);
+    expect(nearestPoint(xy, v, 200, 200, 10)).toBe(-1);
+  });
+
+  it('selects the points inside a lasso', () => {
+    const v = view();
+    v.scale = 1;
+    v.centerOn(400, -300);
+    const xy = Float64Array.of(10, -10, 50, -50, 90, -10);
+    expect(pointsInside(xy, v, [0, 0, 60, 0, 60, 60, 0, 60])).toEqual([0, 1]);
+    expect(insidePolygon([0, 0, 10, 0, 0, 10], 2, 2)).toBe(true);
+    expect(insidePolygon([0, 0, 10, 0, 0, 10], 8, 8)).toBe(false);
+  });
+
+  it('lays stroke points at an even spacing across pointer moves', () => {
+    let carry = 0;
+    const laid: [number, number][] = [];
+    let last: [number, number] = [0, 0];
+    for (const p of [
+      [3, 0],
+      [7, 0],
+      [25, 0],
+      [26, 0],
+    ] as [number, number][]) {
+      const r = layAlong(last, p, 5, carry);
+      laid.push(...r.points);
+      carry = r.carry;
+      last = p;
+    }
+    expect(laid.map(([x]) => Math.round(x * 1e9) / 1e9)).toEqual([5, 10, 15, 20, 25]);
+  });
+});
