@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include <string>
 
 #include "recurve/benchmark.hpp"
+#include "recurve/dataset.hpp"
+#include "recurve/evaluation.hpp"
 #include "recurve/point_io.hpp"
 #include "recurve/reconstruct.hpp"
 
@@ -26,6 +29,16 @@ void printHelp(std::ostream& out) {
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
          "                          time reconstruct() and the Delaunay triangulation alone on\n"
          "                          points along a closed curve; one JSON object per line\n"
+         "  recurve dataset OUTDIR [--seed S]\n"
+         "                          write the ground-truth benchmark: NAME.xy, NAME.gt (`i j`\n"
+         "                          per line, 0-based) and index.json (class, noise, sampling)\n"
+         "  recurve eval DATASET_DIR [--algorithms a,b,...] [--format markdown|csv|json]\n"
+         "                          run every algorithm on every case of a dataset; per\n"
+         "                          algorithm and feature class: percent exact, mean F1,\n"
+         "                          Hausdorff and RMS distance (fraction of the bounding-box\n"
+         "                          diagonal) and time\n"
+         "  recurve eval --truth FILE.gt [--algorithm A] [--format ...] POINTS.xy\n"
+         "                          the same metrics for one point set\n"
          "  recurve --help\n\n"
          "INPUT is text, one point per line: `x y`, separated by whitespace or a comma.\n"
          "Blank lines and lines starting with '#' are skipped. '-' reads standard input.\n\n"
@@ -222,6 +235,300 @@ int runBench(int argc, char** argv) {
   return 0;
 }
 
+// ---- recurve dataset / recurve eval ----------------------------------------------------
+
+std::uint64_t parseSeed(const std::string& text) {
+  char* end = nullptr;
+  const unsigned long long seed = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end)
+    throw UsageError("--seed needs a non-negative integer");
+  return seed;
+}
+
+std::ofstream openOutput(const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw Error(path.string() + ": cannot write file");
+  return out;
+}
+
+int runDataset(int argc, char** argv) {
+  std::string outdir;
+  std::uint64_t seed = kDefaultDatasetSeed;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--seed") {
+      if (i + 1 >= argc) throw UsageError("--seed needs a value");
+      seed = parseSeed(argv[++i]);
+    } else if (arg.rfind("--", 0) == 0) {
+      throw UsageError("unknown dataset option '" + arg + "'");
+    } else if (outdir.empty()) {
+      outdir = arg;
+    } else {
+      throw UsageError("unexpected argument '" + arg + "'");
+    }
+  }
+  if (outdir.empty()) throw UsageError("missing OUTDIR");
+  const std::filesystem::path dir(outdir);
+  std::error_code failure;
+  std::filesystem::create_directories(dir, failure);
+  if (failure) throw Error(outdir + ": cannot create directory: " + failure.message());
+  const std::vector<DatasetCase> cases = generateDataset(seed);
+  for (const DatasetCase& c : cases) {
+    auto points = openOutput(dir / (c.name + ".xy"));
+    writeDatasetPoints(points, c.points);
+    auto truth = openOutput(dir / (c.name + ".gt"));
+    writeDatasetEdges(truth, c.truth);
+    if (!points || !truth) throw Error(outdir + ": write failed for case " + c.name);
+  }
+  auto index = openOutput(dir / "index.json");
+  writeDatasetIndex(index, cases, seed);
+  if (!index) throw Error(outdir + ": write failed for index.json");
+  std::cerr << "recurve: wrote " << cases.size() << " cases to " << outdir << "\n";
+  return 0;
+}
+
+// Points or edges from a file, with parse errors reported as `file:line: message`.
+struct LoadError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+ParsedPoints loadPoints(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LoadError(path + ": cannot open file");
+  try {
+    return parsePoints(in);
+  } catch (const ParseError& e) {
+    throw LoadError(path + ":" + std::to_string(e.line()) + ": " + e.what());
+  }
+}
+
+std::vector<Edge> loadEdges(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LoadError(path + ": cannot open file");
+  try {
+    return parseEdges(in);
+  } catch (const ParseError& e) {
+    throw LoadError(path + ":" + std::to_string(e.line()) + ": " + e.what());
+  }
+}
+
+std::vector<DatasetCase> loadDataset(const std::string& dirName) {
+  const std::filesystem::path dir(dirName);
+  std::ifstream indexFile(dir / "index.json");
+  if (!indexFile) throw LoadError((dir / "index.json").string() + ": cannot open file");
+  std::vector<DatasetCase> cases;
+  for (const DatasetIndexEntry& entry : parseDatasetIndex(indexFile)) {
+    DatasetCase c;
+    c.name = entry.name;
+    c.featureClass = entry.featureClass;
+    c.shape = entry.shape;
+    c.sampling = entry.sampling;
+    c.noise = entry.noise;
+    c.points = loadPoints((dir / (entry.name + ".xy")).string()).points;
+    c.truth = loadEdges((dir / (entry.name + ".gt")).string());
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\', out += ch;
+    } else if (c < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+std::string noiseLabel(double noise) {
+  std::ostringstream out;
+  out << noise;
+  return out.str();
+}
+
+void writeSummary(std::ostream& out, const std::vector<EvaluationSummary>& rows,
+                  const std::string& format) {
+  if (format == "markdown") {
+    out << "| algorithm | class | noise | cases | exact % | F1 | Hausdorff | RMS | ms | failed |\n"
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& r : rows) {
+      const bool total = r.featureClass == kAllClean || r.featureClass == kAllNoisy;
+      const std::string label = total ? "**" + r.featureClass + "**" : r.featureClass;
+      out << "| " << r.algorithm << " | " << label << " | " << (total ? "" : noiseLabel(r.noise))
+          << " | " << r.cases << " | " << fixed(r.exactPercent, 1) << " | " << fixed(r.meanF1, 3)
+          << " | " << fixed(r.meanHausdorff, 4) << " | " << fixed(r.meanRms, 4) << " | "
+          << fixed(r.meanMilliseconds, 2) << " | " << r.failures << " |\n";
+    }
+  } else if (format == "csv") {
+    out << "algorithm,class,noise,cases,exact,exact_percent,precision,recall,f1,hausdorff,rms,"
+           "milliseconds,failures\n"
+        << std::setprecision(10);
+    for (const auto& r : rows) {
+      out << r.algorithm << "," << r.featureClass << "," << r.noise << "," << r.cases << ","
+          << r.exact << "," << r.exactPercent << "," << r.meanPrecision << "," << r.meanRecall
+          << "," << r.meanF1 << "," << r.meanHausdorff << "," << r.meanRms << ","
+          << r.meanMilliseconds << "," << r.failures << "\n";
+    }
+  }
+}
+
+void writeJsonSummaryRow(std::ostream& out, const EvaluationSummary& r) {
+  out << "{\"algorithm\":" << jsonString(r.algorithm) << ",\"class\":" << jsonString(r.featureClass)
+      << ",\"noise\":" << r.noise << ",\"cases\":" << r.cases << ",\"exact\":" << r.exact
+      << ",\"exactPercent\":" << r.exactPercent << ",\"precision\":" << r.meanPrecision
+      << ",\"recall\":" << r.meanRecall << ",\"f1\":" << r.meanF1
+      << ",\"hausdorff\":" << r.meanHausdorff << ",\"rms\":" << r.meanRms
+      << ",\"milliseconds\":" << r.meanMilliseconds << ",\"failures\":" << r.failures << "}";
+}
+
+void writeJsonCase(std::ostream& out, const DatasetCase& c, const CaseEvaluation& e) {
+  const Metrics& m = e.metrics;
+  out << "{\"case\":" << jsonString(c.name) << ",\"class\":" << jsonString(c.featureClass)
+      << ",\"shape\":" << jsonString(c.shape) << ",\"sampling\":" << jsonString(c.sampling)
+      << ",\"noise\":" << c.noise << ",\"algorithm\":" << jsonString(e.algorithm)
+      << ",\"exact\":" << (m.exact ? "true" : "false") << ",\"precision\":" << m.precision
+      << ",\"recall\":" << m.recall << ",\"f1\":" << m.f1 << ",\"hausdorff\":" << m.hausdorff
+      << ",\"rms\":" << m.rms << ",\"edges\":" << m.edges << ",\"truthEdges\":" << m.truthEdges
+      << ",\"curves\":" << m.curves << ",\"truthCurves\":" << m.truthCurves
+      << ",\"openEnds\":" << m.openEnds << ",\"truthOpenEnds\":" << m.truthOpenEnds
+      << ",\"manifold\":" << (m.manifold ? "true" : "false")
+      << ",\"milliseconds\":" << e.milliseconds;
+  if (!e.error.empty()) out << ",\"error\":" << jsonString(e.error);
+  out << "}";
+}
+
+void writeCaseTable(std::ostream& out, const std::vector<DatasetCase>& cases,
+                    const std::vector<CaseEvaluation>& results, const std::string& format) {
+  if (format == "markdown") {
+    out << "| algorithm | exact | precision | recall | F1 | Hausdorff | RMS | curves (truth) | "
+           "open ends (truth) | manifold | ms |\n"
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+    for (const auto& e : results) {
+      const Metrics& m = e.metrics;
+      out << "| " << e.algorithm << " | " << (e.error.empty() ? (m.exact ? "yes" : "no") : "failed")
+          << " | " << fixed(m.precision, 3) << " | " << fixed(m.recall, 3) << " | "
+          << fixed(m.f1, 3) << " | " << fixed(m.hausdorff, 4) << " | " << fixed(m.rms, 4) << " | "
+          << m.curves << " (" << m.truthCurves << ") | " << m.openEnds << " (" << m.truthOpenEnds
+          << ") | " << (m.manifold ? "yes" : "no") << " | " << fixed(e.milliseconds, 2) << " |\n";
+    }
+  } else if (format == "csv") {
+    out << "algorithm,exact,precision,recall,f1,hausdorff,rms,curves,truth_curves,open_ends,"
+           "truth_open_ends,manifold,milliseconds,error\n"
+        << std::setprecision(10);
+    for (const auto& e : results) {
+      const Metrics& m = e.metrics;
+      out << e.algorithm << "," << m.exact << "," << m.precision << "," << m.recall << "," << m.f1
+          << "," << m.hausdorff << "," << m.rms << "," << m.curves << "," << m.truthCurves << ","
+          << m.openEnds << "," << m.truthOpenEnds << "," << m.manifold << "," << e.milliseconds
+          << "," << jsonString(e.error) << "\n";
+    }
+  } else {
+    out << std::setprecision(10) << "{\"cases\":[";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      out << (i ? ",\n" : "\n");
+      writeJsonCase(out, cases[results[i].caseIndex], results[i]);
+    }
+    out << "\n]}\n";
+  }
+}
+
+int runEval(int argc, char** argv) {
+  std::string format = "markdown", truthFile, input;
+  std::vector<std::string> ids;
+  for (const auto& a : algorithms()) ids.push_back(a.id);
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--algorithms" || arg == "--algorithm") {
+      ids = splitList(value());
+      if (ids.empty()) throw UsageError(arg + " needs at least one algorithm id");
+    } else if (arg == "--format") {
+      format = value();
+      if (format != "markdown" && format != "csv" && format != "json")
+        throw UsageError("unknown eval format '" + format + "'");
+    } else if (arg == "--truth") {
+      truthFile = value();
+    } else if (arg.rfind("--", 0) == 0) {
+      throw UsageError("unknown eval option '" + arg + "'");
+    } else if (input.empty()) {
+      input = arg;
+    } else {
+      throw UsageError("unexpected argument '" + arg + "'");
+    }
+  }
+  if (input.empty())
+    throw UsageError(truthFile.empty() ? "missing DATASET_DIR" : "missing POINTS.xy");
+
+  std::vector<DatasetCase> cases;
+  try {
+    if (truthFile.empty()) {
+      cases = loadDataset(input);
+    } else {
+      DatasetCase c;
+      c.name = std::filesystem::path(input).stem().string();
+      c.points = loadPoints(input).points;
+      c.truth = loadEdges(truthFile);
+      cases.push_back(std::move(c));
+    }
+  } catch (const LoadError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+
+  std::vector<CaseEvaluation> results;
+  try {
+    results = evaluateDataset(cases, ids, [&](const CaseEvaluation& e) {
+      if (!e.error.empty()) {
+        std::cerr << "warning: " << e.algorithm << " failed on " << cases[e.caseIndex].name << ": "
+                  << e.error << "\n";
+      }
+    });
+  } catch (const InputError& e) {  // bad points or truth: name the file
+    std::cerr << (truthFile.empty() ? input : input + " / " + truthFile) << ": " << e.what()
+              << "\n";
+    return 2;
+  }
+
+  std::ostringstream out;
+  if (!truthFile.empty()) {
+    writeCaseTable(out, cases, results, format);
+  } else if (format == "json") {
+    out << std::setprecision(10) << "{\"summary\":[";
+    const auto summary = summariseEvaluation(cases, results);
+    for (std::size_t i = 0; i < summary.size(); ++i) {
+      out << (i ? ",\n" : "\n");
+      writeJsonSummaryRow(out, summary[i]);
+    }
+    out << "\n],\"cases\":[";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      out << (i ? ",\n" : "\n");
+      writeJsonCase(out, cases[results[i].caseIndex], results[i]);
+    }
+    out << "\n]}\n";
+  } else {
+    writeSummary(out, summariseEvaluation(cases, results), format);
+  }
+  std::cout << out.str();
+  return 0;
+}
+
 int runAlgorithms() {
   for (const auto& a : algorithms()) {
     std::cout << a.id << "\t" << a.name << "\t" << a.description << "\n";
@@ -242,6 +549,8 @@ int main(int argc, char** argv) {
     if (command == "reconstruct") return runReconstruct(argc, argv);
     if (command == "algorithms") return runAlgorithms();
     if (command == "bench") return runBench(argc, argv);
+    if (command == "dataset") return runDataset(argc, argv);
+    if (command == "eval") return runEval(argc, argv);
     throw UsageError(command.empty() ? "missing command" : "unknown command '" + command + "'");
   } catch (const UsageError& e) {
     std::cerr << "recurve: " << e.what() << "\nTry 'recurve --help'.\n";

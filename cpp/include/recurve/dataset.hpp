@@ -1,0 +1,67 @@
+// The ground-truth benchmark dataset: point sets sampled from known curves together with
+// the edges a perfect reconstruction returns. Generated in memory, so the CLI can write it
+// to files and the app can use it directly; identical for a seed on every platform.
+#pragma once
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "recurve/types.hpp"
+
+namespace recurve {
+
+constexpr std::uint64_t kDefaultDatasetSeed = 1;
+
+// One point set with its ground truth.
+//
+// Truth: the samples of each curve are joined in order along the curve (closed curves
+// also join their last sample to their first). Corners, curve ends, crossings and
+// junctions are always samples, and where curves cross or meet (figure eight, crossing
+// lines, T junction, ...) both curves share that one sample, so the truth graph has a
+// vertex of degree 3 or 4 there and no two truth edges cross. Noise moves the samples
+// after the truth is fixed: the truth stays "consecutive samples along the curve".
+struct DatasetCase {
+  std::string name;           // unique, usable as a file name, e.g. "corners-star5-sparse"
+  std::string featureClass;   // one of datasetClasses()
+  std::string shape;          // e.g. "star5"
+  std::string sampling;       // "dense" or "sparse"
+  double noise = 0;           // Gaussian sigma as a fraction of the clean bounding-box diagonal
+  std::vector<Point> points;  // in shuffled order: position carries no connectivity
+  std::vector<Edge> truth;    // sorted, unique, first < second
+};
+
+// The feature classes in display order: smooth, open, components, corners, crossings,
+// density, noise.
+const std::vector<std::string>& datasetClasses();
+
+// Every class with at least 8 shapes at two sampling densities each (the noise class at
+// sigma 0.003, 0.01 and 0.03). Shape parameters, rotation, sampling phase, noise and the
+// shuffle are drawn from `seed` with portable arithmetic only, so the result is the same
+// bit for bit in the native and the WebAssembly builds.
+std::vector<DatasetCase> generateDataset(std::uint64_t seed = kDefaultDatasetSeed);
+
+// What index.json records about a case.
+struct DatasetIndexEntry {
+  std::string name;
+  std::string featureClass;
+  std::string shape;
+  std::string sampling;
+  double noise = 0;
+};
+
+// index.json: {"seed": S, "cases": [{"name", "class", "shape", "sampling", "noise",
+// "points", "edges"}, ...]}.
+void writeDatasetIndex(std::ostream& out, const std::vector<DatasetCase>& cases,
+                       std::uint64_t seed);
+// Throws Error naming the problem when the text is not such an index.
+std::vector<DatasetIndexEntry> parseDatasetIndex(std::istream& in);
+
+// NAME.xy: `x y` per line with enough digits to read back the same doubles.
+void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points);
+// NAME.gt: `i j` per line (0-based), readable with parseEdges.
+void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges);
+
+}  // namespace recurve

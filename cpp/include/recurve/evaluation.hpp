@@ -1,0 +1,61 @@
+// Runs algorithms over ground-truth cases and summarises the metrics, for `recurve eval`,
+// the regression tests and the app.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "recurve/dataset.hpp"
+#include "recurve/metrics.hpp"
+
+namespace recurve {
+
+struct CaseEvaluation {
+  std::size_t caseIndex = 0;  // into the evaluated cases
+  std::string algorithm;
+  Metrics metrics;
+  double milliseconds = 0;  // reconstruct()'s own timing
+  // Set when the algorithm threw on this case; the metrics are then those of an empty
+  // reconstruction (F1 0, distances 1).
+  std::string error;
+};
+
+// Every algorithm (by id, with its default parameters) on every case, algorithm by
+// algorithm, in order. Throws Error for an unknown algorithm id before running anything;
+// an algorithm failing on one case is recorded in that case's `error` and does not stop
+// the run. `progress`, when set, is called after each case.
+std::vector<CaseEvaluation> evaluateDataset(
+    const std::vector<DatasetCase>& cases, const std::vector<std::string>& algorithmIds,
+    const std::function<void(const CaseEvaluation&)>& progress = {});
+
+struct EvaluationSummary {
+  std::string algorithm;
+  // A feature class, or kAllClean / kAllNoisy for the totals over the cases without and
+  // with noise.
+  std::string featureClass;
+  double noise = 0;  // rows of a class are split by noise level; 0 for the totals
+  std::size_t cases = 0;
+  std::size_t exact = 0;
+  std::size_t failures = 0;  // cases on which the algorithm threw
+  double exactPercent = 0;
+  double meanPrecision = 0;
+  double meanRecall = 0;
+  double meanF1 = 0;
+  double meanHausdorff = 0;
+  double meanRms = 0;
+  double meanMilliseconds = 0;
+};
+
+inline constexpr const char* kAllClean = "all clean";
+inline constexpr const char* kAllNoisy = "all noisy";
+
+// Per algorithm (in the order evaluated): one row per feature class and noise level (the
+// classes of datasetClasses() first, in that order, then any others in order of first
+// appearance; noise ascending), then the kAllClean and kAllNoisy totals when there are
+// such cases.
+std::vector<EvaluationSummary> summariseEvaluation(const std::vector<DatasetCase>& cases,
+                                                   const std::vector<CaseEvaluation>& results);
+
+}  // namespace recurve

@@ -1,0 +1,49 @@
+// How close a reconstruction is to the ground truth: edge agreement, distance between the
+// curves, and topology.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "recurve/types.hpp"
+
+namespace recurve {
+
+struct Metrics {
+  bool exact = false;  // the edge set equals the truth edge set
+
+  std::size_t edges = 0;         // distinct reconstructed edges
+  std::size_t truthEdges = 0;    // distinct truth edges
+  std::size_t matchedEdges = 0;  // in both
+  double precision = 0;          // matched / edges (1 when both are empty, 0 when only edges is)
+  double recall = 0;             // matched / truthEdges (1 when truthEdges is 0)
+  double f1 = 0;                 // harmonic mean of precision and recall (0 when both are 0)
+
+  // Between the reconstructed edges and the truth edges taken as line segments, as a
+  // fraction of the points' bounding-box diagonal. Both segment sets are sampled densely
+  // (at most 1/4000 of the diagonal apart, so the values are within 1/8000 of the exact
+  // ones; coarser only when the segments total over 1000 diagonals in length) and each
+  // sample's exact distance to the other set is taken. Hausdorff is the
+  // larger of the two directed maxima; RMS is the root of the length-weighted mean of the
+  // squared distances over both sets. When exactly one set is empty both are 1.
+  double hausdorff = 0;
+  double rms = 0;
+
+  // Topology. Curves are the chains of polylines.hpp (split at vertices of degree != 2);
+  // open ends are vertices of degree 1.
+  std::size_t curves = 0;
+  std::size_t truthCurves = 0;
+  std::size_t openEnds = 0;
+  std::size_t truthOpenEnds = 0;
+  bool manifold = true;  // every vertex of the reconstruction has degree <= 2
+};
+
+// Compares `edges` with `truth`, both over indices into `points`. Edges may come in any
+// order and orientation; duplicates count once. A point equal to an earlier point stands
+// for that earlier point in both sets, as in reconstruct()'s results. Throws InputError for
+// a non-finite point (with its index), an edge index out of range or an edge from a point
+// to itself.
+Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vector<Edge>& edges,
+                               const std::vector<Edge>& truth);
+
+}  // namespace recurve

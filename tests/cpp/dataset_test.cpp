@@ -1,0 +1,271 @@
+// The ground-truth dataset: deterministic, valid graphs, every promised class and feature,
+// and the files `recurve dataset` writes read back to the same cases.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "recurve/dataset.hpp"
+#include "recurve/point_io.hpp"
+
+namespace recurve {
+namespace {
+
+const std::vector<DatasetCase>& dataset() {
+  static const std::vector<DatasetCase> cases = generateDataset(kDefaultDatasetSeed);
+  return cases;
+}
+
+const DatasetCase& findCase(const std::string& name) {
+  for (const DatasetCase& c : dataset()) {
+    if (c.name == name) return c;
+  }
+  throw std::runtime_error("no case " + name);
+}
+
+std::vector<std::size_t> degrees(const DatasetCase& c) {
+  std::vector<std::size_t> degree(c.points.size(), 0);
+  for (auto [a, b] : c.truth) ++degree[a], ++degree[b];
+  return degree;
+}
+
+std::size_t countDegree(const DatasetCase& c, std::size_t d) {
+  const auto all = degrees(c);
+  return static_cast<std::size_t>(std::count(all.begin(), all.end(), d));
+}
+
+bool samePoints(const std::vector<Point>& a, const std::vector<Point>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](auto& p, auto& q) {
+           return p.x == q.x && p.y == q.y;
+         });
+}
+
+TEST(Dataset, SameSeedGivesTheSameCasesAndAnotherSeedDiffers) {
+  const auto again = generateDataset(kDefaultDatasetSeed);
+  const auto other = generateDataset(kDefaultDatasetSeed + 1);
+  ASSERT_EQ(again.size(), dataset().size());
+  ASSERT_EQ(other.size(), dataset().size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < again.size(); ++i) {
+    EXPECT_EQ(again[i].name, dataset()[i].name);
+    EXPECT_TRUE(samePoints(again[i].points, dataset()[i].points)) << again[i].name;
+    EXPECT_EQ(again[i].truth, dataset()[i].truth) << again[i].name;
+    EXPECT_EQ(other[i].name, dataset()[i].name);
+    if (!samePoints(other[i].points, dataset()[i].points)) ++differing;
+  }
+  EXPECT_EQ(differing, dataset().size());
+}
+
+TEST(Dataset, EveryTruthIsASimpleGraphCoveringEveryPoint) {
+  std::set<std::string> names;
+  for (const DatasetCase& c : dataset()) {
+    EXPECT_TRUE(names.insert(c.name).second) << "duplicate name " << c.name;
+    ASSERT_GE(c.points.size(), 3u) << c.name;
+    EXPECT_TRUE(std::is_sorted(c.truth.begin(), c.truth.end())) << c.name;
+    EXPECT_EQ(std::adjacent_find(c.truth.begin(), c.truth.end()), c.truth.end()) << c.name;
+    for (auto [a, b] : c.truth) {
+      ASSERT_LT(a, b) << c.name;
+      ASSERT_LT(b, c.points.size()) << c.name;
+    }
+    for (std::size_t d : degrees(c)) EXPECT_GE(d, 1u) << c.name << ": a point on no curve";
+    std::set<std::pair<double, double>> distinct;
+    for (const Point& p : c.points) {
+      EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << c.name;
+      distinct.insert({p.x, p.y});
+    }
+    EXPECT_EQ(distinct.size(), c.points.size()) << c.name << ": duplicate points";
+  }
+}
+
+double cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+TEST(Dataset, CleanTruthEdgesNeverCross) {
+  // Crossings of curves are shared samples, so the clean truth is a plane graph (and can
+  // be a subgraph of the Delaunay triangulation).
+  for (const DatasetCase& c : dataset()) {
+    if (c.noise > 0) continue;
+    const auto& p = c.points;
+    for (std::size_t i = 0; i < c.truth.size(); ++i) {
+      for (std::size_t j = i + 1; j < c.truth.size(); ++j) {
+        const auto [a, b] = c.truth[i];
+        const auto [u, v] = c.truth[j];
+        if (a == u || a == v || b == u || b == v) continue;
+        // Proper crossings only: rounding makes collinear neighbours look like +-1e-18.
+        auto side = [](double c) { return std::abs(c) < 1e-12 ? 0 : c < 0 ? -1 : 1; };
+        const bool crosses = side(cross(p[a], p[b], p[u])) * side(cross(p[a], p[b], p[v])) < 0 &&
+                             side(cross(p[u], p[v], p[a])) * side(cross(p[u], p[v], p[b])) < 0;
+        EXPECT_FALSE(crosses) << c.name << ": edges " << i << " and " << j;
+      }
+    }
+  }
+}
+
+TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
+  const std::vector<std::string> expected{"smooth",    "open",    "components", "corners",
+                                          "crossings", "density", "noise"};
+  EXPECT_EQ(datasetClasses(), expected);
+  for (const std::string& featureClass : datasetClasses()) {
+    std::map<std::string, std::set<std::pair<std::string, double>>> shapes;
+    for (const DatasetCase& c : dataset()) {
+      if (c.featureClass == featureClass) shapes[c.shape].insert({c.sampling, c.noise});
+    }
+    EXPECT_GE(shapes.size(), 8u) << featureClass;
+    for (const auto& [shape, variants] : shapes) {
+      std::set<std::pair<std::string, double>> want;
+      for (const char* sampling : {"dense", "sparse"}) {
+        if (featureClass == "noise") {
+          for (double sigma : {0.003, 0.01, 0.03}) want.insert({sampling, sigma});
+        } else {
+          want.insert({sampling, 0.0});
+        }
+      }
+      EXPECT_EQ(variants, want) << featureClass << " " << shape;
+    }
+  }
+}
+
+TEST(Dataset, DenseSamplingHasMorePointsThanSparse) {
+  for (const DatasetCase& c : dataset()) {
+    if (c.sampling != "dense") continue;
+    std::string sparse = c.name;
+    sparse.replace(sparse.rfind("-dense"), 6, "-sparse");
+    EXPECT_GT(c.points.size(), 2 * findCase(sparse).points.size()) << c.name;
+  }
+}
+
+TEST(Dataset, InputOrderCarriesNoConnectivity) {
+  for (const DatasetCase& c : dataset()) {
+    std::size_t consecutive = 0;
+    for (auto [a, b] : c.truth) consecutive += b == a + 1 ? 1 : 0;
+    EXPECT_LT(consecutive, c.truth.size() / 5 + 2) << c.name;
+  }
+}
+
+TEST(Dataset, CrossingsAndJunctionsAreSharedSamples) {
+  for (const char* sampling : {"dense", "sparse"}) {
+    const std::string s = sampling;
+    const DatasetCase& eight = findCase("crossings-figure-eight-" + s);
+    EXPECT_EQ(countDegree(eight, 4), 1u);
+    EXPECT_EQ(countDegree(eight, 2), eight.points.size() - 1);
+    const DatasetCase& x = findCase("crossings-x-cross-" + s);
+    EXPECT_EQ(countDegree(x, 4), 1u);
+    EXPECT_EQ(countDegree(x, 1), 4u);
+    const DatasetCase& t = findCase("crossings-t-junction-" + s);
+    EXPECT_EQ(countDegree(t, 3), 1u);
+    EXPECT_EQ(countDegree(t, 1), 3u);
+    EXPECT_EQ(countDegree(findCase("crossings-hash-" + s), 4), 4u);
+    EXPECT_EQ(countDegree(findCase("crossings-pentagram-" + s), 4), 5u);
+    EXPECT_EQ(countDegree(findCase("crossings-theta-" + s), 3), 2u);
+    // Smooth closed curves have no ends; open curves two.
+    const DatasetCase& circle = findCase("smooth-circle-" + s);
+    EXPECT_EQ(countDegree(circle, 2), circle.points.size());
+    EXPECT_EQ(countDegree(findCase("open-arc-" + s), 1), 2u);
+    EXPECT_EQ(countDegree(findCase("components-circle-line-" + s), 1), 2u);
+  }
+}
+
+TEST(Dataset, CornersAreSamples) {
+  // A square's four corners are samples where the truth turns by 90 degrees.
+  const DatasetCase& square = findCase("corners-square-sparse");
+  std::vector<std::vector<std::uint32_t>> neighbours(square.points.size());
+  for (auto [a, b] : square.truth) neighbours[a].push_back(b), neighbours[b].push_back(a);
+  std::size_t rightAngles = 0;
+  for (std::size_t v = 0; v < neighbours.size(); ++v) {
+    const Point &p = square.points[v], &a = square.points[neighbours[v][0]],
+                &b = square.points[neighbours[v][1]];
+    const double dot = (a.x - p.x) * (b.x - p.x) + (a.y - p.y) * (b.y - p.y);
+    const double norms = std::hypot(a.x - p.x, a.y - p.y) * std::hypot(b.x - p.x, b.y - p.y);
+    if (std::abs(dot / norms) < 1e-9) ++rightAngles;
+  }
+  EXPECT_EQ(rightAngles, 4u);
+}
+
+TEST(Dataset, VariableDensitySpacingVariesThreefold) {
+  for (const DatasetCase& c : dataset()) {
+    if (c.featureClass != "density" || c.sampling != "dense") continue;
+    double shortest = INFINITY, longest = 0;
+    for (auto [a, b] : c.truth) {
+      const double d = std::hypot(c.points[a].x - c.points[b].x, c.points[a].y - c.points[b].y);
+      shortest = std::min(shortest, d), longest = std::max(longest, d);
+    }
+    EXPECT_GT(longest / shortest, 2.5) << c.name;
+    EXPECT_LT(longest / shortest, 3.5) << c.name;
+  }
+}
+
+TEST(Dataset, NoiseSigmaIsAFractionOfTheDiagonal) {
+  // The clean circle has radius 1 / (2 sqrt 2) about the origin and diagonal 1, so the
+  // radial deviations of the noisy samples have standard deviation sigma.
+  for (const char* level : {"low", "mid", "high"}) {
+    const DatasetCase& c = findCase(std::string("noise-") + level + "-circle-dense");
+    double sum = 0, squares = 0;
+    for (const Point& p : c.points) {
+      const double deviation = std::hypot(p.x, p.y) - 1 / std::sqrt(8.0);
+      sum += deviation, squares += deviation * deviation;
+    }
+    const double n = static_cast<double>(c.points.size());
+    const double sd = std::sqrt(squares / n - (sum / n) * (sum / n));
+    EXPECT_GT(sd, 0.75 * c.noise) << c.name;
+    EXPECT_LT(sd, 1.25 * c.noise) << c.name;
+  }
+}
+
+TEST(Dataset, IndexParsesBackAndRejectsGarbage) {
+  std::stringstream text;
+  writeDatasetIndex(text, dataset(), kDefaultDatasetSeed);
+  const auto entries = parseDatasetIndex(text);
+  ASSERT_EQ(entries.size(), dataset().size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    EXPECT_EQ(entries[i].name, dataset()[i].name);
+    EXPECT_EQ(entries[i].featureClass, dataset()[i].featureClass);
+    EXPECT_EQ(entries[i].shape, dataset()[i].shape);
+    EXPECT_EQ(entries[i].sampling, dataset()[i].sampling);
+    EXPECT_EQ(entries[i].noise, dataset()[i].noise);
+  }
+  std::stringstream broken("{\"cases\": [ {\"name\": ");
+  EXPECT_THROW(parseDatasetIndex(broken), Error);
+  std::stringstream noCases("{\"seed\": 1}");
+  EXPECT_THROW(parseDatasetIndex(noCases), Error);
+  std::stringstream badName("{\"cases\": [{\"name\": \"../x\", \"class\": \"smooth\"}]}");
+  EXPECT_THROW(parseDatasetIndex(badName), Error);
+}
+
+int runCli(const std::string& args) {
+  const int status = std::system((std::string(RECURVE_CLI) + " " + args + " 2>/dev/null").c_str());
+  return WEXITSTATUS(status);
+}
+
+TEST(DatasetCli, WritesFilesThatParseBackToTheSameCases) {
+  const std::string dir = testing::TempDir() + "recurve-dataset-seed3";
+  ASSERT_EQ(runCli("dataset " + dir + " --seed 3"), 0);
+  const auto expected = generateDataset(3);
+  std::ifstream indexFile(dir + "/index.json");
+  ASSERT_TRUE(indexFile) << dir;
+  const auto entries = parseDatasetIndex(indexFile);
+  ASSERT_EQ(entries.size(), expected.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    ASSERT_EQ(entries[i].name, expected[i].name);
+    EXPECT_EQ(entries[i].noise, expected[i].noise);
+    std::ifstream xy(dir + "/" + entries[i].name + ".xy"), gt(dir + "/" + entries[i].name + ".gt");
+    ASSERT_TRUE(xy && gt) << entries[i].name;
+    EXPECT_TRUE(samePoints(parsePoints(xy).points, expected[i].points)) << entries[i].name;
+    EXPECT_EQ(parseEdges(gt), expected[i].truth) << entries[i].name;
+  }
+}
+
+TEST(DatasetCli, BadArgumentsAreUsageErrors) {
+  EXPECT_EQ(runCli("dataset"), 64);
+  EXPECT_EQ(runCli("dataset " + testing::TempDir() + "x --seed minus"), 64);
+}
+
+}  // namespace
+}  // namespace recurve

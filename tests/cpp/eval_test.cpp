@@ -1,0 +1,153 @@
+// `recurve eval` and evaluateDataset: the per-class table, the single-case mode, and the
+// regression floors on exact reconstruction that may only ever rise.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "recurve/evaluation.hpp"
+#include "recurve/reconstruct.hpp"
+
+namespace recurve {
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(RECURVE_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+bool registered(const std::string& id) {
+  const auto& all = algorithms();
+  return std::any_of(all.begin(), all.end(), [&](const AlgorithmInfo& a) { return a.id == id; });
+}
+
+TEST(EvalCli, DatasetTableHasARowPerClassAndNoiseLevel) {
+  const std::string dir = testing::TempDir() + "recurve-eval-dataset";
+  ASSERT_EQ(run("dataset " + dir + " --seed 2").status, 0);
+  const CliRun r = run("eval " + dir + " --algorithms cncur --format csv");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("algorithm,class,noise,cases,exact,", 0), 0u) << line;
+  std::vector<std::string> labels;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string algorithm, featureClass, noise;
+    std::getline(fields, algorithm, ',');
+    std::getline(fields, featureClass, ',');
+    std::getline(fields, noise, ',');
+    EXPECT_EQ(algorithm, "cncur");
+    labels.push_back(featureClass + "@" + noise);
+  }
+  const std::vector<std::string> expected{
+      "smooth@0",    "open@0",     "components@0", "corners@0",   "crossings@0", "density@0",
+      "noise@0.003", "noise@0.01", "noise@0.03",   "all clean@0", "all noisy@0"};
+  EXPECT_EQ(labels, expected);
+}
+
+TEST(EvalCli, SingleCaseWithTruthReportsExactness) {
+  // A unit square: CNCUR finds its four sides.
+  const auto points = writeTemp("eval-square.xy", "0 0\n1 0\n1 1\n0 1\n");
+  const auto truth = writeTemp("eval-square.gt", "0 1\n1 2\n2 3\n0 3\n");
+  const CliRun exact = run("eval --truth " + truth + " --algorithm cncur --format csv " + points);
+  ASSERT_EQ(exact.status, 0) << exact.out;
+  EXPECT_NE(exact.out.find("\ncncur,1,1,1,1,0,0,1,1,0,0,1,"), std::string::npos) << exact.out;
+
+  const auto wrong = writeTemp("eval-square-diagonal.gt", "0 1\n1 2\n2 3\n0 2\n");
+  const CliRun miss = run("eval --truth " + wrong + " --algorithm cncur --format json " + points);
+  ASSERT_EQ(miss.status, 0) << miss.out;
+  EXPECT_NE(miss.out.find("\"exact\":false"), std::string::npos) << miss.out;
+  EXPECT_NE(miss.out.find("\"precision\":0.75"), std::string::npos) << miss.out;
+}
+
+TEST(EvalCli, BadTruthIsReportedWithFileAndLine) {
+  const auto points = writeTemp("eval-tri.xy", "0 0\n1 0\n0 1\n");
+  const auto junk = writeTemp("eval-junk.gt", "0 1\n1 x\n");
+  const CliRun parse = run("eval --truth " + junk + " " + points);
+  EXPECT_EQ(parse.status, 2);
+  EXPECT_NE(parse.out.find(junk + ":2:"), std::string::npos) << parse.out;
+  const auto past = writeTemp("eval-past.gt", "0 1\n1 7\n");
+  const CliRun range = run("eval --truth " + past + " " + points);
+  EXPECT_EQ(range.status, 2);
+  EXPECT_NE(range.out.find("refers past the last of 3 points"), std::string::npos) << range.out;
+  EXPECT_EQ(run("eval " + testing::TempDir() + "no-such-dataset").status, 2);
+  EXPECT_EQ(run("eval --truth " + past + " --algorithm nope " + points).status, 2);
+  EXPECT_EQ(run("eval --format xml " + points).status, 64);
+}
+
+TEST(Evaluation, AlgorithmFailuresAreRecordedNotThrown) {
+  DatasetCase tiny;
+  tiny.name = "two-points";
+  tiny.featureClass = "open";
+  tiny.points = {{0, 0}, {1, 0}};
+  tiny.truth = {{0, 1}};
+  const auto results = evaluateDataset({tiny}, {"cncur"});
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_TRUE(results[0].error.empty());
+  EXPECT_TRUE(results[0].metrics.exact);
+  EXPECT_THROW(evaluateDataset({tiny}, {"no-such-algorithm"}), Error);
+}
+
+// Floors on the percentage of exactly reconstructed cases per class (and noise level) on
+// a fixed-seed dataset, a few points below what was measured when they were set. Raise
+// them when an algorithm improves; never lower them. Classes without a floor scored 0.
+const std::map<std::string, double> kCncurFloors{
+    {"smooth@0", 96},  {"components@0", 34}, {"corners@0", 40},  {"crossings@0", 23},
+    {"density@0", 62}, {"noise@0.003", 52},  {"noise@0.01", 21},
+};
+const std::map<std::string, double> kSigConnectFloors{
+    {"smooth@0", 96}, {"corners@0", 84}, {"density@0", 62}, {"noise@0.003", 58}, {"noise@0.01", 27},
+};
+constexpr std::uint64_t kFloorSeed = 11;
+
+std::map<std::string, double> exactRates(const std::string& id) {
+  const auto cases = generateDataset(kFloorSeed);
+  std::map<std::string, double> out;
+  for (const EvaluationSummary& row : summariseEvaluation(cases, evaluateDataset(cases, {id}))) {
+    std::ostringstream key;
+    key << row.featureClass << "@" << row.noise;
+    out[key.str()] = row.exactPercent;
+  }
+  return out;
+}
+
+void expectFloors(const std::string& id, const std::map<std::string, double>& floors) {
+  const auto rates = exactRates(id);
+  for (const auto& [key, floor] : floors) {
+    ASSERT_TRUE(rates.count(key)) << key;
+    EXPECT_GE(rates.at(key), floor) << id << " " << key;
+  }
+}
+
+TEST(EvalRegression, CncurExactRatesStayAboveFloors) { expectFloors("cncur", kCncurFloors); }
+
+TEST(EvalRegression, SigConnect2dExactRatesStayAboveFloors) {
+  if (!registered("sig-connect2d")) GTEST_SKIP() << "sig-connect2d is not registered yet";
+  expectFloors("sig-connect2d", kSigConnectFloors);
+}
+
+}  // namespace
+}  // namespace recurve
