@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -73,8 +74,9 @@ std::vector<Edge> parseEdges(std::istream& in) {
     if (skippable(line)) continue;
     const auto f = fields(line);
     double a = 0, b = 0;
-    if (f.size() != 2 || !parseNumber(f[0], a) || !parseNumber(f[1], b) || a < 0 || b < 0 ||
-        a != static_cast<std::uint32_t>(a) || b != static_cast<std::uint32_t>(b) || a == b) {
+    auto isIndex = [](double v) { return v >= 0 && v <= 4294967295.0 && v == std::floor(v); };
+    if (f.size() != 2 || !parseNumber(f[0], a) || !parseNumber(f[1], b) || !isIndex(a) ||
+        !isIndex(b) || a == b) {
       throw ParseError("expected an edge `i j` of two different non-negative integers", lineNo);
     }
     const auto i = static_cast<std::uint32_t>(a), j = static_cast<std::uint32_t>(b);
