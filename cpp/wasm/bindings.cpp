@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "recurve/benchmark.hpp"
+#include "recurve/delaunay_edges.hpp"
 #include "recurve/reconstruct.hpp"
 
 using emscripten::val;
@@ -128,10 +129,27 @@ val benchmarkJs(double n, const std::string& algorithm, const val& params, int r
   }
 }
 
+// The Delaunay edges as flat pairs of caller indices, or {error, index}.
+val delaunayEdgesJs(const val& xy) {
+  try {
+    const auto edges = recurve::delaunayEdges(pointsFromJs(xy));
+    return copyToJs(reinterpret_cast<const std::uint32_t*>(edges.data()), edges.size() * 2);
+  } catch (const recurve::InputError& e) {
+    return errorToJs(e.what(), e.index() == recurve::InputError::kNoIndex
+                                   ? -1.0
+                                   : static_cast<double>(e.index()));
+  } catch (const std::bad_alloc&) {
+    return errorToJs("out of memory: the input is too large for this browser tab", -1);
+  } catch (const std::exception& e) {
+    return errorToJs(e.what(), -1);
+  }
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(recurve) {
   emscripten::function("reconstruct", &reconstructJs);
   emscripten::function("algorithms", &algorithmsJs);
   emscripten::function("benchmark", &benchmarkJs);
+  emscripten::function("delaunayEdges", &delaunayEdgesJs);
 }
