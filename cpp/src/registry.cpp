@@ -16,7 +16,9 @@
   X(crust)                    \
   X(nnCrust)                  \
   X(otr)                      \
-  X(alpha)
+  X(alpha)                    \
+  X(sigdt)                    \
+  X(sigConnect2d)
 
 namespace recurve {
 

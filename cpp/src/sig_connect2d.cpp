@@ -1,0 +1,661 @@
+// SIG-Connect2D: the SIG initial graph made into one component, closed into a region of
+// Delaunay triangles, then inflated and sculpted into one simple polygon through every
+// point.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <boost/pending/disjoint_sets.hpp>
+#include <cmath>
+#include <queue>
+#include <string>
+#include <unordered_set>
+
+#include "algorithm.hpp"
+#include "sig_graph.hpp"
+
+namespace recurve {
+namespace sig {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+constexpr int next(int k) { return k == 2 ? 0 : k + 1; }
+constexpr int prev(int k) { return k == 0 ? 2 : k - 1; }
+
+bool pointLess(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+double distance(const Point& a, const Point& b) { return std::sqrt(squaredDistance(a, b)); }
+
+bool leftTurn(const Point& a, const Point& b, const Point& c) {
+  return CGAL::orientation(Kernel::Point_2(a.x, a.y), Kernel::Point_2(b.x, b.y),
+                           Kernel::Point_2(c.x, c.y)) == CGAL::LEFT_TURN;
+}
+
+std::uint32_t edgeId(const DelaunayGraph& g, std::uint32_t a, std::uint32_t b) {
+  for (std::uint32_t k = g.adjOffset[a]; k < g.adjOffset[a + 1]; ++k) {
+    if (g.adj[k] == b) return g.adjEdge[k];
+  }
+  return static_cast<std::uint32_t>(-1);  // not reached: triangle sides are Delaunay edges
+}
+
+// Delaunay edge id of each triangle side k (opposite vertex k).
+std::vector<std::array<std::uint32_t, 3>> triangleEdges(const DelaunayGraph& g) {
+  std::vector<std::array<std::uint32_t, 3>> out(g.triangles.size());
+  for (std::size_t t = 0; t < g.triangles.size(); ++t) {
+    const auto& tri = g.triangles[t];
+    for (int k = 0; k < 3; ++k) out[t][k] = edgeId(g, tri[next(k)], tri[prev(k)]);
+  }
+  return out;
+}
+
+// Triangles in a canonical order (sorted corner points), to break exact cost ties the
+// same way whatever the input order.
+bool triangleLess(const std::vector<Point>& pts, const std::array<std::uint32_t, 3>& a,
+                  const std::array<std::uint32_t, 3>& b) {
+  auto sorted = [&](const std::array<std::uint32_t, 3>& t) {
+    std::array<const Point*, 3> c{&pts[t[0]], &pts[t[1]], &pts[t[2]]};
+    std::sort(c.begin(), c.end(), [](const Point* p, const Point* q) { return pointLess(*p, *q); });
+    return c;
+  };
+  const auto ca = sorted(a), cb = sorted(b);
+  for (int k = 0; k < 3; ++k) {
+    if (pointLess(*ca[k], *cb[k])) return true;
+    if (pointLess(*cb[k], *ca[k])) return false;
+  }
+  return false;
+}
+
+// A min-queue of triangles by toggle cost with lazy invalidation: an entry is stale when
+// the triangle's version has moved on since it was pushed.
+class CostQueue {
+ public:
+  explicit CostQueue(const Region& region) : region_(region), heap_(Later{&region}) {}
+  void push(std::uint32_t t) { heap_.push({region_.toggleCost(t), t, region_.version(t)}); }
+  // The cheapest entry that is still current, or false when none is left.
+  bool pop(std::uint32_t& t) {
+    while (!heap_.empty()) {
+      const Entry e = heap_.top();
+      heap_.pop();
+      if (e.version == region_.version(e.triangle)) {
+        t = e.triangle;
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Entry {
+    double cost;
+    std::uint32_t triangle, version;
+  };
+  struct Later {
+    const Region* region;
+    bool operator()(const Entry& a, const Entry& b) const {
+      if (a.cost != b.cost) return a.cost > b.cost;
+      const auto& tris = region->triangles();
+      return triangleLess(region->points(), tris[b.triangle], tris[a.triangle]);
+    }
+  };
+  const Region& region_;
+  std::priority_queue<Entry, std::vector<Entry>, Later> heap_;
+};
+
+}  // namespace
+
+std::vector<std::uint32_t> connectComponents(const DelaunayGraph& g, const Lengths& lengths,
+                                             EdgeSet& graph) {
+  const std::size_t m = g.vertexCount();
+  std::vector<std::uint32_t> rank(m), parent(m);
+  boost::disjoint_sets<std::uint32_t*, std::uint32_t*> sets(rank.data(), parent.data());
+  for (std::uint32_t v = 0; v < m; ++v) sets.make_set(v);
+  std::size_t components = m;
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    if (!graph.contains[e]) continue;
+    const auto a = sets.find_set(g.edges[e].first), b = sets.find_set(g.edges[e].second);
+    if (a != b) sets.link(a, b), --components;
+  }
+  std::vector<std::uint32_t> added;
+  if (components <= 1) return added;
+  // Only edges between different components can be Kruskal edges; sorting just those
+  // keeps a nearly connected graph cheap.
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    if (!graph.contains[e] && sets.find_set(g.edges[e].first) != sets.find_set(g.edges[e].second))
+      candidates.push_back(e);
+  }
+  std::sort(candidates.begin(), candidates.end(), EdgeOrder(g, lengths));
+  for (const std::uint32_t e : candidates) {
+    const auto a = sets.find_set(g.edges[e].first), b = sets.find_set(g.edges[e].second);
+    if (a == b) continue;
+    sets.link(a, b);
+    graph.add(g, e);
+    added.push_back(e);
+    if (--components == 1) break;
+  }
+  return added;
+}
+
+namespace {
+
+std::vector<char> enclosedTriangles(const DelaunayGraph& g,
+                                    const std::vector<std::array<std::uint32_t, 3>>& sides,
+                                    const EdgeSet& graph) {
+  const std::size_t count = g.triangles.size();
+  std::vector<char> outside(count, 0);
+  std::vector<std::uint32_t> stack;
+  auto reach = [&](std::uint32_t t) {
+    if (!outside[t]) outside[t] = 1, stack.push_back(t);
+  };
+  for (std::uint32_t t = 0; t < count; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      if (g.triangleNeighbors[t][k] < 0 && !graph.contains[sides[t][k]]) reach(t);
+    }
+  }
+  while (!stack.empty()) {
+    const std::uint32_t t = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t n = g.triangleNeighbors[t][k];
+      if (n >= 0 && !graph.contains[sides[t][k]]) reach(static_cast<std::uint32_t>(n));
+    }
+  }
+  for (auto& o : outside) o = !o;
+  return outside;
+}
+
+}  // namespace
+
+std::vector<char> enclosedTriangles(const DelaunayGraph& g, const EdgeSet& graph) {
+  return enclosedTriangles(g, triangleEdges(g), graph);
+}
+
+// Boundary closing. The region is everything the graph fences off from the outside, so
+// closed loops (nested ones included) already bound triangles and cannot leave holes.
+// What is left are dangling edges (paths and trees in the outside face, such as open
+// curve pieces, spurs and the Kruskal bridges): each gets the adjacent triangle with the
+// shorter detour |ac| + |bc|, whose other two sides join the graph. Then every vertex
+// touches the region and, the graph being connected, the region is connected through
+// shared vertices; inflation turns those shared vertices into shared edges.
+std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& graph) {
+  const auto sides = triangleEdges(g);
+  const std::vector<char> inside = enclosedTriangles(g, sides, graph);
+  // The triangles on either side of each edge.
+  std::vector<std::array<std::int32_t, 2>> edgeTriangles(g.edges.size(), {-1, -1});
+  for (std::uint32_t t = 0; t < g.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      auto& slot = edgeTriangles[sides[t][k]];
+      slot[slot[0] < 0 ? 0 : 1] = static_cast<std::int32_t>(t);
+    }
+  }
+  std::vector<std::uint32_t> dangling;
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    if (!graph.contains[e]) continue;
+    const auto [t0, t1] = edgeTriangles[e];
+    if ((t0 < 0 || !inside[t0]) && (t1 < 0 || !inside[t1])) dangling.push_back(e);
+  }
+  Lengths lengths;  // only squared lengths are needed for the processing order
+  lengths.squared.resize(g.edges.size());
+  for (const std::uint32_t e : dangling)
+    lengths.squared[e] = squaredDistance(g.points[g.edges[e].first], g.points[g.edges[e].second]);
+  std::sort(dangling.begin(), dangling.end(), EdgeOrder(g, lengths));
+
+  std::vector<char> closed(g.triangles.size(), 0);
+  std::vector<std::uint32_t> added;
+  for (const std::uint32_t e : dangling) {
+    const auto [a, b] = g.edges[e];
+    std::int32_t best = -1;
+    double bestDetour = 0;
+    const Point* bestApex = nullptr;
+    bool alreadyClosed = false;
+    for (const std::int32_t t : edgeTriangles[e]) {
+      if (t < 0) continue;
+      if (closed[t]) alreadyClosed = true;
+      const auto& tri = g.triangles[t];
+      const std::uint32_t c = tri[0] != a && tri[0] != b   ? tri[0]
+                              : tri[1] != a && tri[1] != b ? tri[1]
+                                                           : tri[2];
+      const Point& apex = g.points[c];
+      const double detour = distance(g.points[a], apex) + distance(g.points[b], apex);
+      if (best < 0 || detour < bestDetour || (detour == bestDetour && pointLess(apex, *bestApex)))
+        best = t, bestDetour = detour, bestApex = &apex;
+    }
+    if (alreadyClosed || best < 0) continue;
+    closed[best] = 1;
+    added.push_back(static_cast<std::uint32_t>(best));
+    for (int k = 0; k < 3; ++k) graph.add(g, sides[best][k]);
+  }
+  return added;
+}
+
+Region::Region(const DelaunayGraph& g, const std::vector<char>& inside)
+    : points_(g.points),
+      triangles_(g.triangles),
+      neighbors_(g.triangleNeighbors),
+      inside_(inside),
+      boundaryDegree_(g.vertexCount(), 0),
+      coverCount_(g.vertexCount(), 0),
+      someTriangle_(g.vertexCount(), 0),
+      version_(g.triangles.size(), 0) {
+  for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+    for (const std::uint32_t v : triangles_[t]) someTriangle_[v] = t;
+    if (!inside_[t]) continue;
+    ++insideCount_;
+    for (int k = 0; k < 3; ++k) {
+      ++coverCount_[triangles_[t][k]];
+      if (edgeOnBoundary(t, k)) {
+        ++boundaryDegree_[triangles_[t][next(k)]];
+        ++boundaryDegree_[triangles_[t][prev(k)]];
+      }
+    }
+  }
+}
+
+bool Region::edgeOnBoundary(std::uint32_t t, int k) const {
+  const std::int32_t n = neighbors_[t][k];
+  const bool across = n >= 0 && inside_[n];
+  return across != (inside_[t] != 0);
+}
+
+double Region::edgeLength(std::uint32_t t, int k) const {
+  return distance(points_[triangles_[t][next(k)]], points_[triangles_[t][prev(k)]]);
+}
+
+double Region::toggleCost(std::uint32_t t) const {
+  double cost = 0;
+  for (int k = 0; k < 3; ++k) cost += edgeOnBoundary(t, k) ? -edgeLength(t, k) : edgeLength(t, k);
+  return cost;
+}
+
+void Region::touch(std::uint32_t t) {
+  ++version_[t];
+  for (const std::int32_t n : neighbors_[t]) {
+    if (n >= 0) ++version_[n];
+  }
+}
+
+void Region::toggle(std::uint32_t t) {
+  const bool adding = !inside_[t];
+  for (int k = 0; k < 3; ++k) {
+    // Each side changes boundary status: it was boundary exactly when it stops being so.
+    const int step = edgeOnBoundary(t, k) ? -1 : 1;
+    boundaryDegree_[triangles_[t][next(k)]] += step;
+    boundaryDegree_[triangles_[t][prev(k)]] += step;
+    coverCount_[triangles_[t][k]] += adding ? 1 : -1;
+  }
+  inside_[t] = adding;
+  insideCount_ += adding ? 1 : -1;
+  touch(t);
+}
+
+std::vector<Edge> Region::boundary() const {
+  std::vector<Edge> out;
+  for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+    if (!inside_[t]) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (!edgeOnBoundary(t, k)) continue;
+      const std::uint32_t a = triangles_[t][next(k)], b = triangles_[t][prev(k)];
+      out.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  return out;
+}
+
+bool Region::flip(std::uint32_t t, int k) {
+  const std::int32_t un = neighbors_[t][k];
+  if (un < 0 || !inside_[t] || !inside_[un]) return false;
+  const auto u = static_cast<std::uint32_t>(un);
+  int j = 0;
+  while (neighbors_[u][j] != static_cast<std::int32_t>(t)) ++j;
+  // t = (p, q, r) with the shared side qr; u = (w, r, q). The quad p q w r is CCW.
+  const std::uint32_t p = triangles_[t][k], q = triangles_[t][next(k)], r = triangles_[t][prev(k)];
+  const std::uint32_t w = triangles_[u][j];
+  if (!leftTurn(points_[p], points_[q], points_[w]) ||
+      !leftTurn(points_[w], points_[r], points_[p]))
+    return false;
+  const std::int32_t acrossQW = neighbors_[u][next(j)];  // u's side opposite r
+  const std::int32_t acrossWR = neighbors_[u][prev(j)];  // u's side opposite q
+  const std::int32_t acrossPQ = neighbors_[t][prev(k)];  // t's side opposite r
+  const std::int32_t acrossRP = neighbors_[t][next(k)];  // t's side opposite q
+  const auto ti = static_cast<std::int32_t>(t);
+  triangles_[t] = {p, q, w};
+  neighbors_[t] = {acrossQW, un, acrossPQ};
+  triangles_[u] = {w, r, p};
+  neighbors_[u] = {acrossRP, ti, acrossWR};
+  auto repoint = [&](std::int32_t n, std::int32_t from, std::int32_t to) {
+    if (n < 0) return;
+    for (auto& x : neighbors_[n]) {
+      if (x == from) x = to;
+    }
+  };
+  repoint(acrossQW, un, ti);
+  repoint(acrossRP, ti, un);
+  someTriangle_[q] = t;
+  someTriangle_[r] = u;
+  someTriangle_[p] = t;
+  someTriangle_[w] = u;
+  ++flips_;
+  touch(t);
+  touch(u);
+  return true;
+}
+
+std::size_t inflate(const DelaunayGraph& g, Region& region) {
+  // Triangles around each vertex; inflation runs before any flip, so the Delaunay
+  // incidences still hold.
+  const std::size_t m = g.vertexCount();
+  std::vector<std::uint32_t> offset(m + 1, 0), around;
+  for (const auto& tri : g.triangles) {
+    for (const std::uint32_t v : tri) ++offset[v + 1];
+  }
+  for (std::size_t v = 0; v < m; ++v) offset[v + 1] += offset[v];
+  around.resize(offset[m]);
+  {
+    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+    for (std::uint32_t t = 0; t < g.triangles.size(); ++t) {
+      for (const std::uint32_t v : g.triangles[t]) around[fill[v]++] = t;
+    }
+  }
+  auto nonConforming = [&](std::uint32_t v) { return region.boundaryDegree(v) > 2; };
+  auto candidate = [&](std::uint32_t t) {
+    if (region.inside(t)) return false;
+    for (const std::uint32_t v : region.triangles()[t]) {
+      if (nonConforming(v)) return true;
+    }
+    return false;
+  };
+  CostQueue queue(region);
+  auto pushAround = [&](std::uint32_t v) {
+    for (std::uint32_t k = offset[v]; k < offset[v + 1]; ++k) {
+      if (!region.inside(around[k])) queue.push(around[k]);
+    }
+  };
+  for (std::uint32_t v = 0; v < m; ++v) {
+    if (nonConforming(v)) pushAround(v);
+  }
+  std::size_t added = 0;
+  for (std::uint32_t t; queue.pop(t);) {
+    if (!candidate(t)) continue;
+    const auto tri = region.triangles()[t];
+    std::array<bool, 3> was{};
+    for (int k = 0; k < 3; ++k) was[k] = nonConforming(tri[k]);
+    region.toggle(t);
+    ++added;
+    // New non-conforming vertices bring their exterior triangles; neighbours of t have a
+    // new cost (their version moved), so they are queued again if still candidates.
+    for (int k = 0; k < 3; ++k) {
+      if (!was[k] && nonConforming(tri[k])) pushAround(tri[k]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t n = region.neighbor(t, k);
+      if (n >= 0 && candidate(static_cast<std::uint32_t>(n)))
+        queue.push(static_cast<std::uint32_t>(n));
+    }
+  }
+  return added;
+}
+
+std::size_t fillHoles(Region& region) {
+  const std::size_t count = region.triangles().size();
+  std::vector<char> reached(count, 0);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t t = 0; t < count; ++t) {
+    if (region.inside(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (region.neighbor(t, k) < 0 && !reached[t]) reached[t] = 1, stack.push_back(t);
+    }
+  }
+  while (!stack.empty()) {
+    const std::uint32_t t = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t n = region.neighbor(t, k);
+      if (n >= 0 && !region.inside(n) && !reached[n]) reached[n] = 1, stack.push_back(n);
+    }
+  }
+  std::size_t filled = 0;
+  for (std::uint32_t t = 0; t < count; ++t) {
+    if (!region.inside(t) && !reached[t]) region.toggle(t), ++filled;
+  }
+  return filled;
+}
+
+namespace {
+
+// The side of t that sculpting would open (its only boundary side, with the opposite
+// vertex interior), or -1 when t is not removable.
+int sculptSide(const Region& region, std::uint32_t t) {
+  if (!region.inside(t)) return -1;
+  int side = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (!region.edgeOnBoundary(t, k)) continue;
+    if (side >= 0) return -1;  // two boundary sides: removing t would drop a point
+    side = k;
+  }
+  if (side < 0 || !region.interior(region.triangles()[t][side])) return -1;  // or pinch
+  return side;
+}
+
+// The corner of t at x (t is known to contain x).
+int cornerAt(const Region& region, std::uint32_t t, std::uint32_t x) {
+  const auto& tri = region.triangles()[t];
+  return tri[0] == x ? 0 : tri[1] == x ? 1 : 2;
+}
+
+// The triangle path (not including v's own triangles) from v's star to the nearest inside
+// triangle with a boundary side, breadth first over inside triangles. Among the nearest
+// such triangles the first in canonical order is taken, skipping `excluded` ones. Empty
+// when there is none within the search limit.
+std::vector<std::uint32_t> pathToBoundary(const Region& region, std::uint32_t v,
+                                          const std::vector<std::uint32_t>& excluded) {
+  constexpr std::size_t kSearchLimit = 4096;  // keeps a pathological search bounded
+  std::vector<std::uint32_t> order;           // breadth-first order
+  std::vector<std::int32_t> from;             // parent index in `order`, -1 next to v
+  std::vector<std::uint32_t> depth;
+  std::unordered_set<std::uint32_t> seen;
+  {
+    const std::uint32_t first = region.someTriangle(v);
+    std::uint32_t t = first;
+    do {
+      seen.insert(t);
+      const int k = cornerAt(region, t, v);
+      const std::int32_t turn = region.neighbor(t, next(k));  // rotate around v
+      if (turn < 0) return {};                                // v is not interior
+      t = static_cast<std::uint32_t>(turn);
+    } while (t != first && seen.size() < kSearchLimit);
+    do {
+      const std::int32_t n = region.neighbor(t, cornerAt(region, t, v));
+      if (n >= 0 && region.inside(n) && seen.insert(static_cast<std::uint32_t>(n)).second) {
+        order.push_back(static_cast<std::uint32_t>(n));
+        from.push_back(-1);
+        depth.push_back(0);
+      }
+      t = static_cast<std::uint32_t>(region.neighbor(t, next(cornerAt(region, t, v))));
+    } while (t != first);
+  }
+  auto isTarget = [&](std::uint32_t t) {
+    if (std::find(excluded.begin(), excluded.end(), t) != excluded.end()) return false;
+    for (int k = 0; k < 3; ++k) {
+      if (region.edgeOnBoundary(t, k)) return true;
+    }
+    return false;
+  };
+  std::int32_t best = -1;
+  for (std::size_t i = 0; i < order.size() && order.size() < kSearchLimit; ++i) {
+    const std::uint32_t t = order[i];
+    if (best >= 0 && depth[i] > depth[best]) break;  // the nearest layer is done
+    if (isTarget(t)) {
+      const auto& tris = region.triangles();
+      if (best < 0 || triangleLess(region.points(), tris[t], tris[order[best]]))
+        best = static_cast<std::int32_t>(i);
+      continue;  // no path goes on through a target
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t n = region.neighbor(t, k);
+      if (n < 0 || !region.inside(n) || !seen.insert(static_cast<std::uint32_t>(n)).second)
+        continue;
+      order.push_back(static_cast<std::uint32_t>(n));
+      from.push_back(static_cast<std::int32_t>(i));
+      depth.push_back(depth[i] + 1);
+    }
+  }
+  std::vector<std::uint32_t> path;
+  for (std::int32_t i = best; i >= 0; i = from[i]) path.push_back(order[i]);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Fallback when no removable triangle is left but v is still interior: re-triangulate
+// inside the region, flipping the sides opposite v along a triangle path to the boundary,
+// so that v gets a triangle on a boundary side. Each flip needs a strictly convex pair;
+// when one is not, another target is tried. The region as a set never changes.
+bool flipTowardsBoundary(Region& region, std::uint32_t v) {
+  constexpr int kAttempts = 8;
+  std::vector<std::uint32_t> failed;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const std::vector<std::uint32_t> path = pathToBoundary(region, v, failed);
+    if (path.empty()) return false;
+    bool flipped = true;
+    // Each step flips the side between v's triangle and the next path triangle, so v's
+    // star swallows that triangle's area and borders the one after it.
+    for (const std::uint32_t step : path) {
+      const std::uint32_t first = region.someTriangle(v);
+      std::uint32_t t = first;
+      int side = -1;
+      do {
+        const int k = cornerAt(region, t, v);
+        if (region.neighbor(t, k) == static_cast<std::int32_t>(step)) {
+          side = k;
+          break;
+        }
+        t = static_cast<std::uint32_t>(region.neighbor(t, next(k)));
+      } while (t != first);
+      if (side < 0 || !region.flip(t, side)) {
+        flipped = false;
+        break;
+      }
+    }
+    if (flipped) return true;
+    failed.push_back(path.back());
+  }
+  return false;
+}
+
+}  // namespace
+
+std::size_t sculpt(Region& region) {
+  const auto& tris = region.triangles();
+  CostQueue queue(region);
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    if (sculptSide(region, t) >= 0) queue.push(t);
+  }
+  auto drain = [&] {
+    for (std::uint32_t t; queue.pop(t);) {
+      if (sculptSide(region, t) < 0) continue;
+      region.toggle(t);
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t n = region.neighbor(t, k);
+        if (n >= 0 && sculptSide(region, static_cast<std::uint32_t>(n)) >= 0)
+          queue.push(static_cast<std::uint32_t>(n));
+      }
+    }
+  };
+  const std::size_t m = region.points().size();
+  std::vector<std::uint32_t> interior;
+  for (;;) {
+    drain();
+    interior.clear();
+    for (std::uint32_t v = 0; v < m; ++v) {
+      if (region.interior(v)) interior.push_back(v);
+    }
+    if (interior.empty()) return 0;
+    // Stuck: every triangle on the boundary has its third corner on the boundary too.
+    std::sort(interior.begin(), interior.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return pointLess(region.points()[a], region.points()[b]);
+    });
+    bool progress = false;
+    for (const std::uint32_t v : interior) {
+      if (!region.interior(v) || !flipTowardsBoundary(region, v)) continue;
+      // v's star now reaches the boundary: its triangles there are removable.
+      std::uint32_t t = region.someTriangle(v);
+      const std::uint32_t first = t;
+      do {
+        if (sculptSide(region, t) >= 0) queue.push(t), progress = true;
+        const std::int32_t turn = region.neighbor(t, next(cornerAt(region, t, v)));
+        if (turn < 0) break;
+        t = static_cast<std::uint32_t>(turn);
+      } while (t != first);
+      if (progress) break;
+    }
+    if (!progress) return interior.size();
+  }
+}
+
+}  // namespace sig
+
+namespace {
+
+// Whether the edges form one cycle through all m vertices.
+bool isOneCycle(std::size_t m, const std::vector<Edge>& edges) {
+  if (edges.size() != m || m < 3) return false;
+  std::vector<std::array<std::uint32_t, 2>> links(m);
+  std::vector<std::uint32_t> degree(m, 0);
+  for (const auto& [a, b] : edges) {
+    if (degree[a] >= 2 || degree[b] >= 2) return false;
+    links[a][degree[a]++] = b;
+    links[b][degree[b]++] = a;
+  }
+  std::uint32_t previous = 0, at = links[0][0];
+  std::size_t steps = 1;
+  while (at != 0 && steps <= m) {
+    const std::uint32_t step = links[at][0] == previous ? links[at][1] : links[at][0];
+    previous = at, at = step, ++steps;
+  }
+  return at == 0 && steps == m;
+}
+
+AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&) {
+  AlgorithmOutput out;
+  if (g.dimension < 2) {
+    // No triangle exists: the Delaunay edges are the path along the line (or nothing).
+    out.edges = g.edges;
+    if (g.vertexCount() > 0)
+      out.warnings.push_back(g.vertexCount() < 3
+                                 ? "fewer than 3 distinct points: returned an open path"
+                                 : "input is collinear: returned an open path");
+    return out;
+  }
+  const sig::Lengths lengths = sig::measure(g);
+  sig::EdgeSet graph = sig::initialGraph(g, lengths, sig::kCloseAllEnds);
+  sig::connectComponents(g, lengths, graph);
+  sig::closeBoundaries(g, graph);
+  sig::Region region(g, sig::enclosedTriangles(g, graph));
+  sig::inflate(g, region);
+  sig::fillHoles(region);
+  const std::size_t stranded = sig::sculpt(region);
+  out.edges = region.boundary();
+  if (stranded > 0) {
+    out.warnings.push_back(std::to_string(stranded) +
+                           " points could not be brought onto the boundary");
+  } else if (!isOneCycle(g.vertexCount(), out.edges)) {
+    out.warnings.push_back("the boundary is not a single polygon through every point");
+  }
+  return out;
+}
+
+}  // namespace
+
+const Algorithm& sigConnect2dAlgorithm() {
+  static const Algorithm algorithm{
+      {"sig-connect2d",
+       "SIG-Connect2D",
+       "The SIG initial graph joined into one component, then inflated and sculpted into one "
+       "closed polygon through every point.",
+       {}},
+      true,
+      runSigConnect2d};
+  return algorithm;
+}
+
+}  // namespace recurve

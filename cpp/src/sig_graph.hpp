@@ -1,0 +1,164 @@
+// The steps of the SIG-based reconstructions (sigdt and sig-connect2d), each a separate
+// function so tests can check them one at a time and the app can show them in turn.
+//
+//   sigdt:         sigDelaunayEdges -> eliminateLeaves -> reduceDegrees -> openCappedEnds
+//   sig-connect2d: the same initial graph (paper rules) -> connectComponents ->
+//                  closeBoundaries -> enclosedTriangles -> inflate -> fillHoles -> sculpt
+//
+// Everything works on vertex and edge ids of one DelaunayGraph.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "delaunay.hpp"
+
+namespace recurve::sig {
+
+// The rho that turns the open-end rules off: the paper's rules, every end closed.
+constexpr double kCloseAllEnds = std::numeric_limits<double>::infinity();
+
+// Relative slack of the SIG test. Spheres within one part in 1e9 of tangency count as
+// touching, so evenly spaced samples (exactly tangent on paper) are in the SIG whichever
+// way their coordinates happened to round.
+constexpr double kTouchTolerance = 1e-9;
+
+// Squared Delaunay edge lengths and nearest-neighbour distances, computed once.
+struct Lengths {
+  std::vector<double> squared;  // by Delaunay edge id
+  std::vector<double> nearest;  // by vertex id: r_v, the length of v's shortest Delaunay edge
+};
+Lengths measure(const DelaunayGraph& g);
+
+// A strict total order on Delaunay edge ids: shorter first, equal lengths by the
+// endpoints' coordinates, so every step is deterministic and independent of input order.
+class EdgeOrder {
+ public:
+  EdgeOrder(const DelaunayGraph& g, const Lengths& lengths) : g_(g), lengths_(lengths) {}
+  bool operator()(std::uint32_t a, std::uint32_t b) const;
+
+ private:
+  const DelaunayGraph& g_;
+  const Lengths& lengths_;
+};
+
+// A subgraph of the Delaunay graph: membership by edge id plus vertex degrees.
+struct EdgeSet {
+  std::vector<char> contains;         // by Delaunay edge id
+  std::vector<std::uint32_t> degree;  // by vertex id
+
+  explicit EdgeSet(const DelaunayGraph& g)
+      : contains(g.edges.size(), 0), degree(g.vertexCount(), 0) {}
+  void add(const DelaunayGraph& g, std::uint32_t edge);
+  void remove(const DelaunayGraph& g, std::uint32_t edge);
+  std::vector<Edge> edges(const DelaunayGraph& g) const;  // in edge id order
+};
+
+// Step 1: the Delaunay edges pq with |pq| <= r_p + r_q (closed spheres of influence touch).
+EdgeSet sigDelaunayEdges(const DelaunayGraph& g, const Lengths& lengths);
+
+// Step 2: while a vertex has degree < 2, add its shortest Delaunay edge not in the graph.
+// Done as one scan of the candidate edges in EdgeOrder, which gives each leaf its shortest
+// edge without depending on the order the leaves are visited.
+//
+// Open ends (finite rho). The paper's rule gives every leaf an edge, so the two ends of an
+// open curve always get joined to something: on 27 open test arcs (circular arcs, sine,
+// parabola, spiral, jittered, 10-300 points, 3 shuffles each) the paper's rules
+// reconstructed none exactly. So with a finite rho a leaf v skips unused edges that fold
+// back onto its one edge (angle under 90 degrees, the chord to a neighbour's neighbour at
+// a curve end), and takes its shortest other edge vw only if |vw| <= rho * (r_v + r_w),
+// i.e. when the spheres of influence scaled by rho still touch; otherwise v stays an end.
+// Measured together with openCappedEnds (open arcs exact / unevenly sampled and polygonal
+// closed curves exact, of 27 / 34): rho = 10: 22 / 34, rho = 4: 24 / 34, rho = 3: 24 / 32,
+// rho = 2.5: 25 / 28; the paper's rules: 0 / 34. The failures at rho = 4 are arcs whose
+// ends are within 8 spacings of each other (a 3/4 circle of 10 or 20 points) and a coarse
+// spiral whose turns are 1.8 spacings apart, which are ambiguous.
+// kCloseAllEnds gives the paper's rule exactly (sig-connect2d needs every end closed).
+void eliminateLeaves(const DelaunayGraph& g, const Lengths& lengths, double rho, EdgeSet& graph);
+
+// Step 3: remove edges longest first (reverse EdgeOrder) while both ends have degree > 2,
+// so no removal creates a new leaf.
+void reduceDegrees(const DelaunayGraph& g, const Lengths& lengths, EdgeSet& graph);
+
+// Step 3b, open ends only: near the end of an evenly sampled open curve the SIG keeps the
+// chord p0p2 as well as p0p1 and p1p2, and degree reduction may not cut it (p0 would become
+// a leaf). Such a cap is a graph triangle v, u, w where u and w have no other edges and v
+// has one more: its longer side at v is removed, leaving the path v, u, w. Returns the
+// removed edges.
+std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths& lengths,
+                                          EdgeSet& graph);
+
+// Steps 1-3 (and 3b when rho is finite).
+EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho);
+
+// Step 4a: Kruskal over the Delaunay edges joining different components, shortest first,
+// with a disjoint set, until the graph is one component. Returns the edges added.
+std::vector<std::uint32_t> connectComponents(const DelaunayGraph& g, const Lengths& lengths,
+                                             EdgeSet& graph);
+
+// Step 5 (also used by 4b): triangles inside the graph, i.e. not reachable from outside
+// the convex hull without crossing a graph edge. By triangle id (needs triangles).
+std::vector<char> enclosedTriangles(const DelaunayGraph& g, const EdgeSet& graph);
+
+// Step 4b: boundary closing. Returns the triangles it closed.
+std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& graph);
+
+// The region being inflated and sculpted: a triangle set over a triangulation that
+// sculpting may locally re-triangulate (edge flips), with per-vertex boundary counts.
+class Region {
+ public:
+  Region(const DelaunayGraph& g, const std::vector<char>& inside);
+
+  const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return triangles_; }
+  bool inside(std::uint32_t t) const { return inside_[t] != 0; }
+  std::uint32_t boundaryDegree(std::uint32_t v) const { return boundaryDegree_[v]; }
+  bool covered(std::uint32_t v) const { return coverCount_[v] != 0; }
+  bool interior(std::uint32_t v) const { return covered(v) && boundaryDegree_[v] == 0; }
+  std::size_t insideCount() const { return insideCount_; }
+  std::size_t flips() const { return flips_; }
+  // Edges with exactly one inside triangle, each once, first < second.
+  std::vector<Edge> boundary() const;
+
+  // Change in total boundary length if triangle t changed sides.
+  double toggleCost(std::uint32_t t) const;
+  void toggle(std::uint32_t t);
+  // The triangle across edge k of t (opposite vertex k), or -1 outside the hull.
+  std::int32_t neighbor(std::uint32_t t, int k) const { return neighbors_[t][k]; }
+  bool edgeOnBoundary(std::uint32_t t, int k) const;
+  // Flips the edge opposite vertex k of t if both triangles are inside and their union
+  // is strictly convex. Returns false (and changes nothing) otherwise.
+  bool flip(std::uint32_t t, int k);
+  // One triangle incident to v (kept valid across flips).
+  std::uint32_t someTriangle(std::uint32_t v) const { return someTriangle_[v]; }
+  // Increments whenever t or one of its neighbours changes; stale queue entries compare it.
+  std::uint32_t version(std::uint32_t t) const { return version_[t]; }
+
+  const std::vector<Point>& points() const { return points_; }
+
+ private:
+  const std::vector<Point>& points_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  std::vector<std::array<std::int32_t, 3>> neighbors_;
+  std::vector<char> inside_;
+  std::vector<std::uint32_t> boundaryDegree_, coverCount_, someTriangle_, version_;
+  std::size_t insideCount_ = 0, flips_ = 0;
+  double edgeLength(std::uint32_t t, int k) const;
+  void touch(std::uint32_t t);
+};
+
+// Step 6: add exterior triangles at vertices of boundary degree > 2, cheapest boundary
+// growth first, until every vertex conforms. Returns the number of triangles added.
+std::size_t inflate(const DelaunayGraph& g, Region& region);
+
+// Adds exterior pockets not connected to the outside of the hull. Returns triangles added.
+std::size_t fillHoles(Region& region);
+
+// Step 7: remove triangles that expose interior vertices, cheapest boundary growth first,
+// never pinching the boundary or dropping a point. Returns interior vertices left over
+// (0 unless the fallback flips could not reach one).
+std::size_t sculpt(Region& region);
+
+}  // namespace recurve::sig

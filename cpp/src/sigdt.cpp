@@ -1,0 +1,217 @@
+// sigdt: the SIG-based initial graph (Delaunay edges whose spheres of influence touch,
+// leaf elimination, degree reduction). It reconstructs open curves and several curves.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "algorithm.hpp"
+#include "sig_graph.hpp"
+
+namespace recurve {
+namespace sig {
+
+namespace {
+
+bool pointLess(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+// The endpoints of an edge, lexicographically smaller point first.
+std::pair<const Point*, const Point*> canonicalEnds(const DelaunayGraph& g, std::uint32_t e) {
+  const Point* p = &g.points[g.edges[e].first];
+  const Point* q = &g.points[g.edges[e].second];
+  if (pointLess(*q, *p)) std::swap(p, q);
+  return {p, q};
+}
+
+// Whether edge vw runs back along v's only graph edge vu (an angle under 90 degrees at
+// v), as the chord to a neighbour's neighbour does at the end of an open curve.
+bool foldsBack(const DelaunayGraph& g, const EdgeSet& graph, std::uint32_t v, std::uint32_t w) {
+  for (std::uint32_t k = g.adjOffset[v]; k < g.adjOffset[v + 1]; ++k) {
+    if (!graph.contains[g.adjEdge[k]]) continue;
+    const Point &p = g.points[v], &u = g.points[g.adj[k]], &q = g.points[w];
+    return (u.x - p.x) * (q.x - p.x) + (u.y - p.y) * (q.y - p.y) > 0;
+  }
+  return false;  // v has no edge yet
+}
+
+bool linked(const DelaunayGraph& g, const EdgeSet& graph, std::uint32_t a, std::uint32_t b) {
+  for (std::uint32_t k = g.adjOffset[a]; k < g.adjOffset[a + 1]; ++k) {
+    if (g.adj[k] == b) return graph.contains[g.adjEdge[k]] != 0;
+  }
+  return false;
+}
+
+}  // namespace
+
+Lengths measure(const DelaunayGraph& g) {
+  Lengths out;
+  out.squared.resize(g.edges.size());
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    out.squared[e] = squaredDistance(g.points[g.edges[e].first], g.points[g.edges[e].second]);
+  }
+  const std::size_t m = g.vertexCount();
+  out.nearest.assign(m, 0);
+  for (std::uint32_t v = 0; v < m; ++v) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t k = g.adjOffset[v]; k < g.adjOffset[v + 1]; ++k) {
+      best = std::min(best, out.squared[g.adjEdge[k]]);
+    }
+    out.nearest[v] = std::isinf(best) ? 0 : std::sqrt(best);
+  }
+  return out;
+}
+
+bool EdgeOrder::operator()(std::uint32_t a, std::uint32_t b) const {
+  const double la = lengths_.squared[a], lb = lengths_.squared[b];
+  if (la != lb) return la < lb;
+  const auto ea = canonicalEnds(g_, a), eb = canonicalEnds(g_, b);
+  if (pointLess(*ea.first, *eb.first)) return true;
+  if (pointLess(*eb.first, *ea.first)) return false;
+  return pointLess(*ea.second, *eb.second);
+}
+
+void EdgeSet::add(const DelaunayGraph& g, std::uint32_t edge) {
+  if (contains[edge]) return;
+  contains[edge] = 1;
+  ++degree[g.edges[edge].first];
+  ++degree[g.edges[edge].second];
+}
+
+void EdgeSet::remove(const DelaunayGraph& g, std::uint32_t edge) {
+  if (!contains[edge]) return;
+  contains[edge] = 0;
+  --degree[g.edges[edge].first];
+  --degree[g.edges[edge].second];
+}
+
+std::vector<Edge> EdgeSet::edges(const DelaunayGraph& g) const {
+  std::vector<Edge> out;
+  for (std::size_t e = 0; e < contains.size(); ++e) {
+    if (contains[e]) out.push_back(g.edges[e]);
+  }
+  return out;
+}
+
+EdgeSet sigDelaunayEdges(const DelaunayGraph& g, const Lengths& lengths) {
+  EdgeSet graph(g);
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    const auto [p, q] = g.edges[e];
+    // Squared comparison, no square root of |pq|; the sum of radii is symmetric in p, q.
+    const double reach = (lengths.nearest[p] + lengths.nearest[q]) * (1 + kTouchTolerance);
+    if (lengths.squared[e] <= reach * reach) graph.add(g, e);
+  }
+  return graph;
+}
+
+void eliminateLeaves(const DelaunayGraph& g, const Lengths& lengths, double rho, EdgeSet& graph) {
+  // Degrees only grow here, so a vertex that is not a leaf now never becomes one: the
+  // candidates are the unused edges at current leaves. Scanned shortest first, an edge
+  // reached while one of its ends is still a leaf is that leaf's shortest unused edge.
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    if (graph.contains[e]) continue;
+    if (graph.degree[g.edges[e].first] < 2 || graph.degree[g.edges[e].second] < 2)
+      candidates.push_back(e);
+  }
+  std::sort(candidates.begin(), candidates.end(), EdgeOrder(g, lengths));
+  const bool openEnds = !std::isinf(rho);
+  std::vector<char> openEnd(openEnds ? g.vertexCount() : 0, 0);
+  // Whether leaf v takes edge e = vw.
+  auto takes = [&](std::uint32_t v, std::uint32_t w, std::uint32_t e) {
+    if (graph.degree[v] >= 2) return false;
+    if (!openEnds) return true;
+    if (openEnd[v] || foldsBack(g, graph, v, w)) return false;
+    const double reach = rho * (lengths.nearest[v] + lengths.nearest[w]);
+    if (lengths.squared[e] <= reach * reach) return true;
+    openEnd[v] = 1;  // its nearest way on is too far: v ends a curve
+    return false;
+  };
+  for (const std::uint32_t e : candidates) {
+    const auto [a, b] = g.edges[e];
+    const bool forA = takes(a, b, e), forB = takes(b, a, e);
+    if (forA || forB) graph.add(g, e);
+  }
+}
+
+void reduceDegrees(const DelaunayGraph& g, const Lengths& lengths, EdgeSet& graph) {
+  // Degrees only shrink here, so the candidates are the edges with both ends above 2 now.
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    if (graph.contains[e] && graph.degree[g.edges[e].first] > 2 &&
+        graph.degree[g.edges[e].second] > 2)
+      candidates.push_back(e);
+  }
+  const EdgeOrder shorter(g, lengths);
+  std::sort(candidates.begin(), candidates.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return shorter(b, a); });
+  for (const std::uint32_t e : candidates) {
+    if (graph.degree[g.edges[e].first] > 2 && graph.degree[g.edges[e].second] > 2)
+      graph.remove(g, e);
+  }
+}
+
+std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths& lengths,
+                                          EdgeSet& graph) {
+  const EdgeOrder shorter(g, lengths);
+  std::vector<std::uint32_t> removed;
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
+    if (graph.degree[v] != 3) continue;
+    std::array<std::uint32_t, 3> next{}, via{};  // graph neighbours of v and the edges to them
+    int count = 0;
+    for (std::uint32_t k = g.adjOffset[v]; k < g.adjOffset[v + 1]; ++k) {
+      if (graph.contains[g.adjEdge[k]]) next[count] = g.adj[k], via[count++] = g.adjEdge[k];
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      const std::uint32_t u = next[i], w = next[j];
+      if (graph.degree[u] != 2 || graph.degree[w] != 2 || !linked(g, graph, u, w)) continue;
+      const std::uint32_t cut = shorter(via[i], via[j]) ? via[j] : via[i];
+      graph.remove(g, cut);
+      removed.push_back(cut);
+      break;  // v has degree 2 now
+    }
+  }
+  return removed;
+}
+
+EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho) {
+  EdgeSet graph = sigDelaunayEdges(g, lengths);
+  eliminateLeaves(g, lengths, rho, graph);
+  reduceDegrees(g, lengths, graph);
+  if (!std::isinf(rho)) openCappedEnds(g, lengths, graph);
+  return graph;
+}
+
+}  // namespace sig
+
+namespace {
+
+// Chosen by measurement on open arcs and unevenly sampled closed curves (see
+// eliminateLeaves in sig_graph.hpp): smaller values open more ends.
+constexpr double kDefaultRho = 4.0;
+
+AlgorithmOutput runSigdt(const DelaunayGraph& g, const Params& params) {
+  const double rho = paramOr(params, "rho", kDefaultRho);
+  const sig::Lengths lengths = sig::measure(g);
+  AlgorithmOutput out;
+  out.edges = sig::initialGraph(g, lengths, rho).edges(g);
+  return out;
+}
+
+}  // namespace
+
+const Algorithm& sigdtAlgorithm() {
+  static const Algorithm algorithm{
+      {"sigdt",
+       "SIG ∩ Delaunay",
+       "Delaunay edges whose spheres of influence touch, with leaf elimination and degree "
+       "reduction; reconstructs open curves and several curves.",
+       {{"rho", "ρ (open ends)",
+         "A curve end is joined on only by an edge within ρ times the sum of both points' "
+         "nearest-neighbour distances; smaller ρ leaves more curves open.",
+         kDefaultRho, 1.0, 20.0, false}}},
+      false,
+      runSigdt};
+  return algorithm;
+}
+
+}  // namespace recurve
