@@ -85,3 +85,34 @@ export async function screenshot(page, name) {
 export async function canvasBox(page) {
   return page.getByTestId('canvas').boundingBox();
 }
+
+/** Clears the drawing and waits for the empty result. */
+export async function clearDrawing(page) {
+  await page.getByTestId('clear').click();
+  await waitForStats(page, (s) => s.startsWith('0 points'));
+}
+
+/** Clicks n points on a circle of radius r (CSS px) around the canvas centre. */
+export async function clickCircle(page, n, r = 200, centre = null) {
+  const box = await canvasBox(page);
+  const [cx, cy] = centre ?? [box.x + box.width / 2, box.y + box.height / 2];
+  for (let i = 0; i < n; ++i) {
+    const t = (2 * Math.PI * i) / n;
+    await page.mouse.click(cx + r * Math.cos(t), cy + r * Math.sin(t));
+  }
+  return [cx, cy];
+}
+
+/** Drags the mouse through the given page points with the left button held. */
+export async function drag(page, path) {
+  await page.mouse.move(path[0][0], path[0][1]);
+  await page.mouse.down();
+  for (const [x, y] of path.slice(1)) await page.mouse.move(x, y, { steps: 2 });
+  await page.mouse.up();
+}
+
+export async function messageText(page) {
+  const message = page.getByTestId('message');
+  await message.waitFor({ state: 'visible', timeout: 10_000 });
+  return (await message.textContent()) ?? '';
+}

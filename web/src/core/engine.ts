@@ -65,12 +65,14 @@ export class Engine {
       throw new RecurveError(`coordinate array has odd length ${xy.length}`);
     }
     const raw = throwIfError(this.module.reconstruct(xy, options.algorithm, options.params ?? {}));
-    return {
+    const out: Reconstruction = {
       edges: raw.edges,
       polylines: splitPolylines(raw),
       stats: { ...raw.stats },
       warnings: [...raw.warnings],
     };
+    if (raw.graphEdges instanceof Uint32Array) out.graphEdges = raw.graphEdges;
+    return out;
   }
 
   /** Whether the module can return the Delaunay triangulation's edges. */

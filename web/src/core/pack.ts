@@ -26,8 +26,10 @@ export function packReconstruction(
     stats: r.stats,
     warnings: r.warnings,
     delaunayEdges,
+    graphEdges: r.graphEdges ?? null,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
+  if (r.graphEdges) transfer.push(r.graphEdges.buffer);
   if (delaunayEdges) transfer.push(delaunayEdges.buffer);
   return { packed, transfer: transfer as ArrayBuffer[] };
 }
@@ -37,5 +39,7 @@ export function unpackReconstruction(p: PackedReconstruction): Reconstruction {
     indices: p.polylineIndices.subarray(p.polylineOffsets[k], p.polylineOffsets[k + 1]),
     closed: closed === 1,
   }));
-  return { edges: p.edges, polylines, stats: p.stats, warnings: p.warnings };
+  const out: Reconstruction = { edges: p.edges, polylines, stats: p.stats, warnings: p.warnings };
+  if (p.graphEdges) out.graphEdges = p.graphEdges;
+  return out;
 }

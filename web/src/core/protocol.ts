@@ -22,6 +22,7 @@ export interface PackedReconstruction {
   stats: Stats;
   warnings: string[];
   delaunayEdges: Uint32Array | null;
+  graphEdges: Uint32Array | null;
 }
 
 export type WorkerReply =

@@ -39,6 +39,8 @@ export interface Reconstruction {
   polylines: Polyline[];
   stats: Stats;
   warnings: string[];
+  /** The algorithm's intermediate graph (e.g. SIG) as flat pairs, when it reports one. */
+  graphEdges?: Uint32Array;
 }
 
 export interface ReconstructOptions {
@@ -55,6 +57,7 @@ export interface RawResult {
   polylineClosed: Uint8Array;
   stats: Stats;
   warnings: string[];
+  graphEdges?: Uint32Array;
 }
 
 /** What module functions return when the core reports a problem. */

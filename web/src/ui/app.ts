@@ -229,7 +229,7 @@ export class App implements ToolHost {
   private refreshLayers(): void {
     this.toolbar.setLayers(this.layers, {
       delaunay: this.client.hasDelaunay,
-      graph: false,
+      graph: Boolean(this.result?.graphEdges),
       truth: this.unmodifiedExample !== null,
     });
   }
@@ -287,6 +287,7 @@ export class App implements ToolHost {
     this.result = outcome.result;
     this.resultVersion = version;
     this.delaunay = outcome.delaunayEdges;
+    this.refreshLayers();
     this.status.setStats(formatStats(outcome.result.stats));
     this.status.setDetail(this.describeResult(outcome.result));
     if (this.coreErrorShown) this.status.clearMessage();
@@ -300,7 +301,7 @@ export class App implements ToolHost {
     const parts: string[] = [];
     const open = r.polylines.filter((p) => !p.closed).length;
     if (r.polylines.length > 0) {
-      parts.push(`${plural(r.polylines.length - open, 'closed')}, ${open} open`);
+      parts.push(`${r.polylines.length - open} closed, ${open} open`);
     }
     if (r.stats.duplicatesMerged > 0) {
       parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
@@ -321,7 +322,7 @@ export class App implements ToolHost {
       xy: this.drawing.points.view(),
       result,
       delaunay: fresh ? this.delaunay : null,
-      graph: null,
+      graph: result?.graphEdges ?? null,
       truth: this.unmodifiedExample ? this.example!.truth : null,
       selection: this.selection,
       layers: this.layers,
@@ -585,7 +586,7 @@ export class App implements ToolHost {
     for (const l of layerInfo) {
       list.push({
         keys: l.key,
-        action: `Show or hide: ${l.label.toLowerCase()}`,
+        action: `Show or hide: ${l.label}`,
         match: key(l.key),
         run: () => this.setLayer(l.id, !this.layers[l.id]),
       });

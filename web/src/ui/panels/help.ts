@@ -13,24 +13,30 @@ export class HelpOverlay {
     const rows = shortcuts.map((s) =>
       el('tr', {}, [el('td', {}, [el('kbd', { text: s.keys })]), el('td', { text: s.action })]),
     );
+    // Two tables side by side on wide screens (they stack on narrow ones).
+    const half = Math.ceil(rows.length / 2);
+    const tables = el('div', { class: 'shortcut-tables' }, [
+      el('table', {}, [el('tbody', {}, rows.slice(0, half))]),
+      el('table', {}, [el('tbody', {}, rows.slice(half))]),
+    ]);
     const close = el('button', { class: 'close', text: 'Close', 'data-testid': 'help-close' });
     close.addEventListener('click', () => this.hide());
     this.element = el(
       'div',
       {
         class: 'overlay',
-        'data-testid': 'help',
+        'data-testid': 'help-overlay',
         hidden: true,
         role: 'dialog',
         'aria-label': 'Keyboard shortcuts',
       },
       [
-        el('div', { class: 'sheet' }, [
+        el('div', { class: 'sheet wide' }, [
           el('h2', { text: 'Keyboard shortcuts' }),
           el('p', {
             text: 'Click to add points, drag with the stroke tool to draw, drag a point with the move tool, and drag a lasso with the erase tool. Wheel or pinch zooms; space-drag, middle-drag or two fingers pan. Drop a point file anywhere to import it.',
           }),
-          el('table', {}, [el('tbody', {}, rows)]),
+          tables,
           close,
         ]),
       ],
