@@ -288,8 +288,11 @@ Shape peanutShape(Random& r) {
 Shape fourierShape(Random& r) {
   std::vector<std::pair<double, double>> terms;
   for (int k = 2; k <= 5; ++k) {
+    // Two statements: the order of evaluation of function arguments differs by compiler.
     const double scale = 0.15 / k;
-    terms.emplace_back(r.uniform(-scale, scale), r.uniform(-scale, scale));
+    const double cosine = r.uniform(-scale, scale);
+    const double sine = r.uniform(-scale, scale);
+    terms.emplace_back(cosine, sine);
   }
   return {polarCurve([terms](double th) {
     double radius = 1;

@@ -123,7 +123,7 @@ double boundingDiagonal(const std::vector<Point>& points) {
 
 void measureDistances(const std::vector<Point>& points, const std::vector<Edge>& edges,
                       const std::vector<Edge>& truth, Metrics& m) {
-  if (edges.empty() && truth.empty()) return;  // both 0
+  if (edges == truth) return;  // both 0 (sampling would leave rounding noise of 1e-17)
   if (edges.empty() || truth.empty()) {
     m.hausdorff = m.rms = 1;  // the largest possible: everything lies within the box
     return;

@@ -7,7 +7,9 @@
 #include <cstring>
 
 #include "recurve/benchmark.hpp"
+#include "recurve/dataset.hpp"
 #include "recurve/delaunay_edges.hpp"
+#include "recurve/metrics.hpp"
 #include "recurve/reconstruct.hpp"
 
 using emscripten::val;
@@ -147,9 +149,94 @@ val delaunayEdgesJs(const val& xy) {
 
 }  // namespace
 
+// ---- Ground-truth benchmark: dataset generator and metrics (issue 4) -------------------
+namespace {
+
+// Flat pairs [i0, j0, i1, j1, ...] (a Uint32Array or a plain array) as edges.
+std::vector<recurve::Edge> edgesFromJs(const val& flat) {
+  const val typed = val::global("Uint32Array").new_(flat);
+  std::vector<recurve::Edge> edges(typed["length"].as<std::size_t>() / 2);
+  static_assert(sizeof(recurve::Edge) == 2 * sizeof(std::uint32_t), "Edge must be two packed ints");
+  val view(emscripten::typed_memory_view(edges.size() * 2,
+                                         reinterpret_cast<std::uint32_t*>(edges.data())));
+  view.call<void>("set", typed.call<val>("subarray", 0, edges.size() * 2));
+  return edges;
+}
+
+val datasetClassesJs() {
+  val list = val::array();
+  for (const auto& name : recurve::datasetClasses()) list.call<void>("push", name);
+  return list;
+}
+
+// [{name, featureClass, shape, sampling, noise, xy: Float64Array, truth: Uint32Array}].
+val generateDatasetJs(double seed) {
+  if (!(seed >= 0 && seed <= 9007199254740991.0 &&
+        seed == static_cast<double>(static_cast<std::uint64_t>(seed))))
+    return errorToJs("the dataset seed must be a non-negative integer", -1);
+  try {
+    val list = val::array();
+    for (const auto& c : recurve::generateDataset(static_cast<std::uint64_t>(seed))) {
+      val item = val::object();
+      item.set("name", c.name);
+      item.set("featureClass", c.featureClass);
+      item.set("shape", c.shape);
+      item.set("sampling", c.sampling);
+      item.set("noise", c.noise);
+      item.set("xy",
+               copyToJs(reinterpret_cast<const double*>(c.points.data()), c.points.size() * 2));
+      item.set("truth", copyToJs(reinterpret_cast<const std::uint32_t*>(c.truth.data()),
+                                 c.truth.size() * 2));
+      list.call<void>("push", item);
+    }
+    return list;
+  } catch (const std::exception& e) {
+    return errorToJs(e.what(), -1);
+  }
+}
+
+// Metrics of `edges` against `truthEdges` (both flat pairs) over the points `xy`.
+val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
+  try {
+    const recurve::Metrics m = recurve::evaluateReconstruction(pointsFromJs(xy), edgesFromJs(edges),
+                                                               edgesFromJs(truthEdges));
+    val out = val::object();
+    out.set("exact", m.exact);
+    out.set("edges", static_cast<double>(m.edges));
+    out.set("truthEdges", static_cast<double>(m.truthEdges));
+    out.set("matchedEdges", static_cast<double>(m.matchedEdges));
+    out.set("precision", m.precision);
+    out.set("recall", m.recall);
+    out.set("f1", m.f1);
+    out.set("hausdorff", m.hausdorff);
+    out.set("rms", m.rms);
+    out.set("curves", static_cast<double>(m.curves));
+    out.set("truthCurves", static_cast<double>(m.truthCurves));
+    out.set("openEnds", static_cast<double>(m.openEnds));
+    out.set("truthOpenEnds", static_cast<double>(m.truthOpenEnds));
+    out.set("manifold", m.manifold);
+    return out;
+  } catch (const recurve::InputError& e) {
+    return errorToJs(e.what(), e.index() == recurve::InputError::kNoIndex
+                                   ? -1.0
+                                   : static_cast<double>(e.index()));
+  } catch (const std::bad_alloc&) {
+    return errorToJs("out of memory: the input is too large for this browser tab", -1);
+  } catch (const std::exception& e) {
+    return errorToJs(e.what(), -1);
+  }
+}
+
+}  // namespace
+// ---- end of the ground-truth benchmark block -------------------------------------------
+
 EMSCRIPTEN_BINDINGS(recurve) {
   emscripten::function("reconstruct", &reconstructJs);
   emscripten::function("algorithms", &algorithmsJs);
   emscripten::function("benchmark", &benchmarkJs);
   emscripten::function("delaunayEdges", &delaunayEdgesJs);
+  // Ground-truth benchmark (issue 4).
+  emscripten::function("datasetClasses", &datasetClassesJs);
+  emscripten::function("generateDataset", &generateDatasetJs);
+  emscripten::function("evaluate", &evaluateJs);
 }

@@ -1,0 +1,186 @@
+// npm run eval: regenerates docs/benchmark.md. Generates the ground-truth dataset (default
+// seed) into a temporary directory, runs every registered algorithm on it with the native
+// CLI, and writes the command, the machine, the per-class table and a comparison with the
+// published figures of issue 4.
+// Usage: node tests/bench/eval.mjs [--algorithms a,b,...] [--out docs/benchmark.md]
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const cli = path.join(root, 'build/native/recurve');
+const args = process.argv.slice(2);
+const option = (name, fallback) => {
+  const i = args.indexOf(`--${name}`);
+  return i >= 0 ? args[i + 1] : fallback;
+};
+const out = path.resolve(root, option('out', 'docs/benchmark.md'));
+const algorithmArgs = option('algorithms') ? ['--algorithms', option('algorithms')] : [];
+
+const run = (cmdArgs) =>
+  execFileSync(cli, cmdArgs, {
+    encoding: 'utf8',
+    maxBuffer: 1 << 30,
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
+
+const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'recurve-eval-'));
+let table, results, index;
+try {
+  run(['dataset', dir]);
+  index = JSON.parse(fs.readFileSync(path.join(dir, 'index.json'), 'utf8'));
+  console.error(`eval: dataset in ${dir}; running ${option('algorithms') ?? 'every algorithm'}`);
+  table = run(['eval', dir, ...algorithmArgs, '--format', 'markdown']);
+  // The same run again as JSON, for the per-case figures quoted below (exactness and F1
+  // are deterministic; only the times differ between the two runs).
+  results = JSON.parse(run(['eval', dir, ...algorithmArgs, '--format', 'json']));
+} finally {
+  fs.rmSync(dir, { recursive: true, force: true });
+}
+
+// Machine line: CPU model, cores, OS, date.
+const cpuinfo = fs.existsSync('/proc/cpuinfo') ? fs.readFileSync('/proc/cpuinfo', 'utf8') : '';
+const cpu = (
+  cpuinfo.match(/^model name\s*:\s*(.+)$/m)?.[1] ??
+  os.cpus()[0]?.model ??
+  'unknown CPU'
+).trim();
+const osRelease = fs.existsSync('/etc/os-release')
+  ? fs.readFileSync('/etc/os-release', 'utf8')
+  : '';
+const osName = osRelease.match(/^PRETTY_NAME="?([^"\n]+)"?$/m)?.[1] ?? os.type();
+const machine = `${cpu}, ${os.cpus().length} cores, ${osName} (${os.type()} ${os.release()}), ${new Date().toISOString().slice(0, 10)}`;
+
+const summary = results.summary;
+const cases = results.cases;
+const algorithms = [...new Set(summary.map((r) => r.algorithm))];
+const row = (algorithm, featureClass, noise) =>
+  summary.find(
+    (r) =>
+      r.algorithm === algorithm &&
+      r.class === featureClass &&
+      (noise === undefined || r.noise === noise),
+  );
+const pct = (v) => `${v.toFixed(0)}%`;
+const sizes = index.cases.map((c) => c.points);
+
+// Exact percentage per class, one column per algorithm.
+const groups = summary
+  .filter((r) => r.algorithm === algorithms[0])
+  .map((r) => ({ featureClass: r.class, noise: r.noise }));
+const label = (g) =>
+  g.featureClass === 'all clean' || g.featureClass === 'all noisy'
+    ? `**${g.featureClass}**`
+    : g.noise > 0
+      ? `${g.featureClass} σ=${g.noise}`
+      : g.featureClass;
+const pivot = [
+  `| class | ${algorithms.join(' | ')} |`,
+  `|---|${algorithms.map(() => '---:').join('|')}|`,
+  ...groups.map(
+    (g) =>
+      `| ${label(g)} | ${algorithms
+        .map((a) => {
+          const r = row(a, g.featureClass, g.featureClass.startsWith('all ') ? undefined : g.noise);
+          return r ? r.exactPercent.toFixed(0) : '';
+        })
+        .join(' | ')} |`,
+  ),
+].join('\n');
+
+// Who reconstructs the cases issue 4 names as beyond the published methods.
+const hard = [
+  ['the figure eight', (c) => c.shape === 'figure-eight'],
+  ['the two crossing lines', (c) => c.shape === 'x-cross'],
+  ['the sparsely sampled stars', (c) => c.shape.startsWith('star') && c.sampling === 'sparse'],
+];
+const hardLines = hard.map(([name, match]) => {
+  const total = new Set(cases.filter(match).map((c) => c.case)).size;
+  const solved = algorithms
+    .map((a) => [a, cases.filter((c) => c.algorithm === a && match(c) && c.exact).length])
+    .filter(([, n]) => n > 0)
+    .map(([a, n]) => `${a} ${n}/${total}`);
+  return `${name} (${total} cases): ${solved.length ? solved.join(', ') : 'none'}`;
+});
+
+const ranked = [...algorithms].sort(
+  (a, b) => (row(b, 'all clean')?.exactPercent ?? 0) - (row(a, 'all clean')?.exactPercent ?? 0),
+);
+const rankedText = ranked
+  .map((a) => {
+    const clean = row(a, 'all clean');
+    const noisy = row(a, 'all noisy');
+    return `${a} ${pct(clean?.exactPercent ?? 0)}${noisy ? ` (noisy: ${pct(noisy.exactPercent)} exact, F1 ${noisy.f1.toFixed(2)})` : ''}`;
+  })
+  .join('; ');
+const failures = summary
+  .filter((r) => r.class === 'all clean' || r.class === 'all noisy')
+  .reduce((sum, r) => sum + r.failures, 0);
+
+const evalArgs = ['eval', 'DIR', ...algorithmArgs, '--format', 'markdown'].join(' ');
+const doc = `# Benchmark: reconstruction against ground truth
+
+Regenerate with \`npm run eval\` (tests/bench/eval.mjs), which runs
+
+    build/native/recurve dataset DIR      # default seed ${index.seed}: ${index.cases.length} cases
+    build/native/recurve ${evalArgs}
+
+Machine: ${machine}. Native build, one thread, every algorithm with its default parameters.
+
+## The dataset
+
+\`recurve dataset\` (and \`generateDataset\` in the app) samples known curves in seven feature
+classes: smooth closed curves; open curves; several components (nested and side by side,
+open and closed mixed); sharp corners (polygons, stars, an L, a zigzag); crossings and
+junctions (figure eight, crossing lines, T and Y junctions, theta, overlapping circles, a
+hash, a pentagram); variable density (spacing varying 3x along the curve); and Gaussian
+noise with sigma 0.003, 0.01 and 0.03 of the bounding-box diagonal. Each class has 8 or 9
+shapes, randomly rotated, each at two densities: dense (spacing 1/50 of the diagonal) and
+sparse (1/16). Points are shuffled. The truth joins consecutive samples along each curve.
+Corners, curve ends and crossing points are always samples, and curves that cross or meet
+share the sample there, so the truth has a vertex of degree 3 or 4 at every junction and
+no two truth edges cross. (Crossing between samples would make the truth non-planar, out of
+reach of every Delaunay-based method.) Noise moves the samples after the truth is fixed.
+
+## Metrics
+
+- **exact**: the edge set equals the truth.
+- **F1**: of edge precision and recall against the truth edges.
+- **Hausdorff** and **RMS**: symmetric distances between the reconstructed edges and the
+  truth edges as segments, as a fraction of the bounding-box diagonal (both sampled every
+  1/4000 of the diagonal; an empty reconstruction scores 1).
+- **ms**: mean time of \`reconstruct()\` per case (Delaunay triangulation included);
+  **failed**: cases on which the algorithm raised an error (scored as an empty result).
+
+## Results
+
+${table.trim()}
+
+### Exact reconstructions (%) by class
+
+${pivot}
+
+## Against the field
+
+Issue 4 quotes published research implementations on a comparable ground-truth set (smooth
+closed, open, several components, sharp corners, self-intersections, two noise levels):
+HNN-Crust reconstructs 79% of the clean cases exactly (noisy: 18% exact, edge F1 0.90),
+Crawl 76%, Peel 71%, FitConnect 60%, and none of them reconstructs a figure eight, two
+crossing lines or a sparsely sampled star. On this dataset the share of clean cases
+reconstructed exactly is: ${rankedText}. Exact reconstructions of the cases named in the
+issue: ${hardLines.join('; ')}.${failures ? ` ${failures} algorithm runs raised an error (see the failed column).` : ''}
+
+These are not the same cases, so the comparison is indicative only. Our crossings carry a
+sample exactly at the crossing point, which is what makes them reachable for a Delaunay
+subgraph at all (sampled curves in the wild rarely do); our clean set also includes a
+variable-density class and the noisy set a third, stronger level (sigma 0.03), where no
+interpolating method can be exact and F1 and the distances are the informative columns.
+The run times above are for cases of ${Math.min(...sizes)} to ${Math.max(...sizes)} points; for the large-input comparison
+(100k points along one closed curve) see \`npm run bench\`.
+`;
+
+fs.mkdirSync(path.dirname(out), { recursive: true });
+fs.writeFileSync(out, doc);
+console.error(`eval: wrote ${path.relative(root, out)}`);
