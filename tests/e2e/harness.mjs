@@ -116,3 +116,32 @@ export async function messageText(page) {
   await message.waitFor({ state: 'visible', timeout: 10_000 });
   return (await message.textContent()) ?? '';
 }
+
+/** Drops a file with the given name and text onto the canvas, as a person would. */
+export async function dropFile(page, name, text) {
+  const dataTransfer = await page.evaluateHandle(
+    ({ name, text }) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], name, { type: 'text/plain' }));
+      return dt;
+    },
+    { name, text },
+  );
+  await page.dispatchEvent('[data-testid="canvas"]', 'dragenter', { dataTransfer });
+  await page.dispatchEvent('[data-testid="canvas"]', 'dragover', { dataTransfer });
+  await page.dispatchEvent('[data-testid="canvas"]', 'drop', { dataTransfer });
+}
+
+/** Text of n points along a few smooth curves, in drawing order, one `x y` per line. */
+export function drawingFile(n) {
+  const lines = [];
+  const perCurve = Math.ceil(n / 4);
+  for (let k = 0; k < n; ++k) {
+    const c = Math.floor(k / perCurve);
+    const t = (k % perCurve) / perCurve;
+    const x = 3 * c + 1.2 * Math.cos(2 * Math.PI * t) * (1 + 0.2 * Math.sin(5 * 2 * Math.PI * t));
+    const y = 1.2 * Math.sin(2 * Math.PI * t) * (1 + 0.2 * Math.sin(5 * 2 * Math.PI * t));
+    lines.push(`${x} ${y}`);
+  }
+  return lines.join('\n') + '\n';
+}

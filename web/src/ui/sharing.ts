@@ -56,7 +56,7 @@ export class Sharing {
       'div',
       {
         class: 'overlay',
-        'data-testid': 'share',
+        'data-testid': 'share-dialog',
         hidden: true,
         role: 'dialog',
         'aria-label': 'Share',

@@ -1,0 +1,139 @@
+// Issue 5, sharing links: a link opened in a fresh browser shows the same points,
+// algorithm and curves; a big drawing fits; too big offers a file; a bad link is refused.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import {
+  clearDrawing,
+  clickCircle,
+  drawingFile,
+  dropFile,
+  launchBrowser,
+  messageText,
+  openPage,
+  parseStats,
+  screenshot,
+  startServer,
+  stats,
+  waitForStats,
+} from './harness.mjs';
+
+let server;
+let browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function freshPage(url = server.url) {
+  const opened = await openPage(browser, url);
+  await waitForStats(opened.page, (s) => / curves? · /.test(s));
+  return opened;
+}
+
+async function shareLink(page) {
+  await page.getByTestId('share').click();
+  const field = page.getByTestId('share-link');
+  await field.waitFor({ state: 'visible' });
+  return field.inputValue();
+}
+
+const shape = (s) => parseStats(s);
+
+test('a shared drawing opens the same in a fresh browser', async () => {
+  const a = await freshPage();
+  await clearDrawing(a.page);
+  await clickCircle(a.page, 24, 180);
+  await clickCircle(a.page, 10, 60, [300, 300]);
+  await a.page.getByTestId('algorithm').selectOption('crust');
+  const original = await waitForStats(a.page, (s) => s.startsWith('34 points'));
+  await a.page.waitForTimeout(200);
+  const settled = await stats(a.page);
+  const link = await shareLink(a.page);
+  assert.match(link, /#v=1&alg=crust&/);
+  await screenshot(a.page, 'issue5-share-dialog');
+
+  const b = await openPage(browser, link);
+  const restored = await waitForStats(b.page, (s) => s.startsWith('34 points'));
+  assert.deepEqual(shape(restored), shape(settled), `${original} vs ${restored}`);
+  assert.equal(await b.page.getByTestId('algorithm').inputValue(), 'crust');
+  await screenshot(b.page, 'issue5-share-opened');
+  await a.context.close();
+  await b.context.close();
+});
+
+test('a gallery example is shared by name', async () => {
+  const a = await freshPage();
+  await a.page.getByTestId('examples').click();
+  await a.page.getByTestId('example-spiral').click();
+  const text = await waitForStats(a.page, (s) => s.startsWith('150 points'));
+  const link = await shareLink(a.page);
+  assert.match(link, /#ex=spiral&alg=cncur&p\.delta=1\.8/);
+  const b = await openPage(browser, link);
+  assert.deepEqual(
+    shape(await waitForStats(b.page, (s) => s.startsWith('150 points'))),
+    shape(text),
+  );
+  await a.context.close();
+  await b.context.close();
+});
+
+test('a 2,000-point drawing fits in a link under 8,000 characters', async () => {
+  const a = await freshPage();
+  await dropFile(a.page, 'drawing.xy', drawingFile(2000));
+  const text = await waitForStats(a.page, (s) => s.startsWith('2,000 points'));
+  await a.page.waitForTimeout(300);
+  const link = await shareLink(a.page);
+  assert.ok(link.length < 8000, `link has ${link.length} characters`);
+  const b = await openPage(browser, link);
+  assert.deepEqual(
+    shape(await waitForStats(b.page, (s) => s.startsWith('2,000 points'))),
+    shape(text),
+  );
+  await a.context.close();
+  await b.context.close();
+});
+
+test('a drawing too large for a link offers a file download instead', async () => {
+  const a = await freshPage();
+  await dropFile(a.page, 'big.xy', drawingFile(60_000));
+  await waitForStats(a.page, (s) => s.startsWith('60,000 points'), 30_000);
+  await a.page.getByTestId('share').click();
+  const note = a.page.getByTestId('share-note');
+  await note.waitFor({ state: 'visible' });
+  assert.match(await note.textContent(), /too large for a link/);
+  const downloading = a.page.waitForEvent('download');
+  await a.page.getByTestId('share-download').click();
+  const file = await downloading;
+  assert.match(file.suggestedFilename(), /\.xy$/);
+  await screenshot(a.page, 'issue5-share-too-large');
+  await a.context.close();
+});
+
+test('a malformed or truncated link shows a message and keeps the drawing', async () => {
+  const a = await freshPage();
+  await clearDrawing(a.page);
+  await clickCircle(a.page, 14);
+  const before = await waitForStats(a.page, (s) => s.startsWith('14 points'));
+  const good = await shareLink(a.page);
+  await a.page.keyboard.press('Escape');
+  // Truncate the payload: the same page receives it as a new hash.
+  await a.page.goto(good.slice(0, good.length - 25));
+  assert.match(await messageText(a.page), /damaged/);
+  assert.deepEqual(shape(await stats(a.page)), shape(before));
+  await screenshot(a.page, 'issue5-link-truncated');
+  // The app is still usable.
+  await clickCircle(a.page, 1, 50);
+  await waitForStats(a.page, (s) => s.startsWith('15 points'));
+  await a.context.close();
+
+  // Opened fresh, a bad link leaves the app on its default drawing with the message.
+  const b = await openPage(browser, `${server.url}#v=1&alg=cncur&pts=%3Cscript%3E`);
+  assert.match(await messageText(b.page), /damaged/);
+  await waitForStats(b.page, (s) => s.startsWith('210 points'));
+  assert.equal(await b.page.locator('script:not([src])').count(), 0);
+  await b.context.close();
+});
