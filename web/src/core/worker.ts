@@ -23,6 +23,9 @@ function handle(request: WorkerRequest): void {
     const index = error instanceof RecurveError ? error.index : null;
     const message = error instanceof Error ? error.message : String(error);
     scope.postMessage({ kind: 'error', id: request.id, message, index });
+    // Anything but a reported core error (a trap, running out of memory) may leave the
+    // module in a bad state: load a fresh one for the next request.
+    if (!(error instanceof RecurveError)) start();
   }
 }
 
@@ -32,17 +35,30 @@ scope.onmessage = (event) => {
   else pending.push(event.data);
 };
 
-loadBrowserModule().then(
-  (module) => {
-    engine = new Engine(module);
-    scope.postMessage({
-      kind: 'ready',
-      algorithms: engine.algorithms(),
-      hasDelaunay: engine.hasDelaunay(),
-    });
-    for (const request of pending.splice(0)) handle(request);
-  },
-  (error: unknown) => {
-    scope.postMessage({ kind: 'fatal', message: `could not load the WebAssembly core: ${error}` });
-  },
-);
+let announced = false;
+
+function start(): void {
+  engine = null;
+  loadBrowserModule().then(
+    (module) => {
+      engine = new Engine(module);
+      if (!announced) {
+        announced = true;
+        scope.postMessage({
+          kind: 'ready',
+          algorithms: engine.algorithms(),
+          hasDelaunay: engine.hasDelaunay(),
+        });
+      }
+      for (const request of pending.splice(0)) handle(request);
+    },
+    (error: unknown) => {
+      scope.postMessage({
+        kind: 'fatal',
+        message: `could not load the WebAssembly core: ${error}`,
+      });
+    },
+  );
+}
+
+start();
