@@ -44,6 +44,7 @@ class FakeWorker implements WorkerLike {
         stats: { points, duplicatesMerged: 0, edges: 0, curves: 0, milliseconds: 1 },
         warnings: [],
         delaunayEdges: null,
+        graphEdges: null,
       },
     });
   }

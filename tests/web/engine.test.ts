@@ -130,6 +130,24 @@ describe('engine over the wasm module', () => {
   });
 });
 
+describe('Delaunay edges for the Delaunay layer', () => {
+  it('returns the triangulation over caller indices', () => {
+    expect(engine.hasDelaunay()).toBe(true);
+    const s = shuffle(circle(30), 2);
+    const edges = engine.delaunayEdges(s.xy);
+    // A convex polygon's triangulation has 2n - 3 edges, the hull among them.
+    expect(edges.length / 2).toBe(2 * 30 - 3);
+    const keys = edgeKeys(edges, (i) => s.original[i]);
+    for (const hull of chainEdges(30, true)) expect(keys).toContain(hull);
+  });
+
+  it('throws a RecurveError naming a non-finite point', () => {
+    const xy = toXY(circle(8));
+    xy[2 * 3] = Number.NaN;
+    expect(() => engine.delaunayEdges(xy)).toThrow(expect.objectContaining({ index: 3 }));
+  });
+});
+
 describe('engine error path (wrapper only)', () => {
   function fakeModule(reply: unknown): RecurveModule {
     return {
