@@ -3,6 +3,9 @@
 // crossings as samples, and the truth joins consecutive samples.
 #include "recurve/dataset.hpp"
 
+// Boost 1.74's JSON parser includes the deprecated <boost/bind.hpp>, which announces the
+// deprecation unless told to keep its global placeholders.
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 

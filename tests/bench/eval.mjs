@@ -174,9 +174,10 @@ issue: ${hardLines.join('; ')}.${failures ? ` ${failures} algorithm runs raised 
 
 These are not the same cases, so the comparison is indicative only. Our crossings carry a
 sample exactly at the crossing point, which is what makes them reachable for a Delaunay
-subgraph at all (sampled curves in the wild rarely do); our clean set also includes a
-variable-density class and the noisy set a third, stronger level (sigma 0.03), where no
-interpolating method can be exact and F1 and the distances are the informative columns.
+subgraph at all (sampled curves in the wild rarely do). Our clean set also includes a
+variable-density class, and our noisy set has three levels where the quoted figures use two;
+at sigma 0.03 the noise exceeds the sample spacing, no interpolating method can be exact,
+and F1 and the distances are the informative columns.
 The run times above are for cases of ${Math.min(...sizes)} to ${Math.max(...sizes)} points; for the large-input comparison
 (100k points along one closed curve) see \`npm run bench\`.
 `;
