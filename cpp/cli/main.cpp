@@ -256,7 +256,10 @@ int runDataset(int argc, char** argv) {
   std::uint64_t seed = kDefaultDatasetSeed;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--seed") {
+    if (arg == "--help" || arg == "-h") {
+      printHelp(std::cout);
+      return 0;
+    } else if (arg == "--seed") {
       if (i + 1 >= argc) throw UsageError("--seed needs a value");
       seed = parseSeed(argv[++i]);
     } else if (arg.rfind("--", 0) == 0) {
@@ -456,7 +459,10 @@ int runEval(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(arg + " needs a value");
       return argv[++i];
     };
-    if (arg == "--algorithms" || arg == "--algorithm") {
+    if (arg == "--help" || arg == "-h") {
+      printHelp(std::cout);
+      return 0;
+    } else if (arg == "--algorithms" || arg == "--algorithm") {
       ids = splitList(value());
       if (ids.empty()) throw UsageError(arg + " needs at least one algorithm id");
     } else if (arg == "--format") {
