@@ -65,7 +65,7 @@ test('a shared drawing opens the same in a fresh browser', async () => {
   await b.context.close();
 });
 
-test('a gallery example is shared by name', async () => {
+test('a gallery example is shared by name, with its parameters', async () => {
   const a = await freshPage();
   await a.page.getByTestId('examples').click();
   await a.page.getByTestId('example-spiral').click();
@@ -77,8 +77,22 @@ test('a gallery example is shared by name', async () => {
     shape(await waitForStats(b.page, (s) => s.startsWith('150 points'))),
     shape(text),
   );
-  await a.context.close();
   await b.context.close();
+
+  // With δ switched off the link says so, and the curves change accordingly.
+  await a.page.keyboard.press('Escape');
+  await a.page.getByTestId('param-delta-on').uncheck();
+  const closedOnly = await waitForStats(a.page, (s) => shape(s).edges !== shape(text).edges);
+  const offLink = await shareLink(a.page);
+  assert.doesNotMatch(offLink, /p\.delta/);
+  const c = await openPage(browser, offLink);
+  assert.deepEqual(
+    shape(await waitForStats(c.page, (s) => s.startsWith('150 points'))),
+    shape(closedOnly),
+  );
+  assert.equal(await c.page.getByTestId('param-delta-value').textContent(), 'off');
+  await a.context.close();
+  await c.context.close();
 });
 
 test('a 2,000-point drawing fits in a link under 8,000 characters', async () => {

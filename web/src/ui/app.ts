@@ -350,7 +350,8 @@ export class App implements ToolHost {
 
   // ---- loading ----
 
-  loadExample(id: string, undoable: boolean): boolean {
+  /** Loads a gallery example; `withParams` applies the parameters that suit it. */
+  loadExample(id: string, undoable: boolean, withParams = true): boolean {
     const ex = findExample(id);
     if (!ex) return false;
     const data = ex.build();
@@ -358,7 +359,7 @@ export class App implements ToolHost {
     else this.drawing.reset(data.xy);
     this.example = { id: ex.id, version: this.drawing.version, truth: data.truth };
     const info = this.algorithms.find((a) => a.id === this.algorithm);
-    for (const [name, value] of Object.entries(ex.params)) {
+    for (const [name, value] of Object.entries(withParams ? ex.params : {})) {
       if (info?.params.some((p) => p.name === name)) {
         this.paramsFor(this.algorithm)[name] = { value, enabled: true };
       }
@@ -433,7 +434,7 @@ export class App implements ToolHost {
     }
     this.algorithm = info.id;
     this.paramState.set(info.id, params);
-    if (state.example !== undefined) this.loadExample(state.example, undoable);
+    if (state.example !== undefined) this.loadExample(state.example, undoable, false);
     else {
       const xy = state.points ?? new Float64Array(0);
       if (undoable) this.drawing.replace(xy, 'link');
