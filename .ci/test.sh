@@ -5,7 +5,8 @@ cd "$(dirname "$0")/.."
 status=0
 echo "== C++ (GoogleTest via ctest)"
 ctest --test-dir build/native --output-on-failure -j2 || status=1
-echo "== Web units and the wasm module in Node (Vitest)"
+echo "== Web units and the wasm module in Node (Vitest), after a strict type check"
+npx tsc -p web/tsconfig.json || status=1
 npx vitest run --config web/vite.config.ts || status=1
 echo "== End to end in headless Chromium (node --test)"
 npx vite build --config web/vite.config.ts --logLevel warn || status=1
