@@ -32,23 +32,6 @@ bool leftTurn(const Point& a, const Point& b, const Point& c) {
                            Kernel::Point_2(c.x, c.y)) == CGAL::LEFT_TURN;
 }
 
-std::uint32_t edgeId(const DelaunayGraph& g, std::uint32_t a, std::uint32_t b) {
-  for (std::uint32_t k = g.adjOffset[a]; k < g.adjOffset[a + 1]; ++k) {
-    if (g.adj[k] == b) return g.adjEdge[k];
-  }
-  return static_cast<std::uint32_t>(-1);  // not reached: triangle sides are Delaunay edges
-}
-
-// Delaunay edge id of each triangle side k (opposite vertex k).
-std::vector<std::array<std::uint32_t, 3>> triangleEdges(const DelaunayGraph& g) {
-  std::vector<std::array<std::uint32_t, 3>> out(g.triangles.size());
-  for (std::size_t t = 0; t < g.triangles.size(); ++t) {
-    const auto& tri = g.triangles[t];
-    for (int k = 0; k < 3; ++k) out[t][k] = edgeId(g, tri[next(k)], tri[prev(k)]);
-  }
-  return out;
-}
-
 // Triangles in a canonical order (sorted corner points), to break exact cost ties the
 // same way whatever the input order.
 bool triangleLess(const std::vector<Point>& pts, const std::array<std::uint32_t, 3>& a,
@@ -139,18 +122,75 @@ std::vector<std::uint32_t> connectComponents(const DelaunayGraph& g, const Lengt
 
 namespace {
 
-std::vector<char> enclosedTriangles(const DelaunayGraph& g,
-                                    const std::vector<std::array<std::uint32_t, 3>>& sides,
-                                    const EdgeSet& graph) {
+// The graph's own adjacency, for testing triangle sides: up to three neighbours stored
+// with the vertex (one memory access; degrees are mostly 2), the rest in a sorted list.
+class GraphAdjacency {
+ public:
+  GraphAdjacency(const DelaunayGraph& g, const EdgeSet& graph) : slots_(g.vertexCount()) {
+    auto put = [&](std::uint32_t a, std::uint32_t b) {
+      Slot& slot = slots_[a];
+      if (slot.count < slot.next.size())
+        slot.next[slot.count] = b;
+      else
+        overflow_.emplace_back(a, b);
+      ++slot.count;
+    };
+    for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+      if (!graph.contains[e]) continue;
+      put(g.edges[e].first, g.edges[e].second);
+      put(g.edges[e].second, g.edges[e].first);
+    }
+    std::sort(overflow_.begin(), overflow_.end());
+  }
+  bool linked(std::uint32_t a, std::uint32_t b) const {
+    const Slot& slot = slots_[a];
+    const std::uint32_t inline_ = std::min<std::uint32_t>(slot.count, slot.next.size());
+    for (std::uint32_t k = 0; k < inline_; ++k) {
+      if (slot.next[k] == b) return true;
+    }
+    return slot.count > slot.next.size() &&
+           std::binary_search(overflow_.begin(), overflow_.end(), std::make_pair(a, b));
+  }
+
+ private:
+  struct Slot {
+    std::array<std::uint32_t, 3> next{};
+    std::uint32_t count = 0;
+  };
+  std::vector<Slot> slots_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> overflow_;
+};
+
+// Whether side k of Delaunay triangle t is a graph edge.
+bool sideInGraph(const DelaunayGraph& g, const GraphAdjacency& adjacency, std::uint32_t t, int k) {
+  return adjacency.linked(g.triangles[t][next(k)], g.triangles[t][prev(k)]);
+}
+
+std::uint32_t edgeId(const DelaunayGraph& g, std::uint32_t a, std::uint32_t b) {
+  for (std::uint32_t k = g.adjOffset[a]; k < g.adjOffset[a + 1]; ++k) {
+    if (g.adj[k] == b) return g.adjEdge[k];
+  }
+  return static_cast<std::uint32_t>(-1);  // not reached: triangle sides are Delaunay edges
+}
+
+// Sides (triangle, k) of outside triangles that are graph edges.
+using Sides = std::vector<std::pair<std::uint32_t, int>>;
+
+// Floods the outside from the hull across non-graph sides; returns the inside flags and,
+// if asked, the graph sides the flood ran into.
+std::vector<char> enclosedTriangles(const DelaunayGraph& g, const GraphAdjacency& adjacency,
+                                    Sides* blocked) {
   const std::size_t count = g.triangles.size();
   std::vector<char> outside(count, 0);
   std::vector<std::uint32_t> stack;
-  auto reach = [&](std::uint32_t t) {
-    if (!outside[t]) outside[t] = 1, stack.push_back(t);
-  };
   for (std::uint32_t t = 0; t < count; ++t) {
     for (int k = 0; k < 3; ++k) {
-      if (g.triangleNeighbors[t][k] < 0 && !graph.contains[sides[t][k]]) reach(t);
+      if (g.triangleNeighbors[t][k] >= 0) continue;
+      if (sideInGraph(g, adjacency, t, k)) {
+        if (blocked) blocked->emplace_back(t, k);
+      } else if (!outside[t]) {
+        outside[t] = 1, stack.push_back(t);
+      }
     }
   }
   while (!stack.empty()) {
@@ -158,7 +198,12 @@ std::vector<char> enclosedTriangles(const DelaunayGraph& g,
     stack.pop_back();
     for (int k = 0; k < 3; ++k) {
       const std::int32_t n = g.triangleNeighbors[t][k];
-      if (n >= 0 && !graph.contains[sides[t][k]]) reach(static_cast<std::uint32_t>(n));
+      if (n < 0) continue;
+      if (sideInGraph(g, adjacency, t, k)) {
+        if (blocked) blocked->emplace_back(t, k);
+      } else if (!outside[n]) {
+        outside[n] = 1, stack.push_back(static_cast<std::uint32_t>(n));
+      }
     }
   }
   for (auto& o : outside) o = !o;
@@ -168,50 +213,56 @@ std::vector<char> enclosedTriangles(const DelaunayGraph& g,
 }  // namespace
 
 std::vector<char> enclosedTriangles(const DelaunayGraph& g, const EdgeSet& graph) {
-  return enclosedTriangles(g, triangleEdges(g), graph);
+  return enclosedTriangles(g, GraphAdjacency(g, graph), nullptr);
 }
 
-// Boundary closing. The region is everything the graph fences off from the outside, so
-// closed loops (nested ones included) already bound triangles and cannot leave holes.
-// What is left are dangling edges (paths and trees in the outside face, such as open
-// curve pieces, spurs and the Kruskal bridges): each gets the adjacent triangle with the
-// shorter detour |ac| + |bc|, whose other two sides join the graph. Then every vertex
-// touches the region and, the graph being connected, the region is connected through
-// shared vertices; inflation turns those shared vertices into shared edges.
-std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& graph) {
-  const auto sides = triangleEdges(g);
-  const std::vector<char> inside = enclosedTriangles(g, sides, graph);
-  // The triangles on either side of each edge.
-  std::vector<std::array<std::int32_t, 2>> edgeTriangles(g.edges.size(), {-1, -1});
-  for (std::uint32_t t = 0; t < g.triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      auto& slot = edgeTriangles[sides[t][k]];
-      slot[slot[0] < 0 ? 0 : 1] = static_cast<std::int32_t>(t);
-    }
+// The heuristic is described with its declaration in sig_graph.hpp.
+std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& graph,
+                                           std::vector<char>& inside) {
+  Sides blocked;
+  inside = enclosedTriangles(g, GraphAdjacency(g, graph), &blocked);
+  // Graph edges with no inside triangle on either side, each once with its triangles: the
+  // flood meets a graph side between two outside triangles from both, so only the record
+  // from the lower triangle id is kept.
+  struct Dangling {
+    Edge ends;
+    double squaredLength;
+    std::array<std::int32_t, 2> triangles;
+  };
+  std::vector<Dangling> dangling;
+  for (const auto& [t, k] : blocked) {
+    const std::int32_t n = g.triangleNeighbors[t][k];
+    if (inside[t] || (n >= 0 && inside[n])) continue;
+    if (n >= 0 && static_cast<std::uint32_t>(n) < t) continue;
+    const std::uint32_t a = g.triangles[t][next(k)], b = g.triangles[t][prev(k)];
+    dangling.push_back({{std::min(a, b), std::max(a, b)},
+                        squaredDistance(g.points[a], g.points[b]),
+                        {static_cast<std::int32_t>(t), n}});
   }
-  std::vector<std::uint32_t> dangling;
-  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
-    if (!graph.contains[e]) continue;
-    const auto [t0, t1] = edgeTriangles[e];
-    if ((t0 < 0 || !inside[t0]) && (t1 < 0 || !inside[t1])) dangling.push_back(e);
-  }
-  Lengths lengths;  // only squared lengths are needed for the processing order
-  lengths.squared.resize(g.edges.size());
-  for (const std::uint32_t e : dangling)
-    lengths.squared[e] = squaredDistance(g.points[g.edges[e].first], g.points[g.edges[e].second]);
-  std::sort(dangling.begin(), dangling.end(), EdgeOrder(g, lengths));
+  // Shortest first; equal lengths by the end points, as in EdgeOrder.
+  auto canonical = [&](const Edge& e) {
+    const Point *p = &g.points[e.first], *q = &g.points[e.second];
+    if (pointLess(*q, *p)) std::swap(p, q);
+    return std::make_pair(p, q);
+  };
+  std::sort(dangling.begin(), dangling.end(), [&](const Dangling& x, const Dangling& y) {
+    if (x.squaredLength != y.squaredLength) return x.squaredLength < y.squaredLength;
+    const auto cx = canonical(x.ends), cy = canonical(y.ends);
+    if (pointLess(*cx.first, *cy.first)) return true;
+    if (pointLess(*cy.first, *cx.first)) return false;
+    return pointLess(*cx.second, *cy.second);
+  });
 
-  std::vector<char> closed(g.triangles.size(), 0);
   std::vector<std::uint32_t> added;
-  for (const std::uint32_t e : dangling) {
-    const auto [a, b] = g.edges[e];
+  for (const Dangling& d : dangling) {
+    const auto [a, b] = d.ends;
     std::int32_t best = -1;
     double bestDetour = 0;
     const Point* bestApex = nullptr;
     bool alreadyClosed = false;
-    for (const std::int32_t t : edgeTriangles[e]) {
+    for (const std::int32_t t : d.triangles) {
       if (t < 0) continue;
-      if (closed[t]) alreadyClosed = true;
+      if (inside[t]) alreadyClosed = true;
       const auto& tri = g.triangles[t];
       const std::uint32_t c = tri[0] != a && tri[0] != b   ? tri[0]
                               : tri[1] != a && tri[1] != b ? tri[1]
@@ -221,10 +272,11 @@ std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& grap
       if (best < 0 || detour < bestDetour || (detour == bestDetour && pointLess(apex, *bestApex)))
         best = t, bestDetour = detour, bestApex = &apex;
     }
-    if (alreadyClosed || best < 0) continue;
-    closed[best] = 1;
+    if (alreadyClosed) continue;
+    inside[best] = 1;
     added.push_back(static_cast<std::uint32_t>(best));
-    for (int k = 0; k < 3; ++k) graph.add(g, sides[best][k]);
+    const auto& tri = g.triangles[best];
+    for (int k = 0; k < 3; ++k) graph.add(g, edgeId(g, tri[next(k)], tri[prev(k)]));
   }
   return added;
 }
@@ -302,6 +354,25 @@ std::vector<Edge> Region::boundary() const {
   return out;
 }
 
+std::vector<std::uint32_t> Region::around(std::uint32_t v) const {
+  auto corner = [&](std::uint32_t t) {
+    return triangles_[t][0] == v ? 0 : triangles_[t][1] == v ? 1 : 2;
+  };
+  std::vector<std::uint32_t> out;
+  const std::uint32_t first = someTriangle_[v];
+  std::int32_t t = static_cast<std::int32_t>(first);
+  do {  // one way round; a vertex inside the hull comes back to the start
+    out.push_back(static_cast<std::uint32_t>(t));
+    t = neighbors_[t][next(corner(static_cast<std::uint32_t>(t)))];
+  } while (t >= 0 && static_cast<std::uint32_t>(t) != first);
+  if (t < 0) {  // a hull vertex: the other way from the start, to the hull again
+    for (t = neighbors_[first][prev(corner(first))]; t >= 0;
+         t = neighbors_[t][prev(corner(static_cast<std::uint32_t>(t)))])
+      out.push_back(static_cast<std::uint32_t>(t));
+  }
+  return out;
+}
+
 bool Region::flip(std::uint32_t t, int k) {
   const std::int32_t un = neighbors_[t][k];
   if (un < 0 || !inside_[t] || !inside_[un]) return false;
@@ -342,21 +413,7 @@ bool Region::flip(std::uint32_t t, int k) {
 }
 
 std::size_t inflate(const DelaunayGraph& g, Region& region) {
-  // Triangles around each vertex; inflation runs before any flip, so the Delaunay
-  // incidences still hold.
   const std::size_t m = g.vertexCount();
-  std::vector<std::uint32_t> offset(m + 1, 0), around;
-  for (const auto& tri : g.triangles) {
-    for (const std::uint32_t v : tri) ++offset[v + 1];
-  }
-  for (std::size_t v = 0; v < m; ++v) offset[v + 1] += offset[v];
-  around.resize(offset[m]);
-  {
-    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-    for (std::uint32_t t = 0; t < g.triangles.size(); ++t) {
-      for (const std::uint32_t v : g.triangles[t]) around[fill[v]++] = t;
-    }
-  }
   auto nonConforming = [&](std::uint32_t v) { return region.boundaryDegree(v) > 2; };
   auto candidate = [&](std::uint32_t t) {
     if (region.inside(t)) return false;
@@ -367,8 +424,8 @@ std::size_t inflate(const DelaunayGraph& g, Region& region) {
   };
   CostQueue queue(region);
   auto pushAround = [&](std::uint32_t v) {
-    for (std::uint32_t k = offset[v]; k < offset[v + 1]; ++k) {
-      if (!region.inside(around[k])) queue.push(around[k]);
+    for (const std::uint32_t t : region.around(v)) {
+      if (!region.inside(t)) queue.push(t);
     }
   };
   for (std::uint32_t v = 0; v < m; ++v) {
@@ -546,6 +603,10 @@ bool flipTowardsBoundary(Region& region, std::uint32_t v) {
 
 std::size_t sculpt(Region& region) {
   const auto& tris = region.triangles();
+  const std::size_t m = region.points().size();
+  bool anyInterior = false;
+  for (std::uint32_t v = 0; v < m && !anyInterior; ++v) anyInterior = region.interior(v);
+  if (!anyInterior) return 0;  // a clean curve: no need to scan the triangles
   CostQueue queue(region);
   for (std::uint32_t t = 0; t < tris.size(); ++t) {
     if (sculptSide(region, t) >= 0) queue.push(t);
@@ -561,22 +622,24 @@ std::size_t sculpt(Region& region) {
       }
     }
   };
-  const std::size_t m = region.points().size();
+  drain();
+  // Stuck (if anything is left): every triangle on the boundary has its third corner on
+  // the boundary too. Sculpting never makes a vertex interior, so the list only shrinks.
   std::vector<std::uint32_t> interior;
+  for (std::uint32_t v = 0; v < m; ++v) {
+    if (region.interior(v)) interior.push_back(v);
+  }
+  std::sort(interior.begin(), interior.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return pointLess(region.points()[a], region.points()[b]);
+  });
   for (;;) {
-    drain();
-    interior.clear();
-    for (std::uint32_t v = 0; v < m; ++v) {
-      if (region.interior(v)) interior.push_back(v);
-    }
+    interior.erase(std::remove_if(interior.begin(), interior.end(),
+                                  [&](std::uint32_t v) { return !region.interior(v); }),
+                   interior.end());
     if (interior.empty()) return 0;
-    // Stuck: every triangle on the boundary has its third corner on the boundary too.
-    std::sort(interior.begin(), interior.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return pointLess(region.points()[a], region.points()[b]);
-    });
     bool progress = false;
     for (const std::uint32_t v : interior) {
-      if (!region.interior(v) || !flipTowardsBoundary(region, v)) continue;
+      if (!flipTowardsBoundary(region, v)) continue;
       // v's star now reaches the boundary: its triangles there are removable.
       std::uint32_t t = region.someTriangle(v);
       const std::uint32_t first = t;
@@ -589,6 +652,7 @@ std::size_t sculpt(Region& region) {
       if (progress) break;
     }
     if (!progress) return interior.size();
+    drain();
   }
 }
 
@@ -629,10 +693,12 @@ AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&) {
   const sig::Lengths lengths = sig::measure(g);
   sig::EdgeSet graph = sig::initialGraph(g, lengths, sig::kCloseAllEnds);
   sig::connectComponents(g, lengths, graph);
-  sig::closeBoundaries(g, graph);
-  sig::Region region(g, sig::enclosedTriangles(g, graph));
-  sig::inflate(g, region);
-  sig::fillHoles(region);
+  std::vector<char> inside;
+  const bool closedSome = !sig::closeBoundaries(g, graph, inside).empty();
+  sig::Region region(g, inside);
+  // The enclosed set alone has no holes; closing and inflating can make some.
+  if (closedSome) sig::fillHoles(region);
+  if (sig::inflate(g, region) > 0) sig::fillHoles(region);
   const std::size_t stranded = sig::sculpt(region);
   out.edges = region.boundary();
   if (stranded > 0) {

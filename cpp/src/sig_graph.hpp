@@ -3,7 +3,8 @@
 //
 //   sigdt:         sigDelaunayEdges -> eliminateLeaves -> reduceDegrees -> openCappedEnds
 //   sig-connect2d: the same initial graph (paper rules) -> connectComponents ->
-//                  closeBoundaries -> enclosedTriangles -> inflate -> fillHoles -> sculpt
+//                  enclosedTriangles -> closeBoundaries -> fillHoles -> inflate ->
+//                  fillHoles -> sculpt
 //
 // Everything works on vertex and edge ids of one DelaunayGraph.
 #pragma once
@@ -99,12 +100,25 @@ EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho)
 std::vector<std::uint32_t> connectComponents(const DelaunayGraph& g, const Lengths& lengths,
                                              EdgeSet& graph);
 
-// Step 5 (also used by 4b): triangles inside the graph, i.e. not reachable from outside
-// the convex hull without crossing a graph edge. By triangle id (needs triangles).
+// Step 5 (also used before 4b): triangles inside the graph, i.e. not reachable from
+// outside the convex hull without crossing a graph edge. By triangle id (needs triangles).
 std::vector<char> enclosedTriangles(const DelaunayGraph& g, const EdgeSet& graph);
 
-// Step 4b: boundary closing. Returns the triangles it closed.
-std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& graph);
+// Step 4b, boundary closing. Fills `inside` with the triangles the graph encloses
+// afterwards (before fillHoles).
+// The region is everything the graph fences off from the outside, so closed loops (nested
+// ones included) already bound triangles and cannot leave holes. What is left are
+// dangling edges: graph edges with no inside triangle on either side (paths and trees in
+// the outside face: open curve pieces, spurs, the Kruskal bridges). Shortest first, each
+// gets the adjacent triangle with the shorter detour |ac| + |bc| (ties: the lesser apex
+// point), unless a triangle beside it was closed already; that triangle goes inside and
+// its sides join the graph. Then every vertex touches the region and, the graph being
+// connected, the region is connected through shared vertices, which inflation turns into
+// shared sides. Every graph edge now has an inside triangle on one side, so the pockets
+// the new sides fence off are exactly the region's holes (fillHoles adds them). Returns
+// the triangles it closed.
+std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& graph,
+                                           std::vector<char>& inside);
 
 // The region being inflated and sculpted: a triangle set over a triangulation that
 // sculpting may locally re-triangulate (edge flips), with per-vertex boundary counts.
@@ -131,8 +145,9 @@ class Region {
   // Flips the edge opposite vertex k of t if both triangles are inside and their union
   // is strictly convex. Returns false (and changes nothing) otherwise.
   bool flip(std::uint32_t t, int k);
-  // One triangle incident to v (kept valid across flips).
+  // One triangle incident to v (kept valid across flips), and all of them.
   std::uint32_t someTriangle(std::uint32_t v) const { return someTriangle_[v]; }
+  std::vector<std::uint32_t> around(std::uint32_t v) const;
   // Increments whenever t or one of its neighbours changes; stale queue entries compare it.
   std::uint32_t version(std::uint32_t t) const { return version_[t]; }
 

@@ -45,18 +45,17 @@ bool linked(const DelaunayGraph& g, const EdgeSet& graph, std::uint32_t a, std::
 Lengths measure(const DelaunayGraph& g) {
   Lengths out;
   out.squared.resize(g.edges.size());
+  std::vector<double> nearestSquared(g.vertexCount(), std::numeric_limits<double>::infinity());
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
-    out.squared[e] = squaredDistance(g.points[g.edges[e].first], g.points[g.edges[e].second]);
+    const auto [a, b] = g.edges[e];
+    const double d = squaredDistance(g.points[a], g.points[b]);
+    out.squared[e] = d;
+    nearestSquared[a] = std::min(nearestSquared[a], d);
+    nearestSquared[b] = std::min(nearestSquared[b], d);
   }
-  const std::size_t m = g.vertexCount();
-  out.nearest.assign(m, 0);
-  for (std::uint32_t v = 0; v < m; ++v) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::uint32_t k = g.adjOffset[v]; k < g.adjOffset[v + 1]; ++k) {
-      best = std::min(best, out.squared[g.adjEdge[k]]);
-    }
-    out.nearest[v] = std::isinf(best) ? 0 : std::sqrt(best);
-  }
+  out.nearest.resize(g.vertexCount());
+  for (std::size_t v = 0; v < g.vertexCount(); ++v)
+    out.nearest[v] = std::isinf(nearestSquared[v]) ? 0 : std::sqrt(nearestSquared[v]);
   return out;
 }
 

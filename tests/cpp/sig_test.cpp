@@ -282,15 +282,33 @@ TEST(SigSteps, CloseBoundariesGivesADanglingEdgeItsShorterDetourTriangle) {
   // outside the circle through 1, 3, 5) and gets closed by adding 1-5.
   const DelaunayGraph g = triangulate(kTwoTriangles, true);
   sig::EdgeSet graph = graphOf(g, {{0, 1}, {1, 2}, {0, 2}, {3, 4}, {4, 5}, {3, 5}, {1, 3}});
-  const auto closed = sig::closeBoundaries(g, graph);
+  std::vector<char> inside;
+  const auto closed = sig::closeBoundaries(g, graph, inside);
   ASSERT_EQ(closed.size(), 1u);
   EXPECT_EQ(cornersOf(g.triangles[closed[0]]), (Corners{1, 3, 5}));
   EXPECT_TRUE(edgeSet(g, graph).count({1, 5}));
-  const sig::Region region(g, sig::enclosedTriangles(g, graph));
+  const sig::Region region(g, inside);
   EXPECT_EQ(insideTriangles(region), (std::set<Corners>{{0, 1, 2}, {1, 3, 5}, {3, 4, 5}}));
+  EXPECT_EQ(sig::enclosedTriangles(g, graph), inside);
   // A closed loop needs nothing.
   sig::EdgeSet loop = graphOf(g, {{0, 1}, {1, 2}, {0, 2}});
-  EXPECT_TRUE(sig::closeBoundaries(g, loop).empty());
+  std::vector<char> loopInside;
+  EXPECT_TRUE(sig::closeBoundaries(g, loop, loopInside).empty());
+  EXPECT_EQ(loopInside, sig::enclosedTriangles(g, loop));
+}
+
+TEST(SigSteps, CloseBoundariesCoversAPathOnceWhereItsTrianglesMeet) {
+  // The open path 0-1-2: 0-1 (length 1) comes first and gets its only triangle 0-1-2,
+  // which also lies beside 1-2, so 1-2 needs no triangle of its own.
+  const DelaunayGraph g = triangulate(kTwoTriangles, true);
+  sig::EdgeSet graph = graphOf(g, {{0, 1}, {1, 2}});
+  const std::vector<char> before = sig::enclosedTriangles(g, graph);
+  EXPECT_EQ(std::count(before.begin(), before.end(), 1), 0);
+  std::vector<char> inside;
+  const auto closed = sig::closeBoundaries(g, graph, inside);
+  ASSERT_EQ(closed.size(), 1u);
+  EXPECT_EQ(cornersOf(g.triangles[closed[0]]), (Corners{0, 1, 2}));
+  EXPECT_EQ(edgeSet(g, graph), (std::set<Edge>{{0, 1}, {1, 2}, {0, 2}}));
 }
 
 // ---------------------------------------------------------------------------------------
