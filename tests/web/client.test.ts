@@ -3,16 +3,24 @@
 import { describe, expect, it } from 'vitest';
 import { RecurveClient, type WorkerLike } from '../../web/src/core/client';
 import { RecurveError } from '../../web/src/core/engine';
-import type { ReconstructRequest, WorkerReply, WorkerRequest } from '../../web/src/core/protocol';
+import type {
+  DatasetRequest,
+  PackedReconstruction,
+  ReconstructRequest,
+  WorkerReply,
+  WorkerRequest,
+} from '../../web/src/core/protocol';
 
 class FakeWorker implements WorkerLike {
   onmessage: ((event: MessageEvent<WorkerReply>) => void) | null = null;
   onerror: ((event: ErrorEvent) => void) | null = null;
   received: ReconstructRequest[] = [];
+  calls: DatasetRequest[] = [];
   terminated = false;
 
   postMessage(message: WorkerRequest): void {
-    this.received.push(message);
+    if (message.kind === 'reconstruct') this.received.push(message);
+    else this.calls.push(message);
   }
 
   terminate(): void {
@@ -32,7 +40,7 @@ class FakeWorker implements WorkerLike {
   }
 
   /** Answers the request with the given id with an empty result for `points`. */
-  answer(id: number, points: number): void {
+  answer(id: number, points: number, extra: Partial<PackedReconstruction> = {}): void {
     this.reply({
       kind: 'result',
       id,
@@ -45,6 +53,8 @@ class FakeWorker implements WorkerLike {
         warnings: [],
         delaunayEdges: null,
         graphEdges: null,
+        score: null,
+        ...extra,
       },
     });
   }
@@ -145,6 +155,79 @@ describe('RecurveClient', () => {
     const mine = Float64Array.of(1, 2, 3, 4);
     void client.reconstruct(mine, options);
     expect(Array.from(mine)).toEqual([1, 2, 3, 4]);
+  });
+
+  it('sends the ground truth with the request and passes the score back', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const pending = client.reconstruct(xy(3), options, { truth: Uint32Array.of(0, 1, 1, 2) });
+    expect(Array.from(w.received[0].truth ?? [])).toEqual([0, 1, 1, 2]);
+    const score = {
+      exact: false,
+      edges: 1,
+      truthEdges: 2,
+      matchedEdges: 1,
+      precision: 1,
+      recall: 0.5,
+      f1: 2 / 3,
+      hausdorff: 0.25,
+      rms: 0.1,
+      curves: 1,
+      truthCurves: 1,
+      openEnds: 2,
+      truthOpenEnds: 2,
+      manifold: true,
+    };
+    w.answer(w.received[0].id, 3, { score });
+    const outcome = await pending;
+    expect(outcome.status === 'done' && outcome.score).toEqual(score);
+    // Without truth the request says so, and the outcome has no score.
+    const plain = client.reconstruct(xy(3), options);
+    expect(w.received[1].truth).toBeNull();
+    w.answer(w.received[1].id, 3);
+    const second = await plain;
+    expect(second.status === 'done' && second.score).toBeNull();
+  });
+
+  it('answers a dataset call by id, beside a running reconstruction', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const running = client.reconstruct(xy(2), options);
+    const cases = client.dataset(5);
+    expect(w.calls).toEqual([expect.objectContaining({ kind: 'dataset', seed: 5 })]);
+    const one = {
+      name: 'smooth-circle-dense',
+      featureClass: 'smooth',
+      shape: 'circle',
+      sampling: 'dense',
+      noise: 0,
+      xy: new Float64Array(4),
+      truth: Uint32Array.of(0, 1),
+    };
+    w.reply({ kind: 'dataset', id: w.calls[0].id, cases: [one] });
+    expect(await cases).toEqual([one]);
+    w.answer(w.received[0].id, 2);
+    expect((await running).status).toBe('done');
+  });
+
+  it('sends a dataset call again to a restarted worker, and rejects its error', async () => {
+    let clock = 0;
+    const { client, workers } = await startClient(() => clock);
+    void client.reconstruct(xy(1_000), options);
+    const cases = client.dataset(1);
+    clock = 1_000;
+    void client.reconstruct(xy(2), options);
+    expect(workers).toHaveLength(2);
+    expect(workers[1].calls).toHaveLength(0);
+    workers[1].ready();
+    expect(workers[1].calls.map((c) => c.seed)).toEqual([1]);
+    workers[1].reply({
+      kind: 'error',
+      id: workers[1].calls[0].id,
+      message: 'bad seed',
+      index: null,
+    });
+    await expect(cases).rejects.toThrow('bad seed');
   });
 
   it('reports busy while work is outstanding', async () => {

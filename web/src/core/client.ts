@@ -5,7 +5,13 @@
 import { RecurveError } from './engine';
 import { unpackReconstruction } from './pack';
 import type { WorkerReply, WorkerRequest } from './protocol';
-import type { AlgorithmInfo, Reconstruction, ReconstructOptions } from './types';
+import type {
+  AlgorithmInfo,
+  DatasetCase,
+  Reconstruction,
+  ReconstructOptions,
+  Score,
+} from './types';
 
 export interface WorkerLike {
   postMessage(message: WorkerRequest, transfer: Transferable[]): void;
@@ -20,6 +26,8 @@ export type Outcome =
       result: Reconstruction;
       /** Flat pairs of caller indices, when requested and supported. */
       delaunayEdges: Uint32Array | null;
+      /** Against the request's truth, when it had one and the core has metrics. */
+      score: Score | null;
       /** Round trip seen by the page, including transfer. */
       elapsedMs: number;
     }
@@ -29,6 +37,8 @@ export interface RequestOptions {
   /** Requests on different channels do not supersede each other. */
   channel?: string;
   delaunay?: boolean;
+  /** Ground-truth edges (flat pairs over the same points) to score the result against. */
+  truth?: Uint32Array | null;
 }
 
 export interface ClientOptions {
@@ -43,9 +53,17 @@ interface Job {
   xy: Float64Array;
   options: ReconstructOptions;
   delaunay: boolean;
+  truth: Uint32Array | null;
   startedAt: number;
   stale: boolean;
   resolve(outcome: Outcome): void;
+  reject(error: Error): void;
+}
+
+/** A request outside the reconstruction queue (e.g. the dataset), answered by id. */
+interface Call {
+  request: WorkerRequest;
+  resolve(value: unknown): void;
   reject(error: Error): void;
 }
 
@@ -69,6 +87,7 @@ export class RecurveClient {
   private nextId = 1;
   private running: Job | null = null;
   private readonly waiting = new Map<string, Job>();
+  private readonly calls = new Map<number, Call>();
   private readonly cancelAfterMs: number;
   private readonly now: () => number;
   private readonly createWorker: () => WorkerLike;
@@ -107,6 +126,7 @@ export class RecurveClient {
         xy: xy.slice(),
         options: { algorithm: options.algorithm, params: { ...(options.params ?? {}) } },
         delaunay: request.delaunay ?? false,
+        truth: request.truth ?? null,
         startedAt: 0,
         stale: false,
         resolve,
@@ -120,6 +140,22 @@ export class RecurveClient {
         if (this.now() - running.startedAt > this.cancelAfterMs) this.restart();
       }
       this.pump();
+    });
+  }
+
+  /** The core's benchmark cases for a seed. Not superseded by reconstructions; if the
+   * worker is restarted meanwhile, the request is sent again. */
+  dataset(seed: number): Promise<DatasetCase[]> {
+    if (this.broken) return Promise.reject(new RecurveError(this.broken));
+    return new Promise<DatasetCase[]>((resolve, reject) => {
+      const id = this.nextId++;
+      const call: Call = {
+        request: { kind: 'dataset', id, seed },
+        resolve: resolve as (value: unknown) => void,
+        reject,
+      };
+      this.calls.set(id, call);
+      if (this.ready) this.worker.postMessage(call.request, []);
     });
   }
 
@@ -164,8 +200,10 @@ export class RecurveClient {
     const error = new RecurveError(message);
     this.running?.reject(error);
     for (const job of this.waiting.values()) job.reject(error);
+    for (const call of this.calls.values()) call.reject(error);
     this.running = null;
     this.waiting.clear();
+    this.calls.clear();
     this.onFirstFailure?.(error);
     this.onFirstFailure = null;
     this.setBusy(false);
@@ -179,11 +217,20 @@ export class RecurveClient {
       this.onFirstReady?.();
       this.onFirstReady = null;
       this.onFirstFailure = null;
+      // Calls made before this worker was ready, or lost with a replaced one.
+      for (const call of this.calls.values()) this.worker.postMessage(call.request, []);
       this.pump();
       return;
     }
     if (reply.kind === 'fatal') {
       this.fail(reply.message);
+      return;
+    }
+    const call = this.calls.get(reply.id);
+    if (call) {
+      this.calls.delete(reply.id);
+      if (reply.kind === 'dataset') call.resolve(reply.cases);
+      else if (reply.kind === 'error') call.reject(new RecurveError(reply.message, reply.index));
       return;
     }
     const job = this.running;
@@ -195,9 +242,10 @@ export class RecurveClient {
         status: 'done',
         result: unpackReconstruction(reply.result),
         delaunayEdges: reply.result.delaunayEdges,
+        score: reply.result.score ?? null,
         elapsedMs: this.now() - job.startedAt,
       });
-    } else {
+    } else if (reply.kind === 'error') {
       job.reject(new RecurveError(reply.message, reply.index));
     }
     this.pump();
@@ -217,6 +265,7 @@ export class RecurveClient {
         xy: job.xy,
         options: job.options,
         delaunay: job.delaunay,
+        truth: job.truth,
       };
       this.worker.postMessage(request, [job.xy.buffer]);
     }

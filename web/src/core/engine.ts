@@ -2,12 +2,14 @@
 // boundary goes through here; the UI never calls the module directly.
 import type {
   AlgorithmInfo,
+  DatasetCase,
   Polyline,
   RawError,
   RawResult,
   Reconstruction,
   ReconstructOptions,
   RecurveModule,
+  Score,
 } from './types';
 
 /** A problem reported by the core, with the message it gave. */
@@ -84,5 +86,41 @@ export class Engine {
   delaunayEdges(xy: Float64Array): Uint32Array {
     if (!this.module.delaunayEdges) return new Uint32Array(0);
     return throwIfError(this.module.delaunayEdges(xy));
+  }
+
+  /** Whether the module has the benchmark's metrics and dataset generator. */
+  hasMetrics(): boolean {
+    return typeof this.module.evaluate === 'function';
+  }
+
+  /** Scores `edges` against `truth` (both flat pairs over the points of `xy`). Throws
+   * RecurveError for a non-finite point or an edge index out of range. */
+  evaluate(xy: Float64Array, edges: Uint32Array, truth: Uint32Array): Score {
+    if (!this.module.evaluate) throw new RecurveError('this build of the core has no metrics');
+    return { ...throwIfError(this.module.evaluate(xy, edges, truth)) };
+  }
+
+  /** The core's ground-truth benchmark cases for a seed (the same bit for bit as
+   * `recurve dataset --seed`). */
+  generateDataset(seed = 1): DatasetCase[] {
+    if (!this.module.generateDataset) {
+      throw new RecurveError('this build of the core has no dataset generator');
+    }
+    return throwIfError(this.module.generateDataset(seed));
+  }
+
+  /** The dataset's feature classes in display order. */
+  datasetClasses(): string[] {
+    return this.module.datasetClasses ? this.module.datasetClasses() : [];
+  }
+
+  /** Size of the wasm memory in bytes (it only ever grows), or 0 when unknown. */
+  heapBytes(): number {
+    return this.module.HEAP8?.buffer.byteLength ?? 0;
+  }
+
+  /** embind's live JS handles, or null when the module does not report them. */
+  liveHandles(): number | null {
+    return this.module.count_emval_handles ? this.module.count_emval_handles() : null;
   }
 }

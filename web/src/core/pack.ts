@@ -1,10 +1,11 @@
 // Flattening a Reconstruction for postMessage and rebuilding it on the other side.
 import type { PackedReconstruction } from './protocol';
-import type { Reconstruction } from './types';
+import type { Reconstruction, Score } from './types';
 
 export function packReconstruction(
   r: Reconstruction,
   delaunayEdges: Uint32Array | null,
+  score: Score | null = null,
 ): { packed: PackedReconstruction; transfer: ArrayBuffer[] } {
   const offsets = new Uint32Array(r.polylines.length + 1);
   let total = 0;
@@ -27,6 +28,7 @@ export function packReconstruction(
     warnings: r.warnings,
     delaunayEdges,
     graphEdges: r.graphEdges ?? null,
+    score,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
   if (r.graphEdges) transfer.push(r.graphEdges.buffer);

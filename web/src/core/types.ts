@@ -49,6 +49,43 @@ export interface ReconstructOptions {
   params?: Record<string, number>;
 }
 
+/** How a reconstruction compares with ground-truth edges (the core's metrics.hpp). */
+export interface Score {
+  /** The edge set equals the truth's. */
+  exact: boolean;
+  edges: number;
+  truthEdges: number;
+  matchedEdges: number;
+  precision: number;
+  recall: number;
+  f1: number;
+  /** Symmetric Hausdorff distance between the two edge sets, as a fraction of the
+   * points' bounding-box diagonal. */
+  hausdorff: number;
+  rms: number;
+  curves: number;
+  truthCurves: number;
+  openEnds: number;
+  truthOpenEnds: number;
+  /** Every vertex of the reconstruction has degree at most 2. */
+  manifold: boolean;
+}
+
+/** One case of the core's ground-truth benchmark dataset (dataset.hpp). */
+export interface DatasetCase {
+  /** Unique, e.g. "corners-star5-sparse". */
+  name: string;
+  featureClass: string;
+  shape: string;
+  /** "dense" or "sparse". */
+  sampling: string;
+  /** Gaussian sigma as a fraction of the bounding-box diagonal. */
+  noise: number;
+  xy: Float64Array;
+  /** Ground-truth edges as flat pairs of point indices. */
+  truth: Uint32Array;
+}
+
 /** What the module's reconstruct() returns on success. */
 export interface RawResult {
   edges: Uint32Array;
@@ -77,6 +114,16 @@ export interface RecurveModule {
   algorithms(): AlgorithmInfo[];
   /** Delaunay edges over caller indices (flat pairs); present once the binding exists. */
   delaunayEdges?(xy: Float64Array): Uint32Array | RawError;
+  /** Metrics of `edges` against `truthEdges` (flat pairs) over the points. */
+  evaluate?(xy: Float64Array, edges: Uint32Array, truthEdges: Uint32Array): Score | RawError;
+  /** The benchmark dataset for a seed (a non-negative integer). */
+  generateDataset?(seed: number): DatasetCase[] | RawError;
+  /** The dataset's feature classes in display order. */
+  datasetClasses?(): string[];
+  /** Emscripten's view of the whole wasm memory (its buffer is the heap). */
+  HEAP8?: Int8Array;
+  /** embind's count of live JS value handles (a leak check). */
+  count_emval_handles?(): number;
 }
 
 export type ModuleFactory = (options: {

@@ -3,7 +3,8 @@
 import { Engine, RecurveError } from './engine';
 import { loadBrowserModule } from './loadModule';
 import { packReconstruction } from './pack';
-import type { WorkerReply, WorkerRequest } from './protocol';
+import type { DatasetRequest, ReconstructRequest, WorkerReply, WorkerRequest } from './protocol';
+import type { Score } from './types';
 
 const scope = self as unknown as {
   postMessage(message: WorkerReply, transfer?: Transferable[]): void;
@@ -12,13 +13,34 @@ const scope = self as unknown as {
 
 let engine: Engine | null = null;
 
+function reconstruct(engine: Engine, request: ReconstructRequest): void {
+  const result = engine.reconstruct(request.xy, request.options);
+  const delaunay = request.delaunay ? engine.delaunayEdges(request.xy) : null;
+  let score: Score | null = null;
+  if (request.truth && engine.hasMetrics()) {
+    try {
+      score = engine.evaluate(request.xy, result.edges, request.truth);
+    } catch (error) {
+      // Truth that does not fit the points is the page's mistake: keep the result.
+      if (!(error instanceof RecurveError)) throw error;
+      result.warnings.push(`not scored against the ground truth: ${error.message}`);
+    }
+  }
+  const { packed, transfer } = packReconstruction(result, delaunay, score);
+  scope.postMessage({ kind: 'result', id: request.id, result: packed }, transfer);
+}
+
+function dataset(engine: Engine, request: DatasetRequest): void {
+  const cases = engine.generateDataset(request.seed);
+  const transfer = cases.flatMap((c) => [c.xy.buffer, c.truth.buffer]) as ArrayBuffer[];
+  scope.postMessage({ kind: 'dataset', id: request.id, cases }, transfer);
+}
+
 function handle(request: WorkerRequest): void {
   if (!engine) return;
   try {
-    const result = engine.reconstruct(request.xy, request.options);
-    const delaunay = request.delaunay ? engine.delaunayEdges(request.xy) : null;
-    const { packed, transfer } = packReconstruction(result, delaunay);
-    scope.postMessage({ kind: 'result', id: request.id, result: packed }, transfer);
+    if (request.kind === 'dataset') dataset(engine, request);
+    else reconstruct(engine, request);
   } catch (error) {
     const index = error instanceof RecurveError ? error.index : null;
     const message = error instanceof Error ? error.message : String(error);
