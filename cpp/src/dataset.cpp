@@ -489,8 +489,9 @@ Shape pentagramShape(Random&) {
 // Sampling.
 
 // Arc-length spacing as a fraction of the bounding-box diagonal. A circle gets about 110
-// samples dense and 37 sparse; sparse spacing is about a third of the smallest features'
-// size (gaps between nested curves, star tips, gear teeth), where methods start to differ.
+// samples dense and 36 sparse. Sparse spacing is of the order of the smallest features
+// (nested curves 1.7 to 2.5 spacings apart, gear teeth 3 to 4 samples long), where methods
+// start to differ.
 constexpr double kDenseSpacing = 1.0 / 50;
 constexpr double kSparseSpacing = 1.0 / 16;
 // Arc-length tables start with this many steps per interval and double until no step is
