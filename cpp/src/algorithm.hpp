@@ -12,6 +12,9 @@ namespace recurve {
 struct AlgorithmOutput {
   std::vector<Edge> edges;  // over vertex ids of the DelaunayGraph, any order, first < second
   std::vector<std::string> warnings;
+  // Optional: the algorithm's intermediate graph (e.g. the SIG initial graph that
+  // sig-connect2d inflates and sculpts), over vertex ids, for display.
+  std::vector<Edge> graphEdges;
 };
 
 struct Algorithm {
@@ -19,6 +22,10 @@ struct Algorithm {
   bool needsTriangles = false;
   AlgorithmOutput (*run)(const DelaunayGraph& graph, const Params& params) = nullptr;
 };
+
+// The registered algorithm named by options.algorithm, after checking its parameters.
+// Throws Error for an unknown algorithm or a bad parameter, as reconstruct() does.
+const Algorithm& checkedAlgorithm(const Options& options);
 
 // A parameter's value, or the fallback when absent.
 double paramOr(const Params& params, const std::string& name, double fallback);

@@ -79,6 +79,12 @@ void sortEdges(std::size_t n, std::vector<Edge>& edges) {
 
 }  // namespace
 
+const Algorithm& checkedAlgorithm(const Options& options) {
+  const Algorithm& algorithm = findAlgorithm(options.algorithm);
+  checkParams(algorithm.info, options.params);
+  return algorithm;
+}
+
 double paramOr(const Params& params, const std::string& name, double fallback) {
   auto it = params.find(name);
   return it == params.end() ? fallback : it->second;
@@ -104,15 +110,21 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   const DelaunayGraph graph = triangulate(points, algorithm.needsTriangles);
   AlgorithmOutput out = algorithm.run(graph, options.params);
 
+  // Vertex ids back to caller indices, sorted and unique.
+  auto toCallerEdges = [&](const std::vector<Edge>& edges) {
+    std::vector<Edge> out;
+    out.reserve(edges.size());
+    for (auto [a, b] : edges) {
+      a = graph.inputIndex[a];
+      b = graph.inputIndex[b];
+      if (a != b) out.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    sortEdges(points.size(), out);
+    return out;
+  };
   Result result;
-  result.edges.reserve(out.edges.size());
-  for (auto [a, b] : out.edges) {
-    a = graph.inputIndex[a];
-    b = graph.inputIndex[b];
-    if (a == b) continue;
-    result.edges.emplace_back(std::min(a, b), std::max(a, b));
-  }
-  sortEdges(points.size(), result.edges);
+  result.edges = toCallerEdges(out.edges);
+  result.graphEdges = toCallerEdges(out.graphEdges);
   result.polylines = extractPolylines(points.size(), result.edges);
   result.warnings = std::move(out.warnings);
   result.stats.points = points.size();

@@ -62,6 +62,10 @@ val resultToJs(const recurve::Result& r) {
     offsets.push_back(static_cast<std::uint32_t>(indices.size()));
     closed.push_back(line.closed ? 1 : 0);
   }
+  if (!r.graphEdges.empty()) {
+    out.set("graphEdges", copyToJs(reinterpret_cast<const std::uint32_t*>(r.graphEdges.data()),
+                                   r.graphEdges.size() * 2));
+  }
   out.set("polylineOffsets", copyToJs(offsets.data(), offsets.size()));
   out.set("polylineIndices", copyToJs(indices.data(), indices.size()));
   out.set("polylineClosed", copyToJs(closed.data(), closed.size()));

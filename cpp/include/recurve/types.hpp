@@ -39,6 +39,8 @@ struct Result {
   std::vector<Polyline> polylines;
   Stats stats;
   std::vector<std::string> warnings;  // e.g. "input is collinear: returned an open path"
+  // The algorithm's intermediate graph where it has one (sorted like edges), else empty.
+  std::vector<Edge> graphEdges;
 };
 
 // Algorithm parameters by name (e.g. "delta"). An absent key means "use the default";
