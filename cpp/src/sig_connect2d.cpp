@@ -695,6 +695,8 @@ AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&) {
   sig::connectComponents(g, lengths, graph);
   std::vector<char> inside;
   const bool closedSome = !sig::closeBoundaries(g, graph, inside).empty();
+  // The paper's initial graph (connected and closed), which the region is built from.
+  out.graphEdges = graph.edges(g);
   sig::Region region(g, inside);
   // The enclosed set alone has no holes; closing and inflating can make some.
   if (closedSome) sig::fillHoles(region);

@@ -563,7 +563,18 @@ TEST(SigConnect2d, TwoCirclesBecomeOnePolygon) {
   auto pts = test::circle(40, 1.0, 0, 0);
   const auto second = test::circle(40, 1.0, 3.5, 0);
   pts.insert(pts.end(), second.begin(), second.end());
-  expectSimplePolygonThroughAll(pts, run("sig-connect2d", pts));
+  const Result r = run("sig-connect2d", pts);
+  expectSimplePolygonThroughAll(pts, r);
+  // The initial graph it reports: both circles, the Kruskal bridge between the nearest
+  // points (1, 0) and (2.5, 0), and the one new side of the triangle closing the bridge
+  // (its apex is a circle neighbour of one end, so its third side is a circle edge).
+  auto circles = chainEdges(40, true);
+  const auto other = chainEdges(40, true, 40);
+  circles.insert(other.begin(), other.end());
+  const std::set<Edge> graph(r.graphEdges.begin(), r.graphEdges.end());
+  EXPECT_EQ(graph.size(), 82u);
+  EXPECT_TRUE(std::includes(graph.begin(), graph.end(), circles.begin(), circles.end()));
+  EXPECT_TRUE(graph.count({0, 60}));
 }
 
 TEST(SigConnect2d, OpenArcBecomesOnePolygon) {
