@@ -139,7 +139,9 @@ test('every gallery example loads with one click', async () => {
     await page.getByTestId(`example-${id}`).click();
     const text = await waitForStats(page, (s) => s !== previous || id === 'closed-and-open');
     assert.ok(parseStats(text).points > 50, `${id}: ${text}`);
-    assert.match(await page.getByTestId('detail').textContent(), /ground truth|true edges/, id);
+    const score = page.getByTestId('score');
+    await score.waitFor({ state: 'visible' });
+    assert.match(await score.textContent(), /Ground truth.*exact.*F1 \d\.\d{3}/, id);
     await screenshot(page, `issue5-example-${id}`);
   }
   assert.deepEqual(errors, []);

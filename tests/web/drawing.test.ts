@@ -128,3 +128,67 @@ describe('Drawing undo/redo', () => {
     expect(d.points.count).toBe(0);
   });
 });
+
+describe('Drawing indexing (what index-bound data such as ground truth relies on)', () => {
+  it('stays the same across moves and changes with adds, removals and replacements', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 0, 1, 1));
+    const loaded = d.indexing;
+    d.move(1, 2, 0, 7);
+    d.move(1, 3, 0, 7);
+    d.move(2, 5, 5);
+    expect(d.indexing).toBe(loaded);
+    d.add([9, 9]);
+    const added = d.indexing;
+    expect(added).not.toBe(loaded);
+    d.remove([0]);
+    expect(d.indexing).not.toBe(loaded);
+    expect(d.indexing).not.toBe(added);
+    d.replace(Float64Array.of(0, 0, 1, 0, 1, 1), 'same coordinates, new points');
+    expect(d.indexing).not.toBe(loaded);
+  });
+
+  it('comes back with undo and goes forward again with redo', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 0));
+    const loaded = d.indexing;
+    d.move(0, -1, 0);
+    d.add([5, 5], 3);
+    d.add([6, 6], 3);
+    const stroke = d.indexing;
+    d.undo();
+    expect(d.indexing).toBe(loaded);
+    expect(d.points.count).toBe(2);
+    d.redo();
+    expect(d.indexing).toBe(stroke);
+    d.clear();
+    d.undo();
+    expect(d.indexing).toBe(stroke);
+  });
+
+  it('names the content so that undo returns to the same name, and moves change it', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 0));
+    const loaded = d.content;
+    d.move(0, -1, 0, 4);
+    const moved = d.content;
+    expect(moved).not.toBe(loaded);
+    d.move(0, -2, 0, 4);
+    expect(d.content).not.toBe(moved);
+    d.undo();
+    expect(d.content).toBe(loaded);
+    d.redo();
+    d.add([3, 3]);
+    d.undo();
+    d.undo();
+    expect(d.content).toBe(loaded);
+  });
+
+  it('starts afresh on reset, even with the same points', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(1, 1));
+    const first = d.indexing;
+    d.reset(Float64Array.of(1, 1));
+    expect(d.indexing).not.toBe(first);
+  });
+});

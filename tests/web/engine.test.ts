@@ -183,3 +183,35 @@ describe('engine error path (wrapper only)', () => {
     expect(called).toBe(false);
   });
 });
+
+describe('benchmark metrics and dataset through the engine', () => {
+  it('generates every feature class with truth over its own points', () => {
+    const cases = engine.generateDataset(1);
+    expect(new Set(cases.map((c) => c.featureClass))).toEqual(new Set(engine.datasetClasses()));
+    for (const c of cases) {
+      const n = c.xy.length / 2;
+      expect(c.truth.length % 2, c.name).toBe(0);
+      expect(Math.max(...c.truth), c.name).toBeLessThan(n);
+    }
+    expect(() => engine.generateDataset(-2)).toThrow(RecurveError);
+  });
+
+  it('scores a reconstruction: exact against itself, F1 below 1 with an edge missing', () => {
+    const c = engine.generateDataset(1).find((x) => x.name === 'smooth-circle-dense')!;
+    const r = engine.reconstruct(c.xy, cncur);
+    expect(engine.evaluate(c.xy, r.edges, c.truth)).toMatchObject({ exact: true, f1: 1 });
+    const missing = engine.evaluate(c.xy, c.truth.subarray(2), c.truth);
+    expect(missing.exact).toBe(false);
+    expect(missing.precision).toBe(1);
+    expect(missing.recall).toBeCloseTo(1 - 2 / c.truth.length, 12);
+    expect(missing.hausdorff).toBeGreaterThan(0);
+  });
+
+  it('reports truth that does not fit the points as a RecurveError', () => {
+    const xy = toXY(circle(4));
+    expect(() => engine.evaluate(xy, Uint32Array.of(0, 1), Uint32Array.of(0, 9))).toThrow(
+      RecurveError,
+    );
+    expect(engine.evaluate(xy, Uint32Array.of(0, 1), Uint32Array.of(0, 1)).exact).toBe(true);
+  });
+});

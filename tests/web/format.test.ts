@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { compareWithTruth, formatMilliseconds, formatStats } from '../../web/src/ui/format';
+import type { Score } from '../../web/src/core/types';
+import {
+  describeScore,
+  formatMilliseconds,
+  formatScore,
+  formatStats,
+} from '../../web/src/ui/format';
 
 describe('status text', () => {
   it('reads like "120 points · 120 edges · 1 curve · 0.4 ms"', () => {
@@ -24,13 +30,42 @@ describe('status text', () => {
     expect(formatMilliseconds(12_345)).toBe('12.3 s');
   });
 
-  it('compares a result with the ground truth', () => {
-    const truth = Uint32Array.of(0, 1, 1, 2, 0, 2);
-    expect(compareWithTruth(Uint32Array.of(0, 1, 0, 2, 1, 2), truth)).toBe(
-      'matches the ground truth',
-    );
-    expect(compareWithTruth(Uint32Array.of(0, 1, 1, 3), truth)).toBe(
-      '1 of 3 true edges found, 1 extra edge',
-    );
+  const score: Score = {
+    exact: false,
+    edges: 10,
+    truthEdges: 12,
+    matchedEdges: 9,
+    precision: 0.9,
+    recall: 0.75,
+    f1: 0.8181818,
+    hausdorff: 0.0123,
+    rms: 0.004,
+    curves: 2,
+    truthCurves: 1,
+    openEnds: 2,
+    truthOpenEnds: 0,
+    manifold: true,
+  };
+
+  it('shows a score as exact or not, F1 and Hausdorff as a share of the diagonal', () => {
+    expect(formatScore(score)).toEqual({
+      exact: '✗ not exact',
+      f1: 'F1 0.818',
+      hausdorff: 'Hausdorff 1.23 %',
+    });
+    expect(formatScore({ ...score, exact: true, f1: 1, hausdorff: 0 })).toEqual({
+      exact: '✓ exact',
+      f1: 'F1 1.000',
+      hausdorff: 'Hausdorff 0.00 %',
+    });
+    expect(formatScore({ ...score, hausdorff: 0.5 }).hausdorff).toBe('Hausdorff 50.0 %');
+  });
+
+  it('explains a score with edge counts, precision and recall, and topology', () => {
+    const text = describeScore(score);
+    expect(text).toContain('9 of 12 true edges found, 1 extra edge.');
+    expect(text).toContain('Precision 0.900, recall 0.750.');
+    expect(text).toContain('2 curves (truth 1), 2 open ends (truth 0)');
+    expect(describeScore({ ...score, manifold: false })).toMatch(/more than two edges/);
   });
 });

@@ -2,12 +2,12 @@
 // wires the panels, tools, links, files and autosave to them. Reconstruction goes
 // through the worker client only; the UI never touches the wasm module.
 import type { Outcome, RecurveClient } from '../core/client';
-import type { AlgorithmInfo, Reconstruction } from '../core/types';
+import type { AlgorithmInfo, DatasetCase, Reconstruction, Score } from '../core/types';
 import { loadState, saveState, type SavedState } from './autosave';
 import { el } from './dom';
 import { Drawing } from './drawing';
 import { defaultExampleId, examples, findExample } from './examples';
-import { compareWithTruth, formatStats, plural } from './format';
+import { formatStats, plural } from './format';
 import { FileActions } from './io';
 import { installShortcuts, key, type Shortcut } from './keyboard';
 import { Gallery } from './panels/gallery';
@@ -25,6 +25,22 @@ import { decodeHash, LinkError, type ShareState } from './url';
 /** δ for CNCUR measured on open and closed samples (tests/bench/default-delta.mjs). */
 export const appDefaults: Record<string, Record<string, number>> = { cncur: { delta: 1.8 } };
 
+/** The benchmark cases in the gallery: the core's default seed, as in docs/benchmark.md. */
+export const benchmarkSeed = 1;
+
+/** Points with ground truth on show: a gallery example or a benchmark case. */
+export interface TruthSource {
+  id: string;
+  title: string;
+  /** A gallery example (links and the autosave can name it). */
+  gallery: boolean;
+  /** The drawing's content and indexing ids right after it loaded. */
+  content: number;
+  indexing: number;
+  /** Ground-truth edges as flat pairs of point indices. */
+  truth: Uint32Array;
+}
+
 export class App implements ToolHost {
   readonly drawing = new Drawing();
   readonly viewport = new Viewport();
@@ -37,7 +53,7 @@ export class App implements ToolHost {
   result: Reconstruction | null = null;
   /** Drawing version that `result` was computed for. */
   resultVersion = -1;
-  example: { id: string; version: number; truth: Uint32Array } | null = null;
+  example: TruthSource | null = null;
 
   private readonly renderer: Renderer;
   private readonly toolbar: Toolbar;
@@ -60,6 +76,7 @@ export class App implements ToolHost {
   private shortcutList: Shortcut[] | null = null;
   /** Whether the message on show is a reconstruction error (cleared by the next success). */
   private coreErrorShown = false;
+  private benchmarkRequested = false;
 
   constructor(root: HTMLElement, client: RecurveClient) {
     this.client = client;
@@ -99,6 +116,8 @@ export class App implements ToolHost {
       this.paramsChanged();
     };
     this.gallery.onPick = (id) => this.loadExample(id, true);
+    this.gallery.onPickCase = (c) => this.loadCase(c);
+    this.gallery.onShow = () => this.loadBenchmark();
     this.client.onBusyChange = (busy) => this.status.setBusy(busy);
     this.drawing.onChange(() => this.drawingChanged());
 
@@ -175,7 +194,15 @@ export class App implements ToolHost {
 
   /** Whether the points are an unedited gallery example. */
   get unmodifiedExample(): string | null {
-    return this.example && this.example.version === this.drawing.version ? this.example.id : null;
+    const ex = this.example;
+    return ex && ex.gallery && ex.content === this.drawing.content ? ex.id : null;
+  }
+
+  /** The ground truth, while it still fits the points: edges join points by index, so
+   * moving points keeps it, and adding or removing points (until undone) drops it. */
+  get applicableTruth(): Uint32Array | null {
+    const ex = this.example;
+    return ex && ex.indexing === this.drawing.indexing ? ex.truth : null;
   }
 
   snapshotState(): SavedState {
@@ -230,7 +257,7 @@ export class App implements ToolHost {
     this.toolbar.setLayers(this.layers, {
       delaunay: this.client.hasDelaunay,
       graph: Boolean(this.result?.graphEdges),
-      truth: this.unmodifiedExample !== null,
+      truth: this.applicableTruth !== null,
     });
   }
 
@@ -244,6 +271,7 @@ export class App implements ToolHost {
     this.hover = -1;
     this.toolbar.setHistory(this.drawing.canUndo, this.drawing.canRedo);
     this.refreshLayers();
+    this.showScore(null);
     this.requestReconstruct();
     this.requestDraw();
   }
@@ -268,7 +296,10 @@ export class App implements ToolHost {
       outcome = await this.client.reconstruct(
         this.drawing.points.view(),
         { algorithm: this.algorithm, params: this.currentParams() },
-        { delaunay: this.layers.delaunay && this.client.hasDelaunay },
+        {
+          delaunay: this.layers.delaunay && this.client.hasDelaunay,
+          truth: this.applicableTruth,
+        },
       );
     } catch (error) {
       if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
@@ -277,6 +308,7 @@ export class App implements ToolHost {
       this.delaunay = null;
       const message = error instanceof Error ? error.message : String(error);
       this.status.setStats(`${plural(this.drawing.points.count, 'point')} · no result`);
+      this.status.score.hide();
       this.status.showMessage(`The reconstruction failed: ${message}`, 'error');
       this.coreErrorShown = true;
       this.requestDraw();
@@ -290,6 +322,7 @@ export class App implements ToolHost {
     this.refreshLayers();
     this.status.setStats(formatStats(outcome.result.stats));
     this.status.setDetail(this.describeResult(outcome.result));
+    this.showScore(outcome.score);
     if (this.coreErrorShown) this.status.clearMessage();
     this.coreErrorShown = false;
     this.requestDraw();
@@ -306,9 +339,6 @@ export class App implements ToolHost {
     if (r.stats.duplicatesMerged > 0) {
       parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
     }
-    if (this.unmodifiedExample && this.example) {
-      parts.push(compareWithTruth(r.edges, this.example.truth));
-    }
     parts.push(...r.warnings);
     return parts.join(' · ');
   }
@@ -323,13 +353,27 @@ export class App implements ToolHost {
       result,
       delaunay: fresh ? this.delaunay : null,
       graph: result?.graphEdges ?? null,
-      truth: this.unmodifiedExample ? this.example!.truth : null,
+      truth: this.applicableTruth,
       selection: this.selection,
       layers: this.layers,
       lasso: this.lasso,
       hover: this.hover,
     };
     this.renderer.draw(scene, this.viewport, currentPalette());
+  }
+
+  /** Updates the score panel; `score` is a fresh result's, or null to keep what is shown
+   * while the truth applies. */
+  private showScore(score: Score | null): void {
+    const ex = this.example;
+    const panel = this.status.score;
+    if (!ex || this.drawing.points.count === 0) panel.hide();
+    else if (!this.applicableTruth) {
+      panel.unavailable(
+        'not scored: points were added or removed',
+        `The ground truth of “${ex.title}” joins its points by index, so it no longer applies once points are added or removed (moving points keeps it). Undo back to its points to score again.`,
+      );
+    } else if (score) panel.show(score, this.drawing.content !== ex.content);
   }
 
   private resultFits(count: number): boolean {
@@ -355,9 +399,10 @@ export class App implements ToolHost {
     const ex = findExample(id);
     if (!ex) return false;
     const data = ex.build();
+    this.example = null;
     if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
     else this.drawing.reset(data.xy);
-    this.example = { id: ex.id, version: this.drawing.version, truth: data.truth };
+    this.example = this.truthSource(ex.id, ex.title, true, data.truth);
     const info = this.algorithms.find((a) => a.id === this.algorithm);
     for (const [name, value] of Object.entries(withParams ? ex.params : {})) {
       if (info?.params.some((p) => p.name === name)) {
@@ -371,10 +416,42 @@ export class App implements ToolHost {
     return true;
   }
 
+  private truthSource(
+    id: string,
+    title: string,
+    gallery: boolean,
+    truth: Uint32Array,
+  ): TruthSource {
+    const d = this.drawing;
+    return { id, title, gallery, content: d.content, indexing: d.indexing, truth };
+  }
+
+  /** Loads one of the core's benchmark cases with its ground truth (one undo step). */
+  loadCase(c: DatasetCase): void {
+    this.example = null;
+    this.drawing.replace(c.xy, `benchmark ${c.name}`);
+    this.example = this.truthSource(c.name, c.name, false, c.truth);
+    this.refreshLayers();
+    this.fit();
+  }
+
+  /** Asks the worker for the benchmark cases the first time the gallery opens. */
+  private loadBenchmark(): void {
+    if (this.benchmarkRequested) return;
+    this.benchmarkRequested = true;
+    this.client.dataset(benchmarkSeed).then(
+      (cases) => this.gallery.showBenchmark(cases, benchmarkSeed),
+      (error: unknown) => {
+        this.benchmarkRequested = false;
+        this.gallery.showBenchmarkError(error instanceof Error ? error.message : String(error));
+      },
+    );
+  }
+
   /** Replaces the points with imported ones (one undo step). */
   importPoints(xy: Float64Array, label: string): void {
-    this.drawing.replace(xy, label);
     this.example = null;
+    this.drawing.replace(xy, label);
     this.fit();
   }
 
@@ -437,9 +514,9 @@ export class App implements ToolHost {
     if (state.example !== undefined) this.loadExample(state.example, undoable, false);
     else {
       const xy = state.points ?? new Float64Array(0);
+      this.example = null;
       if (undoable) this.drawing.replace(xy, 'link');
       else this.drawing.reset(xy);
-      this.example = null;
     }
     this.showAlgorithm();
     this.paramsChanged();

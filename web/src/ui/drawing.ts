@@ -3,11 +3,21 @@
 // single undo step.
 import { PointStore } from './points';
 
-type Command =
+/** One edit, as the edit methods describe it. */
+type Edit =
   | { kind: 'add'; start: number; xy: Float64Array; group: number }
   | { kind: 'move'; index: number; from: [number, number]; to: [number, number]; group: number }
   | { kind: 'remove'; indices: Uint32Array; xy: Float64Array }
   | { kind: 'replace'; before: Float64Array; after: Float64Array; label: string };
+
+/** An edit in the history, with the content and indexing ids (see Drawing) before and
+ * after it. */
+type Command = Edit & {
+  contentBefore: number;
+  contentAfter: number;
+  indexingBefore: number;
+  indexingAfter: number;
+};
 
 /** Undo history is bounded by steps and by stored coordinates (imports keep copies). */
 const maxSteps = 500;
@@ -29,6 +39,14 @@ export class Drawing {
   readonly points = new PointStore();
   /** Increases on every change, including undo and redo. */
   version = 0;
+  /** Names which point is at which index: unchanged by moves, new after an add, remove
+   * or replace, and restored by undo and redo. Data tied to indices (an example's ground
+   * truth) stays valid exactly while this is the same. */
+  indexing = 0;
+  /** Names the exact content: every edit makes a new one; undo and redo bring back the
+   * one of the state they return to (unlike `version`, which only grows). */
+  content = 0;
+  private nextId = 1;
   private undoStack: Command[] = [];
   private redoStack: Command[] = [];
   private readonly listeners = new Set<() => void>();
@@ -58,6 +76,7 @@ export class Drawing {
       merged.set(xy, top.xy.length);
       top.xy = merged;
       this.redoStack = [];
+      top.contentAfter = this.content = this.nextId++;
       this.changed();
       return;
     }
@@ -73,6 +92,7 @@ export class Drawing {
     if (group !== 0 && top?.kind === 'move' && top.group === group && top.index === index) {
       top.to = [x, y];
       this.redoStack = [];
+      top.contentAfter = this.content = this.nextId++;
       this.changed();
       return;
     }
@@ -105,6 +125,8 @@ export class Drawing {
     this.points.replace(xy);
     this.undoStack = [];
     this.redoStack = [];
+    this.indexing = this.nextId++;
+    this.content = this.nextId++;
     this.changed();
   }
 
@@ -125,6 +147,8 @@ export class Drawing {
         this.points.replace(c.before);
         break;
     }
+    this.indexing = c.indexingBefore;
+    this.content = c.contentBefore;
     this.redoStack.push(c);
     this.changed();
     return true;
@@ -147,12 +171,25 @@ export class Drawing {
         this.points.replace(c.after);
         break;
     }
+    this.indexing = c.indexingAfter;
+    this.content = c.contentAfter;
     this.undoStack.push(c);
     this.changed();
     return true;
   }
 
-  private push(c: Command): void {
+  private push(edit: Edit): void {
+    const indexingBefore = this.indexing;
+    if (edit.kind !== 'move') this.indexing = this.nextId++;
+    const contentBefore = this.content;
+    this.content = this.nextId++;
+    const c: Command = {
+      ...edit,
+      contentBefore,
+      contentAfter: this.content,
+      indexingBefore,
+      indexingAfter: this.indexing,
+    };
     this.undoStack.push(c);
     this.redoStack = [];
     let total = this.undoStack.reduce((sum, entry) => sum + storedNumbers(entry), 0);

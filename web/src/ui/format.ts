@@ -1,5 +1,5 @@
 // Text shown in the status bar.
-import type { Stats } from '../core/types';
+import type { Score, Stats } from '../core/types';
 
 export function plural(count: number, one: string, many = `${one}s`): string {
   return `${count.toLocaleString('en')} ${count === 1 ? one : many}`;
@@ -21,15 +21,24 @@ export function formatStats(stats: Stats): string {
   ].join(' · ');
 }
 
-/** How a result compares with an example's ground truth. */
-export function compareWithTruth(edges: Uint32Array, truth: Uint32Array): string {
-  const keys = new Set<number>();
-  // Pairs (i < j) packed into one number; exact for up to 2^26 points.
-  const pack = (a: number, b: number) => (a < b ? a * 67_108_864 + b : b * 67_108_864 + a);
-  for (let k = 0; k < truth.length; k += 2) keys.add(pack(truth[k], truth[k + 1]));
-  let found = 0;
-  for (let k = 0; k < edges.length; k += 2) if (keys.has(pack(edges[k], edges[k + 1]))) ++found;
-  const extra = edges.length / 2 - found;
-  if (found === keys.size && extra === 0) return 'matches the ground truth';
-  return `${found.toLocaleString('en')} of ${plural(keys.size, 'true edge')} found, ${plural(extra, 'extra edge')}`;
+/** The score panel's figures: edge F1 to three decimals, Hausdorff as a percentage of
+ * the bounding-box diagonal. */
+export function formatScore(score: Score): { exact: string; f1: string; hausdorff: string } {
+  const percent = score.hausdorff * 100;
+  return {
+    exact: score.exact ? '✓ exact' : '✗ not exact',
+    f1: `F1 ${score.f1.toFixed(3)}`,
+    hausdorff: `Hausdorff ${percent < 10 ? percent.toFixed(2) : percent.toFixed(1)} %`,
+  };
+}
+
+/** The longer account behind the panel (its tooltip). */
+export function describeScore(score: Score): string {
+  const lines = [
+    `${score.matchedEdges.toLocaleString('en')} of ${plural(score.truthEdges, 'true edge')} found, ${plural(score.edges - score.matchedEdges, 'extra edge')}.`,
+    `Precision ${score.precision.toFixed(3)}, recall ${score.recall.toFixed(3)}.`,
+    `Hausdorff ${score.hausdorff.toPrecision(3)} and RMS ${score.rms.toPrecision(3)} of the bounding-box diagonal.`,
+    `${plural(score.curves, 'curve')} (truth ${score.truthCurves}), ${plural(score.openEnds, 'open end')} (truth ${score.truthOpenEnds})${score.manifold ? '' : ', some points with more than two edges'}.`,
+  ];
+  return lines.join('\n');
 }

@@ -1,5 +1,7 @@
-// The bottom bar: reconstruction stats, a busy indicator, and messages (errors, notes).
+// The bottom bar: reconstruction stats, the ground-truth score, a busy indicator, and
+// messages (errors, notes).
 import { el } from '../dom';
+import { ScorePanel } from './score';
 
 export class StatusBar {
   readonly stats = el('span', { class: 'stats', 'data-testid': 'stats', 'aria-live': 'polite' });
@@ -14,7 +16,13 @@ export class StatusBar {
     role: 'alert',
     hidden: true,
   });
-  readonly element = el('footer', { class: 'statusbar' }, [this.stats, this.busy, this.detail]);
+  readonly score = new ScorePanel();
+  readonly element = el('footer', { class: 'statusbar' }, [
+    this.stats,
+    this.score.element,
+    this.busy,
+    this.detail,
+  ]);
   private busyTimer: ReturnType<typeof setTimeout> | null = null;
   private messageTimer: ReturnType<typeof setTimeout> | null = null;
 
