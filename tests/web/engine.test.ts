@@ -215,3 +215,72 @@ describe('benchmark metrics and dataset through the engine', () => {
     expect(engine.evaluate(xy, Uint32Array.of(0, 1), Uint32Array.of(0, 1)).exact).toBe(true);
   });
 });
+
+describe('core exceptions become RecurveErrors and leave the module usable', () => {
+  const valid = () => {
+    const r = engine.reconstruct(toXY(circle(24)), cncur);
+    expect(r.stats).toMatchObject({ points: 24, edges: 24, curves: 1 });
+  };
+
+  function coreError(call: () => unknown): RecurveError {
+    let caught: unknown = null;
+    try {
+      call();
+    } catch (error) {
+      caught = error;
+    }
+    expect(caught).toBeInstanceOf(RecurveError);
+    return caught as RecurveError;
+  }
+
+  it('a NaN, an infinite and a huge coordinate name their point', () => {
+    for (const [value, text] of [
+      [Number.NaN, /point 4 has a non-finite coordinate/],
+      [-Infinity, /point 4 has a non-finite coordinate/],
+      [1e200, /point 4 has a coordinate beyond/],
+    ] as const) {
+      const xy = toXY(circle(10));
+      xy[9] = value;
+      const e = coreError(() => engine.reconstruct(xy, cncur));
+      expect(e.message).toMatch(text);
+      expect(e.index).toBe(4);
+      valid();
+    }
+  });
+
+  it('an unknown algorithm lists the known ones', () => {
+    const e = coreError(() => engine.reconstruct(toXY(circle(10)), { algorithm: 'spline' }));
+    expect(e.message).toMatch(/^unknown algorithm 'spline' \(known: .*cncur/);
+    expect(e.index).toBeNull();
+    valid();
+  });
+
+  it('every parameter of every algorithm refuses values outside its range', () => {
+    const xy = toXY(circle(30));
+    for (const a of engine.algorithms()) {
+      for (const p of a.params) {
+        for (const value of [p.min - 1, p.max + 1]) {
+          const e = coreError(() =>
+            engine.reconstruct(xy, { algorithm: a.id, params: { [p.name]: value } }),
+          );
+          expect(e.message, `${a.id}.${p.name}=${value}`).toMatch(
+            new RegExp(`parameter '${p.name}' of '${a.id}' must be within`),
+          );
+        }
+      }
+      const e = coreError(() => engine.reconstruct(xy, { algorithm: a.id, params: { zeta: 1 } }));
+      expect(e.message).toMatch(/unknown parameter 'zeta'/);
+      valid();
+    }
+  });
+
+  it('more than 4,000,000 points are refused with the limit in the message', () => {
+    // Materialised for real (64 MB), so the check is the one the app would hit.
+    const xy = new Float64Array(2 * 4_000_001);
+    for (let i = 0; i < xy.length; ++i) xy[i] = i;
+    const e = coreError(() => engine.reconstruct(xy, cncur));
+    expect(e.message).toBe('too many points: 4000001 (the limit is 4000000)');
+    expect(() => engine.delaunayEdges(xy)).toThrow(/too many points/);
+    valid();
+  });
+});
