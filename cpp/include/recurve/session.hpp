@@ -1,0 +1,113 @@
+// An incremental reconstruction session: a point set edited one insert, move or remove at
+// a time, with its reconstruction kept up to date.
+//
+// The session keeps the Delaunay triangulation alive between edits. For the local
+// algorithms (cncur, nn-crust), whose output is the union of what each vertex keeps of
+// its own Delaunay edges, an edit re-decides only the vertices whose Delaunay
+// neighbourhood it changed: O(log n + neighbourhood) per edit instead of O(n log n).
+// Every other algorithm is global: an edit only updates the triangulation and the points,
+// and result() / changes() run the algorithm from scratch. incremental() says which case
+// applies, so the caller can throttle the expensive calls.
+//
+// Why sigdt is global here: its steps after the SIG test are greedy sweeps over all
+// edges in length order (leaf elimination adds edges shortest first, degree reduction
+// removes them longest first), and each decision depends on degrees left by earlier
+// decisions at both endpoints. A change can therefore travel along a chain of vertices
+// whose edges are ordered by length, arbitrarily far from the edit, so no fixed
+// neighbourhood bounds what must be recomputed.
+//
+// The contract, for every algorithm and after every edit: result() equals
+//   reconstruct(P, options())
+// where P is the live points in ascending id order, with each caller index i of that
+// result replaced by ids()[i]. So ties are broken by id, and a group of coincident points
+// is represented by its smallest live id, exactly as reconstruct() represents duplicates
+// by their first occurrence. Moving a point onto another makes it a duplicate; moving it
+// away (or removing the representative) hands the group's edges to the next smallest id.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "recurve/types.hpp"
+
+namespace recurve {
+
+// A point's identity in a Session: assigned by insert() in increasing order, kept across
+// moves, never reused after a remove.
+using PointId = std::uint32_t;
+
+// The difference between the current edges and those of the previous changes() call (or
+// of the empty session). Both lists are over point ids, sorted, first < second, and
+// disjoint: an edge removed and re-added in between appears in neither.
+struct EdgeChanges {
+  std::vector<Edge> added;
+  std::vector<Edge> removed;
+};
+
+// What the most recent edit (insert, move, remove or setOptions) cost.
+struct EditStats {
+  bool incremental = false;            // the algorithm is local and was updated in place
+  std::size_t recomputedVertices = 0;  // locations re-decided (0 for global algorithms)
+  double milliseconds = 0;             // time spent in the edit
+};
+
+class Session {
+ public:
+  // Throws Error for an unknown algorithm or an out-of-range parameter.
+  explicit Session(const Options& options = {});
+  ~Session();
+  Session(Session&&) noexcept;
+  Session& operator=(Session&&) noexcept;
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // Adds the points and returns their ids, consecutive and in order. All or nothing:
+  // throws InputError (with the index into `points`) for a non-finite or out-of-range
+  // coordinate, and when the session would hold more than the core's point limit.
+  std::vector<PointId> insert(const std::vector<Point>& points);
+
+  // Moves a point. Throws Error for an id that is not live and InputError for a bad
+  // coordinate; nothing changes then.
+  void move(PointId id, const Point& to);
+
+  // Removes the points. All or nothing: throws Error for an id that is not live or is
+  // listed twice.
+  void remove(const std::vector<PointId>& ids);
+
+  // Switches algorithm or parameters; throws Error (and keeps the old options) when they
+  // are invalid. Between two local algorithms only what changes is reported by changes().
+  void setOptions(const Options& options);
+  const Options& options() const;
+
+  // Whether the current algorithm is local (edits are cheap and update the result in
+  // place) or global (result() and changes() recompute everything).
+  bool incremental() const;
+
+  std::size_t size() const;  // live points, duplicates included
+  PointId idBound() const;   // one more than the largest id ever assigned
+  bool contains(PointId id) const;
+  Point point(PointId id) const;     // throws Error for an id that is not live
+  std::vector<PointId> ids() const;  // live ids, ascending
+
+  // The reconstruction over point ids (see the contract above). Edges sorted; polylines
+  // list ids; stats.points is size(). Cached until the next edit.
+  Result result();
+
+  // Edges added and removed since the previous call. For a local algorithm this costs
+  // O(changes); for a global one it computes result().
+  EdgeChanges changes();
+
+  // The Delaunay triangulation's edges over point ids, sorted: delaunayEdges() of P, mapped
+  // to ids like result(). For the app's Delaunay layer; O(n).
+  std::vector<Edge> delaunayEdges() const;
+
+  const EditStats& lastEdit() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace recurve

@@ -1,0 +1,626 @@
+// The incremental Session (see recurve/session.hpp).
+//
+// State: the CGAL triangulation over distinct locations ("sites"); each site knows its
+// live point ids (the smallest names it in the output) and, for a local algorithm, the
+// at most two neighbour sites it keeps. An edge is in the output iff one of its ends
+// keeps the other.
+//
+// An edit touches the sites whose decision may change: a site whose Delaunay neighbours
+// changed (the new vertex and its neighbours after an insertion, the old neighbours after
+// a removal, both sets and the vertex itself after a move), and the neighbours of a site
+// whose smallest id changed (ids break distance ties). Then it re-decides the touched
+// sites and compares old and new presence of the only edges that can differ: those a
+// touched site kept before or keeps now, and all edges of a site whose smallest id
+// changed. The net difference accumulates until changes() hands it out.
+#include "recurve/session.hpp"
+
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <variant>
+
+#include "algorithm.hpp"
+#include "cgal_delaunay.hpp"
+#include "local_rules.hpp"
+#include "recurve/polylines.hpp"
+#include "recurve/reconstruct.hpp"
+#include "validation.hpp"
+
+namespace recurve {
+namespace {
+
+using cgal::Triangulation;
+using CgalPoint = cgal::Kernel::Point_2;
+using VertexHandle = Triangulation::Vertex_handle;
+using FaceHandle = Triangulation::Face_handle;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// Batches larger than this are spatially sorted before insertion, as CGAL's own range
+// insertion does, so each point is located from a nearby one.
+constexpr std::size_t kSpatialSortFrom = 64;
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+Edge keyEdge(std::uint64_t key) {
+  return {static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
+}
+
+Point toPoint(const CgalPoint& p) { return {p.x(), p.y()}; }
+
+// A distinct location in the triangulation and the live points on it.
+struct Site {
+  VertexHandle vertex;                     // null while the slot is free
+  PointId first = kNone;                   // the smallest live id here, which the output uses
+  std::uint32_t count = 0;                 // live points here
+  std::uint32_t kept[2] = {kNone, kNone};  // neighbour sites this one keeps
+  std::uint32_t mark = 0;                  // the edit that last touched it
+  std::uint32_t slot = 0;                  // its entry in that edit's touched list
+};
+
+// A site touched by the current edit, with its state before the edit.
+struct Touched {
+  std::uint32_t site = 0;
+  PointId oldFirst = kNone;
+  std::uint32_t oldKept[2] = {kNone, kNone};
+  std::uint32_t newKept[2] = {kNone, kNone};
+  bool firstChanged = false;
+  bool deleted = false;
+};
+
+struct Neighbour {
+  Point point;
+  std::uint32_t key;
+  std::uint32_t site;
+};
+
+void checkCoordinates(const Point& p, PointId id) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y))
+    throw InputError("cannot move point " + std::to_string(id) + " to a non-finite coordinate");
+  if (std::fabs(p.x) > kMaxAbsCoordinate || std::fabs(p.y) > kMaxAbsCoordinate)
+    throw InputError("cannot move point " + std::to_string(id) + " beyond ±1e150");
+}
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+struct Session::Impl {
+  Options options;
+  std::optional<local::AnyRule> rule;  // empty for a global algorithm
+  Triangulation dt;
+  std::vector<Site> sites;
+  std::vector<std::uint32_t> freeSites;
+  std::vector<std::uint32_t> siteOf;  // by id; kNone once removed
+  std::vector<Point> position;        // by id, as the caller gave it
+  // Sites holding two or more points: their ids, ascending.
+  std::unordered_map<std::uint32_t, std::vector<PointId>> shared;
+  std::size_t live = 0;
+  VertexHandle hint;  // where the last edit happened; point location starts there
+
+  std::uint32_t edit = 0;
+  std::vector<Touched> touched;
+  std::vector<std::uint64_t> candidates;
+  std::vector<Neighbour> neighbours;
+  std::vector<std::uint64_t> additions, removals;
+
+  // Local algorithms: the net change since the last changes(), +1 added, -1 removed.
+  std::unordered_map<std::uint64_t, std::int8_t> pending;
+  // Global algorithms: the edges as of the last changes().
+  std::vector<Edge> reported;
+  std::optional<Result> cached;
+  EditStats stats;
+
+  // ---- triangulation helpers --------------------------------------------------------
+
+  FaceHandle hintFace() const { return hint == VertexHandle() ? FaceHandle() : hint->face(); }
+
+  template <class Visit>
+  void forEachNeighbour(VertexHandle v, Visit&& visit) const {
+    if (dt.dimension() < 1) return;
+    auto c = dt.incident_vertices(v), done = c;
+    if (c == nullptr) return;
+    do {
+      if (!dt.is_infinite(c)) visit(VertexHandle(c));
+    } while (++c != done);
+  }
+
+  // ---- edits --------------------------------------------------------------------------
+
+  void beginEdit() {
+    if (++edit == 0) {  // wrapped: forget every mark
+      for (Site& s : sites) s.mark = 0;
+      edit = 1;
+    }
+    touched.clear();
+  }
+
+  Touched& touch(std::uint32_t s) {
+    Site& site = sites[s];
+    if (site.mark != edit) {
+      site.mark = edit;
+      site.slot = static_cast<std::uint32_t>(touched.size());
+      Touched t;
+      t.site = s;
+      t.oldFirst = site.first;
+      t.oldKept[0] = site.kept[0];
+      t.oldKept[1] = site.kept[1];
+      touched.push_back(t);
+    }
+    return touched[site.slot];
+  }
+
+  void touchNeighbours(VertexHandle v) {
+    forEachNeighbour(v, [&](VertexHandle w) { touch(w->info()); });
+  }
+
+  std::uint32_t newSite(VertexHandle v, PointId id) {
+    std::uint32_t s;
+    if (freeSites.empty()) {
+      s = static_cast<std::uint32_t>(sites.size());
+      sites.emplace_back();
+    } else {
+      s = freeSites.back();
+      freeSites.pop_back();
+    }
+    Site& site = sites[s];
+    site = Site{};
+    site.vertex = v;
+    site.first = id;
+    site.count = 1;
+    v->info() = s;
+    siteOf[id] = s;
+    touch(s).oldFirst = kNone;
+    touchNeighbours(v);
+    return s;
+  }
+
+  // The smallest id of site s changed: its edges are renamed, and its neighbours break
+  // ties by that id.
+  void renameSite(std::uint32_t s, PointId first) {
+    touch(s).firstChanged = true;
+    sites[s].first = first;
+    touchNeighbours(sites[s].vertex);
+  }
+
+  void addToSite(std::uint32_t s, PointId id) {
+    Site& site = sites[s];
+    siteOf[id] = s;
+    std::vector<PointId>& ids = shared[s];
+    if (ids.empty()) ids.push_back(site.first);
+    ids.insert(std::upper_bound(ids.begin(), ids.end(), id), id);
+    ++site.count;
+    if (id < site.first) renameSite(s, id);
+  }
+
+  void deleteSite(std::uint32_t s) {
+    const VertexHandle v = sites[s].vertex;
+    touch(s).deleted = true;
+    touchNeighbours(v);
+    if (hint == v) {
+      hint = VertexHandle();
+      forEachNeighbour(v, [&](VertexHandle w) { hint = w; });
+    }
+    dt.remove(v);
+    sites[s].vertex = VertexHandle();
+    sites[s].count = 0;
+  }
+
+  // Takes id off its site (deleting the site if it was the last point there).
+  void detach(PointId id) {
+    const std::uint32_t s = siteOf[id];
+    siteOf[id] = kNone;
+    Site& site = sites[s];
+    if (site.count == 1) {
+      deleteSite(s);
+      return;
+    }
+    auto entry = shared.find(s);
+    std::vector<PointId>& ids = entry->second;
+    ids.erase(std::lower_bound(ids.begin(), ids.end(), id));
+    --site.count;
+    const PointId first = ids.front();
+    if (ids.size() == 1) shared.erase(entry);
+    if (id == site.first) renameSite(s, first);
+  }
+
+  // Puts id at p: on the site already there, or on a new vertex.
+  void attach(PointId id, const Point& p) {
+    const CgalPoint cp(p.x, p.y);
+    Triangulation::Locate_type type;
+    int index = 0;
+    const FaceHandle face = dt.locate(cp, type, index, hintFace());
+    if (type == Triangulation::VERTEX) {
+      // In dimension 0 locate() names no face; the one vertex is the match.
+      const VertexHandle v =
+          face == FaceHandle() ? dt.finite_vertices_begin() : face->vertex(index);
+      addToSite(v->info(), id);
+      hint = v;
+      return;
+    }
+    const VertexHandle v = dt.insert(cp, type, face, index);
+    newSite(v, id);
+    hint = v;
+  }
+
+  void insertAll(const std::vector<Point>& points, PointId base) {
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    if (points.size() >= kSpatialSortFrom) {
+      std::vector<CgalPoint> cps;
+      cps.reserve(points.size());
+      for (const Point& p : points) cps.emplace_back(p.x, p.y);
+      using Map = CGAL::Pointer_property_map<CgalPoint>::type;
+      using Traits = CGAL::Spatial_sort_traits_adapter_2<cgal::Kernel, Map>;
+      CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(cps)));
+    }
+    for (const std::size_t i : order) attach(base + static_cast<PointId>(i), points[i]);
+  }
+
+  void movePoint(PointId id, const Point& to) {
+    const std::uint32_t s = siteOf[id];
+    const VertexHandle v = sites[s].vertex;
+    const CgalPoint cp(to.x, to.y);
+    Triangulation::Locate_type type;
+    int index = 0;
+    dt.locate(cp, type, index, v->face());
+    if (type == Triangulation::VERTEX || sites[s].count > 1) {
+      // Onto another point, or away from points that stay: the id changes site.
+      detach(id);
+      attach(id, to);
+      return;
+    }
+    touch(s);
+    touchNeighbours(v);
+    dt.move_if_no_collision(v, cp);  // no collision: the target is not a vertex
+    touchNeighbours(v);
+    hint = v;
+  }
+
+  // ---- decisions ----------------------------------------------------------------------
+
+  local::Kept decide(std::uint32_t s) {
+    const VertexHandle v = sites[s].vertex;
+    neighbours.clear();
+    forEachNeighbour(v, [&](VertexHandle w) {
+      neighbours.push_back({toPoint(w->point()), sites[w->info()].first, w->info()});
+    });
+    const Point at = toPoint(v->point());
+    return std::visit(
+        [&](const auto& r) {
+          return r.keep(at, [&](auto&& visit) {
+            for (const Neighbour& n : neighbours) visit(n.point, n.key, n.site);
+          });
+        },
+        *rule);
+  }
+
+  const std::uint32_t* keptBy(std::uint32_t s, bool before) const {
+    const Site& site = sites[s];
+    if (site.mark != edit) return site.kept;
+    const Touched& t = touched[site.slot];
+    return before ? t.oldKept : t.newKept;
+  }
+
+  bool present(std::uint32_t a, std::uint32_t b, bool before) const {
+    const std::uint32_t* ka = keptBy(a, before);
+    const std::uint32_t* kb = keptBy(b, before);
+    return ka[0] == b || ka[1] == b || kb[0] == a || kb[1] == a;
+  }
+
+  PointId firstBefore(std::uint32_t s) const {
+    const Site& site = sites[s];
+    return site.mark == edit ? touched[site.slot].oldFirst : site.first;
+  }
+
+  void record(std::uint64_t key, std::int8_t delta) {
+    const auto [entry, inserted] = pending.emplace(key, delta);
+    if (!inserted) pending.erase(entry);  // the opposite change was pending: they cancel
+  }
+
+  void finishEdit() {
+    std::size_t decided = 0;
+    if (rule) {
+      for (Touched& t : touched) {
+        if (t.deleted) continue;
+        const local::Kept k = decide(t.site);
+        for (int i = 0; i < k.count; ++i) t.newKept[i] = k.payload[i];
+        ++decided;
+      }
+      candidates.clear();
+      for (const Touched& t : touched) {
+        for (const std::uint32_t* kept : {t.oldKept, t.newKept}) {
+          for (int i = 0; i < 2; ++i)
+            if (kept[i] != kNone) candidates.push_back(edgeKey(t.site, kept[i]));
+        }
+        if (t.firstChanged && !t.deleted) {
+          forEachNeighbour(sites[t.site].vertex, [&](VertexHandle w) {
+            candidates.push_back(edgeKey(t.site, w->info()));
+          });
+        }
+      }
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      // Removals first, so that an edge passing from one site pair to another within
+      // this edit cancels against its earlier state in the right order.
+      removals.clear();
+      additions.clear();
+      for (const std::uint64_t key : candidates) {
+        const auto [a, b] = keyEdge(key);
+        if (present(a, b, true)) removals.push_back(edgeKey(firstBefore(a), firstBefore(b)));
+        if (present(a, b, false)) additions.push_back(edgeKey(sites[a].first, sites[b].first));
+      }
+      for (const std::uint64_t key : removals) record(key, -1);
+      for (const std::uint64_t key : additions) record(key, +1);
+      for (const Touched& t : touched) {
+        sites[t.site].kept[0] = t.newKept[0];
+        sites[t.site].kept[1] = t.newKept[1];
+      }
+    }
+    for (const Touched& t : touched) {
+      if (!t.deleted) continue;
+      sites[t.site] = Site{};
+      freeSites.push_back(t.site);
+    }
+    touched.clear();
+    cached.reset();
+    stats.incremental = rule.has_value();
+    stats.recomputedVertices = decided;
+  }
+
+  // ---- whole results --------------------------------------------------------------------
+
+  // The local algorithm's edges over ids, sorted.
+  std::vector<Edge> localEdges() const {
+    std::vector<Edge> edges;
+    edges.reserve(sites.size() + sites.size() / 4);
+    for (const Site& site : sites) {
+      if (site.vertex == VertexHandle()) continue;
+      for (const std::uint32_t k : site.kept) {
+        if (k == kNone) continue;
+        const PointId a = site.first, b = sites[k].first;
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return edges;
+  }
+
+  void decideAll() {
+    for (Site& site : sites) {
+      if (site.vertex == VertexHandle()) continue;
+      const local::Kept k = decide(site.vertex->info());
+      site.kept[0] = k.count > 0 ? k.payload[0] : kNone;
+      site.kept[1] = k.count > 1 ? k.payload[1] : kNone;
+    }
+  }
+
+  std::vector<PointId> liveIds() const {
+    std::vector<PointId> out;
+    out.reserve(live);
+    for (PointId id = 0; id < siteOf.size(); ++id)
+      if (siteOf[id] != kNone) out.push_back(id);
+    return out;
+  }
+
+  Result computeResult() const {
+    const auto started = Clock::now();
+    Result out;
+    if (rule) {
+      out.edges = localEdges();
+      out.polylines = extractPolylines(siteOf.size(), out.edges);
+      out.stats.points = live;
+      out.stats.duplicatesMerged = live - dt.number_of_vertices();
+    } else {
+      const std::vector<PointId> ids = liveIds();
+      std::vector<Point> points;
+      points.reserve(ids.size());
+      for (const PointId id : ids) points.push_back(position[id]);
+      out = reconstruct(points, options);
+      // Ascending ids keep sorted edges sorted.
+      for (Edge& e : out.edges) e = {ids[e.first], ids[e.second]};
+      for (Edge& e : out.graphEdges) e = {ids[e.first], ids[e.second]};
+      for (Polyline& line : out.polylines)
+        for (std::uint32_t& i : line.indices) i = ids[i];
+    }
+    out.stats.edges = out.edges.size();
+    out.stats.curves = out.polylines.size();
+    out.stats.milliseconds = millisecondsSince(started);
+    return out;
+  }
+
+  const Result& currentResult() {
+    if (!cached) cached = computeResult();
+    return *cached;
+  }
+};
+
+Session::Session(const Options& options) : impl_(std::make_unique<Impl>()) {
+  checkedAlgorithm(options);
+  impl_->options = options;
+  impl_->rule = local::localRule(options);
+  impl_->stats.incremental = impl_->rule.has_value();
+}
+
+Session::~Session() = default;
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+
+std::vector<PointId> Session::insert(const std::vector<Point>& points) {
+  Impl& s = *impl_;
+  validatePoints(points);
+  if (s.live + points.size() > kMaxPoints) {
+    throw InputError("too many points: " + std::to_string(s.live + points.size()) +
+                     " (the limit is " + std::to_string(kMaxPoints) + ")");
+  }
+  if (points.size() >= kNone - s.siteOf.size())
+    throw Error("this session has used up its point ids; start a new one");
+  const auto started = Clock::now();
+  const PointId base = static_cast<PointId>(s.siteOf.size());
+  s.siteOf.resize(base + points.size(), kNone);
+  s.position.insert(s.position.end(), points.begin(), points.end());
+  s.live += points.size();
+  s.beginEdit();
+  s.insertAll(points, base);
+  s.finishEdit();
+  std::vector<PointId> ids(points.size());
+  std::iota(ids.begin(), ids.end(), base);
+  s.stats.milliseconds = millisecondsSince(started);
+  return ids;
+}
+
+void Session::move(PointId id, const Point& to) {
+  Impl& s = *impl_;
+  if (!contains(id)) throw Error("no point with id " + std::to_string(id));
+  checkCoordinates(to, id);
+  const auto started = Clock::now();
+  const Point from = s.position[id];
+  s.position[id] = to;
+  s.beginEdit();
+  if (from.x != to.x || from.y != to.y) s.movePoint(id, to);
+  s.finishEdit();
+  s.stats.milliseconds = millisecondsSince(started);
+}
+
+void Session::remove(const std::vector<PointId>& ids) {
+  Impl& s = *impl_;
+  std::vector<PointId> sorted(ids);
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (!contains(sorted[i])) throw Error("no point with id " + std::to_string(sorted[i]));
+    if (i > 0 && sorted[i] == sorted[i - 1])
+      throw Error("point " + std::to_string(sorted[i]) + " is listed twice");
+  }
+  const auto started = Clock::now();
+  s.beginEdit();
+  for (const PointId id : ids) s.detach(id);
+  s.live -= ids.size();
+  s.finishEdit();
+  s.stats.milliseconds = millisecondsSince(started);
+}
+
+void Session::setOptions(const Options& options) {
+  Impl& s = *impl_;
+  checkedAlgorithm(options);
+  const auto started = Clock::now();
+  std::optional<local::AnyRule> next = local::localRule(options);
+  if (s.rule && next) {
+    // Re-decide everything under the new rule; the edit machinery reports the difference.
+    s.rule = std::move(next);
+    s.beginEdit();
+    for (std::uint32_t site = 0; site < s.sites.size(); ++site)
+      if (s.sites[site].vertex != VertexHandle()) s.touch(site);
+    s.finishEdit();
+  } else if (s.rule) {
+    // To a global algorithm: remember what the caller has been told so far.
+    std::vector<Edge> told = s.localEdges();
+    std::vector<Edge> added, removed;
+    for (const auto& [key, delta] : s.pending)
+      (delta > 0 ? added : removed).push_back(keyEdge(key));
+    std::sort(added.begin(), added.end());
+    std::sort(removed.begin(), removed.end());
+    std::vector<Edge> withoutAdded;
+    std::set_difference(told.begin(), told.end(), added.begin(), added.end(),
+                        std::back_inserter(withoutAdded));
+    s.reported.clear();
+    std::set_union(withoutAdded.begin(), withoutAdded.end(), removed.begin(), removed.end(),
+                   std::back_inserter(s.reported));
+    s.pending.clear();
+    s.rule.reset();
+    for (Site& site : s.sites) site.kept[0] = site.kept[1] = kNone;
+    s.stats.recomputedVertices = 0;
+  } else if (next) {
+    // From a global algorithm: decide every site, then report against what was told.
+    s.rule = std::move(next);
+    s.decideAll();
+    const std::vector<Edge> now = s.localEdges();
+    std::vector<Edge> added, removed;
+    std::set_difference(now.begin(), now.end(), s.reported.begin(), s.reported.end(),
+                        std::back_inserter(added));
+    std::set_difference(s.reported.begin(), s.reported.end(), now.begin(), now.end(),
+                        std::back_inserter(removed));
+    s.pending.clear();
+    for (const Edge& e : added) s.pending.emplace(edgeKey(e.first, e.second), +1);
+    for (const Edge& e : removed) s.pending.emplace(edgeKey(e.first, e.second), -1);
+    s.reported.clear();
+    s.stats.recomputedVertices = s.dt.number_of_vertices();
+  } else {
+    s.stats.recomputedVertices = 0;
+  }
+  s.options = options;
+  s.cached.reset();
+  s.stats.incremental = s.rule.has_value();
+  s.stats.milliseconds = millisecondsSince(started);
+}
+
+const Options& Session::options() const { return impl_->options; }
+bool Session::incremental() const { return impl_->rule.has_value(); }
+std::size_t Session::size() const { return impl_->live; }
+PointId Session::idBound() const { return static_cast<PointId>(impl_->siteOf.size()); }
+
+bool Session::contains(PointId id) const {
+  return id < impl_->siteOf.size() && impl_->siteOf[id] != kNone;
+}
+
+Point Session::point(PointId id) const {
+  if (!contains(id)) throw Error("no point with id " + std::to_string(id));
+  return impl_->position[id];
+}
+
+std::vector<PointId> Session::ids() const { return impl_->liveIds(); }
+
+Result Session::result() { return impl_->currentResult(); }
+
+EdgeChanges Session::changes() {
+  Impl& s = *impl_;
+  EdgeChanges out;
+  if (s.rule) {
+    for (const auto& [key, delta] : s.pending)
+      (delta > 0 ? out.added : out.removed).push_back(keyEdge(key));
+    s.pending.clear();
+    std::sort(out.added.begin(), out.added.end());
+    std::sort(out.removed.begin(), out.removed.end());
+    return out;
+  }
+  const std::vector<Edge>& now = s.currentResult().edges;
+  std::set_difference(now.begin(), now.end(), s.reported.begin(), s.reported.end(),
+                      std::back_inserter(out.added));
+  std::set_difference(s.reported.begin(), s.reported.end(), now.begin(), now.end(),
+                      std::back_inserter(out.removed));
+  s.reported = now;
+  return out;
+}
+
+std::vector<Edge> Session::delaunayEdges() const {
+  const Impl& s = *impl_;
+  std::vector<Edge> edges;
+  edges.reserve(3 * s.dt.number_of_vertices());
+  for (auto e = s.dt.finite_edges_begin(); e != s.dt.finite_edges_end(); ++e) {
+    const PointId a = s.sites[e->first->vertex(Triangulation::cw(e->second))->info()].first;
+    const PointId b = s.sites[e->first->vertex(Triangulation::ccw(e->second))->info()].first;
+    edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+const EditStats& Session::lastEdit() const { return impl_->stats; }
+
+}  // namespace recurve

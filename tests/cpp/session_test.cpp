@@ -1,0 +1,403 @@
+// The incremental Session: after every edit its result must be reconstruct() of the live
+// points in ascending id order (mapped to ids), and changes() must be the exact difference
+// between the edge sets of two calls.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "recurve/delaunay_edges.hpp"
+#include "recurve/reconstruct.hpp"
+#include "recurve/session.hpp"
+#include "shapes.hpp"
+
+namespace recurve {
+
+// Names the parameterised cases in gtest's output.
+void PrintTo(const Options& options, std::ostream* out) {
+  *out << options.algorithm;
+  for (const auto& [key, value] : options.params) *out << " " << key << "=" << value;
+}
+
+namespace {
+
+Options algorithm(const std::string& id, Params params = {}) {
+  Options o;
+  o.algorithm = id;
+  o.params = std::move(params);
+  return o;
+}
+
+std::string describe(const std::vector<Edge>& edges) {
+  std::ostringstream out;
+  for (const auto& [a, b] : edges) out << a << "-" << b << " ";
+  return out.str();
+}
+
+std::vector<Edge> edgeList(std::initializer_list<Edge> edges) { return edges; }
+
+// Compares the session with a fresh reconstruct() (and delaunayEdges()) of its points.
+::testing::AssertionResult matchesFromScratch(Session& s) {
+  const std::vector<PointId> ids = s.ids();
+  std::vector<Point> points;
+  for (const PointId id : ids) points.push_back(s.point(id));
+  Result expected = reconstruct(points, s.options());
+  for (Edge& e : expected.edges) e = {ids[e.first], ids[e.second]};
+  for (Edge& e : expected.graphEdges) e = {ids[e.first], ids[e.second]};
+  for (Polyline& line : expected.polylines)
+    for (std::uint32_t& i : line.indices) i = ids[i];
+  std::vector<Edge> delaunay = delaunayEdges(points);
+  for (Edge& e : delaunay) e = {ids[e.first], ids[e.second]};
+  std::sort(delaunay.begin(), delaunay.end());
+
+  const Result got = s.result();
+  if (s.delaunayEdges() != delaunay)
+    return ::testing::AssertionFailure()
+           << "Delaunay edges differ: session " << describe(s.delaunayEdges()) << "\nfrom scratch "
+           << describe(delaunay);
+  if (got.edges != expected.edges)
+    return ::testing::AssertionFailure() << "edges differ: session " << describe(got.edges)
+                                         << "\nfrom scratch " << describe(expected.edges);
+  if (got.graphEdges != expected.graphEdges)
+    return ::testing::AssertionFailure() << "intermediate graphs differ";
+  if (got.polylines.size() != expected.polylines.size())
+    return ::testing::AssertionFailure() << "polyline counts differ";
+  for (std::size_t k = 0; k < got.polylines.size(); ++k) {
+    if (got.polylines[k].indices != expected.polylines[k].indices ||
+        got.polylines[k].closed != expected.polylines[k].closed)
+      return ::testing::AssertionFailure() << "polyline " << k << " differs";
+  }
+  if (got.stats.points != expected.stats.points ||
+      got.stats.duplicatesMerged != expected.stats.duplicatesMerged ||
+      got.stats.edges != expected.stats.edges || got.stats.curves != expected.stats.curves)
+    return ::testing::AssertionFailure() << "stats differ";
+  if (got.warnings != expected.warnings) return ::testing::AssertionFailure() << "warnings differ";
+  return ::testing::AssertionSuccess();
+}
+
+// Applies the changes to what the caller knew and checks they were consistent with it.
+::testing::AssertionResult applyChanges(const EdgeChanges& c, std::set<Edge>& known) {
+  for (const Edge& e : c.removed) {
+    if (!known.erase(e))
+      return ::testing::AssertionFailure()
+             << "removed an unknown edge " << e.first << "-" << e.second;
+  }
+  for (const Edge& e : c.added) {
+    if (!known.insert(e).second)
+      return ::testing::AssertionFailure() << "added a known edge " << e.first << "-" << e.second;
+  }
+  if (!std::is_sorted(c.added.begin(), c.added.end()) ||
+      !std::is_sorted(c.removed.begin(), c.removed.end()))
+    return ::testing::AssertionFailure() << "changes are not sorted";
+  return ::testing::AssertionSuccess();
+}
+
+using PointSource = std::function<Point(std::mt19937&)>;
+
+struct Scenario {
+  const char* name;
+  PointSource point;
+  double nudge;  // size of a small displacement
+};
+
+// Degenerate on purpose: integer grids are full of co-circular quadruples, collinear runs
+// and repeated points.
+const std::vector<Scenario>& scenarios() {
+  static const std::vector<Scenario> all{
+      {"integer grid",
+       [](std::mt19937& rng) {
+         std::uniform_int_distribution<int> c(0, 6);
+         return Point{double(c(rng)), double(c(rng))};
+       },
+       1.0},
+      {"collinear run",
+       [](std::mt19937& rng) {
+         std::uniform_int_distribution<int> t(0, 40);
+         const int x = t(rng);
+         if (rng() % 10 == 0) return Point{double(x), double(t(rng))};  // now and then off the line
+         return Point{double(x), 2.0 * x - 3};
+       },
+       1.0},
+      {"half grid and circle",
+       [](std::mt19937& rng) {
+         if (rng() % 2) {
+           std::uniform_int_distribution<int> c(-4, 4);
+           return Point{0.5 * c(rng), 0.5 * c(rng)};
+         }
+         const int k = static_cast<int>(rng() % 24);
+         return Point{2 * std::cos(k * M_PI / 12), 2 * std::sin(k * M_PI / 12)};
+       },
+       0.5},
+      {"noisy curve",
+       [](std::mt19937& rng) {
+         std::uniform_real_distribution<double> u(0, 1);
+         const double t = 2 * M_PI * u(rng), r = 1 + 0.25 * std::sin(5 * t) + 0.02 * u(rng);
+         return Point{r * std::cos(t), r * std::sin(t)};
+       },
+       0.02},
+  };
+  return all;
+}
+
+// Random inserts (single and batched, with duplicates), moves (small, far, onto other
+// points) and removes (including everything now and then), comparing with a fresh
+// reconstruct() after every edit and checking changes() at random moments.
+void runRandomEdits(Session& s, const Scenario& scenario, unsigned seed, int steps,
+                    const std::function<void(std::mt19937&)>& extra = {}) {
+  std::mt19937 rng(seed);
+  std::set<Edge> known;
+  auto anyLive = [&](const std::vector<PointId>& live) { return live[rng() % live.size()]; };
+  for (int step = 0; step < steps; ++step) {
+    const std::vector<PointId> live = s.ids();
+    const int roll = static_cast<int>(rng() % 100);
+    std::string what;
+    if (live.empty() || roll < 35 || (live.size() < 6 && roll < 60)) {
+      const std::size_t count = rng() % 20 == 0 ? 70 : 1 + rng() % 4;
+      std::vector<Point> batch;
+      for (std::size_t k = 0; k < count; ++k) {
+        if (!live.empty() && rng() % 5 == 0)
+          batch.push_back(s.point(anyLive(live)));
+        else if (!batch.empty() && rng() % 8 == 0)
+          batch.push_back(batch[rng() % batch.size()]);
+        else
+          batch.push_back(scenario.point(rng));
+      }
+      const std::vector<PointId> ids = s.insert(batch);
+      ASSERT_EQ(ids.size(), count);
+      for (std::size_t k = 1; k < ids.size(); ++k) ASSERT_EQ(ids[k], ids[k - 1] + 1);
+      what = "insert " + std::to_string(count);
+    } else if (roll < 72) {
+      const PointId id = anyLive(live);
+      Point to;
+      const int kind = static_cast<int>(rng() % 10);
+      if (kind < 3) {
+        to = s.point(anyLive(live));  // onto another point (or itself)
+      } else if (kind < 6) {
+        const Point from = s.point(id);
+        std::uniform_int_distribution<int> step3(-1, 1);
+        to = {from.x + scenario.nudge * step3(rng), from.y + scenario.nudge * step3(rng)};
+      } else {
+        to = scenario.point(rng);
+      }
+      s.move(id, to);
+      EXPECT_EQ(s.point(id).x, to.x);
+      EXPECT_EQ(s.point(id).y, to.y);
+      what = "move " + std::to_string(id);
+    } else if (roll < 98 || live.size() < 3) {
+      std::vector<PointId> gone;
+      const std::size_t count = live.size() > 60 ? 20 : 1 + rng() % 3;
+      for (std::size_t k = 0; k < count && k < live.size(); ++k) {
+        const PointId id = anyLive(live);
+        if (std::find(gone.begin(), gone.end(), id) == gone.end()) gone.push_back(id);
+      }
+      s.remove(gone);
+      what = "remove " + std::to_string(gone.size());
+    } else {
+      s.remove(live);
+      EXPECT_EQ(s.size(), 0u);
+      what = "remove all";
+    }
+    if (extra) extra(rng);
+    ASSERT_TRUE(matchesFromScratch(s))
+        << scenario.name << ", step " << step << " (" << what << "), " << s.size() << " points";
+    if (rng() % 3 == 0) {
+      ASSERT_TRUE(applyChanges(s.changes(), known)) << scenario.name << ", step " << step;
+      const Result r = s.result();
+      ASSERT_EQ(std::vector<Edge>(known.begin(), known.end()), r.edges)
+          << scenario.name << ", step " << step;
+    }
+  }
+}
+
+class SessionLocal : public ::testing::TestWithParam<Options> {};
+
+TEST_P(SessionLocal, RandomEditsMatchReconstructFromScratchAfterEveryStep) {
+  unsigned seed = 1;
+  for (const Scenario& scenario : scenarios()) {
+    Session s(GetParam());
+    EXPECT_TRUE(s.incremental());
+    runRandomEdits(s, scenario, seed++, 2000);
+    if (HasFatalFailure()) return;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, SessionLocal,
+                         ::testing::Values(algorithm("cncur"), algorithm("cncur", {{"delta", 1.8}}),
+                                           algorithm("cncur", {{"delta", 1.0}}),
+                                           algorithm("nn-crust")),
+                         [](const ::testing::TestParamInfo<Options>& info) {
+                           std::string name = info.param.algorithm;
+                           for (const auto& [key, value] : info.param.params)
+                             name += "_" + key + std::to_string(static_cast<int>(value * 10));
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(Session, GlobalAlgorithmsRecomputeAndSaySo) {
+  unsigned seed = 100;
+  for (const AlgorithmInfo& info : algorithms()) {
+    if (info.id == "cncur" || info.id == "nn-crust") continue;
+    for (const Scenario& scenario : {scenarios()[0], scenarios()[3]}) {
+      Session s(algorithm(info.id));
+      EXPECT_FALSE(s.incremental()) << info.id;
+      runRandomEdits(s, scenario, seed++, info.id == "otr" ? 60 : 150);
+      if (HasFatalFailure()) return;
+      EXPECT_FALSE(s.lastEdit().incremental);
+      EXPECT_EQ(s.lastEdit().recomputedVertices, 0u);
+    }
+  }
+}
+
+TEST(Session, SwitchingAlgorithmsKeepsResultAndChangesExact) {
+  const std::vector<Options> cycle{
+      algorithm("cncur"),        algorithm("nn-crust"), algorithm("cncur", {{"delta", 1.5}}),
+      algorithm("sigdt"),        algorithm("cncur"),    algorithm("crust"),
+      algorithm("sig-connect2d")};
+  Session s(cycle[0]);
+  std::size_t next = 1;
+  runRandomEdits(s, scenarios()[2], 7, 600, [&](std::mt19937& rng) {
+    if (rng() % 15 == 0) {
+      s.setOptions(cycle[next]);
+      EXPECT_EQ(s.incremental(),
+                cycle[next].algorithm == "cncur" || cycle[next].algorithm == "nn-crust");
+      next = (next + 1) % cycle.size();
+    }
+  });
+}
+
+TEST(Session, ChangesOnACollinearRunWithDuplicates) {
+  Session s(algorithm("cncur"));
+  EXPECT_EQ(s.insert({{0, 0}, {1, 0}, {3, 0}}), (std::vector<PointId>{0, 1, 2}));
+  EdgeChanges c = s.changes();
+  EXPECT_EQ(c.added, edgeList({{0, 1}, {1, 2}}));
+  EXPECT_TRUE(c.removed.empty());
+
+  EXPECT_EQ(s.insert({{4, 0}}), std::vector<PointId>{3});
+  c = s.changes();
+  EXPECT_EQ(c.added, edgeList({{2, 3}}));
+  EXPECT_TRUE(c.removed.empty());
+
+  // Onto point 1: the pair {1, 2} is one location, named by 1.
+  s.move(2, {1, 0});
+  c = s.changes();
+  EXPECT_EQ(c.added, edgeList({{1, 3}}));
+  EXPECT_EQ(c.removed, edgeList({{1, 2}, {2, 3}}));
+  EXPECT_EQ(s.result().stats.duplicatesMerged, 1u);
+
+  // Removing 1 hands the location's edges to 2.
+  s.remove({1});
+  c = s.changes();
+  EXPECT_EQ(c.added, edgeList({{0, 2}, {2, 3}}));
+  EXPECT_EQ(c.removed, edgeList({{0, 1}, {1, 3}}));
+
+  c = s.changes();
+  EXPECT_TRUE(c.added.empty() && c.removed.empty());
+
+  // Away and back between two calls: nothing to report.
+  s.move(3, {10, 0});
+  s.move(3, {4, 0});
+  c = s.changes();
+  EXPECT_TRUE(c.added.empty() && c.removed.empty());
+  EXPECT_EQ(s.result().edges, edgeList({{0, 2}, {2, 3}}));
+}
+
+TEST(Session, ChangesWhenACentreJoinsACoCircularSquare) {
+  Session s(algorithm("cncur"));
+  s.insert({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  // Sides (length 2) beat the diagonal, whichever way the co-circular square is split.
+  EXPECT_EQ(s.changes().added, edgeList({{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
+  // The centre is nearest to every corner; each corner's second edge is a tie between two
+  // sides, won by the smaller id, and the centre's two edges go to corners 0 and 1.
+  s.insert({{1, 1}});
+  const EdgeChanges c = s.changes();
+  EXPECT_EQ(c.added, edgeList({{0, 4}, {1, 4}, {2, 4}, {3, 4}}));
+  EXPECT_EQ(c.removed, edgeList({{2, 3}}));
+  EXPECT_TRUE(matchesFromScratch(s));
+}
+
+TEST(Session, ChangesAcrossASwitchToAGlobalAlgorithmAndBack) {
+  Session s(algorithm("cncur"));
+  s.insert({{0, 0}, {1, 0}, {3, 0}});
+  s.setOptions(algorithm("sigdt"));
+  // Not yet told anything: everything sigdt finds is new.
+  EdgeChanges c = s.changes();
+  EXPECT_EQ(c.added, s.result().edges);
+  EXPECT_TRUE(c.removed.empty());
+  s.setOptions(algorithm("cncur"));
+  c = s.changes();
+  const std::vector<Edge> edges = s.result().edges;
+  const std::set<Edge> known(edges.begin(), edges.end());
+  EXPECT_TRUE(c.added.empty() && c.removed.empty()) << "sigdt and cncur agree on a run";
+  s.remove({0, 1, 2});
+  c = s.changes();
+  EXPECT_TRUE(c.added.empty());
+  EXPECT_EQ(std::set<Edge>(c.removed.begin(), c.removed.end()), known);
+}
+
+TEST(Session, AMoveOrInsertReDecidesOnlyANeighbourhood) {
+  Session s(algorithm("cncur"));
+  // A five-lobed curve (a circle would make every point a neighbour of the centre).
+  s.insert(test::shuffle(test::blob(10000)).points);
+  EXPECT_EQ(s.lastEdit().recomputedVertices, 10000u);
+  s.changes();
+  const Point p = s.point(1234);
+  s.move(1234, {p.x * 1.0001, p.y * 1.0001});
+  EXPECT_TRUE(s.lastEdit().incremental);
+  EXPECT_LE(s.lastEdit().recomputedVertices, 100u);
+  EXPECT_GE(s.lastEdit().recomputedVertices, 3u);
+  s.insert({{p.x * 0.9999, p.y * 0.9999}});
+  EXPECT_LE(s.lastEdit().recomputedVertices, 100u);
+  EXPECT_TRUE(matchesFromScratch(s));
+
+  s.setOptions(algorithm("sigdt"));
+  s.move(1234, p);
+  EXPECT_FALSE(s.lastEdit().incremental);
+  EXPECT_EQ(s.lastEdit().recomputedVertices, 0u);
+}
+
+TEST(Session, BadEditsAreErrorsAndChangeNothing) {
+  Session s(algorithm("cncur"));
+  s.insert({{0, 0}, {1, 0}, {0, 1}});
+  s.changes();
+  try {
+    s.insert({{2, 2}, {NAN, 0}});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.index(), 1u);
+  }
+  EXPECT_THROW(s.insert({{1e200, 0}}), InputError);
+  EXPECT_THROW(s.move(7, {0, 0}), Error);
+  EXPECT_THROW(s.move(0, {INFINITY, 0}), InputError);
+  EXPECT_THROW(s.remove({1, 1}), Error);
+  EXPECT_THROW(s.remove({0, 9}), Error);
+  EXPECT_THROW(s.point(5), Error);
+  EXPECT_THROW(s.setOptions(algorithm("nope")), Error);
+  EXPECT_THROW(s.setOptions(algorithm("cncur", {{"delta", 0.5}})), Error);
+  EXPECT_THROW(Session(algorithm("nope")), Error);
+  EXPECT_EQ(s.options().algorithm, "cncur");
+  EXPECT_EQ(s.ids(), (std::vector<PointId>{0, 1, 2}));
+  EXPECT_EQ(s.point(0).x, 0);
+  const EdgeChanges c = s.changes();
+  EXPECT_TRUE(c.added.empty() && c.removed.empty());
+  EXPECT_TRUE(matchesFromScratch(s));
+}
+
+TEST(Session, IdsAreNeverReused) {
+  Session s(algorithm("nn-crust"));
+  s.insert({{0, 0}, {1, 0}});
+  s.remove({0, 1});
+  EXPECT_EQ(s.size(), 0u);
+  EXPECT_TRUE(s.result().edges.empty());
+  EXPECT_EQ(s.insert({{0, 0}}), std::vector<PointId>{2});
+  EXPECT_EQ(s.idBound(), 3u);
+  EXPECT_FALSE(s.contains(0));
+  EXPECT_TRUE(s.contains(2));
+}
+
+}  // namespace
+}  // namespace recurve
