@@ -203,3 +203,126 @@ describe('share links: hash', () => {
     );
   });
 });
+
+describe('share links: properties', () => {
+  const id = fc.stringMatching(/^[A-Za-z0-9_-]{1,64}$/);
+  const finite = fc.double({ min: -1e9, max: 1e9, noNaN: true, noDefaultInfinity: true });
+  const view = fc.record({
+    cx: finite,
+    cy: finite,
+    span: fc.double({ min: 1e-6, max: 1e9, noNaN: true }),
+  });
+  const close = (a: number, b: number) => Math.abs(a - b) <= 1e-11 * Math.max(1, Math.abs(b));
+
+  /** Only a LinkError may come out; success is fine too. */
+  async function onlyLinkErrors(decode: () => Promise<unknown>): Promise<void> {
+    try {
+      await decode();
+    } catch (error) {
+      expect(error).toBeInstanceOf(LinkError);
+    }
+  }
+
+  it('round-trips whole states: example or points, algorithm, parameters, view', async () => {
+    await fc.assert(
+      fc.asyncProperty(
+        fc.record(
+          {
+            example: id,
+            algorithm: id,
+            params: fc.dictionary(id, finite, { maxKeys: 4 }),
+            view,
+          },
+          { requiredKeys: ['algorithm', 'params'] },
+        ),
+        fc.array(fc.tuple(finite, finite), { maxLength: 40 }),
+        async (state, pairs) => {
+          const points = state.example === undefined ? Float64Array.from(pairs.flat()) : undefined;
+          const back = await decodeHash(await encodeHash({ ...state, points }, 24));
+          expect(back).not.toBeNull();
+          expect(back!.algorithm).toBe(state.algorithm);
+          expect(back!.example).toBe(state.example);
+          expect(Object.keys(back!.params).sort()).toEqual(Object.keys(state.params).sort());
+          for (const [name, value] of Object.entries(state.params)) {
+            expect(close(back!.params[name], value), name).toBe(true);
+          }
+          if (state.view) {
+            for (const k of ['cx', 'cy', 'span'] as const) {
+              expect(close(back!.view![k], state.view[k]), k).toBe(true);
+            }
+          } else expect(back!.view).toBeUndefined();
+          expect(back!.points?.length).toBe(points?.length);
+        },
+      ),
+      { numRuns: 150 },
+    );
+  });
+
+  it('never throws anything but a LinkError on random base64url payloads', async () => {
+    await fc.assert(
+      fc.asyncProperty(fc.stringMatching(/^[A-Za-z0-9_-]{0,300}$/), async (payload) => {
+        await onlyLinkErrors(() => decodeHash(`#v=1&alg=cncur&pts=${payload}`));
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('never throws anything but a LinkError on random bytes that are not deflate', async () => {
+    await fc.assert(
+      fc.asyncProperty(fc.uint8Array({ maxLength: 300 }), async (bytes) => {
+        await onlyLinkErrors(() => decodePoints(toBase64Url(bytes)));
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('never throws anything but a LinkError past a valid header', async () => {
+    await fc.assert(
+      fc.asyncProperty(
+        fc.integer({ min: 8, max: 30 }),
+        fc.integer({ min: 0, max: 127 }),
+        fc.array(fc.double(), { minLength: 3, maxLength: 3 }),
+        fc.uint8Array({ maxLength: 400 }),
+        async (bits, count, box, tail) => {
+          const boxBytes = new Uint8Array(Float64Array.from(box).buffer);
+          const payload = await payloadOf([1, bits, count, ...boxBytes, ...tail]);
+          await onlyLinkErrors(() => decodePoints(payload));
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  it('never throws anything but a LinkError on random field lists', async () => {
+    const name = fc.constantFrom('ex', 'v', 'alg', 'view', 'pts', 'p.delta', 'p.', 'x', '');
+    const value = fc.oneof(fc.string({ maxLength: 12 }), finite.map(String), id);
+    await fc.assert(
+      fc.asyncProperty(fc.array(fc.tuple(name, value), { maxLength: 7 }), async (fields) => {
+        await onlyLinkErrors(() => decodeHash('#' + fields.map(([n, v]) => `${n}=${v}`).join('&')));
+      }),
+      { numRuns: 400 },
+    );
+  });
+
+  it('a damaged copy of a good link decodes or fails with a LinkError, never otherwise', async () => {
+    const good = await encodeHash({
+      algorithm: 'cncur',
+      params: { delta: 1.8 },
+      view: { cx: 1, cy: 2, span: 3 },
+      points: strokes(120),
+    });
+    const alphabet = 'AZaz09-_=&.#%';
+    await fc.assert(
+      fc.asyncProperty(
+        fc.nat({ max: good.length }),
+        fc.nat({ max: good.length - 1 }),
+        fc.constantFrom(...alphabet),
+        async (cut, at, char) => {
+          await onlyLinkErrors(() => decodeHash(good.slice(0, cut)));
+          await onlyLinkErrors(() => decodeHash(good.slice(0, at) + char + good.slice(at + 1)));
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+});
