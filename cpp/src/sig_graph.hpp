@@ -74,10 +74,13 @@ EdgeSet sigDelaunayEdges(const DelaunayGraph& g, const Lengths& lengths);
 // i.e. when the spheres of influence scaled by rho still touch; otherwise v stays an end.
 // Measured together with openCappedEnds (open arcs exact / unevenly sampled and polygonal
 // closed curves exact, of 27 / 34): rho = 10: 22 / 34, rho = 4: 24 / 34, rho = 3: 24 / 32,
-// rho = 2.5: 25 / 28; the paper's rules: 0 / 34. The failures at rho = 4 are arcs whose
-// ends are within 8 spacings of each other (a 3/4 circle of 10 or 20 points) and a coarse
-// spiral whose turns are 1.8 spacings apart, which are ambiguous.
-// kCloseAllEnds gives the paper's rule exactly (sig-connect2d needs every end closed).
+// rho = 2.5: 25 / 28; the paper's rules: 0 / 34. On `recurve dataset` (clean / noisy cases
+// exact, of 108 / 48): rho = 10: 88 / 24, 4: 96 / 24, 3: 97 / 24, 2: 100 / 24, 1 (no leaf
+// elimination): 105 / 15; the paper's rules: 61 / 17. sigdt's default is 4. Its failures
+// on the arcs are ends within 8 spacings of each other (a 3/4 circle of 10 or 20 points)
+// and a coarse spiral whose turns are 1.8 spacings apart, which are ambiguous; smaller
+// rho opens those but also opens randomly spaced closed curves at their widest gaps.
+// kCloseAllEnds gives the paper's rule exactly; sig-connect2d uses it.
 void eliminateLeaves(const DelaunayGraph& g, const Lengths& lengths, double rho, EdgeSet& graph);
 
 // Step 3: remove edges longest first (reverse EdgeOrder) while both ends have degree > 2,
