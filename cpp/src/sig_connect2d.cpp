@@ -690,6 +690,15 @@ AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&) {
                                  : "input is collinear: returned an open path");
     return out;
   }
+  // Why the result is one simple polygon through every point: after closing, every
+  // vertex lies on a region triangle and the region is connected through vertices.
+  // Inflation only adds triangles, and stops when every vertex has boundary degree <= 2,
+  // i.e. its triangles form a single fan, so two parts can no longer meet at just a vertex:
+  // the region is edge-connected. With its holes filled it is a disk, whose boundary is
+  // one cycle of non-crossing Delaunay edges. Sculpting removes only triangles with one
+  // boundary side and an interior third corner, which keeps a disk and puts that corner
+  // on the boundary, until no vertex is interior. The warnings below report the cases
+  // this does not reach (sculpting stuck even after flips), met by no test or stress input.
   const sig::Lengths lengths = sig::measure(g);
   sig::EdgeSet graph = sig::initialGraph(g, lengths, sig::kCloseAllEnds);
   sig::connectComponents(g, lengths, graph);

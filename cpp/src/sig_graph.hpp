@@ -175,8 +175,12 @@ std::size_t inflate(const DelaunayGraph& g, Region& region);
 std::size_t fillHoles(Region& region);
 
 // Step 7: remove triangles that expose interior vertices, cheapest boundary growth first,
-// never pinching the boundary or dropping a point. Returns interior vertices left over
-// (0 unless the fallback flips could not reach one).
+// never pinching the boundary or dropping a point: a candidate has exactly one boundary
+// side and an interior third corner. When none is left but interior vertices are (every
+// boundary triangle is an ear or a separator), the region is re-triangulated by edge
+// flips along a triangle path from such a vertex to the boundary, which makes a candidate;
+// the output edges may then include non-Delaunay diagonals. Returns interior vertices
+// left over (0 unless no flip path could be found).
 std::size_t sculpt(Region& region);
 
 }  // namespace recurve::sig
