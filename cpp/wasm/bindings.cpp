@@ -51,6 +51,23 @@ val errorToJs(const std::string& message, double index) {
   return out;
 }
 
+// Runs `body` and turns every exception into an {error, index} object, so nothing thrown
+// in the core crosses into JS as a bare wasm exception.
+template <typename Body>
+val guarded(Body&& body) {
+  try {
+    return body();
+  } catch (const recurve::InputError& e) {
+    return errorToJs(e.what(), e.index() == recurve::InputError::kNoIndex
+                                   ? -1.0
+                                   : static_cast<double>(e.index()));
+  } catch (const std::bad_alloc&) {
+    return errorToJs("out of memory: the input is too large for this browser tab", -1);
+  } catch (const std::exception& e) {
+    return errorToJs(e.what(), -1);
+  }
+}
+
 val resultToJs(const recurve::Result& r) {
   val out = val::object();
   out.set("edges",
@@ -83,17 +100,9 @@ val resultToJs(const recurve::Result& r) {
 }
 
 val reconstructJs(const val& xy, const std::string& algorithm, const val& params) {
-  try {
+  return guarded([&] {
     return resultToJs(recurve::reconstruct(pointsFromJs(xy), optionsFromJs(algorithm, params)));
-  } catch (const recurve::InputError& e) {
-    return errorToJs(e.what(), e.index() == recurve::InputError::kNoIndex
-                                   ? -1.0
-                                   : static_cast<double>(e.index()));
-  } catch (const std::bad_alloc&) {
-    return errorToJs("out of memory: the input is too large for this browser tab", -1);
-  } catch (const std::exception& e) {
-    return errorToJs(e.what(), -1);
-  }
+  });
 }
 
 val algorithmsJs() {
@@ -122,7 +131,7 @@ val algorithmsJs() {
 }
 
 val benchmarkJs(double n, const std::string& algorithm, const val& params, int repeats) {
-  try {
+  return guarded([&] {
     const auto points = recurve::benchmarkCurve(static_cast<std::size_t>(n));
     const auto t = recurve::benchmarkAlgorithm(points, optionsFromJs(algorithm, params), repeats);
     val out = val::object();
@@ -130,25 +139,15 @@ val benchmarkJs(double n, const std::string& algorithm, const val& params, int r
     out.set("reconstructMilliseconds", t.reconstructMilliseconds);
     out.set("edges", static_cast<double>(t.edges));
     return out;
-  } catch (const std::exception& e) {
-    return errorToJs(e.what(), -1);
-  }
+  });
 }
 
 // The Delaunay edges as flat pairs of caller indices, or {error, index}.
 val delaunayEdgesJs(const val& xy) {
-  try {
+  return guarded([&] {
     const auto edges = recurve::delaunayEdges(pointsFromJs(xy));
     return copyToJs(reinterpret_cast<const std::uint32_t*>(edges.data()), edges.size() * 2);
-  } catch (const recurve::InputError& e) {
-    return errorToJs(e.what(), e.index() == recurve::InputError::kNoIndex
-                                   ? -1.0
-                                   : static_cast<double>(e.index()));
-  } catch (const std::bad_alloc&) {
-    return errorToJs("out of memory: the input is too large for this browser tab", -1);
-  } catch (const std::exception& e) {
-    return errorToJs(e.what(), -1);
-  }
+  });
 }
 
 }  // namespace
@@ -178,7 +177,7 @@ val generateDatasetJs(double seed) {
   if (!(seed >= 0 && seed <= 9007199254740991.0 &&
         seed == static_cast<double>(static_cast<std::uint64_t>(seed))))
     return errorToJs("the dataset seed must be a non-negative integer", -1);
-  try {
+  return guarded([&] {
     val list = val::array();
     for (const auto& c : recurve::generateDataset(static_cast<std::uint64_t>(seed))) {
       val item = val::object();
@@ -194,14 +193,12 @@ val generateDatasetJs(double seed) {
       list.call<void>("push", item);
     }
     return list;
-  } catch (const std::exception& e) {
-    return errorToJs(e.what(), -1);
-  }
+  });
 }
 
 // Metrics of `edges` against `truthEdges` (both flat pairs) over the points `xy`.
 val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
-  try {
+  return guarded([&] {
     const recurve::Metrics m = recurve::evaluateReconstruction(pointsFromJs(xy), edgesFromJs(edges),
                                                                edgesFromJs(truthEdges));
     val out = val::object();
@@ -220,15 +217,7 @@ val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
     out.set("truthOpenEnds", static_cast<double>(m.truthOpenEnds));
     out.set("manifold", m.manifold);
     return out;
-  } catch (const recurve::InputError& e) {
-    return errorToJs(e.what(), e.index() == recurve::InputError::kNoIndex
-                                   ? -1.0
-                                   : static_cast<double>(e.index()));
-  } catch (const std::bad_alloc&) {
-    return errorToJs("out of memory: the input is too large for this browser tab", -1);
-  } catch (const std::exception& e) {
-    return errorToJs(e.what(), -1);
-  }
+  });
 }
 
 }  // namespace
