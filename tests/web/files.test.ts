@@ -1,9 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import {
+  checkFileSize,
   exportJSON,
   exportSVG,
   exportXY,
   FileFormatError,
+  maxFileBytes,
   parsePointFile,
 } from '../../web/src/ui/files';
 
@@ -121,5 +123,58 @@ describe('export', () => {
     expect(svg.startsWith('<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
     expect(svg.match(/<polygon /g)).toHaveLength(1);
     expect(svg.match(/<circle /g)).toHaveLength(3);
+  });
+});
+
+describe('point file import: hostile and untidy files (issue 6)', () => {
+  it('refuses a file over the size cap before reading it, naming the sizes', () => {
+    expect(() => checkFileSize('ok.xy', maxFileBytes)).not.toThrow();
+    let caught: unknown;
+    try {
+      checkFileSize('huge.xy', 50 * 1024 * 1024);
+    } catch (error) {
+      caught = error;
+    }
+    expect(caught).toBeInstanceOf(FileFormatError);
+    expect((caught as FileFormatError).message).toBe(
+      'huge.xy: 50.0 MB is over the 32.0 MB import limit',
+    );
+    expect((caught as FileFormatError).line).toBeNull();
+  });
+
+  it('counts lines the same across mixed \\r\\n, \\r and \\n endings', () => {
+    const text = '1 2\r\n3 4\r5 6\n7 8\r\n\r9 x\n11 12\n';
+    // Lines: 1 "1 2", 2 "3 4", 3 "5 6", 4 "7 8", 5 "", 6 "9 x".
+    const e = errorOf('mixed.xy', text);
+    expect(e.line).toBe(6);
+    expect(e.message).toBe('mixed.xy:6: y “x” is not a number');
+    expect(pts('1 2\r\n3 4\r5 6\n7 8\r\n\r\n9 10')).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+  });
+
+  it('numbers lines of CSV and indexed files from the top, comments and blanks included', () => {
+    expect(errorOf('p.csv', 'x,y\r\n# note\r\n\r\n1,2\r\n3,\r\n').message).toBe(
+      'p.csv:5: y “” is not a number',
+    );
+    expect(errorOf('n.node', '# c\n2 2 0 0\r1 0 0\r2 1\r').line).toBe(4);
+  });
+
+  it('skips a header line in .xy, .txt and .p2d files, with or without a BOM', () => {
+    expect(pts('x y\n1 2\n3 4\n')).toEqual([1, 2, 3, 4]);
+    expect(pts('\ufeffX\tY\r\n1\t2\r\n', 'points.txt')).toEqual([1, 2]);
+    expect(pts('# exported\nx,y\n1,2\n')).toEqual([1, 2]);
+    expect(pts('x y\n2\n1 2\n3 4\n', 'c.p2d')).toEqual([1, 2, 3, 4]);
+  });
+
+  it('reads a CSV header after a BOM, and a BOM-only file holds no points', () => {
+    expect(pts('\ufeff"x";"y"\r\n1;2\r\n', 'p.csv')).toEqual([1, 2]);
+    expect(errorOf('bom.xy', '\ufeff').message).toBe('bom.xy: the file holds no points');
+  });
+
+  it('does not take values for a header: a bad first line is an error on line 1', () => {
+    expect(errorOf('a.xy', '1 abc\n3 4\n').line).toBe(1);
+    expect(errorOf('a.xy', 'NaN nan\n3 4\n').line).toBe(1);
+    expect(errorOf('p.csv', '1,oops\n3,4\n').message).toBe('p.csv:1: y “oops” is not a number');
+    // A second header-like line is data, and wrong.
+    expect(errorOf('a.xy', 'x y\nx y\n').line).toBe(2);
   });
 });

@@ -1,4 +1,5 @@
-// Point files in and out. Import: .xy/.txt (x y per line), .csv with or without a
+// Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
+// such as "x y"), .csv with or without a
 // header, .p2d (optional count line, then x y), and the `N 2 0 0` header format with
 // `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
 import type { Reconstruction } from '../core/types';
@@ -18,6 +19,19 @@ export class FileFormatError extends Error {
 
 /** Files above this size are refused before they are read. */
 export const maxFileBytes = 32 * 1024 * 1024;
+
+const megabytes = (bytes: number) => `${(bytes / 1024 / 1024).toFixed(1)} MB`;
+
+/** Throws a FileFormatError for a file over the import cap (call before reading it). */
+export function checkFileSize(file: string, bytes: number): void {
+  if (bytes > maxFileBytes) {
+    throw new FileFormatError(
+      file,
+      null,
+      `${megabytes(bytes)} is over the ${megabytes(maxFileBytes)} import limit`,
+    );
+  }
+}
 export const importExtensions = ['.xy', '.txt', '.csv', '.p2d', '.node', '.pts'];
 
 export type PointFormat = 'xy' | 'csv' | 'p2d' | 'indexed';
@@ -59,6 +73,18 @@ class Lines {
 function isSkippable(line: string): boolean {
   const trimmed = line.trim();
   return trimmed === '' || trimmed.startsWith('#');
+}
+
+/** A column name such as x, Y, "x [m]" or point_id: not a number, starts with a letter. */
+const columnName = /^"?[A-Za-z_][^"]*"?$/;
+
+/** Spellings of non-finite numbers: values to refuse, never column names. */
+const nonFinite = /^[-+]?(nan|inf|infinity)$/i;
+
+/** Whether a first line names columns instead of holding values. */
+function isHeader(cells: string[]): boolean {
+  const named = cells.filter((c) => c !== '');
+  return named.length > 0 && named.every((c) => columnName.test(c) && !nonFinite.test(c));
 }
 
 /** Checks that text looks like text (a binary file has NUL or many control bytes). */
@@ -160,7 +186,7 @@ function parseCsv(file: string, lines: Lines): Float64Array {
     const cells = line.split(/[,;\t]/).map((c) => c.trim().replace(/^"(.*)"$/, '$1'));
     if (first) {
       first = false;
-      if (!cells.slice(0, 2).every((c) => decimal.test(c))) {
+      if (isHeader(cells)) {
         // A header: use columns named x and y if present, else the first two.
         const names = cells.map((c) => c.toLowerCase());
         if (names.includes('x') && names.includes('y')) {
@@ -188,16 +214,23 @@ function parseCsv(file: string, lines: Lines): Float64Array {
 function parsePairs(file: string, lines: Lines, allowCount: boolean): Float64Array {
   const out = new Builder();
   let announced: number | null = null;
-  let first = true;
+  // Before any value: a header line such as "x y" may come, then (.p2d) a count line.
+  let mayBeHeader = true;
+  let mayBeCount = allowCount;
   for (let line = lines.next(); line !== null; line = lines.next()) {
     if (isSkippable(line)) continue;
     const t = tokens(line);
-    if (first && allowCount && t.length === 1) {
-      announced = number(file, lines.number, t[0], 'the point count');
-      first = false;
+    if (mayBeHeader && isHeader(t)) {
+      mayBeHeader = false;
       continue;
     }
-    first = false;
+    mayBeHeader = false;
+    if (mayBeCount && t.length === 1) {
+      announced = number(file, lines.number, t[0], 'the point count');
+      mayBeCount = false;
+      continue;
+    }
+    mayBeCount = false;
     if (t.length !== 2) {
       throw new FileFormatError(
         file,

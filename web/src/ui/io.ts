@@ -3,12 +3,12 @@
 import type { App } from './app';
 import { download, el } from './dom';
 import {
+  checkFileSize,
   exportJSON,
   exportSVG,
   exportXY,
   FileFormatError,
   importExtensions,
-  maxFileBytes,
   parsePointFile,
 } from './files';
 import { plural } from './format';
@@ -109,14 +109,8 @@ export class FileActions {
 
   async importFile(file: File): Promise<void> {
     const status = this.app.status;
-    if (file.size > maxFileBytes) {
-      const mb = (n: number) => `${(n / 1024 / 1024).toFixed(1)} MB`;
-      status.showMessage(
-        `${file.name}: ${mb(file.size)} is over the ${mb(maxFileBytes)} import limit; the drawing was left as it was.`,
-      );
-      return;
-    }
     try {
+      checkFileSize(file.name, file.size);
       const parsed = parsePointFile(file.name, await file.text());
       this.app.importPoints(parsed.xy, `import ${file.name}`);
       status.showMessage(
