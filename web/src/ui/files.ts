@@ -1,7 +1,6 @@
 // Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
-// such as "x y"), .csv with or without a
-// header, .p2d (optional count line, then x y), and the `N 2 0 0` header format with
-// `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
+// such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
+// and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
 import type { Reconstruction } from '../core/types';
 
 export class FileFormatError extends Error {
