@@ -1,34 +1,15 @@
 // The CLI as a person runs it: real process, real files, exit codes and messages.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <array>
-#include <cstdio>
-#include <fstream>
+#include "cli_runner.hpp"
+
 #include <string>
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(RECURVE_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using recurve::test::CliRun;
+using recurve::test::writeTemp;
+const auto run = recurve::test::runCli;
 
 TEST(Cli, SquareEdgesInInputOrder) {
   const auto path = writeTemp("square.xy", "# a square\n0 0\n1,0\n\n1 1\n0 1\n");

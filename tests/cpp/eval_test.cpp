@@ -2,10 +2,9 @@
 // regression floors on exact reconstruction that may only ever rise.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include "cli_runner.hpp"
+
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -17,26 +16,9 @@
 namespace recurve {
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(RECURVE_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test::CliRun;
+using test::writeTemp;
+const auto run = test::runCli;
 
 bool registered(const std::string& id) {
   const auto& all = algorithms();
