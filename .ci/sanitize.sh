@@ -5,6 +5,8 @@
 #   bash .ci/sanitize.sh fuzz [SECS]  each fuzz target for SECS seconds (default 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Lets ccache reuse objects across clones of the repository in other folders.
+export CCACHE_BASEDIR="$PWD"
 mode=${1:-tests}
 seconds=${2:-60}
 for p in clang libclang-rt-14-dev; do

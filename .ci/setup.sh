@@ -3,6 +3,8 @@
 # builds (incremental). Called by `npm start`, `npm test`, `npm run bench` and `npm run eval`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Lets ccache reuse objects across clones of the repository in other folders.
+export CCACHE_BASEDIR="$PWD"
 
 packages=(cmake g++ make ccache emscripten libcgal-dev libboost-dev libgmp-dev libmpfr-dev
           googletest libgtest-dev chromium)
