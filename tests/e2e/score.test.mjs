@@ -119,10 +119,18 @@ test('moving a point keeps the truth; adding one turns the score off until undon
   const back = await waitForScore(page, (s) => s.includes('✓ exact') && !s.includes('moved'));
   assert.equal(f1Of(back), 1);
 
-  // A drawing without truth has no panel.
+  // Once all points are replaced the example is gone, and so is the panel; undoing the
+  // clear brings both back.
   await page.getByTestId('clear').click();
   await waitForStats(page, (s) => s.startsWith('0 points'));
   await waitForScore(page, (s) => s === '(hidden)');
+  await page.getByTestId('tool-add').click();
+  await page.mouse.click(box.x + 100, box.y + 100);
+  await waitForStats(page, (s) => s.startsWith('1 point '));
+  await waitForScore(page, (s) => s === '(hidden)');
+  await page.getByTestId('undo').click();
+  await page.getByTestId('undo').click();
+  await waitForScore(page, (s) => s.includes('✓ exact'));
   await context.close();
 });
 

@@ -184,6 +184,22 @@ describe('Drawing indexing (what index-bound data such as ground truth relies on
     expect(d.content).toBe(loaded);
   });
 
+  it('keeps the origin through edits and changes it when all points are replaced', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 0));
+    const loaded = d.origin;
+    d.add([2, 2]);
+    d.move(0, 5, 5);
+    d.remove([1]);
+    expect(d.origin).toBe(loaded);
+    d.clear();
+    expect(d.origin).not.toBe(loaded);
+    d.undo();
+    expect(d.origin).toBe(loaded);
+    d.replace(Float64Array.of(7, 7), 'import');
+    expect(d.origin).not.toBe(loaded);
+  });
+
   it('starts afresh on reset, even with the same points', () => {
     const d = new Drawing();
     d.reset(Float64Array.of(1, 1));

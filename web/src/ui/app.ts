@@ -34,9 +34,10 @@ export interface TruthSource {
   title: string;
   /** A gallery example (links and the autosave can name it). */
   gallery: boolean;
-  /** The drawing's content and indexing ids right after it loaded. */
+  /** The drawing's ids right after it loaded. */
   content: number;
   indexing: number;
+  origin: number;
   /** Ground-truth edges as flat pairs of point indices. */
   truth: Uint32Array;
 }
@@ -367,7 +368,9 @@ export class App implements ToolHost {
   private showScore(score: Score | null): void {
     const ex = this.example;
     const panel = this.status.score;
-    if (!ex || this.drawing.points.count === 0) panel.hide();
+    // Once all points are replaced (clear, import) the example is out of the picture,
+    // though undo can bring it back.
+    if (!ex || (!this.applicableTruth && ex.origin !== this.drawing.origin)) panel.hide();
     else if (!this.applicableTruth) {
       panel.unavailable(
         'not scored: points were added or removed',
@@ -423,7 +426,15 @@ export class App implements ToolHost {
     truth: Uint32Array,
   ): TruthSource {
     const d = this.drawing;
-    return { id, title, gallery, content: d.content, indexing: d.indexing, truth };
+    return {
+      id,
+      title,
+      gallery,
+      content: d.content,
+      indexing: d.indexing,
+      origin: d.origin,
+      truth,
+    };
   }
 
   /** Loads one of the core's benchmark cases with its ground truth (one undo step). */

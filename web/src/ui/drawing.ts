@@ -10,14 +10,15 @@ type Edit =
   | { kind: 'remove'; indices: Uint32Array; xy: Float64Array }
   | { kind: 'replace'; before: Float64Array; after: Float64Array; label: string };
 
-/** An edit in the history, with the content and indexing ids (see Drawing) before and
- * after it. */
-type Command = Edit & {
-  contentBefore: number;
-  contentAfter: number;
-  indexingBefore: number;
-  indexingAfter: number;
-};
+/** The ids that name a state of the drawing (see Drawing). */
+interface Ids {
+  content: number;
+  indexing: number;
+  origin: number;
+}
+
+/** An edit in the history, with the ids before and after it. */
+type Command = Edit & { idsBefore: Ids; idsAfter: Ids };
 
 /** Undo history is bounded by steps and by stored coordinates (imports keep copies). */
 const maxSteps = 500;
@@ -39,13 +40,17 @@ export class Drawing {
   readonly points = new PointStore();
   /** Increases on every change, including undo and redo. */
   version = 0;
-  /** Names which point is at which index: unchanged by moves, new after an add, remove
-   * or replace, and restored by undo and redo. Data tied to indices (an example's ground
-   * truth) stays valid exactly while this is the same. */
-  indexing = 0;
-  /** Names the exact content: every edit makes a new one; undo and redo bring back the
-   * one of the state they return to (unlike `version`, which only grows). */
+  // Three ids name the state; undo and redo bring back the ids of the state they return
+  // to (unlike `version`, which only grows).
+  /** Names the exact content: every edit makes a new one. */
   content = 0;
+  /** Names which point is at which index: unchanged by moves, new after an add, remove
+   * or replace. Data tied to indices (an example's ground truth) stays valid exactly
+   * while this is the same. */
+  indexing = 0;
+  /** Names where the points came from: new only when all of them are replaced (load,
+   * import, clear), so edits of the same points keep it. */
+  origin = 0;
   private nextId = 1;
   private undoStack: Command[] = [];
   private redoStack: Command[] = [];
@@ -76,7 +81,7 @@ export class Drawing {
       merged.set(xy, top.xy.length);
       top.xy = merged;
       this.redoStack = [];
-      top.contentAfter = this.content = this.nextId++;
+      top.idsAfter = { ...top.idsAfter, content: (this.content = this.nextId++) };
       this.changed();
       return;
     }
@@ -92,7 +97,7 @@ export class Drawing {
     if (group !== 0 && top?.kind === 'move' && top.group === group && top.index === index) {
       top.to = [x, y];
       this.redoStack = [];
-      top.contentAfter = this.content = this.nextId++;
+      top.idsAfter = { ...top.idsAfter, content: (this.content = this.nextId++) };
       this.changed();
       return;
     }
@@ -125,8 +130,7 @@ export class Drawing {
     this.points.replace(xy);
     this.undoStack = [];
     this.redoStack = [];
-    this.indexing = this.nextId++;
-    this.content = this.nextId++;
+    this.setIds({ content: this.nextId++, indexing: this.nextId++, origin: this.nextId++ });
     this.changed();
   }
 
@@ -147,8 +151,7 @@ export class Drawing {
         this.points.replace(c.before);
         break;
     }
-    this.indexing = c.indexingBefore;
-    this.content = c.contentBefore;
+    this.setIds(c.idsBefore);
     this.redoStack.push(c);
     this.changed();
     return true;
@@ -171,25 +174,28 @@ export class Drawing {
         this.points.replace(c.after);
         break;
     }
-    this.indexing = c.indexingAfter;
-    this.content = c.contentAfter;
+    this.setIds(c.idsAfter);
     this.undoStack.push(c);
     this.changed();
     return true;
   }
 
+  private get ids(): Ids {
+    return { content: this.content, indexing: this.indexing, origin: this.origin };
+  }
+
+  private setIds(ids: Ids): void {
+    ({ content: this.content, indexing: this.indexing, origin: this.origin } = ids);
+  }
+
   private push(edit: Edit): void {
-    const indexingBefore = this.indexing;
-    if (edit.kind !== 'move') this.indexing = this.nextId++;
-    const contentBefore = this.content;
-    this.content = this.nextId++;
-    const c: Command = {
-      ...edit,
-      contentBefore,
-      contentAfter: this.content,
-      indexingBefore,
-      indexingAfter: this.indexing,
-    };
+    const idsBefore = this.ids;
+    this.setIds({
+      content: this.nextId++,
+      indexing: edit.kind === 'move' ? this.indexing : this.nextId++,
+      origin: edit.kind === 'replace' ? this.nextId++ : this.origin,
+    });
+    const c: Command = { ...edit, idsBefore, idsAfter: this.ids };
     this.undoStack.push(c);
     this.redoStack = [];
     let total = this.undoStack.reduce((sum, entry) => sum + storedNumbers(entry), 0);
