@@ -130,6 +130,21 @@ describe('engine over the wasm module', () => {
   });
 });
 
+describe('the intermediate graph for the graph layer', () => {
+  it('comes from sig-connect2d as flat pairs over caller indices', () => {
+    const s = shuffle(circle(80), 4);
+    const r = engine.reconstruct(s.xy, { algorithm: 'sig-connect2d' });
+    const graph = r.graphEdges!;
+    expect(graph).toBeInstanceOf(Uint32Array);
+    expect(graph.length % 2).toBe(0);
+    expect(graph.length / 2).toBeGreaterThanOrEqual(80);
+    for (const i of graph) expect(i).toBeLessThan(80);
+    // On a dense circle the SIG graph holds the curve's edges.
+    const keys = edgeKeys(graph, (i) => s.original[i]);
+    for (const e of chainEdges(80, true)) expect(keys).toContain(e);
+  });
+});
+
 describe('Delaunay edges for the Delaunay layer', () => {
   it('returns the triangulation over caller indices', () => {
     expect(engine.hasDelaunay()).toBe(true);

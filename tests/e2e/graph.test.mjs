@@ -1,0 +1,69 @@
+// The intermediate-graph layer: an algorithm that reports its graph (sig-connect2d's SIG
+// initial graph) makes the layer available and it draws; one that does not disables it.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import { launchBrowser, openPage, screenshot, startServer, waitForStats } from './harness.mjs';
+
+let server;
+let browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** Canvas pixels in the graph layer's purple (light theme), which no other layer uses. */
+async function purplePixels(page) {
+  await page.waitForTimeout(150);
+  return page.evaluate(() => {
+    const canvas = document.querySelector('[data-testid="canvas"]');
+    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+      if (r - g > 25 && b - g > 40) ++count;
+    }
+    return count;
+  });
+}
+
+test('sig-connect2d lights up the intermediate-graph layer', async () => {
+  const { context, page, errors } = await openPage(browser, server.url);
+  await waitForStats(page, (s) => / curves? · /.test(s));
+  await page.getByTestId('examples').click();
+  await page.getByTestId('example-corners').click();
+  await waitForStats(page, (s) => s.startsWith('160 points'));
+  const box = page.getByTestId('layer-graph');
+  assert.equal(await box.isDisabled(), true, 'CNCUR reports no intermediate graph');
+
+  await page.getByTestId('algorithm').selectOption('sig-connect2d');
+  await page.locator('[data-testid="layers-menu"] summary').click();
+  await page.waitForFunction(
+    () => !document.querySelector('[data-testid="layer-graph"]').disabled,
+    null,
+    { timeout: 20_000 },
+  );
+  // The graph is drawn under the result curves, which may cover all of it: hide them.
+  await page.getByTestId('layer-result').uncheck();
+  const without = await purplePixels(page);
+  await box.check();
+  await page.locator('[data-testid="layers-menu"] summary').click();
+  const withGraph = await purplePixels(page);
+  assert.ok(withGraph > without + 500, `${without} → ${withGraph} graph-coloured pixels`);
+  await screenshot(page, 'issue6-graph-layer');
+
+  // The key toggles it off again; back on CNCUR the layer is unavailable.
+  await page.keyboard.press('g');
+  assert.ok((await purplePixels(page)) < withGraph);
+  await page.getByTestId('algorithm').selectOption('cncur');
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid="layer-graph"]').disabled,
+    null,
+    { timeout: 20_000 },
+  );
+  assert.deepEqual(errors, []);
+  await context.close();
+});
