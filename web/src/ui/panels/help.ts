@@ -36,6 +36,9 @@ export class HelpOverlay {
           el('p', {
             text: 'Click to add points, drag with the stroke tool to draw, drag a point with the move tool, and drag a lasso with the erase tool. Wheel or pinch zooms; space-drag, middle-drag or two fingers pan. Drop a point file anywhere to import it.',
           }),
+          el('p', {
+            text: 'Examples and benchmark cases come with ground truth: the score beside the stats says whether the curves match it exactly, their edge F1 and their Hausdorff distance (as a share of the bounding-box diagonal). Moving points keeps the truth; adding or removing points turns the score off until you undo.',
+          }),
           tables,
           close,
         ]),
