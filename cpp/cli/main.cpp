@@ -29,6 +29,12 @@ void printHelp(std::ostream& out) {
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
          "                          time reconstruct() and the Delaunay triangulation alone on\n"
          "                          points along a closed curve; one JSON object per line\n"
+         "  recurve bench-edits [--sizes N,N,...] [--algorithms a,b,...] [--edits E]\n"
+         "                      [--repeats R]\n"
+         "                          time Session edits on the same points: median, 99th\n"
+         "                          percentile and max ms per move, single-point insert and\n"
+         "                          remove (each with its changes()), against reconstruct()\n"
+         "                          from scratch; one JSON object per line\n"
          "  recurve dataset OUTDIR [--seed S]\n"
          "                          write the ground-truth benchmark: NAME.xy, NAME.gt (`i j`\n"
          "                          per line, 0-based) and index.json (class, noise, sampling)\n"
@@ -230,6 +236,48 @@ int runBench(int argc, char** argv) {
                 << "\",\"delaunayMilliseconds\":" << t.delaunayMilliseconds
                 << ",\"reconstructMilliseconds\":" << t.reconstructMilliseconds
                 << ",\"edges\":" << t.edges << "}" << std::endl;
+    }
+  }
+  return 0;
+}
+
+int runBenchEdits(int argc, char** argv) {
+  std::vector<std::string> sizes{"10000", "100000", "1000000"}, ids{"cncur"};
+  int edits = 1000, repeats = 3;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+    const std::string value = argv[++i];
+    if (arg == "--sizes")
+      sizes = splitList(value);
+    else if (arg == "--algorithms")
+      ids = splitList(value);
+    else if (arg == "--edits")
+      edits = std::max(1, std::atoi(value.c_str()));
+    else if (arg == "--repeats")
+      repeats = std::max(1, std::atoi(value.c_str()));
+    else
+      throw UsageError("unknown bench-edits option '" + arg + "'");
+  }
+  auto times = [](const EditTimes& t) {
+    std::ostringstream out;
+    out << "{\"median\":" << t.median << ",\"p99\":" << t.p99 << ",\"max\":" << t.max
+        << ",\"samples\":" << t.samples << "}";
+    return out.str();
+  };
+  for (const auto& size : sizes) {
+    const auto n = static_cast<std::size_t>(std::strtod(size.c_str(), nullptr));
+    const auto points = benchmarkCurve(n);
+    for (const auto& id : ids) {
+      Options options;
+      options.algorithm = id;
+      const auto t = benchmarkEdits(points, options, edits, n >= 1000000 ? 1 : repeats);
+      std::cout << "{\"n\":" << n << ",\"algorithm\":\"" << id
+                << "\",\"incremental\":" << (t.incremental ? "true" : "false")
+                << ",\"loadMilliseconds\":" << t.loadMilliseconds
+                << ",\"reconstructMilliseconds\":" << t.reconstructMilliseconds
+                << ",\"move\":" << times(t.move) << ",\"insert\":" << times(t.insert)
+                << ",\"remove\":" << times(t.remove) << "}" << std::endl;
     }
   }
   return 0;
@@ -555,6 +603,7 @@ int main(int argc, char** argv) {
     if (command == "reconstruct") return runReconstruct(argc, argv);
     if (command == "algorithms") return runAlgorithms();
     if (command == "bench") return runBench(argc, argv);
+    if (command == "bench-edits") return runBenchEdits(argc, argv);
     if (command == "dataset") return runDataset(argc, argv);
     if (command == "eval") return runEval(argc, argv);
     throw UsageError(command.empty() ? "missing command" : "unknown command '" + command + "'");

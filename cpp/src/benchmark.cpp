@@ -7,6 +7,7 @@
 
 #include "delaunay.hpp"
 #include "recurve/reconstruct.hpp"
+#include "recurve/session.hpp"
 
 namespace recurve {
 
@@ -41,6 +42,94 @@ BenchTiming benchmarkAlgorithm(const std::vector<Point>& points, const Options& 
     best.edges = result.edges.size();
   }
   return best;
+}
+
+namespace {
+
+EditTimes distribution(std::vector<double> samples) {
+  EditTimes out;
+  out.samples = samples.size();
+  if (samples.empty()) return out;
+  std::sort(samples.begin(), samples.end());
+  // Nearest rank.
+  auto rank = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(samples.size())));
+    return samples[std::min(samples.size(), std::max<std::size_t>(k, 1)) - 1];
+  };
+  out.median = rank(0.5);
+  out.p99 = rank(0.99);
+  out.max = samples.back();
+  return out;
+}
+
+}  // namespace
+
+EditTiming benchmarkEdits(const std::vector<Point>& points, const Options& options, int edits,
+                          int repeats, unsigned seed) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  EditTiming out;
+  out.points = points.size();
+  out.reconstructMilliseconds = INFINITY;
+  std::vector<Edge> edges;
+  for (int r = 0; r < std::max(1, repeats); ++r) {
+    const auto t0 = Clock::now();
+    Result result = reconstruct(points, options);
+    out.reconstructMilliseconds = std::min(out.reconstructMilliseconds, ms(t0, Clock::now()));
+    edges = std::move(result.edges);
+  }
+  std::vector<double> lengths;
+  lengths.reserve(edges.size());
+  for (const auto& [a, b] : edges)
+    lengths.push_back(std::sqrt(squaredDistance(points[a], points[b])));
+  if (!lengths.empty()) {
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    out.spacing = lengths[lengths.size() / 2];
+  }
+
+  Session session(options);
+  out.incremental = session.incremental();
+  {
+    const auto t0 = Clock::now();
+    session.insert(points);
+    session.changes();
+    out.loadMilliseconds = ms(t0, Clock::now());
+  }
+  if (points.empty()) return out;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<PointId> pick(0, static_cast<PointId>(points.size() - 1));
+  std::uniform_real_distribution<double> unit(0, 1);
+  // A uniformly random offset within 0.3 spacing.
+  auto offset = [&](const Point& p) {
+    const double r = 0.3 * out.spacing * std::sqrt(unit(rng)), a = 2 * M_PI * unit(rng);
+    return Point{p.x + r * std::cos(a), p.y + r * std::sin(a)};
+  };
+  std::vector<double> moves, inserts, removes;
+  for (int k = 0; k < edits; ++k) {
+    const PointId id = pick(rng);
+    const Point to = offset(session.point(id));
+    auto t0 = Clock::now();
+    session.move(id, to);
+    session.changes();
+    moves.push_back(ms(t0, Clock::now()));
+
+    const Point at = offset(session.point(pick(rng)));
+    t0 = Clock::now();
+    const PointId added = session.insert({at}).front();
+    session.changes();
+    inserts.push_back(ms(t0, Clock::now()));
+
+    t0 = Clock::now();
+    session.remove({added});
+    session.changes();
+    removes.push_back(ms(t0, Clock::now()));
+  }
+  out.move = distribution(std::move(moves));
+  out.insert = distribution(std::move(inserts));
+  out.remove = distribution(std::move(removes));
+  return out;
 }
 
 }  // namespace recurve

@@ -1,10 +1,12 @@
-// The CGAL triangulation type shared by the one-shot triangulate() (delaunay.cpp) and the
+// The CGAL triangulation types shared by the one-shot triangulate() (delaunay.cpp) and the
 // incremental Session (session.cpp), the only two translation units that include it.
 #pragma once
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_hierarchy_2.h>
+#include <CGAL/Triangulation_hierarchy_vertex_base_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <cmath>
@@ -70,5 +72,13 @@ using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, De
 using FaceBase = CGAL::Triangulation_face_base_with_info_2<std::int32_t, DelaunayTraits>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Triangulation = CGAL::Delaunay_triangulation_2<DelaunayTraits, Tds>;
+
+// The Session's triangulation: the same Delaunay triangulation (its level 0) under CGAL's
+// hierarchy of sparser random samples, so that locating a point anywhere in a large
+// drawing costs O(log n) instead of a walk across it.
+using HierarchyVertexBase = CGAL::Triangulation_hierarchy_vertex_base_2<VertexBase>;
+using HierarchyTds = CGAL::Triangulation_data_structure_2<HierarchyVertexBase, FaceBase>;
+using HierarchyTriangulation =
+    CGAL::Triangulation_hierarchy_2<CGAL::Delaunay_triangulation_2<DelaunayTraits, HierarchyTds>>;
 
 }  // namespace recurve::cgal

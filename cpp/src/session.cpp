@@ -40,7 +40,8 @@
 namespace recurve {
 namespace {
 
-using cgal::Triangulation;
+using Triangulation = cgal::HierarchyTriangulation;
+using Level0 = Triangulation::Tr_Base;  // the Delaunay triangulation itself, without the hierarchy
 using CgalPoint = cgal::Kernel::Point_2;
 using VertexHandle = Triangulation::Vertex_handle;
 using FaceHandle = Triangulation::Face_handle;
@@ -118,10 +119,11 @@ struct Session::Impl {
   std::vector<Touched> touched;
   std::vector<std::uint64_t> candidates;
   std::vector<Neighbour> neighbours;
-  std::vector<std::uint64_t> additions, removals;
 
-  // Local algorithms: the net change since the last changes(), +1 added, -1 removed.
-  std::unordered_map<std::uint64_t, std::int8_t> pending;
+  // Local algorithms: every change of an edge's presence since the last changes(), as
+  // (edge over ids, +1 added or -1 removed). An edge's entries alternate, so their sum is
+  // its net change.
+  std::vector<std::pair<std::uint64_t, int>> log;
   // Global algorithms: the edges as of the last changes().
   std::vector<Edge> reported;
   std::optional<Result> cached;
@@ -129,7 +131,13 @@ struct Session::Impl {
 
   // ---- triangulation helpers --------------------------------------------------------
 
-  FaceHandle hintFace() const { return hint == VertexHandle() ? FaceHandle() : hint->face(); }
+  // Locates p by walking from `from`'s face when given (a nearby vertex), else through the
+  // hierarchy.
+  FaceHandle locate(const CgalPoint& p, VertexHandle from, Triangulation::Locate_type& type,
+                    int& index) const {
+    if (from == VertexHandle()) return dt.locate(p, type, index);
+    return static_cast<const Level0&>(dt).locate(p, type, index, from->face());
+  }
 
   template <class Visit>
   void forEachNeighbour(VertexHandle v, Visit&& visit) const {
@@ -240,12 +248,13 @@ struct Session::Impl {
     if (id == site.first) renameSite(s, first);
   }
 
-  // Puts id at p: on the site already there, or on a new vertex.
-  void attach(PointId id, const Point& p) {
+  // Puts id at p: on the site already there, or on a new vertex. `near` is a vertex close
+  // to p, or null.
+  void attach(PointId id, const Point& p, VertexHandle near) {
     const CgalPoint cp(p.x, p.y);
     Triangulation::Locate_type type;
     int index = 0;
-    const FaceHandle face = dt.locate(cp, type, index, hintFace());
+    const FaceHandle face = locate(cp, near, type, index);
     if (type == Triangulation::VERTEX) {
       // In dimension 0 locate() names no face; the one vertex is the match.
       const VertexHandle v =
@@ -270,7 +279,9 @@ struct Session::Impl {
       using Traits = CGAL::Spatial_sort_traits_adapter_2<cgal::Kernel, Map>;
       CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(cps)));
     }
-    for (const std::size_t i : order) attach(base + static_cast<PointId>(i), points[i]);
+    // The first point is located through the hierarchy, each next one from its predecessor.
+    hint = VertexHandle();
+    for (const std::size_t i : order) attach(base + static_cast<PointId>(i), points[i], hint);
   }
 
   void movePoint(PointId id, const Point& to) {
@@ -279,11 +290,13 @@ struct Session::Impl {
     const CgalPoint cp(to.x, to.y);
     Triangulation::Locate_type type;
     int index = 0;
-    dt.locate(cp, type, index, v->face());
+    locate(cp, v, type, index);
     if (type == Triangulation::VERTEX || sites[s].count > 1) {
-      // Onto another point, or away from points that stay: the id changes site.
+      // Onto another point, or away from points that stay: the id changes site. If its
+      // site goes, deleteSite() moves the hint to a neighbour.
+      hint = v;
       detach(id);
-      attach(id, to);
+      attach(id, to, hint);
       return;
     }
     touch(s);
@@ -329,9 +342,18 @@ struct Session::Impl {
     return site.mark == edit ? touched[site.slot].oldFirst : site.first;
   }
 
-  void record(std::uint64_t key, std::int8_t delta) {
-    const auto [entry, inserted] = pending.emplace(key, delta);
-    if (!inserted) pending.erase(entry);  // the opposite change was pending: they cancel
+  // Sums each edge's entries, dropping the edges whose changes cancelled.
+  void compactLog() {
+    std::sort(log.begin(), log.end());
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < log.size();) {
+      std::size_t j = i;
+      int sum = 0;
+      for (; j < log.size() && log[j].first == log[i].first; ++j) sum += log[j].second;
+      if (sum != 0) log[out++] = {log[i].first, sum};
+      i = j;
+    }
+    log.resize(out);
   }
 
   void finishEdit() {
@@ -357,17 +379,13 @@ struct Session::Impl {
       }
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-      // Removals first, so that an edge passing from one site pair to another within
-      // this edit cancels against its earlier state in the right order.
-      removals.clear();
-      additions.clear();
       for (const std::uint64_t key : candidates) {
         const auto [a, b] = keyEdge(key);
-        if (present(a, b, true)) removals.push_back(edgeKey(firstBefore(a), firstBefore(b)));
-        if (present(a, b, false)) additions.push_back(edgeKey(sites[a].first, sites[b].first));
+        if (present(a, b, true)) log.emplace_back(edgeKey(firstBefore(a), firstBefore(b)), -1);
+        if (present(a, b, false)) log.emplace_back(edgeKey(sites[a].first, sites[b].first), +1);
       }
-      for (const std::uint64_t key : removals) record(key, -1);
-      for (const std::uint64_t key : additions) record(key, +1);
+      // Bounded memory for a caller that never asks for changes.
+      if (log.size() > 4 * (live + 1024)) compactLog();
       for (const Touched& t : touched) {
         sites[t.site].kept[0] = t.newKept[0];
         sites[t.site].kept[1] = t.newKept[1];
@@ -532,8 +550,8 @@ void Session::setOptions(const Options& options) {
     // To a global algorithm: remember what the caller has been told so far.
     std::vector<Edge> told = s.localEdges();
     std::vector<Edge> added, removed;
-    for (const auto& [key, delta] : s.pending)
-      (delta > 0 ? added : removed).push_back(keyEdge(key));
+    s.compactLog();
+    for (const auto& [key, delta] : s.log) (delta > 0 ? added : removed).push_back(keyEdge(key));
     std::sort(added.begin(), added.end());
     std::sort(removed.begin(), removed.end());
     std::vector<Edge> withoutAdded;
@@ -542,7 +560,7 @@ void Session::setOptions(const Options& options) {
     s.reported.clear();
     std::set_union(withoutAdded.begin(), withoutAdded.end(), removed.begin(), removed.end(),
                    std::back_inserter(s.reported));
-    s.pending.clear();
+    s.log.clear();
     s.rule.reset();
     for (Site& site : s.sites) site.kept[0] = site.kept[1] = kNone;
     s.stats.recomputedVertices = 0;
@@ -556,9 +574,9 @@ void Session::setOptions(const Options& options) {
                         std::back_inserter(added));
     std::set_difference(s.reported.begin(), s.reported.end(), now.begin(), now.end(),
                         std::back_inserter(removed));
-    s.pending.clear();
-    for (const Edge& e : added) s.pending.emplace(edgeKey(e.first, e.second), +1);
-    for (const Edge& e : removed) s.pending.emplace(edgeKey(e.first, e.second), -1);
+    s.log.clear();
+    for (const Edge& e : added) s.log.emplace_back(edgeKey(e.first, e.second), +1);
+    for (const Edge& e : removed) s.log.emplace_back(edgeKey(e.first, e.second), -1);
     s.reported.clear();
     s.stats.recomputedVertices = s.dt.number_of_vertices();
   } else {
@@ -592,12 +610,11 @@ EdgeChanges Session::changes() {
   Impl& s = *impl_;
   EdgeChanges out;
   if (s.rule) {
-    for (const auto& [key, delta] : s.pending)
+    s.compactLog();
+    for (const auto& [key, delta] : s.log)
       (delta > 0 ? out.added : out.removed).push_back(keyEdge(key));
-    s.pending.clear();
-    std::sort(out.added.begin(), out.added.end());
-    std::sort(out.removed.begin(), out.removed.end());
-    return out;
+    s.log.clear();
+    return out;  // sorted, as keys order like edges
   }
   const std::vector<Edge>& now = s.currentResult().edges;
   std::set_difference(now.begin(), now.end(), s.reported.begin(), s.reported.end(),
