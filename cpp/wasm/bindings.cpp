@@ -281,7 +281,9 @@ val sessionInsertJs(double handle, const val& xy) {
 // null, or {error, index}. The hot path of a drag: no allocation on success.
 val sessionMoveJs(double handle, double id, double x, double y) {
   return guarded([&] {
-    if (!(id >= 0 && id <= 4294967295.0)) throw recurve::Error("bad point id");
+    if (!(id >= 0 && id <= 4294967295.0 &&
+          id == static_cast<double>(static_cast<std::uint32_t>(id))))
+      throw recurve::Error("a point id must be a non-negative integer");
     sessionAt(handle).move(static_cast<recurve::PointId>(id), {x, y});
     return val::null();
   });

@@ -11,6 +11,7 @@ import type {
   RecurveModule,
   Score,
 } from './types';
+import { hasSessions, Session } from './session';
 
 /** A problem reported by the core, with the message it gave. */
 export class RecurveError extends Error {
@@ -28,7 +29,8 @@ function isRawError(value: unknown): value is RawError {
   return typeof value === 'object' && value !== null && 'error' in value;
 }
 
-function throwIfError<T>(value: T | RawError): T {
+/** Throws a RecurveError for the module's {error, index} replies; passes the rest. */
+export function throwIfError<T>(value: T | RawError): T {
   if (isRawError(value)) {
     throw new RecurveError(String(value.error), value.index >= 0 ? value.index : null);
   }
@@ -45,6 +47,18 @@ export function splitPolylines(raw: RawResult): Polyline[] {
       closed: raw.polylineClosed[k] === 1,
     };
   }
+  return out;
+}
+
+/** A module result as the UI sees it (its typed arrays are the module's own copies). */
+export function fromRawResult(raw: RawResult): Reconstruction {
+  const out: Reconstruction = {
+    edges: raw.edges,
+    polylines: splitPolylines(raw),
+    stats: { ...raw.stats },
+    warnings: [...raw.warnings],
+  };
+  if (raw.graphEdges instanceof Uint32Array) out.graphEdges = raw.graphEdges;
   return out;
 }
 
@@ -66,15 +80,20 @@ export class Engine {
     if (xy.length % 2 !== 0) {
       throw new RecurveError(`coordinate array has odd length ${xy.length}`);
     }
-    const raw = throwIfError(this.module.reconstruct(xy, options.algorithm, options.params ?? {}));
-    const out: Reconstruction = {
-      edges: raw.edges,
-      polylines: splitPolylines(raw),
-      stats: { ...raw.stats },
-      warnings: [...raw.warnings],
-    };
-    if (raw.graphEdges instanceof Uint32Array) out.graphEdges = raw.graphEdges;
-    return out;
+    return fromRawResult(
+      throwIfError(this.module.reconstruct(xy, options.algorithm, options.params ?? {})),
+    );
+  }
+
+  /** Whether the module has incremental sessions. */
+  hasSessions(): boolean {
+    return hasSessions(this.module);
+  }
+
+  /** A new, empty session; the caller owns it and must dispose() it. Throws RecurveError
+   * for bad options or a module without sessions. */
+  createSession(options: ReconstructOptions): Session {
+    return Session.create(this.module, options);
   }
 
   /** Whether the module can return the Delaunay triangulation's edges. */

@@ -104,8 +104,44 @@ export interface RawError {
   index: number;
 }
 
+/** What the module's sessionChanges() returns: flat id pairs. */
+export interface RawSessionChanges {
+  added: Uint32Array;
+  removed: Uint32Array;
+}
+
+/** What the module's sessionInfo() returns. */
+export interface RawSessionInfo {
+  incremental: boolean;
+  points: number;
+  idBound: number;
+  lastEditIncremental: boolean;
+  lastEditRecomputed: number;
+  lastEditMilliseconds: number;
+}
+
+/** The module's incremental sessions (issue 7), addressed by numeric handles. Results and
+ * changes are over point ids; functions without a value to return give null on success. */
+export interface SessionModule {
+  sessionCreate(algorithm: string, params: Record<string, number>): number | RawError;
+  sessionDelete(handle: number): void;
+  sessionInsert(handle: number, xy: Float64Array): Uint32Array | RawError;
+  sessionMove(handle: number, id: number, x: number, y: number): null | RawError;
+  sessionMoveMany(handle: number, ids: Uint32Array, xy: Float64Array): null | RawError;
+  sessionRemove(handle: number, ids: Uint32Array): null | RawError;
+  sessionSetOptions(
+    handle: number,
+    algorithm: string,
+    params: Record<string, number>,
+  ): null | RawError;
+  sessionResult(handle: number): RawResult | RawError;
+  sessionChanges(handle: number): RawSessionChanges | RawError;
+  sessionInfo(handle: number): RawSessionInfo | RawError;
+  sessionDelaunayEdges(handle: number): Uint32Array | RawError;
+}
+
 /** The loaded embind module, as far as this front end uses it. */
-export interface RecurveModule {
+export interface RecurveModule extends Partial<SessionModule> {
   reconstruct(
     xy: Float64Array,
     algorithm: string,

@@ -1,0 +1,246 @@
+// The incremental session through the real wasm module and its TS wrapper: after every
+// random edit the result equals a fresh reconstruct() of the live points in id order, and
+// changes() is the exact difference between two calls.
+import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { Engine, RecurveError } from '../../web/src/core/engine';
+import type { EdgeChanges, Session } from '../../web/src/core/session';
+import type { ReconstructOptions } from '../../web/src/core/types';
+import { random } from './shapes';
+import { loadEngine } from './wasmModule';
+
+let engine: Engine;
+beforeAll(async () => {
+  engine = await loadEngine();
+});
+
+const open: Session[] = [];
+function createSession(options: ReconstructOptions): Session {
+  const session = engine.createSession(options);
+  open.push(session);
+  return session;
+}
+afterEach(() => {
+  for (const session of open.splice(0)) session.dispose();
+});
+
+function pairs(flat: Uint32Array): string[] {
+  const out: string[] = [];
+  for (let k = 0; k < flat.length; k += 2) out.push(`${flat[k]}-${flat[k + 1]}`);
+  return out;
+}
+
+/** The session's own record of its points, kept by the test: id -> [x, y]. */
+type Points = Map<number, [number, number]>;
+
+function expectMatchesFromScratch(session: Session, points: Points, context: string): void {
+  const ids = [...points.keys()].sort((a, b) => a - b);
+  const xy = new Float64Array(ids.flatMap((id) => points.get(id)!));
+  const expected = engine.reconstruct(xy, session.options);
+  const got = session.result();
+  const mapped = Uint32Array.from(expected.edges, (i) => ids[i]);
+  expect(pairs(got.edges), context).toEqual(pairs(mapped));
+  expect(
+    got.polylines.map((p) => [p.closed, [...p.indices]]),
+    context,
+  ).toEqual(expected.polylines.map((p) => [p.closed, Array.from(p.indices, (i) => ids[i])]));
+  expect(got.stats.points, context).toBe(expected.stats.points);
+  expect(got.stats.duplicatesMerged, context).toBe(expected.stats.duplicatesMerged);
+  const delaunay = Uint32Array.from(engine.delaunayEdges(xy), (i) => ids[i]);
+  expect(new Set(pairs(session.delaunayEdges())), context).toEqual(new Set(pairs(delaunay)));
+}
+
+function applyChanges(changes: EdgeChanges, known: Set<string>): void {
+  for (const e of pairs(changes.removed))
+    expect(known.delete(e), `removed unknown ${e}`).toBe(true);
+  for (const e of pairs(changes.added)) {
+    expect(known.has(e), `added known ${e}`).toBe(false);
+    known.add(e);
+  }
+}
+
+/** Integer-grid points (duplicates, collinear runs and co-circular quadruples galore). */
+function runRandomEdits(session: Session, seed: number, steps: number): void {
+  const rand = random(seed);
+  const int = (n: number) => Math.floor(rand() * n);
+  const gridPoint = (): [number, number] => [int(7), int(7)];
+  const points: Points = new Map();
+  const known = new Set<string>();
+  for (let step = 0; step < steps; ++step) {
+    const live = [...points.keys()];
+    const anyLive = () => live[int(live.length)];
+    const roll = int(100);
+    let what: string;
+    if (live.length === 0 || roll < 35) {
+      const count = int(20) === 0 ? 70 : 1 + int(4);
+      const batch: [number, number][] = [];
+      for (let k = 0; k < count; ++k) {
+        batch.push(live.length > 0 && int(5) === 0 ? [...points.get(anyLive())!] : gridPoint());
+      }
+      const ids = session.insert(new Float64Array(batch.flat()));
+      expect(ids.length).toBe(count);
+      ids.forEach((id, k) => points.set(id, batch[k]));
+      what = `insert ${count}`;
+    } else if (roll < 70) {
+      const id = anyLive();
+      const to = int(3) === 0 ? [...points.get(anyLive())!] : gridPoint();
+      session.move(id, to[0], to[1]);
+      points.set(id, [to[0], to[1]]);
+      what = `move ${id}`;
+    } else if (roll < 98) {
+      const gone = new Set<number>();
+      for (let k = 0; k < (live.length > 60 ? 20 : 1 + int(3)); ++k) gone.add(anyLive());
+      session.remove([...gone]);
+      for (const id of gone) points.delete(id);
+      what = `remove ${gone.size}`;
+    } else {
+      session.remove(live);
+      points.clear();
+      what = 'remove all';
+    }
+    const context = `step ${step} (${what}), ${points.size} points`;
+    expectMatchesFromScratch(session, points, context);
+    if (int(3) === 0) {
+      applyChanges(session.changes(), known);
+      expect([...known].sort(), context).toEqual(pairs(session.result().edges).sort());
+    }
+  }
+}
+
+describe('session over the wasm module', () => {
+  it('has sessions', () => {
+    expect(engine.hasSessions()).toBe(true);
+  });
+
+  const local: ReconstructOptions[] = [
+    { algorithm: 'cncur' },
+    { algorithm: 'cncur', params: { delta: 1.8 } },
+    { algorithm: 'nn-crust' },
+  ];
+  for (const options of local) {
+    it(`matches reconstruct() after every random edit: ${JSON.stringify(options)}`, () => {
+      const session = createSession(options);
+      expect(session.incremental).toBe(true);
+      runRandomEdits(session, 11, 400);
+    });
+  }
+
+  it('falls back to a full recompute for a global algorithm, and says so', () => {
+    const session = createSession({ algorithm: 'sigdt' });
+    expect(session.incremental).toBe(false);
+    runRandomEdits(session, 5, 80);
+    expect(session.info().lastEdit).toMatchObject({ incremental: false, recomputedVertices: 0 });
+  });
+
+  it('reports exact changes on a collinear run with a duplicate', () => {
+    const session = createSession({ algorithm: 'cncur' });
+    expect([...session.insert(new Float64Array([0, 0, 1, 0, 3, 0]))]).toEqual([0, 1, 2]);
+    let c = session.changes();
+    expect(pairs(c.added)).toEqual(['0-1', '1-2']);
+    expect(pairs(c.removed)).toEqual([]);
+
+    session.insert(new Float64Array([4, 0]));
+    c = session.changes();
+    expect(pairs(c.added)).toEqual(['2-3']);
+    expect(pairs(c.removed)).toEqual([]);
+
+    // Onto point 1: one location named by its smallest id.
+    session.move(2, 1, 0);
+    c = session.changes();
+    expect(pairs(c.added)).toEqual(['1-3']);
+    expect(pairs(c.removed)).toEqual(['1-2', '2-3']);
+
+    // Removing 1 hands the location's edges to 2.
+    session.remove([1]);
+    c = session.changes();
+    expect(pairs(c.added)).toEqual(['0-2', '2-3']);
+    expect(pairs(c.removed)).toEqual(['0-1', '1-3']);
+
+    // There and back between two calls: nothing to report.
+    session.move(3, 10, 0);
+    session.move(3, 4, 0);
+    c = session.changes();
+    expect(c.added.length + c.removed.length).toBe(0);
+
+    // Many moves in one call.
+    session.moveMany(Uint32Array.of(0, 3), new Float64Array([-1, 0, 1, 0]));
+    c = session.changes();
+    expect(pairs(c.added)).toEqual([]);
+    expect(pairs(c.removed)).toEqual(['2-3']);
+    expect(pairs(session.result().edges)).toEqual(['0-2']);
+    expect(session.info().points).toBe(3);
+  });
+
+  it('reports bad edits as RecurveErrors and changes nothing', () => {
+    const session = createSession({ algorithm: 'cncur' });
+    session.insert(new Float64Array([0, 0, 1, 0, 0, 1]));
+    session.changes();
+    expect(() => session.insert(new Float64Array([2, 2, NaN, 0]))).toThrow(
+      expect.objectContaining({ name: 'RecurveError', index: 1 }),
+    );
+    expect(() => session.move(7, 0, 0)).toThrow(RecurveError);
+    expect(() => session.move(1.5, 0, 0)).toThrow(RecurveError);
+    expect(() => session.move(0, Infinity, 0)).toThrow(RecurveError);
+    expect(() => session.remove([1, 1])).toThrow(/listed twice/);
+    expect(() => session.setOptions({ algorithm: 'nope' })).toThrow(RecurveError);
+    expect(() => engine.createSession({ algorithm: 'cncur', params: { delta: 0.1 } })).toThrow(
+      RecurveError,
+    );
+    expect(session.options.algorithm).toBe('cncur');
+    const c = session.changes();
+    expect(c.added.length + c.removed.length).toBe(0);
+    expect(session.info().points).toBe(3);
+  });
+
+  it('switches algorithms and reports only the difference', () => {
+    const session = createSession({ algorithm: 'cncur' });
+    const rand = random(3);
+    const n = 60;
+    const xy = new Float64Array(2 * n);
+    for (let i = 0; i < n; ++i) {
+      const t = 2 * Math.PI * rand();
+      xy[2 * i] = (1 + 0.3 * Math.sin(3 * t)) * Math.cos(t);
+      xy[2 * i + 1] = (1 + 0.3 * Math.sin(3 * t)) * Math.sin(t);
+    }
+    session.insert(xy);
+    const known = new Set<string>();
+    applyChanges(session.changes(), known);
+    const steps: ReconstructOptions[] = [
+      { algorithm: 'nn-crust' },
+      { algorithm: 'sigdt' },
+      { algorithm: 'cncur', params: { delta: 1.5 } },
+      { algorithm: 'crust' },
+      { algorithm: 'cncur' },
+    ];
+    for (const options of steps) {
+      const before = pairs(session.result().edges);
+      session.setOptions(options);
+      expect(session.incremental).toBe(
+        options.algorithm.startsWith('cncur') || options.algorithm === 'nn-crust',
+      );
+      const after = pairs(session.result().edges);
+      const c = session.changes();
+      expect(pairs(c.added).sort()).toEqual(after.filter((e) => !before.includes(e)).sort());
+      expect(pairs(c.removed).sort()).toEqual(before.filter((e) => !after.includes(e)).sort());
+      applyChanges(c, known);
+      expect([...known].sort()).toEqual([...after].sort());
+    }
+  });
+
+  it('frees the core session on dispose, and refuses calls afterwards', () => {
+    const first = engine.createSession({ algorithm: 'cncur' });
+    first.insert(new Float64Array(20000).map(() => Math.random()));
+    first.dispose();
+    const heap = engine.heapBytes();
+    for (let k = 0; k < 30; ++k) {
+      const session = engine.createSession({ algorithm: 'cncur' });
+      session.insert(new Float64Array(20000).map(() => Math.random()));
+      session.dispose();
+    }
+    // 30 sessions of 10,000 points would need tens of megabytes if none were freed.
+    expect(engine.heapBytes()).toBe(heap);
+    first.dispose();
+    expect(first.disposed).toBe(true);
+    expect(() => first.insert(new Float64Array([0, 0]))).toThrow(/disposed/);
+    expect(() => first.changes()).toThrow(RecurveError);
+  });
+});
