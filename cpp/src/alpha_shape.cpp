@@ -10,10 +10,10 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
-#include <cmath>
 #include <utility>
 
 #include "algorithm.hpp"
+#include "unit_frame.hpp"
 
 namespace recurve {
 namespace {
@@ -26,15 +26,6 @@ using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
 
-double boundingBoxDiagonal(const std::vector<Point>& points) {
-  double xmin = points[0].x, xmax = xmin, ymin = points[0].y, ymax = ymin;
-  for (const Point& p : points) {
-    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
-    ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
-  }
-  return std::hypot(xmax - xmin, ymax - ymin);
-}
-
 AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params) {
   AlgorithmOutput out;
   if (g.dimension < 2) {
@@ -43,20 +34,27 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params) {
     }
     return out;
   }
+  // In the unit frame circumradii are well inside double range at any input scale, and
+  // the alpha radius (a fraction of the diagonal) applies as is. Samples that round to the
+  // same position there become one vertex.
+  const UnitFrame frame(g.points);
   std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
   samples.reserve(g.vertexCount());
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
-    samples.emplace_back(Kernel::Point_2(g.points[v].x, g.points[v].y), v);
+    const Point p = frame.toUnit(g.points[v]);
+    samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
   }
   try {
     Triangulation dt(samples.begin(), samples.end());
     AlphaShape shape(dt, 0, AlphaShape::REGULARIZED);
     if (hasParam(params, "alpha")) {
-      // The parameter is a radius relative to the data; CGAL's alpha is a squared radius.
-      const double radius = params.at("alpha") * boundingBoxDiagonal(g.points);
+      // CGAL's alpha is a squared radius.
+      const double radius = params.at("alpha");
       shape.set_alpha(radius * radius);
     } else {
-      shape.set_alpha(*shape.find_optimal_alpha(1));
+      // The spectrum holds every triangle's alpha, so it is not empty in dimension 2.
+      const auto optimal = shape.find_optimal_alpha(1);
+      shape.set_alpha(optimal != shape.alpha_end() ? *optimal : *(shape.alpha_end() - 1));
     }
     for (auto e = shape.alpha_shape_edges_begin(); e != shape.alpha_shape_edges_end(); ++e) {
       const std::uint32_t a = e->first->vertex(AlphaShape::cw(e->second))->info();

@@ -1,19 +1,23 @@
-// OTR: CGAL's Optimal_transportation_reconstruction_2 (de Goes et al. 2011, Digne et al.
-// 2014). It simplifies the Delaunay triangulation of the samples by half-edge collapses
-// that keep the optimal-transport cost between the samples and the output edges low, and
-// stops when the cost reaches the tolerance. Run without relocation, every output vertex
-// is one of the input samples, so the output maps back to input indices exactly; samples
-// it collapses away get no edges.
+// OTR: CGAL's Optimal_transportation_reconstruction_2 (de Goes, Cohen-Steiner, Alliez,
+// Desbrun 2011). It starts from the Delaunay triangulation of the samples and collapses
+// half-edges whose optimal-transport cost (samples moved onto the output edges and
+// vertices) stays under the tolerance. Run without relocation, every output vertex is an
+// input sample, so the output maps back to input indices exactly.
+//
+// What it returns: CGAL's solid output edges, a simplified polyline through a subset of
+// the samples that may branch or break into pieces. Samples collapsed away, and output
+// vertices whose mass stays on the vertex (isolated points), get no edges. An output edge
+// ending at one of the four bounding-box corners CGAL adds is dropped with a warning.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Optimal_transportation_reconstruction_2.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 #include <map>
 #include <utility>
 
 #include "algorithm.hpp"
+#include "unit_frame.hpp"
 
 namespace recurve {
 namespace {
@@ -21,28 +25,24 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Reconstruction = CGAL::Optimal_transportation_reconstruction_2<Kernel>;
 
-double boundingBoxDiagonal(const std::vector<Point>& points) {
-  double xmin = points[0].x, xmax = xmin, ymin = points[0].y, ymax = ymin;
-  for (const Point& p : points) {
-    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
-    ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
-  }
-  return std::hypot(xmax - xmin, ymax - ymin);
-}
-
 AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
   AlgorithmOutput out;
   const std::size_t m = g.vertexCount();
   if (m < 2) return out;
 
+  // OTR runs in the unit frame, where the tolerance (a fraction of the diagonal) applies
+  // as is. Output vertices are found again by their unit-frame position; should two
+  // samples round to the same position there, both are that one vertex.
+  const UnitFrame frame(g.points);
   std::vector<Kernel::Point_2> samples;
   samples.reserve(m);
   std::map<std::pair<double, double>, std::uint32_t> vertexAt;
   for (std::uint32_t v = 0; v < m; ++v) {
-    samples.emplace_back(g.points[v].x, g.points[v].y);
-    vertexAt.emplace(std::make_pair(g.points[v].x, g.points[v].y), v);
+    const Point p = frame.toUnit(g.points[v]);
+    samples.emplace_back(p.x, p.y);
+    vertexAt.emplace(std::make_pair(p.x, p.y), v);
   }
-  const double tolerance = paramOr(params, "tolerance", 0.03) * boundingBoxDiagonal(g.points);
+  const double tolerance = paramOr(params, "tolerance", 0.03);
 
   std::vector<Kernel::Segment_2> segments;
   try {
@@ -81,7 +81,7 @@ const Algorithm& otrAlgorithm() {
       {"otr",
        "OTR",
        "CGAL's optimal-transport reconstruction: a simplified polyline through a subset of "
-       "the points, robust to noise; dropped points get no edges.",
+       "the points, robust to noise; it may branch, and dropped points get no edges.",
        {{"tolerance", "Tolerance",
          "Stop simplifying when the transport cost per point (a Wasserstein distance, as a "
          "fraction of the bounding-box diagonal) would exceed this; larger = coarser.",

@@ -55,6 +55,14 @@ std::vector<Point> noisyCircle(std::size_t n, double sigma, unsigned seed) {
   return test::shuffle(pts, seed).points;
 }
 
+// The points times 2^exponent (about 1e149 for 495).
+std::vector<Point> scaled(const std::vector<Point>& points, int exponent) {
+  std::vector<Point> out;
+  for (const Point& p : points)
+    out.push_back({std::ldexp(p.x, exponent), std::ldexp(p.y, exponent)});
+  return out;
+}
+
 // The invariants every Result promises: indices in range, first < second, sorted, unique.
 void expectWellFormed(const Result& r, std::size_t n, const std::string& context) {
   for (std::size_t i = 0; i < r.edges.size(); ++i) {
@@ -287,11 +295,7 @@ TEST(Baselines, SurviveDegenerateInput) {
   }
   auto circleWithDuplicates = test::circle(60);
   for (int i = 0; i < 60; i += 2) circleWithDuplicates.push_back(circleWithDuplicates[i]);
-  std::vector<Point> huge, tiny;
-  for (const Point& p : test::blob(100)) {
-    huge.push_back({p.x * 1e149, p.y * 1e149});
-    tiny.push_back({p.x * 1e-149, p.y * 1e-149});
-  }
+  const auto huge = scaled(test::blob(100), 495), tiny = scaled(test::blob(100), -495);
   const std::vector<std::pair<std::string, std::vector<Point>>> cases{
       {"empty", {}},
       {"one point", {{1, 2}}},
@@ -312,6 +316,19 @@ TEST(Baselines, SurviveDegenerateInput) {
       } catch (const Error& e) {
         ADD_FAILURE() << context << ": " << e.what();
       }
+    }
+  }
+}
+
+TEST(Baselines, ResultsDoNotDependOnTheUnitOfLength) {
+  // Scaling by 2^k is exact, so any difference comes from overflow or underflow inside.
+  const auto s = test::shuffle(test::blob(200), 12);
+  for (const char* algorithm : kBaselines) {
+    const Result reference = run(algorithm, s.points);
+    EXPECT_FALSE(reference.edges.empty()) << algorithm;
+    for (int exponent : {-495, -40, 40, 495}) {
+      EXPECT_EQ(run(algorithm, scaled(s.points, exponent)).edges, reference.edges)
+          << algorithm << " scaled by 2^" << exponent;
     }
   }
 }
