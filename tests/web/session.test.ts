@@ -3,7 +3,10 @@
 // changes() is the exact difference between two calls.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { Engine, RecurveError } from '../../web/src/core/engine';
+import type { AnyWorkerReply, AnyWorkerRequest } from '../../web/src/core/protocol';
 import type { EdgeChanges, Session } from '../../web/src/core/session';
+import { SessionClient, type SessionWorkerLike } from '../../web/src/core/sessionClient';
+import { coalesceEdits, SessionHost } from '../../web/src/core/sessionHost';
 import type { ReconstructOptions } from '../../web/src/core/types';
 import { random } from './shapes';
 import { loadEngine } from './wasmModule';
@@ -242,5 +245,128 @@ describe('session over the wasm module', () => {
     expect(first.disposed).toBe(true);
     expect(() => first.insert(new Float64Array([0, 0]))).toThrow(/disposed/);
     expect(() => first.changes()).toThrow(RecurveError);
+  });
+});
+
+describe('sessions in a worker (protocol, host and client)', () => {
+  /** Runs the worker's SessionHost in-process, answering asynchronously like a worker. */
+  class InProcessWorker implements SessionWorkerLike {
+    onmessage: ((event: MessageEvent<AnyWorkerReply>) => void) | null = null;
+    onerror: ((event: ErrorEvent) => void) | null = null;
+    requests = 0;
+    private readonly host = new SessionHost(engine);
+
+    constructor() {
+      setTimeout(() => this.send({ kind: 'ready', algorithms: [], hasDelaunay: true }), 0);
+    }
+
+    postMessage(message: AnyWorkerRequest): void {
+      if (message.kind !== 'session') return;
+      ++this.requests;
+      setTimeout(() => {
+        try {
+          this.send(this.host.handle(message).reply);
+        } catch (error) {
+          const text = error instanceof Error ? error.message : String(error);
+          this.send({ kind: 'error', id: message.id, message: text, index: null });
+        }
+      }, 0);
+    }
+
+    terminate(): void {
+      this.host.closeAll();
+    }
+
+    private send(reply: AnyWorkerReply): void {
+      this.onmessage?.({ data: reply } as MessageEvent<AnyWorkerReply>);
+    }
+  }
+
+  it('merges queued moves, keeping each point last position and the order of other edits', () => {
+    const merged = coalesceEdits([
+      { op: 'move', ids: Uint32Array.of(1), xy: Float64Array.of(1, 1) },
+      { op: 'move', ids: Uint32Array.of(2, 1), xy: Float64Array.of(2, 2, 3, 3) },
+      { op: 'remove', ids: Uint32Array.of(5) },
+      { op: 'move', ids: Uint32Array.of(1), xy: Float64Array.of(4, 4) },
+    ]);
+    expect(merged.map((e) => e.op)).toEqual(['move', 'remove', 'move']);
+    const first = merged[0] as { ids: Uint32Array; xy: Float64Array };
+    expect([...first.ids]).toEqual([2, 1]);
+    expect([...first.xy]).toEqual([2, 2, 3, 3]);
+  });
+
+  it('reports a failing edit with its index after applying the ones before it', () => {
+    const host = new SessionHost(engine);
+    const { reply } = host.handle({
+      kind: 'session',
+      id: 1,
+      session: 4,
+      create: { algorithm: 'cncur' },
+      edits: [
+        { op: 'insert', xy: new Float64Array([0, 0, 1, 0, 3, 0]) },
+        { op: 'remove', ids: Uint32Array.of(9) },
+        { op: 'insert', xy: new Float64Array([5, 0]) },
+      ],
+    });
+    expect([...reply.inserted]).toEqual([0, 1, 2]);
+    expect(pairs(reply.added)).toEqual(['0-1', '1-2']);
+    expect(reply.error).toMatchObject({ edit: 1, message: 'no point with id 9' });
+    expect(reply).toMatchObject({ incremental: true, points: 3, result: null });
+    expect(() => host.handle({ kind: 'session', id: 2, session: 5, edits: [] })).toThrow(
+      /no session 5/,
+    );
+    host.closeAll();
+    expect(host.openSessions).toBe(0);
+  });
+
+  it('drives a session through the client: ids at once, coalesced drags, changes that add up', async () => {
+    let worker: InProcessWorker | null = null;
+    const client = await SessionClient.start(() => (worker = new InProcessWorker()));
+    const remote = client.open({ algorithm: 'cncur' });
+    const known = new Set<string>();
+    let replies = 0;
+    let full: Uint32Array | null = null;
+    remote.onReply = (reply) => {
+      ++replies;
+      expect(reply.error).toBeNull();
+      applyChanges(reply, known);
+      if (reply.result) full = reply.result.edges;
+    };
+    const points: Points = new Map();
+    const rand = random(21);
+    const xy = new Float64Array(400).map(() => Math.floor(rand() * 12));
+    const ids = remote.insert(xy);
+    expect([...ids]).toEqual(Array.from({ length: 200 }, (_, i) => i));
+    ids.forEach((id, k) => points.set(id, [xy[2 * k], xy[2 * k + 1]]));
+    // A drag: 300 moves of one point, queued faster than the worker answers.
+    for (let step = 0; step < 300; ++step) {
+      const to: [number, number] = [6 + 4 * Math.cos(step / 20), 6 + 4 * Math.sin(step / 20)];
+      remote.move(17, to[0], to[1]);
+      points.set(17, to);
+    }
+    remote.remove([3, 4]);
+    points.delete(3);
+    points.delete(4);
+    expect([...remote.insert(new Float64Array([0.5, 0.5]))]).toEqual([200]);
+    points.set(200, [0.5, 0.5]);
+    expect(() => remote.insert(new Float64Array([NaN, 0]))).toThrow(RecurveError);
+    await remote.settled();
+    expect(replies).toBeLessThan(10);
+    expect(worker!.requests).toBe(replies);
+
+    remote.requestFull();
+    await remote.settled();
+    expect([...known].sort()).toEqual(pairs(full!).sort());
+    // The same as reconstructing the page's final points from scratch.
+    const order = [...points.keys()].sort((a, b) => a - b);
+    const fresh = engine.reconstruct(new Float64Array(order.flatMap((id) => points.get(id)!)), {
+      algorithm: 'cncur',
+    });
+    expect(pairs(full!)).toEqual(pairs(Uint32Array.from(fresh.edges, (i) => order[i])));
+
+    remote.close();
+    await remote.settled();
+    expect(() => remote.move(1, 0, 0)).toThrow(/closed/);
+    client.dispose();
   });
 });

@@ -19,6 +19,57 @@ export interface DatasetRequest {
   seed: number;
 }
 
+/** One edit of a session that lives in the worker; a request's edits apply in order. */
+export type SessionEdit =
+  | { op: 'insert'; xy: Float64Array }
+  /** ids[k] moves to (xy[2k], xy[2k+1]). */
+  | { op: 'move'; ids: Uint32Array; xy: Float64Array }
+  | { op: 'remove'; ids: Uint32Array }
+  | { op: 'options'; options: ReconstructOptions };
+
+/** Drives an incremental session in the worker (issue 7), answered with a SessionReply or,
+ * when the session does not exist or cannot be created, an 'error'. Requests are never
+ * superseded: each one changes the session's state. */
+export interface SessionRequest {
+  kind: 'session';
+  id: number;
+  /** The page's number for the session. */
+  session: number;
+  /** Create the session, empty, with these options before the edits (replacing one with
+   * the same number). */
+  create?: ReconstructOptions;
+  edits: SessionEdit[];
+  /** Also send the whole result, e.g. to (re)build buffers or to resynchronise. */
+  full?: boolean;
+  /** Skip computing changes; the next reply that computes them covers these edits too.
+   * For a global algorithm, whose changes cost a full recompute, so a drag can send its
+   * moves every frame and ask for the changes only as often as it can afford. */
+  skipChanges?: boolean;
+  /** Dispose of the session after the edits. */
+  close?: boolean;
+}
+
+export interface SessionReply {
+  kind: 'session';
+  id: number;
+  session: number;
+  /** The ids given to the points of the request's insert edits, concatenated in order. */
+  inserted: Uint32Array;
+  /** Edges added and removed (flat id pairs) since the last reply that carried changes. */
+  added: Uint32Array;
+  removed: Uint32Array;
+  /** With `full`: the whole reconstruction over ids. */
+  result: PackedReconstruction | null;
+  /** Whether the algorithm is local: edits are cheap and changes are incremental. */
+  incremental: boolean;
+  points: number;
+  /** Time in the worker for the edits and the changes. */
+  milliseconds: number;
+  /** The edit that failed, or null. The edits before it took effect (and are in `added` /
+   * `removed`); it and those after it did not. */
+  error: { edit: number; message: string; index: number | null } | null;
+}
+
 export type WorkerRequest = ReconstructRequest | DatasetRequest;
 
 /** A reconstruction as it crosses postMessage: the polylines stay flat so that their
@@ -42,3 +93,8 @@ export type WorkerReply =
   | { kind: 'result'; id: number; result: PackedReconstruction }
   | { kind: 'dataset'; id: number; cases: DatasetCase[] }
   | { kind: 'error'; id: number; message: string; index: number | null };
+
+/** Everything the worker accepts and sends. Sessions run on a worker of their own (see
+ * sessionClient.ts), so RecurveClient's restarts never discard one. */
+export type AnyWorkerRequest = WorkerRequest | SessionRequest;
+export type AnyWorkerReply = WorkerReply | SessionReply;

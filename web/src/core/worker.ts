@@ -3,15 +3,24 @@
 import { Engine, RecurveError } from './engine';
 import { loadBrowserModule } from './loadModule';
 import { packReconstruction } from './pack';
-import type { DatasetRequest, ReconstructRequest, WorkerReply, WorkerRequest } from './protocol';
+import type {
+  AnyWorkerReply,
+  AnyWorkerRequest,
+  DatasetRequest,
+  ReconstructRequest,
+  SessionRequest,
+} from './protocol';
+import { SessionHost } from './sessionHost';
 import type { Score } from './types';
 
 const scope = self as unknown as {
-  postMessage(message: WorkerReply, transfer?: Transferable[]): void;
-  onmessage: ((event: MessageEvent<WorkerRequest>) => void) | null;
+  postMessage(message: AnyWorkerReply, transfer?: Transferable[]): void;
+  onmessage: ((event: MessageEvent<AnyWorkerRequest>) => void) | null;
 };
 
 let engine: Engine | null = null;
+// Sessions live in the module they were created in; a reloaded module starts without any.
+let sessions: SessionHost | null = null;
 
 function reconstruct(engine: Engine, request: ReconstructRequest): void {
   const result = engine.reconstruct(request.xy, request.options);
@@ -36,10 +45,16 @@ function dataset(engine: Engine, request: DatasetRequest): void {
   scope.postMessage({ kind: 'dataset', id: request.id, cases }, transfer);
 }
 
-function handle(request: WorkerRequest): void {
+function session(host: SessionHost, request: SessionRequest): void {
+  const { reply, transfer } = host.handle(request);
+  scope.postMessage(reply, transfer);
+}
+
+function handle(request: AnyWorkerRequest): void {
   if (!engine) return;
   try {
     if (request.kind === 'dataset') dataset(engine, request);
+    else if (request.kind === 'session') session((sessions ??= new SessionHost(engine)), request);
     else reconstruct(engine, request);
   } catch (error) {
     const index = error instanceof RecurveError ? error.index : null;
@@ -51,7 +66,7 @@ function handle(request: WorkerRequest): void {
   }
 }
 
-const pending: WorkerRequest[] = [];
+const pending: AnyWorkerRequest[] = [];
 scope.onmessage = (event) => {
   if (engine) handle(event.data);
   else pending.push(event.data);
@@ -61,6 +76,7 @@ let announced = false;
 
 function start(): void {
   engine = null;
+  sessions = null;
   loadBrowserModule().then(
     (module) => {
       engine = new Engine(module);

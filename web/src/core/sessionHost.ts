@@ -1,0 +1,153 @@
+// The worker's side of the session protocol (protocol.ts: SessionRequest / SessionReply):
+// it owns the Session objects, applies a request's edits in order and answers with the
+// edge changes as transferable typed arrays. Kept apart from worker.ts so that tests can
+// drive it in Node against the real wasm module.
+import { type Engine, RecurveError } from './engine';
+import { packReconstruction } from './pack';
+import type { SessionEdit, SessionReply, SessionRequest } from './protocol';
+import type { Session } from './session';
+
+export class SessionHost {
+  private readonly engine: Engine;
+  private readonly sessions = new Map<number, Session>();
+
+  constructor(engine: Engine) {
+    this.engine = engine;
+  }
+
+  get openSessions(): number {
+    return this.sessions.size;
+  }
+
+  /** Applies the request. Throws RecurveError when the session does not exist (never
+   * created, closed, or lost with a restarted worker: create it again) or when `create`
+   * has bad options; an edit that fails is reported in the reply instead. */
+  handle(request: SessionRequest): { reply: SessionReply; transfer: ArrayBuffer[] } {
+    const started = performance.now();
+    if (request.create) {
+      const created = this.engine.createSession(request.create);
+      this.sessions.get(request.session)?.dispose();
+      this.sessions.set(request.session, created);
+    }
+    const session = this.sessions.get(request.session);
+    if (!session) {
+      throw new RecurveError(
+        `no session ${request.session} in the worker (closed, or the worker restarted): create it again`,
+      );
+    }
+    const inserted: Uint32Array[] = [];
+    let error: SessionReply['error'] = null;
+    for (let k = 0; k < request.edits.length && !error; ++k) {
+      try {
+        const ids = apply(session, request.edits[k]);
+        if (ids) inserted.push(ids);
+      } catch (e) {
+        if (!(e instanceof RecurveError)) throw e;
+        error = { edit: k, message: e.message, index: e.index };
+      }
+    }
+    const changes = request.skipChanges
+      ? { added: new Uint32Array(0), removed: new Uint32Array(0) }
+      : session.changes();
+    const transfer: ArrayBuffer[] = [];
+    let result: SessionReply['result'] = null;
+    if (request.full) {
+      const packed = packReconstruction(session.result(), null);
+      result = packed.packed;
+      transfer.push(...packed.transfer);
+    }
+    const info = session.info();
+    const ids = concat(inserted);
+    const reply: SessionReply = {
+      kind: 'session',
+      id: request.id,
+      session: request.session,
+      inserted: ids,
+      added: changes.added,
+      removed: changes.removed,
+      result,
+      incremental: info.incremental,
+      points: info.points,
+      milliseconds: performance.now() - started,
+      error,
+    };
+    if (request.close) this.close(request.session);
+    transfer.push(ids.buffer as ArrayBuffer, changes.added.buffer as ArrayBuffer);
+    transfer.push(changes.removed.buffer as ArrayBuffer);
+    return { reply, transfer };
+  }
+
+  close(session: number): void {
+    this.sessions.get(session)?.dispose();
+    this.sessions.delete(session);
+  }
+
+  /** Frees every session (before the module they live in is dropped). */
+  closeAll(): void {
+    for (const session of this.sessions.values()) session.dispose();
+    this.sessions.clear();
+  }
+}
+
+function apply(session: Session, edit: SessionEdit): Uint32Array | null {
+  switch (edit.op) {
+    case 'insert':
+      return session.insert(edit.xy);
+    case 'move':
+      if (edit.ids.length === 1) session.move(edit.ids[0], edit.xy[0], edit.xy[1]);
+      else session.moveMany(edit.ids, edit.xy);
+      return null;
+    case 'remove':
+      session.remove(edit.ids);
+      return null;
+    case 'options':
+      session.setOptions(edit.options);
+      return null;
+  }
+}
+
+function concat(parts: Uint32Array[]): Uint32Array {
+  if (parts.length === 1) return parts[0];
+  const out = new Uint32Array(parts.reduce((sum, p) => sum + p.length, 0));
+  let at = 0;
+  for (const p of parts) {
+    out.set(p, at);
+    at += p.length;
+  }
+  return out;
+}
+
+/** Merges a queue of edits waiting to be sent: consecutive moves become one move edit in
+ * which each point keeps only its last position. What the session ends up with is the
+ * same; what changes() reports is the same net difference. */
+export function coalesceEdits(edits: readonly SessionEdit[]): SessionEdit[] {
+  const out: SessionEdit[] = [];
+  let moves: Map<number, [number, number]> | null = null;
+  const flush = () => {
+    if (!moves) return;
+    const ids = Uint32Array.from(moves.keys());
+    const xy = new Float64Array(2 * ids.length);
+    let k = 0;
+    for (const [x, y] of moves.values()) {
+      xy[k++] = x;
+      xy[k++] = y;
+    }
+    out.push({ op: 'move', ids, xy });
+    moves = null;
+  };
+  for (const edit of edits) {
+    if (edit.op !== 'move') {
+      flush();
+      out.push(edit);
+      continue;
+    }
+    moves ??= new Map();
+    for (let k = 0; k < edit.ids.length; ++k) {
+      // Re-inserting puts the point at the end, so the merged order follows the last moves.
+      moves.delete(edit.ids[k]);
+      moves.set(edit.ids[k], [edit.xy[2 * k], edit.xy[2 * k + 1]]);
+    }
+  }
+  flush();
+  return out;
+}
