@@ -61,3 +61,19 @@ for (const { n, id, native, web } of rows) {
       `${(native.reconstructMilliseconds / native.delaunayMilliseconds).toFixed(2)} | ${(web.reconstructMilliseconds / web.delaunayMilliseconds).toFixed(2)} |`,
   );
 }
+
+// The edit benchmark (issue 7, tests/bench/edits.mjs): Session moves, inserts and removes
+// against reconstruct() from scratch. Options: --edit-sizes 10000,100000,1000000
+// --edit-algorithms cncur,nn-crust --edits 1000, or --no-edits to skip it.
+if (!args.includes('--no-edits')) {
+  const { editBenchmark } = await import('./edits.mjs');
+  const lines = editBenchmark({
+    wasm,
+    native: path.join(root, 'build/native/recurve'),
+    sizes: option('edit-sizes', '10000,100000,1000000').split(',').map(Number),
+    algorithms: option('edit-algorithms', 'cncur,nn-crust').split(','),
+    edits: Number(option('edits', '1000')),
+  });
+  console.log('');
+  for (const line of lines) console.log(line);
+}
