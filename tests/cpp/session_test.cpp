@@ -238,6 +238,39 @@ INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, SessionLocal,
                            return name;
                          });
 
+// Larger neighbourhoods and point location through the triangulation hierarchy: a dense
+// curve edited the way a person would (drags, stray clicks, erasing), checked now and then.
+TEST(Session, LargeDrawingStaysExactUnderManyEdits) {
+  for (const Options& options : {algorithm("cncur", {{"delta", 1.8}}), algorithm("nn-crust")}) {
+    Session s(options);
+    s.insert(test::shuffle(test::blob(20000), 3).points);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const double spacing = 8.3 / 20000;
+    for (int step = 1; step <= 3000; ++step) {
+      const std::vector<PointId> live = s.ids();
+      const PointId id = live[rng() % live.size()];
+      const Point p = s.point(id);
+      const double r = 3 * spacing * unit(rng), a = 2 * M_PI * unit(rng);
+      const Point near{p.x + r * std::cos(a), p.y + r * std::sin(a)};
+      switch (rng() % 4) {
+        case 0:
+        case 1:
+          s.move(id, near);
+          break;
+        case 2:
+          s.insert({near, {2 * unit(rng) - 1, 2 * unit(rng) - 1}});
+          break;
+        default:
+          s.remove({id});
+      }
+      if (step % 500 == 0) {
+        ASSERT_TRUE(matchesFromScratch(s)) << options.algorithm << ", step " << step;
+      }
+    }
+  }
+}
+
 TEST(Session, GlobalAlgorithmsRecomputeAndSaySo) {
   unsigned seed = 100;
   for (const AlgorithmInfo& info : algorithms()) {

@@ -34,8 +34,9 @@
 
 namespace recurve {
 
-// A point's identity in a Session: assigned by insert() in increasing order, kept across
-// moves, never reused after a remove.
+// A point's identity in a Session: the k-th point ever inserted (counting from 0) has id
+// k, so a caller can know ids before insert() returns. Kept across moves, never reused
+// after a remove.
 using PointId = std::uint32_t;
 
 // The difference between the current edges and those of the previous changes() call (or
