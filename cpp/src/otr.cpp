@@ -39,9 +39,11 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
   std::map<std::pair<double, double>, std::uint32_t> vertexAt;
   for (std::uint32_t v = 0; v < m; ++v) {
     const Point p = frame.toUnit(g.points[v]);
-    samples.emplace_back(p.x, p.y);
-    vertexAt.emplace(std::make_pair(p.x, p.y), v);
+    // Only distinct positions go to CGAL: OTR leaks the samples of duplicate points
+    // (found by fuzzing under LeakSanitizer).
+    if (vertexAt.emplace(std::make_pair(p.x, p.y), v).second) samples.emplace_back(p.x, p.y);
   }
+  if (samples.size() < 2) return out;
   const double tolerance = paramOr(params, "tolerance", 0.03);
 
   std::vector<Kernel::Segment_2> segments;
