@@ -9,6 +9,12 @@
 // and result() / changes() run the algorithm from scratch. incremental() says which case
 // applies, so the caller can throttle the expensive calls.
 //
+// Cost of an edit with a local algorithm: O(log n) to locate the point (CGAL's
+// triangulation hierarchy) plus the size of the Delaunay change, which is small for most
+// edits but not all: a point nudged off a densely sampled curve can gain hundreds of
+// neighbours across the curve's inside, and removing a vertex of degree d costs O(d^2)
+// in CGAL's hole filling. `npm run bench` reports medians and 99th percentiles.
+//
 // Why sigdt is global here: its steps after the SIG test are greedy sweeps over all
 // edges in length order (leaf elimination adds edges shortest first, degree reduction
 // removes them longest first), and each decision depends on degrees left by earlier
