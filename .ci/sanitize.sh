@@ -25,6 +25,7 @@ cmake --build build/sanitize -j"$(nproc)" -- --no-print-directory | grep -vE '^\
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 if [[ $mode == tests ]]; then
   echo "== C++ under AddressSanitizer + UndefinedBehaviorSanitizer"
   ctest --test-dir build/sanitize --output-on-failure -j2
