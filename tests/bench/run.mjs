@@ -17,7 +17,9 @@ const sizes = option('sizes', '1000,10000,100000,1000000').split(',').map(Number
 // Slow global baselines stop at the size given here; the rest run at every size.
 const limits = { otr: 1e4, crust: 1e5, alpha: 1e5 };
 
-const { default: createModule } = await import(path.join(root, 'web/src/core/generated/recurve.mjs'));
+const { default: createModule } = await import(
+  path.join(root, 'web/src/core/generated/recurve.mjs')
+);
 const wasm = await createModule({
   wasmBinary: fs.readFileSync(path.join(root, 'web/src/core/generated/recurve.wasm')),
 });
@@ -43,16 +45,24 @@ for (const n of sizes) {
     if (web.error) throw new Error(`${id} at ${n}: ${web.error}`);
     rows.push({ n, id, native, web });
     const ms = (v) => (v < 10 ? v.toFixed(2) : v.toFixed(0));
-    console.error(`${id} n=${n}: native ${ms(native.reconstructMilliseconds)} ms, wasm ${ms(web.reconstructMilliseconds)} ms`);
+    console.error(
+      `${id} n=${n}: native ${ms(native.reconstructMilliseconds)} ms, wasm ${ms(web.reconstructMilliseconds)} ms`,
+    );
   }
 }
 
 const fmt = (v) => (v < 10 ? v.toFixed(2) : v < 100 ? v.toFixed(1) : v.toFixed(0));
 const cpu = (os.cpus()[0]?.model ?? 'unknown CPU').trim();
-console.log(`Machine: ${cpu}, ${os.cpus().length} cores, ${os.type()} ${os.release()}, Node ${process.version}; ${new Date().toISOString().slice(0, 10)}`);
-console.log(`Command: npm run bench${args.length ? ' -- ' + args.join(' ') : ''} (best of 3 runs, 1 at 1e6)`);
+console.log(
+  `Machine: ${cpu}, ${os.cpus().length} cores, ${os.type()} ${os.release()}, Node ${process.version}; ${new Date().toISOString().slice(0, 10)}`,
+);
+console.log(
+  `Command: npm run bench${args.length ? ' -- ' + args.join(' ') : ''} (best of 3 runs, 1 at 1e6)`,
+);
 console.log('');
-console.log('| algorithm | points | native ms | wasm ms | wasm/native | Delaunay-only native ms | algorithm/Delaunay (native) | algorithm/Delaunay (wasm) |');
+console.log(
+  '| algorithm | points | native ms | wasm ms | wasm/native | Delaunay-only native ms | algorithm/Delaunay (native) | algorithm/Delaunay (wasm) |',
+);
 console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
 for (const { n, id, native, web } of rows) {
   console.log(
