@@ -28,7 +28,7 @@ const algorithms = option('algorithms', known.join(',')).split(',');
 for (const id of algorithms) if (!known.includes(id)) throw new Error(`unknown algorithm ${id}`);
 
 // Warm up: V8 compiles wasm lazily (baseline tier first), which would bias the small sizes.
-for (const id of algorithms) wasm.benchmark(2e4, id, {}, 2);
+for (const id of algorithms) wasm.benchmark(Math.min(2e4, (limits[id] ?? Infinity) / 10), id, {}, 2);
 
 const rows = [];
 for (const n of sizes) {
