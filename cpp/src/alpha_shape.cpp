@@ -52,9 +52,20 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params) {
       const double radius = params.at("alpha");
       shape.set_alpha(radius * radius);
     } else {
-      // The spectrum holds every triangle's alpha, so it is not empty in dimension 2.
-      const auto optimal = shape.find_optimal_alpha(1);
-      shape.set_alpha(optimal != shape.alpha_end() ? *optimal : *(shape.alpha_end() - 1));
+      // CGAL 5.5's find_optimal_alpha steps past the end of the spectrum when the
+      // "solid" alpha lies beyond it (seen on near-degenerate triangles, found by
+      // fuzzing under UBSan); then the largest alpha, the whole triangulation, is the answer.
+      if (shape.alpha_begin() == shape.alpha_end()) {
+        // Nearly degenerate input (e.g. points 1e-300 apart) can leave no alpha values.
+        out.warnings.push_back("alpha: the input has no alpha spectrum (degenerate); no boundary");
+        return out;
+      }
+      if (shape.alpha_lower_bound(shape.find_alpha_solid()) == shape.alpha_end()) {
+        shape.set_alpha(*(shape.alpha_end() - 1));
+      } else {
+        const auto optimal = shape.find_optimal_alpha(1);
+        shape.set_alpha(optimal != shape.alpha_end() ? *optimal : *(shape.alpha_end() - 1));
+      }
     }
     for (auto e = shape.alpha_shape_edges_begin(); e != shape.alpha_shape_edges_end(); ++e) {
       const std::uint32_t a = e->first->vertex(AlphaShape::cw(e->second))->info();
