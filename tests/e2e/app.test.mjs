@@ -1,31 +1,21 @@
 // Issue 2: the app opens on a reconstructed example, and points clicked along a circle
 // reconstruct to one closed curve.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import {
   canvasBox,
-  launchBrowser,
   openPage,
   parseStats,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   stats,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 test('opens on the default example, already reconstructed', async () => {
-  const { context, page, errors } = await openPage(browser, server.url);
+  const { context, page, errors } = await openPage(app.browser, app.server.url);
   const text = await waitForStats(page, (s) => / curves? · /.test(s));
   const s = parseStats(text);
   assert.ok(s.points > 0 && s.curves >= 1, text);
@@ -36,7 +26,7 @@ test('opens on the default example, already reconstructed', async () => {
 });
 
 test('clicking points along a circle gives one closed curve', async () => {
-  const { context, page, errors } = await openPage(browser, server.url);
+  const { context, page, errors } = await openPage(app.browser, app.server.url);
   await waitForStats(page, (s) => / curves? · /.test(s));
   await page.getByTestId('clear').click();
   await waitForStats(page, (s) => s.startsWith('0 points'));
@@ -57,7 +47,7 @@ test('clicking points along a circle gives one closed curve', async () => {
 });
 
 test('the dark theme follows the system', async () => {
-  const { context, page } = await openPage(browser, server.url, { colorScheme: 'dark' });
+  const { context, page } = await openPage(app.browser, app.server.url, { colorScheme: 'dark' });
   await waitForStats(page, (s) => / curves? · /.test(s));
   const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
   assert.equal(background, 'rgb(18, 20, 26)');
@@ -66,13 +56,13 @@ test('the dark theme follows the system', async () => {
 });
 
 test('a core that fails to load is reported on the page, not a blank page', async () => {
-  const context = await browser.newContext();
+  const context = await app.browser.newContext();
   const page = await context.newPage();
   // Serve a corrupt WebAssembly binary.
   await context.route(/\.wasm$/, (route) =>
     route.fulfill({ status: 200, contentType: 'application/wasm', body: 'not wasm at all' }),
   );
-  await page.goto(server.url);
+  await page.goto(app.server.url);
   const fatal = page.getByTestId('fatal');
   await fatal.waitFor({ timeout: 20_000 });
   assert.match(await fatal.textContent(), /could not start/);

@@ -1,34 +1,24 @@
 // Issue 5, editing: strokes, undo/redo, dragging points, erasing, layers, the gallery,
 // help, and a phone-sized screen.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import {
   canvasBox,
   clearDrawing,
   clickCircle,
   drag,
-  launchBrowser,
   openPage,
   parseStats,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   stats,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 async function freshPage(options) {
-  const opened = await openPage(browser, server.url, options);
+  const opened = await openPage(app.browser, app.server.url, options);
   await waitForStats(opened.page, (s) => / curves? · /.test(s));
   return opened;
 }

@@ -2,32 +2,22 @@
 // line and keep the drawing, and every export.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import {
   dropFile,
-  launchBrowser,
   messageText,
   openPage,
   parseStats,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   stats,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 async function freshPage() {
-  const opened = await openPage(browser, server.url);
+  const opened = await openPage(app.browser, app.server.url);
   await waitForStats(opened.page, (s) => / curves? · /.test(s));
   return opened;
 }

@@ -1,19 +1,10 @@
 // The intermediate-graph layer: an algorithm that reports its graph (sig-connect2d's SIG
 // initial graph) makes the layer available and it draws; one that does not disables it.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { launchBrowser, openPage, screenshot, startServer, waitForStats } from './harness.mjs';
+import { test } from 'node:test';
+import { openPage, screenshot, useServerAndBrowser, waitForStats } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 /** Canvas pixels in the graph layer's purple (light theme), which no other layer uses. */
 async function purplePixels(page) {
@@ -31,7 +22,7 @@ async function purplePixels(page) {
 }
 
 test('sig-connect2d lights up the intermediate-graph layer', async () => {
-  const { context, page, errors } = await openPage(browser, server.url);
+  const { context, page, errors } = await openPage(app.browser, app.server.url);
   await waitForStats(page, (s) => / curves? · /.test(s));
   await page.getByTestId('examples').click();
   await page.getByTestId('example-corners').click();

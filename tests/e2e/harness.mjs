@@ -2,6 +2,7 @@
 // a free loopback port, Debian's Chromium through playwright-core, and a fresh browser
 // context (own storage) per test.
 import { mkdirSync } from 'node:fs';
+import { after, before } from 'node:test';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { preview } from 'vite';
@@ -38,6 +39,23 @@ export async function launchBrowser() {
 }
 
 /** A fresh context and page; collects page errors so tests can assert there were none. */
+/**
+ * Starts the preview server and the browser before a test file's tests and closes both
+ * after them. The returned object's `server` and `browser` are set once `before` ran.
+ */
+export function useServerAndBrowser() {
+  const app = { server: undefined, browser: undefined };
+  before(async () => {
+    app.server = await startServer();
+    app.browser = await launchBrowser();
+  });
+  after(async () => {
+    await app.browser?.close();
+    await app.server?.close();
+  });
+  return app;
+}
+
 export async function openPage(browser, url, options = {}) {
   const context = await browser.newContext({
     viewport: options.viewport ?? { width: 1200, height: 800 },

@@ -2,31 +2,21 @@
 // 10M points; a 50 MB file and a binary file. Each shows a clear message, the page keeps
 // answering, the drawing stays as it was, and the core still reconstructs afterwards.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import { deflateRawSync } from 'node:zlib';
 import {
   clearDrawing,
   clickCircle,
-  launchBrowser,
   messageText,
   openPage,
   parseStats,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   stats,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 // ---- payloads in the link format of web/src/ui/url.ts --------------------------------
 
@@ -48,7 +38,7 @@ function payloadBytes(count, body) {
 }
 
 const linkTo = (bytes) =>
-  `${server.url}#v=1&alg=cncur&pts=${deflateRawSync(bytes).toString('base64url')}`;
+  `${app.server.url}#v=1&alg=cncur&pts=${deflateRawSync(bytes).toString('base64url')}`;
 
 /** 200 points along a circle on the 16-bit grid, as zigzag deltas. */
 function circlePayload(n = 200) {
@@ -68,7 +58,7 @@ function circlePayload(n = 200) {
 
 /** A page with a drawing of the person's own: 14 clicked points. */
 async function pageWithDrawing() {
-  const opened = await openPage(browser, server.url);
+  const opened = await openPage(app.browser, app.server.url);
   await waitForStats(opened.page, (s) => / curves? · /.test(s));
   await clearDrawing(opened.page);
   await clickCircle(opened.page, 14);
@@ -135,7 +125,7 @@ test('a link with a truncated payload is refused as damaged', async () => {
   const { context, page, errors, before } = await pageWithDrawing();
   // The whole link opens (200 points); cut short, it must not.
   const good = linkTo(circlePayload());
-  const check = await openPage(browser, good);
+  const check = await openPage(app.browser, good);
   await waitForStats(check.page, (s) => s.startsWith('200 points'));
   await check.context.close();
   await page.goto(good.slice(0, good.length - 30));

@@ -1,32 +1,22 @@
 // Issue 5, large inputs and autosave: a million points keep the page responsive while
 // the worker runs; a reload finds the autosaved drawing.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import {
   canvasBox,
   clearDrawing,
   clickCircle,
-  launchBrowser,
   openPage,
   parseStats,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 test('with a million points the page answers input while the worker runs', async () => {
-  const { context, page, errors } = await openPage(browser, server.url);
+  const { context, page, errors } = await openPage(app.browser, app.server.url);
   await waitForStats(page, (s) => / curves? · /.test(s));
   await page.getByTestId('examples').click();
   await page.getByTestId('example-large').click();
@@ -52,14 +42,14 @@ test('with a million points the page answers input while the worker runs', async
 });
 
 test('a reload finds the autosaved drawing', async () => {
-  const { context, page } = await openPage(browser, server.url);
+  const { context, page } = await openPage(app.browser, app.server.url);
   await waitForStats(page, (s) => / curves? · /.test(s));
   await clearDrawing(page);
   await clickCircle(page, 17);
   const text = await waitForStats(page, (s) => s.startsWith('17 points'));
   await page.waitForTimeout(1200);
   // Open the bare address (no link in the hash), in the same browser profile.
-  await page.goto(server.url);
+  await page.goto(app.server.url);
   await page.waitForSelector('body[data-ready="true"]');
   const restored = await waitForStats(page, (s) => s.startsWith('17 points'));
   assert.deepEqual(parseStats(restored), parseStats(text));

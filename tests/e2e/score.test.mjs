@@ -2,30 +2,20 @@
 // (exact, edge F1, Hausdorff) that follows edits and the algorithm.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import {
   canvasBox,
   drag,
-  launchBrowser,
   openPage,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
 async function freshPage() {
-  const opened = await openPage(browser, server.url);
+  const opened = await openPage(app.browser, app.server.url);
   await waitForStats(opened.page, (s) => / curves? · /.test(s));
   return opened;
 }

@@ -1,35 +1,25 @@
 // Issue 5, sharing links: a link opened in a fresh browser shows the same points,
 // algorithm and curves; a big drawing fits; too big offers a file; a bad link is refused.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import {
   clearDrawing,
   clickCircle,
   drawingFile,
   dropFile,
-  launchBrowser,
   messageText,
   openPage,
   parseStats,
   screenshot,
-  startServer,
+  useServerAndBrowser,
   stats,
   waitForStats,
 } from './harness.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useServerAndBrowser();
 
-async function freshPage(url = server.url) {
-  const opened = await openPage(browser, url);
+async function freshPage(url = app.server.url) {
+  const opened = await openPage(app.browser, url);
   await waitForStats(opened.page, (s) => / curves? · /.test(s));
   return opened;
 }
@@ -56,7 +46,7 @@ test('a shared drawing opens the same in a fresh browser', async () => {
   assert.match(link, /#v=1&alg=crust&/);
   await screenshot(a.page, 'issue5-share-dialog');
 
-  const b = await openPage(browser, link);
+  const b = await openPage(app.browser, link);
   const restored = await waitForStats(b.page, (s) => s.startsWith('34 points'));
   assert.deepEqual(shape(restored), shape(settled), `${original} vs ${restored}`);
   assert.equal(await b.page.getByTestId('algorithm').inputValue(), 'crust');
@@ -72,7 +62,7 @@ test('a gallery example is shared by name, with its parameters', async () => {
   const text = await waitForStats(a.page, (s) => s.startsWith('150 points'));
   const link = await shareLink(a.page);
   assert.match(link, /#ex=spiral&alg=cncur&p\.delta=1\.8/);
-  const b = await openPage(browser, link);
+  const b = await openPage(app.browser, link);
   assert.deepEqual(
     shape(await waitForStats(b.page, (s) => s.startsWith('150 points'))),
     shape(text),
@@ -85,7 +75,7 @@ test('a gallery example is shared by name, with its parameters', async () => {
   const closedOnly = await waitForStats(a.page, (s) => shape(s).edges !== shape(text).edges);
   const offLink = await shareLink(a.page);
   assert.doesNotMatch(offLink, /p\.delta/);
-  const c = await openPage(browser, offLink);
+  const c = await openPage(app.browser, offLink);
   assert.deepEqual(
     shape(await waitForStats(c.page, (s) => s.startsWith('150 points'))),
     shape(closedOnly),
@@ -102,7 +92,7 @@ test('a 2,000-point drawing fits in a link under 8,000 characters', async () => 
   await a.page.waitForTimeout(300);
   const link = await shareLink(a.page);
   assert.ok(link.length < 8000, `link has ${link.length} characters`);
-  const b = await openPage(browser, link);
+  const b = await openPage(app.browser, link);
   assert.deepEqual(
     shape(await waitForStats(b.page, (s) => s.startsWith('2,000 points'))),
     shape(text),
@@ -145,7 +135,7 @@ test('a malformed or truncated link shows a message and keeps the drawing', asyn
   await a.context.close();
 
   // Opened fresh, a bad link leaves the app on its default drawing with the message.
-  const b = await openPage(browser, `${server.url}#v=1&alg=cncur&pts=%3Cscript%3E`);
+  const b = await openPage(app.browser, `${app.server.url}#v=1&alg=cncur&pts=%3Cscript%3E`);
   assert.match(await messageText(b.page), /damaged/);
   await waitForStats(b.page, (s) => s.startsWith('210 points'));
   assert.equal(await b.page.locator('script:not([src])').count(), 0);
