@@ -7,36 +7,12 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
+import type {
+  DatasetCase,
+  RawError as ModuleError,
+  Score as Metrics,
+} from '../../web/src/core/types';
 import { loadNodeModule } from './wasmModule';
-
-interface DatasetCase {
-  name: string;
-  featureClass: string;
-  shape: string;
-  sampling: string;
-  noise: number;
-  xy: Float64Array;
-  truth: Uint32Array;
-}
-
-interface Metrics {
-  exact: boolean;
-  precision: number;
-  recall: number;
-  f1: number;
-  hausdorff: number;
-  rms: number;
-  curves: number;
-  truthCurves: number;
-  openEnds: number;
-  truthOpenEnds: number;
-  manifold: boolean;
-}
-
-interface ModuleError {
-  error: string;
-  index: number;
-}
 
 // The benchmark's part of the module (the app's typed wrapper may not cover it yet).
 interface BenchmarkModule {
