@@ -209,22 +209,42 @@ std::vector<std::string> splitList(const std::string& text) {
   return out;
 }
 
-int runBench(int argc, char** argv) {
-  std::vector<std::string> sizes{"1000", "10000", "100000", "1000000"}, ids{"cncur"};
+// Options shared by `bench` and `bench-edits`; `edits` is only accepted by the latter.
+struct BenchOptions {
+  std::vector<std::string> sizes;
+  std::vector<std::string> ids{"cncur"};
   int repeats = 3;
+  int edits = 1000;
+};
+
+BenchOptions parseBenchOptions(int argc, char** argv, const std::string& command,
+                               std::vector<std::string> sizes, bool acceptsEdits) {
+  BenchOptions o;
+  o.sizes = std::move(sizes);
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) throw UsageError(arg + " needs a value");
     const std::string value = argv[++i];
     if (arg == "--sizes")
-      sizes = splitList(value);
+      o.sizes = splitList(value);
     else if (arg == "--algorithms")
-      ids = splitList(value);
+      o.ids = splitList(value);
     else if (arg == "--repeats")
-      repeats = std::max(1, std::atoi(value.c_str()));
+      o.repeats = std::max(1, std::atoi(value.c_str()));
+    else if (acceptsEdits && arg == "--edits")
+      o.edits = std::max(1, std::atoi(value.c_str()));
     else
-      throw UsageError("unknown bench option '" + arg + "'");
+      throw UsageError("unknown " + command + " option '" + arg + "'");
   }
+  return o;
+}
+
+int runBench(int argc, char** argv) {
+  const BenchOptions o =
+      parseBenchOptions(argc, argv, "bench", {"1000", "10000", "100000", "1000000"}, false);
+  const auto& sizes = o.sizes;
+  const auto& ids = o.ids;
+  const int repeats = o.repeats;
   for (const auto& size : sizes) {
     const auto n = static_cast<std::size_t>(std::strtod(size.c_str(), nullptr));
     const auto points = benchmarkCurve(n);
@@ -242,23 +262,11 @@ int runBench(int argc, char** argv) {
 }
 
 int runBenchEdits(int argc, char** argv) {
-  std::vector<std::string> sizes{"10000", "100000", "1000000"}, ids{"cncur"};
-  int edits = 1000, repeats = 3;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-    const std::string value = argv[++i];
-    if (arg == "--sizes")
-      sizes = splitList(value);
-    else if (arg == "--algorithms")
-      ids = splitList(value);
-    else if (arg == "--edits")
-      edits = std::max(1, std::atoi(value.c_str()));
-    else if (arg == "--repeats")
-      repeats = std::max(1, std::atoi(value.c_str()));
-    else
-      throw UsageError("unknown bench-edits option '" + arg + "'");
-  }
+  const BenchOptions o =
+      parseBenchOptions(argc, argv, "bench-edits", {"10000", "100000", "1000000"}, true);
+  const auto& sizes = o.sizes;
+  const auto& ids = o.ids;
+  const int edits = o.edits, repeats = o.repeats;
   auto times = [](const EditTimes& t) {
     std::ostringstream out;
     out << "{\"median\":" << t.median << ",\"p99\":" << t.p99 << ",\"max\":" << t.max
