@@ -40,7 +40,8 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params) {
   const UnitFrame frame(g.points);
   std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
   samples.reserve(g.vertexCount());
-  for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
+  // In the caller's order, so CGAL gets the same sequence whatever the vertex numbering.
+  for (const std::uint32_t v : verticesByInputIndex(g)) {
     const Point p = frame.toUnit(g.points[v]);
     samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
   }

@@ -34,8 +34,12 @@ AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&) {
     out.edges = g.edges;
     return out;
   }
-  std::vector<Point> withVoronoi = g.points;
+  // The samples in the caller's order, as CGAL got them before vertex renumbering, so the
+  // second triangulation is built from the same sequence whatever the vertex numbering.
+  const std::vector<std::uint32_t> byInput = verticesByInputIndex(g);
+  std::vector<Point> withVoronoi;
   withVoronoi.reserve(m + g.triangles.size());
+  for (const std::uint32_t v : byInput) withVoronoi.push_back(g.points[v]);
   std::size_t skipped = 0;
   for (const auto& t : g.triangles) {
     Point centre;
@@ -52,10 +56,13 @@ AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&) {
   // Indices below m are the samples (already distinct). Circumcentres that coincide are
   // merged by the wrapper, and a merged vertex keeps the index of its first occurrence,
   // so a vertex is a sample exactly when its first index is below m.
-  const DelaunayGraph both = triangulate(withVoronoi, false);
+  const DelaunayGraph both = triangulate(withVoronoi, false, VertexOrder::spatial);
   for (const auto& [a, b] : both.edges) {
     const std::uint32_t i = both.inputIndex[a], j = both.inputIndex[b];
-    if (i < m && j < m) out.edges.emplace_back(std::min(i, j), std::max(i, j));
+    if (i < m && j < m) {
+      const std::uint32_t p = byInput[i], q = byInput[j];
+      out.edges.emplace_back(std::min(p, q), std::max(p, q));
+    }
   }
   return out;
 }

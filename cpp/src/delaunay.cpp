@@ -22,9 +22,10 @@ std::vector<std::pair<Kernel::Point_2, std::uint32_t>> cgalPoints(
   return out;
 }
 
-// Fills the vertex id maps. Only called when the triangulation has fewer vertices than
-// input points, so the common duplicate-free case pays no sort.
-void mergeDuplicates(const std::vector<Point>& points, DelaunayGraph& g) {
+// For each caller index, the caller index of the first occurrence of its point. Only
+// called when the triangulation has fewer vertices than input points, so the common
+// duplicate-free case pays no sort.
+std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points) {
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -44,27 +45,55 @@ void mergeDuplicates(const std::vector<Point>& points, DelaunayGraph& g) {
     for (std::size_t j = k; j < end; ++j) first[order[j]] = order[k];
     k = end;
   }
-  g.vertexOf.assign(n, 0);
+  return first;
+}
+
+// Vertex ids by first occurrence; vertex infos become those ids.
+void numberByInput(const std::vector<Point>& points, Triangulation& dt, DelaunayGraph& g) {
+  const std::size_t n = points.size();
+  if (dt.number_of_vertices() == n) {
+    g.points = points;
+    g.inputIndex.resize(n);
+    std::iota(g.inputIndex.begin(), g.inputIndex.end(), 0u);
+    return;
+  }
+  const std::vector<std::uint32_t> first = firstOccurrences(points);
+  std::vector<std::uint32_t> vertexOf(n, 0);
   g.inputIndex.clear();
   g.points.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
     if (first[i] == i) {
-      g.vertexOf[i] = static_cast<std::uint32_t>(g.inputIndex.size());
+      vertexOf[i] = static_cast<std::uint32_t>(g.inputIndex.size());
       g.inputIndex.push_back(i);
       g.points.push_back(points[i]);
     } else {
-      g.vertexOf[i] = g.vertexOf[first[i]];
+      vertexOf[i] = vertexOf[first[i]];
     }
   }
-  g.duplicates = n - g.inputIndex.size();
+  // The surviving vertex of a duplicate group may carry any member's index.
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    v->info() = vertexOf[v->info()];
+  }
+}
+
+// Vertex ids in CGAL's storage order; vertex infos become those ids. Reads only the
+// vertices themselves (and, with duplicates, the first-occurrence table).
+void numberSpatially(const std::vector<Point>& points, Triangulation& dt, DelaunayGraph& g) {
+  const std::size_t m = dt.number_of_vertices();
+  // The surviving vertex of a duplicate group may carry any member's index.
+  const std::vector<std::uint32_t> first =
+      m == points.size() ? std::vector<std::uint32_t>() : firstOccurrences(points);
+  g.points.resize(m);
+  g.inputIndex.resize(m);
+  std::uint32_t id = 0;
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v, ++id) {
+    g.points[id] = {v->point().x(), v->point().y()};
+    g.inputIndex[id] = first.empty() ? v->info() : first[v->info()];
+    v->info() = id;
+  }
 }
 
 }  // namespace
-
-double squaredDistance(const Point& a, const Point& b) {
-  const double dx = a.x - b.x, dy = a.y - b.y;
-  return dx * dx + dy * dy;
-}
 
 std::size_t delaunayOnly(const std::vector<Point>& points) {
   auto input = cgalPoints(points);
@@ -73,26 +102,19 @@ std::size_t delaunayOnly(const std::vector<Point>& points) {
   return dt.number_of_vertices();
 }
 
-DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles) {
+DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, VertexOrder order) {
   DelaunayGraph g;
-  const std::size_t n = points.size();
   Triangulation dt;
   {
     auto input = cgalPoints(points);
     dt.insert(input.begin(), input.end());
   }
-  if (dt.number_of_vertices() == n) {
-    g.points = points;
-    g.inputIndex.resize(n);
-    std::iota(g.inputIndex.begin(), g.inputIndex.end(), 0u);
-    g.vertexOf = g.inputIndex;
+  if (order == VertexOrder::spatial) {
+    numberSpatially(points, dt, g);
   } else {
-    mergeDuplicates(points, g);
-    // The surviving vertex of a duplicate group may carry any member's index.
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
-      v->info() = g.vertexOf[v->info()];
-    }
+    numberByInput(points, dt, g);
   }
+  g.duplicates = points.size() - g.points.size();
   g.dimension = dt.dimension();
   const std::size_t m = g.points.size();
 
@@ -133,6 +155,15 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles) 
     }
   }
   return g;
+}
+
+std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g) {
+  // inputIndex is injective into [0, vertices + duplicates): scatter, then compact.
+  constexpr std::uint32_t kNone = static_cast<std::uint32_t>(-1);
+  std::vector<std::uint32_t> at(g.vertexCount() + g.duplicates, kNone);
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v) at[g.inputIndex[v]] = v;
+  at.erase(std::remove(at.begin(), at.end(), kNone), at.end());
+  return at;
 }
 
 }  // namespace recurve

@@ -11,11 +11,22 @@
 
 namespace recurve {
 
+// How triangulate() numbers the vertices (the distinct points).
+enum class VertexOrder {
+  // By first occurrence in the caller's points: vertex id order is caller index order.
+  input,
+  // In CGAL's storage order, which follows its spatial sort of the insertion (a Hilbert
+  // curve per round of its biased randomised insertion order), so Delaunay neighbours are
+  // mostly close in memory. Per-vertex passes over a million points then mostly hit the
+  // cache, where the caller's (often shuffled) order misses on nearly every neighbour.
+  // Only inputIndex relates these ids to the caller's order.
+  spatial,
+};
+
 struct DelaunayGraph {
-  // Vertex ids are the distinct points, numbered in order of first occurrence.
+  // Vertex ids are the distinct points, numbered as VertexOrder says.
   std::vector<Point> points;              // by vertex id
   std::vector<std::uint32_t> inputIndex;  // vertex id -> caller index of its first occurrence
-  std::vector<std::uint32_t> vertexOf;    // caller index -> vertex id
   std::size_t duplicates = 0;             // caller points merged into an earlier one
   int dimension = -1;                     // -1 empty, 0 one point, 1 collinear, 2 proper
 
@@ -35,13 +46,24 @@ struct DelaunayGraph {
   std::uint32_t degree(std::uint32_t v) const { return adjOffset[v + 1] - adjOffset[v]; }
 };
 
-// Points must already be validated (finite). Exact duplicates are merged.
-DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles);
+// Points must already be validated (finite). Exact duplicates are merged. The order only
+// renames vertices: edge ids, triangle ids and each vertex's neighbour order are the same
+// either way.
+DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles,
+                          VertexOrder order = VertexOrder::input);
+
+// The vertex ids sorted by inputIndex (the identity for VertexOrder::input), for steps
+// whose result depends on the order they visit vertices in.
+std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g);
 
 // CGAL's Delaunay_triangulation_2 insertion alone, for the benchmark's cost floor.
 // Returns the number of vertices so the work cannot be optimised away.
 std::size_t delaunayOnly(const std::vector<Point>& points);
 
-double squaredDistance(const Point& a, const Point& b);
+// Inline: the per-neighbour passes call it in their innermost loops.
+inline double squaredDistance(const Point& a, const Point& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return dx * dx + dy * dy;
+}
 
 }  // namespace recurve

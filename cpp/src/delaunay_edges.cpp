@@ -9,7 +9,7 @@ namespace recurve {
 
 std::vector<Edge> delaunayEdges(const std::vector<Point>& points) {
   validatePoints(points);
-  const DelaunayGraph graph = triangulate(points, false);
+  const DelaunayGraph graph = triangulate(points, false, VertexOrder::spatial);
   std::vector<Edge> edges;
   edges.reserve(graph.edges.size());
   for (const auto& [a, b] : graph.edges) {

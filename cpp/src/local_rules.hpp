@@ -31,8 +31,9 @@ struct Kept {
 // must call visit(const Point& w, std::uint32_t key, std::uint32_t payload) once for every
 // Delaunay neighbour w of v; it may be called more than once. `key` breaks distance ties
 // so the result does not depend on CGAL's storage order: in reconstruct() it is the
-// neighbour's vertex id, i.e. its rank by first occurrence among the caller's points, and
-// the Session passes the neighbour's smallest point id, which orders the same way.
+// caller index of the neighbour's first occurrence (its inputIndex, whatever the vertex
+// numbering), and the Session passes the neighbour's smallest point id, which orders the
+// same way.
 
 // CNCUR: the two shortest edges; with delta set, the second only when it is shorter than
 // delta times the first (open curve ends).
@@ -113,7 +114,7 @@ AlgorithmOutput runLocal(const DelaunayGraph& g, const Rule& rule) {
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
     const Kept k = rule.keep(g.points[v], [&](auto&& visit) {
       for (std::uint32_t i = g.adjOffset[v]; i < g.adjOffset[v + 1]; ++i)
-        visit(g.points[g.adj[i]], g.adj[i], g.adjEdge[i]);
+        visit(g.points[g.adj[i]], g.inputIndex[g.adj[i]], g.adjEdge[i]);
     });
     for (int i = 0; i < k.count; ++i) kept[k.payload[i]] = 1;
   }

@@ -37,7 +37,9 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
   std::vector<Kernel::Point_2> samples;
   samples.reserve(m);
   std::map<std::pair<double, double>, std::uint32_t> vertexAt;
-  for (std::uint32_t v = 0; v < m; ++v) {
+  // In the caller's order, whatever the vertex numbering: CGAL gets the same sequence,
+  // and of two samples at one unit-frame position the caller's first one stands for both.
+  for (const std::uint32_t v : verticesByInputIndex(g)) {
     const Point p = frame.toUnit(g.points[v]);
     // Only distinct positions go to CGAL: OTR leaks the samples of duplicate points
     // (found by fuzzing under LeakSanitizer).

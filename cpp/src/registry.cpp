@@ -107,7 +107,9 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   checkParams(algorithm.info, options.params);
   validatePoints(points);
 
-  const DelaunayGraph graph = triangulate(points, algorithm.needsTriangles);
+  // Every pass after the triangulation runs over spatially numbered vertices, so that at a
+  // million points it works in cache; caller indices come back only in the output.
+  const DelaunayGraph graph = triangulate(points, algorithm.needsTriangles, VertexOrder::spatial);
   AlgorithmOutput out = algorithm.run(graph, options.params);
 
   // Vertex ids back to caller indices, sorted and unique.
@@ -125,7 +127,8 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   Result result;
   result.edges = toCallerEdges(out.edges);
   result.graphEdges = toCallerEdges(out.graphEdges);
-  result.polylines = extractPolylines(points.size(), result.edges);
+  // Walked over the vertex ids, in the order extractPolylines gives over result.edges.
+  result.polylines = extractPolylines(graph.vertexCount(), out.edges, graph.inputIndex);
   result.warnings = std::move(out.warnings);
   result.stats.points = points.size();
   result.stats.duplicatesMerged = graph.duplicates;

@@ -153,8 +153,18 @@ void reduceDegrees(const DelaunayGraph& g, const Lengths& lengths, EdgeSet& grap
 std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths& lengths,
                                           EdgeSet& graph) {
   const EdgeOrder shorter(g, lengths);
-  std::vector<std::uint32_t> removed;
+  // A removal makes one vertex of degree 3 and one of degree 2 lower, so the result
+  // depends on the order the vertices are visited in: by caller index, whatever the vertex
+  // numbering. Degrees only drop and only from 3 and 2, so the vertices of degree 3 now
+  // are the only ones that can be visited with degree 3.
+  std::vector<std::uint32_t> threes;
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
+    if (graph.degree[v] == 3) threes.push_back(v);
+  }
+  std::sort(threes.begin(), threes.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return g.inputIndex[a] < g.inputIndex[b]; });
+  std::vector<std::uint32_t> removed;
+  for (const std::uint32_t v : threes) {
     if (graph.degree[v] != 3) continue;
     std::array<std::uint32_t, 3> next{}, via{};  // graph neighbours of v and the edges to them
     int count = 0;
