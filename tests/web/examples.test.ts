@@ -54,6 +54,15 @@ describe('examples gallery', () => {
     });
   }
 
+  it('hundred-thousand: CNCUR finds its hundred closed curves exactly', () => {
+    const ex = findExample('hundred-thousand')!;
+    const { xy, truth } = ex.build();
+    expect(xy.length).toBe(200_000);
+    const r = engine.reconstruct(xy, { algorithm: 'cncur', params: ex.params });
+    expect(r.polylines.filter((p) => p.closed).length).toBe(100);
+    expect(edgeKeys(r.edges)).toEqual(edgeKeys(truth));
+  });
+
   it('builds the large example with a million points', () => {
     const { xy } = findExample('large')!.build();
     expect(xy.length).toBe(2_000_000);

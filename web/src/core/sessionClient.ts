@@ -184,6 +184,12 @@ export class RemoteSession {
     this.flush();
   }
 
+  /** Edits queued but not yet sent. Read in onReply: 0 means the reply covers every
+   * edit made so far. */
+  get pendingEdits(): number {
+    return this.queue.length;
+  }
+
   /** Resolves when every queued edit has been answered. */
   settled(): Promise<void> {
     return this.idle;

@@ -2,10 +2,11 @@
 // wires the panels, tools, links, files and autosave to them. Reconstruction goes
 // through the worker client only; the UI never touches the wasm module.
 import type { Outcome, RecurveClient } from '../core/client';
+import type { SessionClient } from '../core/sessionClient';
 import type { AlgorithmInfo, DatasetCase, Reconstruction, Score } from '../core/types';
 import { loadState, saveState, type SavedState } from './autosave';
 import { el } from './dom';
-import { Drawing } from './drawing';
+import { Drawing, type DrawingChange } from './drawing';
 import { defaultExampleId, examples, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { FileActions } from './io';
@@ -15,7 +16,11 @@ import { HelpOverlay } from './panels/help';
 import type { ParamValue } from './panels/params';
 import { StatusBar } from './panels/statusbar';
 import { layerInfo, toolInfo, Toolbar } from './panels/toolbar';
-import { Renderer, type Layers, type Scene } from './render';
+import { GlRenderer, pointColours } from './glRender';
+import { LiveSession } from './liveSession';
+import { Overlay } from './overlay';
+import { Renderer } from './render';
+import { DirtyRange, type Layers, type Scene, type SceneRenderer } from './scene';
 import { Sharing } from './sharing';
 import { currentPalette, onThemeChange } from './theme';
 import { ToolController, type ToolHost, type ToolId } from './tools';
@@ -56,7 +61,15 @@ export class App implements ToolHost {
   resultVersion = -1;
   example: TruthSource | null = null;
 
-  private readonly renderer: Renderer;
+  private readonly renderer: SceneRenderer;
+  private readonly overlay: Overlay;
+  /** The drawing mirrored into an incremental session, or null without a session worker. */
+  private readonly live: LiveSession | null;
+  private readonly pointChanges = new DirtyRange();
+  /** A stroke or drag is in progress. */
+  private editing = false;
+  /** A reconstruction was held back while editing. */
+  private reconstructDeferred = false;
   private readonly toolbar: Toolbar;
   private readonly tools: ToolController;
   private readonly help: HelpOverlay;
@@ -79,7 +92,7 @@ export class App implements ToolHost {
   private coreErrorShown = false;
   private benchmarkRequested = false;
 
-  constructor(root: HTMLElement, client: RecurveClient) {
+  constructor(root: HTMLElement, client: RecurveClient, sessions: SessionClient | null = null) {
     this.client = client;
     this.algorithms = client.algorithms;
     this.algorithm = this.algorithms[0]?.id ?? 'cncur';
@@ -90,7 +103,15 @@ export class App implements ToolHost {
       'data-testid': 'canvas',
       'aria-label': 'Drawing',
     });
-    this.renderer = new Renderer(this.canvas);
+    // WebGL2 on a GPU, else the 2D canvas; ?renderer=webgl2 or ?renderer=2d forces one.
+    const asked = new URLSearchParams(location.search).get('renderer');
+    const useGl = asked === 'webgl2' || (asked !== '2d' && GlRenderer.onHardware());
+    this.renderer = (useGl && GlRenderer.create(this.canvas)) || new Renderer(this.canvas);
+    this.canvas.dataset.renderer = this.renderer.kind;
+    const overlayCanvas = el('canvas', { class: 'pointer-layer', 'aria-hidden': 'true' });
+    this.overlay = new Overlay(overlayCanvas);
+    this.live = sessions ? new LiveSession(sessions, this.drawing, this.options()) : null;
+    if (this.live) this.live.onUpdate = () => this.liveUpdated();
     this.toolbar = new Toolbar(this.algorithms);
     this.help = new HelpOverlay(this.shortcuts());
     this.gallery = new Gallery(examples);
@@ -99,7 +120,7 @@ export class App implements ToolHost {
     this.files = new FileActions(this);
     root.replaceChildren(
       this.toolbar.element,
-      el('main', { class: 'stage' }, [this.canvas, this.status.message]),
+      el('main', { class: 'stage' }, [this.canvas, overlayCanvas, this.status.message]),
       this.status.element,
       this.help.element,
       this.gallery.element,
@@ -120,7 +141,7 @@ export class App implements ToolHost {
     this.gallery.onPickCase = (c) => this.loadCase(c);
     this.gallery.onShow = () => this.loadBenchmark();
     this.client.onBusyChange = (busy) => this.status.setBusy(busy);
-    this.drawing.onChange(() => this.drawingChanged());
+    this.drawing.onChange((change) => this.drawingChanged(change));
 
     this.toolbar.setSpacing(this.spacing);
     this.setTool('add');
@@ -167,6 +188,22 @@ export class App implements ToolHost {
     this.scheduleSave();
   }
 
+  gesture(active: boolean): void {
+    this.editing = active;
+    if (!active && this.reconstructDeferred) this.requestReconstruct();
+  }
+
+  private liveUpdated(): void {
+    const live = this.live!;
+    // While a stroke or drag goes on the full result waits; count what the session has.
+    if (this.editing && live.active) {
+      this.status.setStats(
+        `Editing · ${plural(this.drawing.points.count, 'point')} · ${plural(live.edges.count, 'edge')}`,
+      );
+    }
+    this.requestDraw();
+  }
+
   requestDraw(): void {
     if (this.drawQueued) return;
     this.drawQueued = true;
@@ -182,6 +219,10 @@ export class App implements ToolHost {
     let p = this.paramState.get(algorithm);
     if (!p) this.paramState.set(algorithm, (p = {}));
     return p;
+  }
+
+  private options(): { algorithm: string; params: Record<string, number> } {
+    return { algorithm: this.algorithm, params: this.currentParams() };
   }
 
   /** The parameters sent to the core: enabled ones only. */
@@ -264,10 +305,16 @@ export class App implements ToolHost {
 
   private paramsChanged(): void {
     ++this.paramsVersion;
+    this.live?.setOptions(this.options());
     this.requestReconstruct();
   }
 
-  private drawingChanged(): void {
+  private drawingChanged(change: DrawingChange): void {
+    if (change.kind === 'move') this.pointChanges.mark(change.index);
+    else if (change.kind === 'append') {
+      this.pointChanges.mark(change.start, change.start + change.count);
+    } else this.pointChanges.markAll();
+    this.live?.apply(change);
     this.selection = null;
     this.hover = -1;
     this.toolbar.setHistory(this.drawing.canUndo, this.drawing.canRedo);
@@ -280,6 +327,10 @@ export class App implements ToolHost {
   // ---- reconstruction ----
 
   private requestReconstruct(): void {
+    // While a stroke or drag goes on, the live session shows the curves; the full
+    // reconstruction (polylines, score, Delaunay layer) runs once it ends.
+    this.reconstructDeferred = this.editing && this.live?.active === true;
+    if (this.reconstructDeferred) return;
     if (this.reconstructQueued) return;
     this.reconstructQueued = true;
     // Coalesce the edits of one event (e.g. a stroke segment) into one request.
@@ -294,14 +345,10 @@ export class App implements ToolHost {
     const paramsVersion = this.paramsVersion;
     let outcome: Outcome;
     try {
-      outcome = await this.client.reconstruct(
-        this.drawing.points.view(),
-        { algorithm: this.algorithm, params: this.currentParams() },
-        {
-          delaunay: this.layers.delaunay && this.client.hasDelaunay,
-          truth: this.applicableTruth,
-        },
-      );
+      outcome = await this.client.reconstruct(this.drawing.points.view(), this.options(), {
+        delaunay: this.layers.delaunay && this.client.hasDelaunay,
+        truth: this.applicableTruth,
+      });
     } catch (error) {
       if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
       this.result = null;
@@ -320,6 +367,7 @@ export class App implements ToolHost {
     this.result = outcome.result;
     this.resultVersion = version;
     this.delaunay = outcome.delaunayEdges;
+    this.live?.setColours(pointColours(outcome.result, this.drawing.points.count));
     this.refreshLayers();
     this.status.setStats(formatStats(outcome.result.stats));
     this.status.setDetail(this.describeResult(outcome.result));
@@ -347,20 +395,32 @@ export class App implements ToolHost {
   private draw(): void {
     const count = this.drawing.points.count;
     const fresh = this.resultVersion === this.drawing.version;
-    // A stale result may index points that no longer exist; draw it only when safe.
-    const result = this.result && (fresh || this.resultFits(count)) ? this.result : null;
+    const live = this.live?.active ? this.live.edges : null;
+    // A stale result may index points that no longer exist; draw it only when safe, and
+    // not at all when the live session's edges follow the edits.
+    const result = this.result && (fresh || (!live && this.resultFits(count))) ? this.result : null;
     const scene: Scene = {
       xy: this.drawing.points.view(),
+      pointChanges: this.pointChanges,
       result,
+      live,
       delaunay: fresh ? this.delaunay : null,
       graph: result?.graphEdges ?? null,
       truth: this.applicableTruth,
       selection: this.selection,
       layers: this.layers,
-      lasso: this.lasso,
-      hover: this.hover,
     };
-    this.renderer.draw(scene, this.viewport, currentPalette());
+    const palette = currentPalette();
+    this.renderer.draw(scene, this.viewport, palette);
+    const h = this.hover;
+    const hover: [number, number] | null =
+      h >= 0 && h < count
+        ? [
+            this.viewport.toScreenX(this.drawing.points.x(h)),
+            this.viewport.toScreenY(this.drawing.points.y(h)),
+          ]
+        : null;
+    this.overlay.draw(this.lasso, hover, palette);
   }
 
   /** Updates the score panel; `score` is a fresh result's, or null to keep what is shown
@@ -387,6 +447,7 @@ export class App implements ToolHost {
     const rect = this.canvas.getBoundingClientRect();
     this.viewport.resize(rect.width, rect.height);
     this.renderer.resize(rect.width, rect.height);
+    this.overlay.resize(rect.width, rect.height);
     this.draw();
   }
 

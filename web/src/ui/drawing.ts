@@ -3,6 +3,19 @@
 // single undo step.
 import { PointStore } from './points';
 
+/** What one change did to the points, for listeners that mirror them (the live session,
+ * the renderer's GPU copy). Indices are the drawing's. */
+export type DrawingChange =
+  | { kind: 'append'; start: number; count: number }
+  | { kind: 'move'; index: number }
+  /** The points from `count` on were dropped. */
+  | { kind: 'truncate'; count: number }
+  /** The points at these ascending former indices were deleted. */
+  | { kind: 'remove'; indices: Uint32Array }
+  /** Points were put back at these ascending new indices. */
+  | { kind: 'insert'; indices: Uint32Array }
+  | { kind: 'replace' };
+
 /** One edit, as the edit methods describe it. */
 type Edit =
   | { kind: 'add'; start: number; xy: Float64Array; group: number }
@@ -54,9 +67,9 @@ export class Drawing {
   private nextId = 1;
   private undoStack: Command[] = [];
   private redoStack: Command[] = [];
-  private readonly listeners = new Set<() => void>();
+  private readonly listeners = new Set<(change: DrawingChange) => void>();
 
-  onChange(listener: () => void): () => void {
+  onChange(listener: (change: DrawingChange) => void): () => void {
     this.listeners.add(listener);
     return () => this.listeners.delete(listener);
   }
@@ -82,7 +95,7 @@ export class Drawing {
       top.xy = merged;
       this.redoStack = [];
       top.idsAfter = { ...top.idsAfter, content: (this.content = this.nextId++) };
-      this.changed();
+      this.changed({ kind: 'append', start, count: xy.length / 2 });
       return;
     }
     this.push({ kind: 'add', start, xy: Float64Array.from(xy), group });
@@ -98,7 +111,7 @@ export class Drawing {
       top.to = [x, y];
       this.redoStack = [];
       top.idsAfter = { ...top.idsAfter, content: (this.content = this.nextId++) };
-      this.changed();
+      this.changed({ kind: 'move', index });
       return;
     }
     this.push({ kind: 'move', index, from, to: [x, y], group });
@@ -131,52 +144,62 @@ export class Drawing {
     this.undoStack = [];
     this.redoStack = [];
     this.setIds({ content: this.nextId++, indexing: this.nextId++, origin: this.nextId++ });
-    this.changed();
+    this.changed({ kind: 'replace' });
   }
 
   undo(): boolean {
     const c = this.undoStack.pop();
     if (!c) return false;
+    let change: DrawingChange;
     switch (c.kind) {
       case 'add':
         this.points.truncate(c.start);
+        change = { kind: 'truncate', count: c.start };
         break;
       case 'move':
         this.points.set(c.index, c.from[0], c.from[1]);
+        change = { kind: 'move', index: c.index };
         break;
       case 'remove':
         this.points.insertSorted(c.indices, c.xy);
+        change = { kind: 'insert', indices: c.indices };
         break;
       case 'replace':
         this.points.replace(c.before);
+        change = { kind: 'replace' };
         break;
     }
     this.setIds(c.idsBefore);
     this.redoStack.push(c);
-    this.changed();
+    this.changed(change);
     return true;
   }
 
   redo(): boolean {
     const c = this.redoStack.pop();
     if (!c) return false;
+    let change: DrawingChange;
     switch (c.kind) {
       case 'add':
+        change = { kind: 'append', start: this.points.count, count: c.xy.length / 2 };
         this.points.append(c.xy);
         break;
       case 'move':
         this.points.set(c.index, c.to[0], c.to[1]);
+        change = { kind: 'move', index: c.index };
         break;
       case 'remove':
         this.points.removeSorted(c.indices);
+        change = { kind: 'remove', indices: c.indices };
         break;
       case 'replace':
         this.points.replace(c.after);
+        change = { kind: 'replace' };
         break;
     }
     this.setIds(c.idsAfter);
     this.undoStack.push(c);
-    this.changed();
+    this.changed(change);
     return true;
   }
 
@@ -189,6 +212,7 @@ export class Drawing {
   }
 
   private push(edit: Edit): void {
+    const change = describe(edit);
     const idsBefore = this.ids;
     this.setIds({
       content: this.nextId++,
@@ -205,11 +229,25 @@ export class Drawing {
     ) {
       total -= storedNumbers(this.undoStack.shift()!);
     }
-    this.changed();
+    this.changed(change);
   }
 
-  private changed(): void {
+  private changed(change: DrawingChange): void {
     ++this.version;
-    for (const listener of this.listeners) listener();
+    for (const listener of this.listeners) listener(change);
+  }
+}
+
+/** The change a new edit made (the points are already updated). */
+function describe(edit: Edit): DrawingChange {
+  switch (edit.kind) {
+    case 'add':
+      return { kind: 'append', start: edit.start, count: edit.xy.length / 2 };
+    case 'move':
+      return { kind: 'move', index: edit.index };
+    case 'remove':
+      return { kind: 'remove', indices: edit.indices };
+    case 'replace':
+      return { kind: 'replace' };
   }
 }

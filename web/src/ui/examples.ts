@@ -234,6 +234,21 @@ export const examples: Example[] = [
     build: () => build([{ curve: ellipse(1, 1), n: 120, closed: true }], 0.015, 7),
   },
   {
+    id: 'hundred-thousand',
+    title: '100,000 points',
+    feature: 'large',
+    description: 'A hundred curves of a thousand points each, to edit live at scale.',
+    params: withDelta,
+    build: () =>
+      build(
+        Array.from({ length: 100 }, (_, k) => ({
+          curve: blob(2 + (k % 6), 0.2, 0.4, 1.1 * (k % 10), 1.1 * Math.floor(k / 10)),
+          n: 1000,
+          closed: true,
+        })),
+      ),
+  },
+  {
     id: 'large',
     title: '1,000,000 points',
     feature: 'large',

@@ -1,38 +1,22 @@
-// Draws the scene on a high-DPI canvas. Each layer is batched into one path per colour
-// (a handful of fill/stroke calls however many points), polylines skip vertices that
-// land on the same pixel, and above a threshold points are plotted straight into pixel
-// memory, so 1e6 points redraw in tens of milliseconds.
+// The 2D canvas renderer, for browsers without WebGL2 (glRender.ts is the usual path).
+// Each layer is batched into one path per colour (a handful of fill/stroke calls however
+// many points), polylines skip vertices that land on the same pixel, and above a
+// threshold points are plotted straight into pixel memory.
 import type { Reconstruction } from '../core/types';
+import type { LiveEdges } from './liveEdges';
+import type { Scene, SceneRenderer } from './scene';
 import type { Palette } from './theme';
 import type { Viewport } from './viewport';
 
-export interface Layers {
-  points: boolean;
-  delaunay: boolean;
-  graph: boolean;
-  result: boolean;
-  truth: boolean;
-}
-
-export interface Scene {
-  xy: Float64Array;
-  result: Reconstruction | null;
-  delaunay: Uint32Array | null;
-  graph: Uint32Array | null;
-  truth: Uint32Array | null;
-  /** 1 for selected points, or null. */
-  selection: Uint8Array | null;
-  layers: Layers;
-  /** Lasso outline in CSS pixels, while the person draws one. */
-  lasso: number[] | null;
-  /** Index of the point under the pointer in the move/erase tools, or -1. */
-  hover: number;
-}
+export type { Layers, Scene } from './scene';
 
 /** Above this many points, dots are plotted into an ImageData instead of a path. */
 const pixelPlotThreshold = 20_000;
+/** Above this many points, curves are drawn with thin lines (see drawCurves). */
+const denseThreshold = 20_000;
 
-export class Renderer {
+export class Renderer implements SceneRenderer {
+  readonly kind = '2d' as const;
   readonly canvas: HTMLCanvasElement;
   private readonly ctx: CanvasRenderingContext2D;
   private dpr = 1;
@@ -60,6 +44,7 @@ export class Renderer {
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
     const started = performance.now();
+    scene.pointChanges.take(); // nothing kept between frames here
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = palette.background;
@@ -78,34 +63,46 @@ export class Renderer {
       ctx.setLineDash([]);
     }
     if (layers.result && scene.result) this.drawCurves(scene.result, xy, view, palette);
+    else if (layers.result && scene.live) this.drawLive(scene.live, xy, view, palette);
     if (layers.points) this.drawPoints(xy, view, palette.point);
     if (scene.selection) this.drawSelection(xy, scene.selection, view, palette.pointSelected);
-    if (scene.hover >= 0 && 2 * scene.hover < xy.length) {
-      ctx.strokeStyle = palette.pointSelected;
-      ctx.lineWidth = 2;
-      ctx.beginPath();
-      ctx.arc(
-        view.toScreenX(xy[2 * scene.hover]),
-        view.toScreenY(xy[2 * scene.hover + 1]),
-        7,
-        0,
-        7,
-      );
-      ctx.stroke();
-    }
-    if (scene.lasso && scene.lasso.length >= 4) {
-      ctx.strokeStyle = palette.lasso;
-      ctx.lineWidth = 1.5;
-      ctx.setLineDash([5, 4]);
-      ctx.beginPath();
-      ctx.moveTo(scene.lasso[0], scene.lasso[1]);
-      for (let i = 2; i < scene.lasso.length; i += 2)
-        ctx.lineTo(scene.lasso[i], scene.lasso[i + 1]);
-      ctx.closePath();
-      ctx.stroke();
-      ctx.setLineDash([]);
-    }
     this.lastDrawMs = performance.now() - started;
+  }
+
+  /** The live session's edges, in one colour; as hairlines for dense drawings, skipping
+   * edges whose ends share a device pixel (they would draw as a dot at most). */
+  private drawLive(live: LiveEdges, xy: Float64Array, view: Viewport, palette: Palette): void {
+    live.dirty.take();
+    const ctx = this.ctx;
+    const dense = xy.length / 2 > denseThreshold;
+    ctx.strokeStyle = palette.closed[0];
+    ctx.lineWidth = dense ? 1 / this.dpr : 2.25;
+    if (dense) {
+      ctx.lineJoin = 'miter';
+      ctx.lineCap = 'butt';
+    }
+    const pairs = live.pairs;
+    const d = this.dpr;
+    ctx.beginPath();
+    for (let k = 0; k < 2 * live.count; k += 2) {
+      const a = 2 * pairs[k];
+      const b = 2 * pairs[k + 1];
+      if (a === b) continue;
+      const ax = view.toScreenX(xy[a]);
+      const ay = view.toScreenY(xy[a + 1]);
+      const bx = view.toScreenX(xy[b]);
+      const by = view.toScreenY(xy[b + 1]);
+      if (
+        dense &&
+        Math.floor(ax * d) === Math.floor(bx * d) &&
+        Math.floor(ay * d) === Math.floor(by * d)
+      ) {
+        continue;
+      }
+      ctx.moveTo(ax, ay);
+      ctx.lineTo(bx, by);
+    }
+    ctx.stroke();
   }
 
   private strokeEdges(
@@ -140,7 +137,15 @@ export class Renderer {
       if (!list) groups.set(colour, (list = []));
       list.push(k);
     });
-    ctx.lineWidth = 2.25;
+    // Antialiased wide strokes are the 2D canvas's dearest operation; dense drawings get
+    // one-device-pixel hairlines, which Skia rasterises several times faster (at 1e5
+    // points in headless Chromium: 16.7 ms frames instead of 40 ms).
+    const dense = xy.length / 2 > denseThreshold;
+    ctx.lineWidth = dense ? 1 / this.dpr : 2.25;
+    if (dense) {
+      ctx.lineJoin = 'miter';
+      ctx.lineCap = 'butt';
+    }
     for (const [colour, lines] of groups) {
       ctx.strokeStyle = colour;
       ctx.beginPath();

@@ -18,6 +18,8 @@ export interface ToolHost {
   viewChanged(): void;
   /** A redraw without data change (lasso, hover). */
   requestDraw(): void;
+  /** A stroke or a drag began (true) or ended (false): edits come fast until it ends. */
+  gesture(active: boolean): void;
 }
 
 /** Hit radius for picking a point, in CSS pixels. */
@@ -71,6 +73,7 @@ export class ToolController {
     if (this.pointers.size === 2) {
       // A second finger turns whatever was happening into a pinch; a stroke in progress
       // stays as drawn so far.
+      this.endEdit();
       this.host.setLasso(null);
       this.gesture = { kind: 'pinch' };
       this.pinchStart = this.pinchState();
@@ -89,6 +92,7 @@ export class ToolController {
         break;
       case 'stroke': {
         const group = nextGroup++;
+        this.host.gesture(true);
         drawing.add(viewport.toWorld(p[0], p[1]), group);
         this.gesture = { kind: 'stroke', group, last: p, carry: 0 };
         break;
@@ -99,6 +103,7 @@ export class ToolController {
           index >= 0
             ? { kind: 'move', index, group: nextGroup++ }
             : { kind: 'pan', x: p[0], y: p[1] };
+        if (index >= 0) this.host.gesture(true);
         break;
       }
       case 'erase': {
@@ -173,6 +178,7 @@ export class ToolController {
       }
       return;
     }
+    this.endEdit();
     this.gesture = { kind: 'none' };
     if (g.kind === 'click') {
       drawing.add(viewport.toWorld(g.x, g.y));
@@ -187,8 +193,14 @@ export class ToolController {
 
   private cancel(e: PointerEvent): void {
     this.pointers.delete(e.pointerId);
+    this.endEdit();
     if (this.gesture.kind === 'erase') this.host.setLasso(null);
     this.gesture = { kind: 'none' };
+  }
+
+  /** Tells the host a stroke or drag in progress is over. */
+  private endEdit(): void {
+    if (this.gesture.kind === 'stroke' || this.gesture.kind === 'move') this.host.gesture(false);
   }
 
   private wheel(e: WheelEvent): void {

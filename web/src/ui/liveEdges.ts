@@ -1,0 +1,170 @@
+// The live result layer: the edges of an incremental session, which names points by
+// id, kept as drawing-index pairs in slots a renderer can upload as they are. A change
+// touches one slot (removal moves the last slot into the hole), and `dirty` says which
+// slots to upload again, so a drag patches a few bytes instead of rebuilding the layer.
+import { DirtyRange } from './scene';
+
+/** Colour class of an edge whose curve is not known yet. */
+export const unknownColour = 255;
+
+export class LiveEdges {
+  /** Slot k joins drawing indices pairs[2k] and pairs[2k+1]; equal when hidden (a point
+   * the drawing no longer has). Valid up to 2 * count. */
+  pairs = new Uint32Array(64);
+  /** Colour class of slot k (an index into the result palette, or unknownColour). */
+  colours = new Uint8Array(32);
+  count = 0;
+  /** Slots changed since the renderer last looked. */
+  readonly dirty = new DirtyRange();
+
+  /** Slot k's edge as session ids. */
+  private ids = new Uint32Array(64);
+  /** Open addressing over id pairs: slot + 1, or 0 for an empty entry. */
+  private table = new Int32Array(64);
+
+  clear(): void {
+    this.count = 0;
+    this.table.fill(0);
+    this.dirty.markAll();
+  }
+
+  has(a: number, b: number): boolean {
+    return this.find(a, b) >= 0;
+  }
+
+  /** Adds the edge between ids a < b, drawn between indices ia and ib (-1: hidden). */
+  add(a: number, b: number, ia: number, ib: number, colour: number): void {
+    if (this.find(a, b) >= 0) return;
+    if (2 * (this.count + 1) > this.table.length) this.grow();
+    const slot = this.count++;
+    this.ids[2 * slot] = a;
+    this.ids[2 * slot + 1] = b;
+    this.setPair(slot, ia, ib);
+    this.colours[slot] = colour;
+    let h = hash(a, b) & (this.table.length - 1);
+    while (this.table[h] !== 0) h = (h + 1) & (this.table.length - 1);
+    this.table[h] = slot + 1;
+    this.dirty.mark(slot);
+  }
+
+  /** Removes the edge between ids a < b; false if it is not there. */
+  remove(a: number, b: number): boolean {
+    const entry = this.find(a, b);
+    if (entry < 0) return false;
+    const slot = this.table[entry] - 1;
+    this.deleteEntry(entry);
+    const last = --this.count;
+    if (slot !== last) {
+      // Move the last slot into the hole and point its table entry at the new place.
+      const la = this.ids[2 * last];
+      const lb = this.ids[2 * last + 1];
+      this.table[this.find(la, lb)] = slot + 1;
+      this.ids[2 * slot] = la;
+      this.ids[2 * slot + 1] = lb;
+      this.pairs[2 * slot] = this.pairs[2 * last];
+      this.pairs[2 * slot + 1] = this.pairs[2 * last + 1];
+      this.colours[slot] = this.colours[last];
+      this.dirty.mark(slot);
+    }
+    this.dirty.mark(last);
+    return true;
+  }
+
+  /** Re-derives every slot's indices after the drawing renumbered its points. */
+  remap(indexOfId: Int32Array): void {
+    for (let s = 0; s < this.count; ++s) {
+      const a = this.ids[2 * s];
+      const b = this.ids[2 * s + 1];
+      this.setPair(
+        s,
+        a < indexOfId.length ? indexOfId[a] : -1,
+        b < indexOfId.length ? indexOfId[b] : -1,
+      );
+    }
+    this.dirty.markAll();
+  }
+
+  /** Sets every slot's colour from a per-index table (unknownColour past its end). */
+  recolour(colourOfIndex: Uint8Array): void {
+    for (let s = 0; s < this.count; ++s) this.colours[s] = colourFor(colourOfIndex, this.pairs, s);
+    this.dirty.markAll();
+  }
+
+  /** The edges as sorted flat id pairs (for tests and checks). */
+  idPairs(): Uint32Array {
+    const keys: [number, number][] = [];
+    for (let s = 0; s < this.count; ++s) keys.push([this.ids[2 * s], this.ids[2 * s + 1]]);
+    keys.sort((p, q) => p[0] - q[0] || p[1] - q[1]);
+    return Uint32Array.from(keys.flat());
+  }
+
+  private setPair(slot: number, ia: number, ib: number): void {
+    const hidden = ia < 0 || ib < 0;
+    this.pairs[2 * slot] = hidden ? 0 : ia;
+    this.pairs[2 * slot + 1] = hidden ? 0 : ib;
+  }
+
+  /** The table entry holding ids (a, b), or -1. */
+  private find(a: number, b: number): number {
+    const mask = this.table.length - 1;
+    for (let h = hash(a, b) & mask; ; h = (h + 1) & mask) {
+      const v = this.table[h];
+      if (v === 0) return -1;
+      if (this.ids[2 * (v - 1)] === a && this.ids[2 * (v - 1) + 1] === b) return h;
+    }
+  }
+
+  /** Linear-probing deletion without tombstones: later entries of the run shift back. */
+  private deleteEntry(entry: number): void {
+    const mask = this.table.length - 1;
+    let hole = entry;
+    this.table[hole] = 0;
+    for (let h = (hole + 1) & mask; this.table[h] !== 0; h = (h + 1) & mask) {
+      const v = this.table[h];
+      const home = hash(this.ids[2 * (v - 1)], this.ids[2 * (v - 1) + 1]) & mask;
+      // Move v into the hole unless its home lies cyclically in (hole, h].
+      const between = hole <= h ? home > hole && home <= h : home > hole || home <= h;
+      if (!between) {
+        this.table[hole] = v;
+        this.table[h] = 0;
+        hole = h;
+      }
+    }
+  }
+
+  private grow(): void {
+    const capacity = this.table.length * 2;
+    const ids = new Uint32Array(capacity);
+    ids.set(this.ids.subarray(0, 2 * this.count));
+    this.ids = ids;
+    const pairs = new Uint32Array(capacity);
+    pairs.set(this.pairs.subarray(0, 2 * this.count));
+    this.pairs = pairs;
+    const colours = new Uint8Array(capacity / 2);
+    colours.set(this.colours.subarray(0, this.count));
+    this.colours = colours;
+    this.table = new Int32Array(capacity);
+    const mask = capacity - 1;
+    for (let s = 0; s < this.count; ++s) {
+      let h = hash(this.ids[2 * s], this.ids[2 * s + 1]) & mask;
+      while (this.table[h] !== 0) h = (h + 1) & mask;
+      this.table[h] = s + 1;
+    }
+    this.dirty.markAll();
+  }
+}
+
+/** The colour of slot s from a per-index table: its first point's, else its second's. */
+export function colourFor(colourOfIndex: Uint8Array, pairs: Uint32Array, s: number): number {
+  const a = pairs[2 * s];
+  const b = pairs[2 * s + 1];
+  if (a < colourOfIndex.length && colourOfIndex[a] !== unknownColour) return colourOfIndex[a];
+  if (b < colourOfIndex.length) return colourOfIndex[b];
+  return unknownColour;
+}
+
+function hash(a: number, b: number): number {
+  let h = Math.imul(a, 0x9e3779b1) ^ Math.imul(b ^ (b >>> 16), 0x85ebca77);
+  h ^= h >>> 15;
+  return Math.imul(h, 0x2c1b3c6d) >>> 0;
+}

@@ -1,0 +1,275 @@
+// Mirrors the drawing into an incremental session in the session worker (issue 7), so
+// that a drag or a stroke updates the curves from the edge changes of each edit instead
+// of a reconstruction from scratch. The drawing names points by index, the session by
+// id; this keeps the two maps and patches LiveEdges from every reply.
+//
+// Only local algorithms (the session says `incremental`) are mirrored. For the others
+// the session is closed and the app's batch reconstruction, which can be cancelled, does
+// the work, as it does for everything else (polylines, score, Delaunay layer).
+import type { RecurveError } from '../core/engine';
+import type { SessionReply } from '../core/protocol';
+import type { RemoteSession, SessionClient } from '../core/sessionClient';
+import type { ReconstructOptions } from '../core/types';
+import type { Drawing, DrawingChange } from './drawing';
+import { LiveEdges, unknownColour } from './liveEdges';
+
+type State = 'off' | 'probing' | 'live';
+
+export class LiveSession {
+  readonly edges = new LiveEdges();
+  /** Called after each reply changed the edges (or the session went off). */
+  onUpdate: (() => void) | null = null;
+
+  private readonly client: SessionClient;
+  private readonly drawing: Drawing;
+  private options: ReconstructOptions;
+  private state: State = 'off';
+  private remote: RemoteSession | null = null;
+  /** Whether each algorithm is local, once a session has said so. */
+  private readonly local = new Map<string, boolean>();
+  /** Session id of each drawing index, valid up to `size`. */
+  private idOfIndex: Uint32Array = new Uint32Array(0);
+  private size = 0;
+  private indexOfId = new Int32Array(0);
+  private idBound = 0;
+  /** Drawing version of the last edit sent and of the last one answered. */
+  private sentVersion = -1;
+  private answeredVersion = -1;
+  /** The edges have been filled from the session at least once. */
+  private filled = false;
+  private colourOfIndex: Uint8Array = new Uint8Array(0);
+  private failed = false;
+
+  constructor(client: SessionClient, drawing: Drawing, options: ReconstructOptions) {
+    this.client = client;
+    this.drawing = drawing;
+    this.options = copy(options);
+    this.open();
+  }
+
+  /** The session mirrors the drawing with a local algorithm and its edges are filled. */
+  get active(): boolean {
+    return this.state === 'live' && this.filled;
+  }
+
+  /** The edges are those of the drawing as it is now. */
+  get current(): boolean {
+    return this.active && this.answeredVersion === this.drawing.version;
+  }
+
+  /** Whether the algorithm is known to be local (undefined: not asked yet). */
+  isLocal(algorithm: string): boolean | undefined {
+    return this.local.get(algorithm);
+  }
+
+  setOptions(options: ReconstructOptions): void {
+    const next = copy(options);
+    if (JSON.stringify(next) === JSON.stringify(this.options)) return;
+    this.options = next;
+    if (this.state === 'live' && this.local.get(next.algorithm) !== false) {
+      this.remote!.setOptions(next);
+      this.sentVersion = this.drawing.version;
+    } else this.open();
+  }
+
+  /** Colours for the live edges from the settled result: a palette class per index. */
+  setColours(colourOfIndex: Uint8Array): void {
+    this.colourOfIndex = colourOfIndex;
+    this.edges.recolour(colourOfIndex);
+  }
+
+  /** Forwards one drawing change to the session. */
+  apply(change: DrawingChange): void {
+    if (this.state === 'probing') return; // the whole drawing is sent when probing ends
+    if (this.state !== 'live') {
+      if (change.kind === 'replace') this.open();
+      return;
+    }
+    const remote = this.remote!;
+    const points = this.drawing.points;
+    switch (change.kind) {
+      case 'append': {
+        const xy = points.view().slice(2 * change.start, 2 * (change.start + change.count));
+        const ids = remote.insert(xy);
+        this.reserve(change.start + change.count);
+        for (let k = 0; k < ids.length; ++k) this.link(change.start + k, ids[k]);
+        this.size = change.start + change.count;
+        break;
+      }
+      case 'move': {
+        remote.move(this.idOfIndex[change.index], points.x(change.index), points.y(change.index));
+        break;
+      }
+      case 'truncate': {
+        this.removeIds(this.idOfIndex.slice(change.count, this.size));
+        this.size = change.count;
+        this.edges.remap(this.indexOfId);
+        break;
+      }
+      case 'remove': {
+        const gone = new Uint32Array(change.indices.length);
+        change.indices.forEach((i, k) => (gone[k] = this.idOfIndex[i]));
+        this.removeIds(gone);
+        const kept = new Uint32Array(this.size - gone.length);
+        let w = 0;
+        let k = 0;
+        for (let i = 0; i < this.size; ++i) {
+          if (k < change.indices.length && change.indices[k] === i) ++k;
+          else kept[w++] = this.idOfIndex[i];
+        }
+        this.renumber(kept);
+        break;
+      }
+      case 'insert': {
+        const xy = new Float64Array(2 * change.indices.length);
+        change.indices.forEach((i, k) => {
+          xy[2 * k] = points.x(i);
+          xy[2 * k + 1] = points.y(i);
+        });
+        const ids = remote.insert(xy);
+        const merged = new Uint32Array(this.size + ids.length);
+        let read = 0;
+        let k = 0;
+        for (let i = 0; i < merged.length; ++i) {
+          merged[i] = k < ids.length && change.indices[k] === i ? ids[k++] : this.idOfIndex[read++];
+        }
+        this.renumber(merged);
+        break;
+      }
+      case 'replace':
+        this.open();
+        return;
+    }
+    this.sentVersion = this.drawing.version;
+    // Ids are never reused; start over once most of them are dead.
+    if (this.idBound > 2 * points.count + 65_536) this.open();
+  }
+
+  dispose(): void {
+    this.remote?.close();
+    this.remote = null;
+    this.state = 'off';
+  }
+
+  /** A fresh session for the current options: asks whether the algorithm is local (if
+   * not known), then sends the whole drawing. */
+  private open(): void {
+    this.remote?.close();
+    this.remote = null;
+    this.edges.clear();
+    this.filled = false;
+    this.idOfIndex = new Uint32Array(0);
+    this.size = 0;
+    this.indexOfId = new Int32Array(0);
+    this.idBound = 0;
+    if (this.failed || this.local.get(this.options.algorithm) === false) {
+      this.state = 'off';
+      this.onUpdate?.();
+      return;
+    }
+    const remote = this.client.open(this.options);
+    this.remote = remote;
+    remote.onReply = (reply) => this.receive(remote, reply);
+    remote.onError = (error) => this.fail(remote, error);
+    if (this.local.get(this.options.algorithm)) this.sendAll();
+    else this.state = 'probing';
+  }
+
+  private sendAll(): void {
+    const points = this.drawing.points;
+    this.state = 'live';
+    const ids = points.count > 0 ? this.remote!.insert(points.view()) : new Uint32Array(0);
+    this.idOfIndex = new Uint32Array(0);
+    this.size = 0;
+    this.renumber(ids);
+    this.sentVersion = this.drawing.version;
+  }
+
+  private receive(remote: RemoteSession, reply: SessionReply): void {
+    if (remote !== this.remote) return;
+    // With edits still queued (perhaps new options), the reply speaks of an older state.
+    const coversAll = remote.pendingEdits === 0;
+    if (coversAll) this.local.set(this.options.algorithm, reply.incremental);
+    if (reply.error) {
+      // The session and the drawing disagree from here on: rebuild from the drawing.
+      console.warn(`live session: ${reply.error.message}; starting over`);
+      this.open();
+      return;
+    }
+    if (!reply.incremental && coversAll) {
+      this.open(); // now known to be global: closes the session
+      return;
+    }
+    if (this.state === 'probing') {
+      this.sendAll();
+      return;
+    }
+    const e = this.edges;
+    for (let k = 0; k + 1 < reply.removed.length; k += 2)
+      e.remove(reply.removed[k], reply.removed[k + 1]);
+    for (let k = 0; k + 1 < reply.added.length; k += 2) {
+      const a = reply.added[k];
+      const b = reply.added[k + 1];
+      const ia = a < this.indexOfId.length ? this.indexOfId[a] : -1;
+      const ib = b < this.indexOfId.length ? this.indexOfId[b] : -1;
+      e.add(a, b, ia, ib, this.colourOf(ia, ib));
+    }
+    if (coversAll) {
+      this.answeredVersion = this.sentVersion;
+      this.filled = true;
+    }
+    this.onUpdate?.();
+  }
+
+  private fail(remote: RemoteSession, error: Error | RecurveError): void {
+    if (remote !== this.remote) return;
+    console.warn(`live session failed: ${error.message}`);
+    this.failed = true;
+    this.open();
+  }
+
+  private colourOf(ia: number, ib: number): number {
+    const c = this.colourOfIndex;
+    if (ia >= 0 && ia < c.length && c[ia] !== unknownColour) return c[ia];
+    if (ib >= 0 && ib < c.length) return c[ib];
+    return unknownColour;
+  }
+
+  private removeIds(ids: Uint32Array): void {
+    if (ids.length === 0) return;
+    this.remote!.remove(ids);
+    for (const id of ids) this.indexOfId[id] = -1;
+  }
+
+  private link(index: number, id: number): void {
+    this.idOfIndex[index] = id;
+    if (id >= this.indexOfId.length) {
+      const grown = new Int32Array(Math.max(2 * this.indexOfId.length, id + 1, 1024)).fill(-1);
+      grown.set(this.indexOfId);
+      this.indexOfId = grown;
+    }
+    this.indexOfId[id] = index;
+    this.idBound = Math.max(this.idBound, id + 1);
+  }
+
+  /** Makes room for `count` indices in idOfIndex, keeping its contents. */
+  private reserve(count: number): void {
+    if (this.idOfIndex.length >= count) return;
+    const grown = new Uint32Array(Math.max(count, 2 * this.idOfIndex.length));
+    grown.set(this.idOfIndex.subarray(0, this.size));
+    this.idOfIndex = grown;
+  }
+
+  /** Takes a new index → id map (after a removal or an insertion) and remaps the edges. */
+  private renumber(idOfIndex: Uint32Array): void {
+    this.idOfIndex = idOfIndex;
+    this.size = idOfIndex.length;
+    this.indexOfId.fill(-1);
+    for (let i = 0; i < idOfIndex.length; ++i) this.link(i, idOfIndex[i]);
+    this.edges.remap(this.indexOfId);
+  }
+}
+
+function copy(options: ReconstructOptions): ReconstructOptions {
+  return { algorithm: options.algorithm, params: { ...(options.params ?? {}) } };
+}

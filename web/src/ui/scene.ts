@@ -1,0 +1,68 @@
+// What a frame shows, shared by the WebGL2 renderer and the 2D canvas fallback.
+import type { Reconstruction } from '../core/types';
+import type { LiveEdges } from './liveEdges';
+import type { Palette } from './theme';
+import type { Viewport } from './viewport';
+
+export interface Layers {
+  points: boolean;
+  delaunay: boolean;
+  graph: boolean;
+  result: boolean;
+  truth: boolean;
+}
+
+export interface Scene {
+  xy: Float64Array;
+  /** The points changed since the last frame (renderers that keep GPU copies read it). */
+  pointChanges: DirtyRange;
+  /** The settled reconstruction, over drawing indices, or null. */
+  result: Reconstruction | null;
+  /** The session's edges, patched live while editing; drawn when `result` is null. */
+  live: LiveEdges | null;
+  delaunay: Uint32Array | null;
+  graph: Uint32Array | null;
+  truth: Uint32Array | null;
+  /** 1 for selected points, or null. */
+  selection: Uint8Array | null;
+  layers: Layers;
+}
+
+export interface SceneRenderer {
+  readonly kind: 'webgl2' | '2d';
+  /** Duration of the last draw call on the main thread, in milliseconds. */
+  readonly lastDrawMs: number;
+  resize(cssWidth: number, cssHeight: number): void;
+  draw(scene: Scene, view: Viewport, palette: Palette): void;
+}
+
+/** A range of indices [from, to) that changed, or everything. Writers mark, the one
+ * reader takes (and so resets) it. */
+export class DirtyRange {
+  private lo = 0;
+  private hi = 0;
+  private whole = true;
+
+  mark(from: number, to: number = from + 1): void {
+    if (this.whole || to <= from) return;
+    if (this.hi <= this.lo) {
+      this.lo = from;
+      this.hi = to;
+    } else {
+      this.lo = Math.min(this.lo, from);
+      this.hi = Math.max(this.hi, to);
+    }
+  }
+
+  markAll(): void {
+    this.whole = true;
+  }
+
+  /** 'all', null (nothing changed) or the range; resets to nothing changed. */
+  take(): 'all' | null | { from: number; to: number } {
+    const out = this.whole ? 'all' : this.hi > this.lo ? { from: this.lo, to: this.hi } : null;
+    this.whole = false;
+    this.lo = this.hi = 0;
+    return out;
+  }
+}
