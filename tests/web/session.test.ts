@@ -3,11 +3,11 @@
 // changes() is the exact difference between two calls.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { Engine, RecurveError } from '../../web/src/core/engine';
-import type { AnyWorkerReply, AnyWorkerRequest } from '../../web/src/core/protocol';
 import type { EdgeChanges, Session } from '../../web/src/core/session';
-import { SessionClient, type SessionWorkerLike } from '../../web/src/core/sessionClient';
+import { SessionClient } from '../../web/src/core/sessionClient';
 import { coalesceEdits, SessionHost } from '../../web/src/core/sessionHost';
 import type { ReconstructOptions } from '../../web/src/core/types';
+import { InProcessWorker } from './inProcessWorker';
 import { random } from './shapes';
 import { loadEngine } from './wasmModule';
 
@@ -249,39 +249,6 @@ describe('session over the wasm module', () => {
 });
 
 describe('sessions in a worker (protocol, host and client)', () => {
-  /** Runs the worker's SessionHost in-process, answering asynchronously like a worker. */
-  class InProcessWorker implements SessionWorkerLike {
-    onmessage: ((event: MessageEvent<AnyWorkerReply>) => void) | null = null;
-    onerror: ((event: ErrorEvent) => void) | null = null;
-    requests = 0;
-    private readonly host = new SessionHost(engine);
-
-    constructor() {
-      setTimeout(() => this.send({ kind: 'ready', algorithms: [], hasDelaunay: true }), 0);
-    }
-
-    postMessage(message: AnyWorkerRequest): void {
-      if (message.kind !== 'session') return;
-      ++this.requests;
-      setTimeout(() => {
-        try {
-          this.send(this.host.handle(message).reply);
-        } catch (error) {
-          const text = error instanceof Error ? error.message : String(error);
-          this.send({ kind: 'error', id: message.id, message: text, index: null });
-        }
-      }, 0);
-    }
-
-    terminate(): void {
-      this.host.closeAll();
-    }
-
-    private send(reply: AnyWorkerReply): void {
-      this.onmessage?.({ data: reply } as MessageEvent<AnyWorkerReply>);
-    }
-  }
-
   it('merges queued moves, keeping each point last position and the order of other edits', () => {
     const merged = coalesceEdits([
       { op: 'move', ids: Uint32Array.of(1), xy: Float64Array.of(1, 1) },
@@ -321,7 +288,7 @@ describe('sessions in a worker (protocol, host and client)', () => {
 
   it('drives a session through the client: ids at once, coalesced drags, changes that add up', async () => {
     let worker: InProcessWorker | null = null;
-    const client = await SessionClient.start(() => (worker = new InProcessWorker()));
+    const client = await SessionClient.start(() => (worker = new InProcessWorker(engine)));
     const remote = client.open({ algorithm: 'cncur' });
     const known = new Set<string>();
     let replies = 0;

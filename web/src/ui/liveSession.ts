@@ -145,6 +145,13 @@ export class LiveSession {
     if (this.idBound > 2 * points.count + 65_536) this.open();
   }
 
+  /** Resolves when the session has answered every edit sent so far. */
+  async settled(): Promise<void> {
+    for (let remote = this.remote; remote; remote = this.remote === remote ? null : this.remote) {
+      await remote.settled();
+    }
+  }
+
   dispose(): void {
     this.remote?.close();
     this.remote = null;
