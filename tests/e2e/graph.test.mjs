@@ -2,24 +2,22 @@
 // initial graph) makes the layer available and it draws; one that does not disables it.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { openPage, screenshot, useServerAndBrowser, waitForStats } from './harness.mjs';
+import {
+  countPixels,
+  openPage,
+  screenshot,
+  useServerAndBrowser,
+  waitForStats,
+} from './harness.mjs';
 
 const app = useServerAndBrowser();
 
 /** Canvas pixels in the graph layer's purple (light theme), which no other layer uses. */
-async function purplePixels(page) {
-  await page.waitForTimeout(150);
-  return page.evaluate(() => {
-    const canvas = document.querySelector('[data-testid="canvas"]');
-    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-    let count = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
-      if (r - g > 25 && b - g > 40) ++count;
-    }
-    return count;
-  });
-}
+const purplePixels = (page) =>
+  countPixels(page, [
+    [1, -1, 0, 25],
+    [0, -1, 1, 40],
+  ]);
 
 test('sig-connect2d lights up the intermediate-graph layer', async () => {
   const { context, page, errors } = await openPage(app.browser, app.server.url);

@@ -67,7 +67,8 @@ export async function openPage(browser, url, options = {}) {
   const errors = [];
   page.on('pageerror', (error) => errors.push(String(error)));
   page.on('console', (message) => {
-    if (/Content Security Policy/i.test(message.text())) errors.push(message.text());
+    // CSP violations and WebGL errors only show as console messages.
+    if (/Content Security Policy|GL_INVALID/i.test(message.text())) errors.push(message.text());
   });
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
@@ -96,6 +97,27 @@ export function parseStats(text) {
     return m ? Number(m[1].replaceAll(',', '')) : NaN;
   };
   return { points: number('points?'), edges: number('edges?'), curves: number('curves?') };
+}
+
+/** How many canvas pixels satisfy every rule [wr, wg, wb, t]: wr*r + wg*g + wb*b > t.
+ * Works for the 2D and the WebGL2 renderer alike (the canvas is copied onto a 2D one). */
+export async function countPixels(page, rules) {
+  await page.waitForTimeout(150);
+  return page.evaluate((rules) => {
+    const canvas = document.querySelector('[data-testid="canvas"]');
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (rules.every(([wr, wg, wb, t]) => wr * data[i] + wg * data[i + 1] + wb * data[i + 2] > t))
+        ++count;
+    }
+    return count;
+  }, rules);
 }
 
 export async function screenshot(page, name) {

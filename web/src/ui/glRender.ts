@@ -136,6 +136,10 @@ interface Program {
 
 type Texels = Float32Array | Uint32Array;
 
+/** Shaders read positions on unit 0 and edges or lists on unit 1; uploads bind on this
+ * one so that they never disturb those. */
+const uploadUnit = 2;
+
 /** A texture of `channels` values per item, rowTexels items per row, grown by doubling. */
 class DataTexture {
   private texture: WebGLTexture | null = null;
@@ -166,6 +170,7 @@ class DataTexture {
     this.rows = Math.max(rows, 2 * this.rows);
     if (this.texture) gl.deleteTexture(this.texture);
     this.texture = gl.createTexture();
+    gl.activeTexture(gl.TEXTURE0 + uploadUnit);
     gl.bindTexture(gl.TEXTURE_2D, this.texture);
     gl.texStorage2D(gl.TEXTURE_2D, 1, this.internalFormat, rowTexels, this.rows);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
@@ -191,6 +196,7 @@ class DataTexture {
     if (this.staging.length < texels * this.channels) this.staging = this.makeStaging(texels);
     const out = this.staging.subarray(0, texels * this.channels);
     fill(out, start, Math.min(texels, to - start));
+    gl.activeTexture(gl.TEXTURE0 + uploadUnit);
     gl.bindTexture(gl.TEXTURE_2D, this.texture);
     const x = firstRow === lastRow ? from & (rowTexels - 1) : 0;
     gl.texSubImage2D(gl.TEXTURE_2D, 0, x, firstRow, width, height, this.format, this.type, out);
