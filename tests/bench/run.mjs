@@ -28,7 +28,8 @@ const algorithms = option('algorithms', known.join(',')).split(',');
 for (const id of algorithms) if (!known.includes(id)) throw new Error(`unknown algorithm ${id}`);
 
 // Warm up: V8 compiles wasm lazily (baseline tier first), which would bias the small sizes.
-for (const id of algorithms) wasm.benchmark(Math.min(2e4, (limits[id] ?? Infinity) / 10), id, {}, 2);
+for (const id of algorithms)
+  wasm.benchmark(Math.min(2e4, (limits[id] ?? Infinity) / 10), id, {}, 2);
 
 const rows = [];
 for (const n of sizes) {
@@ -86,4 +87,20 @@ if (!args.includes('--no-edits')) {
   });
   console.log('');
   for (const line of lines) console.log(line);
+}
+
+// Frame times in the app (issue 7, tests/bench/frames.mjs): headless Chromium on a fresh
+// build of the app, panning, zooming, stroking and dragging on 100,000 points.
+// --no-frames skips it.
+if (!args.includes('--no-frames')) {
+  execFileSync('npx', ['vite', 'build', '--config', 'web/vite.config.ts', '--logLevel', 'error'], {
+    cwd: root,
+    stdio: 'inherit',
+  });
+  const table = execFileSync('node', [path.join(root, 'tests/bench/frames.mjs')], {
+    cwd: root,
+    encoding: 'utf8',
+  });
+  console.log('');
+  console.log(table.trimEnd());
 }
