@@ -3,7 +3,8 @@
 // and zooms, a stroke is drawn and a point is dragged. Pointer events arrive at about
 // 60 per second, as from a person. Prints the distribution of frame intervals per
 // gesture; at 60 fps every interval is about 16.7 ms, a dropped frame shows as ~33 ms.
-// Usage: node tests/bench/frames.mjs [--example hundred-thousand] [--seconds 3] [--json]
+// Usage: node tests/bench/frames.mjs [--example hundred-thousand] [--seconds 3]
+//        [--renderer webgl2|2d] [--json]   (default: the renderer the app picks)
 // Needs a built dist/ (npm run build); npm run bench builds it.
 import { launchBrowser, startServer } from '../e2e/harness.mjs';
 
@@ -15,6 +16,7 @@ const option = (name, fallback) => {
 const example = option('example', 'hundred-thousand');
 const seconds = Number(option('seconds', '3'));
 const asJson = args.includes('--json');
+const renderer = option('renderer', '');
 
 const server = await startServer();
 const browser = await launchBrowser();
@@ -50,7 +52,7 @@ async function quiet() {
   return Number(last.match(/^([\d,]+) points/)[1].replaceAll(',', ''));
 }
 
-await page.goto(server.url);
+await page.goto(renderer ? `${server.url}?renderer=${renderer}` : server.url);
 await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
 const before = await quiet();
 await page.getByTestId('examples').click();
@@ -159,7 +161,7 @@ rows.push(
     await page.mouse.up();
   }),
 );
-const renderer = await page.getByTestId('canvas').getAttribute('data-renderer');
+const used = await page.getByTestId('canvas').getAttribute('data-renderer');
 await quiet();
 
 await context.close();
@@ -168,11 +170,11 @@ await server.close();
 if (errors.length > 0) throw new Error(`page errors: ${errors.join('; ')}`);
 
 if (asJson) {
-  console.log(JSON.stringify({ example, points: count, renderer, rows }, null, 2));
+  console.log(JSON.stringify({ example, points: count, renderer: used, rows }, null, 2));
 } else {
   const ms = (v) => v.toFixed(1);
   console.log(
-    `Frame intervals in headless Chromium (${renderer ?? 'unknown'} renderer), ${count.toLocaleString('en-US')} points (example ${example}), ${seconds} s per gesture, pointer events at 60 Hz:`,
+    `Frame intervals in headless Chromium (${used ?? 'unknown'} renderer), ${count.toLocaleString('en-US')} points (example ${example}), ${seconds} s per gesture, pointer events at 60 Hz:`,
   );
   console.log('');
   console.log(

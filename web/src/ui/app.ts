@@ -16,7 +16,8 @@ import { HelpOverlay } from './panels/help';
 import type { ParamValue } from './panels/params';
 import { StatusBar } from './panels/statusbar';
 import { layerInfo, toolInfo, Toolbar } from './panels/toolbar';
-import { GlRenderer, pointColours } from './glRender';
+import { pointColours } from './colours';
+import { GlRenderer } from './glRender';
 import { LiveSession } from './liveSession';
 import { Overlay } from './overlay';
 import { Renderer } from './render';
@@ -200,6 +201,9 @@ export class App implements ToolHost {
       this.status.setStats(
         `Editing · ${plural(this.drawing.points.count, 'point')} · ${plural(live.edges.count, 'edge')}`,
       );
+    } else if (this.result && this.resultVersion === this.drawing.version) {
+      // The session may just have found out the algorithm is global.
+      this.status.setDetail(this.describeResult(this.result));
     }
     this.requestDraw();
   }
@@ -389,6 +393,8 @@ export class App implements ToolHost {
       parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
     }
     parts.push(...r.warnings);
+    // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
+    if (this.live?.isLocal(this.algorithm) === false) parts.push('each edit recomputes in full');
     return parts.join(' · ');
   }
 

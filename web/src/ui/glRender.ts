@@ -7,8 +7,9 @@
 // one texel that moved and live edges upload only the slots that changed
 // (LiveEdges.dirty), so a frame costs the GPU's time, not JavaScript's.
 import type { Reconstruction } from '../core/types';
+import { polylineColours, resultClasses } from './colours';
 import { unknownColour, type LiveEdges } from './liveEdges';
-import type { Scene, SceneRenderer } from './scene';
+import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
 import type { Palette } from './theme';
 import type { Viewport } from './viewport';
 
@@ -18,7 +19,7 @@ const rowShift = 11;
 
 // Palette slots in the shaders' uPalette: result colours first (closed, then open), then
 // the fixed layers. A result colour class (polylineColours) indexes straight into it.
-const resultSlots = 12;
+const resultSlots = 2 * resultClasses;
 const slot = {
   delaunay: 12,
   graph: 13,
@@ -342,13 +343,7 @@ export class GlRenderer implements SceneRenderer {
   }
 
   resize(cssWidth: number, cssHeight: number): void {
-    this.dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
-    const w = Math.max(1, Math.round(cssWidth * this.dpr));
-    const h = Math.max(1, Math.round(cssHeight * this.dpr));
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
   }
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
@@ -547,25 +542,6 @@ export class GlRenderer implements SceneRenderer {
   private slotColour(k: number): Float32Array {
     return this.paletteData.subarray(4 * k, 4 * k + 4);
   }
-}
-
-/** The palette slot of each polyline: closed and open ones cycle through their colours. */
-export function polylineColours(r: Reconstruction): Uint8Array {
-  const out = new Uint8Array(r.polylines.length);
-  r.polylines.forEach((line, k) => {
-    out[k] = line.closed ? k % (resultSlots / 2) : resultSlots / 2 + (k % (resultSlots / 2));
-  });
-  return out;
-}
-
-/** The palette slot of each point's polyline (unknownColour for points on none). */
-export function pointColours(r: Reconstruction, points: number): Uint8Array {
-  const out = new Uint8Array(points).fill(unknownColour);
-  const colours = polylineColours(r);
-  r.polylines.forEach((line, k) => {
-    for (const i of line.indices) if (i < points) out[i] = colours[k];
-  });
-  return out;
 }
 
 let colourContext: CanvasRenderingContext2D | null = null;

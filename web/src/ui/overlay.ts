@@ -1,5 +1,6 @@
 // A 2D canvas over the drawing for what follows the pointer (the lasso, the ring around
 // the point under it), so those redraw without touching the drawing's layers.
+import { fitBackingStore } from './scene';
 import type { Palette } from './theme';
 
 export class Overlay {
@@ -14,9 +15,7 @@ export class Overlay {
   }
 
   resize(cssWidth: number, cssHeight: number): void {
-    this.dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
-    this.canvas.width = Math.max(1, Math.round(cssWidth * this.dpr));
-    this.canvas.height = Math.max(1, Math.round(cssHeight * this.dpr));
+    this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
     this.drawn = true;
   }
 

@@ -3,8 +3,9 @@
 // many points), polylines skip vertices that land on the same pixel, and above a
 // threshold points are plotted straight into pixel memory.
 import type { Reconstruction } from '../core/types';
+import { polylineColours, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
-import type { Scene, SceneRenderer } from './scene';
+import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
 import type { Palette } from './theme';
 import type { Viewport } from './viewport';
 
@@ -33,13 +34,7 @@ export class Renderer implements SceneRenderer {
 
   /** Matches the backing store to the CSS size and device pixel ratio. */
   resize(cssWidth: number, cssHeight: number): void {
-    this.dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
-    const w = Math.max(1, Math.round(cssWidth * this.dpr));
-    const h = Math.max(1, Math.round(cssHeight * this.dpr));
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
   }
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
@@ -69,40 +64,46 @@ export class Renderer implements SceneRenderer {
     this.lastDrawMs = performance.now() - started;
   }
 
-  /** The live session's edges, in one colour; as hairlines for dense drawings, skipping
-   * edges whose ends share a device pixel (they would draw as a dot at most). */
+  /** The live session's edges, one path per colour class (each edge keeps the colour of
+   * the curve it belonged to); hairlines for dense drawings, skipping edges whose ends
+   * share a device pixel (they would draw as a dot at most). */
   private drawLive(live: LiveEdges, xy: Float64Array, view: Viewport, palette: Palette): void {
     live.dirty.take();
     const ctx = this.ctx;
     const dense = xy.length / 2 > denseThreshold;
-    ctx.strokeStyle = palette.closed[0];
     ctx.lineWidth = dense ? 1 / this.dpr : 2.25;
     if (dense) {
       ctx.lineJoin = 'miter';
       ctx.lineCap = 'butt';
     }
+    const classes = new Map<number, number[]>();
+    for (let s = 0; s < live.count; ++s) {
+      const c = live.colours[s];
+      let list = classes.get(c);
+      if (!list) classes.set(c, (list = []));
+      list.push(s);
+    }
     const pairs = live.pairs;
     const d = this.dpr;
-    ctx.beginPath();
-    for (let k = 0; k < 2 * live.count; k += 2) {
-      const a = 2 * pairs[k];
-      const b = 2 * pairs[k + 1];
-      if (a === b) continue;
-      const ax = view.toScreenX(xy[a]);
-      const ay = view.toScreenY(xy[a + 1]);
-      const bx = view.toScreenX(xy[b]);
-      const by = view.toScreenY(xy[b + 1]);
-      if (
-        dense &&
-        Math.floor(ax * d) === Math.floor(bx * d) &&
-        Math.floor(ay * d) === Math.floor(by * d)
-      ) {
-        continue;
+    for (const [c, slots] of classes) {
+      ctx.strokeStyle = resultColour(palette, c);
+      ctx.beginPath();
+      for (const s of slots) {
+        const a = 2 * pairs[2 * s];
+        const b = 2 * pairs[2 * s + 1];
+        if (a === b) continue;
+        const ax = view.toScreenX(xy[a]);
+        const ay = view.toScreenY(xy[a + 1]);
+        const bx = view.toScreenX(xy[b]);
+        const by = view.toScreenY(xy[b + 1]);
+        const samePixel =
+          Math.floor(ax * d) === Math.floor(bx * d) && Math.floor(ay * d) === Math.floor(by * d);
+        if (dense && samePixel) continue;
+        ctx.moveTo(ax, ay);
+        ctx.lineTo(bx, by);
       }
-      ctx.moveTo(ax, ay);
-      ctx.lineTo(bx, by);
+      ctx.stroke();
     }
-    ctx.stroke();
   }
 
   private strokeEdges(
@@ -130,9 +131,9 @@ export class Renderer implements SceneRenderer {
     // One path per palette colour: closed curves in cool colours, open ones in warm
     // colours, consecutive components in different shades.
     const groups = new Map<string, number[]>();
-    r.polylines.forEach((line, k) => {
-      const colours = line.closed ? palette.closed : palette.open;
-      const colour = colours[k % colours.length];
+    const classes = polylineColours(r);
+    r.polylines.forEach((_, k) => {
+      const colour = resultColour(palette, classes[k]);
       let list = groups.get(colour);
       if (!list) groups.set(colour, (list = []));
       list.push(k);

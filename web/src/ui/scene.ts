@@ -66,3 +66,20 @@ export class DirtyRange {
     return out;
   }
 }
+
+/** Sizes a canvas's backing store to its CSS size at the device pixel ratio (capped at 3,
+ * which is sharp enough and bounds memory); returns the ratio used. */
+export function fitBackingStore(
+  canvas: HTMLCanvasElement,
+  cssWidth: number,
+  cssHeight: number,
+): number {
+  const dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
+  const w = Math.max(1, Math.round(cssWidth * dpr));
+  const h = Math.max(1, Math.round(cssHeight * dpr));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  return dpr;
+}
