@@ -153,9 +153,16 @@ export class LiveSession {
   }
 
   dispose(): void {
+    this.close();
+  }
+
+  private close(): void {
     this.remote?.close();
     this.remote = null;
     this.state = 'off';
+    this.edges.clear();
+    this.filled = false;
+    this.onUpdate?.();
   }
 
   /** A fresh session for the current options: asks whether the algorithm is local (if
@@ -198,9 +205,11 @@ export class LiveSession {
     const coversAll = remote.pendingEdits === 0;
     if (coversAll) this.local.set(this.options.algorithm, reply.incremental);
     if (reply.error) {
-      // The session and the drawing disagree from here on: rebuild from the drawing.
-      console.warn(`live session: ${reply.error.message}; starting over`);
-      this.open();
+      // The session and the drawing disagree from here on (e.g. more points than the core
+      // takes). Stop mirroring until the drawing is replaced or the options change; the
+      // full reconstruction reports the problem to the person.
+      console.warn(`live session: ${reply.error.message}; live editing is off for now`);
+      this.close();
       return;
     }
     if (!reply.incremental && coversAll) {
