@@ -83,6 +83,22 @@ describe('LiveEdges', () => {
   });
 });
 
+describe('LiveEdges.openEnds', () => {
+  it('lists the points of degree one, and recomputes only after a change', () => {
+    const live = new LiveEdges();
+    live.add(0, 1, 0, 1, 0);
+    live.add(1, 2, 1, 2, 0);
+    live.add(5, 6, 5, -1, 0); // hidden: its second point is gone
+    const ends = live.openEnds(7);
+    expect([...ends]).toEqual([0, 2]);
+    expect(live.openEnds(7)).toBe(ends);
+    live.add(0, 2, 0, 2, 0); // closes the triangle
+    expect([...live.openEnds(7)]).toEqual([]);
+    live.remove(1, 2);
+    expect([...live.openEnds(7)]).toEqual([1, 2]);
+  });
+});
+
 describe('LiveSession', () => {
   async function start(algorithm: string, params: Record<string, number> = {}) {
     const client = await SessionClient.start(() => new InProcessWorker(engine));

@@ -289,6 +289,7 @@ export class GlRenderer implements SceneRenderer {
   private paletteFor: Palette | null = null;
   private readonly paletteData = new Float32Array(4 * paletteSize);
   private lastResult: Reconstruction | null = null;
+  private resultEnds = new Uint32Array(0);
 
   /** Whether WebGL2 runs on a GPU. Software GL (SwiftShader, llvmpipe: headless browsers,
    * blocklisted drivers) draws 1e5 points several times slower than the 2D canvas, whose
@@ -380,7 +381,16 @@ export class GlRenderer implements SceneRenderer {
       this.drawEdges(this.layers.live, -1, 2.25, 0);
     }
     this.setView(this.points, view);
-    if (layers.result && scene.result && this.lists.openEnds.count > 0) {
+    // Rings at open ends: the result's, or those of the live edges while editing.
+    const ends = !layers.result
+      ? null
+      : scene.result
+        ? this.resultEnds
+        : scene.live
+          ? scene.live.openEnds(n)
+          : null;
+    if (ends && ends.length > 0) {
+      if (this.lists.openEnds.source !== ends) this.lists.openEnds.set(ends, ends);
       this.drawList(this.lists.openEnds, slot.openEnd, 6, 1);
     }
     // Unit 1 must hold an integer texture even when no list is drawn.
@@ -474,7 +484,7 @@ export class GlRenderer implements SceneRenderer {
       if (!line.closed && ix.length > 0) ends.push(ix[0], ix[ix.length - 1]);
     });
     this.layers.result.set(pairs, segmentColours, segments, r);
-    this.lists.openEnds.set(Uint32Array.from(ends), r);
+    this.resultEnds = Uint32Array.from(ends);
   }
 
   /** Keeps the position texture equal to the drawing's points, patching what changed. */

@@ -16,6 +16,9 @@ export class LiveEdges {
   count = 0;
   /** Slots changed since the renderer last looked. */
   readonly dirty = new DirtyRange();
+  /** Grows on every change (for caches of derived data such as openEnds). */
+  version = 0;
+  private ends: { version: number; points: number; indices: Uint32Array } | null = null;
 
   /** Slot k's edge as session ids. */
   private ids = new Uint32Array(64);
@@ -23,6 +26,7 @@ export class LiveEdges {
   private table = new Int32Array(64);
 
   clear(): void {
+    ++this.version;
     this.count = 0;
     this.table.fill(0);
     this.dirty.markAll();
@@ -35,6 +39,7 @@ export class LiveEdges {
   /** Adds the edge between ids a < b, drawn between indices ia and ib (-1: hidden). */
   add(a: number, b: number, ia: number, ib: number, colour: number): void {
     if (this.find(a, b) >= 0) return;
+    ++this.version;
     if (2 * (this.count + 1) > this.table.length) this.grow();
     const slot = this.count++;
     this.ids[2 * slot] = a;
@@ -52,6 +57,7 @@ export class LiveEdges {
     const entry = this.find(a, b);
     if (entry < 0) return false;
     const slot = this.table[entry] - 1;
+    ++this.version;
     this.deleteEntry(entry);
     const last = --this.count;
     if (slot !== last) {
@@ -72,6 +78,7 @@ export class LiveEdges {
 
   /** Re-derives every slot's indices after the drawing renumbered its points. */
   remap(indexOfId: Int32Array): void {
+    ++this.version;
     for (let s = 0; s < this.count; ++s) {
       const a = this.ids[2 * s];
       const b = this.ids[2 * s + 1];
@@ -88,6 +95,27 @@ export class LiveEdges {
   recolour(colourOfIndex: Uint8Array): void {
     for (let s = 0; s < this.count; ++s) this.colours[s] = colourFor(colourOfIndex, this.pairs, s);
     this.dirty.markAll();
+  }
+
+  /** Drawing indices with exactly one edge (the ends of open curves), ascending; the same
+   * array while nothing changed. */
+  openEnds(points: number): Uint32Array {
+    const cached = this.ends;
+    if (cached && cached.version === this.version && cached.points === points)
+      return cached.indices;
+    const degree = new Uint8Array(points);
+    for (let k = 0; k < 2 * this.count; k += 2) {
+      const a = this.pairs[k];
+      const b = this.pairs[k + 1];
+      if (a === b || a >= points || b >= points) continue;
+      if (degree[a] < 2) ++degree[a];
+      if (degree[b] < 2) ++degree[b];
+    }
+    const out: number[] = [];
+    degree.forEach((d, i) => d === 1 && out.push(i));
+    const indices = Uint32Array.from(out);
+    this.ends = { version: this.version, points, indices };
+    return indices;
   }
 
   /** The edges as sorted flat id pairs (for tests and checks). */

@@ -104,6 +104,9 @@ export class Renderer implements SceneRenderer {
       }
       ctx.stroke();
     }
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
+    this.ringEnds(live.openEnds(xy.length / 2), xy, view, palette);
   }
 
   private strokeEdges(
@@ -155,17 +158,24 @@ export class Renderer implements SceneRenderer {
       ctx.stroke();
     }
     // Open ends: a ring at both ends of every open polyline.
+    const ends: number[] = [];
+    for (const line of r.polylines) {
+      if (line.closed || line.indices.length === 0) continue;
+      ends.push(line.indices[0], line.indices[line.indices.length - 1]);
+    }
+    this.ringEnds(ends, xy, view, palette);
+  }
+
+  private ringEnds(ends: ArrayLike<number>, xy: Float64Array, view: Viewport, palette: Palette) {
+    const ctx = this.ctx;
     ctx.strokeStyle = palette.openEnd;
     ctx.lineWidth = 2;
     ctx.beginPath();
-    for (const line of r.polylines) {
-      if (line.closed || line.indices.length === 0) continue;
-      for (const i of [line.indices[0], line.indices[line.indices.length - 1]]) {
-        const sx = view.toScreenX(xy[2 * i]);
-        const sy = view.toScreenY(xy[2 * i + 1]);
-        ctx.moveTo(sx + 6, sy);
-        ctx.arc(sx, sy, 6, 0, 2 * Math.PI);
-      }
+    for (let k = 0; k < ends.length; ++k) {
+      const sx = view.toScreenX(xy[2 * ends[k]]);
+      const sy = view.toScreenY(xy[2 * ends[k] + 1]);
+      ctx.moveTo(sx + 6, sy);
+      ctx.arc(sx, sy, 6, 0, 2 * Math.PI);
     }
     ctx.stroke();
   }
