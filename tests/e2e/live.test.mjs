@@ -54,6 +54,43 @@ test('dragging a point updates the curve live, then settles to the full result',
   await context.close();
 });
 
+/** Pixels in the light theme's translucent slate of the Delaunay layer. */
+const slatePixels = (page) =>
+  countPixels(page, [
+    [-1, 0, 1, 6],
+    [1, 0, -1, -25],
+    [1, 0, 0, 170],
+    [-1, 0, 0, -238],
+  ]);
+
+test('the Delaunay layer stays on screen while a point is dragged', async () => {
+  const { context, page, errors } = await openPage(app.browser, app.server.url);
+  await waitForStats(page, (s) => / curves? · /.test(s));
+  await clearDrawing(page);
+  const [cx, cy] = await clickCircle(page, 30, 180);
+  await clickCircle(page, 12, 60);
+  await waitForStats(page, (s) => s.startsWith('42 points'));
+  await page.keyboard.press('d');
+  await page.waitForTimeout(500);
+  const settled = await slatePixels(page);
+  assert.ok(settled > 2000, `${settled} Delaunay pixels`);
+  await page.getByTestId('tool-move').click();
+  await page.mouse.move(cx + 60, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; ++k) await page.mouse.move(cx + 60 + 4 * k, cy + 3 * k);
+  await waitForStats(page, (s) => s.startsWith('Editing'));
+  const dragging = await slatePixels(page);
+  await screenshot(page, 'issue7-live-delaunay');
+  await page.mouse.up();
+  assert.ok(
+    dragging > settled / 2,
+    `${settled} Delaunay pixels before the drag, ${dragging} during it`,
+  );
+  await waitForStats(page, (s) => s.startsWith('42 points'));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('headless Chromium (software GL) gets the 2D canvas; WebGL2 can be forced and draws', async () => {
   const auto = await openPage(app.browser, app.server.url);
   await waitForStats(auto.page, (s) => / curves? · /.test(s));

@@ -112,6 +112,11 @@ describe('LiveSession', () => {
     const expected = engine.reconstruct(drawing.points.view(), options as never);
     expect(live.current, context).toBe(true);
     expect(keys(live.edges.pairs, live.edges.count), context).toEqual(keys(expected.edges));
+    const d = live.delaunayEdges;
+    if (d) {
+      const triangulation = engine.delaunayEdges(drawing.points.view());
+      expect(keys(d.pairs, d.count), `${context}: Delaunay`).toEqual(keys(triangulation));
+    }
   }
 
   for (const [algorithm, params] of [
@@ -129,6 +134,8 @@ describe('LiveSession', () => {
       drawing.reset(curve(40, 0));
       await live.settled();
       expectFresh(drawing, live, options, 'initial');
+      // The Delaunay layer on for the second half of the edits, off and on again once.
+      const delaunayFrom = 100;
       let group = 1;
       for (let step = 0; step < 250; ++step) {
         const n = drawing.points.count;
@@ -158,6 +165,8 @@ describe('LiveSession', () => {
           label = 'replace';
           drawing.replace(curve(30 + Math.floor(rand() * 20), rand()), 'import');
         }
+        if (step === delaunayFrom || step === delaunayFrom + 60) live.setDelaunay(true);
+        if (step === delaunayFrom + 40) live.setDelaunay(false);
         // Half the time several edits queue before the session answers.
         if (rand() < 0.5) {
           await live.settled();
@@ -165,6 +174,7 @@ describe('LiveSession', () => {
         }
       }
       await live.settled();
+      expect(live.delaunayEdges).not.toBeNull();
       expectFresh(drawing, live, options, 'final');
       live.dispose();
       client.dispose();

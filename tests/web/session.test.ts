@@ -5,7 +5,7 @@ import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { Engine, RecurveError } from '../../web/src/core/engine';
 import type { EdgeChanges, Session } from '../../web/src/core/session';
 import { SessionClient } from '../../web/src/core/sessionClient';
-import { coalesceEdits, SessionHost } from '../../web/src/core/sessionHost';
+import { coalesceEdits, diffSortedPairs, SessionHost } from '../../web/src/core/sessionHost';
 import type { ReconstructOptions } from '../../web/src/core/types';
 import { InProcessWorker } from './inProcessWorker';
 import { random } from './shapes';
@@ -335,5 +335,16 @@ describe('sessions in a worker (protocol, host and client)', () => {
     await remote.settled();
     expect(() => remote.move(1, 0, 0)).toThrow(/closed/);
     client.dispose();
+  });
+});
+
+describe('diffSortedPairs', () => {
+  it('gives the pairs added and removed between two sorted lists', () => {
+    const before = Uint32Array.of(0, 1, 0, 2, 1, 2, 3, 4);
+    const after = Uint32Array.of(0, 2, 1, 3, 3, 4, 5, 6);
+    const { added, removed } = diffSortedPairs(before, after);
+    expect([...added]).toEqual([1, 3, 5, 6]);
+    expect([...removed]).toEqual([0, 1, 1, 2]);
+    expect([...diffSortedPairs(after, after).added]).toEqual([]);
   });
 });

@@ -45,6 +45,9 @@ export interface SessionRequest {
    * For a global algorithm, whose changes cost a full recompute, so a drag can send its
    * moves every frame and ask for the changes only as often as it can afford. */
   skipChanges?: boolean;
+  /** Also send the Delaunay edges added and removed since the last request of this
+   * session that asked (all of them the first time, or after a request that did not). */
+  delaunay?: boolean;
   /** Dispose of the session after the edits. */
   close?: boolean;
 }
@@ -58,6 +61,9 @@ export interface SessionReply {
   /** Edges added and removed (flat id pairs) since the last reply that carried changes. */
   added: Uint32Array;
   removed: Uint32Array;
+  /** With `delaunay`: the triangulation's edge changes (flat id pairs, sorted). */
+  delaunayAdded: Uint32Array | null;
+  delaunayRemoved: Uint32Array | null;
   /** With `full`: the whole reconstruction over ids. */
   result: PackedReconstruction | null;
   /** Whether the algorithm is local: edits are cheap and changes are incremental. */

@@ -128,6 +128,9 @@ export class RemoteSession {
   private queue: SessionEdit[] = [];
   private created: ReconstructOptions | null;
   private wantFull = false;
+  private wantDelaunay = false;
+  /** A request must go out even without edits (the Delaunay layer was switched on). */
+  private poke = false;
   private closing = false;
   private closeSent = false;
   private inFlight = false;
@@ -172,6 +175,17 @@ export class RemoteSession {
     });
   }
 
+  /** Whether every reply carries the Delaunay edge changes (for a live Delaunay layer).
+   * Switching on sends a request at once, whose reply holds all the edges. */
+  setDelaunay(on: boolean): void {
+    if (on === this.wantDelaunay) return;
+    this.wantDelaunay = on;
+    if (on) {
+      this.poke = true;
+      this.flush();
+    }
+  }
+
   /** Asks for the whole result with the next reply (to rebuild buffers). */
   requestFull(): void {
     this.wantFull = true;
@@ -204,7 +218,11 @@ export class RemoteSession {
   private flush(): void {
     if (this.inFlight) return;
     const work =
-      this.created || this.queue.length > 0 || this.wantFull || (this.closing && !this.closeSent);
+      this.created ||
+      this.queue.length > 0 ||
+      this.wantFull ||
+      this.poke ||
+      (this.closing && !this.closeSent);
     if (!work) {
       this.done();
       return;
@@ -214,8 +232,10 @@ export class RemoteSession {
       session: this.number,
       edits: coalesceEdits(this.queue),
       full: this.wantFull,
+      delaunay: this.wantDelaunay,
       close: this.closing,
     };
+    this.poke = false;
     if (this.created) request.create = this.created;
     this.closeSent = this.closing;
     this.queue = [];

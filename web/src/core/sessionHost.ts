@@ -10,6 +10,8 @@ import type { Session } from './session';
 export class SessionHost {
   private readonly engine: Engine;
   private readonly sessions = new Map<number, Session>();
+  /** The Delaunay edges each session last sent, for sessions whose requests ask. */
+  private readonly sentDelaunay = new Map<number, Uint32Array>();
 
   constructor(engine: Engine) {
     this.engine = engine;
@@ -28,6 +30,7 @@ export class SessionHost {
       const created = this.engine.createSession(request.create);
       this.sessions.get(request.session)?.dispose();
       this.sessions.set(request.session, created);
+      this.sentDelaunay.delete(request.session);
     }
     const session = this.sessions.get(request.session);
     if (!session) {
@@ -50,6 +53,17 @@ export class SessionHost {
       ? { added: new Uint32Array(0), removed: new Uint32Array(0) }
       : session.changes();
     const transfer: ArrayBuffer[] = [];
+    let delaunayAdded: Uint32Array | null = null;
+    let delaunayRemoved: Uint32Array | null = null;
+    if (request.delaunay) {
+      const now = session.delaunayEdges();
+      ({ added: delaunayAdded, removed: delaunayRemoved } = diffSortedPairs(
+        this.sentDelaunay.get(request.session) ?? new Uint32Array(0),
+        now,
+      ));
+      this.sentDelaunay.set(request.session, now);
+      transfer.push(delaunayAdded.buffer as ArrayBuffer, delaunayRemoved.buffer as ArrayBuffer);
+    } else this.sentDelaunay.delete(request.session);
     let result: SessionReply['result'] = null;
     if (request.full) {
       const packed = packReconstruction(session.result(), null);
@@ -65,6 +79,8 @@ export class SessionHost {
       inserted: ids,
       added: changes.added,
       removed: changes.removed,
+      delaunayAdded,
+      delaunayRemoved,
       result,
       incremental: info.incremental,
       points: info.points,
@@ -80,12 +96,14 @@ export class SessionHost {
   close(session: number): void {
     this.sessions.get(session)?.dispose();
     this.sessions.delete(session);
+    this.sentDelaunay.delete(session);
   }
 
   /** Frees every session (before the module they live in is dropped). */
   closeAll(): void {
     for (const session of this.sessions.values()) session.dispose();
     this.sessions.clear();
+    this.sentDelaunay.clear();
   }
 }
 
@@ -104,6 +122,37 @@ function apply(session: Session, edit: SessionEdit): Uint32Array | null {
       session.setOptions(edit.options);
       return null;
   }
+}
+
+/** The pairs in `after` but not `before`, and in `before` but not `after`; both inputs
+ * are flat pairs sorted by (a, b), and so are the outputs. */
+export function diffSortedPairs(
+  before: Uint32Array,
+  after: Uint32Array,
+): { added: Uint32Array; removed: Uint32Array } {
+  const added: number[] = [];
+  const removed: number[] = [];
+  let i = 0;
+  let j = 0;
+  while (i < before.length || j < after.length) {
+    const order =
+      i >= before.length
+        ? 1
+        : j >= after.length
+          ? -1
+          : before[i] - after[j] || before[i + 1] - after[j + 1];
+    if (order < 0) {
+      removed.push(before[i], before[i + 1]);
+      i += 2;
+    } else if (order > 0) {
+      added.push(after[j], after[j + 1]);
+      j += 2;
+    } else {
+      i += 2;
+      j += 2;
+    }
+  }
+  return { added: Uint32Array.from(added), removed: Uint32Array.from(removed) };
 }
 
 function concat(parts: Uint32Array[]): Uint32Array {

@@ -293,6 +293,7 @@ export class App implements ToolHost {
 
   private setLayer(layer: keyof Layers, on: boolean): void {
     this.layers[layer] = on;
+    if (layer === 'delaunay') this.live?.setDelaunay(on);
     this.refreshLayers();
     // The Delaunay edges come with a reconstruction; fetch them when first shown.
     if (layer === 'delaunay' && on && !this.delaunay) this.requestReconstruct();
@@ -411,6 +412,7 @@ export class App implements ToolHost {
       result,
       live,
       delaunay: fresh ? this.delaunay : null,
+      liveDelaunay: fresh ? null : (this.live?.delaunayEdges ?? null),
       graph: result?.graphEdges ?? null,
       truth: this.applicableTruth,
       selection: this.selection,

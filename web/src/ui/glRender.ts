@@ -280,7 +280,10 @@ export class GlRenderer implements SceneRenderer {
   private readonly gl: WebGL2RenderingContext;
   private readonly edges: Program;
   private readonly points: Program;
-  private readonly layers: Record<'delaunay' | 'graph' | 'truth' | 'result' | 'live', EdgeLayer>;
+  private readonly layers: Record<
+    'delaunay' | 'graph' | 'truth' | 'result' | 'live' | 'liveDelaunay',
+    EdgeLayer
+  >;
   private readonly lists: Record<'selection' | 'openEnds', IndexLayer>;
   private readonly vao: WebGLVertexArrayObject;
   private readonly positions: DataTexture;
@@ -334,6 +337,7 @@ export class GlRenderer implements SceneRenderer {
       truth: new EdgeLayer(gl),
       result: new EdgeLayer(gl),
       live: new EdgeLayer(gl),
+      liveDelaunay: new EdgeLayer(gl),
     };
     this.lists = { selection: new IndexLayer(gl), openEnds: new IndexLayer(gl) };
     this.positions = new DataTexture(gl, gl.RGBA32F, gl.RGBA, gl.FLOAT, 4);
@@ -369,8 +373,12 @@ export class GlRenderer implements SceneRenderer {
   private drawLayers(scene: Scene, view: Viewport, n: number): void {
     const { layers } = scene;
     this.setView(this.edges, view);
-    if (layers.delaunay && scene.delaunay)
+    if (layers.delaunay && scene.delaunay) {
       this.drawFixed('delaunay', scene.delaunay, slot.delaunay, 1);
+    } else if (layers.delaunay && scene.liveDelaunay) {
+      this.layers.liveDelaunay.follow(scene.liveDelaunay);
+      this.drawEdges(this.layers.liveDelaunay, slot.delaunay, 1, 0);
+    }
     if (layers.graph && scene.graph) this.drawFixed('graph', scene.graph, slot.graph, 1.5);
     if (layers.truth && scene.truth) this.drawFixed('truth', scene.truth, slot.truth, 1.5, 8);
     if (layers.result && scene.result) {

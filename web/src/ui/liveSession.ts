@@ -17,6 +17,8 @@ type State = 'off' | 'probing' | 'live';
 
 export class LiveSession {
   readonly edges = new LiveEdges();
+  /** The triangulation's edges, kept while the Delaunay layer is on (setDelaunay). */
+  readonly delaunay = new LiveEdges();
   /** Called after each reply changed the edges (or the session went off). */
   onUpdate: (() => void) | null = null;
 
@@ -37,6 +39,8 @@ export class LiveSession {
   private answeredVersion = -1;
   /** The edges have been filled from the session at least once. */
   private filled = false;
+  private wantDelaunay = false;
+  private delaunayFilled = false;
   private colourOfIndex: Uint8Array = new Uint8Array(0);
   private failed = false;
 
@@ -55,6 +59,20 @@ export class LiveSession {
   /** The edges are those of the drawing as it is now. */
   get current(): boolean {
     return this.active && this.answeredVersion === this.drawing.version;
+  }
+
+  /** The Delaunay edges, when asked for and received, else null. */
+  get delaunayEdges(): LiveEdges | null {
+    return this.active && this.wantDelaunay && this.delaunayFilled ? this.delaunay : null;
+  }
+
+  /** Whether replies carry the triangulation's changes too (the Delaunay layer is on). */
+  setDelaunay(on: boolean): void {
+    if (on === this.wantDelaunay) return;
+    this.wantDelaunay = on;
+    this.delaunay.clear();
+    this.delaunayFilled = false;
+    if (this.state === 'live') this.remote?.setDelaunay(on);
   }
 
   /** Whether the algorithm is known to be local (undefined: not asked yet). */
@@ -104,6 +122,7 @@ export class LiveSession {
         this.removeIds(this.idOfIndex.slice(change.count, this.size));
         this.size = change.count;
         this.edges.remap(this.indexOfId);
+        this.delaunay.remap(this.indexOfId);
         break;
       }
       case 'remove': {
@@ -162,6 +181,8 @@ export class LiveSession {
     this.state = 'off';
     this.edges.clear();
     this.filled = false;
+    this.delaunay.clear();
+    this.delaunayFilled = false;
     this.onUpdate?.();
   }
 
@@ -172,6 +193,8 @@ export class LiveSession {
     this.remote = null;
     this.edges.clear();
     this.filled = false;
+    this.delaunay.clear();
+    this.delaunayFilled = false;
     this.idOfIndex = new Uint32Array(0);
     this.size = 0;
     this.indexOfId = new Int32Array(0);
@@ -192,6 +215,7 @@ export class LiveSession {
   private sendAll(): void {
     const points = this.drawing.points;
     this.state = 'live';
+    this.remote!.setDelaunay(this.wantDelaunay);
     const ids = points.count > 0 ? this.remote!.insert(points.view()) : new Uint32Array(0);
     this.idOfIndex = new Uint32Array(0);
     this.size = 0;
@@ -229,6 +253,18 @@ export class LiveSession {
       const ia = a < this.indexOfId.length ? this.indexOfId[a] : -1;
       const ib = b < this.indexOfId.length ? this.indexOfId[b] : -1;
       e.add(a, b, ia, ib, this.colourOf(ia, ib));
+    }
+    if (reply.delaunayAdded && reply.delaunayRemoved && this.wantDelaunay) {
+      const d = this.delaunay;
+      const r = reply.delaunayRemoved;
+      for (let k = 0; k + 1 < r.length; k += 2) d.remove(r[k], r[k + 1]);
+      const a = reply.delaunayAdded;
+      for (let k = 0; k + 1 < a.length; k += 2) {
+        const ia = a[k] < this.indexOfId.length ? this.indexOfId[a[k]] : -1;
+        const ib = a[k + 1] < this.indexOfId.length ? this.indexOfId[a[k + 1]] : -1;
+        d.add(a[k], a[k + 1], ia, ib, unknownColour);
+      }
+      this.delaunayFilled = true;
     }
     if (coversAll) {
       this.answeredVersion = this.sentVersion;
@@ -283,6 +319,7 @@ export class LiveSession {
     this.indexOfId.fill(-1);
     for (let i = 0; i < idOfIndex.length; ++i) this.link(i, idOfIndex[i]);
     this.edges.remap(this.indexOfId);
+    this.delaunay.remap(this.indexOfId);
   }
 }
 

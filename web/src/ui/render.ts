@@ -50,6 +50,10 @@ export class Renderer implements SceneRenderer {
     const { xy, layers } = scene;
     if (layers.delaunay && scene.delaunay) {
       this.strokeEdges(scene.delaunay, xy, view, palette.delaunay, 1);
+    } else if (layers.delaunay && scene.liveDelaunay) {
+      const live = scene.liveDelaunay;
+      live.dirty.take();
+      this.strokeEdges(live.pairs.subarray(0, 2 * live.count), xy, view, palette.delaunay, 1);
     }
     if (layers.graph && scene.graph) this.strokeEdges(scene.graph, xy, view, palette.graph, 1.5);
     if (layers.truth && scene.truth) {

@@ -21,6 +21,8 @@ export interface Scene {
   /** The session's edges, patched live while editing; drawn when `result` is null. */
   live: LiveEdges | null;
   delaunay: Uint32Array | null;
+  /** The session's Delaunay edges while editing; drawn when `delaunay` is null. */
+  liveDelaunay: LiveEdges | null;
   graph: Uint32Array | null;
   truth: Uint32Array | null;
   /** 1 for selected points, or null. */
