@@ -42,7 +42,9 @@ void printHelp(std::ostream& out) {
          "                          run every algorithm on every case of a dataset; per\n"
          "                          algorithm and feature class: percent exact, mean F1,\n"
          "                          Hausdorff and RMS distance (fraction of the bounding-box\n"
-         "                          diagonal) and time\n"
+         "                          diagonal) and time. An algorithm may carry parameters,\n"
+         "                          ID:NAME=VALUE[:NAME=VALUE...] (e.g. cncur:delta=1.8),\n"
+         "                          reported as `ID (NAME=VALUE; ...)`; without, defaults\n"
          "  recurve eval --truth FILE.gt [--algorithm A] [--format ...] POINTS.xy\n"
          "                          the same metrics for one point set\n"
          "  recurve --help\n\n"
@@ -505,6 +507,39 @@ void writeCaseTable(std::ostream& out, const std::vector<DatasetCase>& cases,
   }
 }
 
+// One item of `eval --algorithms`: `ID` or `ID:NAME=VALUE[:NAME=VALUE...]`, labelled
+// `ID (NAME=VALUE; ...)` with the values as written. Malformed text is an Error naming
+// the token (exit code 2, as for an unknown id or parameter, which the core reports).
+EvaluationRun parseEvaluationRun(const std::string& spec) {
+  std::vector<std::string> tokens;
+  std::stringstream ss(spec);
+  for (std::string token; std::getline(ss, token, ':');) tokens.push_back(token);
+  if (!spec.empty() && spec.back() == ':') tokens.emplace_back();
+  EvaluationRun run;
+  run.options.algorithm = tokens.empty() ? "" : tokens[0];
+  if (run.options.algorithm.empty())
+    throw Error("algorithm spec '" + spec + "' has no algorithm id before ':'");
+  std::string shown;
+  for (std::size_t k = 1; k < tokens.size(); ++k) {
+    const std::string& token = tokens[k];
+    const auto eq = token.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == token.size())
+      throw Error("bad parameter '" + token + "' in algorithm spec '" + spec +
+                  "': expected NAME=VALUE");
+    const std::string name = token.substr(0, eq), text = token.substr(eq + 1);
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end)
+      throw Error("bad parameter '" + token + "' in algorithm spec '" + spec + "': '" + text +
+                  "' is not a number");
+    if (!run.options.params.emplace(name, value).second)
+      throw Error("parameter '" + name + "' given twice in algorithm spec '" + spec + "'");
+    shown += (shown.empty() ? "" : "; ") + name + "=" + text;
+  }
+  run.label = run.options.algorithm + (shown.empty() ? "" : " (" + shown + ")");
+  return run;
+}
+
 int runEval(int argc, char** argv) {
   std::string format = "markdown", truthFile, input;
   std::vector<std::string> ids;
@@ -537,6 +572,8 @@ int runEval(int argc, char** argv) {
   }
   if (input.empty())
     throw UsageError(truthFile.empty() ? "missing DATASET_DIR" : "missing POINTS.xy");
+  std::vector<EvaluationRun> runs;
+  for (const std::string& spec : ids) runs.push_back(parseEvaluationRun(spec));
 
   std::vector<DatasetCase> cases;
   try {
@@ -556,7 +593,7 @@ int runEval(int argc, char** argv) {
 
   std::vector<CaseEvaluation> results;
   try {
-    results = evaluateDataset(cases, ids, [&](const CaseEvaluation& e) {
+    results = evaluateDataset(cases, runs, [&](const CaseEvaluation& e) {
       if (!e.error.empty()) {
         std::cerr << "warning: " << e.algorithm << " failed on " << cases[e.caseIndex].name << ": "
                   << e.error << "\n";

@@ -4,35 +4,27 @@
 #include <map>
 #include <tuple>
 
+#include "algorithm.hpp"
 #include "recurve/reconstruct.hpp"
 
 namespace recurve {
 
 std::vector<CaseEvaluation> evaluateDataset(
-    const std::vector<DatasetCase>& cases, const std::vector<std::string>& algorithmIds,
+    const std::vector<DatasetCase>& cases, const std::vector<EvaluationRun>& runs,
     const std::function<void(const CaseEvaluation&)>& progress) {
-  for (const std::string& id : algorithmIds) {
-    const auto& known = algorithms();
-    if (std::none_of(known.begin(), known.end(),
-                     [&](const AlgorithmInfo& a) { return a.id == id; })) {
-      std::string list;
-      for (const auto& a : known) list += (list.empty() ? "" : ", ") + a.id;
-      throw Error("unknown algorithm '" + id + "' (known: " + list + ")");
-    }
-  }
+  // Unknown ids and bad parameters fail here, not as a failure on every case.
+  for (const EvaluationRun& run : runs) checkedAlgorithm(run.options);
   std::vector<CaseEvaluation> out;
-  out.reserve(cases.size() * algorithmIds.size());
-  for (const std::string& id : algorithmIds) {
-    Options options;
-    options.algorithm = id;
+  out.reserve(cases.size() * runs.size());
+  for (const EvaluationRun& run : runs) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const DatasetCase& c = cases[i];
       CaseEvaluation e;
       e.caseIndex = i;
-      e.algorithm = id;
+      e.algorithm = run.label;
       std::vector<Edge> edges;
       try {
-        const Result result = reconstruct(c.points, options);
+        const Result result = reconstruct(c.points, run.options);
         edges = result.edges;
         e.milliseconds = result.stats.milliseconds;
       } catch (const std::exception& failure) {  // CGAL failures derive from std::exception
@@ -44,6 +36,19 @@ std::vector<CaseEvaluation> evaluateDataset(
     }
   }
   return out;
+}
+
+std::vector<CaseEvaluation> evaluateDataset(
+    const std::vector<DatasetCase>& cases, const std::vector<std::string>& algorithmIds,
+    const std::function<void(const CaseEvaluation&)>& progress) {
+  std::vector<EvaluationRun> runs;
+  for (const std::string& id : algorithmIds) {
+    EvaluationRun run;
+    run.label = id;
+    run.options.algorithm = id;
+    runs.push_back(std::move(run));
+  }
+  return evaluateDataset(cases, runs, progress);
 }
 
 namespace {

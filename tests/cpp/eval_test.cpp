@@ -5,10 +5,13 @@
 #include "cli_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "recurve/evaluation.hpp"
 #include "recurve/reconstruct.hpp"
@@ -78,6 +81,72 @@ TEST(EvalCli, BadTruthIsReportedWithFileAndLine) {
   EXPECT_EQ(run("eval " + testing::TempDir() + "no-such-dataset").status, 2);
   EXPECT_EQ(run("eval --truth " + past + " --algorithm nope " + points).status, 2);
   EXPECT_EQ(run("eval --format xml " + points).status, 64);
+}
+
+// An open arc of 7 points: plain CNCUR (delta unset, closed curves only) joins its ends,
+// with delta=1.8 it is exact. Written as `ID:NAME=VALUE`, each is a row of its own.
+TEST(EvalCli, AlgorithmSpecCarriesParametersAndLabelsTheRow) {
+  const auto points = writeTemp("eval-arc.xy",
+                                "5 0\n4.844562 1.237018\n4.387913 2.397128\n3.658444 3.408220\n"
+                                "2.701512 4.207355\n1.575807 4.745200\n0.353686 4.987475\n");
+  const auto truth = writeTemp("eval-arc.gt", "0 1\n1 2\n2 3\n3 4\n4 5\n5 6\n");
+  const CliRun r = run("eval --truth " + truth +
+                       " --algorithms cncur,cncur:delta=1.8,otr:tolerance=0.05:relevance=2"
+                       " --format csv " +
+                       points);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\ncncur,0,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\ncncur (delta=1.8),1,1,1,1,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\notr (tolerance=0.05; relevance=2),"), std::string::npos) << r.out;
+}
+
+TEST(EvalCli, MalformedAlgorithmSpecNamesTheToken) {
+  const auto points = writeTemp("eval-spec.xy", "0 0\n1 0\n0 1\n");
+  const auto truth = writeTemp("eval-spec.gt", "0 1\n1 2\n0 2\n");
+  const auto eval = [&](const std::string& spec) {
+    return run("eval --truth " + truth + " --algorithms '" + spec + "' " + points);
+  };
+  const std::pair<const char*, const char*> bad[] = {
+      {"cncur:delta", "bad parameter 'delta' in algorithm spec 'cncur:delta': expected NAME=VALUE"},
+      {"cncur:=1.8", "bad parameter '=1.8'"},
+      {"cncur:delta=", "bad parameter 'delta='"},
+      {"cncur:delta=abc",
+       "bad parameter 'delta=abc' in algorithm spec 'cncur:delta=abc': 'abc' "
+       "is not a number"},
+      {"cncur:delta=1.8x", "'1.8x' is not a number"},
+      {":delta=1.8", "algorithm spec ':delta=1.8' has no algorithm id"},
+      {"cncur:delta=2:delta=3", "parameter 'delta' given twice"},
+      // Checked by the core before anything runs, not as a failure on every case.
+      {"cncur:delt=1.8", "unknown parameter 'delt' for algorithm 'cncur'"},
+      {"cncur:delta=0.5", "parameter 'delta' of 'cncur' must be within"},
+      {"nope:delta=1.8", "unknown algorithm 'nope'"},
+  };
+  for (const auto& [spec, message] : bad) {
+    const CliRun r = eval(spec);
+    EXPECT_EQ(r.status, 2) << spec << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << spec << "\n" << r.out;
+    EXPECT_EQ(r.out.find("warning:"), std::string::npos) << spec << "\n" << r.out;
+  }
+}
+
+TEST(Evaluation, RunsCarryParametersAndLabels) {
+  DatasetCase arc;
+  arc.name = "arc";
+  arc.featureClass = "open";
+  for (int k = 0; k < 7; ++k)
+    arc.points.push_back({5 * std::cos(0.25 * k), 5 * std::sin(0.25 * k)});
+  for (std::uint32_t k = 0; k < 6; ++k) arc.truth.emplace_back(k, k + 1);
+  EvaluationRun plain{"cncur", {}}, open{"cncur (delta=1.8)", {}};
+  open.options.params["delta"] = 1.8;
+  const auto results = evaluateDataset({arc}, {plain, open});
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[0].algorithm, "cncur");
+  EXPECT_FALSE(results[0].metrics.exact);
+  EXPECT_EQ(results[1].algorithm, "cncur (delta=1.8)");
+  EXPECT_TRUE(results[1].metrics.exact);
+  EvaluationRun bad{"bad", {}};
+  bad.options.params["delta"] = 0.5;
+  EXPECT_THROW(evaluateDataset({arc}, {plain, bad}), Error);
 }
 
 TEST(Evaluation, AlgorithmFailuresAreRecordedNotThrown) {

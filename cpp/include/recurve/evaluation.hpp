@@ -9,6 +9,7 @@
 
 #include "recurve/dataset.hpp"
 #include "recurve/metrics.hpp"
+#include "recurve/types.hpp"
 
 namespace recurve {
 
@@ -22,10 +23,22 @@ struct CaseEvaluation {
   std::string error;
 };
 
-// Every algorithm (by id, with its default parameters) on every case, algorithm by
-// algorithm, in order. Throws Error for an unknown algorithm id before running anything;
-// an algorithm failing on one case is recorded in that case's `error` and does not stop
-// the run. `progress`, when set, is called after each case.
+// One configuration to evaluate: an algorithm with its parameters, reported under `label`
+// (CaseEvaluation::algorithm, EvaluationSummary::algorithm), e.g. "cncur (delta=1.8)".
+struct EvaluationRun {
+  std::string label;
+  Options options;
+};
+
+// Every run on every case, run by run, in order. Throws Error for an unknown algorithm id
+// or a bad parameter (unknown name, out of range) before running anything; an algorithm
+// failing on one case is recorded in that case's `error` and does not stop the run.
+// `progress`, when set, is called after each case.
+std::vector<CaseEvaluation> evaluateDataset(
+    const std::vector<DatasetCase>& cases, const std::vector<EvaluationRun>& runs,
+    const std::function<void(const CaseEvaluation&)>& progress = {});
+
+// The same for algorithms by id with their default parameters, each labelled by its id.
 std::vector<CaseEvaluation> evaluateDataset(
     const std::vector<DatasetCase>& cases, const std::vector<std::string>& algorithmIds,
     const std::function<void(const CaseEvaluation&)>& progress = {});
