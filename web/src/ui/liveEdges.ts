@@ -19,6 +19,8 @@ export class LiveEdges {
   /** Grows on every change (for caches of derived data such as openEnds). */
   version = 0;
   private ends: { version: number; points: number; indices: Uint32Array } | null = null;
+  /** Scratch for openEnds. */
+  private degree = new Uint8Array(0);
 
   /** Slot k's edge as session ids. */
   private ids = new Uint32Array(64);
@@ -103,7 +105,10 @@ export class LiveEdges {
     const cached = this.ends;
     if (cached && cached.version === this.version && cached.points === points)
       return cached.indices;
-    const degree = new Uint8Array(points);
+    if (this.degree.length < points)
+      this.degree = new Uint8Array(Math.max(points, 2 * this.degree.length));
+    const degree = this.degree;
+    degree.fill(0, 0, points);
     for (let k = 0; k < 2 * this.count; k += 2) {
       const a = this.pairs[k];
       const b = this.pairs[k + 1];
@@ -112,7 +117,7 @@ export class LiveEdges {
       if (degree[b] < 2) ++degree[b];
     }
     const out: number[] = [];
-    degree.forEach((d, i) => d === 1 && out.push(i));
+    for (let i = 0; i < points; ++i) if (degree[i] === 1) out.push(i);
     const indices = Uint32Array.from(out);
     this.ends = { version: this.version, points, indices };
     return indices;

@@ -22,6 +22,8 @@ export class Renderer implements SceneRenderer {
   private readonly ctx: CanvasRenderingContext2D;
   private dpr = 1;
   private dotLayer: HTMLCanvasElement | null = null;
+  /** Live edge slots sorted by colour class (see drawLive). */
+  private liveOrder = new Uint32Array(0);
   /** Duration of the last full draw, so the app can choose cheaper gesture frames. */
   lastDrawMs = 0;
 
@@ -80,26 +82,35 @@ export class Renderer implements SceneRenderer {
       ctx.lineJoin = 'miter';
       ctx.lineCap = 'butt';
     }
-    const classes = new Map<number, number[]>();
-    for (let s = 0; s < live.count; ++s) {
-      const c = live.colours[s];
-      let list = classes.get(c);
-      if (!list) classes.set(c, (list = []));
-      list.push(s);
-    }
+    // Slots grouped by colour class with a counting sort into a reused buffer: a frame
+    // of a drag at 1e6 points allocates nothing.
+    const bins = new Uint32Array(257);
+    for (let s = 0; s < live.count; ++s) ++bins[live.colours[s] + 1];
+    for (let c = 1; c < 257; ++c) bins[c] += bins[c - 1];
+    if (this.liveOrder.length < live.count) this.liveOrder = new Uint32Array(2 * live.count);
+    const order = this.liveOrder;
+    const next = bins.slice(0, 256);
+    for (let s = 0; s < live.count; ++s) order[next[live.colours[s]]++] = s;
     const pairs = live.pairs;
     const d = this.dpr;
-    for (const [c, slots] of classes) {
+    const w = view.width;
+    const h = view.height;
+    for (let c = 0; c < 256; ++c) {
+      if (bins[c + 1] === bins[c]) continue;
       ctx.strokeStyle = resultColour(palette, c);
       ctx.beginPath();
-      for (const s of slots) {
-        const a = 2 * pairs[2 * s];
-        const b = 2 * pairs[2 * s + 1];
+      for (let k = bins[c]; k < bins[c + 1]; ++k) {
+        const a = 2 * pairs[2 * order[k]];
+        const b = 2 * pairs[2 * order[k] + 1];
         if (a === b) continue;
         const ax = view.toScreenX(xy[a]);
         const ay = view.toScreenY(xy[a + 1]);
         const bx = view.toScreenX(xy[b]);
         const by = view.toScreenY(xy[b + 1]);
+        // Off screen on one side, or within one device pixel of a dense drawing.
+        if ((ax < 0 && bx < 0) || (ay < 0 && by < 0) || (ax > w && bx > w) || (ay > h && by > h)) {
+          continue;
+        }
         const samePixel =
           Math.floor(ax * d) === Math.floor(bx * d) && Math.floor(ay * d) === Math.floor(by * d);
         if (dense && samePixel) continue;
