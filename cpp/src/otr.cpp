@@ -25,6 +25,14 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Reconstruction = CGAL::Optimal_transportation_reconstruction_2<Kernel>;
 
+// Joining two samples transports mass over about their spacing, so at a tolerance below
+// about half the spacing OTR collapses nothing and returns isolated points. The former
+// default 0.03 left every sparse dataset case (spacing 1/16 of the diagonal) empty.
+// Measured with `recurve eval DIR --algorithms otr:tolerance=T`, T from 0.001 to 0.15:
+// mean Hausdorff and RMS distance to the truth are lowest between 0.05 and 0.07, with
+// 0.06 best on the noisy and variable-density cases.
+constexpr double kDefaultTolerance = 0.06;
+
 AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
   AlgorithmOutput out;
   const std::size_t m = g.vertexCount();
@@ -46,7 +54,7 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
     if (vertexAt.emplace(std::make_pair(p.x, p.y), v).second) samples.emplace_back(p.x, p.y);
   }
   if (samples.size() < 2) return out;
-  const double tolerance = paramOr(params, "tolerance", 0.03);
+  const double tolerance = paramOr(params, "tolerance", kDefaultTolerance);
 
   std::vector<Kernel::Segment_2> segments;
   try {
@@ -88,8 +96,10 @@ const Algorithm& otrAlgorithm() {
        "the points, robust to noise; it may branch, and dropped points get no edges.",
        {{"tolerance", "Tolerance",
          "Stop simplifying when the transport cost per point (a Wasserstein distance, as a "
-         "fraction of the bounding-box diagonal) would exceed this; larger = coarser.",
-         0.03, 0.0, 1.0, false},
+         "fraction of the bounding-box diagonal) would exceed this; larger = coarser, and "
+         "below about half the point spacing nothing is joined (the default joins points "
+         "1/16 of the diagonal apart).",
+         kDefaultTolerance, 0.0, 1.0, false},
         {"relevance", "Relevance",
          "Edges need mass times squared length over cost above this to be output; raise it "
          "to ignore outliers.",

@@ -142,8 +142,10 @@ TEST(NnCrust, SemicircleEndsStayOpenBecauseNothingLiesBehindThem) {
 // ---- OTR ------------------------------------------------------------------------------
 
 TEST(Otr, NoisyCircleBecomesOneClosedPolygonNearTheCircle) {
+  // The bounds below are in terms of the tolerance, so it is set here rather than left to
+  // the default: 0.03 keeps them as tight as when this was the default.
   const auto pts = noisyCircle(400, 0.01, 1);
-  const Result r = run("otr", pts);
+  const Result r = run("otr", pts, {{"tolerance", 0.03}});
   ASSERT_EQ(r.polylines.size(), 1u);
   const Polyline& line = r.polylines[0];
   EXPECT_TRUE(line.closed);
@@ -187,6 +189,19 @@ TEST(Otr, LargerToleranceGivesACoarserPolygon) {
   const Result coarse = run("otr", pts, {{"tolerance", 0.08}});
   EXPECT_GT(coarse.edges.size(), 2u);
   EXPECT_LT(coarse.edges.size(), fine.edges.size());
+}
+
+TEST(Otr, DefaultToleranceJoinsSparseSamples) {
+  // 36 points around a circle, spaced 1/16 of the bounding-box diagonal apart like the
+  // dataset's sparse cases: the default tolerance gives one closed polygon through some
+  // of them, where the former default 0.03 left every point unconnected.
+  std::vector<Point> pts;
+  for (int i = 0; i < 36; ++i) pts.push_back({std::cos(M_PI * i / 18), std::sin(M_PI * i / 18)});
+  const Result r = run("otr", pts);
+  ASSERT_EQ(r.polylines.size(), 1u);
+  EXPECT_TRUE(r.polylines[0].closed);
+  EXPECT_GE(r.polylines[0].indices.size(), 6u);
+  EXPECT_TRUE(run("otr", pts, {{"tolerance", 0.03}}).edges.empty());
 }
 
 TEST(Otr, ToleranceBelowTheSpacingLeavesPointsUnconnected) {
