@@ -2,7 +2,11 @@
 // seed) into a temporary directory, runs every registered algorithm on it with the native
 // CLI, and writes the command, the machine, the per-class table and a comparison with the
 // published figures of issue 4.
+// By default every registered algorithm runs with its registry defaults, and CNCUR runs a
+// second time with the app's δ (see cncurAppDelta below).
 // Usage: node tests/bench/eval.mjs [--algorithms a,b,...] [--out docs/benchmark.md]
+// (--algorithms items may carry parameters, e.g. cncur:delta=1.8; RECURVE_CLI=path picks
+// another build of the CLI than build/native/recurve.)
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -10,14 +14,15 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const cli = path.join(root, 'build/native/recurve');
+const cli = process.env.RECURVE_CLI
+  ? path.resolve(process.env.RECURVE_CLI)
+  : path.join(root, 'build/native/recurve');
 const args = process.argv.slice(2);
 const option = (name, fallback) => {
   const i = args.indexOf(`--${name}`);
   return i >= 0 ? args[i + 1] : fallback;
 };
 const out = path.resolve(root, option('out', 'docs/benchmark.md'));
-const algorithmArgs = option('algorithms') ? ['--algorithms', option('algorithms')] : [];
 
 const run = (cmdArgs) =>
   execFileSync(cli, cmdArgs, {
@@ -26,12 +31,24 @@ const run = (cmdArgs) =>
     stdio: ['ignore', 'pipe', 'inherit'],
   });
 
+// The registry leaves CNCUR's δ unset (closed curves only), which scores 0% on open curves;
+// the app starts with δ = 1.8, measured by tests/bench/default-delta.mjs. Both are rows.
+const cncurAppDelta = 1.8;
+const defaultAlgorithms = () =>
+  run(['algorithms'])
+    .split('\n')
+    .filter(Boolean)
+    .map((line) => line.split('\t')[0])
+    .flatMap((id) => (id === 'cncur' ? [id, `cncur:delta=${cncurAppDelta}`] : [id]))
+    .join(',');
+const algorithmArgs = ['--algorithms', option('algorithms') ?? defaultAlgorithms()];
+
 const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'recurve-eval-'));
 let table, results, index;
 try {
   run(['dataset', dir]);
   index = JSON.parse(fs.readFileSync(path.join(dir, 'index.json'), 'utf8'));
-  console.error(`eval: dataset in ${dir}; running ${option('algorithms') ?? 'every algorithm'}`);
+  console.error(`eval: dataset in ${dir}; running ${algorithmArgs[1]}`);
   table = run(['eval', dir, ...algorithmArgs, '--format', 'markdown']);
   // The same run again as JSON, for the per-case figures quoted below (exactness and F1
   // are deterministic; only the times differ between the two runs).
@@ -127,7 +144,12 @@ Regenerate with \`npm run eval\` (tests/bench/eval.mjs), which runs
     build/native/recurve dataset DIR      # default seed ${index.seed}: ${index.cases.length} cases
     build/native/recurve ${evalArgs}
 
-Machine: ${machine}. Native build, one thread, every algorithm with its default parameters.
+Machine: ${machine}. Native build, one thread, every algorithm with its default parameters${
+  option('algorithms')
+    ? ''
+    : `, and CNCUR also with δ = ${cncurAppDelta} (\`cncur (delta=${cncurAppDelta})\`), the app's default
+(measured by tests/bench/default-delta.mjs); the registry leaves δ unset, closed curves only`
+}.
 
 ## The dataset
 
@@ -153,6 +175,10 @@ reach of every Delaunay-based method.) Noise moves the samples after the truth i
   1/4000 of the diagonal; an empty reconstruction scores 1).
 - **ms**: mean time of \`reconstruct()\` per case (Delaunay triangulation included);
   **failed**: cases on which the algorithm raised an error (scored as an empty result).
+
+OTR is a simplification: it keeps a subset of the samples as vertices and the dropped
+samples get no edges, so it cannot match a truth that joins every sample (exact and F1 stay
+near 0 at any tolerance); its Hausdorff and RMS distances are the informative columns.
 
 ## Results
 
