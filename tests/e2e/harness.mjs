@@ -99,9 +99,10 @@ export function parseStats(text) {
   return { points: number('points?'), edges: number('edges?'), curves: number('curves?') };
 }
 
-/** How many canvas pixels satisfy every rule [wr, wg, wb, t]: wr*r + wg*g + wb*b > t.
- * Works for the 2D and the WebGL2 renderer alike (the canvas is copied onto a 2D one). */
-export async function countPixels(page, rules) {
+/** The canvas pixels that satisfy every rule [wr, wg, wb, t]: wr*r + wg*g + wb*b > t, as
+ * their count and bounding box (device pixels). Works for the 2D and the WebGL2 renderer
+ * alike (the canvas is copied onto a 2D one). */
+export async function matchingPixels(page, rules) {
   await page.waitForTimeout(150);
   return page.evaluate((rules) => {
     const canvas = document.querySelector('[data-testid="canvas"]');
@@ -111,13 +112,27 @@ export async function countPixels(page, rules) {
     const ctx = copy.getContext('2d');
     ctx.drawImage(canvas, 0, 0);
     const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
-    let count = 0;
+    const box = { count: 0, minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
     for (let i = 0; i < data.length; i += 4) {
-      if (rules.every(([wr, wg, wb, t]) => wr * data[i] + wg * data[i + 1] + wb * data[i + 2] > t))
-        ++count;
+      if (
+        rules.every(([wr, wg, wb, t]) => wr * data[i] + wg * data[i + 1] + wb * data[i + 2] > t)
+      ) {
+        const x = (i / 4) % copy.width;
+        const y = Math.floor(i / 4 / copy.width);
+        ++box.count;
+        box.minX = Math.min(box.minX, x);
+        box.maxX = Math.max(box.maxX, x);
+        box.minY = Math.min(box.minY, y);
+        box.maxY = Math.max(box.maxY, y);
+      }
     }
-    return count;
+    return box;
   }, rules);
+}
+
+/** How many canvas pixels satisfy the rules (see matchingPixels). */
+export async function countPixels(page, rules) {
+  return (await matchingPixels(page, rules)).count;
 }
 
 export async function screenshot(page, name) {

@@ -2,39 +2,26 @@
 // their midpoint, and moving together pan; the drawing is unchanged.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { canvasBox, openPage, stats, useServerAndBrowser, waitForStats } from './harness.mjs';
+import {
+  canvasBox,
+  matchingPixels,
+  openPage,
+  stats,
+  useServerAndBrowser,
+  waitForStats,
+} from './harness.mjs';
 
 const app = useServerAndBrowser();
 
 /** The bounding box of the drawing's points (the light theme's near-black dots). */
 async function curveBox(page) {
-  await page.waitForTimeout(200);
-  return page.evaluate(() => {
-    const canvas = document.querySelector('[data-testid="canvas"]');
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d');
-    ctx.drawImage(canvas, 0, 0);
-    const { data, width } = ctx.getImageData(0, 0, copy.width, copy.height);
-    let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i] + data[i + 1] + data[i + 2] < 200) {
-        const x = (i / 4) % width;
-        const y = Math.floor(i / 4 / width);
-        minX = Math.min(minX, x);
-        maxX = Math.max(maxX, x);
-        minY = Math.min(minY, y);
-        maxY = Math.max(maxY, y);
-      }
-    }
-    return {
-      width: maxX - minX,
-      height: maxY - minY,
-      cx: (minX + maxX) / 2,
-      cy: (minY + maxY) / 2,
-    };
-  });
+  const b = await matchingPixels(page, [[-1, -1, -1, -200]]);
+  return {
+    width: b.maxX - b.minX,
+    height: b.maxY - b.minY,
+    cx: (b.minX + b.maxX) / 2,
+    cy: (b.minY + b.maxY) / 2,
+  };
 }
 
 /** Two touch points moving from `from` to `to` ([[x, y], [x, y]] in page pixels). */
