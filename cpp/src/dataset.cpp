@@ -19,6 +19,8 @@
 #include <random>
 #include <utility>
 
+#include "unit_frame.hpp"
+
 // Bit-identical results in the native and wasm builds also need the compiler not to fuse
 // multiply-adds (GCC only does so with FMA enabled by -march, which the build never sets).
 #if defined(__clang__)
@@ -625,15 +627,6 @@ Shape normalise(const Shape& shape, double angle) {
     out.push_back(std::move(mapped));
   }
   return out;
-}
-
-double boundingDiagonal(const std::vector<Point>& points) {
-  double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
-  for (const Point& p : points) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  return std::sqrt((maxX - minX) * (maxX - minX) + (maxY - minY) * (maxY - minY));
 }
 
 struct SamplingSpec {

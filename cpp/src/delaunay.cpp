@@ -22,32 +22,6 @@ std::vector<std::pair<Kernel::Point_2, std::uint32_t>> cgalPoints(
   return out;
 }
 
-// For each caller index, the caller index of the first occurrence of its point. Only
-// called when the triangulation has fewer vertices than input points, so the common
-// duplicate-free case pays no sort.
-std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points) {
-  const std::size_t n = points.size();
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const Point &p = points[a], &q = points[b];
-    if (p.x != q.x) return p.x < q.x;
-    if (p.y != q.y) return p.y < q.y;
-    return a < b;
-  });
-  std::vector<std::uint32_t> first(n);
-  for (std::size_t k = 0; k < n;) {
-    std::size_t end = k + 1;
-    while (end < n && points[order[end]].x == points[order[k]].x &&
-           points[order[end]].y == points[order[k]].y) {
-      ++end;
-    }
-    for (std::size_t j = k; j < end; ++j) first[order[j]] = order[k];
-    k = end;
-  }
-  return first;
-}
-
 // Vertex ids by first occurrence; vertex infos become those ids.
 void numberByInput(const std::vector<Point>& points, Triangulation& dt, DelaunayGraph& g) {
   const std::size_t n = points.size();
@@ -94,6 +68,31 @@ void numberSpatially(const std::vector<Point>& points, Triangulation& dt, Delaun
 }
 
 }  // namespace
+
+// triangulate() calls it only when the triangulation has fewer vertices than input
+// points, so the common duplicate-free case pays no sort.
+std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points) {
+  const std::size_t n = points.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Point &p = points[a], &q = points[b];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    return a < b;
+  });
+  std::vector<std::uint32_t> first(n);
+  for (std::size_t k = 0; k < n;) {
+    std::size_t end = k + 1;
+    while (end < n && points[order[end]].x == points[order[k]].x &&
+           points[order[end]].y == points[order[k]].y) {
+      ++end;
+    }
+    for (std::size_t j = k; j < end; ++j) first[order[j]] = order[k];
+    k = end;
+  }
+  return first;
+}
 
 std::size_t delaunayOnly(const std::vector<Point>& points) {
   auto input = cgalPoints(points);

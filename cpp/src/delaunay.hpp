@@ -56,6 +56,9 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles,
 // whose result depends on the order they visit vertices in.
 std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g);
 
+// For each index, the index of the first occurrence of its point (exact duplicates).
+std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points);
+
 // CGAL's Delaunay_triangulation_2 insertion alone, for the benchmark's cost floor.
 // Returns the number of vertices so the work cannot be optimised away.
 std::size_t delaunayOnly(const std::vector<Point>& points);

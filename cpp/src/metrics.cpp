@@ -14,7 +14,9 @@
 #include <numeric>
 #include <string>
 
+#include "delaunay.hpp"
 #include "recurve/polylines.hpp"
+#include "unit_frame.hpp"
 #include "validation.hpp"
 
 namespace recurve {
@@ -28,25 +30,6 @@ using SegmentTree = CGAL::AABB_tree<
 
 constexpr double kStepsPerDiagonal = 4000;
 constexpr double kMaxSamples = 4e6;  // per evaluation, over both segment sets
-
-// For each index, the first index holding an equal point.
-std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points) {
-  const std::size_t n = points.size();
-  std::vector<std::uint32_t> order(n), first(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const Point &p = points[a], &q = points[b];
-    if (p.x != q.x) return p.x < q.x;
-    if (p.y != q.y) return p.y < q.y;
-    return a < b;
-  });
-  for (std::size_t k = 0; k < n; ++k) {
-    const bool same = k > 0 && points[order[k]].x == points[order[k - 1]].x &&
-                      points[order[k]].y == points[order[k - 1]].y;
-    first[order[k]] = same ? first[order[k - 1]] : order[k];
-  }
-  return first;
-}
 
 // Validated, mapped to first occurrences, oriented, sorted and unique.
 std::vector<Edge> canonicalEdges(const std::vector<Edge>& edges,
@@ -109,16 +92,6 @@ DirectedDistance directedDistance(const std::vector<Segment>& from, const Segmen
   }
   out.max = std::sqrt(out.max);
   return out;
-}
-
-double boundingDiagonal(const std::vector<Point>& points) {
-  double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
-  for (const Point& p : points) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  return points.empty() ? 0
-                        : std::sqrt((maxX - minX) * (maxX - minX) + (maxY - minY) * (maxY - minY));
 }
 
 void measureDistances(const std::vector<Point>& points, const std::vector<Edge>& edges,
