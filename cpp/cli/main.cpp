@@ -121,6 +121,36 @@ void writeSvg(std::ostream& out, const std::vector<Point>& pts, const Result& r)
   out << "</svg>\n";
 }
 
+// Points or edges from a file, with parse errors reported as `file:line: message`.
+struct LoadError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Runs `parse` on a stream named `name` in errors, adding the line to parse errors.
+template <typename Parse>
+auto parseNamed(std::istream& in, const std::string& name, Parse parse) {
+  try {
+    return parse(in);
+  } catch (const ParseError& e) {
+    throw LoadError(name + ":" + std::to_string(e.line()) + ": " + e.what());
+  }
+}
+
+template <typename Parse>
+auto loadFile(const std::string& path, Parse parse) {
+  std::ifstream in(path);
+  if (!in) throw LoadError(path + ": cannot open file");
+  return parseNamed(in, path, parse);
+}
+
+const auto readPoints = [](std::istream& in) { return parsePoints(in); };
+
+ParsedPoints loadPoints(const std::string& path) { return loadFile(path, readPoints); }
+
+std::vector<Edge> loadEdges(const std::string& path) {
+  return loadFile(path, [](std::istream& in) { return parseEdges(in); });
+}
+
 int runReconstruct(int argc, char** argv) {
   Options options;
   std::string format = "edges", input;
@@ -156,19 +186,11 @@ int runReconstruct(int argc, char** argv) {
   if (input.empty()) throw UsageError("missing INPUT (a file, or - for standard input)");
 
   const std::string name = input == "-" ? "<stdin>" : input;
-  std::ifstream file;
-  if (input != "-") {
-    file.open(input);
-    if (!file) {
-      std::cerr << name << ": cannot open file\n";
-      return 2;
-    }
-  }
   ParsedPoints parsed;
   try {
-    parsed = parsePoints(input == "-" ? std::cin : file);
-  } catch (const ParseError& e) {
-    std::cerr << name << ":" << e.line() << ": " << e.what() << "\n";
+    parsed = input == "-" ? parseNamed(std::cin, name, readPoints) : loadPoints(input);
+  } catch (const LoadError& e) {
+    std::cerr << e.what() << "\n";
     return 2;
   }
   Result result;
@@ -346,31 +368,6 @@ int runDataset(int argc, char** argv) {
   if (!index) throw Error(outdir + ": write failed for index.json");
   std::cerr << "recurve: wrote " << cases.size() << " cases to " << outdir << "\n";
   return 0;
-}
-
-// Points or edges from a file, with parse errors reported as `file:line: message`.
-struct LoadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-ParsedPoints loadPoints(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw LoadError(path + ": cannot open file");
-  try {
-    return parsePoints(in);
-  } catch (const ParseError& e) {
-    throw LoadError(path + ":" + std::to_string(e.line()) + ": " + e.what());
-  }
-}
-
-std::vector<Edge> loadEdges(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw LoadError(path + ": cannot open file");
-  try {
-    return parseEdges(in);
-  } catch (const ParseError& e) {
-    throw LoadError(path + ":" + std::to_string(e.line()) + ": " + e.what());
-  }
 }
 
 std::vector<DatasetCase> loadDataset(const std::string& dirName) {
