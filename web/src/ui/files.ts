@@ -2,6 +2,7 @@
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
 // and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
 import type { Reconstruction } from '../core/types';
+import { boundsOf } from './viewport';
 
 export class FileFormatError extends Error {
   readonly file: string;
@@ -329,17 +330,7 @@ export function exportSVG(
   r: Reconstruction | null,
   colours: { closed: string; open: string; point: string },
 ): string {
-  let minX = Infinity;
-  let minY = Infinity;
-  let maxX = -Infinity;
-  let maxY = -Infinity;
-  for (let i = 0; i < xy.length; i += 2) {
-    minX = Math.min(minX, xy[i]);
-    maxX = Math.max(maxX, xy[i]);
-    minY = Math.min(minY, xy[i + 1]);
-    maxY = Math.max(maxY, xy[i + 1]);
-  }
-  if (!Number.isFinite(minX)) [minX, minY, maxX, maxY] = [0, 0, 1, 1];
+  const { minX, minY, maxX, maxY } = boundsOf(xy) ?? { minX: 0, minY: 0, maxX: 1, maxY: 1 };
   const size = Math.max(maxX - minX, maxY - minY) || 1;
   const scale = 1000 / size;
   const pad = 20;

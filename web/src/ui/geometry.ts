@@ -1,5 +1,5 @@
 // Small geometric helpers for the tools, in screen space.
-import type { Viewport } from './viewport';
+import { boundsOf, type Viewport } from './viewport';
 
 /** Index of the point nearest to (sx, sy) within `radius` CSS pixels, or -1. */
 export function nearestPoint(
@@ -39,17 +39,9 @@ export function insidePolygon(polygon: ArrayLike<number>, x: number, y: number):
 
 /** Indices of the points whose screen position lies inside the screen-space polygon. */
 export function pointsInside(xy: Float64Array, view: Viewport, polygon: number[]): number[] {
-  if (polygon.length < 6) return [];
-  let minX = Infinity;
-  let minY = Infinity;
-  let maxX = -Infinity;
-  let maxY = -Infinity;
-  for (let i = 0; i < polygon.length; i += 2) {
-    minX = Math.min(minX, polygon[i]);
-    maxX = Math.max(maxX, polygon[i]);
-    minY = Math.min(minY, polygon[i + 1]);
-    maxY = Math.max(maxY, polygon[i + 1]);
-  }
+  const box = polygon.length < 6 ? null : boundsOf(polygon);
+  if (!box) return [];
+  const { minX, minY, maxX, maxY } = box;
   const out: number[] = [];
   for (let i = 0; i < xy.length; i += 2) {
     const sx = view.toScreenX(xy[i]);

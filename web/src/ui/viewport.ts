@@ -80,7 +80,8 @@ export class Viewport {
   }
 }
 
-export function boundsOf(xy: Float64Array): Bounds | null {
+/** The bounding box of flat [x0, y0, x1, y1, ...] coordinates; null if empty or not finite. */
+export function boundsOf(xy: ArrayLike<number>): Bounds | null {
   if (xy.length < 2) return null;
   let minX = Infinity;
   let minY = Infinity;
