@@ -27,7 +27,6 @@ const spriteThreshold = 200_000;
 
 export class GlRenderer implements SceneRenderer {
   readonly kind = 'webgl2' as const;
-  lastDrawMs = 0;
   private readonly canvas: HTMLCanvasElement;
   private readonly gl: WebGL2RenderingContext;
   private readonly edges: Program;
@@ -43,6 +42,8 @@ export class GlRenderer implements SceneRenderer {
   private dpr = 1;
   private paletteFor: Palette | null = null;
   private readonly paletteData = new Float32Array(4 * paletteSize);
+  /** palette.background as RGBA in 0..1 (parsed once per palette, not per frame). */
+  private background: [number, number, number, number] = [1, 1, 1, 1];
   private lastResult: Reconstruction | null = null;
   private resultEnds = new Uint32Array(0);
 
@@ -104,12 +105,11 @@ export class GlRenderer implements SceneRenderer {
   }
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
-    const started = performance.now();
     const gl = this.gl;
     this.usePalette(palette);
     this.uploadPoints(scene);
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
-    const bg = parseColour(palette.background);
+    const bg = this.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT);
     const n = scene.xy.length / 2;
@@ -119,7 +119,6 @@ export class GlRenderer implements SceneRenderer {
       this.drawLayers(scene, view, n);
       gl.bindVertexArray(null);
     }
-    this.lastDrawMs = performance.now() - started;
   }
 
   private drawLayers(scene: Scene, view: Viewport, n: number): void {
@@ -295,6 +294,7 @@ export class GlRenderer implements SceneRenderer {
   private usePalette(palette: Palette): void {
     if (this.paletteFor === palette) return;
     this.paletteFor = palette;
+    this.background = parseColour(palette.background);
     const put = (k: number, colour: string) => this.paletteData.set(parseColour(colour), 4 * k);
     for (let k = 0; k < resultSlots / 2; ++k) {
       put(k, palette.closed[k % palette.closed.length]);

@@ -95,7 +95,9 @@ export class LiveEdges {
 
   /** Sets every slot's colour from a per-index table (unknownColour past its end). */
   recolour(colourOfIndex: Uint8Array): void {
-    for (let s = 0; s < this.count; ++s) this.colours[s] = colourFor(colourOfIndex, this.pairs, s);
+    for (let s = 0; s < this.count; ++s) {
+      this.colours[s] = edgeColour(colourOfIndex, this.pairs[2 * s], this.pairs[2 * s + 1]);
+    }
     this.dirty.markAll();
   }
 
@@ -187,12 +189,13 @@ export class LiveEdges {
   }
 }
 
-/** The colour of slot s from a per-index table: its first point's, else its second's. */
-export function colourFor(colourOfIndex: Uint8Array, pairs: Uint32Array, s: number): number {
-  const a = pairs[2 * s];
-  const b = pairs[2 * s + 1];
-  if (a < colourOfIndex.length && colourOfIndex[a] !== unknownColour) return colourOfIndex[a];
-  if (b < colourOfIndex.length) return colourOfIndex[b];
+/** The colour class of an edge between indices ia and ib (-1: gone) from a per-index
+ * table: its first point's, else its second's, else unknownColour. */
+export function edgeColour(colourOfIndex: Uint8Array, ia: number, ib: number): number {
+  if (ia >= 0 && ia < colourOfIndex.length && colourOfIndex[ia] !== unknownColour) {
+    return colourOfIndex[ia];
+  }
+  if (ib >= 0 && ib < colourOfIndex.length) return colourOfIndex[ib];
   return unknownColour;
 }
 

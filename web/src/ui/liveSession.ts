@@ -11,7 +11,7 @@ import type { SessionReply } from '../core/protocol';
 import type { RemoteSession, SessionClient } from '../core/sessionClient';
 import type { ReconstructOptions } from '../core/types';
 import type { Drawing, DrawingChange } from './drawing';
-import { LiveEdges, unknownColour } from './liveEdges';
+import { edgeColour, LiveEdges, unknownColour } from './liveEdges';
 
 type State = 'off' | 'probing' | 'live';
 
@@ -252,7 +252,7 @@ export class LiveSession {
       const b = reply.added[k + 1];
       const ia = a < this.indexOfId.length ? this.indexOfId[a] : -1;
       const ib = b < this.indexOfId.length ? this.indexOfId[b] : -1;
-      e.add(a, b, ia, ib, this.colourOf(ia, ib));
+      e.add(a, b, ia, ib, edgeColour(this.colourOfIndex, ia, ib));
     }
     if (reply.delaunayAdded && reply.delaunayRemoved && this.wantDelaunay) {
       const d = this.delaunay;
@@ -278,13 +278,6 @@ export class LiveSession {
     console.warn(`live session failed: ${error.message}`);
     this.failed = true;
     this.open();
-  }
-
-  private colourOf(ia: number, ib: number): number {
-    const c = this.colourOfIndex;
-    if (ia >= 0 && ia < c.length && c[ia] !== unknownColour) return c[ia];
-    if (ib >= 0 && ib < c.length) return c[ib];
-    return unknownColour;
   }
 
   private removeIds(ids: Uint32Array): void {

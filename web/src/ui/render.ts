@@ -24,8 +24,6 @@ export class Renderer implements SceneRenderer {
   private dotLayer: HTMLCanvasElement | null = null;
   /** Live edge slots sorted by colour class (see drawLive). */
   private liveOrder = new Uint32Array(0);
-  /** Duration of the last full draw, so the app can choose cheaper gesture frames. */
-  lastDrawMs = 0;
 
   constructor(canvas: HTMLCanvasElement) {
     this.canvas = canvas;
@@ -40,7 +38,6 @@ export class Renderer implements SceneRenderer {
   }
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
-    const started = performance.now();
     scene.pointChanges.take(); // nothing kept between frames here
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -67,7 +64,6 @@ export class Renderer implements SceneRenderer {
     else if (layers.result && scene.live) this.drawLive(scene.live, xy, view, palette);
     if (layers.points) this.drawPoints(xy, view, palette.point);
     if (scene.selection) this.drawSelection(xy, scene.selection, view, palette.pointSelected);
-    this.lastDrawMs = performance.now() - started;
   }
 
   /** The live session's edges, one path per colour class (each edge keeps the colour of

@@ -32,8 +32,6 @@ export interface Scene {
 
 export interface SceneRenderer {
   readonly kind: 'webgl2' | '2d';
-  /** Duration of the last draw call on the main thread, in milliseconds. */
-  readonly lastDrawMs: number;
   resize(cssWidth: number, cssHeight: number): void;
   draw(scene: Scene, view: Viewport, palette: Palette): void;
 }
