@@ -5,10 +5,10 @@ import { test } from 'node:test';
 import {
   canvasBox,
   openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
-  stats,
   waitForStats,
 } from './harness.mjs';
 
@@ -26,8 +26,7 @@ test('opens on the default example, already reconstructed', async () => {
 });
 
 test('clicking points along a circle gives one closed curve', async () => {
-  const { context, page, errors } = await openPage(app.browser, app.server.url);
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
   await page.getByTestId('clear').click();
   await waitForStats(page, (s) => s.startsWith('0 points'));
   const box = await canvasBox(page);
@@ -47,8 +46,9 @@ test('clicking points along a circle gives one closed curve', async () => {
 });
 
 test('the dark theme follows the system', async () => {
-  const { context, page } = await openPage(app.browser, app.server.url, { colorScheme: 'dark' });
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page } = await openReadyPage(app.browser, app.server.url, {
+    colorScheme: 'dark',
+  });
   const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
   assert.equal(background, 'rgb(18, 20, 26)');
   await screenshot(page, 'app-default-dark');

@@ -7,7 +7,7 @@ import {
   clearDrawing,
   clickCircle,
   drag,
-  openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
@@ -17,11 +17,7 @@ import {
 
 const app = useServerAndBrowser();
 
-async function freshPage(options) {
-  const opened = await openPage(app.browser, app.server.url, options);
-  await waitForStats(opened.page, (s) => / curves? · /.test(s));
-  return opened;
-}
+const freshPage = (options) => openReadyPage(app.browser, app.server.url, options);
 
 test('drawing a stroke gives one open curve', async () => {
   const { context, page, errors } = await freshPage();

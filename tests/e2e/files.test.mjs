@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import {
   dropFile,
   messageText,
-  openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
@@ -16,11 +16,7 @@ import {
 
 const app = useServerAndBrowser();
 
-async function freshPage() {
-  const opened = await openPage(app.browser, app.server.url);
-  await waitForStats(opened.page, (s) => / curves? · /.test(s));
-  return opened;
-}
+const freshPage = () => openReadyPage(app.browser, app.server.url);
 
 function circleText(n, format = 'xy') {
   const rows = Array.from({ length: n }, (_, i) => [

@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
   countPixels,
-  openPage,
+  openReadyPage,
   screenshot,
   useServerAndBrowser,
   waitForStats,
@@ -20,8 +20,7 @@ const purplePixels = (page) =>
   ]);
 
 test('sig-connect2d lights up the intermediate-graph layer', async () => {
-  const { context, page, errors } = await openPage(app.browser, app.server.url);
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
   await page.getByTestId('examples').click();
   await page.getByTestId('example-corners').click();
   await waitForStats(page, (s) => s.startsWith('160 points'));

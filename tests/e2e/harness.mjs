@@ -75,6 +75,13 @@ export async function openPage(browser, url, options = {}) {
   return { context, page, errors };
 }
 
+/** openPage, then waits until the app shows its first reconstruction. */
+export async function openReadyPage(browser, url, options = {}) {
+  const opened = await openPage(browser, url, options);
+  await waitForStats(opened.page, (s) => / curves? · /.test(s));
+  return opened;
+}
+
 export async function stats(page) {
   return (await page.getByTestId('stats').textContent()) ?? '';
 }

@@ -9,6 +9,7 @@ import {
   clickCircle,
   messageText,
   openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
@@ -58,8 +59,7 @@ function circlePayload(n = 200) {
 
 /** A page with a drawing of the person's own: 14 clicked points. */
 async function pageWithDrawing() {
-  const opened = await openPage(app.browser, app.server.url);
-  await waitForStats(opened.page, (s) => / curves? · /.test(s));
+  const opened = await openReadyPage(app.browser, app.server.url);
   await clearDrawing(opened.page);
   await clickCircle(opened.page, 14);
   const drawn = await waitForStats(opened.page, (s) => s.startsWith('14 points'));

@@ -6,7 +6,7 @@ import {
   canvasBox,
   clearDrawing,
   clickCircle,
-  openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
@@ -16,8 +16,7 @@ import {
 const app = useServerAndBrowser();
 
 test('with a million points the page answers input while the worker runs', async () => {
-  const { context, page, errors } = await openPage(app.browser, app.server.url);
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
   await page.getByTestId('examples').click();
   await page.getByTestId('example-large').click();
   const busy = page.getByTestId('busy');
@@ -42,8 +41,7 @@ test('with a million points the page answers input while the worker runs', async
 });
 
 test('a reload finds the autosaved drawing', async () => {
-  const { context, page } = await openPage(app.browser, app.server.url);
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page } = await openReadyPage(app.browser, app.server.url);
   await clearDrawing(page);
   await clickCircle(page, 17);
   const text = await waitForStats(page, (s) => s.startsWith('17 points'));

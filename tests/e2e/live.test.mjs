@@ -8,7 +8,7 @@ import {
   clearDrawing,
   clickCircle,
   countPixels,
-  openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   stats,
@@ -26,8 +26,7 @@ const bluePixels = (page) =>
   ]);
 
 test('dragging a point updates the curve live, then settles to the full result', async () => {
-  const { context, page, errors } = await openPage(app.browser, app.server.url);
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
   await clearDrawing(page);
   const [cx, cy] = await clickCircle(page, 24, 150);
   await waitForStats(page, (s) => s.startsWith('24 points · 24 edges · 1 curve'));
@@ -64,8 +63,7 @@ const slatePixels = (page) =>
   ]);
 
 test('the Delaunay layer stays on screen while a point is dragged', async () => {
-  const { context, page, errors } = await openPage(app.browser, app.server.url);
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
   await clearDrawing(page);
   const [cx, cy] = await clickCircle(page, 30, 180);
   await clickCircle(page, 12, 60);
@@ -92,17 +90,15 @@ test('the Delaunay layer stays on screen while a point is dragged', async () => 
 });
 
 test('headless Chromium (software GL) gets the 2D canvas; WebGL2 can be forced and draws', async () => {
-  const auto = await openPage(app.browser, app.server.url);
-  await waitForStats(auto.page, (s) => / curves? · /.test(s));
+  const auto = await openReadyPage(app.browser, app.server.url);
   assert.equal(await auto.page.getByTestId('canvas').getAttribute('data-renderer'), '2d');
   const autoBlue = await bluePixels(auto.page);
   await auto.context.close();
 
-  const { context, page, errors } = await openPage(
+  const { context, page, errors } = await openReadyPage(
     app.browser,
     `${app.server.url}?renderer=webgl2`,
   );
-  await waitForStats(page, (s) => / curves? · /.test(s));
   assert.equal(await page.getByTestId('canvas').getAttribute('data-renderer'), 'webgl2');
   const withCurves = await bluePixels(page);
   await screenshot(page, 'issue7-webgl2');

@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import {
   canvasBox,
   drag,
-  openPage,
+  openReadyPage,
   screenshot,
   useServerAndBrowser,
   waitForStats,
@@ -14,11 +14,7 @@ import {
 
 const app = useServerAndBrowser();
 
-async function freshPage() {
-  const opened = await openPage(app.browser, app.server.url);
-  await waitForStats(opened.page, (s) => / curves? · /.test(s));
-  return opened;
-}
+const freshPage = () => openReadyPage(app.browser, app.server.url);
 
 async function openExample(page, id) {
   await page.getByTestId('examples').click();

@@ -9,6 +9,7 @@ import {
   dropFile,
   messageText,
   openPage,
+  openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
@@ -18,11 +19,7 @@ import {
 
 const app = useServerAndBrowser();
 
-async function freshPage(url = app.server.url) {
-  const opened = await openPage(app.browser, url);
-  await waitForStats(opened.page, (s) => / curves? · /.test(s));
-  return opened;
-}
+const freshPage = (url = app.server.url) => openReadyPage(app.browser, url);
 
 async function shareLink(page) {
   await page.getByTestId('share').click();

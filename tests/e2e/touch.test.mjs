@@ -5,10 +5,9 @@ import { test } from 'node:test';
 import {
   canvasBox,
   matchingPixels,
-  openPage,
+  openReadyPage,
   stats,
   useServerAndBrowser,
-  waitForStats,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
@@ -37,8 +36,9 @@ async function twoFingers(page, cdp, from, to, steps = 10) {
 }
 
 test('a pinch zooms about the fingers and a two-finger drag pans', async () => {
-  const { context, page, errors } = await openPage(app.browser, app.server.url, { hasTouch: true });
-  await waitForStats(page, (s) => / curves? · /.test(s));
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
+    hasTouch: true,
+  });
   const before = await stats(page);
   const cdp = await context.newCDPSession(page);
   const box = await canvasBox(page);
