@@ -87,7 +87,7 @@ target_link_libraries(recurve_tests PRIVATE recurve_core GTest::gtest GTest::gte
 target_include_directories(recurve_tests PRIVATE ${CMAKE_SOURCE_DIR}/cpp/src ${CMAKE_SOURCE_DIR}/tests/cpp)
 target_compile_options(recurve_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(recurve_tests PRIVATE
-  RECURVE_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data/real"
+  RECURVE_REAL_DATA="${CMAKE_SOURCE_DIR}/tests/data/real"
   RECURVE_CLI="$<TARGET_FILE:recurve>")
 include(GoogleTest)
 gtest_discover_tests(recurve_tests DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 status=0
+echo "== No tracked file may refer to the team's shared folder (a user's clone has none)"
+# The pattern is split so that this line does not match itself.
+if git rev-parse --git-dir >/dev/null 2>&1 && git grep -nE '\.\.''/shared' -- .; then
+  echo "test: the files above refer to the shared folder beside the repository; vendor what they need"
+  status=1
+fi
 echo "== C++ (GoogleTest via ctest)"
 ctest --test-dir build/native --output-on-failure -j2 || status=1
 echo "== Web units and the wasm module in Node (Vitest), after a strict type check"

@@ -386,7 +386,7 @@ TEST(Baselines, ParametersOutOfRangeAreErrors) {
 
 TEST(Baselines, RealPointSetsGiveWellFormedResults) {
   std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(RECURVE_SHARED_DATA)) {
+  for (const auto& entry : std::filesystem::directory_iterator(RECURVE_REAL_DATA)) {
     const auto ext = entry.path().extension();
     if (ext != ".txt" && ext != ".xy") continue;
     std::ifstream in(entry.path());

@@ -584,7 +584,7 @@ TEST(SigConnect2d, OpenArcBecomesOnePolygon) {
 
 TEST(SigConnect2d, RealPointSetsAreOneSimplePolygonThroughEveryPoint) {
   std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(RECURVE_SHARED_DATA)) {
+  for (const auto& entry : std::filesystem::directory_iterator(RECURVE_REAL_DATA)) {
     if (entry.path().extension() == ".md") continue;
     std::ifstream in(entry.path());
     const auto pts = parsePoints(in).points;

@@ -61,9 +61,9 @@ test('the picker imports CSV with a header and the N 2 0 0 format', async () => 
   await context.close();
 });
 
-test('a real point set from the shared data imports and reconstructs', async () => {
+test('a real point set (vendored fixture) imports and reconstructs', async () => {
   const { context, page } = await freshPage();
-  const text = readFileSync(new URL('../../../shared/data/real/vase.txt', import.meta.url), 'utf8');
+  const text = readFileSync(new URL('../data/real/vase.txt', import.meta.url), 'utf8');
   const lines = text.trim().split('\n').length;
   await dropFile(page, 'vase.txt', text);
   await waitForStats(page, (s) => s.startsWith(`${lines.toLocaleString('en')} points`));

@@ -1,5 +1,5 @@
 // The native CLI and the wasm module must give identical edges on the same inputs: the
-// same C++ core, two compilers and two standard libraries. Run on the shared real point
+// same C++ core, two compilers and two standard libraries. Run on the vendored real point
 // sets and on the generated benchmark cases, for every registered algorithm.
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readdirSync, readFileSync } from 'node:fs';
@@ -12,7 +12,7 @@ import { loadEngine } from './wasmModule';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 const cli = join(root, 'build/native/recurve');
-const realDir = join(root, '../shared/data/real');
+const realDir = join(root, 'tests/data/real');
 
 let engine: Engine;
 beforeAll(async () => {
@@ -77,7 +77,7 @@ function compareOn(file: string) {
 }
 
 describe('CLI and wasm agree', () => {
-  it('on every shared real point set, for every algorithm', () => {
+  it('on every vendored real point set, for every algorithm', () => {
     const files = readdirSync(realDir).filter((f) => /\.(txt|xy)$/.test(f));
     expect(files.length).toBeGreaterThan(10);
     for (const f of files) compareOn(join(realDir, f));
