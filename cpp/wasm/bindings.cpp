@@ -155,7 +155,7 @@ val delaunayEdgesJs(const val& xy) {
 
 }  // namespace
 
-// ---- Ground-truth benchmark: dataset generator and metrics (issue 4) -------------------
+// ---- Ground-truth benchmark: dataset generator and metrics -------------------
 namespace {
 
 // Flat pairs [i0, j0, i1, j1, ...] (a Uint32Array or a plain array) as edges.
@@ -226,7 +226,7 @@ val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
 }  // namespace
 // ---- end of the ground-truth benchmark block -------------------------------------------
 
-// ---- Incremental sessions (issue 7) ------------------------------------------------------
+// ---- Incremental sessions ------------------------------------------------------
 // Sessions live in a table here and JS holds only their numeric handles, so no embind
 // object reaches JS; the TS wrapper (web/src/core/session.ts) owns each handle and calls
 // sessionDelete. Results and changes are over point ids.
@@ -387,11 +387,11 @@ EMSCRIPTEN_BINDINGS(recurve) {
   emscripten::function("algorithms", &algorithmsJs);
   emscripten::function("benchmark", &benchmarkJs);
   emscripten::function("delaunayEdges", &delaunayEdgesJs);
-  // Ground-truth benchmark (issue 4).
+  // Ground-truth benchmark.
   emscripten::function("datasetClasses", &datasetClassesJs);
   emscripten::function("generateDataset", &generateDatasetJs);
   emscripten::function("evaluate", &evaluateJs);
-  // Incremental sessions (issue 7).
+  // Incremental sessions.
   emscripten::function("sessionCreate", &sessionCreateJs);
   emscripten::function("sessionDelete", &sessionDeleteJs);
   emscripten::function("sessionInsert", &sessionInsertJs);

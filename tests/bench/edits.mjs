@@ -1,4 +1,4 @@
-// The edit benchmark (issue 7): points along a closed curve (the core's benchmarkCurve)
+// The edit benchmark: points along a closed curve (the core's benchmarkCurve)
 // loaded into an incremental Session, then many rounds of a small move, a single-point
 // insert and the removal of that point, each followed by changes(), against reconstruct()
 // from scratch on the same points. Native (`recurve bench-edits`), wasm with the timing

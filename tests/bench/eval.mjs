@@ -1,7 +1,7 @@
 // npm run eval: regenerates docs/benchmark.md. Generates the ground-truth dataset (default
 // seed) into a temporary directory, runs every registered algorithm on it with the native
 // CLI, and writes the command, the machine, the per-class table and a comparison with the
-// published figures of issue 4.
+// published figures of other methods.
 // By default every registered algorithm runs with its registry defaults, and CNCUR runs a
 // second time with the app's δ (see cncurAppDelta below).
 // Usage: node tests/bench/eval.mjs [--algorithms a,b,...] [--out docs/benchmark.md]
@@ -107,7 +107,7 @@ const pivot = [
   ),
 ].join('\n');
 
-// Who reconstructs the cases issue 4 names as beyond the published methods.
+// Who reconstructs the cases that the published methods miss.
 const hard = [
   ['the figure eight', (c) => c.shape === 'figure-eight'],
   ['the two crossing lines', (c) => c.shape === 'x-cross'],
@@ -190,13 +190,13 @@ ${pivot}
 
 ## Against the field
 
-Issue 4 quotes published research implementations on a comparable ground-truth set (smooth
+Published research implementations, measured on a comparable ground-truth set (smooth
 closed, open, several components, sharp corners, self-intersections, two noise levels):
 HNN-Crust reconstructs 79% of the clean cases exactly (noisy: 18% exact, edge F1 0.90),
 Crawl 76%, Peel 71%, FitConnect 60%, and none of them reconstructs a figure eight, two
 crossing lines or a sparsely sampled star. On this dataset the share of clean cases
-reconstructed exactly is: ${rankedText}. Exact reconstructions of the cases named in the
-issue: ${hardLines.join('; ')}.${failures ? ` ${failures} algorithm runs raised an error (see the failed column).` : ''}
+reconstructed exactly is: ${rankedText}. Exact reconstructions of the cases the published
+methods miss: ${hardLines.join('; ')}.${failures ? ` ${failures} algorithm runs raised an error (see the failed column).` : ''}
 
 These are not the same cases, so the comparison is indicative only. Our crossings carry a
 sample exactly at the crossing point, which is what makes them reachable for a Delaunay

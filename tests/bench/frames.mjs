@@ -1,4 +1,4 @@
-// Frame times in the app (issue 7): headless Chromium on the built app with the
+// Frame times in the app: headless Chromium on the built app with the
 // 100,000-point example, recording requestAnimationFrame timestamps while the view pans
 // and zooms, a stroke is drawn and a point is dragged. Pointer events arrive at about
 // 60 per second, as from a person. Prints the distribution of frame intervals per

@@ -73,7 +73,7 @@ for (const { n, id, native, web } of rows) {
   );
 }
 
-// The edit benchmark (issue 7, tests/bench/edits.mjs): Session moves, inserts and removes
+// The edit benchmark (tests/bench/edits.mjs): Session moves, inserts and removes
 // against reconstruct() from scratch. Options: --edit-sizes 10000,100000,1000000
 // --edit-algorithms cncur,nn-crust --edits 1000, or --no-edits to skip it.
 if (!args.includes('--no-edits')) {
@@ -89,7 +89,7 @@ if (!args.includes('--no-edits')) {
   for (const line of lines) console.log(line);
 }
 
-// Frame times in the app (issue 7, tests/bench/frames.mjs): headless Chromium on a fresh
+// Frame times in the app (tests/bench/frames.mjs): headless Chromium on a fresh
 // build of the app, panning, zooming, stroking and dragging on 100,000 points.
 // --no-frames skips it.
 if (!args.includes('--no-frames')) {

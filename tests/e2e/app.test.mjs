@@ -1,4 +1,4 @@
-// Issue 2: the app opens on a reconstructed example, and points clicked along a circle
+// The app opens on a reconstructed example, and points clicked along a circle
 // reconstruct to one closed curve.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -40,7 +40,7 @@ test('clicking points along a circle gives one closed curve', async () => {
   const text = await waitForStats(page, (s) => s.startsWith(`${n} points`));
   assert.deepEqual(parseStats(text), { points: n, edges: n, curves: 1 });
   assert.match(text, /^40 points · 40 edges · 1 curve · [\d.]+ m?s$/);
-  await screenshot(page, 'issue2-clicked-circle');
+  await screenshot(page, 'clicked-circle');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -1,4 +1,4 @@
-// Issue 5, editing: strokes, undo/redo, dragging points, erasing, layers, the gallery,
+// Editing: strokes, undo/redo, dragging points, erasing, layers, the gallery,
 // help, and a phone-sized screen.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -35,7 +35,7 @@ test('drawing a stroke gives one open curve', async () => {
   assert.ok(s.points > 30, text);
   assert.equal(s.edges, s.points - 1, text);
   assert.match(await page.getByTestId('detail').textContent(), /0 closed, 1 open/);
-  await screenshot(page, 'issue5-stroke-open-curve');
+  await screenshot(page, 'stroke-open-curve');
   // The whole stroke is one undo step.
   await page.getByTestId('undo').click();
   await waitForStats(page, (t) => t.startsWith('0 points'));
@@ -63,7 +63,7 @@ test('undo and redo restore point counts (buttons and keys)', async () => {
   await waitForStats(page, (s) => s.startsWith('0 points'));
   await page.keyboard.press('Control+z');
   await waitForStats(page, (s) => s.startsWith('210 points'));
-  await screenshot(page, 'issue5-undo-redo');
+  await screenshot(page, 'undo-redo');
   await context.close();
 });
 
@@ -82,7 +82,7 @@ test('dragging a point updates the stats', async () => {
   const during = await waitForStats(page, (s) => shape(s) !== shape(before));
   assert.equal(parseStats(during).points, 16);
   await page.mouse.up();
-  await screenshot(page, 'issue5-dragged-point');
+  await screenshot(page, 'dragged-point');
   // One drag is one undo step.
   await page.keyboard.press('Control+z');
   await waitForStats(page, (s) => parseStats(s).curves === 1 && s.startsWith('16 points'));
@@ -128,7 +128,7 @@ test('every gallery example loads with one click', async () => {
     const score = page.getByTestId('score');
     await score.waitFor({ state: 'visible' });
     assert.match(await score.textContent(), /Ground truth.*exact.*F1 \d\.\d{3}/, id);
-    await screenshot(page, `issue5-example-${id}`);
+    await screenshot(page, `example-${id}`);
   }
   assert.deepEqual(errors, []);
   await context.close();
@@ -141,7 +141,7 @@ test('layers toggle, including the Delaunay triangulation', async () => {
   await page.getByTestId('layer-truth').check();
   await page.locator('[data-testid="layers-menu"] summary').click();
   await page.waitForTimeout(300);
-  await screenshot(page, 'issue5-layers-delaunay');
+  await screenshot(page, 'layers-delaunay');
   // The layer state is what the boxes say, and keys toggle them too.
   await page.keyboard.press('d');
   assert.equal(await page.getByTestId('layer-delaunay').isChecked(), false);
@@ -156,7 +156,7 @@ test('the help overlay opens with ? and lists the shortcuts', async () => {
   const text = await help.textContent();
   for (const expected of ['Undo', 'Redo', 'Stroke tool', 'Delaunay', 'Fit'])
     assert.ok(text.includes(expected), expected);
-  await screenshot(page, 'issue5-help-dark');
+  await screenshot(page, 'help-dark');
   await page.keyboard.press('Escape');
   await help.waitFor({ state: 'hidden' });
   await context.close();
@@ -194,10 +194,10 @@ test('pan, zoom and fit keep the drawing reachable', async () => {
     [box.x + 400, box.y + 300],
   ]);
   await page.keyboard.up(' ');
-  await screenshot(page, 'issue5-zoomed');
+  await screenshot(page, 'zoomed');
   await page.getByTestId('fit').click();
   await page.waitForTimeout(200);
-  await screenshot(page, 'issue5-fit');
+  await screenshot(page, 'fit');
   await context.close();
 });
 
@@ -207,7 +207,7 @@ test('a phone-sized screen can draw with touch', async () => {
     hasTouch: true,
     deviceScaleFactor: 2,
   });
-  await screenshot(page, 'issue5-phone');
+  await screenshot(page, 'phone');
   await clearDrawing(page);
   const box = await canvasBox(page);
   for (let i = 0; i < 10; ++i) {
@@ -218,6 +218,6 @@ test('a phone-sized screen can draw with touch', async () => {
     );
   }
   await waitForStats(page, (s) => s.startsWith('10 points'));
-  await screenshot(page, 'issue5-phone-drawn');
+  await screenshot(page, 'phone-drawn');
   await context.close();
 });

@@ -1,4 +1,4 @@
-// Issue 5, files: import by drag-and-drop and by picker, errors that name file and
+// Files: import by drag-and-drop and by picker, errors that name file and
 // line and keep the drawing, and every export.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -35,7 +35,7 @@ test('a file dropped on the page is imported', async () => {
   const text = await waitForStats(page, (s) => s.startsWith('64 points'));
   assert.deepEqual(parseStats(text), { points: 64, edges: 64, curves: 1 });
   assert.match(await messageText(page), /Imported 64 points from circle.xy/);
-  await screenshot(page, 'issue5-dropped-file');
+  await screenshot(page, 'dropped-file');
   // Undo brings back the drawing from before the import.
   await page.getByTestId('undo').click();
   await waitForStats(page, (s) => s.startsWith('210 points'));
@@ -67,7 +67,7 @@ test('a real point set (vendored fixture) imports and reconstructs', async () =>
   const lines = text.trim().split('\n').length;
   await dropFile(page, 'vase.txt', text);
   await waitForStats(page, (s) => s.startsWith(`${lines.toLocaleString('en')} points`));
-  await screenshot(page, 'issue5-real-vase');
+  await screenshot(page, 'real-vase');
   await context.close();
 });
 
@@ -77,7 +77,7 @@ test('a malformed file shows file and line, and keeps the previous drawing', asy
   await dropFile(page, 'broken.csv', 'x,y\n1,2\n3,4\n5,oops\n');
   assert.match(await messageText(page), /broken\.csv:4: y “oops” is not a number/);
   assert.deepEqual(parseStats(await stats(page)), parseStats(before));
-  await screenshot(page, 'issue5-malformed-file');
+  await screenshot(page, 'malformed-file');
   await dropFile(page, 'photo.png', '\u0089PNG\r\n\u001a\n\u0000\u0000\u0000\rIHDR');
   assert.match(await messageText(page), /photo\.png: this is a binary file/);
   assert.deepEqual(parseStats(await stats(page)), parseStats(before));

@@ -41,7 +41,7 @@ test('sig-connect2d lights up the intermediate-graph layer', async () => {
   await page.locator('[data-testid="layers-menu"] summary').click();
   const withGraph = await purplePixels(page);
   assert.ok(withGraph > without + 500, `${without} → ${withGraph} graph-coloured pixels`);
-  await screenshot(page, 'issue6-graph-layer');
+  await screenshot(page, 'graph-layer');
 
   // The key toggles it off again; back on CNCUR the layer is unavailable.
   await page.keyboard.press('g');

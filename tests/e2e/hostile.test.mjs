@@ -1,4 +1,4 @@
-// Issue 6, hostile links and files: a deflate bomb, a truncated payload and a link claiming
+// Hostile links and files: a deflate bomb, a truncated payload and a link claiming
 // 10M points; a 50 MB file and a binary file. Each shows a clear message, the page keeps
 // answering, the drawing stays as it was, and the core still reconstructs afterwards.
 import assert from 'node:assert/strict';
@@ -99,7 +99,7 @@ async function assertSurvived(page, before, errors, name) {
   await page.keyboard.press('Escape');
   // The drawing is as it was: same points, same curves.
   assert.deepEqual(parseStats(await stats(page)), before, name);
-  await screenshot(page, `issue6-hostile-${name}`);
+  await screenshot(page, `hostile-${name}`);
   // The core still reconstructs: one more point, and the stats follow.
   await page.getByTestId('tool-add').click();
   await clickCircle(page, 1, 60);

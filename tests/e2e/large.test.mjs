@@ -1,4 +1,4 @@
-// Issue 5, large inputs and autosave: a million points keep the page responsive while
+// Large inputs and autosave: a million points keep the page responsive while
 // the worker runs; a reload finds the autosaved drawing.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -25,7 +25,7 @@ test('with a million points the page answers input while the worker runs', async
   await page.getByTestId('help').click();
   await page.getByTestId('help-overlay').waitFor({ state: 'visible', timeout: 2_000 });
   assert.equal(await busy.isVisible(), true, 'the reconstruction should still be running');
-  await screenshot(page, 'issue5-large-busy');
+  await screenshot(page, 'large-busy');
   await page.keyboard.press('Escape');
   const text = await waitForStats(page, (s) => s.startsWith('1,000,000 points'), 120_000);
   assert.equal(parseStats(text).curves, 1, text);
@@ -35,7 +35,7 @@ test('with a million points the page answers input while the worker runs', async
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.wheel(0, -400);
   await page.waitForTimeout(300);
-  await screenshot(page, 'issue5-large-done');
+  await screenshot(page, 'large-done');
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -51,6 +51,6 @@ test('a reload finds the autosaved drawing', async () => {
   await page.waitForSelector('body[data-ready="true"]');
   const restored = await waitForStats(page, (s) => s.startsWith('17 points'));
   assert.deepEqual(parseStats(restored), parseStats(text));
-  await screenshot(page, 'issue5-autosave-restored');
+  await screenshot(page, 'autosave-restored');
   await context.close();
 });

@@ -1,4 +1,4 @@
-// Issue 7 in the app: a drag goes through the incremental session (the curves follow the
+// In the app: a drag goes through the incremental session (the curves follow the
 // point while the full reconstruction waits for the release), and the WebGL2 renderer
 // draws the same layers as the 2D canvas.
 import assert from 'node:assert/strict';
@@ -41,7 +41,7 @@ test('dragging a point updates the curve live, then settles to the full result',
   }
   // While the drag goes on, the session's edges are what the status bar counts.
   const during = await waitForStats(page, (s) => s.startsWith('Editing · 24 points · 24 edges'));
-  await screenshot(page, 'issue7-live-drag');
+  await screenshot(page, 'live-drag');
   assert.ok(seen.has('Editing'), [...seen].join(', '));
   await page.mouse.up();
   const after = await waitForStats(page, (s) => s.startsWith('24 points'));
@@ -78,7 +78,7 @@ test('the Delaunay layer stays on screen while a point is dragged', async () => 
   for (let k = 1; k <= 10; ++k) await page.mouse.move(cx + 60 + 4 * k, cy + 3 * k);
   await waitForStats(page, (s) => s.startsWith('Editing'));
   const dragging = await slatePixels(page);
-  await screenshot(page, 'issue7-live-delaunay');
+  await screenshot(page, 'live-delaunay');
   await page.mouse.up();
   assert.ok(
     dragging > settled / 2,
@@ -101,7 +101,7 @@ test('headless Chromium (software GL) gets the 2D canvas; WebGL2 can be forced a
   );
   assert.equal(await page.getByTestId('canvas').getAttribute('data-renderer'), 'webgl2');
   const withCurves = await bluePixels(page);
-  await screenshot(page, 'issue7-webgl2');
+  await screenshot(page, 'webgl2');
   // The default example's closed curve: about as many blue pixels as the 2D canvas draws.
   assert.ok(
     withCurves > 0.5 * autoBlue && withCurves < 2 * autoBlue,
@@ -120,7 +120,7 @@ test('headless Chromium (software GL) gets the 2D canvas; WebGL2 can be forced a
   await page.mouse.up();
   const after = await waitForStats(page, (s) => /^2\d\d points/.test(s) && !s.startsWith('210 '));
   assert.ok(parseStats(after).points > 215, after);
-  await screenshot(page, 'issue7-webgl2-stroke');
+  await screenshot(page, 'webgl2-stroke');
   assert.deepEqual(errors, []);
   await context.close();
 });

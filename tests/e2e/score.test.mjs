@@ -1,4 +1,4 @@
-// Issue 4, in the app: examples and benchmark cases with ground truth show a score panel
+// In the app: examples and benchmark cases with ground truth show a score panel
 // (exact, edge F1, Hausdorff) that follows edits and the algorithm.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -44,13 +44,13 @@ test('an example with truth scores exact with CNCUR and not with the alpha shape
   assert.equal(f1Of(exact), 1, exact);
   assert.match(exact, /F1 1\.000/);
   assert.match(exact, /Hausdorff 0\.00 %/);
-  await screenshot(page, 'issue4-score-exact');
+  await screenshot(page, 'score-exact');
 
   await page.getByTestId('algorithm').selectOption('alpha');
   const failed = await waitForScore(page, (s) => s.includes('✗ not exact'));
   assert.ok(f1Of(failed) < 1, failed);
   assert.match(await page.getByTestId('score').getAttribute('title'), /true edges found/);
-  await screenshot(page, 'issue4-score-alpha');
+  await screenshot(page, 'score-alpha');
 
   await page.getByTestId('algorithm').selectOption('cncur');
   await waitForScore(page, (s) => s.includes('✓ exact'));
@@ -88,7 +88,7 @@ test('moving a point keeps the truth; adding one turns the score off until undon
   ]);
   const moved = await waitForScore(page, (s) => s.includes('points moved'));
   assert.match(moved, /F1 \d\.\d{3}/);
-  await screenshot(page, 'issue4-score-moved');
+  await screenshot(page, 'score-moved');
 
   await page.getByTestId('tool-add').click();
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
@@ -96,7 +96,7 @@ test('moving a point keeps the truth; adding one turns the score off until undon
   const off = await waitForScore(page, (s) => s.includes('not scored'));
   assert.match(off, /points were added or removed/);
   assert.match(await page.getByTestId('score').getAttribute('title'), /Undo/);
-  await screenshot(page, 'issue4-score-off');
+  await screenshot(page, 'score-off');
 
   // Undoing the add brings the truth back (still moved); undoing the move, the original.
   await page.getByTestId('undo').click();
@@ -133,12 +133,12 @@ test('the gallery offers every benchmark class of the core, each case with its t
   );
   assert.equal(classes.length, 7, JSON.stringify(classes));
   for (const c of classes) assert.ok(c.cases >= 16, JSON.stringify(c));
-  await screenshot(page, 'issue4-benchmark-gallery');
+  await screenshot(page, 'benchmark-gallery');
   await star.click();
   await waitForStats(page, (s) => !s.startsWith('210 points') && / curves? · /.test(s));
   const scored = await waitForScore(page, (s) => /F1 \d\.\d{3}/.test(s));
   assert.match(scored, /exact/);
-  await screenshot(page, 'issue4-benchmark-case');
+  await screenshot(page, 'benchmark-case');
   // The case is one undo step away from the drawing before it.
   await page.getByTestId('undo').click();
   await waitForStats(page, (s) => s.startsWith('210 points'));

@@ -1,4 +1,4 @@
-// Issue 5, sharing links: a link opened in a fresh browser shows the same points,
+// Sharing links: a link opened in a fresh browser shows the same points,
 // algorithm and curves; a big drawing fits; too big offers a file; a bad link is refused.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -41,13 +41,13 @@ test('a shared drawing opens the same in a fresh browser', async () => {
   const settled = await stats(a.page);
   const link = await shareLink(a.page);
   assert.match(link, /#v=1&alg=crust&/);
-  await screenshot(a.page, 'issue5-share-dialog');
+  await screenshot(a.page, 'share-dialog');
 
   const b = await openPage(app.browser, link);
   const restored = await waitForStats(b.page, (s) => s.startsWith('34 points'));
   assert.deepEqual(shape(restored), shape(settled), `${original} vs ${restored}`);
   assert.equal(await b.page.getByTestId('algorithm').inputValue(), 'crust');
-  await screenshot(b.page, 'issue5-share-opened');
+  await screenshot(b.page, 'share-opened');
   await a.context.close();
   await b.context.close();
 });
@@ -110,7 +110,7 @@ test('a drawing too large for a link offers a file download instead', async () =
   await a.page.getByTestId('share-download').click();
   const file = await downloading;
   assert.match(file.suggestedFilename(), /\.xy$/);
-  await screenshot(a.page, 'issue5-share-too-large');
+  await screenshot(a.page, 'share-too-large');
   await a.context.close();
 });
 
@@ -125,7 +125,7 @@ test('a malformed or truncated link shows a message and keeps the drawing', asyn
   await a.page.goto(good.slice(0, good.length - 25));
   assert.match(await messageText(a.page), /damaged/);
   assert.deepEqual(shape(await stats(a.page)), shape(before));
-  await screenshot(a.page, 'issue5-link-truncated');
+  await screenshot(a.page, 'link-truncated');
   // The app is still usable.
   await clickCircle(a.page, 1, 50);
   await waitForStats(a.page, (s) => s.startsWith('15 points'));

@@ -1,4 +1,4 @@
-// Touch input (issue 5's pinch zoom, untested until now): two fingers pinching zoom about
+// Touch input (pinch zoom): two fingers pinching zoom about
 // their midpoint, and moving together pan; the drawing is unchanged.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';

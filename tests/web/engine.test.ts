@@ -1,4 +1,4 @@
-// Issue 2's reconstruction cases through the real wasm module in Node, via the typed
+// The reconstruction cases through the real wasm module in Node, via the typed
 // engine wrapper the app uses.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Engine, RecurveError } from '../../web/src/core/engine';

@@ -126,7 +126,7 @@ describe('export', () => {
   });
 });
 
-describe('point file import: hostile and untidy files (issue 6)', () => {
+describe('point file import: hostile and untidy files', () => {
   it('refuses a file over the size cap before reading it, naming the sizes', () => {
     expect(() => checkFileSize('ok.xy', maxFileBytes)).not.toThrow();
     let caught: unknown;

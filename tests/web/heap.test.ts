@@ -1,4 +1,4 @@
-// Issue 6: repeated calls into the wasm module leak nothing. After the first 10 calls
+// Repeated calls into the wasm module leak nothing. After the first 10 calls
 // (which size the heap for the input) the wasm memory must not grow, and embind's count
 // of live JS handles must not change.
 //

@@ -1,4 +1,4 @@
-// Live editing (issue 7): LiveEdges keeps its slots, its id table and its dirty range
+// Live editing: LiveEdges keeps its slots, its id table and its dirty range
 // consistent under random changes, and LiveSession keeps the session's edges equal to a
 // fresh reconstruction of the drawing through random edits, undo, redo and imports.
 import { beforeAll, describe, expect, it } from 'vitest';

@@ -27,7 +27,7 @@ export type SessionEdit =
   | { op: 'remove'; ids: Uint32Array }
   | { op: 'options'; options: ReconstructOptions };
 
-/** Drives an incremental session in the worker (issue 7), answered with a SessionReply or,
+/** Drives an incremental session in the worker, answered with a SessionReply or,
  * when the session does not exist or cannot be created, an 'error'. Requests are never
  * superseded: each one changes the session's state. */
 export interface SessionRequest {

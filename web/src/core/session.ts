@@ -1,4 +1,4 @@
-// An incremental reconstruction session in the wasm core (issue 7): a point set edited one
+// An incremental reconstruction session in the wasm core: a point set edited one
 // insert, move or remove at a time, with its reconstruction kept up to date.
 //
 // Points are named by ids the session assigns (insert() returns them in order); an id is

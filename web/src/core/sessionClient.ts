@@ -1,4 +1,4 @@
-// The page's side of the session protocol (issue 7). Sessions run on a worker of their
+// The page's side of the session protocol. Sessions run on a worker of their
 // own, never restarted to cancel work the way RecurveClient restarts its worker, so the
 // session state in it survives.
 //

@@ -120,7 +120,7 @@ export interface RawSessionInfo {
   lastEditMilliseconds: number;
 }
 
-/** The module's incremental sessions (issue 7), addressed by numeric handles. Results and
+/** The module's incremental sessions, addressed by numeric handles. Results and
  * changes are over point ids; functions without a value to return give null on success. */
 export interface SessionModule {
   sessionCreate(algorithm: string, params: Record<string, number>): number | RawError;

@@ -1,4 +1,4 @@
-// Mirrors the drawing into an incremental session in the session worker (issue 7), so
+// Mirrors the drawing into an incremental session in the session worker, so
 // that a drag or a stroke updates the curves from the edge changes of each edit instead
 // of a reconstruction from scratch. The drawing names points by index, the session by
 // id; this keeps the two maps and patches LiveEdges from every reply.
