@@ -9,6 +9,12 @@ if git rev-parse --git-dir >/dev/null 2>&1 && git grep -nE '\.\.''/shared' -- .;
   echo "test: the files above refer to the shared folder beside the repository; vendor what they need"
   status=1
 fi
+echo "== Formatting (prettier, clang-format) and lint (typescript-eslint, type-aware, zero warnings)"
+npx prettier --check web tests .ci || status=1
+git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run -Werror || status=1
+npx eslint --config .ci/eslint.config.mjs --max-warnings 0 web tests .ci || status=1
+echo "== Type check of the .mjs tests and benches (checkJs)"
+npx tsc -p tests/tsconfig.json || status=1
 echo "== C++ (GoogleTest via ctest)"
 ctest --test-dir build/native --output-on-failure -j2 || status=1
 echo "== Web units and the wasm module in Node (Vitest), after a strict type check"

@@ -89,6 +89,7 @@ function timeThroughJs(wasm, n, algorithm, edits, spacing) {
  * @param {number[]} o.sizes
  * @param {string[]} o.algorithms local algorithms (a global one is timed with few edits)
  * @param {number} o.edits rounds per size
+ * @param {(line: string) => void} [o.log] progress output
  */
 export function editBenchmark({ wasm, native, sizes, algorithms, edits, log = console.error }) {
   wasm.benchmarkEdits(2e4, algorithms[0], {}, 200, 1); // warm-up: V8 tiers wasm up lazily

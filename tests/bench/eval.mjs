@@ -108,6 +108,7 @@ const pivot = [
 ].join('\n');
 
 // Who reconstructs the cases that the published methods miss.
+/** @type {[string, (c: any) => boolean][]} */
 const hard = [
   ['the figure eight', (c) => c.shape === 'figure-eight'],
   ['the two crossing lines', (c) => c.shape === 'x-cross'],

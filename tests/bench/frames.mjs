@@ -67,7 +67,7 @@ const cy = box.y + box.height / 2;
 
 async function record(name, gesture) {
   await page.evaluate(() => {
-    const w = window;
+    const w = /** @type {any} */ (window);
     const frames = (w.__frames = []);
     const tick = (t) => {
       if (w.__frames !== frames) return;
@@ -80,8 +80,9 @@ async function record(name, gesture) {
   await gesture();
   const elapsed = Date.now() - started;
   const times = await page.evaluate(() => {
-    const frames = window.__frames;
-    window.__frames = null;
+    const w = /** @type {any} */ (window);
+    const frames = w.__frames;
+    w.__frames = null;
     return frames;
   });
   const gaps = [];
