@@ -24,14 +24,50 @@ if(RECURVE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The core: every algorithm, shared by the CLI, the tests and the wasm module.
-file(GLOB RECURVE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cpp/src/*.cpp)
-add_library(recurve_core STATIC ${RECURVE_CORE_SOURCES})
-target_include_directories(recurve_core PUBLIC ${CMAKE_SOURCE_DIR}/cpp/include
-                                        PRIVATE ${CMAKE_SOURCE_DIR}/cpp/src)
-if(NOT EMSCRIPTEN)
-  target_compile_options(recurve_core PRIVATE -Wall -Wextra -Wpedantic)
+# Warnings are errors in CI, so a warning cannot slip in unnoticed; locally they stay warnings.
+if(DEFINED ENV{CI} AND NOT "$ENV{CI}" STREQUAL "")
+  set(RECURVE_WERROR_DEFAULT ON)
+else()
+  set(RECURVE_WERROR_DEFAULT OFF)
 endif()
+option(RECURVE_WERROR "Treat warnings as errors in the project's own targets (native only)"
+       ${RECURVE_WERROR_DEFAULT})
+
+set(RECURVE_SRC ${CMAKE_SOURCE_DIR}/cpp/src)
+
+# The project's own targets: warnings on (em++ builds CGAL headers it warns about, so the
+# wasm build keeps its defaults), cpp/src as a private include root.
+function(recurve_target target)
+  target_include_directories(${target} PRIVATE ${RECURVE_SRC})
+  if(NOT EMSCRIPTEN)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    if(RECURVE_WERROR)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+endfunction()
+
+function(recurve_sources var)
+  set(files)
+  foreach(dir ${ARGN})
+    file(GLOB found CONFIGURE_DEPENDS ${RECURVE_SRC}/${dir}/*.cpp)
+    list(APPEND files ${found})
+  endforeach()
+  set(${var} ${files} PARENT_SCOPE)
+endfunction()
+
+# recurve_core: the triangulation, every algorithm, the incremental session and file
+# formats; what reconstruct() needs.
+recurve_sources(RECURVE_CORE_SOURCES core algorithms algorithms/sig session io)
+add_library(recurve_core STATIC ${RECURVE_CORE_SOURCES})
+target_include_directories(recurve_core PUBLIC ${CMAKE_SOURCE_DIR}/cpp/include)
+recurve_target(recurve_core)
+
+# recurve_eval: ground-truth datasets, metrics, evaluation and benchmarks, on the core.
+recurve_sources(RECURVE_EVAL_SOURCES eval bench)
+add_library(recurve_eval STATIC ${RECURVE_EVAL_SOURCES})
+target_link_libraries(recurve_eval PUBLIC recurve_core)
+recurve_target(recurve_eval)
 
 if(EMSCRIPTEN)
   # Debian's CGAL and Boost live in /usr/include, which must not be on em++'s path
@@ -50,8 +86,10 @@ if(EMSCRIPTEN)
                                                  CGAL_NO_GMP=1 NDEBUG)
   target_compile_options(recurve_core PUBLIC -O3 -fwasm-exceptions)
 
-  add_executable(recurve_wasm ${CMAKE_SOURCE_DIR}/cpp/wasm/bindings.cpp)
-  target_link_libraries(recurve_wasm PRIVATE recurve_core)
+  file(GLOB RECURVE_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cpp/wasm/*.cpp)
+  add_executable(recurve_wasm ${RECURVE_WASM_SOURCES})
+  target_link_libraries(recurve_wasm PRIVATE recurve_eval)
+  recurve_target(recurve_wasm)
   set_target_properties(recurve_wasm PROPERTIES OUTPUT_NAME recurve SUFFIX .mjs)
   target_link_options(recurve_wasm PRIVATE
     -O3 -fwasm-exceptions --bind
@@ -67,27 +105,26 @@ if(RECURVE_FUZZ)
   foreach(target parse_points reconstruct)
     add_executable(fuzz_${target} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE recurve_core)
+    recurve_target(fuzz_${target})
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
 
-add_executable(recurve ${CMAKE_SOURCE_DIR}/cpp/cli/main.cpp)
-target_link_libraries(recurve PRIVATE recurve_core)
-target_compile_options(recurve PRIVATE -Wall -Wextra -Wpedantic)
-
-
-
-
+file(GLOB RECURVE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cpp/cli/*.cpp)
+add_executable(recurve ${RECURVE_CLI_SOURCES})
+target_link_libraries(recurve PRIVATE recurve_eval)
+recurve_target(recurve)
 
 enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB RECURVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cpp/*.cpp)
 add_executable(recurve_tests ${RECURVE_TEST_SOURCES})
-target_link_libraries(recurve_tests PRIVATE recurve_core GTest::gtest GTest::gtest_main)
-target_include_directories(recurve_tests PRIVATE ${CMAKE_SOURCE_DIR}/cpp/src ${CMAKE_SOURCE_DIR}/tests/cpp)
-target_compile_options(recurve_tests PRIVATE -Wall -Wextra)
+target_link_libraries(recurve_tests PRIVATE recurve_eval GTest::gtest GTest::gtest_main)
+target_include_directories(recurve_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/cpp)
+recurve_target(recurve_tests)
 target_compile_definitions(recurve_tests PRIVATE
   RECURVE_REAL_DATA="${CMAKE_SOURCE_DIR}/tests/data/real"
   RECURVE_CLI="$<TARGET_FILE:recurve>")
 include(GoogleTest)
-gtest_discover_tests(recurve_tests DISCOVERY_TIMEOUT 60)
+# A hung test fails after five minutes instead of stalling the run.
+gtest_discover_tests(recurve_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "exact_incircle.hpp"
+#include "core/exact_incircle.hpp"
 
 namespace recurve {
 namespace {

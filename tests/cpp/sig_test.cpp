@@ -12,11 +12,11 @@
 #include <set>
 #include <string>
 
-#include "delaunay.hpp"
+#include "core/delaunay.hpp"
 #include "recurve/point_io.hpp"
 #include "recurve/reconstruct.hpp"
 #include "shapes.hpp"
-#include "sig_graph.hpp"
+#include "algorithms/sig/sig_graph.hpp"
 
 namespace recurve {
 namespace {

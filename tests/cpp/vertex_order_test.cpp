@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "algorithm.hpp"
-#include "delaunay.hpp"
+#include "algorithms/algorithm.hpp"
+#include "core/delaunay.hpp"
 #include "recurve/polylines.hpp"
 #include "recurve/reconstruct.hpp"
 #include "shapes.hpp"

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "exact_incircle.hpp"
+#include "core/exact_incircle.hpp"
 
 namespace recurve::cgal {
 

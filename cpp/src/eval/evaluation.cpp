@@ -4,7 +4,7 @@
 #include <map>
 #include <tuple>
 
-#include "algorithm.hpp"
+#include "algorithms/algorithm.hpp"
 #include "recurve/reconstruct.hpp"
 
 namespace recurve {

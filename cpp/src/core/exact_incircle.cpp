@@ -1,4 +1,4 @@
-#include "exact_incircle.hpp"
+#include "core/exact_incircle.hpp"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "algorithm.hpp"
+#include "algorithms/algorithm.hpp"
 
 namespace recurve {
 namespace {

@@ -14,10 +14,10 @@
 #include <numeric>
 #include <string>
 
-#include "delaunay.hpp"
+#include "core/delaunay.hpp"
 #include "recurve/polylines.hpp"
-#include "unit_frame.hpp"
-#include "validation.hpp"
+#include "core/unit_frame.hpp"
+#include "core/validation.hpp"
 
 namespace recurve {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "delaunay.hpp"
+#include "core/delaunay.hpp"
 #include "recurve/reconstruct.hpp"
 
 namespace recurve {

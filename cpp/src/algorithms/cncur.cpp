@@ -1,6 +1,6 @@
 // CNCUR: keep each point's two shortest Delaunay edges; with delta set, drop the longer
 // one when it is at least delta times the shorter (open curve ends).
-#include "local_rules.hpp"
+#include "algorithms/local_rules.hpp"
 
 namespace recurve {
 namespace {

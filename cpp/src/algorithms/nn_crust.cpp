@@ -2,7 +2,7 @@
 // shortest edge to a "half neighbour", a neighbour at least 90 degrees away from the
 // first edge. Both are Delaunay edges, so only Delaunay neighbours are searched. Made for
 // closed curves: at an open curve's end the half neighbour is some sample across the gap.
-#include "local_rules.hpp"
+#include "algorithms/local_rules.hpp"
 
 namespace recurve {
 namespace {

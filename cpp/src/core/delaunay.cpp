@@ -1,10 +1,10 @@
-#include "delaunay.hpp"
+#include "core/delaunay.hpp"
 
 #include <algorithm>
 #include <numeric>
 #include <utility>
 
-#include "cgal_delaunay.hpp"
+#include "core/cgal_delaunay.hpp"
 
 namespace recurve {
 namespace {

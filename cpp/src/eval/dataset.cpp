@@ -19,7 +19,7 @@
 #include <random>
 #include <utility>
 
-#include "unit_frame.hpp"
+#include "core/unit_frame.hpp"
 
 // Bit-identical results in the native and wasm builds also need the compiler not to fuse
 // multiply-adds (GCC only does so with FMA enabled by -march, which the build never sets).

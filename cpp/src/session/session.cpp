@@ -30,12 +30,12 @@
 #include <utility>
 #include <variant>
 
-#include "algorithm.hpp"
-#include "cgal_delaunay.hpp"
-#include "local_rules.hpp"
+#include "algorithms/algorithm.hpp"
+#include "core/cgal_delaunay.hpp"
+#include "algorithms/local_rules.hpp"
 #include "recurve/polylines.hpp"
 #include "recurve/reconstruct.hpp"
-#include "validation.hpp"
+#include "core/validation.hpp"
 
 namespace recurve {
 namespace {

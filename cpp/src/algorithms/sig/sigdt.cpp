@@ -6,8 +6,8 @@
 #include <limits>
 #include <utility>
 
-#include "algorithm.hpp"
-#include "sig_graph.hpp"
+#include "algorithms/algorithm.hpp"
+#include "algorithms/sig/sig_graph.hpp"
 
 namespace recurve {
 namespace sig {

@@ -1,4 +1,4 @@
-#include "validation.hpp"
+#include "core/validation.hpp"
 
 #include <cmath>
 #include <string>

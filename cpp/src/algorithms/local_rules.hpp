@@ -11,7 +11,7 @@
 #include <optional>
 #include <variant>
 
-#include "algorithm.hpp"
+#include "algorithms/algorithm.hpp"
 
 namespace recurve {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <unordered_set>
 
-#include "algorithm.hpp"
-#include "sig_graph.hpp"
+#include "algorithms/algorithm.hpp"
+#include "algorithms/sig/sig_graph.hpp"
 
 namespace recurve {
 namespace sig {

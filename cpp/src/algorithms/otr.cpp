@@ -16,8 +16,8 @@
 #include <map>
 #include <utility>
 
-#include "algorithm.hpp"
-#include "unit_frame.hpp"
+#include "algorithms/algorithm.hpp"
+#include "core/unit_frame.hpp"
 
 namespace recurve {
 namespace {

@@ -15,7 +15,7 @@
 #include <limits>
 #include <vector>
 
-#include "delaunay.hpp"
+#include "core/delaunay.hpp"
 
 namespace recurve::sig {
 

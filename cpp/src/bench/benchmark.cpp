@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "delaunay.hpp"
+#include "core/delaunay.hpp"
 #include "recurve/reconstruct.hpp"
 #include "recurve/session.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "delaunay.hpp"
-#include "validation.hpp"
+#include "core/delaunay.hpp"
+#include "core/validation.hpp"
 
 namespace recurve {
 

@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <utility>
 
-#include "algorithm.hpp"
-#include "unit_frame.hpp"
+#include "algorithms/algorithm.hpp"
+#include "core/unit_frame.hpp"
 
 namespace recurve {
 namespace {

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include "algorithm.hpp"
+#include "algorithms/algorithm.hpp"
 #include "recurve/polylines.hpp"
 #include "recurve/reconstruct.hpp"
-#include "validation.hpp"
+#include "core/validation.hpp"
 
 // Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` and one
 // entry in this list.
