@@ -3,19 +3,10 @@
 // Run: node tests/bench/default-delta.mjs  (after .ci/setup.sh built the wasm module)
 import { readFileSync } from 'node:fs';
 import createRecurveModule from '../../web/src/core/generated/recurve.mjs';
+import { seededRandom } from '../../web/src/core/random.js';
 
 const wasm = readFileSync(new URL('../../web/src/core/generated/recurve.wasm', import.meta.url));
 const core = await createRecurveModule({ wasmBinary: wasm });
-
-function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = Math.imul(a ^ (a >>> 15), a | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // Curves as functions of t in [0, 1].
 const closedCurves = {
@@ -88,7 +79,7 @@ for (const [family, curves] of [
     for (const n of [20, 40, 80, 160, 400]) {
       for (const jitter of [0, 0.15, 0.3, 0.45]) {
         for (let rep = 0; rep < 5; ++rep) {
-          const rand = rng(seed++);
+          const rand = seededRandom(seed++);
           cases.push({
             family,
             name,

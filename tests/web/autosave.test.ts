@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { autosaveKey, loadState, saveState } from '../../web/src/ui/autosave';
+import { autosaveKey, loadState, saveState } from '../../web/src/io/autosave';
 
 class MemoryStorage implements Storage {
   private map = new Map<string, string>();

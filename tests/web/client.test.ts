@@ -2,7 +2,7 @@
 // is computed, stale results are dropped, long stale runs are cancelled.
 import { describe, expect, it } from 'vitest';
 import { RecurveClient, type WorkerLike } from '../../web/src/core/client';
-import { RecurveError } from '../../web/src/core/engine';
+import { RecurveError } from '../../web/src/core/errors';
 import type {
   DatasetRequest,
   PackedReconstruction,
@@ -35,7 +35,6 @@ class FakeWorker implements WorkerLike {
     this.reply({
       kind: 'ready',
       algorithms: [{ id: 'cncur', name: 'CNCUR', description: '', params: [] }],
-      hasDelaunay: true,
     });
   }
 
@@ -79,7 +78,6 @@ describe('RecurveClient', () => {
   it('starts once the worker reports ready, with the algorithm list', async () => {
     const { client } = await startClient();
     expect(client.algorithms.map((a) => a.id)).toEqual(['cncur']);
-    expect(client.hasDelaunay).toBe(true);
   });
 
   it('fails to start when the worker cannot load the core', async () => {

@@ -14,7 +14,7 @@ import type {
 } from '../../web/src/core/types';
 import { loadNodeModule } from './wasmModule';
 
-// The benchmark's part of the module (the app's typed wrapper may not cover it yet).
+// The benchmark's part of the module, as these tests call it (raw replies, no wrapper).
 interface BenchmarkModule {
   datasetClasses(): string[];
   generateDataset(seed: number): DatasetCase[] | ModuleError;
@@ -35,7 +35,7 @@ const cli = path.join(root, 'build/native/recurve');
 
 let wasm: BenchmarkModule;
 beforeAll(async () => {
-  wasm = (await loadNodeModule()) as unknown as BenchmarkModule;
+  wasm = await loadNodeModule();
 });
 
 function cases(seed: number): DatasetCase[] {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { Drawing } from '../../web/src/ui/drawing';
-import { PointStore } from '../../web/src/ui/points';
+import { Drawing } from '../../web/src/editor/drawing';
+import { PointStore } from '../../web/src/editor/points';
 
 const coords = (d: Drawing) => Array.from(d.points.view());
 

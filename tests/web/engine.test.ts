@@ -1,10 +1,11 @@
 // The reconstruction cases through the real wasm module in Node, via the typed
 // engine wrapper the app uses.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Engine, RecurveError } from '../../web/src/core/engine';
+import { Engine } from '../../web/src/core/engine';
+import { RecurveError } from '../../web/src/core/errors';
 import type { RecurveModule } from '../../web/src/core/types';
 import { arc, chainEdges, circle, edgeKeys, ellipse, shuffle, toXY } from './shapes';
-import { loadEngine } from './wasmModule';
+import { loadEngine, loadNodeModule } from './wasmModule';
 
 let engine: Engine;
 beforeAll(async () => {
@@ -146,8 +147,8 @@ describe('the intermediate graph for the graph layer', () => {
 });
 
 describe('Delaunay edges for the Delaunay layer', () => {
-  it('returns the triangulation over caller indices', () => {
-    expect(engine.hasDelaunay()).toBe(true);
+  it('returns the triangulation over caller indices', async () => {
+    expect(typeof (await loadNodeModule()).delaunayEdges).toBe('function');
     const s = shuffle(circle(30), 2);
     const edges = engine.delaunayEdges(s.xy);
     // A convex polygon's triangulation has 2n - 3 edges, the hull among them.
@@ -164,11 +165,16 @@ describe('Delaunay edges for the Delaunay layer', () => {
 });
 
 describe('engine error path (wrapper only)', () => {
+  // Only what these tests call; the rest of the module is never reached.
+  function partialModule(methods: Partial<RecurveModule>): RecurveModule {
+    return methods as RecurveModule;
+  }
+
   function fakeModule(reply: unknown): RecurveModule {
-    return {
+    return partialModule({
       reconstruct: () => reply as never,
       algorithms: () => [],
-    };
+    });
   }
 
   it('turns {error, index} into a RecurveError carrying both', () => {
@@ -187,13 +193,15 @@ describe('engine error path (wrapper only)', () => {
 
   it('rejects an odd-length coordinate array before calling the core', () => {
     let called = false;
-    const e = new Engine({
-      reconstruct: () => {
-        called = true;
-        return { error: 'x', index: -1 };
-      },
-      algorithms: () => [],
-    });
+    const e = new Engine(
+      partialModule({
+        reconstruct: () => {
+          called = true;
+          return { error: 'x', index: -1 };
+        },
+        algorithms: () => [],
+      }),
+    );
     expect(() => e.reconstruct(new Float64Array(3), cncur)).toThrow(/odd length/);
     expect(called).toBe(false);
   });

@@ -2,7 +2,7 @@
 // examples of curves CNCUR handles are reconstructed to their ground truth.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
-import { defaultExampleId, examples, findExample } from '../../web/src/ui/examples';
+import { defaultExampleId, examples, findExample } from '../../web/src/editor/examples';
 import { edgeKeys } from './shapes';
 import { loadEngine } from './wasmModule';
 

@@ -7,7 +7,7 @@ import {
   FileFormatError,
   maxFileBytes,
   parsePointFile,
-} from '../../web/src/ui/files';
+} from '../../web/src/io/files';
 
 const pts = (text: string, name = 'a.xy') => Array.from(parsePointFile(name, text).xy);
 

@@ -5,7 +5,7 @@ import {
   formatMilliseconds,
   formatScore,
   formatStats,
-} from '../../web/src/ui/format';
+} from '../../web/src/editor/format';
 
 describe('status text', () => {
   it('reads like "120 points · 120 edges · 1 curve · 0.4 ms"', () => {

@@ -13,7 +13,7 @@ export class InProcessWorker implements SessionWorkerLike {
 
   constructor(engine: Engine) {
     this.host = new SessionHost(engine);
-    setTimeout(() => this.send({ kind: 'ready', algorithms: [], hasDelaunay: true }), 0);
+    setTimeout(() => this.send({ kind: 'ready', algorithms: [] }), 0);
   }
 
   postMessage(message: AnyWorkerRequest): void {

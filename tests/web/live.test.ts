@@ -4,9 +4,9 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
 import { SessionClient } from '../../web/src/core/sessionClient';
-import { Drawing } from '../../web/src/ui/drawing';
-import { LiveEdges, unknownColour } from '../../web/src/ui/liveEdges';
-import { LiveSession } from '../../web/src/ui/liveSession';
+import { Drawing } from '../../web/src/editor/drawing';
+import { LiveEdges, unknownColour } from '../../web/src/render/liveEdges';
+import { LiveSession } from '../../web/src/editor/liveSession';
 import { InProcessWorker } from './inProcessWorker';
 import { random } from './shapes';
 import { loadEngine } from './wasmModule';

@@ -2,14 +2,16 @@
 // random edit the result equals a fresh reconstruct() of the live points in id order, and
 // changes() is the exact difference between two calls.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { Engine, RecurveError } from '../../web/src/core/engine';
+import { Engine } from '../../web/src/core/engine';
+import { RecurveError } from '../../web/src/core/errors';
 import type { EdgeChanges, Session } from '../../web/src/core/session';
 import { SessionClient } from '../../web/src/core/sessionClient';
-import { coalesceEdits, diffSortedPairs, SessionHost } from '../../web/src/core/sessionHost';
+import { coalesceEdits } from '../../web/src/core/protocol';
+import { diffSortedPairs, SessionHost } from '../../web/src/core/sessionHost';
 import type { ReconstructOptions } from '../../web/src/core/types';
 import { InProcessWorker } from './inProcessWorker';
 import { random } from './shapes';
-import { loadEngine } from './wasmModule';
+import { loadEngine, loadNodeModule } from './wasmModule';
 
 let engine: Engine;
 beforeAll(async () => {
@@ -110,8 +112,10 @@ function runRandomEdits(session: Session, seed: number, steps: number): void {
 }
 
 describe('session over the wasm module', () => {
-  it('has sessions', () => {
-    expect(engine.hasSessions()).toBe(true);
+  it('has sessions', async () => {
+    const module = await loadNodeModule();
+    for (const name of ['sessionCreate', 'sessionInsert', 'sessionChanges', 'sessionDelete'])
+      expect(typeof module[name as keyof typeof module], name).toBe('function');
   });
 
   const local: ReconstructOptions[] = [

@@ -1,6 +1,8 @@
 // Point-set builders for the web tests: ordered samples, shuffling with a known
 // permutation, and ground-truth chain edges.
 
+import { seededRandom } from '../../web/src/core/random';
+
 export type Pt = [number, number];
 
 export function ellipse(n: number, rx: number, ry: number, cx = 0, cy = 0): Pt[] {
@@ -22,17 +24,8 @@ export function arc(n: number, sweep: number): Pt[] {
   });
 }
 
-/** A deterministic pseudo-random generator (mulberry32) so failures reproduce. */
-export function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** The app's seeded generator, so that failures reproduce. */
+export const random = seededRandom;
 
 export interface Shuffled {
   xy: Float64Array;

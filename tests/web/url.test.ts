@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { deflateRaw, toBase64Url } from '../../web/src/ui/bytes';
+import { deflateRaw, toBase64Url } from '../../web/src/io/bytes';
 import {
   decodeHash,
   decodePoints,
@@ -8,7 +8,7 @@ import {
   encodePoints,
   LinkError,
   linkLimits,
-} from '../../web/src/ui/url';
+} from '../../web/src/io/url';
 import { random } from './shapes';
 
 /** A drawing of `n` points laid along hand-drawn-like strokes, in drawing order. */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { insidePolygon, layAlong, nearestPoint, pointsInside } from '../../web/src/ui/geometry';
-import { boundsOf, Viewport } from '../../web/src/ui/viewport';
+import { insidePolygon, layAlong, nearestPoint, pointsInside } from '../../web/src/input/geometry';
+import { boundsOf, Viewport } from '../../web/src/editor/viewport';
 
 function view(): Viewport {
   const v = new Viewport();

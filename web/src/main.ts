@@ -2,7 +2,7 @@
 // say so on the page instead of leaving it blank.
 import { RecurveClient } from './core/client';
 import { SessionClient } from './core/sessionClient';
-import { App } from './ui/app';
+import { App } from './app';
 import { el } from './ui/dom';
 
 async function main(): Promise<void> {

@@ -2,7 +2,7 @@
 // only the newest request is kept, so a burst of edits never builds a queue of stale
 // work. A newer request on the same channel supersedes the running one (its result is
 // dropped), and if that run is already long the worker is restarted to cancel it.
-import { RecurveError } from './engine';
+import { RecurveError } from './errors';
 import { unpackReconstruction } from './pack';
 import type { WorkerReply, WorkerRequest } from './protocol';
 import type {
@@ -24,9 +24,9 @@ export type Outcome =
   | {
       status: 'done';
       result: Reconstruction;
-      /** Flat pairs of caller indices, when requested and supported. */
+      /** Flat pairs of caller indices, when requested. */
       delaunayEdges: Uint32Array | null;
-      /** Against the request's truth, when it had one and the core has metrics. */
+      /** Against the request's truth, when it had one. */
       score: Score | null;
       /** Round trip seen by the page, including transfer. */
       elapsedMs: number;
@@ -77,7 +77,6 @@ export function createDefaultWorker(): WorkerLike {
 
 export class RecurveClient {
   algorithms: AlgorithmInfo[] = [];
-  hasDelaunay = false;
   /** Called with true when work starts and false when the worker is idle. */
   onBusyChange: ((busy: boolean) => void) | null = null;
 
@@ -212,7 +211,6 @@ export class RecurveClient {
   private receive(reply: WorkerReply): void {
     if (reply.kind === 'ready') {
       this.algorithms = reply.algorithms;
-      this.hasDelaunay = reply.hasDelaunay;
       this.ready = true;
       this.onFirstReady?.();
       this.onFirstReady = null;

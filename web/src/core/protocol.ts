@@ -1,4 +1,5 @@
-// Messages between the client (page) and the worker that hosts the engine.
+// Messages between the client (page) and the worker that hosts the engine, and the
+// merging of queued session edits, which both sides rely on.
 import type { AlgorithmInfo, DatasetCase, ReconstructOptions, Score, Stats } from './types';
 
 export interface ReconstructRequest {
@@ -94,7 +95,7 @@ export interface PackedReconstruction {
 }
 
 export type WorkerReply =
-  | { kind: 'ready'; algorithms: AlgorithmInfo[]; hasDelaunay: boolean }
+  | { kind: 'ready'; algorithms: AlgorithmInfo[] }
   | { kind: 'fatal'; message: string }
   | { kind: 'result'; id: number; result: PackedReconstruction }
   | { kind: 'dataset'; id: number; cases: DatasetCase[] }
@@ -104,3 +105,38 @@ export type WorkerReply =
  * sessionClient.ts), so RecurveClient's restarts never discard one. */
 export type AnyWorkerRequest = WorkerRequest | SessionRequest;
 export type AnyWorkerReply = WorkerReply | SessionReply;
+
+/** Merges a queue of edits waiting to be sent: consecutive moves become one move edit in
+ * which each point keeps only its last position. What the session ends up with is the
+ * same; what changes() reports is the same net difference. */
+export function coalesceEdits(edits: readonly SessionEdit[]): SessionEdit[] {
+  const out: SessionEdit[] = [];
+  let moves: Map<number, [number, number]> | null = null;
+  const flush = () => {
+    if (!moves) return;
+    const ids = Uint32Array.from(moves.keys());
+    const xy = new Float64Array(2 * ids.length);
+    let k = 0;
+    for (const [x, y] of moves.values()) {
+      xy[k++] = x;
+      xy[k++] = y;
+    }
+    out.push({ op: 'move', ids, xy });
+    moves = null;
+  };
+  for (const edit of edits) {
+    if (edit.op !== 'move') {
+      flush();
+      out.push(edit);
+      continue;
+    }
+    moves ??= new Map();
+    for (let k = 0; k < edit.ids.length; ++k) {
+      // Re-inserting puts the point at the end, so the merged order follows the last moves.
+      moves.delete(edit.ids[k]);
+      moves.set(edit.ids[k], [edit.xy[2 * k], edit.xy[2 * k + 1]]);
+    }
+  }
+  flush();
+  return out;
+}

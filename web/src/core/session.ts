@@ -16,14 +16,8 @@
 // The core session lives in wasm memory behind a numeric handle; no embind object is
 // involved. dispose() frees it (a finalizer does too, as a safety net, if a wrapper is
 // dropped without it). Every method after dispose() throws.
-import { fromRawResult, RecurveError, throwIfError } from './engine';
-import type {
-  RawSessionInfo,
-  Reconstruction,
-  ReconstructOptions,
-  RecurveModule,
-  SessionModule,
-} from './types';
+import { fromRawResult, RecurveError, throwIfError } from './errors';
+import type { RawSessionInfo, Reconstruction, ReconstructOptions, SessionModule } from './types';
 
 export interface EdgeChanges {
   /** Flat id pairs [a0, b0, a1, b1, ...], a < b, sorted. */
@@ -47,11 +41,6 @@ export interface SessionInfo {
   /** One more than the largest id ever assigned. */
   idBound: number;
   lastEdit: EditInfo;
-}
-
-/** Whether the module was built with sessions. */
-export function hasSessions(module: RecurveModule): module is RecurveModule & SessionModule {
-  return typeof module.sessionCreate === 'function';
 }
 
 interface Held {
@@ -80,10 +69,9 @@ export class Session {
     this.cachedIncremental = this.info().incremental;
   }
 
-  /** A new, empty session. Throws RecurveError for an unknown algorithm, a parameter out
-   * of range, or a module built without sessions. */
-  static create(module: RecurveModule, options: ReconstructOptions): Session {
-    if (!hasSessions(module)) throw new RecurveError('this build of the core has no sessions');
+  /** A new, empty session. Throws RecurveError for an unknown algorithm or a parameter
+   * out of range. */
+  static create(module: SessionModule, options: ReconstructOptions): Session {
     const copy = copyOptions(options);
     const handle = throwIfError(module.sessionCreate(copy.algorithm, copy.params ?? {}));
     return new Session(module, handle, copy);

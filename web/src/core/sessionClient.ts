@@ -11,15 +11,15 @@
 // Ids need no round trip: a session gives the k-th point ever inserted into it id k, so
 // insert() returns the ids at once. Every insert is checked here first (finite
 // coordinates) so that the prediction holds; the reply's `inserted` confirms it.
-import { RecurveError } from './engine';
-import type {
-  AnyWorkerReply,
-  AnyWorkerRequest,
-  SessionEdit,
-  SessionReply,
-  SessionRequest,
+import { RecurveError } from './errors';
+import {
+  coalesceEdits,
+  type AnyWorkerReply,
+  type AnyWorkerRequest,
+  type SessionEdit,
+  type SessionReply,
+  type SessionRequest,
 } from './protocol';
-import { coalesceEdits } from './sessionHost';
 import type { ReconstructOptions } from './types';
 
 export interface SessionWorkerLike {

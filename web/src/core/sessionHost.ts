@@ -2,7 +2,8 @@
 // it owns the Session objects, applies a request's edits in order and answers with the
 // edge changes as transferable typed arrays. Kept apart from worker.ts so that tests can
 // drive it in Node against the real wasm module.
-import { type Engine, RecurveError } from './engine';
+import type { Engine } from './engine';
+import { RecurveError } from './errors';
 import { packReconstruction } from './pack';
 import type { SessionEdit, SessionReply, SessionRequest } from './protocol';
 import type { Session } from './session';
@@ -163,40 +164,5 @@ function concat(parts: Uint32Array[]): Uint32Array {
     out.set(p, at);
     at += p.length;
   }
-  return out;
-}
-
-/** Merges a queue of edits waiting to be sent: consecutive moves become one move edit in
- * which each point keeps only its last position. What the session ends up with is the
- * same; what changes() reports is the same net difference. */
-export function coalesceEdits(edits: readonly SessionEdit[]): SessionEdit[] {
-  const out: SessionEdit[] = [];
-  let moves: Map<number, [number, number]> | null = null;
-  const flush = () => {
-    if (!moves) return;
-    const ids = Uint32Array.from(moves.keys());
-    const xy = new Float64Array(2 * ids.length);
-    let k = 0;
-    for (const [x, y] of moves.values()) {
-      xy[k++] = x;
-      xy[k++] = y;
-    }
-    out.push({ op: 'move', ids, xy });
-    moves = null;
-  };
-  for (const edit of edits) {
-    if (edit.op !== 'move') {
-      flush();
-      out.push(edit);
-      continue;
-    }
-    moves ??= new Map();
-    for (let k = 0; k < edit.ids.length; ++k) {
-      // Re-inserting puts the point at the end, so the merged order follows the last moves.
-      moves.delete(edit.ids[k]);
-      moves.set(edit.ids[k], [edit.xy[2 * k], edit.xy[2 * k + 1]]);
-    }
-  }
-  flush();
   return out;
 }

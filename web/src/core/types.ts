@@ -141,21 +141,23 @@ export interface SessionModule {
 }
 
 /** The loaded embind module, as far as this front end uses it. */
-export interface RecurveModule extends Partial<SessionModule> {
+export interface RecurveModule extends SessionModule {
   reconstruct(
     xy: Float64Array,
     algorithm: string,
     params: Record<string, number>,
   ): RawResult | RawError;
   algorithms(): AlgorithmInfo[];
-  /** Delaunay edges over caller indices (flat pairs); present once the binding exists. */
-  delaunayEdges?(xy: Float64Array): Uint32Array | RawError;
+  /** Delaunay edges over caller indices (flat pairs). */
+  delaunayEdges(xy: Float64Array): Uint32Array | RawError;
   /** Metrics of `edges` against `truthEdges` (flat pairs) over the points. */
-  evaluate?(xy: Float64Array, edges: Uint32Array, truthEdges: Uint32Array): Score | RawError;
+  evaluate(xy: Float64Array, edges: Uint32Array, truthEdges: Uint32Array): Score | RawError;
   /** The benchmark dataset for a seed (a non-negative integer). */
-  generateDataset?(seed: number): DatasetCase[] | RawError;
+  generateDataset(seed: number): DatasetCase[] | RawError;
   /** The dataset's feature classes in display order. */
-  datasetClasses?(): string[];
+  datasetClasses(): string[];
+  // The two below come from the Emscripten runtime, not from the bindings, and depend on
+  // its version and link flags.
   /** Emscripten's view of the whole wasm memory (its buffer is the heap). */
   HEAP8?: Int8Array;
   /** embind's count of live JS value handles (a leak check). */

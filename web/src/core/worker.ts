@@ -1,6 +1,7 @@
 // Hosts the engine in a Web Worker so that long reconstructions never freeze the page.
 // Requests are handled one at a time; the client makes sure only the newest is sent.
-import { Engine, RecurveError } from './engine';
+import { Engine } from './engine';
+import { RecurveError } from './errors';
 import { loadBrowserModule } from './loadModule';
 import { packReconstruction } from './pack';
 import type {
@@ -26,7 +27,7 @@ function reconstruct(engine: Engine, request: ReconstructRequest): void {
   const result = engine.reconstruct(request.xy, request.options);
   const delaunay = request.delaunay ? engine.delaunayEdges(request.xy) : null;
   let score: Score | null = null;
-  if (request.truth && engine.hasMetrics()) {
+  if (request.truth) {
     try {
       score = engine.evaluate(request.xy, result.edges, request.truth);
     } catch (error) {
@@ -85,7 +86,6 @@ function start(): void {
         scope.postMessage({
           kind: 'ready',
           algorithms: engine.algorithms(),
-          hasDelaunay: engine.hasDelaunay(),
         });
       }
       for (const request of pending.splice(0)) handle(request);

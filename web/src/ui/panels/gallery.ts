@@ -2,8 +2,8 @@
 // core's ground-truth benchmark cases, grouped by feature class (fetched on first open).
 import type { DatasetCase } from '../../core/types';
 import { el } from '../dom';
-import type { Example } from '../examples';
-import { plural } from '../format';
+import type { Example } from '../../editor/examples';
+import { plural } from '../../editor/format';
 
 /** Headings for the core's feature classes (datasetClasses()); unknown ones show as is. */
 const classTitles: Record<string, string> = {

@@ -1,12 +1,8 @@
 // One control per algorithm parameter, built from the core's description: a slider with
 // its live value, and an on/off switch for optional parameters.
 import type { AlgorithmInfo, ParamInfo } from '../../core/types';
+import type { ParamValue } from '../../editor/parameters';
 import { el } from '../dom';
-
-export interface ParamValue {
-  value: number;
-  enabled: boolean;
-}
 
 function stepFor(p: ParamInfo): number {
   const span = p.max - p.min;

@@ -2,7 +2,7 @@
 // truth of the example on show (exact or not, edge F1, Hausdorff distance).
 import type { Score } from '../../core/types';
 import { el } from '../dom';
-import { describeScore, formatScore } from '../format';
+import { describeScore, formatScore } from '../../editor/format';
 
 export class ScorePanel {
   readonly element = el('span', {

@@ -2,8 +2,8 @@
 // for examples, layers, files, sharing and help. It only raises actions; the app acts.
 import type { AlgorithmInfo } from '../../core/types';
 import { el } from '../dom';
-import type { Layers } from '../render';
-import type { ToolId } from '../tools';
+import type { Layers } from '../../render/scene';
+import type { ToolId } from '../../input/tools';
 import { ParamControls } from './params';
 
 export type Action =

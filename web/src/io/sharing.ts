@@ -1,8 +1,10 @@
 // Keeps the URL hash in step with the state (debounced, history.replaceState) and runs
 // the Share dialog. For custom points the link uses the fewest bits of precision whose
 // quantised points reconstruct to exactly the same edges.
-import type { App } from './app';
-import { download, el } from './dom';
+import type { Outcome, RequestOptions } from '../core/client';
+import type { Reconstruction, ReconstructOptions } from '../core/types';
+import { download, el } from '../ui/dom';
+import type { SavedState } from './autosave';
 import { exportXY } from './files';
 import { decodeHash, encodeHash, linkLimits } from './url';
 
@@ -18,9 +20,26 @@ function sameEdges(a: Uint32Array, b: Uint32Array): boolean {
   return true;
 }
 
+/** What sharing reads: the state to link, and a reconstruction to check a link with. */
+export interface SharingHost {
+  snapshotState(): SavedState;
+  /** The points as flat [x0, y0, x1, y1, ...]. */
+  points(): Float64Array;
+  /** Grows on every edit: a link computed for an older drawing is dropped. */
+  drawingVersion(): number;
+  /** The reconstruction of the points as they are, or null. */
+  freshResult(): Reconstruction | null;
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request: RequestOptions,
+  ): Promise<Outcome>;
+  showMessage(text: string, kind: 'error' | 'note'): void;
+}
+
 export class Sharing {
   readonly element: HTMLElement;
-  private readonly app: App;
+  private readonly host: SharingHost;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private token = 0;
   private readonly linkField = el('input', {
@@ -41,15 +60,15 @@ export class Sharing {
     'data-testid': 'share-download',
   });
 
-  constructor(app: App) {
-    this.app = app;
+  constructor(host: SharingHost) {
+    this.host = host;
     const close = el('button', { type: 'button', class: 'close', text: 'Close' });
     close.addEventListener('click', () => this.hide());
     this.copyButton.addEventListener('click', () => void this.copy());
     this.downloadButton.addEventListener('click', () => {
       download(
         'recurve-points.xy',
-        new Blob([exportXY(this.app.drawing.points.view())], { type: 'text/plain' }),
+        new Blob([exportXY(this.host.points())], { type: 'text/plain' }),
       );
     });
     this.element = el(
@@ -122,20 +141,17 @@ export class Sharing {
     this.linkField.select();
     try {
       await navigator.clipboard.writeText(this.linkField.value);
-      this.app.status.showMessage('Link copied.', 'note');
+      this.host.showMessage('Link copied.', 'note');
     } catch {
-      this.app.status.showMessage(
-        'Copy the selected link (the browser did not allow copying).',
-        'note',
-      );
+      this.host.showMessage('Copy the selected link (the browser did not allow copying).', 'note');
     }
   }
 
   private async link(): Promise<LinkResult | null> {
-    const app = this.app;
-    const state = app.snapshotState();
+    const host = this.host;
+    const state = host.snapshotState();
     if (state.example !== undefined) return { kind: 'link', hash: await encodeHash(state) };
-    const count = app.drawing.points.count;
+    const count = host.points().length / 2;
     const tooLarge = (detail: string): LinkResult => ({
       kind: 'too-large',
       reason: `This drawing (${count.toLocaleString('en')} points) is too large for a link (${detail}).`,
@@ -144,8 +160,8 @@ export class Sharing {
       return tooLarge(
         `the limit is about ${linkLimits.maxShareChars.toLocaleString('en')} characters`,
       );
-    const version = app.drawing.version;
-    const reference = app.resultVersion === version ? app.result : null;
+    const version = host.drawingVersion();
+    const reference = host.freshResult();
     let hash = '';
     for (const bits of precisions) {
       hash = await encodeHash(state, bits);
@@ -159,14 +175,14 @@ export class Sharing {
       }
       if (!reference) break;
       const quantised = (await decodeHash(hash))!.points!;
-      const outcome = await app.client
+      const outcome = await host
         .reconstruct(
           quantised,
           { algorithm: state.algorithm, params: state.params },
           { channel: 'link' },
         )
         .catch(() => null);
-      if (app.drawing.version !== version) return null;
+      if (host.drawingVersion() !== version) return null;
       if (outcome?.status === 'superseded') return null;
       if (outcome?.status === 'done' && sameEdges(outcome.result.edges, reference.edges)) break;
     }

@@ -7,7 +7,7 @@ import { polylineColours, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
 import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
 import type { Palette } from './theme';
-import type { Viewport } from './viewport';
+import type { Viewport } from '../editor/viewport';
 
 export type { Layers, Scene } from './scene';
 

@@ -1,8 +1,9 @@
 // What a frame shows, shared by the WebGL2 renderer and the 2D canvas fallback.
 import type { Reconstruction } from '../core/types';
+import type { DirtyRange } from './dirtyRange';
 import type { LiveEdges } from './liveEdges';
 import type { Palette } from './theme';
-import type { Viewport } from './viewport';
+import type { Viewport } from '../editor/viewport';
 
 export interface Layers {
   points: boolean;
@@ -34,37 +35,6 @@ export interface SceneRenderer {
   readonly kind: 'webgl2' | '2d';
   resize(cssWidth: number, cssHeight: number): void;
   draw(scene: Scene, view: Viewport, palette: Palette): void;
-}
-
-/** A range of indices [from, to) that changed, or everything. Writers mark, the one
- * reader takes (and so resets) it. */
-export class DirtyRange {
-  private lo = 0;
-  private hi = 0;
-  private whole = true;
-
-  mark(from: number, to: number = from + 1): void {
-    if (this.whole || to <= from) return;
-    if (this.hi <= this.lo) {
-      this.lo = from;
-      this.hi = to;
-    } else {
-      this.lo = Math.min(this.lo, from);
-      this.hi = Math.max(this.hi, to);
-    }
-  }
-
-  markAll(): void {
-    this.whole = true;
-  }
-
-  /** 'all', null (nothing changed) or the range; resets to nothing changed. */
-  take(): 'all' | null | { from: number; to: number } {
-    const out = this.whole ? 'all' : this.hi > this.lo ? { from: this.lo, to: this.hi } : null;
-    this.whole = false;
-    this.lo = this.hi = 0;
-    return out;
-  }
 }
 
 /** Sizes a canvas's backing store to its CSS size at the device pixel ratio (capped at 3,

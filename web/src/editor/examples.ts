@@ -1,6 +1,8 @@
 // The examples gallery: point sets generated here, each with its ground truth (the
 // chains the points were sampled along), one per feature class the app should show.
 
+import { seededRandom } from '../core/random';
+
 export type Feature =
   | 'closed'
   | 'open'
@@ -37,16 +39,6 @@ interface Piece {
   density?: (t: number) => number;
 }
 
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = Math.imul(a ^ (a >>> 15), a | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 /** n points along the curve, evenly spaced in (density-weighted) arc length. */
 function sample(piece: Piece): Float64Array {
   const fine = Math.max(2000, piece.n * 4);
@@ -75,7 +67,7 @@ function sample(piece: Piece): Float64Array {
 }
 
 function build(pieces: Piece[], noise = 0, seed = 1): ExampleData {
-  const rand = rng(seed);
+  const rand = seededRandom(seed);
   const total = pieces.reduce((s, p) => s + p.n, 0);
   const xy = new Float64Array(total * 2);
   const truth: number[] = [];

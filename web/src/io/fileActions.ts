@@ -1,7 +1,7 @@
 // File import (picker and drag-and-drop) and export (.xy, SVG, JSON, PNG). A failed
 // import reports file and line and leaves the drawing as it was.
-import type { App } from './app';
-import { download, el } from './dom';
+import type { Reconstruction } from '../core/types';
+import { download, el } from '../ui/dom';
 import {
   checkFileSize,
   exportJSON,
@@ -11,8 +11,22 @@ import {
   importExtensions,
   parsePointFile,
 } from './files';
-import { plural } from './format';
-import { currentPalette } from './theme';
+import { plural } from '../editor/format';
+import { currentPalette } from '../render/theme';
+
+/** What the file actions read and change. */
+export interface FileHost {
+  /** The points as flat [x0, y0, x1, y1, ...]. */
+  points(): Float64Array;
+  /** The reconstruction of the points as they are, or null. */
+  freshResult(): Reconstruction | null;
+  options(): { algorithm: string; params: Record<string, number> };
+  /** The canvas a PNG export captures. */
+  readonly canvas: HTMLCanvasElement;
+  /** Replaces the points with imported ones (one undo step). */
+  importPoints(xy: Float64Array, label: string): void;
+  showMessage(text: string, kind: 'error' | 'note'): void;
+}
 
 export class FileActions {
   /** The drop overlay shown while a file is dragged over the page. */
@@ -21,7 +35,7 @@ export class FileActions {
     { class: 'drop-overlay', 'data-testid': 'drop-overlay', hidden: true },
     [el('div', { class: 'sheet', text: 'Drop a point file to import it' })],
   );
-  private readonly app: App;
+  private readonly host: FileHost;
   private readonly picker = el('input', {
     type: 'file',
     accept: importExtensions.join(','),
@@ -29,8 +43,8 @@ export class FileActions {
     hidden: true,
   });
 
-  constructor(app: App) {
-    this.app = app;
+  constructor(host: FileHost) {
+    this.host = host;
     this.element.append(this.picker);
     this.picker.addEventListener('change', () => {
       const file = this.picker.files?.[0];
@@ -62,9 +76,9 @@ export class FileActions {
   }
 
   act(action: string): void {
-    const app = this.app;
-    const xy = app.drawing.points.view();
-    const fresh = app.resultVersion === app.drawing.version ? app.result : null;
+    const host = this.host;
+    const xy = host.points();
+    const fresh = host.freshResult();
     const palette = currentPalette();
     switch (action) {
       case 'import':
@@ -93,34 +107,31 @@ export class FileActions {
       case 'export-json':
         download(
           'recurve-curves.json',
-          new Blob(
-            [exportJSON(xy, fresh, { algorithm: app.algorithm, params: app.currentParams() })],
-            {
-              type: 'application/json',
-            },
-          ),
+          new Blob([exportJSON(xy, fresh, host.options())], {
+            type: 'application/json',
+          }),
         );
         break;
       case 'export-png':
-        app.canvas.toBlob((blob) => blob && download('recurve.png', blob), 'image/png');
+        host.canvas.toBlob((blob) => blob && download('recurve.png', blob), 'image/png');
         break;
     }
   }
 
   async importFile(file: File): Promise<void> {
-    const status = this.app.status;
+    const host = this.host;
     try {
       checkFileSize(file.name, file.size);
       const parsed = parsePointFile(file.name, await file.text());
-      this.app.importPoints(parsed.xy, `import ${file.name}`);
-      status.showMessage(
+      host.importPoints(parsed.xy, `import ${file.name}`);
+      host.showMessage(
         `Imported ${plural(parsed.xy.length / 2, 'point')} from ${file.name}.`,
         'note',
       );
     } catch (error) {
       const message =
         error instanceof FileFormatError ? error.message : `${file.name}: ${String(error)}`;
-      status.showMessage(`${message}. The drawing was left as it was.`, 'error');
+      host.showMessage(`${message}. The drawing was left as it was.`, 'error');
     }
   }
 }

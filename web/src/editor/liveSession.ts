@@ -6,12 +6,12 @@
 // Only local algorithms (the session says `incremental`) are mirrored. For the others
 // the session is closed and the app's batch reconstruction, which can be cancelled, does
 // the work, as it does for everything else (polylines, score, Delaunay layer).
-import type { RecurveError } from '../core/engine';
+import type { RecurveError } from '../core/errors';
 import type { SessionReply } from '../core/protocol';
 import type { RemoteSession, SessionClient } from '../core/sessionClient';
 import type { ReconstructOptions } from '../core/types';
 import type { Drawing, DrawingChange } from './drawing';
-import { edgeColour, LiveEdges, unknownColour } from './liveEdges';
+import { edgeColour, LiveEdges, unknownColour } from '../render/liveEdges';
 
 type State = 'off' | 'probing' | 'live';
 

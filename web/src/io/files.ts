@@ -2,7 +2,7 @@
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
 // and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
 import type { Reconstruction } from '../core/types';
-import { boundsOf } from './viewport';
+import { boundsOf } from '../editor/viewport';
 
 export class FileFormatError extends Error {
   readonly file: string;

@@ -20,7 +20,7 @@ import {
 } from './glShaders';
 import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
 import type { Palette } from './theme';
-import type { Viewport } from './viewport';
+import type { Viewport } from '../editor/viewport';
 
 /** Points above this many are drawn as 2x2 square sprites instead of round dots. */
 const spriteThreshold = 200_000;

@@ -1,5 +1,5 @@
 // Keyboard shortcuts: one table drives both the key handling and the help overlay.
-import type { ShortcutHelp } from './panels/help';
+import type { ShortcutHelp } from '../ui/panels/help';
 
 export interface Shortcut extends ShortcutHelp {
   /** Returns true when the event matches. */

@@ -19,7 +19,13 @@ const maxPoints = 4_000_000;
 
 export type SaveOutcome = 'saved' | 'too-large' | 'failed';
 
-export async function saveState(storage: Storage, state: SavedState): Promise<SaveOutcome> {
+/** What the autosave needs of localStorage (a Map-backed stand-in serves in tests). */
+export interface StateStorage {
+  getItem(key: string): string | null;
+  setItem(key: string, value: string): void;
+}
+
+export async function saveState(storage: StateStorage, state: SavedState): Promise<SaveOutcome> {
   const entry: Record<string, unknown> = {
     alg: state.algorithm,
     params: state.params,
@@ -50,7 +56,7 @@ function isRecord(v: unknown): v is Record<string, unknown> {
 }
 
 /** The saved state, or null when there is none or it is unreadable. */
-export async function loadState(storage: Storage): Promise<SavedState | null> {
+export async function loadState(storage: StateStorage): Promise<SavedState | null> {
   let entry: unknown;
   try {
     const text = storage.getItem(autosaveKey);

@@ -1,13 +1,13 @@
 // Pointer input on the canvas: the editing tools plus pan and zoom. Pointer events
 // cover mouse, pen and touch alike; two touching fingers pinch-zoom and pan.
-import type { Drawing } from './drawing';
+import type { Drawing } from '../editor/drawing';
 import { layAlong, nearestPoint, pointsInside } from './geometry';
-import type { Viewport } from './viewport';
+import type { Viewport } from '../editor/viewport';
 
 export type ToolId = 'add' | 'stroke' | 'move' | 'erase' | 'pan';
 
+/** What the tools edit and tell; the canvas they listen on is passed on its own. */
 export interface ToolHost {
-  readonly canvas: HTMLCanvasElement;
   readonly viewport: Viewport;
   readonly drawing: Drawing;
   /** Distance between stroke points, in CSS pixels. */
@@ -47,11 +47,13 @@ export class ToolController {
   private gesture: Gesture = { kind: 'none' };
   private readonly pointers = new Map<number, [number, number]>();
   private pinchStart: { distance: number; mid: [number, number] } | null = null;
+  private readonly canvas: HTMLCanvasElement;
   private readonly host: ToolHost;
 
-  constructor(host: ToolHost) {
+  constructor(canvas: HTMLCanvasElement, host: ToolHost) {
+    this.canvas = canvas;
     this.host = host;
-    const c = host.canvas;
+    const c = canvas;
     c.addEventListener('pointerdown', (e) => this.down(e));
     c.addEventListener('pointermove', (e) => this.move(e));
     c.addEventListener('pointerup', (e) => this.up(e));
@@ -61,14 +63,14 @@ export class ToolController {
   }
 
   private local(e: PointerEvent | WheelEvent): [number, number] {
-    const rect = this.host.canvas.getBoundingClientRect();
+    const rect = this.canvas.getBoundingClientRect();
     return [e.clientX - rect.left, e.clientY - rect.top];
   }
 
   private down(e: PointerEvent): void {
     const p = this.local(e);
     this.pointers.set(e.pointerId, p);
-    this.host.canvas.setPointerCapture?.(e.pointerId);
+    this.canvas.setPointerCapture?.(e.pointerId);
     e.preventDefault();
     if (this.pointers.size === 2) {
       // A second finger turns whatever was happening into a pinch; a stroke in progress

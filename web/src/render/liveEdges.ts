@@ -2,7 +2,7 @@
 // id, kept as drawing-index pairs in slots a renderer can upload as they are. A change
 // touches one slot (removal moves the last slot into the hole), and `dirty` says which
 // slots to upload again, so a drag patches a few bytes instead of rebuilding the layer.
-import { DirtyRange } from './scene';
+import { DirtyRange } from './dirtyRange';
 
 /** Colour class of an edge whose curve is not known yet. */
 export const unknownColour = 255;

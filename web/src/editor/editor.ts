@@ -1,0 +1,642 @@
+// The editor: the drawing, the view, the algorithm and its parameters, the current
+// reconstruction and its score, the ground truth on show, and the autosave. It decides
+// when to reconstruct and what a frame shows, and reports through a small host
+// interface; it never touches the DOM, so Vitest drives it in Node with fakes.
+// Reconstruction goes through the worker client only.
+import type { Outcome, RequestOptions } from '../core/client';
+import type { SessionClient } from '../core/sessionClient';
+import type {
+  AlgorithmInfo,
+  DatasetCase,
+  Reconstruction,
+  ReconstructOptions,
+  Score,
+} from '../core/types';
+import type { ToolHost } from '../input/tools';
+import { loadState, saveState, type SavedState, type StateStorage } from '../io/autosave';
+import { decodeHash, LinkError, type ShareState } from '../io/url';
+import { pointColours } from '../render/colours';
+import { DirtyRange } from '../render/dirtyRange';
+import type { Layers, Scene } from '../render/scene';
+import { Drawing, type DrawingChange } from './drawing';
+import { defaultExampleId, findExample } from './examples';
+import { formatStats, plural } from './format';
+import { LiveSession } from './liveSession';
+import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
+import { boundsOf, Viewport } from './viewport';
+
+/** What the editor needs of the reconstruction client (RecurveClient has it). */
+export interface ReconstructionService {
+  readonly algorithms: AlgorithmInfo[];
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request?: RequestOptions,
+  ): Promise<Outcome>;
+}
+
+/** The score panel (ScorePanel has it). */
+export interface ScoreView {
+  hide(): void;
+  show(score: Score, moved: boolean): void;
+  unavailable(reason: string, detail: string): void;
+}
+
+/** The status bar (StatusBar has it). */
+export interface StatusView {
+  readonly score: ScoreView;
+  setStats(text: string): void;
+  setDetail(text: string): void;
+  showMessage(text: string, kind: 'error' | 'note'): void;
+  clearMessage(): void;
+}
+
+/** Where the editor reports to: the page, or a fake in the tests. */
+export interface EditorHost {
+  readonly status: StatusView;
+  /** What a frame shows changed: draw one soon (once, however often this is called). */
+  requestDraw(): void;
+  /** The algorithm on show, or its parameter values, changed. */
+  showAlgorithm(info: AlgorithmInfo, params: Record<string, ParamValue>): void;
+  showLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void;
+  showHistory(canUndo: boolean, canRedo: boolean): void;
+  /** The state a link describes changed (the view, or a new result): update the link. */
+  stateChanged(): void;
+}
+
+/** Timers for the debounced autosave. */
+export interface Timers {
+  setTimeout(run: () => void, ms: number): unknown;
+  clearTimeout(handle: unknown): void;
+}
+
+export interface EditorOptions {
+  client: ReconstructionService;
+  host: EditorHost;
+  /** The incremental session worker, or null: every edit then reconstructs in full. */
+  sessions?: SessionClient | null;
+  /** Where the autosave goes, or null for none. */
+  storage?: StateStorage | null;
+  timers?: Timers;
+}
+
+/** Points with ground truth on show: a gallery example or a benchmark case. */
+export interface TruthSource {
+  id: string;
+  title: string;
+  /** A gallery example (links and the autosave can name it). */
+  gallery: boolean;
+  /** The drawing's ids right after it loaded. */
+  content: number;
+  indexing: number;
+  origin: number;
+  /** Ground-truth edges as flat pairs of point indices. */
+  truth: Uint32Array;
+}
+
+/** How long after the last change the autosave writes. */
+const saveDelayMs = 500;
+
+const globalTimers: Timers = {
+  setTimeout: (run, ms) => setTimeout(run, ms),
+  clearTimeout: (handle) => clearTimeout(handle as ReturnType<typeof setTimeout>),
+};
+
+export class Editor implements ToolHost {
+  readonly drawing = new Drawing();
+  readonly viewport = new Viewport();
+  readonly algorithms: AlgorithmInfo[];
+  algorithm: string;
+  readonly layers: Layers = {
+    points: true,
+    delaunay: false,
+    graph: false,
+    result: true,
+    truth: false,
+  };
+  result: Reconstruction | null = null;
+  /** Drawing version that `result` was computed for. */
+  resultVersion = -1;
+  example: TruthSource | null = null;
+  /** Distance between stroke points, in CSS pixels. */
+  spacing = 12;
+  /** The lasso being dragged, as flat screen coordinates, or null. */
+  lasso: number[] | null = null;
+  /** The point under the pointer, or -1. */
+  hover = -1;
+
+  private readonly client: ReconstructionService;
+  private readonly host: EditorHost;
+  private readonly storage: StateStorage | null;
+  private readonly timers: Timers;
+  /** The drawing mirrored into an incremental session, or null without a session worker. */
+  private readonly live: LiveSession | null;
+  private readonly pointChanges = new DirtyRange();
+  private readonly paramState = new Map<string, Record<string, ParamValue>>();
+  /** A stroke or drag is in progress. */
+  private editing = false;
+  /** A reconstruction was held back while editing. */
+  private reconstructDeferred = false;
+  private delaunay: Uint32Array | null = null;
+  private selection: Uint8Array | null = null;
+  private reconstructQueued = false;
+  private paramsVersion = 0;
+  private saveTimer: unknown = null;
+  private autosaveWarned = false;
+  /** Whether the message on show is a reconstruction error (cleared by the next success). */
+  private coreErrorShown = false;
+
+  constructor(options: EditorOptions) {
+    this.client = options.client;
+    this.host = options.host;
+    this.storage = options.storage ?? null;
+    this.timers = options.timers ?? globalTimers;
+    this.algorithms = this.client.algorithms;
+    this.algorithm = this.algorithms[0]?.id ?? 'cncur';
+    for (const a of this.algorithms) this.paramState.set(a.id, defaultParams(a));
+    this.live = options.sessions
+      ? new LiveSession(options.sessions, this.drawing, this.options())
+      : null;
+    if (this.live) this.live.onUpdate = () => this.liveUpdated();
+    this.drawing.onChange((change) => this.drawingChanged(change));
+  }
+
+  /** Restores the state from the link (a location hash), else the autosave, else the
+   * default example. */
+  async start(hash: string): Promise<void> {
+    if (hash.length > 1 && (await this.openHash(hash, false))) return;
+    const saved = this.storage ? await loadState(this.storage) : null;
+    if (saved && this.applyState(saved, false, 'the autosaved drawing')) return;
+    this.loadExample(defaultExampleId, false);
+  }
+
+  /** Shows the current algorithm, its parameters and the layers (once the page is up). */
+  showAll(): void {
+    this.showAlgorithm();
+    this.refreshLayers();
+  }
+
+  // ---- ToolHost ----
+
+  strokeSpacing(): number {
+    return this.spacing;
+  }
+
+  setLasso(lasso: number[] | null): void {
+    this.lasso = lasso;
+    this.requestDraw();
+  }
+
+  setHover(index: number): void {
+    if (index === this.hover) return;
+    this.hover = index;
+    this.requestDraw();
+  }
+
+  viewChanged(): void {
+    this.requestDraw();
+    this.host.stateChanged();
+    this.scheduleSave();
+  }
+
+  gesture(active: boolean): void {
+    this.editing = active;
+    if (!active && this.reconstructDeferred) this.requestReconstruct();
+  }
+
+  requestDraw(): void {
+    this.host.requestDraw();
+  }
+
+  // ---- state ----
+
+  paramsFor(algorithm: string): Record<string, ParamValue> {
+    let p = this.paramState.get(algorithm);
+    if (!p) this.paramState.set(algorithm, (p = {}));
+    return p;
+  }
+
+  /** The algorithm and the parameters sent to the core (enabled ones only). */
+  options(): { algorithm: string; params: Record<string, number> } {
+    return { algorithm: this.algorithm, params: this.currentParams() };
+  }
+
+  /** The parameters sent to the core: enabled ones only. */
+  currentParams(): Record<string, number> {
+    return enabledParams(this.paramsFor(this.algorithm));
+  }
+
+  /** The result, when it is the current drawing's. */
+  freshResult(): Reconstruction | null {
+    return this.resultVersion === this.drawing.version ? this.result : null;
+  }
+
+  /** Whether the points are an unedited gallery example. */
+  get unmodifiedExample(): string | null {
+    const ex = this.example;
+    return ex && ex.gallery && ex.content === this.drawing.content ? ex.id : null;
+  }
+
+  /** The ground truth, while it still fits the points: edges join points by index, so
+   * moving points keeps it, and adding or removing points (until undone) drops it. */
+  get applicableTruth(): Uint32Array | null {
+    const ex = this.example;
+    return ex && ex.indexing === this.drawing.indexing ? ex.truth : null;
+  }
+
+  /** The state a link or the autosave records. */
+  snapshotState(): SavedState {
+    const example = this.unmodifiedExample;
+    return {
+      ...(example ? { example } : { points: this.drawing.points.snapshot() }),
+      algorithm: this.algorithm,
+      params: this.currentParams(),
+      view: this.viewport.describe(),
+    };
+  }
+
+  setAlgorithm(id: string): void {
+    if (!this.algorithms.some((a) => a.id === id)) return;
+    this.algorithm = id;
+    this.showAlgorithm();
+    this.paramsChanged();
+  }
+
+  /** Sets one parameter of the current algorithm (from its control). */
+  setParam(name: string, value: ParamValue): void {
+    this.paramsFor(this.algorithm)[name] = value;
+    this.paramsChanged();
+  }
+
+  setLayer(layer: keyof Layers, on: boolean): void {
+    this.layers[layer] = on;
+    if (layer === 'delaunay') this.live?.setDelaunay(on);
+    this.refreshLayers();
+    // The Delaunay edges come with a reconstruction; fetch them when first shown.
+    if (layer === 'delaunay' && on && !this.delaunay) this.requestReconstruct();
+    this.requestDraw();
+  }
+
+  // ---- edits the commands make ----
+
+  undo(): void {
+    this.drawing.undo();
+  }
+
+  redo(): void {
+    this.drawing.redo();
+  }
+
+  clear(): void {
+    this.drawing.clear();
+  }
+
+  selectAll(): void {
+    this.selection = new Uint8Array(this.drawing.points.count).fill(1);
+    this.requestDraw();
+  }
+
+  clearSelection(): void {
+    this.selection = null;
+    this.requestDraw();
+  }
+
+  deleteSelection(): void {
+    const s = this.selection;
+    if (!s) return;
+    const indices: number[] = [];
+    s.forEach((v, i) => v && indices.push(i));
+    this.drawing.remove(indices);
+  }
+
+  /** Zooms about the middle of the view. */
+  zoomCentre(factor: number): void {
+    this.viewport.zoomAt(this.viewport.width / 2, this.viewport.height / 2, factor);
+    this.viewChanged();
+  }
+
+  fit(): void {
+    this.viewport.fit(boundsOf(this.drawing.points.view()));
+    this.viewChanged();
+  }
+
+  // ---- what a frame shows ----
+
+  scene(): Scene {
+    const count = this.drawing.points.count;
+    const fresh = this.resultVersion === this.drawing.version;
+    const live = this.live?.active ? this.live.edges : null;
+    // A stale result may index points that no longer exist; draw it only when safe, and
+    // not at all when the live session's edges follow the edits.
+    const result = this.result && (fresh || (!live && this.resultFits(count))) ? this.result : null;
+    return {
+      xy: this.drawing.points.view(),
+      pointChanges: this.pointChanges,
+      result,
+      live,
+      delaunay: fresh ? this.delaunay : null,
+      liveDelaunay: fresh ? null : (this.live?.delaunayEdges ?? null),
+      graph: result?.graphEdges ?? null,
+      truth: this.applicableTruth,
+      selection: this.selection,
+      layers: this.layers,
+    };
+  }
+
+  /** The hovered point in screen coordinates, or null. */
+  hoverOnScreen(): [number, number] | null {
+    const h = this.hover;
+    if (h < 0 || h >= this.drawing.points.count) return null;
+    return [
+      this.viewport.toScreenX(this.drawing.points.x(h)),
+      this.viewport.toScreenY(this.drawing.points.y(h)),
+    ];
+  }
+
+  // ---- loading ----
+
+  /** Loads a gallery example; `withParams` applies the parameters that suit it. */
+  loadExample(id: string, undoable: boolean, withParams = true): boolean {
+    const ex = findExample(id);
+    if (!ex) return false;
+    const data = ex.build();
+    this.example = null;
+    if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
+    else this.drawing.reset(data.xy);
+    this.example = this.truthSource(ex.id, ex.title, true, data.truth);
+    const info = this.algorithms.find((a) => a.id === this.algorithm);
+    for (const [name, value] of Object.entries(withParams ? ex.params : {})) {
+      if (info?.params.some((p) => p.name === name)) {
+        this.paramsFor(this.algorithm)[name] = { value, enabled: true };
+      }
+    }
+    this.showAlgorithm();
+    this.paramsChanged();
+    this.refreshLayers();
+    this.fit();
+    return true;
+  }
+
+  /** Loads one of the core's benchmark cases with its ground truth (one undo step). */
+  loadCase(c: DatasetCase): void {
+    this.example = null;
+    this.drawing.replace(c.xy, `benchmark ${c.name}`);
+    this.example = this.truthSource(c.name, c.name, false, c.truth);
+    this.refreshLayers();
+    this.fit();
+  }
+
+  /** Replaces the points with imported ones (one undo step). */
+  importPoints(xy: Float64Array, label: string): void {
+    this.example = null;
+    this.drawing.replace(xy, label);
+    this.fit();
+  }
+
+  /** Opens a link's state; a bad link leaves everything as it was. Returns success. */
+  async openHash(hash: string, undoable: boolean): Promise<boolean> {
+    let state: ShareState | null;
+    try {
+      state = await decodeHash(hash);
+    } catch (error) {
+      const message = error instanceof LinkError ? error.message : `This link could not be read.`;
+      this.host.status.showMessage(`${message} The drawing was left as it was.`, 'error');
+      return false;
+    }
+    if (!state) return false;
+    return this.applyState(state, undoable, 'this link');
+  }
+
+  /** Applies a link or autosave state after checking all of it. Returns success. */
+  applyState(state: SavedState, undoable: boolean, source: string): boolean {
+    const status = this.host.status;
+    const info = this.algorithms.find((a) => a.id === state.algorithm);
+    if (!info) {
+      status.showMessage(
+        `${source} uses an unknown algorithm (“${state.algorithm}”); nothing was changed.`,
+        'error',
+      );
+      return false;
+    }
+    const params = paramsFromState(info, state.params, source);
+    if (typeof params === 'string') {
+      status.showMessage(params, 'error');
+      return false;
+    }
+    if (state.example !== undefined && !findExample(state.example)) {
+      status.showMessage(
+        `${source} names an example that does not exist; nothing was changed.`,
+        'error',
+      );
+      return false;
+    }
+    this.algorithm = info.id;
+    this.paramState.set(info.id, params);
+    if (state.example !== undefined) this.loadExample(state.example, undoable, false);
+    else {
+      const xy = state.points ?? new Float64Array(0);
+      this.example = null;
+      if (undoable) this.drawing.replace(xy, 'link');
+      else this.drawing.reset(xy);
+    }
+    this.showAlgorithm();
+    this.paramsChanged();
+    this.refreshLayers();
+    if (state.view) {
+      this.viewport.restore(state.view);
+      this.viewChanged();
+    } else this.fit();
+    return true;
+  }
+
+  /** Resolves when the live session has answered every edit so far (for tests). */
+  async settled(): Promise<void> {
+    await this.live?.settled();
+  }
+
+  dispose(): void {
+    this.live?.dispose();
+    if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
+    this.saveTimer = null;
+  }
+
+  // ---- internals ----
+
+  private truthSource(
+    id: string,
+    title: string,
+    gallery: boolean,
+    truth: Uint32Array,
+  ): TruthSource {
+    const d = this.drawing;
+    return {
+      id,
+      title,
+      gallery,
+      content: d.content,
+      indexing: d.indexing,
+      origin: d.origin,
+      truth,
+    };
+  }
+
+  private showAlgorithm(): void {
+    const info = this.algorithms.find((a) => a.id === this.algorithm);
+    if (info) this.host.showAlgorithm(info, this.paramsFor(this.algorithm));
+  }
+
+  private refreshLayers(): void {
+    this.host.showLayers(this.layers, {
+      graph: Boolean(this.result?.graphEdges),
+      truth: this.applicableTruth !== null,
+    });
+  }
+
+  private paramsChanged(): void {
+    ++this.paramsVersion;
+    this.live?.setOptions(this.options());
+    this.requestReconstruct();
+  }
+
+  private drawingChanged(change: DrawingChange): void {
+    if (change.kind === 'move') this.pointChanges.mark(change.index);
+    else if (change.kind === 'append') {
+      this.pointChanges.mark(change.start, change.start + change.count);
+    } else this.pointChanges.markAll();
+    this.live?.apply(change);
+    this.selection = null;
+    this.hover = -1;
+    this.host.showHistory(this.drawing.canUndo, this.drawing.canRedo);
+    this.refreshLayers();
+    this.showScore(null);
+    this.requestReconstruct();
+    this.requestDraw();
+  }
+
+  private liveUpdated(): void {
+    const live = this.live!;
+    // While a stroke or drag goes on the full result waits; count what the session has.
+    if (this.editing && live.active) {
+      this.host.status.setStats(
+        `Editing · ${plural(this.drawing.points.count, 'point')} · ${plural(live.edges.count, 'edge')}`,
+      );
+    } else if (this.result && this.resultVersion === this.drawing.version) {
+      // The session may just have found out the algorithm is global.
+      this.host.status.setDetail(this.describeResult(this.result));
+    }
+    this.requestDraw();
+  }
+
+  private requestReconstruct(): void {
+    // While a stroke or drag goes on, the live session shows the curves; the full
+    // reconstruction (polylines, score, Delaunay layer) runs once it ends.
+    this.reconstructDeferred = this.editing && this.live?.active === true;
+    if (this.reconstructDeferred) return;
+    if (this.reconstructQueued) return;
+    this.reconstructQueued = true;
+    // Coalesce the edits of one event (e.g. a stroke segment) into one request.
+    queueMicrotask(() => {
+      this.reconstructQueued = false;
+      void this.reconstruct();
+    });
+  }
+
+  private async reconstruct(): Promise<void> {
+    const version = this.drawing.version;
+    const paramsVersion = this.paramsVersion;
+    const status = this.host.status;
+    let outcome: Outcome;
+    try {
+      outcome = await this.client.reconstruct(this.drawing.points.view(), this.options(), {
+        delaunay: this.layers.delaunay,
+        truth: this.applicableTruth,
+      });
+    } catch (error) {
+      if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
+      this.result = null;
+      this.resultVersion = version;
+      this.delaunay = null;
+      const message = error instanceof Error ? error.message : String(error);
+      status.setStats(`${plural(this.drawing.points.count, 'point')} · no result`);
+      status.score.hide();
+      status.showMessage(`The reconstruction failed: ${message}`, 'error');
+      this.coreErrorShown = true;
+      this.requestDraw();
+      return;
+    }
+    if (outcome.status !== 'done') return;
+    if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
+    this.result = outcome.result;
+    this.resultVersion = version;
+    this.delaunay = outcome.delaunayEdges;
+    this.live?.setColours(pointColours(outcome.result, this.drawing.points.count));
+    this.refreshLayers();
+    status.setStats(formatStats(outcome.result.stats));
+    status.setDetail(this.describeResult(outcome.result));
+    this.showScore(outcome.score);
+    if (this.coreErrorShown) status.clearMessage();
+    this.coreErrorShown = false;
+    this.requestDraw();
+    this.host.stateChanged();
+    this.scheduleSave();
+  }
+
+  private describeResult(r: Reconstruction): string {
+    const parts: string[] = [];
+    const open = r.polylines.filter((p) => !p.closed).length;
+    if (r.polylines.length > 0) {
+      parts.push(`${r.polylines.length - open} closed, ${open} open`);
+    }
+    if (r.stats.duplicatesMerged > 0) {
+      parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
+    }
+    parts.push(...r.warnings);
+    // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
+    if (this.live?.isLocal(this.algorithm) === false) parts.push('each edit recomputes in full');
+    return parts.join(' · ');
+  }
+
+  /** Updates the score panel; `score` is a fresh result's, or null to keep what is shown
+   * while the truth applies. */
+  private showScore(score: Score | null): void {
+    const ex = this.example;
+    const panel = this.host.status.score;
+    // Once all points are replaced (clear, import) the example is out of the picture,
+    // though undo can bring it back.
+    if (!ex || (!this.applicableTruth && ex.origin !== this.drawing.origin)) panel.hide();
+    else if (!this.applicableTruth) {
+      panel.unavailable(
+        'not scored: points were added or removed',
+        `The ground truth of “${ex.title}” joins its points by index, so it no longer applies once points are added or removed (moving points keeps it). Undo back to its points to score again.`,
+      );
+    } else if (score) panel.show(score, this.drawing.content !== ex.content);
+  }
+
+  private resultFits(count: number): boolean {
+    return this.result !== null && this.result.stats.points <= count;
+  }
+
+  private scheduleSave(): void {
+    if (!this.storage) return;
+    if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
+    this.saveTimer = this.timers.setTimeout(() => {
+      this.saveTimer = null;
+      void this.save();
+    }, saveDelayMs);
+  }
+
+  private async save(): Promise<void> {
+    // Only a state whose reconstruction succeeded is worth restoring.
+    if (this.resultVersion !== this.drawing.version || !this.result || !this.storage) return;
+    const outcome = await saveState(this.storage, this.snapshotState());
+    if (outcome !== 'saved' && !this.autosaveWarned) {
+      this.autosaveWarned = true;
+      this.host.status.showMessage(
+        outcome === 'too-large'
+          ? 'This drawing is too large to autosave in the browser; export it to keep it.'
+          : 'The browser refused to autosave this drawing; export it to keep it.',
+        'note',
+      );
+    }
+  }
+}
