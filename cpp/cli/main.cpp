@@ -25,7 +25,8 @@ void printHelp(std::ostream& out) {
   out << "Usage:\n"
          "  recurve reconstruct [--algorithm ID] [--delta D] [--PARAM VALUE ...]\n"
          "                      [--format edges|polylines|json|svg] INPUT|-\n"
-         "  recurve algorithms      list algorithms and their parameters\n"
+         "  recurve algorithms      list algorithms: id, name, description and whether a live\n"
+         "                          session updates in place (incremental) or recomputes (global)\n"
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
          "                          time reconstruct() and the Delaunay triangulation alone on\n"
          "                          points along a closed curve; one JSON object per line\n"
@@ -627,7 +628,8 @@ int runEval(int argc, char** argv) {
 
 int runAlgorithms() {
   for (const auto& a : algorithms()) {
-    std::cout << a.id << "\t" << a.name << "\t" << a.description << "\n";
+    std::cout << a.id << "\t" << a.name << "\t" << a.description << "\t"
+              << (a.incremental ? "incremental" : "global") << "\n";
   }
   return 0;
 }

@@ -115,6 +115,7 @@ val algorithmsJs() {
     info.set("id", a.id);
     info.set("name", a.name);
     info.set("description", a.description);
+    info.set("incremental", a.incremental);
     val params = val::array();
     for (const auto& p : a.params) {
       val param = val::object();

@@ -23,6 +23,9 @@ struct AlgorithmInfo {
   std::string name;         // e.g. "CNCUR"
   std::string description;  // one sentence for the UI and --help
   std::vector<ParamInfo> params;
+  // True for a local algorithm, whose Session updates the result in place after an edit
+  // (see session.hpp); false for a global one, recomputed from scratch.
+  bool incremental = false;
 };
 
 // All registered algorithms, in display order.

@@ -1,6 +1,7 @@
 // What an algorithm file provides to the registry.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,17 @@ struct AlgorithmOutput {
   std::vector<Edge> graphEdges;
 };
 
+namespace local {
+class Rule;
+}
+
 struct Algorithm {
-  AlgorithmInfo info;
+  AlgorithmInfo info;  // the registry sets info.incremental from localRule
   bool needsTriangles = false;
   AlgorithmOutput (*run)(const DelaunayGraph& graph, const Params& params) = nullptr;
+  // For a local algorithm (local_rules.hpp), its per-vertex rule, which lets a Session
+  // update the result in place after an edit; null for a global algorithm.
+  std::unique_ptr<const local::Rule> (*localRule)(const Params& params) = nullptr;
 };
 
 // The registered algorithm named by options.algorithm, after checking its parameters.

@@ -1,13 +1,49 @@
 // CNCUR: keep each point's two shortest Delaunay edges; with delta set, drop the longer
 // one when it is at least delta times the shorter (open curve ends).
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 #include "algorithms/local_rules.hpp"
 
 namespace recurve {
 namespace {
 
-AlgorithmOutput runCncur(const DelaunayGraph& g, const Params& params) {
-  return local::runLocal(g, local::CncurRule(params));
-}
+// The per-vertex rule: the two shortest edges; with delta set, the second only when it is
+// shorter than delta times the first.
+class CncurRule {
+ public:
+  explicit CncurRule(const Params& params)
+      : open_(hasParam(params, "delta")), delta_(paramOr(params, "delta", 0)) {}
+
+  template <class ForEachNeighbour>
+  local::Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double d1 = inf, d2 = inf;
+    std::uint32_t key1 = 0, key2 = 0, payload1 = 0, payload2 = 0;
+    bool has1 = false, has2 = false;
+    forEachNeighbour([&](const Point& w, std::uint32_t key, std::uint32_t payload) {
+      const double d = squaredDistance(v, w);
+      if (!has1 || d < d1 || (d == d1 && key < key1)) {
+        d2 = d1, key2 = key1, payload2 = payload1, has2 = has1;
+        d1 = d, key1 = key, payload1 = payload, has1 = true;
+      } else if (!has2 || d < d2 || (d == d2 && key < key2)) {
+        d2 = d, key2 = key, payload2 = payload, has2 = true;
+      }
+    });
+    local::Kept out;
+    if (!has1) return out;
+    out.payload[out.count++] = payload1;
+    if (!has2) return out;
+    if (open_ && std::sqrt(d2) >= delta_ * std::sqrt(d1)) return out;
+    out.payload[out.count++] = payload2;
+    return out;
+  }
+
+ private:
+  bool open_;
+  double delta_;
+};
 
 }  // namespace
 
@@ -22,7 +58,8 @@ const Algorithm& cncurAlgorithm() {
          "curves only.",
          1.8, 1.0, 10.0, true}}},
       false,
-      runCncur};
+      local::runRule<CncurRule>,
+      local::makeRule<CncurRule>};
   return algorithm;
 }
 

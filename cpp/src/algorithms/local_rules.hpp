@@ -1,23 +1,19 @@
-// The local algorithms (cncur, nn-crust): each vertex keeps at most two of its own
+// The local algorithms (cncur, nn-crust, ...): each vertex keeps at most two of its own
 // Delaunay edges, chosen from its neighbours alone, and the output is the union of what
-// the vertices keep. The per-vertex rule is written once here and used by both the batch
-// run over a DelaunayGraph (runLocal) and the incremental Session, which re-decides only
-// the vertices whose Delaunay neighbourhood an edit changed.
+// the vertices keep. An algorithm writes its per-vertex rule once, in its own file; the
+// batch run over a DelaunayGraph (runLocal) and the incremental Session, which re-decides
+// only the vertices whose Delaunay neighbourhood an edit changed, both use it. The
+// registry entry carries the rule (Algorithm::localRule), so nothing here names an
+// algorithm.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
-#include <limits>
-#include <optional>
-#include <variant>
+#include <memory>
+#include <vector>
 
 #include "algorithms/algorithm.hpp"
 
 namespace recurve {
-
-const Algorithm& cncurAlgorithm();
-const Algorithm& nnCrustAlgorithm();
-
 namespace local {
 
 // What one vertex keeps: up to two neighbours, named by the payload the caller attached
@@ -27,89 +23,53 @@ struct Kept {
   int count = 0;
 };
 
-// A rule's keep(v, forEachNeighbour) decides for the vertex at v. forEachNeighbour(visit)
-// must call visit(const Point& w, std::uint32_t key, std::uint32_t payload) once for every
-// Delaunay neighbour w of v; it may be called more than once. `key` breaks distance ties
-// so the result does not depend on CGAL's storage order: in reconstruct() it is the
-// caller index of the neighbour's first occurrence (its inputIndex, whatever the vertex
-// numbering), and the Session passes the neighbour's smallest point id, which orders the
-// same way.
+// A rule class R has a constructor R(const Params&) and a member
+//   template <class ForEachNeighbour> Kept keep(const Point& v, ForEachNeighbour&&) const
+// that decides for the vertex at v. forEachNeighbour(visit) must call
+// visit(const Point& w, std::uint32_t key, std::uint32_t payload) once for every Delaunay
+// neighbour w of v; it may be called more than once. `key` breaks distance ties so the
+// result does not depend on CGAL's storage order: in reconstruct() it is the caller index
+// of the neighbour's first occurrence (its inputIndex, whatever the vertex numbering), and
+// the Session passes the neighbour's smallest point id, which orders the same way.
 
-// CNCUR: the two shortest edges; with delta set, the second only when it is shorter than
-// delta times the first (open curve ends).
-class CncurRule {
+// One Delaunay neighbour as the Session gathers it.
+struct Neighbour {
+  Point point;
+  std::uint32_t key;
+  std::uint32_t payload;
+};
+
+// A rule behind one virtual call, for the Session: it gathers a vertex's neighbours once
+// and hands them over, so the rule's own code stays a template inlined in the batch run.
+class Rule {
  public:
-  explicit CncurRule(const Params& params)
-      : open_(hasParam(params, "delta")), delta_(paramOr(params, "delta", 0)) {}
+  virtual ~Rule() = default;
+  virtual Kept keep(const Point& v, const std::vector<Neighbour>& neighbours) const = 0;
+};
 
-  template <class ForEachNeighbour>
-  Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    double d1 = inf, d2 = inf;
-    std::uint32_t key1 = 0, key2 = 0, payload1 = 0, payload2 = 0;
-    bool has1 = false, has2 = false;
-    forEachNeighbour([&](const Point& w, std::uint32_t key, std::uint32_t payload) {
-      const double d = squaredDistance(v, w);
-      if (!has1 || d < d1 || (d == d1 && key < key1)) {
-        d2 = d1, key2 = key1, payload2 = payload1, has2 = has1;
-        d1 = d, key1 = key, payload1 = payload, has1 = true;
-      } else if (!has2 || d < d2 || (d == d2 && key < key2)) {
-        d2 = d, key2 = key, payload2 = payload, has2 = true;
-      }
+template <class R>
+class RuleOf final : public Rule {
+ public:
+  explicit RuleOf(const Params& params) : rule_(params) {}
+  Kept keep(const Point& v, const std::vector<Neighbour>& neighbours) const override {
+    return rule_.keep(v, [&](auto&& visit) {
+      for (const Neighbour& n : neighbours) visit(n.point, n.key, n.payload);
     });
-    Kept out;
-    if (!has1) return out;
-    out.payload[out.count++] = payload1;
-    if (!has2) return out;
-    if (open_ && std::sqrt(d2) >= delta_ * std::sqrt(d1)) return out;
-    out.payload[out.count++] = payload2;
-    return out;
   }
 
  private:
-  bool open_;
-  double delta_;
+  R rule_;
 };
 
-// NN-crust: the nearest neighbour q, and the nearest neighbour r with angle qvr of at
-// least 90 degrees (the "half neighbour"), when there is one.
-class NnCrustRule {
- public:
-  explicit NnCrustRule(const Params&) {}
-
-  template <class ForEachNeighbour>
-  Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
-    Kept out;
-    double nearest = 0;
-    std::uint32_t nearestKey = 0, nearestPayload = 0;
-    Point q;
-    bool any = false;
-    forEachNeighbour([&](const Point& w, std::uint32_t key, std::uint32_t payload) {
-      const double d = squaredDistance(v, w);
-      if (!any || d < nearest || (d == nearest && key < nearestKey)) {
-        nearest = d, nearestKey = key, nearestPayload = payload, q = w, any = true;
-      }
-    });
-    if (!any) return out;
-    out.payload[out.count++] = nearestPayload;
-    double half = 0;
-    std::uint32_t halfKey = 0, halfPayload = 0;
-    bool found = false;
-    forEachNeighbour([&](const Point& r, std::uint32_t key, std::uint32_t payload) {
-      if ((q.x - v.x) * (r.x - v.x) + (q.y - v.y) * (r.y - v.y) > 0) return;
-      const double d = squaredDistance(v, r);
-      if (!found || d < half || (d == half && key < halfKey)) {
-        half = d, halfKey = key, halfPayload = payload, found = true;
-      }
-    });
-    if (found) out.payload[out.count++] = halfPayload;
-    return out;
-  }
-};
+// The factory a local algorithm puts in its registry entry (Algorithm::localRule).
+template <class R>
+std::unique_ptr<const Rule> makeRule(const Params& params) {
+  return std::make_unique<RuleOf<R>>(params);
+}
 
 // The batch algorithm: every vertex decides once; an edge is kept if either end keeps it.
-template <class Rule>
-AlgorithmOutput runLocal(const DelaunayGraph& g, const Rule& rule) {
+template <class R>
+AlgorithmOutput runLocal(const DelaunayGraph& g, const R& rule) {
   std::vector<char> kept(g.edges.size(), 0);
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
     const Kept k = rule.keep(g.points[v], [&](auto&& visit) {
@@ -125,14 +85,18 @@ AlgorithmOutput runLocal(const DelaunayGraph& g, const Rule& rule) {
   return out;
 }
 
-using AnyRule = std::variant<CncurRule, NnCrustRule>;
+// The batch run function of a local algorithm, for its registry entry.
+template <class R>
+AlgorithmOutput runRule(const DelaunayGraph& g, const Params& params) {
+  return runLocal(g, R(params));
+}
 
-// The rule of options.algorithm, or nothing when that algorithm is not local (its output
-// is not a union of per-vertex choices, so an edit may change it anywhere).
-inline std::optional<AnyRule> localRule(const Options& options) {
-  if (options.algorithm == cncurAlgorithm().info.id) return AnyRule(CncurRule(options.params));
-  if (options.algorithm == nnCrustAlgorithm().info.id) return AnyRule(NnCrustRule(options.params));
-  return std::nullopt;
+// The rule of options.algorithm, or null when that algorithm is not local (its output is
+// not a union of per-vertex choices, so an edit may change it anywhere). Throws as
+// checkedAlgorithm does.
+inline std::unique_ptr<const Rule> localRule(const Options& options) {
+  const Algorithm& algorithm = checkedAlgorithm(options);
+  return algorithm.localRule ? algorithm.localRule(options.params) : nullptr;
 }
 
 }  // namespace local

@@ -2,14 +2,48 @@
 // shortest edge to a "half neighbour", a neighbour at least 90 degrees away from the
 // first edge. Both are Delaunay edges, so only Delaunay neighbours are searched. Made for
 // closed curves: at an open curve's end the half neighbour is some sample across the gap.
+#include <cstdint>
+
 #include "algorithms/local_rules.hpp"
 
 namespace recurve {
 namespace {
 
-AlgorithmOutput runNnCrust(const DelaunayGraph& g, const Params& params) {
-  return local::runLocal(g, local::NnCrustRule(params));
-}
+// The per-vertex rule: the nearest neighbour q, and the nearest neighbour r with angle qvr
+// of at least 90 degrees (the "half neighbour"), when there is one.
+class NnCrustRule {
+ public:
+  explicit NnCrustRule(const Params&) {}
+
+  template <class ForEachNeighbour>
+  local::Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
+    local::Kept out;
+    double nearest = 0;
+    std::uint32_t nearestKey = 0, nearestPayload = 0;
+    Point q;
+    bool any = false;
+    forEachNeighbour([&](const Point& w, std::uint32_t key, std::uint32_t payload) {
+      const double d = squaredDistance(v, w);
+      if (!any || d < nearest || (d == nearest && key < nearestKey)) {
+        nearest = d, nearestKey = key, nearestPayload = payload, q = w, any = true;
+      }
+    });
+    if (!any) return out;
+    out.payload[out.count++] = nearestPayload;
+    double half = 0;
+    std::uint32_t halfKey = 0, halfPayload = 0;
+    bool found = false;
+    forEachNeighbour([&](const Point& r, std::uint32_t key, std::uint32_t payload) {
+      if ((q.x - v.x) * (r.x - v.x) + (q.y - v.y) * (r.y - v.y) > 0) return;
+      const double d = squaredDistance(v, r);
+      if (!found || d < half || (d == half && key < halfKey)) {
+        half = d, halfKey = key, halfPayload = payload, found = true;
+      }
+    });
+    if (found) out.payload[out.count++] = halfPayload;
+    return out;
+  }
+};
 
 }  // namespace
 
@@ -21,7 +55,8 @@ const Algorithm& nnCrustAlgorithm() {
        "other side; for closed, densely sampled curves.",
        {}},
       false,
-      runNnCrust};
+      local::runRule<NnCrustRule>,
+      local::makeRule<NnCrustRule>};
   return algorithm;
 }
 

@@ -9,8 +9,8 @@
 #include "recurve/reconstruct.hpp"
 #include "core/validation.hpp"
 
-// Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` and one
-// entry in this list.
+// Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` (a local one
+// also fills Algorithm::localRule, see local_rules.hpp) and one entry in this list.
 #define RECURVE_ALGORITHMS(X) \
   X(cncur)                    \
   X(crust)                    \
@@ -28,19 +28,29 @@ RECURVE_ALGORITHMS(RECURVE_DECLARE)
 
 namespace {
 
-const std::vector<const Algorithm*>& registry() {
+// Copies of the algorithms' entries, each with info.incremental derived from its rule so
+// the two cannot disagree.
+const std::vector<Algorithm>& entries() {
+  static const std::vector<Algorithm> all = [] {
 #define RECURVE_ENTRY(name) &name##Algorithm(),
-  static const std::vector<const Algorithm*> all{RECURVE_ALGORITHMS(RECURVE_ENTRY)};
+    std::vector<Algorithm> out;
+    for (const Algorithm* a : {RECURVE_ALGORITHMS(RECURVE_ENTRY)}) {
+      out.push_back(*a);
+      out.back().info.incremental = a->localRule != nullptr;
+    }
 #undef RECURVE_ENTRY
+    return out;
+  }();
   return all;
 }
 
+
 const Algorithm& findAlgorithm(const std::string& id) {
-  for (const Algorithm* a : registry()) {
-    if (a->info.id == id) return *a;
+  for (const Algorithm& a : entries()) {
+    if (a.info.id == id) return a;
   }
   std::string known;
-  for (const Algorithm* a : registry()) known += (known.empty() ? "" : ", ") + a->info.id;
+  for (const Algorithm& a : entries()) known += (known.empty() ? "" : ", ") + a.info.id;
   throw Error("unknown algorithm '" + id + "' (known: " + known + ")");
 }
 
@@ -95,7 +105,7 @@ bool hasParam(const Params& params, const std::string& name) { return params.cou
 const std::vector<AlgorithmInfo>& algorithms() {
   static const std::vector<AlgorithmInfo> infos = [] {
     std::vector<AlgorithmInfo> out;
-    for (const Algorithm* a : registry()) out.push_back(a->info);
+    for (const Algorithm& a : entries()) out.push_back(a.info);
     return out;
   }();
   return infos;

@@ -22,13 +22,13 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <memory>
 #include <limits>
 #include <numeric>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
-#include <variant>
 
 #include "algorithms/algorithm.hpp"
 #include "core/cgal_delaunay.hpp"
@@ -83,11 +83,7 @@ struct Touched {
   bool deleted = false;
 };
 
-struct Neighbour {
-  Point point;
-  std::uint32_t key;
-  std::uint32_t site;
-};
+using local::Neighbour;
 
 void checkCoordinates(const Point& p, PointId id) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y))
@@ -104,7 +100,7 @@ double millisecondsSince(Clock::time_point start) {
 
 struct Session::Impl {
   Options options;
-  std::optional<local::AnyRule> rule;  // empty for a global algorithm
+  std::unique_ptr<const local::Rule> rule;  // null for a global algorithm
   Triangulation dt;
   std::vector<Site> sites;
   std::vector<std::uint32_t> freeSites;
@@ -314,14 +310,7 @@ struct Session::Impl {
     forEachNeighbour(v, [&](VertexHandle w) {
       neighbours.push_back({toPoint(w->point()), sites[w->info()].first, w->info()});
     });
-    const Point at = toPoint(v->point());
-    return std::visit(
-        [&](const auto& r) {
-          return r.keep(at, [&](auto&& visit) {
-            for (const Neighbour& n : neighbours) visit(n.point, n.key, n.site);
-          });
-        },
-        *rule);
+    return rule->keep(toPoint(v->point()), neighbours);
   }
 
   const std::uint32_t* keptBy(std::uint32_t s, bool before) const {
@@ -398,7 +387,7 @@ struct Session::Impl {
     }
     touched.clear();
     cached.reset();
-    stats.incremental = rule.has_value();
+    stats.incremental = rule != nullptr;
     stats.recomputedVertices = decided;
   }
 
@@ -474,7 +463,7 @@ Session::Session(const Options& options) : impl_(std::make_unique<Impl>()) {
   checkedAlgorithm(options);
   impl_->options = options;
   impl_->rule = local::localRule(options);
-  impl_->stats.incremental = impl_->rule.has_value();
+  impl_->stats.incremental = impl_->rule != nullptr;
 }
 
 Session::~Session() = default;
@@ -538,7 +527,7 @@ void Session::setOptions(const Options& options) {
   Impl& s = *impl_;
   checkedAlgorithm(options);
   const auto started = Clock::now();
-  std::optional<local::AnyRule> next = local::localRule(options);
+  std::unique_ptr<const local::Rule> next = local::localRule(options);
   if (s.rule && next) {
     // Re-decide everything under the new rule; the edit machinery reports the difference.
     s.rule = std::move(next);
@@ -584,12 +573,12 @@ void Session::setOptions(const Options& options) {
   }
   s.options = options;
   s.cached.reset();
-  s.stats.incremental = s.rule.has_value();
+  s.stats.incremental = s.rule != nullptr;
   s.stats.milliseconds = millisecondsSince(started);
 }
 
 const Options& Session::options() const { return impl_->options; }
-bool Session::incremental() const { return impl_->rule.has_value(); }
+bool Session::incremental() const { return impl_->rule != nullptr; }
 std::size_t Session::size() const { return impl_->live; }
 PointId Session::idBound() const { return static_cast<PointId>(impl_->siteOf.size()); }
 
