@@ -30,7 +30,7 @@ export function throwIfError<T>(value: T | RawError): T {
 /** Splits the module's flat polyline arrays into one view per polyline (no copies). */
 export function splitPolylines(raw: RawResult): Polyline[] {
   const count = raw.polylineClosed.length;
-  const out: Polyline[] = new Array(count);
+  const out = new Array<Polyline>(count);
   for (let k = 0; k < count; ++k) {
     out[k] = {
       indices: raw.polylineIndices.subarray(raw.polylineOffsets[k], raw.polylineOffsets[k + 1]),

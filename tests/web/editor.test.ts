@@ -1,0 +1,434 @@
+// The Editor in Node, without a page: a fake client (answered by the real engine in
+// process, or held to test superseding), a fake host that records what the page would
+// show, manual timers and a Map-backed storage. Live editing runs against the session
+// host in process, as in live.test.ts.
+import { beforeAll, describe, expect, it, vi } from 'vitest';
+import type { Outcome, RequestOptions } from '../../web/src/core/client';
+import type { Engine } from '../../web/src/core/engine';
+import { SessionClient } from '../../web/src/core/sessionClient';
+import type { AlgorithmInfo, ReconstructOptions, Score } from '../../web/src/core/types';
+import {
+  Editor,
+  type EditorHost,
+  type ReconstructionService,
+  type Timers,
+} from '../../web/src/editor/editor';
+import { defaultExampleId, findExample } from '../../web/src/editor/examples';
+import type { ParamValue } from '../../web/src/editor/parameters';
+import { autosaveKey, type StateStorage } from '../../web/src/io/autosave';
+import { encodeHash } from '../../web/src/io/url';
+import type { Layers } from '../../web/src/render/scene';
+import { InProcessWorker } from './inProcessWorker';
+import { loadEngine } from './wasmModule';
+
+let engine: Engine;
+beforeAll(async () => {
+  engine = await loadEngine();
+});
+
+interface Request {
+  xy: Float64Array;
+  options: ReconstructOptions;
+  request: RequestOptions;
+  settle(outcome: Outcome | Error): void;
+}
+
+/** Answers with the real engine at once, or holds requests until told (`hold`). */
+class FakeClient implements ReconstructionService {
+  readonly algorithms: AlgorithmInfo[];
+  readonly requests: Request[] = [];
+  hold = false;
+  failWith: string | null = null;
+
+  constructor() {
+    this.algorithms = engine.algorithms();
+  }
+
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request: RequestOptions = {},
+  ): Promise<Outcome> {
+    return new Promise<Outcome>((resolve, reject) => {
+      const entry: Request = {
+        xy: xy.slice(),
+        options,
+        request,
+        settle: (o) => (o instanceof Error ? reject(o) : resolve(o)),
+      };
+      this.requests.push(entry);
+      if (!this.hold) entry.settle(this.answer(entry));
+    });
+  }
+
+  /** What the worker would reply to a request. */
+  answer(entry: Request): Outcome | Error {
+    if (this.failWith) return new Error(this.failWith);
+    const result = engine.reconstruct(entry.xy, entry.options);
+    const truth = entry.request.truth;
+    return {
+      status: 'done',
+      result,
+      delaunayEdges: entry.request.delaunay ? engine.delaunayEdges(entry.xy) : null,
+      score: truth ? engine.evaluate(entry.xy, result.edges, truth) : null,
+      elapsedMs: 0,
+    };
+  }
+}
+
+/** Records what the page would show. */
+class FakeHost implements EditorHost {
+  stats = '';
+  detail = '';
+  messages: { text: string; kind: string }[] = [];
+  score: { state: 'hidden' | 'shown' | 'unavailable'; value?: Score; moved?: boolean } = {
+    state: 'hidden',
+  };
+  algorithm = '';
+  params: Record<string, ParamValue> = {};
+  layers: { layers?: Layers; available?: Partial<Record<keyof Layers, boolean>> } = {};
+  history = { canUndo: false, canRedo: false };
+  draws = 0;
+  stateChanges = 0;
+
+  readonly status = {
+    score: {
+      hide: () => (this.score = { state: 'hidden' }),
+      show: (value: Score, moved: boolean) => (this.score = { state: 'shown', value, moved }),
+      unavailable: () => (this.score = { state: 'unavailable' }),
+    },
+    setStats: (text: string) => (this.stats = text),
+    setDetail: (text: string) => (this.detail = text),
+    showMessage: (text: string, kind: 'error' | 'note') => this.messages.push({ text, kind }),
+    clearMessage: () => (this.messages = []),
+  };
+
+  requestDraw(): void {
+    ++this.draws;
+  }
+
+  showAlgorithm(info: AlgorithmInfo, params: Record<string, ParamValue>): void {
+    this.algorithm = info.id;
+    this.params = { ...params };
+  }
+
+  showLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void {
+    this.layers = { layers: { ...layers }, available: { ...available } };
+  }
+
+  showHistory(canUndo: boolean, canRedo: boolean): void {
+    this.history = { canUndo, canRedo };
+  }
+
+  stateChanged(): void {
+    ++this.stateChanges;
+  }
+}
+
+class ManualTimers implements Timers {
+  private queue = new Map<number, () => void>();
+  private next = 1;
+
+  setTimeout(run: () => void): unknown {
+    const id = this.next++;
+    this.queue.set(id, run);
+    return id;
+  }
+
+  clearTimeout(handle: unknown): void {
+    this.queue.delete(handle as number);
+  }
+
+  get pending(): number {
+    return this.queue.size;
+  }
+
+  runAll(): void {
+    const runs = [...this.queue.values()];
+    this.queue.clear();
+    for (const run of runs) run();
+  }
+}
+
+class MapStorage implements StateStorage {
+  readonly map = new Map<string, string>();
+  refuse = false;
+
+  getItem(key: string): string | null {
+    return this.map.get(key) ?? null;
+  }
+
+  setItem(key: string, value: string): void {
+    if (this.refuse) throw new Error('quota');
+    this.map.set(key, value);
+  }
+}
+
+/** Lets queued microtasks and already-settled promises run. */
+async function flush(): Promise<void> {
+  for (let k = 0; k < 5; ++k) await new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+function setUp(options: { storage?: MapStorage; sessions?: SessionClient } = {}) {
+  const client = new FakeClient();
+  const host = new FakeHost();
+  const timers = new ManualTimers();
+  const storage = options.storage ?? new MapStorage();
+  const editor = new Editor({ client, host, timers, storage, sessions: options.sessions });
+  editor.viewport.resize(800, 600);
+  return { client, host, timers, storage, editor };
+}
+
+describe('Editor', () => {
+  it('starts on the default example with the app defaults, reconstructed and scored', async () => {
+    const { client, host, editor } = setUp();
+    await editor.start('');
+    await flush();
+    const example = findExample(defaultExampleId)!.build();
+    expect(editor.drawing.points.view()).toEqual(example.xy);
+    expect(editor.unmodifiedExample).toBe(defaultExampleId);
+    expect(host.algorithm).toBe('cncur');
+    expect(host.params.delta).toEqual({ value: 1.8, enabled: true });
+    expect(client.requests).toHaveLength(1);
+    expect(client.requests[0].options).toEqual({ algorithm: 'cncur', params: { delta: 1.8 } });
+    expect(client.requests[0].request.truth).toBe(editor.applicableTruth);
+    expect(host.stats).toMatch(/210 points/);
+    expect(host.detail).toMatch(/1 closed, 1 open/);
+    expect(host.score).toMatchObject({ state: 'shown', moved: false });
+    expect(host.score.value?.exact).toBe(true);
+    expect(host.layers.available).toEqual({ graph: false, truth: true });
+    expect(editor.freshResult()).toBe(editor.result);
+  });
+
+  it('sends the edits of one event as one request and drops a superseded answer', async () => {
+    const { client, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    client.hold = true;
+    editor.drawing.add([5, 5]);
+    editor.drawing.add([6, 6]);
+    await flush();
+    expect(client.requests).toHaveLength(2);
+    const stale = client.requests[1];
+    editor.drawing.add([7, 7]);
+    await flush();
+    expect(client.requests).toHaveLength(3);
+    // The newer request answers first; the older answer, arriving late, is ignored.
+    const latest = client.requests[2];
+    latest.settle(client.answer(latest));
+    await flush();
+    const shown = editor.result;
+    expect(shown?.stats.points).toBe(213);
+    stale.settle(client.answer(stale));
+    await flush();
+    expect(editor.result).toBe(shown);
+    expect(editor.freshResult()).toBe(shown);
+  });
+
+  it('keeps the truth while points move, drops it when points are added, and undo brings it back', async () => {
+    const { host, editor } = setUp();
+    editor.loadExample(defaultExampleId, true);
+    await flush();
+    expect(host.score.state).toBe('shown');
+    editor.drawing.move(0, editor.drawing.points.x(0) + 0.01, editor.drawing.points.y(0));
+    await flush();
+    expect(editor.applicableTruth).not.toBeNull();
+    expect(host.score).toMatchObject({ state: 'shown', moved: true });
+    editor.drawing.add([9, 9]);
+    await flush();
+    expect(editor.applicableTruth).toBeNull();
+    expect(host.score.state).toBe('unavailable');
+    expect(host.layers.available?.truth).toBe(false);
+    editor.undo();
+    await flush();
+    expect(host.score.state).toBe('shown');
+    editor.clear();
+    await flush();
+    expect(host.score.state).toBe('hidden');
+    expect(host.history).toEqual({ canUndo: true, canRedo: false });
+  });
+
+  it('refuses a state with anything wrong in it and changes nothing', async () => {
+    const { host, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    const version = editor.drawing.version;
+    const points = new Float64Array([0, 0, 1, 0, 1, 1]);
+    const bad = [
+      [{ algorithm: 'nope', params: {}, points }, /unknown algorithm \(“nope”\)/],
+      [{ algorithm: 'cncur', params: { delta: -5 }, points }, /sets .* to -5, outside/],
+      [{ algorithm: 'cncur', params: { wobble: 1 }, points }, /unknown parameters \(wobble\)/],
+      [{ algorithm: 'cncur', params: {}, example: 'missing' }, /names an example that does not/],
+    ] as const;
+    for (const [state, message] of bad) {
+      host.messages = [];
+      expect(editor.applyState(state, true, 'this link')).toBe(false);
+      expect(host.messages).toHaveLength(1);
+      expect(host.messages[0].kind).toBe('error');
+      expect(host.messages[0].text).toMatch(message);
+      expect(editor.drawing.version).toBe(version);
+    }
+    expect(await editor.openHash('#v=1&pts=%%%', true)).toBe(false);
+    expect(host.messages.at(-1)?.text).toMatch(/The drawing was left as it was\.$/);
+    expect(editor.drawing.version).toBe(version);
+  });
+
+  it('opens a link: its points, algorithm, parameters and view, as one undo step', async () => {
+    const { client, host, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    const points = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
+    const view = { cx: 0.5, cy: 0.5, span: 3 };
+    const hash = await encodeHash({ algorithm: 'crust', params: {}, points, view }, 24);
+    expect(await editor.openHash(hash, true)).toBe(true);
+    await flush();
+    expect(editor.algorithm).toBe('crust');
+    expect(host.algorithm).toBe('crust');
+    expect(editor.drawing.points.count).toBe(4);
+    expect(editor.example).toBeNull();
+    expect(editor.viewport.describe().span).toBeCloseTo(3, 9);
+    expect(client.requests.at(-1)?.options.algorithm).toBe('crust');
+    editor.undo();
+    expect(editor.drawing.points.count).toBe(210);
+  });
+
+  it('autosaves a reconstructed state after a pause, and starts from it next time', async () => {
+    const first = setUp();
+    first.editor.loadExample(defaultExampleId, false);
+    await flush();
+    first.editor.drawing.add([3, 3]);
+    await flush();
+    expect(first.storage.map.has(autosaveKey)).toBe(false);
+    expect(first.timers.pending).toBe(1);
+    first.timers.runAll();
+    // Compression runs on streams, which take a few turns of the event loop.
+    await vi.waitFor(() => expect(first.storage.map.has(autosaveKey)).toBe(true));
+
+    const second = setUp({ storage: first.storage });
+    await second.editor.start('');
+    expect(second.editor.drawing.points.view()).toEqual(first.editor.drawing.points.view());
+    expect(second.editor.example).toBeNull();
+
+    // An unmodified example is saved by name.
+    const third = setUp();
+    await third.editor.start('');
+    await flush();
+    third.timers.runAll();
+    await vi.waitFor(() => expect(third.storage.map.has(autosaveKey)).toBe(true));
+    expect(JSON.parse(third.storage.map.get(autosaveKey)!)).toMatchObject({ ex: defaultExampleId });
+  });
+
+  it('says once when the browser refuses the autosave', async () => {
+    const storage = new MapStorage();
+    storage.refuse = true;
+    const { host, timers, editor } = setUp({ storage });
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    for (let k = 0; k < 2; ++k) {
+      editor.fit();
+      timers.runAll();
+      await flush();
+    }
+    expect(host.messages.filter((m) => /refused to autosave/.test(m.text))).toHaveLength(1);
+  });
+
+  it('reports a failed reconstruction and clears the message on the next success', async () => {
+    const { client, host, editor } = setUp();
+    client.failWith = 'the worker fell over';
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    expect(editor.result).toBeNull();
+    expect(host.stats).toBe('210 points · no result');
+    expect(host.messages.at(-1)).toEqual({
+      text: 'The reconstruction failed: the worker fell over',
+      kind: 'error',
+    });
+    client.failWith = null;
+    editor.drawing.add([4, 4]);
+    await flush();
+    expect(editor.result?.stats.points).toBe(211);
+    expect(host.messages).toEqual([]);
+  });
+
+  it('asks for the Delaunay edges when the layer is first shown, and shows them fresh only', async () => {
+    const { client, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    expect(editor.scene().delaunay).toBeNull();
+    editor.setLayer('delaunay', true);
+    await flush();
+    expect(client.requests.at(-1)?.request.delaunay).toBe(true);
+    expect(editor.scene().delaunay?.length).toBeGreaterThan(0);
+    client.hold = true;
+    editor.drawing.add([8, 8]);
+    // Stale: the old triangulation is not drawn over the new points.
+    expect(editor.scene().delaunay).toBeNull();
+  });
+
+  it('draws a stale result only while it fits the points', async () => {
+    const { client, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    client.hold = true;
+    editor.drawing.add([8, 8]);
+    expect(editor.scene().result).toBe(editor.result);
+    editor.drawing.remove([0, 1, 2]);
+    expect(editor.scene().result).toBeNull();
+  });
+
+  it('selects all, deletes the selection, and clears it', async () => {
+    const { editor, host } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    editor.selectAll();
+    expect(editor.scene().selection?.length).toBe(210);
+    editor.clearSelection();
+    expect(editor.scene().selection).toBeNull();
+    editor.deleteSelection();
+    expect(editor.drawing.points.count).toBe(210);
+    editor.selectAll();
+    editor.deleteSelection();
+    expect(editor.drawing.points.count).toBe(0);
+    expect(host.history.canUndo).toBe(true);
+  });
+
+  it('applies a parameter change and an algorithm switch to the next request', async () => {
+    const { client, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    editor.setParam('delta', { value: 1.8, enabled: false });
+    await flush();
+    expect(client.requests.at(-1)?.options).toEqual({ algorithm: 'cncur', params: {} });
+    editor.setAlgorithm('nn-crust');
+    await flush();
+    expect(client.requests.at(-1)?.options.algorithm).toBe('nn-crust');
+    editor.setAlgorithm('no-such-algorithm');
+    expect(editor.algorithm).toBe('nn-crust');
+  });
+
+  it('holds the full reconstruction back during a live drag and runs it once on release', async () => {
+    const sessions = await SessionClient.start(() => new InProcessWorker(engine));
+    const { client, host, editor } = setUp({ sessions });
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    await editor.settled();
+    await flush();
+    const before = client.requests.length;
+    editor.gesture(true);
+    for (let k = 0; k < 5; ++k) {
+      editor.drawing.move(3, editor.drawing.points.x(3) + 0.002, editor.drawing.points.y(3), 99);
+      await flush();
+    }
+    await editor.settled();
+    await flush();
+    expect(client.requests.length).toBe(before);
+    expect(host.stats).toMatch(/^Editing · 210 points · \d+ edges$/);
+    expect(editor.scene().live).not.toBeNull();
+    editor.gesture(false);
+    await flush();
+    expect(client.requests.length).toBe(before + 1);
+    expect(editor.freshResult()).not.toBeNull();
+    editor.dispose();
+    sessions.dispose();
+  });
+});
