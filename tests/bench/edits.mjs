@@ -12,6 +12,7 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { seededRandom } from '../../web/src/core/random.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -46,8 +47,7 @@ function timeThroughJs(wasm, n, algorithm, edits, spacing) {
   try {
     const ids = throwIf(wasm.sessionInsert(handle, xy));
     throwIf(wasm.sessionChanges(handle));
-    let seed = 7;
-    const rand = () => (seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296;
+    const rand = seededRandom(7);
     const offset = (x, y) => {
       const r = 0.3 * spacing * Math.sqrt(rand());
       const a = 2 * Math.PI * rand();

@@ -4,6 +4,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { deflateRawSync } from 'node:zlib';
+import { seededRandom } from '../../web/src/core/random.js';
 import {
   clearDrawing,
   clickCircle,
@@ -67,21 +68,22 @@ async function pageWithDrawing() {
 }
 
 /** A File made inside the page (so 50 MB never crosses the wire) dropped on the canvas. */
+/** A PNG signature and header, then bytes from the app's seeded generator. */
+function binaryBytes(size) {
+  const rand = seededRandom(12345);
+  const bytes = new Uint8Array(size);
+  bytes.set([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 73, 72, 68, 82]);
+  for (let i = 16; i < size; ++i) bytes[i] = Math.floor(rand() * 256);
+  return bytes;
+}
+
+/** Drops a file made in the page: `size` copies of `byte`, or the given bytes. */
 async function dropMadeFile(page, name, spec) {
   const dataTransfer = await page.evaluateHandle(
     ({ name, spec }) => {
       let bytes;
       if (spec.kind === 'filled') bytes = new Uint8Array(spec.size).fill(spec.byte);
-      else {
-        // A PNG signature and header, then bytes from a fixed pseudo-random sequence.
-        bytes = new Uint8Array(spec.size);
-        bytes.set([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 73, 72, 68, 82]);
-        let a = 12345;
-        for (let i = 16; i < bytes.length; ++i) {
-          a = (Math.imul(a, 1103515245) + 12345) >>> 0;
-          bytes[i] = a >>> 24;
-        }
-      }
+      else bytes = Uint8Array.from(spec.bytes);
       const dt = new DataTransfer();
       dt.items.add(new File([bytes], name, { type: 'application/octet-stream' }));
       return dt;
@@ -158,7 +160,7 @@ test('a 50 MB file is refused by its size', async () => {
 
 test('a binary file is refused as binary', async () => {
   const { context, page, errors, before } = await pageWithDrawing();
-  await dropMadeFile(page, 'photo.xy', { kind: 'binary', size: 200_000 });
+  await dropMadeFile(page, 'photo.xy', { kind: 'bytes', bytes: Array.from(binaryBytes(200_000)) });
   assert.match(
     await messageText(page),
     /photo\.xy: this is a binary file, not a text point list\. The drawing was left as it was/,
