@@ -4,13 +4,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
+#include "arguments.hpp"
+#include "io/json.hpp"
 #include "recurve/benchmark.hpp"
 #include "recurve/dataset.hpp"
 #include "recurve/evaluation.hpp"
@@ -20,6 +22,8 @@
 namespace {
 
 using namespace recurve;
+using cli::Command;
+using cli::UsageError;
 
 void printHelp(std::ostream& out) {
   out << "Usage:\n"
@@ -70,32 +74,41 @@ void printHelp(std::ostream& out) {
   }
 }
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 void writeJson(std::ostream& out, const Result& r) {
-  out << "{\"edges\":[";
+  json::ObjectWriter result(out);
+  result.key("edges") << "[";
   for (std::size_t i = 0; i < r.edges.size(); ++i) {
     out << (i ? "," : "") << "[" << r.edges[i].first << "," << r.edges[i].second << "]";
   }
-  out << "],\"polylines\":[";
+  out << "]";
+  result.key("polylines") << "[";
   for (std::size_t i = 0; i < r.polylines.size(); ++i) {
-    out << (i ? "," : "") << "{\"closed\":" << (r.polylines[i].closed ? "true" : "false")
-        << ",\"indices\":[";
+    out << (i ? "," : "");
+    json::ObjectWriter line(out);
+    line.field("closed", r.polylines[i].closed);
+    line.key("indices") << "[";
     for (std::size_t k = 0; k < r.polylines[i].indices.size(); ++k) {
       out << (k ? "," : "") << r.polylines[i].indices[k];
     }
-    out << "]}";
+    out << "]";
+    line.close();
   }
-  out << "],\"stats\":{\"points\":" << r.stats.points
-      << ",\"duplicatesMerged\":" << r.stats.duplicatesMerged << ",\"edges\":" << r.stats.edges
-      << ",\"curves\":" << r.stats.curves << ",\"milliseconds\":" << r.stats.milliseconds
-      << "},\"warnings\":[";
+  out << "]";
+  json::ObjectWriter stats(result.key("stats"));
+  stats.field("points", r.stats.points)
+      .field("duplicatesMerged", r.stats.duplicatesMerged)
+      .field("edges", r.stats.edges)
+      .field("curves", r.stats.curves)
+      .field("milliseconds", r.stats.milliseconds)
+      .close();
+  result.key("warnings") << "[";
   for (std::size_t i = 0; i < r.warnings.size(); ++i) {
-    out << (i ? "," : "") << std::quoted(r.warnings[i]);
+    out << (i ? "," : "");
+    json::writeString(out, r.warnings[i]);
   }
-  out << "]}\n";
+  out << "]";
+  result.close();
+  out << "\n";
 }
 
 void writeSvg(std::ostream& out, const std::vector<Point>& pts, const Result& r) {
@@ -122,75 +135,35 @@ void writeSvg(std::ostream& out, const std::vector<Point>& pts, const Result& r)
   out << "</svg>\n";
 }
 
-// Points or edges from a file, with parse errors reported as `file:line: message`.
-struct LoadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Runs `parse` on a stream named `name` in errors, adding the line to parse errors.
-template <typename Parse>
-auto parseNamed(std::istream& in, const std::string& name, Parse parse) {
-  try {
-    return parse(in);
-  } catch (const ParseError& e) {
-    throw LoadError(name + ":" + std::to_string(e.line()) + ": " + e.what());
-  }
-}
-
-template <typename Parse>
-auto loadFile(const std::string& path, Parse parse) {
-  std::ifstream in(path);
-  if (!in) throw LoadError(path + ": cannot open file");
-  return parseNamed(in, path, parse);
-}
-
-const auto readPoints = [](std::istream& in) { return parsePoints(in); };
-
-ParsedPoints loadPoints(const std::string& path) { return loadFile(path, readPoints); }
-
-std::vector<Edge> loadEdges(const std::string& path) {
-  return loadFile(path, [](std::istream& in) { return parseEdges(in); });
-}
-
 int runReconstruct(int argc, char** argv) {
   Options options;
   std::string format = "edges", input;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      printHelp(std::cout);
-      return 0;
-    } else if (arg == "--algorithm") {
-      options.algorithm = value();
-    } else if (arg == "--format") {
-      format = value();
-      if (format != "edges" && format != "polylines" && format != "json" && format != "svg") {
-        throw UsageError("unknown format '" + format + "'");
-      }
-    } else if (arg.rfind("--", 0) == 0 && arg.size() > 2) {
-      const std::string name = arg.substr(2), text = value();
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end)
-        throw UsageError(arg + " needs a number, got '" + text + "'");
-      options.params[name] = v;
-    } else if (input.empty()) {
-      input = arg;
-    } else {
-      throw UsageError("unexpected argument '" + arg + "'");
-    }
+  Command command{"reconstruct",
+                  {{"--algorithm", [&](const std::string& v) { options.algorithm = v; }},
+                   {"--format",
+                    [&](const std::string& v) {
+                      if (v != "edges" && v != "polylines" && v != "json" && v != "svg")
+                        throw UsageError("unknown format '" + v + "'");
+                      format = v;
+                    }}},
+                  [&](const std::string& name, const std::string& text) {
+                    double v = 0;
+                    if (!cli::toNumber(text, v))
+                      throw UsageError("--" + name + " needs a number, got '" + text + "'");
+                    options.params[name] = v;
+                  },
+                  {&input}};
+  if (!cli::parseArguments(command, argc, argv)) {
+    printHelp(std::cout);
+    return 0;
   }
   if (input.empty()) throw UsageError("missing INPUT (a file, or - for standard input)");
 
   const std::string name = input == "-" ? "<stdin>" : input;
   ParsedPoints parsed;
   try {
-    parsed = input == "-" ? parseNamed(std::cin, name, readPoints) : loadPoints(input);
-  } catch (const LoadError& e) {
+    parsed = input == "-" ? parsePointsNamed(std::cin, name) : loadPoints(input);
+  } catch (const FileError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }
@@ -225,92 +198,96 @@ int runReconstruct(int argc, char** argv) {
   return 0;
 }
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 // Options shared by `bench` and `bench-edits`; `edits` is only accepted by the latter.
 struct BenchOptions {
-  std::vector<std::string> sizes;
+  std::vector<std::size_t> sizes;
   std::vector<std::string> ids{"cncur"};
   int repeats = 3;
   int edits = 1000;
 };
 
-BenchOptions parseBenchOptions(int argc, char** argv, const std::string& command,
-                               std::vector<std::string> sizes, bool acceptsEdits) {
+// Nullopt when --help was asked for.
+std::optional<BenchOptions> parseBenchOptions(int argc, char** argv, const std::string& name,
+                                              std::vector<std::size_t> sizes,
+                                              bool acceptsEdits) {
   BenchOptions o;
   o.sizes = std::move(sizes);
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-    const std::string value = argv[++i];
-    if (arg == "--sizes")
-      o.sizes = splitList(value);
-    else if (arg == "--algorithms")
-      o.ids = splitList(value);
-    else if (arg == "--repeats")
-      o.repeats = std::max(1, std::atoi(value.c_str()));
-    else if (acceptsEdits && arg == "--edits")
-      o.edits = std::max(1, std::atoi(value.c_str()));
-    else
-      throw UsageError("unknown " + command + " option '" + arg + "'");
-  }
+  Command command{name,
+                  {{"--sizes",
+                    [&](const std::string& v) {
+                      o.sizes.clear();
+                      for (const std::string& item : cli::splitList(v))
+                        o.sizes.push_back(cli::parseCount("--sizes", item));
+                    }},
+                   {"--algorithms", [&](const std::string& v) { o.ids = cli::splitList(v); }},
+                   {"--repeats",
+                    [&](const std::string& v) { o.repeats = cli::parsePositive("--repeats", v); }}},
+                  nullptr,
+                  {}};
+  if (acceptsEdits)
+    command.options.emplace_back(
+        "--edits", [&](const std::string& v) { o.edits = cli::parsePositive("--edits", v); });
+  if (!cli::parseArguments(command, argc, argv)) return std::nullopt;
   return o;
 }
 
 int runBench(int argc, char** argv) {
-  const BenchOptions o =
-      parseBenchOptions(argc, argv, "bench", {"1000", "10000", "100000", "1000000"}, false);
-  const auto& sizes = o.sizes;
-  const auto& ids = o.ids;
-  const int repeats = o.repeats;
-  for (const auto& size : sizes) {
-    const auto n = static_cast<std::size_t>(std::strtod(size.c_str(), nullptr));
+  const auto o = parseBenchOptions(argc, argv, "bench", {1000, 10000, 100000, 1000000}, false);
+  if (!o) {
+    printHelp(std::cout);
+    return 0;
+  }
+  for (const std::size_t n : o->sizes) {
     const auto points = benchmarkCurve(n);
-    for (const auto& id : ids) {
+    for (const auto& id : o->ids) {
       Options options;
       options.algorithm = id;
-      const auto t = benchmarkAlgorithm(points, options, n >= 1000000 ? 1 : repeats);
-      std::cout << "{\"n\":" << n << ",\"algorithm\":\"" << id
-                << "\",\"delaunayMilliseconds\":" << t.delaunayMilliseconds
-                << ",\"reconstructMilliseconds\":" << t.reconstructMilliseconds
-                << ",\"edges\":" << t.edges << "}" << std::endl;
+      const auto t = benchmarkAlgorithm(points, options, n >= 1000000 ? 1 : o->repeats);
+      json::ObjectWriter(std::cout)
+          .field("n", n)
+          .field("algorithm", id)
+          .field("delaunayMilliseconds", t.delaunayMilliseconds)
+          .field("reconstructMilliseconds", t.reconstructMilliseconds)
+          .field("edges", t.edges)
+          .close();
+      std::cout << std::endl;
     }
   }
   return 0;
 }
 
+void writeEditTimes(std::ostream& out, const EditTimes& t) {
+  json::ObjectWriter(out)
+      .field("median", t.median)
+      .field("p99", t.p99)
+      .field("max", t.max)
+      .field("samples", t.samples)
+      .close();
+}
+
 int runBenchEdits(int argc, char** argv) {
-  const BenchOptions o =
-      parseBenchOptions(argc, argv, "bench-edits", {"10000", "100000", "1000000"}, true);
-  const auto& sizes = o.sizes;
-  const auto& ids = o.ids;
-  const int edits = o.edits, repeats = o.repeats;
-  auto times = [](const EditTimes& t) {
-    std::ostringstream out;
-    out << "{\"median\":" << t.median << ",\"p99\":" << t.p99 << ",\"max\":" << t.max
-        << ",\"samples\":" << t.samples << "}";
-    return out.str();
-  };
-  for (const auto& size : sizes) {
-    const auto n = static_cast<std::size_t>(std::strtod(size.c_str(), nullptr));
+  const auto o = parseBenchOptions(argc, argv, "bench-edits", {10000, 100000, 1000000}, true);
+  if (!o) {
+    printHelp(std::cout);
+    return 0;
+  }
+  for (const std::size_t n : o->sizes) {
     const auto points = benchmarkCurve(n);
-    for (const auto& id : ids) {
+    for (const auto& id : o->ids) {
       Options options;
       options.algorithm = id;
-      const auto t = benchmarkEdits(points, options, edits, n >= 1000000 ? 1 : repeats);
-      std::cout << "{\"n\":" << n << ",\"algorithm\":\"" << id
-                << "\",\"incremental\":" << (t.incremental ? "true" : "false")
-                << ",\"loadMilliseconds\":" << t.loadMilliseconds
-                << ",\"reconstructMilliseconds\":" << t.reconstructMilliseconds
-                << ",\"move\":" << times(t.move) << ",\"insert\":" << times(t.insert)
-                << ",\"remove\":" << times(t.remove) << "}" << std::endl;
+      const auto t = benchmarkEdits(points, options, o->edits, n >= 1000000 ? 1 : o->repeats);
+      json::ObjectWriter line(std::cout);
+      line.field("n", n)
+          .field("algorithm", id)
+          .field("incremental", t.incremental)
+          .field("loadMilliseconds", t.loadMilliseconds)
+          .field("reconstructMilliseconds", t.reconstructMilliseconds);
+      writeEditTimes(line.key("move"), t.move);
+      writeEditTimes(line.key("insert"), t.insert);
+      writeEditTimes(line.key("remove"), t.remove);
+      line.close();
+      std::cout << std::endl;
     }
   }
   return 0;
@@ -326,85 +303,20 @@ std::uint64_t parseSeed(const std::string& text) {
   return seed;
 }
 
-std::ofstream openOutput(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(path.string() + ": cannot write file");
-  return out;
-}
-
 int runDataset(int argc, char** argv) {
   std::string outdir;
   std::uint64_t seed = kDefaultDatasetSeed;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      printHelp(std::cout);
-      return 0;
-    } else if (arg == "--seed") {
-      if (i + 1 >= argc) throw UsageError("--seed needs a value");
-      seed = parseSeed(argv[++i]);
-    } else if (arg.rfind("--", 0) == 0) {
-      throw UsageError("unknown dataset option '" + arg + "'");
-    } else if (outdir.empty()) {
-      outdir = arg;
-    } else {
-      throw UsageError("unexpected argument '" + arg + "'");
-    }
+  Command command{
+      "dataset", {{"--seed", [&](const std::string& v) { seed = parseSeed(v); }}}, nullptr, {&outdir}};
+  if (!cli::parseArguments(command, argc, argv)) {
+    printHelp(std::cout);
+    return 0;
   }
   if (outdir.empty()) throw UsageError("missing OUTDIR");
-  const std::filesystem::path dir(outdir);
-  std::error_code failure;
-  std::filesystem::create_directories(dir, failure);
-  if (failure) throw Error(outdir + ": cannot create directory: " + failure.message());
   const std::vector<DatasetCase> cases = generateDataset(seed);
-  for (const DatasetCase& c : cases) {
-    auto points = openOutput(dir / (c.name + ".xy"));
-    writeDatasetPoints(points, c.points);
-    auto truth = openOutput(dir / (c.name + ".gt"));
-    writeDatasetEdges(truth, c.truth);
-    if (!points || !truth) throw Error(outdir + ": write failed for case " + c.name);
-  }
-  auto index = openOutput(dir / "index.json");
-  writeDatasetIndex(index, cases, seed);
-  if (!index) throw Error(outdir + ": write failed for index.json");
+  writeDatasetFiles(outdir, cases, seed);
   std::cerr << "recurve: wrote " << cases.size() << " cases to " << outdir << "\n";
   return 0;
-}
-
-std::vector<DatasetCase> loadDataset(const std::string& dirName) {
-  const std::filesystem::path dir(dirName);
-  std::ifstream indexFile(dir / "index.json");
-  if (!indexFile) throw LoadError((dir / "index.json").string() + ": cannot open file");
-  std::vector<DatasetCase> cases;
-  for (const DatasetIndexEntry& entry : parseDatasetIndex(indexFile)) {
-    DatasetCase c;
-    c.name = entry.name;
-    c.featureClass = entry.featureClass;
-    c.shape = entry.shape;
-    c.sampling = entry.sampling;
-    c.noise = entry.noise;
-    c.points = loadPoints((dir / (entry.name + ".xy")).string()).points;
-    c.truth = loadEdges((dir / (entry.name + ".gt")).string());
-    cases.push_back(std::move(c));
-  }
-  return cases;
-}
-
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\', out += ch;
-    } else if (c < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
 }
 
 std::string fixed(double v, int digits) {
@@ -446,28 +358,48 @@ void writeSummary(std::ostream& out, const std::vector<EvaluationSummary>& rows,
 }
 
 void writeJsonSummaryRow(std::ostream& out, const EvaluationSummary& r) {
-  out << "{\"algorithm\":" << jsonString(r.algorithm) << ",\"class\":" << jsonString(r.featureClass)
-      << ",\"noise\":" << r.noise << ",\"cases\":" << r.cases << ",\"exact\":" << r.exact
-      << ",\"exactPercent\":" << r.exactPercent << ",\"precision\":" << r.meanPrecision
-      << ",\"recall\":" << r.meanRecall << ",\"f1\":" << r.meanF1
-      << ",\"hausdorff\":" << r.meanHausdorff << ",\"rms\":" << r.meanRms
-      << ",\"milliseconds\":" << r.meanMilliseconds << ",\"failures\":" << r.failures << "}";
+  json::ObjectWriter(out)
+      .field("algorithm", r.algorithm)
+      .field("class", r.featureClass)
+      .field("noise", r.noise)
+      .field("cases", r.cases)
+      .field("exact", r.exact)
+      .field("exactPercent", r.exactPercent)
+      .field("precision", r.meanPrecision)
+      .field("recall", r.meanRecall)
+      .field("f1", r.meanF1)
+      .field("hausdorff", r.meanHausdorff)
+      .field("rms", r.meanRms)
+      .field("milliseconds", r.meanMilliseconds)
+      .field("failures", r.failures)
+      .close();
 }
 
 void writeJsonCase(std::ostream& out, const DatasetCase& c, const CaseEvaluation& e) {
   const Metrics& m = e.metrics;
-  out << "{\"case\":" << jsonString(c.name) << ",\"class\":" << jsonString(c.featureClass)
-      << ",\"shape\":" << jsonString(c.shape) << ",\"sampling\":" << jsonString(c.sampling)
-      << ",\"noise\":" << c.noise << ",\"algorithm\":" << jsonString(e.algorithm)
-      << ",\"exact\":" << (m.exact ? "true" : "false") << ",\"precision\":" << m.precision
-      << ",\"recall\":" << m.recall << ",\"f1\":" << m.f1 << ",\"hausdorff\":" << m.hausdorff
-      << ",\"rms\":" << m.rms << ",\"edges\":" << m.edges << ",\"truthEdges\":" << m.truthEdges
-      << ",\"curves\":" << m.curves << ",\"truthCurves\":" << m.truthCurves
-      << ",\"openEnds\":" << m.openEnds << ",\"truthOpenEnds\":" << m.truthOpenEnds
-      << ",\"manifold\":" << (m.manifold ? "true" : "false")
-      << ",\"milliseconds\":" << e.milliseconds;
-  if (!e.error.empty()) out << ",\"error\":" << jsonString(e.error);
-  out << "}";
+  json::ObjectWriter row(out);
+  row.field("case", c.name)
+      .field("class", c.featureClass)
+      .field("shape", c.shape)
+      .field("sampling", c.sampling)
+      .field("noise", c.noise)
+      .field("algorithm", e.algorithm)
+      .field("exact", m.exact)
+      .field("precision", m.precision)
+      .field("recall", m.recall)
+      .field("f1", m.f1)
+      .field("hausdorff", m.hausdorff)
+      .field("rms", m.rms)
+      .field("edges", m.edges)
+      .field("truthEdges", m.truthEdges)
+      .field("curves", m.curves)
+      .field("truthCurves", m.truthCurves)
+      .field("openEnds", m.openEnds)
+      .field("truthOpenEnds", m.truthOpenEnds)
+      .field("manifold", m.manifold)
+      .field("milliseconds", e.milliseconds);
+  if (!e.error.empty()) row.field("error", e.error);
+  row.close();
 }
 
 void writeCaseTable(std::ostream& out, const std::vector<DatasetCase>& cases,
@@ -493,7 +425,7 @@ void writeCaseTable(std::ostream& out, const std::vector<DatasetCase>& cases,
       out << e.algorithm << "," << m.exact << "," << m.precision << "," << m.recall << "," << m.f1
           << "," << m.hausdorff << "," << m.rms << "," << m.curves << "," << m.truthCurves << ","
           << m.openEnds << "," << m.truthOpenEnds << "," << m.manifold << "," << e.milliseconds
-          << "," << jsonString(e.error) << "\n";
+          << "," << json::quote(e.error) << "\n";
     }
   } else {
     out << std::setprecision(10) << "{\"cases\":[";
@@ -525,9 +457,8 @@ EvaluationRun parseEvaluationRun(const std::string& spec) {
       throw Error("bad parameter '" + token + "' in algorithm spec '" + spec +
                   "': expected NAME=VALUE");
     const std::string name = token.substr(0, eq), text = token.substr(eq + 1);
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end)
+    double value = 0;
+    if (!cli::toNumber(text, value))
       throw Error("bad parameter '" + token + "' in algorithm spec '" + spec + "': '" + text +
                   "' is not a number");
     if (!run.options.params.emplace(name, value).second)
@@ -542,31 +473,27 @@ int runEval(int argc, char** argv) {
   std::string format = "markdown", truthFile, input;
   std::vector<std::string> ids;
   for (const auto& a : algorithms()) ids.push_back(a.id);
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-      return argv[++i];
+  auto setIds = [&](const std::string& option) {
+    return [&ids, option](const std::string& v) {
+      ids = cli::splitList(v);
+      if (ids.empty()) throw UsageError(option + " needs at least one algorithm id");
     };
-    if (arg == "--help" || arg == "-h") {
-      printHelp(std::cout);
-      return 0;
-    } else if (arg == "--algorithms" || arg == "--algorithm") {
-      ids = splitList(value());
-      if (ids.empty()) throw UsageError(arg + " needs at least one algorithm id");
-    } else if (arg == "--format") {
-      format = value();
-      if (format != "markdown" && format != "csv" && format != "json")
-        throw UsageError("unknown eval format '" + format + "'");
-    } else if (arg == "--truth") {
-      truthFile = value();
-    } else if (arg.rfind("--", 0) == 0) {
-      throw UsageError("unknown eval option '" + arg + "'");
-    } else if (input.empty()) {
-      input = arg;
-    } else {
-      throw UsageError("unexpected argument '" + arg + "'");
-    }
+  };
+  Command command{"eval",
+                  {{"--algorithms", setIds("--algorithms")},
+                   {"--algorithm", setIds("--algorithm")},
+                   {"--format",
+                    [&](const std::string& v) {
+                      if (v != "markdown" && v != "csv" && v != "json")
+                        throw UsageError("unknown eval format '" + v + "'");
+                      format = v;
+                    }},
+                   {"--truth", [&](const std::string& v) { truthFile = v; }}},
+                  nullptr,
+                  {&input}};
+  if (!cli::parseArguments(command, argc, argv)) {
+    printHelp(std::cout);
+    return 0;
   }
   if (input.empty())
     throw UsageError(truthFile.empty() ? "missing DATASET_DIR" : "missing POINTS.xy");
@@ -584,7 +511,7 @@ int runEval(int argc, char** argv) {
       c.truth = loadEdges(truthFile);
       cases.push_back(std::move(c));
     }
-  } catch (const LoadError& e) {
+  } catch (const FileError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }

@@ -64,4 +64,11 @@ void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points);
 // NAME.gt: `i j` per line (0-based), readable with parseEdges.
 void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges);
 
+// A dataset directory: NAME.xy and NAME.gt per case and index.json. Writing creates the
+// directory; errors are Error naming the directory. Reading throws FileError (point_io.hpp)
+// for a missing or malformed file, naming it, and Error for a malformed index.
+void writeDatasetFiles(const std::string& dir, const std::vector<DatasetCase>& cases,
+                       std::uint64_t seed);
+std::vector<DatasetCase> loadDataset(const std::string& dir);
+
 }  // namespace recurve

@@ -33,4 +33,17 @@ ParsedPoints parsePoints(std::istream& in);
 // Ground-truth edges, one `i j` pair per line (0-based), '#' comments allowed.
 std::vector<Edge> parseEdges(std::istream& in);
 
+// A file that cannot be opened or parsed; the message names it, as `path: cannot open
+// file` or `name:line: message`.
+class FileError : public Error {
+ public:
+  using Error::Error;
+};
+
+// parsePoints on a stream called `name` in errors (e.g. "<stdin>").
+ParsedPoints parsePointsNamed(std::istream& in, const std::string& name);
+// parsePoints and parseEdges on a file. Throw FileError.
+ParsedPoints loadPoints(const std::string& path);
+std::vector<Edge> loadEdges(const std::string& path);
+
 }  // namespace recurve

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 namespace recurve {
@@ -84,5 +85,37 @@ std::vector<Edge> parseEdges(std::istream& in) {
   }
   return out;
 }
+
+namespace {
+
+// Runs `parse` on a stream named `name` in errors, adding the line to parse errors.
+template <typename Parse>
+auto parseNamed(std::istream& in, const std::string& name, Parse parse) {
+  try {
+    return parse(in);
+  } catch (const ParseError& e) {
+    throw FileError(name + ":" + std::to_string(e.line()) + ": " + e.what());
+  }
+}
+
+template <typename Parse>
+auto loadFile(const std::string& path, Parse parse) {
+  std::ifstream in(path);
+  if (!in) throw FileError(path + ": cannot open file");
+  return parseNamed(in, path, parse);
+}
+
+ParsedPoints readPoints(std::istream& in) { return parsePoints(in); }
+std::vector<Edge> readEdges(std::istream& in) { return parseEdges(in); }
+
+}  // namespace
+
+ParsedPoints parsePointsNamed(std::istream& in, const std::string& name) {
+  return parseNamed(in, name, readPoints);
+}
+
+ParsedPoints loadPoints(const std::string& path) { return loadFile(path, readPoints); }
+
+std::vector<Edge> loadEdges(const std::string& path) { return loadFile(path, readEdges); }
 
 }  // namespace recurve

@@ -1,0 +1,162 @@
+// The ground-truth dataset's feature classes: which shapes each class samples, at what
+// density and noise, and the generator that walks the table. Every shape is a set of
+// parametric curves (shapes.cpp); each curve is sampled at (possibly varying) arc-length
+// spacing with its corners, ends and crossings as samples, and the truth joins
+// consecutive samples (sampling.cpp).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "eval/portable_math.hpp"
+#include "eval/sampling.hpp"
+#include "eval/shapes.hpp"
+#include "recurve/dataset.hpp"
+
+// Bit-identical results in the native and wasm builds also need the compiler not to fuse
+// multiply-adds (GCC only does so with FMA enabled by -march, which the build never sets).
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#endif
+
+namespace recurve {
+namespace {
+
+using namespace datagen;
+
+struct SamplingSpec {
+  std::string name;  // "dense" or "sparse"
+  double spacing;
+};
+
+struct NoiseLevel {
+  std::string name;  // used in case names
+  double sigma;
+};
+
+struct ClassDefinition {
+  std::string name;
+  std::vector<std::string> shapes;  // names for shapeNamed
+  bool variableDensity = false;
+  std::vector<NoiseLevel> noise{{"", 0}};
+};
+
+const std::vector<ClassDefinition>& classDefinitions() {
+  static const std::vector<ClassDefinition> classes{
+      {"smooth",
+       {"circle",
+        "ellipse",
+        "blob3",
+        "blob5",
+        "superellipse",
+        "limacon",
+        "peanut",
+        "fourier",
+        "gear"}},
+      {"open",
+       {"segment",
+        "arc",
+        "big-arc",
+        "sine",
+        "spiral",
+        "parabola",
+        "s-curve",
+        "hook",
+        "bell"}},
+      {"components",
+       {"annulus",
+        "rings",
+        "pair",
+        "trio",
+        "circle-line",
+        "smiley",
+        "lines",
+        "arc-in-ellipse",
+        "blob-and-wave"}},
+      {"corners",
+       {"triangle",
+        "square",
+        "hexagon",
+        "star5",
+        "star7",
+        "l-shape",
+        "rectangle",
+        "arrow",
+        "zigzag"}},
+      {"crossings",
+       {"figure-eight",
+        "x-cross",
+        "t-junction",
+        "theta",
+        "y-junction",
+        "limacon-loop",
+        "two-circles",
+        "hash",
+        "pentagram"}},
+      {"density",
+       {"circle",
+        "ellipse",
+        "blob5",
+        "limacon",
+        "superellipse",
+        "peanut",
+        "spiral",
+        "sine",
+        "arc"},
+       true},
+      {"noise",
+       {"circle",
+        "ellipse",
+        "blob3",
+        "peanut",
+        "fourier",
+        "arc",
+        "sine",
+        "annulus"},
+       false,
+       {{"low", 0.003}, {"mid", 0.01}, {"high", 0.03}}},
+  };
+  return classes;
+}
+
+}  // namespace
+
+const std::vector<std::string>& datasetClasses() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const ClassDefinition& c : classDefinitions()) out.push_back(c.name);
+    return out;
+  }();
+  return names;
+}
+
+std::vector<DatasetCase> generateDataset(std::uint64_t seed) {
+  const std::vector<SamplingSpec> samplings{{"dense", kDenseSpacing}, {"sparse", kSparseSpacing}};
+  std::vector<DatasetCase> cases;
+  const auto& classes = classDefinitions();
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const ClassDefinition& definition = classes[c];
+    for (std::size_t s = 0; s < definition.shapes.size(); ++s) {
+      // One geometry per shape (parameters and rotation), shared by its samplings.
+      Random shapeRandom(deriveSeed(seed, {c, s}));
+      const Shape raw = shapeNamed(definition.shapes[s])(shapeRandom);
+      const Shape shape = normalise(raw, 2 * kPi * shapeRandom.uniform());
+      for (std::size_t d = 0; d < samplings.size(); ++d) {
+        for (std::size_t k = 0; k < definition.noise.size(); ++k) {
+          Random random(deriveSeed(seed, {c, s, d + 1, k + 1}));
+          DatasetCase item = makeCase(shape, samplings[d].spacing, definition.variableDensity,
+                                      definition.noise[k].sigma, random);
+          item.featureClass = definition.name;
+          item.shape = definition.shapes[s];
+          item.sampling = samplings[d].name;
+          item.name = definition.name + "-" +
+                      (definition.noise[k].name.empty() ? "" : definition.noise[k].name + "-") +
+                      item.shape + "-" + item.sampling;
+          cases.push_back(std::move(item));
+        }
+      }
+    }
+  }
+  return cases;
+}
+
+}  // namespace recurve

@@ -1,0 +1,22 @@
+// Sampling a shape into a dataset case: arc-length spacing between pinned samples,
+// optional variable density, Gaussian noise and a shuffle.
+#pragma once
+
+#include "eval/portable_math.hpp"
+#include "eval/shapes.hpp"
+#include "recurve/dataset.hpp"
+
+namespace recurve::datagen {
+
+// Arc-length spacing as a fraction of the bounding-box diagonal. A circle gets about 110
+// samples dense and 36 sparse. Sparse spacing is of the order of the smallest features
+// (nested curves 1.7 to 2.5 spacings apart, gear teeth 3 to 4 samples long), where methods
+// start to differ.
+constexpr double kDenseSpacing = 1.0 / 50;
+constexpr double kSparseSpacing = 1.0 / 16;
+// Samples, adds noise, shuffles: one finished case (its points, truth and noise; the
+// caller names it).
+DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, double noise,
+                     Random& random);
+
+}  // namespace recurve::datagen
