@@ -34,7 +34,7 @@ class FakeWorker implements WorkerLike {
   ready(): void {
     this.reply({
       kind: 'ready',
-      algorithms: [{ id: 'cncur', name: 'CNCUR', description: '', params: [] }],
+      algorithms: [{ id: 'cncur', name: 'CNCUR', description: '', params: [], incremental: true }],
     });
   }
 

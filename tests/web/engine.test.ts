@@ -23,6 +23,15 @@ describe('engine over the wasm module', () => {
     expect(delta!.min).toBeLessThan(delta!.max);
   });
 
+  it('marks the local algorithms incremental, as the live session relies on', () => {
+    const local = engine
+      .algorithms()
+      .filter((a) => a.incremental)
+      .map((a) => a.id);
+    expect(local.sort()).toEqual(['cncur', 'nn-crust']);
+    for (const a of engine.algorithms()) expect(typeof a.incremental, a.id).toBe('boolean');
+  });
+
   it('reconstructs a shuffled circle as one closed polyline through neighbours', () => {
     const n = 200;
     const s = shuffle(circle(n), 11);

@@ -103,7 +103,7 @@ describe('LiveSession', () => {
   async function start(algorithm: string, params: Record<string, number> = {}) {
     const client = await SessionClient.start(() => new InProcessWorker(engine));
     const drawing = new Drawing();
-    const live = new LiveSession(client, drawing, { algorithm, params });
+    const live = new LiveSession(client, drawing, { algorithm, params }, engine.algorithms());
     drawing.onChange((change) => live.apply(change));
     return { client, drawing, live };
   }

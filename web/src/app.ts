@@ -10,9 +10,8 @@ import { installShortcuts, type Shortcut } from './input/keyboard';
 import { ToolController, type ToolId } from './input/tools';
 import { FileActions } from './io/fileActions';
 import { Sharing } from './io/sharing';
-import { GlRenderer } from './render/glRender';
 import { Overlay } from './render/overlay';
-import { Renderer } from './render/render';
+import { pickRenderer } from './render/pickRenderer';
 import type { SceneRenderer } from './render/scene';
 import { currentPalette, onThemeChange } from './render/theme';
 import { el } from './ui/dom';
@@ -48,10 +47,8 @@ export class App implements CommandHost {
       'data-testid': 'canvas',
       'aria-label': 'Drawing',
     });
-    // WebGL2 on a GPU, else the 2D canvas; ?renderer=webgl2 or ?renderer=2d forces one.
     const asked = new URLSearchParams(location.search).get('renderer');
-    const useGl = asked === 'webgl2' || (asked !== '2d' && GlRenderer.onHardware());
-    this.renderer = (useGl && GlRenderer.create(this.canvas)) || new Renderer(this.canvas);
+    this.renderer = pickRenderer(this.canvas, asked);
     this.canvas.dataset.renderer = this.renderer.kind;
     const overlayCanvas = el('canvas', { class: 'pointer-layer', 'aria-hidden': 'true' });
     this.overlay = new Overlay(overlayCanvas);

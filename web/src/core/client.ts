@@ -70,9 +70,7 @@ interface Call {
 const superseded: Outcome = { status: 'superseded' };
 
 export function createDefaultWorker(): WorkerLike {
-  return new Worker(new URL('./worker.ts', import.meta.url), {
-    type: 'module',
-  }) as unknown as WorkerLike;
+  return new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
 }
 
 export class RecurveClient {
@@ -150,7 +148,7 @@ export class RecurveClient {
       const id = this.nextId++;
       const call: Call = {
         request: { kind: 'dataset', id, seed },
-        resolve: resolve as (value: unknown) => void,
+        resolve,
         reject,
       };
       this.calls.set(id, call);

@@ -30,9 +30,7 @@ export interface SessionWorkerLike {
 }
 
 export function createSessionWorker(): SessionWorkerLike {
-  return new Worker(new URL('./worker.ts', import.meta.url), {
-    type: 'module',
-  }) as unknown as SessionWorkerLike;
+  return new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
 }
 
 type Pending = { resolve(reply: SessionReply): void; reject(error: Error): void };

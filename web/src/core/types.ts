@@ -17,6 +17,8 @@ export interface AlgorithmInfo {
   name: string;
   description: string;
   params: ParamInfo[];
+  /** Local: an edit re-decides only its neighbourhood, so sessions update in place. */
+  incremental: boolean;
 }
 
 export interface Stats {

@@ -93,7 +93,7 @@ function start(): void {
     (error: unknown) => {
       scope.postMessage({
         kind: 'fatal',
-        message: `could not load the WebAssembly core: ${error}`,
+        message: `could not load the WebAssembly core: ${String(error)}`,
       });
     },
   );

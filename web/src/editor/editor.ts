@@ -155,7 +155,7 @@ export class Editor implements ToolHost {
     this.algorithm = this.algorithms[0]?.id ?? 'cncur';
     for (const a of this.algorithms) this.paramState.set(a.id, defaultParams(a));
     this.live = options.sessions
-      ? new LiveSession(options.sessions, this.drawing, this.options())
+      ? new LiveSession(options.sessions, this.drawing, this.options(), this.algorithms)
       : null;
     if (this.live) this.live.onUpdate = () => this.liveUpdated();
     this.drawing.onChange((change) => this.drawingChanged(change));
@@ -520,9 +520,6 @@ export class Editor implements ToolHost {
       this.host.status.setStats(
         `Editing · ${plural(this.drawing.points.count, 'point')} · ${plural(live.edges.count, 'edge')}`,
       );
-    } else if (this.result && this.resultVersion === this.drawing.version) {
-      // The session may just have found out the algorithm is global.
-      this.host.status.setDetail(this.describeResult(this.result));
     }
     this.requestDraw();
   }
@@ -592,7 +589,7 @@ export class Editor implements ToolHost {
     }
     parts.push(...r.warnings);
     // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
-    if (this.live?.isLocal(this.algorithm) === false) parts.push('each edit recomputes in full');
+    if (this.live && !this.live.isLocal(this.algorithm)) parts.push('each edit recomputes in full');
     return parts.join(' · ');
   }
 

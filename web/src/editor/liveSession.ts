@@ -3,17 +3,15 @@
 // of a reconstruction from scratch. The drawing names points by index, the session by
 // id; this keeps the two maps and patches LiveEdges from every reply.
 //
-// Only local algorithms (the session says `incremental`) are mirrored. For the others
-// the session is closed and the app's batch reconstruction, which can be cancelled, does
-// the work, as it does for everything else (polylines, score, Delaunay layer).
+// Only local algorithms (the registry's `incremental`) are mirrored. For the others no
+// session is open and the app's batch reconstruction, which can be cancelled, does the
+// work, as it does for everything else (polylines, score, Delaunay layer).
 import type { RecurveError } from '../core/errors';
 import type { SessionReply } from '../core/protocol';
 import type { RemoteSession, SessionClient } from '../core/sessionClient';
-import type { ReconstructOptions } from '../core/types';
+import type { AlgorithmInfo, ReconstructOptions } from '../core/types';
 import type { Drawing, DrawingChange } from './drawing';
 import { edgeColour, LiveEdges, unknownColour } from '../render/liveEdges';
-
-type State = 'off' | 'probing' | 'live';
 
 export class LiveSession {
   readonly edges = new LiveEdges();
@@ -24,11 +22,12 @@ export class LiveSession {
 
   private readonly client: SessionClient;
   private readonly drawing: Drawing;
+  /** The ids of the local algorithms, which edit in place. */
+  private readonly local: ReadonlySet<string>;
   private options: ReconstructOptions;
-  private state: State = 'off';
+  /** Whether a session mirrors the drawing. */
+  private mirroring = false;
   private remote: RemoteSession | null = null;
-  /** Whether each algorithm is local, once a session has said so. */
-  private readonly local = new Map<string, boolean>();
   /** Session id of each drawing index, valid up to `size`. */
   private idOfIndex: Uint32Array = new Uint32Array(0);
   private size = 0;
@@ -44,16 +43,22 @@ export class LiveSession {
   private colourOfIndex: Uint8Array = new Uint8Array(0);
   private failed = false;
 
-  constructor(client: SessionClient, drawing: Drawing, options: ReconstructOptions) {
+  constructor(
+    client: SessionClient,
+    drawing: Drawing,
+    options: ReconstructOptions,
+    algorithms: readonly AlgorithmInfo[],
+  ) {
     this.client = client;
     this.drawing = drawing;
+    this.local = new Set(algorithms.filter((a) => a.incremental).map((a) => a.id));
     this.options = copy(options);
     this.open();
   }
 
   /** The session mirrors the drawing with a local algorithm and its edges are filled. */
   get active(): boolean {
-    return this.state === 'live' && this.filled;
+    return this.mirroring && this.filled;
   }
 
   /** The edges are those of the drawing as it is now. */
@@ -72,19 +77,19 @@ export class LiveSession {
     this.wantDelaunay = on;
     this.delaunay.clear();
     this.delaunayFilled = false;
-    if (this.state === 'live') this.remote?.setDelaunay(on);
+    if (this.mirroring) this.remote?.setDelaunay(on);
   }
 
-  /** Whether the algorithm is known to be local (undefined: not asked yet). */
-  isLocal(algorithm: string): boolean | undefined {
-    return this.local.get(algorithm);
+  /** Whether the algorithm is local, so that edits go through the session. */
+  isLocal(algorithm: string): boolean {
+    return this.local.has(algorithm);
   }
 
   setOptions(options: ReconstructOptions): void {
     const next = copy(options);
     if (JSON.stringify(next) === JSON.stringify(this.options)) return;
     this.options = next;
-    if (this.state === 'live' && this.local.get(next.algorithm) !== false) {
+    if (this.mirroring && this.local.has(next.algorithm)) {
       this.remote!.setOptions(next);
       this.sentVersion = this.drawing.version;
     } else this.open();
@@ -98,8 +103,7 @@ export class LiveSession {
 
   /** Forwards one drawing change to the session. */
   apply(change: DrawingChange): void {
-    if (this.state === 'probing') return; // the whole drawing is sent when probing ends
-    if (this.state !== 'live') {
+    if (!this.mirroring) {
       if (change.kind === 'replace') this.open();
       return;
     }
@@ -178,7 +182,7 @@ export class LiveSession {
   private close(): void {
     this.remote?.close();
     this.remote = null;
-    this.state = 'off';
+    this.mirroring = false;
     this.edges.clear();
     this.filled = false;
     this.delaunay.clear();
@@ -186,8 +190,8 @@ export class LiveSession {
     this.onUpdate?.();
   }
 
-  /** A fresh session for the current options: asks whether the algorithm is local (if
-   * not known), then sends the whole drawing. */
+  /** A fresh session for the current options, sent the whole drawing; none for a global
+   * algorithm. */
   private open(): void {
     this.remote?.close();
     this.remote = null;
@@ -199,8 +203,8 @@ export class LiveSession {
     this.size = 0;
     this.indexOfId = new Int32Array(0);
     this.idBound = 0;
-    if (this.failed || this.local.get(this.options.algorithm) === false) {
-      this.state = 'off';
+    if (this.failed || !this.local.has(this.options.algorithm)) {
+      this.mirroring = false;
       this.onUpdate?.();
       return;
     }
@@ -208,13 +212,12 @@ export class LiveSession {
     this.remote = remote;
     remote.onReply = (reply) => this.receive(remote, reply);
     remote.onError = (error) => this.fail(remote, error);
-    if (this.local.get(this.options.algorithm)) this.sendAll();
-    else this.state = 'probing';
+    this.sendAll();
   }
 
   private sendAll(): void {
     const points = this.drawing.points;
-    this.state = 'live';
+    this.mirroring = true;
     this.remote!.setDelaunay(this.wantDelaunay);
     const ids = points.count > 0 ? this.remote!.insert(points.view()) : new Uint32Array(0);
     this.idOfIndex = new Uint32Array(0);
@@ -227,21 +230,12 @@ export class LiveSession {
     if (remote !== this.remote) return;
     // With edits still queued (perhaps new options), the reply speaks of an older state.
     const coversAll = remote.pendingEdits === 0;
-    if (coversAll) this.local.set(this.options.algorithm, reply.incremental);
     if (reply.error) {
       // The session and the drawing disagree from here on (e.g. more points than the core
       // takes). Stop mirroring until the drawing is replaced or the options change; the
       // full reconstruction reports the problem to the person.
       console.warn(`live session: ${reply.error.message}; live editing is off for now`);
       this.close();
-      return;
-    }
-    if (!reply.incremental && coversAll) {
-      this.open(); // now known to be global: closes the session
-      return;
-    }
-    if (this.state === 'probing') {
-      this.sendAll();
       return;
     }
     const e = this.edges;
