@@ -208,8 +208,7 @@ struct BenchOptions {
 
 // Nullopt when --help was asked for.
 std::optional<BenchOptions> parseBenchOptions(int argc, char** argv, const std::string& name,
-                                              std::vector<std::size_t> sizes,
-                                              bool acceptsEdits) {
+                                              std::vector<std::size_t> sizes, bool acceptsEdits) {
   BenchOptions o;
   o.sizes = std::move(sizes);
   Command command{name,
@@ -306,8 +305,10 @@ std::uint64_t parseSeed(const std::string& text) {
 int runDataset(int argc, char** argv) {
   std::string outdir;
   std::uint64_t seed = kDefaultDatasetSeed;
-  Command command{
-      "dataset", {{"--seed", [&](const std::string& v) { seed = parseSeed(v); }}}, nullptr, {&outdir}};
+  Command command{"dataset",
+                  {{"--seed", [&](const std::string& v) { seed = parseSeed(v); }}},
+                  nullptr,
+                  {&outdir}};
   if (!cli::parseArguments(command, argc, argv)) {
     printHelp(std::cout);
     return 0;

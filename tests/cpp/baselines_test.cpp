@@ -92,17 +92,6 @@ TEST(Crust, DenseShuffledEllipseIsExact) {
   EXPECT_EQ(test::unshuffle(run("crust", s.points).edges, s), chainEdges(300, true));
 }
 
-TEST(Crust, TwoCirclesSideBySideAreExact) {
-  auto pts = test::circle(120, 1.0, 0, 0);
-  const auto second = test::circle(120, 1.0, 2.5, 0);
-  pts.insert(pts.end(), second.begin(), second.end());
-  const auto s = test::shuffle(pts, 2);
-  auto expected = chainEdges(120, true);
-  const auto other = chainEdges(120, true, 120);
-  expected.insert(other.begin(), other.end());
-  EXPECT_EQ(test::unshuffle(run("crust", s.points).edges, s), expected);
-}
-
 TEST(Crust, RightTriangleLosesTheEdgeThroughItsVoronoiVertex) {
   // The circumcentre of a right triangle is the midpoint of its hypotenuse, which cuts
   // the hypotenuse out of the Delaunay triangulation of samples plus Voronoi vertices.

@@ -35,20 +35,6 @@ TEST(Cncur, EllipseIsExact) {
   EXPECT_EQ(test::unshuffle(r.edges, s), chainEdges(200, true));
 }
 
-TEST(Cncur, TwoDisjointCirclesAreTwoClosedCurves) {
-  auto pts = test::circle(80, 1.0, 0, 0);
-  const auto second = test::circle(80, 1.0, 3.5, 0);
-  pts.insert(pts.end(), second.begin(), second.end());
-  const auto s = test::shuffle(pts, 3);
-  const Result r = reconstruct(s.points, cncur());
-  ASSERT_EQ(r.polylines.size(), 2u);
-  for (const auto& line : r.polylines) EXPECT_TRUE(line.closed);
-  auto expected = chainEdges(80, true);
-  const auto other = chainEdges(80, true, 80);
-  expected.insert(other.begin(), other.end());
-  EXPECT_EQ(test::unshuffle(r.edges, s), expected);
-}
-
 TEST(Cncur, OpenArcWithDeltaIsOneOpenPolylineEndingAtTheArcEnds) {
   const std::size_t n = 60;
   const auto s = test::shuffle(test::arc(n, M_PI), 5);
@@ -128,17 +114,6 @@ TEST(Cncur, ZeroOneAndTwoPoints) {
   const Result same = reconstruct({{1, 1}, {1, 1}}, cncur());
   EXPECT_TRUE(same.edges.empty());
   EXPECT_EQ(same.stats.duplicatesMerged, 1u);
-}
-
-TEST(Cncur, InputOrderDoesNotMatter) {
-  const auto ordered = test::blob(300);
-  std::set<Edge> reference;
-  for (unsigned seed : {1u, 2u, 3u}) {
-    const auto s = test::shuffle(ordered, seed);
-    const auto edges = test::unshuffle(reconstruct(s.points, cncur()).edges, s);
-    if (reference.empty()) reference = edges;
-    EXPECT_EQ(edges, reference);
-  }
 }
 
 TEST(Cncur, EdgesAreSortedAndUnique) {

@@ -33,6 +33,14 @@ Options algorithm(const std::string& id, Params params = {}) {
   return o;
 }
 
+// What the registry says of the algorithm `id`.
+bool isIncremental(const std::string& id) {
+  for (const AlgorithmInfo& info : algorithms())
+    if (info.id == id) return info.incremental;
+  ADD_FAILURE() << "no algorithm " << id;
+  return false;
+}
+
 std::string describe(const std::vector<Edge>& edges) {
   std::ostringstream out;
   for (const auto& [a, b] : edges) out << a << "-" << b << " ";
@@ -226,10 +234,22 @@ TEST_P(SessionLocal, RandomEditsMatchReconstructFromScratchAfterEveryStep) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, SessionLocal,
-                         ::testing::Values(algorithm("cncur"), algorithm("cncur", {{"delta", 1.8}}),
-                                           algorithm("cncur", {{"delta", 1.0}}),
-                                           algorithm("nn-crust")),
+// Every incremental algorithm in the registry at its defaults, plus CNCUR with delta set,
+// which takes the open-end branch of its rule (1.0 drops every second edge).
+std::vector<Options> localCases() {
+  std::vector<Options> cases;
+  for (const AlgorithmInfo& info : algorithms()) {
+    if (!info.incremental) continue;
+    cases.push_back(algorithm(info.id));
+    if (info.id == "cncur") {
+      cases.push_back(algorithm("cncur", {{"delta", 1.8}}));
+      cases.push_back(algorithm("cncur", {{"delta", 1.0}}));
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, SessionLocal, ::testing::ValuesIn(localCases()),
                          [](const ::testing::TestParamInfo<Options>& info) {
                            std::string name = info.param.algorithm;
                            for (const auto& [key, value] : info.param.params)
@@ -274,7 +294,7 @@ TEST(Session, LargeDrawingStaysExactUnderManyEdits) {
 TEST(Session, GlobalAlgorithmsRecomputeAndSaySo) {
   unsigned seed = 100;
   for (const AlgorithmInfo& info : algorithms()) {
-    if (info.id == "cncur" || info.id == "nn-crust") continue;
+    if (info.incremental) continue;
     for (const Scenario& scenario : {scenarios()[0], scenarios()[3]}) {
       Session s(algorithm(info.id));
       EXPECT_FALSE(s.incremental()) << info.id;
@@ -296,8 +316,7 @@ TEST(Session, SwitchingAlgorithmsKeepsResultAndChangesExact) {
   runRandomEdits(s, scenarios()[2], 7, 600, [&](std::mt19937& rng) {
     if (rng() % 15 == 0) {
       s.setOptions(cycle[next]);
-      EXPECT_EQ(s.incremental(),
-                cycle[next].algorithm == "cncur" || cycle[next].algorithm == "nn-crust");
+      EXPECT_EQ(s.incremental(), isIncremental(cycle[next].algorithm));
       next = (next + 1) % cycle.size();
     }
   });

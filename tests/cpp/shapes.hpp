@@ -38,6 +38,15 @@ inline std::vector<Point> blob(std::size_t n, int lobes = 5, double a = 0.25) {
   return pts;
 }
 
+// blob(n) with Gaussian noise of the given sigma on both coordinates, still ordered.
+inline std::vector<Point> noisyBlob(std::size_t n, double noise, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> jitter(0, noise);
+  auto pts = blob(n);
+  for (auto& p : pts) p.x += jitter(rng), p.y += jitter(rng);
+  return pts;
+}
+
 // An open circular arc from angle 0 to `sweep`, ordered.
 inline std::vector<Point> arc(std::size_t n, double sweep) {
   std::vector<Point> pts;

@@ -12,11 +12,11 @@
 #include <set>
 #include <string>
 
+#include "algorithms/sig/sig_graph.hpp"
 #include "core/delaunay.hpp"
 #include "recurve/point_io.hpp"
 #include "recurve/reconstruct.hpp"
 #include "shapes.hpp"
-#include "algorithms/sig/sig_graph.hpp"
 
 namespace recurve {
 namespace {
@@ -442,31 +442,6 @@ TEST(Sigdt, RhoDecidesWhetherNearbyEndsAreJoined) {
   EXPECT_EQ(test::unshuffle(open.edges, s), chainEdges(20, false));
 }
 
-TEST(Sigdt, TwoDisjointCirclesAreTwoClosedCurves) {
-  auto pts = test::circle(80, 1.0, 0, 0);
-  const auto second = test::circle(80, 1.0, 3.5, 0);
-  pts.insert(pts.end(), second.begin(), second.end());
-  const auto s = test::shuffle(pts, 3);
-  const Result r = run("sigdt", s.points);
-  ASSERT_EQ(r.polylines.size(), 2u);
-  for (const auto& line : r.polylines) EXPECT_TRUE(line.closed);
-  auto expected = chainEdges(80, true);
-  const auto other = chainEdges(80, true, 80);
-  expected.insert(other.begin(), other.end());
-  EXPECT_EQ(test::unshuffle(r.edges, s), expected);
-}
-
-TEST(Sigdt, InputOrderDoesNotMatter) {
-  const auto ordered = test::blob(300, 7, 0.3);
-  std::set<Edge> reference;
-  for (unsigned seed : {1u, 2u, 3u}) {
-    const auto s = test::shuffle(ordered, seed);
-    const auto edges = test::unshuffle(run("sigdt", s.points).edges, s);
-    if (reference.empty()) reference = edges;
-    EXPECT_EQ(edges, reference);
-  }
-}
-
 TEST(Sigdt, DegenerateInputsGiveAPathOrNothing) {
   EXPECT_TRUE(run("sigdt", {}).edges.empty());
   EXPECT_TRUE(run("sigdt", {{1, 2}}).edges.empty());
@@ -492,14 +467,6 @@ TEST(SigConnect2d, ShuffledEllipseAndBlobAreExactlyTheGroundTruth) {
     EXPECT_EQ(test::unshuffle(r.edges, s), chainEdges(300, true));
     EXPECT_TRUE(r.warnings.empty());
   }
-}
-
-std::vector<Point> noisyBlob(std::size_t n, double noise, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> jitter(0, noise);
-  auto pts = test::blob(n);
-  for (auto& p : pts) p.x += jitter(rng), p.y += jitter(rng);
-  return pts;
 }
 
 std::vector<Point> sparseStar(int tips, int perEdge) {
@@ -532,7 +499,7 @@ std::vector<Point> circleWithInsidePoints(std::size_t onCircle, std::size_t insi
 
 TEST(SigConnect2d, NoisyBlobIsOneSimplePolygonThroughEveryPoint) {
   for (unsigned seed : {1u, 2u, 3u}) {
-    const auto pts = test::shuffle(noisyBlob(400, 0.01, seed), seed).points;
+    const auto pts = test::shuffle(test::noisyBlob(400, 0.01, seed), seed).points;
     expectSimplePolygonThroughAll(pts, run("sig-connect2d", pts));
   }
 }
@@ -559,6 +526,8 @@ TEST(SigConnect2d, UniformRandomPointsAreOneSimplePolygonThroughEveryPoint) {
   expectSimplePolygonThroughAll(pts, run("sig-connect2d", pts));
 }
 
+// The result on two circles is in algorithms_test.cpp with every algorithm's; this checks
+// the polygon's simplicity and the intermediate graph, which only sig-connect2d reports.
 TEST(SigConnect2d, TwoCirclesBecomeOnePolygon) {
   auto pts = test::circle(40, 1.0, 0, 0);
   const auto second = test::circle(40, 1.0, 3.5, 0);
@@ -626,17 +595,6 @@ TEST(SigConnect2d, TooFewOrCollinearPointsGiveAnOpenPathAndAWarning) {
   const Result triangle = run("sig-connect2d", {{0, 0}, {1, 0}, {0, 1}});
   EXPECT_EQ(triangle.edges, (std::vector<Edge>{{0, 1}, {0, 2}, {1, 2}}));
   EXPECT_TRUE(triangle.warnings.empty());
-}
-
-TEST(SigConnect2d, InputOrderDoesNotMatter) {
-  const auto ordered = noisyBlob(300, 0.01, 9);
-  std::set<Edge> reference;
-  for (unsigned seed : {1u, 2u, 3u}) {
-    const auto s = test::shuffle(ordered, seed);
-    const auto edges = test::unshuffle(run("sig-connect2d", s.points).edges, s);
-    if (reference.empty()) reference = edges;
-    EXPECT_EQ(edges, reference);
-  }
 }
 
 }  // namespace

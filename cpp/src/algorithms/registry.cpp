@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "algorithms/algorithm.hpp"
+#include "core/validation.hpp"
 #include "recurve/polylines.hpp"
 #include "recurve/reconstruct.hpp"
-#include "core/validation.hpp"
 
 // Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` (a local one
 // also fills Algorithm::localRule, see local_rules.hpp) and one entry in this list.
@@ -43,7 +43,6 @@ const std::vector<Algorithm>& entries() {
   }();
   return all;
 }
-
 
 const Algorithm& findAlgorithm(const std::string& id) {
   for (const Algorithm& a : entries()) {

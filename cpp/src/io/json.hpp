@@ -30,9 +30,9 @@ class ObjectWriter {
     return field(name, std::string_view(text));
   }
   ObjectWriter& field(std::string_view name, bool value);
-  template <class Number,
-            std::enable_if_t<std::is_arithmetic_v<Number> && !std::is_same_v<Number, bool>,
-                             int> = 0>
+  template <
+      class Number,
+      std::enable_if_t<std::is_arithmetic_v<Number> && !std::is_same_v<Number, bool>, int> = 0>
   ObjectWriter& field(std::string_view name, Number value) {
     key(name) << value;
     return *this;

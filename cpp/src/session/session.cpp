@@ -22,8 +22,8 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -31,11 +31,11 @@
 #include <utility>
 
 #include "algorithms/algorithm.hpp"
-#include "core/cgal_delaunay.hpp"
 #include "algorithms/local_rules.hpp"
+#include "core/cgal_delaunay.hpp"
+#include "core/validation.hpp"
 #include "recurve/polylines.hpp"
 #include "recurve/reconstruct.hpp"
-#include "core/validation.hpp"
 
 namespace recurve {
 namespace {

@@ -1,0 +1,72 @@
+// embind: reconstruct(), the algorithm registry, the Delaunay edges and the speed
+// benchmark.
+#include "recurve/benchmark.hpp"
+#include "recurve/delaunay_edges.hpp"
+#include "recurve/reconstruct.hpp"
+
+#include "convert.hpp"
+
+namespace recurve::wasm {
+namespace {
+
+val reconstructJs(const val& xy, const std::string& algorithm, const val& params) {
+  return guarded(
+      [&] { return resultToJs(reconstruct(pointsFromJs(xy), optionsFromJs(algorithm, params))); });
+}
+
+val algorithmsJs() {
+  val list = val::array();
+  for (const auto& a : algorithms()) {
+    val info = val::object();
+    info.set("id", a.id);
+    info.set("name", a.name);
+    info.set("description", a.description);
+    info.set("incremental", a.incremental);
+    val params = val::array();
+    for (const auto& p : a.params) {
+      val param = val::object();
+      param.set("name", p.name);
+      param.set("label", p.label);
+      param.set("description", p.description);
+      param.set("defaultValue", p.defaultValue);
+      param.set("min", p.min);
+      param.set("max", p.max);
+      param.set("optional", p.optional);
+      params.call<void>("push", param);
+    }
+    info.set("params", params);
+    list.call<void>("push", info);
+  }
+  return list;
+}
+
+val benchmarkJs(double n, const std::string& algorithm, const val& params, int repeats) {
+  return guarded([&] {
+    const auto points = benchmarkCurve(static_cast<std::size_t>(n));
+    const auto t = benchmarkAlgorithm(points, optionsFromJs(algorithm, params), repeats);
+    val out = val::object();
+    out.set("delaunayMilliseconds", t.delaunayMilliseconds);
+    out.set("reconstructMilliseconds", t.reconstructMilliseconds);
+    out.set("edges", static_cast<double>(t.edges));
+    return out;
+  });
+}
+
+// The Delaunay edges as flat pairs of caller indices, or {error, index}.
+val delaunayEdgesJs(const val& xy) {
+  return guarded([&] {
+    const auto edges = delaunayEdges(pointsFromJs(xy));
+    return edgesToJs(edges);
+  });
+}
+
+}  // namespace
+}  // namespace recurve::wasm
+
+EMSCRIPTEN_BINDINGS(recurve_reconstruct) {
+  using namespace recurve::wasm;
+  emscripten::function("reconstruct", &reconstructJs);
+  emscripten::function("algorithms", &algorithmsJs);
+  emscripten::function("benchmark", &benchmarkJs);
+  emscripten::function("delaunayEdges", &delaunayEdgesJs);
+}

@@ -1,0 +1,160 @@
+// Shapes that every registered algorithm runs on, parameterised over the registry's ids,
+// so a new algorithm is tested here without new test code. Where an algorithm is meant
+// to give something else, an expectation table below says what and why.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "recurve/reconstruct.hpp"
+#include "recurve/session.hpp"
+#include "shapes.hpp"
+
+namespace recurve {
+namespace {
+
+using test::chainEdges;
+
+std::vector<std::string> registeredIds() {
+  std::vector<std::string> ids;
+  for (const AlgorithmInfo& a : algorithms()) ids.push_back(a.id);
+  return ids;
+}
+
+Result run(const std::string& id, const std::vector<Point>& points) {
+  Options options;
+  options.algorithm = id;
+  return reconstruct(points, options);
+}
+
+class EveryAlgorithm : public ::testing::TestWithParam<std::string> {};
+
+// ---- two disjoint circles ---------------------------------------------------------------
+
+enum class TwoCircles {
+  exact,          // each circle is its own closed curve through its samples in order
+  onePolygon,     // one closed polygon through every point
+  anyWellFormed,  // no claim on the shape, only a well-formed result
+};
+
+// Every algorithm reconstructs both circles exactly unless listed here.
+const std::map<std::string, TwoCircles>& twoCirclesExceptions() {
+  static const std::map<std::string, TwoCircles> exceptions{
+      // Bridges the components on purpose: its output is one simple polygon through all.
+      {"sig-connect2d", TwoCircles::onePolygon},
+      // Simplifies at a tolerance of a fraction of the diagonal (not a sample spacing):
+      // each curve goes through a subset of the samples and may bridge close circles.
+      {"otr", TwoCircles::anyWellFormed},
+      // CGAL's optimal alpha is the smallest that makes the shape one solid component, so
+      // at the default the boundary spans both circles.
+      {"alpha", TwoCircles::anyWellFormed},
+  };
+  return exceptions;
+}
+
+TwoCircles twoCirclesExpectation(const std::string& id) {
+  const auto found = twoCirclesExceptions().find(id);
+  return found == twoCirclesExceptions().end() ? TwoCircles::exact : found->second;
+}
+
+// Circles of radius 1, `n` samples each, centres `gap` apart, shuffled with `seed`.
+void expectTwoCircles(const std::string& id, std::size_t n, double gap, unsigned seed) {
+  SCOPED_TRACE(id + ": " + std::to_string(n) + " points per circle, centres " +
+               std::to_string(gap) + " apart");
+  auto pts = test::circle(n, 1.0, 0, 0);
+  const auto second = test::circle(n, 1.0, gap, 0);
+  pts.insert(pts.end(), second.begin(), second.end());
+  const auto s = test::shuffle(pts, seed);
+  const Result r = run(id, s.points);
+  EXPECT_EQ(r.stats.points, 2 * n);
+  EXPECT_EQ(r.stats.edges, r.edges.size());
+  for (const Edge& e : r.edges) {
+    EXPECT_LT(e.first, e.second);
+    EXPECT_LT(e.second, 2 * n);
+  }
+  switch (twoCirclesExpectation(id)) {
+    case TwoCircles::exact: {
+      ASSERT_EQ(r.polylines.size(), 2u);
+      for (const auto& line : r.polylines) EXPECT_TRUE(line.closed);
+      auto expected = chainEdges(n, true);
+      const auto other = chainEdges(n, true, static_cast<std::uint32_t>(n));
+      expected.insert(other.begin(), other.end());
+      EXPECT_EQ(test::unshuffle(r.edges, s), expected);
+      break;
+    }
+    case TwoCircles::onePolygon:
+      ASSERT_EQ(r.polylines.size(), 1u);
+      EXPECT_TRUE(r.polylines[0].closed);
+      EXPECT_EQ(r.polylines[0].indices.size(), 2 * n);
+      EXPECT_EQ(r.edges.size(), 2 * n);
+      break;
+    case TwoCircles::anyWellFormed:
+      break;
+  }
+}
+
+TEST_P(EveryAlgorithm, TwoDisjointCircles) {
+  expectTwoCircles(GetParam(), 80, 3.5, 3);
+  expectTwoCircles(GetParam(), 120, 2.5, 2);
+}
+
+// ---- input order ------------------------------------------------------------------------
+
+// Algorithms whose result may change with the input order, which only the others promise.
+const std::set<std::string>& orderDependent() {
+  static const std::set<std::string> ids{
+      // Both were seen to change with the shuffle on these blobs (OTR's greedy CGAL
+      // decimation; alpha on one shuffle of one blob, not investigated further).
+      "otr",
+      "alpha",
+  };
+  return ids;
+}
+
+TEST_P(EveryAlgorithm, InputOrderDoesNotMatter) {
+  if (orderDependent().count(GetParam())) GTEST_SKIP() << "order-dependent by design";
+  for (const auto& ordered :
+       {test::blob(300), test::blob(300, 7, 0.3), test::noisyBlob(300, 0.01, 9)}) {
+    std::set<Edge> reference;
+    for (unsigned seed : {1u, 2u, 3u}) {
+      const auto s = test::shuffle(ordered, seed);
+      const auto edges = test::unshuffle(run(GetParam(), s.points).edges, s);
+      if (seed == 1u) reference = edges;
+      EXPECT_EQ(edges, reference) << "shuffle seed " << seed;
+    }
+  }
+}
+
+// ---- locality -----------------------------------------------------------------------------
+
+TEST_P(EveryAlgorithm, SessionIsIncrementalExactlyWhenTheRegistrySaysSo) {
+  bool incremental = false;
+  for (const AlgorithmInfo& a : algorithms())
+    if (a.id == GetParam()) incremental = a.incremental;
+  Options options;
+  options.algorithm = GetParam();
+  Session session(options);
+  session.insert(test::circle(20));
+  EXPECT_EQ(session.incremental(), incremental);
+  EXPECT_EQ(session.lastEdit().incremental, incremental);
+}
+
+TEST(Registry, CncurAndNnCrustAreTheLocalAlgorithms) {
+  std::set<std::string> local;
+  for (const AlgorithmInfo& a : algorithms())
+    if (a.incremental) local.insert(a.id);
+  EXPECT_EQ(local, (std::set<std::string>{"cncur", "nn-crust"}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(registeredIds()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace recurve
