@@ -1,7 +1,6 @@
 // recurve: the native command-line tool. Parses arguments and formats output only; all
 // reconstruction logic lives in the core library.
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>

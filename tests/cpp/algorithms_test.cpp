@@ -141,11 +141,19 @@ TEST_P(EveryAlgorithm, SessionIsIncrementalExactlyWhenTheRegistrySaysSo) {
   EXPECT_EQ(session.lastEdit().incremental, incremental);
 }
 
-TEST(Registry, CncurAndNnCrustAreTheLocalAlgorithms) {
-  std::set<std::string> local;
-  for (const AlgorithmInfo& a : algorithms())
-    if (a.incremental) local.insert(a.id);
-  EXPECT_EQ(local, (std::set<std::string>{"cncur", "nn-crust"}));
+// The locality of the algorithms that existed when it moved into the registry.
+TEST(Registry, CncurAndNnCrustAreLocalAndTheOthersGlobal) {
+  const std::map<std::string, bool> expected{
+      {"cncur", true},  {"nn-crust", true}, {"crust", false},        {"otr", false},
+      {"alpha", false}, {"sigdt", false},   {"sig-connect2d", false}};
+  std::size_t found = 0;
+  for (const AlgorithmInfo& a : algorithms()) {
+    const auto it = expected.find(a.id);
+    if (it == expected.end()) continue;
+    EXPECT_EQ(a.incremental, it->second) << a.id;
+    ++found;
+  }
+  EXPECT_EQ(found, expected.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(registeredIds()),

@@ -1,9 +1,10 @@
 // The CLI as a person runs it: real process, real files, exit codes and messages.
 #include <gtest/gtest.h>
 
-#include "cli_runner.hpp"
-
+#include <sstream>
 #include <string>
+
+#include "cli_runner.hpp"
 
 namespace {
 
@@ -46,6 +47,34 @@ TEST(Cli, UnknownAlgorithmIsReported) {
   const CliRun r = run("reconstruct --algorithm nope " + path);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("unknown algorithm 'nope'"), std::string::npos);
+}
+
+TEST(Cli, BenchCountsAreCheckedAndNamed) {
+  for (const std::string& args :
+       {std::string("bench --sizes 1000,abc"), std::string("bench --sizes -5"),
+        std::string("bench --sizes 2.5"), std::string("bench --repeats x"),
+        std::string("bench --repeats 0"), std::string("bench-edits --edits 3x")}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    const std::string option =
+        args.substr(args.find("--"), args.find(' ', args.find("--")) - args.find("--"));
+    const std::string value = args.substr(args.rfind(' ') + 1);
+    const std::string bad = option == "--sizes" ? value.substr(value.rfind(',') + 1) : value;
+    EXPECT_NE(r.out.find(option), std::string::npos) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("'" + bad + "'"), std::string::npos) << args << ": " << r.out;
+  }
+}
+
+TEST(Cli, AlgorithmsSaysWhichAreIncremental) {
+  const CliRun r = run("algorithms");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("cncur\tCNCUR\t"), std::string::npos);
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    const std::string last = line.substr(line.rfind('\t') + 1);
+    const bool local = line.rfind("cncur\t", 0) == 0 || line.rfind("nn-crust\t", 0) == 0;
+    EXPECT_EQ(last, local ? "incremental" : "global") << line;
+  }
 }
 
 TEST(Cli, HelpListsFormatsAndAlgorithms) {
