@@ -54,12 +54,12 @@ std::vector<Point> decodePoints(std::uint8_t mode, const std::uint8_t* data, std
 }
 
 // Names the broken invariant before aborting, so a crash report says what went wrong.
-#define require(ok)                                                                   \
-  do {                                                                                \
-    if (!(ok)) {                                                                      \
+#define require(ok)                                                                  \
+  do {                                                                               \
+    if (!(ok)) {                                                                     \
       std::fprintf(stderr, "invariant failed for %s: %s\n", algorithm.c_str(), #ok); \
-      std::abort();                                                                   \
-    }                                                                                 \
+      std::abort();                                                                  \
+    }                                                                                \
   } while (0)
 
 void checkInvariants(const std::vector<Point>& pts, const std::string& algorithm,
@@ -67,8 +67,8 @@ void checkInvariants(const std::vector<Point>& pts, const std::string& algorithm
   const std::size_t n = pts.size();
   for (std::size_t i = 0; i < r.edges.size(); ++i) {
     const auto [a, b] = r.edges[i];
-    require(a < b && b < n);                            // in range, no self-loop
-    require(i == 0 || r.edges[i - 1] < r.edges[i]);     // sorted, no duplicates
+    require(a < b && b < n);                         // in range, no self-loop
+    require(i == 0 || r.edges[i - 1] < r.edges[i]);  // sorted, no duplicates
   }
   // Polylines use every edge exactly once.
   std::multiset<recurve::Edge> walked;
@@ -130,7 +130,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.algorithm = info.id;
   // Half the inputs set each parameter to a value inside its documented range.
   if (data[1] & 0x80) {
-    for (const auto& p : info.params) options.params[p.name] = p.min + (p.max - p.min) * (data[1] & 7) / 7.0;
+    for (const auto& p : info.params)
+      options.params[p.name] = p.min + (p.max - p.min) * (data[1] & 7) / 7.0;
   }
   try {
     const auto result = recurve::reconstruct(pts, options);

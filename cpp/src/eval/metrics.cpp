@@ -15,9 +15,9 @@
 #include <string>
 
 #include "core/delaunay.hpp"
-#include "recurve/polylines.hpp"
 #include "core/unit_frame.hpp"
 #include "core/validation.hpp"
+#include "recurve/polylines.hpp"
 
 namespace recurve {
 namespace {
