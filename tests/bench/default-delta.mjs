@@ -2,11 +2,18 @@
 // sample curves reconstructed exactly (edges equal to the ground-truth chain), for each δ.
 // Run: node tests/bench/default-delta.mjs  (after .ci/setup.sh built the wasm module)
 import { readFileSync } from 'node:fs';
-import createRecurveModule from '../../web/src/core/generated/recurve.mjs';
 import { seededRandom } from '../../web/src/core/random.js';
 
-const wasm = readFileSync(new URL('../../web/src/core/generated/recurve.wasm', import.meta.url));
-const core = await createRecurveModule({ wasmBinary: wasm });
+// Imported by URL so that checkJs types the module by its declared factory instead of
+// type-checking the generated Emscripten code.
+const generated = new URL('../../web/src/core/generated/', import.meta.url);
+const { default: createRecurveModule } =
+  /** @type {{ default: import('../../web/src/core/types.js').ModuleFactory }} */ (
+    await import(new URL('recurve.mjs', generated).href)
+  );
+const core = await createRecurveModule({
+  wasmBinary: readFileSync(new URL('recurve.wasm', generated)),
+});
 
 // Curves as functions of t in [0, 1].
 const closedCurves = {
@@ -60,7 +67,7 @@ function exact(points, closed, params) {
   const xy = new Float64Array(points.flat());
   const r = core.reconstruct(xy, 'cncur', params);
   const n = points.length;
-  if (r.error || r.edges.length / 2 !== (closed ? n : n - 1)) return false;
+  if ('error' in r || r.edges.length / 2 !== (closed ? n : n - 1)) return false;
   for (let k = 0; k < r.edges.length; k += 2) {
     const a = r.edges[k],
       b = r.edges[k + 1];

@@ -147,7 +147,8 @@ rows.push(
     await page.mouse.up();
   }),
 );
-const strokePoints = await quiet();
+// The drag starts from a settled drawing, not while the stroke is still reconstructed.
+await quiet();
 await page.getByTestId('tool-move').click();
 rows.push(
   await record('drag', async () => {

@@ -30,7 +30,11 @@ test('sig-connect2d lights up the intermediate-graph layer', async () => {
   await page.getByTestId('algorithm').selectOption('sig-connect2d');
   await page.locator('[data-testid="layers-menu"] summary').click();
   await page.waitForFunction(
-    () => !document.querySelector('[data-testid="layer-graph"]').disabled,
+    () =>
+      !(
+        /** @type {HTMLInputElement} */ (document.querySelector('[data-testid="layer-graph"]'))
+          .disabled
+      ),
     null,
     { timeout: 20_000 },
   );
@@ -48,7 +52,9 @@ test('sig-connect2d lights up the intermediate-graph layer', async () => {
   assert.ok((await purplePixels(page)) < withGraph);
   await page.getByTestId('algorithm').selectOption('cncur');
   await page.waitForFunction(
-    () => document.querySelector('[data-testid="layer-graph"]').disabled,
+    () =>
+      /** @type {HTMLInputElement} */ (document.querySelector('[data-testid="layer-graph"]'))
+        .disabled,
     null,
     { timeout: 20_000 },
   );

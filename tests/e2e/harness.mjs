@@ -17,7 +17,8 @@ export async function startServer() {
     logLevel: 'warn',
     preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false },
   });
-  const address = server.httpServer.address();
+  // Listening on a TCP port, so the address is an AddressInfo (a string only for pipes).
+  const address = /** @type {import('node:net').AddressInfo} */ (server.httpServer.address());
   const url = `http://127.0.0.1:${address.port}/`;
   return { url, close: () => new Promise((resolve) => server.httpServer.close(resolve)) };
 }
@@ -112,7 +113,9 @@ export function parseStats(text) {
 export async function matchingPixels(page, rules) {
   await page.waitForTimeout(150);
   return page.evaluate((rules) => {
-    const canvas = document.querySelector('[data-testid="canvas"]');
+    const canvas = /** @type {HTMLCanvasElement} */ (
+      document.querySelector('[data-testid="canvas"]')
+    );
     const copy = document.createElement('canvas');
     copy.width = canvas.width;
     copy.height = canvas.height;

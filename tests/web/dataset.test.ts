@@ -66,11 +66,11 @@ describe('dataset generator in wasm', () => {
     const dir = mkdtempSync(path.join(tmpdir(), 'recurve-dataset-'));
     try {
       execFileSync(cli, ['dataset', dir, '--seed', String(seed)], { stdio: 'ignore' });
-      const index = JSON.parse(readFileSync(path.join(dir, 'index.json'), 'utf8'));
+      const index = JSON.parse(readFileSync(path.join(dir, 'index.json'), 'utf8')) as {
+        cases: { name: string }[];
+      };
       const generated = cases(seed);
-      expect(generated.map((c) => c.name)).toEqual(
-        index.cases.map((c: { name: string }) => c.name),
-      );
+      expect(generated.map((c) => c.name)).toEqual(index.cases.map((c) => c.name));
       for (const c of generated) {
         // The files hold the shortest decimal that reads back as the same double.
         expect(Array.from(c.xy), c.name).toEqual(numbers(path.join(dir, `${c.name}.xy`)));

@@ -9,6 +9,13 @@ import {
   parsePointFile,
 } from '../../web/src/io/files';
 
+// The part of exportJSON's document these tests read.
+interface CurveDocument {
+  algorithm: string;
+  points: [number, number][];
+  polylines: { closed: boolean; indices: number[]; points: [number, number][] }[];
+}
+
 const pts = (text: string, name = 'a.xy') => Array.from(parsePointFile(name, text).xy);
 
 function errorOf(name: string, text: string): FileFormatError {
@@ -104,7 +111,9 @@ describe('export', () => {
   });
 
   it('writes JSON polylines with indices and coordinates', () => {
-    const doc = JSON.parse(exportJSON(xy, result, { algorithm: 'cncur', params: { delta: 1.8 } }));
+    const doc = JSON.parse(
+      exportJSON(xy, result, { algorithm: 'cncur', params: { delta: 1.8 } }),
+    ) as CurveDocument;
     expect(doc.algorithm).toBe('cncur');
     expect(doc.polylines[0]).toEqual({
       closed: true,
