@@ -316,3 +316,73 @@ describe('core exceptions become RecurveErrors and leave the module usable', () 
     valid();
   });
 });
+
+describe('bad arguments from JavaScript callers', () => {
+  const xy = new Float64Array([0, 0, 1, 0, 0, 1, 1, 1]);
+  // Each call as a caller without the types might make it; the casts stand for that.
+  const badCalls: [string, () => unknown, RegExp][] = [
+    ['a plain Array', () => engine.reconstruct([0, 0, 1, 1] as never, cncur), /xy.*Float64Array/],
+    [
+      'a BigInt parameter',
+      () => engine.reconstruct(xy, { algorithm: 'cncur', params: { delta: 2n as never } }),
+      /parameter delta/,
+    ],
+    [
+      'a Symbol parameter',
+      () => engine.reconstruct(xy, { algorithm: 'cncur', params: { delta: Symbol() as never } }),
+      /parameter delta/,
+    ],
+    [
+      'a non-string algorithm',
+      () => engine.reconstruct(xy, { algorithm: 3 as never }),
+      /options\.algorithm/,
+    ],
+    ['no options', () => engine.reconstruct(xy, null as never), /options/],
+    [
+      'Delaunay of an odd-length array',
+      () => engine.delaunayEdges(xy.subarray(0, 5)),
+      /odd length 5/,
+    ],
+    [
+      'evaluate with odd-length edges',
+      () => engine.evaluate(xy, Uint32Array.of(0, 1, 2), Uint32Array.of(0, 1)),
+      /edges.*odd length 3/,
+    ],
+    [
+      'evaluate with odd-length truth',
+      () => engine.evaluate(xy, Uint32Array.of(0, 1), Uint32Array.of(0)),
+      /truth.*odd length 1/,
+    ],
+    [
+      'evaluate with odd-length points',
+      () => engine.evaluate(xy.subarray(0, 3), Uint32Array.of(0, 1), Uint32Array.of(0, 1)),
+      /xy.*odd length 3/,
+    ],
+    [
+      'evaluate with a plain Array of edges',
+      () => engine.evaluate(xy, [0, 1] as never, Uint32Array.of(0, 1)),
+      /edges must be a Uint32Array/,
+    ],
+  ];
+
+  it.each(badCalls)('%s throws a RecurveError naming the argument', (_, call, message) => {
+    let caught: unknown;
+    try {
+      call();
+    } catch (error) {
+      caught = error;
+    }
+    expect(caught).toBeInstanceOf(RecurveError);
+    expect((caught as Error).message).toMatch(message);
+  });
+
+  it('leaks no embind handle however often they are made', () => {
+    const before = engine.liveHandles();
+    for (let k = 0; k < 200; ++k) {
+      for (const [, call] of badCalls) expect(call).toThrow(RecurveError);
+    }
+    expect(engine.liveHandles()).toBe(before);
+    // And the module still works afterwards.
+    expect(engine.reconstruct(xy, cncur).edges.length).toBeGreaterThan(0);
+  });
+});

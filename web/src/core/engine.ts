@@ -1,5 +1,6 @@
 // A typed, synchronous wrapper over a loaded wasm module. Everything that crosses the
 // boundary goes through here; the UI never calls the module directly.
+import { checkCoordinates, checkOptions, checkPairs } from './checks';
 import { fromRawResult, RecurveError, throwIfError } from './errors';
 import { Session } from './session';
 import type {
@@ -24,14 +25,12 @@ export class Engine {
     return this.cachedAlgorithms;
   }
 
-  /** Throws RecurveError with the core's message for bad points or options. */
+  /** Throws RecurveError for bad points or options: arguments of the wrong type or shape
+   * before the core is called, the core's message for the rest. */
   reconstruct(xy: Float64Array, options: ReconstructOptions): Reconstruction {
-    if (xy.length % 2 !== 0) {
-      throw new RecurveError(`coordinate array has odd length ${xy.length}`);
-    }
-    return fromRawResult(
-      throwIfError(this.module.reconstruct(xy, options.algorithm, options.params ?? {})),
-    );
+    const points = checkCoordinates(xy);
+    const { algorithm, params } = checkOptions(options);
+    return fromRawResult(throwIfError(this.module.reconstruct(points, algorithm, params)));
   }
 
   /** A new, empty session; the caller owns it and must dispose() it. Throws RecurveError
@@ -42,18 +41,22 @@ export class Engine {
 
   /** Delaunay edges over caller indices as flat pairs. */
   delaunayEdges(xy: Float64Array): Uint32Array {
-    return throwIfError(this.module.delaunayEdges(xy));
+    return throwIfError(this.module.delaunayEdges(checkCoordinates(xy)));
   }
 
   /** Scores `edges` against `truth` (both flat pairs over the points of `xy`). Throws
    * RecurveError for a non-finite point or an edge index out of range. */
   evaluate(xy: Float64Array, edges: Uint32Array, truth: Uint32Array): Score {
-    return { ...throwIfError(this.module.evaluate(xy, edges, truth)) };
+    const points = checkCoordinates(xy);
+    const checked = [checkPairs(edges, 'edges'), checkPairs(truth, 'truth')] as const;
+    return { ...throwIfError(this.module.evaluate(points, ...checked)) };
   }
 
   /** The core's ground-truth benchmark cases for a seed (the same bit for bit as
    * `recurve dataset --seed`). */
   generateDataset(seed = 1): DatasetCase[] {
+    if (typeof seed !== 'number')
+      throw new RecurveError(`seed must be a number, got ${typeof seed}`);
     return throwIfError(this.module.generateDataset(seed));
   }
 

@@ -16,6 +16,7 @@
 // The core session lives in wasm memory behind a numeric handle; no embind object is
 // involved. dispose() frees it (a finalizer does too, as a safety net, if a wrapper is
 // dropped without it). Every method after dispose() throws.
+import { checkCoordinates, checkOptions } from './checks';
 import { fromRawResult, RecurveError, throwIfError } from './errors';
 import type { RawSessionInfo, Reconstruction, ReconstructOptions, SessionModule } from './types';
 
@@ -93,8 +94,7 @@ export class Session {
   /** Adds the points [x0, y0, x1, y1, ...] and returns their ids, consecutive and in
    * order. All or nothing: a bad coordinate throws RecurveError naming its point. */
   insert(xy: Float64Array): Uint32Array {
-    if (xy.length % 2 !== 0) throw new RecurveError(`coordinate array has odd length ${xy.length}`);
-    return throwIfError(this.module.sessionInsert(this.live(), xy));
+    return throwIfError(this.module.sessionInsert(this.live(), checkCoordinates(xy)));
   }
 
   /** Throws RecurveError for an id that is not live or a bad coordinate. */
@@ -179,5 +179,5 @@ function checkId(id: number): void {
 }
 
 function copyOptions(options: ReconstructOptions): ReconstructOptions {
-  return { algorithm: options.algorithm, params: { ...(options.params ?? {}) } };
+  return checkOptions(options);
 }
