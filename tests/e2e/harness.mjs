@@ -187,14 +187,17 @@ export async function messageText(page) {
 
 /** Drops a file with the given name and text onto the canvas, as a person would. */
 export async function dropFile(page, name, text) {
-  const dataTransfer = await page.evaluateHandle(
-    ({ name, text }) => {
-      const dt = new DataTransfer();
+  await dropFiles(page, [{ name, text }]);
+}
+
+/** Drops several files at once, as a person dragging a selection from a file manager. */
+export async function dropFiles(page, files) {
+  const dataTransfer = await page.evaluateHandle((files) => {
+    const dt = new DataTransfer();
+    for (const { name, text } of files)
       dt.items.add(new File([text], name, { type: 'text/plain' }));
-      return dt;
-    },
-    { name, text },
-  );
+    return dt;
+  }, files);
   await page.dispatchEvent('[data-testid="canvas"]', 'dragenter', { dataTransfer });
   await page.dispatchEvent('[data-testid="canvas"]', 'dragover', { dataTransfer });
   await page.dispatchEvent('[data-testid="canvas"]', 'drop', { dataTransfer });

@@ -60,6 +60,27 @@ describe('autosave', () => {
     }
   });
 
+  it('leaves out a view it could not show again, and ignores one on reading', async () => {
+    const storage = new MemoryStorage();
+    const points = Float64Array.of(0, 0, 1, 1);
+    const broken = { cx: NaN, cy: NaN, span: 0 };
+    expect(await saveState(storage, { points, algorithm: 'cncur', params: {}, view: broken })).toBe(
+      'saved',
+    );
+    expect(JSON.parse(storage.getItem(autosaveKey)!)).not.toHaveProperty('view');
+    const entry = JSON.parse(storage.getItem(autosaveKey)!) as Record<string, unknown>;
+    for (const view of [
+      { cx: null, cy: null, span: 0 },
+      { cx: 1e308, cy: 0, span: 1 },
+      { cx: 0, cy: 0, span: 1e-320 },
+    ]) {
+      storage.setItem(autosaveKey, JSON.stringify({ ...entry, view }));
+      const back = await loadState(storage);
+      expect(back?.points).toEqual(points);
+      expect(back?.view).toBeUndefined();
+    }
+  });
+
   it('reports a full storage instead of throwing', async () => {
     const storage = new MemoryStorage();
     storage.quota = 10;

@@ -90,6 +90,7 @@ class FakeHost implements EditorHost {
   history = { canUndo: false, canRedo: false };
   draws = 0;
   stateChanges = 0;
+  ownDrawing = false;
 
   readonly status = {
     score: {
@@ -122,6 +123,10 @@ class FakeHost implements EditorHost {
 
   stateChanged(): void {
     ++this.stateChanges;
+  }
+
+  showOwnDrawing(available: boolean): void {
+    this.ownDrawing = available;
   }
 }
 
@@ -290,6 +295,121 @@ describe('Editor', () => {
     expect(client.requests.at(-1)?.options.algorithm).toBe('crust');
     editor.undo();
     expect(editor.drawing.points.count).toBe(210);
+  });
+
+  it("refuses links past the core's limits, keeping the drawing, its stats and its result", async () => {
+    const { host, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    const before = {
+      points: editor.drawing.points.snapshot(),
+      version: editor.drawing.version,
+      stats: host.stats,
+      result: editor.result,
+    };
+    // Each a hash a person could paste: views no viewport can show, points the core refuses.
+    const linkOf = (...xy: number[]) =>
+      encodeHash({ algorithm: 'cncur', params: {}, points: Float64Array.from(xy) });
+    const hashes = [
+      '#ex=blob&alg=cncur&view=0,0,1e-320',
+      '#ex=blob&alg=cncur&view=1e308,1e308,1',
+      await linkOf(1e200, 0, 1e200, 1, 0, 0),
+      await linkOf(0, 0, 1e308, 0, 2, 2),
+    ];
+    for (const hash of hashes) {
+      host.messages = [];
+      expect(await editor.openHash(hash, true), hash).toBe(false);
+      await flush();
+      expect(host.messages.at(-1)?.kind, hash).toBe('error');
+      expect(editor.drawing.version).toBe(before.version);
+      expect(editor.drawing.points.snapshot()).toEqual(before.points);
+      expect(host.stats).toBe(before.stats);
+      expect(editor.result).toBe(before.result);
+    }
+    // The same check holds for any state, an autosaved one included.
+    const saved = { algorithm: 'cncur', params: {}, points: Float64Array.of(0, 0, 1e151, 0) };
+    expect(editor.applyState(saved, true, 'the autosaved drawing')).toBe(false);
+    expect(host.messages.at(-1)?.text).toMatch(/point 1 beyond/);
+    expect(editor.drawing.version).toBe(before.version);
+  });
+
+  it('never records a view it could not show again', async () => {
+    const { timers, storage, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    // A viewport pushed to an infinite scale describes itself with NaN and a zero span.
+    editor.viewport.restore({ cx: 0, cy: 0, span: 1e-320 });
+    editor.viewChanged();
+    const state = editor.snapshotState();
+    expect(state.view).toBeUndefined();
+    timers.runAll();
+    await vi.waitFor(() => expect(storage.map.has(autosaveKey)).toBe(true));
+    expect(JSON.parse(storage.map.get(autosaveKey)!)).not.toHaveProperty('view');
+    // The link for it opens (and fits the drawing).
+    const other = setUp();
+    expect(await other.editor.openHash(await encodeHash(state), false)).toBe(true);
+  });
+
+  it('keeps the autosaved drawing when a link opens, and restores it on request', async () => {
+    const first = setUp();
+    first.editor.loadExample(defaultExampleId, false);
+    await flush();
+    first.editor.drawing.add([3, 3]);
+    await flush();
+    first.timers.runAll();
+    await vi.waitFor(() => expect(first.storage.map.has(autosaveKey)).toBe(true));
+    const own = first.storage.map.get(autosaveKey)!;
+    const ownPoints = first.editor.drawing.points.snapshot();
+
+    // A new tab opened on someone's link.
+    const tab = setUp({ storage: first.storage });
+    const link = await encodeHash({
+      algorithm: 'crust',
+      params: {},
+      points: Float64Array.of(0, 0, 1, 0, 1, 1, 0, 1),
+    });
+    await tab.editor.start(link);
+    await flush();
+    expect(tab.editor.drawing.points.count).toBe(4);
+    expect(tab.host.ownDrawing).toBe(true);
+    tab.editor.drawing.add([0.5, 2]);
+    await flush();
+    tab.timers.runAll();
+    await flush();
+    expect(first.storage.map.get(autosaveKey)).toBe(own);
+
+    expect(await tab.editor.restoreOwnDrawing()).toBe(true);
+    await flush();
+    expect(tab.editor.drawing.points.snapshot()).toEqual(ownPoints);
+    expect(tab.editor.algorithm).toBe('cncur');
+    expect(tab.host.ownDrawing).toBe(false);
+    tab.editor.undo();
+    expect(tab.editor.drawing.points.count).toBe(5);
+  });
+
+  it("takes a reload of its own drawing's link as the user's own, restored exactly", async () => {
+    const first = setUp();
+    first.editor.loadExample(defaultExampleId, false);
+    await flush();
+    first.editor.drawing.add([3.123456789, 3]);
+    await flush();
+    first.timers.runAll();
+    await vi.waitFor(() => expect(first.storage.map.has(autosaveKey)).toBe(true));
+    const hash = await encodeHash(first.editor.snapshotState(), 12);
+
+    const reloaded = setUp({ storage: first.storage });
+    await reloaded.editor.start(hash);
+    await flush();
+    expect(reloaded.editor.drawing.points.snapshot()).toEqual(
+      first.editor.drawing.points.snapshot(),
+    );
+    expect(reloaded.host.ownDrawing).toBe(false);
+    // Its edits keep autosaving.
+    reloaded.editor.drawing.add([9, 9]);
+    await flush();
+    const saved = first.storage.map.get(autosaveKey);
+    reloaded.timers.runAll();
+    await vi.waitFor(() => expect(first.storage.map.get(autosaveKey)).not.toBe(saved));
   });
 
   it('autosaves a reconstructed state after a pause, and starts from it next time', async () => {

@@ -29,6 +29,16 @@ function errorOf(name: string, text: string): FileFormatError {
 }
 
 describe('point file import', () => {
+  it("refuses a point past the core's coordinate limit, naming the file, line and point", () => {
+    const e = errorOf('big.xy', '0 0\n1e151 0\n2 2\n');
+    expect(e.line).toBe(2);
+    expect(e.message).toMatch(/^big\.xy:2: point 1 \(1e\+151, 0\) lies beyond ±1e\+150/);
+    expect(errorOf('big.csv', 'x,y\n0,-1e200\n').message).toMatch(/^big\.csv:2: point 0/);
+    expect(errorOf('big.node', '2 2 0 0\n0 1 1\n1 1 1e160\n').message).toMatch(/:3: point 1/);
+    // The limit itself is accepted.
+    expect(pts('0 0\n1e150 -1e150\n')).toEqual([0, 0, 1e150, -1e150]);
+  });
+
   it('reads x y lines with whitespace or commas, comments and blank lines', () => {
     expect(pts('# header\n1 2\n\n3.5,\t-4e2\n  5   6  \n')).toEqual([1, 2, 3.5, -400, 5, 6]);
     expect(parsePointFile('a.txt', '1 2\n').format).toBe('xy');

@@ -8,6 +8,7 @@ import {
   encodePoints,
   LinkError,
   linkLimits,
+  viewLimits,
 } from '../../web/src/io/url';
 import { random } from './shapes';
 
@@ -123,6 +124,53 @@ describe('share links: hash', () => {
       await expect(decodeHash(hash)).rejects.toBeInstanceOf(LinkError);
     });
   }
+
+  // Views a viewport cannot show: a zero scale, an infinite one, or a centre the core
+  // could never hold a point at. Each is refused with the problem named.
+  const badViews: [string, RegExp][] = [
+    ['0,0,1e-320', /view's size 1e-320/],
+    ['1e308,1e308,1', /view's centre \(1e\+308, 1e\+308\)/],
+    ['0,0,1e200', /view's size 1e\+200/],
+    ['-1e151,0,1', /view's centre/],
+  ];
+  for (const [view, message] of badViews) {
+    it(`refuses view=${view}, naming the problem`, async () => {
+      const decoded = decodeHash(`#ex=blob&alg=cncur&view=${view}`);
+      await expect(decoded).rejects.toBeInstanceOf(LinkError);
+      await expect(decoded).rejects.toThrow(message);
+    });
+  }
+
+  it('accepts views at the ends of the range', async () => {
+    for (const span of [viewLimits.minSpan, viewLimits.maxSpan]) {
+      const back = await decodeHash(`#ex=blob&alg=cncur&view=-1e150,1e150,${span}`);
+      expect(back!.view).toEqual({ cx: -1e150, cy: 1e150, span });
+    }
+  });
+
+  /** A payload of `n` points at 16 bits over the box (minX, minY, extent), the deltas given. */
+  async function boxPayload(minX: number, minY: number, extent: number, deltas: number[]) {
+    const box = new Uint8Array(new Float64Array([minX, minY, extent]).buffer);
+    return payloadOf([1, 16, deltas.length / 2, ...box, ...deltas]);
+  }
+
+  it("refuses points past the core's coordinate limit, naming the field and the point", async () => {
+    // Deltas are zigzag varints: 0 stays, 2 is +1 level.
+    const cases: [number, number, number, number[], RegExp][] = [
+      [1e308, 0, 1e308, [0, 0, 2, 0, 0, 2], /point 0 of field pts/],
+      [1e200, 0, 1, [0, 0, 2, 0], /point 0 of field pts lies at \(1e\+200, 0\)/],
+      [0, 0, 1e308, [0, 0, 0, 2], /point 1 of field pts lies at \(0, /],
+    ];
+    for (const [minX, minY, extent, deltas, message] of cases) {
+      const payload = await boxPayload(minX, minY, extent, deltas);
+      const decoded = decodeHash(`#v=1&alg=cncur&pts=${payload}`);
+      await expect(decoded).rejects.toBeInstanceOf(LinkError);
+      await expect(decoded).rejects.toThrow(message);
+    }
+    // The same box inside the limit decodes.
+    const fine = await decodeHash(`#v=1&alg=cncur&pts=${await boxPayload(1e149, 0, 1, [0, 0])}`);
+    expect(Array.from(fine!.points!)).toEqual([1e149, 0]);
+  });
 
   it('rejects a truncated link', async () => {
     const hash = await encodeHash({ algorithm: 'cncur', params: {}, points: strokes(400) });

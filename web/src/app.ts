@@ -63,6 +63,7 @@ export class App implements CommandHost {
       showLayers: (layers, available) => this.toolbar.setLayers(layers, available),
       showHistory: (canUndo, canRedo) => this.toolbar.setHistory(canUndo, canRedo),
       stateChanged: () => this.sharing.schedule(),
+      showOwnDrawing: (available) => this.toolbar.setRestore(available),
     };
     const editor = new Editor({ client, host, sessions, storage: localStorage });
     this.editor = editor;

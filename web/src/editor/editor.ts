@@ -14,7 +14,8 @@ import type {
 } from '../core/types';
 import type { ToolHost } from '../input/tools';
 import { loadState, saveState, type SavedState, type StateStorage } from '../io/autosave';
-import { decodeHash, LinkError, type ShareState } from '../io/url';
+import { firstOutOfRange } from '../core/limits';
+import { decodeHash, LinkError, viewProblem, type ShareState } from '../io/url';
 import { pointColours } from '../render/colours';
 import { DirtyRange } from '../render/dirtyRange';
 import type { Layers, Scene } from '../render/scene';
@@ -62,6 +63,8 @@ export interface EditorHost {
   showHistory(canUndo: boolean, canRedo: boolean): void;
   /** The state a link describes changed (the view, or a new result): update the link. */
   stateChanged(): void;
+  /** Whether "Restore my drawing" can bring back the user's own autosaved drawing. */
+  showOwnDrawing(available: boolean): void;
 }
 
 /** Timers for the debounced autosave. */
@@ -145,6 +148,11 @@ export class Editor implements ToolHost {
   private autosaveWarned = false;
   /** Whether the message on show is a reconstruction error (cleared by the next success). */
   private coreErrorShown = false;
+  /** The drawing came from someone else's link (and edits of it): the autosave, which
+   * holds the user's own drawing, is left alone until the drawing is theirs again. */
+  private fromLink = false;
+  /** The autosave holds a drawing of the user's own. */
+  private ownSaved = false;
 
   constructor(options: EditorOptions) {
     this.client = options.client;
@@ -164,8 +172,16 @@ export class Editor implements ToolHost {
   /** Restores the state from the link (a location hash), else the autosave, else the
    * default example. */
   async start(hash: string): Promise<void> {
-    if (hash.length > 1 && (await this.openHash(hash, false))) return;
     const saved = this.storage ? await loadState(this.storage) : null;
+    this.ownSaved = saved !== null;
+    if (hash.length > 1) {
+      const state = await this.decodeLink(hash);
+      // The page keeps its hash in step with the drawing, so a reload brings back the
+      // user's own drawing as a link: restore it exactly from the autosave, as their own.
+      if (state && saved && sameDrawing(state, saved)) {
+        if (this.applyState(saved, false, 'the autosaved drawing')) return;
+      } else if (state && this.applyLink(state, false)) return;
+    }
     if (saved && this.applyState(saved, false, 'the autosaved drawing')) return;
     this.loadExample(defaultExampleId, false);
   }
@@ -247,11 +263,14 @@ export class Editor implements ToolHost {
   /** The state a link or the autosave records. */
   snapshotState(): SavedState {
     const example = this.unmodifiedExample;
+    const view = this.viewport.describe();
     return {
       ...(example ? { example } : { points: this.drawing.points.snapshot() }),
       algorithm: this.algorithm,
       params: this.currentParams(),
-      view: this.viewport.describe(),
+      // A view that could not be opened again is left out: the link or the autosave then
+      // fits the drawing, instead of failing to open at all.
+      ...(viewProblem(view) ? {} : { view }),
     };
   }
 
@@ -359,6 +378,7 @@ export class Editor implements ToolHost {
   loadExample(id: string, undoable: boolean, withParams = true): boolean {
     const ex = findExample(id);
     if (!ex) return false;
+    this.becomeOwn();
     const data = ex.build();
     this.example = null;
     if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
@@ -379,6 +399,7 @@ export class Editor implements ToolHost {
 
   /** Loads one of the core's benchmark cases with its ground truth (one undo step). */
   loadCase(c: DatasetCase): void {
+    this.becomeOwn();
     this.example = null;
     this.drawing.replace(c.xy, `benchmark ${c.name}`);
     this.example = this.truthSource(c.name, c.name, false, c.truth);
@@ -388,23 +409,35 @@ export class Editor implements ToolHost {
 
   /** Replaces the points with imported ones (one undo step). */
   importPoints(xy: Float64Array, label: string): void {
+    this.becomeOwn();
     this.example = null;
     this.drawing.replace(xy, label);
     this.fit();
   }
 
-  /** Opens a link's state; a bad link leaves everything as it was. Returns success. */
+  /** Opens a link's state; a bad link leaves everything as it was. Returns success. The
+   * user's own drawing stays in the autosave (see restoreOwnDrawing). */
   async openHash(hash: string, undoable: boolean): Promise<boolean> {
-    let state: ShareState | null;
-    try {
-      state = await decodeHash(hash);
-    } catch (error) {
-      const message = error instanceof LinkError ? error.message : `This link could not be read.`;
-      this.host.status.showMessage(`${message} The drawing was left as it was.`, 'error');
+    const state = await this.decodeLink(hash);
+    if (!state) return false;
+    // Keep the latest of the user's own drawing before the link replaces it.
+    if (!this.fromLink) await this.save();
+    return this.applyLink(state, undoable);
+  }
+
+  /** Brings back the user's own drawing from the autosave (one undo step). */
+  async restoreOwnDrawing(): Promise<boolean> {
+    const saved = this.storage ? await loadState(this.storage) : null;
+    if (!saved) {
+      this.ownSaved = false;
+      this.showOwnDrawing();
+      this.host.status.showMessage('There is no drawing of your own to restore.', 'note');
       return false;
     }
-    if (!state) return false;
-    return this.applyState(state, undoable, 'this link');
+    if (!this.applyState(saved, true, 'your autosaved drawing')) return false;
+    this.becomeOwn();
+    this.host.status.showMessage('Your drawing is back (undo returns to the link).', 'note');
+    return true;
   }
 
   /** Applies a link or autosave state after checking all of it. Returns success. */
@@ -421,6 +454,14 @@ export class Editor implements ToolHost {
     const params = paramsFromState(info, state.params, source);
     if (typeof params === 'string') {
       status.showMessage(params, 'error');
+      return false;
+    }
+    const bad = state.points ? firstOutOfRange(state.points) : -1;
+    if (bad >= 0) {
+      status.showMessage(
+        `${source} has point ${bad} beyond the coordinates the core accepts; nothing was changed.`,
+        'error',
+      );
       return false;
     }
     if (state.example !== undefined && !findExample(state.example)) {
@@ -442,7 +483,7 @@ export class Editor implements ToolHost {
     this.showAlgorithm();
     this.paramsChanged();
     this.refreshLayers();
-    if (state.view) {
+    if (state.view && !viewProblem(state.view)) {
       this.viewport.restore(state.view);
       this.viewChanged();
     } else this.fit();
@@ -461,6 +502,34 @@ export class Editor implements ToolHost {
   }
 
   // ---- internals ----
+
+  /** The state a link holds, or null (with a message when it is malformed). */
+  private async decodeLink(hash: string): Promise<ShareState | null> {
+    try {
+      return await decodeHash(hash);
+    } catch (error) {
+      const message = error instanceof LinkError ? error.message : `This link could not be read.`;
+      this.host.status.showMessage(`${message} The drawing was left as it was.`, 'error');
+      return null;
+    }
+  }
+
+  private applyLink(state: ShareState, undoable: boolean): boolean {
+    if (!this.applyState(state, undoable, 'this link')) return false;
+    this.fromLink = true;
+    this.showOwnDrawing();
+    return true;
+  }
+
+  /** The drawing is the user's own again (they replaced it, or restored theirs). */
+  private becomeOwn(): void {
+    this.fromLink = false;
+    this.showOwnDrawing();
+  }
+
+  private showOwnDrawing(): void {
+    this.host.showOwnDrawing(this.fromLink && this.ownSaved);
+  }
 
   private truthSource(
     id: string,
@@ -623,9 +692,12 @@ export class Editor implements ToolHost {
   }
 
   private async save(): Promise<void> {
-    // Only a state whose reconstruction succeeded is worth restoring.
+    // Only a state whose reconstruction succeeded is worth restoring, and only the user's
+    // own drawing goes to the autosave (a link's lives in its link).
     if (this.resultVersion !== this.drawing.version || !this.result || !this.storage) return;
+    if (this.fromLink) return;
     const outcome = await saveState(this.storage, this.snapshotState());
+    if (outcome === 'saved') this.ownSaved = true;
     if (outcome !== 'saved' && !this.autosaveWarned) {
       this.autosaveWarned = true;
       this.host.status.showMessage(
@@ -636,4 +708,29 @@ export class Editor implements ToolHost {
       );
     }
   }
+}
+
+/** Whether a link holds the same drawing as a saved state: the same example, or the same
+ * points up to the link's quantisation (at least 12 bits over the bounding box), with
+ * the same algorithm and parameters. */
+function sameDrawing(link: ShareState, saved: SavedState): boolean {
+  if (link.algorithm !== saved.algorithm || link.example !== saved.example) return false;
+  const names = Object.keys(link.params);
+  if (names.length !== Object.keys(saved.params).length) return false;
+  const close = (a: number, b: number, tolerance: number) => Math.abs(a - b) <= tolerance;
+  for (const name of names) {
+    const b = saved.params[name];
+    if (b === undefined || !close(link.params[name], b, 1e-11 * Math.max(1, Math.abs(b)))) {
+      return false;
+    }
+  }
+  if (link.example !== undefined) return true;
+  const a = link.points ?? new Float64Array(0);
+  const b = saved.points ?? new Float64Array(0);
+  if (a.length !== b.length) return false;
+  const box = boundsOf(b);
+  if (!box) return a.length === 0;
+  const step = Math.max(box.maxX - box.minX, box.maxY - box.minY) / (2 ** 12 - 1);
+  for (let i = 0; i < a.length; ++i) if (!close(a[i], b[i], step)) return false;
+  return true;
 }

@@ -48,6 +48,9 @@ export function runAction(host: CommandHost, action: Action): void {
     case 'share':
       host.share();
       break;
+    case 'restore':
+      void editor.restoreOwnDrawing();
+      break;
     default:
       host.fileAction(action);
   }

@@ -2,7 +2,7 @@
 // algorithm, its parameters and the view. Written only from a valid state; a saved
 // entry that does not read back cleanly is ignored, never half-applied.
 import { deflateRaw, fromBase64Url, inflateRaw, toBase64Url } from './bytes';
-import type { ViewState } from './url';
+import { viewProblem, type ViewState } from './url';
 
 export interface SavedState {
   example?: string;
@@ -26,11 +26,9 @@ export interface StateStorage {
 }
 
 export async function saveState(storage: StateStorage, state: SavedState): Promise<SaveOutcome> {
-  const entry: Record<string, unknown> = {
-    alg: state.algorithm,
-    params: state.params,
-    view: state.view,
-  };
+  const entry: Record<string, unknown> = { alg: state.algorithm, params: state.params };
+  // A view that could not be shown again is left out (the drawing is fitted instead).
+  if (state.view && !viewProblem(state.view)) entry.view = state.view;
   if (state.example !== undefined) entry.ex = state.example;
   else {
     const points = state.points ?? new Float64Array(0);
@@ -74,10 +72,7 @@ export async function loadState(storage: StateStorage): Promise<SavedState | nul
   const state: SavedState = { algorithm: entry.alg, params };
   if (isRecord(entry.view)) {
     const { cx, cy, span } = entry.view;
-    if (
-      [cx, cy, span].every((v) => typeof v === 'number' && Number.isFinite(v)) &&
-      (span as number) > 0
-    ) {
+    if (!viewProblem({ cx, cy, span })) {
       state.view = { cx: cx as number, cy: cy as number, span: span as number };
     }
   }
@@ -98,6 +93,7 @@ export async function loadState(storage: StateStorage): Promise<SavedState | nul
   }
   if (!raw || raw.length !== n * 16) return null;
   const points = new Float64Array(raw.buffer.slice(raw.byteOffset, raw.byteOffset + raw.length));
+  // Points past the core's limits are the editor's to refuse, with a message.
   if (!points.every(Number.isFinite)) return null;
   state.points = points;
   return state;

@@ -70,8 +70,8 @@ export class FileActions {
       e.preventDefault();
       depth = 0;
       this.element.hidden = true;
-      const file = e.dataTransfer?.files[0];
-      if (file) void this.importFile(file);
+      const files = Array.from(e.dataTransfer?.files ?? []);
+      if (files.length > 0) void this.importFile(files[0], files.slice(1));
     });
   }
 
@@ -118,20 +118,26 @@ export class FileActions {
     }
   }
 
-  async importFile(file: File): Promise<void> {
+  /** Imports `file`. A drawing is one point set, so files dropped with it (`ignored`) are
+   * not merged in; the message names them so that none is dropped silently. */
+  async importFile(file: File, ignored: readonly File[] = []): Promise<void> {
     const host = this.host;
+    const names = ignored.map((f) => f.name).join(', ');
+    const dropped = ignored.length > 0 ? `${ignored.length + 1} files dropped: ` : '';
+    const skipped = ignored.length > 0 ? `; ignored ${names} (one file at a time)` : '';
     try {
       checkFileSize(file.name, file.size);
       const parsed = parsePointFile(file.name, await file.text());
       host.importPoints(parsed.xy, `import ${file.name}`);
+      const imported = dropped ? `${dropped}imported` : 'Imported';
       host.showMessage(
-        `Imported ${plural(parsed.xy.length / 2, 'point')} from ${file.name}.`,
+        `${imported} ${plural(parsed.xy.length / 2, 'point')} from ${file.name}${skipped}.`,
         'note',
       );
     } catch (error) {
       const message =
         error instanceof FileFormatError ? error.message : `${file.name}: ${String(error)}`;
-      host.showMessage(`${message}. The drawing was left as it was.`, 'error');
+      host.showMessage(`${dropped}${message}. The drawing was left as it was${skipped}.`, 'error');
     }
   }
 }

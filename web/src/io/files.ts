@@ -1,6 +1,7 @@
 // Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
 // and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
+import { coordinateLimit } from '../core/limits';
 import type { Reconstruction } from '../core/types';
 import { boundsOf } from '../editor/viewport';
 
@@ -107,7 +108,16 @@ class Builder {
   private data = new Float64Array(1024);
   count = 0;
 
-  push(x: number, y: number): void {
+  /** Adds a point read from `line`; one the core would refuse stops the import here, so
+   * nothing past its limits ever replaces the drawing. */
+  push(file: string, line: number, x: number, y: number): void {
+    if (!(Math.abs(x) <= coordinateLimit && Math.abs(y) <= coordinateLimit)) {
+      throw new FileFormatError(
+        file,
+        line,
+        `point ${this.count} (${x}, ${y}) lies beyond ±${coordinateLimit}, the largest coordinate the core accepts`,
+      );
+    }
     if (2 * this.count + 2 > this.data.length) {
       const grown = new Float64Array(this.data.length * 2);
       grown.set(this.data);
@@ -164,7 +174,12 @@ function parseIndexed(file: string, lines: Lines, header: string[]): Float64Arra
       );
     }
     number(file, lines.number, t[0], 'the index');
-    out.push(number(file, lines.number, t[1], 'x'), number(file, lines.number, t[2], 'y'));
+    out.push(
+      file,
+      lines.number,
+      number(file, lines.number, t[1], 'x'),
+      number(file, lines.number, t[2], 'y'),
+    );
   }
   if (out.count !== n) {
     throw new FileFormatError(
@@ -204,6 +219,8 @@ function parseCsv(file: string, lines: Lines): Float64Array {
       );
     }
     out.push(
+      file,
+      lines.number,
       number(file, lines.number, cells[xColumn], 'x'),
       number(file, lines.number, cells[yColumn], 'y'),
     );
@@ -238,7 +255,12 @@ function parsePairs(file: string, lines: Lines, allowCount: boolean): Float64Arr
         `expected two numbers “x y”, found ${t.length} values`,
       );
     }
-    out.push(number(file, lines.number, t[0], 'x'), number(file, lines.number, t[1], 'y'));
+    out.push(
+      file,
+      lines.number,
+      number(file, lines.number, t[0], 'x'),
+      number(file, lines.number, t[1], 'y'),
+    );
   }
   if (announced !== null && announced !== out.count) {
     throw new FileFormatError(

@@ -174,7 +174,13 @@ export class Sharing {
         );
       }
       if (!reference) break;
-      const quantised = (await decodeHash(hash))!.points!;
+      // The state's own view and points are valid, so this decodes; if it ever did not,
+      // the link is still worth offering unchecked rather than not at all.
+      const quantised = await decodeHash(hash).then(
+        (back) => back?.points ?? null,
+        () => null,
+      );
+      if (!quantised) break;
       const outcome = await host
         .reconstruct(
           quantised,

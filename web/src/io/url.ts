@@ -5,6 +5,7 @@
 // delta-encoded as zigzag varints, deflate-raw compressed and base64url encoded.
 // Decoding checks every field and caps sizes before allocating, so a hostile link
 // can only produce a LinkError.
+import { coordinateLimit, firstOutOfRange } from '../core/limits';
 import {
   ByteReader,
   ByteWriter,
@@ -34,6 +35,29 @@ export interface ShareState {
   algorithm: string;
   params: Record<string, number>;
   view?: ViewState;
+}
+
+/** A view's span (the world size of the canvas's shorter side) lies in this range: wide
+ * enough to show the whole coordinate range, narrow enough to zoom in on it, and always
+ * a finite, non-zero scale for the viewport. */
+export const viewLimits = {
+  minSpan: 1 / coordinateLimit,
+  maxSpan: 4 * coordinateLimit,
+};
+
+/** What is wrong with a view, or null when it can be shown. */
+export function viewProblem(view: { cx: unknown; cy: unknown; span: unknown }): string | null {
+  const { cx, cy, span } = view;
+  if (typeof cx !== 'number' || typeof cy !== 'number' || typeof span !== 'number') {
+    return 'the view is not three numbers';
+  }
+  if (!(Math.abs(cx) <= coordinateLimit && Math.abs(cy) <= coordinateLimit)) {
+    return `the view's centre (${cx}, ${cy}) lies beyond ±${coordinateLimit}`;
+  }
+  if (!(span >= viewLimits.minSpan && span <= viewLimits.maxSpan)) {
+    return `the view's size ${span} is outside ${viewLimits.minSpan} to ${viewLimits.maxSpan}`;
+  }
+  return null;
 }
 
 export const linkLimits = {
@@ -144,6 +168,12 @@ export async function decodePoints(payload: string): Promise<Float64Array> {
     xy[2 * i + 1] = minY + qy * step;
   }
   if (r.remaining !== 0) fail('unexpected bytes after the points');
+  const bad = firstOutOfRange(xy);
+  if (bad >= 0) {
+    fail(
+      `point ${bad} of field pts lies at (${xy[2 * bad]}, ${xy[2 * bad + 1]}), beyond the ±${coordinateLimit} the core accepts`,
+    );
+  }
   return xy;
 }
 
@@ -216,6 +246,8 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
       if (parts.length !== 3) fail('the view needs three numbers');
       const [cx, cy, span] = parts.map((p) => parseNumber(p, 'the view'));
       if (!(span > 0)) fail('the view has no size');
+      const problem = viewProblem({ cx, cy, span });
+      if (problem) fail(problem);
       state.view = { cx, cy, span };
     } else if (name === 'pts') {
       hasPoints = true;

@@ -18,7 +18,8 @@ export type Action =
   | 'export-json'
   | 'export-png'
   | 'share'
-  | 'help';
+  | 'help'
+  | 'restore';
 
 export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
   { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
@@ -89,7 +90,13 @@ export class Toolbar {
       action('redo', 'Redo', 'Redo (Shift+Ctrl+Z)'),
       action('fit', 'Fit', 'Show all points (F)'),
       action('clear', 'Clear', 'Delete all points (undoable)'),
+      action(
+        'restore',
+        'Restore my drawing',
+        'Bring back your own autosaved drawing in place of the link (undoable)',
+      ),
     ]);
+    this.actionButtons.get('restore')!.hidden = true;
     for (const a of algorithms) {
       this.algorithm.append(el('option', { value: a.id, text: a.name, title: a.description }));
     }
@@ -163,6 +170,11 @@ export class Toolbar {
   setHistory(canUndo: boolean, canRedo: boolean): void {
     this.actionButtons.get('undo')!.disabled = !canUndo;
     this.actionButtons.get('redo')!.disabled = !canRedo;
+  }
+
+  /** Shows "Restore my drawing" while a link replaces an autosaved drawing of the user's. */
+  setRestore(available: boolean): void {
+    this.actionButtons.get('restore')!.hidden = !available;
   }
 
   setLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void {

@@ -1,0 +1,14 @@
+// The core's input limits (README "Input rules"), for the parts of the app that must refuse
+// input before it replaces anything: links, files, the autosave.
+
+/** Largest |x| or |y| the core accepts: beyond it squared distances overflow. */
+export const coordinateLimit = 1e150;
+
+/** Index of the first point that is not finite or lies beyond ±coordinateLimit, or -1. */
+export function firstOutOfRange(xy: ArrayLike<number>): number {
+  for (let i = 0; i < xy.length; ++i) {
+    // Written so that NaN fails too.
+    if (!(Math.abs(xy[i]) <= coordinateLimit)) return i >> 1;
+  }
+  return -1;
+}
