@@ -28,6 +28,7 @@ void printHelp(std::ostream& out) {
   out << "Usage:\n"
          "  recurve reconstruct [--algorithm ID] [--delta D] [--PARAM VALUE ...]\n"
          "                      [--format edges|polylines|json|svg] INPUT|-\n"
+         "                          ID defaults to auto, which needs no parameters\n"
          "  recurve algorithms      list algorithms: id, name, description and whether a live\n"
          "                          session updates in place (incremental) or recomputes (global)\n"
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
@@ -44,7 +45,8 @@ void printHelp(std::ostream& out) {
          "                          per line, 0-based) and index.json (class, noise, sampling)\n"
          "  recurve eval DATASET_DIR [--algorithms a,b,...] [--format markdown|csv|json]\n"
          "                          run every algorithm on every case of a dataset; per\n"
-         "                          algorithm and feature class: percent exact, mean F1,\n"
+         "                          algorithm and feature class: percent exact, percent with\n"
+         "                          the truth's topology (pieces and cycles), mean F1,\n"
          "                          Hausdorff and RMS distance (fraction of the bounding-box\n"
          "                          diagonal) and time. An algorithm may carry parameters,\n"
          "                          ID:NAME=VALUE[:NAME=VALUE...] (e.g. cncur:delta=1.8),\n"
@@ -100,6 +102,19 @@ void writeJson(std::ostream& out, const Result& r) {
       .field("curves", r.stats.curves)
       .field("milliseconds", r.stats.milliseconds)
       .close();
+  if (!r.proxyPoints.empty()) {
+    // The denoised proxy: its own points, and edges over their indices.
+    json::ObjectWriter proxy(result.key("proxy"));
+    proxy.key("points") << "[" << std::setprecision(17);
+    for (std::size_t i = 0; i < r.proxyPoints.size(); ++i)
+      out << (i ? "," : "") << "[" << r.proxyPoints[i].x << "," << r.proxyPoints[i].y << "]";
+    out << "]";
+    proxy.key("edges") << "[";
+    for (std::size_t i = 0; i < r.proxyEdges.size(); ++i)
+      out << (i ? "," : "") << "[" << r.proxyEdges[i].first << "," << r.proxyEdges[i].second << "]";
+    out << "]";
+    proxy.close();
+  }
   result.key("warnings") << "[";
   for (std::size_t i = 0; i < r.warnings.size(); ++i) {
     out << (i ? "," : "");
@@ -334,25 +349,28 @@ std::string noiseLabel(double noise) {
 void writeSummary(std::ostream& out, const std::vector<EvaluationSummary>& rows,
                   const std::string& format) {
   if (format == "markdown") {
-    out << "| algorithm | class | noise | cases | exact % | F1 | Hausdorff | RMS | ms | failed |\n"
-           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    out << "| algorithm | class | noise | cases | exact % | topology % | F1 | Hausdorff | RMS | ms "
+           "| failed |\n"
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : rows) {
       const bool total = r.featureClass == kAllClean || r.featureClass == kAllNoisy;
       const std::string label = total ? "**" + r.featureClass + "**" : r.featureClass;
       out << "| " << r.algorithm << " | " << label << " | " << (total ? "" : noiseLabel(r.noise))
-          << " | " << r.cases << " | " << fixed(r.exactPercent, 1) << " | " << fixed(r.meanF1, 3)
-          << " | " << fixed(r.meanHausdorff, 4) << " | " << fixed(r.meanRms, 4) << " | "
+          << " | " << r.cases << " | " << fixed(r.exactPercent, 1) << " | "
+          << fixed(r.topologyPercent, 1) << " | " << fixed(r.meanF1, 3) << " | "
+          << fixed(r.meanHausdorff, 4) << " | " << fixed(r.meanRms, 4) << " | "
           << fixed(r.meanMilliseconds, 2) << " | " << r.failures << " |\n";
     }
   } else if (format == "csv") {
-    out << "algorithm,class,noise,cases,exact,exact_percent,precision,recall,f1,hausdorff,rms,"
-           "milliseconds,failures\n"
+    out << "algorithm,class,noise,cases,exact,exact_percent,topology,topology_percent,precision,"
+           "recall,f1,hausdorff,rms,milliseconds,failures\n"
         << std::setprecision(10);
     for (const auto& r : rows) {
       out << r.algorithm << "," << r.featureClass << "," << r.noise << "," << r.cases << ","
-          << r.exact << "," << r.exactPercent << "," << r.meanPrecision << "," << r.meanRecall
-          << "," << r.meanF1 << "," << r.meanHausdorff << "," << r.meanRms << ","
-          << r.meanMilliseconds << "," << r.failures << "\n";
+          << r.exact << "," << r.exactPercent << "," << r.topologyCorrect << ","
+          << r.topologyPercent << "," << r.meanPrecision << "," << r.meanRecall << "," << r.meanF1
+          << "," << r.meanHausdorff << "," << r.meanRms << "," << r.meanMilliseconds << ","
+          << r.failures << "\n";
     }
   }
 }
@@ -365,6 +383,8 @@ void writeJsonSummaryRow(std::ostream& out, const EvaluationSummary& r) {
       .field("cases", r.cases)
       .field("exact", r.exact)
       .field("exactPercent", r.exactPercent)
+      .field("topology", r.topologyCorrect)
+      .field("topologyPercent", r.topologyPercent)
       .field("precision", r.meanPrecision)
       .field("recall", r.meanRecall)
       .field("f1", r.meanF1)
@@ -397,6 +417,11 @@ void writeJsonCase(std::ostream& out, const DatasetCase& c, const CaseEvaluation
       .field("openEnds", m.openEnds)
       .field("truthOpenEnds", m.truthOpenEnds)
       .field("manifold", m.manifold)
+      .field("components", m.components)
+      .field("truthComponents", m.truthComponents)
+      .field("cycles", m.cycles)
+      .field("truthCycles", m.truthCycles)
+      .field("topologyCorrect", m.topologyCorrect)
       .field("milliseconds", e.milliseconds);
   if (!e.error.empty()) row.field("error", e.error);
   row.close();
@@ -405,27 +430,32 @@ void writeJsonCase(std::ostream& out, const DatasetCase& c, const CaseEvaluation
 void writeCaseTable(std::ostream& out, const std::vector<DatasetCase>& cases,
                     const std::vector<CaseEvaluation>& results, const std::string& format) {
   if (format == "markdown") {
-    out << "| algorithm | exact | precision | recall | F1 | Hausdorff | RMS | curves (truth) | "
-           "open ends (truth) | manifold | ms |\n"
-           "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+    out << "| algorithm | exact | topology | precision | recall | F1 | Hausdorff | RMS | "
+           "pieces (truth) | cycles (truth) | curves (truth) | open ends (truth) | manifold | ms "
+           "|\n"
+           "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
     for (const auto& e : results) {
       const Metrics& m = e.metrics;
       out << "| " << e.algorithm << " | " << (e.error.empty() ? (m.exact ? "yes" : "no") : "failed")
-          << " | " << fixed(m.precision, 3) << " | " << fixed(m.recall, 3) << " | "
-          << fixed(m.f1, 3) << " | " << fixed(m.hausdorff, 4) << " | " << fixed(m.rms, 4) << " | "
-          << m.curves << " (" << m.truthCurves << ") | " << m.openEnds << " (" << m.truthOpenEnds
-          << ") | " << (m.manifold ? "yes" : "no") << " | " << fixed(e.milliseconds, 2) << " |\n";
+          << " | " << (m.topologyCorrect ? "yes" : "no") << " | " << fixed(m.precision, 3) << " | "
+          << fixed(m.recall, 3) << " | " << fixed(m.f1, 3) << " | " << fixed(m.hausdorff, 4)
+          << " | " << fixed(m.rms, 4) << " | " << m.components << " (" << m.truthComponents
+          << ") | " << m.cycles << " (" << m.truthCycles << ") | " << m.curves << " ("
+          << m.truthCurves << ") | " << m.openEnds << " (" << m.truthOpenEnds << ") | "
+          << (m.manifold ? "yes" : "no") << " | " << fixed(e.milliseconds, 2) << " |\n";
     }
   } else if (format == "csv") {
-    out << "algorithm,exact,precision,recall,f1,hausdorff,rms,curves,truth_curves,open_ends,"
-           "truth_open_ends,manifold,milliseconds,error\n"
+    out << "algorithm,exact,topology,precision,recall,f1,hausdorff,rms,components,"
+           "truth_components,cycles,truth_cycles,curves,truth_curves,open_ends,truth_open_ends,"
+           "manifold,milliseconds,error\n"
         << std::setprecision(10);
     for (const auto& e : results) {
       const Metrics& m = e.metrics;
-      out << e.algorithm << "," << m.exact << "," << m.precision << "," << m.recall << "," << m.f1
-          << "," << m.hausdorff << "," << m.rms << "," << m.curves << "," << m.truthCurves << ","
-          << m.openEnds << "," << m.truthOpenEnds << "," << m.manifold << "," << e.milliseconds
-          << "," << json::quote(e.error) << "\n";
+      out << e.algorithm << "," << m.exact << "," << m.topologyCorrect << "," << m.precision << ","
+          << m.recall << "," << m.f1 << "," << m.hausdorff << "," << m.rms << "," << m.components
+          << "," << m.truthComponents << "," << m.cycles << "," << m.truthCycles << "," << m.curves
+          << "," << m.truthCurves << "," << m.openEnds << "," << m.truthOpenEnds << ","
+          << m.manifold << "," << e.milliseconds << "," << json::quote(e.error) << "\n";
     }
   } else {
     out << std::setprecision(10) << "{\"cases\":[";

@@ -58,6 +58,13 @@ val resultToJs(const Result& r) {
   if (!r.graphEdges.empty()) {
     out.set("graphEdges", edgesToJs(r.graphEdges));
   }
+  if (!r.proxyPoints.empty()) {
+    std::vector<double> xy;
+    xy.reserve(2 * r.proxyPoints.size());
+    for (const Point& p : r.proxyPoints) xy.push_back(p.x), xy.push_back(p.y);
+    out.set("proxyPoints", copyToJs(xy.data(), xy.size()));
+    out.set("proxyEdges", edgesToJs(r.proxyEdges));
+  }
   out.set("polylineOffsets", copyToJs(offsets.data(), offsets.size()));
   out.set("polylineIndices", copyToJs(indices.data(), indices.size()));
   out.set("polylineClosed", copyToJs(closed.data(), closed.size()));

@@ -38,7 +38,8 @@ std::vector<PointId> idsFromJs(const val& list);
 // An algorithm id and a {name: value} object of parameters.
 Options optionsFromJs(const std::string& algorithm, const val& params);
 
-// {edges, graphEdges?, polylineOffsets, polylineIndices, polylineClosed, stats, warnings}.
+// {edges, graphEdges?, proxyPoints?, proxyEdges?, polylineOffsets, polylineIndices, polylineClosed,
+// stats, warnings}.
 val resultToJs(const Result& r);
 
 val errorToJs(const std::string& message, double index);

@@ -58,6 +58,11 @@ val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
     out.set("openEnds", static_cast<double>(m.openEnds));
     out.set("truthOpenEnds", static_cast<double>(m.truthOpenEnds));
     out.set("manifold", m.manifold);
+    out.set("components", static_cast<double>(m.components));
+    out.set("truthComponents", static_cast<double>(m.truthComponents));
+    out.set("cycles", static_cast<double>(m.cycles));
+    out.set("truthCycles", static_cast<double>(m.truthCycles));
+    out.set("topologyCorrect", m.topologyCorrect);
     return out;
   });
 }

@@ -59,7 +59,8 @@ TEST(EvalCli, SingleCaseWithTruthReportsExactness) {
   const auto truth = writeTemp("eval-square.gt", "0 1\n1 2\n2 3\n0 3\n");
   const CliRun exact = run("eval --truth " + truth + " --algorithm cncur --format csv " + points);
   ASSERT_EQ(exact.status, 0) << exact.out;
-  EXPECT_NE(exact.out.find("\ncncur,1,1,1,1,0,0,1,1,0,0,1,"), std::string::npos) << exact.out;
+  EXPECT_NE(exact.out.find("\ncncur,1,1,1,1,1,0,0,1,1,1,1,1,1,0,0,1,"), std::string::npos)
+      << exact.out;
 
   const auto wrong = writeTemp("eval-square-diagonal.gt", "0 1\n1 2\n2 3\n0 2\n");
   const CliRun miss = run("eval --truth " + wrong + " --algorithm cncur --format json " + points);
@@ -137,6 +138,7 @@ TEST(Evaluation, RunsCarryParametersAndLabels) {
     arc.points.push_back({5 * std::cos(0.25 * k), 5 * std::sin(0.25 * k)});
   for (std::uint32_t k = 0; k < 6; ++k) arc.truth.emplace_back(k, k + 1);
   EvaluationRun plain{"cncur", {}}, open{"cncur (delta=1.8)", {}};
+  plain.options.algorithm = open.options.algorithm = "cncur";
   open.options.params["delta"] = 1.8;
   const auto results = evaluateDataset({arc}, {plain, open});
   ASSERT_EQ(results.size(), 2u);
@@ -145,6 +147,7 @@ TEST(Evaluation, RunsCarryParametersAndLabels) {
   EXPECT_EQ(results[1].algorithm, "cncur (delta=1.8)");
   EXPECT_TRUE(results[1].metrics.exact);
   EvaluationRun bad{"bad", {}};
+  bad.options.algorithm = "cncur";
   bad.options.params["delta"] = 0.5;
   EXPECT_THROW(evaluateDataset({arc}, {plain, bad}), Error);
 }

@@ -111,6 +111,39 @@ TEST(Metrics, TopologyCountsCurvesOpenEndsAndJunctions) {
   EXPECT_FALSE(evaluateReconstruction(points, cross, cross).manifold);
 }
 
+TEST(Metrics, TopologyComparesPiecesAndCyclesOverAllPoints) {
+  // Truth: one closed square. A fragmented square (two sides missing) has the points in
+  // two pieces and no cycle; an isolated point counts as a piece of its own.
+  const Metrics whole = evaluateReconstruction(kSquare, kSquareSides, kSquareSides);
+  EXPECT_EQ(whole.components, 1u);
+  EXPECT_EQ(whole.cycles, 1u);
+  EXPECT_TRUE(whole.topologyCorrect);
+  const Metrics broken = evaluateReconstruction(kSquare, {{0, 1}, {2, 3}}, kSquareSides);
+  EXPECT_EQ(broken.components, 2u);
+  EXPECT_EQ(broken.cycles, 0u);
+  EXPECT_EQ(broken.truthComponents, 1u);
+  EXPECT_EQ(broken.truthCycles, 1u);
+  EXPECT_FALSE(broken.topologyCorrect);
+  const Metrics isolated = evaluateReconstruction(kSquare, {{0, 1}, {1, 2}}, kSquareSides);
+  EXPECT_EQ(isolated.components, 2u);  // the path 0-1-2 and the lone point 3
+  EXPECT_FALSE(isolated.topologyCorrect);
+  // Same pieces and cycles but other edges: right topology, not exact.
+  const Metrics diagonal =
+      evaluateReconstruction(kSquare, {{0, 2}, {2, 1}, {1, 3}, {3, 0}}, kSquareSides);
+  EXPECT_FALSE(diagonal.exact);
+  EXPECT_TRUE(diagonal.topologyCorrect);
+  // A spurious loop: a chord adds a cycle.
+  std::vector<Edge> chord = kSquareSides;
+  chord.push_back({0, 2});
+  const Metrics loop = evaluateReconstruction(kSquare, chord, kSquareSides);
+  EXPECT_EQ(loop.cycles, 2u);
+  EXPECT_FALSE(loop.topologyCorrect);
+  // Duplicates are one point: a repeated corner does not add a piece.
+  std::vector<Point> repeated = kSquare;
+  repeated.push_back(kSquare[2]);
+  EXPECT_TRUE(evaluateReconstruction(repeated, kSquareSides, kSquareSides).topologyCorrect);
+}
+
 TEST(Metrics, DuplicatePointsStandForTheirFirstOccurrence) {
   // Point 4 repeats point 0; reconstruct() reports edges at 0, the truth may use 4.
   std::vector<Point> points = kSquare;

@@ -292,9 +292,12 @@ TEST(Session, LargeDrawingStaysExactUnderManyEdits) {
 }
 
 TEST(Session, GlobalAlgorithmsRecomputeAndSaySo) {
-  unsigned seed = 100;
   for (const AlgorithmInfo& info : algorithms()) {
     if (info.incremental) continue;
+    // Seeded by the algorithm's id, so that registering another algorithm does not change
+    // the edits the others are tested with.
+    unsigned seed = 100;
+    for (const char c : info.id) seed = seed * 31 + static_cast<unsigned char>(c);
     for (const Scenario& scenario : {scenarios()[0], scenarios()[3]}) {
       Session s(algorithm(info.id));
       EXPECT_FALSE(s.incremental()) << info.id;

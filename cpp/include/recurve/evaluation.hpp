@@ -53,6 +53,8 @@ struct EvaluationSummary {
   std::size_t exact = 0;
   std::size_t failures = 0;  // cases on which the algorithm threw
   double exactPercent = 0;
+  std::size_t topologyCorrect = 0;  // cases with the truth's pieces and cycles
+  double topologyPercent = 0;
   double meanPrecision = 0;
   double meanRecall = 0;
   double meanF1 = 0;

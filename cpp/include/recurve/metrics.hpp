@@ -36,6 +36,16 @@ struct Metrics {
   std::size_t openEnds = 0;
   std::size_t truthOpenEnds = 0;
   bool manifold = true;  // every vertex of the reconstruction has degree <= 2
+
+  // Connected pieces over all distinct points (an isolated point is a piece of its own)
+  // and independent cycles (edges - points + pieces), of the reconstruction and of the
+  // truth. The topology is right when both agree: what a person sees first, one circle
+  // and not 23 fragments, an open curve and not a spurious loop.
+  std::size_t components = 0;
+  std::size_t truthComponents = 0;
+  std::size_t cycles = 0;
+  std::size_t truthCycles = 0;
+  bool topologyCorrect = false;
 };
 
 // Compares `edges` with `truth`, both over indices into `points`. Edges may come in any

@@ -41,6 +41,10 @@ struct Result {
   std::vector<std::string> warnings;  // e.g. "input is collinear: returned an open path"
   // The algorithm's intermediate graph where it has one (sorted like edges), else empty.
   std::vector<Edge> graphEdges;
+  // The denoised proxy the samples were ordered along, where the algorithm built one
+  // (auto on noisy samples): its own points, and edges over their indices. Else empty.
+  std::vector<Point> proxyPoints;
+  std::vector<Edge> proxyEdges;
 };
 
 // Algorithm parameters by name (e.g. "delta"). An absent key means "use the default";
@@ -48,7 +52,7 @@ struct Result {
 using Params = std::map<std::string, double>;
 
 struct Options {
-  std::string algorithm = "cncur";
+  std::string algorithm = "auto";  // the parameter-free default
   Params params;
 };
 

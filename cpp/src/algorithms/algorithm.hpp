@@ -16,6 +16,9 @@ struct AlgorithmOutput {
   // Optional: the algorithm's intermediate graph (e.g. the SIG initial graph that
   // sig-connect2d inflates and sculpts), over vertex ids, for display.
   std::vector<Edge> graphEdges;
+  // Optional: the denoised proxy (its own points, edges over them), for display.
+  std::vector<Point> proxyPoints;
+  std::vector<Edge> proxyEdges;
 };
 
 namespace local {

@@ -12,6 +12,7 @@
 // Adding an algorithm: one file defining `const Algorithm& <name>Algorithm()` (a local one
 // also fills Algorithm::localRule, see local_rules.hpp) and one entry in this list.
 #define RECURVE_ALGORITHMS(X) \
+  X(auto)                     \
   X(cncur)                    \
   X(crust)                    \
   X(nnCrust)                  \
@@ -136,6 +137,8 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   Result result;
   result.edges = toCallerEdges(out.edges);
   result.graphEdges = toCallerEdges(out.graphEdges);
+  result.proxyPoints = std::move(out.proxyPoints);
+  result.proxyEdges = std::move(out.proxyEdges);
   // Walked over the vertex ids, in the order extractPolylines gives over result.edges.
   result.polylines = extractPolylines(graph.vertexCount(), out.edges, graph.inputIndex);
   result.warnings = std::move(out.warnings);

@@ -58,6 +58,7 @@ struct Accumulator {
   void add(const CaseEvaluation& e) {
     ++row.cases;
     row.exact += e.metrics.exact ? 1 : 0;
+    row.topologyCorrect += e.metrics.topologyCorrect ? 1 : 0;
     row.failures += e.error.empty() ? 0 : 1;
     row.meanPrecision += e.metrics.precision;
     row.meanRecall += e.metrics.recall;
@@ -70,6 +71,7 @@ struct Accumulator {
     EvaluationSummary r = row;
     const double n = static_cast<double>(std::max<std::size_t>(r.cases, 1));
     r.exactPercent = 100.0 * static_cast<double>(r.exact) / n;
+    r.topologyPercent = 100.0 * static_cast<double>(r.topologyCorrect) / n;
     r.meanPrecision /= n;
     r.meanRecall /= n;
     r.meanF1 /= n;

@@ -8,6 +8,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -120,12 +122,26 @@ struct Topology {
   std::size_t curves = 0;
   std::size_t openEnds = 0;
   bool manifold = true;
+  std::size_t components = 0;
+  std::size_t cycles = 0;
 };
 
-Topology topology(std::size_t vertexCount, const std::vector<Edge>& edges) {
+// `distinct` is the number of distinct points: the edges are over first occurrences, so
+// the other indices are no vertices of their own.
+Topology topology(std::size_t vertexCount, std::size_t distinct, const std::vector<Edge>& edges) {
   std::vector<std::uint32_t> degree(vertexCount, 0);
   for (const auto& [a, b] : edges) ++degree[a], ++degree[b];
   Topology t;
+  std::vector<std::uint32_t> rank(vertexCount, 0), parent(vertexCount);
+  std::iota(parent.begin(), parent.end(), 0u);
+  boost::disjoint_sets<std::uint32_t*, std::uint32_t*> sets(rank.data(), parent.data());
+  std::size_t merges = 0;
+  for (const auto& [a, b] : edges) {
+    const std::uint32_t ra = sets.find_set(a), rb = sets.find_set(b);
+    if (ra != rb) sets.link(ra, rb), ++merges;
+  }
+  t.components = distinct - merges;
+  t.cycles = edges.size() - merges;  // E - V + C with C = V - merges
   t.curves = extractPolylines(vertexCount, edges).size();
   for (std::uint32_t d : degree) {
     if (d == 1) ++t.openEnds;
@@ -158,12 +174,20 @@ Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vect
 
   measureDistances(points, mine, theirs, m);
 
-  const Topology got = topology(points.size(), mine), want = topology(points.size(), theirs);
+  std::size_t distinct = 0;
+  for (std::uint32_t i = 0; i < first.size(); ++i) distinct += first[i] == i ? 1 : 0;
+  const Topology got = topology(points.size(), distinct, mine);
+  const Topology want = topology(points.size(), distinct, theirs);
   m.curves = got.curves;
   m.openEnds = got.openEnds;
   m.manifold = got.manifold;
   m.truthCurves = want.curves;
   m.truthOpenEnds = want.openEnds;
+  m.components = got.components;
+  m.truthComponents = want.components;
+  m.cycles = got.cycles;
+  m.truthCycles = want.cycles;
+  m.topologyCorrect = got.components == want.components && got.cycles == want.cycles;
   return m;
 }
 
