@@ -1,6 +1,7 @@
 // npm run eval: regenerates docs/benchmark.md. Generates the ground-truth dataset (default
-// seed) into a temporary directory, runs every registered algorithm on it with the native
-// CLI, and writes the command, the machine, the per-class table and a comparison with the
+// seed, on which rules were measured, and a second seed that nothing was tuned on) into
+// temporary directories, runs every registered algorithm on each with the native CLI, and
+// writes the command, the machine, the per-class tables and a comparison with the
 // published figures of other methods.
 // By default every registered algorithm runs with its registry defaults, and CNCUR runs a
 // second time with the app's δ (see cncurAppDelta below).
@@ -43,19 +44,25 @@ const defaultAlgorithms = () =>
     .join(',');
 const algorithmArgs = ['--algorithms', option('algorithms') ?? defaultAlgorithms()];
 
-const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'recurve-eval-'));
-let table, results, index;
-try {
-  run(['dataset', dir]);
-  index = JSON.parse(fs.readFileSync(path.join(dir, 'index.json'), 'utf8'));
-  console.error(`eval: dataset in ${dir}; running ${algorithmArgs[1]}`);
-  table = run(['eval', dir, ...algorithmArgs, '--format', 'markdown']);
-  // The same run again as JSON, for the per-case figures quoted below (exactness and F1
-  // are deterministic; only the times differ between the two runs).
-  results = JSON.parse(run(['eval', dir, ...algorithmArgs, '--format', 'json']));
-} finally {
-  fs.rmSync(dir, { recursive: true, force: true });
+/** Generates the dataset at `seed` and evaluates every algorithm on it. */
+function evaluateSeed(seed) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'recurve-eval-'));
+  try {
+    run(['dataset', dir, '--seed', String(seed)]);
+    const index = JSON.parse(fs.readFileSync(path.join(dir, 'index.json'), 'utf8'));
+    console.error(`eval: seed ${seed} dataset in ${dir}; running ${algorithmArgs[1]}`);
+    const table = run(['eval', dir, ...algorithmArgs, '--format', 'markdown']);
+    // The same run again as JSON, for the per-case figures quoted below (exactness and F1
+    // are deterministic; only the times differ between the two runs).
+    const results = JSON.parse(run(['eval', dir, ...algorithmArgs, '--format', 'json']));
+    return { table, results, index };
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
 }
+const untunedSeed = 2;
+const { table, results, index } = evaluateSeed(1);
+const untuned = evaluateSeed(untunedSeed);
 
 // Machine line: CPU model, cores, OS, date.
 const cpuinfo = fs.existsSync('/proc/cpuinfo') ? fs.readFileSync('/proc/cpuinfo', 'utf8') : '';
@@ -83,7 +90,7 @@ const row = (algorithm, featureClass, noise) =>
 const pct = (v) => `${v.toFixed(0)}%`;
 const sizes = index.cases.map((c) => c.points);
 
-// Exact percentage per class, one column per algorithm.
+// A percentage per class, one column per algorithm.
 const groups = summary
   .filter((r) => r.algorithm === algorithms[0])
   .map((r) => ({ featureClass: r.class, noise: r.noise }));
@@ -93,19 +100,25 @@ const label = (g) =>
     : g.noise > 0
       ? `${g.featureClass} σ=${g.noise}`
       : g.featureClass;
-const pivot = [
-  `| class | ${algorithms.join(' | ')} |`,
-  `|---|${algorithms.map(() => '---:').join('|')}|`,
-  ...groups.map(
-    (g) =>
-      `| ${label(g)} | ${algorithms
-        .map((a) => {
-          const r = row(a, g.featureClass, g.featureClass.startsWith('all ') ? undefined : g.noise);
-          return r ? r.exactPercent.toFixed(0) : '';
-        })
-        .join(' | ')} |`,
-  ),
-].join('\n');
+/** @param {(r: any) => number} value */
+const pivot = (value) =>
+  [
+    `| class | ${algorithms.join(' | ')} |`,
+    `|---|${algorithms.map(() => '---:').join('|')}|`,
+    ...groups.map(
+      (g) =>
+        `| ${label(g)} | ${algorithms
+          .map((a) => {
+            const r = row(
+              a,
+              g.featureClass,
+              g.featureClass.startsWith('all ') ? undefined : g.noise,
+            );
+            return r ? value(r).toFixed(0) : '';
+          })
+          .join(' | ')} |`,
+    ),
+  ].join('\n');
 
 // Who reconstructs the cases that the published methods miss.
 /** @type {[string, (c: any) => boolean][]} */
@@ -130,7 +143,7 @@ const rankedText = ranked
   .map((a) => {
     const clean = row(a, 'all clean');
     const noisy = row(a, 'all noisy');
-    return `${a} ${pct(clean?.exactPercent ?? 0)}${noisy ? ` (noisy: ${pct(noisy.exactPercent)} exact, F1 ${noisy.f1.toFixed(2)})` : ''}`;
+    return `${a} ${pct(clean?.exactPercent ?? 0)}${noisy ? ` (noisy: ${pct(noisy.exactPercent)} exact, ${pct(noisy.topologyPercent)} right topology, F1 ${noisy.f1.toFixed(2)})` : ''}`;
   })
   .join('; ');
 const failures = summary
@@ -170,6 +183,9 @@ reach of every Delaunay-based method.) Noise moves the samples after the truth i
 ## Metrics
 
 - **exact**: the edge set equals the truth.
+- **topology**: the reconstruction has as many connected pieces as the truth, counted over
+  all points (an isolated point is a piece), and as many independent cycles (edges − points
+  + pieces): one circle and not 23 fragments, an open curve and not a spurious loop.
 - **F1**: of edge precision and recall against the truth edges.
 - **Hausdorff** and **RMS**: symmetric distances between the reconstructed edges and the
   truth edges as segments, as a fraction of the bounding-box diagonal (both sampled every
@@ -187,13 +203,26 @@ ${table.trim()}
 
 ### Exact reconstructions (%) by class
 
-${pivot}
+${pivot((r) => r.exactPercent)}
+
+### Right topology (%) by class
+
+${pivot((r) => r.topologyPercent)}
+
+## Results at seed ${untunedSeed} (not tuned on)
+
+The same generator with another seed: other rotations, other random spacing and noise. No
+rule or constant was measured on it; it checks that the seed ${index.seed} figures are not
+an artefact of that one draw.
+
+${untuned.table.trim()}
 
 ## Against the field
 
 Published research implementations, measured on a comparable ground-truth set (smooth
 closed, open, several components, sharp corners, self-intersections, two noise levels):
-HNN-Crust reconstructs 79% of the clean cases exactly (noisy: 18% exact, edge F1 0.90),
+HNN-Crust reconstructs 79% of the clean cases exactly (noisy: 18% exact, edge F1 0.90,
+right topology on 19%),
 Crawl 76%, Peel 71%, FitConnect 60%, and none of them reconstructs a figure eight, two
 crossing lines or a sparsely sampled star. On this dataset the share of clean cases
 reconstructed exactly is: ${rankedText}. Exact reconstructions of the cases the published
