@@ -73,6 +73,22 @@ for (const { n, id, native, web } of rows) {
   );
 }
 
+// The default algorithm against CNCUR and the Delaunay floor, per size, in wasm (what the
+// app runs): auto's budget is 1.5x CNCUR and 1.8x the triangulation alone.
+const byKey = new Map(rows.map((r) => [`${r.id}@${r.n}`, r]));
+const autoLines = rows
+  .filter((r) => r.id === 'auto' && byKey.has(`cncur@${r.n}`))
+  .map((r) => {
+    const cncur = byKey.get(`cncur@${r.n}`).web.reconstructMilliseconds;
+    const ms = r.web.reconstructMilliseconds;
+    return `- ${r.n.toExponential(0).replace('+', '')} points: auto ${fmt(ms)} ms in wasm = ${(ms / cncur).toFixed(2)}x CNCUR, ${(ms / r.web.delaunayMilliseconds).toFixed(2)}x Delaunay-only`;
+  });
+if (autoLines.length) {
+  console.log('');
+  console.log('auto against CNCUR and the Delaunay-only time, wasm:');
+  for (const line of autoLines) console.log(line);
+}
+
 // The edit benchmark (tests/bench/edits.mjs): Session moves, inserts and removes
 // against reconstruct() from scratch. Options: --edit-sizes 10000,100000,1000000
 // --edit-algorithms cncur,nn-crust --edits 1000, or --no-edits to skip it.
