@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "recurve/types.hpp"
@@ -12,6 +13,7 @@ namespace recurve::cli {
 
 bool parseArguments(const Command& command, int argc, char** argv, int first) {
   std::size_t positional = 0;
+  std::set<std::string> seen;
   for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") return false;
@@ -21,9 +23,17 @@ bool parseArguments(const Command& command, int argc, char** argv, int first) {
         if (i + 1 >= argc) throw UsageError(arg + " needs a value");
         return argv[++i];
       };
+      if (arg.size() > 2 && !seen.insert(arg).second)
+        throw Error(command.name + " option " + arg + " given twice; give each option once");
       bool known = false;
-      for (const auto& [name, set] : command.options) {
+      for (const auto& [name, set] : command.flags) {
         if (name != arg) continue;
+        set();
+        known = true;
+        break;
+      }
+      for (const auto& [name, set] : command.options) {
+        if (known || name != arg) continue;
         set(value());
         known = true;
         break;
@@ -73,6 +83,19 @@ int parsePositive(const std::string& option, const std::string& text) {
       value > std::numeric_limits<int>::max())
     throw Error(option + " needs a positive integer, got '" + text + "'");
   return static_cast<int>(value);
+}
+
+std::uint64_t parseUnsigned64(const std::string& option, const std::string& text) {
+  // strtoull alone would take " 7", "+7" and "-7" (as 2^64 - 7) and saturate on overflow.
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long value = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  const std::string message = option + " needs an integer from 0 to " +
+                              std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+                              ", got '" + text + "'";
+  if (!digits) throw UsageError(message);
+  if (errno == ERANGE) throw Error(message);
+  return value;
 }
 
 }  // namespace recurve::cli

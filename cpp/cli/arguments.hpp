@@ -1,8 +1,11 @@
 // The one argument parser behind every `recurve` subcommand: a subcommand lists its
-// options, each taking one value, and how many positional arguments it accepts.
+// options, each taking one value, its flags, taking none, and how many positional
+// arguments it accepts. An option or flag given twice is an Error (exit code 2), as a
+// parameter given twice in an `eval --algorithms` spec is: no silent "last one wins".
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -24,6 +27,8 @@ struct Command {
   std::function<void(const std::string& name, const std::string& value)> anyOption;
   // Positional arguments in order; more than these is a UsageError.
   std::vector<std::string*> positional;
+  // `--NAME` flags without a value, by name, dashes included.
+  std::vector<std::pair<std::string, std::function<void()>>> flags{};
 };
 
 // Parses argv[first..argc) for `command`. Returns false when --help or -h came first
@@ -40,5 +45,8 @@ bool toNumber(const std::string& text, double& value);
 // the value (exit code 2).
 std::size_t parseCount(const std::string& option, const std::string& text);
 int parsePositive(const std::string& option, const std::string& text);
+// Decimal digits only, 0 to 2^64 - 1: other text is a UsageError, digits past the range
+// an Error naming the option and the value.
+std::uint64_t parseUnsigned64(const std::string& option, const std::string& text);
 
 }  // namespace recurve::cli

@@ -1,7 +1,9 @@
 // recurve: the native command-line tool. Parses arguments and formats output only; all
 // reconstruction logic lives in the core library.
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -24,6 +26,39 @@ using namespace recurve;
 using cli::Command;
 using cli::UsageError;
 
+// OTR's cost grows with about the square of the point count (a 45 x 45 grid takes 9 s, a
+// 100 x 100 one 145 s, with no progress to show), so the CLI refuses it past this.
+constexpr std::size_t kOtrMaxPoints = 5000;
+
+// Throws Error when `algorithm` is otr and `points` is past kOtrMaxPoints; `what` names
+// the input.
+void checkOtrSize(const std::string& algorithm, std::size_t points, const std::string& what) {
+  if (algorithm != "otr" || points <= kOtrMaxPoints) return;
+  throw Error(what + ": " + std::to_string(points) + " points, more than the " +
+              std::to_string(kOtrMaxPoints) +
+              " otr takes on the command line (it would run for minutes); use auto, sigdt or "
+              "crust");
+}
+
+// Flushes standard output and throws WriteError when anything written to it failed (a
+// full disk, /dev/full): the exit status must not claim success.
+void checkStdout() {
+  if (std::cout) {
+    errno = 0;
+    std::cout.flush();
+  }
+  if (!std::cout)
+    throw WriteError(std::string("write error: standard output: ") +
+                     (errno ? std::strerror(errno) : "input/output error"));
+}
+
+// Writes a command's whole output and checks it at once, while errno still says why.
+void emit(const std::string& text) {
+  errno = 0;
+  std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+  checkStdout();
+}
+
 void printHelp(std::ostream& out) {
   out << "Usage:\n"
          "  recurve reconstruct [--algorithm ID] [--delta D] [--PARAM VALUE ...]\n"
@@ -40,9 +75,10 @@ void printHelp(std::ostream& out) {
          "                          percentile and max ms per move, single-point insert and\n"
          "                          remove (each with its changes()), against reconstruct()\n"
          "                          from scratch; one JSON object per line\n"
-         "  recurve dataset OUTDIR [--seed S]\n"
+         "  recurve dataset OUTDIR [--seed S] [--force]\n"
          "                          write the ground-truth benchmark: NAME.xy, NAME.gt (`i j`\n"
-         "                          per line, 0-based) and index.json (class, noise, sampling)\n"
+         "                          per line, 0-based) and index.json (class, noise, sampling);\n"
+         "                          an OUTDIR that is not empty needs --force to be written over\n"
          "  recurve eval DATASET_DIR [--algorithms a,b,...] [--format markdown|csv|json]\n"
          "                          run every algorithm on every case of a dataset; per\n"
          "                          algorithm and feature class: percent exact, percent with\n"
@@ -55,14 +91,17 @@ void printHelp(std::ostream& out) {
          "                          the same metrics for one point set\n"
          "  recurve --help\n\n"
          "INPUT is text, one point per line: `x y`, separated by whitespace or a comma.\n"
-         "Blank lines and lines starting with '#' are skipped. '-' reads standard input.\n\n"
+         "Blank lines and lines starting with '#' are skipped. '-' reads standard input.\n"
+         "A line may hold 4096 bytes, an input 256 MiB and 4,000,000 points; control bytes in\n"
+         "a point line are refused. otr takes at most 5000 points here.\n\n"
          "Formats:\n"
          "  edges      `i j` per line: 0-based indices of the points in input order, i<j, sorted\n"
          "             (default)\n"
          "  polylines  one chain per line: `closed|open i j k ...`\n"
          "  json       {\"edges\": [[i,j],...], \"polylines\": [...], \"stats\": {...}}\n"
          "  svg        the points and the curves as an SVG drawing\n\n"
-         "Bad input is reported as `file:line: message` on standard error, exit code 2.\n\n"
+         "Bad input is reported as `file:line: message` on standard error, exit code 2, and so\n"
+         "is an option given twice. A failed write is `write error: ...`, exit code 1.\n\n"
          "Algorithms:\n";
   for (const auto& a : algorithms()) {
     out << "  " << std::left << std::setw(14) << a.id << a.description << "\n";
@@ -181,6 +220,7 @@ int runReconstruct(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 2;
   }
+  checkOtrSize(options.algorithm, parsed.points.size(), name);
   Result result;
   try {
     result = reconstruct(parsed.points, options);
@@ -208,7 +248,7 @@ int runReconstruct(int argc, char** argv) {
   } else {
     writeSvg(out, parsed.points, result);
   }
-  std::cout << out.str();
+  emit(out.str());
   return 0;
 }
 
@@ -264,6 +304,7 @@ int runBench(int argc, char** argv) {
           .field("edges", t.edges)
           .close();
       std::cout << std::endl;
+      checkStdout();
     }
   }
   return 0;
@@ -301,6 +342,7 @@ int runBenchEdits(int argc, char** argv) {
       writeEditTimes(line.key("remove"), t.remove);
       line.close();
       std::cout << std::endl;
+      checkStdout();
     }
   }
   return 0;
@@ -308,26 +350,31 @@ int runBenchEdits(int argc, char** argv) {
 
 // ---- recurve dataset / recurve eval ----------------------------------------------------
 
-std::uint64_t parseSeed(const std::string& text) {
-  char* end = nullptr;
-  const unsigned long long seed = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end)
-    throw UsageError("--seed needs a non-negative integer");
-  return seed;
-}
-
 int runDataset(int argc, char** argv) {
   std::string outdir;
   std::uint64_t seed = kDefaultDatasetSeed;
-  Command command{"dataset",
-                  {{"--seed", [&](const std::string& v) { seed = parseSeed(v); }}},
-                  nullptr,
-                  {&outdir}};
+  bool force = false;
+  Command command{
+      "dataset",
+      {{"--seed", [&](const std::string& v) { seed = cli::parseUnsigned64("--seed", v); }}},
+      nullptr,
+      {&outdir}};
+  command.flags.emplace_back("--force", [&] { force = true; });
   if (!cli::parseArguments(command, argc, argv)) {
     printHelp(std::cout);
     return 0;
   }
   if (outdir.empty()) throw UsageError("missing OUTDIR");
+  // An earlier dataset (or anything else) in OUTDIR is not written over unasked; an empty
+  // folder, such as one from mktemp -d, is fine.
+  namespace fs = std::filesystem;
+  std::error_code failure;
+  const fs::file_status status = fs::status(outdir, failure);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) throw Error(outdir + ": exists and is not a directory");
+    if (!force && !fs::is_empty(outdir, failure))
+      throw Error(outdir + ": not empty; pass --force to write the dataset over it");
+  }
   const std::vector<DatasetCase> cases = generateDataset(seed);
   writeDatasetFiles(outdir, cases, seed);
   std::cerr << "recurve: wrote " << cases.size() << " cases to " << outdir << "\n";
@@ -503,8 +550,12 @@ int runEval(int argc, char** argv) {
   std::string format = "markdown", truthFile, input;
   std::vector<std::string> ids;
   for (const auto& a : algorithms()) ids.push_back(a.id);
+  std::string idsOption;  // --algorithm and --algorithms are one option under two names
   auto setIds = [&](const std::string& option) {
-    return [&ids, option](const std::string& v) {
+    return [&ids, &idsOption, option](const std::string& v) {
+      if (!idsOption.empty())
+        throw Error("eval options " + idsOption + " and " + option + " both given; give one");
+      idsOption = option;
       ids = cli::splitList(v);
       if (ids.empty()) throw UsageError(option + " needs at least one algorithm id");
     };
@@ -545,6 +596,10 @@ int runEval(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 2;
   }
+  for (const EvaluationRun& r : runs)
+    for (const DatasetCase& c : cases)
+      checkOtrSize(r.options.algorithm, c.points.size(),
+                   truthFile.empty() ? input + ": case " + c.name : input);
 
   std::vector<CaseEvaluation> results;
   try {
@@ -579,7 +634,7 @@ int runEval(int argc, char** argv) {
   } else {
     writeSummary(out, summariseEvaluation(cases, results), format);
   }
-  std::cout << out.str();
+  emit(out.str());
   return 0;
 }
 
@@ -597,20 +652,28 @@ int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
   try {
     const std::string command = argc > 1 ? argv[1] : "";
-    if (command == "--help" || command == "-h" || command == "help") {
-      printHelp(std::cout);
-      return 0;
-    }
-    if (command == "reconstruct") return runReconstruct(argc, argv);
-    if (command == "algorithms") return runAlgorithms();
-    if (command == "bench") return runBench(argc, argv);
-    if (command == "bench-edits") return runBenchEdits(argc, argv);
-    if (command == "dataset") return runDataset(argc, argv);
-    if (command == "eval") return runEval(argc, argv);
-    throw UsageError(command.empty() ? "missing command" : "unknown command '" + command + "'");
+    const auto run = [&]() -> int {
+      if (command == "--help" || command == "-h" || command == "help") {
+        printHelp(std::cout);
+        return 0;
+      }
+      if (command == "reconstruct") return runReconstruct(argc, argv);
+      if (command == "algorithms") return runAlgorithms();
+      if (command == "bench") return runBench(argc, argv);
+      if (command == "bench-edits") return runBenchEdits(argc, argv);
+      if (command == "dataset") return runDataset(argc, argv);
+      if (command == "eval") return runEval(argc, argv);
+      throw UsageError(command.empty() ? "missing command" : "unknown command '" + command + "'");
+    };
+    const int status = run();
+    checkStdout();
+    return status;
   } catch (const UsageError& e) {
     std::cerr << "recurve: " << e.what() << "\nTry 'recurve --help'.\n";
     return 64;
+  } catch (const WriteError& e) {
+    std::cerr << "recurve: " << e.what() << "\n";
+    return 1;
   } catch (const recurve::Error& e) {  // e.g. unknown algorithm or parameter out of range
     std::cerr << "recurve: " << e.what() << "\n";
     return 2;

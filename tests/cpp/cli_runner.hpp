@@ -12,24 +12,30 @@
 namespace recurve::test {
 
 struct CliRun {
-  int status;
-  std::string out;  // standard output and standard error together
+  int status;       // the exit code, or 128 + the signal that killed it (139: SIGSEGV)
+  std::string out;  // what the command wrote to the pipe
 };
 
-inline CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(RECURVE_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
+// Runs `command` with /bin/sh and collects what it writes to standard output.
+inline CliRun runShell(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) out.append(buf.data(), n);
   const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
+  // A crash must not pass for exit code 0.
+  return {WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status), out};
 }
+
+inline std::string cliPath() { return RECURVE_CLI; }
+
+// `recurve ARGS` with standard output and standard error together.
+inline CliRun runCli(const std::string& args) { return runShell(cliPath() + " " + args + " 2>&1"); }
 
 // Writes `text` to a file in the test's temporary directory and returns its path.
 inline std::string writeTemp(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
+  std::ofstream(path, std::ios::binary) << text;
   return path;
 }
 

@@ -1,16 +1,154 @@
-// The CLI as a person runs it: real process, real files, exit codes and messages.
+// The CLI as a person runs it: real process, real files, exit codes and messages; and
+// the text parsers under it (point_io), on the inputs that reach them from the CLI.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <filesystem>
 #include <sstream>
+#include <streambuf>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "recurve/point_io.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define RECURVE_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RECURVE_TEST_ASAN 1
+#endif
+#endif
 
 namespace {
 
 using recurve::test::CliRun;
 using recurve::test::writeTemp;
 const auto run = recurve::test::runCli;
+const auto cli = recurve::test::cliPath;
+const auto shell = recurve::test::runShell;
+
+// A shell prefix that stops a command after 20 s and, outside AddressSanitizer (which
+// reserves terabytes of address space), caps its memory at 1 GiB: an input read whole
+// fails here instead of exhausting the machine.
+std::string bounded() {
+#ifdef RECURVE_TEST_ASAN
+  return "timeout 20 ";
+#else
+  return "ulimit -v 1048576; timeout 20 ";
+#endif
+}
+
+// ---- the parsers ------------------------------------------------------------------------
+
+recurve::ParsedPoints parse(const std::string& text) {
+  std::istringstream in(text);
+  return recurve::parsePoints(in);
+}
+
+// The line and message of the ParseError `text` raises; line 0 when it parses.
+std::pair<std::size_t, std::string> parseFailure(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const recurve::ParseError& e) {
+    return {e.line(), e.what()};
+  }
+  return {0, ""};
+}
+
+TEST(PointIo, LastLineWithoutNewlineIsParsed) {
+  const auto parsed = parse("0 0\n1 0\n0 1");
+  ASSERT_EQ(parsed.points.size(), 3u);
+  EXPECT_EQ(parsed.points[2].x, 0);
+  EXPECT_EQ(parsed.points[2].y, 1);
+  EXPECT_EQ(parsed.lines, (std::vector<std::size_t>{1, 2, 3}));
+  EXPECT_EQ(parse("0 0\r\n# c\r\n2,3\r").points.size(), 2u);
+  EXPECT_EQ(parse("5 6").points.size(), 1u);
+  std::istringstream edges("0 1\n1 2");
+  EXPECT_EQ(recurve::parseEdges(edges), (std::vector<recurve::Edge>{{0, 1}, {1, 2}}));
+}
+
+TEST(PointIo, ControlBytesInANumberLineAreRefusedWithTheLine) {
+  // strtod stops at a NUL, so "1\09" would read as 1.
+  const auto [line, message] =
+      parseFailure(std::string("0 0\n1\0"
+                               "9 0\n1 1\n",
+                               12));
+  EXPECT_EQ(line, 2u);
+  EXPECT_NE(message.find("control byte \\x00"), std::string::npos) << message;
+  EXPECT_EQ(parseFailure("0 0\n\x1b[2J1 0\n").first, 2u);
+  EXPECT_EQ(parseFailure("0 0\n1\x7f 0\n").first, 2u);
+  EXPECT_EQ(parseFailure("0 0\n1\r0 0\n").first, 2u);  // only a final CR is a line ending
+  // Comments may hold anything; tabs separate numbers.
+  EXPECT_EQ(parse(std::string("# \0\x1b\n1\t2\n", 9)).points.size(), 1u);
+  std::istringstream edges(
+      std::string("0 1\n1\0"
+                  "2 3\n",
+                  10));
+  EXPECT_THROW(recurve::parseEdges(edges), recurve::ParseError);
+}
+
+TEST(PointIo, LongLineIsRefusedWithABoundedEscapedExcerpt) {
+  const std::string fits = "0" + std::string(recurve::kMaxLineBytes - 2, ' ') + "1";
+  EXPECT_EQ(parse("0 0\n" + fits + "\n").points.size(), 2u);
+  const auto [line, message] = parseFailure("0 0\n" + fits + " \n");
+  EXPECT_EQ(line, 2u);
+  EXPECT_NE(message.find("longer than 4096 bytes"), std::string::npos) << message;
+  const auto hostile = parseFailure("\x1b[31m" + std::string(10'000'000, 'x'));
+  EXPECT_EQ(hostile.first, 1u);
+  EXPECT_LT(hostile.second.size(), 150u);
+  EXPECT_EQ(hostile.second.find('\x1b'), std::string::npos);
+  EXPECT_NE(hostile.second.find("'\\x1B[31mxxx"), std::string::npos) << hostile.second;
+}
+
+TEST(PointIo, ExcerptEscapesAndCuts) {
+  EXPECT_EQ(recurve::excerptLine("1 2"), "1 2");
+  EXPECT_EQ(recurve::excerptLine(std::string("a\0\x1b\\\xff", 5)), "a\\x00\\x1B\\\\\\xFF");
+  const std::string cut = recurve::excerptLine(std::string(100, 'y'));
+  EXPECT_EQ(cut, std::string(60, 'y') + "...");
+  const std::string escapes = recurve::excerptLine(std::string(100, '\x01'));
+  EXPECT_LE(escapes.size(), 63u);
+  EXPECT_EQ(escapes.substr(escapes.size() - 7), "\\x01...");
+  const auto bad = parseFailure("0 0\n1 2 3\n");
+  EXPECT_NE(bad.second.find("found 3 fields: '1 2 3'"), std::string::npos) << bad.second;
+}
+
+// An endless stream of comment lines, made up as it is read.
+class EndlessComments : public std::streambuf {
+ public:
+  EndlessComments() {
+    line_.assign(4000, 'c');
+    line_.front() = '#';
+    line_.back() = '\n';
+  }
+
+ protected:
+  int_type underflow() override {
+    setg(line_.data(), line_.data(), line_.data() + line_.size());
+    return traits_type::to_int_type(line_.front());
+  }
+
+ private:
+  std::string line_;
+};
+
+TEST(PointIo, InputSizeAndPointCountAreCapped) {
+  EndlessComments endless;
+  std::istream in(&endless);
+  try {
+    recurve::parsePoints(in);
+    ADD_FAILURE() << "an endless input parsed";
+  } catch (const recurve::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than 256 MiB"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), (recurve::kMaxInputBytes + 4000) / 4000);  // holds byte 256 MiB + 1
+  }
+  std::string many;
+  for (std::size_t i = 0; i <= recurve::kMaxInputPoints; ++i) many += "0 0\n";
+  const auto [line, message] = parseFailure(many);
+  EXPECT_EQ(line, recurve::kMaxInputPoints + 1);
+  EXPECT_NE(message.find("more than 4000000 points"), std::string::npos) << message;
+}
+
+// ---- the CLI ----------------------------------------------------------------------------
 
 TEST(Cli, SquareEdgesInInputOrder) {
   const auto path = writeTemp("square.xy", "# a square\n0 0\n1,0\n\n1 1\n0 1\n");
@@ -75,6 +213,163 @@ TEST(Cli, AlgorithmsSaysWhichAreIncremental) {
     const bool local = line.rfind("cncur\t", 0) == 0 || line.rfind("nn-crust\t", 0) == 0;
     EXPECT_EQ(last, local ? "incremental" : "global") << line;
   }
+}
+
+TEST(Cli, LastLineWithoutNewlineIsRead) {
+  const auto path = writeTemp("no-final-newline.xy", "0 0\n1 0\n0 1");
+  const CliRun r = run("reconstruct - < " + path);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "0 1\n0 2\n1 2\n");
+  EXPECT_EQ(run("reconstruct " + path).out, "0 1\n0 2\n1 2\n");
+}
+
+TEST(Cli, InputWithoutNewlinesIsRefusedInBoundedMemory) {
+  const auto points = writeTemp("endless-truth.xy", "0 0\n1 0\n0 1\n");
+  for (const std::string& args :
+       {std::string("reconstruct /dev/zero"), std::string("reconstruct - < /dev/zero"),
+        "eval --truth /dev/zero " + points}) {
+    const CliRun r = shell(bounded() + cli() + " " + args + " 2>&1");
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    const std::string where = args.find('<') != std::string::npos ? "<stdin>" : "/dev/zero";
+    EXPECT_NE(r.out.find(where + ":1: line is longer than 4096 bytes"), std::string::npos)
+        << args << "\n"
+        << r.out;
+    EXPECT_LT(r.out.size(), 200u) << args;
+  }
+}
+
+TEST(Cli, BadLineIsQuotedShortAndEscaped) {
+  const auto path = writeTemp("hostile-line.xy", "0 0\n\x1b[31m" + std::string(10'000'000, 'x'));
+  const CliRun r = shell(bounded() + cli() + " reconstruct " + path + " 2>&1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(path + ":2: line is longer than 4096 bytes, the limit: '\\x1B[31mxxx"),
+            std::string::npos)
+      << r.out.substr(0, 300);
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
+  EXPECT_LT(r.out.size(), 300u);
+  const auto junk =
+      writeTemp("hostile-junk.xy", "0 0\n\x1b]0;title\x07 " + std::string(500, 'z') + "\n");
+  const CliRun j = run("reconstruct " + junk);
+  EXPECT_EQ(j.status, 2);
+  EXPECT_NE(j.out.find(junk + ":2: control byte \\x1B"), std::string::npos) << j.out;
+  EXPECT_EQ(j.out.find('\x1b'), std::string::npos);
+  EXPECT_LT(j.out.size(), 300u);
+}
+
+TEST(Cli, NulInsideANumberIsRefusedWithFileAndLine) {
+  const auto path = writeTemp("nul.xy", std::string("0 0\n1\0"
+                                                    "9 0\n1 1\n",
+                                                    12));
+  const CliRun r = run("reconstruct " + path);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(path + ":2: control byte \\x00 in '1\\x009 0'"), std::string::npos) << r.out;
+}
+
+TEST(Cli, DirectoryIsRefusedNotReadAsEmpty) {
+  const std::string dir = testing::TempDir() + "recurve-a-directory";
+  std::filesystem::create_directories(dir);
+  const CliRun r = run("reconstruct " + dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, dir + ": is a directory\n");
+  const CliRun in = run("reconstruct - < " + dir);  // the shell opens it, reading fails
+  EXPECT_EQ(in.status, 2);
+  EXPECT_EQ(in.out, "<stdin>: read error: Is a directory\n");
+  const CliRun missing = run("reconstruct " + dir + "/none.xy");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("none.xy: cannot open file: No such file or directory"),
+            std::string::npos)
+      << missing.out;
+}
+
+TEST(Cli, WriteErrorsFailNamingTheOutput) {
+  const auto path = writeTemp("full.xy", "0 0\n1 0\n0 1\n");
+  for (const std::string& args : {"reconstruct " + path, "reconstruct --format json " + path,
+                                  std::string("algorithms"), std::string("--help")}) {
+    // Standard error to the pipe, standard output to a full device.
+    const CliRun r = shell(cli() + " " + args + " 2>&1 >/dev/full");
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
+    EXPECT_EQ(r.out, "recurve: write error: standard output: No space left on device\n") << args;
+  }
+}
+
+TEST(Cli, DatasetIsNotWrittenOverUnaskedAndWriteErrorsFail) {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::TempDir() + "recurve-cli-dataset";
+  fs::remove_all(dir);
+  fs::create_directories(dir);  // an empty folder is fine
+  const CliRun first = run("dataset " + dir);
+  ASSERT_EQ(first.status, 0) << first.out;
+  const CliRun again = run("dataset " + dir);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.out.find(dir + ": not empty; pass --force"), std::string::npos) << again.out;
+  EXPECT_EQ(run("dataset " + dir + " --force").status, 0);
+  const auto file = writeTemp("recurve-not-a-folder", "x");
+  EXPECT_NE(run("dataset " + file + " --force").out.find("exists and is not a directory"),
+            std::string::npos);
+
+  const std::string target = dir + "/smooth-blob3-dense.xy";
+  ASSERT_TRUE(fs::exists(target));
+  fs::remove(target);
+  fs::create_symlink("/dev/full", target);
+  const CliRun full = run("dataset " + dir + " --force");
+  EXPECT_EQ(full.status, 1) << full.out;
+  EXPECT_NE(full.out.find("write error: " + target + ": No space left on device"),
+            std::string::npos)
+      << full.out;
+  EXPECT_EQ(full.out.find("wrote"), std::string::npos) << full.out;
+}
+
+TEST(Cli, SeedOutsideItsRangeIsRefused) {
+  const std::string dir = testing::TempDir() + "recurve-seed-never-written";
+  // Digits past 2^64 - 1 are a value out of range (2); other text is not a seed at all (64).
+  for (const char* text :
+       {"99999999999999999999999", "18446744073709551616", "-1", "+1", "1.5", "", "0x10"}) {
+    const std::string seed = text;
+    const CliRun r = run("dataset " + dir + " --seed '" + seed + "'");
+    const bool digits = !seed.empty() && std::isdigit(static_cast<unsigned char>(seed[0]));
+    EXPECT_EQ(r.status, digits && seed.size() > 10 ? 2 : 64) << seed << "\n" << r.out;
+    EXPECT_NE(
+        r.out.find("--seed needs an integer from 0 to 18446744073709551615, got '" + seed + "'"),
+        std::string::npos)
+        << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(Cli, RepeatedOptionsAreRefused) {
+  const auto path = writeTemp("repeat.xy", "0 0\n1 0\n0 1\n");
+  const std::pair<std::string, std::string> cases[] = {
+      {"reconstruct --delta 1.5 --delta 2 " + path, "reconstruct option --delta given twice"},
+      {"reconstruct --algorithm cncur --algorithm crust " + path, "option --algorithm given twice"},
+      {"reconstruct --format json --format edges " + path, "option --format given twice"},
+      {"dataset x --seed 1 --seed 2", "dataset option --seed given twice"},
+      {"dataset x --force --force", "dataset option --force given twice"},
+      {"bench --repeats 1 --repeats 2", "bench option --repeats given twice"},
+      {"eval --truth a.gt --truth b.gt p.xy", "eval option --truth given twice"},
+      {"eval --algorithm cncur --algorithms crust p.xy", "--algorithm and --algorithms both given"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+  }
+}
+
+TEST(Cli, OtrIsRefusedPastItsPointLimit) {
+  std::string grid;
+  for (int i = 0; i < 71; ++i)
+    for (int j = 0; j < 71; ++j) grid += std::to_string(i) + " " + std::to_string(j) + "\n";
+  const auto path = writeTemp("otr-grid.xy", grid);  // 5041 points
+  const CliRun r = shell(bounded() + cli() + " reconstruct --algorithm otr " + path + " 2>&1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(path + ": 5041 points, more than the 5000 otr takes"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("use auto, sigdt or crust"), std::string::npos) << r.out;
+  const auto truth = writeTemp("otr-grid.gt", "0 1\n");
+  EXPECT_EQ(
+      shell(bounded() + cli() + " eval --truth " + truth + " --algorithm otr " + path + " 2>&1")
+          .status,
+      2);
 }
 
 TEST(Cli, HelpListsFormatsAndAlgorithms) {

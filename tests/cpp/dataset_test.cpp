@@ -246,7 +246,7 @@ int runCli(const std::string& args) {
 
 TEST(DatasetCli, WritesFilesThatParseBackToTheSameCases) {
   const std::string dir = testing::TempDir() + "recurve-dataset-seed3";
-  ASSERT_EQ(runCli("dataset " + dir + " --seed 3"), 0);
+  ASSERT_EQ(runCli("dataset " + dir + " --seed 3 --force"), 0);
   const auto expected = generateDataset(3);
   std::ifstream indexFile(dir + "/index.json");
   ASSERT_TRUE(indexFile) << dir;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -30,7 +31,7 @@ bool registered(const std::string& id) {
 
 TEST(EvalCli, DatasetTableHasARowPerClassAndNoiseLevel) {
   const std::string dir = testing::TempDir() + "recurve-eval-dataset";
-  ASSERT_EQ(run("dataset " + dir + " --seed 2").status, 0);
+  ASSERT_EQ(run("dataset " + dir + " --seed 2 --force").status, 0);
   const CliRun r = run("eval " + dir + " --algorithms cncur --format csv");
   ASSERT_EQ(r.status, 0) << r.out;
   std::istringstream lines(r.out);
@@ -82,6 +83,53 @@ TEST(EvalCli, BadTruthIsReportedWithFileAndLine) {
   EXPECT_EQ(run("eval " + testing::TempDir() + "no-such-dataset").status, 2);
   EXPECT_EQ(run("eval --truth " + past + " --algorithm nope " + points).status, 2);
   EXPECT_EQ(run("eval --format xml " + points).status, 64);
+}
+
+TEST(EvalCli, DirectoriesAreRefusedWhereFilesBelong) {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::TempDir() + "recurve-eval-somedir";
+  fs::create_directories(dir);
+  const auto points = writeTemp("eval-dir.xy", "0 0\n1 0\n0 1\n");
+  const auto truth = writeTemp("eval-dir.gt", "0 1\n1 2\n0 2\n");
+  const CliRun asTruth = run("eval --truth " + dir + "/ " + points);
+  EXPECT_EQ(asTruth.status, 2);
+  EXPECT_EQ(asTruth.out, dir + "/: is a directory\n");
+  const CliRun asPoints = run("eval --truth " + truth + " " + dir);
+  EXPECT_EQ(asPoints.status, 2);
+  EXPECT_EQ(asPoints.out, dir + ": is a directory\n");
+  const CliRun fileAsDataset = run("eval " + points);
+  EXPECT_EQ(fileAsDataset.status, 2);
+  EXPECT_NE(fileAsDataset.out.find(points + ": not a directory"), std::string::npos)
+      << fileAsDataset.out;
+  const std::string indexDir = testing::TempDir() + "recurve-eval-index-dir";
+  fs::create_directories(indexDir + "/index.json");
+  EXPECT_NE(run("eval " + indexDir).out.find(indexDir + "/index.json: is a directory"),
+            std::string::npos);
+}
+
+TEST(EvalCli, DeeplyNestedIndexIsRefusedNamingTheFile) {
+  const std::string dir = testing::TempDir() + "recurve-eval-deep";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/index.json") << "{\"seed\":1,\"cases\":" << std::string(50'000, '[');
+  const CliRun r = run("eval " + dir);
+  EXPECT_EQ(r.status, 2) << r.out;  // was SIGSEGV in Boost's recursive parser
+  EXPECT_EQ(r.out, dir + "/index.json: line 1: nested deeper than 32 levels\n");
+  // Brackets inside strings are text, not nesting.
+  std::ofstream(dir + "/index.json")
+      << "{\"seed\":1,\"note\":\"" << std::string(100, '[') << "\",\"cases\":[]}";
+  const CliRun strings = run("eval " + dir + " --format csv");
+  EXPECT_EQ(strings.status, 0) << strings.out;
+  std::ofstream(dir + "/index.json") << std::string(2'000'000, ' ') << "{}";
+  EXPECT_NE(run("eval " + dir).out.find("index.json: larger than 1 MiB"), std::string::npos);
+}
+
+TEST(EvalCli, WriteErrorIsReported) {
+  const auto points = writeTemp("eval-full.xy", "0 0\n1 0\n0 1\n");
+  const auto truth = writeTemp("eval-full.gt", "0 1\n1 2\n0 2\n");
+  const CliRun r = test::runShell(test::cliPath() + " eval --truth " + truth +
+                                  " --algorithm cncur " + points + " 2>&1 >/dev/full");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(r.out, "recurve: write error: standard output: No space left on device\n");
 }
 
 // An open arc of 7 points: plain CNCUR (delta unset, closed curves only) joins its ends,

@@ -65,8 +65,10 @@ void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points);
 void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges);
 
 // A dataset directory: NAME.xy and NAME.gt per case and index.json. Writing creates the
-// directory; errors are Error naming the directory. Reading throws FileError (point_io.hpp)
-// for a missing or malformed file, naming it, and Error for a malformed index.
+// directory and writes over files of the same names; a directory that cannot be created
+// is an Error naming it, a failed write a WriteError (point_io.hpp) naming the file.
+// Reading throws FileError naming the file for a missing, malformed or too deeply nested
+// one (index.json included); parseDatasetIndex throws Error starting "index.json: ".
 void writeDatasetFiles(const std::string& dir, const std::vector<DatasetCase>& cases,
                        std::uint64_t seed);
 std::vector<DatasetCase> loadDataset(const std::string& dir);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <istream>
 #include <string>
 #include <vector>
@@ -9,6 +10,15 @@
 #include "recurve/types.hpp"
 
 namespace recurve {
+
+// Limits on text input, so that a stream without newlines (/dev/zero) or a runaway file
+// is refused instead of read into memory. A point line of two full-precision doubles is
+// under 50 bytes; 256 MiB holds the core's 4,000,000-point cap at 64 bytes a line (the
+// app's 32 MB file cap is stricter). Edges stop at 3 per point, the most a planar graph has.
+constexpr std::size_t kMaxLineBytes = 4096;
+constexpr std::uint64_t kMaxInputBytes = 256ull << 20;
+constexpr std::size_t kMaxInputPoints = 4'000'000;
+constexpr std::size_t kMaxInputEdges = 3 * kMaxInputPoints;
 
 // A parse failure naming the 1-based line.
 class ParseError : public Error {
@@ -26,23 +36,38 @@ struct ParsedPoints {
 };
 
 // One point per line: `x y`, separated by whitespace or a comma. Blank lines and lines
-// starting with '#' are skipped; a leading UTF-8 BOM and CR line endings are accepted.
-// Non-finite values are parsed (validation reports them with their index).
+// starting with '#' are skipped; a leading UTF-8 BOM and CR line endings are accepted, and
+// the last line needs no newline. Non-finite values are parsed (validation reports them
+// with their index). Control bytes (NUL, ESC, ...) in a point line, a line longer than
+// kMaxLineBytes, more than kMaxInputBytes or kMaxInputPoints are a ParseError; messages
+// quote the line only as excerptLine() does.
 ParsedPoints parsePoints(std::istream& in);
 
-// Ground-truth edges, one `i j` pair per line (0-based), '#' comments allowed.
+// Ground-truth edges, one `i j` pair per line (0-based), '#' comments allowed; the same
+// limits, with kMaxInputEdges.
 std::vector<Edge> parseEdges(std::istream& in);
 
-// A file that cannot be opened or parsed; the message names it, as `path: cannot open
-// file` or `name:line: message`.
+// At most about 60 characters of `line` for a message: bytes outside printable ASCII as
+// \xNN, a backslash as \\, and "..." when cut, so nothing reaches a terminal raw.
+std::string excerptLine(const std::string& line);
+
+// A file that cannot be opened, read or parsed; the message names it, as `path: is a
+// directory`, `path: cannot open file: REASON` or `name:line: message`.
 class FileError : public Error {
+ public:
+  using Error::Error;
+};
+
+// A failed write (a full disk, /dev/full): the message is `write error: NAME: REASON`.
+class WriteError : public Error {
  public:
   using Error::Error;
 };
 
 // parsePoints on a stream called `name` in errors (e.g. "<stdin>").
 ParsedPoints parsePointsNamed(std::istream& in, const std::string& name);
-// parsePoints and parseEdges on a file. Throw FileError.
+// parsePoints and parseEdges on a file. Throw FileError; a directory is refused, not read
+// as an empty file.
 ParsedPoints loadPoints(const std::string& path);
 std::vector<Edge> loadEdges(const std::string& path);
 

@@ -1,8 +1,13 @@
 // The dataset on disk: NAME.xy, NAME.gt and index.json per case, written and read back.
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <sstream>
 #include <string>
 
 // Boost 1.74's JSON parser includes the deprecated <boost/bind.hpp>, which announces the
@@ -28,9 +33,90 @@ std::string formatDouble(double v) {
   return buffer;
 }
 
-std::ofstream openOutput(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(path.string() + ": cannot write file");
+std::string reason(int error) { return error ? std::strerror(error) : "input/output error"; }
+
+// Writes one file and closes it, so that a failure to flush (a full disk, a link to
+// /dev/full) is seen here and not lost in a destructor.
+void writeFile(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw WriteError("write error: " + path.string() + ": " + reason(errno));
+  write(out);
+  errno = 0;
+  out.close();
+  if (!out) throw WriteError("write error: " + path.string() + ": " + reason(errno));
+}
+
+// index.json is a few kilobytes (156 cases); these bound what a hostile one can cost.
+constexpr std::size_t kMaxIndexBytes = 1 << 20;
+constexpr int kMaxIndexDepth = 32;
+
+// Reads at most kMaxIndexBytes of the index and refuses nesting deeper than
+// kMaxIndexDepth before Boost's recursive parser sees it: 50,000 '[' would overflow the
+// stack. Errors are Error starting with `name: `.
+std::string readIndexText(std::istream& in, const std::string& name) {
+  std::string text;
+  std::streambuf* buffer = in.rdbuf();
+  for (int c; buffer && (c = buffer->sbumpc()) != std::char_traits<char>::eof();) {
+    if (text.size() == kMaxIndexBytes)
+      throw Error(name + ": larger than " + std::to_string(kMaxIndexBytes >> 20) +
+                  " MiB, not a dataset index");
+    text += static_cast<char>(c);
+  }
+  int depth = 0;
+  std::size_t line = 1;
+  bool inString = false, escaped = false;
+  for (const char c : text) {
+    line += c == '\n';
+    if (inString) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxIndexDepth)
+        throw Error(name + ": line " + std::to_string(line) + ": nested deeper than " +
+                    std::to_string(kMaxIndexDepth) + " levels");
+    } else if (c == ']' || c == '}') {
+      depth = std::max(depth - 1, 0);
+    }
+  }
+  return text;
+}
+
+std::vector<DatasetIndexEntry> parseIndex(std::istream& input, const std::string& name) {
+  namespace pt = boost::property_tree;
+  std::istringstream in(readIndexText(input, name));
+  pt::ptree root;
+  try {
+    pt::read_json(in, root);
+  } catch (const pt::json_parser_error& e) {
+    throw Error(name + ": line " + std::to_string(e.line()) + ": " + e.message());
+  }
+  const auto cases = root.get_child_optional("cases");
+  if (!cases) throw Error(name + ": no \"cases\" array");
+  std::vector<DatasetIndexEntry> out;
+  for (const auto& [key, item] : *cases) {
+    (void)key;
+    DatasetIndexEntry entry;
+    try {
+      entry.name = item.get<std::string>("name");
+      entry.featureClass = item.get<std::string>("class");
+      entry.shape = item.get<std::string>("shape", "");
+      entry.sampling = item.get<std::string>("sampling", "");
+      entry.noise = item.get<double>("noise", 0.0);
+    } catch (const pt::ptree_error& e) {
+      throw Error(name + ": case " + std::to_string(out.size()) + ": " + e.what());
+    }
+    if (entry.name.empty() || entry.name.find_first_of("/\\") != std::string::npos)
+      throw Error(name + ": case " + std::to_string(out.size()) + ": bad name '" +
+                  excerptLine(entry.name) + "'");
+    out.push_back(std::move(entry));
+  }
   return out;
 }
 
@@ -55,34 +141,7 @@ void writeDatasetIndex(std::ostream& out, const std::vector<DatasetCase>& cases,
 }
 
 std::vector<DatasetIndexEntry> parseDatasetIndex(std::istream& in) {
-  namespace pt = boost::property_tree;
-  pt::ptree root;
-  try {
-    pt::read_json(in, root);
-  } catch (const pt::json_parser_error& e) {
-    throw Error("index.json: line " + std::to_string(e.line()) + ": " + e.message());
-  }
-  const auto cases = root.get_child_optional("cases");
-  if (!cases) throw Error("index.json: no \"cases\" array");
-  std::vector<DatasetIndexEntry> out;
-  for (const auto& [key, item] : *cases) {
-    (void)key;
-    DatasetIndexEntry entry;
-    try {
-      entry.name = item.get<std::string>("name");
-      entry.featureClass = item.get<std::string>("class");
-      entry.shape = item.get<std::string>("shape", "");
-      entry.sampling = item.get<std::string>("sampling", "");
-      entry.noise = item.get<double>("noise", 0.0);
-    } catch (const pt::ptree_error& e) {
-      throw Error("index.json: case " + std::to_string(out.size()) + ": " + e.what());
-    }
-    if (entry.name.empty() || entry.name.find_first_of("/\\") != std::string::npos)
-      throw Error("index.json: case " + std::to_string(out.size()) + ": bad name '" + entry.name +
-                  "'");
-    out.push_back(std::move(entry));
-  }
-  return out;
+  return parseIndex(in, "index.json");
 }
 
 void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points) {
@@ -94,11 +153,28 @@ void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges) {
 }
 
 std::vector<DatasetCase> loadDataset(const std::string& dirName) {
-  const std::filesystem::path dir(dirName);
-  std::ifstream indexFile(dir / "index.json");
-  if (!indexFile) throw FileError((dir / "index.json").string() + ": cannot open file");
+  namespace fs = std::filesystem;
+  const fs::path dir(dirName);
+  std::error_code failure;
+  const fs::file_status status = fs::status(dir, failure);
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw FileError(dirName + ": not a directory (a dataset is a folder with index.json)");
+  const fs::path indexPath = dir / "index.json";
+  if (fs::is_directory(fs::status(indexPath, failure)))
+    throw FileError(indexPath.string() + ": is a directory");
+  errno = 0;
+  std::ifstream indexFile(indexPath, std::ios::binary);
+  if (!indexFile) throw FileError(indexPath.string() + ": cannot open file: " + reason(errno));
+  std::vector<DatasetIndexEntry> entries;
+  try {
+    entries = parseIndex(indexFile, indexPath.string());
+  } catch (const std::ios_base::failure& e) {
+    throw FileError(indexPath.string() + ": read error: " + e.code().message());
+  } catch (const Error& e) {
+    throw FileError(e.what());
+  }
   std::vector<DatasetCase> cases;
-  for (const DatasetIndexEntry& entry : parseDatasetIndex(indexFile)) {
+  for (const DatasetIndexEntry& entry : entries) {
     DatasetCase c;
     c.name = entry.name;
     c.featureClass = entry.featureClass;
@@ -119,15 +195,11 @@ void writeDatasetFiles(const std::string& dirName, const std::vector<DatasetCase
   std::filesystem::create_directories(dir, failure);
   if (failure) throw Error(dirName + ": cannot create directory: " + failure.message());
   for (const DatasetCase& c : cases) {
-    auto points = openOutput(dir / (c.name + ".xy"));
-    writeDatasetPoints(points, c.points);
-    auto truth = openOutput(dir / (c.name + ".gt"));
-    writeDatasetEdges(truth, c.truth);
-    if (!points || !truth) throw Error(dirName + ": write failed for case " + c.name);
+    writeFile(dir / (c.name + ".xy"),
+              [&](std::ostream& out) { writeDatasetPoints(out, c.points); });
+    writeFile(dir / (c.name + ".gt"), [&](std::ostream& out) { writeDatasetEdges(out, c.truth); });
   }
-  auto index = openOutput(dir / "index.json");
-  writeDatasetIndex(index, cases, seed);
-  if (!index) throw Error(dirName + ": write failed for index.json");
+  writeFile(dir / "index.json", [&](std::ostream& out) { writeDatasetIndex(out, cases, seed); });
 }
 
 }  // namespace recurve
