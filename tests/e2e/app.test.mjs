@@ -19,6 +19,11 @@ test('opens on the default example, already reconstructed', async () => {
   const text = await waitForStats(page, (s) => / curves? · /.test(s));
   const s = parseStats(text);
   assert.ok(s.points > 0 && s.curves >= 1, text);
+  // The default algorithm is auto, which needs no parameter set.
+  assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
+  assert.match(await page.getByTestId('param-denoise-value').textContent(), /^1$/);
+  // CNCUR, when chosen, starts with the app's δ.
+  await page.getByTestId('algorithm').selectOption('cncur');
   assert.match(await page.getByTestId('param-delta-value').textContent(), /^1\.8$/);
   await screenshot(page, 'app-default-light');
   assert.deepEqual(errors, []);

@@ -164,6 +164,8 @@ test('the help overlay opens with ? and lists the shortcuts', async () => {
 
 test('parameters update live and show their value', async () => {
   const { context, page } = await freshPage();
+  await page.getByTestId('algorithm').selectOption('cncur');
+  await waitForStats(page, (s) => / curves? · /.test(s));
   const before = await stats(page);
   const slider = page.getByTestId('param-delta');
   await slider.fill('3');

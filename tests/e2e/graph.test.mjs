@@ -25,7 +25,7 @@ test('sig-connect2d lights up the intermediate-graph layer', async () => {
   await page.getByTestId('example-corners').click();
   await waitForStats(page, (s) => s.startsWith('160 points'));
   const box = page.getByTestId('layer-graph');
-  assert.equal(await box.isDisabled(), true, 'CNCUR reports no intermediate graph');
+  assert.equal(await box.isDisabled(), true, 'auto reports no intermediate graph');
 
   await page.getByTestId('algorithm').selectOption('sig-connect2d');
   await page.locator('[data-testid="layers-menu"] summary').click();

@@ -109,12 +109,13 @@ export function parseStats(text) {
 
 /** The canvas pixels that satisfy every rule [wr, wg, wb, t]: wr*r + wg*g + wb*b > t, as
  * their count and bounding box (device pixels). Works for the 2D and the WebGL2 renderer
- * alike (the canvas is copied onto a 2D one). */
-export async function matchingPixels(page, rules) {
+ * alike (the canvas is copied onto a 2D one). `which` names the canvas by test id: the
+ * drawing, or the overlay above it. */
+export async function matchingPixels(page, rules, which = 'canvas') {
   await page.waitForTimeout(150);
-  return page.evaluate((rules) => {
+  return page.evaluate(([rules, which]) => {
     const canvas = /** @type {HTMLCanvasElement} */ (
-      document.querySelector('[data-testid="canvas"]')
+      document.querySelector(`[data-testid="${which}"]`)
     );
     const copy = document.createElement('canvas');
     copy.width = canvas.width;
@@ -137,12 +138,12 @@ export async function matchingPixels(page, rules) {
       }
     }
     return box;
-  }, rules);
+  }, /** @type {[number[][], string]} */ ([rules, which]));
 }
 
 /** How many canvas pixels satisfy the rules (see matchingPixels). */
-export async function countPixels(page, rules) {
-  return (await matchingPixels(page, rules)).count;
+export async function countPixels(page, rules, which = 'canvas') {
+  return (await matchingPixels(page, rules, which)).count;
 }
 
 export async function screenshot(page, name) {

@@ -27,6 +27,8 @@ const bluePixels = (page) =>
 
 test('dragging a point updates the curve live, then settles to the full result', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  // CNCUR is local: its session patches the edges while a point is dragged.
+  await page.getByTestId('algorithm').selectOption('cncur');
   await clearDrawing(page);
   const [cx, cy] = await clickCircle(page, 24, 150);
   await waitForStats(page, (s) => s.startsWith('24 points · 24 edges · 1 curve'));
@@ -64,6 +66,8 @@ const slatePixels = (page) =>
 
 test('the Delaunay layer stays on screen while a point is dragged', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  // CNCUR is local: its session patches the edges while a point is dragged.
+  await page.getByTestId('algorithm').selectOption('cncur');
   await clearDrawing(page);
   const [cx, cy] = await clickCircle(page, 30, 180);
   await clickCircle(page, 12, 60);

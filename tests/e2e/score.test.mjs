@@ -36,13 +36,15 @@ async function waitForScore(page, predicate, timeout = 20_000) {
 
 const f1Of = (text) => Number(text.match(/F1 ([\d.]+)/)?.[1] ?? NaN);
 
-test('an example with truth scores exact with CNCUR and not with the alpha shape', async () => {
+test('an example with truth scores exact by default and with CNCUR, not with the alpha shape', async () => {
   const { context, page, errors } = await freshPage();
   await openExample(page, 'blob');
   await waitForStats(page, (s) => s.startsWith('160 points'));
   const exact = await waitForScore(page, (s) => s.includes('✓ exact'));
   assert.equal(f1Of(exact), 1, exact);
   assert.match(exact, /F1 1\.000/);
+  // The topology is shown in the panel itself, not only in a tooltip.
+  assert.match(await page.getByTestId('score-topology').textContent(), /^✓ 1 piece, 1 loop$/);
   assert.match(exact, /Hausdorff 0\.00 %/);
   await screenshot(page, 'score-exact');
 

@@ -56,6 +56,10 @@ test('a gallery example is shared by name, with its parameters', async () => {
   const a = await freshPage();
   await a.page.getByTestId('examples').click();
   await a.page.getByTestId('example-spiral').click();
+  await waitForStats(a.page, (s) => s.startsWith('150 points'));
+  assert.match(await shareLink(a.page), /#ex=spiral&alg=auto/);
+  await a.page.keyboard.press('Escape');
+  await a.page.getByTestId('algorithm').selectOption('cncur');
   const text = await waitForStats(a.page, (s) => s.startsWith('150 points'));
   const link = await shareLink(a.page);
   assert.match(link, /#ex=spiral&alg=cncur&p\.delta=1\.8/);

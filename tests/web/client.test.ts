@@ -52,6 +52,8 @@ class FakeWorker implements WorkerLike {
         warnings: [],
         delaunayEdges: null,
         graphEdges: null,
+        proxyPoints: null,
+        proxyEdges: null,
         score: null,
         ...extra,
       },
@@ -175,6 +177,11 @@ describe('RecurveClient', () => {
       openEnds: 2,
       truthOpenEnds: 2,
       manifold: true,
+      components: 1,
+      truthComponents: 1,
+      cycles: 0,
+      truthCycles: 0,
+      topologyCorrect: true,
     };
     w.answer(w.received[0].id, 3, { score });
     const outcome = await pending;

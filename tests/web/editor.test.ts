@@ -192,16 +192,16 @@ describe('Editor', () => {
     const example = findExample(defaultExampleId)!.build();
     expect(editor.drawing.points.view()).toEqual(example.xy);
     expect(editor.unmodifiedExample).toBe(defaultExampleId);
-    expect(host.algorithm).toBe('cncur');
-    expect(host.params.delta).toEqual({ value: 1.8, enabled: true });
+    expect(host.algorithm).toBe('auto');
+    expect(host.params.denoise).toEqual({ value: 1, enabled: true });
     expect(client.requests).toHaveLength(1);
-    expect(client.requests[0].options).toEqual({ algorithm: 'cncur', params: { delta: 1.8 } });
+    expect(client.requests[0].options).toEqual({ algorithm: 'auto', params: { denoise: 1 } });
     expect(client.requests[0].request.truth).toBe(editor.applicableTruth);
     expect(host.stats).toMatch(/210 points/);
     expect(host.detail).toMatch(/1 closed, 1 open/);
     expect(host.score).toMatchObject({ state: 'shown', moved: false });
     expect(host.score.value?.exact).toBe(true);
-    expect(host.layers.available).toEqual({ graph: false, truth: true });
+    expect(host.layers.available).toEqual({ graph: false, proxy: false, truth: true });
     expect(editor.freshResult()).toBe(editor.result);
   });
 
@@ -381,7 +381,7 @@ describe('Editor', () => {
     expect(await tab.editor.restoreOwnDrawing()).toBe(true);
     await flush();
     expect(tab.editor.drawing.points.snapshot()).toEqual(ownPoints);
-    expect(tab.editor.algorithm).toBe('cncur');
+    expect(tab.editor.algorithm).toBe('auto'); // the own drawing's algorithm, the default
     expect(tab.host.ownDrawing).toBe(false);
     tab.editor.undo();
     expect(tab.editor.drawing.points.count).toBe(5);
@@ -516,6 +516,8 @@ describe('Editor', () => {
     const { client, editor } = setUp();
     editor.loadExample(defaultExampleId, false);
     await flush();
+    editor.setAlgorithm('cncur');
+    await flush();
     editor.setParam('delta', { value: 1.8, enabled: false });
     await flush();
     expect(client.requests.at(-1)?.options).toEqual({ algorithm: 'cncur', params: {} });
@@ -530,6 +532,9 @@ describe('Editor', () => {
     const sessions = await SessionClient.start(() => new InProcessWorker(engine));
     const { client, host, editor } = setUp({ sessions });
     editor.loadExample(defaultExampleId, false);
+    await flush();
+    // A local algorithm: its session patches the result while the drag lasts.
+    editor.setAlgorithm('cncur');
     await flush();
     await editor.settled();
     await flush();

@@ -6,6 +6,7 @@ import { RecurveError } from '../../web/src/core/errors';
 import type { RecurveModule } from '../../web/src/core/types';
 import { arc, chainEdges, circle, edgeKeys, ellipse, shuffle, toXY } from './shapes';
 import { loadEngine, loadNodeModule } from './wasmModule';
+import { findExample } from '../../web/src/editor/examples';
 
 let engine: Engine;
 beforeAll(async () => {
@@ -155,6 +156,34 @@ describe('the intermediate graph for the graph layer', () => {
   });
 });
 
+describe('auto, the default, and its denoised proxy for the proxy layer', () => {
+  it('comes first in the registry, so the app and a link without alg= use it', () => {
+    expect(engine.algorithms()[0].id).toBe('auto');
+  });
+
+  it("gives the gallery's noisy circle as one closed curve, with a proxy to draw", () => {
+    const noisy = findExample('noise')!.build();
+    const r = engine.reconstruct(noisy.xy, { algorithm: 'auto' });
+    expect(r.polylines).toHaveLength(1);
+    expect(r.polylines[0].closed).toBe(true);
+    expect(r.polylines[0].indices.length).toBe(noisy.xy.length / 2);
+    const points = r.proxyPoints!;
+    const edges = r.proxyEdges!;
+    expect(points).toBeInstanceOf(Float64Array);
+    expect(edges).toBeInstanceOf(Uint32Array);
+    expect(points.length % 2).toBe(0);
+    expect(edges.length).toBeGreaterThan(0);
+    for (const i of edges) expect(i).toBeLessThan(points.length / 2);
+  });
+
+  it('builds no proxy for clean samples', () => {
+    const r = engine.reconstruct(shuffle(circle(120), 3).xy, { algorithm: 'auto' });
+    expect(r.polylines).toHaveLength(1);
+    expect(r.proxyPoints).toBeUndefined();
+    expect(r.proxyEdges).toBeUndefined();
+  });
+});
+
 describe('Delaunay edges for the Delaunay layer', () => {
   it('returns the triangulation over caller indices', async () => {
     expect(typeof (await loadNodeModule()).delaunayEdges).toBe('function');
@@ -237,6 +266,18 @@ describe('benchmark metrics and dataset through the engine', () => {
     expect(missing.precision).toBe(1);
     expect(missing.recall).toBeCloseTo(1 - 2 / c.truth.length, 12);
     expect(missing.hausdorff).toBeGreaterThan(0);
+  });
+
+  it('measures topology: pieces and cycles over all points, against the truth', () => {
+    const c = engine.generateDataset(1).find((x) => x.name === 'smooth-circle-dense')!;
+    const right = engine.evaluate(c.xy, c.truth, c.truth);
+    expect(right).toMatchObject({ components: 1, cycles: 1, topologyCorrect: true });
+    // Two edges dropped: the circle becomes two open pieces and loses its cycle.
+    const broken = engine.evaluate(c.xy, Uint32Array.from([...c.truth].slice(4)), c.truth);
+    expect(broken.truthComponents).toBe(1);
+    expect(broken.truthCycles).toBe(1);
+    expect(broken.cycles).toBe(0);
+    expect(broken.topologyCorrect).toBe(false);
   });
 
   it('reports truth that does not fit the points as a RecurveError', () => {

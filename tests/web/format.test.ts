@@ -45,16 +45,24 @@ describe('status text', () => {
     openEnds: 2,
     truthOpenEnds: 0,
     manifold: true,
+    components: 2,
+    truthComponents: 1,
+    cycles: 0,
+    truthCycles: 1,
+    topologyCorrect: false,
   };
 
   it('shows a score as exact or not, F1 and Hausdorff as a share of the diagonal', () => {
     expect(formatScore(score)).toEqual({
       exact: '✗ not exact',
+      topology: '✗ 2 pieces, 0 loops (truth 1, 1)',
       f1: 'F1 0.818',
       hausdorff: 'Hausdorff 1.23 %',
     });
-    expect(formatScore({ ...score, exact: true, f1: 1, hausdorff: 0 })).toEqual({
+    const right = { components: 1, cycles: 1, topologyCorrect: true };
+    expect(formatScore({ ...score, ...right, exact: true, f1: 1, hausdorff: 0 })).toEqual({
       exact: '✓ exact',
+      topology: '✓ 1 piece, 1 loop',
       f1: 'F1 1.000',
       hausdorff: 'Hausdorff 0.00 %',
     });
@@ -66,6 +74,7 @@ describe('status text', () => {
     expect(text).toContain('9 of 12 true edges found, 1 extra edge.');
     expect(text).toContain('Precision 0.900, recall 0.750.');
     expect(text).toContain('2 curves (truth 1), 2 open ends (truth 0)');
+    expect(text).toContain('Topology wrong: 2 pieces and 0 independent loops (truth 1 and 1).');
     expect(describeScore({ ...score, manifold: false })).toMatch(/more than two edges/);
   });
 });

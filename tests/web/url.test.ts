@@ -101,6 +101,12 @@ describe('share links: hash', () => {
     expect(back?.points?.length).toBe(points.length);
   });
 
+  it('reads a link that names no algorithm as asking for the default', async () => {
+    const state = await decodeHash('#ex=hundred-thousand');
+    expect(state?.example).toBe('hundred-thousand');
+    expect(state?.algorithm).toBe('');
+  });
+
   it('treats an empty hash as no state', async () => {
     expect(await decodeHash('')).toBeNull();
     expect(await decodeHash('#')).toBeNull();
@@ -109,7 +115,6 @@ describe('share links: hash', () => {
   const malformed: [string, string][] = [
     ['garbage', '#hello'],
     ['unknown field', '#ex=blob&alg=cncur&zzz=1'],
-    ['no algorithm', '#ex=blob'],
     ['bad number', '#ex=blob&alg=cncur&p.delta=1.8x'],
     ['infinite number', '#ex=blob&alg=cncur&p.delta=1e999'],
     ['bad view', '#ex=blob&alg=cncur&view=1,2'],

@@ -50,7 +50,11 @@ export class App implements CommandHost {
     const asked = new URLSearchParams(location.search).get('renderer');
     this.renderer = pickRenderer(this.canvas, asked);
     this.canvas.dataset.renderer = this.renderer.kind;
-    const overlayCanvas = el('canvas', { class: 'pointer-layer', 'aria-hidden': 'true' });
+    const overlayCanvas = el('canvas', {
+      class: 'pointer-layer',
+      'data-testid': 'overlay',
+      'aria-hidden': 'true',
+    });
     this.overlay = new Overlay(overlayCanvas);
     this.toolbar = new Toolbar(client.algorithms);
     const host: EditorHost = {
@@ -176,8 +180,15 @@ export class App implements CommandHost {
 
   private draw(): void {
     const palette = currentPalette();
-    this.renderer.draw(this.editor.scene(), this.editor.viewport, palette);
-    this.overlay.draw(this.editor.lasso, this.editor.hoverOnScreen(), palette);
+    const scene = this.editor.scene();
+    this.renderer.draw(scene, this.editor.viewport, palette);
+    this.overlay.draw(
+      this.editor.lasso,
+      this.editor.hoverOnScreen(),
+      palette,
+      scene.layers.proxy ? scene.proxy : null,
+      this.editor.viewport,
+    );
   }
 
   private resize(): void {

@@ -12,8 +12,10 @@ namespace recurve::noisy {
 namespace {
 
 // Turns smaller than this (about 6 degrees) bend neither way: straight runs have turns of
-// rounding size whose signs mean nothing.
-constexpr double kVisibleTurn = 0.1;
+// rounding size whose signs mean nothing. Compared through its tangent, with products and
+// sums only, so the native and the wasm build decide every turn alike (their atan2 differ
+// in the last bit).
+constexpr double kTanVisibleTurn = 0.10033467208545055;  // tan(0.1)
 // Turns looked at behind a leaf.
 constexpr std::size_t kChainWindow = 8;
 // The smallest loop of clusters a coarse curve may have.
@@ -25,10 +27,14 @@ bool lexicographicLess(const Point& p, const Point& q) {
   return p.x < q.x || (p.x == q.x && p.y < q.y);
 }
 
-// Signed turning angle at b on the way a -> b -> c.
-double turn(const Point& a, const Point& b, const Point& c) {
+// The turn at b on the way a -> b -> c: +1 left, -1 right, 0 when it bends less than
+// kTanVisibleTurn's angle.
+int visibleTurn(const Point& a, const Point& b, const Point& c) {
   const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
-  return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  const double cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
+  if (dot > 0 && std::abs(cross) <= kTanVisibleTurn * dot) return 0;
+  if (cross == 0) return 0;  // straight back: no side to bend to
+  return cross > 0 ? 1 : -1;
 }
 
 double distance(const Point& a, const Point& b) { return std::sqrt(squaredDistance(a, b)); }
@@ -130,7 +136,7 @@ std::vector<double> zigzagAtLeaves(const DelaunayGraph& g, const std::vector<Edg
   for (const auto& [a, b] : edges) ++degree[a], ++degree[b];
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
     if (degree[v] == 0) out[v] = inf;
-  std::vector<double> turns;
+  std::vector<int> turns;
   for (const Polyline& line : extractPolylines(g.vertexCount(), edges)) {
     if (line.closed) continue;
     const auto& ids = line.indices;
@@ -144,13 +150,11 @@ std::vector<double> zigzagAtLeaves(const DelaunayGraph& g, const std::vector<Edg
       }
       auto at = [&](std::size_t k) { return g.points[ids[fromFront ? k : ids.size() - 1 - k]]; };
       turns.clear();
-      for (std::size_t k = 1; k + 1 < m; ++k) turns.push_back(turn(at(k - 1), at(k), at(k + 1)));
+      for (std::size_t k = 1; k + 1 < m; ++k)
+        turns.push_back(visibleTurn(at(k - 1), at(k), at(k + 1)));
       std::size_t flips = 0;
-      for (std::size_t k = 1; k < turns.size(); ++k) {
-        if (std::abs(turns[k]) > kVisibleTurn && std::abs(turns[k - 1]) > kVisibleTurn &&
-            (turns[k] > 0) != (turns[k - 1] > 0))
-          ++flips;
-      }
+      for (std::size_t k = 1; k < turns.size(); ++k)
+        if (turns[k] != 0 && turns[k - 1] != 0 && turns[k] != turns[k - 1]) ++flips;
       out[leaf] = static_cast<double>(flips) / static_cast<double>(turns.size() - 1);
     }
   }
@@ -164,8 +168,11 @@ std::optional<CoarseCurve> orderAlongCoarseCurve(const DelaunayGraph& g, double 
   if (coarse.vertexCount() != centroids.size() || coarse.dimension < 2) return std::nullopt;
   // The centroids average the noise out, so the clean rule applies: SIG edges, degree
   // reduction, and no joining of ends beyond touching spheres of influence.
-  const std::vector<Edge> curve =
-      sig::initialGraph(coarse, sig::measure(coarse), 1.0).edges(coarse);
+  std::vector<Edge> curve = sig::initialGraph(coarse, sig::measure(coarse), 1.0).edges(coarse);
+  // Sorted, the coarse polylines start and run the same way whatever order CGAL stored the
+  // triangulation in (which differs between standard libraries): the samples' positions,
+  // and so their order, are measured from those starts.
+  std::sort(curve.begin(), curve.end());
   std::vector<std::uint32_t> degree(coarse.vertexCount(), 0);
   for (const auto& [a, b] : curve) ++degree[a], ++degree[b];
   if (std::any_of(degree.begin(), degree.end(), [](std::uint32_t d) { return d != 1 && d != 2; }))

@@ -49,5 +49,9 @@ export function fromRawResult(raw: RawResult): Reconstruction {
     warnings: [...raw.warnings],
   };
   if (raw.graphEdges instanceof Uint32Array) out.graphEdges = raw.graphEdges;
+  if (raw.proxyPoints instanceof Float64Array && raw.proxyEdges instanceof Uint32Array) {
+    out.proxyPoints = raw.proxyPoints;
+    out.proxyEdges = raw.proxyEdges;
+  }
   return out;
 }

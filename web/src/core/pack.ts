@@ -28,10 +28,14 @@ export function packReconstruction(
     warnings: r.warnings,
     delaunayEdges,
     graphEdges: r.graphEdges ?? null,
+    proxyPoints: r.proxyPoints ?? null,
+    proxyEdges: r.proxyEdges ?? null,
     score,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
   if (r.graphEdges) transfer.push(r.graphEdges.buffer);
+  if (r.proxyPoints) transfer.push(r.proxyPoints.buffer);
+  if (r.proxyEdges) transfer.push(r.proxyEdges.buffer);
   if (delaunayEdges) transfer.push(delaunayEdges.buffer);
   return { packed, transfer: transfer as ArrayBuffer[] };
 }
@@ -43,5 +47,9 @@ export function unpackReconstruction(p: PackedReconstruction): Reconstruction {
   }));
   const out: Reconstruction = { edges: p.edges, polylines, stats: p.stats, warnings: p.warnings };
   if (p.graphEdges) out.graphEdges = p.graphEdges;
+  if (p.proxyPoints && p.proxyEdges) {
+    out.proxyPoints = p.proxyPoints;
+    out.proxyEdges = p.proxyEdges;
+  }
   return out;
 }

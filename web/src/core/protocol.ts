@@ -90,6 +90,8 @@ export interface PackedReconstruction {
   warnings: string[];
   delaunayEdges: Uint32Array | null;
   graphEdges: Uint32Array | null;
+  proxyPoints: Float64Array | null;
+  proxyEdges: Uint32Array | null;
   /** Against the request's truth, when it had one. */
   score: Score | null;
 }

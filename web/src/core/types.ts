@@ -43,6 +43,10 @@ export interface Reconstruction {
   warnings: string[];
   /** The algorithm's intermediate graph (e.g. SIG) as flat pairs, when it reports one. */
   graphEdges?: Uint32Array;
+  /** The denoised proxy the samples were ordered along (auto on noisy input): its own
+   * points as flat [x0, y0, x1, y1, ...], and edges as flat pairs of their indices. */
+  proxyPoints?: Float64Array;
+  proxyEdges?: Uint32Array;
 }
 
 export interface ReconstructOptions {
@@ -71,6 +75,14 @@ export interface Score {
   truthOpenEnds: number;
   /** Every vertex of the reconstruction has degree at most 2. */
   manifold: boolean;
+  /** Connected pieces over all points (an isolated point is one) and independent cycles,
+   * of the reconstruction and of the truth. */
+  components: number;
+  truthComponents: number;
+  cycles: number;
+  truthCycles: number;
+  /** As many pieces and cycles as the truth: one circle, not fragments or extra loops. */
+  topologyCorrect: boolean;
 }
 
 /** One case of the core's ground-truth benchmark dataset (dataset.hpp). */
@@ -97,6 +109,8 @@ export interface RawResult {
   stats: Stats;
   warnings: string[];
   graphEdges?: Uint32Array;
+  proxyPoints?: Float64Array;
+  proxyEdges?: Uint32Array;
 }
 
 /** What module functions return when the core reports a problem. */

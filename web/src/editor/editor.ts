@@ -114,6 +114,7 @@ export class Editor implements ToolHost {
     points: true,
     delaunay: false,
     graph: false,
+    proxy: false,
     result: true,
     truth: false,
   };
@@ -356,6 +357,10 @@ export class Editor implements ToolHost {
       delaunay: fresh ? this.delaunay : null,
       liveDelaunay: fresh ? null : (this.live?.delaunayEdges ?? null),
       graph: result?.graphEdges ?? null,
+      proxy:
+        result?.proxyPoints && result.proxyEdges
+          ? { points: result.proxyPoints, edges: result.proxyEdges }
+          : null,
       truth: this.applicableTruth,
       selection: this.selection,
       layers: this.layers,
@@ -443,7 +448,9 @@ export class Editor implements ToolHost {
   /** Applies a link or autosave state after checking all of it. Returns success. */
   applyState(state: SavedState, undoable: boolean, source: string): boolean {
     const status = this.host.status;
-    const info = this.algorithms.find((a) => a.id === state.algorithm);
+    // A link that names no algorithm gets the default, the first in the registry.
+    const id = state.algorithm || this.algorithms[0]?.id;
+    const info = this.algorithms.find((a) => a.id === id);
     if (!info) {
       status.showMessage(
         `${source} uses an unknown algorithm (“${state.algorithm}”); nothing was changed.`,
@@ -557,6 +564,7 @@ export class Editor implements ToolHost {
   private refreshLayers(): void {
     this.host.showLayers(this.layers, {
       graph: Boolean(this.result?.graphEdges),
+      proxy: Boolean(this.result?.proxyPoints),
       truth: this.applicableTruth !== null,
     });
   }

@@ -23,10 +23,19 @@ export function formatStats(stats: Stats): string {
 
 /** The score panel's figures: edge F1 to three decimals, Hausdorff as a percentage of
  * the bounding-box diagonal. */
-export function formatScore(score: Score): { exact: string; f1: string; hausdorff: string } {
+export function formatScore(score: Score): {
+  exact: string;
+  topology: string;
+  f1: string;
+  hausdorff: string;
+} {
   const percent = score.hausdorff * 100;
+  const shape = `${plural(score.components, 'piece')}, ${plural(score.cycles, 'loop')}`;
   return {
     exact: score.exact ? '✓ exact' : '✗ not exact',
+    topology: score.topologyCorrect
+      ? `✓ ${shape}`
+      : `✗ ${shape} (truth ${score.truthComponents}, ${score.truthCycles})`,
     f1: `F1 ${score.f1.toFixed(3)}`,
     hausdorff: `Hausdorff ${percent < 10 ? percent.toFixed(2) : percent.toFixed(1)} %`,
   };
@@ -38,6 +47,7 @@ export function describeScore(score: Score): string {
     `${score.matchedEdges.toLocaleString('en')} of ${plural(score.truthEdges, 'true edge')} found, ${plural(score.edges - score.matchedEdges, 'extra edge')}.`,
     `Precision ${score.precision.toFixed(3)}, recall ${score.recall.toFixed(3)}.`,
     `Hausdorff ${score.hausdorff.toPrecision(3)} and RMS ${score.rms.toPrecision(3)} of the bounding-box diagonal.`,
+    `Topology ${score.topologyCorrect ? 'right' : 'wrong'}: ${plural(score.components, 'piece')} and ${plural(score.cycles, 'independent loop')} (truth ${score.truthComponents} and ${score.truthCycles}).`,
     `${plural(score.curves, 'curve')} (truth ${score.truthCurves}), ${plural(score.openEnds, 'open end')} (truth ${score.truthOpenEnds})${score.manifold ? '' : ', some points with more than two edges'}.`,
   ];
   return lines.join('\n');

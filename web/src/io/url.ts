@@ -32,6 +32,7 @@ export interface ShareState {
   /** A gallery example id, or absent for custom points. */
   example?: string;
   points?: Float64Array;
+  /** An algorithm id; empty when a link names none, which means the app's default. */
   algorithm: string;
   params: Record<string, number>;
   view?: ViewState;
@@ -259,7 +260,6 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
       fail(`unknown field “${name.slice(0, 20)}”`);
     }
   }
-  if (!state.algorithm) fail('no algorithm');
   if (state.example !== undefined && hasPoints) fail('both an example and points');
   if (state.example === undefined && !hasPoints) fail('no points and no example');
   if (hasPoints) {

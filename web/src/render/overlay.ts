@@ -1,6 +1,8 @@
 // A 2D canvas over the drawing for what follows the pointer (the lasso, the ring around
-// the point under it), so those redraw without touching the drawing's layers.
-import { fitBackingStore } from './scene';
+// the point under it), so those redraw without touching the drawing's layers, and for the
+// denoised proxy, which has points of its own and so fits neither renderer's point buffers.
+import type { Viewport } from '../editor/viewport';
+import { fitBackingStore, type Scene } from './scene';
 import type { Palette } from './theme';
 
 export class Overlay {
@@ -19,14 +21,41 @@ export class Overlay {
     this.drawn = true;
   }
 
-  /** Draws the lasso (CSS pixels, flat x, y) and a ring at `hover` (CSS pixels). */
-  draw(lasso: number[] | null, hover: [number, number] | null, palette: Palette): void {
+  /** Draws the proxy (when its layer is on), the lasso (CSS pixels, flat x, y) and a ring
+   * at `hover` (CSS pixels). */
+  draw(
+    lasso: number[] | null,
+    hover: [number, number] | null,
+    palette: Palette,
+    proxy: Scene['proxy'] = null,
+    view: Viewport | null = null,
+  ): void {
     const ctx = this.ctx;
-    if (!lasso && !hover && !this.drawn) return;
+    if (!lasso && !hover && !proxy && !this.drawn) return;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
     this.drawn = false;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    if (proxy && view) {
+      const { points, edges } = proxy;
+      ctx.strokeStyle = palette.proxy;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      for (let k = 0; k + 1 < edges.length; k += 2) {
+        const a = edges[k],
+          b = edges[k + 1];
+        ctx.moveTo(view.toScreenX(points[2 * a]), view.toScreenY(points[2 * a + 1]));
+        ctx.lineTo(view.toScreenX(points[2 * b]), view.toScreenY(points[2 * b + 1]));
+      }
+      ctx.stroke();
+      ctx.fillStyle = palette.proxy;
+      for (let i = 0; i + 1 < points.length; i += 2) {
+        ctx.beginPath();
+        ctx.arc(view.toScreenX(points[i]), view.toScreenY(points[i + 1]), 2.5, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+      this.drawn = true;
+    }
     if (hover) {
       ctx.strokeStyle = palette.pointSelected;
       ctx.lineWidth = 2;

@@ -9,6 +9,8 @@ export interface Layers {
   points: boolean;
   delaunay: boolean;
   graph: boolean;
+  /** The denoised proxy an algorithm ordered noisy samples along (auto). */
+  proxy: boolean;
   result: boolean;
   truth: boolean;
 }
@@ -25,6 +27,8 @@ export interface Scene {
   /** The session's Delaunay edges while editing; drawn when `delaunay` is null. */
   liveDelaunay: LiveEdges | null;
   graph: Uint32Array | null;
+  /** The denoised proxy: its own points (flat x, y) and edges over them, or null. */
+  proxy: { points: Float64Array; edges: Uint32Array } | null;
   truth: Uint32Array | null;
   /** 1 for selected points, or null. */
   selection: Uint8Array | null;

@@ -8,6 +8,7 @@ export interface Palette {
   pointSelected: string;
   delaunay: string;
   graph: string;
+  proxy: string;
   truth: string;
   closed: string[];
   open: string[];
@@ -22,6 +23,7 @@ const light: Palette = {
   pointSelected: '#e11d48',
   delaunay: 'rgba(100, 116, 139, 0.35)',
   graph: 'rgba(147, 51, 234, 0.45)',
+  proxy: 'rgba(217, 119, 6, 0.8)',
   truth: 'rgba(22, 163, 74, 0.55)',
   closed: ['#2563eb', '#0891b2', '#4f46e5', '#0d9488', '#1d4ed8', '#0e7490'],
   open: ['#ea580c', '#db2777', '#ca8a04', '#dc2626', '#c2410c', '#be185d'],
@@ -36,6 +38,7 @@ const dark: Palette = {
   pointSelected: '#fb7185',
   delaunay: 'rgba(148, 163, 184, 0.3)',
   graph: 'rgba(192, 132, 252, 0.5)',
+  proxy: 'rgba(251, 191, 36, 0.85)',
   truth: 'rgba(74, 222, 128, 0.5)',
   closed: ['#60a5fa', '#22d3ee', '#818cf8', '#2dd4bf', '#93c5fd', '#67e8f9'],
   open: ['#fb923c', '#f472b6', '#facc15', '#f87171', '#fdba74', '#f9a8d4'],

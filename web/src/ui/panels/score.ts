@@ -26,6 +26,7 @@ export class ScorePanel {
     const parts = [
       el('span', { class: 'score-label', text: 'Ground truth' }),
       el('span', { class: 'score-exact', 'data-testid': 'score-exact', text: text.exact }),
+      el('span', { 'data-testid': 'score-topology', text: text.topology }),
       el('span', { 'data-testid': 'score-f1', text: text.f1 }),
       el('span', { 'data-testid': 'score-hausdorff', text: text.hausdorff }),
     ];

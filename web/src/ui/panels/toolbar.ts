@@ -33,6 +33,7 @@ export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
   { id: 'points', label: 'Points', key: 'P' },
   { id: 'delaunay', label: 'Delaunay triangulation', key: 'D' },
   { id: 'graph', label: 'Intermediate graph', key: 'G' },
+  { id: 'proxy', label: 'Denoised proxy', key: 'N' },
   { id: 'result', label: 'Result curves', key: 'R' },
   { id: 'truth', label: 'Ground truth', key: 'T' },
 ];
