@@ -67,6 +67,7 @@ void printHelp(std::ostream& out) {
          "  recurve algorithms      list algorithms: id, name, description and whether a live\n"
          "                          session updates in place (incremental) or recomputes (global)\n"
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
+         "                [--shape curve|collinear|grid]\n"
          "                          time reconstruct() and the Delaunay triangulation alone on\n"
          "                          points along a closed curve; one JSON object per line\n"
          "  recurve bench-edits [--sizes N,N,...] [--algorithms a,b,...] [--edits E]\n"
@@ -258,6 +259,7 @@ struct BenchOptions {
   std::vector<std::string> ids{"cncur"};
   int repeats = 3;
   int edits = 1000;
+  std::string shape = "curve";
 };
 
 // Nullopt when --help was asked for.
@@ -280,6 +282,8 @@ std::optional<BenchOptions> parseBenchOptions(int argc, char** argv, const std::
   if (acceptsEdits)
     command.options.emplace_back(
         "--edits", [&](const std::string& v) { o.edits = cli::parsePositive("--edits", v); });
+  else
+    command.options.emplace_back("--shape", [&](const std::string& v) { o.shape = v; });
   if (!cli::parseArguments(command, argc, argv)) return std::nullopt;
   return o;
 }
@@ -291,13 +295,14 @@ int runBench(int argc, char** argv) {
     return 0;
   }
   for (const std::size_t n : o->sizes) {
-    const auto points = benchmarkCurve(n);
+    const auto points = benchmarkPoints(o->shape, n);
     for (const auto& id : o->ids) {
       Options options;
       options.algorithm = id;
       const auto t = benchmarkAlgorithm(points, options, n >= 1000000 ? 1 : o->repeats);
       json::ObjectWriter(std::cout)
           .field("n", n)
+          .field("shape", o->shape)
           .field("algorithm", id)
           .field("delaunayMilliseconds", t.delaunayMilliseconds)
           .field("reconstructMilliseconds", t.reconstructMilliseconds)

@@ -40,9 +40,10 @@ val algorithmsJs() {
   return list;
 }
 
-val benchmarkJs(double n, const std::string& algorithm, const val& params, int repeats) {
+val benchmarkShapeJs(const std::string& shape, double n, const std::string& algorithm,
+                     const val& params, int repeats) {
   return guarded([&] {
-    const auto points = benchmarkCurve(static_cast<std::size_t>(n));
+    const auto points = benchmarkPoints(shape, static_cast<std::size_t>(n));
     const auto t = benchmarkAlgorithm(points, optionsFromJs(algorithm, params), repeats);
     val out = val::object();
     out.set("delaunayMilliseconds", t.delaunayMilliseconds);
@@ -50,6 +51,10 @@ val benchmarkJs(double n, const std::string& algorithm, const val& params, int r
     out.set("edges", static_cast<double>(t.edges));
     return out;
   });
+}
+
+val benchmarkJs(double n, const std::string& algorithm, const val& params, int repeats) {
+  return benchmarkShapeJs("curve", n, algorithm, params, repeats);
 }
 
 // The Delaunay edges as flat pairs of caller indices, or {error, index}.
@@ -68,5 +73,6 @@ EMSCRIPTEN_BINDINGS(recurve_reconstruct) {
   emscripten::function("reconstruct", &reconstructJs);
   emscripten::function("algorithms", &algorithmsJs);
   emscripten::function("benchmark", &benchmarkJs);
+  emscripten::function("benchmarkShape", &benchmarkShapeJs);
   emscripten::function("delaunayEdges", &delaunayEdgesJs);
 }

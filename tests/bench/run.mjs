@@ -89,6 +89,45 @@ if (autoLines.length) {
   for (const line of autoLines) console.log(line);
 }
 
+// Degenerate input at a million points: exactly collinear points (built without CGAL's
+// dimension-1 insertion) and a 1000 x 1000 integer grid (exact ties everywhere), each
+// against the curve of the same size. --degenerate-algorithms cncur,sigdt;
+// --degenerate-size N; --no-degenerate skips it.
+if (!args.includes('--no-degenerate')) {
+  const n = Number(option('degenerate-size', '1000000'));
+  const ids = option('degenerate-algorithms', 'cncur,sigdt').split(',');
+  const degenerate = [];
+  for (const id of ids) {
+    for (const shape of ['curve', 'collinear', 'grid']) {
+      const nativeLine = execFileSync(
+        path.join(root, 'build/native/recurve'),
+        ['bench', '--sizes', String(n), '--algorithms', id, '--repeats', '1', '--shape', shape],
+        { encoding: 'utf8' },
+      );
+      const native = JSON.parse(nativeLine.trim());
+      const web = wasm.benchmarkShape(shape, n, id, {}, 1);
+      if (web.error) throw new Error(`${id} on ${shape} at ${n}: ${web.error}`);
+      degenerate.push({ id, shape, native, web });
+      console.error(
+        `${id} ${shape} n=${n}: native ${fmt(native.reconstructMilliseconds)} ms, wasm ${fmt(web.reconstructMilliseconds)} ms`,
+      );
+    }
+  }
+  console.log('');
+  console.log(`Degenerate input, ${n.toExponential(0).replace('+', '')} points (1 run each):`);
+  console.log('');
+  console.log('| algorithm | input | native ms | wasm ms | native / curve | wasm / curve |');
+  console.log('|---|---|---:|---:|---:|---:|');
+  for (const { id, shape, native, web } of degenerate) {
+    const curve = degenerate.find((r) => r.id === id && r.shape === 'curve');
+    console.log(
+      `| ${id} | ${shape} | ${fmt(native.reconstructMilliseconds)} | ${fmt(web.reconstructMilliseconds)} | ` +
+        `${(native.reconstructMilliseconds / curve.native.reconstructMilliseconds).toFixed(2)} | ` +
+        `${(web.reconstructMilliseconds / curve.web.reconstructMilliseconds).toFixed(2)} |`,
+    );
+  }
+}
+
 // The edit benchmark (tests/bench/edits.mjs): Session moves, inserts and removes
 // against reconstruct() from scratch. Options: --edit-sizes 10000,100000,1000000
 // --edit-algorithms cncur,nn-crust --edits 1000, or --no-edits to skip it.

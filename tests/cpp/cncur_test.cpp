@@ -55,6 +55,18 @@ TEST(Cncur, OpenArcWithoutDeltaJoinsItsEnds) {
   EXPECT_GT(r.edges.size(), 59u);
 }
 
+TEST(Cncur, SecondEdgeExactlyDeltaTimesTheFirstIsDropped) {
+  // The unit square: every second edge is exactly 1 times the first. At delta = 1 each
+  // vertex keeps only its first edge, the lexicographically smaller neighbour of the two
+  // at distance 1: (0,0)-(0,1), (1,0)-(0,0), (1,1)-(0,1). Just above 1 both are kept.
+  const std::vector<Point> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  Options o = cncur();
+  o.params["delta"] = 1;
+  EXPECT_EQ(reconstruct(square, o).edges, (std::vector<Edge>{{0, 1}, {0, 3}, {2, 3}}));
+  o.params["delta"] = 1.000001;
+  EXPECT_EQ(reconstruct(square, o).edges, (std::vector<Edge>{{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
+}
+
 TEST(Cncur, CollinearPointsGiveOnePath) {
   std::vector<Point> pts;
   for (int i = 0; i < 30; ++i) pts.push_back({0.5 * i, 0.25 * i});

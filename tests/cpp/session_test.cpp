@@ -298,6 +298,7 @@ TEST(Session, GlobalAlgorithmsRecomputeAndSaySo) {
     // the edits the others are tested with.
     unsigned seed = 100;
     for (const char c : info.id) seed = seed * 31 + static_cast<unsigned char>(c);
+    SCOPED_TRACE(info.id);
     for (const Scenario& scenario : {scenarios()[0], scenarios()[3]}) {
       Session s(algorithm(info.id));
       EXPECT_FALSE(s.incremental()) << info.id;
@@ -367,11 +368,13 @@ TEST(Session, ChangesWhenACentreJoinsACoCircularSquare) {
   // Sides (length 2) beat the diagonal, whichever way the co-circular square is split.
   EXPECT_EQ(s.changes().added, edgeList({{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
   // The centre is nearest to every corner; each corner's second edge is a tie between two
-  // sides, won by the smaller id, and the centre's two edges go to corners 0 and 1.
+  // sides, won by the lexicographically smaller far end: (0,0) keeps (0,2), (2,0) keeps
+  // (0,0), (2,2) keeps (0,2), (0,2) keeps (0,0). Side 1-2 goes. The centre's two edges go
+  // to the corners (0,0) and (0,2).
   s.insert({{1, 1}});
   const EdgeChanges c = s.changes();
   EXPECT_EQ(c.added, edgeList({{0, 4}, {1, 4}, {2, 4}, {3, 4}}));
-  EXPECT_EQ(c.removed, edgeList({{2, 3}}));
+  EXPECT_EQ(c.removed, edgeList({{1, 2}}));
   EXPECT_TRUE(matchesFromScratch(s));
 }
 

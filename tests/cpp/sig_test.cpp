@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -127,6 +128,27 @@ void expectSimplePolygonThroughAll(const std::vector<Point>& points, const Resul
 
 // ---------------------------------------------------------------------------------------
 // Step 1: SIG edges.
+
+TEST(SigSteps, SpheresThatMissByHalfAPercentDoNotTouch) {
+  // Radii 1: the long sides are 0.5% longer than the sum of radii (out), or 0.5% shorter
+  // (in). The tolerance for rounding is far smaller than either.
+  {
+    const DelaunayGraph g = triangulate({{0, 0}, {2.01, 0}, {2.01, 1}, {0, 1}}, false);
+    EXPECT_EQ(edgeSet(g, sig::sigDelaunayEdges(g, sig::measure(g))),
+              (std::set<Edge>{{1, 2}, {0, 3}}));
+  }
+  {
+    const DelaunayGraph g = triangulate({{0, 0}, {1.99, 0}, {1.99, 1}, {0, 1}}, false);
+    EXPECT_EQ(edgeSet(g, sig::sigDelaunayEdges(g, sig::measure(g))),
+              (std::set<Edge>{{0, 1}, {1, 2}, {2, 3}, {0, 3}}));
+  }
+  // The whole of sigdt (paper rules, so leaves are joined): at tangency the rectangle, just
+  // past it the two short sides joined by leaf elimination along the shorter long side.
+  EXPECT_EQ(run("sigdt", {{0, 0}, {2, 0}, {2, 1}, {0, 1}}, {{"rho", 1}}).edges,
+            (std::vector<Edge>{{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
+  EXPECT_EQ(run("sigdt", {{0, 0}, {2.01, 0}, {2.01, 1}, {0, 1}}, {{"rho", 1}}).edges,
+            (std::vector<Edge>{{0, 3}, {1, 2}}));
+}
 
 TEST(SigSteps, SigEdgesKeepDelaunayEdgesWhoseSpheresTouch) {
   // Collinear, spacing 1 then a gap of 3 then 0.5: r = 1, 1, 1, 0.5, 0.5. The gap edge
@@ -595,6 +617,80 @@ TEST(SigConnect2d, TooFewOrCollinearPointsGiveAnOpenPathAndAWarning) {
   const Result triangle = run("sig-connect2d", {{0, 0}, {1, 0}, {0, 1}});
   EXPECT_EQ(triangle.edges, (std::vector<Edge>{{0, 1}, {0, 2}, {1, 2}}));
   EXPECT_TRUE(triangle.warnings.empty());
+}
+
+// ---------------------------------------------------------------------------------------
+// Pinned results: sig-connect2d's exact polygon on fixed inputs. Each step has choices
+// (queue order, re-queued neighbours) that still give one simple polygon when done
+// differently, so only the exact edge list catches such a change.
+
+std::string edgeText(const std::vector<Edge>& edges) {
+  std::string out;
+  for (const auto& [a, b] : edges) out += std::to_string(a) + "-" + std::to_string(b) + " ";
+  return out;
+}
+
+TEST(SigConnect2dPinned, HandMadeSpiral) {
+  const std::vector<Point> pts{{0, 0},  {4, 0},  {8, 1},  {11, 4}, {12, 8}, {10, 12},
+                               {6, 13}, {2, 12}, {-1, 9}, {-2, 5}, {3, 4},  {6, 5},
+                               {7, 8},  {4, 9},  {1, 7},  {5, 2},  {9, 6}};
+  EXPECT_EQ(run("sig-connect2d", pts).edges, (std::vector<Edge>{{0, 1},
+                                                                {0, 9},
+                                                                {1, 2},
+                                                                {2, 15},
+                                                                {3, 4},
+                                                                {3, 16},
+                                                                {4, 5},
+                                                                {5, 6},
+                                                                {6, 7},
+                                                                {7, 13},
+                                                                {8, 9},
+                                                                {8, 14},
+                                                                {10, 13},
+                                                                {10, 14},
+                                                                {11, 12},
+                                                                {11, 15},
+                                                                {12, 16}}));
+}
+
+TEST(SigConnect2dPinned, RealOutlines) {
+  const std::map<std::string, std::string> expected{
+      {"Mouse0.txt",
+       "0-4 0-156 1-2 1-155 2-3 3-7 4-5 5-6 6-10 7-8 8-9 9-12 10-11 11-15 12-13 13-14 14-18 "
+       "15-16 16-17 17-22 18-19 19-20 20-21 21-26 22-23 23-24 24-36 25-28 25-30 26-27 27-30 "
+       "28-31 29-31 29-32 32-33 33-35 34-35 34-37 36-40 37-38 38-39 39-41 40-42 41-43 42-44 "
+       "43-45 44-46 45-47 46-48 47-49 48-50 49-52 50-51 51-53 52-54 53-56 54-55 55-57 56-58 "
+       "57-59 58-60 59-61 60-62 61-63 62-65 63-64 64-66 65-67 66-68 67-69 68-70 69-72 70-71 "
+       "71-73 72-74 73-75 74-77 75-76 76-78 77-80 78-79 79-81 80-82 81-83 82-84 83-86 84-85 "
+       "85-89 86-87 87-88 88-92 89-90 90-91 91-98 92-93 93-94 94-95 95-96 96-97 97-99 "
+       "98-101 99-100 100-102 101-104 102-103 103-105 104-106 105-107 106-108 107-109 "
+       "108-110 109-113 110-111 111-112 112-117 113-114 114-115 115-116 116-120 117-118 "
+       "118-121 119-121 119-122 120-123 122-124 123-127 124-125 125-126 126-129 127-128 "
+       "128-130 129-131 130-133 131-132 132-134 133-136 134-135 135-137 136-138 137-139 "
+       "138-140 139-142 140-141 141-143 142-145 143-144 144-146 145-146 147-148 147-150 "
+       "148-149 149-151 150-152 151-154 152-153 153-156 154-155 "},
+      {"butterfly_2percent_noise.txt",
+       "0-2 0-163 1-162 1-163 2-3 3-4 4-5 5-6 6-7 7-8 8-9 9-10 10-11 11-12 12-13 13-14 "
+       "14-15 15-16 16-17 17-18 18-19 19-20 20-21 21-22 22-23 23-24 24-25 25-26 26-27 27-28 "
+       "28-30 29-31 29-32 30-31 32-33 33-34 34-35 35-36 36-37 37-38 38-39 39-40 40-41 41-42 "
+       "42-43 43-44 44-45 45-46 46-47 47-48 48-49 49-50 50-51 51-52 52-53 53-54 54-55 55-56 "
+       "56-57 57-58 58-59 59-60 60-61 61-62 62-63 63-64 64-65 65-66 66-67 67-68 68-69 69-70 "
+       "70-71 71-72 72-73 73-74 74-75 75-76 76-77 77-78 78-79 79-80 80-81 81-82 82-83 83-84 "
+       "84-85 85-86 86-87 87-88 88-89 89-90 90-91 91-92 92-93 93-94 94-95 95-96 96-97 97-98 "
+       "98-99 99-100 100-101 101-102 102-103 103-104 104-108 105-106 105-108 106-107 "
+       "107-109 109-110 110-111 111-112 112-113 113-114 114-115 115-116 116-117 117-118 "
+       "118-119 119-120 120-121 121-122 122-123 123-124 124-125 125-126 126-127 127-128 "
+       "128-129 129-130 130-131 131-132 132-133 133-134 134-135 135-136 136-137 137-138 "
+       "138-139 139-140 140-141 141-142 142-143 143-146 144-145 144-147 145-146 147-148 "
+       "148-149 149-150 150-151 151-152 152-153 153-155 154-155 154-156 156-157 157-158 "
+       "158-159 159-160 160-161 161-162 "},
+  };
+  for (const auto& [file, edges] : expected) {
+    std::ifstream in(std::string(RECURVE_REAL_DATA) + "/" + file);
+    const auto pts = parsePoints(in).points;
+    ASSERT_FALSE(pts.empty()) << file;
+    EXPECT_EQ(edgeText(run("sig-connect2d", pts).edges), edges) << file;
+  }
 }
 
 }  // namespace

@@ -25,10 +25,11 @@
 // The contract, for every algorithm and after every edit: result() equals
 //   reconstruct(P, options())
 // where P is the live points in ascending id order, with each caller index i of that
-// result replaced by ids()[i]. So ties are broken by id, and a group of coincident points
-// is represented by its smallest live id, exactly as reconstruct() represents duplicates
-// by their first occurrence. Moving a point onto another makes it a duplicate; moving it
-// away (or removing the representative) hands the group's edges to the next smallest id.
+// result replaced by ids()[i]. Ties are broken by coordinates (as in reconstruct()), and a
+// group of coincident points is represented by its smallest live id, exactly as reconstruct()
+// represents duplicates by their first occurrence. Moving a point onto another makes it a
+// duplicate; moving it away (or removing the representative) hands the group's edges to the next
+// smallest id.
 #pragma once
 
 #include <cstddef>

@@ -20,15 +20,16 @@ class CncurRule {
   local::Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
     constexpr double inf = std::numeric_limits<double>::infinity();
     double d1 = inf, d2 = inf;
-    std::uint32_t key1 = 0, key2 = 0, payload1 = 0, payload2 = 0;
+    Point w1, w2;
+    std::uint32_t payload1 = 0, payload2 = 0;
     bool has1 = false, has2 = false;
-    forEachNeighbour([&](const Point& w, std::uint32_t key, std::uint32_t payload) {
+    forEachNeighbour([&](const Point& w, std::uint32_t payload) {
       const double d = squaredDistance(v, w);
-      if (!has1 || d < d1 || (d == d1 && key < key1)) {
-        d2 = d1, key2 = key1, payload2 = payload1, has2 = has1;
-        d1 = d, key1 = key, payload1 = payload, has1 = true;
-      } else if (!has2 || d < d2 || (d == d2 && key < key2)) {
-        d2 = d, key2 = key, payload2 = payload, has2 = true;
+      if (!has1 || d < d1 || (d == d1 && local::pointLess(w, w1))) {
+        d2 = d1, w2 = w1, payload2 = payload1, has2 = has1;
+        d1 = d, w1 = w, payload1 = payload, has1 = true;
+      } else if (!has2 || d < d2 || (d == d2 && local::pointLess(w, w2))) {
+        d2 = d, w2 = w, payload2 = payload, has2 = true;
       }
     });
     local::Kept out;

@@ -26,16 +26,19 @@ struct Kept {
 // A rule class R has a constructor R(const Params&) and a member
 //   template <class ForEachNeighbour> Kept keep(const Point& v, ForEachNeighbour&&) const
 // that decides for the vertex at v. forEachNeighbour(visit) must call
-// visit(const Point& w, std::uint32_t key, std::uint32_t payload) once for every Delaunay
-// neighbour w of v; it may be called more than once. `key` breaks distance ties so the
-// result does not depend on CGAL's storage order: in reconstruct() it is the caller index
-// of the neighbour's first occurrence (its inputIndex, whatever the vertex numbering), and
-// the Session passes the neighbour's smallest point id, which orders the same way.
+// visit(const Point& w, std::uint32_t payload) once for every Delaunay neighbour w of v;
+// it may be called more than once. Distance ties between neighbours are broken by
+// pointLess on their coordinates, never by an index, so the result depends neither on the
+// caller's order nor on CGAL's storage order.
+
+// Lexicographic order on coordinates: the tie-break of the local rules.
+inline bool pointLess(const Point& a, const Point& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
 
 // One Delaunay neighbour as the Session gathers it.
 struct Neighbour {
   Point point;
-  std::uint32_t key;
   std::uint32_t payload;
 };
 
@@ -53,7 +56,7 @@ class RuleOf final : public Rule {
   explicit RuleOf(const Params& params) : rule_(params) {}
   Kept keep(const Point& v, const std::vector<Neighbour>& neighbours) const override {
     return rule_.keep(v, [&](auto&& visit) {
-      for (const Neighbour& n : neighbours) visit(n.point, n.key, n.payload);
+      for (const Neighbour& n : neighbours) visit(n.point, n.payload);
     });
   }
 
@@ -74,7 +77,7 @@ AlgorithmOutput runLocal(const DelaunayGraph& g, const R& rule) {
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
     const Kept k = rule.keep(g.points[v], [&](auto&& visit) {
       for (std::uint32_t i = g.adjOffset[v]; i < g.adjOffset[v + 1]; ++i)
-        visit(g.points[g.adj[i]], g.inputIndex[g.adj[i]], g.adjEdge[i]);
+        visit(g.points[g.adj[i]], g.adjEdge[i]);
     });
     for (int i = 0; i < k.count; ++i) kept[k.payload[i]] = 1;
   }

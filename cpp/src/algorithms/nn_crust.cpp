@@ -19,25 +19,26 @@ class NnCrustRule {
   local::Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
     local::Kept out;
     double nearest = 0;
-    std::uint32_t nearestKey = 0, nearestPayload = 0;
+    std::uint32_t nearestPayload = 0;
     Point q;
     bool any = false;
-    forEachNeighbour([&](const Point& w, std::uint32_t key, std::uint32_t payload) {
+    forEachNeighbour([&](const Point& w, std::uint32_t payload) {
       const double d = squaredDistance(v, w);
-      if (!any || d < nearest || (d == nearest && key < nearestKey)) {
-        nearest = d, nearestKey = key, nearestPayload = payload, q = w, any = true;
+      if (!any || d < nearest || (d == nearest && local::pointLess(w, q))) {
+        nearest = d, nearestPayload = payload, q = w, any = true;
       }
     });
     if (!any) return out;
     out.payload[out.count++] = nearestPayload;
     double half = 0;
-    std::uint32_t halfKey = 0, halfPayload = 0;
+    std::uint32_t halfPayload = 0;
+    Point h;
     bool found = false;
-    forEachNeighbour([&](const Point& r, std::uint32_t key, std::uint32_t payload) {
+    forEachNeighbour([&](const Point& r, std::uint32_t payload) {
       if ((q.x - v.x) * (r.x - v.x) + (q.y - v.y) * (r.y - v.y) > 0) return;
       const double d = squaredDistance(v, r);
-      if (!found || d < half || (d == half && key < halfKey)) {
-        half = d, halfKey = key, halfPayload = payload, found = true;
+      if (!found || d < half || (d == half && local::pointLess(r, h))) {
+        half = d, h = r, halfPayload = payload, found = true;
       }
     });
     if (found) out.payload[out.count++] = halfPayload;

@@ -10,6 +10,7 @@
 // ending at one of the four bounding-box corners CGAL adds is dropped with a warning.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Optimal_transportation_reconstruction_2.h>
+#include <CGAL/Random.h>
 
 #include <algorithm>
 #include <iterator>
@@ -58,6 +59,9 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
 
   std::vector<Kernel::Segment_2> segments;
   try {
+    // OTR draws from CGAL's default (per-thread) random generator, so its result depended
+    // on every earlier call in the process; a fixed seed makes each call reproducible.
+    CGAL::get_default_random() = CGAL::Random(0);
     Reconstruction otr(samples);
     otr.set_relocation(0);
     otr.set_relevance(paramOr(params, "relevance", 1));

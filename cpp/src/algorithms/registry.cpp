@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "algorithms/algorithm.hpp"
+#include "core/unit_frame.hpp"
 #include "core/validation.hpp"
 #include "recurve/polylines.hpp"
 #include "recurve/reconstruct.hpp"
@@ -87,6 +88,35 @@ void sortEdges(std::size_t n, std::vector<Edge>& edges) {
   edges = std::move(sorted);
 }
 
+// The power of two that brings the bounding box's larger side into [1, 2), or 0 when that
+// scaling would not be exact. Squared distances of a drawing 1e-160 across underflow (and
+// products of them sooner), which silently changed the curves; in this frame every
+// algorithm works at one scale. A power of two changes no bit of any coordinate's
+// significand, so exact predicates, ties, duplicates and the lexicographic order are all
+// kept. Scaling down could only lose bits of coordinates tiny beside the bounding box
+// (flushed towards zero); then the input stays as it is, which is safe up to ±1e150.
+int unitExponent(const std::vector<Point>& points) {
+  if (points.empty()) return 0;
+  const Bounds b(points);
+  const double side = std::max(b.xmax - b.xmin, b.ymax - b.ymin);
+  if (!(side > 0)) return 0;
+  const int e = -std::ilogb(side);
+  if (e < 0) {
+    for (const Point& p : points) {
+      if (std::ldexp(std::ldexp(p.x, e), -e) != p.x || std::ldexp(std::ldexp(p.y, e), -e) != p.y)
+        return 0;
+    }
+  }
+  return e;
+}
+
+std::vector<Point> scaled(const std::vector<Point>& points, int e) {
+  std::vector<Point> out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out[i] = {std::ldexp(points[i].x, e), std::ldexp(points[i].y, e)};
+  return out;
+}
+
 }  // namespace
 
 const Algorithm& checkedAlgorithm(const Options& options) {
@@ -117,9 +147,15 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   checkParams(algorithm.info, options.params);
   validatePoints(points);
 
+  // Every algorithm runs in the power-of-two frame (see unitExponent), so results do not
+  // depend on the input's scale.
+  const int e = unitExponent(points);
+  std::vector<Point> unitPoints;
+  if (e != 0) unitPoints = scaled(points, e);
   // Every pass after the triangulation runs over spatially numbered vertices, so that at a
   // million points it works in cache; caller indices come back only in the output.
-  const DelaunayGraph graph = triangulate(points, algorithm.needsTriangles, VertexOrder::spatial);
+  const DelaunayGraph graph =
+      triangulate(e == 0 ? points : unitPoints, algorithm.needsTriangles, VertexOrder::spatial);
   AlgorithmOutput out = algorithm.run(graph, options.params);
 
   // Vertex ids back to caller indices, sorted and unique.
@@ -137,7 +173,7 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   Result result;
   result.edges = toCallerEdges(out.edges);
   result.graphEdges = toCallerEdges(out.graphEdges);
-  result.proxyPoints = std::move(out.proxyPoints);
+  result.proxyPoints = scaled(out.proxyPoints, -e);
   result.proxyEdges = std::move(out.proxyEdges);
   // Walked over the vertex ids, in the order extractPolylines gives over result.edges.
   result.polylines = extractPolylines(graph.vertexCount(), out.edges, graph.inputIndex);

@@ -23,6 +23,27 @@ std::vector<Point> benchmarkCurve(std::size_t n, unsigned seed) {
   return pts;
 }
 
+std::vector<Point> benchmarkPoints(const std::string& shape, std::size_t n, unsigned seed) {
+  if (shape == "curve") return benchmarkCurve(n, seed);
+  std::vector<Point> pts;
+  pts.reserve(n);
+  if (shape == "collinear") {
+    for (std::size_t i = 0; i < n; ++i) pts.push_back({double(i), double(i)});
+  } else if (shape == "grid") {
+    // The largest square grid of at most n points (at least one).
+    auto side = static_cast<std::size_t>(std::sqrt(static_cast<double>(n)));
+    while ((side + 1) * (side + 1) <= n) ++side;
+    side = std::max<std::size_t>(side, 1);
+    for (std::size_t i = 0; i < side; ++i)
+      for (std::size_t j = 0; j < side; ++j) pts.push_back({double(i), double(j)});
+  } else {
+    throw Error("unknown benchmark shape '" + shape + "' (known: curve, collinear, grid)");
+  }
+  std::mt19937 rng(seed);
+  std::shuffle(pts.begin(), pts.end(), rng);
+  return pts;
+}
+
 BenchTiming benchmarkAlgorithm(const std::vector<Point>& points, const Options& options,
                                int repeats) {
   using Clock = std::chrono::steady_clock;

@@ -67,6 +67,93 @@ void numberSpatially(const std::vector<Point>& points, Triangulation& dt, Delaun
   }
 }
 
+// Fills the compressed adjacency rows from g.edges.
+void buildAdjacency(DelaunayGraph& g) {
+  const std::size_t m = g.points.size();
+  std::vector<std::uint32_t> degree(m + 1, 0);
+  for (const auto& [a, b] : g.edges) ++degree[a], ++degree[b];
+  g.adjOffset.assign(m + 1, 0);
+  for (std::size_t v = 0; v < m; ++v) g.adjOffset[v + 1] = g.adjOffset[v] + degree[v];
+  g.adj.resize(g.adjOffset[m]);
+  g.adjEdge.resize(g.adjOffset[m]);
+  std::vector<std::uint32_t> fill(g.adjOffset.begin(), g.adjOffset.end() - 1);
+  for (std::uint32_t id = 0; id < g.edges.size(); ++id) {
+    const auto [a, b] = g.edges[id];
+    g.adj[fill[a]] = b;
+    g.adjEdge[fill[a]++] = id;
+    g.adj[fill[b]] = a;
+    g.adjEdge[fill[b]++] = id;
+  }
+}
+
+// Whether all points lie on one line (fewer than three distinct points included), by
+// CGAL's exact orientation test. CGAL inserts collinear points by scanning the line for
+// the edge to split, which is quadratic, so this case is built directly. Stops at the
+// first point off the line: proper input pays for a few points.
+bool allCollinear(const std::vector<Point>& points) {
+  if (points.empty()) return true;
+  const Kernel::Point_2 p(points[0].x, points[0].y);
+  std::size_t k = 1;
+  while (k < points.size() && points[k].x == points[0].x && points[k].y == points[0].y) ++k;
+  if (k == points.size()) return true;
+  const Kernel::Point_2 q(points[k].x, points[k].y);
+  const auto orientation = Kernel().orientation_2_object();
+  for (++k; k < points.size(); ++k) {
+    if (orientation(p, q, Kernel::Point_2(points[k].x, points[k].y)) != CGAL::COLLINEAR)
+      return false;
+  }
+  return true;
+}
+
+// The Delaunay graph of collinear points: the path through them in order along the line,
+// which is their lexicographic order. The same graph as CGAL's dimension-1 triangulation.
+DelaunayGraph collinearGraph(const std::vector<Point>& points, VertexOrder order) {
+  DelaunayGraph g;
+  const std::size_t n = points.size();
+  std::vector<std::uint32_t> sorted(n);
+  std::iota(sorted.begin(), sorted.end(), 0u);
+  std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Point &p = points[a], &q = points[b];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    return a < b;
+  });
+  // Distinct points along the line, each named by its first occurrence.
+  std::vector<std::uint32_t> line;
+  line.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& p = points[sorted[k]];
+    if (k > 0 && p.x == points[sorted[k - 1]].x && p.y == points[sorted[k - 1]].y) continue;
+    line.push_back(sorted[k]);
+  }
+  const std::size_t m = line.size();
+  std::vector<std::uint32_t> vertexAt(m);  // position along the line -> vertex id
+  if (order == VertexOrder::spatial) {
+    std::iota(vertexAt.begin(), vertexAt.end(), 0u);
+  } else {
+    std::vector<std::uint32_t> byInput(m);
+    std::iota(byInput.begin(), byInput.end(), 0u);
+    std::sort(byInput.begin(), byInput.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return line[a] < line[b]; });
+    for (std::uint32_t id = 0; id < m; ++id) vertexAt[byInput[id]] = id;
+  }
+  g.points.resize(m);
+  g.inputIndex.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    g.points[vertexAt[k]] = points[line[k]];
+    g.inputIndex[vertexAt[k]] = line[k];
+  }
+  g.duplicates = n - m;
+  g.dimension = m == 0 ? -1 : m == 1 ? 0 : 1;
+  g.edges.reserve(m);
+  for (std::size_t k = 0; k + 1 < m; ++k) {
+    g.edges.emplace_back(std::min(vertexAt[k], vertexAt[k + 1]),
+                         std::max(vertexAt[k], vertexAt[k + 1]));
+  }
+  buildAdjacency(g);
+  return g;
+}
+
 }  // namespace
 
 // triangulate() calls it only when the triangulation has fewer vertices than input
@@ -95,6 +182,7 @@ std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points) {
 }
 
 std::size_t delaunayOnly(const std::vector<Point>& points) {
+  if (allCollinear(points)) return collinearGraph(points, VertexOrder::spatial).vertexCount();
   auto input = cgalPoints(points);
   Triangulation dt;
   dt.insert(input.begin(), input.end());
@@ -102,6 +190,7 @@ std::size_t delaunayOnly(const std::vector<Point>& points) {
 }
 
 DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, VertexOrder order) {
+  if (allCollinear(points)) return collinearGraph(points, order);
   DelaunayGraph g;
   Triangulation dt;
   {
@@ -118,27 +207,13 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, 
   const std::size_t m = g.points.size();
 
   g.edges.reserve(3 * m);
-  std::vector<std::uint32_t> degree(m + 1, 0);
   for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
     std::uint32_t a = e->first->vertex(Triangulation::cw(e->second))->info();
     std::uint32_t b = e->first->vertex(Triangulation::ccw(e->second))->info();
     if (a > b) std::swap(a, b);
     g.edges.emplace_back(a, b);
-    ++degree[a];
-    ++degree[b];
   }
-  g.adjOffset.assign(m + 1, 0);
-  for (std::size_t v = 0; v < m; ++v) g.adjOffset[v + 1] = g.adjOffset[v] + degree[v];
-  g.adj.resize(g.adjOffset[m]);
-  g.adjEdge.resize(g.adjOffset[m]);
-  std::vector<std::uint32_t> fill(g.adjOffset.begin(), g.adjOffset.end() - 1);
-  for (std::uint32_t id = 0; id < g.edges.size(); ++id) {
-    const auto [a, b] = g.edges[id];
-    g.adj[fill[a]] = b;
-    g.adjEdge[fill[a]++] = id;
-    g.adj[fill[b]] = a;
-    g.adjEdge[fill[b]++] = id;
-  }
+  buildAdjacency(g);
 
   if (withTriangles && g.dimension == 2) {
     std::int32_t next = 0;

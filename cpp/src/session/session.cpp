@@ -7,11 +7,11 @@
 //
 // An edit touches the sites whose decision may change: a site whose Delaunay neighbours
 // changed (the new vertex and its neighbours after an insertion, the old neighbours after
-// a removal, both sets and the vertex itself after a move), and the neighbours of a site
-// whose smallest id changed (ids break distance ties). Then it re-decides the touched
-// sites and compares old and new presence of the only edges that can differ: those a
-// touched site kept before or keeps now, and all edges of a site whose smallest id
-// changed. The net difference accumulates until changes() hands it out.
+// a removal, both sets and the vertex itself after a move), and a site whose smallest id
+// changed (its edges are renamed; ties are broken by coordinates, so no decision depends
+// on ids). Then it re-decides the touched sites and compares old and new presence of the only edges
+// that can differ: those a touched site kept before or keeps now, and all edges of a site whose
+// smallest id changed. The net difference accumulates until changes() hands it out.
 #include "recurve/session.hpp"
 
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
@@ -195,12 +195,11 @@ struct Session::Impl {
     return s;
   }
 
-  // The smallest id of site s changed: its edges are renamed, and its neighbours break
-  // ties by that id.
+  // The smallest id of site s changed: its edges are renamed. No decision changes, as the
+  // rules break ties by coordinates.
   void renameSite(std::uint32_t s, PointId first) {
     touch(s).firstChanged = true;
     sites[s].first = first;
-    touchNeighbours(sites[s].vertex);
   }
 
   void addToSite(std::uint32_t s, PointId id) {
@@ -264,10 +263,36 @@ struct Session::Impl {
     hint = v;
   }
 
+  // Whether the triangulation (dimension below 2) and every point of the batch lie on one
+  // line, by CGAL's exact orientation test; stops at the first point off it.
+  bool collinearWithLine(const std::vector<Point>& points) const {
+    if (dt.dimension() == 2) return false;
+    std::vector<CgalPoint> line;
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end() && line.size() < 2; ++v)
+      line.push_back(v->point());
+    const auto orientation = cgal::Kernel().orientation_2_object();
+    for (const Point& p : points) {
+      const CgalPoint cp(p.x, p.y);
+      if (line.size() < 2) {
+        if (line.empty() || line[0] != cp) line.push_back(cp);
+      } else if (orientation(line[0], line[1], cp) != CGAL::COLLINEAR) {
+        return false;
+      }
+    }
+    return true;
+  }
+
   void insertAll(const std::vector<Point>& points, PointId base) {
     std::vector<std::size_t> order(points.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
-    if (points.size() >= kSpatialSortFrom) {
+    if (collinearWithLine(points)) {
+      // CGAL locates a point on a line by scanning its edges unless the point lies past an
+      // end. In lexicographic order (the order along the line) each point of a batch lies
+      // past the end of what is already in, so a collinear load is O(n log n), not O(n^2).
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return local::pointLess(points[a], points[b]);
+      });
+    } else if (points.size() >= kSpatialSortFrom) {
       std::vector<CgalPoint> cps;
       cps.reserve(points.size());
       for (const Point& p : points) cps.emplace_back(p.x, p.y);
@@ -304,13 +329,27 @@ struct Session::Impl {
 
   // ---- decisions ----------------------------------------------------------------------
 
+  // The rule sees the neighbourhood scaled by a power of two that brings its largest
+  // coordinate difference near 1, so squared distances of tiny drawings cannot underflow.
+  // Such a scaling is exact, so the decision is the one reconstruct() makes in its own
+  // (global) power-of-two frame.
   local::Kept decide(std::uint32_t s) {
     const VertexHandle v = sites[s].vertex;
+    const Point at = toPoint(v->point());
     neighbours.clear();
+    double spread = 0;
     forEachNeighbour(v, [&](VertexHandle w) {
-      neighbours.push_back({toPoint(w->point()), sites[w->info()].first, w->info()});
+      const Point p = toPoint(w->point());
+      spread = std::max({spread, std::fabs(p.x - at.x), std::fabs(p.y - at.y)});
+      neighbours.push_back({p, w->info()});
     });
-    return rule->keep(toPoint(v->point()), neighbours);
+    if (spread > 0 && spread < 1) {
+      const int e = -std::ilogb(spread);
+      for (Neighbour& n : neighbours)
+        n.point = {std::ldexp(n.point.x, e), std::ldexp(n.point.y, e)};
+      return rule->keep({std::ldexp(at.x, e), std::ldexp(at.y, e)}, neighbours);
+    }
+    return rule->keep(at, neighbours);
   }
 
   const std::uint32_t* keptBy(std::uint32_t s, bool before) const {

@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace recurve::sig {
@@ -53,9 +54,14 @@ double Region::edgeLength(std::uint32_t t, int k) const {
 }
 
 double Region::toggleCost(std::uint32_t t) const {
-  double cost = 0;
-  for (int k = 0; k < 3; ++k) cost += edgeOnBoundary(t, k) ? -edgeLength(t, k) : edgeLength(t, k);
-  return cost;
+  // Summed in value order, not corner order: CGAL's choice of a triangle's first corner
+  // follows the insertion order, and a different summation order rounds exact ties
+  // (1 + 1 - sqrt 2 on a grid) apart, which made the result depend on the input order.
+  std::array<double, 3> terms{};
+  for (int k = 0; k < 3; ++k)
+    terms[k] = edgeOnBoundary(t, k) ? -edgeLength(t, k) : edgeLength(t, k);
+  std::sort(terms.begin(), terms.end());
+  return (terms[0] + terms[1]) + terms[2];
 }
 
 void Region::touch(std::uint32_t t) {

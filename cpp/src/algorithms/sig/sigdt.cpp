@@ -154,15 +154,17 @@ std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths&
                                           EdgeSet& graph) {
   const EdgeOrder shorter(g, lengths);
   // A removal makes one vertex of degree 3 and one of degree 2 lower, so the result
-  // depends on the order the vertices are visited in: by caller index, whatever the vertex
-  // numbering. Degrees only drop and only from 3 and 2, so the vertices of degree 3 now
-  // are the only ones that can be visited with degree 3.
+  // depends on the order the vertices are visited in: by coordinates (lexicographic), which
+  // neither the caller's order nor the vertex numbering changes. Degrees only drop and only from 3
+  // and 2, so the vertices of degree 3 now are the only ones that can be visited with degree 3.
   std::vector<std::uint32_t> threes;
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
     if (graph.degree[v] == 3) threes.push_back(v);
   }
-  std::sort(threes.begin(), threes.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return g.inputIndex[a] < g.inputIndex[b]; });
+  std::sort(threes.begin(), threes.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Point &p = g.points[a], &q = g.points[b];
+    return p.x < q.x || (p.x == q.x && p.y < q.y);
+  });
   std::vector<std::uint32_t> removed;
   for (const std::uint32_t v : threes) {
     if (graph.degree[v] != 3) continue;
