@@ -107,6 +107,13 @@ describe('share links: hash', () => {
     expect(state?.algorithm).toBe('');
   });
 
+  it('keeps a parameter named like an Object.prototype member as a parameter', async () => {
+    const back = await decodeHash('#ex=blob&alg=cncur&p.__proto__=2&p.constructor=3');
+    expect(Object.keys(back!.params).sort()).toEqual(['__proto__', 'constructor']);
+    expect(back!.params['__proto__']).toBe(2);
+    expect(back!.params['constructor']).toBe(3);
+  });
+
   it('treats an empty hash as no state', async () => {
     expect(await decodeHash('')).toBeNull();
     expect(await decodeHash('#')).toBeNull();

@@ -227,7 +227,10 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
     if (fields.has(name)) fail(`field ${name.slice(0, 20)} appears twice`);
     fields.set(name, part.slice(eq + 1));
   }
-  const state: ShareState = { algorithm: '', params: {} };
+  // Parameters by name in an object without a prototype, so that a parameter named like an
+  // Object.prototype member ("__proto__") is a value like any other, not a prototype change.
+  const params = Object.create(null) as Record<string, number>;
+  const state: ShareState = { algorithm: '', params };
   let hasPoints = false;
   for (const [name, value] of fields) {
     if (name === 'ex') {
