@@ -10,18 +10,13 @@
 
 #include "recurve/reconstruct.hpp"
 #include "recurve/session.hpp"
+#include "registry_params.hpp"
 #include "shapes.hpp"
 
 namespace recurve {
 namespace {
 
 using test::chainEdges;
-
-std::vector<std::string> registeredIds() {
-  std::vector<std::string> ids;
-  for (const AlgorithmInfo& a : algorithms()) ids.push_back(a.id);
-  return ids;
-}
 
 Result run(const std::string& id, const std::vector<Point>& points) {
   Options options;
@@ -156,13 +151,8 @@ TEST(Registry, CncurAndNnCrustAreLocalAndTheOthersGlobal) {
   EXPECT_EQ(found, expected.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(registeredIds()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(test::registeredIds()),
+                         test::testNameOf);
 
 }  // namespace
 }  // namespace recurve

@@ -15,18 +15,13 @@
 #include "core/delaunay.hpp"
 #include "recurve/reconstruct.hpp"
 #include "recurve/session.hpp"
+#include "registry_params.hpp"
 #include "shapes.hpp"
 
 namespace recurve {
 namespace {
 
 using test::chainEdges;
-
-std::vector<std::string> registeredIds() {
-  std::vector<std::string> ids;
-  for (const AlgorithmInfo& a : algorithms()) ids.push_back(a.id);
-  return ids;
-}
 
 Result run(const std::string& id, const std::vector<Point>& points, const Params& params = {}) {
   Options options;
@@ -244,13 +239,8 @@ TEST(Ties, LocalRulesBreakEqualLengthsByCoordinates) {
   for (const auto& e : edges) EXPECT_TRUE(expected.count(e));
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, Degenerate, ::testing::ValuesIn(registeredIds()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Registry, Degenerate, ::testing::ValuesIn(test::registeredIds()),
+                         test::testNameOf);
 
 }  // namespace
 }  // namespace recurve
