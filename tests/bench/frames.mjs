@@ -4,6 +4,9 @@
 // 60 per second, as from a person. Prints the distribution of frame intervals per
 // gesture; at 60 fps every interval is about 16.7 ms, a dropped frame shows as ~33 ms.
 // Usage: node tests/bench/frames.mjs [--example hundred-thousand] [--seconds 3]
+//        [--algorithm cncur] (CNCUR by default: a local algorithm, whose edits go through the
+//        live session; with a global one, such as the app's default auto, each edit of a
+//        stroke or drag is a full reconstruction in the worker)
 //        [--renderer webgl2|2d] [--json]   (default: the renderer the app picks)
 // Needs a built dist/ (npm run build); npm run bench builds it.
 import { launchBrowser, startServer } from '../e2e/harness.mjs';
@@ -17,6 +20,7 @@ const example = option('example', 'hundred-thousand');
 const seconds = Number(option('seconds', '3'));
 const asJson = args.includes('--json');
 const renderer = option('renderer', '');
+const algorithm = option('algorithm', 'cncur');
 
 const server = await startServer();
 const browser = await launchBrowser();
@@ -59,6 +63,8 @@ await page.getByTestId('examples').click();
 await page.getByTestId(`example-${example}`).click();
 await waitFor((s) => !s.startsWith(`${before.toLocaleString('en-US')} points`), example);
 await page.keyboard.press('Escape');
+await quiet();
+await page.getByTestId('algorithm').selectOption(algorithm);
 const count = await quiet();
 
 const box = await page.getByTestId('canvas').boundingBox();
@@ -176,7 +182,7 @@ if (asJson) {
 } else {
   const ms = (v) => v.toFixed(1);
   console.log(
-    `Frame intervals in headless Chromium (${used ?? 'unknown'} renderer), ${count.toLocaleString('en-US')} points (example ${example}), ${seconds} s per gesture, pointer events at 60 Hz:`,
+    `Frame intervals in headless Chromium (${used ?? 'unknown'} renderer), ${count.toLocaleString('en-US')} points (example ${example}, ${algorithm}), ${seconds} s per gesture, pointer events at 60 Hz:`,
   );
   console.log('');
   console.log(
