@@ -40,8 +40,8 @@ const mutations = [
   },
   {
     file: 'cpp/src/algorithms/cncur.cpp',
-    from: '(d == d1 && local::pointLess(w, w1))',
-    to: '(d == d1 && local::pointLess(w1, w))',
+    from: '(d == d1 && pointLess(w, w1))',
+    to: '(d == d1 && pointLess(w1, w))',
     what: 'cncur: tie broken towards the larger neighbour',
   },
   {

@@ -25,10 +25,10 @@ class CncurRule {
     bool has1 = false, has2 = false;
     forEachNeighbour([&](const Point& w, std::uint32_t payload) {
       const double d = squaredDistance(v, w);
-      if (!has1 || d < d1 || (d == d1 && local::pointLess(w, w1))) {
+      if (!has1 || d < d1 || (d == d1 && pointLess(w, w1))) {
         d2 = d1, w2 = w1, payload2 = payload1, has2 = has1;
         d1 = d, w1 = w, payload1 = payload, has1 = true;
-      } else if (!has2 || d < d2 || (d == d2 && local::pointLess(w, w2))) {
+      } else if (!has2 || d < d2 || (d == d2 && pointLess(w, w2))) {
         d2 = d, w2 = w, payload2 = payload, has2 = true;
       }
     });

@@ -31,11 +31,6 @@ struct Kept {
 // pointLess on their coordinates, never by an index, so the result depends neither on the
 // caller's order nor on CGAL's storage order.
 
-// Lexicographic order on coordinates: the tie-break of the local rules.
-inline bool pointLess(const Point& a, const Point& b) {
-  return a.x < b.x || (a.x == b.x && a.y < b.y);
-}
-
 // One Delaunay neighbour as the Session gathers it.
 struct Neighbour {
   Point point;

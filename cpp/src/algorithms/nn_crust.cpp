@@ -24,7 +24,7 @@ class NnCrustRule {
     bool any = false;
     forEachNeighbour([&](const Point& w, std::uint32_t payload) {
       const double d = squaredDistance(v, w);
-      if (!any || d < nearest || (d == nearest && local::pointLess(w, q))) {
+      if (!any || d < nearest || (d == nearest && pointLess(w, q))) {
         nearest = d, nearestPayload = payload, q = w, any = true;
       }
     });
@@ -37,7 +37,7 @@ class NnCrustRule {
     forEachNeighbour([&](const Point& r, std::uint32_t payload) {
       if ((q.x - v.x) * (r.x - v.x) + (q.y - v.y) * (r.y - v.y) > 0) return;
       const double d = squaredDistance(v, r);
-      if (!found || d < half || (d == half && local::pointLess(r, h))) {
+      if (!found || d < half || (d == half && pointLess(r, h))) {
         half = d, h = r, halfPayload = payload, found = true;
       }
     });

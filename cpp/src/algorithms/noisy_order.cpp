@@ -23,10 +23,6 @@ constexpr std::size_t kMinCoarseLoop = 6;
 // 2-opt reversals span at most this many samples along the ordering.
 constexpr std::size_t kReversalWindow = 8;
 
-bool lexicographicLess(const Point& p, const Point& q) {
-  return p.x < q.x || (p.x == q.x && p.y < q.y);
-}
-
 // The turn at b on the way a -> b -> c: +1 left, -1 right, 0 when it bends less than
 // kTanVisibleTurn's angle.
 int visibleTurn(const Point& a, const Point& b, const Point& c) {
@@ -47,9 +43,8 @@ std::pair<std::vector<std::uint32_t>, std::vector<Point>> cluster(const Delaunay
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t v = 0; v < n; ++v) order[v] = v;
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return lexicographicLess(g.points[a], g.points[b]);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
   constexpr auto none = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> of(n, none), stack;
   std::vector<Point> centroids;
@@ -75,7 +70,7 @@ std::pair<std::vector<std::uint32_t>, std::vector<Point>> cluster(const Delaunay
     }
     // Summed in a fixed order, so the centroid is the same to the last bit whatever the
     // vertex numbering (which follows the input order).
-    std::sort(members.begin(), members.end(), lexicographicLess);
+    std::sort(members.begin(), members.end(), pointLess);
     double sx = 0, sy = 0;
     for (const Point& p : members) sx += p.x, sy += p.y;
     const double count = static_cast<double>(members.size());
@@ -208,7 +203,7 @@ std::optional<CoarseCurve> orderAlongCoarseCurve(const DelaunayGraph& g, double 
     auto& samples = along[l];
     std::sort(samples.begin(), samples.end(), [&](const auto& a, const auto& b) {
       if (a.first != b.first) return a.first < b.first;
-      return lexicographicLess(g.points[a.second], g.points[b.second]);
+      return pointLess(g.points[a.second], g.points[b.second]);
     });
     order.clear();
     for (const auto& sample : samples) order.push_back(sample.second);

@@ -63,6 +63,12 @@ std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points);
 // Returns the number of vertices so the work cannot be optimised away.
 std::size_t delaunayOnly(const std::vector<Point>& points);
 
+// Lexicographic order on coordinates: the tie-break every algorithm uses where lengths
+// are equal, so results depend neither on the caller's order nor on CGAL's storage order.
+inline bool pointLess(const Point& a, const Point& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
 // Inline: the per-neighbour passes call it in their innermost loops.
 inline double squaredDistance(const Point& a, const Point& b) {
   const double dx = a.x - b.x, dy = a.y - b.y;

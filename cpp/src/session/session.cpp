@@ -289,9 +289,8 @@ struct Session::Impl {
       // CGAL locates a point on a line by scanning its edges unless the point lies past an
       // end. In lexicographic order (the order along the line) each point of a batch lies
       // past the end of what is already in, so a collinear load is O(n log n), not O(n^2).
-      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return local::pointLess(points[a], points[b]);
-      });
+      std::sort(order.begin(), order.end(),
+                [&](std::size_t a, std::size_t b) { return pointLess(points[a], points[b]); });
     } else if (points.size() >= kSpatialSortFrom) {
       std::vector<CgalPoint> cps;
       cps.reserve(points.size());

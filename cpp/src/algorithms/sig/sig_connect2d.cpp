@@ -16,8 +16,6 @@ namespace sig {
 
 namespace {
 
-bool pointLess(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
 double distance(const Point& a, const Point& b) { return std::sqrt(squaredDistance(a, b)); }
 
 // Triangles in a canonical order (sorted corner points), to break exact cost ties the

@@ -14,8 +14,6 @@ namespace sig {
 
 namespace {
 
-bool pointLess(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
 // The endpoints of an edge, lexicographically smaller point first.
 std::pair<const Point*, const Point*> canonicalEnds(const DelaunayGraph& g, std::uint32_t e) {
   const Point* p = &g.points[g.edges[e].first];
@@ -161,10 +159,8 @@ std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths&
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
     if (graph.degree[v] == 3) threes.push_back(v);
   }
-  std::sort(threes.begin(), threes.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const Point &p = g.points[a], &q = g.points[b];
-    return p.x < q.x || (p.x == q.x && p.y < q.y);
-  });
+  std::sort(threes.begin(), threes.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
   std::vector<std::uint32_t> removed;
   for (const std::uint32_t v : threes) {
     if (graph.degree[v] != 3) continue;
