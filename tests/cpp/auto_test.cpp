@@ -5,9 +5,13 @@
 // the noisy path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,32 +60,33 @@ void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
 }
 
 TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
-  // Measured: every clean class 100% exact but crossings (83.3%), where the best single
-  // algorithm (sigdt) has 77.8%; noisy topology 100 / 87.5 / 75% at the three levels.
+  // Measured: every clean class 100% exact (crossings too, where the best single
+  // algorithm, sigdt, has 77.8%); noisy topology 100 / 87.5 / 75% at the three levels.
   expectFloors(1, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
                    {"corners", 0, 100, 100},
-                   {"crossings", 0, 80, 90},
+                   {"crossings", 0, 100, 100},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 30, 85},
                    {"noise", 0.03, 0, 70},
-                   {kAllClean, 0, 96, 98},
+                   {kAllClean, 0, 100, 100},
                    {kAllNoisy, 0, 40, 85}});
 }
 
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
-  // Measured at seed 2: clean 95.4% exact (crossings 72.2%, as sigdt), noisy topology
-  // 100 / 81.2 / 75%.
+  // Measured at seed 2: clean 100% exact, noisy topology 100 / 81.2 / 75%. (Seed 3 gives
+  // the same clean figures and 100 / 87.5 / 68.8%.)
   expectFloors(2, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
                    {"corners", 0, 100, 100},
+                   {"crossings", 0, 100, 100},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.03, 0, 70},
-                   {kAllClean, 0, 93, 95},
+                   {kAllClean, 0, 100, 100},
                    {kAllNoisy, 0, 40, 80}});
 }
 
@@ -152,12 +157,68 @@ TEST(Auto, DenoiseOffIsTheCleanRuleAndOnAlwaysOrdersAlongTheProxy) {
   Options sig;
   sig.algorithm = "sigdt";
   sig.params = {{"rho", 1}};
-  EXPECT_EQ(runAuto(noisy, {{"denoise", 0}}).edges, reconstruct(noisy, sig).edges);
-  EXPECT_TRUE(runAuto(noisy, {{"denoise", 0}}).proxyPoints.empty());
+  // Off: the clean rule, which is sigdt's with the reach at 1, plus the passes put back
+  // through crossing samples: every edge added runs to a vertex of degree 4, and every edge
+  // removed has an end that now runs to one instead.
+  const Result off = runAuto(noisy, {{"denoise", 0}});
+  EXPECT_TRUE(off.proxyPoints.empty());
+  const std::vector<Edge> clean = reconstruct(noisy, sig).edges;
+  const auto d = degrees(noisy.size(), off.edges);
+  std::vector<char> besideCrossing(noisy.size(), 0);
+  for (const auto& [a, b] : off.edges) {
+    if (d[a] == 4) besideCrossing[b] = 1;
+    if (d[b] == 4) besideCrossing[a] = 1;
+  }
+  std::vector<Edge> added, removed;
+  std::set_difference(off.edges.begin(), off.edges.end(), clean.begin(), clean.end(),
+                      std::back_inserter(added));
+  std::set_difference(clean.begin(), clean.end(), off.edges.begin(), off.edges.end(),
+                      std::back_inserter(removed));
+  for (const auto& [a, b] : added) EXPECT_TRUE(d[a] == 4 || d[b] == 4) << a << " " << b;
+  for (const auto& [a, b] : removed) EXPECT_TRUE(besideCrossing[a] || besideCrossing[b]) << a;
+  const std::vector<Point> smooth = test::blob(120);
+  EXPECT_EQ(runAuto(smooth, {{"denoise", 0}}).edges, reconstruct(smooth, sig).edges);
   const Result on = runAuto(test::blob(120), {{"denoise", 2}});
   EXPECT_FALSE(on.proxyPoints.empty());
   ASSERT_EQ(on.polylines.size(), 1u);
   EXPECT_TRUE(on.polylines[0].closed);
+}
+
+// Two evenly sampled segments crossing at a shared sample, at `degrees` to each other,
+// rotated by `turn`: points 0..2k on the first, 2k+1.. on the second (its middle sample
+// is the shared one, so it is left out).
+std::vector<Point> crossingSegments(int k, double degrees, double turn) {
+  std::vector<Point> pts;
+  const double pi = 3.14159265358979323846;
+  for (const double angle : {turn, turn + degrees * pi / 180})
+    for (int i = -k; i <= k; ++i) {
+      if (angle != turn && i == 0) continue;
+      pts.push_back({i * std::cos(angle), i * std::sin(angle)});
+    }
+  return pts;
+}
+
+TEST(Auto, CurvesCrossingAtASharedSampleBothPassThroughIt) {
+  // At 60 degrees the samples beside the crossing are as far from each other as from it,
+  // and below that nearer, so the SIG's degree reduction alone joins them around it.
+  constexpr int k = 8;
+  for (const double degrees : {45.0, 55.0, 60.0, 70.0, 90.0})
+    for (const double turn : {0.0, 0.3, 1.1}) {
+      SCOPED_TRACE("crossing at " + std::to_string(degrees) + " degrees, turned " +
+                   std::to_string(turn));
+      const auto s = test::shuffle(crossingSegments(k, degrees, turn), 5);
+      const Result r = runAuto(s.points);
+      std::set<Edge> expected = test::chainEdges(2 * k + 1, false);
+      // The second segment in order: its k samples before the crossing, the shared one
+      // (index k of the first), then its k samples after.
+      std::vector<std::uint32_t> second;
+      for (int i = 0; i < k; ++i) second.push_back(2 * k + 1 + i);
+      second.push_back(k);
+      for (int i = 0; i < k; ++i) second.push_back(3 * k + 1 + i);
+      for (std::size_t i = 0; i + 1 < second.size(); ++i)
+        expected.emplace(std::min(second[i], second[i + 1]), std::max(second[i], second[i + 1]));
+      EXPECT_EQ(test::unshuffle(r.edges, s), expected);
+    }
 }
 
 TEST(Auto, NoisyInputOrderDoesNotMatter) {

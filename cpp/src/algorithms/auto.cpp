@@ -5,11 +5,17 @@
 //    junctions, and a curve end joined on only where the spheres of influence of both
 //    samples touch. Open curves keep their ends: the reach comes from the local spacing,
 //    so no δ is needed.
+//  - Crossings: where two curves cross at a shared sample, degree reduction keeps one pass
+//    through it and joins the other curve around it; joinCrossings puts that pass back.
 //  - Noisy regions: the pieces of that result with a zigzagging or very short end (see
 //    noisy_order.hpp). Their samples are ordered along the coarse curve through cluster
 //    centroids, at the smallest cluster radius whose coarse curve is itself clean.
 // Every output edge joins two original samples, so the result interpolates them.
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 
 #include <boost/pending/disjoint_sets.hpp>
@@ -25,6 +31,121 @@ namespace {
 constexpr double kCleanReach = 1.0;
 // Pieces this close to a noisy one (in the same measure) belong to the noisy region.
 constexpr double kNoisyReach = 2.0;
+
+// A pass through a vertex is straight enough to be one curve when the angle there is at
+// least 150 degrees (a turn of 30 at most): a curve sampled densely enough for the clean
+// rule turns far less per sample.
+constexpr double kStraightCos = -0.8660254037844386;  // cos(150 degrees)
+
+// The cosine of the angle at v between the directions to p and q (-1: straight through).
+double cosineAt(const Point& v, const Point& p, const Point& q) {
+  const double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
+  return (ux * wx + uy * wy) / std::sqrt((ux * ux + uy * uy) * (wx * wx + wy * wy));
+}
+
+// Two curves crossing at a shared sample x: the SIG keeps every short edge around x, and
+// degree reduction, which cuts longest first, can cut x's edges to one or two of the four
+// samples beside it where they are a little longer than another edge there: a chord
+// between two of them around x, or an edge to a third sample that is left with degree 3.
+// The curves then turn at x, and again beside it, where they should run straight on.
+// So where x has degree 2 or 3, and Delaunay neighbours of x, each with one graph edge
+// that runs straight on into x and one that turns more than going to x would, bring x to
+// degree 4 with its edges in two straight pairs, those neighbours' turning edges are
+// replaced by edges to x, provided each vertex they leave keeps degree 2 (it is another
+// of them, or had one edge more). Only vertices outside `skip` take part. Vertices are
+// visited in lexicographic order, so the result does not depend on input order.
+void joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
+                   std::vector<Edge>& edges) {
+  const auto n = static_cast<std::uint32_t>(g.vertexCount());
+  std::vector<std::vector<std::uint32_t>> nbr(n);
+  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
+  auto linked = [&](std::uint32_t u, std::uint32_t v) {
+    return std::find(nbr[u].begin(), nbr[u].end(), v) != nbr[u].end();
+  };
+  auto unlink = [&](std::uint32_t u, std::uint32_t v) {
+    nbr[u].erase(std::find(nbr[u].begin(), nbr[u].end(), v));
+    nbr[v].erase(std::find(nbr[v].begin(), nbr[v].end(), u));
+  };
+  constexpr auto none = std::numeric_limits<std::uint32_t>::max();
+  // For a neighbour a of x: the graph edge of a that x should replace, if a runs straight
+  // on into x along its other edge and turns more along this one.
+  auto replaced = [&](std::uint32_t x, std::uint32_t a) {
+    if (skip[a] || nbr[a].size() != 2 || linked(a, x)) return none;
+    for (int k = 0; k < 2; ++k) {
+      const std::uint32_t on = nbr[a][k], off = nbr[a][1 - k];
+      const double toX = cosineAt(g.points[a], g.points[on], g.points[x]);
+      if (toX <= kStraightCos && toX < cosineAt(g.points[a], g.points[on], g.points[off]))
+        return off;
+    }
+    return none;
+  };
+  // The straightness of the worse pass when x's four edges pair up as straight as they
+  // can (the larger cosine; -1 is straight), or +infinity when no pairing is straight.
+  auto pairing = [&](std::uint32_t x, const std::array<std::uint32_t, 4>& to) {
+    const Point& p = g.points[x];
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [i, j, k, l] :
+         {std::array{0, 1, 2, 3}, std::array{0, 2, 1, 3}, std::array{0, 3, 1, 2}}) {
+      const double worse = std::max(cosineAt(p, g.points[to[i]], g.points[to[j]]),
+                                    cosineAt(p, g.points[to[k]], g.points[to[l]]));
+      if (worse <= kStraightCos) best = std::min(best, worse);
+    }
+    return best;
+  };
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!skip[v] && (nbr[v].size() == 2 || nbr[v].size() == 3)) order.push_back(v);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
+  bool changed = false;
+  std::vector<std::uint32_t> arms;
+  for (const std::uint32_t x : order) {
+    const std::size_t need = 4 - nbr[x].size();
+    if (need < 1 || need > 2) continue;
+    arms.clear();
+    for (std::uint32_t i = g.adjOffset[x]; i < g.adjOffset[x + 1]; ++i)
+      if (replaced(x, g.adj[i]) != none) arms.push_back(g.adj[i]);
+    std::sort(arms.begin(), arms.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return pointLess(g.points[a], g.points[b]);
+    });
+    double best = std::numeric_limits<double>::infinity();
+    std::array<std::uint32_t, 2> chosen{none, none};
+    for (std::size_t i = 0; i < arms.size(); ++i)
+      for (std::size_t j = need == 1 ? i : i + 1; j < (need == 1 ? i + 1 : arms.size()); ++j) {
+        const std::uint32_t a = arms[i], b = need == 1 ? none : arms[j];
+        const std::uint32_t offA = replaced(x, a), offB = b == none ? none : replaced(x, b);
+        // Each vertex an arm leaves keeps degree 2: the chord between the two arms, or a
+        // vertex with an edge to spare for each arm that leaves it.
+        const bool chord = b != none && offA == b && offB == a;
+        if (!chord) {
+          if (offA == b || (b != none && offB == a)) continue;
+          if (offA == offB ? nbr[offA].size() < 4
+                           : nbr[offA].size() < 3 || (b != none && nbr[offB].size() < 3))
+            continue;
+        }
+        std::array<std::uint32_t, 4> to{};
+        std::size_t k = 0;
+        for (const std::uint32_t w : nbr[x]) to[k++] = w;
+        to[k++] = a;
+        if (b != none) to[k++] = b;
+        const double worse = pairing(x, to);
+        if (worse < best) best = worse, chosen = {a, b};
+      }
+    if (chosen[0] == none) continue;
+    const std::uint32_t a = chosen[0], b = chosen[1];
+    const std::uint32_t offA = replaced(x, a), offB = b == none ? none : replaced(x, b);
+    unlink(a, offA);
+    if (b != none && offB != a) unlink(b, offB);
+    for (const std::uint32_t w : chosen)
+      if (w != none) nbr[w].push_back(x), nbr[x].push_back(w);
+    changed = true;
+  }
+  if (!changed) return;
+  edges.clear();
+  for (std::uint32_t v = 0; v < n; ++v)
+    for (const std::uint32_t w : nbr[v])
+      if (v < w) edges.emplace_back(v, w);
+}
 
 enum class Denoise { off = 0, automatic = 1, on = 2 };
 
@@ -73,6 +194,11 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params) {
   const sig::Lengths lengths = sig::measure(g);
   out.edges = sig::initialGraph(g, lengths, kCleanReach).edges(g);
   const std::vector<std::uint32_t> region = noisyRegion(g, lengths, out.edges, mode);
+  if (g.dimension == 2) {
+    std::vector<char> noisy(g.vertexCount(), 0);
+    for (const std::uint32_t v : region) noisy[v] = 1;
+    joinCrossings(g, noisy, out.edges);
+  }
   if (region.empty() || g.dimension < 2) return out;
 
   // The region as a triangulation of its own, unless it is everything.
