@@ -61,7 +61,7 @@ void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
 
 TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
   // Measured: every clean class 100% exact (crossings too, where the best single
-  // algorithm, sigdt, has 77.8%); noisy topology 100 / 87.5 / 75% at the three levels.
+  // algorithm, sigdt, has 77.8%); noisy topology 100 / 93.8 / 75% at the three levels.
   expectFloors(1, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
@@ -69,10 +69,10 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"crossings", 0, 100, 100},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
-                   {"noise", 0.01, 30, 85},
+                   {"noise", 0.01, 40, 90},
                    {"noise", 0.03, 0, 70},
                    {kAllClean, 0, 100, 100},
-                   {kAllNoisy, 0, 40, 85}});
+                   {kAllNoisy, 0, 45, 88}});
 }
 
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
@@ -218,6 +218,25 @@ TEST(Auto, CurvesCrossingAtASharedSampleBothPassThroughIt) {
       for (std::size_t i = 0; i + 1 < second.size(); ++i)
         expected.emplace(std::min(second[i], second[i + 1]), std::max(second[i], second[i + 1]));
       EXPECT_EQ(test::unshuffle(r.edges, s), expected);
+    }
+}
+
+TEST(Auto, AClosedCurveStaysClosedAcrossAGapAimedAtFromBothSides) {
+  // A circle of 40 even samples with one left out, and a sample added half a spacing
+  // inside each end of the gap: the ends' spheres of influence no longer reach across the
+  // gap, but both ends run straight on into each other and the gap is under two spacings.
+  const double pi = 3.14159265358979323846, step = 2 * pi / 40;
+  std::vector<Point> pts;
+  for (int i = 1; i < 40; ++i) pts.push_back({std::cos(i * step), std::sin(i * step)});
+  for (const double t : {1.5 * step, 38.5 * step}) pts.push_back({std::cos(t), std::sin(t)});
+  for (const double scale : {1.0, 1e-3})
+    for (const unsigned seed : {1u, 2u}) {
+      std::vector<Point> scaled;
+      for (const Point& p : pts) scaled.push_back({p.x * scale + 3, p.y * scale - 2});
+      const Result r = runAuto(test::shuffle(scaled, seed).points);
+      ASSERT_EQ(r.polylines.size(), 1u);
+      EXPECT_TRUE(r.polylines[0].closed);
+      EXPECT_EQ(r.edges.size(), pts.size());
     }
 }
 

@@ -147,6 +147,47 @@ void joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
       if (v < w) edges.emplace_back(v, w);
 }
 
+// A closed curve the clean rule left open at one gap: a piece that is a single path
+// whose two ends are Delaunay neighbours, each end running straight on into the other
+// (the same 30 degree bound as at crossings), and the gap no longer than twice the
+// path's median edge. The true ends of an open curve are never both aimed at each other
+// that close; a gap in a closed curve is, because the curve goes on across it. Such a
+// path is closed by its gap. Only paths outside `skip` are looked at.
+void closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
+                       std::vector<Edge>& edges) {
+  const auto n = static_cast<std::uint32_t>(g.vertexCount());
+  std::vector<std::vector<std::uint32_t>> nbr(n);
+  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
+  std::vector<double> lengths;
+  std::vector<Edge> closing;
+  for (std::uint32_t u = 0; u < n; ++u) {
+    if (skip[u] || nbr[u].size() != 1) continue;
+    // Walk the path from u to its other end.
+    lengths.clear();
+    std::uint32_t prev = u, at = nbr[u][0];
+    lengths.push_back(std::sqrt(squaredDistance(g.points[u], g.points[at])));
+    while (nbr[at].size() == 2) {
+      const std::uint32_t next = nbr[at][0] == prev ? nbr[at][1] : nbr[at][0];
+      lengths.push_back(std::sqrt(squaredDistance(g.points[at], g.points[next])));
+      prev = at, at = next;
+    }
+    const std::uint32_t v = at;
+    if (nbr[v].size() != 1 || v < u || lengths.size() < 3) continue;  // each path once
+    bool adjacent = false;
+    for (std::uint32_t i = g.adjOffset[u]; i < g.adjOffset[u + 1]; ++i) adjacent |= g.adj[i] == v;
+    if (!adjacent) continue;
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    const double median = lengths[lengths.size() / 2];
+    const double gap = std::sqrt(squaredDistance(g.points[u], g.points[v]));
+    if (gap > 2 * median) continue;
+    if (cosineAt(g.points[u], g.points[nbr[u][0]], g.points[v]) > kStraightCos ||
+        cosineAt(g.points[v], g.points[nbr[v][0]], g.points[u]) > kStraightCos)
+      continue;
+    closing.emplace_back(u, v);
+  }
+  edges.insert(edges.end(), closing.begin(), closing.end());
+}
+
 enum class Denoise { off = 0, automatic = 1, on = 2 };
 
 // Which vertices lie in a piece of `edges` that noise broke: a connected piece with a
@@ -198,6 +239,7 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params) {
     std::vector<char> noisy(g.vertexCount(), 0);
     for (const std::uint32_t v : region) noisy[v] = 1;
     joinCrossings(g, noisy, out.edges);
+    closeStraightGaps(g, noisy, out.edges);
   }
   if (region.empty() || g.dimension < 2) return out;
 
