@@ -201,7 +201,12 @@ describe('Editor', () => {
     expect(host.detail).toMatch(/1 closed, 1 open/);
     expect(host.score).toMatchObject({ state: 'shown', moved: false });
     expect(host.score.value?.exact).toBe(true);
-    expect(host.layers.available).toEqual({ graph: false, proxy: false, truth: true });
+    expect(host.layers.available).toEqual({
+      graph: false,
+      proxy: false,
+      truth: true,
+      errors: true,
+    });
     expect(editor.freshResult()).toBe(editor.result);
   });
 
@@ -555,5 +560,124 @@ describe('Editor', () => {
     expect(editor.freshResult()).not.toBeNull();
     editor.dispose();
     sessions.dispose();
+  });
+});
+
+describe('Editor: undo of a replacement, loading, links without an algorithm, errors', () => {
+  it('undoing an import brings back the example: its truth, score, link and view', async () => {
+    const { host, editor } = setUp();
+    editor.loadExample('blob', true);
+    await flush();
+    editor.zoomCentre(3);
+    const view = editor.viewport.describe();
+    const truth = editor.applicableTruth;
+    expect(truth).not.toBeNull();
+    editor.importPoints(Float64Array.from([10, 10, 20, 10, 20, 20, 10, 20]), 'import a.xy');
+    await flush();
+    expect(editor.applicableTruth).toBeNull();
+    expect(host.score.state).toBe('hidden');
+    expect(editor.snapshotState().example).toBeUndefined();
+    expect(editor.viewport.describe()).not.toEqual(view);
+
+    editor.undo();
+    await flush();
+    expect(editor.unmodifiedExample).toBe('blob');
+    expect(editor.applicableTruth).toBe(truth);
+    expect(editor.snapshotState()).toMatchObject({ example: 'blob' });
+    expect(editor.snapshotState().points).toBeUndefined();
+    expect(editor.viewport.describe()).toEqual(view);
+    expect(host.score).toMatchObject({ state: 'shown', moved: false });
+    expect(host.score.value?.exact).toBe(true);
+    expect(host.layers.available?.truth).toBe(true);
+
+    // Redo returns to the import as it was shown, without truth.
+    const importedView = { ...editor.viewport.describe() };
+    editor.redo();
+    await flush();
+    expect(editor.applicableTruth).toBeNull();
+    expect(host.score.state).toBe('hidden');
+    expect(editor.viewport.describe()).not.toEqual(importedView);
+    editor.undo();
+    await flush();
+    expect(editor.unmodifiedExample).toBe('blob');
+  });
+
+  it('undoing a gallery pick or a benchmark case brings back what was shown before', async () => {
+    const { host, editor } = setUp();
+    editor.loadExample('spiral', false);
+    await flush();
+    const spiralView = editor.viewport.describe();
+    editor.loadExample('blob', true);
+    await flush();
+    const c = engine.generateDataset(1)[0];
+    editor.loadCase(c);
+    await flush();
+    expect(editor.applicableTruth).toBe(c.truth);
+    editor.undo();
+    await flush();
+    expect(editor.unmodifiedExample).toBe('blob');
+    editor.undo();
+    await flush();
+    expect(editor.unmodifiedExample).toBe('spiral');
+    expect(editor.viewport.describe()).toEqual(spiralView);
+    expect(host.score.state).toBe('shown');
+    editor.redo();
+    editor.redo();
+    await flush();
+    expect(editor.example?.id).toBe(c.name);
+    expect(editor.applicableTruth).toBe(c.truth);
+    expect(host.score.state).toBe('shown');
+  });
+
+  it('while new points are reconstructed, shows their count, not the old result', async () => {
+    const { client, host, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    expect(editor.scene().result).not.toBeNull();
+    client.hold = true;
+    editor.loadExample('blob', true);
+    await flush();
+    // The old drawing's result (and its open-end rings) is gone, its counts too.
+    expect(editor.scene().result).toBeNull();
+    expect(host.stats).toBe('Reconstructing 160 points…');
+    expect(host.detail).toBe('');
+    const pending = client.requests.at(-1)!;
+    pending.settle(client.answer(pending));
+    await flush();
+    expect(host.stats).toMatch(/^160 points · 160 edges/);
+  });
+
+  it('opens the README link #ex=hundred-thousand, with no algorithm, on the default one', async () => {
+    const { client, host, editor } = setUp();
+    client.hold = true;
+    await editor.start('#ex=hundred-thousand');
+    await flush();
+    expect(host.messages).toEqual([]);
+    expect(editor.unmodifiedExample).toBe('hundred-thousand');
+    expect(editor.drawing.points.count).toBe(100_000);
+    expect(editor.algorithm).toBe(client.algorithms[0].id);
+    expect(client.requests.at(-1)?.options.algorithm).toBe('auto');
+  });
+
+  it('splits the fresh result against the truth, and only while the truth applies', async () => {
+    const { client, editor } = setUp();
+    editor.setAlgorithm('cncur');
+    editor.setParam('delta', { value: 1.8, enabled: false });
+    editor.loadExample('spiral', false, false);
+    await flush();
+    // Without δ CNCUR closes the open spiral: extra edges, none missing.
+    const errors = editor.scene().errors!;
+    const score = client.answer(client.requests.at(-1)!) as { score: Score };
+    expect(errors.correct.length / 2).toBe(score.score.matchedEdges);
+    expect(errors.missing.length / 2).toBe(score.score.truthEdges - score.score.matchedEdges);
+    expect(errors.extra.length / 2).toBe(score.score.edges - score.score.matchedEdges);
+    expect(errors.extra.length).toBeGreaterThan(0);
+    expect(editor.scene().errors).toBe(errors);
+    editor.setLayer('errors', false);
+    expect(editor.scene().errors).toBeNull();
+    editor.setLayer('errors', true);
+    editor.drawing.add([9, 9]);
+    await flush();
+    expect(editor.scene().errors).toBeNull();
   });
 });

@@ -20,6 +20,7 @@ import { pointColours } from '../render/colours';
 import { DirtyRange } from '../render/dirtyRange';
 import type { Layers, Scene } from '../render/scene';
 import { Drawing, type DrawingChange } from './drawing';
+import { classifyEdges, type EdgeErrors } from './edgeErrors';
 import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
@@ -61,6 +62,8 @@ export interface EditorHost {
   showAlgorithm(info: AlgorithmInfo, params: Record<string, ParamValue>): void;
   showLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void;
   showHistory(canUndo: boolean, canRedo: boolean): void;
+  /** How many points are selected (the page enables Delete for them). */
+  showSelection?(count: number): void;
   /** The state a link describes changed (the view, or a new result): update the link. */
   stateChanged(): void;
   /** Whether "Restore my drawing" can bring back the user's own autosaved drawing. */
@@ -117,6 +120,8 @@ export class Editor implements ToolHost {
     proxy: false,
     result: true,
     truth: false,
+    // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
+    errors: true,
   };
   result: Reconstruction | null = null;
   /** Drawing version that `result` was computed for. */
@@ -154,6 +159,21 @@ export class Editor implements ToolHost {
   private fromLink = false;
   /** The autosave holds a drawing of the user's own. */
   private ownSaved = false;
+  /** What went with each set of points the drawing replaced (by its origin id), so that
+   * undoing or redoing a replacement brings back its truth and view, not only its points. */
+  private readonly replaced = new Map<
+    number,
+    { example: TruthSource | null; view: { cx: number; cy: number; span: number } }
+  >();
+  /** The origin id of the points on show. */
+  private shownOrigin = 0;
+  /** The errors of `result` against the truth, and what they were computed from. */
+  private errorsCache: {
+    result: Reconstruction;
+    truth: Uint32Array;
+    content: number;
+    errors: EdgeErrors;
+  } | null = null;
 
   constructor(options: EditorOptions) {
     this.client = options.client;
@@ -313,11 +333,13 @@ export class Editor implements ToolHost {
 
   selectAll(): void {
     this.selection = new Uint8Array(this.drawing.points.count).fill(1);
+    this.host.showSelection?.(this.drawing.points.count);
     this.requestDraw();
   }
 
   clearSelection(): void {
     this.selection = null;
+    this.host.showSelection?.(0);
     this.requestDraw();
   }
 
@@ -362,6 +384,7 @@ export class Editor implements ToolHost {
           ? { points: result.proxyPoints, edges: result.proxyEdges }
           : null,
       truth: this.applicableTruth,
+      errors: fresh && this.layers.errors ? this.edgeErrors() : null,
       selection: this.selection,
       layers: this.layers,
     };
@@ -385,7 +408,6 @@ export class Editor implements ToolHost {
     if (!ex) return false;
     this.becomeOwn();
     const data = ex.build();
-    this.example = null;
     if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
     else this.drawing.reset(data.xy);
     this.example = this.truthSource(ex.id, ex.title, true, data.truth);
@@ -405,7 +427,6 @@ export class Editor implements ToolHost {
   /** Loads one of the core's benchmark cases with its ground truth (one undo step). */
   loadCase(c: DatasetCase): void {
     this.becomeOwn();
-    this.example = null;
     this.drawing.replace(c.xy, `benchmark ${c.name}`);
     this.example = this.truthSource(c.name, c.name, false, c.truth);
     this.refreshLayers();
@@ -415,7 +436,6 @@ export class Editor implements ToolHost {
   /** Replaces the points with imported ones (one undo step). */
   importPoints(xy: Float64Array, label: string): void {
     this.becomeOwn();
-    this.example = null;
     this.drawing.replace(xy, label);
     this.fit();
   }
@@ -483,7 +503,6 @@ export class Editor implements ToolHost {
     if (state.example !== undefined) this.loadExample(state.example, undoable, false);
     else {
       const xy = state.points ?? new Float64Array(0);
-      this.example = null;
       if (undoable) this.drawing.replace(xy, 'link');
       else this.drawing.reset(xy);
     }
@@ -566,7 +585,29 @@ export class Editor implements ToolHost {
       graph: Boolean(this.result?.graphEdges),
       proxy: Boolean(this.result?.proxyPoints),
       truth: this.applicableTruth !== null,
+      errors: this.applicableTruth !== null,
     });
+  }
+
+  /** The fresh result's edges against the applicable truth, or null; computed once per
+   * result. */
+  edgeErrors(): EdgeErrors | null {
+    const truth = this.applicableTruth;
+    const result = this.freshResult();
+    if (!truth || !result) return null;
+    const cached = this.errorsCache;
+    const content = this.drawing.content;
+    if (cached?.result === result && cached.truth === truth && cached.content === content) {
+      return cached.errors;
+    }
+    const errors = classifyEdges(
+      this.drawing.points.view(),
+      result.edges,
+      truth,
+      result.stats.duplicatesMerged > 0,
+    );
+    this.errorsCache = { result, truth, content, errors };
+    return errors;
   }
 
   private paramsChanged(): void {
@@ -576,11 +617,13 @@ export class Editor implements ToolHost {
   }
 
   private drawingChanged(change: DrawingChange): void {
+    if (change.kind === 'replace') this.pointsReplaced();
     if (change.kind === 'move') this.pointChanges.mark(change.index);
     else if (change.kind === 'append') {
       this.pointChanges.mark(change.start, change.start + change.count);
     } else this.pointChanges.markAll();
     this.live?.apply(change);
+    if (this.selection) this.host.showSelection?.(0);
     this.selection = null;
     this.hover = -1;
     this.host.showHistory(this.drawing.canUndo, this.drawing.canRedo);
@@ -588,6 +631,31 @@ export class Editor implements ToolHost {
     this.showScore(null);
     this.requestReconstruct();
     this.requestDraw();
+  }
+
+  /** All points were replaced (a load, an import, a clear, or the undo or redo of one):
+   * bring back the truth and view that went with the points now on show, and stop
+   * showing the old points' result and counts while the new one is computed. */
+  private pointsReplaced(): void {
+    const d = this.drawing;
+    if (!d.canUndo && !d.canRedo) this.replaced.clear();
+    else
+      this.replaced.set(this.shownOrigin, {
+        example: this.example,
+        view: this.viewport.describe(),
+      });
+    this.shownOrigin = d.origin;
+    const back = this.replaced.get(d.origin);
+    // A new replacement has none until its loader sets its own (then fits the view).
+    this.example = back?.example ?? null;
+    if (back) {
+      this.viewport.restore(back.view);
+      this.viewChanged();
+    }
+    this.result = null;
+    this.delaunay = null;
+    this.host.status.setStats(`Reconstructing ${plural(d.points.count, 'point')}…`);
+    this.host.status.setDetail('');
   }
 
   private liveUpdated(): void {

@@ -52,3 +52,22 @@ export function describeScore(score: Score): string {
   ];
   return lines.join('\n');
 }
+
+/** The score panel's edge counts against the truth (what the errors layer colours) and
+ * precision and recall, as text. */
+export function formatEdgeCounts(score: Score): {
+  correct: string;
+  missing: string;
+  extra: string;
+  precision: string;
+  recall: string;
+} {
+  const count = (n: number) => n.toLocaleString('en');
+  return {
+    correct: `${count(score.matchedEdges)} correct`,
+    missing: `${count(score.truthEdges - score.matchedEdges)} missing`,
+    extra: `${count(score.edges - score.matchedEdges)} extra`,
+    precision: `precision ${score.precision.toFixed(3)}`,
+    recall: `recall ${score.recall.toFixed(3)}`,
+  };
+}

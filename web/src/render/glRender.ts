@@ -32,7 +32,15 @@ export class GlRenderer implements SceneRenderer {
   private readonly edges: Program;
   private readonly points: Program;
   private readonly layers: Record<
-    'delaunay' | 'graph' | 'truth' | 'result' | 'live' | 'liveDelaunay',
+    | 'delaunay'
+    | 'graph'
+    | 'truth'
+    | 'result'
+    | 'live'
+    | 'liveDelaunay'
+    | 'errorCorrect'
+    | 'errorMissing'
+    | 'errorExtra',
     EdgeLayer
   >;
   private readonly lists: Record<'selection' | 'openEnds', IndexLayer>;
@@ -91,6 +99,9 @@ export class GlRenderer implements SceneRenderer {
       result: new EdgeLayer(gl),
       live: new EdgeLayer(gl),
       liveDelaunay: new EdgeLayer(gl),
+      errorCorrect: new EdgeLayer(gl),
+      errorMissing: new EdgeLayer(gl),
+      errorExtra: new EdgeLayer(gl),
     };
     this.lists = { selection: new IndexLayer(gl), openEnds: new IndexLayer(gl) };
     this.positions = new DataTexture(gl, gl.RGBA32F, gl.RGBA, gl.FLOAT, 4);
@@ -132,9 +143,16 @@ export class GlRenderer implements SceneRenderer {
     }
     if (layers.graph && scene.graph) this.drawFixed('graph', scene.graph, slot.graph, 1.5);
     if (layers.truth && scene.truth) this.drawFixed('truth', scene.truth, slot.truth, 1.5, 8);
+    // The errors layer, when on, shows the result's edges itself (correct and extra ones).
+    const errors = layers.errors && scene.result ? scene.errors : null;
+    if (errors) {
+      this.drawFixed('errorCorrect', errors.correct, slot.errorCorrect, 2.25);
+      this.drawFixed('errorMissing', errors.missing, slot.errorMissing, 2.25, 10);
+      this.drawFixed('errorExtra', errors.extra, slot.errorExtra, 3);
+    }
     if (layers.result && scene.result) {
       this.syncResult(scene.result);
-      this.drawEdges(this.layers.result, -1, 2.25, 0);
+      if (!errors) this.drawEdges(this.layers.result, -1, 2.25, 0);
     } else if (layers.result && scene.live) {
       this.layers.live.follow(scene.live);
       this.drawEdges(this.layers.live, -1, 2.25, 0);
@@ -168,7 +186,7 @@ export class GlRenderer implements SceneRenderer {
   }
 
   private drawFixed(
-    name: 'delaunay' | 'graph' | 'truth',
+    name: 'delaunay' | 'graph' | 'truth' | 'errorCorrect' | 'errorMissing' | 'errorExtra',
     edges: Uint32Array,
     colour: number,
     width: number,
@@ -307,6 +325,9 @@ export class GlRenderer implements SceneRenderer {
     put(slot.selected, palette.pointSelected);
     put(slot.openEnd, palette.openEnd);
     put(slot.unknown, palette.closed[0]);
+    put(slot.errorCorrect, palette.errorCorrect);
+    put(slot.errorMissing, palette.errorMissing);
+    put(slot.errorExtra, palette.errorExtra);
   }
 
   private slotColour(k: number): Float32Array {

@@ -18,8 +18,11 @@ export const slot = {
   selected: 16,
   openEnd: 17,
   unknown: 18,
+  errorCorrect: 19,
+  errorMissing: 20,
+  errorExtra: 21,
 } as const;
-export const paletteSize = 19;
+export const paletteSize = 22;
 
 const common = /* glsl */ `#version 300 es
 precision highp float;

@@ -60,8 +60,18 @@ export class Renderer implements SceneRenderer {
       this.strokeEdges(scene.truth, xy, view, palette.truth, 1.5);
       ctx.setLineDash([]);
     }
-    if (layers.result && scene.result) this.drawCurves(scene.result, xy, view, palette);
-    else if (layers.result && scene.live) this.drawLive(scene.live, xy, view, palette);
+    // The errors layer, when on, shows the result's edges itself (correct and extra ones).
+    const errors = layers.errors && scene.result ? scene.errors : null;
+    if (errors) {
+      this.strokeEdges(errors.correct, xy, view, palette.errorCorrect, 2.25);
+      ctx.setLineDash([5, 5]);
+      this.strokeEdges(errors.missing, xy, view, palette.errorMissing, 2.25);
+      ctx.setLineDash([]);
+      this.strokeEdges(errors.extra, xy, view, palette.errorExtra, 3);
+    }
+    if (layers.result && scene.result) {
+      this.drawCurves(scene.result, xy, view, palette, errors === null);
+    } else if (layers.result && scene.live) this.drawLive(scene.live, xy, view, palette);
     if (layers.points) this.drawPoints(xy, view, palette.point);
     if (scene.selection) this.drawSelection(xy, scene.selection, view, palette.pointSelected);
   }
@@ -140,7 +150,25 @@ export class Renderer implements SceneRenderer {
     ctx.stroke();
   }
 
-  private drawCurves(r: Reconstruction, xy: Float64Array, view: Viewport, palette: Palette): void {
+  /** The result's curves (unless `lines` is false) and the rings at their open ends. */
+  private drawCurves(
+    r: Reconstruction,
+    xy: Float64Array,
+    view: Viewport,
+    palette: Palette,
+    lines: boolean,
+  ): void {
+    if (lines) this.drawLines(r, xy, view, palette);
+    // Open ends: a ring at both ends of every open polyline.
+    const ends: number[] = [];
+    for (const line of r.polylines) {
+      if (line.closed || line.indices.length === 0) continue;
+      ends.push(line.indices[0], line.indices[line.indices.length - 1]);
+    }
+    this.ringEnds(ends, xy, view, palette);
+  }
+
+  private drawLines(r: Reconstruction, xy: Float64Array, view: Viewport, palette: Palette): void {
     const ctx = this.ctx;
     // One path per palette colour: closed curves in cool colours, open ones in warm
     // colours, consecutive components in different shades.
@@ -168,13 +196,8 @@ export class Renderer implements SceneRenderer {
         this.tracePolyline(r.polylines[k].indices, r.polylines[k].closed, xy, view);
       ctx.stroke();
     }
-    // Open ends: a ring at both ends of every open polyline.
-    const ends: number[] = [];
-    for (const line of r.polylines) {
-      if (line.closed || line.indices.length === 0) continue;
-      ends.push(line.indices[0], line.indices[line.indices.length - 1]);
-    }
-    this.ringEnds(ends, xy, view, palette);
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
   }
 
   private ringEnds(ends: ArrayLike<number>, xy: Float64Array, view: Viewport, palette: Palette) {

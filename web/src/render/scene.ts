@@ -1,5 +1,6 @@
 // What a frame shows, shared by the WebGL2 renderer and the 2D canvas fallback.
 import type { Reconstruction } from '../core/types';
+import type { EdgeErrors } from '../editor/edgeErrors';
 import type { DirtyRange } from './dirtyRange';
 import type { LiveEdges } from './liveEdges';
 import type { Palette } from './theme';
@@ -13,6 +14,8 @@ export interface Layers {
   proxy: boolean;
   result: boolean;
   truth: boolean;
+  /** The result's edges against the truth: correct, missing and extra ones. */
+  errors: boolean;
 }
 
 export interface Scene {
@@ -30,6 +33,8 @@ export interface Scene {
   /** The denoised proxy: its own points (flat x, y) and edges over them, or null. */
   proxy: { points: Float64Array; edges: Uint32Array } | null;
   truth: Uint32Array | null;
+  /** The fresh result's edges split against the truth, or null (no truth, or stale). */
+  errors: EdgeErrors | null;
   /** 1 for selected points, or null. */
   selection: Uint8Array | null;
   layers: Layers;

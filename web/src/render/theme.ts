@@ -10,6 +10,11 @@ export interface Palette {
   graph: string;
   proxy: string;
   truth: string;
+  /** The errors layer: result edges in the truth, truth edges the result lacks (drawn
+   * dashed), result edges the truth lacks. */
+  errorCorrect: string;
+  errorMissing: string;
+  errorExtra: string;
   closed: string[];
   open: string[];
   openEnd: string;
@@ -25,6 +30,9 @@ const light: Palette = {
   graph: 'rgba(147, 51, 234, 0.45)',
   proxy: 'rgba(217, 119, 6, 0.8)',
   truth: 'rgba(22, 163, 74, 0.55)',
+  errorCorrect: '#2563eb',
+  errorMissing: '#c026d3',
+  errorExtra: '#e11d48',
   closed: ['#2563eb', '#0891b2', '#4f46e5', '#0d9488', '#1d4ed8', '#0e7490'],
   open: ['#ea580c', '#db2777', '#ca8a04', '#dc2626', '#c2410c', '#be185d'],
   openEnd: '#f97316',
@@ -40,6 +48,9 @@ const dark: Palette = {
   graph: 'rgba(192, 132, 252, 0.5)',
   proxy: 'rgba(251, 191, 36, 0.85)',
   truth: 'rgba(74, 222, 128, 0.5)',
+  errorCorrect: '#60a5fa',
+  errorMissing: '#e879f9',
+  errorExtra: '#fb7185',
   closed: ['#60a5fa', '#22d3ee', '#818cf8', '#2dd4bf', '#93c5fd', '#67e8f9'],
   open: ['#fb923c', '#f472b6', '#facc15', '#f87171', '#fdba74', '#f9a8d4'],
   openEnd: '#fdba74',

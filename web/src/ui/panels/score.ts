@@ -1,8 +1,9 @@
 // The score panel beside the stats: how the current result compares with the ground
-// truth of the example on show (exact or not, edge F1, Hausdorff distance).
+// truth of the example on show (exact or not, edge F1, Hausdorff distance), and the edges
+// the errors layer colours: correct, missing and extra, with precision and recall.
 import type { Score } from '../../core/types';
 import { el } from '../dom';
-import { describeScore, formatScore } from '../../editor/format';
+import { describeScore, formatEdgeCounts, formatScore } from '../../editor/format';
 
 export class ScorePanel {
   readonly element = el('span', {
@@ -29,12 +30,33 @@ export class ScorePanel {
       el('span', { 'data-testid': 'score-topology', text: text.topology }),
       el('span', { 'data-testid': 'score-f1', text: text.f1 }),
       el('span', { 'data-testid': 'score-hausdorff', text: text.hausdorff }),
+      ...this.edgeCounts(score),
     ];
     if (moved) parts.push(el('span', { class: 'score-note', text: 'points moved' }));
     this.element.replaceChildren(...parts);
     this.element.title =
       describeScore(score) + (moved ? '\nMoved points keep their ground-truth connections.' : '');
     this.element.hidden = false;
+  }
+
+  /** Counts with a swatch in the errors layer's colour each, then precision and recall:
+   * visible text, since touch users never see the tooltip. */
+  private edgeCounts(score: Score): HTMLElement[] {
+    const text = formatEdgeCounts(score);
+    const count = (kind: 'correct' | 'missing' | 'extra') =>
+      el('span', { class: `score-count ${kind}`, 'data-testid': `score-${kind}` }, [
+        el('span', { class: 'swatch', 'aria-hidden': 'true' }),
+        text[kind],
+      ]);
+    return [
+      el('span', { class: 'score-counts', 'data-testid': 'score-edges' }, [
+        count('correct'),
+        count('missing'),
+        count('extra'),
+      ]),
+      el('span', { 'data-testid': 'score-precision', text: text.precision }),
+      el('span', { 'data-testid': 'score-recall', text: text.recall }),
+    ];
   }
 
   /** The example's truth no longer fits the points. */
