@@ -3,6 +3,7 @@
 // that decides what happens lives in the editor and the commands; this only connects.
 import type { RecurveClient } from './core/client';
 import type { SessionClient } from './core/sessionClient';
+import { CaseScores } from './editor/caseScores';
 import { Editor, type EditorHost } from './editor/editor';
 import { examples } from './editor/examples';
 import { runAction, shortcuts, type CommandHost } from './input/commands';
@@ -14,7 +15,9 @@ import { Overlay } from './render/overlay';
 import { pickRenderer } from './render/pickRenderer';
 import type { SceneRenderer } from './render/scene';
 import { currentPalette, onThemeChange } from './render/theme';
+import { installCanvasPress } from './ui/canvasPress';
 import { el } from './ui/dom';
+import { AboutPanel } from './ui/panels/about';
 import { Gallery } from './ui/panels/gallery';
 import { HelpOverlay } from './ui/panels/help';
 import { StatusBar } from './ui/panels/statusbar';
@@ -34,6 +37,7 @@ export class App implements CommandHost {
   private readonly tools: ToolController;
   private readonly help: HelpOverlay;
   private readonly gallery = new Gallery(examples);
+  private readonly about = new AboutPanel();
   private readonly sharing: Sharing;
   private readonly files: FileActions;
   private readonly shortcutList: Shortcut[];
@@ -66,6 +70,7 @@ export class App implements CommandHost {
       },
       showLayers: (layers, available) => this.toolbar.setLayers(layers, available),
       showHistory: (canUndo, canRedo) => this.toolbar.setHistory(canUndo, canRedo),
+      showSelection: (count) => this.toolbar.setSelection(count > 0),
       stateChanged: () => this.sharing.schedule(),
       showOwnDrawing: (available) => this.toolbar.setRestore(available),
     };
@@ -97,6 +102,7 @@ export class App implements CommandHost {
       el('main', { class: 'stage' }, [this.canvas, overlayCanvas, this.status.message]),
       this.status.element,
       this.help.element,
+      this.about.element,
       this.gallery.element,
       this.sharing.element,
       this.files.element,
@@ -110,19 +116,34 @@ export class App implements CommandHost {
     this.toolbar.params.onChange = (name, value) => editor.setParam(name, value);
     this.gallery.onPick = (id) => editor.loadExample(id, true);
     this.gallery.onPickCase = (c) => editor.loadCase(c);
-    this.gallery.onShow = () => this.loadBenchmark();
+    this.gallery.onShow = () => {
+      scores.setOptions(editor.options());
+      this.loadBenchmark();
+    };
+    // Cases are scored on a channel of their own: they never supersede the drawing's run.
+    const scores = new CaseScores((c, options) =>
+      client
+        .reconstruct(c.xy, options, { channel: 'gallery', truth: c.truth })
+        .then((outcome) => (outcome.status === 'done' ? outcome.score : null)),
+    );
+    this.gallery.useScores(scores);
+    this.toolbar.params.reserveFor(client.algorithms);
+    installCanvasPress(this.canvas, () => this.toolbar.closeMenus());
     client.onBusyChange = (busy) => this.status.setBusy(busy);
 
     this.toolbar.setSpacing(editor.spacing);
     this.setTool('add');
     editor.showAll();
     installShortcuts(
-      () => this.shortcutList,
+      () => this.activeShortcuts(),
       (held) => (this.tools.spaceHeld = held),
     );
     new ResizeObserver(() => this.resize()).observe(this.canvas);
     window.addEventListener('hashchange', () => void editor.openHash(location.hash, true));
-    onThemeChange(() => this.requestDraw());
+    onThemeChange(() => {
+      this.requestDraw();
+      this.gallery.repaint();
+    });
     this.resize();
   }
 
@@ -153,10 +174,27 @@ export class App implements CommandHost {
     this.help.toggle();
   }
 
+  toggleAbout(): void {
+    this.about.toggle(this.editor.algorithms.find((a) => a.id === this.editor.algorithm));
+  }
+
   closeOverlays(): void {
     this.help.hide();
+    this.about.hide();
     this.gallery.hide();
     this.sharing.hide();
+    this.toolbar.closeMenus();
+  }
+
+  /** While a dialog is open the page behind it takes no shortcuts: Esc closes it, and `?`
+   * the help. */
+  private activeShortcuts(): Shortcut[] {
+    if (!this.help.visible && !this.about.visible && !this.gallery.visible) {
+      return this.shortcutList;
+    }
+    return this.shortcutList.filter(
+      (s) => s.keys === 'Esc' || (s.keys === '?' && this.help.visible),
+    );
   }
 
   share(): void {

@@ -27,6 +27,8 @@ export interface Example {
   /** Parameters that suit the example (δ on for open curves). */
   params: Record<string, number>;
   build(): ExampleData;
+  /** The same shape with fewer points, for a thumbnail of a large example. */
+  preview?: () => ExampleData;
 }
 
 type Curve = (t: number) => [number, number];
@@ -119,6 +121,16 @@ const star = (points: number, outer: number, inner: number): [number, number][] 
   });
 
 const withDelta = { delta: 1.8 };
+
+/** A hundred blobs on a 10 × 10 grid, of n points each. */
+const hundredCurves = (n: number) =>
+  build(
+    Array.from({ length: 100 }, (_, k) => ({
+      curve: blob(2 + (k % 6), 0.2, 0.4, 1.1 * (k % 10), 1.1 * Math.floor(k / 10)),
+      n,
+      closed: true,
+    })),
+  );
 
 export const examples: Example[] = [
   {
@@ -231,14 +243,8 @@ export const examples: Example[] = [
     feature: 'large',
     description: 'A hundred curves of a thousand points each, to edit live at scale.',
     params: withDelta,
-    build: () =>
-      build(
-        Array.from({ length: 100 }, (_, k) => ({
-          curve: blob(2 + (k % 6), 0.2, 0.4, 1.1 * (k % 10), 1.1 * Math.floor(k / 10)),
-          n: 1000,
-          closed: true,
-        })),
-      ),
+    build: () => hundredCurves(1000),
+    preview: () => hundredCurves(40),
   },
   {
     id: 'large',
@@ -247,6 +253,7 @@ export const examples: Example[] = [
     description: 'A million points along a five-lobed curve, to try the app at scale.',
     params: withDelta,
     build: () => build([{ curve: blob(5, 0.25), n: 1_000_000, closed: true }]),
+    preview: () => build([{ curve: blob(5, 0.25), n: 2000, closed: true }]),
   },
 ];
 

@@ -1,6 +1,6 @@
 // Parameter values per algorithm as the editor keeps them: each parameter has a value
 // and, for optional ones, whether it is on. Only enabled values reach the core.
-import type { AlgorithmInfo } from '../core/types';
+import type { AlgorithmInfo, ParamInfo } from '../core/types';
 
 export interface ParamValue {
   value: number;
@@ -55,4 +55,33 @@ export function paramsFromState(
     return `${source} has unknown parameters (${unknown.join(', ')}); nothing was changed.`;
   }
   return params;
+}
+
+/** The step of a parameter's slider. A range input holds only min + k·step, so the step
+ * divides the distance from the minimum to every value the app starts with (the core's
+ * default, the app's preset): those show as themselves (a step of 1 from a minimum of 0.01
+ * would turn 1 into 1.01). About 900 steps over the range, a nice decimal. */
+export function sliderStep(p: ParamInfo, algorithm = ''): number {
+  const span = p.max - p.min;
+  let step =
+    Number.isInteger(p.min) && Number.isInteger(p.max) && span >= 20
+      ? 1
+      : span > 0
+        ? Number((span / 900).toPrecision(1))
+        : 0.01;
+  const starts = [p.defaultValue, appDefaults[algorithm]?.[p.name]].filter(
+    (v): v is number => v !== undefined,
+  );
+  const onGrid = (v: number) => {
+    const k = (v - p.min) / step;
+    return Math.abs(k - Math.round(k)) < 1e-6;
+  };
+  while (step > 1e-9 && !starts.every(onGrid)) step = Number((step / 10).toPrecision(1));
+  return step;
+}
+
+/** A parameter value as its control shows it: the value in use, without the float noise
+ * of slider arithmetic (0.30000000000000004 reads 0.3). */
+export function formatParamValue(value: number): string {
+  return String(Number(value.toPrecision(10)));
 }

@@ -13,6 +13,8 @@ export interface CommandHost {
   setSpacing(px: number): void;
   toggleGallery(): void;
   toggleHelp(): void;
+  /** Opens or closes "About this algorithm" for the algorithm on show. */
+  toggleAbout(): void;
   /** Closes the help, the gallery and the share dialog. */
   closeOverlays(): void;
   share(): void;
@@ -50,6 +52,15 @@ export function runAction(host: CommandHost, action: Action): void {
       break;
     case 'restore':
       void editor.restoreOwnDrawing();
+      break;
+    case 'select-all':
+      editor.selectAll();
+      break;
+    case 'delete-selection':
+      editor.deleteSelection();
+      break;
+    case 'about':
+      host.toggleAbout();
       break;
     default:
       host.fileAction(action);

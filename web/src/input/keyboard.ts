@@ -16,11 +16,16 @@ export const key =
     (opts.shift === undefined || e.shiftKey === opts.shift) &&
     !e.altKey;
 
-function isTyping(target: EventTarget | null): boolean {
-  return (
-    target instanceof HTMLElement &&
-    (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')
-  );
+/** Inputs whose keys are not text: a slider, a check box or a button keeps the focus
+ * after a click, and the shortcuts must still work then. */
+const keylessInputs = new Set(['range', 'checkbox', 'radio', 'button', 'submit', 'reset', 'color']);
+
+/** Whether keys typed at `target` belong to it: text fields, and a select (letters pick
+ * options). */
+export function isTyping(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target instanceof HTMLInputElement) return !keylessInputs.has(target.type);
+  return target.tagName === 'SELECT' || target.tagName === 'TEXTAREA' || target.isContentEditable;
 }
 
 /** Listens on window; typing in a form field is left alone (except Escape). */

@@ -80,6 +80,14 @@ export class FileActions {
     const xy = host.points();
     const fresh = host.freshResult();
     const palette = currentPalette();
+    if (action.startsWith('export-') && xy.length === 0) {
+      // A download of nothing would look like a success.
+      host.showMessage(
+        'Nothing to export: the drawing has no points. Draw or import some first.',
+        'error',
+      );
+      return;
+    }
     switch (action) {
       case 'import':
         this.picker.click();

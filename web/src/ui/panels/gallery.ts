@@ -1,9 +1,15 @@
 // The examples gallery: one button per example, one click to load it, and below them the
 // core's ground-truth benchmark cases, grouped by feature class (fetched on first open).
-import type { DatasetCase } from '../../core/types';
+// Every card has a thumbnail of its points, painted once it scrolls into view; each case
+// shows its score under the current algorithm as it arrives. The title and Close stay in
+// view while the sheet scrolls.
+import type { DatasetCase, Score } from '../../core/types';
+import type { CaseScores } from '../../editor/caseScores';
 import { el } from '../dom';
 import type { Example } from '../../editor/examples';
 import { plural } from '../../editor/format';
+import { Modal } from '../modal';
+import { LazyThumbnails } from './thumbnails';
 
 /** Headings for the core's feature classes (datasetClasses()); unknown ones show as is. */
 const classTitles: Record<string, string> = {
@@ -27,13 +33,28 @@ export class Gallery {
     el('p', { class: 'description', text: 'Generating the benchmark cases…' }),
   ]);
   private hasBenchmark = false;
+  private readonly sheet = el('div', { class: 'sheet wide gallery-sheet' });
+  private readonly thumbnails = new LazyThumbnails(this.sheet);
+  private readonly modal: Modal;
+  private readonly scoreLabels = new Map<string, HTMLElement>();
+  private scores: CaseScores | null = null;
 
   constructor(examples: Example[]) {
     const cards = examples.map((ex) => {
+      const thumb = this.thumbnails.canvas(
+        () => {
+          const data = ex.preview ? ex.preview() : ex.build();
+          return { xy: data.xy, truth: data.truth };
+        },
+        undefined,
+        ex.title,
+      );
+      thumb.dataset.testid = `thumb-${ex.id}`;
       const card = el(
         'button',
         { class: 'card', 'data-testid': `example-${ex.id}`, title: ex.description },
         [
+          thumb,
           el('strong', { text: ex.title }),
           el('span', { class: 'feature', text: ex.feature }),
           el('span', { class: 'description', text: ex.description }),
@@ -45,8 +66,14 @@ export class Gallery {
       });
       return card;
     });
-    const close = el('button', { class: 'close', text: 'Close' });
+    const close = el('button', { class: 'close', text: 'Close', 'data-testid': 'gallery-close' });
     close.addEventListener('click', () => this.hide());
+    this.sheet.append(
+      el('div', { class: 'sheet-header' }, [el('h2', { text: 'Examples' }), close]),
+      el('div', { class: 'cards' }, cards),
+      el('h2', { text: 'Benchmark cases' }),
+      this.benchmark,
+    );
     this.element = el(
       'div',
       {
@@ -56,32 +83,47 @@ export class Gallery {
         role: 'dialog',
         'aria-label': 'Examples',
       },
-      [
-        el('div', { class: 'sheet wide' }, [
-          el('h2', { text: 'Examples' }),
-          el('div', { class: 'cards' }, cards),
-          el('h2', { text: 'Benchmark cases' }),
-          this.benchmark,
-          close,
-        ]),
-      ],
+      [this.sheet],
     );
     this.element.addEventListener('click', (e) => {
       if (e.target === this.element) this.hide();
     });
+    this.modal = new Modal(this.element, () => close);
+  }
+
+  /** Where the cases' scores come from (they are asked for as their cards come into view). */
+  useScores(scores: CaseScores): void {
+    this.scores = scores;
+    scores.onScore = (name, result) => this.showScore(name, result);
+  }
+
+  /** Repaints the thumbnails (after a theme change). */
+  repaint(): void {
+    this.thumbnails.repaint();
   }
 
   get benchmarkShown(): boolean {
     return this.hasBenchmark;
   }
 
+  get visible(): boolean {
+    return this.modal.open;
+  }
+
   toggle(): void {
-    this.element.hidden = !this.element.hidden;
-    if (!this.element.hidden) this.onShow?.();
+    if (this.modal.open) {
+      this.hide();
+      return;
+    }
+    // The scores shown are the current options' (onShow sets them): drop older ones.
+    this.onShow?.();
+    for (const [name, label] of this.scoreLabels) this.renderScore(label, this.scores?.get(name));
+    this.modal.show();
   }
 
   hide(): void {
-    this.element.hidden = true;
+    this.modal.hide();
+    this.scores?.clearQueue();
   }
 
   /** Lists the benchmark cases, one small button each, under their class. */
@@ -105,7 +147,7 @@ export class Gallery {
     this.benchmark.replaceChildren(
       el('p', {
         class: 'description',
-        text: `The core's ground-truth dataset (seed ${seed}, as written by \`recurve dataset\`): ${plural(cases.length, 'case')} in ${plural(byClass.size, 'feature class', 'feature classes')}, in shuffled point order. Each is scored against its truth as you edit or switch algorithm.`,
+        text: `The core's ground-truth dataset (seed ${seed}, as written by \`recurve dataset\`): ${plural(cases.length, 'case')} in ${plural(byClass.size, 'feature class', 'feature classes')}, in shuffled point order. Each card shows its score under the current algorithm (✓ exact, else edge F1); open a case to see where it goes wrong.`,
       }),
       ...groups,
     );
@@ -118,16 +160,46 @@ export class Gallery {
     );
   }
 
+  private showScore(name: string, result: Score | string): void {
+    const label = this.scoreLabels.get(name);
+    if (label) this.renderScore(label, result);
+  }
+
+  private renderScore(label: HTMLElement, result: Score | string | undefined): void {
+    if (result === undefined) {
+      label.className = 'case-score pending';
+      label.textContent = '…';
+    } else if (typeof result === 'string') {
+      label.className = 'case-score failed';
+      label.textContent = 'failed';
+      label.title = result;
+    } else {
+      label.className = `case-score ${result.exact ? 'exact' : 'inexact'}`;
+      label.textContent = result.exact ? '✓ exact' : `F1 ${result.f1.toFixed(2)}`;
+    }
+  }
+
   private caseButton(c: DatasetCase): HTMLButtonElement {
     const parts = [c.shape, c.sampling];
     if (c.noise > 0) parts.push(`σ ${c.noise}`);
-    const b = el('button', {
-      type: 'button',
-      class: 'chip',
-      'data-testid': `bench-${c.name}`,
-      title: `${c.name}: ${plural(c.xy.length / 2, 'point')}`,
-      text: parts.join(' · '),
-    });
+    const score = el('span', { class: 'case-score pending', 'data-testid': `score-${c.name}` });
+    this.renderScore(score, this.scores?.get(c.name));
+    this.scoreLabels.set(c.name, score);
+    const thumb = this.thumbnails.canvas(
+      () => ({ xy: c.xy, truth: c.truth }),
+      () => this.scores?.want(c),
+      c.name,
+    );
+    const b = el(
+      'button',
+      {
+        type: 'button',
+        class: 'chip case',
+        'data-testid': `bench-${c.name}`,
+        title: `${c.name}: ${plural(c.xy.length / 2, 'point')}`,
+      },
+      [thumb, el('span', { class: 'case-name', text: parts.join(' · ') }), score],
+    );
     b.addEventListener('click', () => {
       this.hide();
       this.onPickCase?.(c);

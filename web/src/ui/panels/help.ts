@@ -1,5 +1,6 @@
 // The `?` overlay listing every keyboard shortcut.
 import { el } from '../dom';
+import { Modal } from '../modal';
 
 export interface ShortcutHelp {
   keys: string;
@@ -8,6 +9,8 @@ export interface ShortcutHelp {
 
 export class HelpOverlay {
   readonly element: HTMLElement;
+  /** Modal: the page behind takes no focus or clicks while the help is open. */
+  private readonly modal: Modal;
 
   constructor(shortcuts: ShortcutHelp[]) {
     const rows = shortcuts.map((s) =>
@@ -47,17 +50,18 @@ export class HelpOverlay {
     this.element.addEventListener('click', (e) => {
       if (e.target === this.element) this.hide();
     });
+    this.modal = new Modal(this.element, () => close);
   }
 
   get visible(): boolean {
-    return !this.element.hidden;
+    return this.modal.open;
   }
 
   toggle(): void {
-    this.element.hidden = !this.element.hidden;
+    this.modal.toggle();
   }
 
   hide(): void {
-    this.element.hidden = true;
+    this.modal.hide();
   }
 }

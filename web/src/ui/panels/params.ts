@@ -1,40 +1,52 @@
 // One control per algorithm parameter, built from the core's description: a slider with
 // its live value, and an on/off switch for optional parameters.
 import type { AlgorithmInfo, ParamInfo } from '../../core/types';
-import type { ParamValue } from '../../editor/parameters';
+import {
+  defaultParams,
+  formatParamValue,
+  sliderStep,
+  type ParamValue,
+} from '../../editor/parameters';
 import { el } from '../dom';
-
-function stepFor(p: ParamInfo): number {
-  const span = p.max - p.min;
-  if (Number.isInteger(p.min) && Number.isInteger(p.max) && span >= 20) return 1;
-  return span > 0 ? Number((span / 900).toPrecision(1)) : 0.01;
-}
-
-export function formatParam(value: number): string {
-  return String(Number(value.toPrecision(4)));
-}
 
 export class ParamControls {
   readonly element = el('div', { class: 'params', 'data-testid': 'params' });
   onChange: ((name: string, value: ParamValue) => void) | null = null;
 
-  /** Rebuilds the controls for an algorithm with the given current values. */
-  show(info: AlgorithmInfo, values: Record<string, ParamValue>): void {
-    this.element.replaceChildren(...info.params.map((p) => this.control(p, values[p.name])));
+  /** Keeps room for the widest algorithm's controls (measured on the page, so call it once
+   * they are in the document), so that switching algorithm never moves what follows them
+   * in the toolbar, nor the drawing below it. Leaves the controls empty. */
+  reserveFor(algorithms: AlgorithmInfo[]): void {
+    let widest = 0;
+    for (const a of algorithms) {
+      this.show(a, defaultParams(a));
+      widest = Math.max(widest, this.element.getBoundingClientRect().width);
+    }
+    this.element.replaceChildren();
+    this.element.style.setProperty('--params-width', `${Math.ceil(widest)}px`);
   }
 
-  private control(p: ParamInfo, current: ParamValue): HTMLElement {
+  /** Rebuilds the controls for an algorithm with the given current values. */
+  show(info: AlgorithmInfo, values: Record<string, ParamValue>): void {
+    this.element.replaceChildren(
+      ...info.params.map((p) => this.control(p, values[p.name], info.id)),
+    );
+  }
+
+  private control(p: ParamInfo, current: ParamValue, algorithm: string): HTMLElement {
     const id = `param-${p.name}`;
     const slider = el('input', {
       type: 'range',
       id,
       min: p.min,
       max: p.max,
-      step: stepFor(p),
+      step: sliderStep(p, algorithm),
       'data-testid': id,
       'aria-label': p.label,
     });
     slider.value = String(current.value);
+    // The value in use: the editor's until the slider moves, then the slider's.
+    let value = current.value;
     const output = el('output', { for: id, class: 'param-value', 'data-testid': `${id}-value` });
     const toggle = p.optional
       ? el('input', { type: 'checkbox', 'data-testid': `${id}-on`, 'aria-label': `use ${p.label}` })
@@ -42,14 +54,15 @@ export class ParamControls {
     const refresh = () => {
       const on = toggle ? toggle.checked : true;
       slider.disabled = !on;
-      output.textContent = on ? formatParam(Number(slider.value)) : 'off';
+      output.textContent = on ? formatParamValue(value) : 'off';
     };
     if (toggle) toggle.checked = current.enabled;
     refresh();
     const changed = () => {
+      value = Number(slider.value);
       refresh();
       this.onChange?.(p.name, {
-        value: Number(slider.value),
+        value,
         enabled: toggle ? toggle.checked : true,
       });
     };

@@ -19,7 +19,10 @@ export type Action =
   | 'export-png'
   | 'share'
   | 'help'
-  | 'restore';
+  | 'restore'
+  | 'select-all'
+  | 'delete-selection'
+  | 'about';
 
 export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
   { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
@@ -36,6 +39,7 @@ export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
   { id: 'proxy', label: 'Denoised proxy', key: 'N' },
   { id: 'result', label: 'Result curves', key: 'R' },
   { id: 'truth', label: 'Ground truth', key: 'T' },
+  { id: 'errors', label: 'Errors: missing and extra edges', key: 'W' },
 ];
 
 function button(label: string, testid: string, title: string): HTMLButtonElement {
@@ -90,6 +94,8 @@ export class Toolbar {
       action('undo', 'Undo', 'Undo (Ctrl+Z)'),
       action('redo', 'Redo', 'Redo (Shift+Ctrl+Z)'),
       action('fit', 'Fit', 'Show all points (F)'),
+      action('select-all', 'Select all', 'Select every point (Ctrl+A)'),
+      action('delete-selection', 'Delete', 'Delete the selected points (Delete)'),
       action('clear', 'Clear', 'Delete all points (undoable)'),
       action(
         'restore',
@@ -98,6 +104,7 @@ export class Toolbar {
       ),
     ]);
     this.actionButtons.get('restore')!.hidden = true;
+    this.setSelection(false);
     for (const a of algorithms) {
       this.algorithm.append(el('option', { value: a.id, text: a.name, title: a.description }));
     }
@@ -142,7 +149,11 @@ export class Toolbar {
       el('h1', { class: 'brand', text: 'Recurve' }),
       tools,
       history,
-      el('div', { class: 'group algorithm' }, [this.algorithm, this.params.element]),
+      el('div', { class: 'group algorithm' }, [
+        this.algorithm,
+        action('about', 'About', 'What this algorithm does, its parameters and its paper'),
+        this.params.element,
+      ]),
       this.spacingControl,
       menus,
     ]);
@@ -159,6 +170,16 @@ export class Toolbar {
     }
   }
 
+  /** Closes the layers and export menus. Returns whether one was open. */
+  closeMenus(): boolean {
+    let closed = false;
+    for (const menu of this.element.querySelectorAll('details')) {
+      closed ||= menu.open;
+      menu.open = false;
+    }
+    return closed;
+  }
+
   setTool(tool: ToolId): void {
     for (const [id, b] of this.toolButtons) b.setAttribute('aria-pressed', String(id === tool));
     this.spacingControl.hidden = tool !== 'stroke';
@@ -171,6 +192,11 @@ export class Toolbar {
   setHistory(canUndo: boolean, canRedo: boolean): void {
     this.actionButtons.get('undo')!.disabled = !canUndo;
     this.actionButtons.get('redo')!.disabled = !canRedo;
+  }
+
+  /** Whether Delete has a selection to delete. */
+  setSelection(any: boolean): void {
+    this.actionButtons.get('delete-selection')!.disabled = !any;
   }
 
   /** Shows "Restore my drawing" while a link replaces an autosaved drawing of the user's. */
