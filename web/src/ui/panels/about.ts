@@ -24,7 +24,7 @@ export class AboutPanel {
       'div',
       {
         class: 'overlay',
-        'data-testid': 'about',
+        'data-testid': 'about-dialog',
         hidden: true,
         role: 'dialog',
         'aria-labelledby': 'about-title',
