@@ -147,7 +147,7 @@ export class GlRenderer implements SceneRenderer {
     const errors = layers.errors && scene.result ? scene.errors : null;
     if (errors) {
       this.drawFixed('errorCorrect', errors.correct, slot.errorCorrect, 2.25);
-      this.drawFixed('errorMissing', errors.missing, slot.errorMissing, 2.25, 10);
+      this.drawFixed('errorMissing', errors.missing, slot.errorMissing, 3, 7);
       this.drawFixed('errorExtra', errors.extra, slot.errorExtra, 3);
     }
     if (layers.result && scene.result) {

@@ -64,8 +64,8 @@ export class Renderer implements SceneRenderer {
     const errors = layers.errors && scene.result ? scene.errors : null;
     if (errors) {
       this.strokeEdges(errors.correct, xy, view, palette.errorCorrect, 2.25);
-      ctx.setLineDash([5, 5]);
-      this.strokeEdges(errors.missing, xy, view, palette.errorMissing, 2.25);
+      ctx.setLineDash([4, 3]);
+      this.strokeEdges(errors.missing, xy, view, palette.errorMissing, 3);
       ctx.setLineDash([]);
       this.strokeEdges(errors.extra, xy, view, palette.errorExtra, 3);
     }

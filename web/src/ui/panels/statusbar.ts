@@ -36,6 +36,8 @@ export class StatusBar {
 
   setDetail(text: string): void {
     this.detail.textContent = text;
+    // Wide screens cut a long detail line short; the whole of it stays at hand.
+    this.detail.title = text;
   }
 
   /** Shows the indicator only for work that takes a noticeable time. */
