@@ -126,7 +126,12 @@ test('About this algorithm: from beside the selector, on the algorithm shown, Es
     await page.evaluate(() => document.activeElement?.getAttribute('data-testid')),
     'about-close',
   );
-  assert.equal(await page.evaluate(() => document.querySelector('.toolbar').inert), true);
+  assert.equal(
+    await page.evaluate(
+      () => /** @type {HTMLElement} */ (document.querySelector('.toolbar')).inert,
+    ),
+    true,
+  );
   await screenshot(page, 'about-otr');
   await page.keyboard.press('Escape');
   await dialog.waitFor({ state: 'hidden' });
@@ -165,7 +170,9 @@ test('the gallery: thumbnails painted as they come into view, case scores, Close
   assert.equal(exampleThumbs, await page.locator('.card').count());
   // The thumbnail shows the shape: dark pixels of the points on a light background.
   const inked = await page.evaluate(() => {
-    const c = document.querySelector('[data-testid="thumb-blob"]');
+    const c = /** @type {HTMLCanvasElement} */ (
+      document.querySelector('[data-testid="thumb-blob"]')
+    );
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let n = 0;
     for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] < 300) ++n;

@@ -33,8 +33,8 @@ describe('classifyEdges', () => {
   });
 
   it('counts an edge once whatever its direction or repetition, and a duplicate point as its first', () => {
-    // Point 3 repeats point 0: an edge to it is an edge to point 0.
-    const xy = Float64Array.from([0, 0, 1, 0, 0, 1, 0, 0]);
+    // Point 3 repeats point 0 (-0 equals 0): an edge to it is an edge to point 0.
+    const xy = Float64Array.from([0, 0, 1, 0, 0, 1, -0, 0]);
     const truth = Uint32Array.from([0, 1, 1, 2, 2, 0]);
     const result = Uint32Array.from([1, 0, 0, 1, 2, 1, 2, 3]);
     const e = classifyEdges(xy, result, truth);

@@ -384,7 +384,7 @@ export class Editor implements ToolHost {
           ? { points: result.proxyPoints, edges: result.proxyEdges }
           : null,
       truth: this.applicableTruth,
-      errors: fresh && this.layers.errors ? this.edgeErrors() : null,
+      errors: fresh && this.layers.errors && this.layers.result ? this.edgeErrors() : null,
       selection: this.selection,
       layers: this.layers,
     };

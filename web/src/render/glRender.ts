@@ -143,8 +143,9 @@ export class GlRenderer implements SceneRenderer {
     }
     if (layers.graph && scene.graph) this.drawFixed('graph', scene.graph, slot.graph, 1.5);
     if (layers.truth && scene.truth) this.drawFixed('truth', scene.truth, slot.truth, 1.5, 8);
-    // The errors layer, when on, shows the result's edges itself (correct and extra ones).
-    const errors = layers.errors && scene.result ? scene.errors : null;
+    // The errors layer colours the result's edges by the truth (correct and extra ones)
+    // and adds the missing ones; hiding the result hides them too.
+    const errors = layers.errors && layers.result && scene.result ? scene.errors : null;
     if (errors) {
       this.drawFixed('errorCorrect', errors.correct, slot.errorCorrect, 2.25);
       this.drawFixed('errorMissing', errors.missing, slot.errorMissing, 3, 7);

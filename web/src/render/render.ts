@@ -60,14 +60,18 @@ export class Renderer implements SceneRenderer {
       this.strokeEdges(scene.truth, xy, view, palette.truth, 1.5);
       ctx.setLineDash([]);
     }
-    // The errors layer, when on, shows the result's edges itself (correct and extra ones).
-    const errors = layers.errors && scene.result ? scene.errors : null;
-    if (errors) {
-      this.strokeEdges(errors.correct, xy, view, palette.errorCorrect, 2.25);
-      ctx.setLineDash([4, 3]);
-      this.strokeEdges(errors.missing, xy, view, palette.errorMissing, 3);
+    // The errors layer colours the result's edges by the truth (correct and extra ones)
+    // and adds the missing ones; hiding the result hides them too.
+    const errors = layers.errors && layers.result && scene.result ? scene.errors : null;
+    if (errors && scene.result) {
+      // The result's curves in the correct colour (the fast polyline path), then the
+      // extra edges over them and the missing ones, dashed.
+      this.drawLines(scene.result, xy, view, palette, palette.errorCorrect);
+      const dense = xy.length / 2 > denseThreshold;
+      if (!dense) ctx.setLineDash([4, 3]);
+      this.strokeEdges(errors.missing, xy, view, palette.errorMissing, dense ? 1 / this.dpr : 3);
       ctx.setLineDash([]);
-      this.strokeEdges(errors.extra, xy, view, palette.errorExtra, 3);
+      this.strokeEdges(errors.extra, xy, view, palette.errorExtra, dense ? 1 / this.dpr : 3);
     }
     if (layers.result && scene.result) {
       this.drawCurves(scene.result, xy, view, palette, errors === null);
@@ -168,16 +172,23 @@ export class Renderer implements SceneRenderer {
     this.ringEnds(ends, xy, view, palette);
   }
 
-  private drawLines(r: Reconstruction, xy: Float64Array, view: Viewport, palette: Palette): void {
+  /** The result's polylines, each in its class colour or all in `colour`. */
+  private drawLines(
+    r: Reconstruction,
+    xy: Float64Array,
+    view: Viewport,
+    palette: Palette,
+    colour: string | null = null,
+  ): void {
     const ctx = this.ctx;
     // One path per palette colour: closed curves in cool colours, open ones in warm
     // colours, consecutive components in different shades.
     const groups = new Map<string, number[]>();
     const classes = polylineColours(r);
     r.polylines.forEach((_, k) => {
-      const colour = resultColour(palette, classes[k]);
-      let list = groups.get(colour);
-      if (!list) groups.set(colour, (list = []));
+      const c = colour ?? resultColour(palette, classes[k]);
+      let list = groups.get(c);
+      if (!list) groups.set(c, (list = []));
       list.push(k);
     });
     // Antialiased wide strokes are the 2D canvas's dearest operation; dense drawings get
@@ -189,8 +200,8 @@ export class Renderer implements SceneRenderer {
       ctx.lineJoin = 'miter';
       ctx.lineCap = 'butt';
     }
-    for (const [colour, lines] of groups) {
-      ctx.strokeStyle = colour;
+    for (const [c, lines] of groups) {
+      ctx.strokeStyle = c;
       ctx.beginPath();
       for (const k of lines)
         this.tracePolyline(r.polylines[k].indices, r.polylines[k].closed, xy, view);

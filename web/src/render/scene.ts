@@ -14,7 +14,8 @@ export interface Layers {
   proxy: boolean;
   result: boolean;
   truth: boolean;
-  /** The result's edges against the truth: correct, missing and extra ones. */
+  /** The result's edges coloured against the truth (correct, extra), plus the missing
+   * ones; drawn with the result layer only. */
   errors: boolean;
 }
 

@@ -39,7 +39,7 @@ export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
   { id: 'proxy', label: 'Denoised proxy', key: 'N' },
   { id: 'result', label: 'Result curves', key: 'R' },
   { id: 'truth', label: 'Ground truth', key: 'T' },
-  { id: 'errors', label: 'Errors: missing and extra edges', key: 'W' },
+  { id: 'errors', label: 'Result against the truth: missing and extra edges', key: 'W' },
 ];
 
 function button(label: string, testid: string, title: string): HTMLButtonElement {
