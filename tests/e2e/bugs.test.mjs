@@ -56,7 +56,26 @@ test('shortcuts work after dragging a slider and clicking the canvas', async () 
   await page.getByTestId('help-overlay').waitFor({ state: 'visible' });
   await page.keyboard.press('Escape');
   await page.getByTestId('help-overlay').waitFor({ state: 'hidden' });
+  // An algorithm chosen with the pointer leaves the focus to the page; one chosen with
+  // the keyboard keeps it (letters then pick options).
+  const select = page.getByTestId('algorithm');
+  await select.dispatchEvent('pointerdown');
+  await select.focus();
+  await select.selectOption('nn-crust');
+  assert.equal(await activeTestId(page), 'BODY');
+  await page.keyboard.press('d');
+  assert.equal(await page.getByTestId('layer-delaunay').isChecked(), false);
+  await select.focus();
+  await page.keyboard.press('ArrowUp');
+  assert.equal(await activeTestId(page), 'algorithm');
+  await page.keyboard.press('d');
+  assert.equal(await page.getByTestId('layer-delaunay').isChecked(), false);
+  await page.keyboard.press('Escape');
+  await select.evaluate((s) => /** @type {HTMLSelectElement} */ (s).blur());
+  await page.keyboard.press('d');
+  assert.equal(await page.getByTestId('layer-delaunay').isChecked(), true);
   // Even with a slider focused (keyboard users), the shortcuts still apply.
+  await page.getByTestId('algorithm').selectOption('cncur');
   await slider.focus();
   await page.keyboard.press('d');
   assert.equal(await page.getByTestId('layer-delaunay').isChecked(), false);

@@ -108,7 +108,17 @@ export class Toolbar {
     for (const a of algorithms) {
       this.algorithm.append(el('option', { value: a.id, text: a.name, title: a.description }));
     }
-    this.algorithm.addEventListener('change', () => this.onAlgorithm?.(this.algorithm.value));
+    // A choice made with the pointer gives the focus back to the page, so that the
+    // shortcuts (which a focused select keeps for its own letters) work at once; one
+    // made with the keyboard keeps it, to go on choosing.
+    let pointerChoice = false;
+    this.algorithm.addEventListener('pointerdown', () => (pointerChoice = true));
+    this.algorithm.addEventListener('keydown', () => (pointerChoice = false));
+    this.algorithm.addEventListener('change', () => {
+      this.onAlgorithm?.(this.algorithm.value);
+      if (pointerChoice) this.algorithm.blur();
+      pointerChoice = false;
+    });
     this.spacing.addEventListener('input', () => {
       this.spacingValue.textContent = `${this.spacing.value} px`;
       this.onSpacing?.(Number(this.spacing.value));
