@@ -60,8 +60,22 @@ export class Renderer implements SceneRenderer {
       this.strokeEdges(scene.truth, xy, view, palette.truth, 1.5);
       ctx.setLineDash([]);
     }
-    if (layers.result && scene.result) this.drawCurves(scene.result, xy, view, palette);
-    else if (layers.result && scene.live) this.drawLive(scene.live, xy, view, palette);
+    // The errors layer colours the result's edges by the truth (correct and extra ones)
+    // and adds the missing ones; hiding the result hides them too.
+    const errors = layers.errors && layers.result && scene.result ? scene.errors : null;
+    if (errors && scene.result) {
+      // The result's curves in the correct colour (the fast polyline path), then the
+      // extra edges over them and the missing ones, dashed.
+      this.drawLines(scene.result, xy, view, palette, palette.errorCorrect);
+      const dense = xy.length / 2 > denseThreshold;
+      if (!dense) ctx.setLineDash([4, 3]);
+      this.strokeEdges(errors.missing, xy, view, palette.errorMissing, dense ? 1 / this.dpr : 3);
+      ctx.setLineDash([]);
+      this.strokeEdges(errors.extra, xy, view, palette.errorExtra, dense ? 1 / this.dpr : 3);
+    }
+    if (layers.result && scene.result) {
+      this.drawCurves(scene.result, xy, view, palette, errors === null);
+    } else if (layers.result && scene.live) this.drawLive(scene.live, xy, view, palette);
     if (layers.points) this.drawPoints(xy, view, palette.point);
     if (scene.selection) this.drawSelection(xy, scene.selection, view, palette.pointSelected);
   }
@@ -140,16 +154,41 @@ export class Renderer implements SceneRenderer {
     ctx.stroke();
   }
 
-  private drawCurves(r: Reconstruction, xy: Float64Array, view: Viewport, palette: Palette): void {
+  /** The result's curves (unless `lines` is false) and the rings at their open ends. */
+  private drawCurves(
+    r: Reconstruction,
+    xy: Float64Array,
+    view: Viewport,
+    palette: Palette,
+    lines: boolean,
+  ): void {
+    if (lines) this.drawLines(r, xy, view, palette);
+    // Open ends: a ring at both ends of every open polyline.
+    const ends: number[] = [];
+    for (const line of r.polylines) {
+      if (line.closed || line.indices.length === 0) continue;
+      ends.push(line.indices[0], line.indices[line.indices.length - 1]);
+    }
+    this.ringEnds(ends, xy, view, palette);
+  }
+
+  /** The result's polylines, each in its class colour or all in `colour`. */
+  private drawLines(
+    r: Reconstruction,
+    xy: Float64Array,
+    view: Viewport,
+    palette: Palette,
+    colour: string | null = null,
+  ): void {
     const ctx = this.ctx;
     // One path per palette colour: closed curves in cool colours, open ones in warm
     // colours, consecutive components in different shades.
     const groups = new Map<string, number[]>();
     const classes = polylineColours(r);
     r.polylines.forEach((_, k) => {
-      const colour = resultColour(palette, classes[k]);
-      let list = groups.get(colour);
-      if (!list) groups.set(colour, (list = []));
+      const c = colour ?? resultColour(palette, classes[k]);
+      let list = groups.get(c);
+      if (!list) groups.set(c, (list = []));
       list.push(k);
     });
     // Antialiased wide strokes are the 2D canvas's dearest operation; dense drawings get
@@ -161,20 +200,15 @@ export class Renderer implements SceneRenderer {
       ctx.lineJoin = 'miter';
       ctx.lineCap = 'butt';
     }
-    for (const [colour, lines] of groups) {
-      ctx.strokeStyle = colour;
+    for (const [c, lines] of groups) {
+      ctx.strokeStyle = c;
       ctx.beginPath();
       for (const k of lines)
         this.tracePolyline(r.polylines[k].indices, r.polylines[k].closed, xy, view);
       ctx.stroke();
     }
-    // Open ends: a ring at both ends of every open polyline.
-    const ends: number[] = [];
-    for (const line of r.polylines) {
-      if (line.closed || line.indices.length === 0) continue;
-      ends.push(line.indices[0], line.indices[line.indices.length - 1]);
-    }
-    this.ringEnds(ends, xy, view, palette);
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
   }
 
   private ringEnds(ends: ArrayLike<number>, xy: Float64Array, view: Viewport, palette: Palette) {
