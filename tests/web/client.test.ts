@@ -150,6 +150,30 @@ describe('RecurveClient', () => {
     expect((await fresh).status).toBe('done');
   });
 
+  it('cancels a channel: its running run ends with a restart, other channels go on', async () => {
+    const { client, workers } = await startClient();
+    const slow = client.reconstruct(xy(100_000), options);
+    const queued = client.reconstruct(xy(3), options, { channel: 'table' });
+    expect(client.pending('main')).toBe(true);
+    client.cancel('main');
+    expect(workers[0].terminated).toBe(true);
+    expect(await slow).toEqual({ status: 'superseded' });
+    expect(client.pending('main')).toBe(false);
+    // The fresh worker gets the other channel's request once it is ready.
+    workers[1].ready();
+    expect(workers[1].received.map((r) => r.xy.length)).toEqual([6]);
+    workers[1].answer(workers[1].received[0].id, 3);
+    expect((await queued).status).toBe('done');
+    // A channel with nothing running is cancelled without a restart.
+    const waiting = client.reconstruct(xy(2), options, { channel: 'table' });
+    const blocked = client.reconstruct(xy(4), options);
+    client.cancel('main');
+    expect(workers).toHaveLength(2);
+    expect(await blocked).toEqual({ status: 'superseded' });
+    workers[1].answer(workers[1].received[1].id, 2);
+    expect((await waiting).status).toBe('done');
+  });
+
   it('copies the points, leaving the caller’s array usable', async () => {
     const { client } = await startClient();
     const mine = Float64Array.of(1, 2, 3, 4);

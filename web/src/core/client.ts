@@ -140,6 +140,22 @@ export class RecurveClient {
     });
   }
 
+  /** Stops the work of one channel: its waiting request is dropped and a running one is
+   * abandoned by restarting the worker (wasm cannot be interrupted in place). Both resolve
+   * as superseded. Requests on other channels are kept and sent to the fresh worker;
+   * sessions live on their own worker (sessionClient.ts) and are not affected. */
+  cancel(channel = 'main'): void {
+    this.waiting.get(channel)?.resolve(superseded);
+    this.waiting.delete(channel);
+    if (this.running?.channel === channel) this.restart();
+    this.pump();
+  }
+
+  /** Whether a request of the channel is running or waiting. */
+  pending(channel = 'main'): boolean {
+    return this.running?.channel === channel || this.waiting.has(channel);
+  }
+
   /** The core's benchmark cases for a seed. Not superseded by reconstructions; if the
    * worker is restarted meanwhile, the request is sent again. */
   dataset(seed: number): Promise<DatasetCase[]> {

@@ -1,0 +1,93 @@
+// How long an algorithm is likely to take on n points, from the times measured in this
+// session (each result reports its milliseconds in the core) and, for algorithms not run
+// yet, conservative figures from the wasm benchmark. Used to ask before a slow run and to
+// skip slow rows of the results table. No DOM.
+
+/** How the time grows with the number of points. */
+interface Growth {
+  /** Time ≈ coefficient × n^exponent (ms). */
+  exponent: number;
+  /** The prior coefficient, used until the algorithm has been measured. */
+  prior: number;
+}
+
+/** Near-linear algorithms (Delaunay plus local work): the wasm bench has them at about
+ * 0.2 s for 1e5 points and 2.3–2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s).
+ * Fitted as n^1.1 so that extrapolating up from small drawings errs on the slow side. */
+const nearLinear: Growth = { exponent: 1.1, prior: 7.5e-4 };
+
+/** Per algorithm: the exponent of its growth and a prior at or above the wasm bench's
+ * figures (README speed table). OTR is super-linear and slow (0.44 s at 1e3 points, 11 s
+ * at 1e4 on a curve, 9 s for a 45 × 45 grid natively); fitted as n^2 from the grid's
+ * figure, which overestimates curves, as a prior should. */
+const growthById: Record<string, Growth> = {
+  otr: { exponent: 2, prior: 2.2e-3 },
+  // 0.62 s and 1.2 s at 1e5 points in wasm.
+  crust: { exponent: 1.1, prior: 2.2e-3 },
+  alpha: { exponent: 1.1, prior: 4e-3 },
+};
+
+/** Measured times are scaled up by this much before they are trusted for another size. */
+export const safetyMargin = 1.5;
+/** Measurements below this many points say more about overheads than growth. */
+const minUsefulPoints = 200;
+
+interface Sample {
+  points: number;
+  ms: number;
+}
+
+export class CostModel {
+  /** The latest measurement per algorithm and size class (powers of two of n). */
+  private readonly samples = new Map<string, Map<number, Sample>>();
+
+  /** Records a run's time in the core. Runs cut short (cancelled) are recorded with the
+   * time they ran for, a lower bound: the estimate only grows from it. */
+  record(algorithm: string, points: number, ms: number): void {
+    if (!(points > 0) || !(ms >= 0) || !Number.isFinite(ms)) return;
+    let byClass = this.samples.get(algorithm);
+    if (!byClass) this.samples.set(algorithm, (byClass = new Map()));
+    byClass.set(Math.round(Math.log2(points)), { points, ms });
+  }
+
+  /** Whether the algorithm has been measured on at least `points` / 2 points. */
+  measuredNear(algorithm: string, points: number): boolean {
+    const byClass = this.samples.get(algorithm);
+    if (!byClass) return false;
+    for (const s of byClass.values()) if (s.points >= points / 2) return true;
+    return false;
+  }
+
+  /** The expected time in milliseconds on `points` points: the measurement closest in
+   * size scaled by the algorithm's growth (with the safety margin when it is
+   * extrapolated), else the prior. */
+  estimate(algorithm: string, points: number): number {
+    if (points <= 0) return 0;
+    const growth = growthById[algorithm] ?? nearLinear;
+    const scale = (n: number) => Math.pow(Math.max(n, minUsefulPoints), growth.exponent);
+    const byClass = this.samples.get(algorithm);
+    let best: Sample | null = null;
+    let bestDistance = Infinity;
+    for (const s of byClass?.values() ?? []) {
+      const distance = Math.abs(Math.log(s.points / points));
+      if (distance < bestDistance) {
+        best = s;
+        bestDistance = distance;
+      }
+    }
+    if (!best) return growth.prior * scale(points);
+    const ratio = scale(points) / scale(best.points);
+    // Within a factor 1.25 of a measured size the measurement stands as it is.
+    const margin = bestDistance <= Math.log(1.25) ? 1 : safetyMargin;
+    return best.ms * ratio * margin;
+  }
+}
+
+/** A duration for people: "0.4 s", "12 s", "3 min", "2 h". */
+export function formatDuration(ms: number): string {
+  const s = ms / 1000;
+  if (s < 1) return `${s.toFixed(1)} s`;
+  if (s < 90) return `${Math.round(s)} s`;
+  if (s < 90 * 60) return `${Math.round(s / 60)} min`;
+  return `${Math.round(s / 3600)} h`;
+}
