@@ -114,6 +114,42 @@ describe('share links: hash', () => {
     expect(back!.params['constructor']).toBe(3);
   });
 
+  it('round-trips compare mode: the right side, its parameters and the side edited', async () => {
+    const state = {
+      example: 'blob',
+      algorithm: 'cncur',
+      params: { delta: 1.8 },
+      compare: { mode: 'split' as const, algorithm: 'otr', params: { tolerance: 0.5 }, active: 1 as const },
+    };
+    const hash = await encodeHash(state);
+    expect(hash).toBe(
+      '#ex=blob&alg=cncur&p.delta=1.8&cmp=split&cmp.alg=otr&cmp.p.tolerance=0.5&cmp.edit=right',
+    );
+    expect(await decodeHash(hash)).toEqual(state);
+    // One algorithm with two parameter sets, overlaid, editing the left side.
+    const same = {
+      algorithm: 'cncur',
+      params: { delta: 1.2 },
+      points: strokes(20),
+      compare: { mode: 'overlay' as const, algorithm: 'cncur', params: { delta: 2.5 }, active: 0 as const },
+    };
+    const back = await decodeHash(await encodeHash(same));
+    expect(back?.compare).toEqual(same.compare);
+    expect(back?.params).toEqual({ delta: 1.2 });
+  });
+
+  it('opens links written before compare mode as before, without compare', async () => {
+    const old = await decodeHash('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
+    expect(old).toEqual({
+      example: 'blob',
+      algorithm: 'cncur',
+      params: { delta: 1.8 },
+      view: { cx: 0, cy: 0, span: 2 },
+    });
+    expect(old?.compare).toBeUndefined();
+    expect(await encodeHash(old!)).toBe('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
+  });
+
   it('treats an empty hash as no state', async () => {
     expect(await decodeHash('')).toBeNull();
     expect(await decodeHash('#')).toBeNull();
@@ -130,6 +166,12 @@ describe('share links: hash', () => {
     ['not base64url', '#v=1&alg=cncur&pts=@@@@'],
     ['not deflate', '#v=1&alg=cncur&pts=AAAAAAAA'],
     ['example and points', '#ex=blob&v=1&alg=cncur&pts=AAAA'],
+    ['an unknown compare mode', '#ex=blob&alg=cncur&cmp=sideways&cmp.alg=otr'],
+    ['compare without its algorithm', '#ex=blob&alg=cncur&cmp=split'],
+    ['compare fields without cmp', '#ex=blob&alg=cncur&cmp.alg=otr'],
+    ['a bad compare parameter', '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.p.x=y'],
+    ['an unknown compare field', '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.zoom=2'],
+    ['a bad compared side', '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.edit=up'],
   ];
   for (const [what, hash] of malformed) {
     it(`rejects a link with ${what} with a LinkError`, async () => {

@@ -1,6 +1,9 @@
 // Share links: the whole state in the URL hash.
 //   #ex=<id>&alg=<id>&p.<name>=<value>&view=<cx>,<cy>,<span>        a gallery example
 //   #v=1&pts=<payload>&alg=...&p.<name>=...&view=...                  custom points
+// Compare mode adds cmp=split|overlay&cmp.alg=<id>&cmp.p.<name>=<value>[&cmp.edit=right]:
+// the right side's algorithm and parameters (alg and p.* are the left side's) and, when
+// it is the right one, the side the toolbar edits. Links without cmp open as before.
 // The payload is the points quantised on their bounding box (`bits` per coordinate),
 // delta-encoded as zigzag varints, deflate-raw compressed and base64url encoded.
 // Decoding checks every field and caps sizes before allocating, so a hostile link
@@ -28,6 +31,15 @@ export interface ViewState {
   span: number;
 }
 
+/** Compare mode in a link: the right side's options and the side being edited. */
+export interface CompareLink {
+  mode: 'split' | 'overlay';
+  algorithm: string;
+  params: Record<string, number>;
+  /** 0: the left side is edited, 1: the right. */
+  active: 0 | 1;
+}
+
 export interface ShareState {
   /** A gallery example id, or absent for custom points. */
   example?: string;
@@ -36,6 +48,8 @@ export interface ShareState {
   algorithm: string;
   params: Record<string, number>;
   view?: ViewState;
+  /** Compare mode, when on. */
+  compare?: CompareLink;
 }
 
 /** A view's span (the world size of the canvas's shorter side) lies in this range: wide
@@ -205,6 +219,14 @@ export async function encodeHash(state: ShareState, bits = 16): Promise<string> 
     const { cx, cy, span } = state.view;
     parts.push(`view=${[cx, cy, span].map(formatNumber).join(',')}`);
   }
+  if (state.compare) {
+    const c = state.compare;
+    parts.push(`cmp=${c.mode}`, `cmp.alg=${c.algorithm}`);
+    for (const name of Object.keys(c.params).sort()) {
+      parts.push(`cmp.p.${name}=${formatNumber(c.params[name])}`);
+    }
+    if (c.active === 1) parts.push('cmp.edit=right');
+  }
   if (state.example === undefined) {
     parts.push(`pts=${await encodePoints(state.points ?? new Float64Array(0), bits)}`);
   }
@@ -232,8 +254,23 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
   const params = Object.create(null) as Record<string, number>;
   const state: ShareState = { algorithm: '', params };
   let hasPoints = false;
+  const compareParams = Object.create(null) as Record<string, number>;
+  let compareFields = false;
   for (const [name, value] of fields) {
-    if (name === 'ex') {
+    if (name === 'cmp' || name.startsWith('cmp.')) {
+      compareFields = true;
+      if (name === 'cmp') {
+        if (value !== 'split' && value !== 'overlay') fail('the compare mode is not split or overlay');
+      } else if (name === 'cmp.alg') {
+        if (!idPattern.test(value)) fail('bad compare algorithm name');
+      } else if (name === 'cmp.edit') {
+        if (value !== 'left' && value !== 'right') fail('the compared side is not left or right');
+      } else if (name.startsWith('cmp.p.')) {
+        const param = name.slice(6);
+        if (!idPattern.test(param)) fail('bad compare parameter name');
+        compareParams[param] = parseNumber(value, `compare parameter ${param}`);
+      } else fail(`unknown field “${name.slice(0, 20)}”`);
+    } else if (name === 'ex') {
       if (!idPattern.test(value)) fail('bad example name');
       state.example = value;
     } else if (name === 'v') {
@@ -262,6 +299,18 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
     } else {
       fail(`unknown field “${name.slice(0, 20)}”`);
     }
+  }
+  if (compareFields) {
+    const mode = fields.get('cmp');
+    const algorithm = fields.get('cmp.alg');
+    if (mode === undefined) fail('compare fields without cmp');
+    if (algorithm === undefined) fail('compare mode without cmp.alg');
+    state.compare = {
+      mode: mode as CompareLink['mode'],
+      algorithm: algorithm!,
+      params: compareParams,
+      active: fields.get('cmp.edit') === 'right' ? 1 : 0,
+    };
   }
   if (state.example !== undefined && hasPoints) fail('both an example and points');
   if (state.example === undefined && !hasPoints) fail('no points and no example');
