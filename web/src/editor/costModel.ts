@@ -41,13 +41,18 @@ export class CostModel {
   /** The latest measurement per algorithm and size class (powers of two of n). */
   private readonly samples = new Map<string, Map<number, Sample>>();
 
-  /** Records a run's time in the core. Runs cut short (cancelled) are recorded with the
-   * time they ran for, a lower bound: the estimate only grows from it. */
+  /** Records a run's time in the core. */
   record(algorithm: string, points: number, ms: number): void {
     if (!(points > 0) || !(ms >= 0) || !Number.isFinite(ms)) return;
     let byClass = this.samples.get(algorithm);
     if (!byClass) this.samples.set(algorithm, (byClass = new Map()));
     byClass.set(Math.round(Math.log2(points)), { points, ms });
+  }
+
+  /** Records a run cut short after `ms`: it would have taken at least that long, and at
+   * least what was expected, so the estimate never drops because of it. */
+  recordAtLeast(algorithm: string, points: number, ms: number): void {
+    this.record(algorithm, points, Math.max(ms, this.estimate(algorithm, points)));
   }
 
   /** Whether the algorithm has been measured on at least `points` / 2 points. */

@@ -15,10 +15,12 @@ import type {
 import type { ToolHost } from '../input/tools';
 import { loadState, saveState, type SavedState, type StateStorage } from '../io/autosave';
 import { firstOutOfRange } from '../core/limits';
-import { decodeHash, LinkError, viewProblem, type ShareState } from '../io/url';
+import { decodeHash, LinkError, viewProblem, type CompareLink, type ShareState } from '../io/url';
 import { pointColours } from '../render/colours';
 import { DirtyRange } from '../render/dirtyRange';
 import type { Layers, Scene } from '../render/scene';
+import { Comparison, copyParams, type CompareMode, type SideOptions } from './compare';
+import { CostModel, formatDuration } from './costModel';
 import { Drawing, type DrawingChange } from './drawing';
 import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
@@ -34,7 +36,41 @@ export interface ReconstructionService {
     options: ReconstructOptions,
     request?: RequestOptions,
   ): Promise<Outcome>;
+  /** Stops a channel's work (RecurveClient.cancel). */
+  cancel?(channel?: string): void;
 }
+
+/** The main reconstruction as the status shows it: running (with Cancel), cancelled, or
+ * not run because it would be slow and the person said no. */
+export interface RunState {
+  phase: 'idle' | 'running' | 'cancelled' | 'declined';
+  /** What is on show is not the current drawing's and options' result. */
+  stale: boolean;
+  /** A stroke or drag is in progress (runs then are frequent and short-lived). */
+  gesture: boolean;
+  algorithm: string;
+  name: string;
+  points: number;
+  /** Running: when it started, on the editor's clock. */
+  startedAt: number;
+  /** Cancelled: how long it ran. */
+  ranMs: number;
+  /** The cost model's expectation for this run. */
+  estimateMs: number;
+  /** The algorithm switched back to after a cancel or a "no", by name. */
+  revertedTo: string | null;
+}
+
+/** Asked before a run expected to take seconds or more. */
+export interface SlowRunQuestion {
+  algorithm: string;
+  name: string;
+  points: number;
+  estimateMs: number;
+}
+
+/** Runs expected to take at least this long are asked about first. */
+export const slowRunMs = 4_000;
 
 /** The score panel (ScorePanel has it). */
 export interface ScoreView {
@@ -65,6 +101,12 @@ export interface EditorHost {
   stateChanged(): void;
   /** Whether "Restore my drawing" can bring back the user's own autosaved drawing. */
   showOwnDrawing(available: boolean): void;
+  /** The main run's state changed (running, done, cancelled, not run). */
+  showRun?(run: RunState): void;
+  /** Asks whether to start a slow run; without it runs start unasked. */
+  confirmSlowRun?(question: SlowRunQuestion): Promise<boolean>;
+  /** Compare mode was turned on (with its state) or off (null). */
+  showCompare?(comparison: Comparison | null): void;
 }
 
 /** Timers for the debounced autosave. */
@@ -81,6 +123,8 @@ export interface EditorOptions {
   /** Where the autosave goes, or null for none. */
   storage?: StateStorage | null;
   timers?: Timers;
+  /** The clock for run times (performance.now by default). */
+  now?: () => number;
 }
 
 /** Points with ground truth on show: a gallery example or a benchmark case. */
@@ -128,6 +172,10 @@ export class Editor implements ToolHost {
   lasso: number[] | null = null;
   /** The point under the pointer, or -1. */
   hover = -1;
+  /** Expected run times, from the times measured in this session. */
+  readonly costs = new CostModel();
+  /** Compare mode, or null when it is off. */
+  comparison: Comparison | null = null;
 
   private readonly client: ReconstructionService;
   private readonly host: EditorHost;
@@ -154,12 +202,28 @@ export class Editor implements ToolHost {
   private fromLink = false;
   /** The autosave holds a drawing of the user's own. */
   private ownSaved = false;
+  /** Told of every edit and parameter change (the results table); empty when unused. */
+  private readonly watchers = new Set<() => void>();
+  private readonly now: () => number;
+  /** Parameter version that `result` was computed for, and its score. */
+  private resultParamsVersion = -1;
+  private resultScore: Score | null = null;
+  /** The main run in progress, or null. */
+  private running: RunState | null = null;
+  /** The algorithm of the last completed main run. */
+  private lastRunAlgorithm: string | null = null;
+  /** Per algorithm, the size up to which slow runs need not be asked about again. */
+  private readonly approvals = new Map<string, number>();
+  private asking: Promise<boolean> | null = null;
+  /** Runs cancelled without a client that can stop them: their results are dropped. */
+  private readonly cancelled = new WeakSet<RunState>();
 
   constructor(options: EditorOptions) {
     this.client = options.client;
     this.host = options.host;
     this.storage = options.storage ?? null;
     this.timers = options.timers ?? globalTimers;
+    this.now = options.now ?? (() => performance.now());
     this.algorithms = this.client.algorithms;
     this.algorithm = this.algorithms[0]?.id ?? 'cncur';
     for (const a of this.algorithms) this.paramState.set(a.id, defaultParams(a));
@@ -180,7 +244,8 @@ export class Editor implements ToolHost {
       // The page keeps its hash in step with the drawing, so a reload brings back the
       // user's own drawing as a link: restore it exactly from the autosave, as their own.
       if (state && saved && sameDrawing(state, saved)) {
-        if (this.applyState(saved, false, 'the autosaved drawing')) return;
+        const withCompare = state.compare ? { ...saved, compare: state.compare } : saved;
+        if (this.applyState(withCompare, false, 'the autosaved drawing')) return;
       } else if (state && this.applyLink(state, false)) return;
     }
     if (saved && this.applyState(saved, false, 'the autosaved drawing')) return;
@@ -261,14 +326,18 @@ export class Editor implements ToolHost {
     return ex && ex.indexing === this.drawing.indexing ? ex.truth : null;
   }
 
-  /** The state a link or the autosave records. */
-  snapshotState(): SavedState {
+  /** The state a link or the autosave records (in compare mode, `algorithm` and `params`
+   * are the left side's). */
+  snapshotState(): ShareState {
     const example = this.unmodifiedExample;
     const view = this.viewport.describe();
+    const c = this.comparison;
+    const left = c ? c.leftOptions() : this.options();
     return {
       ...(example ? { example } : { points: this.drawing.points.snapshot() }),
-      algorithm: this.algorithm,
-      params: this.currentParams(),
+      algorithm: left.algorithm,
+      params: left.params,
+      ...(c ? { compare: c.linkState() } : {}),
       // A view that could not be opened again is left out: the link or the autosave then
       // fits the drawing, instead of failing to open at all.
       ...(viewProblem(view) ? {} : { view }),
@@ -280,6 +349,80 @@ export class Editor implements ToolHost {
     this.algorithm = id;
     this.showAlgorithm();
     this.paramsChanged();
+  }
+
+  /** Makes these the algorithm and parameters (compare mode swapping sides). */
+  useOptions(algorithm: string, params: Record<string, ParamValue>): void {
+    if (!this.algorithms.some((a) => a.id === algorithm)) return;
+    this.paramState.set(algorithm, copyParams(params));
+    this.algorithm = algorithm;
+    this.showAlgorithm();
+    this.paramsChanged();
+  }
+
+  /** The result and its score while they are the current drawing's and options'. */
+  currentResult(): { result: Reconstruction; score: Score | null } | null {
+    if (this.resultVersion !== this.drawing.version) return null;
+    if (this.resultParamsVersion !== this.paramsVersion || !this.result) return null;
+    return { result: this.result, score: this.resultScore };
+  }
+
+  /** The state a link records changed outside the editor's own fields (compare mode). */
+  stateChanged(): void {
+    this.host.stateChanged();
+  }
+
+  /** Calls `listener` after every edit of the drawing and change of the options, until
+   * the returned function is called. */
+  watch(listener: () => void): () => void {
+    this.watchers.add(listener);
+    return () => this.watchers.delete(listener);
+  }
+
+  /** Turns compare mode on (or changes its mode); `other` is the side not edited. */
+  openCompare(mode: CompareMode, other: SideOptions | null = null): Comparison {
+    if (this.comparison && !other) this.comparison.setMode(mode);
+    else {
+      this.comparison?.close();
+      this.comparison = new Comparison(this, this.client, mode, other);
+      this.host.showCompare?.(this.comparison);
+    }
+    this.requestDraw();
+    this.host.stateChanged();
+    return this.comparison;
+  }
+
+  closeCompare(): void {
+    if (!this.comparison) return;
+    this.comparison.close();
+    this.comparison = null;
+    this.host.showCompare?.(null);
+    this.requestDraw();
+    this.host.stateChanged();
+  }
+
+  /** Stops the main run: the worker is restarted; the algorithm whose result is on show
+   * comes back if it is another one. The next run of the cancelled one asks first. */
+  cancelRun(): void {
+    const run = this.running;
+    if (!run) return;
+    this.running = null;
+    this.client.cancel?.('main');
+    const ranMs = this.now() - run.startedAt;
+    this.costs.recordAtLeast(run.algorithm, run.points, ranMs);
+    this.approvals.delete(run.algorithm);
+    this.cancelled.add(run);
+    const back = this.revertTarget(run.algorithm);
+    this.reportRun({ ...run, phase: 'cancelled', ranMs, revertedTo: back?.name ?? null });
+    const ran = `Cancelled ${run.name} after ${formatDuration(ranMs)}`;
+    this.host.status.showMessage(back ? `${ran}; back to ${back.name}.` : `${ran}.`, 'note');
+    if (back) this.setAlgorithm(back.id);
+  }
+
+  /** Runs the current algorithm although it is expected to be slow (after a "no"). */
+  runAnyway(): void {
+    this.approvals.set(this.algorithm, this.drawing.points.count);
+    this.requestReconstruct();
   }
 
   /** Sets one parameter of the current algorithm (from its control). */
@@ -446,7 +589,7 @@ export class Editor implements ToolHost {
   }
 
   /** Applies a link or autosave state after checking all of it. Returns success. */
-  applyState(state: SavedState, undoable: boolean, source: string): boolean {
+  applyState(state: ShareState, undoable: boolean, source: string): boolean {
     const status = this.host.status;
     // A link that names no algorithm gets the default, the first in the registry.
     const id = state.algorithm || this.algorithms[0]?.id;
@@ -478,8 +621,20 @@ export class Editor implements ToolHost {
       );
       return false;
     }
+    const compared = state.compare ? this.comparedSide(state.compare, source) : null;
+    if (typeof compared === 'string') {
+      status.showMessage(compared, 'error');
+      return false;
+    }
     this.algorithm = info.id;
     this.paramState.set(info.id, params);
+    let other: SideOptions | null = null;
+    if (compared && state.compare?.active === 1) {
+      // The right side is the one being edited: it is the editor's; the left one waits.
+      other = { algorithm: info.id, params: copyParams(params) };
+      this.algorithm = compared.algorithm;
+      this.paramState.set(compared.algorithm, copyParams(compared.params));
+    } else if (compared) other = compared;
     if (state.example !== undefined) this.loadExample(state.example, undoable, false);
     else {
       const xy = state.points ?? new Float64Array(0);
@@ -494,6 +649,9 @@ export class Editor implements ToolHost {
       this.viewport.restore(state.view);
       this.viewChanged();
     } else this.fit();
+    if (state.compare && other) {
+      this.openCompare(state.compare.mode, other).active = state.compare.active;
+    } else this.closeCompare();
     return true;
   }
 
@@ -503,6 +661,7 @@ export class Editor implements ToolHost {
   }
 
   dispose(): void {
+    this.comparison?.close();
     this.live?.dispose();
     if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
     this.saveTimer = null;
@@ -519,6 +678,77 @@ export class Editor implements ToolHost {
       this.host.status.showMessage(`${message} The drawing was left as it was.`, 'error');
       return null;
     }
+  }
+
+  /** A link's compared side, checked: its options, or a sentence saying what is wrong. */
+  private comparedSide(link: CompareLink, source: string): SideOptions | string {
+    const info = this.algorithms.find((a) => a.id === link.algorithm);
+    if (!info) {
+      return `${source} compares with an unknown algorithm (“${link.algorithm}”); nothing was changed.`;
+    }
+    const params = paramsFromState(info, link.params, source);
+    return typeof params === 'string' ? params : { algorithm: info.id, params };
+  }
+
+  /** The algorithm to go back to instead of `algorithm`: the last one that completed. */
+  private revertTarget(algorithm: string): AlgorithmInfo | null {
+    const back = this.lastRunAlgorithm;
+    if (!back || back === algorithm) return null;
+    return this.algorithms.find((a) => a.id === back) ?? null;
+  }
+
+  private reportRun(run: RunState): void {
+    this.host.showRun?.(run);
+  }
+
+  private runState(algorithm: string, points: number): RunState {
+    return {
+      phase: 'idle',
+      stale: false,
+      gesture: this.editing,
+      algorithm,
+      name: this.algorithms.find((a) => a.id === algorithm)?.name ?? algorithm,
+      points,
+      startedAt: this.now(),
+      ranMs: 0,
+      estimateMs: this.costs.estimate(algorithm, points),
+      revertedTo: null,
+    };
+  }
+
+  /** Whether a run of the current options may start: at once when it is expected to be
+   * quick or was approved (asked before, or completed at about this size), else once the
+   * person says yes. A "no" goes back to the last algorithm that completed, if any. */
+  private async allowRun(version: number, paramsVersion: number): Promise<boolean> {
+    const algorithm = this.algorithm;
+    const points = this.drawing.points.count;
+    const estimateMs = this.costs.estimate(algorithm, points);
+    const approved = this.approvals.get(algorithm);
+    if (estimateMs < slowRunMs || !this.host.confirmSlowRun) return true;
+    if (approved !== undefined && points <= approved * 1.25) return true;
+    const ask = this.host.confirmSlowRun;
+    this.asking ??= (async () => {
+      const run = this.runState(algorithm, points);
+      const yes = await ask({ algorithm, name: run.name, points, estimateMs });
+      this.asking = null;
+      if (yes) this.approvals.set(algorithm, points);
+      else {
+        const back = this.revertTarget(algorithm);
+        this.reportRun({
+          ...run,
+          phase: 'declined',
+          stale: true,
+          revertedTo: back?.name ?? null,
+        });
+        const not = `${run.name} was not run: about ${formatDuration(estimateMs)} on ${plural(points, 'point')}`;
+        this.host.status.showMessage(back ? `${not}; back to ${back.name}.` : `${not}.`, 'note');
+        if (back) this.setAlgorithm(back.id);
+        else this.host.status.setStats(`${plural(points, 'point')} · not run`);
+      }
+      return yes;
+    })();
+    const yes = await this.asking;
+    return yes && version === this.drawing.version && paramsVersion === this.paramsVersion;
   }
 
   private applyLink(state: ShareState, undoable: boolean): boolean {
@@ -573,6 +803,7 @@ export class Editor implements ToolHost {
     ++this.paramsVersion;
     this.live?.setOptions(this.options());
     this.requestReconstruct();
+    for (const watcher of this.watchers) watcher();
   }
 
   private drawingChanged(change: DrawingChange): void {
@@ -588,6 +819,7 @@ export class Editor implements ToolHost {
     this.showScore(null);
     this.requestReconstruct();
     this.requestDraw();
+    for (const watcher of this.watchers) watcher();
   }
 
   private liveUpdated(): void {
@@ -619,14 +851,28 @@ export class Editor implements ToolHost {
     const version = this.drawing.version;
     const paramsVersion = this.paramsVersion;
     const status = this.host.status;
+    if (!(await this.allowRun(version, paramsVersion))) return;
+    if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
+    const options = this.options();
+    const points = this.drawing.points.count;
+    const run: RunState = {
+      ...this.runState(options.algorithm, points),
+      phase: 'running',
+      stale: !this.currentResult(),
+    };
+    this.running = run;
+    this.reportRun(run);
     let outcome: Outcome;
     try {
-      outcome = await this.client.reconstruct(this.drawing.points.view(), this.options(), {
+      outcome = await this.client.reconstruct(this.drawing.points.view(), options, {
         delaunay: this.layers.delaunay,
         truth: this.applicableTruth,
       });
     } catch (error) {
       if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
+      if (this.cancelled.has(run)) return;
+      if (this.running === run) this.running = null;
+      this.reportRun({ ...run, phase: 'idle', stale: false });
       this.result = null;
       this.resultVersion = version;
       this.delaunay = null;
@@ -638,9 +884,15 @@ export class Editor implements ToolHost {
       this.requestDraw();
       return;
     }
-    if (outcome.status !== 'done') return;
+    if (outcome.status !== 'done' || this.cancelled.has(run)) return;
     if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
+    if (this.running === run) this.running = null;
+    this.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
+    this.approvals.set(options.algorithm, Math.max(points, this.approvals.get(options.algorithm) ?? 0));
+    this.lastRunAlgorithm = options.algorithm;
     this.result = outcome.result;
+    this.resultScore = outcome.score;
+    this.resultParamsVersion = paramsVersion;
     this.resultVersion = version;
     this.delaunay = outcome.delaunayEdges;
     this.live?.setColours(pointColours(outcome.result, this.drawing.points.count));
@@ -650,6 +902,8 @@ export class Editor implements ToolHost {
     this.showScore(outcome.score);
     if (this.coreErrorShown) status.clearMessage();
     this.coreErrorShown = false;
+    this.reportRun({ ...run, phase: 'idle', stale: false });
+    this.comparison?.refresh();
     this.requestDraw();
     this.host.stateChanged();
     this.scheduleSave();

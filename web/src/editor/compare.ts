@@ -1,0 +1,288 @@
+// Compare mode's logic: two sides, each an algorithm with its parameters, shown side by
+// side (split) or over each other (overlay) on the same drawing and the same view. The
+// active side is the editor's own algorithm (what the toolbar edits, reconstructed on
+// the main channel, with the live session); the other side is kept here and
+// reconstructed on a channel of its own after each change of the drawing. Selecting the
+// other side swaps them: the editor takes its options, and its current result becomes
+// this side's. Nothing here runs while compare mode is off. No DOM.
+import type { Outcome, RequestOptions } from '../core/client';
+import type { AlgorithmInfo, Reconstruction, ReconstructOptions, Score } from '../core/types';
+import type { CompareLink } from '../io/url';
+import { DirtyRange } from '../render/dirtyRange';
+import type { Scene } from '../render/scene';
+import type { CostModel } from './costModel';
+import type { Drawing } from './drawing';
+import { enabledParams, type ParamValue } from './parameters';
+
+export type CompareMode = CompareLink['mode'];
+/** 0: the left side (A), 1: the right side (B). */
+export type SideIndex = 0 | 1;
+
+export interface SideOptions {
+  algorithm: string;
+  params: Record<string, ParamValue>;
+}
+
+/** What a side shows besides its curves (the captions). */
+export interface SideSummary {
+  algorithm: AlgorithmInfo | undefined;
+  result: Reconstruction | null;
+  score: Score | null;
+  /** The figures are of an earlier drawing or other options. */
+  stale: boolean;
+}
+
+/** What compare mode needs of the reconstruction client. */
+export interface CompareService {
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request?: RequestOptions,
+  ): Promise<Outcome>;
+}
+
+/** What compare mode reads of the editor and asks it to do (Editor has it). */
+export interface CompareEditor {
+  readonly algorithms: AlgorithmInfo[];
+  readonly drawing: Drawing;
+  readonly costs: CostModel;
+  readonly algorithm: string;
+  readonly applicableTruth: Uint32Array | null;
+  paramsFor(algorithm: string): Record<string, ParamValue>;
+  /** Makes these the editor's algorithm and parameters (the active side). */
+  useOptions(algorithm: string, params: Record<string, ParamValue>): void;
+  /** The editor's result and score when they are the current drawing's and options'. */
+  currentResult(): { result: Reconstruction; score: Score | null } | null;
+  scene(): Scene;
+  requestDraw(): void;
+  /** The state a link records changed. */
+  stateChanged(): void;
+}
+
+export const compareChannel = 'compare';
+
+export function copyParams(params: Record<string, ParamValue>): Record<string, ParamValue> {
+  const out: Record<string, ParamValue> = {};
+  for (const [name, v] of Object.entries(params)) out[name] = { ...v };
+  return out;
+}
+
+export class Comparison {
+  mode: CompareMode;
+  /** The side the toolbar edits. */
+  active: SideIndex = 0;
+  /** Called when a side's options, result or the active side change (captions, bar). */
+  onChange: (() => void) | null = null;
+
+  private other: SideOptions;
+  private result: Reconstruction | null = null;
+  private score: Score | null = null;
+  /** Drawing version and options version the other side's result is for. */
+  private resultVersion = -1;
+  private resultOptions = -1;
+  private optionsVersion = 0;
+  private readonly pointChanges = new DirtyRange();
+  private readonly editor: CompareEditor;
+  private readonly client: CompareService;
+  private readonly stopListening: () => void;
+  private queued = false;
+  private closed = false;
+
+  constructor(
+    editor: CompareEditor,
+    client: CompareService,
+    mode: CompareMode,
+    other: SideOptions | null = null,
+  ) {
+    this.editor = editor;
+    this.client = client;
+    this.mode = mode;
+    this.other = other ?? this.defaultOther();
+    this.pointChanges.markAll();
+    this.stopListening = editor.drawing.onChange((change) => {
+      if (change.kind === 'move') this.pointChanges.mark(change.index);
+      else if (change.kind === 'append')
+        this.pointChanges.mark(change.start, change.start + change.count);
+      else this.pointChanges.markAll();
+      this.request();
+    });
+    this.request();
+  }
+
+  /** The options of a side. */
+  side(index: SideIndex): SideOptions {
+    if (index !== this.active) return this.other;
+    const algorithm = this.editor.algorithm;
+    return { algorithm, params: this.editor.paramsFor(algorithm) };
+  }
+
+  /** The other side's options (not the active one). */
+  get inactive(): SideOptions {
+    return this.other;
+  }
+
+  summary(index: SideIndex): SideSummary {
+    const options = this.side(index);
+    const algorithm = this.editor.algorithms.find((a) => a.id === options.algorithm);
+    if (index === this.active) {
+      const current = this.editor.currentResult();
+      return {
+        algorithm,
+        result: current?.result ?? null,
+        score: current?.score ?? null,
+        stale: current === null,
+      };
+    }
+    return { algorithm, result: this.result, score: this.score, stale: !this.fresh() };
+  }
+
+  setMode(mode: CompareMode): void {
+    if (mode === this.mode) return;
+    this.mode = mode;
+    this.changed();
+  }
+
+  /** Sets a side's algorithm, with the parameters the editor keeps for it. */
+  setAlgorithm(index: SideIndex, id: string): void {
+    const info = this.editor.algorithms.find((a) => a.id === id);
+    if (!info) return;
+    const params = copyParams(this.editor.paramsFor(id));
+    if (index === this.active) this.editor.useOptions(id, params);
+    else this.setOther({ algorithm: id, params });
+  }
+
+  /** Makes a side the one the toolbar edits: the two swap between the editor and here. */
+  select(index: SideIndex): void {
+    if (index === this.active) return;
+    const algorithm = this.editor.algorithm;
+    const leaving: SideOptions = { algorithm, params: copyParams(this.editor.paramsFor(algorithm)) };
+    const current = this.editor.currentResult();
+    const arriving = this.other;
+    this.other = leaving;
+    ++this.optionsVersion;
+    // The editor's result is this side's now; the editor recomputes its new options.
+    if (current) {
+      this.result = current.result;
+      this.score = current.score;
+      this.resultVersion = this.editor.drawing.version;
+      this.resultOptions = this.optionsVersion;
+    } else this.request();
+    this.active = index;
+    this.editor.useOptions(arriving.algorithm, copyParams(arriving.params));
+    this.changed();
+  }
+
+  /** What the other side's canvas or layer shows: the drawing with its result. */
+  scene(): Scene {
+    const base = this.editor.scene();
+    const count = this.editor.drawing.points.count;
+    const r = this.result && (this.fresh() || this.result.stats.points <= count) ? this.result : null;
+    return {
+      ...base,
+      pointChanges: this.pointChanges,
+      result: r,
+      live: null,
+      liveDelaunay: null,
+      graph: r?.graphEdges ?? null,
+      proxy: r?.proxyPoints && r.proxyEdges ? { points: r.proxyPoints, edges: r.proxyEdges } : null,
+    };
+  }
+
+  /** What a link records: the right side (the left side is the link's own algorithm). */
+  linkState(): CompareLink {
+    const right = this.side(1);
+    return {
+      mode: this.mode,
+      algorithm: right.algorithm,
+      params: enabledParams(right.params),
+      active: this.active,
+    };
+  }
+
+  /** The left side's options as the link's own algorithm and parameters. */
+  leftOptions(): { algorithm: string; params: Record<string, number> } {
+    const left = this.side(0);
+    return { algorithm: left.algorithm, params: enabledParams(left.params) };
+  }
+
+  /** The editor's result changed: the captions follow. */
+  refresh(): void {
+    this.onChange?.();
+  }
+
+  close(): void {
+    this.closed = true;
+    this.stopListening();
+  }
+
+  private fresh(): boolean {
+    return (
+      this.resultVersion === this.editor.drawing.version &&
+      this.resultOptions === this.optionsVersion
+    );
+  }
+
+  private setOther(options: SideOptions): void {
+    this.other = options;
+    ++this.optionsVersion;
+    this.request();
+    this.changed();
+  }
+
+  private defaultOther(): SideOptions {
+    // The registry's next algorithm after the editor's: a different method to look at.
+    const list = this.editor.algorithms;
+    const at = list.findIndex((a) => a.id === this.editor.algorithm);
+    const info = list[(at + 1) % Math.max(1, list.length)];
+    const id = info?.id ?? this.editor.algorithm;
+    return { algorithm: id, params: copyParams(this.editor.paramsFor(id)) };
+  }
+
+  private changed(): void {
+    this.onChange?.();
+    this.editor.requestDraw();
+    this.editor.stateChanged();
+  }
+
+  private request(): void {
+    if (this.queued || this.closed) return;
+    this.queued = true;
+    queueMicrotask(() => {
+      this.queued = false;
+      if (!this.closed) void this.reconstruct();
+    });
+  }
+
+  private async reconstruct(): Promise<void> {
+    const version = this.editor.drawing.version;
+    const optionsVersion = this.optionsVersion;
+    const xy = this.editor.drawing.points.view();
+    const options = { algorithm: this.other.algorithm, params: enabledParams(this.other.params) };
+    this.onChange?.();
+    let outcome: Outcome;
+    try {
+      outcome = await this.client.reconstruct(xy, options, {
+        channel: compareChannel,
+        truth: this.editor.applicableTruth,
+      });
+    } catch {
+      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion)
+        return;
+      this.result = null;
+      this.score = null;
+      this.resultVersion = version;
+      this.resultOptions = optionsVersion;
+      this.changed();
+      return;
+    }
+    if (this.closed || outcome.status !== 'done') return;
+    if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
+    this.editor.costs.record(options.algorithm, xy.length / 2, outcome.result.stats.milliseconds);
+    this.result = outcome.result;
+    this.score = outcome.score;
+    this.resultVersion = version;
+    this.resultOptions = optionsVersion;
+    this.onChange?.();
+    this.editor.requestDraw();
+  }
+}
