@@ -3,7 +3,10 @@
 // that decides what happens lives in the editor and the commands; this only connects.
 import type { RecurveClient } from './core/client';
 import type { SessionClient } from './core/sessionClient';
+import type { CompareMode } from './editor/compare';
 import { Editor, type EditorHost } from './editor/editor';
+import { enabledParams } from './editor/parameters';
+import { ResultsTableModel } from './editor/resultsTable';
 import { examples } from './editor/examples';
 import { runAction, shortcuts, type CommandHost } from './input/commands';
 import { installShortcuts, type Shortcut } from './input/keyboard';
@@ -15,6 +18,10 @@ import { pickRenderer } from './render/pickRenderer';
 import type { SceneRenderer } from './render/scene';
 import { currentPalette, onThemeChange } from './render/theme';
 import { el } from './ui/dom';
+import { CompareView } from './ui/panels/compareView';
+import { SlowRunDialog } from './ui/panels/confirmDialog';
+import { ResultsTablePanel } from './ui/panels/resultsTable';
+import { RunStatus } from './ui/panels/runStatus';
 import { Gallery } from './ui/panels/gallery';
 import { HelpOverlay } from './ui/panels/help';
 import { StatusBar } from './ui/panels/statusbar';
@@ -37,6 +44,14 @@ export class App implements CommandHost {
   private readonly sharing: Sharing;
   private readonly files: FileActions;
   private readonly shortcutList: Shortcut[];
+  private readonly stage: HTMLElement;
+  private readonly compareView: CompareView;
+  private readonly runStatus = new RunStatus();
+  private readonly slowRunDialog = new SlowRunDialog();
+  private readonly resultsPanel = new ResultsTablePanel();
+  private results: { model: ResultsTableModel; stop: () => void } | null = null;
+  /** The canvas is about to change width (split view on or off): fit once it has. */
+  private fitAfterResize = false;
   private drawQueued = false;
   private benchmarkRequested = false;
 
@@ -63,11 +78,16 @@ export class App implements CommandHost {
       showAlgorithm: (info, params) => {
         this.toolbar.setAlgorithm(info.id);
         this.toolbar.params.show(info, params);
+        this.resultsPanel.setCurrent(info.id);
+        this.compareView?.update();
       },
       showLayers: (layers, available) => this.toolbar.setLayers(layers, available),
       showHistory: (canUndo, canRedo) => this.toolbar.setHistory(canUndo, canRedo),
       stateChanged: () => this.sharing.schedule(),
       showOwnDrawing: (available) => this.toolbar.setRestore(available),
+      showRun: (run) => this.runStatus.show(run),
+      confirmSlowRun: (question) => this.slowRunDialog.ask(question),
+      showCompare: (comparison) => this.compareView.show(comparison),
     };
     const editor = new Editor({ client, host, sessions, storage: localStorage });
     this.editor = editor;
@@ -92,10 +112,24 @@ export class App implements CommandHost {
       importPoints: (xy, label) => editor.importPoints(xy, label),
       showMessage,
     });
+    this.stage = el('main', { class: 'stage' }, [this.canvas, overlayCanvas, this.status.message]);
+    this.compareView = new CompareView({
+      algorithms: client.algorithms,
+      stage: this.stage,
+      mainCanvas: this.canvas,
+      createRenderer: (canvas) => pickRenderer(canvas, asked),
+      createTools: (canvas) => new ToolController(canvas, editor),
+      requestDraw: () => this.requestDraw(),
+    });
+    this.stage.append(this.compareView.canvas, this.compareView.layerCanvas, this.compareView.captions);
+    this.status.element.append(this.runStatus.element);
     root.replaceChildren(
       this.toolbar.element,
-      el('main', { class: 'stage' }, [this.canvas, overlayCanvas, this.status.message]),
+      this.compareView.bar,
+      this.stage,
+      this.resultsPanel.element,
       this.status.element,
+      this.slowRunDialog.element,
       this.help.element,
       this.gallery.element,
       this.sharing.element,
@@ -112,13 +146,25 @@ export class App implements CommandHost {
     this.gallery.onPickCase = (c) => editor.loadCase(c);
     this.gallery.onShow = () => this.loadBenchmark();
     client.onBusyChange = (busy) => this.status.setBusy(busy);
+    this.runStatus.onCancel = () => editor.cancelRun();
+    this.runStatus.onRunAnyway = () => editor.runAnyway();
+    this.runStatus.onStale = (stale) => {
+      this.stage.dataset.stale = String(stale);
+      this.status.element.dataset.stale = String(stale);
+    };
+    this.compareView.onMode = (mode) => this.setCompareMode(mode);
+    this.compareView.onAlgorithm = (side, id) => editor.comparison?.setAlgorithm(side, id);
+    this.compareView.onSelect = (side) => editor.comparison?.select(side);
+    this.compareView.onClose = () => this.setCompareMode(null);
+    this.resultsPanel.onPick = (id) => editor.setAlgorithm(id);
+    this.resultsPanel.onClose = () => this.toggleResults();
 
     this.toolbar.setSpacing(editor.spacing);
     this.setTool('add');
     editor.showAll();
     installShortcuts(
       () => this.shortcutList,
-      (held) => (this.tools.spaceHeld = held),
+      (held) => (this.tools.spaceHeld = this.compareView.tools.spaceHeld = held),
     );
     new ResizeObserver(() => this.resize()).observe(this.canvas);
     window.addEventListener('hashchange', () => void editor.openHash(location.hash, true));
@@ -135,6 +181,8 @@ export class App implements CommandHost {
 
   setTool(tool: ToolId): void {
     this.tools.tool = tool;
+    this.compareView.tools.tool = tool;
+    this.compareView.canvas.dataset.tool = tool;
     this.toolbar.setTool(tool);
     this.canvas.dataset.tool = tool;
     this.editor.setHover(-1);
@@ -167,6 +215,44 @@ export class App implements CommandHost {
     this.files.act(action);
   }
 
+  toggleCompare(): void {
+    this.setCompareMode(this.editor.comparison ? null : 'split');
+  }
+
+  /** The results table follows the drawing only while it is open. */
+  toggleResults(): void {
+    if (this.results) {
+      this.results.stop();
+      this.results.model.close();
+      this.results = null;
+      this.resultsPanel.hide();
+      return;
+    }
+    const editor = this.editor;
+    const model = new ResultsTableModel(
+      this.client,
+      {
+        algorithms: editor.algorithms,
+        costs: editor.costs,
+        points: () => editor.drawing.points.view(),
+        truth: () => editor.applicableTruth,
+        params: (id) => enabledParams(editor.paramsFor(id)),
+      },
+      window,
+    );
+    this.results = { model, stop: editor.watch(() => model.changed()) };
+    this.resultsPanel.show(model);
+    this.resultsPanel.setCurrent(editor.algorithm);
+    model.open();
+  }
+
+  private setCompareMode(mode: CompareMode | null): void {
+    const before = this.editor.comparison?.mode ?? null;
+    if (mode) this.editor.openCompare(mode);
+    else this.editor.closeCompare();
+    if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
+  }
+
   // ---- drawing ----
 
   private requestDraw(): void {
@@ -181,7 +267,9 @@ export class App implements CommandHost {
   private draw(): void {
     const palette = currentPalette();
     const scene = this.editor.scene();
-    this.renderer.draw(scene, this.editor.viewport, palette);
+    if (this.editor.comparison) {
+      this.compareView.draw(this.renderer, scene, this.editor.viewport, palette);
+    } else this.renderer.draw(scene, this.editor.viewport, palette);
     this.overlay.draw(
       this.editor.lasso,
       this.editor.hoverOnScreen(),
@@ -196,6 +284,10 @@ export class App implements CommandHost {
     this.editor.viewport.resize(rect.width, rect.height);
     this.renderer.resize(rect.width, rect.height);
     this.overlay.resize(rect.width, rect.height);
+    if (this.fitAfterResize) {
+      this.fitAfterResize = false;
+      this.editor.fit();
+    }
     this.draw();
   }
 

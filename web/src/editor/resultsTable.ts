@@ -22,8 +22,6 @@ export interface TableSource {
   readonly algorithms: AlgorithmInfo[];
   readonly costs: CostModel;
   points(): Float64Array;
-  /** Changes with every edit of the drawing. */
-  drawingVersion(): number;
   truth(): Uint32Array | null;
   /** The enabled parameters of an algorithm as the editor keeps them. */
   params(algorithm: string): Record<string, number>;

@@ -18,6 +18,10 @@ export interface CommandHost {
   share(): void;
   /** Import and the exports. */
   fileAction(action: Action): void;
+  /** Compare mode on or off. */
+  toggleCompare?(): void;
+  /** The results table on or off. */
+  toggleResults?(): void;
 }
 
 const minSpacing = 4;
@@ -50,6 +54,12 @@ export function runAction(host: CommandHost, action: Action): void {
       break;
     case 'restore':
       void editor.restoreOwnDrawing();
+      break;
+    case 'compare':
+      host.toggleCompare?.();
+      break;
+    case 'results':
+      host.toggleResults?.();
       break;
     default:
       host.fileAction(action);

@@ -19,7 +19,9 @@ export type Action =
   | 'export-png'
   | 'share'
   | 'help'
-  | 'restore';
+  | 'restore'
+  | 'compare'
+  | 'results';
 
 export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
   { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
@@ -135,6 +137,8 @@ export class Toolbar {
         el('summary', { text: 'Export' }),
         exportList,
       ]),
+      action('compare', 'Compare', 'Compare two algorithms side by side or overlaid'),
+      action('results', 'Table', 'Every algorithm on this drawing: edges, curves, time, score'),
       action('share', 'Share', 'Copy a link to this drawing'),
       action('help', '?', 'Keyboard shortcuts (?)'),
     ]);

@@ -1,0 +1,78 @@
+// The main run in the status bar: "Running OTR on 100,000 points… 12 s" with a Cancel
+// button while a run takes a noticeable time, and "not run" with Run anyway after a
+// slow run was declined or cancelled. Tells the page when what is on show is stale.
+import type { RunState } from '../../editor/editor';
+import { formatDuration } from '../../editor/costModel';
+import { el } from '../dom';
+
+/** Runs shorter than this show no indicator and dim nothing. */
+const showAfterMs = 300;
+
+export class RunStatus {
+  readonly element = el('span', { class: 'run-status', 'data-testid': 'run-status', hidden: true });
+  onCancel: (() => void) | null = null;
+  onRunAnyway: (() => void) | null = null;
+  /** Called with whether the canvas and the figures on show are stale. */
+  onStale: ((stale: boolean) => void) | null = null;
+
+  private readonly text = el('span', { 'data-testid': 'run-text' });
+  private readonly cancel = el('button', {
+    type: 'button',
+    text: 'Cancel',
+    'data-testid': 'run-cancel',
+    title: 'Stop this reconstruction',
+  });
+  private readonly anyway = el('button', {
+    type: 'button',
+    text: 'Run anyway',
+    'data-testid': 'run-anyway',
+  });
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private ticker: ReturnType<typeof setInterval> | null = null;
+
+  constructor() {
+    this.cancel.addEventListener('click', () => this.onCancel?.());
+    this.anyway.addEventListener('click', () => this.onRunAnyway?.());
+    this.element.append(this.text, this.cancel, this.anyway);
+  }
+
+  show(run: RunState): void {
+    this.stopTimers();
+    if (run.phase === 'running') {
+      const startedAt = performance.now();
+      const update = () => {
+        const ms = performance.now() - startedAt;
+        this.text.textContent = `Running ${run.name} on ${run.points.toLocaleString('en')} points… ${formatDuration(ms)}`;
+      };
+      this.timer = setTimeout(() => {
+        update();
+        this.cancel.hidden = false;
+        this.anyway.hidden = true;
+        this.element.hidden = false;
+        this.onStale?.(run.stale && !run.gesture);
+        this.ticker = setInterval(update, 1000);
+      }, showAfterMs);
+      return;
+    }
+    if (run.phase !== 'idle' && run.revertedTo === null) {
+      this.text.textContent =
+        run.phase === 'cancelled'
+          ? `${run.name} cancelled after ${formatDuration(run.ranMs)}`
+          : `${run.name} not run: about ${formatDuration(run.estimateMs)} on ${run.points.toLocaleString('en')} points`;
+      this.cancel.hidden = true;
+      this.anyway.hidden = false;
+      this.element.hidden = false;
+      this.onStale?.(true);
+      return;
+    }
+    this.element.hidden = true;
+    this.onStale?.(false);
+  }
+
+  private stopTimers(): void {
+    if (this.timer) clearTimeout(this.timer);
+    if (this.ticker) clearInterval(this.ticker);
+    this.timer = null;
+    this.ticker = null;
+  }
+}
