@@ -1,0 +1,183 @@
+// Compare mode in the app: two algorithms side by side with pan and zoom in step, or
+// overlaid in two colours; either side edited through the toolbar; the state in the link.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import {
+  drag,
+  matchingPixels,
+  openPage,
+  openReadyPage,
+  screenshot,
+  useServerAndBrowser,
+  waitForStats,
+} from './harness.mjs';
+
+const app = useServerAndBrowser();
+
+/** Point pixels (dark grey on the light background). */
+const dark = [[-1, -1, -1, -200]];
+/** The overlay's sides: left blue (#2563eb), right orange (#ea580c). */
+const blue = [
+  [0, -1, 1, 90],
+  [-1, 0, 1, 120],
+];
+const orange = [
+  [1, -1, 0, 90],
+  [1, 0, -1, 150],
+];
+
+async function caption(page, side) {
+  return (await page.getByTestId(`compare-side-${side}`).textContent()) ?? '';
+}
+
+/** Waits until a side's caption satisfies the predicate; returns it. */
+async function waitForCaption(page, side, predicate, timeout = 20_000) {
+  const started = Date.now();
+  let last = '';
+  while (Date.now() - started < timeout) {
+    last = await caption(page, side);
+    if (predicate(last)) return last;
+    await page.waitForTimeout(50);
+  }
+  throw new Error(`caption ${side} never matched; last: "${last}"`);
+}
+
+function assertSameBox(a, b, what) {
+  assert.ok(a.count > 100 && b.count > 100, `${what}: points drawn on both sides`);
+  for (const key of ['minX', 'maxX', 'minY', 'maxY']) {
+    assert.ok(Math.abs(a[key] - b[key]) <= 2, `${what}: ${key} ${a[key]} vs ${b[key]}`);
+  }
+}
+
+async function openCompare(page) {
+  await page.getByTestId('compare').click();
+  await page.getByTestId('compare-bar').waitFor();
+  await page.getByTestId('compare-alg-1').selectOption('alpha');
+  await waitForCaption(page, 1, (s) => s.includes('Alpha shape') && / edges? /.test(s));
+  await waitForCaption(page, 0, (s) => s.includes('Auto') && / edges? /.test(s));
+}
+
+test('split view shows two algorithms on one view; pan and zoom on either side move both', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await openCompare(page);
+  assert.ok(await page.getByTestId('canvas-right').isVisible());
+  // The captions carry each side's figures and score against the truth.
+  assert.match(await caption(page, 0), /✓ exact/);
+  assert.match(await caption(page, 1), /✗ not exact/);
+  const left = await matchingPixels(page, dark, 'canvas');
+  const right = await matchingPixels(page, dark, 'canvas-right');
+  assertSameBox(left, right, 'after opening');
+  // The whole drawing fits in each half.
+  const half = await page.getByTestId('canvas').boundingBox();
+  assert.ok(left.maxX < half.width && left.minX > 0, JSON.stringify(left));
+
+  // Pan by dragging on the right side.
+  await page.getByTestId('tool-pan').click();
+  const box = await page.getByTestId('canvas-right').boundingBox();
+  const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+  await drag(page, [
+    [cx, cy],
+    [cx + 40, cy + 20],
+    [cx + 80, cy + 40],
+  ]);
+  const leftPanned = await matchingPixels(page, dark, 'canvas');
+  const rightPanned = await matchingPixels(page, dark, 'canvas-right');
+  assertSameBox(leftPanned, rightPanned, 'after the pan');
+  assert.ok(Math.abs(leftPanned.minX - left.minX - 80) <= 3, `${leftPanned.minX} ${left.minX}`);
+  assert.ok(Math.abs(leftPanned.minY - left.minY - 40) <= 3, `${leftPanned.minY} ${left.minY}`);
+
+  // Zoom out with the wheel over the left side.
+  await page.mouse.move(half.x + half.width / 2, half.y + half.height / 2);
+  await page.mouse.wheel(0, 400);
+  const leftZoomed = await matchingPixels(page, dark, 'canvas');
+  const rightZoomed = await matchingPixels(page, dark, 'canvas-right');
+  assertSameBox(leftZoomed, rightZoomed, 'after the zoom');
+  assert.ok(leftZoomed.maxX - leftZoomed.minX < leftPanned.maxX - leftPanned.minX - 20);
+  await screenshot(page, 'compare-split-synced');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('either side is edited through the toolbar; an added point reaches both', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await openCompare(page);
+  const algorithm = page.getByTestId('algorithm');
+  assert.equal(await algorithm.inputValue(), 'auto');
+  // Select the right side by its caption: the toolbar now shows and sets its algorithm.
+  await page.getByTestId('compare-side-1').click();
+  assert.equal(await algorithm.inputValue(), 'alpha');
+  assert.equal(await page.getByTestId('compare-edit-1').getAttribute('aria-pressed'), 'true');
+  await algorithm.selectOption('sigdt');
+  await waitForCaption(page, 1, (s) => s.startsWith('Right · SIG ∩ Delaunay') && /✓ exact/.test(s));
+  assert.match(await caption(page, 0), /^Left · Auto/);
+  assert.equal(await page.getByTestId('compare-alg-1').inputValue(), 'sigdt');
+  // And back to the left.
+  await page.getByTestId('compare-edit-0').click();
+  assert.equal(await algorithm.inputValue(), 'auto');
+
+  // A point added on the right canvas is in the drawing both sides show.
+  const before = await waitForStats(page, (s) => / curves? · /.test(s));
+  const points = Number(before.match(/^([\d,]+) points/)[1].replaceAll(',', ''));
+  const box = await page.getByTestId('canvas-right').boundingBox();
+  await page.mouse.click(box.x + 30, box.y + box.height - 30);
+  await waitForStats(page, (s) => s.startsWith(`${points + 1} points`));
+  await waitForCaption(page, 1, (s) => !/✓ exact|✗ not exact/.test(s) && / edges? /.test(s));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('overlay draws the two sides in their own colours on one canvas', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await openCompare(page);
+  await page.getByTestId('compare-mode-overlay').click();
+  assert.equal(await page.getByTestId('canvas-right').isVisible(), false);
+  assert.ok(await page.getByTestId('compare-layer').isVisible());
+  await page.waitForTimeout(200);
+  const right = await matchingPixels(page, orange, 'compare-layer');
+  const left = await matchingPixels(page, blue, 'canvas');
+  assert.ok(right.count > 200, `orange right side: ${right.count}`);
+  assert.ok(left.count > 200, `blue left side: ${left.count}`);
+  // The layer holds only the right side: no blue on it.
+  assert.equal((await matchingPixels(page, blue, 'compare-layer')).count, 0);
+  await screenshot(page, 'compare-overlay');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the link keeps compare mode, both algorithms and the side being edited', async () => {
+  const { context, page } = await openReadyPage(app.browser, app.server.url);
+  await openCompare(page);
+  await page.getByTestId('compare-side-1').click();
+  await page.getByTestId('compare-mode-overlay').click();
+  // The hash follows the state after a short pause.
+  let hash = '';
+  for (let k = 0; k < 100 && !hash.includes('cmp.edit=right'); ++k) {
+    await page.waitForTimeout(50);
+    hash = await page.evaluate(() => location.hash);
+  }
+  assert.match(hash, /alg=auto/);
+  assert.match(hash, /cmp=overlay&cmp\.alg=alpha/);
+  assert.match(hash, /cmp\.edit=right/);
+  await context.close();
+
+  const opened = await openPage(app.browser, `${app.server.url}${hash}`);
+  const again = opened.page;
+  await again.getByTestId('compare-bar').waitFor();
+  assert.equal(await again.getByTestId('compare-alg-0').inputValue(), 'auto');
+  assert.equal(await again.getByTestId('compare-alg-1').inputValue(), 'alpha');
+  assert.equal(await again.getByTestId('algorithm').inputValue(), 'alpha');
+  assert.equal(await again.getByTestId('compare-mode-overlay').getAttribute('aria-pressed'), 'true');
+  await waitForCaption(again, 0, (s) => s.includes('Auto') && / edges? /.test(s));
+  await waitForCaption(again, 1, (s) => s.includes('Alpha shape') && / edges? /.test(s));
+  // Closing compare mode takes it out of the link; the edited side stays on show.
+  await again.getByTestId('compare-close').click();
+  assert.equal(await again.getByTestId('compare-bar').isVisible(), false);
+  for (let k = 0; k < 100 && hash.includes('cmp'); ++k) {
+    await again.waitForTimeout(50);
+    hash = await again.evaluate(() => location.hash);
+  }
+  assert.doesNotMatch(hash, /cmp/);
+  assert.match(hash, /alg=alpha/);
+  assert.deepEqual(opened.errors, []);
+  await opened.context.close();
+});
