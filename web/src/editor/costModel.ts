@@ -31,6 +31,10 @@ const growthById: Record<string, Growth> = {
 export const safetyMargin = 1.5;
 /** Measurements below this many points say more about overheads than growth. */
 const minUsefulPoints = 200;
+/** A quick run on a small drawing (the first call compiles the module's code, a few
+ * hundred points cost nothing) is no guide to a much larger one: the prior is. A slow run
+ * on a small drawing is (OTR takes seconds on a few hundred points). */
+const smallSample = { points: 1_000, ms: 250, reach: 4 };
 
 interface Sample {
   points: number;
@@ -55,17 +59,10 @@ export class CostModel {
     this.record(algorithm, points, Math.max(ms, this.estimate(algorithm, points)));
   }
 
-  /** Whether the algorithm has been measured on at least `points` / 2 points. */
-  measuredNear(algorithm: string, points: number): boolean {
-    const byClass = this.samples.get(algorithm);
-    if (!byClass) return false;
-    for (const s of byClass.values()) if (s.points >= points / 2) return true;
-    return false;
-  }
-
   /** The expected time in milliseconds on `points` points: the measurement closest in
    * size scaled by the algorithm's growth (with the safety margin when it is
-   * extrapolated), else the prior. */
+   * extrapolated), else the prior. Quick runs on small drawings only inform sizes up to
+   * a few times theirs. */
   estimate(algorithm: string, points: number): number {
     if (points <= 0) return 0;
     const growth = growthById[algorithm] ?? nearLinear;
@@ -74,6 +71,8 @@ export class CostModel {
     let best: Sample | null = null;
     let bestDistance = Infinity;
     for (const s of byClass?.values() ?? []) {
+      const small = s.points < smallSample.points && s.ms < smallSample.ms;
+      if (small && points > smallSample.reach * s.points) continue;
       const distance = Math.abs(Math.log(s.points / points));
       if (distance < bestDistance) {
         best = s;
