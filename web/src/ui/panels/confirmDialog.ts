@@ -29,7 +29,15 @@ export class SlowRunDialog {
     );
     this.run.addEventListener('click', () => this.finish(true));
     this.skip.addEventListener('click', () => this.finish(false));
-    // Esc closes a modal dialog with a cancel event.
+    // Keys pressed in the dialog are its own: the page's shortcuts (which would take Esc
+    // and switch algorithms under it) do not see them.
+    this.element.addEventListener('keydown', (e) => {
+      e.stopPropagation();
+      if (e.key === 'Escape') {
+        e.preventDefault();
+        this.finish(false);
+      }
+    });
     this.element.addEventListener('cancel', (e) => {
       e.preventDefault();
       this.finish(false);

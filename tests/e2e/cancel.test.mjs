@@ -1,0 +1,72 @@
+// A slow run: asked about first (in the page, not window.confirm), shown as running with
+// the old result marked stale, and cancelled with a button, after which the app goes on.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import { openReadyPage, screenshot, useServerAndBrowser, waitForStats } from './harness.mjs';
+
+const app = useServerAndBrowser();
+
+async function openLarge(page) {
+  await page.getByTestId('examples').click();
+  await page.getByTestId('example-hundred-thousand').click();
+  return waitForStats(page, (s) => s.startsWith('100,000 points') && / curves? · /.test(s), 60_000);
+}
+
+test('OTR on 100,000 points asks first; no keeps the algorithm on show', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  page.on('dialog', () => errors.push('a browser dialog was opened'));
+  const before = await openLarge(page);
+  await page.getByTestId('algorithm').selectOption('otr');
+  const dialog = page.getByTestId('slow-run-dialog');
+  await dialog.waitFor({ state: 'visible', timeout: 5_000 });
+  assert.match(await dialog.textContent(), /OTR is expected to take about .* on 100,000 points/);
+  await screenshot(page, 'slow-run-asked');
+  await page.getByTestId('slow-skip').click();
+  assert.equal(await dialog.isVisible(), false);
+  // Back to the algorithm whose result is on show; nothing ran.
+  assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
+  assert.match(await page.getByTestId('message').textContent(), /OTR was not run.*back to Auto/);
+  const counts = (text) => text.replace(/ · [\d.]+ m?s$/, '');
+  const after = await waitForStats(page, (s) => / curves? · /.test(s));
+  assert.equal(counts(after), counts(before));
+  assert.equal(await page.getByTestId('run-status').isVisible(), false);
+  // Esc answers no as well.
+  await page.getByTestId('algorithm').selectOption('otr');
+  await dialog.waitFor({ state: 'visible', timeout: 5_000 });
+  await page.keyboard.press('Escape');
+  await dialog.waitFor({ state: 'hidden', timeout: 5_000 });
+  assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a slow run shows it is running over a stale result, and Cancel stops it', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await openLarge(page);
+  await page.getByTestId('algorithm').selectOption('otr');
+  await page.getByTestId('slow-run').click();
+  const status = page.getByTestId('run-status');
+  await status.waitFor({ state: 'visible', timeout: 5_000 });
+  assert.match(await status.textContent(), /Running OTR on 100,000 points… \d/);
+  // The previous algorithm's result and score are marked stale, on the canvas and below.
+  const stage = page.locator('main.stage');
+  assert.equal(await stage.getAttribute('data-stale'), 'true');
+  assert.equal(await page.locator('footer.statusbar').getAttribute('data-stale'), 'true');
+  assert.equal(await page.getByTestId('canvas').evaluate((c) => getComputedStyle(c).opacity), '0.45');
+  await screenshot(page, 'slow-run-running');
+  const started = Date.now();
+  await page.getByTestId('run-cancel').click();
+  assert.match(await page.getByTestId('message').textContent(), /Cancelled OTR after .*back to Auto/);
+  await status.waitFor({ state: 'hidden', timeout: 30_000 });
+  assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
+  // A fresh worker answers at once: the next algorithm is reconstructed in seconds, not
+  // after OTR's minutes.
+  await page.getByTestId('algorithm').selectOption('cncur');
+  const text = await waitForStats(page, (s) => s.startsWith('100,000 points') && / curves? · /.test(s));
+  assert.ok(Date.now() - started < 30_000, `${Date.now() - started} ms`);
+  assert.match(text, /100 curves/);
+  assert.equal(await stage.getAttribute('data-stale'), 'false');
+  await screenshot(page, 'slow-run-cancelled');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
