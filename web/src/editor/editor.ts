@@ -726,10 +726,10 @@ export class Editor implements ToolHost {
     const approved = this.approvals.get(algorithm);
     if (estimateMs < slowRunMs || !this.host.confirmSlowRun) return true;
     if (approved !== undefined && points <= approved * 1.25) return true;
-    const ask = this.host.confirmSlowRun;
+    const host = this.host;
     this.asking ??= (async () => {
       const run = this.runState(algorithm, points);
-      const yes = await ask({ algorithm, name: run.name, points, estimateMs });
+      const yes = await host.confirmSlowRun!({ algorithm, name: run.name, points, estimateMs });
       this.asking = null;
       if (yes) this.approvals.set(algorithm, points);
       else {

@@ -1,0 +1,412 @@
+// Compare mode, the results table and slow runs, through the Editor in Node: a fake
+// client answered by the real engine (or held, to see what is on show meanwhile), a host
+// that records what the page would show, manual timers.
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { Outcome, RequestOptions } from '../../web/src/core/client';
+import type { Engine } from '../../web/src/core/engine';
+import type { AlgorithmInfo, ReconstructOptions } from '../../web/src/core/types';
+import { compareChannel } from '../../web/src/editor/compare';
+import {
+  Editor,
+  type EditorHost,
+  type ReconstructionService,
+  type RunState,
+  type SlowRunQuestion,
+  type Timers,
+} from '../../web/src/editor/editor';
+import { enabledParams } from '../../web/src/editor/parameters';
+import { ResultsTableModel, tableChannel } from '../../web/src/editor/resultsTable';
+import { decodeHash, encodeHash } from '../../web/src/io/url';
+import { loadEngine } from './wasmModule';
+
+let engine: Engine;
+beforeAll(async () => {
+  engine = await loadEngine();
+});
+
+interface Request {
+  xy: Float64Array;
+  options: ReconstructOptions;
+  channel: string;
+  settle(outcome: Outcome): void;
+}
+
+class FakeClient implements ReconstructionService {
+  readonly algorithms: AlgorithmInfo[];
+  readonly requests: Request[] = [];
+  readonly cancelled: string[] = [];
+  /** Channels whose requests wait until answered by hand. */
+  readonly held = new Set<string>();
+
+  constructor() {
+    this.algorithms = engine.algorithms();
+  }
+
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request: RequestOptions = {},
+  ): Promise<Outcome> {
+    const channel = request.channel ?? 'main';
+    return new Promise<Outcome>((resolve) => {
+      const entry: Request = { xy: xy.slice(), options, channel, settle: resolve };
+      // Only the newest request of a channel is answered, as RecurveClient does.
+      for (const r of this.requests) if (r.channel === channel) r.settle({ status: 'superseded' });
+      this.requests.push(entry);
+      if (!this.held.has(channel)) this.answer(entry, request.truth ?? null);
+    });
+  }
+
+  cancel(channel = 'main'): void {
+    this.cancelled.push(channel);
+    for (const r of this.requests) if (r.channel === channel) r.settle({ status: 'superseded' });
+  }
+
+  answer(entry: Request, truth: Uint32Array | null = null): void {
+    const result = engine.reconstruct(entry.xy, entry.options);
+    entry.settle({
+      status: 'done',
+      result,
+      delaunayEdges: null,
+      score: truth ? engine.evaluate(entry.xy, result.edges, truth) : null,
+      elapsedMs: 0,
+    });
+  }
+
+  on(channel: string): Request[] {
+    return this.requests.filter((r) => r.channel === channel);
+  }
+}
+
+class FakeHost implements EditorHost {
+  stats = '';
+  messages: string[] = [];
+  runs: RunState[] = [];
+  questions: SlowRunQuestion[] = [];
+  /** What the dialog answers. */
+  answer = true;
+  algorithm = '';
+  readonly status = {
+    score: { hide: () => {}, show: () => {}, unavailable: () => {} },
+    setStats: (text: string) => (this.stats = text),
+    setDetail: () => {},
+    showMessage: (text: string) => this.messages.push(text),
+    clearMessage: () => {},
+  };
+  requestDraw(): void {}
+  showAlgorithm(info: AlgorithmInfo): void {
+    this.algorithm = info.id;
+  }
+  showLayers(): void {}
+  showHistory(): void {}
+  stateChanged(): void {}
+  showOwnDrawing(): void {}
+  showRun(run: RunState): void {
+    this.runs.push(run);
+  }
+  confirmSlowRun(question: SlowRunQuestion): Promise<boolean> {
+    this.questions.push(question);
+    return Promise.resolve(this.answer);
+  }
+}
+
+class ManualTimers implements Timers {
+  private queue = new Map<number, () => void>();
+  private next = 1;
+  setTimeout(run: () => void): unknown {
+    const id = this.next++;
+    this.queue.set(id, run);
+    return id;
+  }
+  clearTimeout(handle: unknown): void {
+    this.queue.delete(handle as number);
+  }
+  runAll(): void {
+    const runs = [...this.queue.values()];
+    this.queue.clear();
+    for (const run of runs) run();
+  }
+}
+
+async function flush(): Promise<void> {
+  for (let k = 0; k < 5; ++k) await new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+function circle(n: number, r = 1): Float64Array {
+  const xy = new Float64Array(2 * n);
+  for (let i = 0; i < n; ++i) {
+    xy[2 * i] = r * Math.cos((2 * Math.PI * i) / n);
+    xy[2 * i + 1] = r * Math.sin((2 * Math.PI * i) / n);
+  }
+  return xy;
+}
+
+async function setUp(clock = { now: 0 }) {
+  const client = new FakeClient();
+  const host = new FakeHost();
+  const editor = new Editor({ client, host, timers: new ManualTimers(), now: () => clock.now });
+  editor.viewport.resize(800, 600);
+  await editor.start('');
+  await flush();
+  return { client, host, editor, clock };
+}
+
+describe('compare mode', () => {
+  it('reconstructs the other side on its own channel after each edit', async () => {
+    const { client, editor } = await setUp();
+    const c = editor.openCompare('split', {
+      algorithm: 'alpha',
+      params: editor.paramsFor('alpha'),
+    });
+    await flush();
+    expect(c.summary(0).algorithm?.id).toBe('auto');
+    expect(c.summary(1).algorithm?.id).toBe('alpha');
+    expect(c.summary(1).stale).toBe(false);
+    const n = editor.drawing.points.count;
+    expect(c.summary(1).result?.stats.points).toBe(n);
+    // The truth of the example scores both sides.
+    expect(c.summary(0).score?.exact).toBe(true);
+    expect(c.summary(1).score?.exact).toBe(false);
+    editor.drawing.add([5, 5]);
+    expect(c.summary(1).stale).toBe(true);
+    await flush();
+    const last = client.on(compareChannel).at(-1)!;
+    expect(last.xy.length / 2).toBe(n + 1);
+    expect(last.options.algorithm).toBe('alpha');
+    expect(c.summary(1).result?.stats.points).toBe(n + 1);
+    expect(c.scene().result).toBe(c.summary(1).result);
+    // Off: no more requests on the compare channel.
+    editor.closeCompare();
+    const count = client.on(compareChannel).length;
+    editor.drawing.add([6, 6]);
+    await flush();
+    expect(client.on(compareChannel)).toHaveLength(count);
+    expect(editor.comparison).toBeNull();
+  });
+
+  it('selecting the other side swaps it with the editor, which edits it from then on', async () => {
+    const { editor, host } = await setUp();
+    editor.setAlgorithm('cncur');
+    editor.setParam('delta', { value: 1.2, enabled: true });
+    await flush();
+    // One algorithm with two parameter sets.
+    const c = editor.openCompare('overlay', {
+      algorithm: 'cncur',
+      params: { delta: { value: 2.5, enabled: true } },
+    });
+    await flush();
+    const leftResult = editor.currentResult()!.result;
+    c.select(1);
+    expect(c.active).toBe(1);
+    expect(host.algorithm).toBe('cncur');
+    expect(editor.currentParams()).toEqual({ delta: 2.5 });
+    // The editor's result became the left side's without a new run.
+    expect(c.summary(0).result).toBe(leftResult);
+    expect(enabledParams(c.side(0).params)).toEqual({ delta: 1.2 });
+    editor.setParam('delta', { value: 3, enabled: true });
+    expect(enabledParams(c.side(1).params)).toEqual({ delta: 3 });
+    expect(enabledParams(c.side(0).params)).toEqual({ delta: 1.2 });
+    // The link holds the left side as its own algorithm and the right in cmp.
+    const state = editor.snapshotState();
+    expect(state.params).toEqual({ delta: 1.2 });
+    expect(state.compare).toEqual({
+      mode: 'overlay',
+      algorithm: 'cncur',
+      params: { delta: 3 },
+      active: 1,
+    });
+  });
+
+  it('opens a link with compare mode, and refuses one comparing with an unknown algorithm', async () => {
+    const { editor, host } = await setUp();
+    const hash = await encodeHash({
+      example: 'blob',
+      algorithm: 'auto',
+      params: {},
+      compare: { mode: 'split', algorithm: 'crust', params: {}, active: 1 },
+    });
+    expect(await editor.openHash(hash, true)).toBe(true);
+    await flush();
+    const c = editor.comparison!;
+    expect(c.mode).toBe('split');
+    expect(c.active).toBe(1);
+    expect(host.algorithm).toBe('crust');
+    expect(c.side(0).algorithm).toBe('auto');
+    expect(c.summary(0).result?.stats.points).toBe(editor.drawing.points.count);
+    const back = await decodeHash(await encodeHash(editor.snapshotState()));
+    expect(back?.compare).toEqual({ mode: 'split', algorithm: 'crust', params: {}, active: 1 });
+    expect(back?.algorithm).toBe('auto');
+
+    const bad = '#ex=blob&alg=auto&cmp=split&cmp.alg=nope';
+    expect(await editor.openHash(bad, true)).toBe(false);
+    expect(host.messages.at(-1)).toMatch(/compares with an unknown algorithm/);
+    expect(editor.comparison).toBe(c);
+    // A link without compare mode turns it off.
+    expect(await editor.openHash('#ex=blob&alg=cncur', true)).toBe(true);
+    expect(editor.comparison).toBeNull();
+  });
+});
+
+describe('slow runs', () => {
+  it('asks before a run expected to take seconds; no goes back to the last algorithm', async () => {
+    const { client, editor, host } = await setUp();
+    editor.importPoints(circle(20_000), 'big circle');
+    await flush();
+    expect(host.questions).toEqual([]);
+    host.answer = false;
+    const before = client.on('main').length;
+    editor.setAlgorithm('otr');
+    await flush();
+    expect(host.questions).toHaveLength(1);
+    expect(host.questions[0]).toMatchObject({ algorithm: 'otr', name: 'OTR', points: 20_000 });
+    expect(host.questions[0].estimateMs).toBeGreaterThan(4_000);
+    // OTR never reached the worker; auto is back and its result stands.
+    expect(client.on('main').slice(before).map((r) => r.options.algorithm)).toEqual(['auto']);
+    expect(host.algorithm).toBe('auto');
+    expect(host.messages.at(-1)).toMatch(/OTR was not run: about .* on 20,000 points; back to Auto/);
+    expect(editor.freshResult()?.stats.points).toBe(20_000);
+  });
+
+  it('shows a run in progress over a stale result, and Cancel stops it in the worker', async () => {
+    const clock = { now: 0 };
+    const { client, editor, host } = await setUp(clock);
+    editor.importPoints(circle(20_000), 'big circle');
+    await flush();
+    client.held.add('main');
+    editor.setAlgorithm('otr');
+    await flush();
+    const running = host.runs.at(-1)!;
+    expect(running).toMatchObject({ phase: 'running', algorithm: 'otr', points: 20_000, stale: true });
+    // What is on show is auto's result, no longer the current one.
+    expect(editor.currentResult()).toBeNull();
+    clock.now = 7_000;
+    editor.cancelRun();
+    expect(client.cancelled).toEqual(['main']);
+    expect(host.runs.at(-1)).toMatchObject({ phase: 'cancelled', ranMs: 7_000, revertedTo: 'Auto' });
+    expect(host.messages.at(-1)).toMatch(/Cancelled OTR after 7 s; back to Auto/);
+    expect(host.algorithm).toBe('auto');
+    await flush();
+    const auto = client.on('main').at(-1)!;
+    expect(auto.options.algorithm).toBe('auto');
+    client.answer(auto);
+    await flush();
+    expect(host.runs.at(-1)).toMatchObject({ phase: 'idle', stale: false });
+    expect(editor.currentResult()?.result.stats.points).toBe(20_000);
+    // The cancelled algorithm is asked about again next time.
+    host.answer = false;
+    editor.setAlgorithm('otr');
+    await flush();
+    expect(host.questions.map((q) => q.algorithm)).toEqual(['otr', 'otr']);
+  });
+
+  it('asks once per algorithm and size: a yes covers later edits', async () => {
+    const { editor, host, client } = await setUp();
+    editor.importPoints(circle(20_000), 'big circle');
+    await flush();
+    client.held.add('main');
+    editor.setAlgorithm('otr');
+    await flush();
+    expect(host.questions).toHaveLength(1);
+    editor.drawing.add([3, 3]);
+    await flush();
+    expect(host.questions).toHaveLength(1);
+    expect(client.on('main').at(-1)!.xy.length / 2).toBe(20_001);
+  });
+});
+
+describe('results table', () => {
+  function table(editor: Editor, client: FakeClient, timers = new ManualTimers()) {
+    const model = new ResultsTableModel(
+      client,
+      {
+        algorithms: editor.algorithms,
+        costs: editor.costs,
+        points: () => editor.drawing.points.view(),
+        truth: () => editor.applicableTruth,
+        params: (id) => enabledParams(editor.paramsFor(id)),
+      },
+      timers,
+    );
+    const stop = editor.watch(() => model.changed());
+    return { model, timers, stop };
+  }
+
+  it('runs every algorithm on the drawing with its figures and score', async () => {
+    const { editor, client } = await setUp();
+    const { model } = table(editor, client);
+    model.open();
+    await flush();
+    expect(model.rows.map((r) => r.id)).toEqual(editor.algorithms.map((a) => a.id));
+    const n = editor.drawing.points.count;
+    for (const r of model.rows) {
+      expect(r.state, r.id).toBe('done');
+      const request = client.on(tableChannel).find((q) => q.options.algorithm === r.id)!;
+      expect(request.xy.length / 2).toBe(n);
+      expect(request.options.params).toEqual(enabledParams(editor.paramsFor(r.id)));
+      const direct = engine.reconstruct(request.xy, request.options);
+      expect(r.edges, r.id).toBe(direct.stats.edges);
+      expect(r.closed! + r.open!).toBe(direct.polylines.length);
+      expect(r.ms).toBeGreaterThanOrEqual(0);
+      expect(r.score, r.id).not.toBeNull();
+    }
+    expect(model.rows.find((r) => r.id === 'auto')!.score!.exact).toBe(true);
+    expect(model.rows.find((r) => r.id === 'alpha')!.score!.exact).toBe(false);
+  });
+
+  it('marks rows stale on an edit and recomputes after the pause, superseding the old pass', async () => {
+    const { editor, client } = await setUp();
+    const { model, timers, stop } = table(editor, client);
+    client.held.add(tableChannel);
+    model.open();
+    await flush();
+    expect(model.rows[0].state).toBe('running');
+    editor.drawing.add([4, 4]);
+    await flush();
+    // The old pass stops; nothing more is sent until the pause is over.
+    const sent = client.on(tableChannel).length;
+    client.answer(client.on(tableChannel).at(-1)!);
+    await flush();
+    expect(client.on(tableChannel)).toHaveLength(sent);
+    timers.runAll();
+    await flush();
+    const fresh = client.on(tableChannel).at(-1)!;
+    expect(fresh.xy.length / 2).toBe(editor.drawing.points.count);
+    client.held.clear();
+    client.answer(fresh);
+    await flush();
+    expect(model.rows.every((r) => r.state === 'done' && !r.stale)).toBe(true);
+    // Without the truth (a point was added) there is no score.
+    expect(model.rows.every((r) => r.score === null)).toBe(true);
+    stop();
+    model.close();
+  });
+
+  it('skips an algorithm expected to be slow at this size until run anyway', async () => {
+    const { editor, client } = await setUp();
+    editor.importPoints(circle(20_000), 'big circle');
+    await flush();
+    const { model } = table(editor, client);
+    model.open();
+    await flush();
+    const otr = model.rows.find((r) => r.id === 'otr')!;
+    expect(otr.state).toBe('skipped');
+    expect(otr.note).toMatch(/^skipped: about .* on 20,000 points$/);
+    expect(client.on(tableChannel).some((r) => r.options.algorithm === 'otr')).toBe(false);
+    expect(model.rows.find((r) => r.id === 'cncur')!.state).toBe('done');
+    // Run anyway sends it (held here: OTR on 20,000 points is slow in Node too).
+    client.held.add(tableChannel);
+    model.runAnyway('otr');
+    await flush();
+    await flush();
+    const sent = client.on(tableChannel).map((r) => r.options.algorithm);
+    // The pass reaches OTR after the rows before it.
+    for (let k = 0; k < 10 && !sent.includes('otr'); ++k) {
+      client.answer(client.on(tableChannel).at(-1)!);
+      await flush();
+      sent.splice(0, sent.length, ...client.on(tableChannel).map((r) => r.options.algorithm));
+    }
+    expect(sent).toContain('otr');
+    expect(otr.state).toBe('running');
+    model.close();
+  });
+});
