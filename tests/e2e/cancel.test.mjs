@@ -52,17 +52,26 @@ test('a slow run shows it is running over a stale result, and Cancel stops it', 
   const stage = page.locator('main.stage');
   assert.equal(await stage.getAttribute('data-stale'), 'true');
   assert.equal(await page.locator('footer.statusbar').getAttribute('data-stale'), 'true');
-  assert.equal(await page.getByTestId('canvas').evaluate((c) => getComputedStyle(c).opacity), '0.45');
+  assert.equal(
+    await page.getByTestId('canvas').evaluate((c) => getComputedStyle(c).opacity),
+    '0.45',
+  );
   await screenshot(page, 'slow-run-running');
   const started = Date.now();
   await page.getByTestId('run-cancel').click();
-  assert.match(await page.getByTestId('message').textContent(), /Cancelled OTR after .*back to Auto/);
+  assert.match(
+    await page.getByTestId('message').textContent(),
+    /Cancelled OTR after .*back to Auto/,
+  );
   await status.waitFor({ state: 'hidden', timeout: 30_000 });
   assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
   // A fresh worker answers at once: the next algorithm is reconstructed in seconds, not
   // after OTR's minutes.
   await page.getByTestId('algorithm').selectOption('cncur');
-  const text = await waitForStats(page, (s) => s.startsWith('100,000 points') && / curves? · /.test(s));
+  const text = await waitForStats(
+    page,
+    (s) => s.startsWith('100,000 points') && / curves? · /.test(s),
+  );
   assert.ok(Date.now() - started < 30_000, `${Date.now() - started} ms`);
   assert.match(text, /100 curves/);
   assert.equal(await stage.getAttribute('data-stale'), 'false');

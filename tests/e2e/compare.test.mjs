@@ -166,7 +166,10 @@ test('the link keeps compare mode, both algorithms and the side being edited', a
   assert.equal(await again.getByTestId('compare-alg-0').inputValue(), 'auto');
   assert.equal(await again.getByTestId('compare-alg-1').inputValue(), 'alpha');
   assert.equal(await again.getByTestId('algorithm').inputValue(), 'alpha');
-  assert.equal(await again.getByTestId('compare-mode-overlay').getAttribute('aria-pressed'), 'true');
+  assert.equal(
+    await again.getByTestId('compare-mode-overlay').getAttribute('aria-pressed'),
+    'true',
+  );
   await waitForCaption(again, 0, (s) => s.includes('Auto') && / edges? /.test(s));
   await waitForCaption(again, 1, (s) => s.includes('Alpha shape') && / edges? /.test(s));
   // Closing compare mode takes it out of the link; the edited side stays on show.

@@ -19,7 +19,12 @@ async function rows(page) {
   );
 }
 
-/** Waits until every row is settled (done or skipped, not stale) and the predicate holds. */
+/**
+ * Waits until every row is settled (done or skipped, not stale) and the predicate holds.
+ * @param {import('playwright-core').Page} page
+ * @param {(list: any[]) => boolean} [predicate]
+ * @param {number} [timeout]
+ */
 async function waitForRows(page, predicate = () => true, timeout = 60_000) {
   const started = Date.now();
   let last = [];

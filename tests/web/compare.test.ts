@@ -261,9 +261,16 @@ describe('slow runs', () => {
     expect(host.questions[0]).toMatchObject({ algorithm: 'otr', name: 'OTR', points: 20_000 });
     expect(host.questions[0].estimateMs).toBeGreaterThan(4_000);
     // OTR never reached the worker; auto is back and its result stands.
-    expect(client.on('main').slice(before).map((r) => r.options.algorithm)).toEqual(['auto']);
+    expect(
+      client
+        .on('main')
+        .slice(before)
+        .map((r) => r.options.algorithm),
+    ).toEqual(['auto']);
     expect(host.algorithm).toBe('auto');
-    expect(host.messages.at(-1)).toMatch(/OTR was not run: about .* on 20,000 points; back to Auto/);
+    expect(host.messages.at(-1)).toMatch(
+      /OTR was not run: about .* on 20,000 points; back to Auto/,
+    );
     expect(editor.freshResult()?.stats.points).toBe(20_000);
   });
 
@@ -276,13 +283,22 @@ describe('slow runs', () => {
     editor.setAlgorithm('otr');
     await flush();
     const running = host.runs.at(-1)!;
-    expect(running).toMatchObject({ phase: 'running', algorithm: 'otr', points: 20_000, stale: true });
+    expect(running).toMatchObject({
+      phase: 'running',
+      algorithm: 'otr',
+      points: 20_000,
+      stale: true,
+    });
     // What is on show is auto's result, no longer the current one.
     expect(editor.currentResult()).toBeNull();
     clock.now = 7_000;
     editor.cancelRun();
     expect(client.cancelled).toEqual(['main']);
-    expect(host.runs.at(-1)).toMatchObject({ phase: 'cancelled', ranMs: 7_000, revertedTo: 'Auto' });
+    expect(host.runs.at(-1)).toMatchObject({
+      phase: 'cancelled',
+      ranMs: 7_000,
+      revertedTo: 'Auto',
+    });
     expect(host.messages.at(-1)).toMatch(/Cancelled OTR after 7 s; back to Auto/);
     expect(host.algorithm).toBe('auto');
     await flush();

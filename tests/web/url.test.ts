@@ -119,7 +119,12 @@ describe('share links: hash', () => {
       example: 'blob',
       algorithm: 'cncur',
       params: { delta: 1.8 },
-      compare: { mode: 'split' as const, algorithm: 'otr', params: { tolerance: 0.5 }, active: 1 as const },
+      compare: {
+        mode: 'split' as const,
+        algorithm: 'otr',
+        params: { tolerance: 0.5 },
+        active: 1 as const,
+      },
     };
     const hash = await encodeHash(state);
     expect(hash).toBe(
@@ -131,7 +136,12 @@ describe('share links: hash', () => {
       algorithm: 'cncur',
       params: { delta: 1.2 },
       points: strokes(20),
-      compare: { mode: 'overlay' as const, algorithm: 'cncur', params: { delta: 2.5 }, active: 0 as const },
+      compare: {
+        mode: 'overlay' as const,
+        algorithm: 'cncur',
+        params: { delta: 2.5 },
+        active: 0 as const,
+      },
     };
     const back = await decodeHash(await encodeHash(same));
     expect(back?.compare).toEqual(same.compare);

@@ -121,7 +121,11 @@ export class App implements CommandHost {
       createTools: (canvas) => new ToolController(canvas, editor),
       requestDraw: () => this.requestDraw(),
     });
-    this.stage.append(this.compareView.canvas, this.compareView.layerCanvas, this.compareView.captions);
+    this.stage.append(
+      this.compareView.canvas,
+      this.compareView.layerCanvas,
+      this.compareView.captions,
+    );
     this.status.element.append(this.runStatus.element);
     root.replaceChildren(
       this.toolbar.element,

@@ -155,7 +155,10 @@ export class Comparison {
   select(index: SideIndex): void {
     if (index === this.active) return;
     const algorithm = this.editor.algorithm;
-    const leaving: SideOptions = { algorithm, params: copyParams(this.editor.paramsFor(algorithm)) };
+    const leaving: SideOptions = {
+      algorithm,
+      params: copyParams(this.editor.paramsFor(algorithm)),
+    };
     const current = this.editor.currentResult();
     const arriving = this.other;
     this.other = leaving;
@@ -176,7 +179,8 @@ export class Comparison {
   scene(): Scene {
     const base = this.editor.scene();
     const count = this.editor.drawing.points.count;
-    const r = this.result && (this.fresh() || this.result.stats.points <= count) ? this.result : null;
+    const r =
+      this.result && (this.fresh() || this.result.stats.points <= count) ? this.result : null;
     return {
       ...base,
       pointChanges: this.pointChanges,
@@ -266,8 +270,7 @@ export class Comparison {
         truth: this.editor.applicableTruth,
       });
     } catch {
-      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion)
-        return;
+      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
       this.result = null;
       this.score = null;
       this.resultVersion = version;

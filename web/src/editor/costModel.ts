@@ -49,7 +49,7 @@ export class CostModel {
   record(algorithm: string, points: number, ms: number): void {
     if (!(points > 0) || !(ms >= 0) || !Number.isFinite(ms)) return;
     let byClass = this.samples.get(algorithm);
-    if (!byClass) this.samples.set(algorithm, (byClass = new Map()));
+    if (!byClass) this.samples.set(algorithm, (byClass = new Map<number, Sample>()));
     byClass.set(Math.round(Math.log2(points)), { points, ms });
   }
 

@@ -888,7 +888,10 @@ export class Editor implements ToolHost {
     if (version !== this.drawing.version || paramsVersion !== this.paramsVersion) return;
     if (this.running === run) this.running = null;
     this.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
-    this.approvals.set(options.algorithm, Math.max(points, this.approvals.get(options.algorithm) ?? 0));
+    this.approvals.set(
+      options.algorithm,
+      Math.max(points, this.approvals.get(options.algorithm) ?? 0),
+    );
     this.lastRunAlgorithm = options.algorithm;
     this.result = outcome.result;
     this.resultScore = outcome.score;

@@ -260,7 +260,8 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
     if (name === 'cmp' || name.startsWith('cmp.')) {
       compareFields = true;
       if (name === 'cmp') {
-        if (value !== 'split' && value !== 'overlay') fail('the compare mode is not split or overlay');
+        if (value !== 'split' && value !== 'overlay')
+          fail('the compare mode is not split or overlay');
       } else if (name === 'cmp.alg') {
         if (!idPattern.test(value)) fail('bad compare algorithm name');
       } else if (name === 'cmp.edit') {

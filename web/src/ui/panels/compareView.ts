@@ -72,7 +72,11 @@ export class CompareView {
       ['split', 'Side by side'],
       ['overlay', 'Overlay'],
     ] as const) {
-      const b = el('button', { type: 'button', text: label, 'data-testid': `compare-mode-${mode}` });
+      const b = el('button', {
+        type: 'button',
+        text: label,
+        'data-testid': `compare-mode-${mode}`,
+      });
       b.addEventListener('click', () => this.onMode?.(mode));
       this.modeButtons.set(mode, b);
       modes.append(b);
@@ -82,7 +86,8 @@ export class CompareView {
         'data-testid': `compare-alg-${side}`,
         'aria-label': `${sideNames[side]} algorithm`,
       });
-      for (const a of options.algorithms) select.append(el('option', { value: a.id, text: a.name }));
+      for (const a of options.algorithms)
+        select.append(el('option', { value: a.id, text: a.name }));
       select.addEventListener('change', () => this.onAlgorithm?.(side, select.value));
       const edit = el('button', {
         type: 'button',
@@ -109,13 +114,18 @@ export class CompareView {
       title: 'Leave compare mode',
     });
     close.addEventListener('click', () => this.onClose?.());
-    this.bar = el(
-      'div',
-      { class: 'compare-bar', 'data-testid': 'compare-bar', hidden: true },
-      [el('strong', { text: 'Compare' }), modes, ...sides, close],
-    );
+    this.bar = el('div', { class: 'compare-bar', 'data-testid': 'compare-bar', hidden: true }, [
+      el('strong', { text: 'Compare' }),
+      modes,
+      ...sides,
+      close,
+    ]);
     for (const side of [0, 1] as const) {
-      const b = el('button', { type: 'button', class: 'caption', 'data-testid': `compare-side-${side}` });
+      const b = el('button', {
+        type: 'button',
+        class: 'caption',
+        'data-testid': `compare-side-${side}`,
+      });
       b.addEventListener('click', () => this.onSelect?.(side));
       this.captionButtons.push(b);
       this.captions.append(b);
@@ -139,7 +149,8 @@ export class CompareView {
     const c = this.comparison;
     if (!c) return;
     this.stage.dataset.compare = c.mode;
-    for (const [mode, b] of this.modeButtons) b.setAttribute('aria-pressed', String(mode === c.mode));
+    for (const [mode, b] of this.modeButtons)
+      b.setAttribute('aria-pressed', String(mode === c.mode));
     for (const side of [0, 1] as const) {
       const options = c.side(side);
       this.selects[side].value = options.algorithm;
@@ -164,7 +175,12 @@ export class CompareView {
     const own = sideColours[c.active];
     main.draw(active, view, { ...palette, closed: [own], open: [own] });
     const otherSide = c.active === 0 ? 1 : 0;
-    this.layer.draw(other.layers.result ? other.result : null, other.xy, view, sideColours[otherSide]);
+    this.layer.draw(
+      other.layers.result ? other.result : null,
+      other.xy,
+      view,
+      sideColours[otherSide],
+    );
   }
 
   private caption(side: SideIndex): void {

@@ -5,7 +5,17 @@ import type { ResultRow, ResultsTableModel } from '../../editor/resultsTable';
 import { formatMilliseconds, formatScore } from '../../editor/format';
 import { el } from '../dom';
 
-const headings = ['Algorithm', 'Edges', 'Curves', 'Time', 'Exact', 'F1', 'Hausdorff', 'Topology', ''];
+const headings = [
+  'Algorithm',
+  'Edges',
+  'Curves',
+  'Time',
+  'Exact',
+  'F1',
+  'Hausdorff',
+  'Topology',
+  '',
+];
 
 export class ResultsTablePanel {
   readonly element = el('aside', {
@@ -30,7 +40,11 @@ export class ResultsTablePanel {
       'data-testid': 'results-close',
     });
     close.addEventListener('click', () => this.onClose?.());
-    const head = el('tr', {}, headings.map((h) => el('th', { scope: 'col', text: h })));
+    const head = el(
+      'tr',
+      {},
+      headings.map((h) => el('th', { scope: 'col', text: h })),
+    );
     this.element.append(
       el('div', { class: 'results-head' }, [
         el('h2', { text: 'All algorithms on this drawing' }),
