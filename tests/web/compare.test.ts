@@ -315,6 +315,28 @@ describe('slow runs', () => {
     expect(host.questions.map((q) => q.algorithm)).toEqual(['otr', 'otr']);
   });
 
+  it('asks before a slow run on the compared side too; no leaves that side empty', async () => {
+    const { client, editor, host } = await setUp();
+    editor.importPoints(circle(20_000), 'big circle');
+    await flush();
+    host.answer = false;
+    const c = editor.openCompare('split', { algorithm: 'otr', params: editor.paramsFor('otr') });
+    await flush();
+    expect(host.questions.map((q) => q.algorithm)).toEqual(['otr']);
+    expect(client.on(compareChannel)).toHaveLength(0);
+    expect(c.summary(1)).toMatchObject({ result: null, note: 'not run (slow at this size)' });
+    // The edited side is untouched.
+    expect(c.summary(0).result?.stats.points).toBe(20_000);
+    // A yes runs it, on the compare channel.
+    host.answer = true;
+    client.held.add(compareChannel);
+    c.setAlgorithm(1, 'alpha');
+    c.setAlgorithm(1, 'otr');
+    await flush();
+    expect(host.questions.map((q) => q.algorithm)).toEqual(['otr', 'otr']);
+    expect(client.on(compareChannel).at(-1)!.options.algorithm).toBe('otr');
+  });
+
   it('asks once per algorithm and size: a yes covers later edits', async () => {
     const { editor, host, client } = await setUp();
     editor.importPoints(circle(20_000), 'big circle');

@@ -152,6 +152,7 @@ export class App implements CommandHost {
     client.onBusyChange = (busy) => this.status.setBusy(busy);
     this.runStatus.onCancel = () => editor.cancelRun();
     this.runStatus.onRunAnyway = () => editor.runAnyway();
+    this.stage.dataset.stale = this.status.element.dataset.stale = 'false';
     this.runStatus.onStale = (stale) => {
       this.stage.dataset.stale = String(stale);
       this.status.element.dataset.stale = String(stale);

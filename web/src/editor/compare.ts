@@ -30,6 +30,8 @@ export interface SideSummary {
   score: Score | null;
   /** The figures are of an earlier drawing or other options. */
   stale: boolean;
+  /** Why there is no result (a slow run that was not wanted), or ''. */
+  note: string;
 }
 
 /** What compare mode needs of the reconstruction client. */
@@ -51,6 +53,9 @@ export interface CompareEditor {
   paramsFor(algorithm: string): Record<string, ParamValue>;
   /** Makes these the editor's algorithm and parameters (the active side). */
   useOptions(algorithm: string, params: Record<string, ParamValue>): void;
+  /** Whether a run may start unasked, and asking (editor.ts: the slow-run question). */
+  runApproved(algorithm: string, points: number): boolean;
+  askToRun(algorithm: string, points: number): Promise<boolean>;
   /** The editor's result and score when they are the current drawing's and options'. */
   currentResult(): { result: Reconstruction; score: Score | null } | null;
   scene(): Scene;
@@ -77,6 +82,7 @@ export class Comparison {
   private other: SideOptions;
   private result: Reconstruction | null = null;
   private score: Score | null = null;
+  private note = '';
   /** Drawing version and options version the other side's result is for. */
   private resultVersion = -1;
   private resultOptions = -1;
@@ -131,9 +137,16 @@ export class Comparison {
         result: current?.result ?? null,
         score: current?.score ?? null,
         stale: current === null,
+        note: '',
       };
     }
-    return { algorithm, result: this.result, score: this.score, stale: !this.fresh() };
+    return {
+      algorithm,
+      result: this.result,
+      score: this.score,
+      stale: !this.fresh(),
+      note: this.note,
+    };
   }
 
   setMode(mode: CompareMode): void {
@@ -262,7 +275,25 @@ export class Comparison {
     const optionsVersion = this.optionsVersion;
     const xy = this.editor.drawing.points.view();
     const options = { algorithm: this.other.algorithm, params: enabledParams(this.other.params) };
+    const points = xy.length / 2;
     this.onChange?.();
+    // A slow run is asked about, as the editor's own are; a "no" leaves this side empty.
+    if (!this.editor.runApproved(options.algorithm, points)) {
+      const yes = await this.editor.askToRun(options.algorithm, points);
+      if (this.closed) return;
+      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion)
+        return;
+      if (!yes) {
+        this.result = null;
+        this.score = null;
+        this.note = 'not run (slow at this size)';
+        this.resultVersion = version;
+        this.resultOptions = optionsVersion;
+        this.changed();
+        return;
+      }
+    }
+    this.note = '';
     let outcome: Outcome;
     try {
       outcome = await this.client.reconstruct(xy, options, {
@@ -280,7 +311,7 @@ export class Comparison {
     }
     if (this.closed || outcome.status !== 'done') return;
     if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
-    this.editor.costs.record(options.algorithm, xy.length / 2, outcome.result.stats.milliseconds);
+    this.editor.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
     this.result = outcome.result;
     this.score = outcome.score;
     this.resultVersion = version;

@@ -214,7 +214,9 @@ export class Editor implements ToolHost {
   private lastRunAlgorithm: string | null = null;
   /** Per algorithm, the size up to which slow runs need not be asked about again. */
   private readonly approvals = new Map<string, number>();
-  private asking: Promise<boolean> | null = null;
+  /** The slow-run question pending per algorithm, and the last in line. */
+  private readonly asking = new Map<string, Promise<boolean>>();
+  private dialogs: Promise<unknown> = Promise.resolve();
   /** Runs cancelled without a client that can stop them: their results are dropped. */
   private readonly cancelled = new WeakSet<RunState>();
 
@@ -417,6 +419,40 @@ export class Editor implements ToolHost {
     const ran = `Cancelled ${run.name} after ${formatDuration(ranMs)}`;
     this.host.status.showMessage(back ? `${ran}; back to ${back.name}.` : `${ran}.`, 'note');
     if (back) this.setAlgorithm(back.id);
+  }
+
+  /** Whether `algorithm` may run on `points` points without asking: it is expected to be
+   * quick, or was approved (a yes, or a completed run at about this size). */
+  runApproved(algorithm: string, points = this.drawing.points.count): boolean {
+    if (!this.host.confirmSlowRun) return true;
+    if (this.costs.estimate(algorithm, points) < slowRunMs) return true;
+    const approved = this.approvals.get(algorithm);
+    return approved !== undefined && points <= approved * 1.25;
+  }
+
+  /** Asks whether to run `algorithm` on `points` points (one question per algorithm at a
+   * time, one dialog after another); a yes approves it at this size. */
+  askToRun(algorithm: string, points = this.drawing.points.count): Promise<boolean> {
+    const pending = this.asking.get(algorithm);
+    if (pending) return pending;
+    const host = this.host;
+    const question = this.dialogs
+      .then(async () => {
+        if (this.runApproved(algorithm, points)) return true;
+        const run = this.runState(algorithm, points);
+        const yes = await host.confirmSlowRun!({
+          algorithm,
+          name: run.name,
+          points,
+          estimateMs: run.estimateMs,
+        });
+        if (yes) this.approvals.set(algorithm, points);
+        return yes;
+      })
+      .finally(() => this.asking.delete(algorithm));
+    this.asking.set(algorithm, question);
+    this.dialogs = question.catch(() => false);
+    return question;
   }
 
   /** Runs the current algorithm although it is expected to be slow (after a "no"). */
@@ -717,38 +753,27 @@ export class Editor implements ToolHost {
   }
 
   /** Whether a run of the current options may start: at once when it is expected to be
-   * quick or was approved (asked before, or completed at about this size), else once the
-   * person says yes. A "no" goes back to the last algorithm that completed, if any. */
+   * quick or was approved, else once the person says yes. A "no" goes back to the last
+   * algorithm that completed, if any. */
   private async allowRun(version: number, paramsVersion: number): Promise<boolean> {
     const algorithm = this.algorithm;
     const points = this.drawing.points.count;
-    const estimateMs = this.costs.estimate(algorithm, points);
-    const approved = this.approvals.get(algorithm);
-    if (estimateMs < slowRunMs || !this.host.confirmSlowRun) return true;
-    if (approved !== undefined && points <= approved * 1.25) return true;
-    const host = this.host;
-    this.asking ??= (async () => {
-      const run = this.runState(algorithm, points);
-      const yes = await host.confirmSlowRun!({ algorithm, name: run.name, points, estimateMs });
-      this.asking = null;
-      if (yes) this.approvals.set(algorithm, points);
-      else {
-        const back = this.revertTarget(algorithm);
-        this.reportRun({
-          ...run,
-          phase: 'declined',
-          stale: true,
-          revertedTo: back?.name ?? null,
-        });
-        const not = `${run.name} was not run: about ${formatDuration(estimateMs)} on ${plural(points, 'point')}`;
-        this.host.status.showMessage(back ? `${not}; back to ${back.name}.` : `${not}.`, 'note');
-        if (back) this.setAlgorithm(back.id);
-        else this.host.status.setStats(`${plural(points, 'point')} · not run`);
-      }
-      return yes;
-    })();
-    const yes = await this.asking;
+    if (this.runApproved(algorithm, points)) return true;
+    // Runs that wait for the same question do not each handle its answer.
+    const first = !this.asking.has(algorithm);
+    const yes = await this.askToRun(algorithm, points);
+    if (!yes && first) this.declined(algorithm, points);
     return yes && version === this.drawing.version && paramsVersion === this.paramsVersion;
+  }
+
+  private declined(algorithm: string, points: number): void {
+    const run = this.runState(algorithm, points);
+    const back = this.revertTarget(algorithm);
+    this.reportRun({ ...run, phase: 'declined', stale: true, revertedTo: back?.name ?? null });
+    const not = `${run.name} was not run: about ${formatDuration(run.estimateMs)} on ${plural(points, 'point')}`;
+    this.host.status.showMessage(back ? `${not}; back to ${back.name}.` : `${not}.`, 'note');
+    if (back) this.setAlgorithm(back.id);
+    else this.host.status.setStats(`${plural(points, 'point')} · not run`);
   }
 
   private applyLink(state: ShareState, undoable: boolean): boolean {

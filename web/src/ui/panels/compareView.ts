@@ -195,7 +195,7 @@ export class CompareView {
         `${s.result.polylines.length - open} closed, ${open} open`,
         formatMilliseconds(s.result.stats.milliseconds),
       );
-    } else parts.push('running…');
+    } else parts.push(s.note || 'running…');
     if (s.score) {
       const f = formatScore(s.score);
       parts.push(f.exact, f.f1);

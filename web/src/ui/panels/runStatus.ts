@@ -27,6 +27,7 @@ export class RunStatus {
     text: 'Run anyway',
     'data-testid': 'run-anyway',
   });
+  private stale = false;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private ticker: ReturnType<typeof setInterval> | null = null;
 
@@ -49,7 +50,7 @@ export class RunStatus {
         this.cancel.hidden = false;
         this.anyway.hidden = true;
         this.element.hidden = false;
-        this.onStale?.(run.stale && !run.gesture);
+        this.setStale(run.stale && !run.gesture);
         this.ticker = setInterval(update, 1000);
       }, showAfterMs);
       return;
@@ -62,11 +63,18 @@ export class RunStatus {
       this.cancel.hidden = true;
       this.anyway.hidden = false;
       this.element.hidden = false;
-      this.onStale?.(true);
+      this.setStale(true);
       return;
     }
     this.element.hidden = true;
-    this.onStale?.(false);
+    this.setStale(false);
+  }
+
+  /** Tells the page only of changes (a run per edit must not touch the page). */
+  private setStale(stale: boolean): void {
+    if (stale === this.stale) return;
+    this.stale = stale;
+    this.onStale?.(stale);
   }
 
   private stopTimers(): void {
