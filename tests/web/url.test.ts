@@ -335,7 +335,7 @@ describe('share links: properties', () => {
     }
   }
 
-  it('round-trips whole states: example or points, algorithm, parameters, view', async () => {
+  it('round-trips whole states: example or points, algorithm, parameters, view, compare', async () => {
     await fc.assert(
       fc.asyncProperty(
         fc.record(
@@ -344,6 +344,12 @@ describe('share links: properties', () => {
             algorithm: id,
             params: fc.dictionary(id, finite, { maxKeys: 4 }),
             view,
+            compare: fc.record({
+              mode: fc.constantFrom('split' as const, 'overlay' as const),
+              algorithm: id,
+              params: fc.dictionary(id, finite, { maxKeys: 4 }),
+              active: fc.constantFrom(0 as const, 1 as const),
+            }),
           },
           { requiredKeys: ['algorithm', 'params'] },
         ),
@@ -363,6 +369,18 @@ describe('share links: properties', () => {
               expect(close(back!.view![k], state.view[k]), k).toBe(true);
             }
           } else expect(back!.view).toBeUndefined();
+          if (state.compare) {
+            const c = back!.compare!;
+            expect([c.mode, c.algorithm, c.active]).toEqual([
+              state.compare.mode,
+              state.compare.algorithm,
+              state.compare.active,
+            ]);
+            expect(Object.keys(c.params).sort()).toEqual(Object.keys(state.compare.params).sort());
+            for (const [name, value] of Object.entries(state.compare.params)) {
+              expect(close(c.params[name], value), name).toBe(true);
+            }
+          } else expect(back!.compare).toBeUndefined();
           expect(back!.points?.length).toBe(points?.length);
         },
       ),
