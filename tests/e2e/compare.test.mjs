@@ -122,6 +122,12 @@ test('either side is edited through the toolbar; an added point reaches both', a
   await page.mouse.click(box.x + 30, box.y + box.height - 30);
   await waitForStats(page, (s) => s.startsWith(`${points + 1} points`));
   await waitForCaption(page, 1, (s) => !/✓ exact|✗ not exact/.test(s) && / edges? /.test(s));
+  // C leaves compare mode (and enters it again).
+  await page.keyboard.press('c');
+  await page.getByTestId('compare-bar').waitFor({ state: 'hidden' });
+  assert.equal(await page.getByTestId('canvas-right').isVisible(), false);
+  await page.keyboard.press('c');
+  await page.getByTestId('compare-bar').waitFor();
   assert.deepEqual(errors, []);
   await context.close();
 });

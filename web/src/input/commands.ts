@@ -148,6 +148,12 @@ export function shortcuts(host: CommandHost): Shortcut[] {
   list.push(
     { keys: 'X', action: 'Open the examples', match: key('x'), run: () => host.toggleGallery() },
     {
+      keys: 'C',
+      action: 'Compare two algorithms (on or off)',
+      match: key('c'),
+      run: () => host.toggleCompare?.(),
+    },
+    {
       keys: 'Ctrl+O',
       action: 'Import a point file',
       match: key('o', { mod: true }),
