@@ -217,6 +217,24 @@ describe('compare mode', () => {
     });
   });
 
+  it('stops the other side’s run in the worker, leaving that side empty', async () => {
+    const { client, editor } = await setUp();
+    client.held.add(compareChannel);
+    const c = editor.openCompare('split', { algorithm: 'crust', params: {} });
+    await flush();
+    expect(c.busy).toBe(true);
+    c.stop();
+    expect(client.cancelled).toEqual([compareChannel]);
+    expect(c.busy).toBe(false);
+    expect(c.summary(1)).toMatchObject({ result: null, note: 'stopped' });
+    // The edited side is not touched, and the next edit runs the other side again.
+    expect(c.summary(0).result).not.toBeNull();
+    client.held.clear();
+    editor.drawing.add([7, 7]);
+    await flush();
+    expect(c.summary(1).result?.stats.points).toBe(editor.drawing.points.count);
+  });
+
   it('opens a link with compare mode, and refuses one comparing with an unknown algorithm', async () => {
     const { editor, host } = await setUp();
     const hash = await encodeHash({

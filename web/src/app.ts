@@ -161,6 +161,7 @@ export class App implements CommandHost {
     this.compareView.onAlgorithm = (side, id) => editor.comparison?.setAlgorithm(side, id);
     this.compareView.onSelect = (side) => editor.comparison?.select(side);
     this.compareView.onClose = () => this.setCompareMode(null);
+    this.compareView.onStop = () => editor.comparison?.stop();
     this.resultsPanel.onPick = (id) => editor.setAlgorithm(id);
     this.resultsPanel.onClose = () => this.toggleResults();
 

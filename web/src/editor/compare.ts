@@ -41,6 +41,8 @@ export interface CompareService {
     options: ReconstructOptions,
     request?: RequestOptions,
   ): Promise<Outcome>;
+  /** Stops a channel's work (RecurveClient.cancel). */
+  cancel?(channel?: string): void;
 }
 
 /** What compare mode reads of the editor and asks it to do (Editor has it). */
@@ -83,6 +85,8 @@ export class Comparison {
   private result: Reconstruction | null = null;
   private score: Score | null = null;
   private note = '';
+  /** The other side's run in progress (for Stop), or null. */
+  private running: { algorithm: string; points: number; startedAt: number } | null = null;
   /** Drawing version and options version the other side's result is for. */
   private resultVersion = -1;
   private resultOptions = -1;
@@ -222,6 +226,27 @@ export class Comparison {
     return { algorithm: left.algorithm, params: enabledParams(left.params) };
   }
 
+  /** Whether the other side is being reconstructed. */
+  get busy(): boolean {
+    return this.running !== null;
+  }
+
+  /** Stops the other side's run (the worker restarts); the side stays empty until the
+   * next change, and the next run of that algorithm at this size asks first. */
+  stop(): void {
+    const run = this.running;
+    if (!run || !this.client.cancel) return;
+    this.running = null;
+    this.client.cancel(compareChannel);
+    this.editor.costs.recordAtLeast(run.algorithm, run.points, Date.now() - run.startedAt);
+    this.result = null;
+    this.score = null;
+    this.note = 'stopped';
+    this.resultVersion = this.editor.drawing.version;
+    this.resultOptions = this.optionsVersion;
+    this.changed();
+  }
+
   /** The editor's result changed: the captions follow. */
   refresh(): void {
     this.onChange?.();
@@ -281,8 +306,7 @@ export class Comparison {
     if (!this.editor.runApproved(options.algorithm, points)) {
       const yes = await this.editor.askToRun(options.algorithm, points);
       if (this.closed) return;
-      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion)
-        return;
+      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
       if (!yes) {
         this.result = null;
         this.score = null;
@@ -294,6 +318,9 @@ export class Comparison {
       }
     }
     this.note = '';
+    const run = { algorithm: options.algorithm, points, startedAt: Date.now() };
+    this.running = run;
+    this.onChange?.();
     let outcome: Outcome;
     try {
       outcome = await this.client.reconstruct(xy, options, {
@@ -301,6 +328,7 @@ export class Comparison {
         truth: this.editor.applicableTruth,
       });
     } catch {
+      if (this.running === run) this.running = null;
       if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
       this.result = null;
       this.score = null;
@@ -309,7 +337,11 @@ export class Comparison {
       this.changed();
       return;
     }
-    if (this.closed || outcome.status !== 'done') return;
+    if (this.running === run) this.running = null;
+    if (this.closed || outcome.status !== 'done') {
+      this.onChange?.();
+      return;
+    }
     if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
     this.editor.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
     this.result = outcome.result;

@@ -36,6 +36,7 @@ export class CompareView {
   onAlgorithm: ((side: SideIndex, id: string) => void) | null = null;
   onSelect: ((side: SideIndex) => void) | null = null;
   onClose: (() => void) | null = null;
+  onStop: (() => void) | null = null;
 
   private readonly stage: HTMLElement;
   private readonly mainCanvas: HTMLCanvasElement;
@@ -47,6 +48,14 @@ export class CompareView {
   private readonly modeButtons = new Map<CompareMode, HTMLButtonElement>();
   private readonly captionButtons: HTMLButtonElement[] = [];
   private comparison: Comparison | null = null;
+  private stopTimer: ReturnType<typeof setTimeout> | null = null;
+  private readonly stopButton = el('button', {
+    type: 'button',
+    text: 'Stop',
+    'data-testid': 'compare-stop',
+    title: 'Stop reconstructing the side not being edited',
+    hidden: true,
+  });
 
   constructor(options: CompareViewOptions) {
     this.stage = options.stage;
@@ -114,10 +123,12 @@ export class CompareView {
       title: 'Leave compare mode',
     });
     close.addEventListener('click', () => this.onClose?.());
+    this.stopButton.addEventListener('click', () => this.onStop?.());
     this.bar = el('div', { class: 'compare-bar', 'data-testid': 'compare-bar', hidden: true }, [
       el('strong', { text: 'Compare' }),
       modes,
       ...sides,
+      this.stopButton,
       close,
     ]);
     for (const side of [0, 1] as const) {
@@ -149,6 +160,7 @@ export class CompareView {
     const c = this.comparison;
     if (!c) return;
     this.stage.dataset.compare = c.mode;
+    this.showStop(c.busy);
     for (const [mode, b] of this.modeButtons)
       b.setAttribute('aria-pressed', String(mode === c.mode));
     for (const side of [0, 1] as const) {
@@ -181,6 +193,20 @@ export class CompareView {
       view,
       sideColours[otherSide],
     );
+  }
+
+  /** Stop appears once the other side's run has taken a noticeable time. */
+  private showStop(busy: boolean): void {
+    if (!busy) {
+      if (this.stopTimer) clearTimeout(this.stopTimer);
+      this.stopTimer = null;
+      this.stopButton.hidden = true;
+    } else if (this.stopButton.hidden && !this.stopTimer) {
+      this.stopTimer = setTimeout(() => {
+        this.stopTimer = null;
+        this.stopButton.hidden = !this.comparison?.busy;
+      }, 300);
+    }
   }
 
   private caption(side: SideIndex): void {
