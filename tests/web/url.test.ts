@@ -114,6 +114,52 @@ describe('share links: hash', () => {
     expect(back!.params['constructor']).toBe(3);
   });
 
+  it('round-trips compare mode: the right side, its parameters and the side edited', async () => {
+    const state = {
+      example: 'blob',
+      algorithm: 'cncur',
+      params: { delta: 1.8 },
+      compare: {
+        mode: 'split' as const,
+        algorithm: 'otr',
+        params: { tolerance: 0.5 },
+        active: 1 as const,
+      },
+    };
+    const hash = await encodeHash(state);
+    expect(hash).toBe(
+      '#ex=blob&alg=cncur&p.delta=1.8&cmp=split&cmp.alg=otr&cmp.p.tolerance=0.5&cmp.edit=right',
+    );
+    expect(await decodeHash(hash)).toEqual(state);
+    // One algorithm with two parameter sets, overlaid, editing the left side.
+    const same = {
+      algorithm: 'cncur',
+      params: { delta: 1.2 },
+      points: strokes(20),
+      compare: {
+        mode: 'overlay' as const,
+        algorithm: 'cncur',
+        params: { delta: 2.5 },
+        active: 0 as const,
+      },
+    };
+    const back = await decodeHash(await encodeHash(same));
+    expect(back?.compare).toEqual(same.compare);
+    expect(back?.params).toEqual({ delta: 1.2 });
+  });
+
+  it('opens links written before compare mode as before, without compare', async () => {
+    const old = await decodeHash('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
+    expect(old).toEqual({
+      example: 'blob',
+      algorithm: 'cncur',
+      params: { delta: 1.8 },
+      view: { cx: 0, cy: 0, span: 2 },
+    });
+    expect(old?.compare).toBeUndefined();
+    expect(await encodeHash(old!)).toBe('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
+  });
+
   it('treats an empty hash as no state', async () => {
     expect(await decodeHash('')).toBeNull();
     expect(await decodeHash('#')).toBeNull();
@@ -130,6 +176,12 @@ describe('share links: hash', () => {
     ['not base64url', '#v=1&alg=cncur&pts=@@@@'],
     ['not deflate', '#v=1&alg=cncur&pts=AAAAAAAA'],
     ['example and points', '#ex=blob&v=1&alg=cncur&pts=AAAA'],
+    ['an unknown compare mode', '#ex=blob&alg=cncur&cmp=sideways&cmp.alg=otr'],
+    ['compare without its algorithm', '#ex=blob&alg=cncur&cmp=split'],
+    ['compare fields without cmp', '#ex=blob&alg=cncur&cmp.alg=otr'],
+    ['a bad compare parameter', '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.p.x=y'],
+    ['an unknown compare field', '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.zoom=2'],
+    ['a bad compared side', '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.edit=up'],
   ];
   for (const [what, hash] of malformed) {
     it(`rejects a link with ${what} with a LinkError`, async () => {
@@ -283,7 +335,7 @@ describe('share links: properties', () => {
     }
   }
 
-  it('round-trips whole states: example or points, algorithm, parameters, view', async () => {
+  it('round-trips whole states: example or points, algorithm, parameters, view, compare', async () => {
     await fc.assert(
       fc.asyncProperty(
         fc.record(
@@ -292,6 +344,12 @@ describe('share links: properties', () => {
             algorithm: id,
             params: fc.dictionary(id, finite, { maxKeys: 4 }),
             view,
+            compare: fc.record({
+              mode: fc.constantFrom('split' as const, 'overlay' as const),
+              algorithm: id,
+              params: fc.dictionary(id, finite, { maxKeys: 4 }),
+              active: fc.constantFrom(0 as const, 1 as const),
+            }),
           },
           { requiredKeys: ['algorithm', 'params'] },
         ),
@@ -311,6 +369,18 @@ describe('share links: properties', () => {
               expect(close(back!.view![k], state.view[k]), k).toBe(true);
             }
           } else expect(back!.view).toBeUndefined();
+          if (state.compare) {
+            const c = back!.compare!;
+            expect([c.mode, c.algorithm, c.active]).toEqual([
+              state.compare.mode,
+              state.compare.algorithm,
+              state.compare.active,
+            ]);
+            expect(Object.keys(c.params).sort()).toEqual(Object.keys(state.compare.params).sort());
+            for (const [name, value] of Object.entries(state.compare.params)) {
+              expect(close(c.params[name], value), name).toBe(true);
+            }
+          } else expect(back!.compare).toBeUndefined();
           expect(back!.points?.length).toBe(points?.length);
         },
       ),

@@ -20,6 +20,10 @@ export interface CommandHost {
   share(): void;
   /** Import and the exports. */
   fileAction(action: Action): void;
+  /** Compare mode on or off. */
+  toggleCompare?(): void;
+  /** The results table on or off. */
+  toggleResults?(): void;
 }
 
 const minSpacing = 4;
@@ -61,6 +65,12 @@ export function runAction(host: CommandHost, action: Action): void {
       break;
     case 'about':
       host.toggleAbout();
+      break;
+    case 'compare':
+      host.toggleCompare?.();
+      break;
+    case 'results':
+      host.toggleResults?.();
       break;
     default:
       host.fileAction(action);
@@ -148,6 +158,12 @@ export function shortcuts(host: CommandHost): Shortcut[] {
   });
   list.push(
     { keys: 'X', action: 'Open the examples', match: key('x'), run: () => host.toggleGallery() },
+    {
+      keys: 'C',
+      action: 'Compare two algorithms (on or off)',
+      match: key('c'),
+      run: () => host.toggleCompare?.(),
+    },
     {
       keys: 'Ctrl+O',
       action: 'Import a point file',
