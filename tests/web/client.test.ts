@@ -154,11 +154,9 @@ describe('RecurveClient', () => {
     const { client, workers } = await startClient();
     const slow = client.reconstruct(xy(100_000), options);
     const queued = client.reconstruct(xy(3), options, { channel: 'table' });
-    expect(client.pending('main')).toBe(true);
     client.cancel('main');
     expect(workers[0].terminated).toBe(true);
     expect(await slow).toEqual({ status: 'superseded' });
-    expect(client.pending('main')).toBe(false);
     // The fresh worker gets the other channel's request once it is ready.
     workers[1].ready();
     expect(workers[1].received.map((r) => r.xy.length)).toEqual([6]);

@@ -151,11 +151,6 @@ export class RecurveClient {
     this.pump();
   }
 
-  /** Whether a request of the channel is running or waiting. */
-  pending(channel = 'main'): boolean {
-    return this.running?.channel === channel || this.waiting.has(channel);
-  }
-
   /** The core's benchmark cases for a seed. Not superseded by reconstructions; if the
    * worker is restarted meanwhile, the request is sent again. */
   dataset(seed: number): Promise<DatasetCase[]> {
