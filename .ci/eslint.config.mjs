@@ -13,6 +13,8 @@ export default tseslint.config(
       'node_modules/**',
       'web/src/core/generated/**',
       'test-results/**',
+      'package/dist/**',
+      'tests/package/.consumer/**',
     ],
   },
   js.configs.recommended,
