@@ -155,3 +155,18 @@ test('a plain page with an import map reconstructs the circle in Chromium', asyn
   const report = await pageReport(`${server.url}plain/`, 'plain');
   checkReport(report, 'plain page');
 });
+
+test("every example in the package's README runs in Node", () => {
+  const readme = readFileSync(path.join(project, 'node_modules/recurve/README.md'), 'utf8');
+  const examples = [...readme.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
+  assert.ok(examples.length >= 7, `${examples.length} examples`);
+  examples.forEach((source, k) => {
+    const file = path.join(project, `readme-example-${k + 1}.mjs`);
+    writeFileSync(file, source);
+    try {
+      execFileSync(process.execPath, [file], { cwd: project, encoding: 'utf8', stdio: 'pipe' });
+    } catch (error) {
+      assert.fail(`README example ${k + 1} failed:\n${source}\n${error.stderr}`);
+    }
+  });
+});
