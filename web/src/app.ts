@@ -90,6 +90,9 @@ export class App implements CommandHost {
       options: () => editor.options(),
       canvas: this.canvas,
       importPoints: (xy, label) => editor.importPoints(xy, label),
+      truth: () => editor.applicableTruth,
+      caseName: () => editor.example?.title ?? null,
+      importCase: (xy, truth, title) => editor.importCase(xy, truth, title),
       showMessage,
     });
     root.replaceChildren(

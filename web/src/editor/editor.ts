@@ -412,6 +412,17 @@ export class Editor implements ToolHost {
     this.fit();
   }
 
+  /** Replaces the points with an imported case and shows its ground truth and score (one
+   * undo step). */
+  importCase(xy: Float64Array, truth: Uint32Array, title: string): void {
+    this.becomeOwn();
+    this.example = null;
+    this.drawing.replace(xy, `import ${title}`);
+    this.example = this.truthSource(title, title, false, truth);
+    this.refreshLayers();
+    this.fit();
+  }
+
   /** Replaces the points with imported ones (one undo step). */
   importPoints(xy: Float64Array, label: string): void {
     this.becomeOwn();

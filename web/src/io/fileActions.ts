@@ -11,6 +11,16 @@ import {
   importExtensions,
   parsePointFile,
 } from './files';
+import {
+  exportCaseJSON,
+  exportTruthEdges,
+  isCaseFile,
+  isTruthFile,
+  parseCaseJSON,
+  parseCasePair,
+  truthExtensions,
+  type CaseFile,
+} from './caseFiles';
 import { plural } from '../editor/format';
 import { currentPalette } from '../render/theme';
 
@@ -25,6 +35,11 @@ export interface FileHost {
   readonly canvas: HTMLCanvasElement;
   /** Replaces the points with imported ones (one undo step). */
   importPoints(xy: Float64Array, label: string): void;
+  /** The ground truth while it applies to the points, and the name of its case. */
+  truth(): Uint32Array | null;
+  caseName(): string | null;
+  /** Replaces the points with a case and shows its truth and score (one undo step). */
+  importCase(xy: Float64Array, truth: Uint32Array, title: string): void;
   showMessage(text: string, kind: 'error' | 'note'): void;
 }
 
@@ -38,7 +53,8 @@ export class FileActions {
   private readonly host: FileHost;
   private readonly picker = el('input', {
     type: 'file',
-    accept: importExtensions.join(','),
+    accept: [...importExtensions, '.json', ...truthExtensions].join(','),
+    multiple: true,
     'data-testid': 'import-input',
     hidden: true,
   });
@@ -47,9 +63,9 @@ export class FileActions {
     this.host = host;
     this.element.append(this.picker);
     this.picker.addEventListener('change', () => {
-      const file = this.picker.files?.[0];
+      const files = Array.from(this.picker.files ?? []);
       this.picker.value = '';
-      if (file) void this.importFile(file);
+      if (files.length > 0) void this.importFiles(files);
     });
     let depth = 0;
     const hasFiles = (e: DragEvent) => e.dataTransfer?.types.includes('Files') ?? false;
@@ -71,7 +87,7 @@ export class FileActions {
       depth = 0;
       this.element.hidden = true;
       const files = Array.from(e.dataTransfer?.files ?? []);
-      if (files.length > 0) void this.importFile(files[0], files.slice(1));
+      if (files.length > 0) void this.importFiles(files);
     });
   }
 
@@ -115,6 +131,83 @@ export class FileActions {
       case 'export-png':
         host.canvas.toBlob((blob) => blob && download('recurve.png', blob), 'image/png');
         break;
+      case 'export-case-json':
+      case 'export-case-xy':
+        this.exportCase(action === 'export-case-json' ? 'json' : 'pair');
+        break;
+    }
+  }
+
+  /** The drawing with its ground truth, or, for a drawing without one, the curves on
+   * show as the truth (so that a case drawn in the app can be scored by the CLI). */
+  private exportCase(format: 'json' | 'pair'): void {
+    const host = this.host;
+    const xy = host.points();
+    const truth = host.truth();
+    const fresh = host.freshResult();
+    if (!truth && !fresh) {
+      host.showMessage('Nothing to export as truth yet: wait for the curves.', 'error');
+      return;
+    }
+    const name = (host.caseName() ?? 'recurve-case').replace(/[^\w.-]+/g, '-');
+    const c: CaseFile = { name, xy, truth: truth ?? fresh!.edges };
+    const source = truth
+      ? 'its ground truth'
+      : `the curves on show (${host.options().algorithm}) as the ground truth`;
+    if (format === 'json') {
+      download(`${name}.json`, new Blob([exportCaseJSON(c)], { type: 'application/json' }));
+      host.showMessage(`Downloaded ${name}.json: the points with ${source}.`, 'note');
+    } else {
+      download(`${name}.xy`, new Blob([exportXY(xy)], { type: 'text/plain' }));
+      download(`${name}.gt`, new Blob([exportTruthEdges(c.truth)], { type: 'text/plain' }));
+      host.showMessage(
+        `Downloaded ${name}.xy and ${name}.gt, the points with ${source}: recurve eval --truth ${name}.gt ${name}.xy`,
+        'note',
+      );
+    }
+  }
+
+  /** Imports dropped or picked files: a case file (.json), a point file with its truth
+   * file (.gt), or one point file. */
+  async importFiles(files: readonly File[]): Promise<void> {
+    const truthFiles = files.filter((f) => isTruthFile(f.name));
+    const pointFiles = files.filter((f) => !isTruthFile(f.name));
+    if (files.length === 2 && truthFiles.length === 1 && !isCaseFile(pointFiles[0].name)) {
+      await this.importCase(files, () =>
+        Promise.all([pointFiles[0].text(), truthFiles[0].text()]).then(([points, truth]) =>
+          parseCasePair(
+            { name: pointFiles[0].name, text: points },
+            { name: truthFiles[0].name, text: truth },
+          ),
+        ),
+      );
+    } else if (files.length === 1 && isCaseFile(files[0].name)) {
+      await this.importCase(files, async () => parseCaseJSON(files[0].name, await files[0].text()));
+    } else if (files.length === 1 && truthFiles.length === 1) {
+      this.host.showMessage(
+        `${files[0].name} holds truth edges only: import it together with its points file (.xy). The drawing was left as it was.`,
+        'error',
+      );
+    } else {
+      await this.importFile(files[0], files.slice(1));
+    }
+  }
+
+  private async importCase(files: readonly File[], read: () => Promise<CaseFile>): Promise<void> {
+    const host = this.host;
+    const names = files.map((f) => f.name).join(' and ');
+    try {
+      for (const f of files) checkFileSize(f.name, f.size);
+      const c = await read();
+      host.importCase(c.xy, c.truth, c.name);
+      host.showMessage(
+        `Imported ${plural(c.xy.length / 2, 'point')} and ${plural(c.truth.length / 2, 'truth edge')} from ${names}.`,
+        'note',
+      );
+    } catch (error) {
+      const message =
+        error instanceof FileFormatError ? error.message : `${names}: ${String(error)}`;
+      host.showMessage(`${message}. The drawing was left as it was.`, 'error');
     }
   }
 

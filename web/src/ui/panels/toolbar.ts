@@ -17,6 +17,8 @@ export type Action =
   | 'export-svg'
   | 'export-json'
   | 'export-png'
+  | 'export-case-json'
+  | 'export-case-xy'
   | 'share'
   | 'help'
   | 'restore';
@@ -123,6 +125,16 @@ export class Toolbar {
       action('export-svg', 'Curves (SVG)', 'Download the curves as SVG'),
       action('export-json', 'Curves (JSON)', 'Download the polylines with indices and coordinates'),
       action('export-png', 'Picture (PNG)', 'Download the canvas as PNG'),
+      action(
+        'export-case-json',
+        'Case with truth (JSON)',
+        'Download the points with their ground truth (or the curves on show as the truth) in one file',
+      ),
+      action(
+        'export-case-xy',
+        'Case with truth (.xy + .gt)',
+        'Download the points and the ground-truth edges as the pair `recurve eval --truth` reads',
+      ),
     ]);
     const menus = el('div', { class: 'group' }, [
       action('examples', 'Examples', 'Open the examples gallery'),
@@ -130,7 +142,11 @@ export class Toolbar {
         el('summary', { text: 'Layers' }),
         layerList,
       ]),
-      action('import', 'Import', 'Import a point file (or drop one on the page)'),
+      action(
+        'import',
+        'Import',
+        'Import a point file, a case with truth (.json, or .xy with its .gt), or drop them on the page',
+      ),
       el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
         el('summary', { text: 'Export' }),
         exportList,
