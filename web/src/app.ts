@@ -9,12 +9,14 @@ import { runAction, shortcuts, type CommandHost } from './input/commands';
 import { installShortcuts, type Shortcut } from './input/keyboard';
 import { ToolController, type ToolId } from './input/tools';
 import { FileActions } from './io/fileActions';
+import { embedModeOf } from './io/embed';
 import { Sharing } from './io/sharing';
 import { Overlay } from './render/overlay';
 import { pickRenderer } from './render/pickRenderer';
 import type { SceneRenderer } from './render/scene';
 import { currentPalette, onThemeChange } from './render/theme';
 import { el } from './ui/dom';
+import { EmbedBar } from './ui/panels/embedBar';
 import { Gallery } from './ui/panels/gallery';
 import { HelpOverlay } from './ui/panels/help';
 import { StatusBar } from './ui/panels/statusbar';
@@ -57,19 +59,24 @@ export class App implements CommandHost {
     });
     this.overlay = new Overlay(overlayCanvas);
     this.toolbar = new Toolbar(client.algorithms);
+    // The embeddable viewer (?embed=1, or ?embed=edit): no autosave, the toolbar hidden
+    // (edit keeps its tools), the algorithm and an "Open in Recurve" link in the bar.
+    const embed = embedModeOf(location.search);
+    const embedBar = embed ? new EmbedBar() : null;
     const host: EditorHost = {
       status: this.status,
       requestDraw: () => this.requestDraw(),
       showAlgorithm: (info, params) => {
         this.toolbar.setAlgorithm(info.id);
         this.toolbar.params.show(info, params);
+        embedBar?.setAlgorithm(info.name);
       },
       showLayers: (layers, available) => this.toolbar.setLayers(layers, available),
       showHistory: (canUndo, canRedo) => this.toolbar.setHistory(canUndo, canRedo),
       stateChanged: () => this.sharing.schedule(),
       showOwnDrawing: (available) => this.toolbar.setRestore(available),
     };
-    const editor = new Editor({ client, host, sessions, storage: localStorage });
+    const editor = new Editor({ client, host, sessions, storage: embed ? null : localStorage });
     this.editor = editor;
     const showMessage = (text: string, kind: 'error' | 'note') =>
       this.status.showMessage(text, kind);
@@ -104,6 +111,10 @@ export class App implements CommandHost {
       this.sharing.element,
       this.files.element,
     );
+    if (embed && embedBar) {
+      root.dataset.embed = embed;
+      embedBar.attach(this.status.element);
+    }
 
     this.toolbar.onTool = (t) => this.setTool(t);
     this.toolbar.onAction = (a) => runAction(this, a);
@@ -117,12 +128,14 @@ export class App implements CommandHost {
     client.onBusyChange = (busy) => this.status.setBusy(busy);
 
     this.toolbar.setSpacing(editor.spacing);
-    this.setTool('add');
+    this.setTool(embed === 'view' ? 'pan' : 'add');
     editor.showAll();
-    installShortcuts(
-      () => this.shortcutList,
-      (held) => (this.tools.spaceHeld = held),
-    );
+    if (embed !== 'view') {
+      installShortcuts(
+        () => this.shortcutList,
+        (held) => (this.tools.spaceHeld = held),
+      );
+    }
     new ResizeObserver(() => this.resize()).observe(this.canvas);
     window.addEventListener('hashchange', () => void editor.openHash(location.hash, true));
     onThemeChange(() => this.requestDraw());

@@ -5,6 +5,7 @@ import type { Outcome, RequestOptions } from '../core/client';
 import type { Reconstruction, ReconstructOptions } from '../core/types';
 import { download, el } from '../ui/dom';
 import type { SavedState } from './autosave';
+import { embedSnippet } from './embed';
 import { exportXY } from './files';
 import { decodeHash, encodeHash, linkLimits } from './url';
 
@@ -54,6 +55,18 @@ export class Sharing {
     text: 'Copy link',
     'data-testid': 'share-copy',
   });
+  private readonly embedField = el('input', {
+    type: 'text',
+    readonly: true,
+    'data-testid': 'share-embed',
+    'aria-label': 'Embed code',
+  });
+  private readonly embedButton = el('button', {
+    type: 'button',
+    text: 'Copy embed code',
+    'data-testid': 'share-embed-copy',
+    title: 'An <iframe> that shows this drawing in another page',
+  });
   private readonly downloadButton = el('button', {
     type: 'button',
     text: 'Download the points (.xy)',
@@ -65,6 +78,7 @@ export class Sharing {
     const close = el('button', { type: 'button', class: 'close', text: 'Close' });
     close.addEventListener('click', () => this.hide());
     this.copyButton.addEventListener('click', () => void this.copy());
+    this.embedButton.addEventListener('click', () => void this.copy(this.embedField));
     this.downloadButton.addEventListener('click', () => {
       download(
         'recurve-points.xy',
@@ -85,7 +99,13 @@ export class Sharing {
           el('h2', { text: 'Share' }),
           this.note,
           this.linkField,
-          el('div', { class: 'row' }, [this.copyButton, this.downloadButton, close]),
+          this.embedField,
+          el('div', { class: 'row' }, [
+            this.copyButton,
+            this.embedButton,
+            this.downloadButton,
+            close,
+          ]),
         ]),
       ],
     );
@@ -128,22 +148,37 @@ export class Sharing {
       this.linkField.value = location.href;
       this.note.textContent = `${location.href.length.toLocaleString('en')} characters. Anyone opening it sees these points, this algorithm and these curves.`;
       this.downloadButton.hidden = true;
+      const count = this.host.points().length / 2;
+      this.embedField.value = embedSnippet(
+        location.href,
+        `Recurve: curves reconstructed from ${count.toLocaleString('en')} points`,
+      );
+      this.embedField.hidden = false;
+      this.embedButton.hidden = false;
       await this.copy();
     } else {
       this.linkField.hidden = true;
       this.copyButton.hidden = true;
+      this.embedField.hidden = true;
+      this.embedButton.hidden = true;
       this.downloadButton.hidden = false;
       this.note.textContent = `${link.reason} Download the points as a file instead, and import it on the other side.`;
     }
   }
 
-  private async copy(): Promise<void> {
-    this.linkField.select();
+  private async copy(field = this.linkField): Promise<void> {
+    field.select();
     try {
-      await navigator.clipboard.writeText(this.linkField.value);
-      this.host.showMessage('Link copied.', 'note');
+      await navigator.clipboard.writeText(field.value);
+      this.host.showMessage(
+        field === this.linkField ? 'Link copied.' : 'Embed code copied.',
+        'note',
+      );
     } catch {
-      this.host.showMessage('Copy the selected link (the browser did not allow copying).', 'note');
+      this.host.showMessage(
+        `Copy the selected ${field === this.linkField ? 'link' : 'code'} (the browser did not allow copying).`,
+        'note',
+      );
     }
   }
 

@@ -88,7 +88,7 @@ export class Toolbar {
       this.actionButtons.set(a, b);
       return b;
     };
-    const history = el('div', { class: 'group' }, [
+    const history = el('div', { class: 'group history' }, [
       action('undo', 'Undo', 'Undo (Ctrl+Z)'),
       action('redo', 'Redo', 'Redo (Shift+Ctrl+Z)'),
       action('fit', 'Fit', 'Show all points (F)'),
