@@ -15,6 +15,9 @@ export default tseslint.config(
       'test-results/**',
       'package/dist/**',
       'tests/package/.consumer/**',
+      // Type-checked by the consumer test against the installed package, where 'recurve'
+      // resolves; no project here can resolve it.
+      'tests/package/consumer/*.ts',
     ],
   },
   js.configs.recommended,

@@ -156,6 +156,17 @@ test('a plain page with an import map reconstructs the circle in Chromium', asyn
   checkReport(report, 'plain page');
 });
 
+test("a TypeScript consumer type-checks against the package's declarations", () => {
+  const tsc = path.join(repoRoot, 'node_modules/typescript/bin/tsc');
+  const flags = ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext'];
+  const args = [tsc, ...flags, '--target', 'es2022', '--lib', 'es2022,dom', '--types', 'node'];
+  try {
+    execFileSync(process.execPath, [...args, 'typed.ts'], { cwd: project, encoding: 'utf8' });
+  } catch (error) {
+    assert.fail(`tsc found errors:\n${error.stdout}`);
+  }
+});
+
 test("every example in the package's README runs in Node", () => {
   const readme = readFileSync(path.join(project, 'node_modules/recurve/README.md'), 'utf8');
   const examples = [...readme.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
