@@ -253,6 +253,26 @@ describe('Editor', () => {
     expect(host.history).toEqual({ canUndo: true, canRedo: false });
   });
 
+  it('opens an imported case with its truth and score, one undo step from the drawing before', async () => {
+    const { client, host, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    const before = editor.drawing.points.view().slice();
+    const xy = Float64Array.from([0, 0, 1, 0, 1, 1, 0, 1]);
+    const truth = Uint32Array.from([0, 1, 1, 2, 2, 3, 0, 3]);
+    editor.importCase(xy, truth, 'square');
+    await flush();
+    expect(editor.drawing.points.view()).toEqual(xy);
+    expect(editor.applicableTruth).toBe(truth);
+    expect(editor.example?.title).toBe('square');
+    expect(client.requests.at(-1)?.request.truth).toBe(truth);
+    expect(host.score.state).toBe('shown');
+    expect(host.layers.available?.truth).toBe(true);
+    editor.undo();
+    await flush();
+    expect(editor.drawing.points.view()).toEqual(before);
+  });
+
   it('refuses a state with anything wrong in it and changes nothing', async () => {
     const { host, editor } = setUp();
     editor.loadExample(defaultExampleId, false);
