@@ -21,7 +21,7 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 const packageDir = path.join(root, 'package');
 const dist = path.join(packageDir, 'dist');
 const generated = path.join(root, 'web/src/core/generated');
-const wasmBudgetBytes = 300 * 1024;
+const wasmBudgetBytes = 300_000;
 
 function files(dir) {
   return readdirSync(dir, { withFileTypes: true }).flatMap((entry) => {
@@ -76,7 +76,7 @@ for (const name of ['recurve.mjs', 'recurve.wasm']) {
 copyFileSync(path.join(root, 'LICENSE'), path.join(packageDir, 'LICENSE'));
 
 const gzipped = (file) => gzipSync(readFileSync(file), { level: 9 }).length;
-const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
+const kb = (bytes) => `${(bytes / 1000).toFixed(1)} kB`;
 const jsFiles = files(dist).filter((file) => /\.m?js$/.test(file));
 const wasmFile = path.join(dist, 'core/generated/recurve.wasm');
 const jsRaw = jsFiles.reduce((sum, file) => sum + statSync(file).size, 0);
