@@ -13,6 +13,11 @@ export default tseslint.config(
       'node_modules/**',
       'web/src/core/generated/**',
       'test-results/**',
+      'package/dist/**',
+      'tests/package/.consumer/**',
+      // Type-checked by the consumer test against the installed package, where 'recurve'
+      // resolves; no project here can resolve it.
+      'tests/package/consumer/*.ts',
     ],
   },
   js.configs.recommended,

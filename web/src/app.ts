@@ -13,6 +13,7 @@ import { runAction, shortcuts, type CommandHost } from './input/commands';
 import { installShortcuts, type Shortcut } from './input/keyboard';
 import { ToolController, type ToolId } from './input/tools';
 import { FileActions } from './io/fileActions';
+import { embedModeOf } from './io/embed';
 import { Sharing } from './io/sharing';
 import { Overlay } from './render/overlay';
 import { pickRenderer } from './render/pickRenderer';
@@ -25,6 +26,7 @@ import { CompareView } from './ui/panels/compareView';
 import { SlowRunDialog } from './ui/panels/confirmDialog';
 import { ResultsTablePanel } from './ui/panels/resultsTable';
 import { RunStatus } from './ui/panels/runStatus';
+import { EmbedBar } from './ui/panels/embedBar';
 import { Gallery } from './ui/panels/gallery';
 import { HelpOverlay } from './ui/panels/help';
 import { StatusBar } from './ui/panels/statusbar';
@@ -76,6 +78,10 @@ export class App implements CommandHost {
     });
     this.overlay = new Overlay(overlayCanvas);
     this.toolbar = new Toolbar(client.algorithms);
+    // The embeddable viewer (?embed=1, or ?embed=edit): no autosave, the toolbar hidden
+    // (edit keeps its tools), the algorithm and an "Open in Recurve" link in the bar.
+    const embed = embedModeOf(location.search);
+    const embedBar = embed ? new EmbedBar() : null;
     const host: EditorHost = {
       status: this.status,
       requestDraw: () => this.requestDraw(),
@@ -84,6 +90,7 @@ export class App implements CommandHost {
         this.toolbar.params.show(info, params);
         this.resultsPanel.setCurrent(info.id);
         this.compareView?.update();
+        embedBar?.setAlgorithm(info.name);
       },
       showLayers: (layers, available) => this.toolbar.setLayers(layers, available),
       showHistory: (canUndo, canRedo) => this.toolbar.setHistory(canUndo, canRedo),
@@ -94,7 +101,7 @@ export class App implements CommandHost {
       confirmSlowRun: (question) => this.slowRunDialog.ask(question),
       showCompare: (comparison) => this.compareView.show(comparison),
     };
-    const editor = new Editor({ client, host, sessions, storage: localStorage });
+    const editor = new Editor({ client, host, sessions, storage: embed ? null : localStorage });
     this.editor = editor;
     const showMessage = (text: string, kind: 'error' | 'note') =>
       this.status.showMessage(text, kind);
@@ -115,6 +122,9 @@ export class App implements CommandHost {
       options: () => editor.options(),
       canvas: this.canvas,
       importPoints: (xy, label) => editor.importPoints(xy, label),
+      truth: () => editor.applicableTruth,
+      caseName: () => editor.example?.title ?? null,
+      importCase: (xy, truth, title) => editor.importCase(xy, truth, title),
       showMessage,
     });
     this.stage = el('main', { class: 'stage' }, [this.canvas, overlayCanvas, this.status.message]);
@@ -145,6 +155,10 @@ export class App implements CommandHost {
       this.sharing.element,
       this.files.element,
     );
+    if (embed && embedBar) {
+      root.dataset.embed = embed;
+      embedBar.attach(this.status.element);
+    }
 
     this.toolbar.onTool = (t) => this.setTool(t);
     this.toolbar.onAction = (a) => runAction(this, a);
@@ -184,12 +198,14 @@ export class App implements CommandHost {
     this.resultsPanel.onClose = () => this.toggleResults();
 
     this.toolbar.setSpacing(editor.spacing);
-    this.setTool('add');
+    this.setTool(embed === 'view' ? 'pan' : 'add');
     editor.showAll();
-    installShortcuts(
-      () => this.activeShortcuts(),
-      (held) => (this.tools.spaceHeld = this.compareView.tools.spaceHeld = held),
-    );
+    if (embed !== 'view') {
+      installShortcuts(
+        () => this.activeShortcuts(),
+        (held) => (this.tools.spaceHeld = this.compareView.tools.spaceHeld = held),
+      );
+    }
     new ResizeObserver(() => this.resize()).observe(this.canvas);
     window.addEventListener('hashchange', () => void editor.openHash(location.hash, true));
     onThemeChange(() => {

@@ -17,6 +17,8 @@ export type Action =
   | 'export-svg'
   | 'export-json'
   | 'export-png'
+  | 'export-case-json'
+  | 'export-case-xy'
   | 'share'
   | 'help'
   | 'restore'
@@ -92,7 +94,7 @@ export class Toolbar {
       this.actionButtons.set(a, b);
       return b;
     };
-    const history = el('div', { class: 'group' }, [
+    const history = el('div', { class: 'group history' }, [
       action('undo', 'Undo', 'Undo (Ctrl+Z)'),
       action('redo', 'Redo', 'Redo (Shift+Ctrl+Z)'),
       action('fit', 'Fit', 'Show all points (F)'),
@@ -142,6 +144,16 @@ export class Toolbar {
       action('export-svg', 'Curves (SVG)', 'Download the curves as SVG'),
       action('export-json', 'Curves (JSON)', 'Download the polylines with indices and coordinates'),
       action('export-png', 'Picture (PNG)', 'Download the canvas as PNG'),
+      action(
+        'export-case-json',
+        'Case with truth (JSON)',
+        'Download the points with their ground truth (or the curves on show as the truth) in one file',
+      ),
+      action(
+        'export-case-xy',
+        'Case with truth (.xy + .gt)',
+        'Download the points and the ground-truth edges as the pair `recurve eval --truth` reads',
+      ),
     ]);
     const menus = el('div', { class: 'group' }, [
       action('examples', 'Examples', 'Open the examples gallery'),
@@ -149,7 +161,11 @@ export class Toolbar {
         el('summary', { text: 'Layers' }),
         layerList,
       ]),
-      action('import', 'Import', 'Import a point file (or drop one on the page)'),
+      action(
+        'import',
+        'Import',
+        'Import a point file, a case with truth (.json, or .xy with its .gt), or drop them on the page',
+      ),
       el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
         el('summary', { text: 'Export' }),
         exportList,
