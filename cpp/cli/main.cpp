@@ -62,8 +62,9 @@ void emit(const std::string& text) {
 void printHelp(std::ostream& out) {
   out << "Usage:\n"
          "  recurve reconstruct [--algorithm ID] [--delta D] [--PARAM VALUE ...]\n"
-         "                      [--format edges|polylines|json|svg] INPUT|-\n"
-         "                          ID defaults to auto, which needs no parameters\n"
+         "                      [--format edges|polylines|json|svg] [--stages] INPUT|-\n"
+         "                          ID defaults to auto, which needs no parameters; --stages\n"
+         "                          (with --format json) adds the algorithm's named stages\n"
          "  recurve algorithms      list algorithms: id, name, description and whether a live\n"
          "                          session updates in place (incremental) or recomputes (global)\n"
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
@@ -99,7 +100,9 @@ void printHelp(std::ostream& out) {
          "  edges      `i j` per line: 0-based indices of the points in input order, i<j, sorted\n"
          "             (default)\n"
          "  polylines  one chain per line: `closed|open i j k ...`\n"
-         "  json       {\"edges\": [[i,j],...], \"polylines\": [...], \"stats\": {...}}\n"
+         "  json       {\"edges\": [[i,j],...], \"polylines\": [...], \"stats\": {...}}; with\n"
+         "             --stages also \"stages\": [{\"id\", \"caption\", \"edges\", \"circles\":\n"
+         "             [[x,y,r],...], \"points\": [[x,y],...]}, ...], the last one's edges the result's\n"
          "  svg        the points and the curves as an SVG drawing\n\n"
          "Bad input is reported as `file:line: message` on standard error, exit code 2, and so\n"
          "is an option given twice. A failed write is `write error: ...`, exit code 1.\n\n"
@@ -155,6 +158,31 @@ void writeJson(std::ostream& out, const Result& r) {
     out << "]";
     proxy.close();
   }
+  if (!r.stages.empty()) {
+    result.key("stages") << "[" << std::setprecision(17);
+    for (std::size_t s = 0; s < r.stages.size(); ++s) {
+      const Stage& stage = r.stages[s];
+      out << (s ? "," : "");
+      json::ObjectWriter item(out);
+      item.field("id", stage.id).field("caption", stage.caption);
+      item.key("edges") << "[";
+      for (std::size_t i = 0; i < stage.edges.size(); ++i)
+        out << (i ? "," : "") << "[" << stage.edges[i].first << "," << stage.edges[i].second << "]";
+      out << "]";
+      item.key("circles") << "[";
+      for (std::size_t i = 0; i < stage.circles.size(); ++i) {
+        const Circle& c = stage.circles[i];
+        out << (i ? "," : "") << "[" << c.centre.x << "," << c.centre.y << "," << c.radius << "]";
+      }
+      out << "]";
+      item.key("points") << "[";
+      for (std::size_t i = 0; i < stage.points.size(); ++i)
+        out << (i ? "," : "") << "[" << stage.points[i].x << "," << stage.points[i].y << "]";
+      out << "]";
+      item.close();
+    }
+    out << "]";
+  }
   result.key("warnings") << "[";
   for (std::size_t i = 0; i < r.warnings.size(); ++i) {
     out << (i ? "," : "");
@@ -206,12 +234,15 @@ int runReconstruct(int argc, char** argv) {
                       throw UsageError("--" + name + " needs a number, got '" + text + "'");
                     options.params[name] = v;
                   },
-                  {&input}};
+                  {&input},
+                  {{"--stages", [&] { options.stages = true; }}}};
   if (!cli::parseArguments(command, argc, argv)) {
     printHelp(std::cout);
     return 0;
   }
   if (input.empty()) throw UsageError("missing INPUT (a file, or - for standard input)");
+  if (options.stages && format != "json")
+    throw UsageError("--stages needs --format json (the stages are written into the JSON)");
 
   const std::string name = input == "-" ? "<stdin>" : input;
   ParsedPoints parsed;

@@ -65,6 +65,26 @@ val resultToJs(const Result& r) {
     out.set("proxyPoints", copyToJs(xy.data(), xy.size()));
     out.set("proxyEdges", edgesToJs(r.proxyEdges));
   }
+  if (!r.stages.empty()) {
+    val stages = val::array();
+    for (const Stage& stage : r.stages) {
+      val item = val::object();
+      item.set("id", stage.id);
+      item.set("caption", stage.caption);
+      item.set("edges", edgesToJs(stage.edges));
+      std::vector<double> circles;
+      circles.reserve(3 * stage.circles.size());
+      for (const Circle& c : stage.circles)
+        circles.push_back(c.centre.x), circles.push_back(c.centre.y), circles.push_back(c.radius);
+      item.set("circles", copyToJs(circles.data(), circles.size()));
+      std::vector<double> xy;
+      xy.reserve(2 * stage.points.size());
+      for (const Point& p : stage.points) xy.push_back(p.x), xy.push_back(p.y);
+      item.set("points", copyToJs(xy.data(), xy.size()));
+      stages.call<void>("push", item);
+    }
+    out.set("stages", stages);
+  }
   out.set("polylineOffsets", copyToJs(offsets.data(), offsets.size()));
   out.set("polylineIndices", copyToJs(indices.data(), indices.size()));
   out.set("polylineClosed", copyToJs(closed.data(), closed.size()));

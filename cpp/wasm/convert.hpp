@@ -38,8 +38,9 @@ std::vector<PointId> idsFromJs(const val& list);
 // An algorithm id and a {name: value} object of parameters.
 Options optionsFromJs(const std::string& algorithm, const val& params);
 
-// {edges, graphEdges?, proxyPoints?, proxyEdges?, polylineOffsets, polylineIndices, polylineClosed,
-// stats, warnings}.
+// {edges, graphEdges?, proxyPoints?, proxyEdges?, stages?, polylineOffsets, polylineIndices,
+// polylineClosed, stats, warnings}; each stage is {id, caption, edges (flat pairs), circles
+// (flat x, y, r), points (flat x, y)}.
 val resultToJs(const Result& r);
 
 val errorToJs(const std::string& message, double index);

@@ -14,6 +14,15 @@ val reconstructJs(const val& xy, const std::string& algorithm, const val& params
       [&] { return resultToJs(reconstruct(pointsFromJs(xy), optionsFromJs(algorithm, params))); });
 }
 
+// reconstruct() with Options::stages set: the result also carries its stages.
+val reconstructWithStagesJs(const val& xy, const std::string& algorithm, const val& params) {
+  return guarded([&] {
+    Options options = optionsFromJs(algorithm, params);
+    options.stages = true;
+    return resultToJs(reconstruct(pointsFromJs(xy), options));
+  });
+}
+
 val algorithmsJs() {
   val list = val::array();
   for (const auto& a : algorithms()) {
@@ -71,6 +80,7 @@ val delaunayEdgesJs(const val& xy) {
 EMSCRIPTEN_BINDINGS(recurve_reconstruct) {
   using namespace recurve::wasm;
   emscripten::function("reconstruct", &reconstructJs);
+  emscripten::function("reconstructWithStages", &reconstructWithStagesJs);
   emscripten::function("algorithms", &algorithmsJs);
   emscripten::function("benchmark", &benchmarkJs);
   emscripten::function("benchmarkShape", &benchmarkShapeJs);

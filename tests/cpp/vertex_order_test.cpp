@@ -36,7 +36,7 @@ std::vector<Edge> callerEdges(const DelaunayGraph& g, const std::vector<Edge>& e
 Result byInputOrder(const std::vector<Point>& points, const Options& options) {
   const Algorithm& algorithm = checkedAlgorithm(options);
   const DelaunayGraph g = triangulate(points, algorithm.needsTriangles, VertexOrder::input);
-  const AlgorithmOutput out = algorithm.run(g, options.params);
+  const AlgorithmOutput out = algorithm.run(g, options.params, nullptr);
   Result r;
   r.edges = callerEdges(g, out.edges);
   r.graphEdges = callerEdges(g, out.graphEdges);

@@ -24,6 +24,22 @@ struct Polyline {
   bool closed = false;                 // closed chains do not repeat their first index
 };
 
+struct Circle {
+  Point centre;
+  double radius = 0;
+};
+
+// One named step of an algorithm, as the papers draw it: the edges it has at that point
+// (over caller indices, sorted like Result::edges) and, where the paper draws them,
+// circles (e.g. spheres of influence) or points of its own (e.g. Voronoi vertices).
+struct Stage {
+  std::string id;       // short and stable, e.g. "sig"
+  std::string caption;  // one line saying what this step does
+  std::vector<Edge> edges;
+  std::vector<Circle> circles;
+  std::vector<Point> points;
+};
+
 struct Stats {
   std::size_t points = 0;            // input points, duplicates included
   std::size_t duplicatesMerged = 0;  // points equal to an earlier point
@@ -45,6 +61,9 @@ struct Result {
   // (auto on noisy samples): its own points, and edges over their indices. Else empty.
   std::vector<Point> proxyPoints;
   std::vector<Edge> proxyEdges;
+  // With Options::stages: the algorithm's steps in order, from the Delaunay triangulation
+  // to the last, whose edges are `edges`. Else empty.
+  std::vector<Stage> stages;
 };
 
 // Algorithm parameters by name (e.g. "delta"). An absent key means "use the default";
@@ -54,6 +73,8 @@ using Params = std::map<std::string, double>;
 struct Options {
   std::string algorithm = "auto";  // the parameter-free default
   Params params;
+  // Also report the algorithm's stages (Result::stages). Off, nothing is recorded.
+  bool stages = false;
 };
 
 // Base of every error the core reports on purpose; bindings and the CLI turn it into

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/stages.hpp"
 #include "core/delaunay.hpp"
 #include "recurve/reconstruct.hpp"
 
@@ -28,7 +29,11 @@ class Rule;
 struct Algorithm {
   AlgorithmInfo info;  // the registry sets info.incremental from localRule
   bool needsTriangles = false;
-  AlgorithmOutput (*run)(const DelaunayGraph& graph, const Params& params) = nullptr;
+  // `stages` is null unless the caller asked for stages; an algorithm that records its own
+  // ends with the stage whose edges are its output (the registry records the Delaunay
+  // stage before, and a result stage for algorithms that record none).
+  AlgorithmOutput (*run)(const DelaunayGraph& graph, const Params& params,
+                         StageRecorder* stages) = nullptr;
   // For a local algorithm (local_rules.hpp), its per-vertex rule, which lets a Session
   // update the result in place after an edit; null for a global algorithm.
   std::unique_ptr<const local::Rule> (*localRule)(const Params& params) = nullptr;

@@ -26,7 +26,7 @@ using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
 
-AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params) {
+AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, StageRecorder*) {
   AlgorithmOutput out;
   if (g.dimension < 2) {
     if (g.vertexCount() > 1) {

@@ -11,6 +11,7 @@
 // Every output edge joins two original samples, so the result interpolates them.
 #include <cstdint>
 #include <numeric>
+#include <string>
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -67,12 +68,34 @@ std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Length
   return region;
 }
 
-AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params) {
+// The regions stage: the clean rule's edges, with the samples treated as noisy marked.
+void recordRegions(const DelaunayGraph& g, const std::vector<Edge>& edges,
+                   const std::vector<std::uint32_t>& region, Denoise mode, StageRecorder& stages) {
+  std::vector<Point> noisy;
+  noisy.reserve(region.size());
+  for (const std::uint32_t v : region) noisy.push_back(g.points[v]);
+  const std::string counts = std::to_string(region.size()) + " of " + std::to_string(g.vertexCount());
+  std::string caption;
+  if (mode == Denoise::off)
+    caption = "Regions: denoise is off, so every sample keeps the clean rule's edges";
+  else if (region.empty())
+    caption = "Regions: every sample looks clean, so the clean rule's edges stand";
+  else if (mode == Denoise::on)
+    caption = "Regions: denoise is on, so every sample (marked) is ordered along a proxy";
+  else
+    caption = "Regions: " + counts +
+              " samples (marked) lie in pieces that noise broke (zigzagging or very short "
+              "ends) and are ordered along a proxy; the rest keep the clean rule's edges";
+  stages.record("regions", caption, edges, {}, std::move(noisy));
+}
+
+AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
   const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
   AlgorithmOutput out;
   const sig::Lengths lengths = sig::measure(g);
-  out.edges = sig::initialGraph(g, lengths, kCleanReach).edges(g);
+  out.edges = sig::initialGraph(g, lengths, kCleanReach, stages).edges(g);
   const std::vector<std::uint32_t> region = noisyRegion(g, lengths, out.edges, mode);
+  if (stages) recordRegions(g, out.edges, region, mode, *stages);
   if (region.empty() || g.dimension < 2) return out;
 
   // The region as a triangulation of its own, unless it is everything.
@@ -102,6 +125,20 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params) {
   for (const auto& [a, b] : coarse->edges) {
     const std::uint32_t p = original(a), q = original(b);
     kept.emplace_back(std::min(p, q), std::max(p, q));
+  }
+  if (stages) {
+    std::vector<Edge> ordered(kept.end() - static_cast<std::ptrdiff_t>(coarse->edges.size()),
+                              kept.end());
+    std::vector<Circle> clusters;
+    clusters.reserve(coarse->centroids.size());
+    for (const Point& c : coarse->centroids) clusters.push_back({c, coarse->radius});
+    stages->record("proxy",
+                   "Proxy: the noisy samples' clusters (circles) at the smallest radius whose "
+                   "centroids make a clean curve; the samples are joined in order along it",
+                   std::move(ordered), std::move(clusters), coarse->centroids);
+    stages->record("result",
+                   "Result: the clean pieces' edges, and the noisy samples in order along the proxy",
+                   kept);
   }
   out.edges = std::move(kept);
   out.proxyPoints = coarse->centroids;

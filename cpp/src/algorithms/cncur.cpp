@@ -46,6 +46,25 @@ class CncurRule {
   double delta_;
 };
 
+// The rule over every vertex; with stages, each point's two shortest edges first, and
+// with delta set, what its pruning leaves.
+AlgorithmOutput runCncur(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
+  AlgorithmOutput out = local::runLocal(g, CncurRule(params));
+  if (!stages) return out;
+  Params closed = params;
+  closed.erase("delta");
+  stages->record("two-shortest", "Each point keeps its two shortest Delaunay edges",
+                 local::runLocal(g, CncurRule(closed)).edges);
+  if (hasParam(params, "delta")) {
+    stages->record("delta",
+                   "δ pruning: a point drops its longer edge when it is at least δ = " +
+                       formatNumber(paramOr(params, "delta", 0)) +
+                       " times its shorter one, which opens the curve ends",
+                   out.edges);
+  }
+  return out;
+}
+
 }  // namespace
 
 const Algorithm& cncurAlgorithm() {
@@ -59,7 +78,7 @@ const Algorithm& cncurAlgorithm() {
          "curves only.",
          1.8, 1.0, 10.0, true}}},
       false,
-      local::runRule<CncurRule>,
+      runCncur,
       local::makeRule<CncurRule>};
   return algorithm;
 }

@@ -25,7 +25,7 @@ bool circumcentre(const Point& a, const Point& b, const Point& c, Point& centre)
   return std::isfinite(centre.x) && std::isfinite(centre.y);
 }
 
-AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&) {
+AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&, StageRecorder* stages) {
   AlgorithmOutput out;
   const std::size_t m = g.vertexCount();
   if (g.dimension < 2) {
@@ -56,6 +56,11 @@ AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&) {
   // Indices below m are the samples (already distinct). Circumcentres that coincide are
   // merged by the wrapper, and a merged vertex keeps the index of its first occurrence,
   // so a vertex is a sample exactly when its first index is below m.
+  if (stages) {
+    stages->record("voronoi",
+                   "Voronoi vertices: the centres of the Delaunay triangles' circumcircles",
+                   g.edges, {}, std::vector<Point>(withVoronoi.begin() + static_cast<std::ptrdiff_t>(m), withVoronoi.end()));
+  }
   const DelaunayGraph both = triangulate(withVoronoi, false, VertexOrder::spatial);
   for (const auto& [a, b] : both.edges) {
     const std::uint32_t i = both.inputIndex[a], j = both.inputIndex[b];
@@ -63,6 +68,12 @@ AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&) {
       const std::uint32_t p = byInput[i], q = byInput[j];
       out.edges.emplace_back(std::min(p, q), std::max(p, q));
     }
+  }
+  if (stages) {
+    stages->record("crust",
+                   "Crust: triangulated with the Voronoi vertices, the edges that still join "
+                   "two samples",
+                   out.edges);
   }
   return out;
 }

@@ -83,9 +83,10 @@ AlgorithmOutput runLocal(const DelaunayGraph& g, const R& rule) {
   return out;
 }
 
-// The batch run function of a local algorithm, for its registry entry.
+// The batch run function of a local algorithm, for its registry entry (no stages of its
+// own: the registry shows the Delaunay edges and the result).
 template <class R>
-AlgorithmOutput runRule(const DelaunayGraph& g, const Params& params) {
+AlgorithmOutput runRule(const DelaunayGraph& g, const Params& params, StageRecorder*) {
   return runLocal(g, R(params));
 }
 

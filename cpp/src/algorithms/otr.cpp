@@ -34,7 +34,7 @@ using Reconstruction = CGAL::Optimal_transportation_reconstruction_2<Kernel>;
 // 0.06 best on the noisy and variable-density cases.
 constexpr double kDefaultTolerance = 0.06;
 
-AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params) {
+AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params, StageRecorder*) {
   AlgorithmOutput out;
   const std::size_t m = g.vertexCount();
   if (m < 2) return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "algorithms/algorithm.hpp"
 #include "core/unit_frame.hpp"
@@ -156,7 +157,17 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   // million points it works in cache; caller indices come back only in the output.
   const DelaunayGraph graph =
       triangulate(e == 0 ? points : unitPoints, algorithm.needsTriangles, VertexOrder::spatial);
-  AlgorithmOutput out = algorithm.run(graph, options.params);
+  std::optional<StageRecorder> recorder;
+  if (options.stages) {
+    recorder.emplace();
+    recorder->record("delaunay",
+                     "Delaunay triangulation: the edges every algorithm here chooses from",
+                     graph.edges);
+  }
+  StageRecorder* stages = recorder ? &*recorder : nullptr;
+  AlgorithmOutput out = algorithm.run(graph, options.params, stages);
+  if (stages && stages->size() == 1)
+    stages->record("result", algorithm.info.name + ": " + algorithm.info.description, out.edges);
 
   // Vertex ids back to caller indices, sorted and unique.
   auto toCallerEdges = [&](const std::vector<Edge>& edges) {
@@ -178,6 +189,15 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   // Walked over the vertex ids, in the order extractPolylines gives over result.edges.
   result.polylines = extractPolylines(graph.vertexCount(), out.edges, graph.inputIndex);
   result.warnings = std::move(out.warnings);
+  if (stages) {
+    for (Stage& stage : stages->stages()) {
+      stage.edges = toCallerEdges(stage.edges);
+      stage.points = scaled(stage.points, -e);
+      for (Circle& c : stage.circles)
+        c = {{std::ldexp(c.centre.x, -e), std::ldexp(c.centre.y, -e)}, std::ldexp(c.radius, -e)};
+    }
+    result.stages = std::move(stages->stages());
+  }
   result.stats.points = points.size();
   result.stats.duplicatesMerged = graph.duplicates;
   result.stats.edges = result.edges.size();

@@ -71,6 +71,28 @@ class CostQueue {
   std::priority_queue<Entry, std::vector<Entry>, Later> heap_;
 };
 
+// With stages, snapshots of the region's boundary at a few evenly spaced changes of a
+// loop (inflate, sculpt), whose length was measured on a copy of the region first.
+class RegionSnapshots {
+ public:
+  RegionSnapshots(StageRecorder* stages, std::string id, std::string (*caption)(std::size_t, std::size_t),
+                  std::size_t total)
+      : stages_(stages), id_(std::move(id)), caption_(caption), loop_(total) {}
+  // After each change of the region.
+  void changed(const Region& region) {
+    if (!stages_ || !loop_.step()) return;
+    stages_->record(id_ + "-" + std::to_string(++taken_), caption_(loop_.done(), loop_.total()),
+                    region.boundary());
+  }
+
+ private:
+  StageRecorder* stages_;
+  std::string id_;
+  std::string (*caption_)(std::size_t done, std::size_t total);
+  LoopSnapshots loop_;
+  std::size_t taken_ = 0;
+};
+
 }  // namespace
 
 std::vector<std::uint32_t> connectComponents(const DelaunayGraph& g, const Lengths& lengths,
@@ -267,8 +289,20 @@ std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& grap
   return added;
 }
 
-std::size_t inflate(const DelaunayGraph& g, Region& region) {
+std::size_t inflate(const DelaunayGraph& g, Region& region, StageRecorder* stages) {
   const std::size_t m = g.vertexCount();
+  std::size_t total = 0;
+  if (stages) {
+    Region probe = region;
+    total = inflate(g, probe);
+  }
+  RegionSnapshots snapshots(
+      stages, "inflate",
+      [](std::size_t done, std::size_t all) {
+        return "Inflate: " + std::to_string(done) + " of " + std::to_string(all) +
+               " triangles added where a point's boundary is not one simple curve";
+      },
+      total);
   auto nonConforming = [&](std::uint32_t v) { return region.boundaryDegree(v) > 2; };
   auto candidate = [&](std::uint32_t t) {
     if (region.inside(t)) return false;
@@ -294,6 +328,7 @@ std::size_t inflate(const DelaunayGraph& g, Region& region) {
     for (int k = 0; k < 3; ++k) was[k] = nonConforming(tri[k]);
     region.toggle(t);
     ++added;
+    snapshots.changed(region);
     // New non-conforming vertices bring their exterior triangles; neighbours of t have a
     // new cost (their version moved), so they are queued again if still candidates.
     for (int k = 0; k < 3; ++k) {
@@ -456,8 +491,21 @@ bool flipTowardsBoundary(Region& region, std::uint32_t v) {
 
 }  // namespace
 
-std::size_t sculpt(Region& region) {
+std::size_t sculpt(Region& region, StageRecorder* stages) {
   const auto& tris = region.triangles();
+  std::size_t total = 0;
+  if (stages) {
+    Region probe = region;
+    sculpt(probe);
+    total = region.insideCount() - probe.insideCount();
+  }
+  RegionSnapshots snapshots(
+      stages, "sculpt",
+      [](std::size_t done, std::size_t all) {
+        return "Sculpt: " + std::to_string(done) + " of " + std::to_string(all) +
+               " triangles removed to bring inner points onto the boundary";
+      },
+      total);
   const std::size_t m = region.points().size();
   bool anyInterior = false;
   for (std::uint32_t v = 0; v < m && !anyInterior; ++v) anyInterior = region.interior(v);
@@ -470,6 +518,7 @@ std::size_t sculpt(Region& region) {
     for (std::uint32_t t; queue.pop(t);) {
       if (sculptSide(region, t) < 0) continue;
       region.toggle(t);
+      snapshots.changed(region);
       for (int k = 0; k < 3; ++k) {
         const std::int32_t n = region.neighbor(t, k);
         if (n >= 0 && sculptSide(region, static_cast<std::uint32_t>(n)) >= 0)
@@ -534,7 +583,7 @@ bool isOneCycle(std::size_t m, const std::vector<Edge>& edges) {
   return at == 0 && steps == m;
 }
 
-AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&) {
+AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&, StageRecorder* stages) {
   AlgorithmOutput out;
   if (g.dimension < 2) {
     // No triangle exists: the Delaunay edges are the path along the line (or nothing).
@@ -555,18 +604,48 @@ AlgorithmOutput runSigConnect2d(const DelaunayGraph& g, const Params&) {
   // on the boundary, until no vertex is interior. The warnings below report the cases
   // this does not reach (sculpting stuck even after flips), met by no test or stress input.
   const sig::Lengths lengths = sig::measure(g);
-  sig::EdgeSet graph = sig::initialGraph(g, lengths, sig::kCloseAllEnds);
-  sig::connectComponents(g, lengths, graph);
+  sig::EdgeSet graph = sig::initialGraph(g, lengths, sig::kCloseAllEnds, stages);
+  const std::size_t bridges = sig::connectComponents(g, lengths, graph).size();
+  if (stages) {
+    stages->record("connect",
+                   "Connect: the shortest Delaunay edges between different pieces join them "
+                   "into one (" +
+                       std::to_string(bridges) + " added)",
+                   graph.edges(g));
+  }
   std::vector<char> inside;
-  const bool closedSome = !sig::closeBoundaries(g, graph, inside).empty();
+  const std::size_t closed = sig::closeBoundaries(g, graph, inside).size();
   // The paper's initial graph (connected and closed), which the region is built from.
   out.graphEdges = graph.edges(g);
+  if (stages) {
+    stages->record("close",
+                   "Boundary closing: each edge with no enclosed triangle beside it takes the "
+                   "adjacent triangle of shorter detour (" +
+                       std::to_string(closed) + " triangles)",
+                   out.graphEdges);
+  }
   sig::Region region(g, inside);
   // The enclosed set alone has no holes; closing and inflating can make some.
-  if (closedSome) sig::fillHoles(region);
-  if (sig::inflate(g, region) > 0) sig::fillHoles(region);
-  const std::size_t stranded = sig::sculpt(region);
+  if (closed > 0) sig::fillHoles(region);
+  if (stages) {
+    stages->record("region",
+                   "Region: the boundary of the triangles the graph encloses, holes filled",
+                   region.boundary());
+  }
+  if (sig::inflate(g, region, stages) > 0) sig::fillHoles(region);
+  if (stages) {
+    stages->record("inflate",
+                   "Inflated: every point's triangles form one fan, so the region is a disk",
+                   region.boundary());
+  }
+  const std::size_t stranded = sig::sculpt(region, stages);
   out.edges = region.boundary();
+  if (stages) {
+    stages->record("sculpt",
+                   "Sculpted: triangles removed until every point is on the boundary, one "
+                   "polygon through all of them",
+                   out.edges);
+  }
   if (stranded > 0) {
     out.warnings.push_back(std::to_string(stranded) +
                            " points could not be brought onto the boundary");

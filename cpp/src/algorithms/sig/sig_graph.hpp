@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "algorithms/sig/region.hpp"
+#include "algorithms/stages.hpp"
 #include "core/delaunay.hpp"
 
 namespace recurve::sig {
@@ -96,8 +97,10 @@ void reduceDegrees(const DelaunayGraph& g, const Lengths& lengths, EdgeSet& grap
 std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths& lengths,
                                           EdgeSet& graph);
 
-// Steps 1-3 (and 3b when rho is finite).
-EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho);
+// Steps 1-3 (and 3b when rho is finite). With `stages`, records the spheres of influence
+// and the graph after each step.
+EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho,
+                     StageRecorder* stages = nullptr);
 
 // Step 4a: Kruskal over the Delaunay edges joining different components, shortest first,
 // with a disjoint set, until the graph is one component. Returns the edges added.
@@ -125,8 +128,9 @@ std::vector<std::uint32_t> closeBoundaries(const DelaunayGraph& g, EdgeSet& grap
                                            std::vector<char>& inside);
 
 // Step 6: add exterior triangles at vertices of boundary degree > 2, cheapest boundary
-// growth first, until every vertex conforms. Returns the number of triangles added.
-std::size_t inflate(const DelaunayGraph& g, Region& region);
+// growth first, until every vertex conforms. Returns the number of triangles added. With
+// `stages`, records a few snapshots of the region's boundary on the way (LoopSnapshots).
+std::size_t inflate(const DelaunayGraph& g, Region& region, StageRecorder* stages = nullptr);
 
 // Adds exterior pockets not connected to the outside of the hull. Returns triangles added.
 std::size_t fillHoles(Region& region);
@@ -137,7 +141,8 @@ std::size_t fillHoles(Region& region);
 // boundary triangle is an ear or a separator), the region is re-triangulated by edge
 // flips along a triangle path from such a vertex to the boundary, which makes a candidate;
 // the output edges may then include non-Delaunay diagonals. Returns interior vertices
-// left over (0 unless no flip path could be found).
-std::size_t sculpt(Region& region);
+// left over (0 unless no flip path could be found). With `stages`, records a few snapshots
+// of the boundary on the way, as inflate does.
+std::size_t sculpt(Region& region, StageRecorder* stages = nullptr);
 
 }  // namespace recurve::sig

@@ -182,11 +182,47 @@ std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths&
   return removed;
 }
 
-EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho) {
+EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho,
+                     StageRecorder* stages) {
+  if (stages) {
+    std::vector<Circle> spheres(g.vertexCount());
+    for (std::uint32_t v = 0; v < g.vertexCount(); ++v) spheres[v] = {g.points[v], lengths.nearest[v]};
+    stages->record("spheres",
+                   "Spheres of influence: around each point, the circle through its nearest "
+                   "neighbour",
+                   {}, std::move(spheres));
+  }
   EdgeSet graph = sigDelaunayEdges(g, lengths);
+  if (stages) {
+    stages->record("sig", "SIG ∩ Delaunay: the Delaunay edges whose two spheres of influence touch",
+                   graph.edges(g));
+  }
   eliminateLeaves(g, lengths, rho, graph);
+  if (stages) {
+    stages->record("leaves",
+                   std::isinf(rho)
+                       ? "Leaf elimination: a point with fewer than two edges takes its shortest "
+                         "missing Delaunay edge"
+                       : "Leaf elimination: a curve end takes its shortest Delaunay edge only "
+                         "where the spheres scaled by ρ = " +
+                             formatNumber(rho) + " still touch; the others stay open ends",
+                   graph.edges(g));
+  }
   reduceDegrees(g, lengths, graph);
-  if (!std::isinf(rho)) openCappedEnds(g, lengths, graph);
+  if (stages) {
+    stages->record("degrees",
+                   "Degree reduction: the longest edges go while both their points have more "
+                   "than two",
+                   graph.edges(g));
+  }
+  if (!std::isinf(rho)) {
+    openCappedEnds(g, lengths, graph);
+    if (stages) {
+      stages->record("caps",
+                     "Open ends: the chord that cuts off a curve's last point is removed",
+                     graph.edges(g));
+    }
+  }
   return graph;
 }
 
@@ -198,11 +234,11 @@ namespace {
 // eliminateLeaves in sig_graph.hpp): smaller values open more ends.
 constexpr double kDefaultRho = 4.0;
 
-AlgorithmOutput runSigdt(const DelaunayGraph& g, const Params& params) {
+AlgorithmOutput runSigdt(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
   const double rho = paramOr(params, "rho", kDefaultRho);
   const sig::Lengths lengths = sig::measure(g);
   AlgorithmOutput out;
-  out.edges = sig::initialGraph(g, lengths, rho).edges(g);
+  out.edges = sig::initialGraph(g, lengths, rho, stages).edges(g);
   return out;
 }
 
