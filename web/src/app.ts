@@ -17,6 +17,7 @@ import { currentPalette, onThemeChange } from './render/theme';
 import { el } from './ui/dom';
 import { Gallery } from './ui/panels/gallery';
 import { HelpOverlay } from './ui/panels/help';
+import { StageBar } from './ui/panels/stageBar';
 import { StatusBar } from './ui/panels/statusbar';
 import { Toolbar } from './ui/panels/toolbar';
 
@@ -34,6 +35,7 @@ export class App implements CommandHost {
   private readonly tools: ToolController;
   private readonly help: HelpOverlay;
   private readonly gallery = new Gallery(examples);
+  private readonly stageBar = new StageBar();
   private readonly sharing: Sharing;
   private readonly files: FileActions;
   private readonly shortcutList: Shortcut[];
@@ -68,6 +70,10 @@ export class App implements CommandHost {
       showHistory: (canUndo, canRedo) => this.toolbar.setHistory(canUndo, canRedo),
       stateChanged: () => this.sharing.schedule(),
       showOwnDrawing: (available) => this.toolbar.setRestore(available),
+      showStages: (view) => {
+        this.stageBar.show(view);
+        this.toolbar.setStagesOn(view.on);
+      },
     };
     const editor = new Editor({ client, host, sessions, storage: localStorage });
     this.editor = editor;
@@ -95,6 +101,7 @@ export class App implements CommandHost {
     root.replaceChildren(
       this.toolbar.element,
       el('main', { class: 'stage' }, [this.canvas, overlayCanvas, this.status.message]),
+      this.stageBar.element,
       this.status.element,
       this.help.element,
       this.gallery.element,
@@ -108,6 +115,10 @@ export class App implements CommandHost {
     this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
     this.toolbar.onSpacing = (px) => (editor.spacing = px);
     this.toolbar.params.onChange = (name, value) => editor.setParam(name, value);
+    this.stageBar.onPrevious = () => editor.stages.previous();
+    this.stageBar.onNext = () => editor.stages.next();
+    this.stageBar.onTogglePlay = () => editor.stages.togglePlay();
+    this.stageBar.onGo = (index) => editor.stages.go(index);
     this.gallery.onPick = (id) => editor.loadExample(id, true);
     this.gallery.onPickCase = (c) => editor.loadCase(c);
     this.gallery.onShow = () => this.loadBenchmark();
@@ -188,6 +199,7 @@ export class App implements CommandHost {
       palette,
       scene.layers.proxy ? scene.proxy : null,
       this.editor.viewport,
+      this.editor.stageMarks(),
     );
   }
 

@@ -51,9 +51,16 @@ export function checkOptions(options: unknown): Required<ReconstructOptions> {
   if (typeof options !== 'object' || options === null) {
     throw new RecurveError(`options must be an object, got ${describe(options)}`);
   }
-  const { algorithm, params } = options as { algorithm?: unknown; params?: unknown };
+  const { algorithm, params, stages } = options as {
+    algorithm?: unknown;
+    params?: unknown;
+    stages?: unknown;
+  };
   if (typeof algorithm !== 'string') {
     throw new RecurveError(`options.algorithm must be a string, got ${describe(algorithm)}`);
+  }
+  if (stages !== undefined && typeof stages !== 'boolean') {
+    throw new RecurveError(`options.stages must be a boolean, got ${describe(stages)}`);
   }
   if (params !== undefined && (typeof params !== 'object' || params === null)) {
     throw new RecurveError(`options.params must be an object, got ${describe(params)}`);
@@ -67,5 +74,5 @@ export function checkOptions(options: unknown): Required<ReconstructOptions> {
     }
     copy[name] = value;
   }
-  return { algorithm, params: copy };
+  return { algorithm, params: copy, stages: stages === true };
 }

@@ -121,7 +121,11 @@ export class RecurveClient {
         id: this.nextId++,
         channel,
         xy: xy.slice(),
-        options: { algorithm: options.algorithm, params: { ...(options.params ?? {}) } },
+        options: {
+          algorithm: options.algorithm,
+          params: { ...(options.params ?? {}) },
+          ...(options.stages ? { stages: true } : {}),
+        },
         delaunay: request.delaunay ?? false,
         truth: request.truth ?? null,
         startedAt: 0,

@@ -29,8 +29,11 @@ export class Engine {
    * before the core is called, the core's message for the rest. */
   reconstruct(xy: Float64Array, options: ReconstructOptions): Reconstruction {
     const points = checkCoordinates(xy);
-    const { algorithm, params } = checkOptions(options);
-    return fromRawResult(throwIfError(this.module.reconstruct(points, algorithm, params)));
+    const { algorithm, params, stages } = checkOptions(options);
+    const raw = stages
+      ? this.module.reconstructWithStages(points, algorithm, params)
+      : this.module.reconstruct(points, algorithm, params);
+    return fromRawResult(throwIfError(raw));
   }
 
   /** A new, empty session; the caller owns it and must dispose() it. Throws RecurveError

@@ -53,5 +53,14 @@ export function fromRawResult(raw: RawResult): Reconstruction {
     out.proxyPoints = raw.proxyPoints;
     out.proxyEdges = raw.proxyEdges;
   }
+  if (Array.isArray(raw.stages)) {
+    out.stages = raw.stages.map(({ id, caption, edges, circles, points }) => ({
+      id,
+      caption,
+      edges,
+      circles,
+      points,
+    }));
+  }
   return out;
 }

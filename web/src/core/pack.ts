@@ -30,6 +30,7 @@ export function packReconstruction(
     graphEdges: r.graphEdges ?? null,
     proxyPoints: r.proxyPoints ?? null,
     proxyEdges: r.proxyEdges ?? null,
+    stages: r.stages ?? null,
     score,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
@@ -37,6 +38,7 @@ export function packReconstruction(
   if (r.proxyPoints) transfer.push(r.proxyPoints.buffer);
   if (r.proxyEdges) transfer.push(r.proxyEdges.buffer);
   if (delaunayEdges) transfer.push(delaunayEdges.buffer);
+  for (const s of r.stages ?? []) transfer.push(s.edges.buffer, s.circles.buffer, s.points.buffer);
   return { packed, transfer: transfer as ArrayBuffer[] };
 }
 
@@ -51,5 +53,6 @@ export function unpackReconstruction(p: PackedReconstruction): Reconstruction {
     out.proxyPoints = p.proxyPoints;
     out.proxyEdges = p.proxyEdges;
   }
+  if (p.stages) out.stages = p.stages;
   return out;
 }

@@ -1,6 +1,6 @@
 // Messages between the client (page) and the worker that hosts the engine, and the
 // merging of queued session edits, which both sides rely on.
-import type { AlgorithmInfo, DatasetCase, ReconstructOptions, Score, Stats } from './types';
+import type { AlgorithmInfo, DatasetCase, ReconstructOptions, Score, Stage, Stats } from './types';
 
 export interface ReconstructRequest {
   kind: 'reconstruct';
@@ -92,6 +92,8 @@ export interface PackedReconstruction {
   graphEdges: Uint32Array | null;
   proxyPoints: Float64Array | null;
   proxyEdges: Uint32Array | null;
+  /** The algorithm's stages, when the options asked for them (typed arrays transferred). */
+  stages?: Stage[] | null;
   /** Against the request's truth, when it had one. */
   score: Score | null;
 }

@@ -35,6 +35,21 @@ export interface Polyline {
   closed: boolean;
 }
 
+/** One named step of an algorithm, as its paper draws it (asked for with
+ * ReconstructOptions.stages). */
+export interface Stage {
+  /** Short and stable, e.g. "sig". */
+  id: string;
+  /** One line saying what the step does. */
+  caption: string;
+  /** Flat pairs of caller indices, i < j, sorted. */
+  edges: Uint32Array;
+  /** Circles the step draws (e.g. spheres of influence), flat [x0, y0, r0, x1, ...]. */
+  circles: Float64Array;
+  /** Points of the step's own (e.g. Voronoi vertices), flat [x0, y0, x1, y1, ...]. */
+  points: Float64Array;
+}
+
 export interface Reconstruction {
   /** Flat pairs [i0, j0, i1, j1, ...] of caller indices, i < j, sorted. */
   edges: Uint32Array;
@@ -47,12 +62,17 @@ export interface Reconstruction {
    * points as flat [x0, y0, x1, y1, ...], and edges as flat pairs of their indices. */
   proxyPoints?: Float64Array;
   proxyEdges?: Uint32Array;
+  /** With ReconstructOptions.stages: the algorithm's steps from the Delaunay edges to the
+   * last, whose edges are `edges`. */
+  stages?: Stage[];
 }
 
 export interface ReconstructOptions {
   algorithm: string;
   /** Parameter values by name; an absent optional parameter is "off". */
   params?: Record<string, number>;
+  /** Also report the algorithm's stages (Reconstruction.stages); off costs nothing. */
+  stages?: boolean;
 }
 
 /** How a reconstruction compares with ground-truth edges (the core's metrics.hpp). */
@@ -111,6 +131,7 @@ export interface RawResult {
   graphEdges?: Uint32Array;
   proxyPoints?: Float64Array;
   proxyEdges?: Uint32Array;
+  stages?: Stage[];
 }
 
 /** What module functions return when the core reports a problem. */
@@ -159,6 +180,12 @@ export interface SessionModule {
 /** The loaded embind module, as far as this front end uses it. */
 export interface RecurveModule extends SessionModule {
   reconstruct(
+    xy: Float64Array,
+    algorithm: string,
+    params: Record<string, number>,
+  ): RawResult | RawError;
+  /** reconstruct() that also reports the algorithm's stages. */
+  reconstructWithStages(
     xy: Float64Array,
     algorithm: string,
     params: Record<string, number>,

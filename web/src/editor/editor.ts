@@ -11,6 +11,7 @@ import type {
   Reconstruction,
   ReconstructOptions,
   Score,
+  Stage,
 } from '../core/types';
 import type { ToolHost } from '../input/tools';
 import { loadState, saveState, type SavedState, type StateStorage } from '../io/autosave';
@@ -24,6 +25,7 @@ import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
+import { StageStepper, type StageView } from './stages';
 import { boundsOf, Viewport } from './viewport';
 
 /** What the editor needs of the reconstruction client (RecurveClient has it). */
@@ -65,6 +67,8 @@ export interface EditorHost {
   stateChanged(): void;
   /** Whether "Restore my drawing" can bring back the user's own autosaved drawing. */
   showOwnDrawing(available: boolean): void;
+  /** The stage bar's state changed (on or off, new stages, another step on show). */
+  showStages?(view: StageView): void;
 }
 
 /** Timers for the debounced autosave. */
@@ -128,6 +132,8 @@ export class Editor implements ToolHost {
   lasso: number[] | null = null;
   /** The point under the pointer, or -1. */
   hover = -1;
+  /** The stage bar: off by default, and then reconstructions ask for no stages. */
+  readonly stages: StageStepper;
 
   private readonly client: ReconstructionService;
   private readonly host: EditorHost;
@@ -168,6 +174,11 @@ export class Editor implements ToolHost {
       : null;
     if (this.live) this.live.onUpdate = () => this.liveUpdated();
     this.drawing.onChange((change) => this.drawingChanged(change));
+    this.stages = new StageStepper(this.timers);
+    this.stages.onChange = () => {
+      this.requestDraw();
+      this.host.showStages?.(this.stages.view());
+    };
   }
 
   /** Restores the state from the link (a location hash), else the autosave, else the
@@ -297,6 +308,14 @@ export class Editor implements ToolHost {
     this.requestDraw();
   }
 
+  /** Shows or hides the stage bar; on, the reconstruction is asked again with stages. */
+  setStagesOn(on: boolean): void {
+    this.stages.setOn(on);
+    const stages = this.freshResult()?.stages;
+    if (on && stages) this.stages.setStages(stages);
+    else if (on) this.requestReconstruct();
+  }
+
   // ---- edits the commands make ----
 
   undo(): void {
@@ -349,7 +368,7 @@ export class Editor implements ToolHost {
     // A stale result may index points that no longer exist; draw it only when safe, and
     // not at all when the live session's edges follow the edits.
     const result = this.result && (fresh || (!live && this.resultFits(count))) ? this.result : null;
-    return {
+    const scene: Scene = {
       xy: this.drawing.points.view(),
       pointChanges: this.pointChanges,
       result,
@@ -365,6 +384,34 @@ export class Editor implements ToolHost {
       selection: this.selection,
       layers: this.layers,
     };
+    return this.withStage(scene);
+  }
+
+  /** The circles and points of the stage on show (for the overlay), or null. */
+  stageMarks(): { circles: Float64Array; points: Float64Array } | null {
+    const stage = this.stageOnShow();
+    return stage ? { circles: stage.circles, points: stage.points } : null;
+  }
+
+  /** With a stage on show, its edges in place of the result (drawn as the intermediate
+   * graph is), and no proxy: the stages show auto's. */
+  private withStage(scene: Scene): Scene {
+    const stage = this.stageOnShow();
+    if (!stage) return scene;
+    return {
+      ...scene,
+      result: null,
+      live: null,
+      graph: stage.edges,
+      proxy: null,
+      layers: { ...scene.layers, graph: true, result: false },
+    };
+  }
+
+  private stageOnShow(): Stage | null {
+    const stage = this.stages.current;
+    // Like a stale result, stale stages are drawn only while their indices still exist.
+    return stage && this.resultFits(this.drawing.points.count) ? stage : null;
   }
 
   /** The hovered point in screen coordinates, or null. */
@@ -504,6 +551,7 @@ export class Editor implements ToolHost {
 
   dispose(): void {
     this.live?.dispose();
+    this.stages.dispose();
     if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
     this.saveTimer = null;
   }
@@ -603,8 +651,9 @@ export class Editor implements ToolHost {
 
   private requestReconstruct(): void {
     // While a stroke or drag goes on, the live session shows the curves; the full
-    // reconstruction (polylines, score, Delaunay layer) runs once it ends.
-    this.reconstructDeferred = this.editing && this.live?.active === true;
+    // reconstruction (polylines, score, Delaunay layer) runs once it ends. Stages come
+    // only from a full reconstruction, so with the stage bar on it runs on every edit.
+    this.reconstructDeferred = this.editing && this.live?.active === true && !this.stages.on;
     if (this.reconstructDeferred) return;
     if (this.reconstructQueued) return;
     this.reconstructQueued = true;
@@ -621,7 +670,8 @@ export class Editor implements ToolHost {
     const status = this.host.status;
     let outcome: Outcome;
     try {
-      outcome = await this.client.reconstruct(this.drawing.points.view(), this.options(), {
+      const options = this.stages.on ? { ...this.options(), stages: true } : this.options();
+      outcome = await this.client.reconstruct(this.drawing.points.view(), options, {
         delaunay: this.layers.delaunay,
         truth: this.applicableTruth,
       });
@@ -643,6 +693,7 @@ export class Editor implements ToolHost {
     this.result = outcome.result;
     this.resultVersion = version;
     this.delaunay = outcome.delaunayEdges;
+    if (outcome.result.stages) this.stages.setStages(outcome.result.stages);
     this.live?.setColours(pointColours(outcome.result, this.drawing.points.count));
     this.refreshLayers();
     status.setStats(formatStats(outcome.result.stats));

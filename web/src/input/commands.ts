@@ -51,6 +51,9 @@ export function runAction(host: CommandHost, action: Action): void {
     case 'restore':
       void editor.restoreOwnDrawing();
       break;
+    case 'stages':
+      editor.setStagesOn(!editor.stages.on);
+      break;
     default:
       host.fileAction(action);
   }
@@ -136,6 +139,24 @@ export function shortcuts(host: CommandHost): Shortcut[] {
     });
   });
   list.push(
+    {
+      keys: 'B',
+      action: 'Show or hide the stage bar (step through the algorithm)',
+      match: key('b'),
+      run: () => editor.setStagesOn(!editor.stages.on),
+    },
+    {
+      keys: ',',
+      action: 'Previous stage',
+      match: (e) => e.key === ',' && !e.ctrlKey && !e.metaKey,
+      run: () => editor.stages.previous(),
+    },
+    {
+      keys: '.',
+      action: 'Next stage',
+      match: (e) => e.key === '.' && !e.ctrlKey && !e.metaKey,
+      run: () => editor.stages.next(),
+    },
     { keys: 'X', action: 'Open the examples', match: key('x'), run: () => host.toggleGallery() },
     {
       keys: 'Ctrl+O',

@@ -1,9 +1,16 @@
 // A 2D canvas over the drawing for what follows the pointer (the lasso, the ring around
 // the point under it), so those redraw without touching the drawing's layers, and for the
-// denoised proxy, which has points of its own and so fits neither renderer's point buffers.
+// denoised proxy and an algorithm stage's circles and points, which are not the drawing's
+// own points and so fit neither renderer's point buffers.
 import type { Viewport } from '../editor/viewport';
 import { fitBackingStore, type Scene } from './scene';
 import type { Palette } from './theme';
+
+/** A stage's circles (flat x, y, r) and points (flat x, y), in drawing coordinates. */
+export interface StageMarks {
+  circles: Float64Array;
+  points: Float64Array;
+}
 
 export class Overlay {
   readonly canvas: HTMLCanvasElement;
@@ -29,9 +36,10 @@ export class Overlay {
     palette: Palette,
     proxy: Scene['proxy'] = null,
     view: Viewport | null = null,
+    marks: StageMarks | null = null,
   ): void {
     const ctx = this.ctx;
-    if (!lasso && !hover && !proxy && !this.drawn) return;
+    if (!lasso && !hover && !proxy && !marks && !this.drawn) return;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
     this.drawn = false;
@@ -56,6 +64,10 @@ export class Overlay {
       }
       this.drawn = true;
     }
+    if (marks && view) {
+      this.drawMarks(marks, view, palette);
+      this.drawn = true;
+    }
     if (hover) {
       ctx.strokeStyle = palette.pointSelected;
       ctx.lineWidth = 2;
@@ -76,5 +88,39 @@ export class Overlay {
       ctx.setLineDash([]);
       this.drawn = true;
     }
+  }
+
+  /** Circles as thin rings and points as dots in the proxy's colour; those off screen or
+   * under half a pixel across are skipped, so a large drawing's spheres stay cheap. */
+  private drawMarks(marks: StageMarks, view: Viewport, palette: Palette): void {
+    const ctx = this.ctx;
+    const { circles, points } = marks;
+    const w = view.width;
+    const h = view.height;
+    ctx.strokeStyle = palette.proxy;
+    ctx.lineWidth = 1;
+    ctx.globalAlpha = 0.6;
+    ctx.beginPath();
+    for (let i = 0; i + 2 < circles.length; i += 3) {
+      const r = circles[i + 2] * view.scale;
+      if (!(r >= 0.5)) continue;
+      const x = view.toScreenX(circles[i]);
+      const y = view.toScreenY(circles[i + 1]);
+      if (x + r < 0 || y + r < 0 || x - r > w || y - r > h) continue;
+      ctx.moveTo(x + r, y);
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
+    }
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+    ctx.fillStyle = palette.proxy;
+    ctx.beginPath();
+    for (let i = 0; i + 1 < points.length; i += 2) {
+      const x = view.toScreenX(points[i]);
+      const y = view.toScreenY(points[i + 1]);
+      if (x < -3 || y < -3 || x > w + 3 || y > h + 3) continue;
+      ctx.moveTo(x + 3, y);
+      ctx.arc(x, y, 3, 0, 2 * Math.PI);
+    }
+    ctx.fill();
   }
 }

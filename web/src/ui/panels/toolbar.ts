@@ -19,7 +19,8 @@ export type Action =
   | 'export-png'
   | 'share'
   | 'help'
-  | 'restore';
+  | 'restore'
+  | 'stages';
 
 export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
   { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
@@ -135,6 +136,7 @@ export class Toolbar {
         el('summary', { text: 'Export' }),
         exportList,
       ]),
+      action('stages', 'Stages', 'Step through the algorithm’s stages (B)'),
       action('share', 'Share', 'Copy a link to this drawing'),
       action('help', '?', 'Keyboard shortcuts (?)'),
     ]);
@@ -184,6 +186,11 @@ export class Toolbar {
       box.disabled = available[id] === false;
       box.parentElement!.title = box.disabled ? 'Not available for this drawing or algorithm' : '';
     }
+  }
+
+  /** Shows whether the stage bar is on. */
+  setStagesOn(on: boolean): void {
+    this.actionButtons.get('stages')!.setAttribute('aria-pressed', String(on));
   }
 
   setSpacing(px: number): void {
