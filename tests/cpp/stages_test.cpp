@@ -134,9 +134,11 @@ TEST_P(StagesOfEveryAlgorithm, OffRecordsNothingAndTheResultIsTheSame) {
 }
 
 TEST_P(StagesOfEveryAlgorithm, DegenerateInputsStillEndWithTheResult) {
-  const std::vector<std::vector<Point>> inputs = {
-      {}, {{1, 2}}, {{0, 0}, {1, 1}}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}},
-      {{0, 0}, {1, 0}, {0, 0}, {0, 1}, {1, 0}}};
+  const std::vector<std::vector<Point>> inputs = {{},
+                                                  {{1, 2}},
+                                                  {{0, 0}, {1, 1}},
+                                                  {{0, 0}, {1, 1}, {2, 2}, {3, 3}},
+                                                  {{0, 0}, {1, 0}, {0, 0}, {0, 1}, {1, 0}}};
   for (const auto& points : inputs) {
     SCOPED_TRACE(points.size());
     const Result r = run(points, GetParam(), true);
@@ -389,9 +391,11 @@ std::string arrayAfter(const std::string& json, const std::string& key, std::siz
 
 TEST(CliStages, JsonWithStagesListsThemAndTheLastIsTheResult) {
   std::string text;
-  for (const Point& p : shapes().at("arc")) text += std::to_string(p.x) + " " + std::to_string(p.y) + "\n";
+  for (const Point& p : shapes().at("arc"))
+    text += std::to_string(p.x) + " " + std::to_string(p.y) + "\n";
   const std::string file = test::writeTemp("stages-arc.xy", text);
-  const auto withStages = test::runCli("reconstruct --algorithm sigdt --format json --stages " + file);
+  const auto withStages =
+      test::runCli("reconstruct --algorithm sigdt --format json --stages " + file);
   ASSERT_EQ(withStages.status, 0) << withStages.out;
   const std::string& json = withStages.out;
   std::vector<std::string> found;
@@ -400,8 +404,8 @@ TEST(CliStages, JsonWithStagesListsThemAndTheLastIsTheResult) {
     const std::size_t start = at + 7;
     found.push_back(json.substr(start, json.find('"', start) - start));
   }
-  EXPECT_EQ(found, (std::vector<std::string>{"delaunay", "spheres", "sig", "leaves", "degrees",
-                                             "caps"}));
+  EXPECT_EQ(found,
+            (std::vector<std::string>{"delaunay", "spheres", "sig", "leaves", "degrees", "caps"}));
   EXPECT_NE(json.find("\"caption\":\"SIG ∩ Delaunay"), std::string::npos);
   const std::string resultEdges = arrayAfter(json, "edges");
   const std::string lastStageEdges = arrayAfter(json, "edges", json.rfind("{\"id\":\""));

@@ -74,7 +74,8 @@ void recordRegions(const DelaunayGraph& g, const std::vector<Edge>& edges,
   std::vector<Point> noisy;
   noisy.reserve(region.size());
   for (const std::uint32_t v : region) noisy.push_back(g.points[v]);
-  const std::string counts = std::to_string(region.size()) + " of " + std::to_string(g.vertexCount());
+  const std::string counts =
+      std::to_string(region.size()) + " of " + std::to_string(g.vertexCount());
   std::string caption;
   if (mode == Denoise::off)
     caption = "Regions: denoise is off, so every sample keeps the clean rule's edges";
@@ -136,9 +137,9 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
                    "Proxy: the noisy samples' clusters (circles) at the smallest radius whose "
                    "centroids make a clean curve; the samples are joined in order along it",
                    std::move(ordered), std::move(clusters), coarse->centroids);
-    stages->record("result",
-                   "Result: the clean pieces' edges, and the noisy samples in order along the proxy",
-                   kept);
+    stages->record(
+        "result", "Result: the clean pieces' edges, and the noisy samples in order along the proxy",
+        kept);
   }
   out.edges = std::move(kept);
   out.proxyPoints = coarse->centroids;

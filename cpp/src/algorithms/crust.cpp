@@ -59,7 +59,9 @@ AlgorithmOutput runCrust(const DelaunayGraph& g, const Params&, StageRecorder* s
   if (stages) {
     stages->record("voronoi",
                    "Voronoi vertices: the centres of the Delaunay triangles' circumcircles",
-                   g.edges, {}, std::vector<Point>(withVoronoi.begin() + static_cast<std::ptrdiff_t>(m), withVoronoi.end()));
+                   g.edges, {},
+                   std::vector<Point>(withVoronoi.begin() + static_cast<std::ptrdiff_t>(m),
+                                      withVoronoi.end()));
   }
   const DelaunayGraph both = triangulate(withVoronoi, false, VertexOrder::spatial);
   for (const auto& [a, b] : both.edges) {

@@ -18,8 +18,8 @@ class StageRecorder {
  public:
   void record(std::string id, std::string caption, std::vector<Edge> edges,
               std::vector<Circle> circles = {}, std::vector<Point> points = {}) {
-    stages_.push_back(
-        {std::move(id), std::move(caption), std::move(edges), std::move(circles), std::move(points)});
+    stages_.push_back({std::move(id), std::move(caption), std::move(edges), std::move(circles),
+                       std::move(points)});
   }
   std::size_t size() const { return stages_.size(); }
   std::vector<Stage>& stages() { return stages_; }

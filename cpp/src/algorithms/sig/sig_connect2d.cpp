@@ -75,8 +75,8 @@ class CostQueue {
 // loop (inflate, sculpt), whose length was measured on a copy of the region first.
 class RegionSnapshots {
  public:
-  RegionSnapshots(StageRecorder* stages, std::string id, std::string (*caption)(std::size_t, std::size_t),
-                  std::size_t total)
+  RegionSnapshots(StageRecorder* stages, std::string id,
+                  std::string (*caption)(std::size_t, std::size_t), std::size_t total)
       : stages_(stages), id_(std::move(id)), caption_(caption), loop_(total) {}
   // After each change of the region.
   void changed(const Region& region) {

@@ -186,7 +186,8 @@ EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho,
                      StageRecorder* stages) {
   if (stages) {
     std::vector<Circle> spheres(g.vertexCount());
-    for (std::uint32_t v = 0; v < g.vertexCount(); ++v) spheres[v] = {g.points[v], lengths.nearest[v]};
+    for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
+      spheres[v] = {g.points[v], lengths.nearest[v]};
     stages->record("spheres",
                    "Spheres of influence: around each point, the circle through its nearest "
                    "neighbour",
@@ -218,8 +219,7 @@ EdgeSet initialGraph(const DelaunayGraph& g, const Lengths& lengths, double rho,
   if (!std::isinf(rho)) {
     openCappedEnds(g, lengths, graph);
     if (stages) {
-      stages->record("caps",
-                     "Open ends: the chord that cuts off a curve's last point is removed",
+      stages->record("caps", "Open ends: the chord that cuts off a curve's last point is removed",
                      graph.edges(g));
     }
   }

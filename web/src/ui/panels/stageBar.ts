@@ -41,7 +41,10 @@ export class StageBar {
     'data-testid': 'stage-slider',
     'aria-label': 'Stage',
   });
-  private readonly position = el('span', { class: 'stage-position', 'data-testid': 'stage-position' });
+  private readonly position = el('span', {
+    class: 'stage-position',
+    'data-testid': 'stage-position',
+  });
   private readonly counts = el('span', { class: 'stage-counts', 'data-testid': 'stage-counts' });
   private readonly caption = el('span', {
     class: 'stage-caption',

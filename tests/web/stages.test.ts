@@ -1,0 +1,328 @@
+// Stepping through an algorithm's stages: the typed stages the engine returns (and how
+// they cross the worker boundary), the DOM-free StageStepper, and the editor asking for
+// stages only while the stage bar is on.
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { Outcome, RequestOptions } from '../../web/src/core/client';
+import type { Engine } from '../../web/src/core/engine';
+import { RecurveError } from '../../web/src/core/errors';
+import { packReconstruction, unpackReconstruction } from '../../web/src/core/pack';
+import type { AlgorithmInfo, ReconstructOptions, Stage } from '../../web/src/core/types';
+import { Editor, type EditorHost, type ReconstructionService } from '../../web/src/editor/editor';
+import { defaultExampleId } from '../../web/src/editor/examples';
+import { playIntervalMs, StageStepper, type StageView } from '../../web/src/editor/stages';
+import { loadEngine } from './wasmModule';
+
+let engine: Engine;
+beforeAll(async () => {
+  engine = await loadEngine();
+});
+
+/** n points on a circle of radius 3, a little uneven so no two lengths tie. */
+function circle(n: number): Float64Array {
+  const xy = new Float64Array(2 * n);
+  for (let i = 0; i < n; ++i) {
+    const t = (2 * Math.PI * i) / n + 0.01 * Math.sin(7 * i);
+    xy[2 * i] = 3 * Math.cos(t);
+    xy[2 * i + 1] = 3 * Math.sin(t);
+  }
+  return xy;
+}
+
+describe('engine stages', () => {
+  it('come only when asked, as typed arrays, the last one the result', () => {
+    const xy = circle(40);
+    const plain = engine.reconstruct(xy, { algorithm: 'sigdt' });
+    expect(plain.stages).toBeUndefined();
+    const r = engine.reconstruct(xy, { algorithm: 'sigdt', stages: true });
+    expect(r.edges).toEqual(plain.edges);
+    expect(r.stages?.map((s) => s.id)).toEqual([
+      'delaunay',
+      'spheres',
+      'sig',
+      'leaves',
+      'degrees',
+      'caps',
+    ]);
+    const stages = r.stages!;
+    for (const s of stages) {
+      expect(s.edges).toBeInstanceOf(Uint32Array);
+      expect(s.circles).toBeInstanceOf(Float64Array);
+      expect(s.points).toBeInstanceOf(Float64Array);
+      expect(s.caption.length).toBeGreaterThan(10);
+    }
+    expect(stages[0].edges).toEqual(engine.delaunayEdges(xy));
+    expect(stages.at(-1)!.edges).toEqual(r.edges);
+    // One sphere of influence per point, centred on it, in the caller's coordinates.
+    const spheres = stages[1].circles;
+    expect(spheres.length).toBe(3 * 40);
+    const centres = new Set<string>();
+    for (let i = 0; i < spheres.length; i += 3) centres.add(`${spheres[i]},${spheres[i + 1]}`);
+    for (let i = 0; i < 40; ++i) expect(centres.has(`${xy[2 * i]},${xy[2 * i + 1]}`)).toBe(true);
+  });
+
+  it('refuses a stages flag that is not a boolean', () => {
+    const bad = { algorithm: 'cncur', stages: 'yes' } as unknown as ReconstructOptions;
+    expect(() => engine.reconstruct(circle(10), bad)).toThrow(RecurveError);
+    expect(() => engine.reconstruct(circle(10), bad)).toThrow(/options\.stages must be a boolean/);
+  });
+
+  it('cross the worker boundary with every array transferred', () => {
+    const r = engine.reconstruct(circle(30), { algorithm: 'crust', stages: true });
+    const { packed, transfer } = packReconstruction(r, null);
+    for (const s of r.stages!) {
+      expect(transfer).toContain(s.edges.buffer);
+      expect(transfer).toContain(s.circles.buffer);
+      expect(transfer).toContain(s.points.buffer);
+    }
+    // Transferable means distinct buffers: postMessage refuses one listed twice.
+    expect(new Set(transfer).size).toBe(transfer.length);
+    const back = structuredClone(packed, { transfer });
+    const unpacked = unpackReconstruction(back);
+    expect(unpacked.stages?.map((s) => s.id)).toEqual(['delaunay', 'voronoi', 'crust']);
+    expect(unpacked.stages![1].points.length).toBeGreaterThan(0);
+    expect(
+      unpackReconstruction(
+        packReconstruction(engine.reconstruct(circle(30), { algorithm: 'crust' }), null).packed,
+      ).stages,
+    ).toBeUndefined();
+  });
+});
+
+function stage(id: string, edges = 0): Stage {
+  return {
+    id,
+    caption: `the ${id} stage`,
+    edges: new Uint32Array(2 * edges),
+    circles: new Float64Array(0),
+    points: new Float64Array(0),
+  };
+}
+
+class ManualTimers {
+  private queue = new Map<number, () => void>();
+  private next = 1;
+  delays: number[] = [];
+
+  setTimeout(run: () => void, ms: number): unknown {
+    const id = this.next++;
+    this.queue.set(id, run);
+    this.delays.push(ms);
+    return id;
+  }
+
+  clearTimeout(handle: unknown): void {
+    this.queue.delete(handle as number);
+  }
+
+  get pending(): number {
+    return this.queue.size;
+  }
+
+  runAll(): void {
+    const runs = [...this.queue.values()];
+    this.queue.clear();
+    for (const run of runs) run();
+  }
+}
+
+describe('StageStepper', () => {
+  it('is off by default and then keeps no stages', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    stepper.setStages([stage('a'), stage('b')]);
+    expect(stepper.on).toBe(false);
+    expect(stepper.current).toBeNull();
+    expect(stepper.view()).toMatchObject({ on: false, count: 0, stage: null });
+  });
+
+  it('steps within the list and tells when something changed', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    let changes = 0;
+    stepper.onChange = () => ++changes;
+    stepper.setOn(true);
+    expect(stepper.view()).toMatchObject({ on: true, stage: null, count: 0 });
+    stepper.setStages([stage('a'), stage('b'), stage('c')]);
+    expect(stepper.current?.id).toBe('a');
+    stepper.next();
+    stepper.next();
+    stepper.next();
+    expect(stepper.view()).toMatchObject({ index: 2, count: 3 });
+    stepper.previous();
+    expect(stepper.current?.id).toBe('b');
+    stepper.go(-5);
+    expect(stepper.current?.id).toBe('a');
+    stepper.go(99);
+    expect(stepper.current?.id).toBe('c');
+    const before = changes;
+    stepper.next(); // already at the last: nothing changes
+    expect(changes).toBe(before);
+  });
+
+  it('keeps the stage on show across new stages: by id, or the last', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    stepper.setOn(true);
+    stepper.setStages([stage('delaunay'), stage('sig'), stage('leaves'), stage('result')]);
+    stepper.go(1);
+    stepper.setStages([stage('delaunay'), stage('spheres'), stage('sig'), stage('result')]);
+    expect(stepper.current?.id).toBe('sig');
+    stepper.go(3);
+    stepper.setStages([stage('delaunay'), stage('two-shortest'), stage('delta')]);
+    expect(stepper.current?.id).toBe('delta');
+    stepper.go(1);
+    stepper.setStages([stage('delaunay'), stage('voronoi'), stage('crust')]);
+    expect(stepper.current?.id).toBe('voronoi');
+  });
+
+  it('plays to the last stage and stops there; off forgets everything', () => {
+    const timers = new ManualTimers();
+    const stepper = new StageStepper(timers);
+    stepper.setOn(true);
+    stepper.setStages([stage('a'), stage('b'), stage('c')]);
+    stepper.go(2);
+    stepper.play(); // from the last, playing starts over
+    expect(stepper.view()).toMatchObject({ index: 0, playing: true });
+    timers.runAll();
+    expect(stepper.current?.id).toBe('b');
+    timers.runAll();
+    expect(stepper.view()).toMatchObject({ index: 2, playing: false });
+    expect(timers.pending).toBe(0);
+    expect(timers.delays.every((ms) => ms === playIntervalMs)).toBe(true);
+
+    stepper.go(0);
+    stepper.togglePlay();
+    stepper.togglePlay();
+    expect(stepper.view().playing).toBe(false);
+    expect(timers.pending).toBe(0);
+    stepper.play();
+    stepper.setOn(false);
+    expect(timers.pending).toBe(0);
+    expect(stepper.view()).toMatchObject({ on: false, count: 0, stage: null, playing: false });
+    stepper.setOn(true);
+    expect(stepper.current).toBeNull();
+  });
+});
+
+interface Sent {
+  options: ReconstructOptions;
+  request: RequestOptions;
+}
+
+/** Answers every request with the real engine, recording what was asked. */
+class EngineClient implements ReconstructionService {
+  readonly algorithms: AlgorithmInfo[];
+  readonly sent: Sent[] = [];
+
+  constructor() {
+    this.algorithms = engine.algorithms();
+  }
+
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request: RequestOptions = {},
+  ): Promise<Outcome> {
+    this.sent.push({ options, request });
+    const result = engine.reconstruct(xy.slice(), options);
+    return Promise.resolve({
+      status: 'done',
+      result,
+      delaunayEdges: null,
+      score: null,
+      elapsedMs: 0,
+    });
+  }
+}
+
+function setUp() {
+  const client = new EngineClient();
+  const views: StageView[] = [];
+  const host: EditorHost = {
+    status: {
+      score: { hide() {}, show() {}, unavailable() {} },
+      setStats() {},
+      setDetail() {},
+      showMessage() {},
+      clearMessage() {},
+    },
+    requestDraw() {},
+    showAlgorithm() {},
+    showLayers() {},
+    showHistory() {},
+    stateChanged() {},
+    showOwnDrawing() {},
+    showStages: (view) => views.push(view),
+  };
+  const editor = new Editor({ client, host, timers: new ManualTimers(), storage: null });
+  editor.viewport.resize(800, 600);
+  return { client, editor, views };
+}
+
+async function flush(): Promise<void> {
+  for (let k = 0; k < 5; ++k) await new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+describe('Editor with the stage bar', () => {
+  it('asks for stages only while the bar is on, and draws the stage in place of the result', async () => {
+    const { client, editor, views } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    editor.setAlgorithm('sig-connect2d');
+    await flush();
+    // Off: the requests are exactly what they were without the feature.
+    for (const { options } of client.sent)
+      expect(Object.keys(options).sort()).toEqual(['algorithm', 'params']);
+    expect(editor.result?.stages).toBeUndefined();
+    const plain = editor.scene();
+    expect(plain.result).toBe(editor.result);
+
+    editor.setStagesOn(true);
+    await flush();
+    expect(client.sent.at(-1)!.options).toMatchObject({ algorithm: 'sig-connect2d', stages: true });
+    const ids = editor.stages.view().count;
+    expect(ids).toBeGreaterThanOrEqual(10);
+    expect(views.at(-1)).toMatchObject({ on: true, index: 0 });
+    expect(editor.stages.current?.id).toBe('delaunay');
+    let scene = editor.scene();
+    expect(scene.result).toBeNull();
+    expect(scene.live).toBeNull();
+    expect(scene.graph).toBe(editor.stages.current!.edges);
+    expect(scene.layers).toMatchObject({ graph: true, result: false });
+    expect(editor.layers.result).toBe(true); // the user's layers are left as they were
+
+    editor.stages.next(); // spheres of influence: circles on the overlay, no edges
+    expect(editor.stages.current?.id).toBe('spheres');
+    expect(editor.stageMarks()?.circles.length).toBe(3 * editor.drawing.points.count);
+    editor.stages.go(editor.stages.view().count - 1);
+    expect(editor.scene().graph).toEqual(editor.result!.edges);
+
+    // The drawing changes while stepping: the stages are asked again and the last stays on show.
+    const before = client.sent.length;
+    editor.drawing.add([0.5, 0.5]);
+    await flush();
+    expect(client.sent.length).toBe(before + 1);
+    expect(client.sent.at(-1)!.options.stages).toBe(true);
+    scene = editor.scene();
+    expect(scene.graph).toEqual(editor.result!.edges);
+    expect(editor.stages.current?.id).toBe('sculpt');
+
+    editor.setStagesOn(false);
+    expect(views.at(-1)).toMatchObject({ on: false });
+    expect(editor.scene().result).toBe(editor.result);
+    expect(editor.stageMarks()).toBeNull();
+    editor.drawing.add([0.6, -0.5]);
+    await flush();
+    expect(Object.keys(client.sent.at(-1)!.options).sort()).toEqual(['algorithm', 'params']);
+  });
+
+  it('turning the bar on again reuses the stages of the result on show', async () => {
+    const { client, editor } = setUp();
+    editor.loadExample(defaultExampleId, false);
+    await flush();
+    editor.setStagesOn(true);
+    await flush();
+    const asked = client.sent.length;
+    editor.setStagesOn(false);
+    editor.setStagesOn(true);
+    await flush();
+    expect(client.sent.length).toBe(asked);
+    expect(editor.stages.view().count).toBeGreaterThan(2);
+  });
+});
