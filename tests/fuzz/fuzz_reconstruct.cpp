@@ -85,6 +85,11 @@ void checkInvariants(const std::vector<Point>& pts, const std::string& algorithm
   }
   require(std::equal(walked.begin(), walked.end(), r.edges.begin(), r.edges.end()));
   require(r.stats.edges == r.edges.size() && r.stats.curves == r.polylines.size());
+  // With stages: each over the caller's indices, the last one the result.
+  for (const auto& stage : r.stages) {
+    for (const auto& [a, b] : stage.edges) require(a < b && b < n);
+  }
+  require(r.stages.empty() || r.stages.back().edges == r.edges);
 
   if (algorithm != "sig-connect2d") return;
   // One closed simple polygon through every distinct point when that is possible.
@@ -128,6 +133,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto pts = decodePoints(data[1], data + 2, size - 2);
   recurve::Options options;
   options.algorithm = info.id;
+  options.stages = (data[1] & 0x40) != 0;
   // Half the inputs set each parameter to a value inside its documented range.
   if (data[1] & 0x80) {
     for (const auto& p : info.params)
