@@ -77,7 +77,7 @@ test('the stage bar steps through every stage of sig-connect2d', async () => {
   const resultEdges = parseStats(resultText).edges;
   const resultPurple = await purplePixels(page);
 
-  await page.getByTestId('stages').click();
+  await page.keyboard.press('b');
   assert.equal(await bar.isVisible(), true);
   assert.equal(await page.getByTestId('stages').getAttribute('aria-pressed'), 'true');
   const first = await waitForStages(page);
@@ -163,8 +163,9 @@ test('the stage bar steps through every stage of sig-connect2d', async () => {
   assert.ok(after.edges > before, `${before} → ${after.edges} Delaunay edges`);
   await screenshot(page, 'stages-after-edit');
 
-  // Off: the bar goes and the result curves are back.
-  await page.keyboard.press('b');
+  // Off (the button; B does the same): the bar goes and the result curves are back.
+  await page.getByTestId('stages').click();
+  assert.equal(await page.getByTestId('stages').getAttribute('aria-pressed'), 'false');
   assert.equal(await bar.isVisible(), false);
   await page.keyboard.press('Control+z');
   await waitForStats(page, (s) => s === resultText || s.startsWith('120 points'));
