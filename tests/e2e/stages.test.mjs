@@ -51,6 +51,11 @@ async function barState(page) {
   };
 }
 
+/**
+ * Waits until the bar shows stages and the predicate holds; returns what it shows.
+ * @param {import('playwright-core').Page} page
+ * @param {(state: Awaited<ReturnType<typeof barState>>) => boolean} [predicate]
+ */
 async function waitForStages(page, predicate = () => true) {
   const started = Date.now();
   let last = null;
@@ -173,5 +178,16 @@ test('the stage bar steps through every stage of sig-connect2d', async () => {
   assert.equal(await amberPixels(page), 0);
   assert.ok((await stats(page)).startsWith('120 points'));
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the help lists the stage bar keys', async () => {
+  const { context, page } = await openReadyPage(app.browser, app.server.url);
+  await page.keyboard.press('?');
+  const help = page.getByTestId('help-overlay');
+  await help.waitFor({ state: 'visible' });
+  const text = (await help.textContent()) ?? '';
+  for (const expected of ['Show or hide the stage bar', 'Previous stage', 'Next stage'])
+    assert.ok(text.includes(expected), expected);
   await context.close();
 });
