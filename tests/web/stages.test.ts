@@ -60,6 +60,18 @@ describe('engine stages', () => {
     for (let i = 0; i < 40; ++i) expect(centres.has(`${xy[2 * i]},${xy[2 * i + 1]}`)).toBe(true);
   });
 
+  it('leave no embind handles behind, for every algorithm', () => {
+    const before = engine.liveHandles();
+    expect(before).toEqual(expect.any(Number));
+    for (let round = 0; round < 3; ++round) {
+      for (const a of engine.algorithms()) {
+        const r = engine.reconstruct(circle(30), { algorithm: a.id, stages: true });
+        expect(r.stages!.at(-1)!.edges).toEqual(r.edges);
+      }
+    }
+    expect(engine.liveHandles()).toBe(before);
+  });
+
   it('refuses a stages flag that is not a boolean', () => {
     const bad = { algorithm: 'cncur', stages: 'yes' } as unknown as ReconstructOptions;
     expect(() => engine.reconstruct(circle(10), bad)).toThrow(RecurveError);

@@ -83,6 +83,10 @@ void recordRegions(const DelaunayGraph& g, const std::vector<Edge>& edges,
     caption = "Regions: every sample looks clean, so the clean rule's edges stand";
   else if (mode == Denoise::on)
     caption = "Regions: denoise is on, so every sample (marked) is ordered along a proxy";
+  else if (region.size() == g.vertexCount())
+    caption = "Regions: all " + std::to_string(region.size()) +
+              " samples (marked) lie in pieces that noise broke (zigzagging or very short "
+              "ends), so all are ordered along a proxy";
   else
     caption = "Regions: " + counts +
               " samples (marked) lie in pieces that noise broke (zigzagging or very short "
