@@ -29,6 +29,7 @@ import { RunStatus } from './ui/panels/runStatus';
 import { EmbedBar } from './ui/panels/embedBar';
 import { Gallery } from './ui/panels/gallery';
 import { HelpOverlay } from './ui/panels/help';
+import { StageBar } from './ui/panels/stageBar';
 import { StatusBar } from './ui/panels/statusbar';
 import { Toolbar } from './ui/panels/toolbar';
 
@@ -47,6 +48,7 @@ export class App implements CommandHost {
   private readonly help: HelpOverlay;
   private readonly gallery = new Gallery(examples);
   private readonly about = new AboutPanel();
+  private readonly stageBar = new StageBar();
   private readonly sharing: Sharing;
   private readonly files: FileActions;
   private readonly shortcutList: Shortcut[];
@@ -100,6 +102,10 @@ export class App implements CommandHost {
       showRun: (run) => this.runStatus.show(run),
       confirmSlowRun: (question) => this.slowRunDialog.ask(question),
       showCompare: (comparison) => this.compareView.show(comparison),
+      showStages: (view) => {
+        this.stageBar.show(view);
+        this.toolbar.setStagesOn(view.on);
+      },
     };
     const editor = new Editor({ client, host, sessions, storage: embed ? null : localStorage });
     this.editor = editor;
@@ -146,6 +152,7 @@ export class App implements CommandHost {
       this.toolbar.element,
       this.compareView.bar,
       this.stage,
+      this.stageBar.element,
       this.resultsPanel.element,
       this.status.element,
       this.slowRunDialog.element,
@@ -166,6 +173,10 @@ export class App implements CommandHost {
     this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
     this.toolbar.onSpacing = (px) => (editor.spacing = px);
     this.toolbar.params.onChange = (name, value) => editor.setParam(name, value);
+    this.stageBar.onPrevious = () => editor.stages.previous();
+    this.stageBar.onNext = () => editor.stages.next();
+    this.stageBar.onTogglePlay = () => editor.stages.togglePlay();
+    this.stageBar.onGo = (index) => editor.stages.go(index);
     this.gallery.onPick = (id) => editor.loadExample(id, true);
     this.gallery.onPickCase = (c) => editor.loadCase(c);
     this.gallery.onShow = () => {
@@ -336,6 +347,7 @@ export class App implements CommandHost {
       palette,
       scene.layers.proxy ? scene.proxy : null,
       this.editor.viewport,
+      this.editor.stageMarks(),
     );
   }
 

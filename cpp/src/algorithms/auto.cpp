@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <string>
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -52,10 +53,11 @@ double cosineAt(const Point& v, const Point& p, const Point& q) {
 // that runs straight on into x and one that turns more than going to x would, bring x to
 // degree 4 with its edges in two straight pairs, those neighbours' turning edges are
 // replaced by edges to x, provided each vertex they leave keeps degree 2 (it is another
-// of them, or had one edge more). Only vertices outside `skip` take part. Vertices are
-// visited in lexicographic order, so the result does not depend on input order.
-void joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
-                   std::vector<Edge>& edges) {
+// of them, or had one edge more). Returns how many crossings it joined. Only vertices
+// outside `skip` take part. Vertices are visited in lexicographic order, so the result
+// does not depend on input order.
+std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
+                          std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
   std::vector<std::vector<std::uint32_t>> nbr(n);
   for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
@@ -97,7 +99,7 @@ void joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
     if (!skip[v] && (nbr[v].size() == 2 || nbr[v].size() == 3)) order.push_back(v);
   std::sort(order.begin(), order.end(),
             [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
-  bool changed = false;
+  std::size_t joined = 0;
   std::vector<std::uint32_t> arms;
   for (const std::uint32_t x : order) {
     const std::size_t need = 4 - nbr[x].size();
@@ -138,13 +140,14 @@ void joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
     if (b != none && offB != a) unlink(b, offB);
     for (const std::uint32_t w : chosen)
       if (w != none) nbr[w].push_back(x), nbr[x].push_back(w);
-    changed = true;
+    ++joined;
   }
-  if (!changed) return;
+  if (joined == 0) return 0;
   edges.clear();
   for (std::uint32_t v = 0; v < n; ++v)
     for (const std::uint32_t w : nbr[v])
       if (v < w) edges.emplace_back(v, w);
+  return joined;
 }
 
 // A closed curve the clean rule left open at one gap: a piece that is a single path
@@ -152,9 +155,10 @@ void joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
 // (the same 30 degree bound as at crossings), and the gap no longer than twice the
 // path's median edge. The true ends of an open curve are never both aimed at each other
 // that close; a gap in a closed curve is, because the curve goes on across it. Such a
-// path is closed by its gap. Only paths outside `skip` are looked at.
-void closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
-                       std::vector<Edge>& edges) {
+// path is closed by its gap. Returns how many were closed. Only paths outside `skip` are
+// looked at.
+std::size_t closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
+                              std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
   std::vector<std::vector<std::uint32_t>> nbr(n);
   for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
@@ -186,6 +190,7 @@ void closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
     closing.emplace_back(u, v);
   }
   edges.insert(edges.end(), closing.begin(), closing.end());
+  return closing.size();
 }
 
 enum class Denoise { off = 0, automatic = 1, on = 2 };
@@ -229,18 +234,51 @@ std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Length
   return region;
 }
 
-AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params) {
+// The regions stage: the clean rule's edges, with the samples treated as noisy marked.
+void recordRegions(const DelaunayGraph& g, const std::vector<Edge>& edges,
+                   const std::vector<std::uint32_t>& region, Denoise mode, StageRecorder& stages) {
+  std::vector<Point> noisy;
+  noisy.reserve(region.size());
+  for (const std::uint32_t v : region) noisy.push_back(g.points[v]);
+  const std::string counts =
+      std::to_string(region.size()) + " of " + std::to_string(g.vertexCount());
+  std::string caption;
+  if (mode == Denoise::off)
+    caption = "Regions: denoise is off, so every sample keeps the clean rule's edges";
+  else if (region.empty())
+    caption = "Regions: every sample looks clean, so the clean rule's edges stand";
+  else if (mode == Denoise::on)
+    caption = "Regions: denoise is on, so every sample (marked) is ordered along a proxy";
+  else if (region.size() == g.vertexCount())
+    caption = "Regions: all " + std::to_string(region.size()) +
+              " samples (marked) lie in pieces that noise broke (zigzagging or very short "
+              "ends), so all are ordered along a proxy";
+  else
+    caption = "Regions: " + counts +
+              " samples (marked) lie in pieces that noise broke (zigzagging or very short "
+              "ends) and are ordered along a proxy; the rest keep the clean rule's edges";
+  stages.record("regions", caption, edges, {}, std::move(noisy));
+}
+
+AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
   const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
   AlgorithmOutput out;
   const sig::Lengths lengths = sig::measure(g);
-  out.edges = sig::initialGraph(g, lengths, kCleanReach).edges(g);
+  out.edges = sig::initialGraph(g, lengths, kCleanReach, stages).edges(g);
   const std::vector<std::uint32_t> region = noisyRegion(g, lengths, out.edges, mode);
   if (g.dimension == 2) {
     std::vector<char> noisy(g.vertexCount(), 0);
     for (const std::uint32_t v : region) noisy[v] = 1;
-    joinCrossings(g, noisy, out.edges);
-    closeStraightGaps(g, noisy, out.edges);
+    const std::size_t crossings = joinCrossings(g, noisy, out.edges);
+    const std::size_t gaps = closeStraightGaps(g, noisy, out.edges);
+    if (stages)
+      stages->record("repairs",
+                     "Repairs: " + std::to_string(crossings) +
+                         " crossing samples get both curves' passes back, " + std::to_string(gaps) +
+                         " gaps aimed at from both ends are closed (clean samples only)",
+                     out.edges);
   }
+  if (stages) recordRegions(g, out.edges, region, mode, *stages);
   if (region.empty() || g.dimension < 2) return out;
 
   // The region as a triangulation of its own, unless it is everything.
@@ -270,6 +308,20 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params) {
   for (const auto& [a, b] : coarse->edges) {
     const std::uint32_t p = original(a), q = original(b);
     kept.emplace_back(std::min(p, q), std::max(p, q));
+  }
+  if (stages) {
+    std::vector<Edge> ordered(kept.end() - static_cast<std::ptrdiff_t>(coarse->edges.size()),
+                              kept.end());
+    std::vector<Circle> clusters;
+    clusters.reserve(coarse->centroids.size());
+    for (const Point& c : coarse->centroids) clusters.push_back({c, coarse->radius});
+    stages->record("proxy",
+                   "Proxy: the noisy samples' clusters (circles) at the smallest radius whose "
+                   "centroids make a clean curve; the samples are joined in order along it",
+                   std::move(ordered), std::move(clusters), coarse->centroids);
+    stages->record(
+        "result", "Result: the clean pieces' edges, and the noisy samples in order along the proxy",
+        kept);
   }
   out.edges = std::move(kept);
   out.proxyPoints = coarse->centroids;

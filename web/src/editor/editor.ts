@@ -11,6 +11,7 @@ import type {
   Reconstruction,
   ReconstructOptions,
   Score,
+  Stage,
 } from '../core/types';
 import type { ToolHost } from '../input/tools';
 import { loadState, saveState, type SavedState, type StateStorage } from '../io/autosave';
@@ -27,6 +28,7 @@ import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
+import { StageStepper, type StageView } from './stages';
 import { boundsOf, Viewport } from './viewport';
 
 /** What the editor needs of the reconstruction client (RecurveClient has it). */
@@ -110,6 +112,8 @@ export interface EditorHost {
   confirmSlowRun?(question: SlowRunQuestion): Promise<boolean>;
   /** Compare mode was turned on (with its state) or off (null). */
   showCompare?(comparison: Comparison | null): void;
+  /** The stage bar's state changed (on or off, new stages, another step on show). */
+  showStages?(view: StageView): void;
 }
 
 /** Timers for the debounced autosave. */
@@ -181,6 +185,8 @@ export class Editor implements ToolHost {
   readonly costs = new CostModel();
   /** Compare mode, or null when it is off. */
   comparison: Comparison | null = null;
+  /** The stage bar: off by default, and then reconstructions ask for no stages. */
+  readonly stages: StageStepper;
 
   private readonly client: ReconstructionService;
   private readonly host: EditorHost;
@@ -254,6 +260,11 @@ export class Editor implements ToolHost {
       : null;
     if (this.live) this.live.onUpdate = () => this.liveUpdated();
     this.drawing.onChange((change) => this.drawingChanged(change));
+    this.stages = new StageStepper(this.timers);
+    this.stages.onChange = () => {
+      this.requestDraw();
+      this.host.showStages?.(this.stages.view());
+    };
   }
 
   /** Restores the state from the link (a location hash), else the autosave, else the
@@ -496,6 +507,14 @@ export class Editor implements ToolHost {
     this.requestDraw();
   }
 
+  /** Shows or hides the stage bar; on, the reconstruction is asked again with stages. */
+  setStagesOn(on: boolean): void {
+    this.stages.setOn(on);
+    const stages = this.freshResult()?.stages;
+    if (on && stages) this.stages.setStages(stages);
+    else if (on) this.requestReconstruct();
+  }
+
   // ---- edits the commands make ----
 
   undo(): void {
@@ -550,7 +569,7 @@ export class Editor implements ToolHost {
     // A stale result may index points that no longer exist; draw it only when safe, and
     // not at all when the live session's edges follow the edits.
     const result = this.result && (fresh || (!live && this.resultFits(count))) ? this.result : null;
-    return {
+    const scene: Scene = {
       xy: this.drawing.points.view(),
       pointChanges: this.pointChanges,
       result,
@@ -567,6 +586,34 @@ export class Editor implements ToolHost {
       selection: this.selection,
       layers: this.layers,
     };
+    return this.withStage(scene);
+  }
+
+  /** The circles and points of the stage on show (for the overlay), or null. */
+  stageMarks(): { circles: Float64Array; points: Float64Array } | null {
+    const stage = this.stageOnShow();
+    return stage ? { circles: stage.circles, points: stage.points } : null;
+  }
+
+  /** With a stage on show, its edges in place of the result (drawn as the intermediate
+   * graph is), and no proxy: the stages show auto's. */
+  private withStage(scene: Scene): Scene {
+    const stage = this.stageOnShow();
+    if (!stage) return scene;
+    return {
+      ...scene,
+      result: null,
+      live: null,
+      graph: stage.edges,
+      proxy: null,
+      layers: { ...scene.layers, graph: true, result: false },
+    };
+  }
+
+  private stageOnShow(): Stage | null {
+    const stage = this.stages.current;
+    // Like a stale result, stale stages are drawn only while their indices still exist.
+    return stage && this.resultFits(this.drawing.points.count) ? stage : null;
   }
 
   /** The hovered point in screen coordinates, or null. */
@@ -729,6 +776,7 @@ export class Editor implements ToolHost {
   dispose(): void {
     this.comparison?.close();
     this.live?.dispose();
+    this.stages.dispose();
     if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
     this.saveTimer = null;
   }
@@ -939,8 +987,9 @@ export class Editor implements ToolHost {
 
   private requestReconstruct(): void {
     // While a stroke or drag goes on, the live session shows the curves; the full
-    // reconstruction (polylines, score, Delaunay layer) runs once it ends.
-    this.reconstructDeferred = this.editing && this.live?.active === true;
+    // reconstruction (polylines, score, Delaunay layer) runs once it ends. Stages come
+    // only from a full reconstruction, so with the stage bar on it runs on every edit.
+    this.reconstructDeferred = this.editing && this.live?.active === true && !this.stages.on;
     if (this.reconstructDeferred) return;
     if (this.reconstructQueued) return;
     this.reconstructQueued = true;
@@ -968,7 +1017,8 @@ export class Editor implements ToolHost {
     this.reportRun(run);
     let outcome: Outcome;
     try {
-      outcome = await this.client.reconstruct(this.drawing.points.view(), options, {
+      const asked = this.stages.on ? { ...options, stages: true } : options;
+      outcome = await this.client.reconstruct(this.drawing.points.view(), asked, {
         delaunay: this.layers.delaunay,
         truth: this.applicableTruth,
       });
@@ -1002,6 +1052,7 @@ export class Editor implements ToolHost {
     this.resultParamsVersion = paramsVersion;
     this.resultVersion = version;
     this.delaunay = outcome.delaunayEdges;
+    if (outcome.result.stages) this.stages.setStages(outcome.result.stages);
     this.live?.setColours(pointColours(outcome.result, this.drawing.points.count));
     this.refreshLayers();
     status.setStats(formatStats(outcome.result.stats));

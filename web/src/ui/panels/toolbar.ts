@@ -26,7 +26,8 @@ export type Action =
   | 'delete-selection'
   | 'about'
   | 'compare'
-  | 'results';
+  | 'results'
+  | 'stages';
 
 export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
   { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
@@ -172,6 +173,7 @@ export class Toolbar {
       ]),
       action('compare', 'Compare', 'Compare two algorithms side by side or overlaid'),
       action('results', 'Table', 'Every algorithm on this drawing: edges, curves, time, score'),
+      action('stages', 'Stages', 'Step through the algorithm’s stages (B)'),
       action('share', 'Share', 'Copy a link to this drawing'),
       action('help', '?', 'Keyboard shortcuts (?)'),
     ]);
@@ -240,6 +242,11 @@ export class Toolbar {
       box.disabled = available[id] === false;
       box.parentElement!.title = box.disabled ? 'Not available for this drawing or algorithm' : '';
     }
+  }
+
+  /** Shows whether the stage bar is on. */
+  setStagesOn(on: boolean): void {
+    this.actionButtons.get('stages')!.setAttribute('aria-pressed', String(on));
   }
 
   setSpacing(px: number): void {
