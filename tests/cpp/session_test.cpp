@@ -457,5 +457,76 @@ TEST(Session, IdsAreNeverReused) {
   EXPECT_TRUE(s.contains(2));
 }
 
+// Removing a vertex with many neighbours fills its hole from a triangulation of the hole's
+// own vertices; the result must be the triangulation from scratch, also when the hole's
+// vertices are exactly co-circular (CGAL's symbolic perturbation decides those ties).
+TEST(Session, RemovingAVertexWithManyNeighboursGivesTheTriangulationFromScratch) {
+  // The 108 integer points on the circle of radius 1105 = 5 * 13 * 17, a centre joined to
+  // all of them, and a few points outside so that the circle is not the convex hull.
+  std::vector<Point> points;
+  const int r = 1105;
+  for (int x = -r; x <= r; ++x) {
+    const int y = static_cast<int>(std::lround(std::sqrt(double(r) * r - double(x) * x)));
+    if (x * x + y * y != r * r) continue;
+    points.push_back({double(x), double(y)});
+    if (y != 0) points.push_back({double(x), double(-y)});
+  }
+  ASSERT_EQ(points.size(), 108u);
+  for (const Point& p : {Point{3000, 10}, Point{-2900, 40}, Point{20, 3100}, Point{-30, -3050}})
+    points.push_back(p);
+  for (const char* id : {"cncur", "nn-crust"}) {
+    Session s(algorithm(id));
+    s.insert(points);
+    const PointId centre = s.insert({{0, 0}}).front();
+    std::set<Edge> known;
+    ASSERT_TRUE(applyChanges(s.changes(), known));
+    s.remove({centre});
+    ASSERT_TRUE(applyChanges(s.changes(), known));
+    const std::vector<Edge> edges = s.result().edges;
+    EXPECT_EQ(known, std::set<Edge>(edges.begin(), edges.end())) << id;
+    EXPECT_TRUE(matchesFromScratch(s)) << id << ", exactly co-circular hole";
+
+    // Nearly co-circular: a centre joined to 400 points on a circle, removed again.
+    Session t(algorithm(id));
+    std::vector<Point> ring;
+    for (int k = 0; k < 400; ++k)
+      ring.push_back({std::cos(k * M_PI / 200), std::sin(k * M_PI / 200)});
+    t.insert(ring);
+    const PointId middle = t.insert({{1e-3, -2e-3}}).front();
+    t.remove({middle});
+    EXPECT_TRUE(matchesFromScratch(t)) << id << ", nearly co-circular hole";
+  }
+}
+
+// The edit benchmark's removal: a point added just off a densely sampled curve, whose
+// Delaunay neighbours can number in the hundreds, and removed again.
+TEST(Session, RemovingPointsJustOffADenseCurveMatchesFromScratch) {
+  std::vector<Point> curve;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * M_PI * k / n, radius = 1 + 0.25 * std::sin(5 * t);
+    curve.push_back({radius * std::cos(t), radius * std::sin(t)});
+  }
+  Session s(algorithm("cncur"));
+  s.insert(curve);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double spacing = 2 * M_PI * 1.1 / n;
+  std::set<Edge> known;
+  ASSERT_TRUE(applyChanges(s.changes(), known));
+  for (int round = 0; round < 40; ++round) {
+    const Point p = curve[pick(rng)];
+    const double a = 2 * M_PI * unit(rng), d = 0.3 * spacing * unit(rng);
+    const PointId added = s.insert({{p.x + d * std::cos(a), p.y + d * std::sin(a)}}).front();
+    ASSERT_TRUE(applyChanges(s.changes(), known));
+    s.remove({added});
+    ASSERT_TRUE(applyChanges(s.changes(), known));
+    if (round % 8 == 7) ASSERT_TRUE(matchesFromScratch(s)) << "round " << round;
+  }
+  const std::vector<Edge> edges = s.result().edges;
+  EXPECT_EQ(known, std::set<Edge>(edges.begin(), edges.end()));
+}
+
 }  // namespace
 }  // namespace recurve

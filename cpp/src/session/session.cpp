@@ -96,6 +96,113 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// CGAL fills the hole of a removed vertex of degree d > 7 ear by ear, testing each ear
+// against every vertex left on the hole: O(d^2) in-circle tests, most of them nearly
+// degenerate on points sampled along a curve (whose Delaunay circles touch it at three
+// points), so each can need exact arithmetic. A point just off a densely sampled curve
+// can have hundreds of neighbours; its removal then took up to 100 ms at 1e6 points.
+// From this degree on the hole is filled from a Delaunay triangulation of the hole's
+// own vertices instead (O(d log d)).
+constexpr std::size_t kHoleTriangulationFrom = 40;
+
+// Removes v from the Delaunay triangulation `tr` when it has at least
+// kHoleTriangulationFrom neighbours, none of them infinite, and lives on no upper level
+// of a hierarchy (vertex->up() is null); returns false, having changed nothing,
+// otherwise. The new faces are the Delaunay triangles of v's link that lie inside the
+// hole: each has a circle empty of the remaining points, hence of the link's, and CGAL
+// breaks exact co-circularity by the same symbolic perturbation in both triangulations,
+// so the result is the triangulation CGAL's own removal gives.
+bool removeHighDegree(Level0& tr, VertexHandle v) {
+  if (tr.dimension() != 2 || v->up() != VertexHandle()) return false;
+  std::vector<VertexHandle> link;
+  std::vector<FaceHandle> inner;
+  std::vector<std::pair<FaceHandle, int>> outer;  // across link edge (k, k+1), facing in
+  auto fc = tr.incident_faces(v), done = fc;
+  do {
+    const FaceHandle f = fc;
+    if (tr.is_infinite(f)) return false;
+    const int i = f->index(v);
+    link.push_back(f->vertex(Triangulation::ccw(i)));
+    inner.push_back(f);
+    outer.emplace_back(f->neighbor(i), tr.mirror_index(f, i));
+  } while (++fc != done);
+  const std::size_t d = link.size();
+  if (d < kHoleTriangulationFrom) return false;
+
+  cgal::Triangulation hole;
+  std::vector<std::pair<CgalPoint, std::uint32_t>> points;
+  points.reserve(d);
+  for (std::size_t k = 0; k < d; ++k)
+    points.emplace_back(link[k]->point(), static_cast<std::uint32_t>(k));
+  hole.insert(points.begin(), points.end());
+  if (hole.number_of_vertices() != d || hole.dimension() != 2) return false;
+
+  using HoleFace = cgal::Triangulation::Face_handle;
+  const auto linkEdge = [d](std::uint32_t a, std::uint32_t b) {
+    return (a + 1) % d == b || (b + 1) % d == a;
+  };
+  // The faces inside the hole: to the left of each link edge k -> k+1, then every face
+  // reached from those without crossing a link edge.
+  // A face's info is its place in `faces`, -1 while unreached.
+  std::vector<HoleFace> faces;
+  for (auto f = hole.all_faces_begin(); f != hole.all_faces_end(); ++f) f->info() = -1;
+  std::vector<cgal::Triangulation::Vertex_handle> byLink(d);
+  for (auto w = hole.finite_vertices_begin(); w != hole.finite_vertices_end(); ++w)
+    byLink[w->info()] = w;
+  const auto reach = [&](HoleFace f) {
+    if (hole.is_infinite(f) || f->info() >= 0) return true;
+    f->info() = static_cast<std::int32_t>(faces.size());
+    faces.push_back(f);
+    return faces.size() <= d - 2;
+  };
+  for (std::size_t k = 0; k < d; ++k) {
+    HoleFace f;
+    int i = 0;
+    if (!hole.is_edge(byLink[k], byLink[(k + 1) % d], f, i)) return false;
+    // The face with k and k+1 in counterclockwise order lies to the left of k -> k+1.
+    if (f->vertex(Triangulation::ccw(i))->info() != k) f = f->neighbor(i);
+    if (hole.is_infinite(f) || !reach(f)) return false;
+  }
+  for (std::size_t next = 0; next < faces.size(); ++next) {
+    const HoleFace f = faces[next];
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t a = f->vertex(Triangulation::cw(j))->info();
+      const std::uint32_t b = f->vertex(Triangulation::ccw(j))->info();
+      if (linkEdge(a, b)) continue;
+      if (hole.is_infinite(f->neighbor(j)) || !reach(f->neighbor(j))) return false;
+    }
+  }
+  if (faces.size() != d - 2) return false;
+
+  // Commit: new faces over the link's vertices, glued to each other and to the outside.
+  auto& tds = tr.tds();
+  std::vector<FaceHandle> created(faces.size());
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const HoleFace f = faces[k];
+    created[k] = tds.create_face(link[f->vertex(0)->info()], link[f->vertex(1)->info()],
+                                 link[f->vertex(2)->info()]);
+  }
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const HoleFace f = faces[k];
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t a = f->vertex(Triangulation::ccw(j))->info();
+      const std::uint32_t b = f->vertex(Triangulation::cw(j))->info();
+      if (!linkEdge(a, b)) {
+        created[k]->set_neighbor(j, created[f->neighbor(j)->info()]);
+        continue;
+      }
+      // Link edge a -> b seen from inside is k -> k+1 with k = a.
+      const auto [out, oi] = outer[a];
+      created[k]->set_neighbor(j, out);
+      out->set_neighbor(oi, created[k]);
+    }
+  }
+  for (std::size_t k = 0; k < d; ++k) link[k]->set_face(outer[k].first);
+  for (const FaceHandle f : inner) tds.delete_face(f);
+  tds.delete_vertex(v);
+  return true;
+}
+
 }  // namespace
 
 struct Session::Impl {
@@ -220,7 +327,7 @@ struct Session::Impl {
       hint = VertexHandle();
       forEachNeighbour(v, [&](VertexHandle w) { hint = w; });
     }
-    dt.remove(v);
+    if (!removeHighDegree(static_cast<Level0&>(dt), v)) dt.remove(v);
     sites[s].vertex = VertexHandle();
     sites[s].count = 0;
   }
