@@ -144,18 +144,46 @@ if (!args.includes('--no-edits')) {
   for (const line of lines) console.log(line);
 }
 
-// Frame times in the app (tests/bench/frames.mjs): headless Chromium on a fresh
-// build of the app, panning, zooming, stroking and dragging on 100,000 points.
-// --no-frames skips it.
-if (!args.includes('--no-frames')) {
+// The app in headless Chromium on a fresh build: the core in its worker (cold and warm,
+// against native on the same points), page opened and gallery pick to curves
+// (tests/bench/browser.mjs; --no-browser skips it, --browser-sizes 10000,100000,1000000),
+// then frame times (below).
+const browserSection = !args.includes('--no-browser');
+if (browserSection || !args.includes('--no-frames')) {
   execFileSync('npx', ['vite', 'build', '--config', 'web/vite.config.ts', '--logLevel', 'error'], {
     cwd: root,
     stdio: 'inherit',
   });
-  const table = execFileSync('node', [path.join(root, 'tests/bench/frames.mjs')], {
-    cwd: root,
-    encoding: 'utf8',
+}
+if (browserSection) {
+  const { browserBenchmark } = await import('./browser.mjs');
+  const lines = await browserBenchmark({
+    nativeCli: path.join(root, 'build/native/recurve'),
+    sizes: option('browser-sizes', '10000,100000,1000000').split(',').map(Number),
+    algorithm: 'cncur',
+    coldRuns: 2,
+    pages: true,
+    examples: [
+      ['blob', 160],
+      ['hundred-thousand', 100_000],
+      ['large', 1_000_000],
+    ],
   });
   console.log('');
-  console.log(table.trimEnd());
+  for (const line of lines) console.log(line);
+}
+
+// Frame times in the app (tests/bench/frames.mjs): headless Chromium on the build,
+// panning, zooming, stroking and dragging on 100,000 points. --no-frames skips it.
+// Then the same on the million-point example (--frames-examples to choose).
+if (!args.includes('--no-frames')) {
+  for (const example of option('frames-examples', 'hundred-thousand,large').split(',')) {
+    const table = execFileSync(
+      'node',
+      [path.join(root, 'tests/bench/frames.mjs'), '--example', example],
+      { cwd: root, encoding: 'utf8' },
+    );
+    console.log('');
+    console.log(table.trimEnd());
+  }
 }

@@ -26,9 +26,28 @@ export class LiveEdges {
   private ids = new Uint32Array(64);
   /** Open addressing over id pairs: slot + 1, or 0 for an empty entry. */
   private table = new Int32Array(64);
+  /** With trackChanges(): the drawn edges added and removed since takeChanges(), as
+   * (index a, index b, colour, +1 | -1) quadruples; null after a change of every slot. */
+  private journal: number[] | null = null;
+  private tracking = false;
+
+  /** Starts keeping the journal that takeChanges() hands out (for partial redraws). */
+  trackChanges(): void {
+    this.tracking = true;
+    this.journal ??= [];
+  }
+
+  /** The edges added and removed since the last call (see `journal`), or null when
+   * every slot may have changed (cleared, renumbered, recoloured) or nothing was kept. */
+  takeChanges(): number[] | null {
+    const out = this.journal;
+    this.journal = this.tracking ? [] : null;
+    return out;
+  }
 
   clear(): void {
     ++this.version;
+    this.journal = null;
     this.count = 0;
     this.table.fill(0);
     this.dirty.markAll();
@@ -48,6 +67,7 @@ export class LiveEdges {
     this.ids[2 * slot + 1] = b;
     this.setPair(slot, ia, ib);
     this.colours[slot] = colour;
+    if (ia >= 0 && ib >= 0 && ia !== ib) this.journal?.push(ia, ib, colour, 1);
     let h = hash(a, b) & (this.table.length - 1);
     while (this.table[h] !== 0) h = (h + 1) & (this.table.length - 1);
     this.table[h] = slot + 1;
@@ -60,6 +80,9 @@ export class LiveEdges {
     if (entry < 0) return false;
     const slot = this.table[entry] - 1;
     ++this.version;
+    if (this.pairs[2 * slot] !== this.pairs[2 * slot + 1]) {
+      this.journal?.push(this.pairs[2 * slot], this.pairs[2 * slot + 1], this.colours[slot], -1);
+    }
     this.deleteEntry(entry);
     const last = --this.count;
     if (slot !== last) {
@@ -81,6 +104,7 @@ export class LiveEdges {
   /** Re-derives every slot's indices after the drawing renumbered its points. */
   remap(indexOfId: Int32Array): void {
     ++this.version;
+    this.journal = null;
     for (let s = 0; s < this.count; ++s) {
       const a = this.ids[2 * s];
       const b = this.ids[2 * s + 1];
@@ -95,6 +119,7 @@ export class LiveEdges {
 
   /** Sets every slot's colour from a per-index table (unknownColour past its end). */
   recolour(colourOfIndex: Uint8Array): void {
+    this.journal = null;
     for (let s = 0; s < this.count; ++s) {
       this.colours[s] = edgeColour(colourOfIndex, this.pairs[2 * s], this.pairs[2 * s + 1]);
     }

@@ -5,6 +5,7 @@
 import type { Reconstruction } from '../core/types';
 import { polylineColours, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
+import { livePartialScene, PartialFrames } from './partialFrame';
 import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
 import type { Palette } from './theme';
 import type { Viewport } from '../editor/viewport';
@@ -24,6 +25,8 @@ export class Renderer implements SceneRenderer {
   private dotLayer: HTMLCanvasElement | null = null;
   /** Live edge slots sorted by colour class (see drawLive). */
   private liveOrder = new Uint32Array(0);
+  /** Repaints only what an edit changed while a gesture edits a large live drawing. */
+  private readonly partial = new PartialFrames();
 
   constructor(canvas: HTMLCanvasElement) {
     this.canvas = canvas;
@@ -38,7 +41,17 @@ export class Renderer implements SceneRenderer {
   }
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
-    scene.pointChanges.take(); // nothing kept between frames here
+    const pointChange = scene.pointChanges.take();
+    const geometry = { dpr: this.dpr, width: this.canvas.width, height: this.canvas.height };
+    const followable = scene.xy.length / 2 > denseThreshold && livePartialScene(scene);
+    if (followable && this.partial.draw(this.ctx, scene, view, palette, geometry, pointChange))
+      return;
+    this.drawAll(scene, view, palette);
+    if (followable) this.partial.baseline(scene, view, palette, geometry);
+    else this.partial.reset();
+  }
+
+  private drawAll(scene: Scene, view: Viewport, palette: Palette): void {
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = palette.background;

@@ -1,0 +1,138 @@
+// Partial frames: while a stroke or a drag edits a large drawing through the live session,
+// the 2D canvas repaints only around the edit. What it shows must be what a full redraw
+// of the same state paints.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import {
+  canvasBox,
+  openReadyPage,
+  screenshot,
+  stats,
+  useServerAndBrowser,
+  waitForStats,
+} from './harness.mjs';
+
+const app = useServerAndBrowser();
+
+/** The drawing canvas's RGBA pixels. */
+async function canvasPixels(page) {
+  const base64 = await page.evaluate(() => {
+    const canvas = /** @type {HTMLCanvasElement} */ (
+      document.querySelector('[data-testid="canvas"]')
+    );
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
+    let text = '';
+    for (let i = 0; i < data.length; i += 0x8000)
+      text += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return btoa(text);
+  });
+  return Buffer.from(base64, 'base64');
+}
+
+/** Pixels whose colour differs by more than `tolerance` in some channel. */
+function differingPixels(a, b, tolerance = 40) {
+  assert.equal(a.length, b.length);
+  let count = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    if (
+      Math.abs(a[i] - b[i]) > tolerance ||
+      Math.abs(a[i + 1] - b[i + 1]) > tolerance ||
+      Math.abs(a[i + 2] - b[i + 2]) > tolerance
+    )
+      ++count;
+  }
+  return count;
+}
+
+/** Waits until the live session's counts in the status bar hold still. */
+async function settledWhileEditing(page) {
+  let last = '';
+  for (let still = 0; still < 8;) {
+    await page.waitForTimeout(100);
+    const text = await stats(page);
+    still = text === last && text.startsWith('Editing') ? still + 1 : 0;
+    last = text;
+  }
+  return last;
+}
+
+/** Toggles the points layer off and on, each in its own frame: both are full redraws. */
+async function redrawInFull(page) {
+  for (let k = 0; k < 2; ++k) {
+    await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          /** @type {HTMLInputElement} */ (
+            document.querySelector('[data-testid="layer-points"]')
+          ).click();
+          requestAnimationFrame(() => requestAnimationFrame(resolve));
+        }),
+    );
+  }
+}
+
+test('a stroke and a drag on 100,000 live points show what a full redraw paints', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await page.getByTestId('examples').click();
+  await page.getByTestId('example-hundred-thousand').click();
+  await waitForStats(page, (s) => s.startsWith('100,000 points'), 120_000);
+  await page.keyboard.press('Escape');
+  await page.getByTestId('algorithm').selectOption('cncur');
+  await page.getByTestId('busy').waitFor({ state: 'hidden', timeout: 120_000 });
+  await waitForStats(page, (s) => /^100,000 points · .* curves? · /.test(s), 120_000);
+  const box = await canvasBox(page);
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  const pixelCount = (box.width * box.height) | 0;
+
+  // A stroke across several of the example's curves, the button still held at its end.
+  await page.getByTestId('tool-stroke').click();
+  await page.mouse.move(cx - 250, cy - 120);
+  await page.mouse.down();
+  for (let k = 1; k <= 40; ++k) {
+    await page.mouse.move(cx - 250 + 12 * k, cy - 120 + 6 * k);
+    await page.waitForTimeout(16);
+  }
+  await settledWhileEditing(page);
+  const afterStroke = await canvasPixels(page);
+  await screenshot(page, 'partial-frames-stroke');
+  await redrawInFull(page);
+  const strokeFull = await canvasPixels(page);
+  const strokeDiff = differingPixels(afterStroke, strokeFull);
+  await page.mouse.up();
+  assert.ok(
+    strokeDiff <= pixelCount / 2000,
+    `${strokeDiff} pixels differ between the partial frames and a full redraw after a stroke`,
+  );
+
+  // A drag of the stroke's first point around a loop, the button still held.
+  await page.getByTestId('busy').waitFor({ state: 'hidden', timeout: 120_000 });
+  await page.getByTestId('tool-move').click();
+  await page.mouse.move(cx - 250, cy - 120);
+  await page.mouse.down();
+  for (let k = 1; k <= 40; ++k) {
+    const t = (2 * Math.PI * k) / 40;
+    await page.mouse.move(cx - 250 + 50 * Math.sin(t), cy - 120 + 50 * (1 - Math.cos(t)) + k);
+    await page.waitForTimeout(16);
+  }
+  await settledWhileEditing(page);
+  const afterDrag = await canvasPixels(page);
+  await screenshot(page, 'partial-frames-drag');
+  await redrawInFull(page);
+  const dragFull = await canvasPixels(page);
+  const dragDiff = differingPixels(afterDrag, dragFull);
+  await page.mouse.up();
+  assert.ok(
+    dragDiff <= pixelCount / 2000,
+    `${dragDiff} pixels differ between the partial frames and a full redraw after a drag`,
+  );
+  // Something was drawn where the stroke went: the comparison is not of two empty canvases.
+  assert.ok(differingPixels(afterStroke, afterDrag) > 0, 'the drag changed nothing');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,0 +1,616 @@
+// Partial redraws of the 2D canvas while a stroke or drag edits a large drawing: the view
+// holds still during such a gesture, and an edit changes a few points and the edges
+// around them. So a full frame of the live layer also records what it drew (point
+// positions, edges, a grid of screen cells listing them), and the following frames
+// repaint only the rectangle around what changed, with what the grid lists there: their
+// cost follows the edit, not the drawing's size. Anything else (a new view, a new result,
+// a changed layer, edits spread far) falls back to a full frame.
+import { resultColour } from './colours';
+import type { LiveEdges } from './liveEdges';
+import type { Scene } from './scene';
+import type { Palette } from './theme';
+import type { Viewport } from '../editor/viewport';
+
+/** Screen cell size of the grid, in CSS pixels. */
+const cellSize = 32;
+/** Edges spanning more cells than this are kept in one list, checked every time. */
+const maxEdgeCells = 64;
+/** Past this many edits since the full frame, a full frame is cheaper to reason about. */
+const maxDynamic = 20_000;
+/** A repaint larger than this fraction of the canvas is done as a full frame. */
+const maxAreaFraction = 0.3;
+/** Radius of the ring around an open end and its line width (CSS px), as render.ts. */
+const ringRadius = 6;
+const ringWidth = 2;
+
+export interface FrameGeometry {
+  dpr: number;
+  /** Backing store size in device pixels. */
+  width: number;
+  height: number;
+}
+
+/** Key of what a full frame depends on besides points and live edges. */
+function frameKey(scene: Scene, view: Viewport, palette: Palette, g: FrameGeometry): string {
+  const l = scene.layers;
+  return JSON.stringify([
+    view.scale,
+    view.offsetX,
+    view.offsetY,
+    view.width,
+    view.height,
+    g.dpr,
+    g.width,
+    g.height,
+    l.points,
+    l.result,
+    palette,
+  ]);
+}
+
+/** Whether a frame shows only points and live edges (what partial frames can redraw). */
+export function livePartialScene(scene: Scene): boolean {
+  const l = scene.layers;
+  return (
+    scene.live !== null &&
+    scene.result === null &&
+    scene.selection === null &&
+    !(l.delaunay && (scene.delaunay || scene.liveDelaunay)) &&
+    !(l.graph && scene.graph) &&
+    !(l.truth && scene.truth)
+  );
+}
+
+const edgeKey = (a: number, b: number) => (a < b ? a * 4194304 + b : b * 4194304 + a);
+
+export class PartialFrames {
+  private key = '';
+  private live: LiveEdges | null = null;
+  /** Point positions as last drawn (flat x, y); grows with appended points. */
+  private drawn = new Float64Array(0);
+  private drawnCount = 0;
+  /** Points in the full frame. */
+  private staticCount = 0;
+  // Edges of the full frame: ends, colour, removed since.
+  private ea = new Uint32Array(0);
+  private eb = new Uint32Array(0);
+  private ec = new Uint8Array(0);
+  private removed = new Uint8Array(0);
+  private stamp = new Uint32Array(0);
+  private frame = 0;
+  // Per point of the full frame: its edges (CSR), whether it moved since.
+  private adjStart = new Uint32Array(0);
+  private adjEdge = new Uint32Array(0);
+  private moved = new Uint8Array(0);
+  /** Edge count per point (for open-end rings), all points drawn. */
+  private degree = new Int32Array(0);
+  // Screen grid (CSR): edges and points of the full frame per cell.
+  private cols = 0;
+  private rows = 0;
+  private cellEdgeStart = new Uint32Array(0);
+  private cellEdges = new Uint32Array(0);
+  private cellPointStart = new Uint32Array(0);
+  private cellPoints = new Uint32Array(0);
+  private longEdges: number[] = [];
+  // Since the full frame: edges added (key -> [a, b, colour]), points moved or added.
+  private added = new Map<number, [number, number, number]>();
+  private addedAt = new Map<number, number[]>();
+  private dynamicPoints: number[] = [];
+  private dynamicMark = new Set<number>();
+  private ready = false;
+  private dotLayer: HTMLCanvasElement | null = null;
+  private rgba: { colour: string; value: number } | null = null;
+
+  /** A CSS colour as a little-endian RGBA word (as render.ts plots points). */
+  private pointRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
+    if (this.rgba?.colour === colour) return this.rgba.value;
+    ctx.save();
+    ctx.fillStyle = colour;
+    ctx.fillRect(0, 0, 1, 1);
+    const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+    ctx.clearRect(0, 0, 1, 1);
+    ctx.restore();
+    const value = ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
+    this.rgba = { colour, value };
+    return value;
+  }
+
+  /** Forget the baseline (a frame this class cannot follow was drawn). */
+  reset(): void {
+    this.ready = false;
+    this.live = null;
+  }
+
+  /** Records a full frame of a live scene (see livePartialScene) as the baseline. */
+  baseline(scene: Scene, view: Viewport, palette: Palette, g: FrameGeometry): void {
+    const live = scene.live!;
+    live.trackChanges();
+    live.takeChanges();
+    this.key = frameKey(scene, view, palette, g);
+    this.live = live;
+    const n = scene.xy.length / 2;
+    this.staticCount = n;
+    this.drawnCount = n;
+    if (this.drawn.length < 2 * n + 1024) this.drawn = new Float64Array(2 * n + 4096);
+    this.drawn.set(scene.xy);
+    // Edges.
+    let m = 0;
+    const ea = (this.ea = new Uint32Array(live.count));
+    const eb = (this.eb = new Uint32Array(live.count));
+    const ec = (this.ec = new Uint8Array(live.count));
+    for (let s = 0; s < live.count; ++s) {
+      const a = live.pairs[2 * s];
+      const b = live.pairs[2 * s + 1];
+      if (a === b || a >= n || b >= n) continue;
+      ea[m] = a;
+      eb[m] = b;
+      ec[m] = live.colours[s];
+      ++m;
+    }
+    this.ea = ea.subarray(0, m);
+    this.eb = eb.subarray(0, m);
+    this.ec = ec.subarray(0, m);
+    this.removed = new Uint8Array(m);
+    this.stamp = new Uint32Array(m);
+    this.frame = 0;
+    // Adjacency and degrees.
+    const start = (this.adjStart = new Uint32Array(n + 1));
+    for (let e = 0; e < m; ++e) {
+      ++start[ea[e] + 1];
+      ++start[eb[e] + 1];
+    }
+    if (this.degree.length < n + 1024) this.degree = new Int32Array(n + 4096);
+    else this.degree.fill(0);
+    for (let i = 0; i < n; ++i) {
+      this.degree[i] = start[i + 1];
+      start[i + 1] += start[i];
+    }
+    const fill = start.slice(0, n);
+    const adj = (this.adjEdge = new Uint32Array(2 * m));
+    for (let e = 0; e < m; ++e) {
+      adj[fill[ea[e]]++] = e;
+      adj[fill[eb[e]]++] = e;
+    }
+    this.moved = new Uint8Array(n);
+    // Grid.
+    this.cols = Math.max(1, Math.ceil(view.width / cellSize));
+    this.rows = Math.max(1, Math.ceil(view.height / cellSize));
+    const cells = this.cols * this.rows;
+    const xy = scene.xy;
+    const cellOf = (i: number) =>
+      this.cellAt(view.toScreenX(xy[2 * i]), view.toScreenY(xy[2 * i + 1]));
+    const pointStart = (this.cellPointStart = new Uint32Array(cells + 1));
+    const cellOfPoint = new Int32Array(n);
+    for (let i = 0; i < n; ++i) {
+      const c = cellOf(i);
+      cellOfPoint[i] = c;
+      if (c >= 0) ++pointStart[c + 1];
+    }
+    for (let c = 0; c < cells; ++c) pointStart[c + 1] += pointStart[c];
+    const pointFill = pointStart.slice(0, cells);
+    const points = (this.cellPoints = new Uint32Array(pointStart[cells]));
+    for (let i = 0; i < n; ++i) if (cellOfPoint[i] >= 0) points[pointFill[cellOfPoint[i]]++] = i;
+    // Edges by the cells their bounding box covers (most edges lie in one cell).
+    this.longEdges = [];
+    const edgeStart = (this.cellEdgeStart = new Uint32Array(cells + 1));
+    const span = new Int32Array(4 * m);
+    for (let e = 0; e < m; ++e) {
+      const r = this.cellRange(view, xy, ea[e], eb[e]);
+      span.set(r, 4 * e);
+      if (r[0] > r[2] || r[1] > r[3]) continue;
+      if ((r[2] - r[0] + 1) * (r[3] - r[1] + 1) > maxEdgeCells) {
+        this.longEdges.push(e);
+        span[4 * e] = 1;
+        span[4 * e + 2] = 0;
+        continue;
+      }
+      for (let y = r[1]; y <= r[3]; ++y)
+        for (let x = r[0]; x <= r[2]; ++x) ++edgeStart[y * this.cols + x + 1];
+    }
+    for (let c = 0; c < cells; ++c) edgeStart[c + 1] += edgeStart[c];
+    const edgeFill = edgeStart.slice(0, cells);
+    const cellEdges = (this.cellEdges = new Uint32Array(edgeStart[cells]));
+    for (let e = 0; e < m; ++e) {
+      const x0 = span[4 * e];
+      const y0 = span[4 * e + 1];
+      const x1 = span[4 * e + 2];
+      const y1 = span[4 * e + 3];
+      for (let y = y0; y <= y1; ++y)
+        for (let x = x0; x <= x1; ++x) cellEdges[edgeFill[y * this.cols + x]++] = e;
+    }
+    this.added.clear();
+    this.addedAt.clear();
+    this.dynamicPoints = [];
+    this.dynamicMark.clear();
+    this.ready = true;
+  }
+
+  /**
+   * Repaints what changed since the last frame, if this frame can follow the baseline;
+   * false when a full frame is needed. `pointChange` is what the scene's pointChanges
+   * gave for this frame.
+   */
+  draw(
+    ctx: CanvasRenderingContext2D,
+    scene: Scene,
+    view: Viewport,
+    palette: Palette,
+    g: FrameGeometry,
+    pointChange: 'all' | null | { from: number; to: number },
+  ): boolean {
+    const live = this.live;
+    if (!this.ready || !live || scene.live !== live || !livePartialScene(scene)) return false;
+    const changes = live.takeChanges();
+    if (changes === null || pointChange === 'all') return false;
+    if (frameKey(scene, view, palette, g) !== this.key) return false;
+    const xy = scene.xy;
+    const n = xy.length / 2;
+    if (n < this.drawnCount) return false;
+    const moves = pointChange ? pointChange.to - pointChange.from : 0;
+    if (this.added.size + this.dynamicPoints.length + changes.length / 4 + moves > maxDynamic)
+      return false;
+    if (2 * n > this.drawn.length || n > this.degree.length) return false;
+
+    const box = new Damage(g);
+    const dpr = g.dpr;
+    const ringPad = (ringRadius + ringWidth) * dpr + 2;
+    const dot = (x: number, y: number) => {
+      const px = Math.floor(view.toScreenX(x) * dpr);
+      const py = Math.floor(view.toScreenY(y) * dpr);
+      box.add(px - 1, py - 1, px + 3, py + 3);
+    };
+    const ring = (x: number, y: number) => {
+      const px = view.toScreenX(x) * dpr;
+      const py = view.toScreenY(y) * dpr;
+      box.add(px - ringPad, py - ringPad, px + ringPad, py + ringPad);
+    };
+    const drawnX = (i: number) => this.drawn[2 * i];
+    const drawnY = (i: number) => this.drawn[2 * i + 1];
+    const segment = (ax: number, ay: number, bx: number, by: number) => {
+      const x0 = view.toScreenX(ax) * dpr;
+      const y0 = view.toScreenY(ay) * dpr;
+      const x1 = view.toScreenX(bx) * dpr;
+      const y1 = view.toScreenY(by) * dpr;
+      box.add(
+        Math.min(x0, x1) - 2,
+        Math.min(y0, y1) - 2,
+        Math.max(x0, x1) + 2,
+        Math.max(y0, y1) + 2,
+      );
+    };
+    const degreeChanged = (i: number, before: number) => {
+      const after = this.degree[i];
+      if ((before === 1) !== (after === 1)) {
+        if (i < this.drawnCount) ring(drawnX(i), drawnY(i));
+        ring(xy[2 * i], xy[2 * i + 1]);
+      }
+    };
+
+    // Points that moved or arrived: their dots, rings and edges, before and after.
+    const from = pointChange ? pointChange.from : 0;
+    const to = pointChange ? Math.min(pointChange.to, n) : 0;
+    for (let i = from; i < to; ++i) {
+      const had = i < this.drawnCount;
+      if (had) dot(drawnX(i), drawnY(i));
+      dot(xy[2 * i], xy[2 * i + 1]);
+      if (this.degree[i] === 1) {
+        if (had) ring(drawnX(i), drawnY(i));
+        ring(xy[2 * i], xy[2 * i + 1]);
+      }
+      this.forEachEdge(i, (a, b) => {
+        if (had) segment(drawnX(a), drawnY(a), drawnX(b), drawnY(b));
+        segment(xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1]);
+      });
+      if (i < this.staticCount) this.moved[i] = 1;
+      if (!this.dynamicMark.has(i)) {
+        this.dynamicMark.add(i);
+        this.dynamicPoints.push(i);
+      }
+    }
+    // Edges that came and went: where they were drawn, and where they are now.
+    for (let k = 0; k + 3 < changes.length; k += 4) {
+      const a = changes[k];
+      const b = changes[k + 1];
+      if (a >= n || b >= n) return false;
+      const before = [this.degree[a], this.degree[b]];
+      const key = edgeKey(a, b);
+      if (changes[k + 3] > 0) {
+        this.added.set(key, [a, b, changes[k + 2]]);
+        for (const i of [a, b]) {
+          const list = this.addedAt.get(i);
+          if (list) list.push(key);
+          else this.addedAt.set(i, [key]);
+        }
+        ++this.degree[a];
+        ++this.degree[b];
+        segment(xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1]);
+      } else {
+        if (!this.added.delete(key)) {
+          const e = this.staticEdge(a, b);
+          if (e < 0) return false;
+          this.removed[e] = 1;
+        }
+        --this.degree[a];
+        --this.degree[b];
+        if (a < this.drawnCount && b < this.drawnCount)
+          segment(drawnX(a), drawnY(a), drawnX(b), drawnY(b));
+      }
+      degreeChanged(a, before[0]);
+      degreeChanged(b, before[1]);
+    }
+    for (let i = from; i < to; ++i) {
+      this.drawn[2 * i] = xy[2 * i];
+      this.drawn[2 * i + 1] = xy[2 * i + 1];
+    }
+    this.drawnCount = Math.max(this.drawnCount, to);
+    const r = box.clipped();
+    if (!r) return true;
+    if ((r.x1 - r.x0) * (r.y1 - r.y0) > maxAreaFraction * g.width * g.height) return false;
+    this.repaint(ctx, scene, view, palette, g, r);
+    return true;
+  }
+
+  /** Calls visit(a, b) for each present edge at point i (a, b: drawing indices). */
+  private forEachEdge(i: number, visit: (a: number, b: number) => void): void {
+    if (i < this.staticCount) {
+      for (let k = this.adjStart[i]; k < this.adjStart[i + 1]; ++k) {
+        const e = this.adjEdge[k];
+        if (!this.removed[e]) visit(this.ea[e], this.eb[e]);
+      }
+    }
+    for (const key of this.addedAt.get(i) ?? []) {
+      const edge = this.added.get(key);
+      if (edge) visit(edge[0], edge[1]);
+    }
+  }
+
+  /** The full frame's edge between a and b, or -1. */
+  private staticEdge(a: number, b: number): number {
+    if (a >= this.staticCount || b >= this.staticCount) return -1;
+    for (let k = this.adjStart[a]; k < this.adjStart[a + 1]; ++k) {
+      const e = this.adjEdge[k];
+      if (
+        !this.removed[e] &&
+        ((this.ea[e] === a && this.eb[e] === b) || (this.ea[e] === b && this.eb[e] === a))
+      )
+        return e;
+    }
+    return -1;
+  }
+
+  private cellAt(sx: number, sy: number): number {
+    if (!(sx >= 0 && sy >= 0)) return -1;
+    const x = Math.floor(sx / cellSize);
+    const y = Math.floor(sy / cellSize);
+    if (x >= this.cols || y >= this.rows) return -1;
+    return y * this.cols + x;
+  }
+
+  /** The cells [x0, y0, x1, y1] (inclusive, clipped) an edge's bounding box covers, with
+   * a margin for the line width. */
+  private cellRange(view: Viewport, xy: Float64Array, a: number, b: number): number[] {
+    const ax = view.toScreenX(xy[2 * a]);
+    const ay = view.toScreenY(xy[2 * a + 1]);
+    const bx = view.toScreenX(xy[2 * b]);
+    const by = view.toScreenY(xy[2 * b + 1]);
+    const pad = 2;
+    const x0 = Math.max(0, Math.floor((Math.min(ax, bx) - pad) / cellSize));
+    const y0 = Math.max(0, Math.floor((Math.min(ay, by) - pad) / cellSize));
+    const x1 = Math.min(this.cols - 1, Math.floor((Math.max(ax, bx) + pad) / cellSize));
+    const y1 = Math.min(this.rows - 1, Math.floor((Math.max(ay, by) + pad) / cellSize));
+    // NaN-safe: a comparison with NaN fails, leaving an empty range.
+    return Number.isFinite(x0 + y0 + x1 + y1) ? [x0, y0, x1, y1] : [1, 1, 0, 0];
+  }
+
+  /** Repaints device-pixel rectangle r as a full frame would paint it. */
+  private repaint(
+    ctx: CanvasRenderingContext2D,
+    scene: Scene,
+    view: Viewport,
+    palette: Palette,
+    g: FrameGeometry,
+    r: { x0: number; y0: number; x1: number; y1: number },
+  ): void {
+    const xy = scene.xy;
+    const dpr = g.dpr;
+    // The rectangle in CSS pixels, widened by what reaches into it from outside.
+    const cx0 = r.x0 / dpr;
+    const cy0 = r.y0 / dpr;
+    const cx1 = r.x1 / dpr;
+    const cy1 = r.y1 / dpr;
+    const stamp = ++this.frame;
+    const byColour = new Map<number, number[]>();
+    const take = (a: number, b: number, c: number) => {
+      const ax = view.toScreenX(xy[2 * a]);
+      const ay = view.toScreenY(xy[2 * a + 1]);
+      const bx = view.toScreenX(xy[2 * b]);
+      const by = view.toScreenY(xy[2 * b + 1]);
+      if (Math.max(ax, bx) < cx0 - 2 || Math.min(ax, bx) > cx1 + 2) return;
+      if (Math.max(ay, by) < cy0 - 2 || Math.min(ay, by) > cy1 + 2) return;
+      let list = byColour.get(c);
+      if (!list) byColour.set(c, (list = []));
+      list.push(ax, ay, bx, by);
+    };
+    const cellX0 = Math.max(0, Math.floor((cx0 - 4) / cellSize));
+    const cellY0 = Math.max(0, Math.floor((cy0 - 4) / cellSize));
+    const cellX1 = Math.min(this.cols - 1, Math.floor((cx1 + 4) / cellSize));
+    const cellY1 = Math.min(this.rows - 1, Math.floor((cy1 + 4) / cellSize));
+    const staticEdge = (e: number) => {
+      // An edge at a moved point is drawn where it is now, from that point's list below.
+      if (this.moved[this.ea[e]] || this.moved[this.eb[e]]) return;
+      if (this.stamp[e] === stamp || this.removed[e]) return;
+      this.stamp[e] = stamp;
+      take(this.ea[e], this.eb[e], this.ec[e]);
+    };
+    for (let y = cellY0; y <= cellY1; ++y) {
+      for (let x = cellX0; x <= cellX1; ++x) {
+        const c = y * this.cols + x;
+        for (let k = this.cellEdgeStart[c]; k < this.cellEdgeStart[c + 1]; ++k)
+          staticEdge(this.cellEdges[k]);
+      }
+    }
+    for (const e of this.longEdges) staticEdge(e);
+    for (const [, [a, b, c]] of this.added) take(a, b, c);
+    for (const i of this.dynamicPoints) {
+      if (i >= this.staticCount) continue;
+      for (let k = this.adjStart[i]; k < this.adjStart[i + 1]; ++k) {
+        const e = this.adjEdge[k];
+        if (this.stamp[e] === stamp || this.removed[e]) continue;
+        this.stamp[e] = stamp;
+        take(this.ea[e], this.eb[e], this.ec[e]);
+      }
+    }
+
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.beginPath();
+    ctx.rect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    ctx.clip();
+    ctx.fillStyle = palette.background;
+    ctx.fillRect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    if (scene.layers.result) {
+      // As drawLive for a dense drawing: hairlines, one path per colour class in order,
+      // skipping edges whose ends share a device pixel.
+      ctx.lineWidth = 1 / dpr;
+      ctx.lineJoin = 'miter';
+      ctx.lineCap = 'butt';
+      for (const c of [...byColour.keys()].sort((p, q) => p - q)) {
+        const list = byColour.get(c)!;
+        ctx.strokeStyle = resultColour(palette, c);
+        ctx.beginPath();
+        for (let k = 0; k < list.length; k += 4) {
+          const [ax, ay, bx, by] = [list[k], list[k + 1], list[k + 2], list[k + 3]];
+          const w = view.width;
+          const h = view.height;
+          if ((ax < 0 && bx < 0) || (ay < 0 && by < 0) || (ax > w && bx > w) || (ay > h && by > h))
+            continue;
+          if (
+            Math.floor(ax * dpr) === Math.floor(bx * dpr) &&
+            Math.floor(ay * dpr) === Math.floor(by * dpr)
+          )
+            continue;
+          ctx.moveTo(ax, ay);
+          ctx.lineTo(bx, by);
+        }
+        ctx.stroke();
+      }
+      // Open ends near the rectangle.
+      ctx.lineJoin = 'round';
+      ctx.lineCap = 'round';
+      ctx.strokeStyle = palette.openEnd;
+      ctx.lineWidth = ringWidth;
+      ctx.beginPath();
+      const reach = ringRadius + ringWidth;
+      this.forEachPoint(
+        xy,
+        view,
+        cx0 - reach,
+        cy0 - reach,
+        cx1 + reach,
+        cy1 + reach,
+        (i, sx, sy) => {
+          if (this.degree[i] !== 1) return;
+          ctx.moveTo(sx + ringRadius, sy);
+          ctx.arc(sx, sy, ringRadius, 0, 2 * Math.PI);
+        },
+      );
+      ctx.stroke();
+    }
+    if (scene.layers.points) {
+      // As plotPoints: 2 x 2 device-pixel dots, written into pixels and drawn in one call
+      // (dense parts hold tens of thousands of points in a small rectangle).
+      const w = r.x1 - r.x0;
+      const h = r.y1 - r.y0;
+      this.dotLayer ??= document.createElement('canvas');
+      const layer = this.dotLayer;
+      if (layer.width < w || layer.height < h) {
+        layer.width = Math.max(w, layer.width);
+        layer.height = Math.max(h, layer.height);
+      }
+      const lctx = layer.getContext('2d')!;
+      const image = lctx.createImageData(w, h);
+      const pixels = new Uint32Array(image.data.buffer);
+      const rgba = this.pointRGBA(lctx, palette.point);
+      this.forEachPoint(xy, view, cx0 - 2, cy0 - 2, cx1 + 2, cy1 + 2, (_, sx, sy) => {
+        const px = Math.floor(sx * dpr);
+        const py = Math.floor(sy * dpr);
+        if (px < 0 || py < 0 || px >= g.width - 1 || py >= g.height - 1) return;
+        // The dot's pixels that fall inside the rectangle.
+        for (let oy = 0; oy < 2; ++oy) {
+          const y = py + oy - r.y0;
+          if (y < 0 || y >= h) continue;
+          for (let ox = 0; ox < 2; ++ox) {
+            const x = px + ox - r.x0;
+            if (x >= 0 && x < w) pixels[y * w + x] = rgba;
+          }
+        }
+      });
+      lctx.putImageData(image, 0, 0);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(layer, 0, 0, w, h, r.x0, r.y0, w, h);
+    }
+    ctx.restore();
+  }
+
+  /** Visits the points now within the CSS-pixel box, with their screen position. */
+  private forEachPoint(
+    xy: Float64Array,
+    view: Viewport,
+    x0: number,
+    y0: number,
+    x1: number,
+    y1: number,
+    visit: (i: number, sx: number, sy: number) => void,
+  ): void {
+    const at = (i: number) => {
+      const sx = view.toScreenX(xy[2 * i]);
+      const sy = view.toScreenY(xy[2 * i + 1]);
+      if (sx >= x0 && sx <= x1 && sy >= y0 && sy <= y1) visit(i, sx, sy);
+    };
+    const cellX0 = Math.max(0, Math.floor(x0 / cellSize));
+    const cellY0 = Math.max(0, Math.floor(y0 / cellSize));
+    const cellX1 = Math.min(this.cols - 1, Math.floor(x1 / cellSize));
+    const cellY1 = Math.min(this.rows - 1, Math.floor(y1 / cellSize));
+    for (let y = cellY0; y <= cellY1; ++y) {
+      for (let x = cellX0; x <= cellX1; ++x) {
+        const c = y * this.cols + x;
+        for (let k = this.cellPointStart[c]; k < this.cellPointStart[c + 1]; ++k) {
+          const i = this.cellPoints[k];
+          if (!this.moved[i]) at(i);
+        }
+      }
+    }
+    for (const i of this.dynamicPoints) at(i);
+  }
+}
+
+/** The union of rectangles (device pixels), clipped to the canvas. */
+class Damage {
+  private x0 = Infinity;
+  private y0 = Infinity;
+  private x1 = -Infinity;
+  private y1 = -Infinity;
+  private readonly g: FrameGeometry;
+
+  constructor(g: FrameGeometry) {
+    this.g = g;
+  }
+
+  add(x0: number, y0: number, x1: number, y1: number): void {
+    if (!Number.isFinite(x0 + y0 + x1 + y1)) return;
+    this.x0 = Math.min(this.x0, x0);
+    this.y0 = Math.min(this.y0, y0);
+    this.x1 = Math.max(this.x1, x1);
+    this.y1 = Math.max(this.y1, y1);
+  }
+
+  /** Whole device pixels, or null when nothing on the canvas changed. */
+  clipped(): { x0: number; y0: number; x1: number; y1: number } | null {
+    const x0 = Math.max(0, Math.floor(this.x0));
+    const y0 = Math.max(0, Math.floor(this.y0));
+    const x1 = Math.min(this.g.width, Math.ceil(this.x1));
+    const y1 = Math.min(this.g.height, Math.ceil(this.y1));
+    return x1 > x0 && y1 > y0 ? { x0, y0, x1, y1 } : null;
+  }
+}
