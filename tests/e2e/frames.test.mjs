@@ -88,7 +88,6 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
   const box = await canvasBox(page);
   const cx = box.x + box.width / 2;
   const cy = box.y + box.height / 2;
-  const pixelCount = (box.width * box.height) | 0;
 
   // A stroke across several of the example's curves, the button still held at its end.
   await page.getByTestId('tool-stroke').click();
@@ -106,7 +105,7 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
   const strokeDiff = differingPixels(afterStroke, strokeFull);
   await page.mouse.up();
   assert.ok(
-    strokeDiff <= pixelCount / 2000,
+    strokeDiff <= 20,
     `${strokeDiff} pixels differ between the partial frames and a full redraw after a stroke`,
   );
 
@@ -128,7 +127,7 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
   const dragDiff = differingPixels(afterDrag, dragFull);
   await page.mouse.up();
   assert.ok(
-    dragDiff <= pixelCount / 2000,
+    dragDiff <= 20,
     `${dragDiff} pixels differ between the partial frames and a full redraw after a drag`,
   );
   // Something was drawn where the stroke went: the comparison is not of two empty canvases.

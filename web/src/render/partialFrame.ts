@@ -12,9 +12,9 @@ import type { Palette } from './theme';
 import type { Viewport } from '../editor/viewport';
 
 /** Screen cell size of the grid, in CSS pixels. */
-const cellSize = 32;
+const cellSize = 8;
 /** Edges spanning more cells than this are kept in one list, checked every time. */
-const maxEdgeCells = 64;
+const maxEdgeCells = 256;
 /** Past this many edits since the full frame, a full frame is cheaper to reason about. */
 const maxDynamic = 20_000;
 /** A repaint larger than this fraction of the canvas is done as a full frame. */
@@ -99,6 +99,10 @@ export class PartialFrames {
   private dynamicMark = new Set<number>();
   private ready = false;
   private dotLayer: HTMLCanvasElement | null = null;
+  private cellMark = new Uint32Array(0);
+  private cellFrame = 0;
+  /** Points with exactly one edge (the ends of open curves, ringed). */
+  private readonly openEnds = new Set<number>();
   private rgba: { colour: string; value: number } | null = null;
 
   /** A CSS colour as a little-endian RGBA word (as render.ts plots points). */
@@ -161,8 +165,10 @@ export class PartialFrames {
     }
     if (this.degree.length < n + 1024) this.degree = new Int32Array(n + 4096);
     else this.degree.fill(0);
+    this.openEnds.clear();
     for (let i = 0; i < n; ++i) {
       this.degree[i] = start[i + 1];
+      if (start[i + 1] === 1) this.openEnds.add(i);
       start[i + 1] += start[i];
     }
     const fill = start.slice(0, n);
@@ -271,15 +277,12 @@ export class PartialFrames {
       const y0 = view.toScreenY(ay) * dpr;
       const x1 = view.toScreenX(bx) * dpr;
       const y1 = view.toScreenY(by) * dpr;
-      box.add(
-        Math.min(x0, x1) - 2,
-        Math.min(y0, y1) - 2,
-        Math.max(x0, x1) + 2,
-        Math.max(y0, y1) + 2,
-      );
+      box.segment(x0, y0, x1, y1, 2);
     };
     const degreeChanged = (i: number, before: number) => {
       const after = this.degree[i];
+      if (after === 1) this.openEnds.add(i);
+      else this.openEnds.delete(i);
       if ((before === 1) !== (after === 1)) {
         if (i < this.drawnCount) ring(drawnX(i), drawnY(i));
         ring(xy[2 * i], xy[2 * i + 1]);
@@ -343,10 +346,8 @@ export class PartialFrames {
       this.drawn[2 * i + 1] = xy[2 * i + 1];
     }
     this.drawnCount = Math.max(this.drawnCount, to);
-    const r = box.clipped();
-    if (!r) return true;
-    if ((r.x1 - r.x0) * (r.y1 - r.y0) > maxAreaFraction * g.width * g.height) return false;
-    this.repaint(ctx, scene, view, palette, g, r);
+    if (box.area() > maxAreaFraction * g.width * g.height) return false;
+    this.repaint(ctx, scene, view, palette, g, box.rectangles());
     return true;
   }
 
@@ -402,39 +403,49 @@ export class PartialFrames {
     return Number.isFinite(x0 + y0 + x1 + y1) ? [x0, y0, x1, y1] : [1, 1, 0, 0];
   }
 
-  /** Repaints device-pixel rectangle r as a full frame would paint it. */
+  /** Repaints the device-pixel rectangles (disjoint) as a full frame would paint them. */
   private repaint(
     ctx: CanvasRenderingContext2D,
     scene: Scene,
     view: Viewport,
     palette: Palette,
     g: FrameGeometry,
-    r: { x0: number; y0: number; x1: number; y1: number },
+    rects: Rect[],
   ): void {
+    if (rects.length === 0) return;
     const xy = scene.xy;
     const dpr = g.dpr;
-    // The rectangle in CSS pixels, widened by what reaches into it from outside.
-    const cx0 = r.x0 / dpr;
-    const cy0 = r.y0 / dpr;
-    const cx1 = r.x1 / dpr;
-    const cy1 = r.y1 / dpr;
+    // The grid cells that reach into a rectangle (edges and dots extend 2 px past it).
+    const cellStamp = ++this.cellFrame;
+    if (this.cellMark.length < this.cols * this.rows)
+      this.cellMark = new Uint32Array(this.cols * this.rows);
+    const cells: number[] = [];
+    for (const r of rects) {
+      const x0 = Math.max(0, Math.floor((r.x0 / dpr - 2) / cellSize));
+      const y0 = Math.max(0, Math.floor((r.y0 / dpr - 2) / cellSize));
+      const x1 = Math.min(this.cols - 1, Math.floor((r.x1 / dpr + 2) / cellSize));
+      const y1 = Math.min(this.rows - 1, Math.floor((r.y1 / dpr + 2) / cellSize));
+      for (let y = y0; y <= y1; ++y) {
+        for (let x = x0; x <= x1; ++x) {
+          const c = y * this.cols + x;
+          if (this.cellMark[c] === cellStamp) continue;
+          this.cellMark[c] = cellStamp;
+          cells.push(c);
+        }
+      }
+    }
     const stamp = ++this.frame;
     const byColour = new Map<number, number[]>();
     const take = (a: number, b: number, c: number) => {
-      const ax = view.toScreenX(xy[2 * a]);
-      const ay = view.toScreenY(xy[2 * a + 1]);
-      const bx = view.toScreenX(xy[2 * b]);
-      const by = view.toScreenY(xy[2 * b + 1]);
-      if (Math.max(ax, bx) < cx0 - 2 || Math.min(ax, bx) > cx1 + 2) return;
-      if (Math.max(ay, by) < cy0 - 2 || Math.min(ay, by) > cy1 + 2) return;
       let list = byColour.get(c);
       if (!list) byColour.set(c, (list = []));
-      list.push(ax, ay, bx, by);
+      list.push(
+        view.toScreenX(xy[2 * a]),
+        view.toScreenY(xy[2 * a + 1]),
+        view.toScreenX(xy[2 * b]),
+        view.toScreenY(xy[2 * b + 1]),
+      );
     };
-    const cellX0 = Math.max(0, Math.floor((cx0 - 4) / cellSize));
-    const cellY0 = Math.max(0, Math.floor((cy0 - 4) / cellSize));
-    const cellX1 = Math.min(this.cols - 1, Math.floor((cx1 + 4) / cellSize));
-    const cellY1 = Math.min(this.rows - 1, Math.floor((cy1 + 4) / cellSize));
     const staticEdge = (e: number) => {
       // An edge at a moved point is drawn where it is now, from that point's list below.
       if (this.moved[this.ea[e]] || this.moved[this.eb[e]]) return;
@@ -442,12 +453,9 @@ export class PartialFrames {
       this.stamp[e] = stamp;
       take(this.ea[e], this.eb[e], this.ec[e]);
     };
-    for (let y = cellY0; y <= cellY1; ++y) {
-      for (let x = cellX0; x <= cellX1; ++x) {
-        const c = y * this.cols + x;
-        for (let k = this.cellEdgeStart[c]; k < this.cellEdgeStart[c + 1]; ++k)
-          staticEdge(this.cellEdges[k]);
-      }
+    for (const c of cells) {
+      for (let k = this.cellEdgeStart[c]; k < this.cellEdgeStart[c + 1]; ++k)
+        staticEdge(this.cellEdges[k]);
     }
     for (const e of this.longEdges) staticEdge(e);
     for (const [, [a, b, c]] of this.added) take(a, b, c);
@@ -464,10 +472,10 @@ export class PartialFrames {
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.beginPath();
-    ctx.rect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    for (const r of rects) ctx.rect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
     ctx.clip();
     ctx.fillStyle = palette.background;
-    ctx.fillRect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    for (const r of rects) ctx.fillRect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     if (scene.layers.result) {
       // As drawLive for a dense drawing: hairlines, one path per colour class in order,
@@ -475,14 +483,17 @@ export class PartialFrames {
       ctx.lineWidth = 1 / dpr;
       ctx.lineJoin = 'miter';
       ctx.lineCap = 'butt';
+      const w = view.width;
+      const h = view.height;
       for (const c of [...byColour.keys()].sort((p, q) => p - q)) {
         const list = byColour.get(c)!;
         ctx.strokeStyle = resultColour(palette, c);
         ctx.beginPath();
         for (let k = 0; k < list.length; k += 4) {
-          const [ax, ay, bx, by] = [list[k], list[k + 1], list[k + 2], list[k + 3]];
-          const w = view.width;
-          const h = view.height;
+          const ax = list[k];
+          const ay = list[k + 1];
+          const bx = list[k + 2];
+          const by = list[k + 3];
           if ((ax < 0 && bx < 0) || (ay < 0 && by < 0) || (ax > w && bx > w) || (ay > h && by > h))
             continue;
           if (
@@ -495,122 +506,177 @@ export class PartialFrames {
         }
         ctx.stroke();
       }
-      // Open ends near the rectangle.
+      // Open ends (few: the ends of open curves); the clip keeps what is outside.
       ctx.lineJoin = 'round';
       ctx.lineCap = 'round';
       ctx.strokeStyle = palette.openEnd;
       ctx.lineWidth = ringWidth;
       ctx.beginPath();
-      const reach = ringRadius + ringWidth;
-      this.forEachPoint(
-        xy,
-        view,
-        cx0 - reach,
-        cy0 - reach,
-        cx1 + reach,
-        cy1 + reach,
-        (i, sx, sy) => {
-          if (this.degree[i] !== 1) return;
-          ctx.moveTo(sx + ringRadius, sy);
-          ctx.arc(sx, sy, ringRadius, 0, 2 * Math.PI);
-        },
-      );
+      for (const i of this.openEnds) {
+        const sx = view.toScreenX(xy[2 * i]);
+        const sy = view.toScreenY(xy[2 * i + 1]);
+        ctx.moveTo(sx + ringRadius, sy);
+        ctx.arc(sx, sy, ringRadius, 0, 2 * Math.PI);
+      }
       ctx.stroke();
     }
-    if (scene.layers.points) {
-      // As plotPoints: 2 x 2 device-pixel dots, written into pixels and drawn in one call
-      // (dense parts hold tens of thousands of points in a small rectangle).
-      const w = r.x1 - r.x0;
-      const h = r.y1 - r.y0;
-      this.dotLayer ??= document.createElement('canvas');
-      const layer = this.dotLayer;
-      if (layer.width < w || layer.height < h) {
-        layer.width = Math.max(w, layer.width);
-        layer.height = Math.max(h, layer.height);
-      }
-      const lctx = layer.getContext('2d')!;
-      const image = lctx.createImageData(w, h);
-      const pixels = new Uint32Array(image.data.buffer);
-      const rgba = this.pointRGBA(lctx, palette.point);
-      this.forEachPoint(xy, view, cx0 - 2, cy0 - 2, cx1 + 2, cy1 + 2, (_, sx, sy) => {
-        const px = Math.floor(sx * dpr);
-        const py = Math.floor(sy * dpr);
-        if (px < 0 || py < 0 || px >= g.width - 1 || py >= g.height - 1) return;
-        // The dot's pixels that fall inside the rectangle.
-        for (let oy = 0; oy < 2; ++oy) {
-          const y = py + oy - r.y0;
-          if (y < 0 || y >= h) continue;
-          for (let ox = 0; ox < 2; ++ox) {
-            const x = px + ox - r.x0;
-            if (x >= 0 && x < w) pixels[y * w + x] = rgba;
-          }
-        }
-      });
-      lctx.putImageData(image, 0, 0);
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.drawImage(layer, 0, 0, w, h, r.x0, r.y0, w, h);
-    }
+    if (scene.layers.points) this.plotDots(ctx, scene, view, palette, g, rects, cells);
     ctx.restore();
   }
 
-  /** Visits the points now within the CSS-pixel box, with their screen position. */
-  private forEachPoint(
-    xy: Float64Array,
+  /** As plotPoints in render.ts: 2 x 2 device-pixel dots written into an ImageData over
+   * the rectangles' bounding box, drawn in one call (the clip keeps the rectangles). */
+  private plotDots(
+    ctx: CanvasRenderingContext2D,
+    scene: Scene,
     view: Viewport,
-    x0: number,
-    y0: number,
-    x1: number,
-    y1: number,
-    visit: (i: number, sx: number, sy: number) => void,
+    palette: Palette,
+    g: FrameGeometry,
+    rects: Rect[],
+    cells: number[],
   ): void {
-    const at = (i: number) => {
-      const sx = view.toScreenX(xy[2 * i]);
-      const sy = view.toScreenY(xy[2 * i + 1]);
-      if (sx >= x0 && sx <= x1 && sy >= y0 && sy <= y1) visit(i, sx, sy);
-    };
-    const cellX0 = Math.max(0, Math.floor(x0 / cellSize));
-    const cellY0 = Math.max(0, Math.floor(y0 / cellSize));
-    const cellX1 = Math.min(this.cols - 1, Math.floor(x1 / cellSize));
-    const cellY1 = Math.min(this.rows - 1, Math.floor(y1 / cellSize));
-    for (let y = cellY0; y <= cellY1; ++y) {
-      for (let x = cellX0; x <= cellX1; ++x) {
-        const c = y * this.cols + x;
-        for (let k = this.cellPointStart[c]; k < this.cellPointStart[c + 1]; ++k) {
-          const i = this.cellPoints[k];
-          if (!this.moved[i]) at(i);
+    const xy = scene.xy;
+    const dpr = g.dpr;
+    let bx0 = Infinity;
+    let by0 = Infinity;
+    let bx1 = -Infinity;
+    let by1 = -Infinity;
+    for (const r of rects) {
+      bx0 = Math.min(bx0, r.x0);
+      by0 = Math.min(by0, r.y0);
+      bx1 = Math.max(bx1, r.x1);
+      by1 = Math.max(by1, r.y1);
+    }
+    const w = bx1 - bx0;
+    const h = by1 - by0;
+    this.dotLayer ??= document.createElement('canvas');
+    const layer = this.dotLayer;
+    if (layer.width < w || layer.height < h) {
+      layer.width = Math.max(layer.width, w);
+      layer.height = Math.max(layer.height, h);
+    }
+    const lctx = layer.getContext('2d')!;
+    const image = lctx.createImageData(w, h);
+    const pixels = new Uint32Array(image.data.buffer);
+    const rgba = this.pointRGBA(lctx, palette.point);
+    const plot = (i: number) => {
+      const px = Math.floor(view.toScreenX(xy[2 * i]) * dpr);
+      const py = Math.floor(view.toScreenY(xy[2 * i + 1]) * dpr);
+      if (px < 0 || py < 0 || px >= g.width - 1 || py >= g.height - 1) return;
+      for (let oy = 0; oy < 2; ++oy) {
+        const y = py + oy - by0;
+        if (y < 0 || y >= h) continue;
+        for (let ox = 0; ox < 2; ++ox) {
+          const x = px + ox - bx0;
+          if (x >= 0 && x < w) pixels[y * w + x] = rgba;
         }
       }
+    };
+    for (const c of cells) {
+      for (let k = this.cellPointStart[c]; k < this.cellPointStart[c + 1]; ++k) {
+        const i = this.cellPoints[k];
+        if (!this.moved[i]) plot(i);
+      }
     }
-    for (const i of this.dynamicPoints) at(i);
+    for (const i of this.dynamicPoints) plot(i);
+    lctx.putImageData(image, 0, 0);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(layer, 0, 0, w, h, bx0, by0, w, h);
   }
 }
 
-/** The union of rectangles (device pixels), clipped to the canvas. */
+type Rect = { x0: number; y0: number; x1: number; y1: number };
+
+/** Tile size of the damage mask, in device pixels. */
+const tile = 8;
+
+/** What changed on the canvas, as a mask of device-pixel tiles, handed out as rectangles
+ * (runs of tiles merged across rows), so that separate edits and long thin edges damage
+ * only the tiles they cross. */
 class Damage {
-  private x0 = Infinity;
-  private y0 = Infinity;
-  private x1 = -Infinity;
-  private y1 = -Infinity;
+  private readonly cols: number;
+  private readonly rows: number;
   private readonly g: FrameGeometry;
+  private readonly mask: Uint8Array;
+  private marked = 0;
 
   constructor(g: FrameGeometry) {
     this.g = g;
+    this.cols = Math.ceil(g.width / tile);
+    this.rows = Math.ceil(g.height / tile);
+    this.mask = new Uint8Array(this.cols * this.rows);
   }
 
   add(x0: number, y0: number, x1: number, y1: number): void {
     if (!Number.isFinite(x0 + y0 + x1 + y1)) return;
-    this.x0 = Math.min(this.x0, x0);
-    this.y0 = Math.min(this.y0, y0);
-    this.x1 = Math.max(this.x1, x1);
-    this.y1 = Math.max(this.y1, y1);
+    const tx0 = Math.max(0, Math.floor(x0 / tile));
+    const ty0 = Math.max(0, Math.floor(y0 / tile));
+    const tx1 = Math.min(this.cols - 1, Math.floor(x1 / tile));
+    const ty1 = Math.min(this.rows - 1, Math.floor(y1 / tile));
+    for (let y = ty0; y <= ty1; ++y) {
+      for (let x = tx0; x <= tx1; ++x) {
+        const k = y * this.cols + x;
+        if (!this.mask[k]) {
+          this.mask[k] = 1;
+          ++this.marked;
+        }
+      }
+    }
   }
 
-  /** Whole device pixels, or null when nothing on the canvas changed. */
-  clipped(): { x0: number; y0: number; x1: number; y1: number } | null {
-    const x0 = Math.max(0, Math.floor(this.x0));
-    const y0 = Math.max(0, Math.floor(this.y0));
-    const x1 = Math.min(this.g.width, Math.ceil(this.x1));
-    const y1 = Math.min(this.g.height, Math.ceil(this.y1));
-    return x1 > x0 && y1 > y0 ? { x0, y0, x1, y1 } : null;
+  /** The tiles within `pad` of the segment, walked in steps of at most half a tile. */
+  segment(x0: number, y0: number, x1: number, y1: number, pad: number): void {
+    if (!Number.isFinite(x0 + y0 + x1 + y1)) return;
+    // Clip to the canvas (with margin) first: a segment far off screen damages nothing.
+    const w = this.g.width + tile;
+    const h = this.g.height + tile;
+    if ((x0 < -tile && x1 < -tile) || (y0 < -tile && y1 < -tile)) return;
+    if ((x0 > w && x1 > w) || (y0 > h && y1 > h)) return;
+    const length = Math.hypot(x1 - x0, y1 - y0);
+    const steps = Math.min(4096, Math.max(1, Math.ceil(length / (tile / 2))));
+    for (let k = 0; k <= steps; ++k) {
+      const x = x0 + ((x1 - x0) * k) / steps;
+      const y = y0 + ((y1 - y0) * k) / steps;
+      if (x < -tile || y < -tile || x > w || y > h) continue;
+      this.add(x - pad, y - pad, x + pad, y + pad);
+    }
+  }
+
+  /** Damaged area in device pixels (whole tiles). */
+  area(): number {
+    return this.marked * tile * tile;
+  }
+
+  /** Disjoint rectangles covering the damaged tiles, clipped to the canvas. */
+  rectangles(): { x0: number; y0: number; x1: number; y1: number }[] {
+    const out: { x0: number; y0: number; x1: number; y1: number }[] = [];
+    // Runs per tile row; a run equal to one in the row above extends that rectangle.
+    let above = new Map<number, { x0: number; y0: number; x1: number; y1: number }>();
+    for (let y = 0; y < this.rows; ++y) {
+      const here = new Map<number, { x0: number; y0: number; x1: number; y1: number }>();
+      for (let x = 0; x < this.cols;) {
+        if (!this.mask[y * this.cols + x]) {
+          ++x;
+          continue;
+        }
+        const start = x;
+        while (x < this.cols && this.mask[y * this.cols + x]) ++x;
+        const key = start * 65536 + x;
+        const x0 = start * tile;
+        const x1 = Math.min(this.g.width, x * tile);
+        const y1 = Math.min(this.g.height, (y + 1) * tile);
+        const previous = above.get(key);
+        if (previous) {
+          previous.y1 = y1;
+          here.set(key, previous);
+        } else {
+          const r = { x0, y0: y * tile, x1, y1 };
+          out.push(r);
+          here.set(key, r);
+        }
+      }
+      above = here;
+    }
+    return out;
   }
 }
