@@ -13,7 +13,6 @@ import type {
 } from './protocol';
 import { SessionHost } from './sessionHost';
 import type { Score } from './types';
-import { startWarmup, type Warmup } from './warmup';
 
 const scope = self as unknown as {
   postMessage(message: AnyWorkerReply, transfer?: Transferable[]): void;
@@ -69,10 +68,7 @@ function handle(request: AnyWorkerRequest): void {
 }
 
 const pending: AnyWorkerRequest[] = [];
-let warmup: Warmup | null = null;
 scope.onmessage = (event) => {
-  // Real work comes first; it warms the module up itself.
-  warmup?.stop();
   if (engine) handle(event.data);
   else pending.push(event.data);
 };
@@ -85,7 +81,6 @@ function start(): void {
   loadBrowserModule().then(
     (module) => {
       engine = new Engine(module);
-      const first = !announced;
       if (!announced) {
         announced = true;
         scope.postMessage({
@@ -93,7 +88,6 @@ function start(): void {
           algorithms: engine.algorithms(),
         });
       }
-      if (first && pending.length === 0) warmup = startWarmup(engine);
       for (const request of pending.splice(0)) handle(request);
     },
     (error: unknown) => {
