@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
-  countPixels,
+  amberPixels,
   openReadyPage,
   parseStats,
   screenshot,
@@ -12,17 +12,6 @@ import {
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
-
-/** Overlay pixels in the proxy's amber (light theme): strong red, some green, little blue. */
-const amberPixels = (page) =>
-  countPixels(
-    page,
-    [
-      [1, 0, -1, 120],
-      [0, 1, 0, 60],
-    ],
-    'overlay',
-  );
 
 test('the noisy circle is one closed curve by default, and its proxy can be shown', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);

@@ -17,23 +17,12 @@ import {
   screenshot,
   stats,
   useServerAndBrowser,
+  waitForScore,
   waitForStats,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
 const cli = fileURLToPath(new URL('../../build/native/recurve', import.meta.url));
-
-async function waitForScore(page, predicate, timeout = 20_000) {
-  const panel = page.getByTestId('score');
-  const started = Date.now();
-  let last = '';
-  while (Date.now() - started < timeout) {
-    last = (await panel.isVisible()) ? ((await panel.textContent()) ?? '') : '(hidden)';
-    if (predicate(last)) return last;
-    await page.waitForTimeout(50);
-  }
-  throw new Error(`score never matched; last: "${last}"`);
-}
 
 /** Clicks an export action and saves every download it starts into `dir`. */
 async function exportFiles(page, action, count, dir) {

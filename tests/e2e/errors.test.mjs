@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
   countPixels,
+  openExample,
   openReadyPage,
   screenshot,
   useServerAndBrowser,
@@ -32,11 +33,6 @@ const extraDark = [
   [0, 0, 1, 100],
   [0, 0, -1, -170],
 ];
-
-async function openExample(page, id) {
-  await page.getByTestId('examples').click();
-  await page.getByTestId(`example-${id}`).click();
-}
 
 async function scoreText(page, predicate) {
   const started = Date.now();

@@ -3,21 +3,14 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
-  countPixels,
   openReadyPage,
+  purplePixels,
   screenshot,
   useServerAndBrowser,
   waitForStats,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
-
-/** Canvas pixels in the graph layer's purple (light theme), which no other layer uses. */
-const purplePixels = (page) =>
-  countPixels(page, [
-    [1, -1, 0, 25],
-    [0, -1, 1, 40],
-  ]);
 
 test('sig-connect2d lights up the intermediate-graph layer', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);

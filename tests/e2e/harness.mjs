@@ -217,3 +217,42 @@ export function drawingFile(n) {
   }
   return lines.join('\n') + '\n';
 }
+
+/** Opens the gallery and picks an example card. */
+export async function openExample(page, id) {
+  await page.getByTestId('examples').click();
+  await page.getByTestId(`example-${id}`).click();
+}
+
+/** Waits until the score panel's text satisfies the predicate; returns it. */
+export async function waitForScore(page, predicate, timeout = 20_000) {
+  const panel = page.getByTestId('score');
+  const started = Date.now();
+  let last = '';
+  while (Date.now() - started < timeout) {
+    last = (await panel.isVisible()) ? ((await panel.textContent()) ?? '') : '(hidden)';
+    if (predicate(last)) return last;
+    await page.waitForTimeout(50);
+  }
+  throw new Error(`score never matched; last: "${last}"`);
+}
+
+/** Canvas pixels in the graph layer's purple (light theme), which no other layer uses
+ * (stages are drawn in it too). */
+export const purplePixels = (page) =>
+  countPixels(page, [
+    [1, -1, 0, 25],
+    [0, -1, 1, 40],
+  ]);
+
+/** Overlay pixels in the amber (light theme) of the proxy and of a stage's circles and
+ * points: strong red, some green, little blue. */
+export const amberPixels = (page) =>
+  countPixels(
+    page,
+    [
+      [1, 0, -1, 120],
+      [0, 1, 0, 60],
+    ],
+    'overlay',
+  );

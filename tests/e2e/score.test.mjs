@@ -6,33 +6,17 @@ import { test } from 'node:test';
 import {
   canvasBox,
   drag,
+  openExample,
   openReadyPage,
   screenshot,
   useServerAndBrowser,
+  waitForScore,
   waitForStats,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
 
 const freshPage = () => openReadyPage(app.browser, app.server.url);
-
-async function openExample(page, id) {
-  await page.getByTestId('examples').click();
-  await page.getByTestId(`example-${id}`).click();
-}
-
-/** Waits until the score panel's text satisfies the predicate; returns it. */
-async function waitForScore(page, predicate, timeout = 20_000) {
-  const panel = page.getByTestId('score');
-  const started = Date.now();
-  let last = '';
-  while (Date.now() - started < timeout) {
-    last = (await panel.isVisible()) ? ((await panel.textContent()) ?? '') : '(hidden)';
-    if (predicate(last)) return last;
-    await page.waitForTimeout(50);
-  }
-  throw new Error(`score never matched; last: "${last}"`);
-}
 
 const f1Of = (text) => Number(text.match(/F1 ([\d.]+)/)?.[1] ?? NaN);
 

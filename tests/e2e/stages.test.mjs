@@ -5,10 +5,11 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
+  amberPixels,
   canvasBox,
-  countPixels,
   openReadyPage,
   parseStats,
+  purplePixels,
   screenshot,
   stats,
   useServerAndBrowser,
@@ -16,24 +17,6 @@ import {
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
-
-/** Canvas pixels in the graph layer's purple (light theme), in which stages are drawn. */
-const purplePixels = (page) =>
-  countPixels(page, [
-    [1, -1, 0, 25],
-    [0, -1, 1, 40],
-  ]);
-
-/** Overlay pixels in the amber of a stage's circles and points. */
-const amberPixels = (page) =>
-  countPixels(
-    page,
-    [
-      [1, 0, -1, 120],
-      [0, 1, 0, 60],
-    ],
-    'overlay',
-  );
 
 /** What the bar shows: stage id, caption, "k / n", and the edge count. */
 async function barState(page) {
