@@ -57,7 +57,8 @@ export function livePartialScene(scene: Scene): boolean {
     scene.selection === null &&
     !(l.delaunay && (scene.delaunay || scene.liveDelaunay)) &&
     !(l.graph && scene.graph) &&
-    !(l.truth && scene.truth)
+    !(l.truth && scene.truth) &&
+    !(l.errors && scene.errors)
   );
 }
 
