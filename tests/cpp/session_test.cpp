@@ -522,7 +522,9 @@ TEST(Session, RemovingPointsJustOffADenseCurveMatchesFromScratch) {
     ASSERT_TRUE(applyChanges(s.changes(), known));
     s.remove({added});
     ASSERT_TRUE(applyChanges(s.changes(), known));
-    if (round % 8 == 7) ASSERT_TRUE(matchesFromScratch(s)) << "round " << round;
+    if (round % 8 == 7) {
+      ASSERT_TRUE(matchesFromScratch(s)) << "round " << round;
+    }
   }
   const std::vector<Edge> edges = s.result().edges;
   EXPECT_EQ(known, std::set<Edge>(edges.begin(), edges.end()));
