@@ -53,8 +53,10 @@ async function openCompare(page) {
   await page.getByTestId('compare').click();
   await page.getByTestId('compare-bar').waitFor();
   await page.getByTestId('compare-alg-1').selectOption('alpha');
-  await waitForCaption(page, 1, (s) => s.includes('Alpha shape') && / edges? /.test(s));
-  await waitForCaption(page, 0, (s) => s.includes('Auto') && / edges? /.test(s));
+  // Until its own run is back, a side shows its previous figures, marked as updating.
+  const settled = (name) => (s) => s.includes(name) && / edges? /.test(s) && !/updating/.test(s);
+  await waitForCaption(page, 1, settled('Alpha shape'));
+  await waitForCaption(page, 0, settled('Auto'));
 }
 
 test('split view shows two algorithms on one view; pan and zoom on either side move both', async () => {

@@ -226,6 +226,9 @@ export class CompareView {
       const f = formatScore(s.score);
       parts.push(f.exact, f.f1);
     }
+    // A stale side still shows its last figures (dimmed), which may be another
+    // algorithm's or parameter set's: say so in words too.
+    if (s.stale && s.result) parts.push('updating…');
     b.textContent = parts.join(' · ');
     b.classList.toggle('stale', s.stale);
     b.setAttribute('aria-pressed', String(side === c.active));
