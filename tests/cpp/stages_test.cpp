@@ -391,7 +391,8 @@ std::string arrayAfter(const std::string& json, const std::string& key, std::siz
 
 TEST(CliStages, JsonWithStagesListsThemAndTheLastIsTheResult) {
   std::string text;
-  for (const Point& p : shapes().at("arc"))
+  const auto all = shapes();  // the range below must not point into a temporary
+  for (const Point& p : all.at("arc"))
     text += std::to_string(p.x) + " " + std::to_string(p.y) + "\n";
   const std::string file = test::writeTemp("stages-arc.xy", text);
   const auto withStages =
