@@ -24,10 +24,14 @@ if ((${#missing[@]})); then
   fi
 fi
 
-# npm ci when node_modules is missing or older than the lock file.
-if [[ ! -f node_modules/.package-lock.json || package-lock.json -nt node_modules/.package-lock.json ]]; then
+# npm ci when node_modules is missing or was installed from another lock file. The lock
+# file's hash, not its mtime, decides: a fresh checkout (a clone, a git worktree sharing
+# node_modules) touches the lock file without changing it.
+lock_hash=$(sha256sum package-lock.json | cut -d' ' -f1)
+if [[ ! -f node_modules/.package-lock.json || "$(cat node_modules/.recurve-lock 2>/dev/null)" != "$lock_hash" ]]; then
   echo "setup: npm ci"
   npm ci --no-audit --no-fund --loglevel=error
+  echo "$lock_hash" >node_modules/.recurve-lock
 fi
 
 jobs=$(nproc)
