@@ -2,37 +2,21 @@
 // of their own, dashed, on a transparent 2D canvas (the main renderer is left as is).
 import type { Reconstruction } from '../core/types';
 import type { Viewport } from '../editor/viewport';
-import { fitBackingStore } from './scene';
+import { Canvas2D } from './canvas2d';
 
 /** The two sides' colours in overlay mode: left (A) blue, right (B) orange. */
 export const sideColours: [string, string] = ['#2563eb', '#ea580c'];
 
-export class CompareLayer {
-  readonly canvas: HTMLCanvasElement;
-  private readonly ctx: CanvasRenderingContext2D;
-  private dpr = 1;
-
-  constructor(canvas: HTMLCanvasElement) {
-    this.canvas = canvas;
-    const ctx = canvas.getContext('2d');
-    if (!ctx) throw new Error('this browser has no 2D canvas');
-    this.ctx = ctx;
-  }
-
-  resize(cssWidth: number, cssHeight: number): void {
-    this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
-  }
-
+export class CompareLayer extends Canvas2D {
   clear(): void {
-    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
-    this.ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    this.clearAll();
   }
 
   draw(result: Reconstruction | null, xy: Float64Array, view: Viewport, colour: string): void {
     this.clear();
     if (!result) return;
+    this.useCssPixels();
     const ctx = this.ctx;
-    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     ctx.strokeStyle = colour;
     ctx.lineWidth = 2;
     ctx.lineCap = 'round';

@@ -3,7 +3,8 @@
 // denoised proxy and an algorithm stage's circles and points, which are not the drawing's
 // own points and so fit neither renderer's point buffers.
 import type { Viewport } from '../editor/viewport';
-import { fitBackingStore, type Scene } from './scene';
+import { Canvas2D } from './canvas2d';
+import type { Scene } from './scene';
 import type { Palette } from './theme';
 
 /** A stage's circles (flat x, y, r) and points (flat x, y), in drawing coordinates. */
@@ -12,19 +13,12 @@ export interface StageMarks {
   points: Float64Array;
 }
 
-export class Overlay {
-  readonly canvas: HTMLCanvasElement;
-  private readonly ctx: CanvasRenderingContext2D;
-  private dpr = 1;
+export class Overlay extends Canvas2D {
   private drawn = false;
 
-  constructor(canvas: HTMLCanvasElement) {
-    this.canvas = canvas;
-    this.ctx = canvas.getContext('2d')!;
-  }
-
-  resize(cssWidth: number, cssHeight: number): void {
-    this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
+  /** After a resize the next draw clears and repaints, whatever it has to show. */
+  override resize(cssWidth: number, cssHeight: number): void {
+    super.resize(cssWidth, cssHeight);
     this.drawn = true;
   }
 
@@ -40,10 +34,9 @@ export class Overlay {
   ): void {
     const ctx = this.ctx;
     if (!lasso && !hover && !proxy && !marks && !this.drawn) return;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    this.clearAll();
     this.drawn = false;
-    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    this.useCssPixels();
     if (proxy && view) {
       const { points, edges } = proxy;
       ctx.strokeStyle = palette.proxy;

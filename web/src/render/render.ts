@@ -6,7 +6,8 @@ import type { Reconstruction } from '../core/types';
 import { polylineColours, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
 import { livePartialScene, PartialFrames } from './partialFrame';
-import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
+import { Canvas2D } from './canvas2d';
+import type { Scene, SceneRenderer } from './scene';
 import type { Palette } from './theme';
 import type { Viewport } from '../editor/viewport';
 
@@ -17,28 +18,13 @@ const pixelPlotThreshold = 20_000;
 /** Above this many points, curves are drawn with thin lines (see drawCurves). */
 const denseThreshold = 20_000;
 
-export class Renderer implements SceneRenderer {
+export class Renderer extends Canvas2D implements SceneRenderer {
   readonly kind = '2d' as const;
-  readonly canvas: HTMLCanvasElement;
-  private readonly ctx: CanvasRenderingContext2D;
-  private dpr = 1;
   private dotLayer: HTMLCanvasElement | null = null;
   /** Live edge slots sorted by colour class (see drawLive). */
   private liveOrder = new Uint32Array(0);
   /** Repaints only what an edit changed while a gesture edits a large live drawing. */
   private readonly partial = new PartialFrames();
-
-  constructor(canvas: HTMLCanvasElement) {
-    this.canvas = canvas;
-    const ctx = canvas.getContext('2d');
-    if (!ctx) throw new Error('this browser has no 2D canvas');
-    this.ctx = ctx;
-  }
-
-  /** Matches the backing store to the CSS size and device pixel ratio. */
-  resize(cssWidth: number, cssHeight: number): void {
-    this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
-  }
 
   draw(scene: Scene, view: Viewport, palette: Palette): void {
     const pointChange = scene.pointChanges.take();
@@ -56,7 +42,7 @@ export class Renderer implements SceneRenderer {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = palette.background;
     ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
-    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    this.useCssPixels();
     ctx.lineJoin = 'round';
     ctx.lineCap = 'round';
     const { xy, layers } = scene;
