@@ -67,6 +67,12 @@ function thrown(run: () => unknown): FileFormatError {
   throw new Error('nothing was thrown');
 }
 
+/** The message parseCaseJSON refuses a case file 'c.json' of these points and truth with. */
+function caseError(points: unknown[][], truth: unknown[][]): string {
+  const text = JSON.stringify({ format: 'recurve-case', version: 1, points, truth });
+  return thrown(() => parseCaseJSON('c.json', text)).message;
+}
+
 const scoreFields = (s: Partial<Score>) => ({
   exact: s.exact,
   edges: s.edges,
@@ -113,48 +119,32 @@ describe('case files', () => {
       /^t\.gt:1: .*3 fields/,
     );
     expect(thrown(() => parseTruthFile('t.gt', '0 -1\n', 5)).message).toMatch(/^t\.gt:1: /);
-    const json = (body: object) => JSON.stringify({ format: 'recurve-case', version: 1, ...body });
     expect(
-      thrown(() =>
-        parseCaseJSON(
-          'c.json',
-          json({
-            points: [
-              [0, 0],
-              [1, 1],
-            ],
-            truth: [[0, 2]],
-          }),
-        ),
-      ).message,
+      caseError(
+        [
+          [0, 0],
+          [1, 1],
+        ],
+        [[0, 2]],
+      ),
     ).toBe('c.json: truth[0]: edge 0 2 names point 2, but there are 2 points');
     expect(
-      thrown(() =>
-        parseCaseJSON(
-          'c.json',
-          json({
-            points: [
-              [0, 0],
-              [1, '1'],
-            ],
-            truth: [],
-          }),
-        ),
-      ).message,
+      caseError(
+        [
+          [0, 0],
+          [1, '1'],
+        ],
+        [],
+      ),
     ).toMatch(/points\[1\]/);
     expect(
-      thrown(() =>
-        parseCaseJSON(
-          'c.json',
-          json({
-            points: [
-              [0, 0],
-              [1, 1e151],
-            ],
-            truth: [],
-          }),
-        ),
-      ).message,
+      caseError(
+        [
+          [0, 0],
+          [1, 1e151],
+        ],
+        [],
+      ),
     ).toMatch(/points\[1\] .* beyond/);
     expect(thrown(() => parseCaseJSON('c.json', '{"format":"recurve-curves"}')).message).toMatch(
       /not a Recurve case file/,

@@ -1,136 +1,21 @@
 // Compare mode, the results table and slow runs, through the Editor in Node: a fake
 // client answered by the real engine (or held, to see what is on show meanwhile), a host
-// that records what the page would show, manual timers.
+// that records what the page would show and answers the slow-run dialog, manual timers
+// (tests/web/fixtures/editorFixture.ts).
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { Outcome, RequestOptions } from '../../web/src/core/client';
 import type { Engine } from '../../web/src/core/engine';
-import type { AlgorithmInfo, ReconstructOptions } from '../../web/src/core/types';
 import { compareChannel } from '../../web/src/editor/compare';
-import {
-  Editor,
-  type EditorHost,
-  type ReconstructionService,
-  type RunState,
-  type SlowRunQuestion,
-  type Timers,
-} from '../../web/src/editor/editor';
+import { Editor } from '../../web/src/editor/editor';
 import { enabledParams } from '../../web/src/editor/parameters';
 import { ResultsTableModel, tableChannel } from '../../web/src/editor/resultsTable';
 import { decodeHash, encodeHash } from '../../web/src/io/url';
+import { FakeClient, flush, ManualTimers, SlowRunAskingHost } from './fixtures/editorFixture';
 import { loadEngine } from './wasmModule';
 
 let engine: Engine;
 beforeAll(async () => {
   engine = await loadEngine();
 });
-
-interface Request {
-  xy: Float64Array;
-  options: ReconstructOptions;
-  channel: string;
-  settle(outcome: Outcome): void;
-}
-
-class FakeClient implements ReconstructionService {
-  readonly algorithms: AlgorithmInfo[];
-  readonly requests: Request[] = [];
-  readonly cancelled: string[] = [];
-  /** Channels whose requests wait until answered by hand. */
-  readonly held = new Set<string>();
-
-  constructor() {
-    this.algorithms = engine.algorithms();
-  }
-
-  reconstruct(
-    xy: Float64Array,
-    options: ReconstructOptions,
-    request: RequestOptions = {},
-  ): Promise<Outcome> {
-    const channel = request.channel ?? 'main';
-    return new Promise<Outcome>((resolve) => {
-      const entry: Request = { xy: xy.slice(), options, channel, settle: resolve };
-      // Only the newest request of a channel is answered, as RecurveClient does.
-      for (const r of this.requests) if (r.channel === channel) r.settle({ status: 'superseded' });
-      this.requests.push(entry);
-      if (!this.held.has(channel)) this.answer(entry, request.truth ?? null);
-    });
-  }
-
-  cancel(channel = 'main'): void {
-    this.cancelled.push(channel);
-    for (const r of this.requests) if (r.channel === channel) r.settle({ status: 'superseded' });
-  }
-
-  answer(entry: Request, truth: Uint32Array | null = null): void {
-    const result = engine.reconstruct(entry.xy, entry.options);
-    entry.settle({
-      status: 'done',
-      result,
-      delaunayEdges: null,
-      score: truth ? engine.evaluate(entry.xy, result.edges, truth) : null,
-      elapsedMs: 0,
-    });
-  }
-
-  on(channel: string): Request[] {
-    return this.requests.filter((r) => r.channel === channel);
-  }
-}
-
-class FakeHost implements EditorHost {
-  stats = '';
-  messages: string[] = [];
-  runs: RunState[] = [];
-  questions: SlowRunQuestion[] = [];
-  /** What the dialog answers. */
-  answer = true;
-  algorithm = '';
-  readonly status = {
-    score: { hide: () => {}, show: () => {}, unavailable: () => {} },
-    setStats: (text: string) => (this.stats = text),
-    setDetail: () => {},
-    showMessage: (text: string) => this.messages.push(text),
-    clearMessage: () => {},
-  };
-  requestDraw(): void {}
-  showAlgorithm(info: AlgorithmInfo): void {
-    this.algorithm = info.id;
-  }
-  showLayers(): void {}
-  showHistory(): void {}
-  stateChanged(): void {}
-  showOwnDrawing(): void {}
-  showRun(run: RunState): void {
-    this.runs.push(run);
-  }
-  confirmSlowRun(question: SlowRunQuestion): Promise<boolean> {
-    this.questions.push(question);
-    return Promise.resolve(this.answer);
-  }
-}
-
-class ManualTimers implements Timers {
-  private queue = new Map<number, () => void>();
-  private next = 1;
-  setTimeout(run: () => void): unknown {
-    const id = this.next++;
-    this.queue.set(id, run);
-    return id;
-  }
-  clearTimeout(handle: unknown): void {
-    this.queue.delete(handle as number);
-  }
-  runAll(): void {
-    const runs = [...this.queue.values()];
-    this.queue.clear();
-    for (const run of runs) run();
-  }
-}
-
-async function flush(): Promise<void> {
-  for (let k = 0; k < 5; ++k) await new Promise((resolve) => setTimeout(resolve, 0));
-}
 
 function circle(n: number, r = 1): Float64Array {
   const xy = new Float64Array(2 * n);
@@ -142,8 +27,8 @@ function circle(n: number, r = 1): Float64Array {
 }
 
 async function setUp(clock = { now: 0 }) {
-  const client = new FakeClient();
-  const host = new FakeHost();
+  const client = new FakeClient(engine, { supersede: true });
+  const host = new SlowRunAskingHost();
   const editor = new Editor({ client, host, timers: new ManualTimers(), now: () => clock.now });
   editor.viewport.resize(800, 600);
   await editor.start('');
@@ -257,7 +142,7 @@ describe('compare mode', () => {
 
     const bad = '#ex=blob&alg=auto&cmp=split&cmp.alg=nope';
     expect(await editor.openHash(bad, true)).toBe(false);
-    expect(host.messages.at(-1)).toMatch(/compares with an unknown algorithm/);
+    expect(host.messages.at(-1)?.text).toMatch(/compares with an unknown algorithm/);
     expect(editor.comparison).toBe(c);
     // A link without compare mode turns it off.
     expect(await editor.openHash('#ex=blob&alg=cncur', true)).toBe(true);
@@ -286,7 +171,7 @@ describe('slow runs', () => {
         .map((r) => r.options.algorithm),
     ).toEqual(['auto']);
     expect(host.algorithm).toBe('auto');
-    expect(host.messages.at(-1)).toMatch(
+    expect(host.messages.at(-1)?.text).toMatch(
       /OTR was not run: about .* on 20,000 points; back to Auto/,
     );
     expect(editor.freshResult()?.stats.points).toBe(20_000);
@@ -317,12 +202,12 @@ describe('slow runs', () => {
       ranMs: 7_000,
       revertedTo: 'Auto',
     });
-    expect(host.messages.at(-1)).toMatch(/Cancelled OTR after 7 s; back to Auto/);
+    expect(host.messages.at(-1)?.text).toMatch(/Cancelled OTR after 7 s; back to Auto/);
     expect(host.algorithm).toBe('auto');
     await flush();
     const auto = client.on('main').at(-1)!;
     expect(auto.options.algorithm).toBe('auto');
-    client.answer(auto);
+    client.reply(auto);
     await flush();
     expect(host.runs.at(-1)).toMatchObject({ phase: 'idle', stale: false });
     expect(editor.currentResult()?.result.stats.points).toBe(20_000);
@@ -420,7 +305,7 @@ describe('results table', () => {
     await flush();
     // The old pass stops; nothing more is sent until the pause is over.
     const sent = client.on(tableChannel).length;
-    client.answer(client.on(tableChannel).at(-1)!);
+    client.reply(client.on(tableChannel).at(-1)!);
     await flush();
     expect(client.on(tableChannel)).toHaveLength(sent);
     timers.runAll();
@@ -428,7 +313,7 @@ describe('results table', () => {
     const fresh = client.on(tableChannel).at(-1)!;
     expect(fresh.xy.length / 2).toBe(editor.drawing.points.count);
     client.held.clear();
-    client.answer(fresh);
+    client.reply(fresh);
     await flush();
     expect(model.rows.every((r) => r.state === 'done' && !r.stale)).toBe(true);
     // Without the truth (a point was added) there is no score.
@@ -457,7 +342,7 @@ describe('results table', () => {
     const sent = client.on(tableChannel).map((r) => r.options.algorithm);
     // The pass reaches OTR after the rows before it.
     for (let k = 0; k < 10 && !sent.includes('otr'); ++k) {
-      client.answer(client.on(tableChannel).at(-1)!);
+      client.reply(client.on(tableChannel).at(-1)!);
       await flush();
       sent.splice(0, sent.length, ...client.on(tableChannel).map((r) => r.options.algorithm));
     }

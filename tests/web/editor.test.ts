@@ -1,23 +1,16 @@
 // The Editor in Node, without a page: a fake client (answered by the real engine in
-// process, or held to test superseding), a fake host that records what the page would
-// show, manual timers and a Map-backed storage. Live editing runs against the session
-// host in process, as in live.test.ts.
+// process, or held to test superseding), a host that records what the page would show,
+// manual timers (tests/web/fixtures/editorFixture.ts) and a Map-backed storage. Live
+// editing runs against the session host in process, as in live.test.ts.
 import { beforeAll, describe, expect, it, vi } from 'vitest';
-import type { Outcome, RequestOptions } from '../../web/src/core/client';
 import type { Engine } from '../../web/src/core/engine';
 import { SessionClient } from '../../web/src/core/sessionClient';
-import type { AlgorithmInfo, ReconstructOptions, Score } from '../../web/src/core/types';
-import {
-  Editor,
-  type EditorHost,
-  type ReconstructionService,
-  type Timers,
-} from '../../web/src/editor/editor';
+import type { Score } from '../../web/src/core/types';
+import { Editor } from '../../web/src/editor/editor';
 import { defaultExampleId, findExample } from '../../web/src/editor/examples';
-import type { ParamValue } from '../../web/src/editor/parameters';
 import { autosaveKey, type StateStorage } from '../../web/src/io/autosave';
 import { encodeHash } from '../../web/src/io/url';
-import type { Layers } from '../../web/src/render/scene';
+import { FakeClient, flush, ManualTimers, RecordingHost } from './fixtures/editorFixture';
 import { InProcessWorker } from './inProcessWorker';
 import { loadEngine } from './wasmModule';
 
@@ -25,135 +18,6 @@ let engine: Engine;
 beforeAll(async () => {
   engine = await loadEngine();
 });
-
-interface Request {
-  xy: Float64Array;
-  options: ReconstructOptions;
-  request: RequestOptions;
-  settle(outcome: Outcome | Error): void;
-}
-
-/** Answers with the real engine at once, or holds requests until told (`hold`). */
-class FakeClient implements ReconstructionService {
-  readonly algorithms: AlgorithmInfo[];
-  readonly requests: Request[] = [];
-  hold = false;
-  failWith: string | null = null;
-
-  constructor() {
-    this.algorithms = engine.algorithms();
-  }
-
-  reconstruct(
-    xy: Float64Array,
-    options: ReconstructOptions,
-    request: RequestOptions = {},
-  ): Promise<Outcome> {
-    return new Promise<Outcome>((resolve, reject) => {
-      const entry: Request = {
-        xy: xy.slice(),
-        options,
-        request,
-        settle: (o) => (o instanceof Error ? reject(o) : resolve(o)),
-      };
-      this.requests.push(entry);
-      if (!this.hold) entry.settle(this.answer(entry));
-    });
-  }
-
-  /** What the worker would reply to a request. */
-  answer(entry: Request): Outcome | Error {
-    if (this.failWith) return new Error(this.failWith);
-    const result = engine.reconstruct(entry.xy, entry.options);
-    const truth = entry.request.truth;
-    return {
-      status: 'done',
-      result,
-      delaunayEdges: entry.request.delaunay ? engine.delaunayEdges(entry.xy) : null,
-      score: truth ? engine.evaluate(entry.xy, result.edges, truth) : null,
-      elapsedMs: 0,
-    };
-  }
-}
-
-/** Records what the page would show. */
-class FakeHost implements EditorHost {
-  stats = '';
-  detail = '';
-  messages: { text: string; kind: string }[] = [];
-  score: { state: 'hidden' | 'shown' | 'unavailable'; value?: Score; moved?: boolean } = {
-    state: 'hidden',
-  };
-  algorithm = '';
-  params: Record<string, ParamValue> = {};
-  layers: { layers?: Layers; available?: Partial<Record<keyof Layers, boolean>> } = {};
-  history = { canUndo: false, canRedo: false };
-  draws = 0;
-  stateChanges = 0;
-  ownDrawing = false;
-
-  readonly status = {
-    score: {
-      hide: () => (this.score = { state: 'hidden' }),
-      show: (value: Score, moved: boolean) => (this.score = { state: 'shown', value, moved }),
-      unavailable: () => (this.score = { state: 'unavailable' }),
-    },
-    setStats: (text: string) => (this.stats = text),
-    setDetail: (text: string) => (this.detail = text),
-    showMessage: (text: string, kind: 'error' | 'note') => this.messages.push({ text, kind }),
-    clearMessage: () => (this.messages = []),
-  };
-
-  requestDraw(): void {
-    ++this.draws;
-  }
-
-  showAlgorithm(info: AlgorithmInfo, params: Record<string, ParamValue>): void {
-    this.algorithm = info.id;
-    this.params = { ...params };
-  }
-
-  showLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void {
-    this.layers = { layers: { ...layers }, available: { ...available } };
-  }
-
-  showHistory(canUndo: boolean, canRedo: boolean): void {
-    this.history = { canUndo, canRedo };
-  }
-
-  stateChanged(): void {
-    ++this.stateChanges;
-  }
-
-  showOwnDrawing(available: boolean): void {
-    this.ownDrawing = available;
-  }
-}
-
-class ManualTimers implements Timers {
-  private queue = new Map<number, () => void>();
-  private next = 1;
-
-  setTimeout(run: () => void): unknown {
-    const id = this.next++;
-    this.queue.set(id, run);
-    return id;
-  }
-
-  clearTimeout(handle: unknown): void {
-    this.queue.delete(handle as number);
-  }
-
-  get pending(): number {
-    return this.queue.size;
-  }
-
-  runAll(): void {
-    const runs = [...this.queue.values()];
-    this.queue.clear();
-    for (const run of runs) run();
-  }
-}
 
 class MapStorage implements StateStorage {
   readonly map = new Map<string, string>();
@@ -169,14 +33,9 @@ class MapStorage implements StateStorage {
   }
 }
 
-/** Lets queued microtasks and already-settled promises run. */
-async function flush(): Promise<void> {
-  for (let k = 0; k < 5; ++k) await new Promise((resolve) => setTimeout(resolve, 0));
-}
-
 function setUp(options: { storage?: MapStorage; sessions?: SessionClient } = {}) {
-  const client = new FakeClient();
-  const host = new FakeHost();
+  const client = new FakeClient(engine);
+  const host = new RecordingHost();
   const timers = new ManualTimers();
   const storage = options.storage ?? new MapStorage();
   const editor = new Editor({ client, host, timers, storage, sessions: options.sessions });
@@ -225,11 +84,11 @@ describe('Editor', () => {
     expect(client.requests).toHaveLength(3);
     // The newer request answers first; the older answer, arriving late, is ignored.
     const latest = client.requests[2];
-    latest.settle(client.answer(latest));
+    client.reply(latest);
     await flush();
     const shown = editor.result;
     expect(shown?.stats.points).toBe(213);
-    stale.settle(client.answer(stale));
+    client.reply(stale);
     await flush();
     expect(editor.result).toBe(shown);
     expect(editor.freshResult()).toBe(shown);
@@ -662,7 +521,7 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
     expect(host.stats).toBe('Reconstructing 160 points…');
     expect(host.detail).toBe('');
     const pending = client.requests.at(-1)!;
-    pending.settle(client.answer(pending));
+    client.reply(pending);
     await flush();
     expect(host.stats).toMatch(/^160 points · 160 edges/);
   });

@@ -2,14 +2,14 @@
 // they cross the worker boundary), the DOM-free StageStepper, and the editor asking for
 // stages only while the stage bar is on.
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { Outcome, RequestOptions } from '../../web/src/core/client';
 import type { Engine } from '../../web/src/core/engine';
 import { RecurveError } from '../../web/src/core/errors';
 import { packReconstruction, unpackReconstruction } from '../../web/src/core/pack';
-import type { AlgorithmInfo, ReconstructOptions, Stage } from '../../web/src/core/types';
-import { Editor, type EditorHost, type ReconstructionService } from '../../web/src/editor/editor';
+import type { ReconstructOptions, Stage } from '../../web/src/core/types';
+import { Editor } from '../../web/src/editor/editor';
 import { defaultExampleId } from '../../web/src/editor/examples';
-import { playIntervalMs, StageStepper, type StageView } from '../../web/src/editor/stages';
+import { playIntervalMs, StageStepper } from '../../web/src/editor/stages';
+import { FakeClient, flush, ManualTimers, RecordingHost } from './fixtures/editorFixture';
 import { loadEngine } from './wasmModule';
 
 let engine: Engine;
@@ -110,33 +110,6 @@ function stage(id: string, edges = 0): Stage {
   };
 }
 
-class ManualTimers {
-  private queue = new Map<number, () => void>();
-  private next = 1;
-  delays: number[] = [];
-
-  setTimeout(run: () => void, ms: number): unknown {
-    const id = this.next++;
-    this.queue.set(id, run);
-    this.delays.push(ms);
-    return id;
-  }
-
-  clearTimeout(handle: unknown): void {
-    this.queue.delete(handle as number);
-  }
-
-  get pending(): number {
-    return this.queue.size;
-  }
-
-  runAll(): void {
-    const runs = [...this.queue.values()];
-    this.queue.clear();
-    for (const run of runs) run();
-  }
-}
-
 describe('StageStepper', () => {
   it('is off by default and then keeps no stages', () => {
     const stepper = new StageStepper(new ManualTimers());
@@ -213,63 +186,12 @@ describe('StageStepper', () => {
   });
 });
 
-interface Sent {
-  options: ReconstructOptions;
-  request: RequestOptions;
-}
-
-/** Answers every request with the real engine, recording what was asked. */
-class EngineClient implements ReconstructionService {
-  readonly algorithms: AlgorithmInfo[];
-  readonly sent: Sent[] = [];
-
-  constructor() {
-    this.algorithms = engine.algorithms();
-  }
-
-  reconstruct(
-    xy: Float64Array,
-    options: ReconstructOptions,
-    request: RequestOptions = {},
-  ): Promise<Outcome> {
-    this.sent.push({ options, request });
-    const result = engine.reconstruct(xy.slice(), options);
-    return Promise.resolve({
-      status: 'done',
-      result,
-      delaunayEdges: null,
-      score: null,
-      elapsedMs: 0,
-    });
-  }
-}
-
 function setUp() {
-  const client = new EngineClient();
-  const views: StageView[] = [];
-  const host: EditorHost = {
-    status: {
-      score: { hide() {}, show() {}, unavailable() {} },
-      setStats() {},
-      setDetail() {},
-      showMessage() {},
-      clearMessage() {},
-    },
-    requestDraw() {},
-    showAlgorithm() {},
-    showLayers() {},
-    showHistory() {},
-    stateChanged() {},
-    showOwnDrawing() {},
-    showStages: (view) => views.push(view),
-  };
+  const client = new FakeClient(engine);
+  const host = new RecordingHost();
   const editor = new Editor({ client, host, timers: new ManualTimers(), storage: null });
   editor.viewport.resize(800, 600);
-  return { client, editor, views };
-}
-
-async function flush(): Promise<void> {
-  for (let k = 0; k < 5; ++k) await new Promise((resolve) => setTimeout(resolve, 0));
+  return { client, editor, views: host.stageViews };
 }
 
 describe('Editor with the stage bar', () => {
@@ -279,7 +201,7 @@ describe('Editor with the stage bar', () => {
     editor.setAlgorithm('sig-connect2d');
     await flush();
     // Off: the requests are exactly what they were without the feature.
-    for (const { options } of client.sent)
+    for (const { options } of client.requests)
       expect(Object.keys(options).sort()).toEqual(['algorithm', 'params']);
     expect(editor.result?.stages).toBeUndefined();
     const plain = editor.scene();
@@ -287,7 +209,10 @@ describe('Editor with the stage bar', () => {
 
     editor.setStagesOn(true);
     await flush();
-    expect(client.sent.at(-1)!.options).toMatchObject({ algorithm: 'sig-connect2d', stages: true });
+    expect(client.requests.at(-1)!.options).toMatchObject({
+      algorithm: 'sig-connect2d',
+      stages: true,
+    });
     const ids = editor.stages.view().count;
     expect(ids).toBeGreaterThanOrEqual(10);
     expect(views.at(-1)).toMatchObject({ on: true, index: 0 });
@@ -306,11 +231,11 @@ describe('Editor with the stage bar', () => {
     expect(editor.scene().graph).toEqual(editor.result!.edges);
 
     // The drawing changes while stepping: the stages are asked again and the last stays on show.
-    const before = client.sent.length;
+    const before = client.requests.length;
     editor.drawing.add([0.5, 0.5]);
     await flush();
-    expect(client.sent.length).toBe(before + 1);
-    expect(client.sent.at(-1)!.options.stages).toBe(true);
+    expect(client.requests.length).toBe(before + 1);
+    expect(client.requests.at(-1)!.options.stages).toBe(true);
     scene = editor.scene();
     expect(scene.graph).toEqual(editor.result!.edges);
     expect(editor.stages.current?.id).toBe('sculpt');
@@ -321,7 +246,7 @@ describe('Editor with the stage bar', () => {
     expect(editor.stageMarks()).toBeNull();
     editor.drawing.add([0.6, -0.5]);
     await flush();
-    expect(Object.keys(client.sent.at(-1)!.options).sort()).toEqual(['algorithm', 'params']);
+    expect(Object.keys(client.requests.at(-1)!.options).sort()).toEqual(['algorithm', 'params']);
   });
 
   it('turning the bar on again reuses the stages of the result on show', async () => {
@@ -330,11 +255,11 @@ describe('Editor with the stage bar', () => {
     await flush();
     editor.setStagesOn(true);
     await flush();
-    const asked = client.sent.length;
+    const asked = client.requests.length;
     editor.setStagesOn(false);
     editor.setStagesOn(true);
     await flush();
-    expect(client.sent.length).toBe(asked);
+    expect(client.requests.length).toBe(asked);
     expect(editor.stages.view().count).toBeGreaterThan(2);
   });
 });
