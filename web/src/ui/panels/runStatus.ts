@@ -8,12 +8,16 @@ import { el } from '../dom';
 /** Runs shorter than this show no indicator and dim nothing. */
 const showAfterMs = 300;
 
+/** What Cancel and Run anyway ask for (the editor does it). */
+export interface RunControls {
+  cancelRun(): void;
+  runAnyway(): void;
+}
+
 export class RunStatus {
   readonly element = el('span', { class: 'run-status', 'data-testid': 'run-status', hidden: true });
-  onCancel: (() => void) | null = null;
-  onRunAnyway: (() => void) | null = null;
-  /** Called with whether the canvas and the figures on show are stale. */
-  onStale: ((stale: boolean) => void) | null = null;
+  controls: RunControls | null = null;
+  private staleMarked: HTMLElement[] = [];
 
   private readonly text = el('span', { 'data-testid': 'run-text' });
   private readonly cancel = el('button', {
@@ -32,9 +36,16 @@ export class RunStatus {
   private ticker: ReturnType<typeof setInterval> | null = null;
 
   constructor() {
-    this.cancel.addEventListener('click', () => this.onCancel?.());
-    this.anyway.addEventListener('click', () => this.onRunAnyway?.());
+    this.cancel.addEventListener('click', () => this.controls?.cancelRun());
+    this.anyway.addEventListener('click', () => this.controls?.runAnyway());
     this.element.append(this.text, this.cancel, this.anyway);
+  }
+
+  /** Elements whose data-stale says whether the canvas and the figures on show are stale
+   * (the page dims them then). */
+  markStale(elements: HTMLElement[]): void {
+    this.staleMarked = elements;
+    for (const e of elements) e.dataset.stale = String(this.stale);
   }
 
   show(run: RunState): void {
@@ -74,7 +85,7 @@ export class RunStatus {
   private setStale(stale: boolean): void {
     if (stale === this.stale) return;
     this.stale = stale;
-    this.onStale?.(stale);
+    for (const e of this.staleMarked) e.dataset.stale = String(stale);
   }
 
   private stopTimers(): void {

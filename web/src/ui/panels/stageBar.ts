@@ -5,12 +5,17 @@ import type { StageView } from '../../editor/stages';
 import { plural } from '../../editor/format';
 import { el } from '../dom';
 
+/** What the bar's buttons and slider ask for (the editor's StageStepper does it). */
+export interface StageControls {
+  previous(): void;
+  next(): void;
+  togglePlay(): void;
+  go(index: number): void;
+}
+
 export class StageBar {
   readonly element: HTMLElement;
-  onPrevious: (() => void) | null = null;
-  onNext: (() => void) | null = null;
-  onTogglePlay: (() => void) | null = null;
-  onGo: ((index: number) => void) | null = null;
+  controls: StageControls | null = null;
 
   private readonly previous = el('button', {
     type: 'button',
@@ -74,10 +79,10 @@ export class StageBar {
         this.caption,
       ],
     );
-    this.previous.addEventListener('click', () => this.onPrevious?.());
-    this.next.addEventListener('click', () => this.onNext?.());
-    this.play.addEventListener('click', () => this.onTogglePlay?.());
-    this.slider.addEventListener('input', () => this.onGo?.(Number(this.slider.value)));
+    this.previous.addEventListener('click', () => this.controls?.previous());
+    this.next.addEventListener('click', () => this.controls?.next());
+    this.play.addEventListener('click', () => this.controls?.togglePlay());
+    this.slider.addEventListener('input', () => this.controls?.go(Number(this.slider.value)));
   }
 
   show(view: StageView): void {

@@ -1,0 +1,144 @@
+// The drawing area, the page's <main>: the main canvas with its renderer and tools, the
+// overlay for what follows the pointer, and compare mode's canvases and captions. It
+// draws at most one frame per animation frame and follows the canvas's size.
+import type { AlgorithmInfo } from '../core/types';
+import type { CompareMode, Comparison } from '../editor/compare';
+import { ToolController, type ToolHost, type ToolId } from '../input/tools';
+import { Overlay, type StageMarks } from '../render/overlay';
+import { pickRenderer } from '../render/pickRenderer';
+import type { Scene, SceneRenderer } from '../render/scene';
+import { currentPalette } from '../render/theme';
+import { el } from './dom';
+import { CompareView } from './panels/compareView';
+
+/** What the drawing area shows of the editor, and what its tools and compare bar edit. */
+export interface DrawingEditor extends ToolHost {
+  readonly comparison: Comparison | null;
+  readonly lasso: number[] | null;
+  scene(): Scene;
+  hoverOnScreen(): [number, number] | null;
+  stageMarks(): StageMarks | null;
+  fit(): void;
+  openCompare(mode: CompareMode): unknown;
+  closeCompare(): void;
+}
+
+export interface DrawingViewOptions {
+  editor: DrawingEditor;
+  algorithms: AlgorithmInfo[];
+  /** The renderer asked for (`?renderer=`), or null to pick one. */
+  renderer: string | null;
+  /** Shown over the drawing (the status bar's message). */
+  message: HTMLElement;
+}
+
+export class DrawingView {
+  readonly element: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly compare: CompareView;
+  private readonly editor: DrawingEditor;
+  private readonly renderer: SceneRenderer;
+  private readonly overlay: Overlay;
+  private readonly tools: ToolController;
+  /** The canvas is about to change width (split view on or off): fit once it has. */
+  private fitAfterResize = false;
+  private drawQueued = false;
+
+  constructor(options: DrawingViewOptions) {
+    const editor = options.editor;
+    this.editor = editor;
+    this.canvas = el('canvas', {
+      class: 'canvas',
+      'data-testid': 'canvas',
+      'aria-label': 'Drawing',
+    });
+    this.renderer = pickRenderer(this.canvas, options.renderer);
+    this.canvas.dataset.renderer = this.renderer.kind;
+    const overlayCanvas = el('canvas', {
+      class: 'pointer-layer',
+      'data-testid': 'overlay',
+      'aria-hidden': 'true',
+    });
+    this.overlay = new Overlay(overlayCanvas);
+    this.tools = new ToolController(this.canvas, editor);
+    this.element = el('main', { class: 'stage' }, [this.canvas, overlayCanvas, options.message]);
+    this.compare = new CompareView({
+      algorithms: options.algorithms,
+      stage: this.element,
+      mainCanvas: this.canvas,
+      createRenderer: (canvas) => pickRenderer(canvas, options.renderer),
+      createTools: (canvas) => new ToolController(canvas, editor),
+      requestDraw: () => this.requestDraw(),
+    });
+    this.element.append(this.compare.canvas, this.compare.layerCanvas, this.compare.captions);
+    this.compare.onMode = (mode) => this.setCompareMode(mode);
+    this.compare.onAlgorithm = (side, id) => editor.comparison?.setAlgorithm(side, id);
+    this.compare.onSelect = (side) => editor.comparison?.select(side);
+    this.compare.onClose = () => this.setCompareMode(null);
+    this.compare.onStop = () => editor.comparison?.stop();
+    new ResizeObserver(() => this.resize()).observe(this.canvas);
+  }
+
+  /** The tool of both canvases (the split view's right one too). */
+  setTool(tool: ToolId): void {
+    this.tools.tool = tool;
+    this.compare.tools.tool = tool;
+    this.compare.canvas.dataset.tool = tool;
+    this.canvas.dataset.tool = tool;
+  }
+
+  /** A held space bar: a drag pans on either canvas, whatever the tool. */
+  holdSpace(held: boolean): void {
+    this.tools.spaceHeld = this.compare.tools.spaceHeld = held;
+  }
+
+  toggleCompare(): void {
+    this.setCompareMode(this.editor.comparison ? null : 'split');
+  }
+
+  setCompareMode(mode: CompareMode | null): void {
+    const before = this.editor.comparison?.mode ?? null;
+    if (mode) this.editor.openCompare(mode);
+    else this.editor.closeCompare();
+    if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
+  }
+
+  requestDraw(): void {
+    if (this.drawQueued) return;
+    this.drawQueued = true;
+    requestAnimationFrame(() => {
+      this.drawQueued = false;
+      this.draw();
+    });
+  }
+
+  /** Matches the viewport and the backing stores to the canvas's size, then draws. */
+  resize(): void {
+    const rect = this.canvas.getBoundingClientRect();
+    this.editor.viewport.resize(rect.width, rect.height);
+    this.renderer.resize(rect.width, rect.height);
+    this.overlay.resize(rect.width, rect.height);
+    if (this.fitAfterResize) {
+      this.fitAfterResize = false;
+      this.editor.fit();
+    }
+    this.draw();
+  }
+
+  private draw(): void {
+    const editor = this.editor;
+    const palette = currentPalette();
+    const scene = editor.scene();
+    if (editor.comparison) {
+      this.compare.draw(this.renderer, scene, editor.viewport, palette);
+    } else this.renderer.draw(scene, editor.viewport, palette);
+    this.overlay.draw(
+      editor.lasso,
+      editor.hoverOnScreen(),
+      palette,
+      scene.layers.proxy ? scene.proxy : null,
+      editor.viewport,
+      editor.stageMarks(),
+    );
+  }
+}
