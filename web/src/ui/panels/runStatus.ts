@@ -1,6 +1,6 @@
 // The main run in the status bar: "Running OTR on 100,000 points… 12 s" with a Cancel
 // button while a run takes a noticeable time, and "not run" with Run anyway after a
-// slow run was declined or cancelled. Tells the page when what is on show is stale.
+// slow run was declined or cancelled; marks the page stale while what is on show is.
 import type { RunState } from '../../editor/editor';
 import { formatDuration } from '../../editor/costModel';
 import { el } from '../dom';
