@@ -1,10 +1,13 @@
-// embind: reconstruct(), the algorithm registry, the Delaunay edges and the speed
-// benchmark.
+// embind: reconstruct(), the algorithm registry, the Delaunay edges, the speed benchmark
+// and a heap warm-up.
 #include "recurve/benchmark.hpp"
 #include "recurve/delaunay_edges.hpp"
 #include "recurve/reconstruct.hpp"
 
 #include "convert.hpp"
+
+#include <algorithm>
+#include <cstdlib>
 
 namespace recurve::wasm {
 namespace {
@@ -74,6 +77,17 @@ val delaunayEdgesJs(const val& xy) {
   });
 }
 
+// Touches `megabytes` of fresh heap once and frees it. Wasm memory never shrinks, so its
+// pages stay committed and a later large run does not fault on each new one.
+void prefaultHeapJs(double megabytes) {
+  const double clamped = std::clamp(megabytes, 0.0, 1024.0);
+  const auto bytes = static_cast<std::size_t>(clamped * 1048576.0);
+  auto* block = static_cast<volatile unsigned char*>(std::malloc(bytes));
+  if (block == nullptr) return;
+  for (std::size_t k = 0; k < bytes; k += 4096) block[k] = 1;
+  std::free(const_cast<unsigned char*>(block));
+}
+
 }  // namespace
 }  // namespace recurve::wasm
 
@@ -85,4 +99,5 @@ EMSCRIPTEN_BINDINGS(recurve_reconstruct) {
   emscripten::function("benchmark", &benchmarkJs);
   emscripten::function("benchmarkShape", &benchmarkShapeJs);
   emscripten::function("delaunayEdges", &delaunayEdgesJs);
+  emscripten::function("prefaultHeap", &prefaultHeapJs);
 }

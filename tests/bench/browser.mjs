@@ -99,8 +99,11 @@ async function runWorker(browser, url, asset, xy, plan) {
     let ready;
     const readyPromise = new Promise((resolve) => (ready = resolve));
     worker.onmessage = (e) => {
-      if (e.data.kind === 'ready') ready();
-      else replies.get(e.data.id)?.(e.data);
+      if (e.data.kind === 'ready') {
+        // As the app's client does: the module warms up while the worker is idle.
+        worker.postMessage({ kind: 'warm-up' });
+        ready();
+      } else replies.get(e.data.id)?.(e.data);
     };
     const send = (id, algorithm) => {
       const started = performance.now();

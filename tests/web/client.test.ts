@@ -16,11 +16,14 @@ class FakeWorker implements WorkerLike {
   onerror: ((event: ErrorEvent) => void) | null = null;
   received: ReconstructRequest[] = [];
   calls: DatasetRequest[] = [];
+  /** Every message's kind, in the order sent. */
+  kinds: string[] = [];
   terminated = false;
 
   postMessage(message: WorkerRequest): void {
+    this.kinds.push(message.kind);
     if (message.kind === 'reconstruct') this.received.push(message);
-    else this.calls.push(message);
+    else if (message.kind === 'dataset') this.calls.push(message);
   }
 
   terminate(): void {
@@ -61,14 +64,14 @@ class FakeWorker implements WorkerLike {
   }
 }
 
-async function startClient(now: () => number = () => 0) {
+async function startClient(now: () => number = () => 0, warmUp = true) {
   const workers: FakeWorker[] = [];
   const create = () => {
     const w = new FakeWorker();
     workers.push(w);
     return w;
   };
-  const starting = RecurveClient.start(create, { cancelAfterMs: 300, now });
+  const starting = RecurveClient.start(create, { cancelAfterMs: 300, now, warmUp });
   workers[0].ready();
   return { client: await starting, workers };
 }
@@ -133,6 +136,27 @@ describe('RecurveClient', () => {
       expect.objectContaining({ name: 'RecurveError', index: 2 }),
     );
     await expect(pending).rejects.toBeInstanceOf(RecurveError);
+  });
+
+  it('asks each new worker to warm up once ready, after the work waiting for it', async () => {
+    let t = 0;
+    const { client, workers } = await startClient(() => t);
+    expect(workers[0].kinds).toEqual(['warm-up']);
+    // A replaced worker (a long stale run cancelled) gets the newest request first.
+    void client.reconstruct(xy(10), options);
+    t = 1000;
+    void client.reconstruct(xy(20), options);
+    expect(workers).toHaveLength(2);
+    expect(workers[1].kinds).toEqual([]);
+    workers[1].ready();
+    expect(workers[1].kinds).toEqual(['reconstruct', 'warm-up']);
+    expect(workers[1].received[0].xy.length).toBe(40);
+  });
+
+  it('does not warm up when told not to', async () => {
+    const { client, workers } = await startClient(() => 0, false);
+    void client.reconstruct(xy(10), options);
+    expect(workers[0].kinds).toEqual(['reconstruct']);
   });
 
   it('cancels a long stale run by restarting the worker', async () => {

@@ -412,6 +412,45 @@ describe('Editor', () => {
     expect(editor.algorithm).toBe('nn-crust');
   });
 
+  it('says when the first curves are shown, and edits live once given sessions later', async () => {
+    const { client, host, editor } = setUp();
+    let shown = false;
+    void editor.firstShown().then(() => (shown = true));
+    client.hold = true;
+    editor.loadExample(defaultExampleId, false);
+    editor.setAlgorithm('cncur');
+    await flush();
+    expect(shown).toBe(false);
+    client.hold = false;
+    client.reply(client.requests.at(-1)!);
+    await flush();
+    expect(shown).toBe(true);
+    // Without sessions a drag reconstructs in full.
+    editor.gesture(true);
+    editor.drawing.move(3, editor.drawing.points.x(3) + 0.002, editor.drawing.points.y(3), 99);
+    await flush();
+    editor.gesture(false);
+    await flush();
+    expect(editor.scene().live).toBeNull();
+    // Sessions given now mirror the drawing as it is, and take over the next drag.
+    const sessions = await SessionClient.start(() => new InProcessWorker(engine));
+    editor.useSessions(sessions);
+    await editor.settled();
+    await flush();
+    const before = client.requests.length;
+    editor.gesture(true);
+    editor.drawing.move(5, editor.drawing.points.x(5) + 0.002, editor.drawing.points.y(5), 99);
+    await flush();
+    await editor.settled();
+    await flush();
+    expect(client.requests.length).toBe(before);
+    expect(host.stats).toMatch(/^Editing · 210 points · \d+ edges$/);
+    expect(editor.scene().live).not.toBeNull();
+    editor.gesture(false);
+    editor.dispose();
+    sessions.dispose();
+  });
+
   it('holds the full reconstruction back during a live drag and runs it once on release', async () => {
     const sessions = await SessionClient.start(() => new InProcessWorker(engine));
     const { client, host, editor } = setUp({ sessions });

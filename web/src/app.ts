@@ -45,7 +45,7 @@ export class App implements CommandHost {
   private readonly resultsPanel = new ResultsTablePanel();
   private readonly results: ResultsTableToggle;
 
-  constructor(root: HTMLElement, client: RecurveClient, sessions: SessionClient | null = null) {
+  constructor(root: HTMLElement, client: RecurveClient) {
     this.toolbar = new Toolbar(client.algorithms);
     // The embeddable viewer (?embed=1, or ?embed=edit): no autosave, the toolbar hidden
     // (edit keeps its tools), the algorithm and an "Open in Recurve" link in the bar.
@@ -74,7 +74,7 @@ export class App implements CommandHost {
         this.toolbar.setStagesOn(view.on);
       },
     };
-    const editor = new Editor({ client, host, sessions, storage: embed ? null : localStorage });
+    const editor = new Editor({ client, host, storage: embed ? null : localStorage });
     this.editor = editor;
     this.view = new DrawingView({
       editor,
@@ -143,6 +143,16 @@ export class App implements CommandHost {
   /** Restores the state from the link, else the autosave, else the default example. */
   start(): Promise<void> {
     return this.editor.start(location.hash);
+  }
+
+  /** Resolves once the first curves (or the first failure) are on the page. */
+  firstShown(): Promise<void> {
+    return this.editor.firstShown();
+  }
+
+  /** Edits go through live sessions from now on. */
+  useSessions(sessions: SessionClient): void {
+    this.editor.useSessions(sessions);
   }
 
   // ---- CommandHost ----

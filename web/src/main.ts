@@ -3,6 +3,7 @@
 import { RecurveClient } from './core/client';
 import { SessionClient } from './core/sessionClient';
 import { App } from './app';
+import { prebuildExample } from './editor/examples';
 import { embedModeOf, withEmbedMode } from './io/embed';
 import { el } from './ui/dom';
 
@@ -39,14 +40,12 @@ async function main(): Promise<void> {
     return;
   }
   let client: RecurveClient;
-  // The incremental session runs on a worker of its own; without it editing falls back
-  // to full reconstructions, so its failure is not fatal.
-  const sessions = SessionClient.start().catch((error: unknown) => {
-    console.warn(`live editing is off: ${error instanceof Error ? error.message : String(error)}`);
-    return null;
-  });
   try {
-    client = await RecurveClient.start();
+    const starting = RecurveClient.start();
+    // A link to a large example: build its points while the worker loads the core.
+    const exampleId = new URLSearchParams(location.hash.slice(1)).get('ex');
+    if (exampleId) prebuildExample(exampleId);
+    client = await starting;
   } catch (error) {
     root.replaceChildren(
       el('div', { class: 'fatal', role: 'alert', 'data-testid': 'fatal' }, [
@@ -57,8 +56,19 @@ async function main(): Promise<void> {
     );
     return;
   }
-  const app = new App(root, client, await sessions);
+  const app = new App(root, client);
   await app.start();
+  // The incremental session runs on a worker of its own, started once the first curves
+  // are drawn (or after a few seconds, e.g. while a slow-run question waits): loading a
+  // second module and building its session beside the first reconstruction would slow
+  // that down on a small machine. Edits before then, or without it, reconstruct in full,
+  // so its failure is not fatal.
+  await Promise.race([app.firstShown(), new Promise((resolve) => setTimeout(resolve, 3000))]);
+  try {
+    app.useSessions(await SessionClient.start());
+  } catch (error) {
+    console.warn(`live editing is off: ${error instanceof Error ? error.message : String(error)}`);
+  }
   document.body.dataset.ready = 'true';
 }
 

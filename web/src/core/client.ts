@@ -45,6 +45,8 @@ export interface ClientOptions {
   /** A superseded run older than this is cancelled by restarting the worker. */
   cancelAfterMs?: number;
   now?: () => number;
+  /** Ready each new worker's module while it is idle (warmUp.ts); on by default. */
+  warmUp?: boolean;
 }
 
 interface Job {
@@ -86,6 +88,7 @@ export class RecurveClient {
   private readonly waiting = new Map<string, Job>();
   private readonly calls = new Map<number, Call>();
   private readonly cancelAfterMs: number;
+  private readonly warmUp: boolean;
   private readonly now: () => number;
   private readonly createWorker: () => WorkerLike;
   private firstReady!: Promise<void>;
@@ -94,6 +97,7 @@ export class RecurveClient {
   private constructor(createWorker: () => WorkerLike, options: ClientOptions) {
     this.createWorker = createWorker;
     this.cancelAfterMs = options.cancelAfterMs ?? 300;
+    this.warmUp = options.warmUp ?? true;
     this.now = options.now ?? (() => performance.now());
     this.spawn();
   }
@@ -231,6 +235,8 @@ export class RecurveClient {
       // Calls made before this worker was ready, or lost with a replaced one.
       for (const call of this.calls.values()) this.worker.postMessage(call.request, []);
       this.pump();
+      // After the waiting work, so that the warm-up only runs when there is none.
+      if (this.warmUp) this.worker.postMessage({ kind: 'warm-up' }, []);
       return;
     }
     if (reply.kind === 'fatal') {

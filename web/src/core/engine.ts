@@ -42,6 +42,12 @@ export class Engine {
     return Session.create(this.module, options);
   }
 
+  /** Touches `megabytes` of fresh heap once (clamped to 0–1024), so that a later large
+   * run does not fault on every new page. */
+  prefaultHeap(megabytes: number): void {
+    this.module.prefaultHeap(megabytes);
+  }
+
   /** Delaunay edges over caller indices as flat pairs. */
   delaunayEdges(xy: Float64Array): Uint32Array {
     return throwIfError(this.module.delaunayEdges(checkCoordinates(xy)));

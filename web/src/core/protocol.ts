@@ -77,7 +77,12 @@ export interface SessionReply {
   error: { edit: number; message: string; index: number | null } | null;
 }
 
-export type WorkerRequest = ReconstructRequest | DatasetRequest;
+/** Ready the module while the worker is idle (see warmUp.ts); nothing is answered. */
+export interface WarmUpRequest {
+  kind: 'warm-up';
+}
+
+export type WorkerRequest = ReconstructRequest | DatasetRequest | WarmUpRequest;
 
 /** A reconstruction as it crosses postMessage: the polylines stay flat so that their
  * indices travel in one transferred buffer. */

@@ -191,6 +191,8 @@ export interface RecurveModule extends SessionModule {
     params: Record<string, number>,
   ): RawResult | RawError;
   algorithms(): AlgorithmInfo[];
+  /** Touches that much fresh heap once, so that later runs find it committed. */
+  prefaultHeap(megabytes: number): void;
   /** Delaunay edges over caller indices (flat pairs). */
   delaunayEdges(xy: Float64Array): Uint32Array | RawError;
   /** Metrics of `edges` against `truthEdges` (flat pairs) over the points. */

@@ -12,6 +12,7 @@ import type {
   SessionRequest,
 } from './protocol';
 import { SessionHost } from './sessionHost';
+import { runWarmUp, warmUpSteps } from './warmUp';
 import type { Score } from './types';
 
 const scope = self as unknown as {
@@ -53,6 +54,12 @@ function session(host: SessionHost, request: SessionRequest): void {
 
 function handle(request: AnyWorkerRequest): void {
   if (!engine) return;
+  if (request.kind === 'warm-up') {
+    const warming = engine;
+    // A module replaced after a failure is not warmed any further.
+    runWarmUp(warmUpSteps(warming, warming.algorithms()), () => engine === warming);
+    return;
+  }
   try {
     if (request.kind === 'dataset') dataset(engine, request);
     else if (request.kind === 'session') session((sessions ??= new SessionHost(engine)), request);

@@ -24,7 +24,7 @@ import { Comparison, copyParams, type CompareMode, type SideOptions } from './co
 import { CostModel, formatDuration } from './costModel';
 import { Drawing, type DrawingChange } from './drawing';
 import { classifyEdges, type EdgeErrors } from './edgeErrors';
-import { defaultExampleId, findExample } from './examples';
+import { defaultExampleId, exampleData, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
@@ -193,7 +193,7 @@ export class Editor implements ToolHost {
   private readonly storage: StateStorage | null;
   private readonly timers: Timers;
   /** The drawing mirrored into an incremental session, or null without a session worker. */
-  private readonly live: LiveSession | null;
+  private live: LiveSession | null = null;
   private readonly pointChanges = new DirtyRange();
   private readonly paramState = new Map<string, Record<string, ParamValue>>();
   /** A stroke or drag is in progress. */
@@ -246,6 +246,9 @@ export class Editor implements ToolHost {
   /** Runs cancelled without a client that can stop them: their results are dropped. */
   private readonly cancelled = new WeakSet<RunState>();
 
+  private markShown: () => void = () => {};
+  private readonly shown = new Promise<void>((resolve) => (this.markShown = resolve));
+
   constructor(options: EditorOptions) {
     this.client = options.client;
     this.host = options.host;
@@ -255,10 +258,7 @@ export class Editor implements ToolHost {
     this.algorithms = this.client.algorithms;
     this.algorithm = this.algorithms[0]?.id ?? 'cncur';
     for (const a of this.algorithms) this.paramState.set(a.id, defaultParams(a));
-    this.live = options.sessions
-      ? new LiveSession(options.sessions, this.drawing, this.options(), this.algorithms)
-      : null;
-    if (this.live) this.live.onUpdate = () => this.liveUpdated();
+    if (options.sessions) this.useSessions(options.sessions);
     this.drawing.onChange((change) => this.drawingChanged(change));
     this.stages = new StageStepper(this.timers);
     this.stages.onChange = () => {
@@ -633,7 +633,7 @@ export class Editor implements ToolHost {
     const ex = findExample(id);
     if (!ex) return false;
     this.becomeOwn();
-    const data = ex.build();
+    const data = exampleData(ex);
     if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
     else this.drawing.reset(data.xy);
     this.example = this.truthSource(ex.id, ex.title, true, data.truth);
@@ -766,6 +766,23 @@ export class Editor implements ToolHost {
       this.openCompare(state.compare.mode, other).active = state.compare.active;
     } else this.closeCompare();
     return true;
+  }
+
+  /** Mirrors the drawing into live sessions from now on (edits before this reconstruct
+   * in full). The page starts the session worker only after the first curves are shown,
+   * so that its start does not compete with the first reconstruction. */
+  useSessions(sessions: SessionClient): void {
+    if (this.live) return;
+    const live = new LiveSession(sessions, this.drawing, this.options(), this.algorithms);
+    live.onUpdate = () => this.liveUpdated();
+    live.setDelaunay(this.layers.delaunay);
+    if (this.result) live.setColours(pointColours(this.result, this.drawing.points.count));
+    this.live = live;
+  }
+
+  /** Resolves once the first reconstruction's result or failure has been shown. */
+  firstShown(): Promise<void> {
+    return this.shown;
   }
 
   /** Resolves when the live session has answered every edit so far (for tests). */
@@ -1036,6 +1053,7 @@ export class Editor implements ToolHost {
       status.showMessage(`The reconstruction failed: ${message}`, 'error');
       this.coreErrorShown = true;
       this.requestDraw();
+      this.markShown();
       return;
     }
     if (outcome.status !== 'done' || this.cancelled.has(run)) return;
@@ -1065,6 +1083,7 @@ export class Editor implements ToolHost {
     this.requestDraw();
     this.host.stateChanged();
     this.scheduleSave();
+    this.markShown();
   }
 
   private describeResult(r: Reconstruction): string {

@@ -259,6 +259,23 @@ export const examples: Example[] = [
 
 export const defaultExampleId = 'closed-and-open';
 
+const prebuilt = new Map<string, ExampleData>();
+
+/** Builds an example's points ahead of need, e.g. while the core is still loading, so
+ * that the page's first reconstruction can start as soon as the core is up. The next
+ * exampleData() of it takes them. */
+export function prebuildExample(id: string): void {
+  const ex = findExample(id);
+  if (ex && !prebuilt.has(id)) prebuilt.set(id, ex.build());
+}
+
+/** The example's points and truth: the prebuilt ones once, else freshly built. */
+export function exampleData(ex: Example): ExampleData {
+  const data = prebuilt.get(ex.id);
+  prebuilt.delete(ex.id);
+  return data ?? ex.build();
+}
+
 export function findExample(id: string): Example | undefined {
   return examples.find((e) => e.id === id);
 }

@@ -1,0 +1,125 @@
+// The worker's warm-up: its steps run one task at a time, stop when told or on a failure,
+// and on the real module they touch the heap first, then run auto and every local
+// algorithm without error and without changing what a later reconstruction returns.
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { Engine } from '../../web/src/core/engine';
+import { runWarmUp, warmHeapMegabytes, warmUpSteps } from '../../web/src/core/warmUp';
+import { loadEngine, loadNodeModule } from './wasmModule';
+
+/** A scheduler that keeps the tasks until the test runs them. */
+function manualSchedule() {
+  const tasks: (() => void)[] = [];
+  return {
+    tasks,
+    schedule: (task: () => void) => void tasks.push(task),
+    runOne: () => tasks.shift()?.(),
+  };
+}
+
+describe('runWarmUp', () => {
+  it('runs one step per task, in order, until the steps are done', () => {
+    const ran: number[] = [];
+    const s = manualSchedule();
+    runWarmUp(
+      [0, 1, 2].map((k) => () => void ran.push(k)),
+      () => true,
+      s.schedule,
+    );
+    expect(ran).toEqual([]);
+    s.runOne();
+    expect(ran).toEqual([0]);
+    s.runOne();
+    s.runOne();
+    s.runOne();
+    expect(ran).toEqual([0, 1, 2]);
+    expect(s.tasks).toHaveLength(0);
+  });
+
+  it('stops when alive() turns false, and after a step that throws', () => {
+    const ran: number[] = [];
+    let alive = true;
+    const s = manualSchedule();
+    runWarmUp(
+      [0, 1, 2].map((k) => () => void ran.push(k)),
+      () => alive,
+      s.schedule,
+    );
+    s.runOne();
+    alive = false;
+    s.runOne();
+    expect(ran).toEqual([0]);
+    expect(s.tasks).toHaveLength(0);
+
+    const t = manualSchedule();
+    const after: string[] = [];
+    runWarmUp(
+      [
+        () => {
+          throw new Error('trap');
+        },
+        () => void after.push('next'),
+      ],
+      () => true,
+      t.schedule,
+    );
+    t.runOne();
+    expect(t.tasks).toHaveLength(0);
+    expect(after).toEqual([]);
+  });
+});
+
+describe('warmUpSteps on the real module', () => {
+  let engine: Engine;
+  beforeAll(async () => {
+    engine = await loadEngine();
+  });
+
+  it('touches the heap, then runs auto first and every local algorithm, never a global one', () => {
+    const algorithms = engine.algorithms();
+    const called: string[] = [];
+    const spy = new Proxy(engine, {
+      get(target, key) {
+        if (key === 'reconstruct')
+          return (xy: Float64Array, options: { algorithm: string }) => {
+            called.push(options.algorithm);
+            return target.reconstruct(xy, options);
+          };
+        if (key === 'prefaultHeap')
+          return (mb: number) => {
+            called.push(`heap ${mb}`);
+            target.prefaultHeap(mb);
+          };
+        const value: unknown = Reflect.get(target, key);
+        return typeof value === 'function' ? (value as () => unknown).bind(target) : value;
+      },
+    });
+    const steps = warmUpSteps(spy, algorithms);
+    for (const step of steps) step(); // a failing run would throw here
+    const local = algorithms.filter((a) => a.incremental).map((a) => a.id);
+    expect(called[0]).toBe(`heap ${warmHeapMegabytes}`);
+    expect(called[1]).toBe('auto');
+    expect(new Set(called.slice(1))).toEqual(new Set(['auto', ...local]));
+    const global = algorithms.filter((a) => !a.incremental && a.id !== 'auto').map((a) => a.id);
+    expect(global.length).toBeGreaterThan(0);
+    for (const id of global) expect(called).not.toContain(id);
+  });
+
+  it('grows the heap by what it touches, and leaves later results unchanged', async () => {
+    const module = await loadNodeModule();
+    const xy = new Float64Array(400);
+    for (let k = 0; k < 200; ++k) {
+      xy[2 * k] = Math.cos((2 * Math.PI * k) / 200);
+      xy[2 * k + 1] = Math.sin((2 * Math.PI * k) / 200);
+    }
+    const before = engine.reconstruct(xy, { algorithm: 'auto' });
+    engine.prefaultHeap(warmHeapMegabytes);
+    const heapBytes = module.HEAP8?.buffer.byteLength ?? 0;
+    expect(heapBytes).toBeGreaterThanOrEqual(warmHeapMegabytes * 1048576);
+    for (const step of warmUpSteps(engine, engine.algorithms())) step();
+    const after = engine.reconstruct(xy, { algorithm: 'auto' });
+    expect(Array.from(after.edges)).toEqual(Array.from(before.edges));
+    // Touching again reuses the freed block: the heap does not grow.
+    engine.prefaultHeap(warmHeapMegabytes);
+    expect(module.HEAP8?.buffer.byteLength).toBe(heapBytes);
+  });
+});
