@@ -32,6 +32,11 @@ namespace {
 constexpr double kCleanReach = 1.0;
 // Pieces this close to a noisy one (in the same measure) belong to the noisy region.
 constexpr double kNoisyReach = 2.0;
+// A smooth closed curve needs at least 2 pi / epsilon samples to be an epsilon-sample (its
+// total curvature is 2 pi and the local feature size is at most the radius of curvature),
+// so at epsilon < 1, the weakest sampling any Delaunay-based reconstruction is proved for,
+// at least seven.
+constexpr std::uint32_t kMinLoopSamples = 7;
 
 // A pass through a vertex is straight enough to be one curve when the angle there is at
 // least 150 degrees (a turn of 30 at most): a curve sampled densely enough for the clean
@@ -216,6 +221,17 @@ std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Length
   for (std::uint32_t v = 0; v < n; ++v)
     if (zigzag[v] > noisy::kZigzag) broken[pieces.find_set(v)] = 1, any = true;
   if (!any) return {};
+  // Beside such pieces, a piece with a loop of fewer than kMinLoopSamples samples is noise's
+  // doing too: it cannot be a smooth closed curve sampled finely enough for the clean rule.
+  // Its nearest-neighbour distances are those of samples the noise pushed together, so the
+  // reach below would not bring it in.
+  std::vector<std::uint32_t> pieceVertices(n, 0), pieceEdges(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v) ++pieceVertices[pieces.find_set(v)];
+  for (const auto& [a, b] : edges) ++pieceEdges[pieces.find_set(a)];
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (pieceEdges[v] >= pieceVertices[v] && pieceVertices[v] > 0 &&
+        pieceVertices[v] < kMinLoopSamples)
+      broken[v] = 1;
   for (bool grew = true; grew;) {
     grew = false;
     for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
