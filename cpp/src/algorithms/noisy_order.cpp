@@ -122,6 +122,50 @@ void untangle(const DelaunayGraph& g, std::vector<std::uint32_t>& order) {
   }
 }
 
+// The clean rule joins a coarse end on only where the centroids' spheres of influence
+// touch, but a centroid stands for a cluster of radius r: the greedy clusters leave
+// slivers beside full ones, whose centroids are close to a neighbour and so get a small
+// sphere, while the next cluster along the curve starts where the last one ends, at most
+// 2r on. So two ends of different coarse pieces within 2r of each other, joined by a
+// Delaunay edge that does not fold back on either end's edge (an angle over 90 degrees at
+// both), are consecutive clusters, and are joined, shortest first.
+void joinAdjacentClusters(const DelaunayGraph& coarse, double radius, std::vector<Edge>& curve) {
+  const auto n = static_cast<std::uint32_t>(coarse.vertexCount());
+  constexpr auto none = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> degree(n, 0), other(n, none), piece(n);
+  for (std::uint32_t v = 0; v < n; ++v) piece[v] = v;
+  auto find = [&](std::uint32_t v) {
+    while (piece[v] != v) v = piece[v] = piece[piece[v]];
+    return v;
+  };
+  for (const auto& [a, b] : curve) {
+    ++degree[a], ++degree[b];
+    other[a] = b, other[b] = a;  // kept for ends, whose only edge it is
+    piece[find(a)] = find(b);
+  }
+  auto foldsBack = [&](std::uint32_t v, std::uint32_t w) {
+    const Point &p = coarse.points[v], &q = coarse.points[other[v]], &r = coarse.points[w];
+    return (q.x - p.x) * (r.x - p.x) + (q.y - p.y) * (r.y - p.y) >= 0;
+  };
+  std::vector<std::pair<double, Edge>> candidates;
+  const double reach = 4 * radius * radius;
+  for (const auto& [a, b] : coarse.edges) {
+    if (degree[a] != 1 || degree[b] != 1 || find(a) == find(b)) continue;
+    const double d = squaredDistance(coarse.points[a], coarse.points[b]);
+    if (d <= reach && !foldsBack(a, b) && !foldsBack(b, a)) candidates.push_back({d, {a, b}});
+  }
+  // Shortest first, equal lengths by their ends' ids (centroid ids follow the clusters'
+  // lexicographic seeds, not the input order).
+  std::sort(candidates.begin(), candidates.end());
+  for (const auto& [d, e] : candidates) {
+    const auto [a, b] = e;
+    if (degree[a] != 1 || degree[b] != 1 || find(a) == find(b)) continue;
+    ++degree[a], ++degree[b];
+    piece[find(a)] = find(b);
+    curve.push_back(e);
+  }
+}
+
 }  // namespace
 
 std::vector<double> zigzagAtLeaves(const DelaunayGraph& g, const std::vector<Edge>& edges) {
@@ -162,8 +206,10 @@ std::optional<CoarseCurve> orderAlongCoarseCurve(const DelaunayGraph& g, double 
   const DelaunayGraph coarse = triangulate(centroids, false, VertexOrder::input);
   if (coarse.vertexCount() != centroids.size() || coarse.dimension < 2) return std::nullopt;
   // The centroids average the noise out, so the clean rule applies: SIG edges, degree
-  // reduction, and no joining of ends beyond touching spheres of influence.
+  // reduction, and no joining of ends beyond touching spheres of influence, except where
+  // the clusters themselves are adjacent.
   std::vector<Edge> curve = sig::initialGraph(coarse, sig::measure(coarse), 1.0).edges(coarse);
+  joinAdjacentClusters(coarse, radius, curve);
   // Sorted, the coarse polylines start and run the same way whatever order CGAL stored the
   // triangulation in (which differs between standard libraries): the samples' positions,
   // and so their order, are measured from those starts.
