@@ -49,6 +49,16 @@ double cosineAt(const Point& v, const Point& p, const Point& q) {
   return (ux * wx + uy * wy) / std::sqrt((ux * ux + uy * uy) * (wx * wx + wy * wy));
 }
 
+// The graph's neighbours of each vertex, built once from the clean rule's edges and kept
+// up to date by the repairs that change them.
+using Adjacency = std::vector<std::vector<std::uint32_t>>;
+
+Adjacency adjacency(std::size_t n, const std::vector<Edge>& edges) {
+  Adjacency nbr(n);
+  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
+  return nbr;
+}
+
 // Two curves crossing at a shared sample x: the SIG keeps every short edge around x, and
 // degree reduction, which cuts longest first, can cut x's edges to one or two of the four
 // samples beside it where they are a little longer than another edge there: a chord
@@ -60,12 +70,10 @@ double cosineAt(const Point& v, const Point& p, const Point& q) {
 // replaced by edges to x, provided each vertex they leave keeps degree 2 (it is another
 // of them, or had one edge more). Returns how many crossings it joined. Only vertices
 // outside `skip` take part. Vertices are visited in lexicographic order, so the result
-// does not depend on input order.
-std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
+// does not depend on input order. `nbr` is the adjacency of `edges`, and stays so.
+std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip, Adjacency& nbr,
                           std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
-  std::vector<std::vector<std::uint32_t>> nbr(n);
-  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
   auto linked = [&](std::uint32_t u, std::uint32_t v) {
     return std::find(nbr[u].begin(), nbr[u].end(), v) != nbr[u].end();
   };
@@ -161,12 +169,11 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
 // path's median edge. The true ends of an open curve are never both aimed at each other
 // that close; a gap in a closed curve is, because the curve goes on across it. Such a
 // path is closed by its gap. Returns how many were closed. Only paths outside `skip` are
-// looked at.
+// looked at. `nbr` is the adjacency of `edges` on entry; the closing edges are only added
+// to `edges`.
 std::size_t closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
-                              std::vector<Edge>& edges) {
+                              const Adjacency& nbr, std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
-  std::vector<std::vector<std::uint32_t>> nbr(n);
-  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
   std::vector<double> lengths;
   std::vector<Edge> closing;
   for (std::uint32_t u = 0; u < n; ++u) {
@@ -285,8 +292,9 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
   if (g.dimension == 2) {
     std::vector<char> noisy(g.vertexCount(), 0);
     for (const std::uint32_t v : region) noisy[v] = 1;
-    const std::size_t crossings = joinCrossings(g, noisy, out.edges);
-    const std::size_t gaps = closeStraightGaps(g, noisy, out.edges);
+    Adjacency nbr = adjacency(g.vertexCount(), out.edges);
+    const std::size_t crossings = joinCrossings(g, noisy, nbr, out.edges);
+    const std::size_t gaps = closeStraightGaps(g, noisy, nbr, out.edges);
     if (stages)
       stages->record("repairs",
                      "Repairs: " + std::to_string(crossings) +
