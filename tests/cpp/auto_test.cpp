@@ -11,10 +11,13 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <numeric>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "algorithms/noisy_order.hpp"
+#include "core/delaunay.hpp"
 #include "recurve/dataset.hpp"
 #include "recurve/evaluation.hpp"
 #include "recurve/point_io.hpp"
@@ -61,7 +64,7 @@ void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
 
 TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
   // Measured: every clean class 100% exact (crossings too, where the best single
-  // algorithm, sigdt, has 77.8%); noisy topology 100 / 93.8 / 75% at the three levels.
+  // algorithm, sigdt, has 77.8%); noisy topology 100 / 100 / 75% at the three levels.
   expectFloors(1, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
@@ -69,15 +72,15 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"crossings", 0, 100, 100},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
-                   {"noise", 0.01, 40, 90},
+                   {"noise", 0.01, 40, 93},
                    {"noise", 0.03, 0, 70},
                    {kAllClean, 0, 100, 100},
-                   {kAllNoisy, 0, 45, 88}});
+                   {kAllNoisy, 0, 45, 89}});
 }
 
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
-  // Measured at seed 2: clean 100% exact, noisy topology 100 / 81.2 / 75%. (Seed 3 gives
-  // the same clean figures and 100 / 87.5 / 68.8%.)
+  // Measured at seed 2: clean 100% exact, noisy topology 100 / 93.8 / 75%. (Seeds 3 to 6,
+  // never tuned on, give the same clean figures and 93.8, 93.8, 93.8 and 100% at 0.01.)
   expectFloors(2, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
@@ -85,9 +88,10 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"crossings", 0, 100, 100},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
+                   {"noise", 0.01, 30, 90},
                    {"noise", 0.03, 0, 70},
                    {kAllClean, 0, 100, 100},
-                   {kAllNoisy, 0, 40, 80}});
+                   {kAllNoisy, 0, 40, 87}});
 }
 
 std::vector<Point> readReal(const std::string& name) {
@@ -238,6 +242,122 @@ TEST(Auto, AClosedCurveStaysClosedAcrossAGapAimedAtFromBothSides) {
       EXPECT_TRUE(r.polylines[0].closed);
       EXPECT_EQ(r.edges.size(), pts.size());
     }
+}
+
+// A fixed pseudo-random value in [-1, 1] for sample i, the same on every platform's libm
+// to far better than the offsets need.
+double jitter(int i) {
+  const double v = std::sin(i * 12.9898 + 1.0) * 43758.5453;
+  return 2 * (v - std::floor(v)) - 1;
+}
+
+// Connected pieces over all n vertices (isolated ones included) and independent cycles.
+struct Topology {
+  std::size_t components = 0, cycles = 0;
+};
+Topology topology(std::size_t n, const std::vector<Edge>& edges) {
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto find = [&](std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::set<Edge> distinct(edges.begin(), edges.end());
+  std::size_t components = n;
+  for (const auto& [a, b] : distinct)
+    if (find(a) != find(b)) parent[find(a)] = find(b), --components;
+  return {components, distinct.size() + components - n};
+}
+
+// Rotated by `turn` about the origin, scaled and moved.
+std::vector<Point> placed(const std::vector<Point>& pts, double turn, double scale) {
+  std::vector<Point> out;
+  const double c = std::cos(turn), s = std::sin(turn);
+  for (const Point& p : pts)
+    out.push_back({scale * (c * p.x - s * p.y) + 5 * scale, scale * (s * p.x + c * p.y) - scale});
+  return out;
+}
+
+TEST(Auto, ATinyLoopBesideANoisyOpenCurveJoinsItsEnd) {
+  // A unit arc of 50 samples, each moved along the normal by up to 0.6 spacings, which
+  // breaks the clean rule's curve into zigzagging pieces; 3.5 spacings past its last
+  // sample, three samples 0.25 spacings from their centre: the noise has pushed the
+  // curve's last samples together into a triangle. Their nearest-neighbour distances are
+  // a quarter of the spacing, so the noisy region's reach never brings them in, but no
+  // smooth closed curve is sampled by three points: they belong to the curve's end.
+  constexpr int n = 50;
+  constexpr double sweep = 2, step = sweep / (n - 1);
+  std::vector<Point> pts;
+  for (int i = 0; i < n; ++i) {
+    const double r = 1 + 0.6 * step * jitter(i), t = i * step;
+    pts.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  const double pi = 3.14159265358979323846, end = sweep + 3.5 * step;
+  for (int k = 0; k < 3; ++k)
+    pts.push_back({std::cos(end) + 0.25 * step * std::cos(k * 2 * pi / 3),
+                   std::sin(end) + 0.25 * step * std::sin(k * 2 * pi / 3)});
+  for (const double turn : {0.0, 1.3, 3.9})
+    for (const double scale : {1.0, 1e-3, 250.0})
+      for (const unsigned seed : {1u, 2u}) {
+        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
+                     ", order " + std::to_string(seed));
+        const auto s = test::shuffle(placed(pts, turn, scale), seed);
+        const Result r = runAuto(s.points);
+        // One open curve through every sample.
+        const Topology t = topology(pts.size(), r.edges);
+        EXPECT_EQ(t.components, 1u);
+        EXPECT_EQ(t.cycles, 0u);
+        const auto d = degrees(pts.size(), r.edges);
+        EXPECT_EQ(std::count(d.begin(), d.end(), 0u), 0);
+        EXPECT_FALSE(r.proxyPoints.empty());
+      }
+}
+
+TEST(Auto, ALonePolygonOfFewSamplesKeepsTheCleanRule) {
+  // Five corners of a regular pentagon, and nothing noisy anywhere: a loop of so few
+  // samples is only taken for noise beside pieces that noise broke.
+  const double pi = 3.14159265358979323846;
+  std::vector<Point> pts;
+  for (int k = 0; k < 5; ++k) pts.push_back({std::cos(k * 2 * pi / 5), std::sin(k * 2 * pi / 5)});
+  for (const double scale : {1.0, 1e-3}) {
+    const Result r = runAuto(test::shuffle(placed(pts, 0.4, scale), 3).points);
+    ASSERT_EQ(r.polylines.size(), 1u);
+    EXPECT_TRUE(r.polylines[0].closed);
+    EXPECT_TRUE(r.proxyPoints.empty());
+    EXPECT_TRUE(r.warnings.empty());
+  }
+}
+
+TEST(Auto, CoarseCurveJoinsConsecutiveClustersThatASliverKeptApart) {
+  // Samples along a gentle open curve in groups of four, 0.45, 0.45 and 0.15 apart with a
+  // gap of 1.05 to the next group. Clusters of radius 1, seeded from the lower x, take
+  // three samples each and leave the fourth as a sliver cluster 0.6 from the full one, so
+  // both centroids' spheres of influence are 0.6 while the next full cluster's centroid is
+  // 1.5 on: the clean rule on the centroids leaves every pair apart, although consecutive
+  // clusters of radius 1 are up to 2 apart along the curve.
+  std::vector<Point> pts;
+  for (int group = 0; group < 6; ++group)
+    for (const double x : {0.0, 0.45, 0.9, 1.05}) {
+      const double at = group * 2.1 + x;
+      pts.push_back({at, -0.01 * at * at});
+    }
+  // Turns up to 40 degrees keep the samples' lexicographic order along the curve, and so
+  // the clusters.
+  for (const double turn : {0.0, 0.3, -0.7})
+    for (const double scale : {1.0, 1e-3, 40.0})
+      for (const unsigned seed : {1u, 2u}) {
+        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
+                     ", order " + std::to_string(seed));
+        const auto s = test::shuffle(placed(pts, turn, scale), seed);
+        const DelaunayGraph g = triangulate(s.points, false);
+        const auto coarse = noisy::orderAlongCoarseCurve(g, scale);
+        ASSERT_TRUE(coarse.has_value());
+        EXPECT_EQ(coarse->centroids.size(), 12u);
+        const Topology proxy = topology(coarse->centroids.size(), coarse->curve);
+        EXPECT_EQ(proxy.components, 1u);
+        EXPECT_EQ(proxy.cycles, 0u);
+        EXPECT_EQ(test::unshuffle(coarse->edges, s), test::chainEdges(pts.size(), false));
+      }
 }
 
 TEST(Auto, NoisyInputOrderDoesNotMatter) {
