@@ -360,6 +360,28 @@ TEST(Auto, CoarseCurveJoinsConsecutiveClustersThatASliverKeptApart) {
       }
 }
 
+TEST(Auto, AHeavilyNoisyClosedCurveOfManySamplesStaysClosed) {
+  // 5000 samples of a five-lobed blob, each moved by up to two spacings in x and y. The
+  // coarse curve at the first clean radius can come out as one path whose two ends are
+  // consecutive clusters; joined, it is the loop it should be.
+  constexpr int n = 5000;
+  const double pi = 3.14159265358979323846, noise = 2 * 2 * pi * 1.1 / n;
+  std::vector<Point> pts;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * pi * i / n, r = 1 + 0.25 * std::sin(5 * t);
+    pts.push_back(
+        {r * std::cos(t) + noise * jitter(2 * i), r * std::sin(t) + noise * jitter(2 * i + 1)});
+  }
+  for (const double turn : {0.0, 1.3, 3.9})
+    for (const double scale : {1.0, 1e-3, 300.0}) {
+      SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale));
+      const Result r = runAuto(test::shuffle(placed(pts, turn, scale), 4).points);
+      ASSERT_EQ(r.polylines.size(), 1u);
+      EXPECT_TRUE(r.polylines[0].closed);
+      EXPECT_EQ(r.polylines[0].indices.size(), pts.size());
+    }
+}
+
 TEST(Auto, NoisyInputOrderDoesNotMatter) {
   const auto ordered = test::noisyBlob(300, 0.03, 21);
   const auto shuffled = test::shuffle(ordered, 9);

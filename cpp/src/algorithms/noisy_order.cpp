@@ -126,9 +126,10 @@ void untangle(const DelaunayGraph& g, std::vector<std::uint32_t>& order) {
 // touch, but a centroid stands for a cluster of radius r: the greedy clusters leave
 // slivers beside full ones, whose centroids are close to a neighbour and so get a small
 // sphere, while the next cluster along the curve starts where the last one ends, at most
-// 2r on. So two ends of different coarse pieces within 2r of each other, joined by a
-// Delaunay edge that does not fold back on either end's edge (an angle over 90 degrees at
-// both), are consecutive clusters, and are joined, shortest first.
+// 2r on. So two coarse ends within 2r of each other, joined by a Delaunay edge that does
+// not fold back on either end's edge (an angle over 90 degrees at both), are consecutive
+// clusters, and are joined, shortest first: ends of different pieces, or the two ends of
+// one piece long enough to be a loop (kMinCoarseLoop), which closes it.
 void joinAdjacentClusters(const DelaunayGraph& coarse, double radius, std::vector<Edge>& curve) {
   const auto n = static_cast<std::uint32_t>(coarse.vertexCount());
   constexpr auto none = std::numeric_limits<std::uint32_t>::max();
@@ -138,11 +139,20 @@ void joinAdjacentClusters(const DelaunayGraph& coarse, double radius, std::vecto
     while (piece[v] != v) v = piece[v] = piece[piece[v]];
     return v;
   };
+  std::vector<std::uint32_t> size(n, 1);
+  auto unite = [&](std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) piece[a] = b, size[b] += size[a];
+  };
   for (const auto& [a, b] : curve) {
     ++degree[a], ++degree[b];
     other[a] = b, other[b] = a;  // kept for ends, whose only edge it is
-    piece[find(a)] = find(b);
+    unite(a, b);
   }
+  auto joinable = [&](std::uint32_t a, std::uint32_t b) {
+    return degree[a] == 1 && degree[b] == 1 &&
+           (find(a) != find(b) || size[find(a)] >= kMinCoarseLoop);
+  };
   auto foldsBack = [&](std::uint32_t v, std::uint32_t w) {
     const Point &p = coarse.points[v], &q = coarse.points[other[v]], &r = coarse.points[w];
     return (q.x - p.x) * (r.x - p.x) + (q.y - p.y) * (r.y - p.y) >= 0;
@@ -150,7 +160,7 @@ void joinAdjacentClusters(const DelaunayGraph& coarse, double radius, std::vecto
   std::vector<std::pair<double, Edge>> candidates;
   const double reach = 4 * radius * radius;
   for (const auto& [a, b] : coarse.edges) {
-    if (degree[a] != 1 || degree[b] != 1 || find(a) == find(b)) continue;
+    if (!joinable(a, b)) continue;
     const double d = squaredDistance(coarse.points[a], coarse.points[b]);
     if (d <= reach && !foldsBack(a, b) && !foldsBack(b, a)) candidates.push_back({d, {a, b}});
   }
@@ -159,9 +169,9 @@ void joinAdjacentClusters(const DelaunayGraph& coarse, double radius, std::vecto
   std::sort(candidates.begin(), candidates.end());
   for (const auto& [d, e] : candidates) {
     const auto [a, b] = e;
-    if (degree[a] != 1 || degree[b] != 1 || find(a) == find(b)) continue;
+    if (!joinable(a, b)) continue;
     ++degree[a], ++degree[b];
-    piece[find(a)] = find(b);
+    unite(a, b);
     curve.push_back(e);
   }
 }
