@@ -313,6 +313,38 @@ TEST(Auto, ATinyLoopBesideANoisyOpenCurveJoinsItsEnd) {
       }
 }
 
+TEST(Auto, APieceBesideANoisyEndReachesItWithItsSpacingNotAPushedPair) {
+  // The noisy arc above, with one more sample 0.15 spacings beside its last one (noise
+  // pushed the two together), and 3.4 spacings past that end five evenly spaced samples
+  // that carry the arc on, a piece of their own that does not zigzag. The two samples
+  // nearest each other across the gap are the pushed pair's and the short piece's first,
+  // and their nearest-neighbour distances (0.15 and 1 spacing) do not reach 3.4 spacings;
+  // the pieces' spacings (their median nearest distances) do.
+  constexpr int n = 50;
+  constexpr double sweep = 2, step = sweep / (n - 1);
+  std::vector<Point> pts;
+  for (int i = 0; i < n; ++i) {
+    const double r = 1 + 0.6 * step * jitter(i), t = i * step;
+    pts.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  const double last = 1 + 0.6 * step * jitter(n - 1) + 0.15 * step;
+  pts.push_back({last * std::cos(sweep), last * std::sin(sweep)});
+  for (int k = 0; k < 5; ++k) {
+    const double t = sweep + (3.4 + k) * step;
+    pts.push_back({std::cos(t), std::sin(t)});
+  }
+  for (const double turn : {0.0, 1.3, 3.9})
+    for (const double scale : {1.0, 1e-3, 250.0})
+      for (const unsigned seed : {1u, 2u}) {
+        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
+                     ", order " + std::to_string(seed));
+        const Result r = runAuto(test::shuffle(placed(pts, turn, scale), seed).points);
+        const Topology t = topology(pts.size(), r.edges);
+        EXPECT_EQ(t.components, 1u);
+        EXPECT_EQ(t.cycles, 0u);
+      }
+}
+
 TEST(Auto, ALonePolygonOfFewSamplesKeepsTheCleanRule) {
   // Five corners of a regular pentagon, and nothing noisy anywhere: a loop of so few
   // samples is only taken for noise beside pieces that noise broke.

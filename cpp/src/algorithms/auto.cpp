@@ -211,7 +211,8 @@ enum class Denoise { off = 0, automatic = 1, on = 2 };
 // zigzagging leaf or too short a chain (isolated samples included), and, since noise
 // also closes spurious little loops that have no leaf at all, every piece within
 // kNoisyReach of a broken one (by a Delaunay edge no longer than kNoisyReach times the
-// sum of its ends' nearest-neighbour distances), until no more join. Empty when none.
+// sum of its ends' nearest-neighbour distances, each at least its piece's spacing), until
+// no more join, and every piece with a loop too small to be a curve. Empty when none.
 std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Lengths& lengths,
                                        const std::vector<Edge>& edges, Denoise mode) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
@@ -239,13 +240,32 @@ std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Length
     if (pieceEdges[v] >= pieceVertices[v] && pieceVertices[v] > 0 &&
         pieceVertices[v] < kMinLoopSamples)
       broken[v] = 1;
+  // Each piece's spacing: the median nearest-neighbour distance of its samples. Where noise
+  // pushed two samples together their nearest distances say nothing about the spacing
+  // along the curve, so each end of an edge reaches at least its piece's spacing.
+  std::vector<std::uint32_t> byPiece(n);
+  std::iota(byPiece.begin(), byPiece.end(), 0u);
+  std::sort(byPiece.begin(), byPiece.end(), [&](std::uint32_t u, std::uint32_t v) {
+    const std::uint32_t pu = pieces.find_set(u), pv = pieces.find_set(v);
+    if (pu != pv) return pu < pv;
+    return lengths.nearest[u] < lengths.nearest[v];
+  });
+  std::vector<double> spacing(n, 0);  // by piece root
+  for (std::size_t i = 0; i < n;) {
+    const std::uint32_t root = pieces.find_set(byPiece[i]);
+    std::size_t j = i;
+    while (j < n && pieces.find_set(byPiece[j]) == root) ++j;
+    spacing[root] = lengths.nearest[byPiece[i + (j - i) / 2]];
+    i = j;
+  }
   for (bool grew = true; grew;) {
     grew = false;
     for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
       const auto [a, b] = g.edges[e];
       const std::uint32_t pa = pieces.find_set(a), pb = pieces.find_set(b);
       if (broken[pa] == broken[pb]) continue;
-      const double reach = kNoisyReach * (lengths.nearest[a] + lengths.nearest[b]);
+      const double reach = kNoisyReach * (std::max(lengths.nearest[a], spacing[pa]) +
+                                          std::max(lengths.nearest[b], spacing[pb]));
       if (lengths.squared[e] > reach * reach) continue;
       broken[pa] = broken[pb] = 1;
       grew = true;
