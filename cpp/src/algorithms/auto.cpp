@@ -32,6 +32,11 @@ namespace {
 constexpr double kCleanReach = 1.0;
 // Pieces this close to a noisy one (in the same measure) belong to the noisy region.
 constexpr double kNoisyReach = 2.0;
+// A smooth closed curve needs at least 2 pi / epsilon samples to be an epsilon-sample (its
+// total curvature is 2 pi and the local feature size is at most the radius of curvature),
+// so at epsilon < 1, the weakest sampling any Delaunay-based reconstruction is proved for,
+// at least seven.
+constexpr std::uint32_t kMinLoopSamples = 7;
 
 // A pass through a vertex is straight enough to be one curve when the angle there is at
 // least 150 degrees (a turn of 30 at most): a curve sampled densely enough for the clean
@@ -42,6 +47,16 @@ constexpr double kStraightCos = -0.8660254037844386;  // cos(150 degrees)
 double cosineAt(const Point& v, const Point& p, const Point& q) {
   const double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
   return (ux * wx + uy * wy) / std::sqrt((ux * ux + uy * uy) * (wx * wx + wy * wy));
+}
+
+// The graph's neighbours of each vertex, built once from the clean rule's edges and kept
+// up to date by the repairs that change them.
+using Adjacency = std::vector<std::vector<std::uint32_t>>;
+
+Adjacency adjacency(std::size_t n, const std::vector<Edge>& edges) {
+  Adjacency nbr(n);
+  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
+  return nbr;
 }
 
 // Two curves crossing at a shared sample x: the SIG keeps every short edge around x, and
@@ -55,12 +70,10 @@ double cosineAt(const Point& v, const Point& p, const Point& q) {
 // replaced by edges to x, provided each vertex they leave keeps degree 2 (it is another
 // of them, or had one edge more). Returns how many crossings it joined. Only vertices
 // outside `skip` take part. Vertices are visited in lexicographic order, so the result
-// does not depend on input order.
-std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
+// does not depend on input order. `nbr` is the adjacency of `edges`, and stays so.
+std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip, Adjacency& nbr,
                           std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
-  std::vector<std::vector<std::uint32_t>> nbr(n);
-  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
   auto linked = [&](std::uint32_t u, std::uint32_t v) {
     return std::find(nbr[u].begin(), nbr[u].end(), v) != nbr[u].end();
   };
@@ -156,12 +169,11 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
 // path's median edge. The true ends of an open curve are never both aimed at each other
 // that close; a gap in a closed curve is, because the curve goes on across it. Such a
 // path is closed by its gap. Returns how many were closed. Only paths outside `skip` are
-// looked at.
+// looked at. `nbr` is the adjacency of `edges` on entry; the closing edges are only added
+// to `edges`.
 std::size_t closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
-                              std::vector<Edge>& edges) {
+                              const Adjacency& nbr, std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
-  std::vector<std::vector<std::uint32_t>> nbr(n);
-  for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
   std::vector<double> lengths;
   std::vector<Edge> closing;
   for (std::uint32_t u = 0; u < n; ++u) {
@@ -199,7 +211,8 @@ enum class Denoise { off = 0, automatic = 1, on = 2 };
 // zigzagging leaf or too short a chain (isolated samples included), and, since noise
 // also closes spurious little loops that have no leaf at all, every piece within
 // kNoisyReach of a broken one (by a Delaunay edge no longer than kNoisyReach times the
-// sum of its ends' nearest-neighbour distances), until no more join. Empty when none.
+// sum of its ends' nearest-neighbour distances, each at least its piece's spacing), until
+// no more join, and every piece with a loop too small to be a curve. Empty when none.
 std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Lengths& lengths,
                                        const std::vector<Edge>& edges, Denoise mode) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
@@ -216,13 +229,43 @@ std::vector<std::uint32_t> noisyRegion(const DelaunayGraph& g, const sig::Length
   for (std::uint32_t v = 0; v < n; ++v)
     if (zigzag[v] > noisy::kZigzag) broken[pieces.find_set(v)] = 1, any = true;
   if (!any) return {};
+  // Beside such pieces, a piece with a loop of fewer than kMinLoopSamples samples is noise's
+  // doing too: it cannot be a smooth closed curve sampled finely enough for the clean rule.
+  // Its nearest-neighbour distances are those of samples the noise pushed together, so the
+  // reach below would not bring it in.
+  std::vector<std::uint32_t> pieceVertices(n, 0), pieceEdges(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v) ++pieceVertices[pieces.find_set(v)];
+  for (const auto& [a, b] : edges) ++pieceEdges[pieces.find_set(a)];
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (pieceEdges[v] >= pieceVertices[v] && pieceVertices[v] > 0 &&
+        pieceVertices[v] < kMinLoopSamples)
+      broken[v] = 1;
+  // Each piece's spacing: the median nearest-neighbour distance of its samples. Where noise
+  // pushed two samples together their nearest distances say nothing about the spacing
+  // along the curve, so each end of an edge reaches at least its piece's spacing.
+  std::vector<std::uint32_t> byPiece(n);
+  std::iota(byPiece.begin(), byPiece.end(), 0u);
+  std::sort(byPiece.begin(), byPiece.end(), [&](std::uint32_t u, std::uint32_t v) {
+    const std::uint32_t pu = pieces.find_set(u), pv = pieces.find_set(v);
+    if (pu != pv) return pu < pv;
+    return lengths.nearest[u] < lengths.nearest[v];
+  });
+  std::vector<double> spacing(n, 0);  // by piece root
+  for (std::size_t i = 0; i < n;) {
+    const std::uint32_t root = pieces.find_set(byPiece[i]);
+    std::size_t j = i;
+    while (j < n && pieces.find_set(byPiece[j]) == root) ++j;
+    spacing[root] = lengths.nearest[byPiece[i + (j - i) / 2]];
+    i = j;
+  }
   for (bool grew = true; grew;) {
     grew = false;
     for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
       const auto [a, b] = g.edges[e];
       const std::uint32_t pa = pieces.find_set(a), pb = pieces.find_set(b);
       if (broken[pa] == broken[pb]) continue;
-      const double reach = kNoisyReach * (lengths.nearest[a] + lengths.nearest[b]);
+      const double reach = kNoisyReach * (std::max(lengths.nearest[a], spacing[pa]) +
+                                          std::max(lengths.nearest[b], spacing[pb]));
       if (lengths.squared[e] > reach * reach) continue;
       broken[pa] = broken[pb] = 1;
       grew = true;
@@ -269,8 +312,9 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
   if (g.dimension == 2) {
     std::vector<char> noisy(g.vertexCount(), 0);
     for (const std::uint32_t v : region) noisy[v] = 1;
-    const std::size_t crossings = joinCrossings(g, noisy, out.edges);
-    const std::size_t gaps = closeStraightGaps(g, noisy, out.edges);
+    Adjacency nbr = adjacency(g.vertexCount(), out.edges);
+    const std::size_t crossings = joinCrossings(g, noisy, nbr, out.edges);
+    const std::size_t gaps = closeStraightGaps(g, noisy, nbr, out.edges);
     if (stages)
       stages->record("repairs",
                      "Repairs: " + std::to_string(crossings) +
