@@ -64,14 +64,14 @@ class FakeWorker implements WorkerLike {
   }
 }
 
-async function startClient(now: () => number = () => 0, warmUp = true) {
+async function startClient(now: () => number = () => 0) {
   const workers: FakeWorker[] = [];
   const create = () => {
     const w = new FakeWorker();
     workers.push(w);
     return w;
   };
-  const starting = RecurveClient.start(create, { cancelAfterMs: 300, now, warmUp });
+  const starting = RecurveClient.start(create, { cancelAfterMs: 300, now });
   workers[0].ready();
   return { client: await starting, workers };
 }
@@ -138,12 +138,15 @@ describe('RecurveClient', () => {
     await expect(pending).rejects.toBeInstanceOf(RecurveError);
   });
 
-  it('asks each new worker to warm up once ready, after the work waiting for it', async () => {
+  it('warms up only when asked, then every new worker once ready, after its waiting work', async () => {
     let t = 0;
     const { client, workers } = await startClient(() => t);
-    expect(workers[0].kinds).toEqual(['warm-up']);
-    // A replaced worker (a long stale run cancelled) gets the newest request first.
     void client.reconstruct(xy(10), options);
+    expect(workers[0].kinds).toEqual(['reconstruct']);
+    client.warmUp();
+    client.warmUp();
+    expect(workers[0].kinds).toEqual(['reconstruct', 'warm-up']);
+    // A replaced worker (a long stale run cancelled) gets the newest request first.
     t = 1000;
     void client.reconstruct(xy(20), options);
     expect(workers).toHaveLength(2);
@@ -151,12 +154,6 @@ describe('RecurveClient', () => {
     workers[1].ready();
     expect(workers[1].kinds).toEqual(['reconstruct', 'warm-up']);
     expect(workers[1].received[0].xy.length).toBe(40);
-  });
-
-  it('does not warm up when told not to', async () => {
-    const { client, workers } = await startClient(() => 0, false);
-    void client.reconstruct(xy(10), options);
-    expect(workers[0].kinds).toEqual(['reconstruct']);
   });
 
   it('cancels a long stale run by restarting the worker', async () => {

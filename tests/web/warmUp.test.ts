@@ -96,9 +96,15 @@ describe('warmUpSteps on the real module', () => {
     const steps = warmUpSteps(spy, algorithms);
     for (const step of steps) step(); // a failing run would throw here
     const local = algorithms.filter((a) => a.incremental).map((a) => a.id);
-    expect(called[0]).toBe(`heap ${warmHeapMegabytes}`);
-    expect(called[1]).toBe('auto');
-    expect(new Set(called.slice(1))).toEqual(new Set(['auto', ...local]));
+    // The heap first, in growing steps up to the whole amount, then auto, then the rest.
+    const heap = called.filter((c) => c.startsWith('heap '));
+    expect(called.slice(0, heap.length)).toEqual(heap);
+    const sizes = heap.map((c) => Number(c.slice(5)));
+    expect(sizes).toEqual([...sizes].sort((p, q) => p - q));
+    expect(sizes.at(-1)).toBe(warmHeapMegabytes);
+    const runs = called.slice(heap.length);
+    expect(runs[0]).toBe('auto');
+    expect(new Set(runs)).toEqual(new Set(['auto', ...local]));
     const global = algorithms.filter((a) => !a.incremental && a.id !== 'auto').map((a) => a.id);
     expect(global.length).toBeGreaterThan(0);
     for (const id of global) expect(called).not.toContain(id);

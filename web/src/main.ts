@@ -58,12 +58,13 @@ async function main(): Promise<void> {
   }
   const app = new App(root, client);
   await app.start();
-  // The incremental session runs on a worker of its own, started once the first curves
-  // are drawn (or after a few seconds, e.g. while a slow-run question waits): loading a
-  // second module and building its session beside the first reconstruction would slow
-  // that down on a small machine. Edits before then, or without it, reconstruct in full,
-  // so its failure is not fatal.
+  // Once the first curves are drawn (or after a few seconds, e.g. while a slow-run
+  // question waits), the worker warms its module up for the next large run, and the
+  // incremental session starts on a worker of its own. Either one beside the first
+  // reconstruction would slow it down on a small machine. Edits before then, or without
+  // sessions, reconstruct in full, so a session failure is not fatal.
   await Promise.race([app.firstShown(), new Promise((resolve) => setTimeout(resolve, 3000))]);
+  client.warmUp();
   try {
     app.useSessions(await SessionClient.start());
   } catch (error) {

@@ -45,8 +45,6 @@ export interface ClientOptions {
   /** A superseded run older than this is cancelled by restarting the worker. */
   cancelAfterMs?: number;
   now?: () => number;
-  /** Ready each new worker's module while it is idle (warmUp.ts); on by default. */
-  warmUp?: boolean;
 }
 
 interface Job {
@@ -88,7 +86,7 @@ export class RecurveClient {
   private readonly waiting = new Map<string, Job>();
   private readonly calls = new Map<number, Call>();
   private readonly cancelAfterMs: number;
-  private readonly warmUp: boolean;
+  private warmUpWanted = false;
   private readonly now: () => number;
   private readonly createWorker: () => WorkerLike;
   private firstReady!: Promise<void>;
@@ -97,7 +95,6 @@ export class RecurveClient {
   private constructor(createWorker: () => WorkerLike, options: ClientOptions) {
     this.createWorker = createWorker;
     this.cancelAfterMs = options.cancelAfterMs ?? 300;
-    this.warmUp = options.warmUp ?? true;
     this.now = options.now ?? (() => performance.now());
     this.spawn();
   }
@@ -110,6 +107,15 @@ export class RecurveClient {
     const client = new RecurveClient(createWorker, options);
     await client.firstReady;
     return client;
+  }
+
+  /** Readies the worker's module while it is idle (see warmUp.ts), and every worker's
+   * after a restart, so that a later large run is not slowed by a cold module. The page
+   * asks once its first curves are shown: before that the warm-up would only delay them. */
+  warmUp(): void {
+    if (this.warmUpWanted) return;
+    this.warmUpWanted = true;
+    if (this.ready) this.worker.postMessage({ kind: 'warm-up' }, []);
   }
 
   /** The points are copied, so the caller may keep editing its array. */
@@ -236,7 +242,7 @@ export class RecurveClient {
       for (const call of this.calls.values()) this.worker.postMessage(call.request, []);
       this.pump();
       // After the waiting work, so that the warm-up only runs when there is none.
-      if (this.warmUp) this.worker.postMessage({ kind: 'warm-up' }, []);
+      if (this.warmUpWanted) this.worker.postMessage({ kind: 'warm-up' }, []);
       return;
     }
     if (reply.kind === 'fatal') {

@@ -9,10 +9,14 @@ import type { Engine } from './engine';
 import { seededRandom } from './random.js';
 import type { AlgorithmInfo } from './types';
 
-/** The heap touched once: what a reconstruction of about 2e5 points uses. */
-export const warmHeapMegabytes = 96;
-/** Runs per algorithm; enough for V8 to optimise the functions every run goes through. */
-const roundsPerAlgorithm = 12;
+/** The heap touched once, in steps of `heapStepMegabytes`: what a reconstruction of about
+ * 1e5 points uses. */
+export const warmHeapMegabytes = 64;
+const heapStepMegabytes = 8;
+/** Runs of auto, the app's default, and of each other local algorithm: enough for V8 to
+ * optimise the functions every run goes through. */
+const autoRounds = 8;
+const localRounds = 3;
 
 /** A small drawing with what the algorithms treat differently: a closed smooth curve, an
  * open one, a corner and a noisy stretch (auto's noise path). */
@@ -34,15 +38,22 @@ export function warmUpDrawing(seed: number): Float64Array {
   return Float64Array.from(xy);
 }
 
-/** The steps, in order: touch the heap, then auto (the app's default), then every local
- * algorithm, each run on a drawing with its own noise. Global algorithms are left out:
- * one of their runs can take long enough to delay a request. */
+/** The steps, in order: touch the heap, then auto, then every other local algorithm,
+ * each run on a drawing with its own noise. Global algorithms are left out: one of their
+ * runs can take long enough to delay a request. */
 export function warmUpSteps(engine: Engine, algorithms: readonly AlgorithmInfo[]): (() => void)[] {
-  const ids = algorithms.filter((a) => a.id === 'auto' || a.incremental).map((a) => a.id);
-  ids.sort((p, q) => Number(q === 'auto') - Number(p === 'auto'));
-  const steps: (() => void)[] = [() => engine.prefaultHeap(warmHeapMegabytes)];
-  for (const algorithm of ids)
-    for (let round = 0; round < roundsPerAlgorithm; ++round) {
+  const steps: (() => void)[] = [];
+  // Each step touches only its new pages: the block of the step before is freed and
+  // reused.
+  for (let mb = heapStepMegabytes; mb <= warmHeapMegabytes; mb += heapStepMegabytes)
+    steps.push(() => engine.prefaultHeap(mb));
+  const local = algorithms.filter((a) => a.incremental && a.id !== 'auto').map((a) => a.id);
+  const runs: [string, number][] = [
+    ...(algorithms.some((a) => a.id === 'auto') ? [['auto', autoRounds] as [string, number]] : []),
+    ...local.map((id): [string, number] => [id, localRounds]),
+  ];
+  for (const [algorithm, rounds] of runs)
+    for (let round = 0; round < rounds; ++round) {
       const xy = warmUpDrawing(round + 1);
       steps.push(() => void engine.reconstruct(xy, { algorithm, params: {} }));
     }
