@@ -97,19 +97,9 @@ TEST_P(EveryAlgorithm, TwoDisjointCircles) {
 
 // ---- input order ------------------------------------------------------------------------
 
-// Algorithms whose result may change with the input order, which only the others promise.
-const std::set<std::string>& orderDependent() {
-  static const std::set<std::string> ids{
-      // Both were seen to change with the shuffle on these blobs (OTR's greedy CGAL
-      // decimation; alpha on one shuffle of one blob, not investigated further).
-      "otr",
-      "alpha",
-  };
-  return ids;
-}
-
+// Every algorithm, the CGAL baselines included: OTR and the alpha shape get the points in
+// lexicographic order, since their CGAL methods depend on the order they are given.
 TEST_P(EveryAlgorithm, InputOrderDoesNotMatter) {
-  if (orderDependent().count(GetParam())) GTEST_SKIP() << "order-dependent by design";
   for (const auto& ordered :
        {test::blob(300), test::blob(300, 7, 0.3), test::noisyBlob(300, 0.01, 9)}) {
     std::set<Edge> reference;

@@ -143,9 +143,6 @@ TEST(CollinearSession, LoadsALongLineAndKeepsThePath) {
 // ---- scale ------------------------------------------------------------------------------
 
 TEST_P(Degenerate, CircleGivesTheSameEdgesAtEveryScale) {
-  // OTR decimates the regular 50-gon among exactly equal costs, and which it collapses
-  // first was seen to vary between runs of the same input, so it is not compared here.
-  if (GetParam() == "otr") GTEST_SKIP() << "not reproducible on exact ties";
   const std::vector<Point> unit = test::shuffle(test::circle(50), 4).points;
   const Result reference = run(GetParam(), unit);
   EXPECT_FALSE(reference.edges.empty());
@@ -161,7 +158,10 @@ TEST_P(Degenerate, CircleGivesTheSameEdgesAtEveryScale) {
       pts.push_back({std::ldexp(p.x, exponent), std::ldexp(p.y, exponent)});
     expectSame(pts, std::ldexp(1.0, exponent));
   }
-  // Decimal radii round every coordinate a little differently.
+  // Decimal radii round every coordinate a little differently. OTR decimates the regular
+  // 50-gon among exactly equal costs, so that rounding decides which edge it collapses
+  // first, and it is compared at exact scalings only.
+  if (GetParam() == "otr") return;
   for (const double radius : {1e-200, 1e-163, 1e-100, 1e100}) {
     std::vector<Point> pts;
     for (const Point& p : unit) pts.push_back({p.x * radius, p.y * radius});
@@ -185,9 +185,6 @@ TEST(ScaleSession, TinyDrawingMatchesReconstruct) {
 
 // ---- exact ties -------------------------------------------------------------------------
 
-// Algorithms whose result may change with the input order (see algorithms_test.cpp).
-bool orderDependent(const std::string& id) { return id == "otr" || id == "alpha"; }
-
 std::vector<Point> grid(int n) {
   std::vector<Point> pts;
   for (int i = 0; i < n; ++i)
@@ -196,7 +193,6 @@ std::vector<Point> grid(int n) {
 }
 
 TEST_P(Degenerate, ExactTiesDoNotDependOnInputOrder) {
-  if (orderDependent(GetParam())) GTEST_SKIP() << "order-dependent by design";
   // The two orders of the 3x3 grid that gave 12 and 10 CNCUR edges.
   const std::vector<Point> a{{0, 0}, {0, 1}, {0, 2}, {1, 0}, {1, 1},
                              {1, 2}, {2, 0}, {2, 1}, {2, 2}};

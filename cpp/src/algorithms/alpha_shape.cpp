@@ -40,8 +40,10 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
   const UnitFrame frame(g.points);
   std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
   samples.reserve(g.vertexCount());
-  // In the caller's order, so CGAL gets the same sequence whatever the vertex numbering.
-  for (const std::uint32_t v : verticesByInputIndex(g)) {
+  // In lexicographic order: among co-circular points the triangulation CGAL builds
+  // depends on the insertion order, and with it the alpha shape's edges, so the points go
+  // in an order that depends on the point set alone.
+  for (const std::uint32_t v : verticesByPosition(g)) {
     const Point p = frame.toUnit(g.points[v]);
     samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
   }

@@ -46,9 +46,10 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params, StageRecord
   std::vector<Kernel::Point_2> samples;
   samples.reserve(m);
   std::map<std::pair<double, double>, std::uint32_t> vertexAt;
-  // In the caller's order, whatever the vertex numbering: CGAL gets the same sequence,
-  // and of two samples at one unit-frame position the caller's first one stands for both.
-  for (const std::uint32_t v : verticesByInputIndex(g)) {
+  // In lexicographic order: OTR's greedy decimation depends on the order it is given the
+  // samples in, so they go in an order that depends on the point set alone. Of two samples
+  // at one unit-frame position the lexicographically first stands for both.
+  for (const std::uint32_t v : verticesByPosition(g)) {
     const Point p = frame.toUnit(g.points[v]);
     // Only distinct positions go to CGAL: OTR leaks the samples of duplicate points
     // (found by fuzzing under LeakSanitizer).

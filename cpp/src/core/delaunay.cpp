@@ -240,4 +240,12 @@ std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g) {
   return at;
 }
 
+std::vector<std::uint32_t> verticesByPosition(const DelaunayGraph& g) {
+  std::vector<std::uint32_t> order(g.vertexCount());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t u, std::uint32_t v) { return pointLess(g.points[u], g.points[v]); });
+  return order;
+}
+
 }  // namespace recurve

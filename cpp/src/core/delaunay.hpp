@@ -56,6 +56,11 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles,
 // whose result depends on the order they visit vertices in.
 std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g);
 
+// The vertex ids in lexicographic order of their points (pointLess): the sequence to hand
+// a CGAL method whose result depends on the order it is given the points in, so that the
+// result depends on the point set alone.
+std::vector<std::uint32_t> verticesByPosition(const DelaunayGraph& g);
+
 // For each index, the index of the first occurrence of its point (exact duplicates).
 std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points);
 
