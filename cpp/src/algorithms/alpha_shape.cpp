@@ -19,12 +19,18 @@ namespace recurve {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// Alpha values are compared exactly (ExactAlphaComparisonTag): on nearly collinear or
+// co-circular samples the circumradii are ill-conditioned, and comparing their rounded
+// values made the shape differ between the native and the wasm build.
+using ExactAlphaComparison = CGAL::Tag_true;
 using VertexBase = CGAL::Alpha_shape_vertex_base_2<
-    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>>;
-using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel>;
+    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>,
+    ExactAlphaComparison>;
+using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel, CGAL::Triangulation_face_base_2<Kernel>,
+                                               ExactAlphaComparison>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
-using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
+using AlphaShape = CGAL::Alpha_shape_2<Triangulation, ExactAlphaComparison>;
 
 AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, StageRecorder*) {
   AlgorithmOutput out;
