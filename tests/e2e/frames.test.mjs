@@ -135,3 +135,94 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** Frames the 2D renderer drew from its cached frame so far. */
+const cachedFrames = (page) =>
+  page.getByTestId('canvas').evaluate((c) => Number(c.dataset.cachedFrames ?? 0));
+
+/** Waits a while with no input, then two animation frames: the view has rested. */
+async function afterRest(page) {
+  await page.waitForTimeout(400);
+  await page.evaluate(
+    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+  );
+}
+
+test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw it in full', async () => {
+  const { context, page, errors } = await openReadyPage(
+    app.browser,
+    `${app.server.url}?renderer=2d`,
+  );
+  await page.getByTestId('examples').click();
+  await page.getByTestId('example-hundred-thousand').click();
+  await waitForStats(page, (s) => s.startsWith('100,000 points'), 120_000);
+  await page.keyboard.press('Escape');
+  await page.getByTestId('algorithm').selectOption('cncur');
+  await page.getByTestId('busy').waitFor({ state: 'hidden', timeout: 120_000 });
+  await waitForStats(page, (s) => /^100,000 points · .* curves? · /.test(s), 120_000);
+  await afterRest(page);
+  const box = await canvasBox(page);
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  const before = await canvasPixels(page);
+
+  // A pan with the pan tool, 200 px right and 80 px down in 20 steps.
+  await page.getByTestId('tool-pan').click();
+  const beforePan = await cachedFrames(page);
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 20; ++k) {
+    await page.mouse.move(cx + 10 * k, cy + 4 * k);
+    await page.waitForTimeout(16);
+  }
+  const duringPan = await cachedFrames(page);
+  await page.mouse.up();
+  await afterRest(page);
+  const afterPan = await canvasPixels(page);
+  await screenshot(page, 'cached-frames-pan');
+  assert.ok(duringPan > beforePan, 'no frame of the pan was drawn from the cached frame');
+  assert.ok(differingPixels(before, afterPan) > 0, 'the pan moved nothing');
+  await redrawInFull(page);
+  const panFull = await canvasPixels(page);
+  const panDiff = differingPixels(afterPan, panFull, 0);
+  assert.equal(panDiff, 0, `${panDiff} pixels differ from a full redraw after the pan rested`);
+
+  // A zoom in and a little out with the wheel, about the pointer.
+  const beforeZoom = await cachedFrames(page);
+  await page.mouse.move(cx - 100, cy + 50);
+  for (let k = 0; k < 16; ++k) {
+    await page.mouse.wheel(0, k < 12 ? -60 : 40);
+    await page.waitForTimeout(16);
+  }
+  const duringZoom = await cachedFrames(page);
+  await afterRest(page);
+  const afterZoom = await canvasPixels(page);
+  await screenshot(page, 'cached-frames-zoom');
+  assert.ok(duringZoom > beforeZoom, 'no frame of the zoom was drawn from the cached frame');
+  assert.ok(differingPixels(panFull, afterZoom) > 0, 'the zoom changed nothing');
+  await redrawInFull(page);
+  const zoomFull = await canvasPixels(page);
+  const zoomDiff = differingPixels(afterZoom, zoomFull, 0);
+  assert.equal(zoomDiff, 0, `${zoomDiff} pixels differ from a full redraw after the zoom rested`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a small drawing is redrawn in full on every frame of a pan', async () => {
+  const { context, page, errors } = await openReadyPage(
+    app.browser,
+    `${app.server.url}?renderer=2d`,
+  );
+  const box = await canvasBox(page);
+  await page.getByTestId('tool-pan').click();
+  await page.mouse.move(box.x + 300, box.y + 300);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; ++k) {
+    await page.mouse.move(box.x + 300 + 10 * k, box.y + 300);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+  assert.equal(await cachedFrames(page), 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

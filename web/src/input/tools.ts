@@ -44,6 +44,9 @@ export class ToolController {
   tool: ToolId = 'add';
   /** Held space bar: drag pans whatever the tool. */
   spaceHeld = false;
+  /** Told when the view starts or keeps moving under a pan, pinch or wheel (true), and
+   * when a pan or pinch ends (false); a wheel has no end, so the listener times one. */
+  onViewMotion: ((moving: boolean) => void) | null = null;
   private gesture: Gesture = { kind: 'none' };
   private readonly pointers = new Map<number, [number, number]>();
   private pinchStart: { distance: number; mid: [number, number] } | null = null;
@@ -132,6 +135,7 @@ export class ToolController {
           // Dragging with the add tool pans, which is what touch users expect.
           this.gesture = { kind: 'pan', x: p[0], y: p[1] };
           viewport.pan(p[0] - g.x, p[1] - g.y);
+          this.onViewMotion?.(true);
           this.host.viewChanged();
         }
         return;
@@ -139,6 +143,7 @@ export class ToolController {
         viewport.pan(p[0] - g.x, p[1] - g.y);
         g.x = p[0];
         g.y = p[1];
+        this.onViewMotion?.(true);
         this.host.viewChanged();
         return;
       case 'stroke': {
@@ -173,8 +178,10 @@ export class ToolController {
     const { viewport, drawing } = this.host;
     const g = this.gesture;
     if (g.kind === 'pinch') {
-      if (this.pointers.size === 0) this.gesture = { kind: 'none' };
-      else {
+      if (this.pointers.size === 0) {
+        this.gesture = { kind: 'none' };
+        this.onViewMotion?.(false);
+      } else {
         const [rest] = this.pointers.values();
         this.gesture = { kind: 'pan', x: rest[0], y: rest[1] };
       }
@@ -182,6 +189,7 @@ export class ToolController {
     }
     this.endEdit();
     this.gesture = { kind: 'none' };
+    if (g.kind === 'pan') this.onViewMotion?.(false);
     if (g.kind === 'click') {
       drawing.add(viewport.toWorld(g.x, g.y));
     } else if (g.kind === 'erase') {
@@ -196,7 +204,9 @@ export class ToolController {
   private cancel(e: PointerEvent): void {
     this.pointers.delete(e.pointerId);
     this.endEdit();
-    if (this.gesture.kind === 'erase') this.host.setLasso(null);
+    const g = this.gesture;
+    if (g.kind === 'erase') this.host.setLasso(null);
+    if (g.kind === 'pan' || g.kind === 'pinch') this.onViewMotion?.(false);
     this.gesture = { kind: 'none' };
   }
 
@@ -211,6 +221,7 @@ export class ToolController {
     // Pixel-mode trackpads send small deltas, line-mode mice larger ones.
     const delta = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
     this.host.viewport.zoomAt(sx, sy, Math.exp(-delta * 0.0015));
+    this.onViewMotion?.(true);
     this.host.viewChanged();
   }
 
@@ -229,6 +240,7 @@ export class ToolController {
     view.pan(now.mid[0] - this.pinchStart.mid[0], now.mid[1] - this.pinchStart.mid[1]);
     view.zoomAt(now.mid[0], now.mid[1], now.distance / this.pinchStart.distance);
     this.pinchStart = now;
+    this.onViewMotion?.(true);
     this.host.viewChanged();
   }
 }

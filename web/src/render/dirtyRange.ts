@@ -23,6 +23,11 @@ export class DirtyRange {
     this.whole = true;
   }
 
+  /** Whether anything changed since the last take(), without resetting. */
+  pending(): boolean {
+    return this.whole || this.hi > this.lo;
+  }
+
   /** 'all', null (nothing changed) or the range; resets to nothing changed. */
   take(): 'all' | null | { from: number; to: number } {
     const out = this.whole ? 'all' : this.hi > this.lo ? { from: this.lo, to: this.hi } : null;

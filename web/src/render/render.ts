@@ -5,6 +5,7 @@
 import type { Reconstruction } from '../core/types';
 import { polylineColours, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
+import { CachedFrames } from './cachedFrame';
 import { livePartialScene, PartialFrames } from './partialFrame';
 import { Canvas2D } from './canvas2d';
 import type { Scene, SceneRenderer } from './scene';
@@ -25,16 +26,31 @@ export class Renderer extends Canvas2D implements SceneRenderer {
   private liveOrder = new Uint32Array(0);
   /** Repaints only what an edit changed while a gesture edits a large live drawing. */
   private readonly partial = new PartialFrames();
+  /** Shows the last real frame moved while a slow drawing is panned or zoomed. */
+  private readonly cached = new CachedFrames();
 
-  draw(scene: Scene, view: Viewport, palette: Palette): void {
+  draw(scene: Scene, view: Viewport, palette: Palette, viewMoving = false): void {
+    if (viewMoving && this.cached.draw(this.ctx, scene, view, palette, this.dpr)) {
+      // The canvas no longer shows a real frame for partial frames to patch.
+      this.partial.reset();
+      this.canvas.dataset.cachedFrames = String(this.cached.count);
+      return;
+    }
     const pointChange = scene.pointChanges.take();
     const geometry = { dpr: this.dpr, width: this.canvas.width, height: this.canvas.height };
     const followable = scene.xy.length / 2 > denseThreshold && livePartialScene(scene);
-    if (followable && this.partial.draw(this.ctx, scene, view, palette, geometry, pointChange))
-      return;
-    this.drawAll(scene, view, palette);
-    if (followable) this.partial.baseline(scene, view, palette, geometry);
-    else this.partial.reset();
+    let fullMs: number | null = null;
+    if (!(followable && this.partial.draw(this.ctx, scene, view, palette, geometry, pointChange))) {
+      const started = performance.now();
+      this.drawAll(scene, view, palette);
+      fullMs = performance.now() - started;
+      if (followable) this.partial.baseline(scene, view, palette, geometry);
+      else this.partial.reset();
+    }
+    // What a cached frame may reuse is what this frame showed: edits from here on count.
+    scene.live?.dirty.take();
+    scene.liveDelaunay?.dirty.take();
+    this.cached.drewReal(scene, view, palette, this.canvas, this.dpr, fullMs);
   }
 
   private drawAll(scene: Scene, view: Viewport, palette: Palette): void {

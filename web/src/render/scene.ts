@@ -44,7 +44,9 @@ export interface Scene {
 export interface SceneRenderer {
   readonly kind: 'webgl2' | '2d';
   resize(cssWidth: number, cssHeight: number): void;
-  draw(scene: Scene, view: Viewport, palette: Palette): void;
+  /** `viewMoving`: the view is being panned or zoomed and a real frame follows once it
+   * rests, so a renderer may show an approximation meanwhile. */
+  draw(scene: Scene, view: Viewport, palette: Palette, viewMoving?: boolean): void;
 }
 
 /** Sizes a canvas's backing store to its CSS size at the device pixel ratio (capped at 3,

@@ -11,6 +11,9 @@ import { currentPalette } from '../render/theme';
 import { el } from './dom';
 import { CompareView } from './panels/compareView';
 
+/** With no pan, pinch or wheel for this long (ms), the view has rested: draw it in full. */
+const viewRestMs = 150;
+
 /** What the drawing area shows of the editor, and what its tools and compare bar edit. */
 export interface DrawingEditor extends ToolHost {
   readonly comparison: Comparison | null;
@@ -43,6 +46,9 @@ export class DrawingView {
   /** The canvas is about to change width (split view on or off): fit once it has. */
   private fitAfterResize = false;
   private drawQueued = false;
+  /** A pan, pinch or wheel zoom is moving the view (see SceneRenderer.draw). */
+  private viewMoving = false;
+  private viewRestTimer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(options: DrawingViewOptions) {
     const editor = options.editor;
@@ -61,6 +67,7 @@ export class DrawingView {
     });
     this.overlay = new Overlay(overlayCanvas);
     this.tools = new ToolController(this.canvas, editor);
+    this.tools.onViewMotion = (moving) => this.viewMotion(moving);
     this.element = el('main', { class: 'stage' }, [this.canvas, overlayCanvas, options.message]);
     this.compare = new CompareView({
       algorithms: options.algorithms,
@@ -103,6 +110,19 @@ export class DrawingView {
     if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
   }
 
+  /** The view moves (true) or a pan or pinch ended (false); rests after a pause too. */
+  private viewMotion(moving: boolean): void {
+    if (this.viewRestTimer !== null) clearTimeout(this.viewRestTimer);
+    this.viewRestTimer = null;
+    if (moving) {
+      this.viewMoving = true;
+      this.viewRestTimer = setTimeout(() => this.viewMotion(false), viewRestMs);
+    } else if (this.viewMoving) {
+      this.viewMoving = false;
+      this.requestDraw();
+    }
+  }
+
   requestDraw(): void {
     if (this.drawQueued) return;
     this.drawQueued = true;
@@ -131,7 +151,7 @@ export class DrawingView {
     const scene = editor.scene();
     if (editor.comparison) {
       this.compare.draw(this.renderer, scene, editor.viewport, palette);
-    } else this.renderer.draw(scene, editor.viewport, palette);
+    } else this.renderer.draw(scene, editor.viewport, palette, this.viewMoving);
     this.overlay.draw(
       editor.lasso,
       editor.hoverOnScreen(),
