@@ -166,7 +166,27 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
   const cy = box.y + box.height / 2;
   const before = await canvasPixels(page);
 
-  // A pan with the pan tool, 200 px right and 80 px down in 20 steps.
+  // A zoom in and a little out with the wheel, about the pointer: more of the drawing
+  // than the canvas holds.
+  const beforeZoom = await cachedFrames(page);
+  await page.mouse.move(cx - 100, cy + 50);
+  for (let k = 0; k < 16; ++k) {
+    await page.mouse.wheel(0, k < 12 ? -60 : 40);
+    await page.waitForTimeout(16);
+  }
+  const duringZoom = await cachedFrames(page);
+  await afterRest(page);
+  const afterZoom = await canvasPixels(page);
+  await screenshot(page, 'cached-frames-zoom');
+  assert.ok(duringZoom > beforeZoom, 'no frame of the zoom was drawn from the cached frame');
+  assert.ok(differingPixels(before, afterZoom) > 0, 'the zoom changed nothing');
+  await redrawInFull(page);
+  const zoomFull = await canvasPixels(page);
+  const zoomDiff = differingPixels(afterZoom, zoomFull, 0);
+  assert.equal(zoomDiff, 0, `${zoomDiff} pixels differ from a full redraw after the zoom rested`);
+
+  // Then a pan with the pan tool, 200 px right and 80 px down in 20 steps: it brings
+  // into view what the zoom left outside.
   await page.getByTestId('tool-pan').click();
   const beforePan = await cachedFrames(page);
   await page.mouse.move(cx, cy);
@@ -181,29 +201,11 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
   const afterPan = await canvasPixels(page);
   await screenshot(page, 'cached-frames-pan');
   assert.ok(duringPan > beforePan, 'no frame of the pan was drawn from the cached frame');
-  assert.ok(differingPixels(before, afterPan) > 0, 'the pan moved nothing');
+  assert.ok(differingPixels(zoomFull, afterPan) > 0, 'the pan moved nothing');
   await redrawInFull(page);
   const panFull = await canvasPixels(page);
   const panDiff = differingPixels(afterPan, panFull, 0);
   assert.equal(panDiff, 0, `${panDiff} pixels differ from a full redraw after the pan rested`);
-
-  // A zoom in and a little out with the wheel, about the pointer.
-  const beforeZoom = await cachedFrames(page);
-  await page.mouse.move(cx - 100, cy + 50);
-  for (let k = 0; k < 16; ++k) {
-    await page.mouse.wheel(0, k < 12 ? -60 : 40);
-    await page.waitForTimeout(16);
-  }
-  const duringZoom = await cachedFrames(page);
-  await afterRest(page);
-  const afterZoom = await canvasPixels(page);
-  await screenshot(page, 'cached-frames-zoom');
-  assert.ok(duringZoom > beforeZoom, 'no frame of the zoom was drawn from the cached frame');
-  assert.ok(differingPixels(panFull, afterZoom) > 0, 'the zoom changed nothing');
-  await redrawInFull(page);
-  const zoomFull = await canvasPixels(page);
-  const zoomDiff = differingPixels(afterZoom, zoomFull, 0);
-  assert.equal(zoomDiff, 0, `${zoomDiff} pixels differ from a full redraw after the zoom rested`);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -7,8 +7,10 @@ import type { Scene } from './scene';
 import type { Palette } from './theme';
 import type { Viewport } from '../editor/viewport';
 
-/** Full frames faster than this (ms) are drawn every time, so small drawings stay crisp. */
-export const cachedFrameThresholdMs = 8;
+/** Drawings of at most this many points, and full frames faster than this (ms), are
+ * drawn in full every time: small drawings stay crisp while the view moves. */
+export const cachedFrameMinPoints = 20_000;
+export const cachedFrameMinMs = 8;
 
 /** What a real frame showed, besides the view: compared by identity and value. */
 interface FrameContent {
@@ -138,7 +140,8 @@ export class CachedFrames {
     dpr: number,
   ): boolean {
     const real = this.view;
-    if (!real || !this.content || this.fullMs < cachedFrameThresholdMs) return false;
+    if (!real || !this.content || this.fullMs < cachedFrameMinMs) return false;
+    if (scene.xy.length / 2 <= cachedFrameMinPoints) return false;
     const canvas = ctx.canvas;
     if (
       real.dpr !== dpr ||
