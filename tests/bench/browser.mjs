@@ -1,7 +1,8 @@
 // The core and the app in headless Chromium, on the built dist/ served on 127.0.0.1:
 // - reconstruct() in the app's own worker: cold (the first request of a fresh worker in a
-//   fresh browser context, sent as soon as the worker exists, and sent a second after the
-//   worker said it is ready) and warm (the best later run of the same points), at each
+//   fresh browser context, sent as soon as the worker exists, and sent one and three
+//   seconds after the worker said it is ready, as the app's client does, asked to warm up)
+//   and warm (the best later run of the same points), at each
 //   size, with the native CLI's time on the same points in the same run;
 // - page opened -> first curves drawn, for example links and a share link of a 2,000-point
 //   drawing (each in a fresh context), and the warm reconstruction of the same drawing;
@@ -150,6 +151,7 @@ async function workerRows(browser, url, options) {
     const native = nativeMilliseconds(options.nativeCli, xy, options.algorithm, n >= 1e6 ? 1 : 3);
     const coldNow = [];
     const coldIdle = [];
+    const coldLater = [];
     const warm = [];
     for (let run = 0; run < options.coldRuns; ++run) {
       // A fresh worker gets the points at once (a share link) ...
@@ -161,11 +163,16 @@ async function workerRows(browser, url, options) {
       ]);
       coldNow.push(a[0]);
       warm.push(a[2], a[3]);
-      // ... or a second after it is ready (a gallery pick, a drawing that arrives later).
+      // ... or a second after it is ready (a gallery pick, a drawing that arrives later),
+      // or three, when the warm-up the worker starts on ready has finished.
       const b = await runWorker(browser, url, asset, xy, [
         { algorithm: options.algorithm, waitMs: 1000 },
       ]);
       coldIdle.push(b[0]);
+      const c = await runWorker(browser, url, asset, xy, [
+        { algorithm: options.algorithm, waitMs: 3000 },
+      ]);
+      coldLater.push(c[0]);
     }
     const median = (list, key) => {
       const s = list.map((r) => r[key]).sort((p, q) => p - q);
@@ -178,13 +185,14 @@ async function workerRows(browser, url, options) {
       coldNow: median(coldNow, 'core'),
       coldNowRoundTrip: median(coldNow, 'roundTrip'),
       coldIdle: median(coldIdle, 'core'),
+      coldLater: median(coldLater, 'core'),
       warm: best(warm, 'core'),
       warmRoundTrip: best(warm, 'roundTrip'),
-      coldSamples: [...coldNow, ...coldIdle].map((r) => r.core),
+      coldSamples: [...coldNow, ...coldIdle, ...coldLater].map((r) => r.core),
     };
     rows.push(row);
     console.error(
-      `chromium ${options.algorithm} n=${n}: native ${row.native.toFixed(1)} ms, cold ${row.coldNow.toFixed(1)} / after idle ${row.coldIdle.toFixed(1)}, warm ${row.warm.toFixed(1)} ms`,
+      `chromium ${options.algorithm} n=${n}: native ${row.native.toFixed(1)} ms, cold ${row.coldNow.toFixed(1)} / 1 s after ready ${row.coldIdle.toFixed(1)} / 3 s after ${row.coldLater.toFixed(1)}, warm ${row.warm.toFixed(1)} ms`,
     );
   }
   return rows;
@@ -329,13 +337,13 @@ export async function browserBenchmark(options) {
     lines.push(
       `Chromium ${version} (headless), the app's worker on dist/, ${options.algorithm}; cold = first request of a fresh worker (median of ${options.coldRuns}), warm = best of ${2 * options.coldRuns} later runs; native = the CLI on the same points (best of 3, 1 at 1e6):`,
       '',
-      '| points | native ms | cold ms (sent at once) | cold ms (sent 1 s after ready) | warm ms | cold / warm | cold / native | warm / native | round trip cold / warm ms |',
-      '|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+      '| points | native ms | cold ms (sent at once) | cold ms (sent 1 s after ready) | cold ms (sent 3 s after ready) | warm ms | cold / warm (at once, 1 s, 3 s) | cold / native (at once) | warm / native | round trip cold / warm ms |',
+      '|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|',
     );
     for (const r of rows) {
       lines.push(
-        `| ${r.n.toExponential(0).replace('+', '')} | ${fmt(r.native)} | ${fmt(r.coldNow)} | ${fmt(r.coldIdle)} | ${fmt(r.warm)} | ` +
-          `${(r.coldNow / r.warm).toFixed(2)} | ${(r.coldNow / r.native).toFixed(2)} | ${(r.warm / r.native).toFixed(2)} | ` +
+        `| ${r.n.toExponential(0).replace('+', '')} | ${fmt(r.native)} | ${fmt(r.coldNow)} | ${fmt(r.coldIdle)} | ${fmt(r.coldLater)} | ${fmt(r.warm)} | ` +
+          `${[r.coldNow, r.coldIdle, r.coldLater].map((c) => (c / r.warm).toFixed(2)).join(', ')} | ${(r.coldNow / r.native).toFixed(2)} | ${(r.warm / r.native).toFixed(2)} | ` +
           `${fmt(r.coldNowRoundTrip)} / ${fmt(r.warmRoundTrip)} |`,
       );
     }
