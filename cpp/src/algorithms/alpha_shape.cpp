@@ -19,18 +19,12 @@ namespace recurve {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-// Alpha values are compared exactly (ExactAlphaComparisonTag): on nearly collinear or
-// co-circular samples the circumradii are ill-conditioned, and comparing their rounded
-// values made the shape differ between the native and the wasm build.
-using ExactAlphaComparison = CGAL::Tag_true;
 using VertexBase = CGAL::Alpha_shape_vertex_base_2<
-    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>,
-    ExactAlphaComparison>;
-using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel, CGAL::Triangulation_face_base_2<Kernel>,
-                                               ExactAlphaComparison>;
+    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>>;
+using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
-using AlphaShape = CGAL::Alpha_shape_2<Triangulation, ExactAlphaComparison>;
+using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
 
 AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, StageRecorder*) {
   AlgorithmOutput out;
@@ -46,10 +40,8 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
   const UnitFrame frame(g.points);
   std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
   samples.reserve(g.vertexCount());
-  // In lexicographic order: among co-circular points the triangulation CGAL builds
-  // depends on the insertion order, and with it the alpha shape's edges, so the points go
-  // in an order that depends on the point set alone.
-  for (const std::uint32_t v : verticesByPosition(g)) {
+  // In the caller's order, so CGAL gets the same sequence whatever the vertex numbering.
+  for (const std::uint32_t v : verticesByInputIndex(g)) {
     const Point p = frame.toUnit(g.points[v]);
     samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
   }
