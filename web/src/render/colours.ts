@@ -34,3 +34,15 @@ export function resultColour(palette: Palette, c: number): string {
   }
   return palette.open[(c - resultClasses) % palette.open.length];
 }
+
+/** A CSS colour as a little-endian RGBA word for a Uint32Array over ImageData, as the
+ * canvas resolves it (one pixel drawn and read back, then cleared). */
+export function colourToRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
+  ctx.save();
+  ctx.fillStyle = colour;
+  ctx.fillRect(0, 0, 1, 1);
+  const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+  ctx.clearRect(0, 0, 1, 1);
+  ctx.restore();
+  return ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
+}

@@ -5,7 +5,7 @@
 // repaint only the rectangle around what changed, with what the grid lists there: their
 // cost follows the edit, not the drawing's size. Anything else (a new view, a new result,
 // a changed layer, edits spread far) falls back to a full frame.
-import { resultColour } from './colours';
+import { colourToRGBA, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
 import type { Scene } from './scene';
 import type { Palette } from './theme';
@@ -106,18 +106,11 @@ export class PartialFrames {
   private readonly openEnds = new Set<number>();
   private rgba: { colour: string; value: number } | null = null;
 
-  /** A CSS colour as a little-endian RGBA word (as render.ts plots points). */
+  /** A CSS colour as a little-endian RGBA word (as render.ts plots points), kept for the
+   * colour last asked for. */
   private pointRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
-    if (this.rgba?.colour === colour) return this.rgba.value;
-    ctx.save();
-    ctx.fillStyle = colour;
-    ctx.fillRect(0, 0, 1, 1);
-    const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
-    ctx.clearRect(0, 0, 1, 1);
-    ctx.restore();
-    const value = ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
-    this.rgba = { colour, value };
-    return value;
+    if (this.rgba?.colour !== colour) this.rgba = { colour, value: colourToRGBA(ctx, colour) };
+    return this.rgba.value;
   }
 
   /** Forget the baseline (a frame this class cannot follow was drawn). */

@@ -3,7 +3,7 @@
 // many points), polylines skip vertices that land on the same pixel, and above a
 // threshold points are plotted straight into pixel memory.
 import type { Reconstruction } from '../core/types';
-import { polylineColours, resultColour } from './colours';
+import { colourToRGBA, polylineColours, resultColour } from './colours';
 import type { LiveEdges } from './liveEdges';
 import { CachedFrames } from './cachedFrame';
 import { livePartialScene, PartialFrames } from './partialFrame';
@@ -330,15 +330,4 @@ export class Renderer extends Canvas2D implements SceneRenderer {
     }
     ctx.fill();
   }
-}
-
-/** A CSS colour as a little-endian RGBA word for a Uint32Array over ImageData. */
-function colourToRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
-  ctx.save();
-  ctx.fillStyle = colour;
-  ctx.fillRect(0, 0, 1, 1);
-  const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
-  ctx.clearRect(0, 0, 1, 1);
-  ctx.restore();
-  return ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
 }
