@@ -97,13 +97,9 @@ TEST_P(EveryAlgorithm, TwoDisjointCircles) {
 
 // ---- input order ------------------------------------------------------------------------
 
-// The alpha shape may change with the input order: CGAL's Alpha_shape_2 depends on the
-// order it gets the points in. Given them in lexicographic order, its native and wasm
-// builds disagreed on nearly collinear samples (ill-conditioned circumradii), and exact
-// alpha comparison, which mends that, costs 38 KB of the gzipped wasm budget. OTR gets
-// its points in lexicographic order and is covered.
 TEST_P(EveryAlgorithm, InputOrderDoesNotMatter) {
-  if (GetParam() == "alpha") GTEST_SKIP() << "order-dependent (CGAL's insertion order)";
+  if (test::dependsOnInputOrder(GetParam()))
+    GTEST_SKIP() << "order-dependent (CGAL's insertion order)";
   for (const auto& ordered :
        {test::blob(300), test::blob(300, 7, 0.3), test::noisyBlob(300, 0.01, 9)}) {
     std::set<Edge> reference;

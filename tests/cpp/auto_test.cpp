@@ -278,6 +278,31 @@ std::vector<Point> placed(const std::vector<Point>& pts, double turn, double sca
   return out;
 }
 
+// n samples of the unit arc from angle 0 to `sweep`, each moved along the normal by up to
+// 0.6 spacings (jitter): enough to break the clean rule's curve into zigzagging pieces.
+std::vector<Point> noisyArc(int n, double sweep) {
+  const double step = sweep / (n - 1);
+  std::vector<Point> pts;
+  for (int i = 0; i < n; ++i) {
+    const double r = 1 + 0.6 * step * jitter(i), t = i * step;
+    pts.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return pts;
+}
+
+// Across three turns, three scales and two input orders, checks `expect` on auto's result
+// for `pts` (placed as above).
+template <typename Check>
+void everyPlacement(const std::vector<Point>& pts, Check expect) {
+  for (const double turn : {0.0, 1.3, 3.9})
+    for (const double scale : {1.0, 1e-3, 250.0})
+      for (const unsigned seed : {1u, 2u}) {
+        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
+                     ", order " + std::to_string(seed));
+        expect(runAuto(test::shuffle(placed(pts, turn, scale), seed).points));
+      }
+}
+
 TEST(Auto, ATinyLoopBesideANoisyOpenCurveJoinsItsEnd) {
   // A unit arc of 50 samples, each moved along the normal by up to 0.6 spacings, which
   // breaks the clean rule's curve into zigzagging pieces; 3.5 spacings past its last
@@ -287,30 +312,20 @@ TEST(Auto, ATinyLoopBesideANoisyOpenCurveJoinsItsEnd) {
   // smooth closed curve is sampled by three points: they belong to the curve's end.
   constexpr int n = 50;
   constexpr double sweep = 2, step = sweep / (n - 1);
-  std::vector<Point> pts;
-  for (int i = 0; i < n; ++i) {
-    const double r = 1 + 0.6 * step * jitter(i), t = i * step;
-    pts.push_back({r * std::cos(t), r * std::sin(t)});
-  }
+  std::vector<Point> pts = noisyArc(n, sweep);
   const double pi = 3.14159265358979323846, end = sweep + 3.5 * step;
   for (int k = 0; k < 3; ++k)
     pts.push_back({std::cos(end) + 0.25 * step * std::cos(k * 2 * pi / 3),
                    std::sin(end) + 0.25 * step * std::sin(k * 2 * pi / 3)});
-  for (const double turn : {0.0, 1.3, 3.9})
-    for (const double scale : {1.0, 1e-3, 250.0})
-      for (const unsigned seed : {1u, 2u}) {
-        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
-                     ", order " + std::to_string(seed));
-        const auto s = test::shuffle(placed(pts, turn, scale), seed);
-        const Result r = runAuto(s.points);
-        // One open curve through every sample.
-        const Topology t = topology(pts.size(), r.edges);
-        EXPECT_EQ(t.components, 1u);
-        EXPECT_EQ(t.cycles, 0u);
-        const auto d = degrees(pts.size(), r.edges);
-        EXPECT_EQ(std::count(d.begin(), d.end(), 0u), 0);
-        EXPECT_FALSE(r.proxyPoints.empty());
-      }
+  everyPlacement(pts, [&](const Result& r) {
+    // One open curve through every sample.
+    const Topology t = topology(pts.size(), r.edges);
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.cycles, 0u);
+    const auto d = degrees(pts.size(), r.edges);
+    EXPECT_EQ(std::count(d.begin(), d.end(), 0u), 0);
+    EXPECT_FALSE(r.proxyPoints.empty());
+  });
 }
 
 TEST(Auto, APieceBesideANoisyEndReachesItWithItsSpacingNotAPushedPair) {
@@ -322,27 +337,18 @@ TEST(Auto, APieceBesideANoisyEndReachesItWithItsSpacingNotAPushedPair) {
   // the pieces' spacings (their median nearest distances) do.
   constexpr int n = 50;
   constexpr double sweep = 2, step = sweep / (n - 1);
-  std::vector<Point> pts;
-  for (int i = 0; i < n; ++i) {
-    const double r = 1 + 0.6 * step * jitter(i), t = i * step;
-    pts.push_back({r * std::cos(t), r * std::sin(t)});
-  }
+  std::vector<Point> pts = noisyArc(n, sweep);
   const double last = 1 + 0.6 * step * jitter(n - 1) + 0.15 * step;
   pts.push_back({last * std::cos(sweep), last * std::sin(sweep)});
   for (int k = 0; k < 5; ++k) {
     const double t = sweep + (3.4 + k) * step;
     pts.push_back({std::cos(t), std::sin(t)});
   }
-  for (const double turn : {0.0, 1.3, 3.9})
-    for (const double scale : {1.0, 1e-3, 250.0})
-      for (const unsigned seed : {1u, 2u}) {
-        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
-                     ", order " + std::to_string(seed));
-        const Result r = runAuto(test::shuffle(placed(pts, turn, scale), seed).points);
-        const Topology t = topology(pts.size(), r.edges);
-        EXPECT_EQ(t.components, 1u);
-        EXPECT_EQ(t.cycles, 0u);
-      }
+  everyPlacement(pts, [&](const Result& r) {
+    const Topology t = topology(pts.size(), r.edges);
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.cycles, 0u);
+  });
 }
 
 TEST(Auto, ALonePolygonOfFewSamplesKeepsTheCleanRule) {

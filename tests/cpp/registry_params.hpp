@@ -1,5 +1,6 @@
-// What tests parameterised over the registry share: the ids, and a GoogleTest name for
-// each (ids may contain '-', which test names may not).
+// What tests parameterised over the registry share: the ids, a GoogleTest name for each
+// (ids may contain '-', which test names may not), and which results may change with
+// the input order.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -23,5 +24,12 @@ inline std::string testNameOf(const ::testing::TestParamInfo<std::string>& info)
     if (c == '-') c = '_';
   return name;
 }
+
+// The alpha shape may change with the input order: CGAL's Alpha_shape_2 depends on the
+// order it gets the points in. Given them in lexicographic order, its native and wasm
+// builds disagreed on nearly collinear samples (ill-conditioned circumradii), and exact
+// alpha comparison, which mends that, costs 38 KB of the gzipped wasm budget. OTR gets its
+// points in lexicographic order and is covered.
+inline bool dependsOnInputOrder(const std::string& id) { return id == "alpha"; }
 
 }  // namespace recurve::test

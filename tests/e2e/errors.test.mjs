@@ -92,6 +92,18 @@ for (const renderer of ['2d', 'webgl2']) {
   });
 }
 
+/** Waits until the gallery's last benchmark case shows its score. */
+function lastCaseScored(page) {
+  return page.waitForFunction(
+    () => {
+      const last = [...document.querySelectorAll('.case-score')].at(-1);
+      return last && !last.classList.contains('pending');
+    },
+    null,
+    { timeout: 30_000 },
+  );
+}
+
 test('the errors layer in dark mode, with the counts shown as text', async () => {
   const { context, page } = await openReadyPage(app.browser, app.server.url, {
     colorScheme: 'dark',
@@ -195,14 +207,7 @@ test('the gallery: thumbnails painted as they come into view, case scores, Close
   const close = page.getByTestId('gallery-close');
   const box = await close.boundingBox();
   assert.ok(box && box.y >= 0 && box.y + box.height <= 700, JSON.stringify(box));
-  await page.waitForFunction(
-    () => {
-      const last = [...document.querySelectorAll('.case-score')].at(-1);
-      return last && !last.classList.contains('pending');
-    },
-    null,
-    { timeout: 30_000 },
-  );
+  await lastCaseScored(page);
   await screenshot(page, 'gallery-scrolled');
   const shownUnderAuto = await page.locator('.case-score').last().textContent();
   await close.click();
@@ -212,14 +217,7 @@ test('the gallery: thumbnails painted as they come into view, case scores, Close
   await page.getByTestId('algorithm').selectOption('alpha');
   await page.getByTestId('examples').click();
   await page.locator('.chip.case').last().scrollIntoViewIfNeeded();
-  await page.waitForFunction(
-    () => {
-      const last = [...document.querySelectorAll('.case-score')].at(-1);
-      return last && !last.classList.contains('pending');
-    },
-    null,
-    { timeout: 30_000 },
-  );
+  await lastCaseScored(page);
   console.log(
     `last case: auto ${shownUnderAuto}, alpha ${await page.locator('.case-score').last().textContent()}`,
   );

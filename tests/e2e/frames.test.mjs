@@ -76,8 +76,9 @@ async function redrawInFull(page) {
   }
 }
 
-test('a stroke and a drag on 100,000 live points show what a full redraw paints', async () => {
-  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+/** Opens the 100,000-point example with CNCUR (local: edits go through the live session)
+ * and waits until its curves are shown. */
+async function openHundredThousand(page) {
   await page.getByTestId('examples').click();
   await page.getByTestId('example-hundred-thousand').click();
   await waitForStats(page, (s) => s.startsWith('100,000 points'), 120_000);
@@ -85,6 +86,19 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
   await page.getByTestId('algorithm').selectOption('cncur');
   await page.getByTestId('busy').waitFor({ state: 'hidden', timeout: 120_000 });
   await waitForStats(page, (s) => /^100,000 points · .* curves? · /.test(s), 120_000);
+}
+
+/** The canvas as shown (saved as a screenshot), then after a full redraw of the same state. */
+async function shownAndRedrawn(page, name) {
+  const shown = await canvasPixels(page);
+  await screenshot(page, name);
+  await redrawInFull(page);
+  return { shown, full: await canvasPixels(page) };
+}
+
+test('a stroke and a drag on 100,000 live points show what a full redraw paints', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await openHundredThousand(page);
   const box = await canvasBox(page);
   const cx = box.x + box.width / 2;
   const cy = box.y + box.height / 2;
@@ -98,10 +112,10 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
     await page.waitForTimeout(16);
   }
   await settledWhileEditing(page);
-  const afterStroke = await canvasPixels(page);
-  await screenshot(page, 'partial-frames-stroke');
-  await redrawInFull(page);
-  const strokeFull = await canvasPixels(page);
+  const { shown: afterStroke, full: strokeFull } = await shownAndRedrawn(
+    page,
+    'partial-frames-stroke',
+  );
   const strokeDiff = differingPixels(afterStroke, strokeFull);
   await page.mouse.up();
   assert.ok(
@@ -120,10 +134,7 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
     await page.waitForTimeout(16);
   }
   await settledWhileEditing(page);
-  const afterDrag = await canvasPixels(page);
-  await screenshot(page, 'partial-frames-drag');
-  await redrawInFull(page);
-  const dragFull = await canvasPixels(page);
+  const { shown: afterDrag, full: dragFull } = await shownAndRedrawn(page, 'partial-frames-drag');
   const dragDiff = differingPixels(afterDrag, dragFull);
   await page.mouse.up();
   assert.ok(
@@ -153,13 +164,7 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
     app.browser,
     `${app.server.url}?renderer=2d`,
   );
-  await page.getByTestId('examples').click();
-  await page.getByTestId('example-hundred-thousand').click();
-  await waitForStats(page, (s) => s.startsWith('100,000 points'), 120_000);
-  await page.keyboard.press('Escape');
-  await page.getByTestId('algorithm').selectOption('cncur');
-  await page.getByTestId('busy').waitFor({ state: 'hidden', timeout: 120_000 });
-  await waitForStats(page, (s) => /^100,000 points · .* curves? · /.test(s), 120_000);
+  await openHundredThousand(page);
   await afterRest(page);
   const box = await canvasBox(page);
   const cx = box.x + box.width / 2;
@@ -176,12 +181,9 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
   }
   const duringZoom = await cachedFrames(page);
   await afterRest(page);
-  const afterZoom = await canvasPixels(page);
-  await screenshot(page, 'cached-frames-zoom');
+  const { shown: afterZoom, full: zoomFull } = await shownAndRedrawn(page, 'cached-frames-zoom');
   assert.ok(duringZoom > beforeZoom, 'no frame of the zoom was drawn from the cached frame');
   assert.ok(differingPixels(before, afterZoom) > 0, 'the zoom changed nothing');
-  await redrawInFull(page);
-  const zoomFull = await canvasPixels(page);
   const zoomDiff = differingPixels(afterZoom, zoomFull, 0);
   assert.equal(zoomDiff, 0, `${zoomDiff} pixels differ from a full redraw after the zoom rested`);
 
@@ -198,12 +200,9 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
   const duringPan = await cachedFrames(page);
   await page.mouse.up();
   await afterRest(page);
-  const afterPan = await canvasPixels(page);
-  await screenshot(page, 'cached-frames-pan');
+  const { shown: afterPan, full: panFull } = await shownAndRedrawn(page, 'cached-frames-pan');
   assert.ok(duringPan > beforePan, 'no frame of the pan was drawn from the cached frame');
   assert.ok(differingPixels(zoomFull, afterPan) > 0, 'the pan moved nothing');
-  await redrawInFull(page);
-  const panFull = await canvasPixels(page);
   const panDiff = differingPixels(afterPan, panFull, 0);
   assert.equal(panDiff, 0, `${panDiff} pixels differ from a full redraw after the pan rested`);
   assert.deepEqual(errors, []);

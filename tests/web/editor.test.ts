@@ -43,6 +43,29 @@ function setUp(options: { storage?: MapStorage; sessions?: SessionClient } = {})
   return { client, host, timers, storage, editor };
 }
 
+/** Starts a drag of point `index` (left open) in `steps` small moves and checks that the
+ * live session followed it without a full reconstruction. Returns the request count from
+ * before the drag. */
+async function dragLive(
+  { client, host, editor }: Pick<ReturnType<typeof setUp>, 'client' | 'host' | 'editor'>,
+  index: number,
+  steps: number,
+): Promise<number> {
+  const before = client.requests.length;
+  editor.gesture(true);
+  for (let k = 0; k < steps; ++k) {
+    const { points } = editor.drawing;
+    editor.drawing.move(index, points.x(index) + 0.002, points.y(index), 99);
+    await flush();
+  }
+  await editor.settled();
+  await flush();
+  expect(client.requests.length).toBe(before);
+  expect(host.stats).toMatch(/^Editing · 210 points · \d+ edges$/);
+  expect(editor.scene().live).not.toBeNull();
+  return before;
+}
+
 describe('Editor', () => {
   it('starts on the default example with the app defaults, reconstructed and scored', async () => {
     const { client, host, editor } = setUp();
@@ -437,15 +460,7 @@ describe('Editor', () => {
     editor.useSessions(sessions);
     await editor.settled();
     await flush();
-    const before = client.requests.length;
-    editor.gesture(true);
-    editor.drawing.move(5, editor.drawing.points.x(5) + 0.002, editor.drawing.points.y(5), 99);
-    await flush();
-    await editor.settled();
-    await flush();
-    expect(client.requests.length).toBe(before);
-    expect(host.stats).toMatch(/^Editing · 210 points · \d+ edges$/);
-    expect(editor.scene().live).not.toBeNull();
+    await dragLive({ client, host, editor }, 5, 1);
     editor.gesture(false);
     editor.dispose();
     sessions.dispose();
@@ -461,17 +476,7 @@ describe('Editor', () => {
     await flush();
     await editor.settled();
     await flush();
-    const before = client.requests.length;
-    editor.gesture(true);
-    for (let k = 0; k < 5; ++k) {
-      editor.drawing.move(3, editor.drawing.points.x(3) + 0.002, editor.drawing.points.y(3), 99);
-      await flush();
-    }
-    await editor.settled();
-    await flush();
-    expect(client.requests.length).toBe(before);
-    expect(host.stats).toMatch(/^Editing · 210 points · \d+ edges$/);
-    expect(editor.scene().live).not.toBeNull();
+    const before = await dragLive({ client, host, editor }, 3, 5);
     editor.gesture(false);
     await flush();
     expect(client.requests.length).toBe(before + 1);
