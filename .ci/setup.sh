@@ -53,3 +53,4 @@ for f in recurve.mjs recurve.wasm; do
   test -f "build/wasm/$f" || { echo "setup: wasm build failed"; exit 1; }
   cmp -s "build/wasm/$f" "$generated/$f" || cp "build/wasm/$f" "$generated/$f"
 done
+node .ci/algorithm-list.mjs

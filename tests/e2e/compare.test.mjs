@@ -53,8 +53,10 @@ async function openCompare(page) {
   await page.getByTestId('compare').click();
   await page.getByTestId('compare-bar').waitFor();
   await page.getByTestId('compare-alg-1').selectOption('alpha');
-  // Until its own run is back, a side shows its previous figures, marked as updating.
-  const settled = (name) => (s) => s.includes(name) && / edges? /.test(s) && !/updating/.test(s);
+  // Until its own run is back, a side shows its previous figures, marked as updating; its
+  // score against the example's truth follows the figures.
+  const settled = (name) => (s) =>
+    s.includes(name) && / edges? /.test(s) && !/updating/.test(s) && /[✓✗]/.test(s);
   await waitForCaption(page, 1, settled('Alpha shape'));
   await waitForCaption(page, 0, settled('Auto'));
 }

@@ -57,7 +57,6 @@ class FakeWorker implements WorkerLike {
         graphEdges: null,
         proxyPoints: null,
         proxyEdges: null,
-        score: null,
         ...extra,
       },
     });
@@ -90,6 +89,30 @@ describe('RecurveClient', () => {
     const starting = RecurveClient.start(() => w);
     w.reply({ kind: 'fatal', message: 'no wasm' });
     await expect(starting).rejects.toThrow('no wasm');
+  });
+
+  it('opens at once with the built algorithm list, and sends requests before the core is up', async () => {
+    const w = new FakeWorker();
+    const built = [{ id: 'cncur', name: 'CNCUR', description: '', params: [], incremental: true }];
+    const client = RecurveClient.open(built, () => w);
+    expect(client.algorithms.map((a) => a.id)).toEqual(['cncur']);
+    // Sent at once: the worker keeps it until its core is loaded.
+    const pending = client.reconstruct(xy(2), options);
+    expect(w.received).toHaveLength(1);
+    w.ready();
+    await client.started;
+    w.answer(w.received[0].id, 2);
+    expect((await pending).status).toBe('done');
+  });
+
+  it('fails when the core lists other algorithms than the page was built with', async () => {
+    const w = new FakeWorker();
+    const built = [{ id: 'sigdt', name: 'sigdt', description: '', params: [], incremental: true }];
+    const client = RecurveClient.open(built, () => w);
+    const pending = client.reconstruct(xy(2), options);
+    w.ready();
+    await expect(client.started).rejects.toThrow(/different builds/);
+    await expect(pending).rejects.toThrow(/different builds/);
   });
 
   it('computes only the newest of a burst and drops the stale result', async () => {
@@ -146,11 +169,12 @@ describe('RecurveClient', () => {
     client.warmUp();
     client.warmUp();
     expect(workers[0].kinds).toEqual(['reconstruct', 'warm-up']);
-    // A replaced worker (a long stale run cancelled) gets the newest request first.
+    // A replaced worker (a long stale run cancelled) gets the newest request at once (it
+    // keeps it while its core loads), and the warm-up once ready.
     t = 1000;
     void client.reconstruct(xy(20), options);
     expect(workers).toHaveLength(2);
-    expect(workers[1].kinds).toEqual([]);
+    expect(workers[1].kinds).toEqual(['reconstruct']);
     workers[1].ready();
     expect(workers[1].kinds).toEqual(['reconstruct', 'warm-up']);
     expect(workers[1].received[0].xy.length).toBe(40);
@@ -178,9 +202,9 @@ describe('RecurveClient', () => {
     client.cancel('main');
     expect(workers[0].terminated).toBe(true);
     expect(await slow).toEqual({ status: 'superseded' });
-    // The fresh worker gets the other channel's request once it is ready.
-    workers[1].ready();
+    // The fresh worker gets the other channel's request.
     expect(workers[1].received.map((r) => r.xy.length)).toEqual([6]);
+    workers[1].ready();
     workers[1].answer(workers[1].received[0].id, 3);
     expect((await queued).status).toBe('done');
     // A channel with nothing running is cancelled without a restart.
@@ -200,7 +224,7 @@ describe('RecurveClient', () => {
     expect(Array.from(mine)).toEqual([1, 2, 3, 4]);
   });
 
-  it('sends the ground truth with the request and passes the score back', async () => {
+  it('sends the ground truth with the request and passes the score on after the result', async () => {
     const { client, workers } = await startClient();
     const w = workers[0];
     const pending = client.reconstruct(xy(3), options, { truth: Uint32Array.of(0, 1, 1, 2) });
@@ -226,15 +250,34 @@ describe('RecurveClient', () => {
       truthCycles: 0,
       topologyCorrect: true,
     };
-    w.answer(w.received[0].id, 3, { score });
+    w.answer(w.received[0].id, 3);
+    // The result is there before its score: the curves need not wait for it.
     const outcome = await pending;
-    expect(outcome.status === 'done' && outcome.score).toEqual(score);
-    // Without truth the request says so, and the outcome has no score.
+    if (outcome.status !== 'done') throw new Error('expected a result');
+    let scored: unknown = 'pending';
+    void outcome.score.then((s) => (scored = s));
+    await Promise.resolve();
+    expect(scored).toBe('pending');
+    w.reply({ kind: 'score', id: w.received[0].id, score, message: null });
+    expect(await outcome.score).toEqual(score);
+    // Without truth the request says so, and the outcome's score is null.
     const plain = client.reconstruct(xy(3), options);
     expect(w.received[1].truth).toBeNull();
     w.answer(w.received[1].id, 3);
     const second = await plain;
-    expect(second.status === 'done' && second.score).toBeNull();
+    expect(second.status === 'done' && (await second.score)).toBeNull();
+  });
+
+  it('rejects a score the worker could not compute, and keeps the result', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const pending = client.reconstruct(xy(3), options, { truth: Uint32Array.of(0, 7) });
+    w.answer(w.received[0].id, 3);
+    const outcome = await pending;
+    if (outcome.status !== 'done') throw new Error('expected a result');
+    expect(outcome.result.stats.points).toBe(3);
+    w.reply({ kind: 'score', id: w.received[0].id, score: null, message: 'truth index 7 >= 3' });
+    await expect(outcome.score).rejects.toThrow(/truth index 7/);
   });
 
   it('answers a dataset call by id, beside a running reconstruction', async () => {

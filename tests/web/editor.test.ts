@@ -590,10 +590,11 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
     await flush();
     // Without δ CNCUR closes the open spiral: extra edges, none missing.
     const errors = editor.scene().errors!;
-    const score = client.answer(client.requests.at(-1)!) as { score: Score };
-    expect(errors.correct.length / 2).toBe(score.score.matchedEdges);
-    expect(errors.missing.length / 2).toBe(score.score.truthEdges - score.score.matchedEdges);
-    expect(errors.extra.length / 2).toBe(score.score.edges - score.score.matchedEdges);
+    const answer = client.answer(client.requests.at(-1)!) as { score: Promise<Score> };
+    const score = await answer.score;
+    expect(errors.correct.length / 2).toBe(score.matchedEdges);
+    expect(errors.missing.length / 2).toBe(score.truthEdges - score.matchedEdges);
+    expect(errors.extra.length / 2).toBe(score.edges - score.matchedEdges);
     expect(errors.extra.length).toBeGreaterThan(0);
     expect(editor.scene().errors).toBe(errors);
     editor.setLayer('errors', false);

@@ -1,6 +1,7 @@
 // The reconstruction cases through the real wasm module in Node, via the typed
 // engine wrapper the app uses.
 import { beforeAll, describe, expect, it } from 'vitest';
+import { builtAlgorithms } from '../../web/src/core/builtAlgorithms';
 import { Engine } from '../../web/src/core/engine';
 import { RecurveError } from '../../web/src/core/errors';
 import type { RecurveModule } from '../../web/src/core/types';
@@ -31,6 +32,12 @@ describe('engine over the wasm module', () => {
       .map((a) => a.id);
     expect(local.sort()).toEqual(['cncur', 'nn-crust']);
     for (const a of engine.algorithms()) expect(typeof a.incremental, a.id).toBe('boolean');
+  });
+
+  it('lists what the page was built with (generated/algorithms.json)', () => {
+    // The page builds its toolbar from that list before its worker has the module; a
+    // stale list would make every page refuse to start.
+    expect(JSON.parse(JSON.stringify(engine.algorithms()))).toEqual(builtAlgorithms);
   });
 
   it('reconstructs a shuffled circle as one closed polyline through neighbours', () => {

@@ -1,14 +1,8 @@
 // The gallery: every feature class is covered, ground truth is well formed, and the
 // examples of curves CNCUR handles are reconstructed to their ground truth.
-import { beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
-import {
-  defaultExampleId,
-  exampleData,
-  examples,
-  findExample,
-  prebuildExample,
-} from '../../web/src/editor/examples';
+import { defaultExampleId, examples, findExample } from '../../web/src/editor/examples';
 import { edgeKeys } from './shapes';
 import { loadEngine } from './wasmModule';
 
@@ -72,23 +66,5 @@ describe('examples gallery', () => {
   it('builds the large example with a million points', () => {
     const { xy } = findExample('large')!.build();
     expect(xy.length).toBe(2_000_000);
-  });
-});
-
-describe('prebuildExample', () => {
-  it('hands the prebuilt points to the next exampleData() only, then builds afresh', () => {
-    const ex = findExample('noise')!;
-    prebuildExample('noise');
-    const build = vi.spyOn(ex, 'build');
-    const first = exampleData(ex);
-    expect(build).not.toHaveBeenCalled();
-    const second = exampleData(ex);
-    expect(build).toHaveBeenCalledTimes(1);
-    build.mockRestore();
-    expect(second).not.toBe(first);
-    expect(Array.from(second.xy)).toEqual(Array.from(first.xy));
-    expect(Array.from(second.truth)).toEqual(Array.from(first.truth));
-    // An unknown id is ignored.
-    expect(() => prebuildExample('no-such-example')).not.toThrow();
   });
 });

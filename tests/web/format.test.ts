@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import type { Score } from '../../web/src/core/types';
 import {
   describeScore,
+  formatCount,
   formatMilliseconds,
   formatScore,
   formatStats,
@@ -28,6 +29,11 @@ describe('status text', () => {
       }),
     ).toBe('1,000,000 points · 1,000,000 edges · 2 curves · 2500 ms');
     expect(formatMilliseconds(12_345)).toBe('12.3 s');
+  });
+
+  it('groups thousands as toLocaleString does in English', () => {
+    for (const n of [0, 7, 999, 1000, 12_345, 100_000, 999_999, 1_000_000, 1_234_567_890, -4321])
+      expect(formatCount(n), String(n)).toBe(n.toLocaleString('en'));
   });
 
   const score: Score = {

@@ -1,9 +1,9 @@
-// Entry point: start the worker-hosted core, then the app. If the core cannot start,
-// say so on the page instead of leaving it blank.
+// Entry point: start the worker-hosted core and, while it loads, the app. If the core
+// cannot start, say so on the page instead of leaving it blank.
+import { builtAlgorithms } from './core/builtAlgorithms';
 import { RecurveClient } from './core/client';
 import { SessionClient } from './core/sessionClient';
 import { App } from './app';
-import { prebuildExample } from './editor/examples';
 import { embedModeOf, withEmbedMode } from './io/embed';
 import { el } from './ui/dom';
 
@@ -39,14 +39,7 @@ async function main(): Promise<void> {
     );
     return;
   }
-  let client: RecurveClient;
-  try {
-    const starting = RecurveClient.start();
-    // A link to a large example: build its points while the worker loads the core.
-    const exampleId = new URLSearchParams(location.hash.slice(1)).get('ex');
-    if (exampleId) prebuildExample(exampleId);
-    client = await starting;
-  } catch (error) {
+  const fatal = (error: unknown): void =>
     root.replaceChildren(
       el('div', { class: 'fatal', role: 'alert', 'data-testid': 'fatal' }, [
         el('h1', { text: 'Recurve could not start' }),
@@ -54,16 +47,31 @@ async function main(): Promise<void> {
         el('p', { text: 'This browser needs WebAssembly and module workers.' }),
       ]),
     );
+  let client: RecurveClient;
+  try {
+    client = RecurveClient.open(builtAlgorithms);
+  } catch (error) {
+    fatal(error);
     return;
   }
+  // Starting a worker takes a few turns of this thread: let it start, then build the
+  // page (and a linked drawing) while it loads the core.
+  await client.booted;
+  let failed = false;
+  client.started.catch((error: unknown) => {
+    failed = true;
+    fatal(error);
+  });
   const app = new App(root, client);
   await app.start();
+  if (failed) return;
   // Once the first curves are drawn (or after a few seconds, e.g. while a slow-run
   // question waits), the worker warms its module up for the next large run, and the
   // incremental session starts on a worker of its own. Either one beside the first
   // reconstruction would slow it down on a small machine. Edits before then, or without
   // sessions, reconstruct in full, so a session failure is not fatal.
   await Promise.race([app.firstShown(), new Promise((resolve) => setTimeout(resolve, 3000))]);
+  if (failed) return;
   client.warmUp();
   try {
     app.useSessions(await SessionClient.start());

@@ -26,8 +26,9 @@ export type Outcome =
       result: Reconstruction;
       /** Flat pairs of caller indices, when requested. */
       delaunayEdges: Uint32Array | null;
-      /** Against the request's truth, when it had one. */
-      score: Score | null;
+      /** Against the request's truth (null without one). It follows the result: the
+       * curves can be shown first. Rejects if the truth does not fit the points. */
+      score: Promise<Score | null>;
       /** Round trip seen by the page, including transfer. */
       elapsedMs: number;
     }
@@ -67,6 +68,11 @@ interface Call {
   reject(error: Error): void;
 }
 
+interface ScoreWaiter {
+  resolve(score: Score | null): void;
+  reject(error: Error): void;
+}
+
 const superseded: Outcome = { status: 'superseded' };
 
 export function createDefaultWorker(): WorkerLike {
@@ -85,12 +91,18 @@ export class RecurveClient {
   private running: Job | null = null;
   private readonly waiting = new Map<string, Job>();
   private readonly calls = new Map<number, Call>();
+  /** Scores still to come, by the id of the request whose result has arrived. */
+  private readonly scores = new Map<number, ScoreWaiter>();
   private readonly cancelAfterMs: number;
   private warmUpWanted = false;
   private readonly now: () => number;
   private readonly createWorker: () => WorkerLike;
   private firstReady!: Promise<void>;
+  private firstBooted!: Promise<void>;
+  private onFirstBooted: (() => void) | null = null;
   private busy = false;
+  /** The algorithm list the page was built with, as JSON, if it was given one. */
+  private expected: string | null = null;
 
   private constructor(createWorker: () => WorkerLike, options: ClientOptions) {
     this.createWorker = createWorker;
@@ -107,6 +119,34 @@ export class RecurveClient {
     const client = new RecurveClient(createWorker, options);
     await client.firstReady;
     return client;
+  }
+
+  /** Starts the worker and returns at once, with the algorithm list the page was built
+   * with (generated/algorithms.json), so that the page can be built while the worker
+   * loads the core; requests wait for it. `started` settles once the core is up, and
+   * fails if the core lists other algorithms (a page and a core of different builds). */
+  static open(
+    algorithms: AlgorithmInfo[],
+    createWorker: () => WorkerLike = createDefaultWorker,
+    options: ClientOptions = {},
+  ): RecurveClient {
+    const client = new RecurveClient(createWorker, options);
+    client.algorithms = algorithms;
+    client.expected = JSON.stringify(algorithms);
+    // Reported through `started` and every request; not an unhandled rejection.
+    client.firstReady.catch(() => {});
+    return client;
+  }
+
+  /** Settles once the first worker has loaded the core. */
+  get started(): Promise<void> {
+    return this.firstReady;
+  }
+
+  /** Resolves once the first worker's script runs (or it failed). Until then, starting it
+   * needs turns of the page's thread, which a long task of building the page would hold up. */
+  get booted(): Promise<void> {
+    return this.firstBooted;
   }
 
   /** Readies the worker's module while it is idle (see warmUp.ts), and every worker's
@@ -137,7 +177,8 @@ export class RecurveClient {
           ...(options.stages ? { stages: true } : {}),
         },
         delaunay: request.delaunay ?? false,
-        truth: request.truth ?? null,
+        // Copied to be transferred: a clone of a large array costs more, on both sides.
+        truth: request.truth ? request.truth.slice() : null,
         startedAt: 0,
         stale: false,
         resolve,
@@ -185,8 +226,10 @@ export class RecurveClient {
     this.worker.terminate();
     this.running?.resolve(superseded);
     for (const job of this.waiting.values()) job.resolve(superseded);
+    for (const waiter of this.scores.values()) waiter.resolve(null);
     this.running = null;
     this.waiting.clear();
+    this.scores.clear();
     this.setBusy(false);
   }
 
@@ -197,6 +240,7 @@ export class RecurveClient {
       this.onFirstReady = resolve;
       this.onFirstFailure = reject;
     });
+    this.firstBooted ??= new Promise<void>((resolve) => (this.onFirstBooted = resolve));
     this.worker.onmessage = (event) => this.receive(event.data);
     this.worker.onerror = (event) => {
       event.preventDefault?.();
@@ -214,6 +258,9 @@ export class RecurveClient {
     this.worker.terminate();
     this.running?.resolve(superseded);
     this.running = null;
+    // A replaced worker's scores never come.
+    for (const waiter of this.scores.values()) waiter.resolve(null);
+    this.scores.clear();
     this.spawn();
   }
 
@@ -223,18 +270,31 @@ export class RecurveClient {
     this.running?.reject(error);
     for (const job of this.waiting.values()) job.reject(error);
     for (const call of this.calls.values()) call.reject(error);
+    for (const waiter of this.scores.values()) waiter.reject(error);
+    this.scores.clear();
     this.running = null;
     this.waiting.clear();
     this.calls.clear();
     this.onFirstFailure?.(error);
     this.onFirstFailure = null;
+    this.onFirstBooted?.();
+    this.onFirstBooted = null;
     this.setBusy(false);
   }
 
   private receive(reply: WorkerReply): void {
+    this.onFirstBooted?.();
+    this.onFirstBooted = null;
+    if (reply.kind === 'booting') return;
     if (reply.kind === 'ready') {
+      if (this.expected !== null && JSON.stringify(reply.algorithms) !== this.expected) {
+        this.fail('the page and its reconstruction core come from different builds: reload');
+        return;
+      }
       this.algorithms = reply.algorithms;
       this.ready = true;
+      // A request sent while the core loaded starts running now.
+      if (this.running) this.running.startedAt = this.now();
       this.onFirstReady?.();
       this.onFirstReady = null;
       this.onFirstFailure = null;
@@ -249,6 +309,13 @@ export class RecurveClient {
       this.fail(reply.message);
       return;
     }
+    if (reply.kind === 'score') {
+      const waiter = this.scores.get(reply.id);
+      this.scores.delete(reply.id);
+      if (reply.message !== null) waiter?.reject(new RecurveError(reply.message));
+      else waiter?.resolve(reply.score);
+      return;
+    }
     const call = this.calls.get(reply.id);
     if (call) {
       this.calls.delete(reply.id);
@@ -261,11 +328,18 @@ export class RecurveClient {
     this.running = null;
     if (job.stale) job.resolve(superseded);
     else if (reply.kind === 'result') {
+      const score = job.truth
+        ? new Promise<Score | null>((resolve, reject) =>
+            this.scores.set(job.id, { resolve, reject }),
+          )
+        : Promise.resolve(null);
+      // A caller that ignores the score should not see an unhandled rejection.
+      score.catch(() => {});
       job.resolve({
         status: 'done',
         result: unpackReconstruction(reply.result),
         delaunayEdges: reply.result.delaunayEdges,
-        score: reply.result.score ?? null,
+        score,
         elapsedMs: this.now() - job.startedAt,
       });
     } else if (reply.kind === 'error') {
@@ -275,7 +349,10 @@ export class RecurveClient {
   }
 
   private pump(): void {
-    if (this.ready && !this.running && this.waiting.size > 0) {
+    // A worker still loading its core keeps the request until it can run it: sent now,
+    // it does not wait for this thread to see the worker's 'ready' (which may be busy
+    // building the page).
+    if (!this.broken && !this.running && this.waiting.size > 0) {
       // The main channel (what the person sees) goes first.
       const channel = this.waiting.has('main') ? 'main' : this.waiting.keys().next().value!;
       const job = this.waiting.get(channel)!;
@@ -290,7 +367,9 @@ export class RecurveClient {
         delaunay: job.delaunay,
         truth: job.truth,
       };
-      this.worker.postMessage(request, [job.xy.buffer]);
+      const transfer: Transferable[] = [job.xy.buffer];
+      if (job.truth) transfer.push(job.truth.buffer);
+      this.worker.postMessage(request, transfer);
     }
     this.setBusy(this.running !== null || this.waiting.size > 0);
   }

@@ -1,11 +1,10 @@
 // Flattening a Reconstruction for postMessage and rebuilding it on the other side.
 import type { PackedReconstruction } from './protocol';
-import type { Reconstruction, Score } from './types';
+import type { Reconstruction } from './types';
 
 export function packReconstruction(
   r: Reconstruction,
   delaunayEdges: Uint32Array | null,
-  score: Score | null = null,
 ): { packed: PackedReconstruction; transfer: ArrayBuffer[] } {
   const offsets = new Uint32Array(r.polylines.length + 1);
   let total = 0;
@@ -31,7 +30,6 @@ export function packReconstruction(
     proxyPoints: r.proxyPoints ?? null,
     proxyEdges: r.proxyEdges ?? null,
     stages: r.stages ?? null,
-    score,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
   if (r.graphEdges) transfer.push(r.graphEdges.buffer);

@@ -99,14 +99,16 @@ export interface PackedReconstruction {
   proxyEdges: Uint32Array | null;
   /** The algorithm's stages, when the options asked for them (typed arrays transferred). */
   stages?: Stage[] | null;
-  /** Against the request's truth, when it had one. */
-  score: Score | null;
 }
 
 export type WorkerReply =
+  /** The worker's script runs (it loads the core next). */
+  | { kind: 'booting' }
   | { kind: 'ready'; algorithms: AlgorithmInfo[] }
   | { kind: 'fatal'; message: string }
   | { kind: 'result'; id: number; result: PackedReconstruction }
+  /** After the result of a request with truth: its score, or why it has none. */
+  | { kind: 'score'; id: number; score: Score | null; message: string | null }
   | { kind: 'dataset'; id: number; cases: DatasetCase[] }
   | { kind: 'error'; id: number; message: string; index: number | null };
 

@@ -13,7 +13,6 @@ import type {
 } from './protocol';
 import { SessionHost } from './sessionHost';
 import { runWarmUp, warmUpSteps } from './warmUp';
-import type { Score } from './types';
 
 const scope = self as unknown as {
   postMessage(message: AnyWorkerReply, transfer?: Transferable[]): void;
@@ -27,18 +26,34 @@ let sessions: SessionHost | null = null;
 function reconstruct(engine: Engine, request: ReconstructRequest): void {
   const result = engine.reconstruct(request.xy, request.options);
   const delaunay = request.delaunay ? engine.delaunayEdges(request.xy) : null;
-  let score: Score | null = null;
-  if (request.truth) {
-    try {
-      score = engine.evaluate(request.xy, result.edges, request.truth);
-    } catch (error) {
-      // Truth that does not fit the points is the page's mistake: keep the result.
-      if (!(error instanceof RecurveError)) throw error;
-      result.warnings.push(`not scored against the ground truth: ${error.message}`);
-    }
-  }
-  const { packed, transfer } = packReconstruction(result, delaunay, score);
+  // The edges travel with the result; the score (slower than the reconstruction at 1e6
+  // points) follows it, so that the curves are drawn without waiting for it.
+  const edges = request.truth ? result.edges.slice() : null;
+  const { packed, transfer } = packReconstruction(result, delaunay);
   scope.postMessage({ kind: 'result', id: request.id, result: packed }, transfer);
+  if (request.truth && edges) score(engine, request.id, request.xy, edges, request.truth);
+}
+
+function score(
+  engine: Engine,
+  id: number,
+  xy: Float64Array,
+  edges: Uint32Array,
+  truth: Uint32Array,
+): void {
+  try {
+    scope.postMessage({
+      kind: 'score',
+      id,
+      score: engine.evaluate(xy, edges, truth),
+      message: null,
+    });
+  } catch (error) {
+    // Truth that does not fit the points is the page's mistake: the result stands.
+    const message = error instanceof Error ? error.message : String(error);
+    scope.postMessage({ kind: 'score', id, score: null, message });
+    if (!(error instanceof RecurveError)) throw error;
+  }
 }
 
 function dataset(engine: Engine, request: DatasetRequest): void {
@@ -81,6 +96,11 @@ scope.onmessage = (event) => {
 };
 
 let announced = false;
+// Tells the page the worker has started, from the worker's first task: the browser holds
+// the page's messages to a new worker until the page's thread has seen it start, so the
+// page waits for this before a long task of its own (building the page), and its first
+// request is not held until that task ends.
+setTimeout(() => scope.postMessage({ kind: 'booting' }), 0);
 
 function start(): void {
   engine = null;

@@ -344,11 +344,16 @@ export class Comparison {
     }
     if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
     this.editor.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
-    this.result = outcome.result;
-    this.score = outcome.score;
+    const result = outcome.result;
+    this.result = result;
+    this.score = null;
     this.resultVersion = version;
     this.resultOptions = optionsVersion;
     this.onChange?.();
     this.editor.requestDraw();
+    const score = await outcome.score.catch(() => null);
+    if (this.result !== result) return;
+    this.score = score;
+    this.onChange?.();
   }
 }

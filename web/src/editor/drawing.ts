@@ -138,9 +138,11 @@ export class Drawing {
     if (this.points.count > 0) this.replace(new Float64Array(0), 'clear');
   }
 
-  /** Replaces the points and forgets the history (a fresh start, e.g. on load). */
-  reset(xy: Float64Array): void {
-    this.points.replace(xy);
+  /** Replaces the points and forgets the history (a fresh start, e.g. on load). With
+   * `owned`, the drawing keeps `xy` itself: the caller must not use it again. */
+  reset(xy: Float64Array, owned = false): void {
+    if (owned) this.points.adopt(xy);
+    else this.points.replace(xy);
     this.undoStack = [];
     this.redoStack = [];
     this.setIds({ content: this.nextId++, indexing: this.nextId++, origin: this.nextId++ });

@@ -24,7 +24,7 @@ import { Comparison, copyParams, type CompareMode, type SideOptions } from './co
 import { CostModel, formatDuration } from './costModel';
 import { Drawing, type DrawingChange } from './drawing';
 import { classifyEdges, type EdgeErrors } from './edgeErrors';
-import { defaultExampleId, exampleData, findExample } from './examples';
+import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
@@ -633,9 +633,10 @@ export class Editor implements ToolHost {
     const ex = findExample(id);
     if (!ex) return false;
     this.becomeOwn();
-    const data = exampleData(ex);
+    const data = ex.build();
     if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
-    else this.drawing.reset(data.xy);
+    // A fresh build, which nothing else holds.
+    else this.drawing.reset(data.xy, true);
     this.example = this.truthSource(ex.id, ex.title, true, data.truth);
     const info = this.algorithms.find((a) => a.id === this.algorithm);
     for (const [name, value] of Object.entries(withParams ? ex.params : {})) {
@@ -1066,7 +1067,7 @@ export class Editor implements ToolHost {
     );
     this.lastRunAlgorithm = options.algorithm;
     this.result = outcome.result;
-    this.resultScore = outcome.score;
+    this.resultScore = null;
     this.resultParamsVersion = paramsVersion;
     this.resultVersion = version;
     this.delaunay = outcome.delaunayEdges;
@@ -1075,7 +1076,8 @@ export class Editor implements ToolHost {
     this.refreshLayers();
     status.setStats(formatStats(outcome.result.stats));
     status.setDetail(this.describeResult(outcome.result));
-    this.showScore(outcome.score);
+    this.showScore(null);
+    void this.showScoreOnceReady(outcome.result, outcome.score);
     if (this.coreErrorShown) status.clearMessage();
     this.coreErrorShown = false;
     this.reportRun({ ...run, phase: 'idle', stale: false });
@@ -1099,6 +1101,26 @@ export class Editor implements ToolHost {
     // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
     if (this.live && !this.live.isLocal(this.algorithm)) parts.push('each edit recomputes in full');
     return parts.join(' · ');
+  }
+
+  /** Shows the score that follows a result, while that result is still the one shown. */
+  private async showScoreOnceReady(
+    result: Reconstruction,
+    pending: Promise<Score | null>,
+  ): Promise<void> {
+    let score: Score | null;
+    try {
+      score = await pending;
+    } catch (error) {
+      if (this.result !== result) return;
+      const message = error instanceof Error ? error.message : String(error);
+      this.host.status.showMessage(`Not scored against the ground truth: ${message}`, 'note');
+      return;
+    }
+    if (this.result !== result || !score) return;
+    this.resultScore = score;
+    this.showScore(score);
+    this.comparison?.refresh();
   }
 
   /** Updates the score panel; `score` is a fresh result's, or null to keep what is shown

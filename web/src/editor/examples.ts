@@ -41,43 +41,64 @@ interface Piece {
   density?: (t: number) => number;
 }
 
-/** n points along the curve, evenly spaced in (density-weighted) arc length. */
-function sample(piece: Piece): Float64Array {
-  const fine = Math.max(2000, piece.n * 4);
+/** n points along the curve, evenly spaced in (density-weighted) arc length, written to
+ * `out` from point `at` on. */
+function sample(piece: Piece, out: Float64Array, at: number): void {
+  // The arc length is tabulated at a few steps per point, but at no more than 2e5 steps:
+  // past that, the points of a large piece are placed on the table's chords (within about
+  // 1e-9 of the curve at the million-point example) instead of on the curve itself, which
+  // keeps that example's build (while the page opens) short.
+  const fine = Math.max(2000, Math.min(piece.n * 4, 200_000));
+  const onChords = fine < piece.n * 4;
   const weight = new Float64Array(fine + 1);
+  const table = onChords ? new Float64Array(2 * (fine + 1)) : null;
   let [px, py] = piece.curve(0);
+  if (table) [table[0], table[1]] = [px, py];
   for (let i = 1; i <= fine; ++i) {
     const t = i / fine;
     const [x, y] = piece.curve(t);
     weight[i] = weight[i - 1] + Math.hypot(x - px, y - py) * (piece.density?.(t) ?? 1);
+    if (table) [table[2 * i], table[2 * i + 1]] = [x, y];
     px = x;
     py = y;
   }
   const steps = piece.closed ? piece.n : piece.n - 1;
-  const out = new Float64Array(piece.n * 2);
   let j = 0;
   for (let k = 0; k < piece.n; ++k) {
+    const o = 2 * (at + k);
     const target = (k / Math.max(1, steps)) * weight[fine];
     while (j < fine - 1 && weight[j + 1] < target) ++j;
     const span = weight[j + 1] - weight[j];
-    const t = (j + (span > 0 ? (target - weight[j]) / span : 0)) / fine;
-    const [x, y] = piece.curve(t);
-    out[2 * k] = x;
-    out[2 * k + 1] = y;
+    const f = span > 0 ? (target - weight[j]) / span : 0;
+    if (table) {
+      out[o] = table[2 * j] + f * (table[2 * j + 2] - table[2 * j]);
+      out[o + 1] = table[2 * j + 1] + f * (table[2 * j + 3] - table[2 * j + 1]);
+    } else {
+      const [x, y] = piece.curve((j + f) / fine);
+      out[o] = x;
+      out[o + 1] = y;
+    }
   }
-  return out;
 }
 
 function build(pieces: Piece[], noise = 0, seed = 1): ExampleData {
   const rand = seededRandom(seed);
   const total = pieces.reduce((s, p) => s + p.n, 0);
   const xy = new Float64Array(total * 2);
-  const truth: number[] = [];
+  const edges = pieces.reduce((s, p) => s + p.n - 1 + (p.closed && p.n > 2 ? 1 : 0), 0);
+  const truth = new Uint32Array(2 * edges);
   let offset = 0;
+  let e = 0;
   for (const piece of pieces) {
-    xy.set(sample(piece), offset * 2);
-    for (let i = 0; i + 1 < piece.n; ++i) truth.push(offset + i, offset + i + 1);
-    if (piece.closed && piece.n > 2) truth.push(offset, offset + piece.n - 1);
+    sample(piece, xy, offset);
+    for (let i = 0; i + 1 < piece.n; ++i) {
+      truth[e++] = offset + i;
+      truth[e++] = offset + i + 1;
+    }
+    if (piece.closed && piece.n > 2) {
+      truth[e++] = offset;
+      truth[e++] = offset + piece.n - 1;
+    }
     offset += piece.n;
   }
   if (noise > 0) {
@@ -87,7 +108,7 @@ function build(pieces: Piece[], noise = 0, seed = 1): ExampleData {
       xy[i] += noise * g;
     }
   }
-  return { xy, truth: Uint32Array.from(truth) };
+  return { xy, truth };
 }
 
 const tau = 2 * Math.PI;
@@ -258,23 +279,6 @@ export const examples: Example[] = [
 ];
 
 export const defaultExampleId = 'closed-and-open';
-
-const prebuilt = new Map<string, ExampleData>();
-
-/** Builds an example's points ahead of need, e.g. while the core is still loading, so
- * that the page's first reconstruction can start as soon as the core is up. The next
- * exampleData() of it takes them. */
-export function prebuildExample(id: string): void {
-  const ex = findExample(id);
-  if (ex && !prebuilt.has(id)) prebuilt.set(id, ex.build());
-}
-
-/** The example's points and truth: the prebuilt ones once, else freshly built. */
-export function exampleData(ex: Example): ExampleData {
-  const data = prebuilt.get(ex.id);
-  prebuilt.delete(ex.id);
-  return data ?? ex.build();
-}
 
 export function findExample(id: string): Example | undefined {
   return examples.find((e) => e.id === id);

@@ -1,8 +1,19 @@
 // Text shown in the status bar.
 import type { Score, Stats } from '../core/types';
 
+/** An integer with thousands separators, as "1,000,000". Written out rather than with
+ * toLocaleString, whose first call loads the locale data: tens of milliseconds of the
+ * page's first status line. */
+export function formatCount(n: number): string {
+  const digits = String(Math.abs(Math.trunc(n)));
+  let out = '';
+  for (let end = digits.length; end > 0; end -= 3)
+    out = (end > 3 ? ',' : '') + digits.slice(Math.max(0, end - 3), end) + out;
+  return (n < 0 && digits !== '0' ? '-' : '') + out;
+}
+
 export function plural(count: number, one: string, many = `${one}s`): string {
-  return `${count.toLocaleString('en')} ${count === 1 ? one : many}`;
+  return `${formatCount(count)} ${count === 1 ? one : many}`;
 }
 
 export function formatMilliseconds(ms: number): string {
@@ -44,7 +55,7 @@ export function formatScore(score: Score): {
 /** The longer account behind the panel (its tooltip). */
 export function describeScore(score: Score): string {
   const lines = [
-    `${score.matchedEdges.toLocaleString('en')} of ${plural(score.truthEdges, 'true edge')} found, ${plural(score.edges - score.matchedEdges, 'extra edge')}.`,
+    `${formatCount(score.matchedEdges)} of ${plural(score.truthEdges, 'true edge')} found, ${plural(score.edges - score.matchedEdges, 'extra edge')}.`,
     `Precision ${score.precision.toFixed(3)}, recall ${score.recall.toFixed(3)}.`,
     `Hausdorff ${score.hausdorff.toPrecision(3)} and RMS ${score.rms.toPrecision(3)} of the bounding-box diagonal.`,
     `Topology ${score.topologyCorrect ? 'right' : 'wrong'}: ${plural(score.components, 'piece')} and ${plural(score.cycles, 'independent loop')} (truth ${score.truthComponents} and ${score.truthCycles}).`,
@@ -62,7 +73,7 @@ export function formatEdgeCounts(score: Score): {
   precision: string;
   recall: string;
 } {
-  const count = (n: number) => n.toLocaleString('en');
+  const count = formatCount;
   return {
     correct: `${count(score.matchedEdges)} correct`,
     missing: `${count(score.truthEdges - score.matchedEdges)} missing`,

@@ -55,6 +55,14 @@ export class PointStore {
     this.append(xy);
   }
 
+  /** Replaces the points with `xy` itself, not a copy: the caller gives it up. A million
+   * points are 16 MB, and fresh memory is slow to touch on some machines. */
+  adopt(xy: Float64Array): void {
+    if (xy.length % 2 !== 0) throw new Error('coordinates must come in x, y pairs');
+    this.data = xy;
+    this.size = xy.length / 2;
+  }
+
   /** Removes the points at the given ascending indices; returns their coordinates. */
   removeSorted(indices: Uint32Array): Float64Array {
     const removed = new Float64Array(indices.length * 2);

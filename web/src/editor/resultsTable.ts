@@ -7,6 +7,7 @@
 import type { Outcome, RequestOptions } from '../core/client';
 import type { AlgorithmInfo, ReconstructOptions, Score } from '../core/types';
 import { formatDuration, type CostModel } from './costModel';
+import { formatCount } from './format';
 
 /** What the table needs of the reconstruction client (RecurveClient has it). */
 export interface TableService {
@@ -161,7 +162,7 @@ export class ResultsTableModel {
           open: null,
           ms: null,
           score: null,
-          note: `skipped: about ${formatDuration(expected)} on ${n.toLocaleString('en')} points`,
+          note: `skipped: about ${formatDuration(expected)} on ${formatCount(n)} points`,
         });
         continue;
       }
@@ -193,7 +194,7 @@ export class ResultsTableModel {
         closed: r.polylines.length - open,
         open,
         ms: r.stats.milliseconds,
-        score: outcome.score,
+        score: await outcome.score.catch(() => null),
         note: r.warnings.join(' · '),
       });
     }

@@ -8,6 +8,7 @@ import type { SavedState } from './autosave';
 import { embedSnippet } from './embed';
 import { exportXY } from './files';
 import { decodeHash, encodeHash, linkLimits } from './url';
+import { formatCount } from '../editor/format';
 
 export type LinkResult = { kind: 'link'; hash: string } | { kind: 'too-large'; reason: string };
 
@@ -146,12 +147,12 @@ export class Sharing {
       this.linkField.hidden = false;
       this.copyButton.hidden = false;
       this.linkField.value = location.href;
-      this.note.textContent = `${location.href.length.toLocaleString('en')} characters. Anyone opening it sees these points, this algorithm and these curves.`;
+      this.note.textContent = `${formatCount(location.href.length)} characters. Anyone opening it sees these points, this algorithm and these curves.`;
       this.downloadButton.hidden = true;
       const count = this.host.points().length / 2;
       this.embedField.value = embedSnippet(
         location.href,
-        `Recurve: curves reconstructed from ${count.toLocaleString('en')} points`,
+        `Recurve: curves reconstructed from ${formatCount(count)} points`,
       );
       this.embedField.hidden = false;
       this.embedButton.hidden = false;
@@ -189,12 +190,10 @@ export class Sharing {
     const count = host.points().length / 2;
     const tooLarge = (detail: string): LinkResult => ({
       kind: 'too-large',
-      reason: `This drawing (${count.toLocaleString('en')} points) is too large for a link (${detail}).`,
+      reason: `This drawing (${formatCount(count)} points) is too large for a link (${detail}).`,
     });
     if (count > hopelessPoints)
-      return tooLarge(
-        `the limit is about ${linkLimits.maxShareChars.toLocaleString('en')} characters`,
-      );
+      return tooLarge(`the limit is about ${formatCount(linkLimits.maxShareChars)} characters`);
     const version = host.drawingVersion();
     const reference = host.freshResult();
     let hash = '';
@@ -205,7 +204,7 @@ export class Sharing {
         linkLimits.maxShareChars
       ) {
         return tooLarge(
-          `${hash.length.toLocaleString('en')} characters, over ${linkLimits.maxShareChars.toLocaleString('en')}`,
+          `${formatCount(hash.length)} characters, over ${formatCount(linkLimits.maxShareChars)}`,
         );
       }
       if (!reference) break;

@@ -17,6 +17,7 @@ import {
   inflateRaw,
   toBase64Url,
 } from './bytes';
+import { formatCount } from '../editor/format';
 
 export class LinkError extends Error {
   constructor(message: string) {
@@ -147,7 +148,7 @@ export async function decodePoints(payload: string): Promise<Float64Array> {
   }
   if (!raw) {
     throw new LinkError(
-      `This link holds more data than the app accepts (over ${linkLimits.maxPoints.toLocaleString('en')} points).`,
+      `This link holds more data than the app accepts (over ${formatCount(linkLimits.maxPoints)} points).`,
     );
   }
   const r = new ByteReader(raw, fail);
@@ -162,7 +163,7 @@ export async function decodePoints(payload: string): Promise<Float64Array> {
   const n = r.varint();
   if (n > linkLimits.maxPoints) {
     throw new LinkError(
-      `This link claims ${n.toLocaleString('en')} points; links can hold at most ${linkLimits.maxPoints.toLocaleString('en')}.`,
+      `This link claims ${formatCount(n)} points; links can hold at most ${formatCount(linkLimits.maxPoints)}.`,
     );
   }
   const minX = r.float64();

@@ -104,14 +104,6 @@ export class PartialFrames {
   private cellFrame = 0;
   /** Points with exactly one edge (the ends of open curves, ringed). */
   private readonly openEnds = new Set<number>();
-  private rgba: { colour: string; value: number } | null = null;
-
-  /** A CSS colour as a little-endian RGBA word (as render.ts plots points), kept for the
-   * colour last asked for. */
-  private pointRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
-    if (this.rgba?.colour !== colour) this.rgba = { colour, value: colourToRGBA(ctx, colour) };
-    return this.rgba.value;
-  }
 
   /** Forget the baseline (a frame this class cannot follow was drawn). */
   reset(): void {
@@ -552,7 +544,7 @@ export class PartialFrames {
     const lctx = layer.getContext('2d')!;
     const image = lctx.createImageData(w, h);
     const pixels = new Uint32Array(image.data.buffer);
-    const rgba = this.pointRGBA(lctx, palette.point);
+    const rgba = colourToRGBA(lctx, palette.point);
     const plot = (i: number) => {
       const px = Math.floor(view.toScreenX(xy[2 * i]) * dpr);
       const py = Math.floor(view.toScreenY(xy[2 * i + 1]) * dpr);

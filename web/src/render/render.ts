@@ -22,6 +22,7 @@ const denseThreshold = 20_000;
 export class Renderer extends Canvas2D implements SceneRenderer {
   readonly kind = '2d' as const;
   private dotLayer: HTMLCanvasElement | null = null;
+  private dotImage: ImageData | null = null;
   /** Live edge slots sorted by colour class (see drawLive). */
   private liveOrder = new Uint32Array(0);
   /** Repaints only what an edit changed while a gesture edits a large live drawing. */
@@ -297,8 +298,14 @@ export class Renderer extends Canvas2D implements SceneRenderer {
       layer.height = h;
     }
     const lctx = layer.getContext('2d')!;
-    const image = lctx.createImageData(w, h);
+    // One image per canvas size, cleared each frame: a fresh one is megabytes of new
+    // memory per frame.
+    if (this.dotImage?.width !== w || this.dotImage.height !== h) {
+      this.dotImage = lctx.createImageData(w, h);
+    }
+    const image = this.dotImage;
     const pixels = new Uint32Array(image.data.buffer);
+    pixels.fill(0);
     const rgba = colourToRGBA(lctx, colour);
     const dpr = this.dpr;
     for (let i = 0; i < xy.length; i += 2) {

@@ -4,6 +4,7 @@
 import type { SlowRunQuestion } from '../../editor/editor';
 import { formatDuration } from '../../editor/costModel';
 import { el } from '../dom';
+import { formatCount } from '../../editor/format';
 
 export class SlowRunDialog {
   readonly element = el('dialog', {
@@ -47,7 +48,7 @@ export class SlowRunDialog {
   ask(q: SlowRunQuestion): Promise<boolean> {
     this.finish(false);
     this.title.textContent = `Run ${q.name}?`;
-    this.body.textContent = `${q.name} is expected to take about ${formatDuration(q.estimateMs)} on ${q.points.toLocaleString('en')} points (from the times measured so far, or the benchmark's when it has not run yet). It can be cancelled while it runs.`;
+    this.body.textContent = `${q.name} is expected to take about ${formatDuration(q.estimateMs)} on ${formatCount(q.points)} points (from the times measured so far, or the benchmark's when it has not run yet). It can be cancelled while it runs.`;
     this.element.showModal();
     this.skip.focus();
     return new Promise<boolean>((resolve) => (this.answer = resolve));

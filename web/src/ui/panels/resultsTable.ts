@@ -2,7 +2,7 @@
 // time and, with a ground truth, its score. Rows follow the table model
 // (editor/resultsTable.ts); clicking a row shows that algorithm.
 import type { ResultRow, ResultsTableModel } from '../../editor/resultsTable';
-import { formatMilliseconds, formatScore } from '../../editor/format';
+import { formatCount, formatMilliseconds, formatScore } from '../../editor/format';
 import { el } from '../dom';
 
 const headings = [
@@ -87,7 +87,7 @@ export class ResultsTablePanel {
     const dash = r.state === 'done' ? '—' : '';
     const cells: (string | Node)[] = [
       r.name,
-      r.edges?.toLocaleString('en') ?? '',
+      r.edges == null ? '' : formatCount(r.edges),
       r.closed !== null ? `${r.closed} closed, ${r.open} open` : '',
       r.ms !== null ? formatMilliseconds(r.ms) : '',
       score ? (r.score!.exact ? '✓' : '✗') : dash,

@@ -4,6 +4,7 @@
 import type { RunState } from '../../editor/editor';
 import { formatDuration } from '../../editor/costModel';
 import { el } from '../dom';
+import { formatCount } from '../../editor/format';
 
 /** Runs shorter than this show no indicator and dim nothing. */
 const showAfterMs = 300;
@@ -54,7 +55,7 @@ export class RunStatus {
       const startedAt = performance.now();
       const update = () => {
         const ms = performance.now() - startedAt;
-        this.text.textContent = `Running ${run.name} on ${run.points.toLocaleString('en')} points… ${formatDuration(ms)}`;
+        this.text.textContent = `Running ${run.name} on ${formatCount(run.points)} points… ${formatDuration(ms)}`;
       };
       this.timer = setTimeout(() => {
         update();
@@ -70,7 +71,7 @@ export class RunStatus {
       this.text.textContent =
         run.phase === 'cancelled'
           ? `${run.name} cancelled after ${formatDuration(run.ranMs)}`
-          : `${run.name} not run: about ${formatDuration(run.estimateMs)} on ${run.points.toLocaleString('en')} points`;
+          : `${run.name} not run: about ${formatDuration(run.estimateMs)} on ${formatCount(run.points)} points`;
       this.cancel.hidden = true;
       this.anyway.hidden = false;
       this.element.hidden = false;
