@@ -10,7 +10,7 @@
 // Times are the core's own (stats.milliseconds, as the status bar shows) unless named
 // "round trip" (postMessage to reply, packing and transfers included).
 // Usage: node tests/bench/browser.mjs [--sizes 10000,100000,1000000] [--algorithm cncur]
-//        [--cold-runs 2] [--no-pages]
+//        [--cold-runs 2] [--open-runs 3] [--no-pages]
 // Needs a built dist/ (npm run build) and build/native/recurve.
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -272,6 +272,22 @@ async function openToCurves(browser, url, hash, points) {
   };
 }
 
+/** Several fresh pages of one link: the median open -> curves and first reconstruction,
+ * the best warm one. */
+function medianOpen(runs) {
+  const median = (values) => {
+    const s = [...values].sort((a, b) => a - b);
+    return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+  };
+  return {
+    ...runs[0],
+    openToCurves: median(runs.map((o) => o.openToCurves)),
+    firstCore: median(runs.map((o) => o.firstCore)),
+    warmCore: Math.min(...runs.map((o) => o.warmCore)),
+    runs: runs.length,
+  };
+}
+
 /** A share link of a 2,000-point drawing, made by the app (dropped file, Share). */
 async function shareLinkOf(browser, url, points) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
@@ -349,16 +365,20 @@ export async function browserBenchmark(options) {
     }
     if (options.pages) {
       const opened = [];
-      for (const [id, points] of options.examples) {
-        opened.push(await openToCurves(browser, server.url, `#ex=${id}`, points));
-        console.error(`chromium open #ex=${id}: ${opened.at(-1).openToCurves.toFixed(0)} ms`);
+      const links = options.examples.map(([id, points]) => [`#ex=${id}`, points]);
+      links.push([await shareLinkOf(browser, server.url, 2000), 2000]);
+      for (const [hash, points] of links) {
+        const runs = [];
+        for (let r = 0; r < options.openRuns; ++r)
+          runs.push(await openToCurves(browser, server.url, hash, points));
+        opened.push(medianOpen(runs));
+        console.error(
+          `chromium open ${opened.at(-1).hash}: ${runs.map((o) => o.openToCurves.toFixed(0)).join(', ')} ms`,
+        );
       }
-      const share = await shareLinkOf(browser, server.url, 2000);
-      opened.push(await openToCurves(browser, server.url, share, 2000));
-      console.error(`chromium open share link: ${opened.at(-1).openToCurves.toFixed(0)} ms`);
       lines.push(
         '',
-        'Page opened -> first curves drawn (navigation start to the frame after the status bar shows the curves; fresh context each); warm = the same drawing reconstructed again in that page after another algorithm:',
+        `Page opened -> first curves drawn (navigation start to the frame after the status bar shows the curves; median of ${options.openRuns} fresh contexts); warm = the best of the same drawing reconstructed again in each page after another algorithm:`,
         '',
         '| link | points | algorithm | open -> curves ms | first reconstruction ms | warm reconstruction ms | open / warm |',
         '|---|---:|---|---:|---:|---:|---:|',
@@ -405,6 +425,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     algorithm: option('algorithm', 'cncur'),
     coldRuns: Number(option('cold-runs', '2')),
     pages: !args.includes('--no-pages'),
+    openRuns: Number(option('open-runs', '3')),
     examples: [
       ['blob', 160],
       ['hundred-thousand', 100_000],

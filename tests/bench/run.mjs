@@ -163,6 +163,7 @@ if (browserSection) {
     algorithm: 'cncur',
     coldRuns: 2,
     pages: true,
+    openRuns: 3,
     examples: [
       ['blob', 160],
       ['hundred-thousand', 100_000],
