@@ -11,6 +11,11 @@ import type {
   WorkerRequest,
 } from '../../web/src/core/protocol';
 
+/** What the fake worker's core lists. */
+const fakeAlgorithms = [
+  { id: 'cncur', name: 'CNCUR', description: '', params: [], incremental: true },
+];
+
 class FakeWorker implements WorkerLike {
   onmessage: ((event: MessageEvent<WorkerReply>) => void) | null = null;
   onerror: ((event: ErrorEvent) => void) | null = null;
@@ -35,10 +40,7 @@ class FakeWorker implements WorkerLike {
   }
 
   ready(): void {
-    this.reply({
-      kind: 'ready',
-      algorithms: [{ id: 'cncur', name: 'CNCUR', description: '', params: [], incremental: true }],
-    });
+    this.reply({ kind: 'ready', algorithms: fakeAlgorithms });
   }
 
   /** Answers the request with the given id with an empty result for `points`. */
@@ -70,31 +72,38 @@ async function startClient(now: () => number = () => 0) {
     workers.push(w);
     return w;
   };
-  const starting = RecurveClient.start(create, { cancelAfterMs: 300, now });
+  const client = RecurveClient.open(fakeAlgorithms, create, { cancelAfterMs: 300, now });
   workers[0].ready();
-  return { client: await starting, workers };
+  await client.started;
+  return { client, workers };
 }
 
 const options = { algorithm: 'cncur' };
 const xy = (n: number) => new Float64Array(2 * n);
 
 describe('RecurveClient', () => {
-  it('starts once the worker reports ready, with the algorithm list', async () => {
-    const { client } = await startClient();
+  it('is started once the worker reports ready', async () => {
+    const w = new FakeWorker();
+    const client = RecurveClient.open(fakeAlgorithms, () => w);
+    let started = false;
+    void client.started.then(() => (started = true));
+    await Promise.resolve();
+    expect(started).toBe(false);
+    w.ready();
+    await client.started;
     expect(client.algorithms.map((a) => a.id)).toEqual(['cncur']);
   });
 
   it('fails to start when the worker cannot load the core', async () => {
     const w = new FakeWorker();
-    const starting = RecurveClient.start(() => w);
+    const client = RecurveClient.open(fakeAlgorithms, () => w);
     w.reply({ kind: 'fatal', message: 'no wasm' });
-    await expect(starting).rejects.toThrow('no wasm');
+    await expect(client.started).rejects.toThrow('no wasm');
   });
 
   it('opens at once with the built algorithm list, and sends requests before the core is up', async () => {
     const w = new FakeWorker();
-    const built = [{ id: 'cncur', name: 'CNCUR', description: '', params: [], incremental: true }];
-    const client = RecurveClient.open(built, () => w);
+    const client = RecurveClient.open(fakeAlgorithms, () => w);
     expect(client.algorithms.map((a) => a.id)).toEqual(['cncur']);
     // Sent at once: the worker keeps it until its core is loaded.
     const pending = client.reconstruct(xy(2), options);

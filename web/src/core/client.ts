@@ -80,7 +80,8 @@ export function createDefaultWorker(): WorkerLike {
 }
 
 export class RecurveClient {
-  algorithms: AlgorithmInfo[] = [];
+  /** The list the page was built with; every worker's core must list the same. */
+  readonly algorithms: AlgorithmInfo[];
   /** Called with true when work starts and false when the worker is idle. */
   onBusyChange: ((busy: boolean) => void) | null = null;
 
@@ -101,24 +102,17 @@ export class RecurveClient {
   private firstBooted!: Promise<void>;
   private onFirstBooted: (() => void) | null = null;
   private busy = false;
-  /** The algorithm list the page was built with, as JSON, if it was given one. */
-  private expected: string | null = null;
 
-  private constructor(createWorker: () => WorkerLike, options: ClientOptions) {
+  private constructor(
+    algorithms: AlgorithmInfo[],
+    createWorker: () => WorkerLike,
+    options: ClientOptions,
+  ) {
+    this.algorithms = algorithms;
     this.createWorker = createWorker;
     this.cancelAfterMs = options.cancelAfterMs ?? 300;
     this.now = options.now ?? (() => performance.now());
     this.spawn();
-  }
-
-  /** Starts the worker and resolves once the core is loaded. */
-  static async start(
-    createWorker: () => WorkerLike = createDefaultWorker,
-    options: ClientOptions = {},
-  ): Promise<RecurveClient> {
-    const client = new RecurveClient(createWorker, options);
-    await client.firstReady;
-    return client;
   }
 
   /** Starts the worker and returns at once, with the algorithm list the page was built
@@ -130,9 +124,7 @@ export class RecurveClient {
     createWorker: () => WorkerLike = createDefaultWorker,
     options: ClientOptions = {},
   ): RecurveClient {
-    const client = new RecurveClient(createWorker, options);
-    client.algorithms = algorithms;
-    client.expected = JSON.stringify(algorithms);
+    const client = new RecurveClient(algorithms, createWorker, options);
     // Reported through `started` and every request; not an unhandled rejection.
     client.firstReady.catch(() => {});
     return client;
@@ -287,11 +279,10 @@ export class RecurveClient {
     this.onFirstBooted = null;
     if (reply.kind === 'booting') return;
     if (reply.kind === 'ready') {
-      if (this.expected !== null && JSON.stringify(reply.algorithms) !== this.expected) {
+      if (JSON.stringify(reply.algorithms) !== JSON.stringify(this.algorithms)) {
         this.fail('the page and its reconstruction core come from different builds: reload');
         return;
       }
-      this.algorithms = reply.algorithms;
       this.ready = true;
       // A request sent while the core loaded starts running now.
       if (this.running) this.running.startedAt = this.now();
