@@ -28,10 +28,10 @@ function reconstruct(engine: Engine, request: ReconstructRequest): void {
   const delaunay = request.delaunay ? engine.delaunayEdges(request.xy) : null;
   // The edges travel with the result; the score (slower than the reconstruction at 1e6
   // points) follows it, so that the curves are drawn without waiting for it.
-  const edges = request.truth ? result.edges.slice() : null;
+  const scored = request.truth ? { truth: request.truth, edges: result.edges.slice() } : null;
   const { packed, transfer } = packReconstruction(result, delaunay);
   scope.postMessage({ kind: 'result', id: request.id, result: packed }, transfer);
-  if (request.truth && edges) score(engine, request.id, request.xy, edges, request.truth);
+  if (scored) score(engine, request.id, request.xy, scored.edges, scored.truth);
 }
 
 function score(

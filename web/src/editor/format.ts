@@ -73,11 +73,10 @@ export function formatEdgeCounts(score: Score): {
   precision: string;
   recall: string;
 } {
-  const count = formatCount;
   return {
-    correct: `${count(score.matchedEdges)} correct`,
-    missing: `${count(score.truthEdges - score.matchedEdges)} missing`,
-    extra: `${count(score.edges - score.matchedEdges)} extra`,
+    correct: `${formatCount(score.matchedEdges)} correct`,
+    missing: `${formatCount(score.truthEdges - score.matchedEdges)} missing`,
+    extra: `${formatCount(score.edges - score.matchedEdges)} extra`,
     precision: `precision ${score.precision.toFixed(3)}`,
     recall: `recall ${score.recall.toFixed(3)}`,
   };

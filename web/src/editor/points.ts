@@ -34,10 +34,10 @@ export class PointStore {
 
   /** Appends interleaved coordinates (even length). */
   append(xy: ArrayLike<number>): void {
-    if (xy.length % 2 !== 0) throw new Error('coordinates must come in x, y pairs');
-    this.reserve(this.size + xy.length / 2);
+    const count = pairCount(xy);
+    this.reserve(this.size + count);
     this.data.set(xy, 2 * this.size);
-    this.size += xy.length / 2;
+    this.size += count;
   }
 
   set(i: number, x: number, y: number): void {
@@ -58,9 +58,8 @@ export class PointStore {
   /** Replaces the points with `xy` itself, not a copy: the caller gives it up. A million
    * points are 16 MB, and fresh memory is slow to touch on some machines. */
   adopt(xy: Float64Array): void {
-    if (xy.length % 2 !== 0) throw new Error('coordinates must come in x, y pairs');
+    this.size = pairCount(xy);
     this.data = xy;
-    this.size = xy.length / 2;
   }
 
   /** Removes the points at the given ascending indices; returns their coordinates. */
@@ -109,4 +108,10 @@ export class PointStore {
     grown.set(this.data.subarray(0, 2 * this.size));
     this.data = grown;
   }
+}
+
+/** How many points interleaved coordinates hold; they must come in pairs. */
+function pairCount(xy: ArrayLike<number>): number {
+  if (xy.length % 2 !== 0) throw new Error('coordinates must come in x, y pairs');
+  return xy.length / 2;
 }
