@@ -70,21 +70,7 @@ function contentOf(scene: Scene, palette: Palette): FrameContent {
 }
 
 function sameContent(a: FrameContent, b: FrameContent): boolean {
-  return (
-    a.buffer === b.buffer &&
-    a.byteOffset === b.byteOffset &&
-    a.length === b.length &&
-    a.result === b.result &&
-    a.live === b.live &&
-    a.delaunay === b.delaunay &&
-    a.liveDelaunay === b.liveDelaunay &&
-    a.graph === b.graph &&
-    a.truth === b.truth &&
-    a.errors === b.errors &&
-    a.selection === b.selection &&
-    a.layers === b.layers &&
-    a.palette === b.palette
-  );
+  return (Object.keys(a) as (keyof FrameContent)[]).every((key) => a[key] === b[key]);
 }
 
 function viewStateOf(view: Viewport, canvas: HTMLCanvasElement, dpr: number): ViewState {
