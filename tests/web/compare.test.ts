@@ -257,17 +257,7 @@ describe('slow runs', () => {
 
 describe('results table', () => {
   function table(editor: Editor, client: FakeClient, timers = new ManualTimers()) {
-    const model = new ResultsTableModel(
-      client,
-      {
-        algorithms: editor.algorithms,
-        costs: editor.costs,
-        points: () => editor.drawing.points.view(),
-        truth: () => editor.applicableTruth,
-        params: (id) => enabledParams(editor.paramsFor(id)),
-      },
-      timers,
-    );
+    const model = new ResultsTableModel(client, editor.tableSource(), timers);
     const stop = editor.watch(() => model.changed());
     return { model, timers, stop };
   }

@@ -28,6 +28,7 @@ import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
+import type { TableSource } from './resultsTable';
 import { StageStepper, type StageView } from './stages';
 import { boundsOf, Viewport } from './viewport';
 
@@ -919,6 +920,18 @@ export class Editor implements ToolHost {
       truth: this.applicableTruth !== null,
       errors: this.applicableTruth !== null,
     });
+  }
+
+  /** What the results table runs every algorithm on: the drawing, its applicable truth
+   * and each algorithm's parameters as the editor keeps them. */
+  tableSource(): TableSource {
+    return {
+      algorithms: this.algorithms,
+      costs: this.costs,
+      points: () => this.drawing.points.view(),
+      truth: () => this.applicableTruth,
+      params: (id) => enabledParams(this.paramsFor(id)),
+    };
   }
 
   /** The fresh result's edges against the applicable truth, or null; computed once per

@@ -1,20 +1,13 @@
 // Opens and closes the results table. Only while it is open does a table model exist and
 // follow the drawing, so a closed table costs the worker nothing.
-import type { AlgorithmInfo } from '../core/types';
-import type { CostModel } from '../editor/costModel';
-import { enabledParams, type ParamValue } from '../editor/parameters';
-import { ResultsTableModel, type TableService } from '../editor/resultsTable';
+import { ResultsTableModel, type TableService, type TableSource } from '../editor/resultsTable';
 import type { ResultsTablePanel } from './panels/resultsTable';
 
 /** What the table reads from the editor, and the algorithm a row's click shows. */
 export interface ResultsTableEditor {
-  readonly algorithms: AlgorithmInfo[];
-  readonly costs: CostModel;
   /** The algorithm on show. */
   readonly algorithm: string;
-  readonly drawing: { readonly points: { view(): Float64Array } };
-  readonly applicableTruth: Uint32Array | null;
-  paramsFor(algorithm: string): Record<string, ParamValue>;
+  tableSource(): TableSource;
   /** Calls `listener` on every change of the drawing or the options; returns the stop. */
   watch(listener: () => void): () => void;
   setAlgorithm(id: string): void;
@@ -41,17 +34,7 @@ export class ResultsTableToggle {
       return;
     }
     const editor = this.editor;
-    const model = new ResultsTableModel(
-      this.service,
-      {
-        algorithms: editor.algorithms,
-        costs: editor.costs,
-        points: () => editor.drawing.points.view(),
-        truth: () => editor.applicableTruth,
-        params: (id) => enabledParams(editor.paramsFor(id)),
-      },
-      window,
-    );
+    const model = new ResultsTableModel(this.service, editor.tableSource(), window);
     this.open = { model, stop: editor.watch(() => model.changed()) };
     this.panel.show(model);
     this.panel.setCurrent(editor.algorithm);
