@@ -151,6 +151,22 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
 const cachedFrames = (page) =>
   page.getByTestId('canvas').evaluate((c) => Number(c.dataset.cachedFrames ?? 0));
 
+/** Runs a gesture that moves the view, lets the view rest, and checks that the gesture
+ * drew frames from the cached frame and that the frame shown at rest is a full redraw's
+ * (the pixels of both, named `name`, are returned). */
+async function movedThenRested(page, name, gesture) {
+  const before = await cachedFrames(page);
+  const release = await gesture();
+  const during = await cachedFrames(page);
+  await release?.();
+  await afterRest(page);
+  const { shown, full } = await shownAndRedrawn(page, `cached-frames-${name}`);
+  assert.ok(during > before, `no frame of the ${name} was drawn from the cached frame`);
+  const diff = differingPixels(shown, full, 0);
+  assert.equal(diff, 0, `${diff} pixels differ from a full redraw after the ${name} rested`);
+  return { shown, full };
+}
+
 /** Waits a while with no input, then two animation frames: the view has rested. */
 async function afterRest(page) {
   await page.waitForTimeout(400);
@@ -173,38 +189,29 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
 
   // A zoom in and a little out with the wheel, about the pointer: more of the drawing
   // than the canvas holds.
-  const beforeZoom = await cachedFrames(page);
-  await page.mouse.move(cx - 100, cy + 50);
-  for (let k = 0; k < 16; ++k) {
-    await page.mouse.wheel(0, k < 12 ? -60 : 40);
-    await page.waitForTimeout(16);
-  }
-  const duringZoom = await cachedFrames(page);
-  await afterRest(page);
-  const { shown: afterZoom, full: zoomFull } = await shownAndRedrawn(page, 'cached-frames-zoom');
-  assert.ok(duringZoom > beforeZoom, 'no frame of the zoom was drawn from the cached frame');
-  assert.ok(differingPixels(before, afterZoom) > 0, 'the zoom changed nothing');
-  const zoomDiff = differingPixels(afterZoom, zoomFull, 0);
-  assert.equal(zoomDiff, 0, `${zoomDiff} pixels differ from a full redraw after the zoom rested`);
+  const zoom = await movedThenRested(page, 'zoom', async () => {
+    await page.mouse.move(cx - 100, cy + 50);
+    for (let k = 0; k < 16; ++k) {
+      await page.mouse.wheel(0, k < 12 ? -60 : 40);
+      await page.waitForTimeout(16);
+    }
+  });
+  assert.ok(differingPixels(before, zoom.shown) > 0, 'the zoom changed nothing');
 
   // Then a pan with the pan tool, 200 px right and 80 px down in 20 steps: it brings
   // into view what the zoom left outside.
   await page.getByTestId('tool-pan').click();
-  const beforePan = await cachedFrames(page);
-  await page.mouse.move(cx, cy);
-  await page.mouse.down();
-  for (let k = 1; k <= 20; ++k) {
-    await page.mouse.move(cx + 10 * k, cy + 4 * k);
-    await page.waitForTimeout(16);
-  }
-  const duringPan = await cachedFrames(page);
-  await page.mouse.up();
-  await afterRest(page);
-  const { shown: afterPan, full: panFull } = await shownAndRedrawn(page, 'cached-frames-pan');
-  assert.ok(duringPan > beforePan, 'no frame of the pan was drawn from the cached frame');
-  assert.ok(differingPixels(zoomFull, afterPan) > 0, 'the pan moved nothing');
-  const panDiff = differingPixels(afterPan, panFull, 0);
-  assert.equal(panDiff, 0, `${panDiff} pixels differ from a full redraw after the pan rested`);
+  const pan = await movedThenRested(page, 'pan', async () => {
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    for (let k = 1; k <= 20; ++k) {
+      await page.mouse.move(cx + 10 * k, cy + 4 * k);
+      await page.waitForTimeout(16);
+    }
+    // The button goes up after the count is read: the pan's frames are the moving ones.
+    return () => page.mouse.up();
+  });
+  assert.ok(differingPixels(zoom.full, pan.shown) > 0, 'the pan moved nothing');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -24,14 +24,19 @@ describe('viewChange', () => {
     [10, 7.5],
   ];
 
-  it('moves every point of a panned view by the pan', () => {
-    const to = copy(start);
-    to.pan(120, -45);
+  /** Every world point's old screen position goes where the new view shows it. */
+  function expectFollows(to: Viewport): void {
     for (const [x, y] of world) {
       const [sx, sy] = moved(start, to, start.toScreenX(x), start.toScreenY(y));
       expect(sx).toBeCloseTo(to.toScreenX(x), 9);
       expect(sy).toBeCloseTo(to.toScreenY(y), 9);
     }
+  }
+
+  it('moves every point of a panned view by the pan', () => {
+    const to = copy(start);
+    to.pan(120, -45);
+    expectFollows(to);
   });
 
   it('takes the old screen position of a world point to its new one after zooms and pans', () => {
@@ -39,11 +44,7 @@ describe('viewChange', () => {
     to.zoomAt(310, 150, 1.7);
     to.pan(-20, 33);
     to.zoomAt(500, 420, 0.4);
-    for (const [x, y] of world) {
-      const [sx, sy] = moved(start, to, start.toScreenX(x), start.toScreenY(y));
-      expect(sx).toBeCloseTo(to.toScreenX(x), 9);
-      expect(sy).toBeCloseTo(to.toScreenY(y), 9);
-    }
+    expectFollows(to);
   });
 
   it('keeps the point under the pointer in place during a zoom', () => {
