@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include "algorithms/sig/sig_graph.hpp"
 #include "recurve/polylines.hpp"
 
@@ -133,16 +135,16 @@ void untangle(const DelaunayGraph& g, std::vector<std::uint32_t>& order) {
 void joinAdjacentClusters(const DelaunayGraph& coarse, double radius, std::vector<Edge>& curve) {
   const auto n = static_cast<std::uint32_t>(coarse.vertexCount());
   constexpr auto none = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> degree(n, 0), other(n, none), piece(n);
-  for (std::uint32_t v = 0; v < n; ++v) piece[v] = v;
-  auto find = [&](std::uint32_t v) {
-    while (piece[v] != v) v = piece[v] = piece[piece[v]];
-    return v;
-  };
-  std::vector<std::uint32_t> size(n, 1);
+  std::vector<std::uint32_t> degree(n, 0), other(n, none), rank(n), parent(n);
+  boost::disjoint_sets<std::uint32_t*, std::uint32_t*> pieces(rank.data(), parent.data());
+  for (std::uint32_t v = 0; v < n; ++v) pieces.make_set(v);
+  auto find = [&](std::uint32_t v) { return pieces.find_set(v); };
+  std::vector<std::uint32_t> size(n, 1);  // by root
   auto unite = [&](std::uint32_t a, std::uint32_t b) {
     a = find(a), b = find(b);
-    if (a != b) piece[a] = b, size[b] += size[a];
+    if (a == b) return;
+    pieces.link(a, b);
+    size[find(a)] = size[a] + size[b];
   };
   for (const auto& [a, b] : curve) {
     ++degree[a], ++degree[b];
