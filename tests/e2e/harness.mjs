@@ -256,3 +256,31 @@ export const amberPixels = (page) =>
     ],
     'overlay',
   );
+
+/** The autosaved drawings of the page's origin, each as its id, revision and point count. */
+export function savedDrawings(page) {
+  return page.evaluate(() =>
+    Object.keys(localStorage)
+      .filter((key) => key.startsWith('recurve.drawing.'))
+      .map((key) => {
+        const entry = JSON.parse(localStorage.getItem(key) ?? '{}');
+        return { id: key.slice('recurve.drawing.'.length), rev: entry.rev, n: entry.n ?? 0 };
+      })
+      .sort((a, b) => a.n - b.n),
+  );
+}
+
+/** Waits until the autosaved drawings' point counts, smallest first, are `counts`. */
+export async function waitForSavedCounts(page, counts, timeout = 10_000) {
+  await page.waitForFunction(
+    (want) =>
+      JSON.stringify(
+        Object.keys(localStorage)
+          .filter((key) => key.startsWith('recurve.drawing.'))
+          .map((key) => JSON.parse(localStorage.getItem(key) ?? '{}').n ?? 0)
+          .sort((a, b) => a - b),
+      ) === JSON.stringify(want),
+    counts,
+    { timeout },
+  );
+}

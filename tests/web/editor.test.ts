@@ -2,15 +2,20 @@
 // process, or held to test superseding), a host that records what the page would show,
 // manual timers (tests/web/fixtures/editorFixture.ts) and a Map-backed storage. Live
 // editing runs against the session host in process, as in live.test.ts.
-import { beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
 import { SessionClient } from '../../web/src/core/sessionClient';
 import type { Score } from '../../web/src/core/types';
 import { Editor } from '../../web/src/editor/editor';
 import { defaultExampleId, findExample } from '../../web/src/editor/examples';
-import { autosaveKey, type StateStorage } from '../../web/src/io/autosave';
 import { encodeHash } from '../../web/src/io/url';
-import { FakeClient, flush, ManualTimers, RecordingHost } from './fixtures/editorFixture';
+import {
+  FakeClient,
+  flush,
+  ManualTimers,
+  MapStorage,
+  RecordingHost,
+} from './fixtures/editorFixture';
 import { InProcessWorker } from './inProcessWorker';
 import { loadEngine } from './wasmModule';
 
@@ -19,28 +24,29 @@ beforeAll(async () => {
   engine = await loadEngine();
 });
 
-class MapStorage implements StateStorage {
-  readonly map = new Map<string, string>();
-  refuse = false;
-
-  getItem(key: string): string | null {
-    return this.map.get(key) ?? null;
-  }
-
-  setItem(key: string, value: string): void {
-    if (this.refuse) throw new Error('quota');
-    this.map.set(key, value);
-  }
-}
-
-function setUp(options: { storage?: MapStorage; sessions?: SessionClient } = {}) {
+function setUp(options: { storage?: MapStorage; tab?: MapStorage; sessions?: SessionClient } = {}) {
   const client = new FakeClient(engine);
   const host = new RecordingHost();
   const timers = new ManualTimers();
   const storage = options.storage ?? new MapStorage();
-  const editor = new Editor({ client, host, timers, storage, sessions: options.sessions });
+  const tab = options.tab ?? new MapStorage();
+  const editor = new Editor({
+    client,
+    host,
+    timers,
+    storage,
+    tabStorage: tab,
+    sessions: options.sessions,
+  });
   editor.viewport.resize(800, 600);
-  return { client, host, timers, storage, editor };
+  return { client, host, timers, storage, tab, editor };
+}
+
+/** Runs the pending autosave and waits until it is written. */
+async function autosave({ timers, editor }: { timers: ManualTimers; editor: Editor }) {
+  await flush();
+  timers.runAll();
+  await editor.saved();
 }
 
 /** Starts a drag of point `index` (left open) in `steps` small moves and checks that the
@@ -241,17 +247,19 @@ describe('Editor', () => {
   });
 
   it('never records a view it could not show again', async () => {
-    const { timers, storage, editor } = setUp();
+    const tab = setUp();
+    const { storage, editor } = tab;
     editor.loadExample(defaultExampleId, false);
     await flush();
+    editor.drawing.add([3, 3]);
     // A viewport pushed to an infinite scale describes itself with NaN and a zero span.
     editor.viewport.restore({ cx: 0, cy: 0, span: 1e-320 });
     editor.viewChanged();
     const state = editor.snapshotState();
     expect(state.view).toBeUndefined();
-    timers.runAll();
-    await vi.waitFor(() => expect(storage.map.has(autosaveKey)).toBe(true));
-    expect(JSON.parse(storage.map.get(autosaveKey)!)).not.toHaveProperty('view');
+    await autosave(tab);
+    expect(storage.drawings()).toHaveLength(1);
+    expect(storage.drawings()[0]).not.toHaveProperty('view');
     // The link for it opens (and fits the drawing).
     const other = setUp();
     expect(await other.editor.openHash(await encodeHash(state), false)).toBe(true);
@@ -262,13 +270,12 @@ describe('Editor', () => {
     first.editor.loadExample(defaultExampleId, false);
     await flush();
     first.editor.drawing.add([3, 3]);
-    await flush();
-    first.timers.runAll();
-    await vi.waitFor(() => expect(first.storage.map.has(autosaveKey)).toBe(true));
-    const own = first.storage.map.get(autosaveKey)!;
+    await autosave(first);
+    const [own] = first.storage.drawings();
+    expect(own.n).toBe(211);
     const ownPoints = first.editor.drawing.points.snapshot();
 
-    // A new tab opened on someone's link.
+    // A new tab opened on someone's link: nothing of it is saved until it is changed.
     const tab = setUp({ storage: first.storage });
     const link = await encodeHash({
       algorithm: 'crust',
@@ -276,14 +283,10 @@ describe('Editor', () => {
       points: Float64Array.of(0, 0, 1, 0, 1, 1, 0, 1),
     });
     await tab.editor.start(link);
-    await flush();
+    await autosave(tab);
     expect(tab.editor.drawing.points.count).toBe(4);
     expect(tab.host.ownDrawing).toBe(true);
-    tab.editor.drawing.add([0.5, 2]);
-    await flush();
-    tab.timers.runAll();
-    await flush();
-    expect(first.storage.map.get(autosaveKey)).toBe(own);
+    expect(first.storage.drawings()).toEqual([own]);
 
     expect(await tab.editor.restoreOwnDrawing()).toBe(true);
     await flush();
@@ -291,7 +294,168 @@ describe('Editor', () => {
     expect(tab.editor.algorithm).toBe('auto'); // the own drawing's algorithm, the default
     expect(tab.host.ownDrawing).toBe(false);
     tab.editor.undo();
-    expect(tab.editor.drawing.points.count).toBe(5);
+    expect(tab.editor.drawing.points.count).toBe(4);
+    expect(tab.host.ownDrawing).toBe(true);
+  });
+
+  it('saves a link drawing once it is changed, as a drawing of its own', async () => {
+    const first = setUp();
+    first.editor.loadExample(defaultExampleId, false);
+    await flush();
+    first.editor.drawing.add([3, 3]);
+    await autosave(first);
+    const [own] = first.storage.drawings();
+
+    const tab = setUp({ storage: first.storage });
+    await tab.editor.start(
+      await encodeHash({
+        algorithm: 'crust',
+        params: {},
+        points: Float64Array.of(0, 0, 1, 0, 1, 1),
+      }),
+    );
+    await flush();
+    tab.editor.drawing.add([0.5, 2]);
+    await autosave(tab);
+    // The edited link is the person's now: saved beside the earlier drawing, not over it.
+    const saved = first.storage.drawings();
+    expect(saved).toHaveLength(2);
+    expect(saved.find((d) => d.id === own.id)).toEqual(own);
+    expect(saved.find((d) => d.id !== own.id)?.n).toBe(4);
+    expect(tab.host.ownDrawing).toBe(false);
+
+    // A new tab at the bare address opens the newest drawing: the edited link.
+    const next = setUp({ storage: first.storage });
+    await next.editor.start('');
+    expect(next.editor.drawing.points.count).toBe(4);
+    expect(next.editor.algorithm).toBe('crust');
+  });
+
+  it('after a link, a cleared and redrawn drawing is autosaved and opens in a new tab', async () => {
+    const tab = setUp();
+    await tab.editor.start('#ex=blob&alg=cncur');
+    await flush();
+    tab.editor.clear();
+    await autosave(tab);
+    // Empty, it is nothing to keep yet.
+    expect(tab.storage.drawings()).toEqual([]);
+    for (let k = 0; k < 12; ++k) {
+      tab.editor.drawing.add([Math.cos(k / 2), Math.sin(k / 2)]);
+      await flush();
+    }
+    await autosave(tab);
+    expect(tab.storage.drawings().map((d) => d.n)).toEqual([12]);
+    const next = setUp({ storage: tab.storage });
+    await next.editor.start('');
+    expect(next.editor.drawing.points.snapshot()).toEqual(tab.editor.drawing.points.snapshot());
+  });
+
+  it('undo back from a link to the own drawing goes on saving into it', async () => {
+    const tab = setUp();
+    await tab.editor.start('');
+    await flush();
+    tab.editor.clear();
+    for (let k = 0; k < 14; ++k) tab.editor.drawing.add([k, (k * k) % 5]);
+    await autosave(tab);
+    expect(tab.storage.drawings().map((d) => d.n)).toEqual([14]);
+    const id = tab.storage.drawings()[0].id;
+
+    const link = await encodeHash({ algorithm: 'cncur', params: {}, example: 'blob' });
+    expect(await tab.editor.openHash(link, true)).toBe(true);
+    await flush();
+    expect(tab.host.ownDrawing).toBe(true);
+    tab.editor.undo();
+    await flush();
+    expect(tab.editor.drawing.points.count).toBe(14);
+    expect(tab.host.ownDrawing).toBe(false);
+    for (let k = 0; k < 6; ++k) tab.editor.drawing.add([k, 10]);
+    await autosave(tab);
+    expect(tab.storage.drawings().map((d) => [d.id, d.n])).toEqual([[id, 20]]);
+  });
+
+  it('saves the points on show before a replacement, however soon it follows the edit', async () => {
+    const tab = setUp();
+    await tab.editor.start('');
+    await flush();
+    tab.editor.clear();
+    for (let k = 0; k < 5; ++k) tab.editor.drawing.add([k, k * k]);
+    // No pause before the clear: the five points are written all the same.
+    tab.editor.clear();
+    await tab.editor.saved();
+    expect(tab.storage.drawings().map((d) => d.n)).toEqual([5]);
+    // Three points drawn on the cleared canvas and, at once, a link opened over them.
+    for (let k = 0; k < 3; ++k) tab.editor.drawing.add([k, -k]);
+    const link = await encodeHash({ algorithm: 'cncur', params: {}, example: 'blob' });
+    expect(await tab.editor.openHash(link, true)).toBe(true);
+    await tab.editor.saved();
+    expect(tab.storage.drawings().map((d) => d.n)).toEqual([5, 3]);
+    // A point added to the link and an undo back past it, with no pause between.
+    tab.editor.drawing.add([7, 7]);
+    tab.editor.undo();
+    tab.editor.undo();
+    await tab.editor.saved();
+    expect(tab.editor.drawing.points.count).toBe(3);
+    expect(tab.storage.drawings()).toContainEqual(expect.objectContaining({ ex: 'blob' }));
+  });
+
+  it('two tabs that change one saved drawing each keep their version, and say so', async () => {
+    const first = setUp();
+    await first.editor.start('');
+    await flush();
+    first.editor.clear();
+    for (let k = 0; k < 8; ++k) first.editor.drawing.add([k, k % 3]);
+    await autosave(first);
+
+    // A second tab opens the same drawing (the newest) and both go on editing.
+    const second = setUp({ storage: first.storage });
+    await second.editor.start('');
+    await flush();
+    expect(second.editor.drawing.points.count).toBe(8);
+    first.editor.drawing.add([20, 0]);
+    await autosave(first);
+    second.editor.drawing.add([-20, 0]);
+    second.editor.drawing.add([-21, 0]);
+    await autosave(second);
+
+    const counts = first.storage
+      .drawings()
+      .map((d) => d.n)
+      .sort();
+    expect(counts).toEqual([10, 9]);
+    expect(second.host.messages.some((m) => /another tab.*both are kept/.test(m.text))).toBe(true);
+    // Each tab goes on saving into its own version.
+    first.editor.drawing.add([21, 0]);
+    await autosave(first);
+    second.editor.drawing.add([-22, 0]);
+    await autosave(second);
+    expect(
+      first.storage
+        .drawings()
+        .map((d) => d.n)
+        .sort(),
+    ).toEqual([10, 11]);
+  });
+
+  it('a storage event for the drawing on show says at once that another tab changed it', async () => {
+    const first = setUp();
+    await first.editor.start('');
+    await flush();
+    first.editor.drawing.add([3, 3]);
+    await autosave(first);
+    const second = setUp({ storage: first.storage });
+    await second.editor.start('');
+    first.editor.drawing.add([4, 4]);
+    await autosave(first);
+    second.editor.storageChanged(`recurve.drawing.${first.storage.drawings()[0].id}`);
+    expect(second.host.messages.filter((m) => /changed in another tab/.test(m.text))).toHaveLength(
+      1,
+    );
+    // Its next change goes to a drawing of its own; the first tab's is untouched.
+    const theirs = first.storage.drawings()[0];
+    second.editor.drawing.add([5, 5]);
+    await autosave(second);
+    expect(first.storage.drawings()).toHaveLength(2);
+    expect(first.storage.drawings().find((d) => d.id === theirs.id)).toEqual(theirs);
   });
 
   it("takes a reload of its own drawing's link as the user's own, restored exactly", async () => {
@@ -299,64 +463,62 @@ describe('Editor', () => {
     first.editor.loadExample(defaultExampleId, false);
     await flush();
     first.editor.drawing.add([3.123456789, 3]);
-    await flush();
-    first.timers.runAll();
-    await vi.waitFor(() => expect(first.storage.map.has(autosaveKey)).toBe(true));
+    await autosave(first);
     const hash = await encodeHash(first.editor.snapshotState(), 12);
 
-    const reloaded = setUp({ storage: first.storage });
+    // The same tab, reloaded: its session storage names the drawing.
+    const reloaded = setUp({ storage: first.storage, tab: first.tab });
     await reloaded.editor.start(hash);
     await flush();
     expect(reloaded.editor.drawing.points.snapshot()).toEqual(
       first.editor.drawing.points.snapshot(),
     );
     expect(reloaded.host.ownDrawing).toBe(false);
-    // Its edits keep autosaving.
+    // Its edits keep autosaving into the same drawing.
     reloaded.editor.drawing.add([9, 9]);
-    await flush();
-    const saved = first.storage.map.get(autosaveKey);
-    reloaded.timers.runAll();
-    await vi.waitFor(() => expect(first.storage.map.get(autosaveKey)).not.toBe(saved));
+    await autosave(reloaded);
+    expect(first.storage.drawings().map((d) => [d.n, d.rev])).toEqual([[212, 2]]);
   });
 
-  it('autosaves a reconstructed state after a pause, and starts from it next time', async () => {
+  it('autosaves a change after a pause, and starts from it next time', async () => {
     const first = setUp();
     first.editor.loadExample(defaultExampleId, false);
     await flush();
+    // An example as loaded is not the person's drawing.
+    await autosave(first);
+    expect(first.storage.drawings()).toEqual([]);
     first.editor.drawing.add([3, 3]);
     await flush();
-    expect(first.storage.map.has(autosaveKey)).toBe(false);
+    expect(first.storage.drawings()).toEqual([]);
     expect(first.timers.pending).toBe(1);
-    first.timers.runAll();
-    // Compression runs on streams, which take a few turns of the event loop.
-    await vi.waitFor(() => expect(first.storage.map.has(autosaveKey)).toBe(true));
+    await autosave(first);
+    expect(first.storage.drawings()).toHaveLength(1);
 
     const second = setUp({ storage: first.storage });
     await second.editor.start('');
     expect(second.editor.drawing.points.view()).toEqual(first.editor.drawing.points.view());
     expect(second.editor.example).toBeNull();
 
-    // An unmodified example is saved by name.
+    // A change of algorithm on an example is saved, by the example's name.
     const third = setUp();
     await third.editor.start('');
     await flush();
-    third.timers.runAll();
-    await vi.waitFor(() => expect(third.storage.map.has(autosaveKey)).toBe(true));
-    expect(JSON.parse(third.storage.map.get(autosaveKey)!)).toMatchObject({ ex: defaultExampleId });
+    third.editor.setAlgorithm('cncur');
+    await autosave(third);
+    expect(third.storage.drawings()).toMatchObject([{ ex: defaultExampleId, alg: 'cncur' }]);
   });
 
   it('says once when the browser refuses the autosave', async () => {
     const storage = new MapStorage();
     storage.refuse = true;
-    const { host, timers, editor } = setUp({ storage });
-    editor.loadExample(defaultExampleId, false);
+    const tab = setUp({ storage });
+    tab.editor.loadExample(defaultExampleId, false);
     await flush();
     for (let k = 0; k < 2; ++k) {
-      editor.fit();
-      timers.runAll();
-      await flush();
+      tab.editor.drawing.add([k, k]);
+      await autosave(tab);
     }
-    expect(host.messages.filter((m) => /refused to autosave/.test(m.text))).toHaveLength(1);
+    expect(tab.host.messages.filter((m) => /refused to autosave/.test(m.text))).toHaveLength(1);
   });
 
   it('reports a failed reconstruction and clears the message on the next success', async () => {

@@ -74,7 +74,12 @@ export class App implements CommandHost {
         this.toolbar.setStagesOn(view.on);
       },
     };
-    const editor = new Editor({ client, host, storage: embed ? null : localStorage });
+    const editor = new Editor({
+      client,
+      host,
+      storage: embed ? null : localStorage,
+      tabStorage: embed ? null : sessionStorage,
+    });
     this.editor = editor;
     this.view = new DrawingView({
       editor,
@@ -132,7 +137,24 @@ export class App implements CommandHost {
         (held) => this.view.holdSpace(held),
       );
     }
-    window.addEventListener('hashchange', () => void editor.openHash(location.hash, true));
+    window.addEventListener('hashchange', (e) => {
+      // The hash as changed, not as it is now: a pending link update may have replaced it.
+      void editor.openHash(new URL(e.newURL).hash, true).then((opened) => {
+        // A link that did not open leaves the drawing as it was: so does the address, so
+        // that a reload brings back what is on show, not the bad link.
+        if (!opened) void this.sharing.write();
+      });
+    });
+    if (!embed) {
+      window.addEventListener('storage', (e) => {
+        if (e.storageArea === localStorage) editor.storageChanged(e.key);
+      });
+      // A change made just before the tab closes is saved without waiting.
+      window.addEventListener('pagehide', () => void editor.flushAutosave());
+      document.addEventListener('visibilitychange', () => {
+        if (document.visibilityState === 'hidden') void editor.flushAutosave();
+      });
+    }
     onThemeChange(() => {
       this.view.requestDraw();
       this.gallery.repaint();

@@ -149,6 +149,16 @@ export class Drawing {
     this.changed({ kind: 'replace' });
   }
 
+  /** Whether the next undo replaces all points (it steps back to other points). */
+  get undoReplaces(): boolean {
+    return this.undoStack.at(-1)?.kind === 'replace';
+  }
+
+  /** Whether the next redo replaces all points. */
+  get redoReplaces(): boolean {
+    return this.redoStack.at(-1)?.kind === 'replace';
+  }
+
   undo(): boolean {
     const c = this.undoStack.pop();
     if (!c) return false;

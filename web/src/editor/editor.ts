@@ -14,7 +14,7 @@ import type {
   Stage,
 } from '../core/types';
 import type { ToolHost } from '../input/tools';
-import { loadState, saveState, type SavedState, type StateStorage } from '../io/autosave';
+import type { SavedDrawing, SavedState, StateStorage } from '../io/autosave';
 import { firstOutOfRange } from '../core/limits';
 import { decodeHash, LinkError, viewProblem, type CompareLink, type ShareState } from '../io/url';
 import { pointColours } from '../render/colours';
@@ -27,6 +27,7 @@ import { classifyEdges, type EdgeErrors } from './edgeErrors';
 import { defaultExampleId, findExample } from './examples';
 import { formatStats, plural } from './format';
 import { LiveSession } from './liveSession';
+import { Provenance, type TabStorage, type Timers } from './provenance';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
 import type { TableSource } from './resultsTable';
 import { StageStepper, type StageView } from './stages';
@@ -117,11 +118,7 @@ export interface EditorHost {
   showStages?(view: StageView): void;
 }
 
-/** Timers for the debounced autosave. */
-export interface Timers {
-  setTimeout(run: () => void, ms: number): unknown;
-  clearTimeout(handle: unknown): void;
-}
+export type { Timers } from './provenance';
 
 export interface EditorOptions {
   client: ReconstructionService;
@@ -130,6 +127,8 @@ export interface EditorOptions {
   sessions?: SessionClient | null;
   /** Where the autosave goes, or null for none. */
   storage?: StateStorage | null;
+  /** This tab's own storage (sessionStorage), so a reload continues its drawing. */
+  tabStorage?: TabStorage | null;
   timers?: Timers;
   /** The clock for run times (performance.now by default). */
   now?: () => number;
@@ -148,9 +147,6 @@ export interface TruthSource {
   /** Ground-truth edges as flat pairs of point indices. */
   truth: Uint32Array;
 }
-
-/** How long after the last change the autosave writes. */
-const saveDelayMs = 500;
 
 const globalTimers: Timers = {
   setTimeout: (run, ms) => setTimeout(run, ms),
@@ -191,7 +187,6 @@ export class Editor implements ToolHost {
 
   private readonly client: ReconstructionService;
   private readonly host: EditorHost;
-  private readonly storage: StateStorage | null;
   private readonly timers: Timers;
   /** The drawing mirrored into an incremental session, or null without a session worker. */
   private live: LiveSession | null = null;
@@ -205,15 +200,10 @@ export class Editor implements ToolHost {
   private selection: Uint8Array | null = null;
   private reconstructQueued = false;
   private paramsVersion = 0;
-  private saveTimer: unknown = null;
-  private autosaveWarned = false;
   /** Whether the message on show is a reconstruction error (cleared by the next success). */
   private coreErrorShown = false;
-  /** The drawing came from someone else's link (and edits of it): the autosave, which
-   * holds the user's own drawing, is left alone until the drawing is theirs again. */
-  private fromLink = false;
-  /** The autosave holds a drawing of the user's own. */
-  private ownSaved = false;
+  /** Where the points on show came from, and their autosave. */
+  private readonly provenance: Provenance;
   /** What went with each set of points the drawing replaced (by its origin id), so that
    * undoing or redoing a replacement brings back its truth and view, not only its points. */
   private readonly replaced = new Map<
@@ -253,8 +243,18 @@ export class Editor implements ToolHost {
   constructor(options: EditorOptions) {
     this.client = options.client;
     this.host = options.host;
-    this.storage = options.storage ?? null;
     this.timers = options.timers ?? globalTimers;
+    this.provenance = new Provenance(
+      options.storage ?? null,
+      options.tabStorage ?? null,
+      this.timers,
+      {
+        origin: () => this.drawing.origin,
+        snapshot: () => this.snapshotState(),
+        showMessage: (text, kind) => this.host.status.showMessage(text, kind),
+        showRestore: (available) => this.host.showOwnDrawing(available),
+      },
+    );
     this.now = options.now ?? (() => performance.now());
     this.algorithms = this.client.algorithms;
     this.algorithm = this.algorithms[0]?.id ?? 'cncur';
@@ -271,19 +271,39 @@ export class Editor implements ToolHost {
   /** Restores the state from the link (a location hash), else the autosave, else the
    * default example. */
   async start(hash: string): Promise<void> {
-    const saved = this.storage ? await loadState(this.storage) : null;
-    this.ownSaved = saved !== null;
+    const candidates = this.provenance.candidates();
     if (hash.length > 1) {
       const state = await this.decodeLink(hash);
       // The page keeps its hash in step with the drawing, so a reload brings back the
       // user's own drawing as a link: restore it exactly from the autosave, as their own.
-      if (state && saved && sameDrawing(state, saved)) {
-        const withCompare = state.compare ? { ...saved, compare: state.compare } : saved;
-        if (this.applyState(withCompare, false, 'the autosaved drawing')) return;
-      } else if (state && this.applyLink(state, false)) return;
+      const count = (state?.points?.length ?? 0) / 2;
+      for (const c of state ? candidates : []) {
+        if (c.example !== state!.example || c.points !== count) continue;
+        const saved = await this.provenance.store!.load(c.id);
+        if (!saved || !sameDrawing(state!, saved.state)) continue;
+        const s = saved.state;
+        if (this.applySaved(state!.compare ? { ...s, compare: state!.compare } : s, saved.drawing))
+          return;
+      }
+      if (state && this.applyLink(state, false)) return;
     }
-    if (saved && this.applyState(saved, false, 'the autosaved drawing')) return;
+    for (const c of candidates) {
+      const saved = await this.provenance.store!.load(c.id);
+      if (saved && this.applySaved(saved.state, saved.drawing)) return;
+    }
     this.loadExample(defaultExampleId, false);
+  }
+
+  /** Opens a saved drawing as the points on show (replacing the history). */
+  private applySaved(state: ShareState, drawing: SavedDrawing, undoable = false): boolean {
+    if (!this.applyState(state, undoable, 'the autosaved drawing')) return false;
+    this.provenance.bind(drawing);
+    return true;
+  }
+
+  /** Another tab wrote the autosave (a storage event's key, null when all was cleared). */
+  storageChanged(key: string | null): void {
+    this.provenance.storageChanged(key);
   }
 
   /** Shows the current algorithm, its parameters and the layers (once the page is up). */
@@ -312,7 +332,7 @@ export class Editor implements ToolHost {
   viewChanged(): void {
     this.requestDraw();
     this.host.stateChanged();
-    this.scheduleSave();
+    this.provenance.viewChanged();
   }
 
   gesture(active: boolean): void {
@@ -383,6 +403,7 @@ export class Editor implements ToolHost {
     this.algorithm = id;
     this.showAlgorithm();
     this.paramsChanged();
+    this.provenance.markChanged();
   }
 
   /** Makes these the algorithm and parameters (compare mode swapping sides). */
@@ -497,6 +518,7 @@ export class Editor implements ToolHost {
   setParam(name: string, value: ParamValue): void {
     this.paramsFor(this.algorithm)[name] = value;
     this.paramsChanged();
+    this.provenance.markChanged();
   }
 
   setLayer(layer: keyof Layers, on: boolean): void {
@@ -519,14 +541,18 @@ export class Editor implements ToolHost {
   // ---- edits the commands make ----
 
   undo(): void {
+    // A step back to other points first saves the ones on show.
+    if (this.drawing.undoReplaces) void this.provenance.flush();
     this.drawing.undo();
   }
 
   redo(): void {
+    if (this.drawing.redoReplaces) void this.provenance.flush();
     this.drawing.redo();
   }
 
   clear(): void {
+    void this.provenance.flush();
     this.drawing.clear();
   }
 
@@ -633,7 +659,7 @@ export class Editor implements ToolHost {
   loadExample(id: string, undoable: boolean, withParams = true): boolean {
     const ex = findExample(id);
     if (!ex) return false;
-    this.becomeOwn();
+    void this.provenance.flush();
     const data = ex.build();
     if (undoable) this.drawing.replace(data.xy, `example ${ex.id}`);
     // A fresh build, which nothing else holds.
@@ -654,7 +680,7 @@ export class Editor implements ToolHost {
 
   /** Loads one of the core's benchmark cases with its ground truth (one undo step). */
   loadCase(c: DatasetCase): void {
-    this.becomeOwn();
+    void this.provenance.flush();
     this.drawing.replace(c.xy, `benchmark ${c.name}`);
     this.example = this.truthSource(c.name, c.name, false, c.truth);
     this.refreshLayers();
@@ -664,19 +690,21 @@ export class Editor implements ToolHost {
   /** Replaces the points with an imported case and shows its ground truth and score (one
    * undo step). */
   importCase(xy: Float64Array, truth: Uint32Array, title: string): void {
-    this.becomeOwn();
+    void this.provenance.flush();
     this.example = null;
     this.drawing.replace(xy, `import ${title}`);
     this.example = this.truthSource(title, title, false, truth);
     this.refreshLayers();
     this.fit();
+    this.provenance.markChanged();
   }
 
   /** Replaces the points with imported ones (one undo step). */
   importPoints(xy: Float64Array, label: string): void {
-    this.becomeOwn();
+    void this.provenance.flush();
     this.drawing.replace(xy, label);
     this.fit();
+    this.provenance.markChanged();
   }
 
   /** Opens a link's state; a bad link leaves everything as it was. Returns success. The
@@ -684,24 +712,22 @@ export class Editor implements ToolHost {
   async openHash(hash: string, undoable: boolean): Promise<boolean> {
     const state = await this.decodeLink(hash);
     if (!state) return false;
-    // Keep the latest of the user's own drawing before the link replaces it.
-    if (!this.fromLink) await this.save();
+    // Keep the latest of what is on show before the link replaces it.
+    await this.provenance.flush();
     return this.applyLink(state, undoable);
   }
 
-  /** Brings back the user's own drawing from the autosave (one undo step). */
+  /** Brings back the newest autosaved drawing (one undo step). */
   async restoreOwnDrawing(): Promise<boolean> {
-    const saved = this.storage ? await loadState(this.storage) : null;
-    if (!saved) {
-      this.ownSaved = false;
-      this.showOwnDrawing();
-      this.host.status.showMessage('There is no drawing of your own to restore.', 'note');
-      return false;
+    for (const c of this.provenance.candidates()) {
+      const saved = await this.provenance.store!.load(c.id);
+      if (!saved) continue;
+      if (!this.applySaved(saved.state, saved.drawing, true)) return false;
+      this.host.status.showMessage('Your drawing is back (undo returns to the link).', 'note');
+      return true;
     }
-    if (!this.applyState(saved, true, 'your autosaved drawing')) return false;
-    this.becomeOwn();
-    this.host.status.showMessage('Your drawing is back (undo returns to the link).', 'note');
-    return true;
+    this.host.status.showMessage('There is no drawing of your own to restore.', 'note');
+    return false;
   }
 
   /** Applies a link or autosave state after checking all of it. Returns success. */
@@ -792,12 +818,21 @@ export class Editor implements ToolHost {
     await this.live?.settled();
   }
 
+  /** Resolves when every autosave started so far has been written (for tests). */
+  saved(): Promise<void> {
+    return this.provenance.settled();
+  }
+
+  /** Saves a pending change now (the page is being hidden or closed). */
+  flushAutosave(): Promise<void> {
+    return this.provenance.flush();
+  }
+
   dispose(): void {
     this.comparison?.close();
     this.live?.dispose();
     this.stages.dispose();
-    if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
-    this.saveTimer = null;
+    this.provenance.dispose();
   }
 
   // ---- internals ----
@@ -875,19 +910,8 @@ export class Editor implements ToolHost {
 
   private applyLink(state: ShareState, undoable: boolean): boolean {
     if (!this.applyState(state, undoable, 'this link')) return false;
-    this.fromLink = true;
-    this.showOwnDrawing();
+    this.provenance.markLink();
     return true;
-  }
-
-  /** The drawing is the user's own again (they replaced it, or restored theirs). */
-  private becomeOwn(): void {
-    this.fromLink = false;
-    this.showOwnDrawing();
-  }
-
-  private showOwnDrawing(): void {
-    this.host.showOwnDrawing(this.fromLink && this.ownSaved);
   }
 
   private truthSource(
@@ -964,6 +988,8 @@ export class Editor implements ToolHost {
 
   private drawingChanged(change: DrawingChange): void {
     if (change.kind === 'replace') this.pointsReplaced();
+    // An edit of the points on show, or its undo or redo: they are the person's now.
+    else this.provenance.markChanged();
     if (change.kind === 'move') this.pointChanges.mark(change.index);
     else if (change.kind === 'append') {
       this.pointChanges.mark(change.start, change.start + change.count);
@@ -992,6 +1018,7 @@ export class Editor implements ToolHost {
         view: this.viewport.describe(),
       });
     this.shownOrigin = d.origin;
+    this.provenance.originChanged(!d.canUndo && !d.canRedo);
     const back = this.replaced.get(d.origin);
     // A new replacement has none until its loader sets its own (then fits the view).
     this.example = back?.example ?? null;
@@ -1097,7 +1124,6 @@ export class Editor implements ToolHost {
     this.comparison?.refresh();
     this.requestDraw();
     this.host.stateChanged();
-    this.scheduleSave();
     this.markShown();
   }
 
@@ -1154,33 +1180,6 @@ export class Editor implements ToolHost {
 
   private resultFits(count: number): boolean {
     return this.result !== null && this.result.stats.points <= count;
-  }
-
-  private scheduleSave(): void {
-    if (!this.storage) return;
-    if (this.saveTimer !== null) this.timers.clearTimeout(this.saveTimer);
-    this.saveTimer = this.timers.setTimeout(() => {
-      this.saveTimer = null;
-      void this.save();
-    }, saveDelayMs);
-  }
-
-  private async save(): Promise<void> {
-    // Only a state whose reconstruction succeeded is worth restoring, and only the user's
-    // own drawing goes to the autosave (a link's lives in its link).
-    if (this.resultVersion !== this.drawing.version || !this.result || !this.storage) return;
-    if (this.fromLink) return;
-    const outcome = await saveState(this.storage, this.snapshotState());
-    if (outcome === 'saved') this.ownSaved = true;
-    if (outcome !== 'saved' && !this.autosaveWarned) {
-      this.autosaveWarned = true;
-      this.host.status.showMessage(
-        outcome === 'too-large'
-          ? 'This drawing is too large to autosave in the browser; export it to keep it.'
-          : 'The browser refused to autosave this drawing; export it to keep it.',
-        'note',
-      );
-    }
   }
 }
 

@@ -1,0 +1,255 @@
+// Where the drawing on show came from, and keeping it: whatever the person changed is
+// theirs and is autosaved, whichever link, example or tab it started from. Each set of
+// points the drawing holds (an origin, in Drawing's terms: a load, a link, a clear, an
+// import) is one saved drawing once changed, so opening a link or clearing never
+// overwrites an earlier drawing, and undo back to it goes on saving into it. Two tabs
+// that change one saved drawing each keep their own version, and are told so.
+import {
+  DrawingStore,
+  type DrawingRef,
+  type SavedDrawing,
+  type SavedState,
+  type SaveResult,
+  type StateStorage,
+} from '../io/autosave';
+import { plural } from './format';
+
+/** What provenance needs of the editor. */
+export interface ProvenanceHost {
+  /** The origin id of the points on show. */
+  origin(): number;
+  /** The state to save: the drawing, algorithm, parameters and view on show. */
+  snapshot(): SavedState;
+  showMessage(text: string, kind: 'error' | 'note'): void;
+  /** Whether "Restore my drawing" can bring back a saved drawing. */
+  showRestore(available: boolean): void;
+}
+
+/** Timers for the debounced autosave. */
+export interface Timers {
+  setTimeout(run: () => void, ms: number): unknown;
+  clearTimeout(handle: unknown): void;
+}
+
+/** Per tab, the id of the saved drawing on show, so a reload continues in it. */
+export interface TabStorage {
+  getItem(key: string): string | null;
+  setItem(key: string, value: string): void;
+}
+
+/** How long after the last change the autosave writes. */
+export const saveDelayMs = 500;
+const tabDrawingKey = 'recurve.tab.drawing';
+
+interface OriginRecord {
+  /** The saved drawing these points are, once saved or restored. */
+  ref: DrawingRef | null;
+  /** Changed by the person since it was loaded or restored here. */
+  changed: boolean;
+  /** Opened from a link and not changed since. */
+  link: boolean;
+}
+
+export class Provenance {
+  readonly store: DrawingStore | null;
+  private readonly records = new Map<number, OriginRecord>();
+  private timer: unknown = null;
+  /** Saves run one after another, so each knows the revision the last one wrote. */
+  private chain: Promise<void> = Promise.resolve();
+  private warnedUnsaved = false;
+  /** Saved drawings another tab changed after this tab read them (by id). */
+  private readonly changedElsewhere = new Set<string>();
+  /** Of those, the ones the person was told about. */
+  private readonly told = new Set<string>();
+  private savedCount = 0;
+
+  constructor(
+    storage: StateStorage | null,
+    private readonly tab: TabStorage | null,
+    private readonly timers: Timers,
+    private readonly host: ProvenanceHost,
+    now?: () => number,
+  ) {
+    this.store = storage ? new DrawingStore(storage, now) : null;
+  }
+
+  /** The saved drawings to start from: this tab's own first, then the newest. */
+  candidates(): SavedDrawing[] {
+    const all = this.store?.list() ?? [];
+    this.savedCount = all.length;
+    const mine = this.read(tabDrawingKey);
+    return [...all.filter((d) => d.id === mine), ...all.filter((d) => d.id !== mine)];
+  }
+
+  /** The points on show are that saved drawing (restored, or reloaded). */
+  bind(drawing: SavedDrawing): void {
+    const r = this.current();
+    r.ref = { id: drawing.id, rev: drawing.rev };
+    r.changed = false;
+    r.link = false;
+    this.changedElsewhere.delete(drawing.id);
+    this.write(tabDrawingKey, drawing.id);
+    this.refresh();
+  }
+
+  /** The points on show came from a link (someone else's, until changed). */
+  markLink(): void {
+    const r = this.current();
+    r.link = true;
+    r.changed = false;
+    this.refresh();
+  }
+
+  /** The person changed what is on show: it is theirs, and is saved. */
+  markChanged(): void {
+    const r = this.current();
+    r.changed = true;
+    r.link = false;
+    this.refresh();
+    this.schedule();
+  }
+
+  /** The view moved: saved with a drawing of the person's, not with a link's. */
+  viewChanged(): void {
+    if (this.current().changed) this.schedule();
+  }
+
+  /** Other points are on show (a replacement, or its undo or redo). With no history left,
+   * only the records of the points on show can matter again. */
+  originChanged(historyEmpty: boolean): void {
+    if (historyEmpty) {
+      const keep = this.records.get(this.host.origin());
+      this.records.clear();
+      if (keep) this.records.set(this.host.origin(), keep);
+    }
+    const ref = this.current().ref;
+    if (ref) this.write(tabDrawingKey, ref.id);
+    this.refresh();
+  }
+
+  /** Saves a pending change now, from the points on show (before they are replaced). */
+  flush(): Promise<void> {
+    if (this.timer === null) return this.chain;
+    this.timers.clearTimeout(this.timer);
+    this.timer = null;
+    return this.saveNow();
+  }
+
+  /** Another tab wrote a saved drawing (a storage event; null when it cleared them all). */
+  storageChanged(key: string | null): void {
+    if (!this.store) return;
+    for (const r of this.records.values()) {
+      if (r.ref && (key === null || key === DrawingStore.keyOf(r.ref.id))) {
+        if (!this.told.has(r.ref.id) && r === this.current()) {
+          this.told.add(r.ref.id);
+          this.host.showMessage(
+            'This drawing was changed in another tab. Changes made here are saved as a separate drawing, so both are kept.',
+            'note',
+          );
+        }
+        this.changedElsewhere.add(r.ref.id);
+      }
+    }
+    this.savedCount = this.store.list().length;
+    this.refresh();
+  }
+
+  /** Resolves when every save started so far has finished (for tests). */
+  settled(): Promise<void> {
+    return this.chain;
+  }
+
+  dispose(): void {
+    if (this.timer !== null) this.timers.clearTimeout(this.timer);
+    this.timer = null;
+  }
+
+  private current(): OriginRecord {
+    const origin = this.host.origin();
+    let r = this.records.get(origin);
+    if (!r) this.records.set(origin, (r = { ref: null, changed: false, link: false }));
+    return r;
+  }
+
+  private refresh(): void {
+    this.host.showRestore(this.current().link && this.savedCount > 0);
+  }
+
+  private schedule(): void {
+    if (!this.store) return;
+    if (this.timer !== null) this.timers.clearTimeout(this.timer);
+    this.timer = this.timers.setTimeout(() => {
+      this.timer = null;
+      void this.saveNow();
+    }, saveDelayMs);
+  }
+
+  /** Queues a save of what is on show, taken now. */
+  private saveNow(): Promise<void> {
+    const r = this.current();
+    const state = this.host.snapshot();
+    // An empty drawing never saved is nothing to keep.
+    const empty = state.example === undefined && (state.points?.length ?? 0) === 0;
+    if (!r.changed || (empty && !r.ref)) return this.chain;
+    this.chain = this.chain.then(() => this.save(r, state));
+    return this.chain;
+  }
+
+  private async save(r: OriginRecord, state: SavedState): Promise<void> {
+    const store = this.store!;
+    const before = r.ref;
+    // Known to be changed elsewhere: write a new drawing at once instead of trying.
+    let result: SaveResult =
+      before && this.changedElsewhere.has(before.id)
+        ? { outcome: 'conflict' }
+        : await store.save(before, state);
+    const separate = result.outcome === 'conflict';
+    // Both versions are the person's: keep this one as a drawing of its own.
+    if (separate) result = await store.save(null, state);
+    if (result.outcome === 'saved') {
+      if (separate && before && !this.told.has(before.id)) {
+        this.host.showMessage(
+          'This drawing was also changed in another tab; the version here is saved as a separate drawing, so both are kept.',
+          'note',
+        );
+      }
+      r.ref = result.ref;
+      if (r === this.current()) this.write(tabDrawingKey, result.ref.id);
+      const count = store.list().length;
+      this.savedCount = count;
+      this.refresh();
+      if (result.evicted.length > 0) {
+        const when = new Date(result.evicted[0].savedAt).toLocaleString('en');
+        this.host.showMessage(
+          `The browser keeps ${plural(count, 'autosaved drawing')}: the oldest (${when}) was removed to make room.`,
+          'note',
+        );
+      }
+      return;
+    }
+    if (this.warnedUnsaved) return;
+    this.warnedUnsaved = true;
+    this.host.showMessage(
+      result.outcome === 'too-large'
+        ? 'This drawing is too large to autosave in the browser; export it to keep it.'
+        : 'The browser refused to autosave this drawing; export it to keep it.',
+      'note',
+    );
+  }
+
+  private read(key: string): string | null {
+    try {
+      return this.tab?.getItem(key) ?? null;
+    } catch {
+      return null;
+    }
+  }
+
+  private write(key: string, value: string): void {
+    try {
+      this.tab?.setItem(key, value);
+    } catch {
+      // Without per-tab storage a reload starts from the newest drawing instead.
+    }
+  }
+}
