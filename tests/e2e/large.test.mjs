@@ -10,6 +10,7 @@ import {
   parseStats,
   screenshot,
   useServerAndBrowser,
+  waitForSavedCounts,
   waitForStats,
 } from './harness.mjs';
 
@@ -45,7 +46,7 @@ test('a reload finds the autosaved drawing', async () => {
   await clearDrawing(page);
   await clickCircle(page, 17);
   const text = await waitForStats(page, (s) => s.startsWith('17 points'));
-  await page.waitForTimeout(1200);
+  await waitForSavedCounts(page, [17]);
   // Open the bare address (no link in the hash), in the same browser profile.
   await page.goto(app.server.url);
   await page.waitForSelector('body[data-ready="true"]');

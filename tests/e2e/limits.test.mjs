@@ -10,14 +10,14 @@ import {
   messageText,
   openReadyPage,
   parseStats,
+  savedDrawings,
   stats,
   useServerAndBrowser,
+  waitForSavedCounts,
   waitForStats,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
-
-const autosave = (page) => page.evaluate(() => localStorage.getItem('recurve.autosave.v1'));
 
 /** A points link, built byte by byte as the app's encoder lays it out: version 1, 16 bits,
  * the count, the box (minX, minY, extent), then zigzag varint deltas of the levels. */
@@ -66,8 +66,8 @@ test('links with views no viewport can show are refused, and Share still works',
       await field.inputValue(),
       /#ex=[^&]+&alg=[a-z0-9-]+(&p\.[a-z]+=[\d.e+-]+)*&view=[-\d.e,+]+$/,
     );
-    await page.waitForTimeout(1200);
-    assert.doesNotMatch((await autosave(page)) ?? '', /null/);
+    // The fallback is not the person's drawing: nothing of it is saved.
+    assert.deepEqual(await savedDrawings(page), []);
     assert.deepEqual(errors, []);
     await context.close();
   }
@@ -124,15 +124,8 @@ test('a link opened in a new tab keeps the autosaved drawing, and Restore brings
   const own = await openReadyPage(app.browser, app.server.url);
   await dropFile(own.page, 'mine.xy', '0 0\n4 0\n4 3\n1 4\n-1 2\n');
   await waitForStats(own.page, (s) => s.startsWith('5 points'));
-  const saved = await own.page.waitForFunction(
-    () => {
-      const text = localStorage.getItem('recurve.autosave.v1');
-      return text && JSON.parse(text).n === 5 ? text : null;
-    },
-    null,
-    { timeout: 10_000 },
-  );
-  const ownEntry = await saved.jsonValue();
+  await waitForSavedCounts(own.page, [5]);
+  const ownEntry = await savedDrawings(own.page);
   assert.equal(
     await own.page.getByTestId('restore').isHidden(),
     true,
@@ -146,11 +139,9 @@ test('a link opened in a new tab keeps the autosaved drawing, and Restore brings
   page.on('pageerror', (error) => errors.push(String(error)));
   await page.goto(`${app.server.url}${pointsHash(0, 0, 1, square)}`);
   await waitForStats(page, (s) => s.startsWith('4 points') && / curves? · /.test(s));
-  await page.waitForTimeout(2000);
-  assert.equal(await autosave(page), ownEntry, 'the autosave still holds the own drawing');
-
   const restore = page.getByTestId('restore');
   await restore.waitFor({ state: 'visible' });
+  assert.deepEqual(await savedDrawings(page), ownEntry, 'the own drawing is kept as it was');
   await restore.click();
   await waitForStats(page, (s) => s.startsWith('5 points'));
   assert.match(await messageText(page), /Your drawing is back/);
