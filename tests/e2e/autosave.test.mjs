@@ -102,6 +102,18 @@ test('two tabs editing one drawing each keep their own version, and are told', a
   await waitForStats(second, (s) => s.startsWith('13 points'));
   // Both versions are kept: the first tab's 12 points and the second's 13.
   await waitForSavedCounts(first.page, [12, 13]);
+  // The first tab finds the other version under Saved, and opens it (undoably).
+  await first.page.getByTestId('saved').click();
+  const rows = first.page.getByTestId('saved-open');
+  await rows.first().waitFor({ state: 'visible' });
+  assert.deepEqual(
+    (await rows.allTextContents()).map((t) => t.replace(/ · (today|yesterday) .*?(?= · |$)/, '')),
+    ['13 points · Auto', '12 points · Auto · on show'],
+  );
+  await rows.first().click();
+  await waitForStats(first.page, (s) => s.startsWith('13 points'));
+  await first.page.getByTestId('undo').click();
+  await waitForStats(first.page, (s) => s.startsWith('12 points'));
   assert.deepEqual(first.errors, []);
   await first.context.close();
 });

@@ -398,6 +398,26 @@ describe('Editor', () => {
     expect(tab.storage.drawings()).toContainEqual(expect.objectContaining({ ex: 'blob' }));
   });
 
+  it('a tab closed right after an edit writes it at once, and no older state over it', async () => {
+    const tab = setUp();
+    await tab.editor.start('');
+    await flush();
+    tab.editor.clear();
+    tab.editor.drawing.add([1, 2]);
+    // A save of one point is under way (compressing) when a second point is added and
+    // the tab closes before its pause is over.
+    tab.timers.runAll();
+    tab.editor.drawing.add([3, 4]);
+    tab.editor.closing();
+    expect(tab.storage.drawings().map((d) => d.n)).toEqual([2]);
+    await tab.editor.saved();
+    await flush();
+    expect(tab.storage.drawings().map((d) => d.n)).toEqual([2]);
+    const next = setUp({ storage: tab.storage });
+    await next.editor.start('');
+    expect([...next.editor.drawing.points.view()]).toEqual([1, 2, 3, 4]);
+  });
+
   it('two tabs that change one saved drawing each keep their version, and say so', async () => {
     const first = setUp();
     await first.editor.start('');

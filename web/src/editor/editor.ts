@@ -720,14 +720,41 @@ export class Editor implements ToolHost {
   /** Brings back the newest autosaved drawing (one undo step). */
   async restoreOwnDrawing(): Promise<boolean> {
     for (const c of this.provenance.candidates()) {
-      const saved = await this.provenance.store!.load(c.id);
-      if (!saved) continue;
-      if (!this.applySaved(saved.state, saved.drawing, true)) return false;
-      this.host.status.showMessage('Your drawing is back (undo returns to the link).', 'note');
-      return true;
+      if (await this.openSaved(c.id, 'Your drawing is back (undo returns to the link).')) {
+        return true;
+      }
     }
     this.host.status.showMessage('There is no drawing of your own to restore.', 'note');
     return false;
+  }
+
+  /** The drawings autosaved in this browser, newest first. */
+  savedDrawings(): SavedDrawing[] {
+    return this.provenance.candidates().sort((a, b) => b.savedAt - a.savedAt);
+  }
+
+  /** The id of the saved drawing on show, or null when it is not one (yet). */
+  savedDrawingOnShow(): string | null {
+    return this.provenance.onShow();
+  }
+
+  /** Opens an autosaved drawing in place of what is on show (one undo step). */
+  async openSaved(
+    id: string,
+    note = 'Opened the saved drawing (undo returns to the one before).',
+  ): Promise<boolean> {
+    const saved = await this.provenance.store?.load(id);
+    if (!saved) {
+      this.host.status.showMessage(
+        'That saved drawing is gone or damaged; nothing was changed.',
+        'error',
+      );
+      return false;
+    }
+    await this.provenance.flush();
+    if (!this.applySaved(saved.state, saved.drawing, true)) return false;
+    this.host.status.showMessage(note, 'note');
+    return true;
   }
 
   /** Applies a link or autosave state after checking all of it. Returns success. */
@@ -823,9 +850,14 @@ export class Editor implements ToolHost {
     return this.provenance.settled();
   }
 
-  /** Saves a pending change now (the page is being hidden or closed). */
+  /** Saves a pending change now (the page is being hidden). */
   flushAutosave(): Promise<void> {
     return this.provenance.flush();
+  }
+
+  /** The page is going away: a pending change is written at once. */
+  closing(): void {
+    this.provenance.closing();
   }
 
   dispose(): void {

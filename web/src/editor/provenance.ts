@@ -48,6 +48,9 @@ interface OriginRecord {
   changed: boolean;
   /** Opened from a link and not changed since. */
   link: boolean;
+  /** States taken to save so far, and the newest of them written. */
+  taken: number;
+  written: number;
 }
 
 export class Provenance {
@@ -62,6 +65,8 @@ export class Provenance {
   /** Of those, the ones the person was told about. */
   private readonly told = new Set<string>();
   private savedCount = 0;
+  /** Saves queued and not yet finished. */
+  private inFlight = 0;
 
   constructor(
     storage: StateStorage | null,
@@ -79,6 +84,11 @@ export class Provenance {
     this.savedCount = all.length;
     const mine = this.read(tabDrawingKey);
     return [...all.filter((d) => d.id === mine), ...all.filter((d) => d.id !== mine)];
+  }
+
+  /** The id of the saved drawing on show, or null. */
+  onShow(): string | null {
+    return this.current().ref?.id ?? null;
   }
 
   /** The points on show are that saved drawing (restored, or reloaded). */
@@ -167,7 +177,10 @@ export class Provenance {
   private current(): OriginRecord {
     const origin = this.host.origin();
     let r = this.records.get(origin);
-    if (!r) this.records.set(origin, (r = { ref: null, changed: false, link: false }));
+    if (!r) {
+      r = { ref: null, changed: false, link: false, taken: 0, written: 0 };
+      this.records.set(origin, r);
+    }
     return r;
   }
 
@@ -184,29 +197,57 @@ export class Provenance {
     }, saveDelayMs);
   }
 
-  /** Queues a save of what is on show, taken now. */
-  private saveNow(): Promise<void> {
+  /** What is on show, to save, or null when there is nothing of the person's to keep. */
+  private take(): { r: OriginRecord; state: SavedState; seq: number } | null {
     const r = this.current();
+    if (!r.changed || !this.store) return null;
     const state = this.host.snapshot();
     // An empty drawing never saved is nothing to keep.
     const empty = state.example === undefined && (state.points?.length ?? 0) === 0;
-    if (!r.changed || (empty && !r.ref)) return this.chain;
-    this.chain = this.chain.then(() => this.save(r, state));
+    if (empty && !r.ref) return null;
+    return { r, state, seq: ++r.taken };
+  }
+
+  /** Queues a save of what is on show, taken now. */
+  private saveNow(): Promise<void> {
+    const taken = this.take();
+    if (!taken) return this.chain;
+    ++this.inFlight;
+    this.chain = this.chain
+      .then(() => this.save(taken.r, taken.state, taken.seq, false))
+      .finally(() => --this.inFlight);
     return this.chain;
   }
 
-  private async save(r: OriginRecord, state: SavedState): Promise<void> {
+  /** The page is going away: writes a pending change at once, uncompressed. */
+  closing(): void {
+    if (this.timer === null && this.inFlight === 0) return;
+    this.dispose();
+    const taken = this.take();
+    if (taken) void this.save(taken.r, taken.state, taken.seq, true);
+  }
+
+  /** Saves a state taken as number `seq` of its record, unless a newer one was written.
+   * With `now` the writes happen synchronously or in this task's microtasks, before the
+   * page can go away. */
+  private async save(r: OriginRecord, state: SavedState, seq: number, now: boolean): Promise<void> {
     const store = this.store!;
     const before = r.ref;
+    const wanted = () => seq > r.written;
+    const write = (ref: DrawingRef | null): SaveResult | Promise<SaveResult> =>
+      now ? store.saveNow(ref, state) : store.save(ref, state, wanted);
+    if (!wanted()) return;
     // Known to be changed elsewhere: write a new drawing at once instead of trying.
     let result: SaveResult =
       before && this.changedElsewhere.has(before.id)
         ? { outcome: 'conflict' }
-        : await store.save(before, state);
+        : await write(before);
     const separate = result.outcome === 'conflict';
     // Both versions are the person's: keep this one as a drawing of its own.
-    if (separate) result = await store.save(null, state);
+    if (separate) result = await write(null);
+    if (result.outcome === 'superseded') return;
     if (result.outcome === 'saved') {
+      r.written = seq;
       if (separate && before && !this.told.has(before.id)) {
         this.host.showMessage(
           'This drawing was also changed in another tab; the version here is saved as a separate drawing, so both are kept.',

@@ -56,6 +56,8 @@ export type SaveResult =
   | { outcome: 'saved'; ref: DrawingRef; evicted: SavedDrawing[] }
   /** Another tab wrote this drawing after this tab last read or wrote it. */
   | { outcome: 'conflict' }
+  /** A newer state of the drawing was written meanwhile; this one was dropped. */
+  | { outcome: 'superseded' }
   | { outcome: 'too-large' }
   | { outcome: 'failed' };
 
@@ -63,23 +65,34 @@ function isRecord(v: unknown): v is Record<string, unknown> {
   return typeof v === 'object' && v !== null && !Array.isArray(v);
 }
 
-/** The entry of a state (without id, revision and time), or null when it is too large. */
-async function encodeEntry(state: SavedState): Promise<Record<string, unknown> | null> {
+/** The entry of a state (without id, revision and time), or null when it is too large.
+ * The points are compressed, or with `compress` false stored as they are: a tab that is
+ * closing cannot wait for compression. */
+function encodeEntry(state: SavedState, compress: false): Record<string, unknown> | null;
+function encodeEntry(state: SavedState, compress: true): Promise<Record<string, unknown> | null>;
+function encodeEntry(
+  state: SavedState,
+  compress: boolean,
+): Record<string, unknown> | null | Promise<Record<string, unknown> | null> {
   const entry: Record<string, unknown> = { alg: state.algorithm, params: state.params };
   // A view that could not be shown again is left out (the drawing is fitted instead).
   if (state.view && !viewProblem(state.view)) entry.view = state.view;
   if (state.example !== undefined) {
     entry.ex = state.example;
-    return entry;
+    return compress ? Promise.resolve(entry) : entry;
   }
   const points = state.points ?? new Float64Array(0);
-  if (points.length / 2 > maxPoints) return null;
-  // Rough pre-check so a huge drawing is not compressed for nothing.
-  if (points.length * 8 > maxChars * 3) return null;
+  // Rough pre-check so a huge drawing is not encoded for nothing.
+  if (points.length / 2 > maxPoints || points.length * 8 > maxChars * 3) {
+    return compress ? Promise.resolve(null) : null;
+  }
   const bytes = new Uint8Array(points.buffer, points.byteOffset, points.byteLength);
   entry.n = points.length / 2;
-  entry.pts = toBase64Url(await deflateRaw(bytes));
-  return entry;
+  if (!compress) {
+    entry.raw = toBase64Url(bytes);
+    return entry;
+  }
+  return deflateRaw(bytes).then((packed) => ({ ...entry, pts: toBase64Url(packed) }));
 }
 
 /** The state an entry holds, or null when it is damaged. */
@@ -101,17 +114,20 @@ async function decodeEntry(entry: unknown): Promise<SavedState | null> {
     state.example = entry.ex;
     return state;
   }
-  if (typeof entry.pts !== 'string' || typeof entry.n !== 'number') return null;
+  if (typeof entry.n !== 'number') return null;
   const n = entry.n;
   if (!Number.isInteger(n) || n < 0 || n > maxPoints) return null;
-  const compressed = fromBase64Url(entry.pts);
-  if (!compressed) return null;
   let raw: Uint8Array | null;
-  try {
-    raw = await inflateRaw(compressed, n * 16);
-  } catch {
-    return null;
-  }
+  if (typeof entry.raw === 'string') raw = fromBase64Url(entry.raw);
+  else if (typeof entry.pts === 'string') {
+    const compressed = fromBase64Url(entry.pts);
+    if (!compressed) return null;
+    try {
+      raw = await inflateRaw(compressed, n * 16);
+    } catch {
+      return null;
+    }
+  } else return null;
   if (!raw || raw.length !== n * 16) return null;
   const points = new Float64Array(raw.buffer.slice(raw.byteOffset, raw.byteOffset + raw.length));
   // Points past the core's limits are the editor's to refuse, with a message.
@@ -184,10 +200,25 @@ export class DrawingStore {
 
   /** Writes `state` as the drawing `ref` (a new one for null). Refused as a conflict when
    * another tab wrote that drawing after revision `ref.rev`. */
-  async save(ref: DrawingRef | null, state: SavedState): Promise<SaveResult> {
-    const body = await encodeEntry(state);
+  async save(
+    ref: DrawingRef | null,
+    state: SavedState,
+    wanted: () => boolean = () => true,
+  ): Promise<SaveResult> {
+    const body = await encodeEntry(state, true);
+    // A newer state may have been written while this one was compressed.
+    return wanted() ? this.write(ref, body) : { outcome: 'superseded' };
+  }
+
+  /** As save, at once and uncompressed (for a tab that is being closed). */
+  saveNow(ref: DrawingRef | null, state: SavedState): SaveResult {
+    return this.write(ref, encodeEntry(state, false));
+  }
+
+  /** Writes an encoded entry; nothing in here awaits, so no other write of this page
+   * comes in between the revision check and the write. */
+  private write(ref: DrawingRef | null, body: Record<string, unknown> | null): SaveResult {
     if (!body) return { outcome: 'too-large' };
-    // From here on nothing awaits, so no other write of this page comes in between.
     const now = this.now();
     let id: string;
     let rev = 1;

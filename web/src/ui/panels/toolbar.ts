@@ -22,6 +22,7 @@ export type Action =
   | 'share'
   | 'help'
   | 'restore'
+  | 'saved'
   | 'select-all'
   | 'delete-selection'
   | 'about'
@@ -167,6 +168,7 @@ export class Toolbar {
         'Import',
         'Import a point file, a case with truth (.json, or .xy with its .gt), or drop them on the page',
       ),
+      action('saved', 'Saved', 'Your drawings autosaved in this browser: open an earlier one'),
       el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
         el('summary', { text: 'Export' }),
         exportList,
