@@ -139,6 +139,10 @@ void writeJson(std::ostream& out, const Result& r) {
     line.close();
   }
   out << "]";
+  // The points left out as stray, by index (always present, so readers need no default).
+  result.key("outliers") << "[";
+  for (std::size_t i = 0; i < r.outliers.size(); ++i) out << (i ? "," : "") << r.outliers[i];
+  out << "]";
   json::ObjectWriter stats(result.key("stats"));
   stats.field("points", r.stats.points)
       .field("duplicatesMerged", r.stats.duplicatesMerged)
@@ -433,28 +437,36 @@ std::string noiseLabel(double noise) {
 void writeSummary(std::ostream& out, const std::vector<EvaluationSummary>& rows,
                   const std::string& format) {
   if (format == "markdown") {
-    out << "| algorithm | class | noise | cases | exact % | topology % | F1 | Hausdorff | RMS | ms "
-           "| failed |\n"
-           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    out << "| algorithm | class | noise | cases | exact % | topology % | F1 | Hausdorff | RMS "
+           "| outliers left out % | outlier precision % | ms | failed |\n"
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    // Undefined (no outliers; no point left without an edge) shows as a dash.
+    auto percent = [](std::size_t of, double value) {
+      return of == 0 ? std::string("–") : fixed(100 * value, 1);
+    };
     for (const auto& r : rows) {
-      const bool total = r.featureClass == kAllClean || r.featureClass == kAllNoisy;
+      const bool total = r.featureClass == kAllClean || r.featureClass == kAllNoisy ||
+                         r.featureClass == kAllWithOutliers;
       const std::string label = total ? "**" + r.featureClass + "**" : r.featureClass;
       out << "| " << r.algorithm << " | " << label << " | " << (total ? "" : noiseLabel(r.noise))
           << " | " << r.cases << " | " << fixed(r.exactPercent, 1) << " | "
           << fixed(r.topologyPercent, 1) << " | " << fixed(r.meanF1, 3) << " | "
           << fixed(r.meanHausdorff, 4) << " | " << fixed(r.meanRms, 4) << " | "
-          << fixed(r.meanMilliseconds, 2) << " | " << r.failures << " |\n";
+          << percent(r.outliers, r.outlierRecall) << " | " << percent(r.leftOut, r.outlierPrecision)
+          << " | " << fixed(r.meanMilliseconds, 2) << " | " << r.failures << " |\n";
     }
   } else if (format == "csv") {
     out << "algorithm,class,noise,cases,exact,exact_percent,topology,topology_percent,precision,"
-           "recall,f1,hausdorff,rms,milliseconds,failures\n"
+           "recall,f1,hausdorff,rms,outliers,outliers_left_out,left_out,outlier_recall,"
+           "outlier_precision,milliseconds,failures\n"
         << std::setprecision(10);
     for (const auto& r : rows) {
       out << r.algorithm << "," << r.featureClass << "," << r.noise << "," << r.cases << ","
           << r.exact << "," << r.exactPercent << "," << r.topologyCorrect << ","
           << r.topologyPercent << "," << r.meanPrecision << "," << r.meanRecall << "," << r.meanF1
-          << "," << r.meanHausdorff << "," << r.meanRms << "," << r.meanMilliseconds << ","
-          << r.failures << "\n";
+          << "," << r.meanHausdorff << "," << r.meanRms << "," << r.outliers << ","
+          << r.outliersLeftOut << "," << r.leftOut << "," << r.outlierRecall << ","
+          << r.outlierPrecision << "," << r.meanMilliseconds << "," << r.failures << "\n";
     }
   }
 }
@@ -474,6 +486,11 @@ void writeJsonSummaryRow(std::ostream& out, const EvaluationSummary& r) {
       .field("f1", r.meanF1)
       .field("hausdorff", r.meanHausdorff)
       .field("rms", r.meanRms)
+      .field("outliers", r.outliers)
+      .field("outliersLeftOut", r.outliersLeftOut)
+      .field("leftOut", r.leftOut)
+      .field("outlierRecall", r.outlierRecall)
+      .field("outlierPrecision", r.outlierPrecision)
       .field("milliseconds", r.meanMilliseconds)
       .field("failures", r.failures)
       .close();

@@ -31,14 +31,17 @@ struct DatasetCase {
   double noise = 0;           // Gaussian sigma as a fraction of the clean bounding-box diagonal
   std::vector<Point> points;  // in shuffled order: position carries no connectivity
   std::vector<Edge> truth;    // sorted, unique, first < second
+  // Stray points (the outliers class): sorted indices into `points`, with no truth edge.
+  std::vector<std::uint32_t> outliers;
 };
 
 // The feature classes in display order: smooth, open, components, corners, crossings,
-// density, noise.
+// density, noise, outliers.
 const std::vector<std::string>& datasetClasses();
 
 // Every class with at least 8 shapes at two sampling densities each (the noise class at
-// sigma 0.003, 0.01 and 0.03). Shape parameters, rotation, sampling phase, noise and the
+// sigma 0.003, 0.01 and 0.03; the outliers class clean and at 0.003, with 1% to 10% stray
+// points). Shape parameters, rotation, sampling phase, noise and the
 // shuffle are drawn from `seed` with portable arithmetic only, so the result is the same
 // bit for bit in the native and the WebAssembly builds.
 std::vector<DatasetCase> generateDataset(std::uint64_t seed = kDefaultDatasetSeed);
@@ -50,10 +53,12 @@ struct DatasetIndexEntry {
   std::string shape;
   std::string sampling;
   double noise = 0;
+  std::vector<std::uint32_t> outliers;  // point indices with no truth edge
 };
 
 // index.json: {"seed": S, "cases": [{"name", "class", "shape", "sampling", "noise",
-// "points", "edges"}, ...]}.
+// "points", "edges", "outliers"}, ...]}; "outliers" lists the stray points' indices (an
+// empty list, or absent, when there are none).
 void writeDatasetIndex(std::ostream& out, const std::vector<DatasetCase>& cases,
                        std::uint64_t seed);
 // Throws Error naming the problem when the text is not such an index.
@@ -63,6 +68,8 @@ std::vector<DatasetIndexEntry> parseDatasetIndex(std::istream& in);
 void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points);
 // NAME.gt: `i j` per line (0-based), readable with parseEdges.
 void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges);
+// NAME.out (only for cases with stray points): one 0-based point index per line.
+void writeDatasetOutliers(std::ostream& out, const std::vector<std::uint32_t>& outliers);
 
 // A dataset directory: NAME.xy and NAME.gt per case and index.json. Writing creates the
 // directory and writes over files of the same names; a directory that cannot be created

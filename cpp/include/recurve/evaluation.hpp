@@ -61,10 +61,18 @@ struct EvaluationSummary {
   double meanHausdorff = 0;
   double meanRms = 0;
   double meanMilliseconds = 0;
+  // Over every case of the row together: truth outliers, those left with no edge, and
+  // points left with no edge; recall and precision as in Metrics (1 when undefined).
+  std::size_t outliers = 0;
+  std::size_t outliersLeftOut = 0;
+  std::size_t leftOut = 0;
+  double outlierRecall = 1;
+  double outlierPrecision = 1;
 };
 
 inline constexpr const char* kAllClean = "all clean";
 inline constexpr const char* kAllNoisy = "all noisy";
+inline constexpr const char* kAllWithOutliers = "all with outliers";
 
 // Per algorithm (in the order evaluated): one row per feature class and noise level (the
 // classes of datasetClasses() first, in that order, then any others in order of first

@@ -46,6 +46,16 @@ struct Metrics {
   std::size_t cycles = 0;
   std::size_t truthCycles = 0;
   bool topologyCorrect = false;
+  // Outliers: points the truth marks as stray (they have no truth edge). Exactness and
+  // topology above are over the curve points, with the outliers and every edge at one set
+  // aside; these say how the outliers themselves were treated. Recall is the share of
+  // outliers left with no edge (1 when there are none); precision the share of points
+  // left with no edge that are outliers (1 when no point is left without one).
+  std::size_t truthOutliers = 0;
+  std::size_t outliersLeftOut = 0;
+  std::size_t leftOut = 0;  // distinct points with no reconstructed edge
+  double outlierRecall = 1;
+  double outlierPrecision = 1;
 };
 
 // Compares `edges` with `truth`, both over indices into `points`. Edges may come in any
@@ -53,7 +63,9 @@ struct Metrics {
 // for that earlier point in both sets, as in reconstruct()'s results. Throws InputError for
 // a non-finite point (with its index), an edge index out of range or an edge from a point
 // to itself.
+// `outliers` are indices of points the truth marks as stray; each must have no truth edge.
 Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vector<Edge>& edges,
-                               const std::vector<Edge>& truth);
+                               const std::vector<Edge>& truth,
+                               const std::vector<std::uint32_t>& outliers = {});
 
 }  // namespace recurve

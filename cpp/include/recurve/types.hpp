@@ -61,6 +61,10 @@ struct Result {
   // (auto on noisy samples): its own points, and edges over their indices. Else empty.
   std::vector<Point> proxyPoints;
   std::vector<Edge> proxyEdges;
+  // The points the algorithm left out as stray (outliers: no curve at the local spacing
+  // passes through them), as sorted caller indices; they have no edge. Empty for
+  // algorithms that do not look for them.
+  std::vector<std::uint32_t> outliers;
   // With Options::stages: the algorithm's steps in order, from the Delaunay triangulation
   // to the last, whose edges are `edges`. Else empty.
   std::vector<Stage> stages;

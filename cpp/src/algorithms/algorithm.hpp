@@ -20,6 +20,8 @@ struct AlgorithmOutput {
   // Optional: the denoised proxy (its own points, edges over them), for display.
   std::vector<Point> proxyPoints;
   std::vector<Edge> proxyEdges;
+  // Optional: vertex ids left out as stray points (they have no edge).
+  std::vector<std::uint32_t> outliers;
 };
 
 namespace local {

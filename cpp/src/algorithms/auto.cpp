@@ -24,6 +24,7 @@
 #include "algorithms/algorithm.hpp"
 #include "algorithms/noisy_order.hpp"
 #include "algorithms/sig/sig_graph.hpp"
+#include "algorithms/stray_points.hpp"
 
 namespace recurve {
 namespace {
@@ -303,8 +304,8 @@ void recordRegions(const DelaunayGraph& g, const std::vector<Edge>& edges,
   stages.record("regions", caption, edges, {}, std::move(noisy));
 }
 
-AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
-  const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
+// The clean rule, its repairs and the noisy regions' order, on samples with no stray ones.
+AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* stages) {
   AlgorithmOutput out;
   const sig::Lengths lengths = sig::measure(g);
   out.edges = sig::initialGraph(g, lengths, kCleanReach, stages).edges(g);
@@ -373,6 +374,59 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
   return out;
 }
 
+// Maps the output of a run over `part` (a triangulation of some of g's vertices, in the
+// order of `kept`) back to g's vertex ids.
+void toWhole(const DelaunayGraph& part, const std::vector<std::uint32_t>& kept,
+             std::vector<Edge>& edges) {
+  for (auto& [a, b] : edges) {
+    const std::uint32_t p = kept[part.inputIndex[a]], q = kept[part.inputIndex[b]];
+    a = std::min(p, q), b = std::max(p, q);
+  }
+}
+
+AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
+  const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
+  const bool findStray = paramOr(params, "outliers", 1) != 0;
+  std::vector<std::uint32_t> strays =
+      findStray ? stray::strayVertices(g) : std::vector<std::uint32_t>{};
+  if (stages) {
+    std::vector<Point> marked;
+    for (const std::uint32_t v : strays) marked.push_back(g.points[v]);
+    stages->record("outliers",
+                   !findStray ? "Outliers: off, so every sample is taken to lie on a curve"
+                   : strays.empty()
+                       ? "Outliers: none; every sample has neighbours at its own spacing"
+                       : "Outliers: " + std::to_string(strays.size()) +
+                             " samples (marked) lie further than " +
+                             formatNumber(stray::kSpacingJump) +
+                             " local spacings from every curve, in pieces of fewer than " +
+                             std::to_string(stray::kMinCurveSamples) + " samples, and are left out",
+                   {}, {}, std::move(marked));
+  }
+  if (strays.empty()) return runCurves(g, mode, stages);
+  // The rest as a triangulation of its own: the stray points' Delaunay edges are gone, and
+  // the curves' neighbourhoods are what they would be without them.
+  std::vector<char> isStray(g.vertexCount(), 0);
+  for (const std::uint32_t v : strays) isStray[v] = 1;
+  std::vector<std::uint32_t> kept;
+  std::vector<Point> points;
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
+    if (!isStray[v]) kept.push_back(v), points.push_back(g.points[v]);
+  const DelaunayGraph part = triangulate(points, false, VertexOrder::input);
+  StageRecorder partStages;
+  AlgorithmOutput out = runCurves(part, mode, stages ? &partStages : nullptr);
+  toWhole(part, kept, out.edges);
+  toWhole(part, kept, out.graphEdges);
+  if (stages)
+    for (Stage& stage : partStages.stages()) {
+      toWhole(part, kept, stage.edges);
+      stages->record(std::move(stage.id), std::move(stage.caption), std::move(stage.edges),
+                     std::move(stage.circles), std::move(stage.points));
+    }
+  out.outliers = std::move(strays);
+  return out;
+}
+
 }  // namespace
 
 const Algorithm& autoAlgorithm() {
@@ -384,7 +438,11 @@ const Algorithm& autoAlgorithm() {
        {{"denoise", "denoise (0 off, 1 auto, 2 on)",
          "Whether samples are ordered along the denoised proxy: never, only where the clean "
          "rule's curves end in a zigzag (auto), or everywhere.",
-         1, 0, 2, false}}},
+         1, 0, 2, false},
+        {"outliers", "outliers (0 off, 1 auto)",
+         "Whether stray points, which no curve at the local spacing passes through, are left "
+         "out (auto) or taken to lie on a curve (off).",
+         1, 0, 1, false}}},
       false,
       runAuto};
   return algorithm;

@@ -186,6 +186,8 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   result.graphEdges = toCallerEdges(out.graphEdges);
   result.proxyPoints = scaled(out.proxyPoints, -e);
   result.proxyEdges = std::move(out.proxyEdges);
+  for (const std::uint32_t v : out.outliers) result.outliers.push_back(graph.inputIndex[v]);
+  std::sort(result.outliers.begin(), result.outliers.end());
   // Walked over the vertex ids, in the order extractPolylines gives over result.edges.
   result.polylines = extractPolylines(graph.vertexCount(), out.edges, graph.inputIndex);
   result.warnings = std::move(out.warnings);

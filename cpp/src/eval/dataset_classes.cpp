@@ -38,6 +38,11 @@ struct ClassDefinition {
   std::vector<std::string> shapes;  // names for shapeNamed
   bool variableDensity = false;
   std::vector<NoiseLevel> noise{{"", 0}};
+  // Stray points as a share of the curve samples, drawn per case from [min, max].
+  double minOutliers = 0, maxOutliers = 0;
+  // Sampled densely only: four sparse spacings are a quarter of the diagonal, which leaves
+  // most shapes no room for a stray point.
+  bool denseOnly = false;
 };
 
 const std::vector<ClassDefinition>& classDefinitions() {
@@ -63,6 +68,15 @@ const std::vector<ClassDefinition>& classDefinitions() {
        {"circle", "ellipse", "blob3", "peanut", "fourier", "arc", "sine", "annulus"},
        false,
        {{"low", 0.003}, {"mid", 0.01}, {"high", 0.03}}},
+      // Shapes of the other classes: closed, open, several curves, corners, a junction.
+      {"outliers",
+       {"blob5", "ellipse", "peanut", "sine", "hook", "spiral", "rings", "circle-line", "smiley",
+        "star5", "l-shape", "t-junction"},
+       false,
+       {{"", 0}, {"low", 0.003}},
+       0.01,
+       0.10,
+       true},
   };
   return classes;
 }
@@ -89,11 +103,14 @@ std::vector<DatasetCase> generateDataset(std::uint64_t seed) {
       Random shapeRandom(deriveSeed(seed, {c, s}));
       const Shape raw = shapeNamed(definition.shapes[s])(shapeRandom);
       const Shape shape = normalise(raw, 2 * kPi * shapeRandom.uniform());
-      for (std::size_t d = 0; d < samplings.size(); ++d) {
+      for (std::size_t d = 0; d < (definition.denseOnly ? 1 : samplings.size()); ++d) {
         for (std::size_t k = 0; k < definition.noise.size(); ++k) {
           Random random(deriveSeed(seed, {c, s, d + 1, k + 1}));
+          const double rate = definition.maxOutliers > 0
+                                  ? random.uniform(definition.minOutliers, definition.maxOutliers)
+                                  : 0.0;
           DatasetCase item = makeCase(shape, samplings[d].spacing, definition.variableDensity,
-                                      definition.noise[k].sigma, random);
+                                      definition.noise[k].sigma, random, rate);
           item.featureClass = definition.name;
           item.shape = definition.shapes[s];
           item.sampling = samplings[d].name;

@@ -30,7 +30,7 @@ std::vector<CaseEvaluation> evaluateDataset(
       } catch (const std::exception& failure) {  // CGAL failures derive from std::exception
         e.error = failure.what();
       }
-      e.metrics = evaluateReconstruction(c.points, edges, c.truth);
+      e.metrics = evaluateReconstruction(c.points, edges, c.truth, c.outliers);
       if (progress) progress(e);
       out.push_back(std::move(e));
     }
@@ -66,6 +66,9 @@ struct Accumulator {
     row.meanHausdorff += e.metrics.hausdorff;
     row.meanRms += e.metrics.rms;
     row.meanMilliseconds += e.milliseconds;
+    row.outliers += e.metrics.truthOutliers;
+    row.outliersLeftOut += e.metrics.outliersLeftOut;
+    row.leftOut += e.metrics.leftOut;
   }
   EvaluationSummary finish() const {
     EvaluationSummary r = row;
@@ -78,6 +81,10 @@ struct Accumulator {
     r.meanHausdorff /= n;
     r.meanRms /= n;
     r.meanMilliseconds /= n;
+    if (r.outliers > 0)
+      r.outlierRecall = static_cast<double>(r.outliersLeftOut) / static_cast<double>(r.outliers);
+    if (r.leftOut > 0)
+      r.outlierPrecision = static_cast<double>(r.outliersLeftOut) / static_cast<double>(r.leftOut);
     return r;
   }
 };
@@ -93,7 +100,7 @@ std::vector<EvaluationSummary> summariseEvaluation(const std::vector<DatasetCase
 
   std::vector<std::string> order;  // algorithms as evaluated
   std::map<std::string, std::map<std::tuple<std::size_t, double>, Accumulator>> groups;
-  std::map<std::string, Accumulator> clean, noisy;
+  std::map<std::string, Accumulator> clean, noisy, stray;
   for (const CaseEvaluation& e : results) {
     if (std::find(order.begin(), order.end(), e.algorithm) == order.end())
       order.push_back(e.algorithm);
@@ -103,9 +110,15 @@ std::vector<EvaluationSummary> summariseEvaluation(const std::vector<DatasetCase
     group.row.featureClass = c.featureClass;
     group.row.noise = c.noise;
     group.add(e);
-    Accumulator& total = c.noise > 0 ? noisy[e.algorithm] : clean[e.algorithm];
+    // Cases with stray points have a total of their own, so the clean and noisy totals
+    // stay comparable with datasets that have none.
+    Accumulator& total = !c.outliers.empty() ? stray[e.algorithm]
+                         : c.noise > 0       ? noisy[e.algorithm]
+                                             : clean[e.algorithm];
     total.row.algorithm = e.algorithm;
-    total.row.featureClass = c.noise > 0 ? kAllNoisy : kAllClean;
+    total.row.featureClass = !c.outliers.empty() ? kAllWithOutliers
+                             : c.noise > 0       ? kAllNoisy
+                                                 : kAllClean;
     total.add(e);
   }
   std::vector<EvaluationSummary> out;
@@ -113,6 +126,7 @@ std::vector<EvaluationSummary> summariseEvaluation(const std::vector<DatasetCase
     for (const auto& entry : groups[id]) out.push_back(entry.second.finish());
     if (clean.count(id)) out.push_back(clean[id].finish());
     if (noisy.count(id)) out.push_back(noisy[id].finish());
+    if (stray.count(id)) out.push_back(stray[id].finish());
   }
   return out;
 }

@@ -153,14 +153,31 @@ Topology topology(std::size_t vertexCount, std::size_t distinct, const std::vect
 }  // namespace
 
 Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vector<Edge>& edges,
-                               const std::vector<Edge>& truth) {
+                               const std::vector<Edge>& truth,
+                               const std::vector<std::uint32_t>& outliers) {
   validatePoints(points);
   const std::vector<std::uint32_t> first = firstOccurrences(points);
   const std::vector<Edge> mine = canonicalEdges(edges, first, "reconstructed");
   const std::vector<Edge> theirs = canonicalEdges(truth, first, "truth");
+  std::vector<char> stray(points.size(), 0);
+  for (std::size_t k = 0; k < outliers.size(); ++k) {
+    const std::uint32_t i = outliers[k];
+    if (i >= points.size())
+      throw InputError("outlier " + std::to_string(k) + " (" + std::to_string(i) +
+                       ") refers past the last of " + std::to_string(points.size()) + " points");
+    stray[first[i]] = 1;
+  }
+  for (const auto& [a, b] : theirs)
+    if (stray[a] || stray[b])
+      throw InputError("truth edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                       ") touches a point the truth marks as an outlier");
+  // The curves alone: the outliers and every edge at one set aside.
+  std::vector<Edge> curveEdges;
+  for (const auto& e : mine)
+    if (!stray[e.first] && !stray[e.second]) curveEdges.push_back(e);
 
   Metrics m;
-  m.exact = mine == theirs;
+  m.exact = curveEdges == theirs;
   m.edges = mine.size();
   m.truthEdges = theirs.size();
   std::vector<Edge> common;
@@ -174,10 +191,25 @@ Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vect
 
   measureDistances(points, mine, theirs, m);
 
-  std::size_t distinct = 0;
-  for (std::uint32_t i = 0; i < first.size(); ++i) distinct += first[i] == i ? 1 : 0;
-  const Topology got = topology(points.size(), distinct, mine);
-  const Topology want = topology(points.size(), distinct, theirs);
+  std::size_t distinct = 0, distinctStray = 0;
+  for (std::uint32_t i = 0; i < first.size(); ++i) {
+    distinct += first[i] == i ? 1 : 0;
+    distinctStray += first[i] == i && stray[i] ? 1 : 0;
+  }
+  std::vector<char> hasEdge(points.size(), 0);
+  for (const auto& [a, b] : mine) hasEdge[a] = hasEdge[b] = 1;
+  for (std::uint32_t i = 0; i < first.size(); ++i) {
+    if (first[i] != i) continue;
+    m.truthOutliers += stray[i] ? 1 : 0;
+    m.leftOut += hasEdge[i] ? 0 : 1;
+    m.outliersLeftOut += stray[i] && !hasEdge[i] ? 1 : 0;
+  }
+  if (m.truthOutliers > 0)
+    m.outlierRecall = static_cast<double>(m.outliersLeftOut) / static_cast<double>(m.truthOutliers);
+  if (m.leftOut > 0)
+    m.outlierPrecision = static_cast<double>(m.outliersLeftOut) / static_cast<double>(m.leftOut);
+  const Topology got = topology(points.size(), distinct - distinctStray, curveEdges);
+  const Topology want = topology(points.size(), distinct - distinctStray, theirs);
   m.curves = got.curves;
   m.openEnds = got.openEnds;
   m.manifold = got.manifold;

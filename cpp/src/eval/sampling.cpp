@@ -121,10 +121,45 @@ void sampleCurve(const Curve& curve, double spacing, const SpacingProfile& profi
   if (curve.closed) out.join(chain.back(), chain.front());
 }
 
+// The squared distance from p to the segment ab.
+double squaredToSegment(const Point& p, const Point& a, const Point& b) {
+  const double ux = b.x - a.x, uy = b.y - a.y, wx = p.x - a.x, wy = p.y - a.y;
+  const double length = ux * ux + uy * uy;
+  const double t = length > 0 ? std::clamp((wx * ux + wy * uy) / length, 0.0, 1.0) : 0.0;
+  const double dx = wx - t * ux, dy = wy - t * uy;
+  return dx * dx + dy * dy;
+}
+
+// Uniform points over the bounding box grown by 10% (5% a side), each at least
+// `clearance` from every truth edge of the clean samples; fewer when the box has too
+// little room (the draws are bounded, so every seed ends).
+std::vector<Point> strayPoints(const GraphBuilder& clean, std::size_t count, double clearance,
+                               Random& random) {
+  double minX = clean.points[0].x, maxX = minX, minY = clean.points[0].y, maxY = minY;
+  for (const Point& p : clean.points) {
+    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
+  }
+  const double growX = (maxX - minX) / 20, growY = (maxY - minY) / 20;
+  std::vector<Point> out;
+  for (std::size_t draws = 0; out.size() < count && draws < 200 * count; ++draws) {
+    const Point p{random.uniform(minX - growX, maxX + growX),
+                  random.uniform(minY - growY, maxY + growY)};
+    bool clear = true;
+    for (const auto& [a, b] : clean.edges)
+      if (squaredToSegment(p, clean.points[a], clean.points[b]) < clearance * clearance) {
+        clear = false;
+        break;
+      }
+    if (clear) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace
 
 DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, double noise,
-                     Random& random) {
+                     Random& random, double outlierRate) {
   SpacingProfile profile = [](double) { return 1.0; };
   if (variableDensity) {
     // Spacing from 0.5x to 1.5x the base along the curve: a 3x variation.
@@ -133,6 +168,13 @@ DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, d
   }
   GraphBuilder graph;
   for (const Curve& curve : shape) sampleCurve(curve, spacing, profile, random.uniform(), graph);
+  const std::size_t curveSamples = graph.points.size();
+  std::vector<Point> strays;
+  if (outlierRate > 0) {
+    const auto count = static_cast<std::size_t>(
+        std::max(1.0, std::floor(outlierRate * static_cast<double>(curveSamples) + 0.5)));
+    strays = strayPoints(graph, count, kOutlierClearance * spacing, random);
+  }
 
   if (noise > 0) {
     const double sigma = noise * boundingDiagonal(graph.points);
@@ -142,6 +184,7 @@ DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, d
     }
   }
 
+  graph.points.insert(graph.points.end(), strays.begin(), strays.end());
   // Fisher-Yates: order[k] is the vertex placed at position k.
   const std::size_t n = graph.points.size();
   std::vector<std::uint32_t> order(n), position(n);
@@ -160,6 +203,8 @@ DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, d
   }
   std::sort(out.truth.begin(), out.truth.end());
   out.truth.erase(std::unique(out.truth.begin(), out.truth.end()), out.truth.end());
+  for (std::size_t v = curveSamples; v < n; ++v) out.outliers.push_back(position[v]);
+  std::sort(out.outliers.begin(), out.outliers.end());
   return out;
 }
 

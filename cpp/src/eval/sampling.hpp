@@ -14,9 +14,13 @@ namespace recurve::datagen {
 // start to differ.
 constexpr double kDenseSpacing = 1.0 / 50;
 constexpr double kSparseSpacing = 1.0 / 16;
-// Samples, adds noise, shuffles: one finished case (its points, truth and noise; the
-// caller names it).
+// Stray points are at least this many spacings from every curve: closer, a stray point is
+// noise of that curve and may join it.
+constexpr double kOutlierClearance = 4;
+// Samples, adds noise and `outlierRate` times as many stray points (uniform over the
+// bounding box grown by 10%, each at least kOutlierClearance spacings from every curve),
+// shuffles: one finished case (its points, truth, outliers and noise; the caller names it).
 DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, double noise,
-                     Random& random);
+                     Random& random, double outlierRate = 0);
 
 }  // namespace recurve::datagen

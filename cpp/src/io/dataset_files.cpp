@@ -109,6 +109,16 @@ std::vector<DatasetIndexEntry> parseIndex(std::istream& input, const std::string
       entry.shape = item.get<std::string>("shape", "");
       entry.sampling = item.get<std::string>("sampling", "");
       entry.noise = item.get<double>("noise", 0.0);
+      if (const auto list = item.get_child_optional("outliers")) {
+        for (const auto& [unused, index] : *list) {
+          (void)unused;
+          const auto value = index.get_value_optional<std::uint32_t>();
+          if (!value || !index.empty())
+            throw Error(name + ": case " + std::to_string(out.size()) + ": field outliers: '" +
+                        excerptLine(index.data()) + "' is not a point index");
+          entry.outliers.push_back(*value);
+        }
+      }
     } catch (const pt::ptree_error& e) {
       throw Error(name + ": case " + std::to_string(out.size()) + ": " + e.what());
     }
@@ -134,7 +144,11 @@ void writeDatasetIndex(std::ostream& out, const std::vector<DatasetCase>& cases,
         .field("shape", c.shape)
         .field("sampling", c.sampling);
     entry.key("noise") << formatDouble(c.noise);
-    entry.field("points", c.points.size()).field("edges", c.truth.size()).close();
+    entry.field("points", c.points.size()).field("edges", c.truth.size());
+    entry.key("outliers") << "[";
+    for (std::size_t k = 0; k < c.outliers.size(); ++k) out << (k ? ", " : "") << c.outliers[k];
+    out << "]";
+    entry.close();
     out << (i + 1 < cases.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";
@@ -150,6 +164,10 @@ void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points) {
 
 void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges) {
   for (const auto& [a, b] : edges) out << a << " " << b << "\n";
+}
+
+void writeDatasetOutliers(std::ostream& out, const std::vector<std::uint32_t>& outliers) {
+  for (const std::uint32_t i : outliers) out << i << "\n";
 }
 
 std::vector<DatasetCase> loadDataset(const std::string& dirName) {
@@ -183,6 +201,13 @@ std::vector<DatasetCase> loadDataset(const std::string& dirName) {
     c.noise = entry.noise;
     c.points = loadPoints((dir / (entry.name + ".xy")).string()).points;
     c.truth = loadEdges((dir / (entry.name + ".gt")).string());
+    c.outliers = entry.outliers;
+    std::sort(c.outliers.begin(), c.outliers.end());
+    for (const std::uint32_t i : c.outliers)
+      if (i >= c.points.size())
+        throw FileError(indexPath.string() + ": case " + entry.name + ": outlier " +
+                        std::to_string(i) + " is past the last of its " +
+                        std::to_string(c.points.size()) + " points");
     cases.push_back(std::move(c));
   }
   return cases;
@@ -198,6 +223,9 @@ void writeDatasetFiles(const std::string& dirName, const std::vector<DatasetCase
     writeFile(dir / (c.name + ".xy"),
               [&](std::ostream& out) { writeDatasetPoints(out, c.points); });
     writeFile(dir / (c.name + ".gt"), [&](std::ostream& out) { writeDatasetEdges(out, c.truth); });
+    if (!c.outliers.empty())
+      writeFile(dir / (c.name + ".out"),
+                [&](std::ostream& out) { writeDatasetOutliers(out, c.outliers); });
   }
   writeFile(dir / "index.json", [&](std::ostream& out) { writeDatasetIndex(out, cases, seed); });
 }
