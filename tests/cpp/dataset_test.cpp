@@ -63,7 +63,7 @@ TEST(Dataset, SameSeedGivesTheSameCasesAndAnotherSeedDiffers) {
   EXPECT_EQ(differing, dataset().size());
 }
 
-TEST(Dataset, EveryTruthIsASimpleGraphCoveringEveryPoint) {
+TEST(Dataset, EveryTruthIsASimpleGraphCoveringEveryPointButTheOutliers) {
   std::set<std::string> names;
   for (const DatasetCase& c : dataset()) {
     EXPECT_TRUE(names.insert(c.name).second) << "duplicate name " << c.name;
@@ -74,7 +74,16 @@ TEST(Dataset, EveryTruthIsASimpleGraphCoveringEveryPoint) {
       ASSERT_LT(a, b) << c.name;
       ASSERT_LT(b, c.points.size()) << c.name;
     }
-    for (std::size_t d : degrees(c)) EXPECT_GE(d, 1u) << c.name << ": a point on no curve";
+    EXPECT_TRUE(std::is_sorted(c.outliers.begin(), c.outliers.end())) << c.name;
+    EXPECT_EQ(c.outliers.empty(), c.featureClass != "outliers") << c.name;
+    const std::set<std::uint32_t> stray(c.outliers.begin(), c.outliers.end());
+    const auto d = degrees(c);
+    for (std::uint32_t i = 0; i < d.size(); ++i) {
+      if (stray.count(i))
+        EXPECT_EQ(d[i], 0u) << c.name << ": an outlier on a curve";
+      else
+        EXPECT_GE(d[i], 1u) << c.name << ": a point on no curve";
+    }
     std::set<std::pair<double, double>> distinct;
     for (const Point& p : c.points) {
       EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << c.name;
@@ -111,7 +120,7 @@ TEST(Dataset, CleanTruthEdgesNeverCross) {
 
 TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
   const std::vector<std::string> expected{"smooth",    "open",    "components", "corners",
-                                          "crossings", "density", "noise"};
+                                          "crossings", "density", "noise",      "outliers"};
   EXPECT_EQ(datasetClasses(), expected);
   for (const std::string& featureClass : datasetClasses()) {
     std::map<std::string, std::set<std::pair<std::string, double>>> shapes;
@@ -122,7 +131,10 @@ TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
     for (const auto& [shape, variants] : shapes) {
       std::set<std::pair<std::string, double>> want;
       for (const char* sampling : {"dense", "sparse"}) {
-        if (featureClass == "noise") {
+        if (featureClass == "outliers") {
+          // Dense only (four sparse spacings leave no room), clean and lightly noisy.
+          if (std::string(sampling) == "dense") want = {{sampling, 0.0}, {sampling, 0.003}};
+        } else if (featureClass == "noise") {
           for (double sigma : {0.003, 0.01, 0.03}) want.insert({sampling, sigma});
         } else {
           want.insert({sampling, 0.0});
@@ -135,11 +147,41 @@ TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
 
 TEST(Dataset, DenseSamplingHasMorePointsThanSparse) {
   for (const DatasetCase& c : dataset()) {
-    if (c.sampling != "dense") continue;
+    if (c.sampling != "dense" || c.featureClass == "outliers") continue;
     std::string sparse = c.name;
     sparse.replace(sparse.rfind("-dense"), 6, "-sparse");
     EXPECT_GT(c.points.size(), 2 * findCase(sparse).points.size()) << c.name;
   }
+}
+
+TEST(Dataset, OutliersAreOneToTenPercentAndFourSpacingsFromEveryCurve) {
+  const double spacing = 1.0 / 50;  // dense, as a fraction of the diagonal
+  std::size_t cases = 0;
+  for (const DatasetCase& c : dataset()) {
+    if (c.featureClass != "outliers") continue;
+    ++cases;
+    const std::size_t curve = c.points.size() - c.outliers.size();
+    EXPECT_GE(c.outliers.size(), 1u) << c.name;
+    EXPECT_LE(c.outliers.size(), curve / 10 + 1) << c.name;
+    double minX = c.points[0].x, maxX = minX, minY = c.points[0].y, maxY = minY;
+    for (const Point& p : c.points) {
+      minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+      minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
+    }
+    const double diagonal = std::hypot(maxX - minX, maxY - minY);
+    for (const std::uint32_t o : c.outliers)
+      for (const auto& [a, b] : c.truth) {
+        // Distance to the truth segment; noise moved its ends by far less than a spacing.
+        const Point &p = c.points[o], &u = c.points[a], &v = c.points[b];
+        const double ux = v.x - u.x, uy = v.y - u.y;
+        const double t =
+            std::clamp(((p.x - u.x) * ux + (p.y - u.y) * uy) / (ux * ux + uy * uy), 0.0, 1.0);
+        const double d = std::hypot(p.x - u.x - t * ux, p.y - u.y - t * uy);
+        // The clean box's diagonal is 1; the outliers widen it by up to 10%.
+        EXPECT_GT(d, 3.5 * spacing * diagonal / 1.1) << c.name << ": outlier " << o;
+      }
+  }
+  EXPECT_GE(cases, 16u);
 }
 
 TEST(Dataset, InputOrderCarriesNoConnectivity) {

@@ -49,9 +49,33 @@ TEST(EvalCli, DatasetTableHasARowPerClassAndNoiseLevel) {
     labels.push_back(featureClass + "@" + noise);
   }
   const std::vector<std::string> expected{
-      "smooth@0",    "open@0",     "components@0", "corners@0",   "crossings@0", "density@0",
-      "noise@0.003", "noise@0.01", "noise@0.03",   "all clean@0", "all noisy@0"};
+      "smooth@0",       "open@0",      "components@0", "corners@0",          "crossings@0",
+      "density@0",      "noise@0.003", "noise@0.01",   "noise@0.03",         "outliers@0",
+      "outliers@0.003", "all clean@0", "all noisy@0",  "all with outliers@0"};
   EXPECT_EQ(labels, expected);
+}
+
+TEST(EvalCli, OutliersAreRecordedInTheIndexAndScoredApart) {
+  const std::string dir = testing::TempDir() + "recurve-eval-outliers";
+  ASSERT_EQ(run("dataset " + dir + " --seed 3 --force").status, 0);
+  std::ifstream index(dir + "/index.json");
+  const std::string text((std::istreambuf_iterator<char>(index)), {});
+  EXPECT_NE(text.find("\"outliers\": ["), std::string::npos);
+  const CliRun r = run("eval " + dir + " --algorithms auto:outliers=1,auto --format json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  // With the rule on, every point left without an edge is an outlier and most outliers are
+  // left so; off, every outlier is joined to a curve.
+  const auto on = r.out.find("\"algorithm\":\"auto (outliers=1)\",\"class\":\"all with outliers\"");
+  const auto off = r.out.find("\"algorithm\":\"auto\",\"class\":\"all with outliers\"");
+  ASSERT_NE(on, std::string::npos) << r.out.substr(0, 400);
+  ASSERT_NE(off, std::string::npos);
+  auto field = [&](std::size_t from, const std::string& name) {
+    const auto at = r.out.find("\"" + name + "\":", from) + name.size() + 3;
+    return std::stod(r.out.substr(at, r.out.find_first_of(",}", at) - at));
+  };
+  EXPECT_EQ(field(on, "outlierPrecision"), 1.0);
+  EXPECT_GE(field(on, "outlierRecall"), 0.7);  // measured 0.76 at seed 3
+  EXPECT_EQ(field(off, "outlierRecall"), 0.0);
 }
 
 TEST(EvalCli, SingleCaseWithTruthReportsExactness) {

@@ -386,7 +386,9 @@ void toWhole(const DelaunayGraph& part, const std::vector<std::uint32_t>& kept,
 
 AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
   const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
-  const bool findStray = paramOr(params, "outliers", 1) != 0;
+  // Off unless asked: on adaptively sampled outlines (a dense bend, then a sparse straight
+  // stretch) the rule still takes the first sparse sample for a stray one.
+  const bool findStray = paramOr(params, "outliers", 0) != 0;
   std::vector<std::uint32_t> strays =
       findStray ? stray::strayVertices(g) : std::vector<std::uint32_t>{};
   if (stages) {
@@ -441,8 +443,8 @@ const Algorithm& autoAlgorithm() {
          1, 0, 2, false},
         {"outliers", "outliers (0 off, 1 auto)",
          "Whether stray points, which no curve at the local spacing passes through, are left "
-         "out (auto) or taken to lie on a curve (off).",
-         1, 0, 1, false}}},
+         "out (auto) or taken to lie on a curve (off, the default).",
+         0, 0, 1, false}}},
       false,
       runAuto};
   return algorithm;
