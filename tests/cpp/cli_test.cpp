@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <streambuf>
@@ -77,7 +78,7 @@ TEST(PointIo, ControlBytesInANumberLineAreRefusedWithTheLine) {
   EXPECT_NE(message.find("control byte \\x00"), std::string::npos) << message;
   EXPECT_EQ(parseFailure("0 0\n\x1b[2J1 0\n").first, 2u);
   EXPECT_EQ(parseFailure("0 0\n1\x7f 0\n").first, 2u);
-  EXPECT_EQ(parseFailure("0 0\n1\r0 0\n").first, 2u);  // only a final CR is a line ending
+  EXPECT_EQ(parseFailure("0 0\n1\x0b0 0\n").first, 2u);  // a vertical tab is no line end
   // Comments may hold anything; tabs separate numbers.
   EXPECT_EQ(parse(std::string("# \0\x1b\n1\t2\n", 9)).points.size(), 1u);
   std::istringstream edges(
@@ -85,6 +86,65 @@ TEST(PointIo, ControlBytesInANumberLineAreRefusedWithTheLine) {
                   "2 3\n",
                   10));
   EXPECT_THROW(recurve::parseEdges(edges), recurve::ParseError);
+}
+
+TEST(PointIo, OnlyDecimalNumbersAreRead) {
+  // strtod alone reads hexadecimal, which docs/formats.md (and the app) do not allow.
+  for (const char* bad : {"0x1p3 0", "0 0X10", "1 0x.8p1", "1e 2", ". 1", "1.2.3 0", "1e5.5 0"}) {
+    const auto [line, message] = parseFailure(std::string("0 0\n") + bad + "\n");
+    EXPECT_EQ(line, 2u) << bad;
+    EXPECT_NE(message.find("not a number pair"), std::string::npos) << bad << ": " << message;
+  }
+  const auto good = parse("5. -.25\n+1e3 2E-2\n-0 7\n");
+  ASSERT_EQ(good.points.size(), 3u);
+  EXPECT_EQ(good.points[0].x, 5);
+  EXPECT_EQ(good.points[0].y, -0.25);
+  EXPECT_EQ(good.points[1].x, 1000);
+  EXPECT_EQ(good.points[1].y, 0.02);
+  // The spellings of infinity and NaN are read, for validation to refuse with the point.
+  EXPECT_TRUE(std::isinf(parse("inf -Infinity\n").points[0].x));
+  // Truth indices are decimal digits only, as the app reads them.
+  for (const char* bad : {"0x1 2", "1e0 2", "1.0 2", "+1 2", "-0 2"}) {
+    std::istringstream edges(std::string("0 1\n") + bad + "\n");
+    EXPECT_THROW(recurve::parseEdges(edges), recurve::ParseError) << bad;
+  }
+  std::istringstream padded("007 8\n");
+  EXPECT_EQ(recurve::parseEdges(padded), (std::vector<recurve::Edge>{{7, 8}}));
+}
+
+std::string utf16(const std::u16string& text, bool littleEndian) {
+  std::string out = littleEndian ? "\xFF\xFE" : "\xFE\xFF";
+  for (const char16_t unit : text) {
+    const char low = static_cast<char>(unit & 0xFF), high = static_cast<char>(unit >> 8);
+    out += littleEndian ? std::string{low, high} : std::string{high, low};
+  }
+  return out;
+}
+
+TEST(PointIo, Utf16WithItsByteOrderMarkAndEveryLineEndAreRead) {
+  // As the app reads files: LF, CRLF and a lone CR each end a line.
+  const auto lines = parse("0 0\r1 0\r\n# c\r\r2 3\n4 5");
+  ASSERT_EQ(lines.points.size(), 4u);
+  EXPECT_EQ(lines.lines, (std::vector<std::size_t>{1, 2, 5, 6}));
+  EXPECT_EQ(parseFailure("0 0\r1\r").first, 2u);
+  for (const bool little : {true, false}) {
+    const auto parsed = parse(utf16(u"# caf\u00e9 \U0001F600\r\n0.5 1\r2,3\n", little));
+    ASSERT_EQ(parsed.points.size(), 2u) << little;
+    EXPECT_EQ(parsed.points[0].x, 0.5);
+    EXPECT_EQ(parsed.points[1].y, 3);
+    EXPECT_EQ(parsed.lines, (std::vector<std::size_t>{2, 3}));
+    const auto [line, message] = parseFailure(utf16(u"0 0\n1 \u00e9\n", little));
+    EXPECT_EQ(line, 2u);
+    EXPECT_NE(message.find("\\xC3\\xA9"), std::string::npos) << message;   // quoted as UTF-8
+    EXPECT_EQ(parseFailure(utf16(u"0 0\n", little) + "\x31").first, 2u);   // half a unit
+    EXPECT_EQ(parseFailure(utf16(u"0 0\n\xD800 1\n", little)).first, 2u);  // lone surrogate
+  }
+  // Without its byte order mark UTF-16 is not told apart from binary: its NULs are refused.
+  EXPECT_NE(parseFailure(std::string("0\0 \0"
+                                     "0\0\n\0",
+                                     8))
+                .second.find("control byte"),
+            std::string::npos);
 }
 
 TEST(PointIo, LongLineIsRefusedWithABoundedEscapedExcerpt) {

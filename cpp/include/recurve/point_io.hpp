@@ -35,16 +35,18 @@ struct ParsedPoints {
   std::vector<std::size_t> lines;  // 1-based source line of each point
 };
 
-// One point per line: `x y`, separated by whitespace or a comma. Blank lines and lines
-// starting with '#' are skipped; a leading UTF-8 BOM and CR line endings are accepted, and
-// the last line needs no newline. Non-finite values are parsed (validation reports them
-// with their index). Control bytes (NUL, ESC, ...) in a point line, a line longer than
-// kMaxLineBytes, more than kMaxInputBytes or kMaxInputPoints are a ParseError; messages
-// quote the line only as excerptLine() does.
+// One point per line: `x y` in decimal (no hexadecimal), separated by whitespace or a
+// comma. Blank lines and lines starting with '#' are skipped. The text is UTF-8 (a leading
+// BOM is skipped) or UTF-16 of either byte order when it starts with that BOM; LF, CRLF
+// and a lone CR end lines, and the last line needs no newline (docs/formats.md).
+// Non-finite values are parsed (validation reports them with their index). Control bytes
+// (NUL, ESC, ...) in a point line, a line longer than kMaxLineBytes, more than
+// kMaxInputBytes or kMaxInputPoints are a ParseError; messages quote the line only as
+// excerptLine() does.
 ParsedPoints parsePoints(std::istream& in);
 
-// Ground-truth edges, one `i j` pair per line (0-based), '#' comments allowed; the same
-// limits, with kMaxInputEdges.
+// Ground-truth edges, one `i j` pair of decimal digits per line (0-based), '#' comments
+// allowed; the same text rules and limits, with kMaxInputEdges.
 std::vector<Edge> parseEdges(std::istream& in);
 
 // At most about 60 characters of `line` for a message: bytes outside printable ASCII as

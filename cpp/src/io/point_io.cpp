@@ -1,6 +1,7 @@
 #include "recurve/point_io.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,27 +15,31 @@ namespace recurve {
 namespace {
 
 // Reads lines of at most kMaxLineBytes from at most kMaxInputBytes of a stream, straight
-// from its buffer so that a line without end is never held whole.
+// from its buffer so that a line without end is never held whole. The text is UTF-8, or
+// UTF-16 (either byte order) when it starts with that byte order mark, decoded here to
+// UTF-8; LF, CRLF and a lone CR each end a line. The app reads files by the same rule.
 class LineReader {
  public:
   explicit LineReader(std::istream& in) : buffer_(in.rdbuf()) {}
 
-  // The next line without its '\n'; false at the end. A last line without '\n' counts.
+  // The next line without its end; false at the end. A last line without one counts.
   bool next(std::string& line) {
     line.clear();
     if (!buffer_ || ended_) return false;
+    if (lineNo_ == 0) detectEncoding();
     ++lineNo_;
     for (;;) {
-      const int c = buffer_->sbumpc();
-      if (c == std::char_traits<char>::eof()) {
+      const int c = nextByte();
+      if (c == kEnd) {
         ended_ = true;
         return !line.empty();
       }
-      if (++bytes_ > kMaxInputBytes)
-        throw ParseError(
-            "input is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB, the limit",
-            lineNo_);
       if (c == '\n') return true;
+      if (c == '\r') {
+        const int after = nextByte();
+        if (after != '\n' && after != kEnd) lookahead_ = after;
+        return true;
+      }
       if (line.size() == kMaxLineBytes)
         throw ParseError("line is longer than " + std::to_string(kMaxLineBytes) +
                              " bytes, the limit: '" + excerptLine(line) + "'",
@@ -46,7 +51,92 @@ class LineReader {
   std::size_t lineNo() const { return lineNo_; }
 
  private:
+  static constexpr int kEnd = std::char_traits<char>::eof();
+  enum class Encoding { utf8, utf16le, utf16be };
+
+  int rawByte() {
+    const int c = buffer_->sbumpc();
+    if (c != kEnd && ++bytes_ > kMaxInputBytes)
+      throw ParseError(
+          "input is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB, the limit",
+          std::max<std::size_t>(lineNo_, 1));
+    return c;
+  }
+
+  // Looks at the first two bytes for a UTF-16 byte order mark; anything else is kept to
+  // be read as UTF-8 (a UTF-8 mark is dropped with the first line's other checks).
+  void detectEncoding() {
+    const int first = rawByte();
+    if (first != 0xFF && first != 0xFE) {
+      if (first != kEnd) pending_.push_back(static_cast<char>(first));
+      return;
+    }
+    const int second = rawByte();
+    if (first == 0xFF && second == 0xFE) {
+      encoding_ = Encoding::utf16le;
+    } else if (first == 0xFE && second == 0xFF) {
+      encoding_ = Encoding::utf16be;
+    } else {
+      pending_.push_back(static_cast<char>(first));
+      if (second != kEnd) pending_.push_back(static_cast<char>(second));
+    }
+  }
+
+  int unit16() {
+    const int a = rawByte();
+    if (a == kEnd) return kEnd;
+    const int b = rawByte();
+    if (b == kEnd)
+      throw ParseError("UTF-16 text ends in the middle of a character",
+                       std::max<std::size_t>(lineNo_, 1));
+    return encoding_ == Encoding::utf16le ? (a | b << 8) : (a << 8 | b);
+  }
+
+  // The next byte of the text as UTF-8.
+  int nextByte() {
+    if (lookahead_ != kEnd) {
+      const int c = lookahead_;
+      lookahead_ = kEnd;
+      return c;
+    }
+    if (pendingAt_ < pending_.size()) return static_cast<unsigned char>(pending_[pendingAt_++]);
+    pending_.clear();
+    pendingAt_ = 0;
+    if (encoding_ == Encoding::utf8) return rawByte();
+    const int unit = unit16();
+    if (unit == kEnd) return kEnd;
+    std::uint32_t code = static_cast<std::uint32_t>(unit);
+    if (unit >= 0xDC00 && unit <= 0xDFFF)
+      throw ParseError("UTF-16 text has a lone low surrogate", lineNo_);
+    if (unit >= 0xD800 && unit <= 0xDBFF) {
+      const int low = unit16();
+      if (low < 0xDC00 || low > 0xDFFF)
+        throw ParseError("UTF-16 text has a lone high surrogate", lineNo_);
+      code = 0x10000 + ((code - 0xD800) << 10) + (static_cast<std::uint32_t>(low) - 0xDC00);
+    }
+    appendUtf8(code);
+    return static_cast<unsigned char>(pending_[pendingAt_++]);
+  }
+
+  void appendUtf8(std::uint32_t code) {
+    auto put = [this](std::uint32_t byte) { pending_.push_back(static_cast<char>(byte)); };
+    if (code < 0x80) {
+      put(code);
+    } else if (code < 0x800) {
+      put(0xC0 | code >> 6), put(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      put(0xE0 | code >> 12), put(0x80 | (code >> 6 & 0x3F)), put(0x80 | (code & 0x3F));
+    } else {
+      put(0xF0 | code >> 18), put(0x80 | (code >> 12 & 0x3F)), put(0x80 | (code >> 6 & 0x3F));
+      put(0x80 | (code & 0x3F));
+    }
+  }
+
   std::streambuf* buffer_;
+  Encoding encoding_ = Encoding::utf8;
+  std::string pending_;  // decoded bytes not yet returned
+  std::size_t pendingAt_ = 0;
+  int lookahead_ = kEnd;  // the byte read after a CR to see whether an LF follows
   bool ended_ = false;
   std::size_t lineNo_ = 0;
   std::uint64_t bytes_ = 0;
@@ -54,10 +144,9 @@ class LineReader {
 
 bool isControl(unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7F; }
 
-// Strips a trailing CR and, on the first line, a UTF-8 byte order mark, then refuses
-// control bytes: strtod would stop at a NUL and read "1\0009" as 1.
+// Strips, on the first line, a UTF-8 byte order mark, then refuses control bytes: strtod
+// would stop at a NUL and read "1\0009" as 1.
 void normaliseLine(std::string& line, std::size_t lineNo) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
   if (lineNo == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
   const auto bad = std::find_if(line.begin(), line.end(),
                                 [](char c) { return isControl(static_cast<unsigned char>(c)); });
@@ -89,12 +178,52 @@ std::vector<std::string> fields(const std::string& line) {
   return out;
 }
 
+bool allDigits(const std::string& text, std::size_t from, std::size_t to) {
+  return from < to && std::all_of(text.begin() + static_cast<std::ptrdiff_t>(from),
+                                  text.begin() + static_cast<std::ptrdiff_t>(to),
+                                  [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The numbers docs/formats.md allows, as the app's parser reads them: an optional sign,
+// decimal digits with an optional point, an optional exponent. strtod alone would also
+// take hexadecimal ("0x1p3"). The spellings of infinity and NaN pass, so that validation
+// refuses them naming the point.
+bool isDecimal(const std::string& text) {
+  std::size_t at = text.size() > 0 && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  std::string word;
+  for (std::size_t k = at; k < text.size(); ++k)
+    word += static_cast<char>(std::tolower(static_cast<unsigned char>(text[k])));
+  if (word == "inf" || word == "infinity" || word == "nan") return true;
+  const std::size_t exponent = text.find_first_of("eE", at);
+  const std::size_t mantissaEnd = exponent == std::string::npos ? text.size() : exponent;
+  if (exponent != std::string::npos) {
+    std::size_t digits = exponent + 1;
+    if (digits < text.size() && (text[digits] == '+' || text[digits] == '-')) ++digits;
+    if (!allDigits(text, digits, text.size())) return false;
+  }
+  const std::size_t point = text.find('.', at);
+  if (point == std::string::npos || point >= mantissaEnd) return allDigits(text, at, mantissaEnd);
+  const bool before = point == at || allDigits(text, at, point);
+  const bool after = point + 1 == mantissaEnd || allDigits(text, point + 1, mantissaEnd);
+  return before && after && mantissaEnd - at > 1;
+}
+
 bool parseNumber(const std::string& text, double& value) {
+  if (!isDecimal(text)) return false;
   errno = 0;
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   // Overflow to ±inf is kept (validation reports it); an empty or partial parse is not.
   return end != text.c_str() && end == text.c_str() + text.size();
+}
+
+// A point index in a truth file: decimal digits only, as the app reads them.
+bool parseIndex(const std::string& text, std::uint32_t& value) {
+  if (!allDigits(text, 0, text.size()) || text.size() > 10) return false;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (v > 4294967295ull) return false;
+  value = static_cast<std::uint32_t>(v);
+  return true;
 }
 
 // Calls `line(text, lineNo)` for each line that is neither blank nor a comment.
@@ -158,17 +287,14 @@ std::vector<Edge> parseEdges(std::istream& in) {
   std::vector<Edge> out;
   forEachDataLine(in, [&](const std::string& line, std::size_t lineNo) {
     const auto f = fields(line);
-    double a = 0, b = 0;
-    auto isIndex = [](double v) { return v >= 0 && v <= 4294967295.0 && v == std::floor(v); };
-    if (f.size() != 2 || !parseNumber(f[0], a) || !parseNumber(f[1], b) || !isIndex(a) ||
-        !isIndex(b) || a == b) {
+    std::uint32_t i = 0, j = 0;
+    if (f.size() != 2 || !parseIndex(f[0], i) || !parseIndex(f[1], j) || i == j) {
       throw ParseError("expected an edge `i j` of two different non-negative integers: '" +
                            excerptLine(line) + "'",
                        lineNo);
     }
     if (out.size() == kMaxInputEdges)
       throw ParseError("more than " + std::to_string(kMaxInputEdges) + " edges, the limit", lineNo);
-    const auto i = static_cast<std::uint32_t>(a), j = static_cast<std::uint32_t>(b);
     out.emplace_back(std::min(i, j), std::max(i, j));
   });
   return out;
