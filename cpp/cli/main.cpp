@@ -80,7 +80,8 @@ void printHelp(std::ostream& out) {
          "  recurve dataset OUTDIR [--seed S] [--force]\n"
          "                          write the ground-truth benchmark: NAME.xy, NAME.gt (`i j`\n"
          "                          per line, 0-based) and index.json (class, noise, sampling);\n"
-         "                          an OUTDIR that is not empty needs --force to be written over\n"
+         "                          an OUTDIR that is not empty needs --force to be written over;\n"
+         "                          a run into the same OUTDIR at the same time fails, not mixes\n"
          "  recurve eval DATASET_DIR [--algorithms a,b,...] [--format markdown|csv|json]\n"
          "                          run every algorithm on every case of a dataset; per\n"
          "                          algorithm and feature class: percent exact, percent with\n"
@@ -415,7 +416,7 @@ int runDataset(int argc, char** argv) {
       throw Error(outdir + ": not empty; pass --force to write the dataset over it");
   }
   const std::vector<DatasetCase> cases = generateDataset(seed);
-  writeDatasetFiles(outdir, cases, seed);
+  writeDatasetFiles(outdir, cases, seed, force ? DatasetWrite::overwrite : DatasetWrite::fresh);
   std::cerr << "recurve: wrote " << cases.size() << " cases to " << outdir << "\n";
   return 0;
 }

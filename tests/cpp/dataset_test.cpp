@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -239,6 +240,42 @@ TEST(Dataset, IndexParsesBackAndRejectsGarbage) {
   EXPECT_THROW(parseDatasetIndex(badName), Error);
 }
 
+// The message parseDatasetIndex gives for `text`, or "" when it parses.
+std::string indexFailure(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    parseDatasetIndex(in);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Dataset, IndexFieldsOfTheWrongKindAreRefusedByName) {
+  const std::string head = "{\"cases\": [{\"name\": \"a\", \"class\": \"smooth\"}, {";
+  EXPECT_EQ(indexFailure(head + "\"name\": \"b\", \"class\": \"c\", \"noise\": 0.01}]}"), "");
+  // Boost reads a value it cannot convert as the default, 0, unless told otherwise.
+  EXPECT_EQ(indexFailure(head + "\"name\": \"b\", \"class\": \"c\", \"noise\": \"abc\"}]}"),
+            "index.json: cases[1].noise must be a number, got 'abc'");
+  EXPECT_EQ(indexFailure(head + "\"name\": \"b\", \"class\": \"c\", \"noise\": 1e999}]}"),
+            "index.json: cases[1].noise must be a finite number of at least 0, got '1e999'");
+  EXPECT_NE(indexFailure(head + "\"name\": \"b\", \"class\": \"c\", \"noise\": \"0x1\"}]}"), "");
+  EXPECT_NE(indexFailure(head + "\"name\": \"b\", \"class\": \"c\", \"noise\": [1]}]}"), "");
+  // A NUL would cut the file name short: "b\0x" would open b.xy.
+  EXPECT_EQ(indexFailure(head + "\"name\": \"b\\u0000x\", \"class\": \"c\"}]}"),
+            "index.json: cases[1].name holds a control character: 'b\\x00x'");
+  EXPECT_EQ(indexFailure(head + "\"class\": \"c\"}]}"), "index.json: cases[1].name is missing");
+  EXPECT_EQ(indexFailure(head + "\"name\": {\"x\": 1}, \"class\": \"c\"}]}"),
+            "index.json: cases[1].name must be a string");
+  EXPECT_EQ(indexFailure("{\"cases\": \"x\"}"),
+            "index.json: \"cases\" must be a non-empty array of cases, got 'x'");
+  EXPECT_EQ(indexFailure("{\"cases\": []}"),
+            "index.json: \"cases\" must be a non-empty array of cases, got an empty array");
+  EXPECT_EQ(indexFailure("{\"cases\": {\"a\": {\"name\": \"a\", \"class\": \"c\"}}}"),
+            "index.json: \"cases\" must be a non-empty array of cases, got an object");
+  EXPECT_EQ(indexFailure("{\"cases\": [\"a\"]}"), "index.json: cases[0] must be an object");
+}
+
 int runCli(const std::string& args) {
   const int status = std::system((std::string(RECURVE_CLI) + " " + args + " 2>/dev/null").c_str());
   return WEXITSTATUS(status);
@@ -260,6 +297,56 @@ TEST(DatasetCli, WritesFilesThatParseBackToTheSameCases) {
     EXPECT_TRUE(samePoints(parsePoints(xy).points, expected[i].points)) << entries[i].name;
     EXPECT_EQ(parseEdges(gt), expected[i].truth) << entries[i].name;
   }
+}
+
+TEST(DatasetCli, ConcurrentRunsIntoOneFolderNeverMixSeeds) {
+  namespace fs = std::filesystem;
+  const std::string parent = testing::TempDir() + "recurve-dataset-race";
+  for (int round = 0; round < 3; ++round) {
+    fs::remove_all(parent);
+    fs::create_directories(parent);
+    const std::string dir = parent + "/out";
+    const std::string cli = RECURVE_CLI;
+    // Both started at once; each writes its exit status to a file of its own.
+    const std::string command = "(" + cli + " dataset " + dir + " --seed 1; echo $? >" + parent +
+                                "/status1) 2>/dev/null & (" + cli + " dataset " + dir +
+                                " --seed 2; echo $? >" + parent + "/status2) 2>/dev/null & wait";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    int status1 = -1, status2 = -1;
+    std::ifstream(parent + "/status1") >> status1;
+    std::ifstream(parent + "/status2") >> status2;
+    // Exactly one lands; the other is refused (exit 2) and leaves nothing behind.
+    ASSERT_EQ((status1 == 0) + (status2 == 0), 1) << status1 << " " << status2;
+    EXPECT_EQ(status1 + status2, 2);
+    const std::uint64_t seed = status1 == 0 ? 1 : 2;
+    std::ifstream indexFile(dir + "/index.json");
+    std::stringstream index;
+    index << indexFile.rdbuf();
+    EXPECT_NE(index.str().find("\"seed\": " + std::to_string(seed) + ","), std::string::npos);
+    const auto expected = generateDataset(seed);
+    for (const DatasetCase& c : expected) {
+      std::ifstream xy(dir + "/" + c.name + ".xy");
+      ASSERT_TRUE(xy) << c.name;
+      ASSERT_TRUE(samePoints(parsePoints(xy).points, c.points)) << c.name << " round " << round;
+    }
+    std::size_t entries = 0;
+    for (const auto& entry : fs::directory_iterator(parent)) entries += entry.is_directory();
+    EXPECT_EQ(entries, 1u) << "a temporary folder was left beside " << dir;
+  }
+}
+
+TEST(DatasetCli, ForcedRunsTakeALockAndLeaveNoneBehind) {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::TempDir() + "recurve-dataset-lock";
+  fs::remove_all(dir);
+  ASSERT_EQ(runCli("dataset " + dir + " --seed 5 --force"), 0);
+  EXPECT_FALSE(fs::exists(dir + "/" + kDatasetLockName));
+  std::ofstream(dir + "/" + kDatasetLockName) << "";  // another run is writing
+  EXPECT_EQ(runCli("dataset " + dir + " --seed 6 --force"), 2);
+  std::ifstream indexFile(dir + "/index.json");
+  std::stringstream index;
+  index << indexFile.rdbuf();
+  EXPECT_NE(index.str().find("\"seed\": 5,"), std::string::npos);
 }
 
 TEST(DatasetCli, BadArgumentsAreUsageErrors) {

@@ -118,7 +118,9 @@ TEST(EvalCli, DeeplyNestedIndexIsRefusedNamingTheFile) {
   std::ofstream(dir + "/index.json")
       << "{\"seed\":1,\"note\":\"" << std::string(100, '[') << "\",\"cases\":[]}";
   const CliRun strings = run("eval " + dir + " --format csv");
-  EXPECT_EQ(strings.status, 0) << strings.out;
+  EXPECT_EQ(
+      strings.out,
+      dir + "/index.json: \"cases\" must be a non-empty array of cases, got an empty array\n");
   std::ofstream(dir + "/index.json") << std::string(2'000'000, ' ') << "{}";
   EXPECT_NE(run("eval " + dir).out.find("index.json: larger than 1 MiB"), std::string::npos);
 }

@@ -64,13 +64,22 @@ void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points);
 // NAME.gt: `i j` per line (0-based), readable with parseEdges.
 void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges);
 
-// A dataset directory: NAME.xy and NAME.gt per case and index.json. Writing creates the
-// directory and writes over files of the same names; a directory that cannot be created
-// is an Error naming it, a failed write a WriteError (point_io.hpp) naming the file.
-// Reading throws FileError naming the file for a missing, malformed or too deeply nested
-// one (index.json included); parseDatasetIndex throws Error starting "index.json: ".
+// How writeDatasetFiles treats the directory. fresh: it must be missing or empty; the
+// dataset is written into a temporary folder beside it and renamed into place, so a
+// concurrent run into the same folder fails (Error naming it) instead of mixing files.
+// overwrite: written in place over files of the same names, while a lock file
+// (kDatasetLockName, removed afterwards) makes a concurrent run fail.
+enum class DatasetWrite { fresh, overwrite };
+inline constexpr const char* kDatasetLockName = ".recurve-dataset.lock";
+
+// A dataset directory: NAME.xy and NAME.gt per case and index.json. A directory that
+// cannot be created is an Error naming it, a failed write a WriteError (point_io.hpp)
+// naming the file. Reading throws FileError naming the file for a missing, malformed or
+// too deeply nested one (index.json included), or a field of the wrong kind (a noise that
+// is not a finite number, a name with a control character, "cases" that is not a
+// non-empty array); parseDatasetIndex throws Error starting "index.json: ".
 void writeDatasetFiles(const std::string& dir, const std::vector<DatasetCase>& cases,
-                       std::uint64_t seed);
+                       std::uint64_t seed, DatasetWrite mode = DatasetWrite::fresh);
 std::vector<DatasetCase> loadDataset(const std::string& dir);
 
 }  // namespace recurve

@@ -1,6 +1,7 @@
 // The dataset on disk: NAME.xy, NAME.gt and index.json per case, written and read back.
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +10,10 @@
 #include <functional>
 #include <sstream>
 #include <string>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 // Boost 1.74's JSON parser includes the deprecated <boost/bind.hpp>, which announces the
 // deprecation unless told to keep its global placeholders.
@@ -88,6 +93,39 @@ std::string readIndexText(std::istream& in, const std::string& name) {
   return text;
 }
 
+using Tree = boost::property_tree::ptree;
+
+// Boost's tree keeps every JSON value as text, an array as children with empty keys and
+// an object as children with names; these tell them apart so that a value of the wrong
+// kind is refused instead of read as empty or as 0.
+bool isArray(const Tree& node) {
+  return node.data().empty() && std::all_of(node.begin(), node.end(),
+                                            [](const auto& child) { return child.first.empty(); });
+}
+
+bool isObject(const Tree& node) {
+  return node.data().empty() && !node.empty() &&
+         std::all_of(node.begin(), node.end(),
+                     [](const auto& child) { return !child.first.empty(); });
+}
+
+// A string field: absent is `fallback` when there is one, else an Error; an object or
+// array, or a control character (a NUL would cut a file name short), is an Error.
+std::string stringField(const Tree& item, const std::string& field, const std::string& where,
+                        const char* fallback) {
+  const auto child = item.get_child_optional(Tree::path_type(field, '\0'));
+  if (!child) {
+    if (fallback) return fallback;
+    throw Error(where + "." + field + " is missing");
+  }
+  if (!child->empty()) throw Error(where + "." + field + " must be a string");
+  const std::string& text = child->data();
+  if (std::any_of(text.begin(), text.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7F; }))
+    throw Error(where + "." + field + " holds a control character: '" + excerptLine(text) + "'");
+  return text;
+}
+
 std::vector<DatasetIndexEntry> parseIndex(std::istream& input, const std::string& name) {
   namespace pt = boost::property_tree;
   std::istringstream in(readIndexText(input, name));
@@ -99,22 +137,40 @@ std::vector<DatasetIndexEntry> parseIndex(std::istream& input, const std::string
   }
   const auto cases = root.get_child_optional("cases");
   if (!cases) throw Error(name + ": no \"cases\" array");
+  // An empty array and "" read the same; neither is a dataset.
+  if (!isArray(*cases) || cases->empty())
+    throw Error(name + ": \"cases\" must be a non-empty array of cases, got " +
+                (cases->data().empty()
+                     ? std::string(cases->empty() ? "an empty array" : "an object")
+                     : "'" + excerptLine(cases->data()) + "'"));
   std::vector<DatasetIndexEntry> out;
   for (const auto& [key, item] : *cases) {
     (void)key;
+    const std::string where = name + ": cases[" + std::to_string(out.size()) + "]";
+    if (!isObject(item)) throw Error(where + " must be an object");
     DatasetIndexEntry entry;
-    try {
-      entry.name = item.get<std::string>("name");
-      entry.featureClass = item.get<std::string>("class");
-      entry.shape = item.get<std::string>("shape", "");
-      entry.sampling = item.get<std::string>("sampling", "");
-      entry.noise = item.get<double>("noise", 0.0);
-    } catch (const pt::ptree_error& e) {
-      throw Error(name + ": case " + std::to_string(out.size()) + ": " + e.what());
+    entry.name = stringField(item, "name", where, nullptr);
+    entry.featureClass = stringField(item, "class", where, nullptr);
+    entry.shape = stringField(item, "shape", where, "");
+    entry.sampling = stringField(item, "sampling", where, "");
+    if (const auto noise = item.get_child_optional("noise")) {
+      const std::string& text = noise->data();
+      char* end = nullptr;
+      errno = 0;
+      // Decimal only: strtod would also read hexadecimal and "inf" out of a string.
+      const bool decimal =
+          !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+      const double value = decimal ? std::strtod(text.c_str(), &end) : 0;
+      if (!noise->empty() || !decimal || end != text.c_str() + text.size())
+        throw Error(where + ".noise must be a number, got '" + excerptLine(text) + "'");
+      if (!std::isfinite(value) || errno == ERANGE || value < 0)
+        throw Error(where + ".noise must be a finite number of at least 0, got '" +
+                    excerptLine(text) + "'");
+      entry.noise = value;
     }
     if (entry.name.empty() || entry.name.find_first_of("/\\") != std::string::npos)
-      throw Error(name + ": case " + std::to_string(out.size()) + ": bad name '" +
-                  excerptLine(entry.name) + "'");
+      throw Error(where + ".name: bad name '" + excerptLine(entry.name) +
+                  "' (a file name without / or \\)");
     out.push_back(std::move(entry));
   }
   return out;
@@ -188,18 +244,93 @@ std::vector<DatasetCase> loadDataset(const std::string& dirName) {
   return cases;
 }
 
-void writeDatasetFiles(const std::string& dirName, const std::vector<DatasetCase>& cases,
-                       std::uint64_t seed) {
-  const std::filesystem::path dir(dirName);
-  std::error_code failure;
-  std::filesystem::create_directories(dir, failure);
-  if (failure) throw Error(dirName + ": cannot create directory: " + failure.message());
+namespace {
+
+void writeCaseFiles(const std::filesystem::path& dir, const std::vector<DatasetCase>& cases,
+                    std::uint64_t seed) {
   for (const DatasetCase& c : cases) {
     writeFile(dir / (c.name + ".xy"),
               [&](std::ostream& out) { writeDatasetPoints(out, c.points); });
     writeFile(dir / (c.name + ".gt"), [&](std::ostream& out) { writeDatasetEdges(out, c.truth); });
   }
   writeFile(dir / "index.json", [&](std::ostream& out) { writeDatasetIndex(out, cases, seed); });
+}
+
+// The whole dataset is written into a new folder beside `dir` and renamed into place:
+// rename(2) replaces only a missing or empty directory, so of two runs racing for one
+// folder exactly one lands and the other fails, and no reader sees half a dataset.
+void writeFresh(const std::string& dirName, const std::vector<DatasetCase>& cases,
+                std::uint64_t seed) {
+  namespace fs = std::filesystem;
+  std::error_code failure;
+  const fs::path dir = fs::weakly_canonical(fs::absolute(dirName, failure), failure);
+  if (failure || !dir.has_filename())
+    throw Error(dirName + ": cannot name the dataset folder: " + failure.message());
+  fs::create_directories(dir.parent_path(), failure);
+  if (failure) throw Error(dirName + ": cannot create directory: " + failure.message());
+  std::string pattern =
+      (dir.parent_path() / ("." + dir.filename().string() + ".tmp-XXXXXX")).string();
+  errno = 0;
+  if (!mkdtemp(pattern.data()))
+    throw Error(dirName + ": cannot create a temporary folder beside it: " + reason(errno));
+  const fs::path temporary(pattern);
+  const mode_t mask = umask(0);
+  umask(mask);
+  // mkdtemp makes the folder private; the dataset gets the permissions of a new folder.
+  fs::permissions(temporary, fs::perms::all & ~static_cast<fs::perms>(mask), failure);
+  try {
+    writeCaseFiles(temporary, cases, seed);
+  } catch (...) {
+    fs::remove_all(temporary, failure);
+    throw;
+  }
+  fs::rename(temporary, dir, failure);
+  if (failure) {
+    std::error_code ignored;
+    fs::remove_all(temporary, ignored);
+    if (failure == std::errc::directory_not_empty || failure == std::errc::file_exists)
+      throw Error(dirName + ": not empty any more (another run wrote into it meanwhile); " +
+                  "nothing was written");
+    throw Error(dirName + ": cannot move the dataset into place: " + failure.message());
+  }
+}
+
+// Written in place, over files of the same names, while an exclusively created lock file
+// keeps a second run out.
+void writeOver(const std::string& dirName, const std::vector<DatasetCase>& cases,
+               std::uint64_t seed) {
+  namespace fs = std::filesystem;
+  const fs::path dir(dirName);
+  std::error_code failure;
+  fs::create_directories(dir, failure);
+  if (failure) throw Error(dirName + ": cannot create directory: " + failure.message());
+  const fs::path lock = dir / kDatasetLockName;
+  errno = 0;
+  const int fd = ::open(lock.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST)
+      throw Error(dirName + ": another recurve dataset run is writing into it (" + lock.string() +
+                  " exists; remove it if no run is)");
+    throw Error(lock.string() + ": cannot create the lock file: " + reason(errno));
+  }
+  ::close(fd);
+  try {
+    writeCaseFiles(dir, cases, seed);
+  } catch (...) {
+    fs::remove(lock, failure);
+    throw;
+  }
+  fs::remove(lock, failure);
+}
+
+}  // namespace
+
+void writeDatasetFiles(const std::string& dirName, const std::vector<DatasetCase>& cases,
+                       std::uint64_t seed, DatasetWrite mode) {
+  if (mode == DatasetWrite::fresh)
+    writeFresh(dirName, cases, seed);
+  else
+    writeOver(dirName, cases, seed);
 }
 
 }  // namespace recurve
