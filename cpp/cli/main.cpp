@@ -98,7 +98,7 @@ void printHelp(std::ostream& out) {
          "A line may hold 4096 bytes, an input 256 MiB and 4,000,000 points; control bytes in\n"
          "a point line are refused. Numbers are decimal (no hexadecimal). The text is UTF-8,\n"
          "or UTF-16 with its byte order mark; LF, CRLF and CR end lines. otr takes at most\n"
-         "5000 points here.\n\n"
+         "5000 points here; eval without --algorithms skips it on larger cases, with a note.\n\n"
          "Formats:\n"
          "  edges      `i j` per line: 0-based indices of the points in input order, i<j, sorted\n"
          "             (default)\n"
@@ -636,19 +636,54 @@ int runEval(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 2;
   }
-  for (const EvaluationRun& r : runs)
-    for (const DatasetCase& c : cases)
-      checkOtrSize(r.options.algorithm, c.points.size(),
-                   truthFile.empty() ? input + ": case " + c.name : input);
+  // Asked for by name, otr over its limit stops the run; in the default list (every
+  // algorithm) it is left out of those cases only, with a note, and scored on the rest.
+  const bool chosen = !idsOption.empty();
+  std::vector<std::vector<std::size_t>> caseSets(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<std::string> skipped;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const DatasetCase& c = cases[i];
+      if (chosen || runs[r].options.algorithm != "otr" || c.points.size() <= kOtrMaxPoints)
+        caseSets[r].push_back(i);
+      else
+        skipped.push_back(c.name + " (" + std::to_string(c.points.size()) + " points)");
+      if (chosen)
+        checkOtrSize(runs[r].options.algorithm, c.points.size(),
+                     truthFile.empty() ? input + ": case " + c.name : input);
+    }
+    if (!skipped.empty()) {
+      std::cerr << "note: " << runs[r].label << " skipped on " << skipped.size() << " of "
+                << cases.size() << " cases, over the " << kOtrMaxPoints
+                << " points it takes on the command line:";
+      for (const std::string& name : skipped) std::cerr << " " << name;
+      std::cerr << "\n";
+    }
+  }
 
   std::vector<CaseEvaluation> results;
   try {
-    results = evaluateDataset(cases, runs, [&](const CaseEvaluation& e) {
-      if (!e.error.empty()) {
-        std::cerr << "warning: " << e.algorithm << " failed on " << cases[e.caseIndex].name << ": "
-                  << e.error << "\n";
+    // With no cases this only checks every run's id and parameters, so that a bad one
+    // stops the command before any algorithm runs.
+    evaluateDataset({}, runs);
+    // Run by run, each on its own cases, with indices mapped back into `cases`.
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      std::vector<DatasetCase> subset;
+      const bool all = caseSets[r].size() == cases.size();
+      if (!all)
+        for (const std::size_t i : caseSets[r]) subset.push_back(cases[i]);
+      const std::vector<DatasetCase>& these = all ? cases : subset;
+      auto part = evaluateDataset(these, {runs[r]}, [&](const CaseEvaluation& e) {
+        if (!e.error.empty()) {
+          std::cerr << "warning: " << e.algorithm << " failed on " << these[e.caseIndex].name
+                    << ": " << e.error << "\n";
+        }
+      });
+      for (CaseEvaluation& e : part) {
+        e.caseIndex = caseSets[r][e.caseIndex];
+        results.push_back(std::move(e));
       }
-    });
+    }
   } catch (const InputError& e) {  // bad points or truth: name the file
     std::cerr << (truthFile.empty() ? input : input + " / " + truthFile) << ": " << e.what()
               << "\n";

@@ -125,6 +125,38 @@ TEST(EvalCli, DeeplyNestedIndexIsRefusedNamingTheFile) {
   EXPECT_NE(run("eval " + dir).out.find("index.json: larger than 1 MiB"), std::string::npos);
 }
 
+TEST(EvalCli, DefaultAlgorithmsSkipOtrOverItsLimitWithANote) {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::TempDir() + "recurve-eval-otr-limit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A 5001-point circle (over otr's 5000) and a 12-point one, each with its truth.
+  for (const auto& [name, n] : {std::pair<std::string, int>{"big", 5001}, {"small", 12}}) {
+    std::ofstream xy(dir + "/" + name + ".xy"), gt(dir + "/" + name + ".gt");
+    xy.precision(17);
+    for (int k = 0; k < n; ++k) {
+      xy << std::cos(2 * M_PI * k / n) << " " << std::sin(2 * M_PI * k / n) << "\n";
+      gt << std::min(k, (k + 1) % n) << " " << std::max(k, (k + 1) % n) << "\n";
+    }
+  }
+  std::ofstream(dir + "/index.json") << "{\"cases\": [{\"name\": \"big\", \"class\": \"c\"}, "
+                                        "{\"name\": \"small\", \"class\": \"c\"}]}";
+  const CliRun r = run("eval " + dir + " --format csv");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("note: otr skipped on 1 of 2 cases, over the 5000 points it takes on the "
+                       "command line: big (5001 points)\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\notr,c,0,1,"), std::string::npos) << r.out;  // scored on the small one
+  EXPECT_NE(r.out.find("\ncncur,c,0,2,"), std::string::npos) << r.out;
+  // Named, otr over its limit still stops the run before anything runs.
+  const CliRun named = run("eval " + dir + " --algorithms cncur,otr");
+  EXPECT_EQ(named.status, 2) << named.out;
+  EXPECT_NE(named.out.find("case big: 5001 points, more than the 5000 otr takes"),
+            std::string::npos)
+      << named.out;
+}
+
 TEST(EvalCli, WriteErrorIsReported) {
   const auto points = writeTemp("eval-full.xy", "0 0\n1 0\n0 1\n");
   const auto truth = writeTemp("eval-full.gt", "0 1\n1 2\n0 2\n");
