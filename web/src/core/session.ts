@@ -16,7 +16,7 @@
 // The core session lives in wasm memory behind a numeric handle; no embind object is
 // involved. dispose() frees it (a finalizer does too, as a safety net, if a wrapper is
 // dropped without it). Every method after dispose() throws.
-import { checkCoordinates, checkOptions } from './checks';
+import { checkCoordinates, checkId, checkIds, checkNumber, checkOptions } from './checks';
 import { fromRawResult, RecurveError, throwIfError } from './errors';
 import type { RawSessionInfo, Reconstruction, ReconstructOptions, SessionModule } from './types';
 
@@ -94,32 +94,41 @@ export class Session {
   /** Adds the points [x0, y0, x1, y1, ...] and returns their ids, consecutive and in
    * order. All or nothing: a bad coordinate throws RecurveError naming its point. */
   insert(xy: Float64Array): Uint32Array {
-    return throwIfError(this.module.sessionInsert(this.live(), checkCoordinates(xy)));
+    return throwIfError(
+      this.module.sessionInsert(this.live(), checkCoordinates(xy, 'session.insert: xy')),
+    );
   }
 
   /** Throws RecurveError for an id that is not live or a bad coordinate. */
   move(id: number, x: number, y: number): void {
-    checkId(id);
+    checkId(id, 'session.move: id');
+    checkNumber(x, 'session.move: x');
+    checkNumber(y, 'session.move: y');
     throwIfError(this.module.sessionMove(this.live(), id, x, y));
   }
 
   /** Moves ids[k] to (xy[2k], xy[2k+1]), in order. On an error the points before the
    * failing one have moved. */
-  moveMany(ids: Uint32Array, xy: Float64Array): void {
-    if (xy.length !== 2 * ids.length) {
-      throw new RecurveError(`${ids.length} ids but ${xy.length / 2} points`);
+  moveMany(ids: Uint32Array | readonly number[], xy: Float64Array): void {
+    const list = checkIds(ids, 'session.moveMany: ids');
+    const to = checkCoordinates(xy, 'session.moveMany: xy');
+    if (to.length !== 2 * list.length) {
+      throw new RecurveError(
+        `session.moveMany: ${list.length} ids but ${to.length / 2} points in xy`,
+      );
     }
-    throwIfError(this.module.sessionMoveMany(this.live(), ids, xy));
+    throwIfError(this.module.sessionMoveMany(this.live(), list, to));
   }
 
   /** All or nothing: an id that is not live, or listed twice, throws RecurveError. */
   remove(ids: Uint32Array | readonly number[]): void {
-    if (!(ids instanceof Uint32Array)) ids.forEach(checkId);
-    const list = ids instanceof Uint32Array ? ids : Uint32Array.from(ids);
+    const list = checkIds(ids, 'session.remove: ids');
     throwIfError(this.module.sessionRemove(this.live(), list));
   }
 
-  /** Switches algorithm or parameters; bad options throw and keep the old ones. */
+  /** Switches algorithm or parameters, in the form { algorithm, params: { name: value } };
+   * bad options (a parameter beside the algorithm instead of in params among them) throw
+   * and keep the old ones. */
   setOptions(options: ReconstructOptions): void {
     const copy = copyOptions(options);
     throwIfError(this.module.sessionSetOptions(this.live(), copy.algorithm, copy.params ?? {}));
@@ -169,12 +178,6 @@ export class Session {
   private live(): number {
     if (this.handle === 0) throw new RecurveError('this session has been disposed');
     return this.handle;
-  }
-}
-
-function checkId(id: number): void {
-  if (!Number.isInteger(id) || id < 0 || id > 0xffffffff) {
-    throw new RecurveError(`a point id must be a non-negative integer, got ${id}`);
   }
 }
 

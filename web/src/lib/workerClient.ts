@@ -100,10 +100,21 @@ export class RecurveWorker {
     } catch (error) {
       return Promise.reject(error instanceof Error ? error : new RecurveError(String(error)));
     }
+    try {
+      this.port.post(message);
+    } catch (error) {
+      // The structured clone refused an argument (a buffer detached after the checks, an
+      // object that cannot be cloned): a DOMException that should not reach the caller.
+      const reason = error instanceof Error ? error.message : String(error);
+      return Promise.reject(
+        new RecurveError(
+          `${message.method}: could not send the arguments to the worker: ${reason}`,
+        ),
+      );
+    }
     return new Promise<LibReply>((resolve, reject) => {
       this.waiting.set(message.id, { resolve, reject });
       this.port.hold(true);
-      this.port.post(message);
     });
   }
 
