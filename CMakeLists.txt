@@ -130,6 +130,7 @@ target_include_directories(recurve_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/cpp)
 recurve_target(recurve_tests)
 target_compile_definitions(recurve_tests PRIVATE
   RECURVE_REAL_DATA="${CMAKE_SOURCE_DIR}/tests/data/real"
+  RECURVE_FORMAT_DATA="${CMAKE_SOURCE_DIR}/tests/data/formats"
   RECURVE_CLI="$<TARGET_FILE:recurve>")
 include(GoogleTest)
 # A hung test fails after five minutes instead of stalling the run.

@@ -161,3 +161,24 @@ test('a link opened in a new tab keeps the autosaved drawing, and Restore brings
   assert.deepEqual(errors, []);
   await tab.close();
 });
+
+test('a file of 4,000,001 points is refused before it replaces the drawing', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  const before = await stats(page);
+  // Built in the page: 16 MB of text would be slow to send through the protocol.
+  const dataTransfer = await page.evaluateHandle(() => {
+    const dt = new DataTransfer();
+    dt.items.add(new File(['0 0\n'.repeat(4_000_001)], 'many.xy', { type: 'text/plain' }));
+    return dt;
+  });
+  for (const type of ['dragenter', 'dragover', 'drop'])
+    await page.dispatchEvent('[data-testid="canvas"]', type, { dataTransfer });
+  assert.match(
+    await messageText(page),
+    /^many\.xy:4000001: more than 4,000,000 points, the most the core takes\. The drawing was left as it was\.$/,
+  );
+  assert.equal(await stats(page), before);
+  assert.equal(await page.getByTestId('undo').isDisabled(), true, 'nothing to undo');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

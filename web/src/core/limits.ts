@@ -4,6 +4,9 @@
 /** Largest |x| or |y| the core accepts: beyond it squared distances overflow. */
 export const coordinateLimit = 1e150;
 
+/** Most points the core takes in one call (and the CLI reads from one file). */
+export const pointLimit = 4_000_000;
+
 /** Index of the first point that is not finite or lies beyond ±coordinateLimit, or -1. */
 export function firstOutOfRange(xy: ArrayLike<number>): number {
   for (let i = 0; i < xy.length; ++i) {

@@ -1,7 +1,7 @@
 // Files that hold a drawing together with its ground truth (docs/formats.md): one JSON
 // file ("recurve-case"), or the pair `recurve eval --truth NAME.gt NAME.xy` reads, the
 // points as .xy and the truth edges as `i j` lines of 0-based point indices.
-import { coordinateLimit } from '../core/limits';
+import { coordinateLimit, pointLimit } from '../core/limits';
 import { FileFormatError, parsePointFile } from './files';
 
 /** A drawing with its ground truth. */
@@ -148,6 +148,13 @@ export function parseCaseJSON(file: string, text: string): CaseFile {
   const { points, truth } = record;
   if (!Array.isArray(points) || points.length === 0) {
     throw new FileFormatError(file, null, '"points" must be a non-empty array of [x, y]');
+  }
+  if (points.length > pointLimit) {
+    throw new FileFormatError(
+      file,
+      null,
+      `"points" holds ${points.length.toLocaleString('en-US')} points, more than the ${pointLimit.toLocaleString('en-US')} the core takes`,
+    );
   }
   if (!Array.isArray(truth))
     throw new FileFormatError(file, null, '"truth" must be an array of [i, j]');

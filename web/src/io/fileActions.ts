@@ -10,6 +10,7 @@ import {
   FileFormatError,
   importExtensions,
   parsePointFile,
+  readFileText,
 } from './files';
 import {
   exportCaseJSON,
@@ -182,15 +183,18 @@ export class FileActions {
     const pointFiles = files.filter((f) => !isTruthFile(f.name));
     if (files.length === 2 && truthFiles.length === 1 && !isCaseFile(pointFiles[0].name)) {
       await this.importCase(files, () =>
-        Promise.all([pointFiles[0].text(), truthFiles[0].text()]).then(([points, truth]) =>
-          parseCasePair(
-            { name: pointFiles[0].name, text: points },
-            { name: truthFiles[0].name, text: truth },
-          ),
+        Promise.all([readFileText(pointFiles[0]), readFileText(truthFiles[0])]).then(
+          ([points, truth]) =>
+            parseCasePair(
+              { name: pointFiles[0].name, text: points },
+              { name: truthFiles[0].name, text: truth },
+            ),
         ),
       );
     } else if (files.length === 1 && isCaseFile(files[0].name)) {
-      await this.importCase(files, async () => parseCaseJSON(files[0].name, await files[0].text()));
+      await this.importCase(files, async () =>
+        parseCaseJSON(files[0].name, await readFileText(files[0])),
+      );
     } else if (files.length === 1 && truthFiles.length === 1) {
       this.host.showMessage(
         `${files[0].name} holds truth edges only: import it together with its points file (.xy). The drawing was left as it was.`,
@@ -228,7 +232,7 @@ export class FileActions {
     const skipped = ignored.length > 0 ? `; ignored ${names} (one file at a time)` : '';
     try {
       checkFileSize(file.name, file.size);
-      const parsed = parsePointFile(file.name, await file.text());
+      const parsed = parsePointFile(file.name, await readFileText(file));
       host.importPoints(parsed.xy, `import ${file.name}`);
       const imported = dropped ? `${dropped}imported` : 'Imported';
       host.showMessage(

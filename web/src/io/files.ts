@@ -1,7 +1,7 @@
 // Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
 // and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
-import { coordinateLimit } from '../core/limits';
+import { coordinateLimit, pointLimit } from '../core/limits';
 import type { Reconstruction } from '../core/types';
 import { boundsOf } from '../editor/viewport';
 
@@ -33,6 +33,25 @@ export function checkFileSize(file: string, bytes: number): void {
     );
   }
 }
+/** A file's bytes as text, by the rule the CLI follows too (docs/formats.md): UTF-16 when
+ * the file starts with its byte order mark (FF FE little-endian, FE FF big-endian), else
+ * UTF-8, a UTF-8 byte order mark dropped. Decoded here rather than by Blob.text(), which
+ * sniffs UTF-16 in some browsers and not in others. */
+export function decodeText(bytes: Uint8Array): string {
+  const label =
+    bytes[0] === 0xff && bytes[1] === 0xfe
+      ? 'utf-16le'
+      : bytes[0] === 0xfe && bytes[1] === 0xff
+        ? 'utf-16be'
+        : 'utf-8';
+  return new TextDecoder(label).decode(bytes);
+}
+
+/** A picked or dropped file's text (see decodeText). */
+export async function readFileText(file: Blob): Promise<string> {
+  return decodeText(new Uint8Array(await file.arrayBuffer()));
+}
+
 export const importExtensions = ['.xy', '.txt', '.csv', '.p2d', '.node', '.pts'];
 
 export type PointFormat = 'xy' | 'csv' | 'p2d' | 'indexed';
@@ -116,6 +135,15 @@ class Builder {
         file,
         line,
         `point ${this.count} (${x}, ${y}) lies beyond ±${coordinateLimit}, the largest coordinate the core accepts`,
+      );
+    }
+    // Checked while reading, so a file over the limit is refused before it replaces the
+    // drawing, not after, when the core refuses it.
+    if (this.count === pointLimit) {
+      throw new FileFormatError(
+        file,
+        line,
+        `more than ${pointLimit.toLocaleString('en-US')} points, the most the core takes`,
       );
     }
     if (2 * this.count + 2 > this.data.length) {
