@@ -58,6 +58,7 @@ val resultToJs(const Result& r) {
   if (!r.graphEdges.empty()) {
     out.set("graphEdges", edgesToJs(r.graphEdges));
   }
+  if (!r.outliers.empty()) out.set("outliers", copyToJs(r.outliers.data(), r.outliers.size()));
   if (!r.proxyPoints.empty()) {
     std::vector<double> xy;
     xy.reserve(2 * r.proxyPoints.size());

@@ -15,7 +15,8 @@ val datasetClassesJs() {
   return list;
 }
 
-// [{name, featureClass, shape, sampling, noise, xy: Float64Array, truth: Uint32Array}].
+// [{name, featureClass, shape, sampling, noise, xy: Float64Array, truth: Uint32Array,
+//   outliers: Uint32Array}].
 val generateDatasetJs(double seed) {
   if (!(seed >= 0 && seed <= 9007199254740991.0 &&
         seed == static_cast<double>(static_cast<std::uint64_t>(seed))))
@@ -32,6 +33,7 @@ val generateDatasetJs(double seed) {
       item.set("xy",
                copyToJs(reinterpret_cast<const double*>(c.points.data()), c.points.size() * 2));
       item.set("truth", edgesToJs(c.truth));
+      item.set("outliers", copyToJs(c.outliers.data(), c.outliers.size()));
       list.call<void>("push", item);
     }
     return list;

@@ -303,6 +303,7 @@ describe('RecurveClient', () => {
       noise: 0,
       xy: new Float64Array(4),
       truth: Uint32Array.of(0, 1),
+      outliers: new Uint32Array(0),
     };
     w.reply({ kind: 'dataset', id: w.calls[0].id, cases: [one] });
     expect(await cases).toEqual([one]);

@@ -81,6 +81,7 @@ function fakeCase(name: string): DatasetCase {
     noise: 0,
     xy: new Float64Array(0),
     truth: new Uint32Array(0),
+    outliers: new Uint32Array(0),
   };
 }
 

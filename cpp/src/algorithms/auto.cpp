@@ -391,12 +391,11 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
   const bool findStray = paramOr(params, "outliers", 0) != 0;
   std::vector<std::uint32_t> strays =
       findStray ? stray::strayVertices(g) : std::vector<std::uint32_t>{};
-  if (stages) {
+  if (stages && findStray) {
     std::vector<Point> marked;
     for (const std::uint32_t v : strays) marked.push_back(g.points[v]);
     stages->record("outliers",
-                   !findStray ? "Outliers: off, so every sample is taken to lie on a curve"
-                   : strays.empty()
+                   strays.empty()
                        ? "Outliers: none; every sample has neighbours at its own spacing"
                        : "Outliers: " + std::to_string(strays.size()) +
                              " samples (marked) lie further than " +

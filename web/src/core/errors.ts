@@ -49,6 +49,7 @@ export function fromRawResult(raw: RawResult): Reconstruction {
     warnings: [...raw.warnings],
   };
   if (raw.graphEdges instanceof Uint32Array) out.graphEdges = raw.graphEdges;
+  if (raw.outliers instanceof Uint32Array) out.outliers = raw.outliers;
   if (raw.proxyPoints instanceof Float64Array && raw.proxyEdges instanceof Uint32Array) {
     out.proxyPoints = raw.proxyPoints;
     out.proxyEdges = raw.proxyEdges;

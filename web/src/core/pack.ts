@@ -29,12 +29,14 @@ export function packReconstruction(
     graphEdges: r.graphEdges ?? null,
     proxyPoints: r.proxyPoints ?? null,
     proxyEdges: r.proxyEdges ?? null,
+    outliers: r.outliers ?? null,
     stages: r.stages ?? null,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
   if (r.graphEdges) transfer.push(r.graphEdges.buffer);
   if (r.proxyPoints) transfer.push(r.proxyPoints.buffer);
   if (r.proxyEdges) transfer.push(r.proxyEdges.buffer);
+  if (r.outliers) transfer.push(r.outliers.buffer);
   if (delaunayEdges) transfer.push(delaunayEdges.buffer);
   for (const s of r.stages ?? []) transfer.push(s.edges.buffer, s.circles.buffer, s.points.buffer);
   return { packed, transfer: transfer as ArrayBuffer[] };
@@ -51,6 +53,7 @@ export function unpackReconstruction(p: PackedReconstruction): Reconstruction {
     out.proxyPoints = p.proxyPoints;
     out.proxyEdges = p.proxyEdges;
   }
+  if (p.outliers) out.outliers = p.outliers;
   if (p.stages) out.stages = p.stages;
   return out;
 }

@@ -97,6 +97,7 @@ export interface PackedReconstruction {
   graphEdges: Uint32Array | null;
   proxyPoints: Float64Array | null;
   proxyEdges: Uint32Array | null;
+  outliers?: Uint32Array | null;
   /** The algorithm's stages, when the options asked for them (typed arrays transferred). */
   stages?: Stage[] | null;
 }

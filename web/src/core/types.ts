@@ -62,6 +62,8 @@ export interface Reconstruction {
    * points as flat [x0, y0, x1, y1, ...], and edges as flat pairs of their indices. */
   proxyPoints?: Float64Array;
   proxyEdges?: Uint32Array;
+  /** The points left out as stray (auto with `outliers` on), sorted; they have no edge. */
+  outliers?: Uint32Array;
   /** With ReconstructOptions.stages: the algorithm's steps from the Delaunay edges to the
    * last, whose edges are `edges`. */
   stages?: Stage[];
@@ -118,6 +120,8 @@ export interface DatasetCase {
   xy: Float64Array;
   /** Ground-truth edges as flat pairs of point indices. */
   truth: Uint32Array;
+  /** Stray points (the outliers class), sorted indices with no truth edge. */
+  outliers: Uint32Array;
 }
 
 /** What the module's reconstruct() returns on success. */
@@ -131,6 +135,7 @@ export interface RawResult {
   graphEdges?: Uint32Array;
   proxyPoints?: Float64Array;
   proxyEdges?: Uint32Array;
+  outliers?: Uint32Array;
   stages?: Stage[];
 }
 

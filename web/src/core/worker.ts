@@ -58,7 +58,11 @@ function score(
 
 function dataset(engine: Engine, request: DatasetRequest): void {
   const cases = engine.generateDataset(request.seed);
-  const transfer = cases.flatMap((c) => [c.xy.buffer, c.truth.buffer]) as ArrayBuffer[];
+  const transfer = cases.flatMap((c) => [
+    c.xy.buffer,
+    c.truth.buffer,
+    c.outliers.buffer,
+  ]) as ArrayBuffer[];
   scope.postMessage({ kind: 'dataset', id: request.id, cases }, transfer);
 }
 

@@ -1168,6 +1168,7 @@ export class Editor implements ToolHost {
     if (r.stats.duplicatesMerged > 0) {
       parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
     }
+    if (r.outliers?.length) parts.push(`${plural(r.outliers.length, 'outlier')} left out`);
     parts.push(...r.warnings);
     // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
     if (this.live && !this.live.isLocal(this.algorithm)) parts.push('each edit recomputes in full');

@@ -20,6 +20,7 @@ const classTitles: Record<string, string> = {
   crossings: 'Crossings and junctions',
   density: 'Variable density',
   noise: 'Noise',
+  outliers: 'Stray points (outliers)',
 };
 
 export class Gallery {
