@@ -24,13 +24,14 @@ constexpr double kSpacingJump = 3.0;
 constexpr std::uint32_t kMinCurveSamples = 4;
 
 // The stray vertices of g, sorted; empty when there are none or when nothing else is a
-// curve to stray from (every piece is that small). A vertex's local spacing is its second
-// shortest Delaunay edge (its shortest alone is small for both of two samples that noise
-// pushed together), and two neighbours belong to one piece when their edge is within
-// kSpacingJump of both spacings. A piece of fewer than kMinCurveSamples is stray unless a
-// sample of a larger piece reaches it within kSpacingJump of that sample's spacing (or
-// its piece's median, if smaller). Depends on the point set only, not on its order, frame
-// or scale.
+// curve to stray from (no piece has kMinCurveSamples). A vertex's local spacing is its
+// second shortest Delaunay edge (its shortest alone is small for both of two samples that
+// noise pushed together). Pieces are the components of the edges that are among both
+// ends' two shortest (consecutive samples of a curve are; points scattered at random
+// seldom are). A piece of fewer than kMinCurveSamples is stray unless reached: a sample b
+// of a larger piece, or of a small piece reached before, lies within kSpacingJump of b's
+// spacing (or of its piece's median, if smaller). Depends on the point set only, not on
+// its order, frame or scale.
 std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g);
 
 }  // namespace recurve::stray
