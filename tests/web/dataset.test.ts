@@ -58,6 +58,7 @@ describe('dataset generator in wasm', () => {
       'crossings',
       'density',
       'noise',
+      'outliers',
     ]);
   });
 

@@ -83,7 +83,10 @@ describe('Editor', () => {
     expect(host.algorithm).toBe('auto');
     expect(host.params.denoise).toEqual({ value: 1, enabled: true });
     expect(client.requests).toHaveLength(1);
-    expect(client.requests[0].options).toEqual({ algorithm: 'auto', params: { denoise: 1 } });
+    expect(client.requests[0].options).toEqual({
+      algorithm: 'auto',
+      params: { denoise: 1, outliers: 0 },
+    });
     expect(client.requests[0].request.truth).toBe(editor.applicableTruth);
     expect(host.stats).toMatch(/210 points/);
     expect(host.detail).toMatch(/1 closed, 1 open/);

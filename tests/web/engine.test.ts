@@ -434,3 +434,24 @@ describe('bad arguments from JavaScript callers', () => {
     expect(engine.reconstruct(xy, cncur).edges.length).toBeGreaterThan(0);
   });
 });
+
+describe('stray points through the module and the worker protocol', () => {
+  it('lists the points auto leaves out, only when asked, and carries them across the worker', async () => {
+    const { packReconstruction, unpackReconstruction } = await import('../../web/src/core/pack');
+    const pts = [...circle(120), [1.6, 0.2] as [number, number], [1.62, 0.21] as [number, number]];
+    const xy = toXY(pts);
+    expect(engine.reconstruct(xy, { algorithm: 'auto' }).outliers).toBeUndefined();
+    const r = engine.reconstruct(xy, { algorithm: 'auto', params: { outliers: 1 } });
+    expect([...(r.outliers ?? [])]).toEqual([120, 121]);
+    expect(r.polylines).toHaveLength(1);
+    const { packed } = packReconstruction(r, null);
+    expect([...(unpackReconstruction(structuredClone(packed)).outliers ?? [])]).toEqual([120, 121]);
+  });
+
+  it('gives every case of the outliers class its stray points, and no other case any', () => {
+    for (const c of engine.generateDataset(2)) {
+      expect(c.outliers.length > 0, c.name).toBe(c.featureClass === 'outliers');
+      for (const o of c.outliers) expect(o, c.name).toBeLessThan(c.xy.length / 2);
+    }
+  });
+});

@@ -19,6 +19,8 @@ export const algorithmNotes: Record<string, AlgorithmNote> = {
     params: {
       denoise:
         'Whether noisy stretches are ordered along the proxy: 0 never (only the clean rule), 1 where the clean rule ends in a zigzag (the default; leave it there), 2 everywhere (for samples you know are noisy throughout).',
+      outliers:
+        'Whether stray points are left out: 1 leaves out every point that no curve at the local spacing passes through (pieces of fewer than four samples that no curve reaches within three of its spacings); they get no edge and the status counts them. 0, the default, takes every point to lie on a curve: the rule still takes the first sample of a sparse stretch after a dense bend for a stray one.',
     },
     source:
       'This project’s own combination (docs/auto.md), built on the SIG rule of “SIG-based Curve Reconstruction” and on CNCUR’s idea of comparing an edge with the spacing around it.',
