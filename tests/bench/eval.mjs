@@ -40,7 +40,14 @@ const defaultAlgorithms = () =>
     .split('\n')
     .filter(Boolean)
     .map((line) => line.split('\t')[0])
-    .flatMap((id) => (id === 'cncur' ? [id, `cncur:delta=${cncurAppDelta}`] : [id]))
+    .flatMap((id) =>
+      id === 'cncur'
+        ? [id, `cncur:delta=${cncurAppDelta}`]
+        : // auto's stray-point rule is off by default; its row with the rule on shows it.
+          id === 'auto'
+          ? [id, 'auto:outliers=1']
+          : [id],
+    )
     .join(',');
 const algorithmArgs = ['--algorithms', option('algorithms') ?? defaultAlgorithms()];
 
@@ -162,19 +169,22 @@ Machine: ${machine}. Native build, one thread, every algorithm with its default 
   option('algorithms')
     ? ''
     : `, and CNCUR also with δ = ${cncurAppDelta} (\`cncur (delta=${cncurAppDelta})\`), the app's default
-(measured by tests/bench/default-delta.mjs); the registry leaves δ unset, closed curves only`
+(measured by tests/bench/default-delta.mjs); the registry leaves δ unset, closed curves only;
+and \`auto\` also with its stray-point rule on (\`auto (outliers=1)\`, docs/auto.md)`
 }.
 
 ## The dataset
 
-\`recurve dataset\` (and \`generateDataset\` in the app) samples known curves in seven feature
+\`recurve dataset\` (and \`generateDataset\` in the app) samples known curves in eight feature
 classes: smooth closed curves; open curves; several components (nested and side by side,
 open and closed mixed); sharp corners (polygons, stars, an L, a zigzag); crossings and
 junctions (figure eight, crossing lines, T and Y junctions, theta, overlapping circles, a
 hash, a pentagram); variable density (spacing varying 3x along the curve); and Gaussian
-noise with sigma 0.003, 0.01 and 0.03 of the bounding-box diagonal. Each class has 8 or 9
-shapes, randomly rotated, each at two densities: dense (spacing 1/50 of the diagonal) and
-sparse (1/16). Points are shuffled. The truth joins consecutive samples along each curve.
+noise with sigma 0.003, 0.01 and 0.03 of the bounding-box diagonal; and stray points
+(outliers: 12 shapes of the other classes, dense, clean and at sigma 0.003, with 1-10% more
+points uniform over the bounding box grown by 10%, each at least 4 spacings from every
+curve; they have no truth edge). Each other class has 8 or 9 shapes, randomly rotated, each
+at two densities: dense (spacing 1/50 of the diagonal) and sparse (1/16). Points are shuffled. The truth joins consecutive samples along each curve.
 Corners, curve ends and crossing points are always samples, and curves that cross or meet
 share the sample there, so the truth has a vertex of degree 3 or 4 at every junction and
 no two truth edges cross. (Crossing between samples would make the truth non-planar, out of
@@ -186,6 +196,10 @@ reach of every Delaunay-based method.) Noise moves the samples after the truth i
 - **topology**: the reconstruction has as many connected pieces as the truth, counted over
   all points (an isolated point is a piece), and as many independent cycles (edges − points
   + pieces): one circle and not 23 fragments, an open curve and not a spurious loop.
+- With outliers, **exact** and **topology** are over the curve points: the outliers and
+  every edge at one are set aside. **outliers left out** is the share of outliers with no
+  edge, **outlier precision** the share of points with no edge that are outliers (a dash
+  where there are none).
 - **F1**: of edge precision and recall against the truth edges.
 - **Hausdorff** and **RMS**: symmetric distances between the reconstructed edges and the
   truth edges as segments, as a fraction of the bounding-box diagonal (both sampled every
