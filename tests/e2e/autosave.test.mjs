@@ -102,8 +102,9 @@ test('two tabs editing one drawing each keep their own version, and are told', a
   await waitForStats(second, (s) => s.startsWith('13 points'));
   // Both versions are kept: the first tab's 12 points and the second's 13.
   await waitForSavedCounts(first.page, [12, 13]);
-  // The first tab finds the other version under Saved, and opens it (undoably).
-  await first.page.getByTestId('saved').click();
+  // The first tab finds the other version among its saved drawings, atop the examples,
+  // and opens it (undoably).
+  await first.page.getByTestId('examples').click();
   const rows = first.page.getByTestId('saved-open');
   await rows.first().waitFor({ state: 'visible' });
   assert.deepEqual(

@@ -19,7 +19,7 @@ import { fileActionsFor, sharingFor } from './ui/editorIo';
 import { AboutPanel } from './ui/panels/about';
 import { SlowRunDialog } from './ui/panels/confirmDialog';
 import { ResultsTablePanel } from './ui/panels/resultsTable';
-import { SavedDrawingsPanel } from './ui/panels/savedDrawings';
+import { SavedDrawingsList } from './ui/panels/savedDrawings';
 import { RunStatus } from './ui/panels/runStatus';
 import { EmbedBar } from './ui/panels/embedBar';
 import { Gallery } from './ui/panels/gallery';
@@ -45,7 +45,6 @@ export class App implements CommandHost {
   private readonly slowRunDialog = new SlowRunDialog();
   private readonly resultsPanel = new ResultsTablePanel();
   private readonly results: ResultsTableToggle;
-  private readonly saved: SavedDrawingsPanel;
 
   constructor(root: HTMLElement, client: RecurveClient) {
     this.toolbar = new Toolbar(client.algorithms);
@@ -96,7 +95,9 @@ export class App implements CommandHost {
     this.sharing = sharingFor(editor, client, showMessage);
     this.files = fileActionsFor(editor, this.view.canvas, showMessage);
     this.results = new ResultsTableToggle(this.resultsPanel, client, editor);
-    this.saved = new SavedDrawingsPanel(editor, client.algorithms);
+    const saved = new SavedDrawingsList(editor, client.algorithms);
+    this.gallery.showSaved(saved.element, () => saved.refresh());
+    saved.onPick = () => this.gallery.hide();
     this.status.element.append(this.runStatus.element);
     root.replaceChildren(
       this.toolbar.element,
@@ -109,7 +110,6 @@ export class App implements CommandHost {
       this.help.element,
       this.about.element,
       this.gallery.element,
-      this.saved.element,
       this.sharing.element,
       this.files.element,
     );
@@ -210,7 +210,6 @@ export class App implements CommandHost {
     this.help.hide();
     this.about.hide();
     this.gallery.hide();
-    this.saved.hide();
     this.sharing.hide();
     this.toolbar.closeMenus();
   }
@@ -218,7 +217,7 @@ export class App implements CommandHost {
   /** While a dialog is open the page behind it takes no shortcuts: Esc closes it, and `?`
    * the help. */
   private activeShortcuts(): Shortcut[] {
-    if (!this.help.visible && !this.about.visible && !this.gallery.visible && !this.saved.visible) {
+    if (!this.help.visible && !this.about.visible && !this.gallery.visible) {
       return this.shortcutList;
     }
     return this.shortcutList.filter(
@@ -236,10 +235,6 @@ export class App implements CommandHost {
 
   toggleCompare(): void {
     this.view.toggleCompare();
-  }
-
-  toggleSaved(): void {
-    this.saved.toggle();
   }
 
   /** The results table follows the drawing only while it is open. */

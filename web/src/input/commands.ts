@@ -24,8 +24,6 @@ export interface CommandHost {
   toggleCompare?(): void;
   /** The results table on or off. */
   toggleResults?(): void;
-  /** The list of autosaved drawings, open or closed. */
-  toggleSaved?(): void;
 }
 
 const minSpacing = 4;
@@ -58,9 +56,6 @@ export function runAction(host: CommandHost, action: Action): void {
       break;
     case 'restore':
       void editor.restoreOwnDrawing();
-      break;
-    case 'saved':
-      host.toggleSaved?.();
       break;
     case 'select-all':
       editor.selectAll();

@@ -29,6 +29,7 @@ export class Gallery {
   onPickCase: ((c: DatasetCase) => void) | null = null;
   /** Called each time the gallery opens (the app fetches the benchmark cases then). */
   onShow: (() => void) | null = null;
+  private refreshSaved: (() => void) | null = null;
 
   private readonly benchmark = el('div', { class: 'benchmark', 'data-testid': 'benchmark' }, [
     el('p', { class: 'description', text: 'Generating the benchmark cases…' }),
@@ -92,6 +93,13 @@ export class Gallery {
     this.modal = new Modal(this.element, () => close);
   }
 
+  /** Puts a section above the examples, brought up to date each time the gallery opens
+   * (the person's saved drawings). */
+  showSaved(section: HTMLElement, refresh: () => void): void {
+    this.sheet.querySelector('.sheet-header')?.after(section);
+    this.refreshSaved = refresh;
+  }
+
   /** Where the cases' scores come from (they are asked for as their cards come into view). */
   useScores(scores: CaseScores): void {
     this.scores = scores;
@@ -118,6 +126,7 @@ export class Gallery {
     }
     // The scores shown are the current options' (onShow sets them): drop older ones.
     this.onShow?.();
+    this.refreshSaved?.();
     for (const [name, label] of this.scoreLabels) this.renderScore(label, this.scores?.get(name));
     this.modal.show();
   }

@@ -1,11 +1,11 @@
-// The drawings autosaved in this browser, newest first: one button each opens it in place
-// of what is on show (undoable). Every set of points the person changed is kept apart, so
-// this is where an earlier drawing, or another tab's version, is found again.
+// The drawings autosaved in this browser, newest first, at the top of the examples
+// gallery: one button each opens it in place of what is on show (undoable). Every set of
+// points the person changed is kept apart, so this is where an earlier drawing, or another
+// tab's version, is found again.
 import type { AlgorithmInfo } from '../../core/types';
 import type { SavedDrawing } from '../../io/autosave';
 import { formatCount, plural } from '../../editor/format';
 import { el } from '../dom';
-import { Modal } from '../modal';
 
 /** What the list needs of the editor. */
 export interface SavedDrawingsHost {
@@ -25,79 +25,47 @@ function when(savedAt: number, now = new Date()): string {
   return `${t.toLocaleDateString('en-GB', { day: 'numeric', month: 'short', year: 'numeric' })} ${time}`;
 }
 
-export class SavedDrawingsPanel {
+export class SavedDrawingsList {
   readonly element: HTMLElement;
+  /** Called after a drawing was picked (the gallery closes then). */
+  onPick: (() => void) | null = null;
   private readonly list = el('ol', { class: 'saved-list', 'data-testid': 'saved-list' });
-  private readonly modal: Modal;
 
   constructor(
     private readonly host: SavedDrawingsHost,
     private readonly algorithms: AlgorithmInfo[],
   ) {
-    const close = el('button', { type: 'button', class: 'close', text: 'Close' });
-    close.addEventListener('click', () => this.hide());
-    this.element = el(
-      'div',
-      {
-        class: 'overlay',
-        'data-testid': 'saved-dialog',
-        hidden: true,
-        role: 'dialog',
-        'aria-label': 'Saved drawings',
-      },
-      [
-        el('div', { class: 'sheet' }, [
-          el('div', { class: 'sheet-header' }, [el('h2', { text: 'Saved drawings' }), close]),
-          el('p', {
-            class: 'description',
-            text: 'Every drawing you changed is autosaved in this browser, each apart from the others. Opening one replaces what is on show; undo brings that back.',
-          }),
-          this.list,
-        ]),
-      ],
-    );
-    this.element.addEventListener('click', (e) => {
-      if (e.target === this.element) this.hide();
-    });
-    this.modal = new Modal(this.element, () => this.list.querySelector('button') ?? close);
+    this.element = el('section', { class: 'saved-drawings', 'data-testid': 'saved-drawings' }, [
+      el('h2', { text: 'Your saved drawings' }),
+      el('p', {
+        class: 'description',
+        text: 'Every drawing you changed is autosaved in this browser, each apart from the others. Opening one replaces what is on show; undo brings that back.',
+      }),
+      this.list,
+    ]);
   }
 
-  get visible(): boolean {
-    return this.modal.open;
-  }
-
-  toggle(): void {
-    if (this.modal.open) this.hide();
-    else this.show();
-  }
-
-  show(): void {
+  /** Lists the saved drawings as they are now; the section hides when there are none. */
+  refresh(): void {
     const onShow = this.host.savedDrawingOnShow();
-    const rows = this.host.savedDrawings().map((d) => {
-      const name = this.algorithms.find((a) => a.id === d.algorithm)?.name ?? d.algorithm;
-      const what = d.example !== undefined ? `example “${d.example}”` : plural(d.points, 'point');
-      const label = `${what} · ${name} · ${when(d.savedAt)}${d.id === onShow ? ' · on show' : ''}`;
-      const open = el('button', {
-        type: 'button',
-        text: label,
-        'data-testid': 'saved-open',
-        title: `Open this drawing (${formatCount(d.points)} points)`,
-      });
-      open.addEventListener('click', () => {
-        this.hide();
-        void this.host.openSaved(d.id);
-      });
-      return el('li', {}, [open]);
-    });
+    const saved = this.host.savedDrawings();
+    this.element.hidden = saved.length === 0;
     this.list.replaceChildren(
-      ...(rows.length > 0
-        ? rows
-        : [el('li', { class: 'description', text: 'Nothing is saved yet: draw something.' })]),
+      ...saved.map((d) => {
+        const name = this.algorithms.find((a) => a.id === d.algorithm)?.name ?? d.algorithm;
+        const what = d.example !== undefined ? `example “${d.example}”` : plural(d.points, 'point');
+        const open = el('button', {
+          type: 'button',
+          text: `${what} · ${name} · ${when(d.savedAt)}${d.id === onShow ? ' · on show' : ''}`,
+          'data-testid': 'saved-open',
+          title: `Open this drawing (${formatCount(d.points)} points)`,
+        });
+        open.addEventListener('click', () => {
+          this.onPick?.();
+          void this.host.openSaved(d.id);
+        });
+        return el('li', {}, [open]);
+      }),
     );
-    this.modal.show();
-  }
-
-  hide(): void {
-    this.modal.hide();
   }
 }

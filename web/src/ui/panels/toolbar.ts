@@ -22,7 +22,6 @@ export type Action =
   | 'share'
   | 'help'
   | 'restore'
-  | 'saved'
   | 'select-all'
   | 'delete-selection'
   | 'about'
@@ -106,7 +105,7 @@ export class Toolbar {
       action(
         'restore',
         'Restore my drawing',
-        'Bring back your own autosaved drawing in place of the link (undoable)',
+        'Bring back your newest autosaved drawing in place of the link (undoable); the examples list every saved drawing',
       ),
     ]);
     this.actionButtons.get('restore')!.hidden = true;
@@ -168,7 +167,6 @@ export class Toolbar {
         'Import',
         'Import a point file, a case with truth (.json, or .xy with its .gt), or drop them on the page',
       ),
-      action('saved', 'Saved', 'Your drawings autosaved in this browser: open an earlier one'),
       el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
         el('summary', { text: 'Export' }),
         exportList,
