@@ -91,7 +91,9 @@ if(EMSCRIPTEN)
   # (datasets, metrics, benchmarks, the bindings' conversions) is compiled for size, and
   # the link optimises for size (-Os: binaryen's passes; the C++ is still -O3). Measured
   # against -O3 throughout: 12 KB smaller gzipped, reconstructions about 1.5% slower.
+  # The stray-point rule is off by default, so it is compiled for size too.
   set_source_files_properties(${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES}
+                              ${RECURVE_SRC}/algorithms/stray_points.cpp
                               PROPERTIES COMPILE_OPTIONS -Oz)
   add_executable(recurve_wasm ${RECURVE_WASM_SOURCES})
   target_link_libraries(recurve_wasm PRIVATE recurve_eval)
