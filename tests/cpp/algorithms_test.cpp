@@ -98,8 +98,6 @@ TEST_P(EveryAlgorithm, TwoDisjointCircles) {
 // ---- input order ------------------------------------------------------------------------
 
 TEST_P(EveryAlgorithm, InputOrderDoesNotMatter) {
-  if (test::dependsOnInputOrder(GetParam()))
-    GTEST_SKIP() << "order-dependent (CGAL's insertion order)";
   for (const auto& ordered :
        {test::blob(300), test::blob(300, 7, 0.3), test::noisyBlob(300, 0.01, 9)}) {
     std::set<Edge> reference;

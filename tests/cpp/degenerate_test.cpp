@@ -193,8 +193,6 @@ std::vector<Point> grid(int n) {
 }
 
 TEST_P(Degenerate, ExactTiesDoNotDependOnInputOrder) {
-  if (test::dependsOnInputOrder(GetParam()))
-    GTEST_SKIP() << "order-dependent (CGAL's insertion order)";
   // The two orders of the 3x3 grid that gave 12 and 10 CNCUR edges.
   const std::vector<Point> a{{0, 0}, {0, 1}, {0, 2}, {1, 0}, {1, 1},
                              {1, 2}, {2, 0}, {2, 1}, {2, 2}};

@@ -25,11 +25,4 @@ inline std::string testNameOf(const ::testing::TestParamInfo<std::string>& info)
   return name;
 }
 
-// The alpha shape may change with the input order: CGAL's Alpha_shape_2 depends on the
-// order it gets the points in. Given them in lexicographic order, its native and wasm
-// builds disagreed on nearly collinear samples (ill-conditioned circumradii), and exact
-// alpha comparison, which mends that, costs 38 KB of the gzipped wasm budget. OTR gets its
-// points in lexicographic order and is covered.
-inline bool dependsOnInputOrder(const std::string& id) { return id == "alpha"; }
-
 }  // namespace recurve::test

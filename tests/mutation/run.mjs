@@ -21,9 +21,9 @@ const timeout = Number(option('timeout', '300'));
 // plausibly make there.
 const mutations = [
   {
-    file: 'cpp/src/algorithms/cncur.cpp',
-    from: 'std::sqrt(d2) >= delta_ * std::sqrt(d1)',
-    to: 'std::sqrt(d2) > delta_ * std::sqrt(d1)',
+    file: 'cpp/src/core/scaled_length.hpp',
+    from: 'return std::ldexp(std::sqrt(b.q), b.e - a.e) >= factor * std::sqrt(a.q);',
+    to: 'return std::ldexp(std::sqrt(b.q), b.e - a.e) > factor * std::sqrt(a.q);',
     what: 'cncur: delta test strict',
   },
   {
@@ -40,14 +40,14 @@ const mutations = [
   },
   {
     file: 'cpp/src/algorithms/cncur.cpp',
-    from: '(d == d1 && pointLess(w, w1))',
-    to: '(d == d1 && pointLess(w1, w))',
+    from: '(c1 == 0 && pointLess(w, w1))',
+    to: '(c1 == 0 && pointLess(w1, w))',
     what: 'cncur: tie broken towards the larger neighbour',
   },
   {
     file: 'cpp/src/algorithms/nn_crust.cpp',
-    from: '(r.y - v.y) > 0) return;',
-    to: '(r.y - v.y) >= 0) return;',
+    from: 'if (dotSign(v, q, r) > 0) return;',
+    to: 'if (dotSign(v, q, r) >= 0) return;',
     what: 'nn-crust: half neighbour must be strictly beyond 90 degrees',
   },
   {

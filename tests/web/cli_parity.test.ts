@@ -62,16 +62,9 @@ function compareOn(file: string) {
       const native = cliEdges(file, id, p);
       const web = wasmEdges(xy, id, p);
       const what = `${id} ${JSON.stringify(p)} on ${file}`;
-      if (id !== 'alpha') {
-        expect(web, what).toBe(native);
-        continue;
-      }
-      // Alpha shapes are not bit-identical either on nearly collinear samples, whose alpha
-      // values (circumradii) are ill-conditioned constructions: require most edges shared.
-      const a = new Set(native.split('\n').filter(Boolean));
-      const b = new Set(web.split('\n').filter(Boolean));
-      const shared = [...a].filter((e) => b.has(e)).length;
-      expect(shared, what).toBeGreaterThanOrEqual(0.75 * Math.max(a.size, b.size));
+      // Alpha included: its samples are scaled by a power of two (no libm call, whose last
+      // bit differs between the builds), so both builds compute the same circumradii.
+      expect(web, what).toBe(native);
     }
   }
 }
@@ -88,7 +81,6 @@ describe('CLI and wasm agree', () => {
     execFileSync(cli, ['dataset', dir, '--seed', '3']);
     const cases = readdirSync(dir).filter((f) => f.endsWith('.xy'));
     expect(cases.length).toBeGreaterThan(50);
-    // Every 7th case keeps the run short while covering each class.
-    for (const f of cases.filter((_, i) => i % 7 === 0)) compareOn(join(dir, f));
+    for (const f of cases) compareOn(join(dir, f));
   }, 300_000);
 });

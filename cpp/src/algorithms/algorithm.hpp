@@ -37,6 +37,14 @@ struct Algorithm {
   // For a local algorithm (local_rules.hpp), its per-vertex rule, which lets a Session
   // update the result in place after an edit; null for a global algorithm.
   std::unique_ptr<const local::Rule> (*localRule)(const Params& params) = nullptr;
+  // The smallest spacing, as a fraction of the bounding box's larger side, that the
+  // algorithm's floating-point arithmetic resolves; 0 when its decisions stay right at any
+  // spread of scales (scaled comparisons, exact predicates). reconstruct() refuses input
+  // whose closest pair is closer than that instead of returning wrong curves. Even in its
+  // power-of-two frame, a k-th power of a spacing below 2^(-1022/k) of the box underflows:
+  // squared distances (k = 2) are resolved to 1e-150, CGAL's squared circumradii (k = 6)
+  // to 1e-50, each a margin of 1e8 above where the products leave the normal range.
+  double resolves = 1e-150;
 };
 
 // The registered algorithm named by options.algorithm, after checking its parameters.

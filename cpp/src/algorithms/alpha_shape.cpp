@@ -34,14 +34,16 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
     }
     return out;
   }
-  // In the unit frame circumradii are well inside double range at any input scale, and
-  // the alpha radius (a fraction of the diagonal) applies as is. Samples that round to the
-  // same position there become one vertex.
+  // In the unit frame (an exact power-of-two scaling) circumradii are well inside double
+  // range at any input scale; the alpha radius, a fraction of the diagonal, is scaled by
+  // the frame's diagonal.
   const UnitFrame frame(g.points);
   std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
   samples.reserve(g.vertexCount());
-  // In the caller's order, so CGAL gets the same sequence whatever the vertex numbering.
-  for (const std::uint32_t v : verticesByInputIndex(g)) {
+  // In lexicographic order: among co-circular points the triangulation CGAL builds depends
+  // on the insertion order, and with it the alpha shape, so the points go in an order that
+  // depends on the point set alone.
+  for (const std::uint32_t v : verticesByPosition(g)) {
     const Point p = frame.toUnit(g.points[v]);
     samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
   }
@@ -50,7 +52,7 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
     AlphaShape shape(dt, 0, AlphaShape::REGULARIZED);
     if (hasParam(params, "alpha")) {
       // CGAL's alpha is a squared radius.
-      const double radius = params.at("alpha");
+      const double radius = params.at("alpha") * frame.diagonal;
       shape.set_alpha(radius * radius);
     } else {
       // CGAL 5.5's find_optimal_alpha steps past the end of the spectrum when the
@@ -93,7 +95,9 @@ const Algorithm& alphaAlgorithm() {
          "component.",
          0.05, 0.0, 10.0, true}}},
       false,
-      runAlphaShape};
+      runAlphaShape,
+      nullptr,
+      1e-50};
   return algorithm;
 }
 

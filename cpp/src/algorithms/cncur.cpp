@@ -1,10 +1,9 @@
 // CNCUR: keep each point's two shortest Delaunay edges; with delta set, drop the longer
 // one when it is at least delta times the shorter (open curve ends).
-#include <cmath>
 #include <cstdint>
-#include <limits>
 
 #include "algorithms/local_rules.hpp"
+#include "core/scaled_length.hpp"
 
 namespace recurve {
 namespace {
@@ -18,17 +17,20 @@ class CncurRule {
 
   template <class ForEachNeighbour>
   local::Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    double d1 = inf, d2 = inf;
+    // Lengths compared in scaled form: squares of a tiny feature's spacing beside a large
+    // one would flush to zero and tie.
+    ScaledSquare d1, d2;
     Point w1, w2;
     std::uint32_t payload1 = 0, payload2 = 0;
     bool has1 = false, has2 = false;
     forEachNeighbour([&](const Point& w, std::uint32_t payload) {
-      const double d = squaredDistance(v, w);
-      if (!has1 || d < d1 || (d == d1 && pointLess(w, w1))) {
+      const ScaledSquare d = scaledSquaredDistance(v, w);
+      const int c1 = has1 ? compare(d, d1) : -1;
+      if (c1 < 0 || (c1 == 0 && pointLess(w, w1))) {
         d2 = d1, w2 = w1, payload2 = payload1, has2 = has1;
         d1 = d, w1 = w, payload1 = payload, has1 = true;
-      } else if (!has2 || d < d2 || (d == d2 && pointLess(w, w2))) {
+      } else if (const int c2 = has2 ? compare(d, d2) : -1;
+                 c2 < 0 || (c2 == 0 && pointLess(w, w2))) {
         d2 = d, w2 = w, payload2 = payload, has2 = true;
       }
     });
@@ -36,7 +38,7 @@ class CncurRule {
     if (!has1) return out;
     out.payload[out.count++] = payload1;
     if (!has2) return out;
-    if (open_ && std::sqrt(d2) >= delta_ * std::sqrt(d1)) return out;
+    if (open_ && lengthAtLeast(d2, delta_, d1)) return out;
     out.payload[out.count++] = payload2;
     return out;
   }
@@ -79,7 +81,8 @@ const Algorithm& cncurAlgorithm() {
          1.8, 1.0, 10.0, true}}},
       false,
       runCncur,
-      local::makeRule<CncurRule>};
+      local::makeRule<CncurRule>,
+      0};
   return algorithm;
 }
 

@@ -3,25 +3,33 @@
 // the Delaunay edges whose endpoints are both samples.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "algorithms/algorithm.hpp"
 
 namespace recurve {
 namespace {
 
-// The circumcentre of triangle abc, computed in a frame scaled by the longest edge so
-// that coordinates near the validation limit cannot overflow. Returns false when it is
-// not representable (a nearly flat triangle whose centre lies beyond double range).
-bool circumcentre(const Point& a, const Point& b, const Point& c, Point& centre) {
-  const double scale =
-      std::sqrt(std::max({squaredDistance(a, b), squaredDistance(b, c), squaredDistance(c, a)}));
-  if (!(scale > 0)) return false;
-  const double bx = (b.x - a.x) / scale, by = (b.y - a.y) / scale;
-  const double cx = (c.x - a.x) / scale, cy = (c.y - a.y) / scale;
+// The circumcentre of triangle abc. The vertices are taken in lexicographic order, so a
+// triangle gives the same bits whichever vertex CGAL lists first (that order differs with
+// the input order and between builds). The differences are scaled by a power of two
+// (exact) that brings the largest near 1, so neither tiny nor huge triangles underflow or
+// overflow. Returns false when the centre is not representable (a nearly flat triangle
+// whose centre lies beyond double range).
+bool circumcentre(Point a, Point b, Point c, Point& centre) {
+  if (pointLess(b, a)) std::swap(a, b);
+  if (pointLess(c, b)) std::swap(b, c);
+  if (pointLess(b, a)) std::swap(a, b);
+  const double spread = std::max(
+      {std::fabs(b.x - a.x), std::fabs(b.y - a.y), std::fabs(c.x - a.x), std::fabs(c.y - a.y)});
+  if (!(spread > 0)) return false;
+  const int e = std::ilogb(spread);
+  const double bx = std::ldexp(b.x - a.x, -e), by = std::ldexp(b.y - a.y, -e);
+  const double cx = std::ldexp(c.x - a.x, -e), cy = std::ldexp(c.y - a.y, -e);
   const double d = 2 * (bx * cy - by * cx);
   const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
   const double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
-  centre = {a.x + ux * scale, a.y + uy * scale};
+  centre = {a.x + std::ldexp(ux, e), a.y + std::ldexp(uy, e)};
   return std::isfinite(centre.x) && std::isfinite(centre.y);
 }
 
@@ -90,7 +98,9 @@ const Algorithm& crustAlgorithm() {
        "the Voronoi vertices; for closed, densely sampled curves.",
        {}},
       true,
-      runCrust};
+      runCrust,
+      nullptr,
+      0};
   return algorithm;
 }
 

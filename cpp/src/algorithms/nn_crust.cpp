@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "algorithms/local_rules.hpp"
+#include "core/scaled_length.hpp"
 
 namespace recurve {
 namespace {
@@ -17,27 +18,31 @@ class NnCrustRule {
 
   template <class ForEachNeighbour>
   local::Kept keep(const Point& v, ForEachNeighbour&& forEachNeighbour) const {
+    // Lengths and the angle test in scaled form, so that a tiny feature's spacing beside a
+    // large one neither flushes to zero nor ties.
     local::Kept out;
-    double nearest = 0;
+    ScaledSquare nearest;
     std::uint32_t nearestPayload = 0;
     Point q;
     bool any = false;
     forEachNeighbour([&](const Point& w, std::uint32_t payload) {
-      const double d = squaredDistance(v, w);
-      if (!any || d < nearest || (d == nearest && pointLess(w, q))) {
+      const ScaledSquare d = scaledSquaredDistance(v, w);
+      const int c = any ? compare(d, nearest) : -1;
+      if (c < 0 || (c == 0 && pointLess(w, q))) {
         nearest = d, nearestPayload = payload, q = w, any = true;
       }
     });
     if (!any) return out;
     out.payload[out.count++] = nearestPayload;
-    double half = 0;
+    ScaledSquare half;
     std::uint32_t halfPayload = 0;
     Point h;
     bool found = false;
     forEachNeighbour([&](const Point& r, std::uint32_t payload) {
-      if ((q.x - v.x) * (r.x - v.x) + (q.y - v.y) * (r.y - v.y) > 0) return;
-      const double d = squaredDistance(v, r);
-      if (!found || d < half || (d == half && pointLess(r, h))) {
+      if (dotSign(v, q, r) > 0) return;
+      const ScaledSquare d = scaledSquaredDistance(v, r);
+      const int c = found ? compare(d, half) : -1;
+      if (c < 0 || (c == 0 && pointLess(r, h))) {
         half = d, h = r, halfPayload = payload, found = true;
       }
     });
@@ -57,7 +62,8 @@ const Algorithm& nnCrustAlgorithm() {
        {}},
       false,
       local::runRule<NnCrustRule>,
-      local::makeRule<NnCrustRule>};
+      local::makeRule<NnCrustRule>,
+      0};
   return algorithm;
 }
 

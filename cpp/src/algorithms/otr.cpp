@@ -13,6 +13,7 @@
 #include <CGAL/Random.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <map>
 #include <utility>
@@ -39,18 +40,25 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params, StageRecord
   const std::size_t m = g.vertexCount();
   if (m < 2) return out;
 
-  // OTR runs in the unit frame, where the tolerance (a fraction of the diagonal) applies
-  // as is. Output vertices are found again by their unit-frame position; should two
-  // samples round to the same position there, both are that one vertex.
-  const UnitFrame frame(g.points);
+  // OTR runs in a frame centred on the bounding box with a diagonal of 1, where the
+  // tolerance (a fraction of the diagonal) applies as is. Its decimation of exactly equal
+  // costs (a grid) follows memory order, and in this frame it happens not to depend on
+  // the input order in the order tests; an exact power-of-two frame lost that. Centring
+  // rounds a feature below about 1e-16 of the box, so OTR resolves spacings down to 1e-15
+  // of it (Algorithm::resolves). Output vertices are found again by their position here;
+  // should two samples round to the same position, both are that one vertex.
+  const Bounds box(g.points);
+  const double cx = box.xmin / 2 + box.xmax / 2, cy = box.ymin / 2 + box.ymax / 2;
+  const double diagonal = std::hypot(box.xmax - box.xmin, box.ymax - box.ymin);
+  const double scale = diagonal > 0 ? diagonal : 1;
   std::vector<Kernel::Point_2> samples;
   samples.reserve(m);
   std::map<std::pair<double, double>, std::uint32_t> vertexAt;
   // In lexicographic order: OTR's greedy decimation depends on the order it is given the
   // samples in, so they go in an order that depends on the point set alone. Of two samples
-  // at one unit-frame position the lexicographically first stands for both.
+  // at one position the lexicographically first stands for both.
   for (const std::uint32_t v : verticesByPosition(g)) {
-    const Point p = frame.toUnit(g.points[v]);
+    const Point p{(g.points[v].x - cx) / scale, (g.points[v].y - cy) / scale};
     // Only distinct positions go to CGAL: OTR leaks the samples of duplicate points
     // (found by fuzzing under LeakSanitizer).
     if (vertexAt.emplace(std::make_pair(p.x, p.y), v).second) samples.emplace_back(p.x, p.y);
@@ -98,7 +106,9 @@ const Algorithm& otrAlgorithm() {
       {"otr",
        "OTR",
        "CGAL's optimal-transport reconstruction: a simplified polyline through a subset of "
-       "the points, robust to noise; it may branch, and dropped points get no edges.",
+       "the points, robust to noise; it may branch, and dropped points get no edges. "
+       "Slow on straight runs (crossing lines: about n^3), and exactly equal costs (grids, "
+       "regular polygons) are decided in memory order, which may differ between builds.",
        {{"tolerance", "Tolerance",
          "Stop simplifying when the transport cost per point (a Wasserstein distance, as a "
          "fraction of the bounding-box diagonal) would exceed this; larger = coarser, and "
@@ -110,7 +120,9 @@ const Algorithm& otrAlgorithm() {
          "to ignore outliers.",
          1.0, 0.01, 1000.0, false}}},
       false,
-      runOtr};
+      runOtr,
+      nullptr,
+      1e-15};
   return algorithm;
 }
 

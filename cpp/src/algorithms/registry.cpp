@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "algorithms/algorithm.hpp"
+#include "core/scaled_length.hpp"
 #include "core/unit_frame.hpp"
 #include "core/validation.hpp"
 #include "recurve/polylines.hpp"
@@ -118,6 +123,46 @@ std::vector<Point> scaled(const std::vector<Point>& points, int e) {
   return out;
 }
 
+std::string formatRatio(double r) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", r);
+  return text;
+}
+
+// Refuses input whose closest pair is too small beside the bounding box for the
+// algorithm's arithmetic (Algorithm::resolves), where the curves would come out wrong
+// without a word. The closest
+// pair is a Delaunay edge, so the graph's edges are enough. Depends on the point set alone.
+void checkScaleSpread(const Algorithm& algorithm, const DelaunayGraph& graph) {
+  if (!(algorithm.resolves > 0) || graph.edges.empty()) return;
+  const Bounds b(graph.points);
+  const double side = std::max(b.xmax - b.xmin, b.ymax - b.ymin);
+  const double limit = algorithm.resolves;
+  const double floor = side * limit;
+  // Plain squares first: they decide at once unless some edge is near the limit.
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& [u, v] : graph.edges)
+    shortest = std::min(shortest, squaredDistance(graph.points[u], graph.points[v]));
+  if (shortest >= 4 * floor * floor) return;
+  const Edge* closest = nullptr;
+  ScaledSquare best;
+  for (const Edge& e : graph.edges) {
+    const ScaledSquare d = scaledSquaredDistance(graph.points[e.first], graph.points[e.second]);
+    if (!closest || compare(d, best) < 0) closest = &e, best = d;
+  }
+  const double distance = length(best);
+  if (distance >= floor) return;
+  std::uint32_t i = graph.inputIndex[closest->first], j = graph.inputIndex[closest->second];
+  if (i > j) std::swap(i, j);
+  throw InputError("points " + std::to_string(i) + " and " + std::to_string(j) + " are " +
+                       formatRatio(distance / side) + " of the bounding box's larger side apart; " +
+                       algorithm.info.id + " resolves features down to " + formatRatio(limit) +
+                       " of it (its arithmetic loses smaller ones). Reconstruct the small "
+                       "feature on its own, or use crust, cncur or nn-crust, which resolve "
+                       "any spread of scales",
+                   j);
+}
+
 }  // namespace
 
 const Algorithm& checkedAlgorithm(const Options& options) {
@@ -157,6 +202,7 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   // million points it works in cache; caller indices come back only in the output.
   const DelaunayGraph graph =
       triangulate(e == 0 ? points : unitPoints, algorithm.needsTriangles, VertexOrder::spatial);
+  checkScaleSpread(algorithm, graph);
   std::optional<StageRecorder> recorder;
   if (options.stages) {
     recorder.emplace();

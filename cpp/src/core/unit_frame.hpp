@@ -1,7 +1,7 @@
-// Bounding boxes, and a frame for points. UnitFrame moves points into a frame where their bounding
-// box is centred on the origin with a diagonal of 1. CGAL methods that square lengths and multiply
-// them again (transport costs, circumradii) then stay far from overflow and underflow whatever the
-// input scale, and parameters given as fractions of the diagonal apply directly.
+// Bounding boxes, and a frame for points. UnitFrame scales points by a power of two so that their
+// bounding box's larger side lies in [1, 2). CGAL methods that square lengths and multiply them
+// again (transport costs, circumradii) then stay far from overflow whatever the input scale;
+// parameters given as fractions of the diagonal are multiplied by UnitFrame::diagonal.
 #pragma once
 
 #include <algorithm>
@@ -33,20 +33,30 @@ inline double boundingDiagonal(const std::vector<Point>& points) {
   return std::sqrt(w * w + h * h);
 }
 
+// A power-of-two scaling that brings the bounding box's diagonal into [1, 2), without
+// translation. Exact (no bit of a significand changes), so distinct points stay distinct,
+// a small feature far from the box's centre keeps all its bits (a translation to the
+// centre rounded it to the box's resolution), and the native and wasm builds get the same
+// coordinates (no libm call such as hypot, whose last bit differs between the two).
+// `diagonal` is the box's diagonal in this frame, for parameters given as fractions of it.
 struct UnitFrame {
-  double cx = 0, cy = 0;
-  double scale = 1;  // the bounding-box diagonal; 1 for a single point
+  int exponent = 0;
+  double diagonal = 1;
 
   explicit UnitFrame(const std::vector<Point>& points) {
     if (points.empty()) return;
     const Bounds b(points);
-    cx = b.xmin / 2 + b.xmax / 2;
-    cy = b.ymin / 2 + b.ymax / 2;
-    const double diagonal = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
-    if (diagonal > 0) scale = diagonal;
+    const double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
+    const double side = std::max(w, h);
+    if (!(side > 0)) return;
+    exponent = -std::ilogb(side);
+    const double sw = std::ldexp(w, exponent), sh = std::ldexp(h, exponent);
+    diagonal = std::sqrt(sw * sw + sh * sh);
   }
 
-  Point toUnit(const Point& p) const { return {(p.x - cx) / scale, (p.y - cy) / scale}; }
+  Point toUnit(const Point& p) const {
+    return {std::ldexp(p.x, exponent), std::ldexp(p.y, exponent)};
+  }
 };
 
 }  // namespace recurve
