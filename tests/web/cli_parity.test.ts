@@ -63,7 +63,8 @@ function compareOn(file: string) {
       const web = wasmEdges(xy, id, p);
       const what = `${id} ${JSON.stringify(p)} on ${file}`;
       // Alpha included: its samples are scaled by a power of two (no libm call, whose last
-      // bit differs between the builds), so both builds compute the same circumradii.
+      // bit differs between the builds) and its circumradii computed from each face's
+      // vertices in lexicographic order, so both builds compute the same alpha values.
       expect(web, what).toBe(native);
     }
   }

@@ -19,11 +19,39 @@ namespace recurve {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// Epick whose squared circumradii (the alpha values) are computed from the points in
+// lexicographic order. CGAL passes a face's vertices in their storage rotation, which
+// follows the insertion history (and its spatial sort, whose std::nth_element differs
+// between libstdc++ and libc++); on nearly collinear samples the circumradius is
+// ill-conditioned, so another rotation rounded it differently and the shape differed
+// with the input order and between the native and wasm builds. Comparing alphas exactly
+// (ExactAlphaComparisonTag) would mend it too, at 38 KB of the gzipped wasm.
+struct AlphaTraits : Kernel {
+  struct Compute_squared_radius_2 {
+    using result_type = Kernel::FT;
+    Kernel::FT operator()(Kernel::Point_2 p, Kernel::Point_2 q, Kernel::Point_2 r) const {
+      if (r < q) std::swap(q, r);
+      if (q < p) std::swap(p, q);
+      if (r < q) std::swap(q, r);
+      return Kernel().compute_squared_radius_2_object()(p, q, r);
+    }
+    Kernel::FT operator()(Kernel::Point_2 p, Kernel::Point_2 q) const {
+      if (q < p) std::swap(p, q);
+      return Kernel().compute_squared_radius_2_object()(p, q);
+    }
+    Kernel::FT operator()(const Kernel::Point_2& p) const {
+      return Kernel().compute_squared_radius_2_object()(p);
+    }
+  };
+  Compute_squared_radius_2 compute_squared_radius_2_object() const { return {}; }
+};
+
 using VertexBase = CGAL::Alpha_shape_vertex_base_2<
-    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>>;
-using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel>;
+    AlphaTraits, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, AlphaTraits>>;
+using FaceBase = CGAL::Alpha_shape_face_base_2<AlphaTraits>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
-using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using Triangulation = CGAL::Delaunay_triangulation_2<AlphaTraits, Tds>;
 using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
 
 AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, StageRecorder*) {
@@ -38,14 +66,14 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
   // range at any input scale; the alpha radius, a fraction of the diagonal, is scaled by
   // the frame's diagonal.
   const UnitFrame frame(g.points);
-  std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
+  std::vector<std::pair<AlphaTraits::Point_2, std::uint32_t>> samples;
   samples.reserve(g.vertexCount());
   // In lexicographic order: among co-circular points the triangulation CGAL builds depends
   // on the insertion order, and with it the alpha shape, so the points go in an order that
   // depends on the point set alone.
   for (const std::uint32_t v : verticesByPosition(g)) {
     const Point p = frame.toUnit(g.points[v]);
-    samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
+    samples.emplace_back(AlphaTraits::Point_2(p.x, p.y), v);
   }
   try {
     Triangulation dt(samples.begin(), samples.end());
