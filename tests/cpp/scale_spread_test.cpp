@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "recurve/dataset.hpp"
 #include "recurve/reconstruct.hpp"
 #include "recurve/session.hpp"
 #include "registry_params.hpp"
@@ -139,6 +140,33 @@ TEST(Crust, FigureEightDoesNotDependOnInputOrder) {
     EXPECT_EQ(test::unshuffle(reconstruct(s.points, options).edges, s), reference)
         << "seed " << seed;
   }
+}
+
+// Nearly collinear samples have ill-conditioned circumradii: the alpha values CGAL computed
+// from a face's vertices in their storage rotation rounded differently with the input
+// order (30 edges in the generated order, 10 to 26 shuffled) and between the native and
+// wasm builds.
+TEST(Alpha, NearlyCollinearCasesDoNotDependOnInputOrder) {
+  Options options;
+  options.algorithm = "alpha";
+  std::size_t checked = 0;
+  for (const DatasetCase& c : generateDataset(1)) {
+    if (c.name != "open-segment-dense" && c.name != "components-lines-dense") continue;
+    ++checked;
+    const std::set<Edge> reference =
+        test::unshuffle(reconstruct(c.points, options).edges,
+                        test::Shuffled{c.points, [&] {
+                                         std::vector<std::uint32_t> id(c.points.size());
+                                         for (std::uint32_t i = 0; i < id.size(); ++i) id[i] = i;
+                                         return id;
+                                       }()});
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const test::Shuffled s = test::shuffle(c.points, seed);
+      EXPECT_EQ(test::unshuffle(reconstruct(s.points, options).edges, s), reference)
+          << c.name << ", seed " << seed;
+    }
+  }
+  EXPECT_EQ(checked, 2u);
 }
 
 }  // namespace
