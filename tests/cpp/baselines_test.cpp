@@ -401,5 +401,38 @@ TEST(Baselines, RealPointSetsGiveWellFormedResults) {
   EXPECT_GE(files, 16u);
 }
 
+// Two lines of 201 points crossing near their middles: OTR collapses every edge along a
+// line for free, and the vertices left on one line fan out to the other's samples, so
+// its work grows as about n^3. It stops at its work budget with a message instead of
+// running for minutes (hours at the CLI's 5,000 points).
+std::vector<Point> crossingLines(int perLine) {
+  std::vector<Point> pts;
+  for (int i = 0; i < perLine; ++i) {
+    const double t = -1 + 2.0 * i / (perLine - 1);
+    pts.push_back({t, 0.3 * t});
+    pts.push_back({0.3 * t + 0.001, -t});
+  }
+  return pts;
+}
+
+TEST(Otr, CrossingLinesStopAtTheWorkBudget) {
+  try {
+    run("otr", crossingLines(201));
+    FAIL() << "expected OTR to refuse";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("work budget"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Otr, CurvesAndGridsStayWithinTheBudget) {
+  EXPECT_NO_THROW(run("otr", test::circle(2000)));
+  std::vector<Point> grid;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) grid.push_back({double(i), double(j)});
+  EXPECT_NO_THROW(run("otr", grid));
+  // Short crossing lines are slow per point but small.
+  EXPECT_NO_THROW(run("otr", crossingLines(60)));
+}
+
 }  // namespace
 }  // namespace recurve

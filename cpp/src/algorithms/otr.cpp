@@ -27,6 +27,49 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Reconstruction = CGAL::Optimal_transportation_reconstruction_2<Kernel>;
 
+// Why OTR can take hours: each half-edge collapse re-simulates the collapse of the edges
+// around it, and a simulation copies the source's star and re-assigns its samples to the
+// copy's edges by brute force. On a curve the stars stay small. Along a straight run
+// every collapse is free, so OTR decimates to the end, and the vertices left on one line
+// fan out to most of the samples of another line crossing it: stars of O(n) edges
+// re-simulated at each of n collapses, about n^3 (two crossing lines: 402 points 3.9 s,
+// 802 points over a minute). The work is measured as it goes, as the sum over collapses
+// of the degrees of the collapsed vertex's neighbours (the stars re-simulated), pinned
+// corners excepted, and the run is refused once it passes a budget linear in the count
+// with a floor (kWorkPerSample, kWorkFloor). Measured: 27 units per sample on circles,
+// 79 and 88 on 45 x 45 and 70 x 70 grids, at most 72 on the benchmark cases, 290 on two
+// crossing lines of 402 points and growing with n there; 1e-5 to 5e-5 s a unit natively,
+// so the floor is a few seconds and a refused run stops within about 40 s at 5,000 points.
+constexpr double kWorkPerSample = 150;
+constexpr double kWorkFloor = 100'000;
+
+class BoundedReconstruction : public Reconstruction {
+ public:
+  using Reconstruction::Reconstruction;
+
+  // run_under_wasserstein_tolerance with a work budget: the same collapses in the same
+  // order, and false (with the work so far) when the budget runs out.
+  bool runUnderTolerance(double tolerance, double budget, double& work) {
+    m_tolerance = tolerance;
+    work = 0;
+    for (;;) {
+      // decimate() takes the cheapest edge of this queue, filled the same way when empty.
+      if (m_mindex.empty()) populate_pqueue();
+      if (m_mindex.empty()) return true;
+      const auto source = m_mindex.get<1>().begin()->source();
+      auto c = m_dt.incident_vertices(source);
+      const auto end = c;
+      if (c != nullptr) {
+        do {
+          if (!m_dt.is_infinite(c) && !c->pinned()) work += static_cast<double>(m_dt.degree(c));
+        } while (++c != end);
+      }
+      if (work > budget) return false;
+      if (!decimate()) return true;
+    }
+  }
+};
+
 // Joining two samples transports mass over about their spacing, so at a tolerance below
 // about half the spacing OTR collapses nothing and returns isolated points. The former
 // default 0.03 left every sparse dataset case (spacing 1/16 of the diagonal) empty.
@@ -71,10 +114,20 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params, StageRecord
     // OTR draws from CGAL's default (per-thread) random generator, so its result depended
     // on every earlier call in the process; a fixed seed makes each call reproducible.
     CGAL::get_default_random() = CGAL::Random(0);
-    Reconstruction otr(samples);
+    BoundedReconstruction otr(samples);
     otr.set_relocation(0);
     otr.set_relevance(paramOr(params, "relevance", 1));
-    otr.run_under_wasserstein_tolerance(tolerance);
+    const double budget =
+        std::max(kWorkFloor, kWorkPerSample * static_cast<double>(samples.size()));
+    double work = 0;
+    if (!otr.runUnderTolerance(tolerance, budget, work)) {
+      throw Error(
+          "otr: stopped, this input would take OTR too long: its simplification "
+          "passed a work budget of " +
+          formatNumber(budget) + " for " + std::to_string(samples.size()) +
+          " points (long straight runs, such as crossing lines, cost it about "
+          "n^3); use auto, sigdt or crust");
+    }
     std::vector<Kernel::Point_2> isolated;
     otr.list_output(std::back_inserter(isolated), std::back_inserter(segments));
   } catch (const CGAL::Failure_exception& e) {
@@ -107,8 +160,9 @@ const Algorithm& otrAlgorithm() {
        "OTR",
        "CGAL's optimal-transport reconstruction: a simplified polyline through a subset of "
        "the points, robust to noise; it may branch, and dropped points get no edges. "
-       "Slow on straight runs (crossing lines: about n^3), and exactly equal costs (grids, "
-       "regular polygons) are decided in memory order, which may differ between builds.",
+       "Refused when its work passes a budget (long straight runs such as crossing lines "
+       "cost it about n^3). Not reproducible across builds: CGAL decides some steps in "
+       "memory order, so native and wasm (and runs after other work) can differ.",
        {{"tolerance", "Tolerance",
          "Stop simplifying when the transport cost per point (a Wasserstein distance, as a "
          "fraction of the bounding-box diagonal) would exceed this; larger = coarser, and "
