@@ -19,39 +19,11 @@ namespace recurve {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-// Epick whose squared circumradii (the alpha values) are computed from the points in
-// lexicographic order. CGAL passes a face's vertices in their storage rotation, which
-// follows the insertion history (and its spatial sort, whose std::nth_element differs
-// between libstdc++ and libc++); on nearly collinear samples the circumradius is
-// ill-conditioned, so another rotation rounded it differently and the shape differed
-// with the input order and between the native and wasm builds. Comparing alphas exactly
-// (ExactAlphaComparisonTag) would mend it too, at 38 KB of the gzipped wasm.
-struct AlphaTraits : Kernel {
-  struct Compute_squared_radius_2 {
-    using result_type = Kernel::FT;
-    Kernel::FT operator()(Kernel::Point_2 p, Kernel::Point_2 q, Kernel::Point_2 r) const {
-      if (r < q) std::swap(q, r);
-      if (q < p) std::swap(p, q);
-      if (r < q) std::swap(q, r);
-      return Kernel().compute_squared_radius_2_object()(p, q, r);
-    }
-    Kernel::FT operator()(Kernel::Point_2 p, Kernel::Point_2 q) const {
-      if (q < p) std::swap(p, q);
-      return Kernel().compute_squared_radius_2_object()(p, q);
-    }
-    Kernel::FT operator()(const Kernel::Point_2& p) const {
-      return Kernel().compute_squared_radius_2_object()(p);
-    }
-  };
-  Compute_squared_radius_2 compute_squared_radius_2_object() const { return {}; }
-};
-
 using VertexBase = CGAL::Alpha_shape_vertex_base_2<
-    AlphaTraits, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, AlphaTraits>>;
-using FaceBase = CGAL::Alpha_shape_face_base_2<AlphaTraits>;
+    Kernel, CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>>;
+using FaceBase = CGAL::Alpha_shape_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
-using Triangulation = CGAL::Delaunay_triangulation_2<AlphaTraits, Tds>;
+using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
 
 AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, StageRecorder*) {
@@ -66,17 +38,47 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
   // range at any input scale; the alpha radius, a fraction of the diagonal, is scaled by
   // the frame's diagonal.
   const UnitFrame frame(g.points);
-  std::vector<std::pair<AlphaTraits::Point_2, std::uint32_t>> samples;
-  samples.reserve(g.vertexCount());
-  // In lexicographic order: among co-circular points the triangulation CGAL builds depends
-  // on the insertion order, and with it the alpha shape, so the points go in an order that
-  // depends on the point set alone.
-  for (const std::uint32_t v : verticesByPosition(g)) {
-    const Point p = frame.toUnit(g.points[v]);
-    samples.emplace_back(AlphaTraits::Point_2(p.x, p.y), v);
+  // Inserted one at a time along a Z-order curve of their positions, each from the
+  // previous vertex: the triangulation's history, and with it each face's vertex
+  // rotation, then depends on the point set alone. The alpha values are circumradii
+  // computed from a face's vertices in that rotation, ill-conditioned on nearly collinear
+  // samples, so another rotation rounds them differently: with CGAL's range insertion,
+  // whose spatial sort uses std::nth_element (different in libstdc++ and libc++), the
+  // shape changed with the input order and between the native and wasm builds.
+  const Bounds box(g.points);
+  const double side = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  auto cell = [&](double value, double low) {
+    // In [0, 2^31): the offset over the larger side, exact operations on doubles.
+    const double t = side > 0 ? (value - low) / side : 0;
+    return static_cast<std::uint64_t>(std::min(t, 1.0) * 2147483647.0);
+  };
+  auto spread = [](std::uint64_t v) {  // bit k of v to bit 2k
+    v &= 0xffffffffULL;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
+    v = (v | (v << 2)) & 0x3333333333333333ULL;
+    return (v | (v << 1)) & 0x5555555555555555ULL;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+  order.reserve(g.vertexCount());
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
+    const Point& p = g.points[v];
+    order.emplace_back(spread(cell(p.x, box.xmin)) | (spread(cell(p.y, box.ymin)) << 1), v);
   }
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first
+                              : pointLess(g.points[a.second], g.points[b.second]);
+  });
   try {
-    Triangulation dt(samples.begin(), samples.end());
+    Triangulation dt;
+    Triangulation::Face_handle hint;
+    for (const auto& entry : order) {
+      const Point p = frame.toUnit(g.points[entry.second]);
+      const auto vertex = dt.insert(Kernel::Point_2(p.x, p.y), hint);
+      vertex->info() = entry.second;
+      hint = vertex->face();
+    }
     AlphaShape shape(dt, 0, AlphaShape::REGULARIZED);
     if (hasParam(params, "alpha")) {
       // CGAL's alpha is a squared radius.
