@@ -63,8 +63,9 @@ function compareOn(file: string) {
       const web = wasmEdges(xy, id, p);
       const what = `${id} ${JSON.stringify(p)} on ${file}`;
       // Alpha included: its samples are scaled by a power of two (no libm call, whose last
-      // bit differs between the builds) and its circumradii computed from each face's
-      // vertices in lexicographic order, so both builds compute the same alpha values.
+      // bit differs between the builds) and inserted in an order of their own (not CGAL's
+      // spatial sort, which differs between the standard libraries), so both builds
+      // compute the same alpha values.
       expect(web, what).toBe(native);
     }
   }

@@ -38,8 +38,8 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
   // range at any input scale; the alpha radius, a fraction of the diagonal, is scaled by
   // the frame's diagonal.
   const UnitFrame frame(g.points);
-  // Inserted one at a time along a Z-order curve of their positions, each from the
-  // previous vertex: the triangulation's history, and with it each face's vertex
+  // Inserted one at a time in an order of their own (below), each from the previous
+  // vertex: the triangulation's history, and with it each face's vertex
   // rotation, then depends on the point set alone. The alpha values are circumradii
   // computed from a face's vertices in that rotation, ill-conditioned on nearly collinear
   // samples, so another rotation rounds them differently: with CGAL's range insertion,
@@ -66,10 +66,27 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
     const Point& p = g.points[v];
     order.emplace_back(spread(cell(p.x, box.xmin)) | (spread(cell(p.y, box.ymin)) << 1), v);
   }
-  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+  auto byKey = [&](const std::pair<std::uint64_t, std::uint32_t>& a,
+                   const std::pair<std::uint64_t, std::uint32_t>& b) {
     return a.first != b.first ? a.first < b.first
                               : pointLess(g.points[a.second], g.points[b.second]);
-  });
+  };
+  // A biased randomised insertion order, as CGAL's spatial sort makes (a purely spatial
+  // order makes long thin intermediate triangulations, ten times slower at 1e5 points):
+  // shuffled by a fixed generator from key order, then each half of the remaining prefix
+  // sorted along the curve, the last half last.
+  std::sort(order.begin(), order.end(), byKey);
+  std::uint64_t state = 0;
+  auto next = [&state] {  // splitmix64: the same sequence in every build
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[next() % i]);
+  for (std::size_t end = order.size(); end > 0; end /= 2)
+    std::sort(order.begin() + static_cast<std::ptrdiff_t>(end / 2),
+              order.begin() + static_cast<std::ptrdiff_t>(end), byKey);
   try {
     Triangulation dt;
     Triangulation::Face_handle hint;
