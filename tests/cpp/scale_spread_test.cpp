@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -108,6 +109,48 @@ TEST_P(ScaleSpread, SessionAgreesWithReconstructOnATinyFeature) {
   }
   EXPECT_EQ(sessionError, batchError);
   EXPECT_EQ(live, batch);
+}
+
+// Random edits inside and around the tiny circle: moves at its scale, removals and
+// re-insertions; after each, the Session and reconstruct() agree.
+TEST_P(ScaleSpread, SessionFollowsRandomEditsOfATinyFeature) {
+  Options options;
+  options.algorithm = GetParam();
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const std::vector<Point> start = tinyBesideUnit(1e-200);
+    Session session(options);
+    session.insert(start);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> offset(-1e-200, 1e-200);
+    for (int step = 0; step < 10; ++step) {
+      const std::vector<PointId> ids = session.ids();
+      const PointId id = ids[60 + rng() % (ids.size() - 60)];
+      if (step % 3 == 2) {
+        session.remove({id});
+        session.insert({{offset(rng), offset(rng)}});
+      } else {
+        const Point p = session.point(id);
+        session.move(id, {p.x + offset(rng) / 8, p.y + offset(rng) / 8});
+      }
+      std::vector<Point> points;
+      for (const PointId i : session.ids()) points.push_back(session.point(i));
+      std::string batchError, sessionError;
+      std::vector<Edge> batch, live;
+      try {
+        for (const auto& [a, b] : reconstruct(points, options).edges)
+          batch.push_back({session.ids()[a], session.ids()[b]});
+      } catch (const InputError& e) {
+        batchError = e.what();
+      }
+      try {
+        live = session.result().edges;
+      } catch (const InputError& e) {
+        sessionError = e.what();
+      }
+      ASSERT_EQ(sessionError.empty(), batchError.empty()) << "seed " << seed << ", step " << step;
+      ASSERT_EQ(live, batch) << "seed " << seed << ", step " << step;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, ScaleSpread, ::testing::ValuesIn(test::registeredIds()),

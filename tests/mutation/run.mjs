@@ -69,12 +69,6 @@ const mutations = [
     what: 'reconstruct: no power-of-two frame',
   },
   {
-    file: 'cpp/src/session/session.cpp',
-    from: 'if (spread > 0 && spread < 1) {',
-    to: 'if (spread > 0 && spread < 0) {',
-    what: 'session: neighbourhoods not rescaled',
-  },
-  {
     file: 'cpp/src/algorithms/sig/sigdt.cpp',
     from: 'if (graph.degree[g.edges[e].first] < 2 || graph.degree[g.edges[e].second] < 2)',
     to: 'if (graph.degree[g.edges[e].first] < 1 || graph.degree[g.edges[e].second] < 1)',

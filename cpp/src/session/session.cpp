@@ -435,26 +435,15 @@ struct Session::Impl {
 
   // ---- decisions ----------------------------------------------------------------------
 
-  // The rule sees the neighbourhood scaled by a power of two that brings its largest
-  // coordinate difference near 1, so squared distances of tiny drawings cannot underflow.
-  // Such a scaling is exact, so the decision is the one reconstruct() makes in its own
-  // (global) power-of-two frame.
+  // The rules compare lengths in scaled form (core/scaled_length.hpp), so they decide as
+  // reconstruct() does in its power-of-two frame at any scale of the neighbourhood.
   local::Kept decide(std::uint32_t s) {
     const VertexHandle v = sites[s].vertex;
     const Point at = toPoint(v->point());
     neighbours.clear();
-    double spread = 0;
     forEachNeighbour(v, [&](VertexHandle w) {
-      const Point p = toPoint(w->point());
-      spread = std::max({spread, std::fabs(p.x - at.x), std::fabs(p.y - at.y)});
-      neighbours.push_back({p, w->info()});
+      neighbours.push_back({toPoint(w->point()), w->info()});
     });
-    if (spread > 0 && spread < 1) {
-      const int e = -std::ilogb(spread);
-      for (Neighbour& n : neighbours)
-        n.point = {std::ldexp(n.point.x, e), std::ldexp(n.point.y, e)};
-      return rule->keep({std::ldexp(at.x, e), std::ldexp(at.y, e)}, neighbours);
-    }
     return rule->keep(at, neighbours);
   }
 
