@@ -60,22 +60,19 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
     v = (v | (v << 2)) & 0x3333333333333333ULL;
     return (v | (v << 1)) & 0x5555555555555555ULL;
   };
+  // Each point's key and its lexicographic rank, which breaks ties of the key by
+  // position, so the order depends on the point set alone.
+  const std::vector<std::uint32_t> byPosition = verticesByPosition(g);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
-  order.reserve(g.vertexCount());
-  for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
-    const Point& p = g.points[v];
-    order.emplace_back(spread(cell(p.x, box.xmin)) | (spread(cell(p.y, box.ymin)) << 1), v);
+  order.reserve(byPosition.size());
+  for (std::uint32_t rank = 0; rank < byPosition.size(); ++rank) {
+    const Point& p = g.points[byPosition[rank]];
+    order.emplace_back(spread(cell(p.x, box.xmin)) | (spread(cell(p.y, box.ymin)) << 1), rank);
   }
-  auto byKey = [&](const std::pair<std::uint64_t, std::uint32_t>& a,
-                   const std::pair<std::uint64_t, std::uint32_t>& b) {
-    return a.first != b.first ? a.first < b.first
-                              : pointLess(g.points[a.second], g.points[b.second]);
-  };
   // A biased randomised insertion order, as CGAL's spatial sort makes (a purely spatial
   // order makes long thin intermediate triangulations, ten times slower at 1e5 points):
-  // shuffled by a fixed generator from key order, then each half of the remaining prefix
-  // sorted along the curve, the last half last.
-  std::sort(order.begin(), order.end(), byKey);
+  // shuffled by a fixed generator from lexicographic order, then each half of the
+  // remaining prefix sorted by key, the last half last.
   std::uint64_t state = 0;
   auto next = [&state] {  // splitmix64: the same sequence in every build
     std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
@@ -86,14 +83,15 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[next() % i]);
   for (std::size_t end = order.size(); end > 0; end /= 2)
     std::sort(order.begin() + static_cast<std::ptrdiff_t>(end / 2),
-              order.begin() + static_cast<std::ptrdiff_t>(end), byKey);
+              order.begin() + static_cast<std::ptrdiff_t>(end));
   try {
     Triangulation dt;
     Triangulation::Face_handle hint;
     for (const auto& entry : order) {
-      const Point p = frame.toUnit(g.points[entry.second]);
+      const std::uint32_t v = byPosition[entry.second];
+      const Point p = frame.toUnit(g.points[v]);
       const auto vertex = dt.insert(Kernel::Point_2(p.x, p.y), hint);
-      vertex->info() = entry.second;
+      vertex->info() = v;
       hint = vertex->face();
     }
     AlphaShape shape(dt, 0, AlphaShape::REGULARIZED);

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <map>
 #include <utility>
@@ -121,12 +122,13 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params, StageRecord
         std::max(kWorkFloor, kWorkPerSample * static_cast<double>(samples.size()));
     double work = 0;
     if (!otr.runUnderTolerance(tolerance, budget, work)) {
-      throw Error(
-          "otr: stopped, this input would take OTR too long: its simplification "
-          "passed a work budget of " +
-          formatNumber(budget) + " for " + std::to_string(samples.size()) +
-          " points (long straight runs, such as crossing lines, cost it about "
-          "n^3); use auto, sigdt or crust");
+      char message[300];
+      std::snprintf(message, sizeof message,
+                    "otr: stopped, this input would take OTR too long: its simplification "
+                    "passed a work budget of %.4g for %zu points (long straight runs, such as "
+                    "crossing lines, cost it about n^3); use auto, sigdt or crust",
+                    budget, samples.size());
+      throw Error(message);
     }
     std::vector<Kernel::Point_2> isolated;
     otr.list_output(std::back_inserter(isolated), std::back_inserter(segments));

@@ -123,12 +123,6 @@ std::vector<Point> scaled(const std::vector<Point>& points, int e) {
   return out;
 }
 
-std::string formatRatio(double r) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", r);
-  return text;
-}
-
 // Refuses input whose closest pair is too small beside the bounding box for the
 // algorithm's arithmetic (Algorithm::resolves), where the curves would come out wrong
 // without a word. The closest
@@ -154,13 +148,15 @@ void checkScaleSpread(const Algorithm& algorithm, const DelaunayGraph& graph) {
   if (distance >= floor) return;
   std::uint32_t i = graph.inputIndex[closest->first], j = graph.inputIndex[closest->second];
   if (i > j) std::swap(i, j);
-  throw InputError("points " + std::to_string(i) + " and " + std::to_string(j) + " are " +
-                       formatRatio(distance / side) + " of the bounding box's larger side apart; " +
-                       algorithm.info.id + " resolves features down to " + formatRatio(limit) +
-                       " of it (its arithmetic loses smaller ones). Reconstruct the small "
-                       "feature on its own, or use crust, cncur or nn-crust, which resolve "
-                       "any spread of scales",
-                   j);
+  // One formatted message: string concatenations cost the wasm budget more.
+  char message[400];
+  std::snprintf(message, sizeof message,
+                "points %u and %u are %.3g of the bounding box's larger side apart; %s "
+                "resolves features down to %.3g of it (its arithmetic loses smaller ones). "
+                "Reconstruct the small feature on its own, or use crust, cncur or nn-crust, "
+                "which resolve any spread of scales",
+                i, j, distance / side, algorithm.info.id.c_str(), limit);
+  throw InputError(message, j);
 }
 
 }  // namespace
