@@ -34,23 +34,70 @@ AlgorithmOutput runAlphaShape(const DelaunayGraph& g, const Params& params, Stag
     }
     return out;
   }
-  // In the unit frame circumradii are well inside double range at any input scale, and
-  // the alpha radius (a fraction of the diagonal) applies as is. Samples that round to the
-  // same position there become one vertex.
+  // In the unit frame (an exact power-of-two scaling) circumradii are well inside double
+  // range at any input scale; the alpha radius, a fraction of the diagonal, is scaled by
+  // the frame's diagonal.
   const UnitFrame frame(g.points);
-  std::vector<std::pair<Kernel::Point_2, std::uint32_t>> samples;
-  samples.reserve(g.vertexCount());
-  // In the caller's order, so CGAL gets the same sequence whatever the vertex numbering.
-  for (const std::uint32_t v : verticesByInputIndex(g)) {
-    const Point p = frame.toUnit(g.points[v]);
-    samples.emplace_back(Kernel::Point_2(p.x, p.y), v);
+  // Inserted one at a time in an order of their own (below), each from the previous
+  // vertex: the triangulation's history, and with it each face's vertex
+  // rotation, then depends on the point set alone. The alpha values are circumradii
+  // computed from a face's vertices in that rotation, ill-conditioned on nearly collinear
+  // samples, so another rotation rounds them differently: with CGAL's range insertion,
+  // whose spatial sort uses std::nth_element (different in libstdc++ and libc++), the
+  // shape changed with the input order and between the native and wasm builds.
+  const Bounds box(g.points);
+  const double side = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  auto cell = [&](double value, double low) {
+    // In [0, 2^31): the offset over the larger side, exact operations on doubles.
+    const double t = side > 0 ? (value - low) / side : 0;
+    return static_cast<std::uint64_t>(std::min(t, 1.0) * 2147483647.0);
+  };
+  auto spread = [](std::uint64_t v) {  // bit k of v to bit 2k
+    v &= 0xffffffffULL;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
+    v = (v | (v << 2)) & 0x3333333333333333ULL;
+    return (v | (v << 1)) & 0x5555555555555555ULL;
+  };
+  // Each point's key and its lexicographic rank, which breaks ties of the key by
+  // position, so the order depends on the point set alone.
+  const std::vector<std::uint32_t> byPosition = verticesByPosition(g);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+  order.reserve(byPosition.size());
+  for (std::uint32_t rank = 0; rank < byPosition.size(); ++rank) {
+    const Point& p = g.points[byPosition[rank]];
+    order.emplace_back(spread(cell(p.x, box.xmin)) | (spread(cell(p.y, box.ymin)) << 1), rank);
   }
+  // A biased randomised insertion order, as CGAL's spatial sort makes (a purely spatial
+  // order makes long thin intermediate triangulations, ten times slower at 1e5 points):
+  // shuffled by a fixed generator from lexicographic order, then each half of the
+  // remaining prefix sorted by key, the last half last.
+  std::uint64_t state = 0;
+  auto next = [&state] {  // splitmix64: the same sequence in every build
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[next() % i]);
+  for (std::size_t end = order.size(); end > 0; end /= 2)
+    std::sort(order.begin() + static_cast<std::ptrdiff_t>(end / 2),
+              order.begin() + static_cast<std::ptrdiff_t>(end));
   try {
-    Triangulation dt(samples.begin(), samples.end());
+    Triangulation dt;
+    Triangulation::Face_handle hint;
+    for (const auto& entry : order) {
+      const std::uint32_t v = byPosition[entry.second];
+      const Point p = frame.toUnit(g.points[v]);
+      const auto vertex = dt.insert(Kernel::Point_2(p.x, p.y), hint);
+      vertex->info() = v;
+      hint = vertex->face();
+    }
     AlphaShape shape(dt, 0, AlphaShape::REGULARIZED);
     if (hasParam(params, "alpha")) {
       // CGAL's alpha is a squared radius.
-      const double radius = params.at("alpha");
+      const double radius = params.at("alpha") * frame.diagonal;
       shape.set_alpha(radius * radius);
     } else {
       // CGAL 5.5's find_optimal_alpha steps past the end of the spectrum when the
@@ -93,7 +140,9 @@ const Algorithm& alphaAlgorithm() {
          "component.",
          0.05, 0.0, 10.0, true}}},
       false,
-      runAlphaShape};
+      runAlphaShape,
+      nullptr,
+      1e-50};
   return algorithm;
 }
 
