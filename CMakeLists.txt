@@ -91,10 +91,13 @@ if(EMSCRIPTEN)
   # (datasets, metrics, benchmarks, the bindings' conversions) is compiled for size, and
   # the link optimises for size (-Os: binaryen's passes; the C++ is still -O3). Measured
   # against -O3 throughout: 12 KB smaller gzipped, reconstructions about 1.5% slower.
-  # The stray-point rule is off by default, so it is compiled for size too.
-  set_source_files_properties(${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES}
-                              ${RECURVE_SRC}/algorithms/stray_points.cpp
-                              PROPERTIES COMPILE_OPTIONS -Oz)
+  # So are SIG-connect2D (there to compare with; measured 47 against 49 ms at 2e4 points)
+  # and the stray-point rule (off by default). Not OTR or alpha: for size, OTR ran 13x and
+  # alpha 2.5x slower.
+  set_source_files_properties(
+    ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_SRC}/algorithms/stray_points.cpp
+    ${RECURVE_SRC}/algorithms/sig/sig_connect2d.cpp ${RECURVE_SRC}/algorithms/sig/region.cpp
+    PROPERTIES COMPILE_OPTIONS -Oz)
   add_executable(recurve_wasm ${RECURVE_WASM_SOURCES})
   target_link_libraries(recurve_wasm PRIVATE recurve_eval)
   recurve_target(recurve_wasm)
