@@ -138,5 +138,9 @@ target_compile_definitions(recurve_tests PRIVATE
   RECURVE_FORMAT_DATA="${CMAKE_SOURCE_DIR}/tests/data/formats"
   RECURVE_CLI="$<TARGET_FILE:recurve>")
 include(GoogleTest)
-# A hung test fails after five minutes instead of stalling the run.
-gtest_discover_tests(recurve_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# A hung test fails after five minutes instead of stalling the run. Each build tree has a
+# temporary folder of its own (GoogleTest's TempDir), so the suites of two checkouts run at
+# once never write the same files.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
+gtest_discover_tests(recurve_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "TEST_TMPDIR=${CMAKE_BINARY_DIR}/test-tmp/")
