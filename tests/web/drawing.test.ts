@@ -208,3 +208,55 @@ describe('Drawing indexing (what index-bound data such as ground truth relies on
     expect(d.indexing).not.toBe(first);
   });
 });
+
+describe('Drawing: what merges into one undo step, and what is ignored', () => {
+  it('keeps every point of a multi-point move undoable, one step per point', () => {
+    const d = new Drawing();
+    d.add([0, 0, 1, 1]);
+    d.move(0, 5, 5, 3);
+    d.move(1, 6, 6, 3);
+    d.undo();
+    expect(coords(d)).toEqual([5, 5, 1, 1]);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0, 1, 1]);
+  });
+
+  it('merges moves and adds of one gesture only, not of the next', () => {
+    const d = new Drawing();
+    d.add([0, 0]);
+    d.move(0, 1, 1, 3);
+    d.move(0, 2, 2, 4);
+    d.undo();
+    expect(coords(d)).toEqual([1, 1]);
+    d.add([5, 5], 7);
+    d.add([6, 6], 8);
+    d.undo();
+    expect(coords(d)).toEqual([1, 1, 5, 5]);
+  });
+
+  it('does not fold a stroke continued after an undo into the step before it', () => {
+    const d = new Drawing();
+    d.add([0, 0], 7);
+    d.add([9, 9]);
+    d.undo();
+    // The stroke goes on after the undo: a new step, so one undo takes back only it.
+    d.add([1, 1], 7);
+    expect(d.canRedo).toBe(false);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0]);
+  });
+
+  it('ignores a move or a removal at the index just past the last point', () => {
+    const d = new Drawing();
+    d.add([1, 1, 2, 2]);
+    const version = d.version;
+    d.move(2, 7, 7);
+    d.move(-1, 7, 7);
+    d.remove([2]);
+    expect(coords(d)).toEqual([1, 1, 2, 2]);
+    expect(d.version).toBe(version);
+    d.undo();
+    expect(d.canUndo).toBe(false);
+    expect(d.points.count).toBe(0);
+  });
+});

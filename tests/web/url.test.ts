@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { deflateRaw, toBase64Url } from '../../web/src/io/bytes';
+import { ByteWriter, deflateRaw, toBase64Url } from '../../web/src/io/bytes';
 import {
   decodeHash,
   decodePoints,
@@ -454,5 +454,80 @@ describe('share links: properties', () => {
       ),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('share links: what a damaged or forged link cannot do', () => {
+  /** A payload written field by field: precision, box, then the points as deltas of
+   * quantised levels, then any extra bytes. */
+  async function forged(
+    bits: number,
+    box: [number, number, number],
+    levels: number[],
+    extra: number[] = [],
+  ): Promise<string> {
+    const w = new ByteWriter();
+    w.byte(1);
+    w.byte(bits);
+    w.varint(levels.length / 2);
+    for (const v of box) w.float64(v);
+    let px = 0;
+    let py = 0;
+    for (let i = 0; i < levels.length; i += 2) {
+      w.signed(levels[i] - px);
+      w.signed(levels[i + 1] - py);
+      px = levels[i];
+      py = levels[i + 1];
+    }
+    for (const b of extra) w.byte(b);
+    return toBase64Url(await deflateRaw(w.bytes()));
+  }
+
+  it('refuses a field given twice instead of letting one value win', async () => {
+    for (const hash of [
+      '#ex=blob&alg=cncur&alg=otr',
+      '#ex=blob&ex=spiral&alg=cncur',
+      '#ex=blob&alg=cncur&p.delta=1&p.delta=2',
+    ]) {
+      await expect(decodeHash(hash)).rejects.toThrow(/appears twice/);
+    }
+  });
+
+  it('refuses bytes after the last point', async () => {
+    const good = await forged(16, [0, 0, 1], [0, 0, 65535, 65535]);
+    expect(Array.from((await decodePoints(good)).values())).toEqual([0, 0, 1, 1]);
+    await expect(
+      decodePoints(await forged(16, [0, 0, 1], [0, 0, 65535, 65535], [0])),
+    ).rejects.toThrow(/unexpected bytes after the points/);
+  });
+
+  it('refuses a point whose x or y leaves its bounding box, on either side', async () => {
+    // 16 bits: levels 0 to 65535 span the box.
+    const outside: [number, number][] = [
+      [-1, 0],
+      [65536, 0],
+      [0, -1],
+      [0, 65536],
+    ];
+    for (const [qx, qy] of outside) {
+      const payload = await forged(16, [0, 0, 1], [0, 0, qx, qy]);
+      await expect(decodePoints(payload)).rejects.toThrow(/point 1 lies outside its box/);
+    }
+    // The box's far corner itself is inside.
+    const corner = await decodePoints(await forged(16, [2, 3, 1], [65535, 65535]));
+    expect(Array.from(corner.values())).toEqual([3, 4]);
+  });
+
+  it('reads every precision from 8 to 30 bits and refuses the others by name', async () => {
+    for (const bits of [8, 12, 24, 30]) {
+      const top = 2 ** bits - 1;
+      const xy = await decodePoints(await forged(bits, [0, 0, 1], [0, 0, top, 1]));
+      expect(Array.from(xy.values())).toEqual([0, 0, 1, 1 / top]);
+    }
+    for (const bits of [7, 31]) {
+      await expect(decodePoints(await forged(bits, [0, 0, 1], [0, 0]))).rejects.toThrow(
+        `unsupported precision of ${bits} bits`,
+      );
+    }
   });
 });
