@@ -1,0 +1,80 @@
+// auto is the default: what it draws on the benchmark is what docs/benchmark.md reports
+// and what people see. Its edges on every case of both seeds are pinned here by a hash, so
+// a change to any of its rules that changes an output (a window one sample longer, a
+// join test left out) fails a test instead of slipping through the floors, which only
+// count exact cases and topologies. After an intended change, rewrite the file and rerun
+// `npm run eval`:
+//   RECURVE_WRITE_OUTPUTS=1 build/native/recurve_tests --gtest_filter='AutoOutputs.*'
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "recurve/dataset.hpp"
+#include "recurve/reconstruct.hpp"
+
+namespace recurve {
+namespace {
+
+const std::string kFile = std::string(RECURVE_REAL_DATA) + "/../auto-benchmark.txt";
+
+// FNV-1a over the sorted edges: identical edges, identical hash.
+std::string edgeHash(std::vector<Edge> edges) {
+  std::sort(edges.begin(), edges.end());
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) h = (h ^ ((v >> (8 * k)) & 0xff)) * 1099511628211ull;
+  };
+  for (const auto& [a, b] : edges) mix(a), mix(b);
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// "seed case edges hash" per line, in the dataset's order.
+std::vector<std::string> currentOutputs() {
+  std::vector<std::string> lines;
+  Options options;
+  options.algorithm = "auto";
+  for (const std::uint64_t seed : {1u, 2u}) {
+    for (const DatasetCase& c : generateDataset(seed)) {
+      const Result r = reconstruct(c.points, options);
+      lines.push_back(std::to_string(seed) + " " + c.name + " " + std::to_string(r.edges.size()) +
+                      " " + edgeHash(r.edges));
+    }
+  }
+  return lines;
+}
+
+TEST(AutoOutputs, EveryBenchmarkCaseOfBothSeedsGivesThePinnedEdges) {
+  const std::vector<std::string> now = currentOutputs();
+  if (std::getenv("RECURVE_WRITE_OUTPUTS")) {
+    std::ofstream out(kFile);
+    out << "# auto's edges per benchmark case: seed, case, edge count, FNV-1a of the sorted "
+           "edges.\n# Written by tests/cpp/auto_outputs_test.cpp (see there to rewrite it).\n";
+    for (const auto& line : now) out << line << "\n";
+    GTEST_SKIP() << "wrote " << kFile;
+  }
+  std::ifstream in(kFile);
+  ASSERT_TRUE(in) << kFile;
+  std::vector<std::string> pinned;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') pinned.push_back(line);
+  ASSERT_EQ(pinned.size(), now.size());
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    EXPECT_EQ(now[i], pinned[i]);
+    changed += now[i] != pinned[i];
+  }
+  EXPECT_EQ(changed, 0u) << "cases whose auto edges changed";
+}
+
+}  // namespace
+}  // namespace recurve
