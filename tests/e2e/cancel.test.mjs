@@ -2,7 +2,7 @@
 // the old result marked stale, and cancelled with a button, after which the app goes on.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { openReadyPage, screenshot, useServerAndBrowser, waitForStats } from './harness.mjs';
+import { openReadyPage, screenshot, stats, useServerAndBrowser, waitForStats } from './harness.mjs';
 
 const app = useServerAndBrowser();
 
@@ -22,7 +22,7 @@ test('OTR on 100,000 points asks first; no keeps the algorithm on show', async (
   assert.match(await dialog.textContent(), /OTR is expected to take about .* on 100,000 points/);
   await screenshot(page, 'slow-run-asked');
   await page.getByTestId('slow-skip').click();
-  assert.equal(await dialog.isVisible(), false);
+  await dialog.waitFor({ state: 'hidden', timeout: 5_000 });
   // Back to the algorithm whose result is on show; nothing ran.
   assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
   assert.match(await page.getByTestId('message').textContent(), /OTR was not run.*back to Auto/);
@@ -57,7 +57,6 @@ test('a slow run shows it is running over a stale result, and Cancel stops it', 
     '0.45',
   );
   await screenshot(page, 'slow-run-running');
-  const started = Date.now();
   await page.getByTestId('run-cancel').click();
   assert.match(
     await page.getByTestId('message').textContent(),
@@ -65,16 +64,19 @@ test('a slow run shows it is running over a stale result, and Cancel stops it', 
   );
   await status.waitFor({ state: 'hidden', timeout: 30_000 });
   assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
-  // A fresh worker answers at once: the next algorithm is reconstructed in seconds, not
-  // after OTR's minutes.
+  // A fresh worker answers: the next algorithm's result replaces Auto's (whose stats
+  // already read the same way) and nothing is stale any more. Had the worker not been
+  // restarted, it would still be running OTR for hours and this wait would fail.
+  const autoStats = await stats(page);
   await page.getByTestId('algorithm').selectOption('cncur');
   const text = await waitForStats(
     page,
-    (s) => s.startsWith('100,000 points') && / curves? · /.test(s),
+    (s) => s !== autoStats && s.startsWith('100,000 points') && / curves? · /.test(s),
+    60_000,
   );
-  assert.ok(Date.now() - started < 30_000, `${Date.now() - started} ms`);
   assert.match(text, /100 curves/);
-  assert.equal(await stage.getAttribute('data-stale'), 'false');
+  await page.locator('main.stage[data-stale="false"]').waitFor({ timeout: 10_000 });
+  await page.locator('footer.statusbar[data-stale="false"]').waitFor({ timeout: 10_000 });
   await screenshot(page, 'slow-run-cancelled');
   assert.deepEqual(errors, []);
   await context.close();

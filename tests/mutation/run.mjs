@@ -1,8 +1,12 @@
 // A small mutation check of the C++ suite: applies one-line mutations to the core, one at
-// a time, rebuilds the test binary incrementally, runs ctest, restores the file, and
-// reports which mutations no test caught (they survived) and the mutation score.
+// a time, rebuilds the test binary and the CLI incrementally, runs ctest, restores the
+// file, and reports which mutations no test caught (they survived) and the mutation score.
+// Two sets: a hand-written list of plausible mistakes (the default), and, with
+// --generated, a seeded random sample of every relational operator in cpp/src mutated
+// at its boundary (< and <=, > and >=) or negated (== and !=, < and >=, ...).
 // Slow (an incremental rebuild per mutation), so not part of npm test.
 // Usage: node tests/mutation/run.mjs [--build build/native] [--timeout 300] [--only N,N]
+//        node tests/mutation/run.mjs --generated [--sample 40] [--seed 1] [--list] [--only N,N]
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -88,6 +92,87 @@ const mutations = [
   },
 ];
 
+// ---- generated mutations --------------------------------------------------------------
+
+/** The text with comments, string and character literals blanked (offsets kept), so that
+ * only operators in code are found. */
+function codeOnly(text) {
+  return text.replace(/\/\/[^\n]*|\/\*[\s\S]*?\*\/|"(?:\\.|[^"\\\n])*"|'(?:\\.|[^'\\\n])*'/g, (m) =>
+    m.replace(/[^\n]/g, ' '),
+  );
+}
+
+// Each relational operator's boundary mutation, then its negation.
+const replacements = {
+  '<': ['<=', '>='],
+  '<=': ['<', '>'],
+  '>': ['>=', '<='],
+  '>=': ['>', '<'],
+  '==': ['!='],
+  '!=': ['=='],
+};
+
+/** Every relational operator in cpp/src written as a binary operator (spaces around it,
+ * as clang-format writes them; template brackets and shifts have none), each with its
+ * mutations, in file and offset order. */
+function relationalMutations() {
+  const files = [];
+  const walk = (dir) => {
+    for (const entry of fs.readdirSync(path.join(root, dir), { withFileTypes: true })) {
+      const rel = path.join(dir, entry.name);
+      if (entry.isDirectory()) walk(rel);
+      else if (/\.(cpp|hpp)$/.test(entry.name)) files.push(rel);
+    }
+  };
+  walk('cpp/src');
+  files.sort();
+  const found = [];
+  for (const file of files) {
+    const text = fs.readFileSync(path.join(root, file), 'utf8');
+    const code = codeOnly(text);
+    for (const match of code.matchAll(/(?<= )(<=|>=|==|!=|<|>)(?= )/g)) {
+      const offset = match.index;
+      const lineStart = text.lastIndexOf('\n', offset) + 1;
+      const line = text.slice(0, offset).split('\n').length;
+      // Preprocessor lines (#if A > 1) are left alone.
+      if (text.slice(lineStart).trimStart().startsWith('#')) continue;
+      const source = text.slice(lineStart, text.indexOf('\n', offset)).trim();
+      for (const to of replacements[match[1]]) {
+        found.push({
+          file,
+          offset,
+          from: match[1],
+          to,
+          what: `${file}:${line} ${match[1]} -> ${to}: ${source}`,
+        });
+      }
+    }
+  }
+  return found;
+}
+
+/** A seeded shuffle (mulberry32), so a sample is the same for the same sources and seed. */
+function shuffled(items, seed) {
+  let state = seed >>> 0;
+  const random = () => {
+    state = (state + 0x6d2b79f5) >>> 0;
+    let t = state;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+  const out = items.slice();
+  for (let i = out.length - 1; i > 0; --i) {
+    const j = Math.floor(random() * (i + 1));
+    [out[i], out[j]] = [out[j], out[i]];
+  }
+  return out;
+}
+
+const generated = args.includes('--generated');
+const sampleSize = Number(option('sample', '40'));
+const seed = Number(option('seed', '1'));
+
 const only = option('only', '').split(',').filter(Boolean).map(Number);
 const run = (cmd, argv) =>
   spawnSync(cmd, argv, { cwd: root, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
@@ -103,42 +188,75 @@ process.on('SIGINT', () => {
 });
 
 const results = [];
-for (const [index, m] of mutations.entries()) {
-  if (only.length && !only.includes(index)) continue;
-  const file = path.join(root, m.file);
+
+/** Applies `text`'s mutation, rebuilds, runs ctest; returns the outcome. */
+function tryMutation(file, mutated) {
   const original = fs.readFileSync(file, 'utf8');
-  const count = original.split(m.from).length - 1;
-  if (count !== 1) {
-    console.error(`#${index} ${m.what}: the text occurs ${count} times in ${m.file}; skipped`);
-    results.push({ index, m, outcome: 'invalid' });
-    continue;
-  }
   restore = () => fs.writeFileSync(file, original);
   try {
-    fs.writeFileSync(file, original.replace(m.from, m.to));
-    const made = run('cmake', ['--build', build, '--target', 'recurve_tests', '-j2']);
-    let outcome;
-    if (made.status !== 0) {
-      outcome = 'killed (does not compile)';
-    } else {
-      const tested = run('ctest', [
-        '--test-dir',
-        build,
-        '-j2',
-        '--timeout',
-        String(timeout),
-        '--stop-on-failure',
-      ]);
-      outcome = tested.status === 0 ? 'SURVIVED' : 'killed';
-    }
-    console.error(`#${index} ${m.what}: ${outcome}`);
-    results.push({ index, m, outcome });
+    fs.writeFileSync(file, mutated);
+    // The CLI too: the CLI tests run it, and it links the same core.
+    const made = run('cmake', ['--build', build, '--target', 'recurve_tests', 'recurve', '-j2']);
+    if (made.status !== 0) return 'does not compile';
+    const tested = run('ctest', [
+      '--test-dir',
+      build,
+      '-j2',
+      '--timeout',
+      String(timeout),
+      '--stop-on-failure',
+    ]);
+    return tested.status === 0 ? 'SURVIVED' : 'killed';
   } finally {
     restoreNow();
   }
 }
+
+if (generated) {
+  const all = relationalMutations();
+  const order = shuffled(all, seed);
+  if (args.includes('--list')) {
+    console.log(`${all.length} mutations; the first ${sampleSize} of seed ${seed}:`);
+    for (const m of order.slice(0, sampleSize)) console.log(m.what);
+    process.exit(0);
+  }
+  console.error(
+    `${all.length} relational mutations in cpp/src; sampling ${sampleSize} (seed ${seed})`,
+  );
+  // Mutations that do not compile (an operator that is not relational after all) are
+  // replaced by the next one drawn, so the sample holds `sampleSize` that ran.
+  // --only reruns some of them by their index in the draw.
+  for (const [index, m] of order.entries()) {
+    if (only.length ? !only.includes(index) : index >= order.length) continue;
+    if (!only.length && results.filter((r) => r.outcome !== 'invalid').length >= sampleSize) break;
+    const file = path.join(root, m.file);
+    const text = fs.readFileSync(file, 'utf8');
+    const mutated = text.slice(0, m.offset) + m.to + text.slice(m.offset + m.from.length);
+    const started = Date.now();
+    const outcome = tryMutation(file, mutated);
+    const seconds = Math.round((Date.now() - started) / 1000);
+    console.error(`#${index} ${m.what}: ${outcome} (${seconds} s)`);
+    results.push({ index, m, outcome: outcome === 'does not compile' ? 'invalid' : outcome });
+  }
+} else {
+  for (const [index, m] of mutations.entries()) {
+    if (only.length && !only.includes(index)) continue;
+    const file = path.join(root, m.file);
+    const original = fs.readFileSync(file, 'utf8');
+    const count = original.split(m.from).length - 1;
+    if (count !== 1) {
+      console.error(`#${index} ${m.what}: the text occurs ${count} times in ${m.file}; skipped`);
+      results.push({ index, m, outcome: 'invalid' });
+      continue;
+    }
+    let outcome = tryMutation(file, original.replace(m.from, m.to));
+    if (outcome === 'does not compile') outcome = 'killed (does not compile)';
+    console.error(`#${index} ${m.what}: ${outcome}`);
+    results.push({ index, m, outcome });
+  }
+}
 // Leave the build matching the sources again.
-run('cmake', ['--build', build, '--target', 'recurve_tests', '-j2']);
+run('cmake', ['--build', build, '--target', 'recurve_tests', 'recurve', '-j2']);
 
 const valid = results.filter((r) => r.outcome !== 'invalid');
 const killed = valid.filter((r) => r.outcome.startsWith('killed'));

@@ -1,0 +1,52 @@
+// Mutation testing of the TypeScript (npm run mutate; not part of npm test or CI): Stryker
+// mutates web/src/core, io and editor and runs, for each mutant, the unit tests that cover
+// it. Incremental: results are kept in build/stryker/ and reused for code and tests that
+// did not change, so a rerun after an edit tests only what the edit touched. The report
+// (per file and folder) is printed and written to build/stryker/all-report.html and .json.
+// RECURVE_MUTATE=core|io|editor limits a run to one folder (its own incremental file and
+// report), for a quicker pass over the module being worked on.
+const only = process.env.RECURVE_MUTATE;
+const folders = only ? [only] : ['core', 'io', 'editor'];
+const name = only ?? 'all';
+
+/** @type {import('@stryker-mutator/api/core').PartialStrykerOptions} */
+export default {
+  testRunner: 'vitest',
+  // The tests live outside the Vite root (web/), so the runner is pointed at the repository.
+  vitest: { configFile: '.ci/vitest.mutate.config.mjs', dir: '.', related: false },
+  coverageAnalysis: 'perTest',
+  // A static mutant (a module-level constant) runs under every test with the modules
+  // reloaded: minutes each on this machine. They are left out of the score.
+  ignoreStatic: true,
+  mutate: [
+    ...folders.map((folder) => `web/src/${folder}/**/*.ts`),
+    '!web/src/core/generated/**',
+    '!**/*.d.ts',
+  ],
+  // What the tests need is web/, tests/, the built wasm in web/src/core/generated and the
+  // native CLI (case files are checked against it); the rest of the native build, the C++
+  // and the docs stay out of the sandbox.
+  ignorePatterns: [
+    '/build/*',
+    '!/build/native',
+    '/build/native/*',
+    '!/build/native/recurve',
+    '/dist',
+    '/cpp',
+    '/docs',
+    '/package',
+    '/test-results',
+    '/.git',
+  ],
+  tempDirName: 'build/stryker-tmp',
+  incremental: true,
+  incrementalFile: `build/stryker/${name}-incremental.json`,
+  // Two slow shared cores: one test process each, with room for a busy machine.
+  concurrency: 2,
+  timeoutMS: 20_000,
+  reporters: ['clear-text', 'progress', 'html', 'json'],
+  htmlReporter: { fileName: `build/stryker/${name}-report.html` },
+  jsonReporter: { fileName: `build/stryker/${name}-report.json` },
+  clearTextReporter: { allowColor: false, logTests: false, reportScoreTable: true },
+  thresholds: { high: 80, low: 60, break: null },
+};
