@@ -14,6 +14,7 @@ import {
   stats,
   useServerAndBrowser,
   waitForStats,
+  waitForPixels,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
@@ -87,11 +88,17 @@ test('undo after an import restores the example: truth, score, #ex= link and vie
   const { context, page, errors } = await freshPage();
   await openExample(page, 'blob');
   await waitForStats(page, (s) => s.startsWith('160 points') && / curves? · /.test(s));
-  await page.keyboard.press('+');
-  await page.keyboard.press('+');
-  await page.waitForFunction(() => /^#ex=blob&.*view=/.test(location.hash));
-  await page.waitForTimeout(500);
-  const before = await page.evaluate(() => location.hash);
+  // Each zoom rewrites the link (after a pause): wait for each new view in turn, so that
+  // the link read is the one after both.
+  let before = await page.evaluate(() => location.hash);
+  for (let k = 0; k < 2; ++k) {
+    await page.keyboard.press('+');
+    await page.waitForFunction(
+      (previous) => /^#ex=blob&.*view=/.test(location.hash) && location.hash !== previous,
+      before,
+    );
+    before = await page.evaluate(() => location.hash);
+  }
   await screenshot(page, 'undo-import-before');
   await dropFile(page, 'square.xy', '0 0\n1 0\n1 1\n0 1\n');
   await waitForStats(page, (s) => s.startsWith('4 points') && / curves? · /.test(s));
@@ -148,7 +155,7 @@ const ringColour = [
 test('while the million-point example loads, the old counts and open-end rings are gone', async () => {
   const { context, page } = await freshPage();
   // The default example has an open curve: its ends are ringed.
-  assert.ok((await countPixels(page, ringColour)) > 20);
+  await waitForPixels(page, ringColour, (b) => b.count > 20);
   const before = await stats(page);
   await openExample(page, 'large');
   const loading = await waitForStats(page, (s) => s !== before, 30_000);
@@ -173,11 +180,12 @@ test('the layers menu closes on Esc and on a canvas click, which adds no point',
   const box = await canvasBox(page);
   await page.mouse.click(box.x + 80, box.y + box.height - 80);
   assert.equal(await isOpen(), false);
-  await page.waitForTimeout(300);
-  assert.equal(await pointsShown(page), before);
-  // The next click adds a point as usual.
+  // The next click adds a point as usual, and one undo takes the drawing back to the
+  // points it had: the click that closed the menu added none.
   await page.mouse.click(box.x + 80, box.y + box.height - 80);
-  await waitForStats(page, (s) => parseStats(s).points === before + 1);
+  await waitForStats(page, (s) => parseStats(s).points > before);
+  await page.keyboard.press('Control+z');
+  await waitForStats(page, (s) => parseStats(s).points === before && / curves? · /.test(s));
   await context.close();
 });
 

@@ -10,6 +10,7 @@ import {
   screenshot,
   useServerAndBrowser,
   waitForStats,
+  waitForPixels,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
@@ -142,9 +143,8 @@ test('overlay draws the two sides in their own colours on one canvas', async () 
   await page.getByTestId('compare-mode-overlay').click();
   assert.equal(await page.getByTestId('canvas-right').isVisible(), false);
   assert.ok(await page.getByTestId('compare-layer').isVisible());
-  await page.waitForTimeout(200);
-  const right = await matchingPixels(page, orange, 'compare-layer');
-  const left = await matchingPixels(page, blue, 'canvas');
+  const right = await waitForPixels(page, orange, (b) => b.count > 200, 'compare-layer');
+  const left = await waitForPixels(page, blue, (b) => b.count > 200, 'canvas');
   assert.ok(right.count > 200, `orange right side: ${right.count}`);
   assert.ok(left.count > 200, `blue left side: ${left.count}`);
   // The layer holds only the right side: no blue on it.

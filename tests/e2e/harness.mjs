@@ -113,6 +113,25 @@ export function parseStats(text) {
  * drawing, or the overlay above it. */
 export async function matchingPixels(page, rules, which = 'canvas') {
   await page.waitForTimeout(150);
+  return readPixels(page, rules, which);
+}
+
+/** Reads the matching pixels (see matchingPixels) until `predicate` holds for them, and
+ * returns them: a frame drawn later on a busy machine is waited for, not missed. */
+export async function waitForPixels(page, rules, predicate, which = 'canvas', timeout = 20_000) {
+  const started = Date.now();
+  let last = await readPixels(page, rules, which);
+  while (!predicate(last)) {
+    if (Date.now() - started > timeout) {
+      throw new Error(`${which} pixels never matched; last count ${last.count}`);
+    }
+    await page.waitForTimeout(50);
+    last = await readPixels(page, rules, which);
+  }
+  return last;
+}
+
+function readPixels(page, rules, which) {
   return page.evaluate(([rules, which]) => {
     const canvas = /** @type {HTMLCanvasElement} */ (
       document.querySelector(`[data-testid="${which}"]`)

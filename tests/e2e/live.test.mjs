@@ -14,6 +14,7 @@ import {
   stats,
   useServerAndBrowser,
   waitForStats,
+  waitForPixels,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
@@ -55,14 +56,14 @@ test('dragging a point updates the curve live, then settles to the full result',
   await context.close();
 });
 
-/** Pixels in the light theme's translucent slate of the Delaunay layer. */
-const slatePixels = (page) =>
-  countPixels(page, [
-    [-1, 0, 1, 6],
-    [1, 0, -1, -25],
-    [1, 0, 0, 170],
-    [-1, 0, 0, -238],
-  ]);
+/** The light theme's translucent slate of the Delaunay layer, as pixel rules. */
+const slate = [
+  [-1, 0, 1, 6],
+  [1, 0, -1, -25],
+  [1, 0, 0, 170],
+  [-1, 0, 0, -238],
+];
+const slatePixels = (page) => countPixels(page, slate);
 
 test('the Delaunay layer stays on screen while a point is dragged', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
@@ -73,9 +74,7 @@ test('the Delaunay layer stays on screen while a point is dragged', async () => 
   await clickCircle(page, 12, 60);
   await waitForStats(page, (s) => s.startsWith('42 points'));
   await page.keyboard.press('d');
-  await page.waitForTimeout(500);
-  const settled = await slatePixels(page);
-  assert.ok(settled > 2000, `${settled} Delaunay pixels`);
+  const settled = (await waitForPixels(page, slate, (b) => b.count > 2000)).count;
   await page.getByTestId('tool-move').click();
   await page.mouse.move(cx + 60, cy);
   await page.mouse.down();
