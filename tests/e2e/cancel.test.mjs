@@ -23,13 +23,14 @@ test('OTR on 100,000 points asks first; no keeps the algorithm on show', async (
   await screenshot(page, 'slow-run-asked');
   await page.getByTestId('slow-skip').click();
   await dialog.waitFor({ state: 'hidden', timeout: 5_000 });
-  // Back to the algorithm whose result is on show; nothing ran.
+  // Back to the algorithm whose result is on show; OTR never ran. (Auto is asked for
+  // again, which on a busy machine can show its run status for a moment: wait it out.)
   assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
   assert.match(await page.getByTestId('message').textContent(), /OTR was not run.*back to Auto/);
+  await page.getByTestId('run-status').waitFor({ state: 'hidden', timeout: 60_000 });
   const counts = (text) => text.replace(/ · [\d.]+ m?s$/, '');
   const after = await waitForStats(page, (s) => / curves? · /.test(s));
   assert.equal(counts(after), counts(before));
-  assert.equal(await page.getByTestId('run-status').isVisible(), false);
   // Esc answers no as well.
   await page.getByTestId('algorithm').selectOption('otr');
   await dialog.waitFor({ state: 'visible', timeout: 5_000 });

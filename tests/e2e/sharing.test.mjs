@@ -25,6 +25,12 @@ async function shareLink(page) {
   await page.getByTestId('share').click();
   const field = page.getByTestId('share-link');
   await field.waitFor({ state: 'visible' });
+  // The link is encoded (compressed) asynchronously: wait for it to be filled in.
+  await page.waitForFunction(() =>
+    /** @type {HTMLInputElement} */ (
+      document.querySelector('[data-testid="share-link"]')
+    ).value.includes('#'),
+  );
   return field.inputValue();
 }
 
@@ -35,17 +41,18 @@ test('a shared drawing opens the same in a fresh browser', async () => {
   await clearDrawing(a.page);
   await clickCircle(a.page, 24, 180);
   await clickCircle(a.page, 10, 60, [300, 300]);
+  const complete = (s) => s.startsWith('34 points') && / curves? · /.test(s);
+  const before = await waitForStats(a.page, complete);
   await a.page.getByTestId('algorithm').selectOption('crust');
-  const original = await waitForStats(a.page, (s) => s.startsWith('34 points'));
-  await a.page.waitForTimeout(200);
-  const settled = await stats(a.page);
+  // Crust's own result: the stats read before it also start with 34 points.
+  const original = await waitForStats(a.page, (s) => s !== before && complete(s));
   const link = await shareLink(a.page);
   assert.match(link, /#v=1&alg=crust&/);
   await screenshot(a.page, 'share-dialog');
 
   const b = await openPage(app.browser, link);
   const restored = await waitForStats(b.page, (s) => s.startsWith('34 points'));
-  assert.deepEqual(shape(restored), shape(settled), `${original} vs ${restored}`);
+  assert.deepEqual(shape(restored), shape(original), `${original} vs ${restored}`);
   assert.equal(await b.page.getByTestId('algorithm').inputValue(), 'crust');
   await screenshot(b.page, 'share-opened');
   await a.context.close();
@@ -90,7 +97,6 @@ test('a 2,000-point drawing fits in a link under 8,000 characters', async () => 
   const a = await freshPage();
   await dropFile(a.page, 'drawing.xy', drawingFile(2000));
   const text = await waitForStats(a.page, (s) => s.startsWith('2,000 points'));
-  await a.page.waitForTimeout(300);
   const link = await shareLink(a.page);
   assert.ok(link.length < 8000, `link has ${link.length} characters`);
   const b = await openPage(app.browser, link);
