@@ -9,6 +9,7 @@ import {
   LinkError,
   linkLimits,
   viewLimits,
+  viewProblem,
 } from '../../web/src/io/url';
 import { random } from './shapes';
 
@@ -529,5 +530,120 @@ describe('share links: what a damaged or forged link cannot do', () => {
         `unsupported precision of ${bits} bits`,
       );
     }
+  });
+});
+
+describe('share links: a damaged link says what is wrong with it', () => {
+  /** The header of a payload: version, precision, count, then the bounding box. */
+  async function header(version: number, bits: number, count: number, box: number[]) {
+    const w = new ByteWriter();
+    w.byte(version);
+    w.byte(bits);
+    w.varint(count);
+    for (const v of box) w.float64(v);
+    return toBase64Url(await deflateRaw(w.bytes()));
+  }
+
+  const cases: [string, string][] = [
+    ['#hello', '“hello” is not a name=value field'],
+    ['#=x&ex=blob', '“=x” is not a name=value field'],
+    ['#ex=blob&alg=cncur&zzz=1', 'unknown field “zzz”'],
+    ['#ex=blob&alg=cncur&' + 'x'.repeat(30) + '=1', `unknown field “${'x'.repeat(20)}”`],
+    ['#ex=blob&alg=cncur&p.delta=1.8x', 'parameter delta is not a number'],
+    ['#ex=blob&alg=cncur&p.delta=1e999', 'parameter delta is out of range'],
+    ['#ex=blob&alg=cncur&p.a+b=1', 'bad parameter name'],
+    ['#ex=<img>&alg=cncur', 'bad example name'],
+    ['#ex=blob&alg=<b>', 'bad algorithm name'],
+    ['#ex=blob&alg=cncur&view=1,2', 'the view needs three numbers'],
+    ['#ex=blob&alg=cncur&view=a,2,1', 'the view is not a number'],
+    ['#ex=blob&alg=cncur&view=1,2,0', 'the view has no size'],
+    ['#ex=blob&alg=cncur&view=1,2,-1', 'the view has no size'],
+    ['#ex=blob&alg=cncur&view=0,1e151,1', "the view's centre (0, 1e+151)"],
+    ['#ex=blob&alg=cncur&view=1e151,0,1', "the view's centre (1e+151, 0)"],
+    ['#v=7&alg=cncur&pts=AAAA', 'This link has version 7, which this version of the app'],
+    ['#v=1&alg=cncur', 'no points and no example'],
+    ['#ex=blob&v=1&alg=cncur&pts=AAAA', 'both an example and points'],
+    ['#alg=cncur&pts=AAAA', 'no version'],
+    ['#v=1&alg=cncur&pts=@@@@', 'the point data is not valid base64url'],
+    ['#v=1&alg=cncur&pts=_____w', 'the point data does not decompress'],
+    ['#ex=blob&alg=cncur&cmp=sideways&cmp.alg=otr', 'the compare mode is not split or overlay'],
+    ['#ex=blob&alg=cncur&cmp=split&cmp.alg=a+b', 'bad compare algorithm name'],
+    [
+      '#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.edit=up',
+      'the compared side is not left or right',
+    ],
+    ['#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.p.a+b=1', 'bad compare parameter name'],
+    ['#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.p.x=y', 'compare parameter x is not a number'],
+    ['#ex=blob&alg=cncur&cmp=split&cmp.alg=otr&cmp.zoom=2', 'unknown field “cmp.zoom”'],
+    ['#ex=blob&alg=cncur&cmp.alg=otr', 'compare fields without cmp'],
+    ['#ex=blob&alg=cncur&cmp=split', 'compare mode without cmp.alg'],
+  ];
+  for (const [hash, message] of cases) {
+    it(`names the problem of ${hash.slice(0, 50)}`, async () => {
+      const error = await decodeHash(hash).catch((e: unknown) => e);
+      expect(error).toBeInstanceOf(LinkError);
+      expect((error as LinkError).name).toBe('LinkError');
+      expect((error as LinkError).message).toContain(message);
+    });
+  }
+
+  it('skips empty fields, so a doubled & still opens', async () => {
+    const state = await decodeHash('#ex=blob&&alg=cncur&');
+    expect(state).toEqual({ example: 'blob', algorithm: 'cncur', params: {} });
+    expect(await decodeHash('ex=blob&alg=cncur')).toEqual(state);
+  });
+
+  it('names a damaged payload: its format, box and size', async () => {
+    const fails = async (payload: string, message: string) => {
+      await expect(decodePoints(payload)).rejects.toThrow(message);
+    };
+    await fails(await header(2, 16, 0, [0, 0, 1]), 'This link uses point format 2');
+    await fails(await header(1, 16, 0, [NaN, 0, 1]), 'bad bounding box');
+    await fails(await header(1, 16, 0, [0, Infinity, 1]), 'bad bounding box');
+    await fails(await header(1, 16, 0, [0, 0, -1]), 'bad bounding box');
+    await fails(await header(1, 16, 3, [0, 0, 1]), 'it claims 3 points but holds fewer');
+    // Exactly the cap is a count links may hold (this one just lacks the points).
+    await fails(
+      await header(1, 16, linkLimits.maxPoints, [0, 0, 1]),
+      `it claims ${linkLimits.maxPoints} points but holds fewer`,
+    );
+    await fails(await header(1, 16, linkLimits.maxPoints + 1, [0, 0, 1]), 'links can hold at most');
+  });
+
+  it('opens a hash of exactly the longest length and refuses one character more', async () => {
+    const at = (n: number) => '#ex=blob&alg=cncur&p.x=' + '1'.repeat(n - 22);
+    expect(at(linkLimits.maxHashChars).length - 1).toBe(linkLimits.maxHashChars);
+    await expect(decodeHash(at(linkLimits.maxHashChars))).rejects.toThrow('out of range');
+    await expect(decodeHash(at(linkLimits.maxHashChars + 1))).rejects.toThrow(
+      'This link is too long for the app to open.',
+    );
+  });
+
+  it('names each part of a view that is not a number', () => {
+    for (const view of [
+      { cx: '1', cy: 0, span: 1 },
+      { cx: 0, cy: null, span: 1 },
+      { cx: 0, cy: 0, span: undefined },
+    ]) {
+      expect(viewProblem(view)).toBe('the view is not three numbers');
+    }
+    expect(viewProblem({ cx: 0, cy: 0, span: 1 })).toBeNull();
+  });
+
+  it('writes parameters in name order, on both sides of a comparison', async () => {
+    const hash = await encodeHash({
+      example: 'blob',
+      algorithm: 'otr',
+      params: { tolerance: 1, relevance: 2 },
+      compare: {
+        mode: 'split',
+        algorithm: 'otr',
+        params: { tolerance: 3, relevance: 4 },
+        active: 0,
+      },
+    });
+    expect(hash).toBe(
+      '#ex=blob&alg=otr&p.relevance=2&p.tolerance=1&cmp=split&cmp.alg=otr&cmp.p.relevance=4&cmp.p.tolerance=3',
+    );
   });
 });
