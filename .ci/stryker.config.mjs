@@ -1,3 +1,5 @@
+import { fileURLToPath } from 'node:url';
+
 // Mutation testing of the TypeScript (npm run mutate; not part of npm test or CI): Stryker
 // mutates web/src/core, io and editor and runs, for each mutant, the unit tests that cover
 // it. Incremental: results are kept in build/stryker/ and reused for code and tests that
@@ -8,6 +10,8 @@
 const only = process.env.RECURVE_MUTATE;
 const folders = only ? [only] : ['core', 'io', 'editor'];
 const name = only ?? 'all';
+
+process.env.RECURVE_CLI ??= fileURLToPath(new URL('../build/native/recurve', import.meta.url));
 
 /** @type {import('@stryker-mutator/api/core').PartialStrykerOptions} */
 export default {
@@ -23,21 +27,11 @@ export default {
     '!web/src/core/generated/**',
     '!**/*.d.ts',
   ],
-  // What the tests need is web/, tests/, the built wasm in web/src/core/generated and the
-  // native CLI (case files are checked against it); the rest of the native build, the C++
-  // and the docs stay out of the sandbox.
-  ignorePatterns: [
-    '/build/*',
-    '!/build/native',
-    '/build/native/*',
-    '!/build/native/recurve',
-    '/dist',
-    '/cpp',
-    '/docs',
-    '/package',
-    '/test-results',
-    '/.git',
-  ],
+  // What the tests need is web/, tests/ and the built wasm in web/src/core/generated; the
+  // native build, the C++ and the docs stay out of the sandbox. The case-file tests run
+  // the native CLI: the one in build/native, or RECURVE_CLI when that build is busy (as
+  // when the C++ mutation check is running).
+  ignorePatterns: ['/build', '/dist', '/cpp', '/docs', '/package', '/test-results', '/.git'],
   tempDirName: 'build/stryker-tmp',
   incremental: true,
   incrementalFile: `build/stryker/${name}-incremental.json`,

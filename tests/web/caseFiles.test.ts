@@ -20,7 +20,8 @@ import { exportXY, FileFormatError } from '../../web/src/io/files';
 import { loadEngine } from './wasmModule';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
-const cli = join(root, 'build/native/recurve');
+// RECURVE_CLI names another build of the CLI (the mutation run's sandbox has none).
+const cli = process.env.RECURVE_CLI ?? join(root, 'build/native/recurve');
 
 let engine: Engine;
 beforeAll(async () => {

@@ -31,7 +31,8 @@ interface BenchmarkModule {
 }
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const cli = path.join(root, 'build/native/recurve');
+// RECURVE_CLI names another build of the CLI (the mutation run's sandbox has none).
+const cli = process.env.RECURVE_CLI ?? path.join(root, 'build/native/recurve');
 
 let wasm: BenchmarkModule;
 beforeAll(async () => {

@@ -197,3 +197,190 @@ describe('point file import: hostile and untidy files', () => {
     expect(errorOf('a.xy', 'x y\nx y\n').line).toBe(2);
   });
 });
+
+describe('point file import: each rule, each message', () => {
+  it('takes the format from the extension, even for a file named only by it', () => {
+    // Columns named y then x: only the CSV reader follows the names.
+    expect(parsePointFile('.csv', 'y,x\n2,1\n')).toEqual({
+      xy: Float64Array.of(1, 2),
+      format: 'csv',
+    });
+    expect(parsePointFile('c.p2d', '1\n1 2\n').format).toBe('p2d');
+    expect(parsePointFile('noextension', '1 2\n').format).toBe('xy');
+  });
+
+  it('counts a blank line between two line feeds as a line', () => {
+    expect(errorOf('a.xy', '1 2\n\n3 x\n').line).toBe(3);
+    expect(errorOf('a.xy', '1 2\r\n\r\n3 x\r\n').line).toBe(3);
+  });
+
+  it('reads every point of a file longer than its first buffer', () => {
+    const xy = Float64Array.from({ length: 2 * 1500 }, (_, i) => i);
+    expect(Array.from(parsePointFile('long.xy', exportXY(xy)).xy)).toEqual(Array.from(xy));
+  });
+
+  it('tells a binary file from a text file with a few control bytes', () => {
+    const binary = 'this is a binary file, not a text point list';
+    expect(errorOf('nul.xy', '1 2\n\0').message).toBe(`nul.xy: ${binary}`);
+    // One control byte in twenty is still text; more is binary. U+FFFD (what a decoder
+    // makes of bytes that are not UTF-8) counts as one.
+    const comment = (n: number, byte: string) => `#${byte.repeat(n)}${'c'.repeat(35 - n)}\n1 2`;
+    expect(comment(2, '\x01')).toHaveLength(40);
+    expect(pts(comment(2, '\x01'))).toEqual([1, 2]);
+    expect(errorOf('c.xy', comment(3, '\x01')).message).toBe(`c.xy: ${binary}`);
+    expect(errorOf('c.xy', comment(3, '\ufffd')).message).toBe(`c.xy: ${binary}`);
+    expect(pts(`#${'\t'.repeat(30)}\n1 2\r\n`)).toEqual([1, 2]);
+  });
+
+  it('names what is wrong in an indexed (N 2 0 0) file', () => {
+    expect(parsePointFile('n.node', '2 2 0 0\n0 1 1\n1 2 2\n').format).toBe('indexed');
+    expect(errorOf('n.node', '1 2 0 0\n0 1 1\n1 2 2\n').message).toBe(
+      'n.node:3: more than the 1 points the header announces',
+    );
+    expect(errorOf('n.node', '2 2 0 0\n0 1 1\n').message).toBe(
+      'n.node:2: the header announces 2 points but the file has 1',
+    );
+    expect(errorOf('n.node', '1 2 0 0\n0 1\n').message).toBe(
+      'n.node:2: expected 3 values (index x y…), found 2',
+    );
+    expect(errorOf('n.node', '1 2 1 1\n0 1 1\n').message).toBe(
+      'n.node:2: expected 5 values (index x y…), found 3',
+    );
+    expect(errorOf('n.node', '1 2 0 0\nq 1 1\n').message).toBe(
+      'n.node:2: the index “q” is not a number',
+    );
+    expect(errorOf('n.node', '1 2 0 0\n0 p 1\n').message).toBe('n.node:2: x “p” is not a number');
+    expect(errorOf('n.node', '1 2 0 0\n0 1 r\n').message).toBe('n.node:2: y “r” is not a number');
+    // A first line that is not four whole numbers is not an indexed header.
+    expect(errorOf('n.xy', '1 2 0 0.5\n').message).toBe(
+      'n.xy:1: expected two numbers “x y”, found 4 values',
+    );
+  });
+
+  it('names what is wrong in a CSV file', () => {
+    expect(pts('"x","y"\n"12","34"\n', 'q.csv')).toEqual([12, 34]);
+    expect(errorOf('p.csv', 'id,y,x\n0,2\n').message).toBe('p.csv:2: expected at least 3 columns');
+    // A header without both x and y keeps the first two columns.
+    expect(pts('x,z\n1,2\n', 'p.csv')).toEqual([1, 2]);
+    // A line of empty cells is no header: it is an error on line 1.
+    expect(errorOf('p.csv', ',\n1,2\n').message).toBe('p.csv:1: x “” is not a number');
+  });
+
+  it('names what is wrong in a .p2d count line', () => {
+    expect(errorOf('c.p2d', '3\n1 2\n').message).toBe(
+      'c.p2d:2: the first line announces 3 points but the file has 1',
+    );
+    expect(errorOf('c.p2d', '2x\n1 2\n').message).toBe(
+      'c.p2d:1: the point count “2x” is not a number',
+    );
+    // Elsewhere a lone number is not a count.
+    expect(errorOf('c.xy', '3\n1 2\n').message).toBe(
+      'c.xy:1: expected two numbers “x y”, found 1 values',
+    );
+  });
+
+  it('cuts a long bad value short in its message', () => {
+    const long = 'z'.repeat(50);
+    expect(errorOf('a.xy', `${long} 1\n`).message).toBe(
+      `a.xy:1: x “${'z'.repeat(30)}” is not a number`,
+    );
+  });
+
+  it('calls its errors FileFormatError', () => {
+    expect(errorOf('a.xy', 'x\n').name).toBe('FileFormatError');
+  });
+});
+
+describe('export: the exact files written', () => {
+  const xy = Float64Array.of(0, 0, 2, 0, 1, 1, 5, 0.5);
+  const result = {
+    edges: Uint32Array.of(0, 1, 1, 2, 0, 2),
+    polylines: [
+      { indices: Uint32Array.of(0, 1, 2), closed: true },
+      { indices: Uint32Array.of(2, 3), closed: false },
+    ],
+    stats: { points: 4, duplicatesMerged: 0, edges: 4, curves: 2, milliseconds: 0.5 },
+    warnings: [],
+  };
+  const colours = { closed: '#00f', open: '#f80', point: '#000' };
+
+  it('writes .xy with its header line', () => {
+    expect(exportXY(xy)).toBe('# x y (Recurve)\n0 0\n2 0\n1 1\n5 0.5\n');
+  });
+
+  it('writes the curves as JSON, and no curves without a result', () => {
+    expect(
+      JSON.parse(exportJSON(xy, result, { algorithm: 'cncur', params: { delta: 2 } })),
+    ).toEqual({
+      format: 'recurve-curves',
+      version: 1,
+      algorithm: 'cncur',
+      params: { delta: 2 },
+      points: [
+        [0, 0],
+        [2, 0],
+        [1, 1],
+        [5, 0.5],
+      ],
+      polylines: [
+        {
+          closed: true,
+          indices: [0, 1, 2],
+          points: [
+            [0, 0],
+            [2, 0],
+            [1, 1],
+          ],
+        },
+        {
+          closed: false,
+          indices: [2, 3],
+          points: [
+            [1, 1],
+            [5, 0.5],
+          ],
+        },
+      ],
+      stats: result.stats,
+    });
+    const none = JSON.parse(exportJSON(xy, null, { algorithm: 'auto', params: {} })) as {
+      polylines: unknown[];
+      stats: unknown;
+    };
+    expect(none.polylines).toEqual([]);
+    expect(none.stats).toBeNull();
+  });
+
+  it('writes SVG scaled to 1000 units on the longer side, y up, with a 20 unit margin', () => {
+    // x spans 5 and y 1: 200 units per unit.
+    expect(exportSVG(xy, result, colours)).toBe(
+      [
+        '<svg xmlns="http://www.w3.org/2000/svg" width="1040" height="240" viewBox="0 0 1040.00 240.00">',
+        '<g fill="none" stroke-width="2" stroke-linejoin="round" stroke-linecap="round">',
+        '<polygon stroke="#00f" points="20.00,220.00 420.00,220.00 220.00,20.00"/>',
+        '<polyline stroke="#f80" points="220.00,20.00 1020.00,120.00"/>',
+        '</g>',
+        '<g fill="#000">',
+        '<circle cx="20.00" cy="220.00" r="2"/>',
+        '<circle cx="420.00" cy="220.00" r="2"/>',
+        '<circle cx="220.00" cy="20.00" r="2"/>',
+        '<circle cx="1020.00" cy="120.00" r="2"/>',
+        '</g>',
+        '</svg>',
+        '',
+      ].join('\n'),
+    );
+  });
+
+  it('writes SVG of one point, or none, at the unit scale', () => {
+    expect(exportSVG(Float64Array.of(3, 4), null, colours)).toContain(
+      'width="40" height="40" viewBox="0 0 40.00 40.00"',
+    );
+    expect(exportSVG(Float64Array.of(3, 4), null, colours)).toContain(
+      '<circle cx="20.00" cy="20.00" r="2"/>',
+    );
+    expect(exportSVG(new Float64Array(0), null, colours)).toContain(
+      'width="1040" height="1040" viewBox="0 0 1040.00 1040.00"',
+    );
+  });
+});
