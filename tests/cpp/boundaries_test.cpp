@@ -1,7 +1,7 @@
 // The edges of what the core accepts, each side of the line: coordinates at exactly
 // ±1e150 (the documented limit) and just past it, in reconstruct() and in a Session's
 // inserts and moves, for x and y alike; and a file that starts with a UTF-8 byte order
-// mark, as editors on Windows write them.
+// mark, as editors on Windows write them; and exactly the documented point count.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/validation.hpp"
 #include "recurve/point_io.hpp"
 #include "recurve/reconstruct.hpp"
 #include "recurve/session.hpp"
@@ -64,6 +65,21 @@ TEST(CoordinateLimit, ASessionAcceptsTheLimitAndRefusesMovesPastItOnEitherAxis) 
   }
   s.move(1, {-kLimit, -kLimit});
   EXPECT_EQ(s.point(1).y, -kLimit);
+}
+
+TEST(PointLimit, ExactlyTheLimitIsAcceptedAndOneMoreRefused) {
+  // Checked before any work is done, so a drawing of exactly the documented limit passes
+  // the check (validatePoints is what reconstruct() and every entry point call first).
+  std::vector<Point> points(kMaxPoints, Point{0, 0});
+  EXPECT_NO_THROW(validatePoints(points));
+  points.push_back({0, 0});
+  try {
+    validatePoints(points);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("too many points: 4000001"), std::string::npos)
+        << e.what();
+  }
 }
 
 ParsedPoints parse(const std::string& text) {
