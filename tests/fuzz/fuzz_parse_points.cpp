@@ -25,8 +25,11 @@ void checkMessage(const char* message) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  // Lines end at LF, CRLF or a lone CR (docs/formats.md); counted over the raw bytes, this
+  // is an upper bound for UTF-16 text too.
   std::size_t lines = 1;
-  for (char c : text) lines += c == '\n';
+  for (std::size_t i = 0; i < text.size(); ++i)
+    lines += text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'));
   try {
     std::istringstream in(text);
     const auto parsed = recurve::parsePoints(in);
