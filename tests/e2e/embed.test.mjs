@@ -107,6 +107,8 @@ test('a shared example embedded on another origin shows the same stats and opens
   await post.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await post.mouse.wheel(0, -400);
   const zoomed = await changedFrom(before);
+  // Reading the link hovered it: back to the drawing before the drag.
+  await post.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await post.mouse.down();
   await post.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 + 20, { steps: 5 });
   await post.mouse.up();

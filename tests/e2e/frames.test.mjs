@@ -182,6 +182,11 @@ test('a pan and a wheel zoom of 100,000 points move the last frame, then redraw 
   );
   await openHundredThousand(page);
   await afterRest(page);
+  // Cached frames are drawn only while a full frame takes 8 ms or more, which a fast idle
+  // machine may not need at 1e5 points: slow the page's CPU fourfold, so that the gesture
+  // meets that condition on any machine (a busier one only makes full frames slower).
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
   const box = await canvasBox(page);
   const cx = box.x + box.width / 2;
   const cy = box.y + box.height / 2;
