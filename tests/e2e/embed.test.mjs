@@ -89,37 +89,41 @@ test('a shared example embedded on another origin shows the same stats and opens
   assert.equal(await frame.locator('.toolbar').isVisible(), false);
   await screenshot(post, 'embed-on-another-origin');
 
-  // Pan and zoom: the view, and with it the link, follows the wheel and a drag.
-  const before = await frame.getByTestId('embed-open').getAttribute('href');
+  // Pan and zoom: the view, and with it the frame's address and the link, follows the
+  // wheel and a drag.
+  const embedded = post.frames().find((f) => f.url().includes('embed=1'));
+  assert.ok(embedded, 'the embed frame');
+  const address = () => embedded.evaluate(() => location.href);
+  const before = await address();
   const box = await post.locator('iframe').boundingBox();
   await post.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await post.mouse.wheel(0, -400);
   await post.mouse.down();
   await post.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 + 20, { steps: 5 });
   await post.mouse.up();
-  // The link follows the view once it has rested (the bar reads it when hovered): wait
-  // for it to change, not for a fixed time.
-  const open = frame.getByTestId('embed-open');
+  // The address follows the view once it has rested: wait for it to change.
   let after = before;
   for (const started = Date.now(); after === before && Date.now() - started < 20_000;) {
-    await open.hover();
-    after = await open.getAttribute('href');
-    if (after === before) await post.waitForTimeout(50);
+    await post.waitForTimeout(50);
+    after = await address();
   }
   assert.notEqual(after, before);
   assert.match(after, /&view=/);
-  assert.doesNotMatch(after, /embed=/);
   assert.equal(
     withoutTime(await frame.getByTestId('stats').textContent()),
     withoutTime(editorStats),
   );
 
   const opening = context.waitForEvent('page');
-  await frame.getByTestId('embed-open').click();
+  // The bar sets its link from the frame's address when the pointer enters or presses it.
+  const open = frame.getByTestId('embed-open');
+  await open.hover();
+  assert.doesNotMatch((await open.getAttribute('href')) ?? '', /embed=/);
+  await open.click();
   const editor = await opening;
   await editor.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
   assert.equal(new URL(editor.url()).searchParams.get('embed'), null);
-  assert.equal(new URL(editor.url()).hash, new URL(after).hash);
+  assert.equal(new URL(editor.url()).hash, await embedded.evaluate(() => location.hash));
   await waitForStats(editor, (s) => withoutTime(s) === withoutTime(editorStats));
   assert.ok(await editor.locator('.toolbar').isVisible());
   assert.equal(await exportedPoints(editor), points);
