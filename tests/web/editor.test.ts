@@ -6,16 +6,9 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
 import { SessionClient } from '../../web/src/core/sessionClient';
 import type { Score } from '../../web/src/core/types';
-import { Editor } from '../../web/src/editor/editor';
 import { defaultExampleId, findExample } from '../../web/src/editor/examples';
 import { encodeHash } from '../../web/src/io/url';
-import {
-  FakeClient,
-  flush,
-  ManualTimers,
-  MapStorage,
-  RecordingHost,
-} from './fixtures/editorFixture';
+import { flush, MapStorage, autosave, setUpEditor } from './fixtures/editorFixture';
 import { InProcessWorker } from './inProcessWorker';
 import { loadEngine } from './wasmModule';
 
@@ -25,28 +18,7 @@ beforeAll(async () => {
 });
 
 function setUp(options: { storage?: MapStorage; tab?: MapStorage; sessions?: SessionClient } = {}) {
-  const client = new FakeClient(engine);
-  const host = new RecordingHost();
-  const timers = new ManualTimers();
-  const storage = options.storage ?? new MapStorage();
-  const tab = options.tab ?? new MapStorage();
-  const editor = new Editor({
-    client,
-    host,
-    timers,
-    storage,
-    tabStorage: tab,
-    sessions: options.sessions,
-  });
-  editor.viewport.resize(800, 600);
-  return { client, host, timers, storage, tab, editor };
-}
-
-/** Runs the pending autosave and waits until it is written. */
-async function autosave({ timers, editor }: { timers: ManualTimers; editor: Editor }) {
-  await flush();
-  timers.runAll();
-  await editor.saved();
+  return setUpEditor(engine, options);
 }
 
 /** Starts a drag of point `index` (left open) in `steps` small moves and checks that the

@@ -2,16 +2,9 @@
 // autosave. A link is the user's own saved drawing only when everything it names matches.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
-import { Editor } from '../../web/src/editor/editor';
 import { defaultExampleId } from '../../web/src/editor/examples';
 import { encodeHash } from '../../web/src/io/url';
-import {
-  FakeClient,
-  flush,
-  ManualTimers,
-  MapStorage,
-  RecordingHost,
-} from './fixtures/editorFixture';
+import { flush, MapStorage, autosave, setUpEditor } from './fixtures/editorFixture';
 import { loadEngine } from './wasmModule';
 
 let engine: Engine;
@@ -20,20 +13,7 @@ beforeAll(async () => {
 });
 
 function setUp(options: { storage?: MapStorage; tab?: MapStorage } = {}) {
-  const client = new FakeClient(engine);
-  const host = new RecordingHost();
-  const timers = new ManualTimers();
-  const storage = options.storage ?? new MapStorage();
-  const tab = options.tab ?? new MapStorage();
-  const editor = new Editor({ client, host, timers, storage, tabStorage: tab });
-  editor.viewport.resize(800, 600);
-  return { client, host, timers, storage, tab, editor };
-}
-
-async function autosave({ timers, editor }: { timers: ManualTimers; editor: Editor }) {
-  await flush();
-  timers.runAll();
-  await editor.saved();
+  return setUpEditor(engine, options);
 }
 
 describe('Editor: a reload whose link differs from the autosave', () => {
