@@ -114,14 +114,20 @@ TEST(Auto, NoisyRealOutlinesAreOneClosedCurveThroughEveryPoint) {
 }
 
 TEST(Auto, EveryRealPointIsOnACurveAndSmoothPartsHaveDegreeAtMostTwo) {
+  // Every point but the stray ones is on a curve. Of the real scans only Monitor0 has one:
+  // a lone sample beside its outline, more than three of the outline's spacings from it
+  // and with no sample beyond it, which auto used to reach with a spike out and back.
   for (const auto& entry : std::filesystem::directory_iterator(RECURVE_REAL_DATA)) {
     if (entry.path().extension() == ".md") continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    const auto pts = readReal(entry.path().filename().string());
+    const std::string name = entry.path().filename().string();
+    SCOPED_TRACE(name);
+    const auto pts = readReal(name);
     const Result r = runAuto(pts);
+    EXPECT_EQ(r.outliers.size(), name == "Monitor0.txt" ? 1u : 0u);
     const auto d = degrees(pts.size(), r.edges);
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      EXPECT_GE(d[i], 1u) << i;
+      const bool stray = std::binary_search(r.outliers.begin(), r.outliers.end(), i);
+      EXPECT_EQ(d[i] == 0, stray) << i;
       EXPECT_LE(d[i], 2u) << i;
     }
   }

@@ -61,12 +61,13 @@ TEST(EvalCli, OutliersAreRecordedInTheIndexAndScoredApart) {
   std::ifstream index(dir + "/index.json");
   const std::string text((std::istreambuf_iterator<char>(index)), {});
   EXPECT_NE(text.find("\"outliers\": ["), std::string::npos);
-  const CliRun r = run("eval " + dir + " --algorithms auto:outliers=1,auto --format json");
+  const CliRun r = run("eval " + dir + " --algorithms auto,auto:outliers=0 --format json");
   ASSERT_EQ(r.status, 0) << r.out;
-  // With the rule on, every point left without an edge is an outlier and most outliers are
-  // left so; off, every outlier is joined to a curve.
-  const auto on = r.out.find("\"algorithm\":\"auto (outliers=1)\",\"class\":\"all with outliers\"");
-  const auto off = r.out.find("\"algorithm\":\"auto\",\"class\":\"all with outliers\"");
+  // With the rule on (the default), every point left without an edge is an outlier and
+  // most outliers are left so; off, every outlier is joined to a curve.
+  const auto on = r.out.find("\"algorithm\":\"auto\",\"class\":\"all with outliers\"");
+  const auto off =
+      r.out.find("\"algorithm\":\"auto (outliers=0)\",\"class\":\"all with outliers\"");
   ASSERT_NE(on, std::string::npos) << r.out.substr(0, 400);
   ASSERT_NE(off, std::string::npos);
   auto field = [&](std::size_t from, const std::string& name) {

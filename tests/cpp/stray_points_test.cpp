@@ -69,12 +69,72 @@ TEST(StrayPoints, AShortRealCurveBesideALargeOneKeepsItsEdges) {
   EXPECT_EQ(r.edges.size(), 120u + 4u);
 }
 
-TEST(StrayPoints, OffByDefaultAndNothingIsFlaggedOnCleanOrNoisyCurves) {
+TEST(StrayPoints, OnByDefaultOffWithZeroAndNothingIsFlaggedOnCleanOrNoisyCurves) {
   const std::vector<Point> pts = circleWith({{1.6, 0.2}});
-  EXPECT_TRUE(reconstruct(pts, Options{}).outliers.empty());
-  EXPECT_TRUE(withOutliers(pts, 0).outliers.empty());
+  EXPECT_EQ(reconstruct(pts, Options{}).outliers, indicesFrom(120, 1));
+  const Result off = withOutliers(pts, 0);
+  EXPECT_TRUE(off.outliers.empty());
+  EXPECT_EQ(off.edges.size(), 121u);  // the stray point threaded in
   EXPECT_TRUE(withOutliers(test::circle(200)).outliers.empty());
   EXPECT_TRUE(withOutliers(test::noisyBlob(400, 0.01, 3)).outliers.empty());
+}
+
+TEST(StrayPoints, AClusterOfSixThatZigzagsIsLeftOut) {
+  // Six points a few circle spacings apart that chain up as mutual nearest neighbours, but
+  // turn sharply at most of them: a clump, not a curve.
+  const std::vector<Point> clump = {{1.60, 0.20}, {1.66, 0.24}, {1.63, 0.30},
+                                    {1.70, 0.33}, {1.66, 0.39}, {1.73, 0.42}};
+  expectLeftOut(withOutliers(circleWith(clump)), indicesFrom(120, 6));
+}
+
+TEST(StrayPoints, ASmallCircleOfSevenSamplesKeepsItsEdges) {
+  // Seven samples of a circle a tenth the big one's size, well inside it: a real curve
+  // turning by 51 degrees at every sample, which is smooth enough.
+  std::vector<Point> small;
+  for (int k = 0; k < 7; ++k)
+    small.push_back({0.1 * std::cos(2 * 3.14159265358979323846 * k / 7) + 0.2,
+                     0.1 * std::sin(2 * 3.14159265358979323846 * k / 7)});
+  const Result r = withOutliers(circleWith(small));
+  EXPECT_TRUE(r.outliers.empty());
+  EXPECT_EQ(r.polylines.size(), 2u);
+}
+
+TEST(StrayPoints, AStrayPointBeyondAnOpenCurvesEndIsLeftOut) {
+  // An open arc whose end sample has the stray point for its second nearest neighbour: the
+  // chain edge to it is far longer than the arc's spacing, so it is not the arc's.
+  std::vector<Point> pts;
+  for (int k = 0; k < 40; ++k) pts.push_back({k * 0.05, 0.1 * std::sin(k * 0.05)});
+  pts.push_back({39 * 0.05 + 0.3, 0.1 * std::sin(39 * 0.05) + 0.05});
+  const Result r = withOutliers(pts);
+  EXPECT_EQ(r.outliers, indicesFrom(40, 1));
+  ASSERT_EQ(r.polylines.size(), 1u);
+  EXPECT_EQ(r.polylines[0].indices.size(), 40u);
+}
+
+TEST(StrayPoints, ALoneSparseSampleBetweenTwoDenseStretchesIsKept) {
+  // An adaptive outline: a dense quarter circle, one sample 3.5 of its spacings on, and a
+  // dense straight stretch as far again. That sample is further than kSpacingJump spacings
+  // from both, but closer than kStrayDistance and on the curve through them.
+  std::vector<Point> pts;
+  const double pi = 3.14159265358979323846, h = pi / 2 / 78;
+  for (int k = 0; k <= 78; ++k)
+    pts.push_back({std::cos(pi / 2 * k / 78), std::sin(pi / 2 * k / 78)});
+  pts.push_back({-3.5 * h, 1});
+  for (int k = 0; k < 40; ++k) pts.push_back({-7 * h - k * h, 1});
+  const Result r = withOutliers(pts);
+  EXPECT_TRUE(r.outliers.empty());
+  ASSERT_EQ(r.polylines.size(), 1u);
+  EXPECT_EQ(r.polylines[0].indices.size(), pts.size());
+}
+
+TEST(StrayPoints, NoisyCurveWithStrayPointsLeavesThemOutAndKeepsTheCurve) {
+  std::vector<Point> pts = test::noisyBlob(300, 0.004, 5);
+  const std::size_t curve = pts.size();
+  for (const Point& p : std::vector<Point>{{1.8, 0.1}, {-1.7, -0.9}, {0.1, 1.9}}) pts.push_back(p);
+  const Result r = withOutliers(pts);
+  EXPECT_EQ(r.outliers, indicesFrom(static_cast<std::uint32_t>(curve), 3));
+  ASSERT_EQ(r.polylines.size(), 1u);
+  EXPECT_TRUE(r.polylines[0].closed);
 }
 
 TEST(StrayPoints, DoNotDependOnInputOrderRotationOrScale) {

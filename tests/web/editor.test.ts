@@ -57,7 +57,7 @@ describe('Editor', () => {
     expect(client.requests).toHaveLength(1);
     expect(client.requests[0].options).toEqual({
       algorithm: 'auto',
-      params: { denoise: 1, outliers: 0 },
+      params: { denoise: 1, outliers: 1 },
     });
     expect(client.requests[0].request.truth).toBe(editor.applicableTruth);
     expect(host.stats).toMatch(/210 points/);

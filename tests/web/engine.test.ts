@@ -436,12 +436,14 @@ describe('bad arguments from JavaScript callers', () => {
 });
 
 describe('stray points through the module and the worker protocol', () => {
-  it('lists the points auto leaves out, only when asked, and carries them across the worker', async () => {
+  it('lists the points auto leaves out, unless told not to, and carries them across the worker', async () => {
     const { packReconstruction, unpackReconstruction } = await import('../../web/src/core/pack');
     const pts = [...circle(120), [1.6, 0.2] as [number, number], [1.62, 0.21] as [number, number]];
     const xy = toXY(pts);
-    expect(engine.reconstruct(xy, { algorithm: 'auto' }).outliers).toBeUndefined();
-    const r = engine.reconstruct(xy, { algorithm: 'auto', params: { outliers: 1 } });
+    expect(
+      engine.reconstruct(xy, { algorithm: 'auto', params: { outliers: 0 } }).outliers,
+    ).toBeUndefined();
+    const r = engine.reconstruct(xy, { algorithm: 'auto' });
     expect([...(r.outliers ?? [])]).toEqual([120, 121]);
     expect(r.polylines).toHaveLength(1);
     const { packed } = packReconstruction(r, null);

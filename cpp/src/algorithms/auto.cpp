@@ -386,22 +386,20 @@ void toWhole(const DelaunayGraph& part, const std::vector<std::uint32_t>& kept,
 
 AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
   const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
-  // Off unless asked: on adaptively sampled outlines (a dense bend, then a sparse straight
-  // stretch) the rule still takes the first sparse sample for a stray one.
-  const bool findStray = paramOr(params, "outliers", 0) != 0;
+  const bool findStray = paramOr(params, "outliers", 1) != 0;
   std::vector<std::uint32_t> strays =
       findStray ? stray::strayVertices(g) : std::vector<std::uint32_t>{};
   if (stages && findStray) {
     std::vector<Point> marked;
     for (const std::uint32_t v : strays) marked.push_back(g.points[v]);
     stages->record("outliers",
-                   strays.empty()
-                       ? "Outliers: none; every sample has neighbours at its own spacing"
-                       : "Outliers: " + std::to_string(strays.size()) +
-                             " samples (marked) lie further than " +
-                             formatNumber(stray::kSpacingJump) +
-                             " local spacings from every curve, in pieces of fewer than " +
-                             std::to_string(stray::kMinCurveSamples) + " samples, and are left out",
+                   strays.empty() ? "Outliers: none; every sample has neighbours at its own spacing"
+                                  : "Outliers: " + std::to_string(strays.size()) +
+                                        " samples (marked) lie further than " +
+                                        formatNumber(stray::kSpacingJump) +
+                                        " local spacings from every curve, on no piece of " +
+                                        std::to_string(stray::kMinCurveSamples) +
+                                        " or more samples that runs smoothly, and are left out",
                    {}, {}, std::move(marked));
   }
   if (strays.empty()) return runCurves(g, mode, stages);
@@ -442,8 +440,8 @@ const Algorithm& autoAlgorithm() {
          1, 0, 2, false},
         {"outliers", "outliers (0 off, 1 auto)",
          "Whether stray points, which no curve at the local spacing passes through, are left "
-         "out (auto) or taken to lie on a curve (off, the default).",
-         0, 0, 1, false}}},
+         "out (auto, the default) or taken to lie on a curve (off).",
+         1, 0, 1, false}}},
       false,
       runAuto};
   return algorithm;

@@ -46,17 +46,61 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
   auto nearest = [&](std::uint32_t v, std::uint32_t e) {
     return shortest[v][0] == e || shortest[v][1] == e;
   };
+  // Those mutual edges give each sample at most two (a path or a cycle through it).
+  std::vector<std::array<std::uint32_t, 2>> chain(n, {none, none});
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    const auto [a, b] = g.edges[e];
+    if (!nearest(a, e) || !nearest(b, e)) continue;
+    for (const std::uint32_t v : {a, b}) (chain[v][0] == none ? chain[v][0] : chain[v][1]) = e;
+  }
+  // A chain edge kStrayDistance times as long as a chain edge beside it reaches past what
+  // is still the curve: an open curve's end sample and the stray point that is its second
+  // nearest, say.
+  constexpr double jump = kSpacingJump * kSpacingJump;
+  constexpr double cut = kStrayDistance * kStrayDistance;
+  auto steady = [&](std::uint32_t e) {
+    for (const std::uint32_t v : {g.edges[e].first, g.edges[e].second})
+      for (const std::uint32_t f : chain[v])
+        if (f != none && f != e && squared[e] > cut * squared[f]) return false;
+    return true;
+  };
+  std::vector<char> kept(g.edges.size(), 0);
   std::vector<std::uint32_t> rank(n, 0), parent(n);
   std::iota(parent.begin(), parent.end(), 0u);
   boost::disjoint_sets<std::uint32_t*, std::uint32_t*> pieces(rank.data(), parent.data());
-  constexpr double jump = kSpacingJump * kSpacingJump;
-  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
-    const auto [a, b] = g.edges[e];
-    if (nearest(a, e) && nearest(b, e)) pieces.union_set(a, b);
+  for (std::uint32_t v = 0; v < n; ++v)
+    for (const std::uint32_t e : chain[v])
+      if (e != none && g.edges[e].first == v && steady(e))
+        kept[e] = 1, pieces.union_set(g.edges[e].first, g.edges[e].second);
+  // A sample runs smoothly when it has two kept edges that turn by at most kMaxTurn.
+  const double minusCosTurn = -std::cos(kMaxTurnDegrees * std::acos(-1.0) / 180);
+  std::vector<char> smooth(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const auto [e, f] = chain[v];
+    if (e == none || f == none || !kept[e] || !kept[f]) continue;
+    const Point& p = g.points[v];
+    const Point& a = g.points[g.edges[e].first == v ? g.edges[e].second : g.edges[e].first];
+    const Point& b = g.points[g.edges[f].first == v ? g.edges[f].second : g.edges[f].first];
+    const double ax = a.x - p.x, ay = a.y - p.y, bx = b.x - p.x, by = b.y - p.y;
+    // The angle a-p-b is at least 180 degrees minus kMaxTurn.
+    smooth[v] = ax * bx + ay * by <= minusCosTurn * std::sqrt(squared[e] * squared[f]);
   }
   std::vector<std::uint32_t> root(n), size(n, 0);
   for (std::uint32_t v = 0; v < n; ++v) ++size[root[v] = pieces.find_set(v)];
-  if (*std::max_element(size.begin(), size.end()) < kMinCurveSamples) return {};
+  // A piece is a curve when it has kMinCurveSamples samples and runs smoothly at most of
+  // the samples between its ends: points that chain up by chance zigzag at most of theirs.
+  std::vector<std::uint32_t> inner(n, 0), smoothInner(n, 0);  // by root
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (chain[v][1] != none && kept[chain[v][0]] && kept[chain[v][1]])
+      ++inner[root[v]], smoothInner[root[v]] += smooth[v];
+  std::vector<char> reached(n, 0);  // by root
+  std::uint32_t onCurves = 0;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (size[root[v]] >= kMinCurveSamples && 2 * smoothInner[root[v]] > inner[root[v]])
+      reached[root[v]] = 1, ++onCurves;
+  // Where most samples are on no such piece, the noise is as large as the spacing: the
+  // curves are not resolved at their spacing, and a stray point is not told from noise.
+  if (2 * onCurves < n) return {};
   // Each piece's spacing: the median of its samples' (an end sample's own is about twice
   // the spacing along its curve, so the smaller of the two is the reach there).
   std::vector<std::uint32_t> byPiece(n);
@@ -64,30 +108,70 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
   std::sort(byPiece.begin(), byPiece.end(), [&](std::uint32_t u, std::uint32_t v) {
     return root[u] != root[v] ? root[u] < root[v] : spacing[u] < spacing[v];
   });
-  std::vector<double> pieceSpacing(n, 0);  // by root
+  std::vector<double> pieceSpacing(n, 0);         // by root
+  std::vector<std::uint32_t> firstOfPiece(n, 0);  // by root: where its samples start
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i;
     while (j < n && root[byPiece[j]] == root[byPiece[i]]) ++j;
     pieceSpacing[root[byPiece[i]]] = spacing[byPiece[i + (j - i) / 2]];
+    firstOfPiece[root[byPiece[i]]] = static_cast<std::uint32_t>(i);
     i = j;
   }
-  // A small piece is stray unless a curve reaches it: some sample b of a piece of at least
-  // kMinCurveSamples, or of a small piece reached before, lies within kSpacingJump of b's
-  // spacing. Samples that noise pushed together, or a curve's few samples between others
-  // that are closer to each other than to them, form small pieces of their own; a curve
-  // reaches them at its own spacing, and stray points it does not.
-  std::vector<char> reached(n, 0);  // by root
-  for (std::uint32_t v = 0; v < n; ++v) reached[root[v]] = size[root[v]] >= kMinCurveSamples;
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
-      const auto [a, b] = g.edges[e];
-      for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-        if (!reached[root[from]] || reached[root[to]]) continue;
-        const double reach = std::min(spacing[from], pieceSpacing[root[from]]);
-        if (squared[e] <= jump * reach) reached[root[to]] = 1, grew = true;
+  // Any other piece is stray unless a curve reaches it: some sample b of a curve, or of a
+  // piece reached before, lies within kSpacingJump of b's spacing. Samples that noise
+  // pushed together, or a curve's few samples between others that are closer to each
+  // other than to them, form pieces of their own; a curve reaches them at its own
+  // spacing, and stray points it does not.
+  auto reachOf = [&](std::uint32_t v) { return std::min(spacing[v], pieceSpacing[root[v]]); };
+  auto other = [&](std::uint32_t e, std::uint32_t v) {
+    return g.edges[e].first == v ? g.edges[e].second : g.edges[e].first;
+  };
+  std::vector<std::uint32_t> frontier;
+  auto reachPiece = [&](std::uint32_t r) {
+    reached[r] = 1;
+    for (std::uint32_t k = firstOfPiece[r]; k < n && root[byPiece[k]] == r; ++k)
+      frontier.push_back(byPiece[k]);
+  };
+  auto spread = [&] {
+    while (!frontier.empty()) {
+      const std::uint32_t from = frontier.back();
+      frontier.pop_back();
+      for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
+        const std::uint32_t e = g.adjEdge[i], to = other(e, from);
+        if (!reached[root[to]] && squared[e] <= jump * reachOf(from)) reachPiece(root[to]);
       }
     }
+  };
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (reached[root[v]]) frontier.push_back(v);
+  spread();
+  // Where the spacing jumps by more than kSpacingJump (an adaptive scan leaving a dense
+  // bend for a sparse stretch), a sample that lies between two reached samples, each
+  // within kStrayDistance of its own spacing and with a turn of at most kMaxTurnDegrees
+  // through it, is on the curve that passes through them; a stray point beside a curve
+  // has reached samples on one side only. Repeated until nothing changes, so the outcome
+  // does not depend on the order samples are looked at.
+  constexpr double far = kStrayDistance * kStrayDistance;
+  auto between = [&](std::uint32_t t) {
+    const Point& p = g.points[t];
+    for (std::uint32_t i = g.adjOffset[t]; i < g.adjOffset[t + 1]; ++i) {
+      const std::uint32_t e = g.adjEdge[i], a = other(e, t);
+      if (!reached[root[a]] || squared[e] > far * reachOf(a)) continue;
+      for (std::uint32_t j = i + 1; j < g.adjOffset[t + 1]; ++j) {
+        const std::uint32_t f = g.adjEdge[j], b = other(f, t);
+        if (!reached[root[b]] || squared[f] > far * reachOf(b)) continue;
+        const Point &pa = g.points[a], &pb = g.points[b];
+        const double ax = pa.x - p.x, ay = pa.y - p.y, bx = pb.x - p.x, by = pb.y - p.y;
+        if (ax * bx + ay * by <= minusCosTurn * std::sqrt(squared[e] * squared[f])) return true;
+      }
+    }
+    return false;
+  };
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (!reached[root[v]] && between(v)) reachPiece(root[v]), grew = true;
+    spread();
   }
   std::vector<std::uint32_t> stray;
   for (std::uint32_t v = 0; v < n; ++v)

@@ -17,19 +17,32 @@ namespace recurve::stray {
 // at least four spacings from every curve is further than that from all of them.
 constexpr double kSpacingJump = 3.0;
 
-// A piece of fewer samples than this, joined to nothing else at the local spacing, is
-// stray. With three samples a piece has at most one interior sample, so nothing shows it
-// follows a curve rather than lying there by chance; a short curve of four or more keeps
-// its edges.
+// What a stray point is: one at least this many local spacings from every curve. Closer,
+// it is noise about a curve whose spacing jumps (an adaptive scan going from a dense bend
+// to a sparse straight stretch, or a noisy scan's clumps, change by up to about 4) and
+// may join it.
+constexpr double kStrayDistance = 4.0;
+
+// A curve runs smoothly over at least this many consecutive samples somewhere. With three
+// a piece has at most one interior sample, so nothing shows it follows a curve rather than
+// lying there by chance; a short curve of four or more keeps its edges.
 constexpr std::uint32_t kMinCurveSamples = 4;
 
-// The stray vertices of g, sorted; empty when there are none or when nothing else is a
-// curve to stray from (no piece has kMinCurveSamples). A vertex's local spacing is its
-// second shortest Delaunay edge (its shortest alone is small for both of two samples that
-// noise pushed together). Pieces are the components of the edges that are among both
-// ends' two shortest (consecutive samples of a curve are; points scattered at random
-// seldom are). A piece of fewer than kMinCurveSamples is stray unless reached: a sample b
-// of a larger piece, or of a small piece reached before, lies within kSpacingJump of b's
+// At a sample of a smooth curve sampled finely enough (epsilon < 1/2), the two chords to
+// its neighbours turn by at most 2 arcsin(epsilon) = 60 degrees: a spacing h is at most
+// 2 epsilon lfs, and the local feature size is at most the radius of curvature r, so each
+// chord subtends at most 2 arcsin(h / 2r). Points that chain up by chance zigzag.
+constexpr double kMaxTurnDegrees = 60.0;
+
+// The stray vertices of g, sorted; empty when there are none or when nothing is a curve
+// to stray from. A vertex's local spacing is its second shortest Delaunay edge (its
+// shortest alone is small for both of two samples that noise pushed together). Chains
+// are the edges that are among both ends' two shortest (consecutive samples of a curve
+// are; points scattered at random seldom are), less any chain edge more than
+// kSpacingJump times as long as a chain edge beside it; pieces are their components. A
+// piece is a curve when it has kMinCurveSamples samples and two adjacent samples at
+// which it turns by at most kMaxTurnDegrees. Every other piece is stray unless reached:
+// a sample b of a curve, or of a piece reached before, lies within kSpacingJump of b's
 // spacing (or of its piece's median, if smaller). Depends on the point set only, not on
 // its order, frame or scale.
 std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g);

@@ -20,7 +20,7 @@ export const algorithmNotes: Record<string, AlgorithmNote> = {
       denoise:
         'Whether noisy stretches are ordered along the proxy: 0 never (only the clean rule), 1 where the clean rule ends in a zigzag (the default; leave it there), 2 everywhere (for samples you know are noisy throughout).',
       outliers:
-        'Whether stray points are left out: 1 leaves out every point that no curve at the local spacing passes through (pieces of fewer than four samples that no curve reaches within three of its spacings); they get no edge and the status counts them. 0, the default, takes every point to lie on a curve: the rule still takes the first sample of a sparse stretch after a dense bend for a stray one.',
+        'Whether stray points are left out: 1, the default, leaves out every point that no curve at the local spacing passes through (more than three of a curve’s spacings from it, or four where it does not continue the curve, and on no piece of four or more samples that runs smoothly); they get no edge, are drawn as hollow grey rings, and the status counts them. Where noise is as large as the spacing, no point is left out. 0 takes every point to lie on a curve.',
     },
     source:
       'This project’s own combination (docs/auto.md), built on the SIG rule of “SIG-based Curve Reconstruction” and on CNCUR’s idea of comparing an edge with the spacing around it.',
