@@ -114,16 +114,16 @@ TEST(Auto, NoisyRealOutlinesAreOneClosedCurveThroughEveryPoint) {
 }
 
 TEST(Auto, EveryRealPointIsOnACurveAndSmoothPartsHaveDegreeAtMostTwo) {
-  // Every point but the stray ones is on a curve. Of the real scans only Monitor0 has one:
-  // a lone sample beside its outline, more than three of the outline's spacings from it
-  // and with no sample beyond it, which auto used to reach with a spike out and back.
+  // Every point but the stray ones is on a curve. Of the real scans only Monitor0 has any:
+  // two lone samples inside its outline, under its noisy top edge, each more than three of
+  // the outline's spacings from it, which auto used to reach with spikes out and back.
   for (const auto& entry : std::filesystem::directory_iterator(RECURVE_REAL_DATA)) {
     if (entry.path().extension() == ".md") continue;
     const std::string name = entry.path().filename().string();
     SCOPED_TRACE(name);
     const auto pts = readReal(name);
     const Result r = runAuto(pts);
-    EXPECT_EQ(r.outliers.size(), name == "Monitor0.txt" ? 1u : 0u);
+    EXPECT_EQ(r.outliers.size(), name == "Monitor0.txt" ? 2u : 0u);
     const auto d = degrees(pts.size(), r.edges);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const bool stray = std::binary_search(r.outliers.begin(), r.outliers.end(), i);

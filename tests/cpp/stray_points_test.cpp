@@ -114,7 +114,8 @@ TEST(StrayPoints, AStrayPointBeyondAnOpenCurvesEndIsLeftOut) {
 TEST(StrayPoints, ALoneSparseSampleBetweenTwoDenseStretchesIsKept) {
   // An adaptive outline: a dense quarter circle, one sample 3.5 of its spacings on, and a
   // dense straight stretch as far again. That sample is further than kSpacingJump spacings
-  // from both, but closer than kStrayDistance and on the curve through them.
+  // from both, but it and the straight stretch's end are among each other's two nearest,
+  // and the jump is less than kStrayDistance, so it is on that curve.
   std::vector<Point> pts;
   const double pi = 3.14159265358979323846, h = pi / 2 / 78;
   for (int k = 0; k <= 78; ++k)

@@ -122,56 +122,24 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
   // pushed together, or a curve's few samples between others that are closer to each
   // other than to them, form pieces of their own; a curve reaches them at its own
   // spacing, and stray points it does not.
-  auto reachOf = [&](std::uint32_t v) { return std::min(spacing[v], pieceSpacing[root[v]]); };
-  auto other = [&](std::uint32_t e, std::uint32_t v) {
-    return g.edges[e].first == v ? g.edges[e].second : g.edges[e].first;
-  };
+  // (What is reached does not depend on the order the search takes: each sample's reach
+  // is fixed beforehand.)
   std::vector<std::uint32_t> frontier;
-  auto reachPiece = [&](std::uint32_t r) {
-    reached[r] = 1;
-    for (std::uint32_t k = firstOfPiece[r]; k < n && root[byPiece[k]] == r; ++k)
-      frontier.push_back(byPiece[k]);
-  };
-  auto spread = [&] {
-    while (!frontier.empty()) {
-      const std::uint32_t from = frontier.back();
-      frontier.pop_back();
-      for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
-        const std::uint32_t e = g.adjEdge[i], to = other(e, from);
-        if (!reached[root[to]] && squared[e] <= jump * reachOf(from)) reachPiece(root[to]);
-      }
-    }
-  };
   for (std::uint32_t v = 0; v < n; ++v)
     if (reached[root[v]]) frontier.push_back(v);
-  spread();
-  // Where the spacing jumps by more than kSpacingJump (an adaptive scan leaving a dense
-  // bend for a sparse stretch), a sample that lies between two reached samples, each
-  // within kStrayDistance of its own spacing and with a turn of at most kMaxTurnDegrees
-  // through it, is on the curve that passes through them; a stray point beside a curve
-  // has reached samples on one side only. Repeated until nothing changes, so the outcome
-  // does not depend on the order samples are looked at.
-  constexpr double far = kStrayDistance * kStrayDistance;
-  auto between = [&](std::uint32_t t) {
-    const Point& p = g.points[t];
-    for (std::uint32_t i = g.adjOffset[t]; i < g.adjOffset[t + 1]; ++i) {
-      const std::uint32_t e = g.adjEdge[i], a = other(e, t);
-      if (!reached[root[a]] || squared[e] > far * reachOf(a)) continue;
-      for (std::uint32_t j = i + 1; j < g.adjOffset[t + 1]; ++j) {
-        const std::uint32_t f = g.adjEdge[j], b = other(f, t);
-        if (!reached[root[b]] || squared[f] > far * reachOf(b)) continue;
-        const Point &pa = g.points[a], &pb = g.points[b];
-        const double ax = pa.x - p.x, ay = pa.y - p.y, bx = pb.x - p.x, by = pb.y - p.y;
-        if (ax * bx + ay * by <= minusCosTurn * std::sqrt(squared[e] * squared[f])) return true;
-      }
+  while (!frontier.empty()) {
+    const std::uint32_t from = frontier.back();
+    frontier.pop_back();
+    const double reach = std::min(spacing[from], pieceSpacing[root[from]]);
+    for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
+      const std::uint32_t e = g.adjEdge[i];
+      const std::uint32_t to = g.edges[e].first == from ? g.edges[e].second : g.edges[e].first;
+      const std::uint32_t r = root[to];
+      if (reached[r] || squared[e] > jump * reach) continue;
+      reached[r] = 1;
+      for (std::uint32_t k = firstOfPiece[r]; k < n && root[byPiece[k]] == r; ++k)
+        frontier.push_back(byPiece[k]);
     }
-    return false;
-  };
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (std::uint32_t v = 0; v < n; ++v)
-      if (!reached[root[v]] && between(v)) reachPiece(root[v]), grew = true;
-    spread();
   }
   std::vector<std::uint32_t> stray;
   for (std::uint32_t v = 0; v < n; ++v)

@@ -18,14 +18,14 @@ namespace recurve::stray {
 constexpr double kSpacingJump = 3.0;
 
 // What a stray point is: one at least this many local spacings from every curve. Closer,
-// it is noise about a curve whose spacing jumps (an adaptive scan going from a dense bend
-// to a sparse straight stretch, or a noisy scan's clumps, change by up to about 4) and
-// may join it.
+// it may be noise about a curve, or a curve whose spacing jumps (a noisy scan's clumps);
+// so a chain of mutual nearest neighbours is cut only where an edge is this many times
+// the edge beside it.
 constexpr double kStrayDistance = 4.0;
 
-// A curve runs smoothly over at least this many consecutive samples somewhere. With three
-// a piece has at most one interior sample, so nothing shows it follows a curve rather than
-// lying there by chance; a short curve of four or more keeps its edges.
+// A piece of fewer samples than this is no curve of its own. With three it has at most one
+// inner sample, so nothing shows it follows a curve rather than lying there by chance; a
+// short curve of four or more keeps its edges.
 constexpr std::uint32_t kMinCurveSamples = 4;
 
 // At a sample of a smooth curve sampled finely enough (epsilon < 1/2), the two chords to
@@ -39,9 +39,11 @@ constexpr double kMaxTurnDegrees = 60.0;
 // shortest alone is small for both of two samples that noise pushed together). Chains
 // are the edges that are among both ends' two shortest (consecutive samples of a curve
 // are; points scattered at random seldom are), less any chain edge more than
-// kSpacingJump times as long as a chain edge beside it; pieces are their components. A
-// piece is a curve when it has kMinCurveSamples samples and two adjacent samples at
-// which it turns by at most kMaxTurnDegrees. Every other piece is stray unless reached:
+// kStrayDistance times as long as a chain edge beside it; pieces are their components. A
+// piece is a curve when it has kMinCurveSamples samples and turns by at most
+// kMaxTurnDegrees at most of its inner samples. When fewer than half of all samples are
+// on curves, nothing is stray (noise as large as the spacing hides what a stray point
+// is). Every other piece is stray unless reached:
 // a sample b of a curve, or of a piece reached before, lies within kSpacingJump of b's
 // spacing (or of its piece's median, if smaller). Depends on the point set only, not on
 // its order, frame or scale.
