@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -136,6 +138,60 @@ TEST(StrayPoints, NoisyCurveWithStrayPointsLeavesThemOutAndKeepsTheCurve) {
   EXPECT_EQ(r.outliers, indicesFrom(static_cast<std::uint32_t>(curve), 3));
   ASSERT_EQ(r.polylines.size(), 1u);
   EXPECT_TRUE(r.polylines[0].closed);
+}
+
+// Closed curves of `perCurve` samples each, moved by Gaussian noise of `noise` spacings,
+// and `scatter` points over their bounding box, each at least 4.5 spacings from them.
+std::vector<Point> curvesInAScatter(int curves, std::size_t perCurve, double noise,
+                                    std::size_t scatter, unsigned seed) {
+  std::vector<Point> pts, fine;
+  const double pi = 3.14159265358979323846;
+  const double radius = 0.5, h = 2 * pi * radius / static_cast<double>(perCurve);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> jitter(0, noise * h);
+  for (int c = 0; c < curves; ++c) {
+    const double cx = 1.2 * c - 0.6 * (curves - 1);
+    for (std::size_t i = 0; i < perCurve; ++i) {
+      const double t = 2 * pi * static_cast<double>(i) / static_cast<double>(perCurve);
+      pts.push_back({cx + radius * std::cos(t) + jitter(rng), radius * std::sin(t) + jitter(rng)});
+    }
+    for (int i = 0; i < 20000; ++i)
+      fine.push_back(
+          {cx + radius * std::cos(2 * pi * i / 20000), radius * std::sin(2 * pi * i / 20000)});
+  }
+  const std::size_t curveSamples = pts.size();
+  std::uniform_real_distribution<double> ux(-0.6 * curves, 0.6 * curves), uy(-0.6, 0.6);
+  while (pts.size() < curveSamples + scatter) {
+    const Point p{ux(rng), uy(rng)};
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Point& q : fine) nearest = std::min(nearest, std::hypot(p.x - q.x, p.y - q.y));
+    if (nearest >= 4.5 * h) pts.push_back(p);
+  }
+  return pts;
+}
+
+TEST(StrayPoints, AWideScatterOfStrayPointsIsLeftOutWhole) {
+  // 200 stray points chain up by chance into pieces that look like short curves; each is
+  // surrounded by more of the scatter than it holds.
+  const std::vector<Point> pts = curvesInAScatter(1, 2000, 0, 200, 4);
+  const Result r = withOutliers(pts);
+  EXPECT_EQ(r.outliers, indicesFrom(2000, 200));
+  ASSERT_EQ(r.polylines.size(), 1u);
+  EXPECT_TRUE(r.polylines[0].closed);
+  const test::Shuffled s = test::shuffle(pts, 5);
+  std::vector<std::uint32_t> back;
+  for (const std::uint32_t i : withOutliers(s.points).outliers) back.push_back(s.original[i]);
+  std::sort(back.begin(), back.end());
+  EXPECT_EQ(back, r.outliers);
+}
+
+TEST(StrayPoints, AScatterAroundNoisyCurvesIsNotTakenForTheirNoise) {
+  // Noise of 0.3 spacings breaks the curves into pieces; the scatter's coarse search meets
+  // those pieces, but at the curves' finer spacing they are the curves' own.
+  const std::vector<Point> pts = curvesInAScatter(2, 1000, 0.3, 200, 6);
+  const Result r = withOutliers(pts);
+  EXPECT_EQ(r.outliers, indicesFrom(2000, 200));
+  EXPECT_EQ(r.polylines.size(), 2u);
 }
 
 TEST(StrayPoints, DoNotDependOnInputOrderRotationOrScale) {

@@ -117,28 +117,123 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
     firstOfPiece[root[byPiece[i]]] = static_cast<std::uint32_t>(i);
     i = j;
   }
+  // Curves hold more samples than they reach: what a curve reaches, through pieces that
+  // are no curve, is its own samples that noise pushed off it. Points scattered over an
+  // area chain up by chance into pieces that look like curves, but together they reach
+  // more of the scatter around them than they hold. So candidates whose reach meets are
+  // taken together (the search from one stops where another's has been, and joins them),
+  // and are curves when they hold more samples than what they reach.
+  auto other = [&](std::uint32_t e, std::uint32_t v) {
+    return g.edges[e].first == v ? g.edges[e].second : g.edges[e].first;
+  };
+  auto reachOf = [&](std::uint32_t v) { return std::min(spacing[v], pieceSpacing[root[v]]); };
+  // Pushes piece r's samples onto a search frontier.
+  auto pushSamples = [&](std::vector<std::uint32_t>& frontier, std::uint32_t r) {
+    frontier.insert(frontier.end(), byPiece.begin() + firstOfPiece[r],
+                    byPiece.begin() + firstOfPiece[r] + size[r]);
+  };
+  {
+    std::vector<std::uint32_t> owner(n, none), found(n, 0);  // by root
+    std::vector<std::uint32_t> groupRank(n, 0), groupParent(n);
+    std::iota(groupParent.begin(), groupParent.end(), 0u);
+    boost::disjoint_sets<std::uint32_t*, std::uint32_t*> groups(groupRank.data(),
+                                                                groupParent.data());
+    // Finest spacing first, so that noise about a curve is the curve's before a coarser
+    // scatter's search comes by; ties go by the piece's lowest point, so the order, and
+    // with it the outcome, does not depend on the order of the input.
+    std::vector<std::uint32_t> candidates;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    std::vector<Point> lowest(n, Point{inf, inf});  // by root
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const std::uint32_t r = root[v];
+      const Point& p = g.points[v];
+      if (!reached[r]) continue;
+      if (r == v) candidates.push_back(r);
+      if (p.y < lowest[r].y || (p.y == lowest[r].y && p.x < lowest[r].x)) lowest[r] = p;
+    }
+    std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+      if (pieceSpacing[a] != pieceSpacing[b]) return pieceSpacing[a] < pieceSpacing[b];
+      if (lowest[a].y != lowest[b].y) return lowest[a].y < lowest[b].y;
+      return lowest[a].x < lowest[b].x;
+    });
+    std::vector<std::uint32_t> frontier;
+    for (const std::uint32_t c : candidates) {
+      frontier.clear();
+      pushSamples(frontier, c);
+      while (!frontier.empty()) {
+        const std::uint32_t from = frontier.back();
+        frontier.pop_back();
+        for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
+          const std::uint32_t e = g.adjEdge[i], to = other(e, from), r = root[to];
+          if (reached[r] || squared[e] > jump * reachOf(from)) continue;
+          if (owner[r] != none) {
+            // Another search was here first; the two are one group where the edge is
+            // within reach of both ends (a wide scatter's search that meets a curve's
+            // noise at the curve's finer spacing does not take the curve in).
+            if (squared[e] <= jump * reachOf(to)) groups.union_set(c, owner[r]);
+            continue;
+          }
+          owner[r] = c, found[c] += size[r];
+          pushSamples(frontier, r);
+        }
+      }
+    }
+    std::vector<std::uint32_t> held(n, 0), met(n, 0);  // by group
+    for (std::uint32_t c = 0; c < n; ++c)
+      if (root[c] == c && reached[c]) {
+        const std::uint32_t group = groups.find_set(c);
+        held[group] += size[c], met[group] += found[c];
+      }
+    // A group that reaches more than it holds is still a curve's when a curve reaches it
+    // within kStrayDistance of its spacing, at a sample whose own spacing is within
+    // kSpacingJump of the curve's: a scan's clumps along a noisy stretch. Points scattered
+    // over an area lie further from the curves, and at their own, coarser, spacing.
+    std::vector<char> curve(n, 0);  // by group
+    for (std::uint32_t c = 0; c < n; ++c)
+      if (root[c] == c && reached[c]) {
+        const std::uint32_t group = groups.find_set(c);
+        curve[group] = met[group] < held[group];
+      }
+    auto groupOf = [&](std::uint32_t r) {
+      return reached[r] ? groups.find_set(r) : owner[r] == none ? none : groups.find_set(owner[r]);
+    };
+    constexpr double far = kStrayDistance * kStrayDistance;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (std::uint32_t e = 0; e < g.edges.size(); ++e)
+        for (const auto& [a, b] : {g.edges[e], std::pair{g.edges[e].second, g.edges[e].first}}) {
+          const std::uint32_t from = groupOf(root[a]), to = groupOf(root[b]);
+          if (from == none || to == none || !reached[root[a]] || !curve[from] || curve[to] ||
+              squared[e] > far * reachOf(a) || reachOf(b) > jump * reachOf(a))
+            continue;
+          curve[to] = 1, grew = true;
+        }
+    }
+    bool anyCurve = false;
+    for (std::uint32_t c = 0; c < n; ++c)
+      if (root[c] == c && reached[c]) {
+        reached[c] = curve[groups.find_set(c)];
+        anyCurve = anyCurve || reached[c];
+      }
+    if (!anyCurve) return {};
+  }
   // Any other piece is stray unless a curve reaches it: some sample b of a curve, or of a
   // piece reached before, lies within kSpacingJump of b's spacing. Samples that noise
   // pushed together, or a curve's few samples between others that are closer to each
   // other than to them, form pieces of their own; a curve reaches them at its own
-  // spacing, and stray points it does not.
-  // (What is reached does not depend on the order the search takes: each sample's reach
-  // is fixed beforehand.)
+  // spacing, and stray points it does not. (What is reached does not depend on the order
+  // the search takes: each sample's reach is fixed beforehand.)
   std::vector<std::uint32_t> frontier;
   for (std::uint32_t v = 0; v < n; ++v)
     if (reached[root[v]]) frontier.push_back(v);
   while (!frontier.empty()) {
     const std::uint32_t from = frontier.back();
     frontier.pop_back();
-    const double reach = std::min(spacing[from], pieceSpacing[root[from]]);
     for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
-      const std::uint32_t e = g.adjEdge[i];
-      const std::uint32_t to = g.edges[e].first == from ? g.edges[e].second : g.edges[e].first;
-      const std::uint32_t r = root[to];
-      if (reached[r] || squared[e] > jump * reach) continue;
+      const std::uint32_t e = g.adjEdge[i], r = root[other(e, from)];
+      if (reached[r] || squared[e] > jump * reachOf(from)) continue;
       reached[r] = 1;
-      for (std::uint32_t k = firstOfPiece[r]; k < n && root[byPiece[k]] == r; ++k)
-        frontier.push_back(byPiece[k]);
+      pushSamples(frontier, r);
     }
   }
   std::vector<std::uint32_t> stray;
