@@ -1,14 +1,14 @@
 import { fileURLToPath } from 'node:url';
 
 // Mutation testing of the TypeScript (npm run mutate; not part of npm test or CI): Stryker
-// mutates web/src/core, io and editor and runs, for each mutant, the unit tests that cover
-// it. Incremental: results are kept in build/stryker/ and reused for code and tests that
+// mutates web/src/core, model, io and editor and runs, for each mutant, the unit tests that
+// cover it. Incremental: results are kept in build/stryker/ and reused for code and tests that
 // did not change, so a rerun after an edit tests only what the edit touched. The report
 // (per file and folder) is printed and written to build/stryker/all-report.html and .json.
-// RECURVE_MUTATE=core|io|editor limits a run to one folder (its own incremental file and
-// report), for a quicker pass over the module being worked on.
+// RECURVE_MUTATE=core|model|io|editor limits a run to one folder (its own incremental file
+// and report), for a quicker pass over the module being worked on.
 const only = process.env.RECURVE_MUTATE;
-const folders = only ? [only] : ['core', 'io', 'editor'];
+const folders = only ? [only] : ['core', 'model', 'io', 'editor'];
 const name = only ?? 'all';
 
 process.env.RECURVE_CLI ??= fileURLToPath(new URL('../build/native/recurve', import.meta.url));

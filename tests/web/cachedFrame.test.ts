@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { viewChange } from '../../web/src/render/cachedFrame';
-import { Viewport } from '../../web/src/editor/viewport';
+import { Viewport } from '../../web/src/model/viewport';
 
 /** Where the change of view takes a screen position of the old view. */
 function moved(from: Viewport, to: Viewport, sx: number, sy: number): [number, number] {

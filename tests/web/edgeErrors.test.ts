@@ -2,7 +2,7 @@
 // edges, with the sizes of the core's score and independent of order and orientation.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
-import { classifyEdges } from '../../web/src/editor/edgeErrors';
+import { classifyEdges } from '../../web/src/model/edgeErrors';
 import { findExample } from '../../web/src/editor/examples';
 import { loadEngine } from './wasmModule';
 

@@ -6,7 +6,7 @@ import {
   formatMilliseconds,
   formatScore,
   formatStats,
-} from '../../web/src/editor/format';
+} from '../../web/src/model/format';
 
 describe('status text', () => {
   it('reads like "120 points · 120 edges · 1 curve · 0.4 ms"', () => {

@@ -1,7 +1,8 @@
 // The module graph of web/src: no import cycles (type-only imports count too, as they tie
-// modules together just the same), and the layering the layout promises: the page's
-// side of the session protocol never imports the worker's, io never reaches the app, and
-// the editor stays free of the DOM so that these tests can drive it in Node.
+// modules together just the same), and the layering the layout promises: each folder
+// imports only from the layers below it, the page's side of the session protocol never
+// imports the worker's, and the editor stays free of the DOM so that these tests can
+// drive it in Node.
 import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -61,6 +62,35 @@ describe('the module graph of web/src', () => {
 
   it('has no import cycles', () => {
     expect(cycles().map((c) => c.join(' -> '))).toEqual([]);
+  });
+
+  it('imports only downwards: core < model < io, render < editor < input < ui < app', () => {
+    // Folders on one rank do not import each other (io and render; lib, the npm package's
+    // entry points, beside model). main.ts and app.ts are the app. ui sits above input:
+    // the toolbar shows input's tables and the drawing view hosts its pointer tools.
+    const ranks: Record<string, number> = {
+      core: 0,
+      model: 1,
+      lib: 1,
+      io: 2,
+      render: 2,
+      editor: 3,
+      input: 4,
+      ui: 5,
+      app: 6,
+    };
+    const layer = (module: string) => (module.includes('/') ? module.split('/')[0] : 'app');
+    const rank = (module: string) => {
+      const r = ranks[layer(module)];
+      if (r === undefined) throw new Error(`${module} is in no layer`);
+      return r;
+    };
+    const upwards = [...graph].flatMap(([from, targets]) =>
+      targets
+        .filter((t) => layer(t) !== layer(from) && rank(t) >= rank(from))
+        .map((t) => `${from} -> ${t}`),
+    );
+    expect(upwards).toEqual([]);
   });
 
   it('keeps the session client apart from the worker-side session host', () => {

@@ -5,7 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
 import { SessionClient } from '../../web/src/core/sessionClient';
 import { Drawing } from '../../web/src/editor/drawing';
-import { LiveEdges, unknownColour } from '../../web/src/render/liveEdges';
+import { LiveEdges, unknownColour } from '../../web/src/model/liveEdges';
 import { LiveSession } from '../../web/src/editor/liveSession';
 import { InProcessWorker } from './inProcessWorker';
 import { random } from './shapes';

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { insidePolygon, layAlong, nearestPoint, pointsInside } from '../../web/src/input/geometry';
-import { boundsOf, Viewport } from '../../web/src/editor/viewport';
+import { boundsOf, Viewport } from '../../web/src/model/viewport';
 
 function view(): Viewport {
   const v = new Viewport();

@@ -8,8 +8,8 @@
 import type { Outcome, RequestOptions } from '../core/client';
 import type { AlgorithmInfo, Reconstruction, ReconstructOptions, Score } from '../core/types';
 import type { CompareLink } from '../io/url';
-import { DirtyRange } from '../render/dirtyRange';
-import type { Scene } from '../render/scene';
+import { DirtyRange } from '../model/dirtyRange';
+import type { Scene } from '../model/scene';
 import type { CostModel } from './costModel';
 import type { Drawing } from './drawing';
 import { enabledParams, type ParamValue } from './parameters';

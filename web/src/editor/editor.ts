@@ -13,25 +13,24 @@ import type {
   Score,
   Stage,
 } from '../core/types';
-import type { ToolHost } from '../input/tools';
 import type { SavedDrawing, SavedState, StateStorage } from '../io/autosave';
 import { firstOutOfRange } from '../core/limits';
 import { decodeHash, LinkError, viewProblem, type CompareLink, type ShareState } from '../io/url';
-import { pointColours } from '../render/colours';
-import { DirtyRange } from '../render/dirtyRange';
-import type { Layers, Scene } from '../render/scene';
+import { pointColours } from '../model/colours';
+import { DirtyRange } from '../model/dirtyRange';
+import type { Layers, Scene } from '../model/scene';
 import { Comparison, copyParams, type CompareMode, type SideOptions } from './compare';
 import { CostModel, formatDuration } from './costModel';
 import { Drawing, type DrawingChange } from './drawing';
-import { classifyEdges, type EdgeErrors } from './edgeErrors';
+import { classifyEdges, type EdgeErrors } from '../model/edgeErrors';
 import { defaultExampleId, findExample } from './examples';
-import { formatStats, plural } from './format';
+import { formatStats, plural } from '../model/format';
 import { LiveSession } from './liveSession';
 import { Provenance, type TabStorage, type Timers } from './provenance';
 import { defaultParams, enabledParams, paramsFromState, type ParamValue } from './parameters';
 import type { TableSource } from './resultsTable';
 import { StageStepper, type StageView } from './stages';
-import { boundsOf, Viewport } from './viewport';
+import { boundsOf, Viewport } from '../model/viewport';
 
 /** What the editor needs of the reconstruction client (RecurveClient has it). */
 export interface ReconstructionService {
@@ -153,7 +152,7 @@ const globalTimers: Timers = {
   clearTimeout: (handle) => clearTimeout(handle as ReturnType<typeof setTimeout>),
 };
 
-export class Editor implements ToolHost {
+export class Editor {
   readonly drawing = new Drawing();
   readonly viewport = new Viewport();
   readonly algorithms: AlgorithmInfo[];
@@ -312,7 +311,7 @@ export class Editor implements ToolHost {
     this.refreshLayers();
   }
 
-  // ---- ToolHost ----
+  // ---- What the pointer tools call (ToolHost in input/tools.ts) ----
 
   strokeSpacing(): number {
     return this.spacing;

@@ -11,7 +11,7 @@ import type { SessionReply } from '../core/protocol';
 import type { RemoteSession, SessionClient } from '../core/sessionClient';
 import type { AlgorithmInfo, ReconstructOptions } from '../core/types';
 import type { Drawing, DrawingChange } from './drawing';
-import { edgeColour, LiveEdges, unknownColour } from '../render/liveEdges';
+import { edgeColour, LiveEdges, unknownColour } from '../model/liveEdges';
 
 export class LiveSession {
   readonly edges = new LiveEdges();

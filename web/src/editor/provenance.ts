@@ -12,7 +12,7 @@ import {
   type SaveResult,
   type StateStorage,
 } from '../io/autosave';
-import { plural } from './format';
+import { plural } from '../model/format';
 
 /** What provenance needs of the editor. */
 export interface ProvenanceHost {

@@ -7,7 +7,7 @@
 import type { Outcome, RequestOptions } from '../core/client';
 import type { AlgorithmInfo, ReconstructOptions, Score } from '../core/types';
 import { formatDuration, type CostModel } from './costModel';
-import { formatCount } from './format';
+import { formatCount } from '../model/format';
 
 /** What the table needs of the reconstruction client (RecurveClient has it). */
 export interface TableService {

@@ -3,7 +3,7 @@
 // edges as segments when there are few enough to stroke. One pass over the points: a
 // million-point set costs a few milliseconds, and large sets are plotted as pixels, not
 // drawn as paths.
-import { boundsOf } from './viewport';
+import { boundsOf } from '../model/viewport';
 
 export interface Thumbnail {
   width: number;

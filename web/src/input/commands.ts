@@ -2,7 +2,7 @@
 // both the key handling and the help overlay; the page supplies the parts that are its
 // own (tools, overlays, sharing, files) through CommandHost.
 import type { Editor } from '../editor/editor';
-import { layerInfo, toolInfo, type Action } from '../ui/panels/toolbar';
+import { layerInfo, toolInfo, type Action } from './commandTables';
 import { key, type Shortcut } from './keyboard';
 import type { ToolId } from './tools';
 

@@ -1,5 +1,5 @@
 // Small geometric helpers for the tools, in screen space.
-import { boundsOf, type Viewport } from '../editor/viewport';
+import { boundsOf, type Viewport } from '../model/viewport';
 
 /** Index of the point nearest to (sx, sy) within `radius` CSS pixels, or -1. */
 export function nearestPoint(

@@ -1,5 +1,10 @@
 // Keyboard shortcuts: one table drives both the key handling and the help overlay.
-import type { ShortcutHelp } from '../ui/panels/help';
+
+/** A shortcut as the help overlay lists it. */
+export interface ShortcutHelp {
+  keys: string;
+  action: string;
+}
 
 export interface Shortcut extends ShortcutHelp {
   /** Returns true when the event matches. */

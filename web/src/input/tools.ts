@@ -2,7 +2,7 @@
 // cover mouse, pen and touch alike; two touching fingers pinch-zoom and pan.
 import type { Drawing } from '../editor/drawing';
 import { layAlong, nearestPoint, pointsInside } from './geometry';
-import type { Viewport } from '../editor/viewport';
+import type { Viewport } from '../model/viewport';
 
 export type ToolId = 'add' | 'stroke' | 'move' | 'erase' | 'pan';
 

@@ -3,7 +3,7 @@
 // and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
 import { coordinateLimit, pointLimit } from '../core/limits';
 import type { Reconstruction } from '../core/types';
-import { boundsOf } from '../editor/viewport';
+import { boundsOf } from '../model/viewport';
 
 export class FileFormatError extends Error {
   readonly file: string;

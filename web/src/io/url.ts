@@ -17,7 +17,7 @@ import {
   inflateRaw,
   toBase64Url,
 } from './bytes';
-import { formatCount } from '../editor/format';
+import { formatCount } from '../model/format';
 
 export class LinkError extends Error {
   constructor(message: string) {

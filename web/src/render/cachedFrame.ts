@@ -3,9 +3,9 @@
 // change of view instead of redrawing every point and edge. The caller draws a real frame
 // again once the view rests; until then areas the old frame did not cover show the
 // background, and a zoom in is blurred.
-import type { Scene } from './scene';
-import type { Palette } from './theme';
-import type { Viewport } from '../editor/viewport';
+import type { Scene } from '../model/scene';
+import type { Palette } from '../model/colours';
+import type { Viewport } from '../model/viewport';
 
 /** Drawings of at most this many points, and full frames faster than this (ms), are
  * drawn in full every time: small drawings stay crisp while the view moves. */

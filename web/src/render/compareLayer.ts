@@ -1,7 +1,7 @@
 // Compare mode's overlay: the other side's curves drawn over the main canvas in a colour
 // of their own, dashed, on a transparent 2D canvas (the main renderer is left as is).
 import type { Reconstruction } from '../core/types';
-import type { Viewport } from '../editor/viewport';
+import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
 
 /** The two sides' colours in overlay mode: left (A) blue, right (B) orange. */

@@ -7,7 +7,7 @@
 // one texel that moved and live edges upload only the slots that changed
 // (LiveEdges.dirty), so a frame costs the GPU's time, not JavaScript's.
 import type { Reconstruction } from '../core/types';
-import { polylineColours } from './colours';
+import { polylineColours } from '../model/colours';
 import { compile, DataTexture, EdgeLayer, IndexLayer, type Program } from './glResources';
 import {
   edgeFragment,
@@ -18,9 +18,10 @@ import {
   resultSlots,
   slot,
 } from './glShaders';
-import { fitBackingStore, type Scene, type SceneRenderer } from './scene';
-import type { Palette } from './theme';
-import type { Viewport } from '../editor/viewport';
+import type { Scene } from '../model/scene';
+import { fitBackingStore, type SceneRenderer } from './sceneRenderer';
+import type { Palette } from '../model/colours';
+import type { Viewport } from '../model/viewport';
 
 /** Points above this many are drawn as 2x2 square sprites instead of round dots. */
 const spriteThreshold = 200_000;

@@ -1,6 +1,6 @@
 // GPU-side storage for the WebGL2 renderer: data textures grown by doubling and patched
 // by range, the edge and index layers built on them, and shader compilation.
-import type { LiveEdges } from './liveEdges';
+import type { LiveEdges } from '../model/liveEdges';
 import { rowShift, rowTexels } from './glShaders';
 
 export interface Program {

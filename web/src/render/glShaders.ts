@@ -1,7 +1,7 @@
 // The WebGL2 renderer's shaders and the layout they share with it: data textures of
 // rowTexels items per row, and the palette slots of uPalette.
-import { resultClasses } from './colours';
-import { unknownColour } from './liveEdges';
+import { resultClasses } from '../model/colours';
+import { unknownColour } from '../model/liveEdges';
 
 /** Texels per row of every data texture. */
 export const rowTexels = 2048;

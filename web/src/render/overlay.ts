@@ -2,10 +2,10 @@
 // the point under it), so those redraw without touching the drawing's layers, and for the
 // denoised proxy and an algorithm stage's circles and points, which are not the drawing's
 // own points and so fit neither renderer's point buffers.
-import type { Viewport } from '../editor/viewport';
+import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
-import type { Scene } from './scene';
-import type { Palette } from './theme';
+import type { Scene } from '../model/scene';
+import type { Palette } from '../model/colours';
 
 /** A stage's circles (flat x, y, r) and points (flat x, y), in drawing coordinates. */
 export interface StageMarks {

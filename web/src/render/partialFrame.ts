@@ -5,11 +5,12 @@
 // repaint only the rectangle around what changed, with what the grid lists there: their
 // cost follows the edit, not the drawing's size. Anything else (a new view, a new result,
 // a changed layer, edits spread far) falls back to a full frame.
-import { colourToRGBA, resultColour } from './colours';
-import type { LiveEdges } from './liveEdges';
-import type { Scene } from './scene';
-import type { Palette } from './theme';
-import type { Viewport } from '../editor/viewport';
+import { resultColour } from '../model/colours';
+import { colourToRGBA } from './canvas2d';
+import type { LiveEdges } from '../model/liveEdges';
+import type { Scene } from '../model/scene';
+import type { Palette } from '../model/colours';
+import type { Viewport } from '../model/viewport';
 
 /** Screen cell size of the grid, in CSS pixels. */
 const cellSize = 8;

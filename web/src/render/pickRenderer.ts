@@ -2,7 +2,7 @@
 // WebGL runs in software); `?renderer=webgl2` or `?renderer=2d` forces one.
 import { GlRenderer } from './glRender';
 import { Renderer } from './render';
-import type { SceneRenderer } from './scene';
+import type { SceneRenderer } from './sceneRenderer';
 
 export function pickRenderer(canvas: HTMLCanvasElement, asked: string | null): SceneRenderer {
   const useGl = asked === 'webgl2' || (asked !== '2d' && GlRenderer.onHardware());

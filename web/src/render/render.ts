@@ -3,16 +3,15 @@
 // many points), polylines skip vertices that land on the same pixel, and above a
 // threshold points are plotted straight into pixel memory.
 import type { Reconstruction } from '../core/types';
-import { colourToRGBA, polylineColours, resultColour } from './colours';
-import type { LiveEdges } from './liveEdges';
+import { polylineColours, resultColour } from '../model/colours';
+import type { LiveEdges } from '../model/liveEdges';
 import { CachedFrames } from './cachedFrame';
 import { livePartialScene, PartialFrames } from './partialFrame';
-import { Canvas2D } from './canvas2d';
-import type { Scene, SceneRenderer } from './scene';
-import type { Palette } from './theme';
-import type { Viewport } from '../editor/viewport';
-
-export type { Layers, Scene } from './scene';
+import { Canvas2D, colourToRGBA } from './canvas2d';
+import type { Scene } from '../model/scene';
+import type { SceneRenderer } from './sceneRenderer';
+import type { Palette } from '../model/colours';
+import type { Viewport } from '../model/viewport';
 
 /** Above this many points, dots are plotted into an ImageData instead of a path. */
 const pixelPlotThreshold = 20_000;

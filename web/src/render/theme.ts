@@ -1,25 +1,6 @@
 // Colours for the canvas, for the light and the dark theme (the page follows the
 // system through prefers-color-scheme; the canvas asks which one is active).
-
-export interface Palette {
-  background: string;
-  grid: string;
-  point: string;
-  pointSelected: string;
-  delaunay: string;
-  graph: string;
-  proxy: string;
-  truth: string;
-  /** The errors layer: result edges in the truth, truth edges the result lacks (drawn
-   * dashed), result edges the truth lacks. */
-  errorCorrect: string;
-  errorMissing: string;
-  errorExtra: string;
-  closed: string[];
-  open: string[];
-  openEnd: string;
-  lasso: string;
-}
+import type { Palette } from '../model/colours';
 
 const light: Palette = {
   background: '#fbfbfd',

@@ -1,9 +1,9 @@
-// The share link and the file actions, fed from the editor: what io/sharing.ts and
-// io/fileActions.ts ask of their hosts, answered from the editor's state.
+// The share link and the file actions, fed from the editor: what ui/sharing.ts and
+// ui/fileActions.ts ask of their hosts, answered from the editor's state.
 import type { RecurveClient } from '../core/client';
 import type { Editor } from '../editor/editor';
-import { FileActions } from '../io/fileActions';
-import { Sharing } from '../io/sharing';
+import { FileActions } from './fileActions';
+import { Sharing } from './sharing';
 
 /** What links and files read and replace in the editor. */
 export type IoEditor = Pick<

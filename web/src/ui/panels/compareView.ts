@@ -4,12 +4,13 @@
 // side with its figures. Only draws while compare mode is on.
 import type { AlgorithmInfo } from '../../core/types';
 import type { Comparison, CompareMode, SideIndex } from '../../editor/compare';
-import { formatMilliseconds, formatScore, plural } from '../../editor/format';
-import type { Viewport } from '../../editor/viewport';
+import { formatMilliseconds, formatScore, plural } from '../../model/format';
+import type { Viewport } from '../../model/viewport';
 import type { ToolController } from '../../input/tools';
 import { CompareLayer, sideColours } from '../../render/compareLayer';
-import type { Scene, SceneRenderer } from '../../render/scene';
-import type { Palette } from '../../render/theme';
+import type { Scene } from '../../model/scene';
+import type { SceneRenderer } from '../../render/sceneRenderer';
+import type { Palette } from '../../model/colours';
 import { el } from '../dom';
 
 const sideNames = ['Left', 'Right'] as const;

@@ -4,7 +4,7 @@
 import type { SlowRunQuestion } from '../../editor/editor';
 import { formatDuration } from '../../editor/costModel';
 import { el } from '../dom';
-import { formatCount } from '../../editor/format';
+import { formatCount } from '../../model/format';
 
 export class SlowRunDialog {
   readonly element = el('dialog', {

@@ -7,7 +7,7 @@ import type { DatasetCase, Score } from '../../core/types';
 import type { CaseScores } from '../../editor/caseScores';
 import { el } from '../dom';
 import type { Example } from '../../editor/examples';
-import { plural } from '../../editor/format';
+import { plural } from '../../model/format';
 import { Modal } from '../modal';
 import { LazyThumbnails } from './thumbnails';
 

@@ -1,11 +1,7 @@
 // The `?` overlay listing every keyboard shortcut.
+import type { ShortcutHelp } from '../../input/keyboard';
 import { el } from '../dom';
 import { Modal } from '../modal';
-
-export interface ShortcutHelp {
-  keys: string;
-  action: string;
-}
 
 export class HelpOverlay {
   readonly element: HTMLElement;

@@ -2,7 +2,7 @@
 // time and, with a ground truth, its score. Rows follow the table model
 // (editor/resultsTable.ts); clicking a row shows that algorithm.
 import type { ResultRow, ResultsTableModel } from '../../editor/resultsTable';
-import { formatCount, formatMilliseconds, formatScore } from '../../editor/format';
+import { formatCount, formatMilliseconds, formatScore } from '../../model/format';
 import { el } from '../dom';
 
 const headings = [

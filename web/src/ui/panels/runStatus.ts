@@ -4,7 +4,7 @@
 import type { RunState } from '../../editor/editor';
 import { formatDuration } from '../../editor/costModel';
 import { el } from '../dom';
-import { formatCount } from '../../editor/format';
+import { formatCount } from '../../model/format';
 
 /** Runs shorter than this show no indicator and dim nothing. */
 const showAfterMs = 300;

@@ -4,7 +4,7 @@
 // tab's version, is found again.
 import type { AlgorithmInfo } from '../../core/types';
 import type { SavedDrawing } from '../../io/autosave';
-import { formatCount, plural } from '../../editor/format';
+import { formatCount, plural } from '../../model/format';
 import { el } from '../dom';
 
 /** What the list needs of the editor. */

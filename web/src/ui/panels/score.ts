@@ -3,7 +3,7 @@
 // the errors layer colours: correct, missing and extra, with precision and recall.
 import type { Score } from '../../core/types';
 import { el } from '../dom';
-import { describeScore, formatEdgeCounts, formatScore } from '../../editor/format';
+import { describeScore, formatEdgeCounts, formatScore } from '../../model/format';
 
 export class ScorePanel {
   readonly element = el('span', {

@@ -2,7 +2,7 @@
 // stages, the stage's place and counts, and its one-line caption. Hidden while off. It
 // only shows a StageView and raises what was asked; the editor's StageStepper decides.
 import type { StageView } from '../../editor/stages';
-import { plural } from '../../editor/format';
+import { plural } from '../../model/format';
 import { el } from '../dom';
 
 /** What the bar's buttons and slider ask for (the editor's StageStepper does it). */

@@ -2,50 +2,10 @@
 // for examples, layers, files, sharing and help. It only raises actions; the app acts.
 import type { AlgorithmInfo } from '../../core/types';
 import { el } from '../dom';
-import type { Layers } from '../../render/scene';
+import { layerInfo, toolInfo, type Action } from '../../input/commandTables';
+import type { Layers } from '../../model/scene';
 import type { ToolId } from '../../input/tools';
 import { ParamControls } from './params';
-
-export type Action =
-  | 'undo'
-  | 'redo'
-  | 'fit'
-  | 'clear'
-  | 'examples'
-  | 'import'
-  | 'export-xy'
-  | 'export-svg'
-  | 'export-json'
-  | 'export-png'
-  | 'export-case-json'
-  | 'export-case-xy'
-  | 'share'
-  | 'help'
-  | 'restore'
-  | 'select-all'
-  | 'delete-selection'
-  | 'about'
-  | 'compare'
-  | 'results'
-  | 'stages';
-
-export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[] = [
-  { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
-  { id: 'stroke', label: 'Stroke', key: 'S', hint: 'Drag to lay points along a stroke' },
-  { id: 'move', label: 'Move', key: 'M', hint: 'Drag a point to move it' },
-  { id: 'erase', label: 'Erase', key: 'E', hint: 'Click a point or drag a lasso to delete' },
-  { id: 'pan', label: 'Pan', key: 'H', hint: 'Drag to pan the view' },
-];
-
-export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
-  { id: 'points', label: 'Points', key: 'P' },
-  { id: 'delaunay', label: 'Delaunay triangulation', key: 'D' },
-  { id: 'graph', label: 'Intermediate graph', key: 'G' },
-  { id: 'proxy', label: 'Denoised proxy', key: 'N' },
-  { id: 'result', label: 'Result curves', key: 'R' },
-  { id: 'truth', label: 'Ground truth', key: 'T' },
-  { id: 'errors', label: 'Result against the truth: missing and extra edges', key: 'W' },
-];
 
 function button(label: string, testid: string, title: string): HTMLButtonElement {
   return el('button', { type: 'button', text: label, 'data-testid': testid, title });

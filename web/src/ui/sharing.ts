@@ -3,12 +3,12 @@
 // quantised points reconstruct to exactly the same edges.
 import type { Outcome, RequestOptions } from '../core/client';
 import type { Reconstruction, ReconstructOptions } from '../core/types';
-import { download, el } from '../ui/dom';
-import type { SavedState } from './autosave';
-import { embedSnippet } from './embed';
-import { exportXY } from './files';
-import { decodeHash, encodeHash, linkLimits } from './url';
-import { formatCount } from '../editor/format';
+import { download, el } from './dom';
+import type { SavedState } from '../io/autosave';
+import { embedSnippet } from '../io/embed';
+import { exportXY } from '../io/files';
+import { decodeHash, encodeHash, linkLimits } from '../io/url';
+import { formatCount } from '../model/format';
 
 export type LinkResult = { kind: 'link'; hash: string } | { kind: 'too-large'; reason: string };
 

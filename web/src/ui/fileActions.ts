@@ -1,7 +1,7 @@
 // File import (picker and drag-and-drop) and export (.xy, SVG, JSON, PNG). A failed
 // import reports file and line and leaves the drawing as it was.
 import type { Reconstruction } from '../core/types';
-import { download, el } from '../ui/dom';
+import { download, el } from './dom';
 import {
   checkFileSize,
   exportJSON,
@@ -11,7 +11,7 @@ import {
   importExtensions,
   parsePointFile,
   readFileText,
-} from './files';
+} from '../io/files';
 import {
   exportCaseJSON,
   exportTruthEdges,
@@ -21,8 +21,8 @@ import {
   parseCasePair,
   truthExtensions,
   type CaseFile,
-} from './caseFiles';
-import { plural } from '../editor/format';
+} from '../io/caseFiles';
+import { plural } from '../model/format';
 import { currentPalette } from '../render/theme';
 
 /** What the file actions read and change. */

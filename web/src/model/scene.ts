@@ -1,10 +1,8 @@
-// What a frame shows, shared by the WebGL2 renderer and the 2D canvas fallback.
+// What a frame shows: the editor and compare mode build it, the renderers draw it.
 import type { Reconstruction } from '../core/types';
-import type { EdgeErrors } from '../editor/edgeErrors';
+import type { EdgeErrors } from './edgeErrors';
 import type { DirtyRange } from './dirtyRange';
 import type { LiveEdges } from './liveEdges';
-import type { Palette } from './theme';
-import type { Viewport } from '../editor/viewport';
 
 export interface Layers {
   points: boolean;
@@ -39,29 +37,4 @@ export interface Scene {
   /** 1 for selected points, or null. */
   selection: Uint8Array | null;
   layers: Layers;
-}
-
-export interface SceneRenderer {
-  readonly kind: 'webgl2' | '2d';
-  resize(cssWidth: number, cssHeight: number): void;
-  /** `viewMoving`: the view is being panned or zoomed and a real frame follows once it
-   * rests, so a renderer may show an approximation meanwhile. */
-  draw(scene: Scene, view: Viewport, palette: Palette, viewMoving?: boolean): void;
-}
-
-/** Sizes a canvas's backing store to its CSS size at the device pixel ratio (capped at 3,
- * which is sharp enough and bounds memory); returns the ratio used. */
-export function fitBackingStore(
-  canvas: HTMLCanvasElement,
-  cssWidth: number,
-  cssHeight: number,
-): number {
-  const dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
-  const w = Math.max(1, Math.round(cssWidth * dpr));
-  const h = Math.max(1, Math.round(cssHeight * dpr));
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
-  }
-  return dpr;
 }

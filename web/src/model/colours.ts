@@ -1,8 +1,29 @@
-// Colour classes of result curves, shared by both renderers and the live layer: closed
-// curves cycle through the palette's cool colours, open ones through its warm colours.
+// The canvas's palette, and the colour classes of result curves, shared by both renderers
+// and the live layer: closed curves cycle through the palette's cool colours, open ones
+// through its warm colours.
 import type { Reconstruction } from '../core/types';
 import { unknownColour } from './liveEdges';
-import type { Palette } from './theme';
+
+/** The canvas's colours in one theme (render/theme.ts holds the light and the dark one). */
+export interface Palette {
+  background: string;
+  grid: string;
+  point: string;
+  pointSelected: string;
+  delaunay: string;
+  graph: string;
+  proxy: string;
+  truth: string;
+  /** The errors layer: result edges in the truth, truth edges the result lacks (drawn
+   * dashed), result edges the truth lacks. */
+  errorCorrect: string;
+  errorMissing: string;
+  errorExtra: string;
+  closed: string[];
+  open: string[];
+  openEnd: string;
+  lasso: string;
+}
 
 /** Colours per kind (closed, open); class c < resultClasses is closed, the rest open. */
 export const resultClasses = 6;
@@ -33,25 +54,4 @@ export function resultColour(palette: Palette, c: number): string {
     return palette.closed[k % palette.closed.length];
   }
   return palette.open[(c - resultClasses) % palette.open.length];
-}
-
-const resolved = new Map<string, number>();
-
-/** A CSS colour as a little-endian RGBA word for a Uint32Array over ImageData, as the
- * canvas resolves it (one pixel drawn and read back, then cleared), once per colour: a
- * read-back waits for the canvas's pending drawing, tens of milliseconds on a full frame. */
-export function colourToRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
-  let rgba = resolved.get(colour);
-  if (rgba === undefined) resolved.set(colour, (rgba = readBack(ctx, colour)));
-  return rgba;
-}
-
-function readBack(ctx: CanvasRenderingContext2D, colour: string): number {
-  ctx.save();
-  ctx.fillStyle = colour;
-  ctx.fillRect(0, 0, 1, 1);
-  const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
-  ctx.clearRect(0, 0, 1, 1);
-  ctx.restore();
-  return ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
 }
