@@ -2,13 +2,13 @@ import { describe, expect, it } from 'vitest';
 import {
   checkFileSize,
   exportJSON,
-  exportSVG,
   exportXY,
   FileFormatError,
   maxFileBytes,
   parsePointFile,
 } from '../../web/src/io/files';
 import { parseCaseJSON } from '../../web/src/io/caseFiles';
+import { exportSVG } from '../../web/src/render/svgExport';
 
 // The part of exportJSON's document these tests read.
 interface CurveDocument {

@@ -1,8 +1,8 @@
 // The module graph of web/src: no import cycles (type-only imports count too, as they tie
 // modules together just the same), and the layering the layout promises: each folder
 // imports only from the layers below it, the page's side of the session protocol never
-// imports the worker's, and the editor stays free of the DOM so that these tests can
-// drive it in Node.
+// imports the worker's, and the editor and the model stay free of the DOM so that these
+// tests can drive them in Node.
 import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -108,11 +108,11 @@ describe('the module graph of web/src', () => {
     expect(outside).toEqual([]);
   });
 
-  it('keeps the editor free of the DOM', () => {
+  it('keeps the editor and the model free of the DOM', () => {
     const dom =
       /\b(document|window|localStorage|HTMLElement|HTMLCanvasElement|requestAnimationFrame)\b/;
     const offenders = files
-      .filter((file) => name(file).startsWith('editor/'))
+      .filter((file) => /^(editor|model)\//.test(name(file)))
       .filter((file) =>
         readFileSync(file, 'utf8')
           .split('\n')

@@ -1,9 +1,9 @@
 // Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
-// and the `N 2 0 0` header format with `index x y` lines. Export: .xy, SVG, JSON. Every import error names the file and line.
+// and the `N 2 0 0` header format with `index x y` lines. Export: .xy and JSON (SVG:
+// render/svgExport.ts). Every import error names the file and line.
 import { coordinateLimit, pointLimit } from '../core/limits';
 import type { Reconstruction } from '../core/types';
-import { boundsOf } from '../model/viewport';
 
 export class FileFormatError extends Error {
   readonly file: string;
@@ -372,35 +372,4 @@ export function exportJSON(xy: Float64Array, r: Reconstruction | null, meta: Cur
     null,
     1,
   );
-}
-
-/** An SVG of the curves (and the points) with y pointing up, as in the app. */
-export function exportSVG(
-  xy: Float64Array,
-  r: Reconstruction | null,
-  colours: { closed: string; open: string; point: string },
-): string {
-  const { minX, minY, maxX, maxY } = boundsOf(xy) ?? { minX: 0, minY: 0, maxX: 1, maxY: 1 };
-  const size = Math.max(maxX - minX, maxY - minY) || 1;
-  const scale = 1000 / size;
-  const pad = 20;
-  const w = (maxX - minX) * scale + 2 * pad;
-  const h = (maxY - minY) * scale + 2 * pad;
-  const sx = (x: number) => ((x - minX) * scale + pad).toFixed(2);
-  const sy = (y: number) => ((maxY - y) * scale + pad).toFixed(2);
-  const out: string[] = [
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${w.toFixed(0)}" height="${h.toFixed(0)}" viewBox="0 0 ${w.toFixed(2)} ${h.toFixed(2)}">`,
-    `<g fill="none" stroke-width="2" stroke-linejoin="round" stroke-linecap="round">`,
-  ];
-  for (const p of r?.polylines ?? []) {
-    const coords = Array.from(p.indices, (i) => `${sx(xy[2 * i])},${sy(xy[2 * i + 1])}`).join(' ');
-    const tag = p.closed ? 'polygon' : 'polyline';
-    out.push(`<${tag} stroke="${p.closed ? colours.closed : colours.open}" points="${coords}"/>`);
-  }
-  out.push('</g>', `<g fill="${colours.point}">`);
-  for (let i = 0; i < xy.length; i += 2) {
-    out.push(`<circle cx="${sx(xy[i])}" cy="${sy(xy[i + 1])}" r="2"/>`);
-  }
-  out.push('</g>', '</svg>');
-  return out.join('\n') + '\n';
 }

@@ -1,7 +1,7 @@
 // What a frame shows: the editor and compare mode build it, the renderers draw it.
 import type { Reconstruction } from '../core/types';
 import type { EdgeErrors } from './edgeErrors';
-import type { DirtyRange } from './dirtyRange';
+import type { ChangedRange, DirtyRange } from './dirtyRange';
 import type { LiveEdges } from './liveEdges';
 
 export interface Layers {
@@ -19,7 +19,7 @@ export interface Layers {
 
 export interface Scene {
   xy: Float64Array;
-  /** The points changed since the last frame (renderers that keep GPU copies read it). */
+  /** The points changed since the last frame (see takeFrameChanges). */
   pointChanges: DirtyRange;
   /** The settled reconstruction, over drawing indices, or null. */
   result: Reconstruction | null;
@@ -37,4 +37,26 @@ export interface Scene {
   /** 1 for selected points, or null. */
   selection: Uint8Array | null;
   layers: Layers;
+}
+
+/** What changed in a scene since its last frame, handed to the renderer with the scene:
+ * renderers that keep copies (GPU buffers, a partial frame's record) patch them with it,
+ * and read the scene without changing it. */
+export interface FrameChanges {
+  points: ChangedRange;
+  /** Slots of `live` and of `liveDelaunay`. */
+  live: ChangedRange;
+  liveDelaunay: ChangedRange;
+  /** The live edges added and removed (see LiveEdges.takeChanges), or null. */
+  liveEdits: number[] | null;
+}
+
+/** Takes (and so resets) the scene's records of change, for the frame about to be drawn. */
+export function takeFrameChanges(scene: Scene): FrameChanges {
+  return {
+    points: scene.pointChanges.take(),
+    live: scene.live ? scene.live.dirty.take() : null,
+    liveDelaunay: scene.liveDelaunay ? scene.liveDelaunay.dirty.take() : null,
+    liveEdits: scene.live ? scene.live.takeChanges() : null,
+  };
 }

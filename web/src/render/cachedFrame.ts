@@ -3,7 +3,7 @@
 // change of view instead of redrawing every point and edge. The caller draws a real frame
 // again once the view rests; until then areas the old frame did not cover show the
 // background, and a zoom in is blurred.
-import type { Scene } from '../model/scene';
+import type { FrameChanges, Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
 import type { Viewport } from '../model/viewport';
 
@@ -100,8 +100,7 @@ export class CachedFrames {
   private cache: HTMLCanvasElement | null = null;
 
   /** Records a real frame (full or partial) just drawn on `canvas`; `fullMs` is the time
-   * of a full one, or null for a partial one. Edits pending in the scene's change ranges
-   * must have been taken by the caller. */
+   * of a full one, or null for a partial one. */
   drewReal(
     scene: Scene,
     view: Viewport,
@@ -117,10 +116,12 @@ export class CachedFrames {
   }
 
   /** Draws the last real frame moved to `view`, if that shows the scene: same content,
-   * no edit since, same canvas size, and a full frame slow enough to be worth it. */
+   * no edit since (`changes` empty), same canvas size, and a full frame slow enough to be
+   * worth it. */
   draw(
     ctx: CanvasRenderingContext2D,
     scene: Scene,
+    changes: FrameChanges,
     view: Viewport,
     palette: Palette,
     dpr: number,
@@ -138,8 +139,7 @@ export class CachedFrames {
     )
       return false;
     if (!sameContent(this.content, contentOf(scene, palette))) return false;
-    if (scene.pointChanges.pending()) return false;
-    if (scene.live?.dirty.pending() || scene.liveDelaunay?.dirty.pending()) return false;
+    if (changes.points || changes.live || changes.liveDelaunay) return false;
     if (this.cachedFrame !== this.realFrames) {
       // The canvas still shows the last real frame: keep a copy of it.
       this.cache ??= document.createElement('canvas');

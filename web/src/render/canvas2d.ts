@@ -31,24 +31,3 @@ export abstract class Canvas2D {
     this.ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
   }
 }
-
-const resolved = new Map<string, number>();
-
-/** A CSS colour as a little-endian RGBA word for a Uint32Array over ImageData, as the
- * canvas resolves it (one pixel drawn and read back, then cleared), once per colour: a
- * read-back waits for the canvas's pending drawing, tens of milliseconds on a full frame. */
-export function colourToRGBA(ctx: CanvasRenderingContext2D, colour: string): number {
-  let rgba = resolved.get(colour);
-  if (rgba === undefined) resolved.set(colour, (rgba = readBack(ctx, colour)));
-  return rgba;
-}
-
-function readBack(ctx: CanvasRenderingContext2D, colour: string): number {
-  ctx.save();
-  ctx.fillStyle = colour;
-  ctx.fillRect(0, 0, 1, 1);
-  const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
-  ctx.clearRect(0, 0, 1, 1);
-  ctx.restore();
-  return ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
-}

@@ -3,6 +3,7 @@
 import type { Reconstruction } from '../core/types';
 import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
+import { strokePath, traceEdges } from './draw';
 
 /** The two sides' colours in overlay mode: left (A) blue, right (B) orange. */
 export const sideColours: [string, string] = ['#2563eb', '#ea580c'];
@@ -16,22 +17,8 @@ export class CompareLayer extends Canvas2D {
     this.clear();
     if (!result) return;
     this.useCssPixels();
-    const ctx = this.ctx;
-    ctx.strokeStyle = colour;
-    ctx.lineWidth = 2;
-    ctx.lineCap = 'round';
-    ctx.setLineDash([6, 4]);
-    ctx.beginPath();
-    const edges = result.edges;
-    const n = xy.length / 2;
-    for (let k = 0; k + 1 < edges.length; k += 2) {
-      if (edges[k] >= n || edges[k + 1] >= n) continue;
-      const a = 2 * edges[k];
-      const b = 2 * edges[k + 1];
-      ctx.moveTo(view.toScreenX(xy[a]), view.toScreenY(xy[a + 1]));
-      ctx.lineTo(view.toScreenX(xy[b]), view.toScreenY(xy[b + 1]));
-    }
-    ctx.stroke();
-    ctx.setLineDash([]);
+    strokePath(this.ctx, { colour, width: 2, dash: [6, 4], caps: 'round' }, (path) =>
+      traceEdges(path, result.edges, xy, view),
+    );
   }
 }

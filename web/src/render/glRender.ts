@@ -8,6 +8,7 @@
 // (LiveEdges.dirty), so a frame costs the GPU's time, not JavaScript's.
 import type { Reconstruction } from '../core/types';
 import { polylineColours } from '../model/colours';
+import { openEndMarker, pointMarker, selectionMarker } from './draw';
 import { compile, DataTexture, EdgeLayer, IndexLayer, type Program } from './glResources';
 import {
   edgeFragment,
@@ -18,7 +19,8 @@ import {
   resultSlots,
   slot,
 } from './glShaders';
-import type { Scene } from '../model/scene';
+import { DirtyRange } from '../model/dirtyRange';
+import type { FrameChanges, Scene } from '../model/scene';
 import { fitBackingStore, type SceneRenderer } from './sceneRenderer';
 import type { Palette } from '../model/colours';
 import type { Viewport } from '../model/viewport';
@@ -53,6 +55,10 @@ export class GlRenderer implements SceneRenderer {
   private readonly paletteData = new Float32Array(4 * paletteSize);
   /** palette.background as RGBA in 0..1 (parsed once per palette, not per frame). */
   private background: [number, number, number, number] = [1, 1, 1, 1];
+  /** Live slots changed since they were last uploaded: a hidden layer uploads nothing,
+   * so its changes wait here until it shows again. */
+  private readonly liveChanges = new DirtyRange();
+  private readonly liveDelaunayChanges = new DirtyRange();
   private lastResult: Reconstruction | null = null;
   private resultEnds = new Uint32Array(0);
 
@@ -116,10 +122,12 @@ export class GlRenderer implements SceneRenderer {
     this.dpr = fitBackingStore(this.canvas, cssWidth, cssHeight);
   }
 
-  draw(scene: Scene, view: Viewport, palette: Palette): void {
+  draw(scene: Scene, changes: FrameChanges, view: Viewport, palette: Palette): void {
     const gl = this.gl;
     this.usePalette(palette);
-    this.uploadPoints(scene);
+    this.uploadPoints(scene, changes);
+    this.liveChanges.add(changes.live);
+    this.liveDelaunayChanges.add(changes.liveDelaunay);
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     const bg = this.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
@@ -139,7 +147,7 @@ export class GlRenderer implements SceneRenderer {
     if (layers.delaunay && scene.delaunay) {
       this.drawFixed('delaunay', scene.delaunay, slot.delaunay, 1);
     } else if (layers.delaunay && scene.liveDelaunay) {
-      this.layers.liveDelaunay.follow(scene.liveDelaunay);
+      this.layers.liveDelaunay.follow(scene.liveDelaunay, this.liveDelaunayChanges.take());
       this.drawEdges(this.layers.liveDelaunay, slot.delaunay, 1, 0);
     }
     if (layers.graph && scene.graph) this.drawFixed('graph', scene.graph, slot.graph, 1.5);
@@ -156,7 +164,7 @@ export class GlRenderer implements SceneRenderer {
       this.syncResult(scene.result);
       if (!errors) this.drawEdges(this.layers.result, -1, 2.25, 0);
     } else if (layers.result && scene.live) {
-      this.layers.live.follow(scene.live);
+      this.layers.live.follow(scene.live, this.liveChanges.take());
       this.drawEdges(this.layers.live, -1, 2.25, 0);
     }
     this.setView(this.points, view);
@@ -170,7 +178,8 @@ export class GlRenderer implements SceneRenderer {
           : null;
     if (ends && ends.length > 0) {
       if (this.lists.openEnds.source !== ends) this.lists.openEnds.set(ends, ends);
-      this.drawList(this.lists.openEnds, slot.openEnd, 6, 1);
+      const ring = openEndMarker;
+      this.drawList(this.lists.openEnds, slot.openEnd, ring.radius, ring.width / 2);
     }
     // Unit 1 must hold an integer texture even when no list is drawn.
     this.lists.selection.data.bind(1);
@@ -183,7 +192,7 @@ export class GlRenderer implements SceneRenderer {
         for (let i = 0; i < Math.min(s.length, n); ++i) if (s[i]) chosen.push(i);
         list.set(Uint32Array.from(chosen), s);
       }
-      this.drawList(list, slot.selected, 2.5, 0);
+      this.drawList(list, slot.selected, selectionMarker.radius, 0);
     }
   }
 
@@ -214,7 +223,7 @@ export class GlRenderer implements SceneRenderer {
     const gl = this.gl;
     const u = this.points.uniforms;
     const sprite = n > spriteThreshold;
-    gl.uniform1f(u.get('uRadius')!, (n > 3000 ? 1.5 : 2.75) * this.dpr);
+    gl.uniform1f(u.get('uRadius')!, pointMarker(n).radius * this.dpr);
     gl.uniform1f(u.get('uRing')!, 0);
     gl.uniform1i(u.get('uMode')!, sprite ? 2 : 0);
     gl.uniform4fv(u.get('uColour')!, this.slotColour(slot.point));
@@ -267,10 +276,10 @@ export class GlRenderer implements SceneRenderer {
   }
 
   /** Keeps the position texture equal to the drawing's points, patching what changed. */
-  private uploadPoints(scene: Scene): void {
+  private uploadPoints(scene: Scene, changes: FrameChanges): void {
     const xy = scene.xy;
     const n = xy.length / 2;
-    let change = scene.pointChanges.take();
+    let change = changes.points;
     if (n !== this.uploadedPoints) change = 'all';
     this.uploadedPoints = n;
     if (this.positions.reserve(n)) change = 'all';

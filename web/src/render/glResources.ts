@@ -1,5 +1,6 @@
 // GPU-side storage for the WebGL2 renderer: data textures grown by doubling and patched
 // by range, the edge and index layers built on them, and shader compilation.
+import type { ChangedRange } from '../model/dirtyRange';
 import type { LiveEdges } from '../model/liveEdges';
 import { rowShift, rowTexels } from './glShaders';
 
@@ -102,9 +103,8 @@ export class EdgeLayer {
     this.source = source;
   }
 
-  /** Mirrors a LiveEdges, uploading only its dirty slots. */
-  follow(live: LiveEdges): void {
-    const dirty = live.dirty.take();
+  /** Mirrors a LiveEdges, uploading only the slots `dirty` names (all for a new one). */
+  follow(live: LiveEdges, dirty: ChangedRange): void {
     if (this.source !== live || dirty === 'all' || this.data.reserve(live.count)) {
       this.set(live.pairs, live.colours, live.count, live);
       return;

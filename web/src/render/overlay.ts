@@ -4,6 +4,7 @@
 // own points and so fit neither renderer's point buffers.
 import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
+import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon } from './draw';
 import type { Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
 
@@ -23,7 +24,7 @@ export class Overlay extends Canvas2D {
   }
 
   /** Draws the proxy (when its layer is on), the lasso (CSS pixels, flat x, y) and a ring
-   * at `hover` (CSS pixels). */
+   * at `hover` (CSS pixels). Strokes keep the canvas's default butt caps. */
   draw(
     lasso: number[] | null,
     hover: [number, number] | null,
@@ -39,21 +40,14 @@ export class Overlay extends Canvas2D {
     this.useCssPixels();
     if (proxy && view) {
       const { points, edges } = proxy;
-      ctx.strokeStyle = palette.proxy;
-      ctx.lineWidth = 2;
-      ctx.beginPath();
-      for (let k = 0; k + 1 < edges.length; k += 2) {
-        const a = edges[k],
-          b = edges[k + 1];
-        ctx.moveTo(view.toScreenX(points[2 * a]), view.toScreenY(points[2 * a + 1]));
-        ctx.lineTo(view.toScreenX(points[2 * b]), view.toScreenY(points[2 * b + 1]));
-      }
-      ctx.stroke();
-      ctx.fillStyle = palette.proxy;
+      strokePath(ctx, { colour: palette.proxy, width: 2, caps: 'butt' }, (path) =>
+        traceEdges(path, edges, points, view),
+      );
+      // A fill per dot: where the translucent dots overlap, they darken.
       for (let i = 0; i + 1 < points.length; i += 2) {
-        ctx.beginPath();
-        ctx.arc(view.toScreenX(points[i]), view.toScreenY(points[i + 1]), 2.5, 0, 2 * Math.PI);
-        ctx.fill();
+        const x = view.toScreenX(points[i]);
+        const y = view.toScreenY(points[i + 1]);
+        fillPath(ctx, palette.proxy, (path) => traceCircle(path, x, y, 2.5));
       }
       this.drawn = true;
     }
@@ -62,23 +56,14 @@ export class Overlay extends Canvas2D {
       this.drawn = true;
     }
     if (hover) {
-      ctx.strokeStyle = palette.pointSelected;
-      ctx.lineWidth = 2;
-      ctx.beginPath();
-      ctx.arc(hover[0], hover[1], 7, 0, 2 * Math.PI);
-      ctx.stroke();
+      strokePath(ctx, { colour: palette.pointSelected, width: 2, caps: 'butt' }, (path) =>
+        traceCircle(path, hover[0], hover[1], 7),
+      );
       this.drawn = true;
     }
     if (lasso && lasso.length >= 4) {
-      ctx.strokeStyle = palette.lasso;
-      ctx.lineWidth = 1.5;
-      ctx.setLineDash([5, 4]);
-      ctx.beginPath();
-      ctx.moveTo(lasso[0], lasso[1]);
-      for (let i = 2; i < lasso.length; i += 2) ctx.lineTo(lasso[i], lasso[i + 1]);
-      ctx.closePath();
-      ctx.stroke();
-      ctx.setLineDash([]);
+      const style = { colour: palette.lasso, width: 1.5, dash: [5, 4], caps: 'butt' } as const;
+      strokePath(ctx, style, (path) => tracePolygon(path, lasso));
       this.drawn = true;
     }
   }
@@ -90,30 +75,25 @@ export class Overlay extends Canvas2D {
     const { circles, points } = marks;
     const w = view.width;
     const h = view.height;
-    ctx.strokeStyle = palette.proxy;
-    ctx.lineWidth = 1;
     ctx.globalAlpha = 0.6;
-    ctx.beginPath();
-    for (let i = 0; i + 2 < circles.length; i += 3) {
-      const r = circles[i + 2] * view.scale;
-      if (!(r >= 0.5)) continue;
-      const x = view.toScreenX(circles[i]);
-      const y = view.toScreenY(circles[i + 1]);
-      if (x + r < 0 || y + r < 0 || x - r > w || y - r > h) continue;
-      ctx.moveTo(x + r, y);
-      ctx.arc(x, y, r, 0, 2 * Math.PI);
-    }
-    ctx.stroke();
+    strokePath(ctx, { colour: palette.proxy, width: 1, caps: 'butt' }, (path) => {
+      for (let i = 0; i + 2 < circles.length; i += 3) {
+        const r = circles[i + 2] * view.scale;
+        if (!(r >= 0.5)) continue;
+        const x = view.toScreenX(circles[i]);
+        const y = view.toScreenY(circles[i + 1]);
+        if (x + r < 0 || y + r < 0 || x - r > w || y - r > h) continue;
+        traceCircle(path, x, y, r);
+      }
+    });
     ctx.globalAlpha = 1;
-    ctx.fillStyle = palette.proxy;
-    ctx.beginPath();
-    for (let i = 0; i + 1 < points.length; i += 2) {
-      const x = view.toScreenX(points[i]);
-      const y = view.toScreenY(points[i + 1]);
-      if (x < -3 || y < -3 || x > w + 3 || y > h + 3) continue;
-      ctx.moveTo(x + 3, y);
-      ctx.arc(x, y, 3, 0, 2 * Math.PI);
-    }
-    ctx.fill();
+    fillPath(ctx, palette.proxy, (path) => {
+      for (let i = 0; i + 1 < points.length; i += 2) {
+        const x = view.toScreenX(points[i]);
+        const y = view.toScreenY(points[i + 1]);
+        if (x < -3 || y < -3 || x > w + 3 || y > h + 3) continue;
+        traceCircle(path, x, y, 3);
+      }
+    });
   }
 }

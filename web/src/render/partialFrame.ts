@@ -5,12 +5,18 @@
 // repaint only the rectangle around what changed, with what the grid lists there: their
 // cost follows the edit, not the drawing's size. Anything else (a new view, a new result,
 // a changed layer, edits spread far) falls back to a full frame.
-import { resultColour } from '../model/colours';
-import { colourToRGBA } from './canvas2d';
-import type { LiveEdges } from '../model/liveEdges';
-import type { Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
+import type { LiveEdges } from '../model/liveEdges';
+import type { FrameChanges, Scene } from '../model/scene';
 import type { Viewport } from '../model/viewport';
+import {
+  DotLayer,
+  EdgesByClass,
+  openEndMarker,
+  paintLiveEdges,
+  paintMarkers,
+  type PixelRect,
+} from './draw';
 
 /** Screen cell size of the grid, in CSS pixels. */
 const cellSize = 8;
@@ -20,9 +26,6 @@ const maxEdgeCells = 256;
 const maxDynamic = 20_000;
 /** A repaint larger than this fraction of the canvas is done as a full frame. */
 const maxAreaFraction = 0.3;
-/** Radius of the ring around an open end and its line width (CSS px), as render.ts. */
-const ringRadius = 6;
-const ringWidth = 2;
 
 export interface FrameGeometry {
   dpr: number;
@@ -100,7 +103,8 @@ export class PartialFrames {
   private dynamicPoints: number[] = [];
   private dynamicMark = new Set<number>();
   private ready = false;
-  private dotLayer: HTMLCanvasElement | null = null;
+  private readonly dots = new DotLayer();
+  private readonly byClass = new EdgesByClass();
   private cellMark = new Uint32Array(0);
   private cellFrame = 0;
   /** Points with exactly one edge (the ends of open curves, ringed). */
@@ -115,8 +119,8 @@ export class PartialFrames {
   /** Records a full frame of a live scene (see livePartialScene) as the baseline. */
   baseline(scene: Scene, view: Viewport, palette: Palette, g: FrameGeometry): void {
     const live = scene.live!;
+    // The frame changes from here on list the edges added and removed.
     live.trackChanges();
-    live.takeChanges();
     this.key = frameKey(scene, view, palette, g);
     this.live = live;
     const n = scene.xy.length / 2;
@@ -218,22 +222,20 @@ export class PartialFrames {
     this.ready = true;
   }
 
-  /**
-   * Repaints what changed since the last frame, if this frame can follow the baseline;
-   * false when a full frame is needed. `pointChange` is what the scene's pointChanges
-   * gave for this frame.
-   */
+  /** Repaints what changed since the last frame, if this frame can follow the baseline;
+   * false when a full frame is needed. */
   draw(
     ctx: CanvasRenderingContext2D,
     scene: Scene,
+    frameChanges: FrameChanges,
     view: Viewport,
     palette: Palette,
     g: FrameGeometry,
-    pointChange: 'all' | null | { from: number; to: number },
   ): boolean {
     const live = this.live;
     if (!this.ready || !live || scene.live !== live || !livePartialScene(scene)) return false;
-    const changes = live.takeChanges();
+    const changes = frameChanges.liveEdits;
+    const pointChange = frameChanges.points;
     if (changes === null || pointChange === 'all') return false;
     if (frameKey(scene, view, palette, g) !== this.key) return false;
     const xy = scene.xy;
@@ -246,7 +248,7 @@ export class PartialFrames {
 
     const box = new Damage(g);
     const dpr = g.dpr;
-    const ringPad = (ringRadius + ringWidth) * dpr + 2;
+    const ringPad = (openEndMarker.radius + openEndMarker.width) * dpr + 2;
     const dot = (x: number, y: number) => {
       const px = Math.floor(view.toScreenX(x) * dpr);
       const py = Math.floor(view.toScreenY(y) * dpr);
@@ -397,7 +399,7 @@ export class PartialFrames {
     view: Viewport,
     palette: Palette,
     g: FrameGeometry,
-    rects: Rect[],
+    rects: PixelRect[],
   ): void {
     if (rects.length === 0) return;
     const xy = scene.xy;
@@ -422,16 +424,12 @@ export class PartialFrames {
       }
     }
     const stamp = ++this.frame;
-    const byColour = new Map<number, number[]>();
+    // The edges to draw again, as index pairs and their colour classes.
+    const pairs: number[] = [];
+    const classes: number[] = [];
     const take = (a: number, b: number, c: number) => {
-      let list = byColour.get(c);
-      if (!list) byColour.set(c, (list = []));
-      list.push(
-        view.toScreenX(xy[2 * a]),
-        view.toScreenY(xy[2 * a + 1]),
-        view.toScreenX(xy[2 * b]),
-        view.toScreenY(xy[2 * b + 1]),
-      );
+      pairs.push(a, b);
+      classes.push(c);
     };
     const staticEdge = (e: number) => {
       // An edge at a moved point is drawn where it is now, from that point's list below.
@@ -456,6 +454,7 @@ export class PartialFrames {
       }
     }
 
+    // As a full frame paints them (a dense live layer), under a clip to the rectangles.
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.beginPath();
@@ -465,114 +464,33 @@ export class PartialFrames {
     for (const r of rects) ctx.fillRect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     if (scene.layers.result) {
-      // As drawLive for a dense drawing: hairlines, one path per colour class in order,
-      // skipping edges whose ends share a device pixel.
-      ctx.lineWidth = 1 / dpr;
-      ctx.lineJoin = 'miter';
-      ctx.lineCap = 'butt';
-      const w = view.width;
-      const h = view.height;
-      for (const c of [...byColour.keys()].sort((p, q) => p - q)) {
-        const list = byColour.get(c)!;
-        ctx.strokeStyle = resultColour(palette, c);
-        ctx.beginPath();
-        for (let k = 0; k < list.length; k += 4) {
-          const ax = list[k];
-          const ay = list[k + 1];
-          const bx = list[k + 2];
-          const by = list[k + 3];
-          if ((ax < 0 && bx < 0) || (ay < 0 && by < 0) || (ax > w && bx > w) || (ay > h && by > h))
-            continue;
-          if (
-            Math.floor(ax * dpr) === Math.floor(bx * dpr) &&
-            Math.floor(ay * dpr) === Math.floor(by * dpr)
-          )
-            continue;
-          ctx.moveTo(ax, ay);
-          ctx.lineTo(bx, by);
-        }
-        ctx.stroke();
-      }
-      // Open ends (few: the ends of open curves); the clip keeps what is outside.
-      ctx.lineJoin = 'round';
-      ctx.lineCap = 'round';
-      ctx.strokeStyle = palette.openEnd;
-      ctx.lineWidth = ringWidth;
-      ctx.beginPath();
-      for (const i of this.openEnds) {
-        const sx = view.toScreenX(xy[2 * i]);
-        const sy = view.toScreenY(xy[2 * i + 1]);
-        ctx.moveTo(sx + ringRadius, sy);
-        ctx.arc(sx, sy, ringRadius, 0, 2 * Math.PI);
-      }
-      ctx.stroke();
+      this.byClass.sort(pairs, classes, classes.length);
+      paintLiveEdges(ctx, this.byClass, xy, view, palette, true, dpr);
+      // Open ends are few (the ends of open curves): all of them, the clip keeps the rest.
+      paintMarkers(ctx, this.openEnds, xy, view, openEndMarker, palette.openEnd);
     }
-    if (scene.layers.points) this.plotDots(ctx, scene, view, palette, g, rects, cells);
+    if (scene.layers.points) {
+      // One image over the rectangles' bounding box; the clip keeps the rectangles.
+      const box = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
+      for (const r of rects) {
+        box.x0 = Math.min(box.x0, r.x0);
+        box.y0 = Math.min(box.y0, r.y0);
+        box.x1 = Math.max(box.x1, r.x1);
+        box.y1 = Math.max(box.y1, r.y1);
+      }
+      this.dots.draw(ctx, box, palette.point, xy, view, dpr, (plot) => {
+        for (const c of cells) {
+          for (let k = this.cellPointStart[c]; k < this.cellPointStart[c + 1]; ++k) {
+            const i = this.cellPoints[k];
+            if (!this.moved[i]) plot(i);
+          }
+        }
+        for (const i of this.dynamicPoints) plot(i);
+      });
+    }
     ctx.restore();
   }
-
-  /** As plotPoints in render.ts: 2 x 2 device-pixel dots written into an ImageData over
-   * the rectangles' bounding box, drawn in one call (the clip keeps the rectangles). */
-  private plotDots(
-    ctx: CanvasRenderingContext2D,
-    scene: Scene,
-    view: Viewport,
-    palette: Palette,
-    g: FrameGeometry,
-    rects: Rect[],
-    cells: number[],
-  ): void {
-    const xy = scene.xy;
-    const dpr = g.dpr;
-    let bx0 = Infinity;
-    let by0 = Infinity;
-    let bx1 = -Infinity;
-    let by1 = -Infinity;
-    for (const r of rects) {
-      bx0 = Math.min(bx0, r.x0);
-      by0 = Math.min(by0, r.y0);
-      bx1 = Math.max(bx1, r.x1);
-      by1 = Math.max(by1, r.y1);
-    }
-    const w = bx1 - bx0;
-    const h = by1 - by0;
-    this.dotLayer ??= document.createElement('canvas');
-    const layer = this.dotLayer;
-    if (layer.width < w || layer.height < h) {
-      layer.width = Math.max(layer.width, w);
-      layer.height = Math.max(layer.height, h);
-    }
-    const lctx = layer.getContext('2d')!;
-    const image = lctx.createImageData(w, h);
-    const pixels = new Uint32Array(image.data.buffer);
-    const rgba = colourToRGBA(lctx, palette.point);
-    const plot = (i: number) => {
-      const px = Math.floor(view.toScreenX(xy[2 * i]) * dpr);
-      const py = Math.floor(view.toScreenY(xy[2 * i + 1]) * dpr);
-      if (px < 0 || py < 0 || px >= g.width - 1 || py >= g.height - 1) return;
-      for (let oy = 0; oy < 2; ++oy) {
-        const y = py + oy - by0;
-        if (y < 0 || y >= h) continue;
-        for (let ox = 0; ox < 2; ++ox) {
-          const x = px + ox - bx0;
-          if (x >= 0 && x < w) pixels[y * w + x] = rgba;
-        }
-      }
-    };
-    for (const c of cells) {
-      for (let k = this.cellPointStart[c]; k < this.cellPointStart[c + 1]; ++k) {
-        const i = this.cellPoints[k];
-        if (!this.moved[i]) plot(i);
-      }
-    }
-    for (const i of this.dynamicPoints) plot(i);
-    lctx.putImageData(image, 0, 0);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(layer, 0, 0, w, h, bx0, by0, w, h);
-  }
 }
-
-type Rect = { x0: number; y0: number; x1: number; y1: number };
 
 /** Tile size of the damage mask, in device pixels. */
 const tile = 8;
@@ -635,12 +553,12 @@ class Damage {
   }
 
   /** Disjoint rectangles covering the damaged tiles, clipped to the canvas. */
-  rectangles(): { x0: number; y0: number; x1: number; y1: number }[] {
-    const out: { x0: number; y0: number; x1: number; y1: number }[] = [];
+  rectangles(): PixelRect[] {
+    const out: PixelRect[] = [];
     // Runs per tile row; a run equal to one in the row above extends that rectangle.
-    let above = new Map<number, { x0: number; y0: number; x1: number; y1: number }>();
+    let above = new Map<number, PixelRect>();
     for (let y = 0; y < this.rows; ++y) {
-      const here = new Map<number, { x0: number; y0: number; x1: number; y1: number }>();
+      const here = new Map<number, PixelRect>();
       for (let x = 0; x < this.cols;) {
         if (!this.mask[y * this.cols + x]) {
           ++x;

@@ -6,7 +6,7 @@ import type { CompareMode, Comparison } from '../editor/compare';
 import { ToolController, type ToolHost, type ToolId } from '../input/tools';
 import { Overlay, type StageMarks } from '../render/overlay';
 import { pickRenderer } from '../render/pickRenderer';
-import type { Scene } from '../model/scene';
+import { takeFrameChanges, type Scene } from '../model/scene';
 import type { SceneRenderer } from '../render/sceneRenderer';
 import { currentPalette } from '../render/theme';
 import { el } from './dom';
@@ -152,7 +152,10 @@ export class DrawingView {
     const scene = editor.scene();
     if (editor.comparison) {
       this.compare.draw(this.renderer, scene, editor.viewport, palette);
-    } else this.renderer.draw(scene, editor.viewport, palette, this.viewMoving);
+    } else {
+      const changes = takeFrameChanges(scene);
+      this.renderer.draw(scene, changes, editor.viewport, palette, this.viewMoving);
+    }
     this.overlay.draw(
       editor.lasso,
       editor.hoverOnScreen(),

@@ -5,7 +5,6 @@ import { download, el } from './dom';
 import {
   checkFileSize,
   exportJSON,
-  exportSVG,
   exportXY,
   FileFormatError,
   importExtensions,
@@ -23,6 +22,7 @@ import {
   type CaseFile,
 } from '../io/caseFiles';
 import { plural } from '../model/format';
+import { exportSVG } from '../render/svgExport';
 import { currentPalette } from '../render/theme';
 
 /** What the file actions read and change. */

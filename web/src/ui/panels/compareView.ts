@@ -8,7 +8,7 @@ import { formatMilliseconds, formatScore, plural } from '../../model/format';
 import type { Viewport } from '../../model/viewport';
 import type { ToolController } from '../../input/tools';
 import { CompareLayer, sideColours } from '../../render/compareLayer';
-import type { Scene } from '../../model/scene';
+import { takeFrameChanges, type Scene } from '../../model/scene';
 import type { SceneRenderer } from '../../render/sceneRenderer';
 import type { Palette } from '../../model/colours';
 import { el } from '../dom';
@@ -180,13 +180,13 @@ export class CompareView {
     const other = c.scene();
     if (c.mode === 'split') {
       const [left, right] = c.active === 0 ? [active, other] : [other, active];
-      main.draw(left, view, palette);
-      this.renderer.draw(right, view, palette);
+      main.draw(left, takeFrameChanges(left), view, palette);
+      this.renderer.draw(right, takeFrameChanges(right), view, palette);
       return;
     }
     // Overlay: the edited side in its colour on the main canvas, the other dashed above.
     const own = sideColours[c.active];
-    main.draw(active, view, { ...palette, closed: [own], open: [own] });
+    main.draw(active, takeFrameChanges(active), view, { ...palette, closed: [own], open: [own] });
     const otherSide = c.active === 0 ? 1 : 0;
     this.layer.draw(
       other.layers.result ? other.result : null,
