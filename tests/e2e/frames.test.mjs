@@ -112,6 +112,11 @@ test('a stroke and a drag on 100,000 live points show what a full redraw paints'
     await page.waitForTimeout(16);
   }
   await settledWhileEditing(page);
+  // The stroke's frames were partial ones (the comparison below is of those).
+  const partial = await page
+    .getByTestId('canvas')
+    .evaluate((c) => Number(c.dataset.partialFrames ?? 0));
+  assert.ok(partial > 0, 'no partial frame was drawn during the stroke');
   const { shown: afterStroke, full: strokeFull } = await shownAndRedrawn(
     page,
     'partial-frames-stroke',

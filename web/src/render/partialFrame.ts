@@ -69,6 +69,8 @@ export function livePartialScene(scene: Scene): boolean {
 const edgeKey = (a: number, b: number) => (a < b ? a * 4194304 + b : b * 4194304 + a);
 
 export class PartialFrames {
+  /** Partial frames drawn since the renderer was made (tests read it). */
+  count = 0;
   private key = '';
   private live: LiveEdges | null = null;
   /** Point positions as last drawn (flat x, y); grows with appended points. */
@@ -337,6 +339,7 @@ export class PartialFrames {
     this.drawnCount = Math.max(this.drawnCount, to);
     if (box.area() > maxAreaFraction * g.width * g.height) return false;
     this.repaint(ctx, scene, view, palette, g, box.rectangles());
+    ++this.count;
     return true;
   }
 

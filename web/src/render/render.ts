@@ -42,7 +42,7 @@ export class Renderer extends Canvas2D implements SceneRenderer {
       fullMs = performance.now() - started;
       if (followable) this.partial.baseline(scene, view, palette, geometry);
       else this.partial.reset();
-    }
+    } else this.canvas.dataset.partialFrames = String(this.partial.count);
     this.cached.drewReal(scene, view, palette, this.canvas, this.dpr, fullMs);
   }
 }
