@@ -14,7 +14,7 @@ export class LiveEdges {
   /** Colour class of slot k (an index into the result palette, or unknownColour). */
   colours = new Uint8Array(32);
   count = 0;
-  /** Slots changed since the renderer last looked. */
+  /** Slots changed since the last frame took them (takeFrameChanges). */
   readonly dirty = new DirtyRange();
   /** Grows on every change (for caches of derived data such as openEnds). */
   version = 0;
