@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { exportSVG } from '../../web/src/render/svgExport';
 import {
   checkFileSize,
   exportJSON,
@@ -8,7 +9,6 @@ import {
   parsePointFile,
 } from '../../web/src/io/files';
 import { parseCaseJSON } from '../../web/src/io/caseFiles';
-import { exportSVG } from '../../web/src/render/svgExport';
 
 // The part of exportJSON's document these tests read.
 interface CurveDocument {
