@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
+import { exportSVG } from '../../web/src/render/svgExport';
 import {
   checkFileSize,
   exportJSON,
-  exportSVG,
   exportXY,
   FileFormatError,
   maxFileBytes,

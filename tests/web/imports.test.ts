@@ -1,7 +1,8 @@
 // The module graph of web/src: no import cycles (type-only imports count too, as they tie
-// modules together just the same), and the layering the layout promises: the page's
-// side of the session protocol never imports the worker's, io never reaches the app, and
-// the editor stays free of the DOM so that these tests can drive it in Node.
+// modules together just the same), and the layering the layout promises: each folder
+// imports only from the layers below it, the page's side of the session protocol never
+// imports the worker's, and the editor and the model stay free of the DOM so that these
+// tests can drive them in Node.
 import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -63,6 +64,35 @@ describe('the module graph of web/src', () => {
     expect(cycles().map((c) => c.join(' -> '))).toEqual([]);
   });
 
+  it('imports only downwards: core < model < io, render < editor < input < ui < app', () => {
+    // Folders on one rank do not import each other (io and render; lib, the npm package's
+    // entry points, beside model). main.ts and app.ts are the app. ui sits above input:
+    // the toolbar shows input's tables and the drawing view hosts its pointer tools.
+    const ranks: Record<string, number> = {
+      core: 0,
+      model: 1,
+      lib: 1,
+      io: 2,
+      render: 2,
+      editor: 3,
+      input: 4,
+      ui: 5,
+      app: 6,
+    };
+    const layer = (module: string) => (module.includes('/') ? module.split('/')[0] : 'app');
+    const rank = (module: string) => {
+      const r = ranks[layer(module)];
+      if (r === undefined) throw new Error(`${module} is in no layer`);
+      return r;
+    };
+    const upwards = [...graph].flatMap(([from, targets]) =>
+      targets
+        .filter((t) => layer(t) !== layer(from) && rank(t) >= rank(from))
+        .map((t) => `${from} -> ${t}`),
+    );
+    expect(upwards).toEqual([]);
+  });
+
   it('keeps the session client apart from the worker-side session host', () => {
     expect(graph.get('core/sessionClient')).not.toContain('core/sessionHost');
   });
@@ -78,11 +108,11 @@ describe('the module graph of web/src', () => {
     expect(outside).toEqual([]);
   });
 
-  it('keeps the editor free of the DOM', () => {
+  it('keeps the editor and the model free of the DOM', () => {
     const dom =
       /\b(document|window|localStorage|HTMLElement|HTMLCanvasElement|requestAnimationFrame)\b/;
     const offenders = files
-      .filter((file) => name(file).startsWith('editor/'))
+      .filter((file) => /^(editor|model)\//.test(name(file)))
       .filter((file) =>
         readFileSync(file, 'utf8')
           .split('\n')

@@ -1,6 +1,6 @@
 // What every 2D canvas the page draws on shares: the context, and a backing store kept at
 // the CSS size times the device pixel ratio, so drawing code works in CSS pixels.
-import { fitBackingStore } from './scene';
+import { fitBackingStore } from './sceneRenderer';
 
 export abstract class Canvas2D {
   readonly canvas: HTMLCanvasElement;

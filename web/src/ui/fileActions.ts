@@ -1,17 +1,16 @@
 // File import (picker and drag-and-drop) and export (.xy, SVG, JSON, PNG). A failed
 // import reports file and line and leaves the drawing as it was.
 import type { Reconstruction } from '../core/types';
-import { download, el } from '../ui/dom';
+import { download, el } from './dom';
 import {
   checkFileSize,
   exportJSON,
-  exportSVG,
   exportXY,
   FileFormatError,
   importExtensions,
   parsePointFile,
   readFileText,
-} from './files';
+} from '../io/files';
 import {
   exportCaseJSON,
   exportTruthEdges,
@@ -21,8 +20,9 @@ import {
   parseCasePair,
   truthExtensions,
   type CaseFile,
-} from './caseFiles';
-import { plural } from '../editor/format';
+} from '../io/caseFiles';
+import { plural } from '../model/format';
+import { exportSVG } from '../render/svgExport';
 import { currentPalette } from '../render/theme';
 
 /** What the file actions read and change. */

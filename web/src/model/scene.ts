@@ -1,10 +1,8 @@
-// What a frame shows, shared by the WebGL2 renderer and the 2D canvas fallback.
+// What a frame shows: the editor and compare mode build it, the renderers draw it.
 import type { Reconstruction } from '../core/types';
-import type { EdgeErrors } from '../editor/edgeErrors';
-import type { DirtyRange } from './dirtyRange';
+import type { EdgeErrors } from './edgeErrors';
+import type { ChangedRange, DirtyRange } from './dirtyRange';
 import type { LiveEdges } from './liveEdges';
-import type { Palette } from './theme';
-import type { Viewport } from '../editor/viewport';
 
 export interface Layers {
   points: boolean;
@@ -21,7 +19,7 @@ export interface Layers {
 
 export interface Scene {
   xy: Float64Array;
-  /** The points changed since the last frame (renderers that keep GPU copies read it). */
+  /** The points changed since the last frame (see takeFrameChanges). */
   pointChanges: DirtyRange;
   /** The settled reconstruction, over drawing indices, or null. */
   result: Reconstruction | null;
@@ -41,27 +39,24 @@ export interface Scene {
   layers: Layers;
 }
 
-export interface SceneRenderer {
-  readonly kind: 'webgl2' | '2d';
-  resize(cssWidth: number, cssHeight: number): void;
-  /** `viewMoving`: the view is being panned or zoomed and a real frame follows once it
-   * rests, so a renderer may show an approximation meanwhile. */
-  draw(scene: Scene, view: Viewport, palette: Palette, viewMoving?: boolean): void;
+/** What changed in a scene since its last frame, handed to the renderer with the scene:
+ * renderers that keep copies (GPU buffers, a partial frame's record) patch them with it,
+ * and read the scene without changing it. */
+export interface FrameChanges {
+  points: ChangedRange;
+  /** Slots of `live` and of `liveDelaunay`. */
+  live: ChangedRange;
+  liveDelaunay: ChangedRange;
+  /** The live edges added and removed (see LiveEdges.takeChanges), or null. */
+  liveEdits: number[] | null;
 }
 
-/** Sizes a canvas's backing store to its CSS size at the device pixel ratio (capped at 3,
- * which is sharp enough and bounds memory); returns the ratio used. */
-export function fitBackingStore(
-  canvas: HTMLCanvasElement,
-  cssWidth: number,
-  cssHeight: number,
-): number {
-  const dpr = Math.max(1, Math.min(3, globalThis.devicePixelRatio || 1));
-  const w = Math.max(1, Math.round(cssWidth * dpr));
-  const h = Math.max(1, Math.round(cssHeight * dpr));
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
-  }
-  return dpr;
+/** Takes (and so resets) the scene's records of change, for the frame about to be drawn. */
+export function takeFrameChanges(scene: Scene): FrameChanges {
+  return {
+    points: scene.pointChanges.take(),
+    live: scene.live ? scene.live.dirty.take() : null,
+    liveDelaunay: scene.liveDelaunay ? scene.liveDelaunay.dirty.take() : null,
+    liveEdits: scene.live ? scene.live.takeChanges() : null,
+  };
 }
