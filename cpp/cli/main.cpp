@@ -68,7 +68,7 @@ void printHelp(std::ostream& out) {
          "  recurve algorithms      list algorithms: id, name, description and whether a live\n"
          "                          session updates in place (incremental) or recomputes (global)\n"
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
-         "                [--shape curve|collinear|grid]\n"
+         "                [--shape curve|curve-outliers|collinear|grid]\n"
          "                          time reconstruct() and the Delaunay triangulation alone on\n"
          "                          points along a closed curve; one JSON object per line\n"
          "  recurve bench-edits [--sizes N,N,...] [--algorithms a,b,...] [--edits E]\n"

@@ -11,7 +11,10 @@ import { Viewport } from '../../web/src/model/viewport';
 import {
   dotPlotter,
   EdgesByClass,
+  outlierMarker,
   paintMarkers,
+  paintScene,
+  SceneScratch,
   pointMarker,
   traceEdges,
   traceMarkers,
@@ -223,6 +226,77 @@ describe('paintMarkers', () => {
   });
 });
 
+describe('paintScene', () => {
+  const palette = {
+    background: '#fff',
+    point: '#000',
+    openEnd: '#f80',
+    outlier: '#8b93a3',
+    closed: ['#00f'],
+    open: ['#f00'],
+  } as Palette;
+  const view = new Viewport();
+  view.resize(100, 100);
+  view.scale = 1;
+  view.offsetX = 0;
+  view.offsetY = 100;
+
+  /** A closed triangle through points 0-2, and points 3 and 4 left out as stray. */
+  function sceneWithOutliers(outliers: boolean): Scene {
+    return {
+      xy: new Float64Array([10, 10, 30, 10, 20, 30, 80, 80, 90, 20]),
+      pointChanges: new DirtyRange(),
+      result: {
+        edges: new Uint32Array([0, 1, 1, 2, 0, 2]),
+        polylines: [{ indices: new Uint32Array([0, 1, 2]), closed: true }],
+        outliers: new Uint32Array([3, 4]),
+      } as unknown as Scene['result'],
+      live: null,
+      delaunay: null,
+      liveDelaunay: null,
+      graph: null,
+      proxy: null,
+      truth: null,
+      errors: null,
+      selection: null,
+      layers: {
+        points: true,
+        delaunay: false,
+        graph: false,
+        proxy: false,
+        result: true,
+        outliers,
+        truth: false,
+        errors: false,
+      },
+    };
+  }
+
+  /** The rings stroked in the outlier colour: [x, y, radius] of each arc in that path. */
+  function outlierRings(outliers: boolean): number[][] {
+    const { ctx, calls } = recordingContext(100, 100);
+    paintScene(ctx, sceneWithOutliers(outliers), view, palette, 1, new SceneScratch());
+    const rings: number[][] = [];
+    let path: number[][] = [];
+    let colour = '';
+    for (const [name, ...args] of calls) {
+      if (name === 'beginPath') path = [];
+      else if (name === 'arc') path.push(args.slice(0, 3) as number[]);
+      else if (name === 'strokeStyle=') colour = String(args[0]);
+      else if (name === 'stroke' && colour === palette.outlier) rings.push(...path);
+    }
+    return rings;
+  }
+
+  it('rings the points the result left out, in their own colour, when their layer is on', () => {
+    expect(outlierRings(true)).toEqual([
+      [80, 20, outlierMarker.radius],
+      [90, 80, outlierMarker.radius],
+    ]);
+    expect(outlierRings(false)).toEqual([]);
+  });
+});
+
 describe('EdgesByClass', () => {
   it('groups edges by colour class, keeping their order within a class', () => {
     const edges = new EdgesByClass();
@@ -316,6 +390,7 @@ describe('PartialFrames', () => {
     graph: false,
     proxy: false,
     result: true,
+    outliers: true,
     truth: false,
     errors: false,
   };

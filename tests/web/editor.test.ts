@@ -67,10 +67,31 @@ describe('Editor', () => {
     expect(host.layers.available).toEqual({
       graph: false,
       proxy: false,
+      outliers: false,
       truth: true,
       errors: true,
     });
     expect(editor.freshResult()).toBe(editor.result);
+  });
+
+  it('leaves a stray point out by default, says so, and offers the layer that rings it', async () => {
+    const { editor, host } = setUp();
+    await editor.start('');
+    await flush();
+    const xy: number[] = [];
+    for (let k = 0; k < 120; ++k)
+      xy.push(Math.cos((2 * Math.PI * k) / 120), Math.sin((2 * Math.PI * k) / 120));
+    xy.push(1.6, 0.2);
+    editor.importPoints(Float64Array.from(xy), 'a circle and a stray point');
+    await flush();
+    expect([...(editor.result?.outliers ?? [])]).toEqual([120]);
+    expect(host.detail).toMatch(/1 outlier left out/);
+    expect(host.layers.available?.outliers).toBe(true);
+    editor.setParam('outliers', { value: 0, enabled: true });
+    await flush();
+    expect(editor.result?.outliers).toBeUndefined();
+    expect(host.detail).not.toMatch(/left out/);
+    expect(host.layers.available?.outliers).toBe(false);
   });
 
   it('sends the edits of one event as one request and drops a superseded answer', async () => {

@@ -13,7 +13,8 @@ namespace recurve {
 // n points sampled along a smooth closed five-lobed curve, in shuffled order.
 std::vector<Point> benchmarkCurve(std::size_t n, unsigned seed = 1);
 
-// Benchmark inputs by name, shuffled: "curve" (benchmarkCurve), "collinear" (n points
+// Benchmark inputs by name, shuffled: "curve" (benchmarkCurve), "curve-outliers" (the
+// curve and n / 20 stray points over its box, far from it), "collinear" (n points
 // (i, i), exactly on one line) or "grid" (the largest square integer grid of at most n
 // points, full of exact ties and co-circular quadruples). Throws Error for another name.
 std::vector<Point> benchmarkPoints(const std::string& shape, std::size_t n, unsigned seed = 1);

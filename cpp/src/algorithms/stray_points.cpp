@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 #include <utility>
 
 #include <boost/pending/disjoint_sets.hpp>
@@ -165,12 +166,13 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
         frontier.pop_back();
         for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
           const std::uint32_t e = g.adjEdge[i], to = other(e, from), r = root[to];
-          if (reached[r] || squared[e] > jump * reachOf(from)) continue;
-          if (owner[r] != none) {
-            // Another search was here first; the two are one group where the edge is
-            // within reach of both ends (a wide scatter's search that meets a curve's
-            // noise at the curve's finer spacing does not take the curve in).
-            if (squared[e] <= jump * reachOf(to)) groups.union_set(c, owner[r]);
+          if (squared[e] > jump * reachOf(from)) continue;
+          if (reached[r] || owner[r] != none) {
+            // Another candidate, or a piece another search took first: the two are one
+            // group where the edge is within reach of both ends (a wide scatter's search
+            // that meets a curve or its noise at the curve's finer spacing does not take
+            // the curve in).
+            if (squared[e] <= jump * reachOf(to)) groups.union_set(c, reached[r] ? r : owner[r]);
             continue;
           }
           owner[r] = c, found[c] += size[r];
@@ -203,7 +205,7 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
       for (std::uint32_t e = 0; e < g.edges.size(); ++e)
         for (const auto& [a, b] : {g.edges[e], std::pair{g.edges[e].second, g.edges[e].first}}) {
           const std::uint32_t from = groupOf(root[a]), to = groupOf(root[b]);
-          if (from == none || to == none || !reached[root[a]] || !curve[from] || curve[to] ||
+          if (from == none || to == none || !curve[from] || curve[to] ||
               squared[e] > far * reachOf(a) || reachOf(b) > jump * reachOf(a))
             continue;
           curve[to] = 1, grew = true;
@@ -218,22 +220,31 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
     if (!anyCurve) return {};
   }
   // Any other piece is stray unless a curve reaches it: some sample b of a curve, or of a
-  // piece reached before, lies within kSpacingJump of b's spacing. Samples that noise
-  // pushed together, or a curve's few samples between others that are closer to each
-  // other than to them, form pieces of their own; a curve reaches them at its own
-  // spacing, and stray points it does not. (What is reached does not depend on the order
-  // the search takes: each sample's reach is fixed beforehand.)
-  std::vector<std::uint32_t> frontier;
+  // piece reached before, lies within kSpacingJump of b's reach. Samples that noise pushed
+  // together, or a curve's few samples between others that are closer to each other than
+  // to them, form pieces of their own; a curve reaches them at its own spacing, and stray
+  // points it does not. A reached piece reaches on at its own reach, but at most
+  // kSpacingJump times the reach it was reached with (as a curve's spacing changes from
+  // one sample to the next): a stray point that a curve's noise reaches does not carry the
+  // search on through a scatter at the scatter's far larger spacing. Searched widest reach
+  // first, so that each piece is entered once, with the largest reach any path gives it;
+  // what is reached does not depend on the order of the samples.
+  std::vector<double> carried(n, 0);  // by sample: the reach it passes on
+  std::priority_queue<std::pair<double, std::uint32_t>> widest;
   for (std::uint32_t v = 0; v < n; ++v)
-    if (reached[root[v]]) frontier.push_back(v);
-  while (!frontier.empty()) {
-    const std::uint32_t from = frontier.back();
-    frontier.pop_back();
+    if (reached[root[v]]) widest.emplace(carried[v] = reachOf(v), v);
+  while (!widest.empty()) {
+    const auto [reach, from] = widest.top();
+    widest.pop();
+    if (reach < carried[from]) continue;
     for (std::uint32_t i = g.adjOffset[from]; i < g.adjOffset[from + 1]; ++i) {
       const std::uint32_t e = g.adjEdge[i], r = root[other(e, from)];
-      if (reached[r] || squared[e] > jump * reachOf(from)) continue;
+      if (reached[r] || squared[e] > jump * reach) continue;
       reached[r] = 1;
-      pushSamples(frontier, r);
+      for (std::uint32_t k = firstOfPiece[r]; k < firstOfPiece[r] + size[r]; ++k) {
+        const std::uint32_t v = byPiece[k];
+        widest.emplace(carried[v] = std::min(jump * reach, reachOf(v)), v);
+      }
     }
   }
   std::vector<std::uint32_t> stray;

@@ -25,6 +25,23 @@ std::vector<Point> benchmarkCurve(std::size_t n, unsigned seed) {
 
 std::vector<Point> benchmarkPoints(const std::string& shape, std::size_t n, unsigned seed) {
   if (shape == "curve") return benchmarkCurve(n, seed);
+  if (shape == "curve-outliers") {
+    // The curve and n / 20 stray points over its box grown by a tenth, each at least 20
+    // spacings from the curve along the ray from the centre (at least 4.5 spacings from
+    // it, since the curve's normal is within 60 degrees of that ray).
+    std::vector<Point> pts = benchmarkCurve(n, seed);
+    const double h = 2 * M_PI * 1.1 / static_cast<double>(std::max<std::size_t>(n, 1));
+    std::mt19937 rng(seed + 1);
+    std::uniform_real_distribution<double> u(-1.25 * 1.1, 1.25 * 1.1);
+    const std::size_t total = n + n / 20;
+    while (pts.size() < total) {
+      const Point p{u(rng), u(rng)};
+      const double r = 1 + 0.25 * std::sin(5 * std::atan2(p.y, p.x));
+      if (std::abs(std::hypot(p.x, p.y) - r) >= 20 * h) pts.push_back(p);
+    }
+    std::shuffle(pts.begin(), pts.end(), rng);
+    return pts;
+  }
   std::vector<Point> pts;
   pts.reserve(n);
   if (shape == "collinear") {
@@ -37,7 +54,8 @@ std::vector<Point> benchmarkPoints(const std::string& shape, std::size_t n, unsi
     for (std::size_t i = 0; i < side; ++i)
       for (std::size_t j = 0; j < side; ++j) pts.push_back({double(i), double(j)});
   } else {
-    throw Error("unknown benchmark shape '" + shape + "' (known: curve, collinear, grid)");
+    throw Error("unknown benchmark shape '" + shape +
+                "' (known: curve, curve-outliers, collinear, grid)");
   }
   std::mt19937 rng(seed);
   std::shuffle(pts.begin(), pts.end(), rng);

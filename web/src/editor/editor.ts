@@ -163,6 +163,7 @@ export class Editor {
     graph: false,
     proxy: false,
     result: true,
+    outliers: true,
     truth: false,
     // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
     errors: true,
@@ -972,6 +973,7 @@ export class Editor {
     this.host.showLayers(this.layers, {
       graph: Boolean(this.result?.graphEdges),
       proxy: Boolean(this.result?.proxyPoints),
+      outliers: Boolean(this.result?.outliers?.length),
       truth: this.applicableTruth !== null,
       errors: this.applicableTruth !== null,
     });

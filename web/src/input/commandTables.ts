@@ -40,6 +40,7 @@ export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
   { id: 'graph', label: 'Intermediate graph', key: 'G' },
   { id: 'proxy', label: 'Denoised proxy', key: 'N' },
   { id: 'result', label: 'Result curves', key: 'R' },
+  { id: 'outliers', label: 'Stray points left out', key: 'O' },
   { id: 'truth', label: 'Ground truth', key: 'T' },
   { id: 'errors', label: 'Result against the truth: missing and extra edges', key: 'W' },
 ];

@@ -22,6 +22,8 @@ export interface Palette {
   closed: string[];
   open: string[];
   openEnd: string;
+  /** The rings around stray points the result left out. */
+  outlier: string;
   lasso: string;
 }
 

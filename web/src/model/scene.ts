@@ -11,6 +11,8 @@ export interface Layers {
   /** The denoised proxy an algorithm ordered noisy samples along (auto). */
   proxy: boolean;
   result: boolean;
+  /** Rings around the points auto left out as stray (the result's outliers). */
+  outliers: boolean;
   truth: boolean;
   /** The result's edges coloured against the truth (correct, extra), plus the missing
    * ones; drawn with the result layer only. */

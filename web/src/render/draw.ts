@@ -219,6 +219,14 @@ export const openEndMarker: Readonly<Marker> & { width: number } = {
 /** Selected points: a square over the point's dot. */
 export const selectionMarker: Readonly<Marker> = { shape: 'square', radius: 2.5 };
 
+/** A point the result left out as stray: a hollow ring around its dot, thinner and
+ * smaller than an open end's so the two read apart. */
+export const outlierMarker: Readonly<Marker> & { width: number } = {
+  shape: 'ring',
+  radius: 5,
+  width: 1.5,
+};
+
 /** The drawing's own points, by their count: round dots, smaller squares from 3,000 on. */
 export function pointMarker(points: number): Marker {
   return points > 3000 ? { shape: 'square', radius: 1.5 } : { shape: 'disc', radius: 2.75 };
@@ -468,6 +476,9 @@ export function paintScene(
         for (let i = 0; i < n; ++i) plot(i);
       });
     } else paintMarkers(ctx, 'all', xy, view, pointMarker(n), palette.point);
+  }
+  if (layers.outliers && scene.result?.outliers?.length) {
+    paintMarkers(ctx, scene.result.outliers, xy, view, outlierMarker, palette.outlier);
   }
   if (scene.selection) {
     const selected = { mask: scene.selection };

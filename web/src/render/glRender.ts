@@ -8,7 +8,7 @@
 // (LiveEdges.dirty), so a frame costs the GPU's time, not JavaScript's.
 import type { Reconstruction } from '../core/types';
 import { polylineColours } from '../model/colours';
-import { openEndMarker, pointMarker, selectionMarker } from './draw';
+import { openEndMarker, outlierMarker, pointMarker, selectionMarker } from './draw';
 import { compile, DataTexture, EdgeLayer, IndexLayer, type Program } from './glResources';
 import {
   edgeFragment,
@@ -46,7 +46,7 @@ export class GlRenderer implements SceneRenderer {
     | 'errorExtra',
     EdgeLayer
   >;
-  private readonly lists: Record<'selection' | 'openEnds', IndexLayer>;
+  private readonly lists: Record<'selection' | 'openEnds' | 'outliers', IndexLayer>;
   private readonly vao: WebGLVertexArrayObject;
   private readonly positions: DataTexture;
   private uploadedPoints = -1;
@@ -110,7 +110,11 @@ export class GlRenderer implements SceneRenderer {
       errorMissing: new EdgeLayer(gl),
       errorExtra: new EdgeLayer(gl),
     };
-    this.lists = { selection: new IndexLayer(gl), openEnds: new IndexLayer(gl) };
+    this.lists = {
+      selection: new IndexLayer(gl),
+      openEnds: new IndexLayer(gl),
+      outliers: new IndexLayer(gl),
+    };
     this.positions = new DataTexture(gl, gl.RGBA32F, gl.RGBA, gl.FLOAT, 4);
     // No vertex attributes: every shader input comes from textures via gl_VertexID.
     this.vao = gl.createVertexArray()!;
@@ -180,6 +184,12 @@ export class GlRenderer implements SceneRenderer {
       if (this.lists.openEnds.source !== ends) this.lists.openEnds.set(ends, ends);
       const ring = openEndMarker;
       this.drawList(this.lists.openEnds, slot.openEnd, ring.radius, ring.width / 2);
+    }
+    const outliers = layers.outliers ? scene.result?.outliers : undefined;
+    if (outliers && outliers.length > 0) {
+      const list = this.lists.outliers;
+      if (list.source !== outliers) list.set(outliers, outliers);
+      this.drawList(list, slot.outlier, outlierMarker.radius, outlierMarker.width / 2);
     }
     // Unit 1 must hold an integer texture even when no list is drawn.
     this.lists.selection.data.bind(1);
@@ -339,6 +349,7 @@ export class GlRenderer implements SceneRenderer {
     put(slot.errorCorrect, palette.errorCorrect);
     put(slot.errorMissing, palette.errorMissing);
     put(slot.errorExtra, palette.errorExtra);
+    put(slot.outlier, palette.outlier);
   }
 
   private slotColour(k: number): Float32Array {

@@ -21,8 +21,9 @@ export const slot = {
   errorCorrect: 19,
   errorMissing: 20,
   errorExtra: 21,
+  outlier: 22,
 } as const;
-export const paletteSize = 22;
+export const paletteSize = 23;
 
 const common = /* glsl */ `#version 300 es
 precision highp float;

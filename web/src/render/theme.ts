@@ -17,6 +17,7 @@ const light: Palette = {
   closed: ['#2563eb', '#0891b2', '#4f46e5', '#0d9488', '#1d4ed8', '#0e7490'],
   open: ['#ea580c', '#db2777', '#ca8a04', '#dc2626', '#c2410c', '#be185d'],
   openEnd: '#f97316',
+  outlier: '#8b93a3',
   lasso: '#e11d48',
 };
 
@@ -35,6 +36,7 @@ const dark: Palette = {
   closed: ['#60a5fa', '#22d3ee', '#818cf8', '#2dd4bf', '#93c5fd', '#67e8f9'],
   open: ['#fb923c', '#f472b6', '#facc15', '#f87171', '#fdba74', '#f9a8d4'],
   openEnd: '#fdba74',
+  outlier: '#8b93a3',
   lasso: '#fb7185',
 };
 
