@@ -411,7 +411,7 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
   std::vector<Point> points;
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
     if (!isStray[v]) kept.push_back(v), points.push_back(g.points[v]);
-  const DelaunayGraph part = triangulate(points, false, VertexOrder::input);
+  const DelaunayGraph part = triangulate(points, false, VertexOrder::spatial);
   StageRecorder partStages;
   AlgorithmOutput out = runCurves(part, mode, stages ? &partStages : nullptr);
   toWhole(part, kept, out.edges);

@@ -102,6 +102,8 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
   // Where most samples are on no such piece, the noise is as large as the spacing: the
   // curves are not resolved at their spacing, and a stray point is not told from noise.
   if (2 * onCurves < n) return {};
+  // Every sample on such a piece: nothing is left for any to reach, so all are curves.
+  if (onCurves == n) return {};
   // Each piece's spacing: the median of its samples' (an end sample's own is about twice
   // the spacing along its curve, so the smaller of the two is the reach there).
   std::vector<std::uint32_t> byPiece(n);
@@ -200,11 +202,16 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
       return reached[r] ? groups.find_set(r) : owner[r] == none ? none : groups.find_set(owner[r]);
     };
     constexpr double far = kStrayDistance * kStrayDistance;
-    for (bool grew = true; grew;) {
+    bool anyRejected = false;
+    for (const std::uint32_t c : candidates)
+      anyRejected = anyRejected || !curve[groups.find_set(c)];
+    std::vector<std::uint32_t> groupAt(anyRejected ? n : 0);  // by sample
+    for (std::uint32_t v = 0; v < groupAt.size(); ++v) groupAt[v] = groupOf(root[v]);
+    for (bool grew = anyRejected; grew;) {
       grew = false;
       for (std::uint32_t e = 0; e < g.edges.size(); ++e)
         for (const auto& [a, b] : {g.edges[e], std::pair{g.edges[e].second, g.edges[e].first}}) {
-          const std::uint32_t from = groupOf(root[a]), to = groupOf(root[b]);
+          const std::uint32_t from = groupAt[a], to = groupAt[b];
           if (from == none || to == none || !curve[from] || curve[to] ||
               squared[e] > far * reachOf(a) || reachOf(b) > jump * reachOf(a))
             continue;
@@ -232,7 +239,15 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
   std::vector<double> carried(n, 0);  // by sample: the reach it passes on
   std::priority_queue<std::pair<double, std::uint32_t>> widest;
   for (std::uint32_t v = 0; v < n; ++v)
-    if (reached[root[v]]) widest.emplace(carried[v] = reachOf(v), v);
+    if (reached[root[v]]) {
+      carried[v] = reachOf(v);
+      // Only a sample with a neighbour outside the curves can reach anything.
+      for (std::uint32_t i = g.adjOffset[v]; i < g.adjOffset[v + 1]; ++i)
+        if (!reached[root[g.adj[i]]]) {
+          widest.emplace(carried[v], v);
+          break;
+        }
+    }
   while (!widest.empty()) {
     const auto [reach, from] = widest.top();
     widest.pop();
