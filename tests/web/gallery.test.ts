@@ -1,10 +1,12 @@
 // The gallery's parts that need no page: thumbnails fitted from the points, and the
 // benchmark cases' scores, one at a time and superseded when the algorithm changes.
 import { describe, expect, it } from 'vitest';
-import type { DatasetCase, ReconstructOptions, Score } from '../../web/src/core/types';
-import { CaseScores } from '../../web/src/editor/caseScores';
+import type { Outcome, ReconstructionClient } from '../../web/src/core/client';
+import type { DatasetCase, Reconstruction, Score } from '../../web/src/core/types';
+import { CaseScores, galleryChannel } from '../../web/src/editor/caseScores';
 import { examples } from '../../web/src/editor/examples';
 import { thumbnail } from '../../web/src/editor/thumbnail';
+import { flush } from './fixtures/editorFixture';
 
 /** The bounding box of the set pixels. */
 function inked(t: { width: number; height: number; pixels: Uint8Array }) {
@@ -72,6 +74,8 @@ describe('thumbnail', () => {
   });
 });
 
+/** A benchmark case whose one point's x is its name's first character code (so a request
+ * tells which case it scores). */
 function fakeCase(name: string): DatasetCase {
   return {
     name,
@@ -79,7 +83,7 @@ function fakeCase(name: string): DatasetCase {
     shape: name,
     sampling: 'dense',
     noise: 0,
-    xy: new Float64Array(0),
+    xy: Float64Array.of(name.charCodeAt(0), 0),
     truth: new Uint32Array(0),
     outliers: new Uint32Array(0),
   };
@@ -87,15 +91,43 @@ function fakeCase(name: string): DatasetCase {
 
 const scoreWithF1 = (f1: number) => ({ exact: f1 === 1, f1 }) as Score;
 
+/** What the worker answers a case with: a result, and `score` to follow it. */
+function scored(score: Promise<Score>): Outcome {
+  return {
+    status: 'done',
+    result: {} as Reconstruction,
+    delaunayEdges: null,
+    score,
+    elapsedMs: 0,
+  };
+}
+
+/** A client whose requests wait until answered by hand, each recorded with its case. */
+function heldClient() {
+  const calls: {
+    name: string;
+    algorithm: string;
+    channel: string | undefined;
+    answer(score: Score | null): void;
+  }[] = [];
+  const client: ReconstructionClient = {
+    reconstruct: (xy, options, request = {}) =>
+      new Promise<Outcome>((resolve) =>
+        calls.push({
+          name: String.fromCharCode(xy[0]),
+          algorithm: options.algorithm,
+          channel: request.channel,
+          answer: (s) => resolve(s ? scored(Promise.resolve(s)) : { status: 'superseded' }),
+        }),
+      ),
+  };
+  return { client, calls };
+}
+
 describe('CaseScores', () => {
   it('scores one case at a time, each once per algorithm, and drops answers for an old one', async () => {
-    const calls: { name: string; algorithm: string; answer(s: Score | null): void }[] = [];
-    const scores = new CaseScores(
-      (c: DatasetCase, options: ReconstructOptions) =>
-        new Promise((resolve) =>
-          calls.push({ name: c.name, algorithm: options.algorithm, answer: resolve }),
-        ),
-    );
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
     const seen: [string, Score | string][] = [];
     scores.onScore = (name, s) => seen.push([name, s]);
     scores.setOptions({ algorithm: 'cncur', params: { delta: 1.8 } });
@@ -103,9 +135,9 @@ describe('CaseScores', () => {
     scores.want(fakeCase('b'));
     scores.want(fakeCase('a'));
     expect(calls.map((c) => c.name)).toEqual(['a']);
+    expect(calls[0].channel).toBe(galleryChannel);
     calls[0].answer(scoreWithF1(1));
-    await Promise.resolve();
-    await Promise.resolve();
+    await flush();
     expect(calls.map((c) => c.name)).toEqual(['a', 'b']);
     expect(seen).toEqual([['a', scoreWithF1(1)]]);
 
@@ -116,18 +148,15 @@ describe('CaseScores', () => {
     scores.want(fakeCase('a'));
     expect(calls.at(-1)).toMatchObject({ name: 'b', algorithm: 'auto' });
     calls[1].answer(scoreWithF1(0.5));
-    await Promise.resolve();
-    await Promise.resolve();
+    await flush();
     expect(seen).toHaveLength(1);
     expect(scores.get('b')).toBeUndefined();
     calls[2].answer(scoreWithF1(0.25));
-    await Promise.resolve();
-    await Promise.resolve();
+    await flush();
     expect(scores.get('b')).toEqual(scoreWithF1(0.25));
     expect(calls.at(-1)).toMatchObject({ name: 'a', algorithm: 'auto' });
     calls[3].answer(scoreWithF1(0.75));
-    await Promise.resolve();
-    await Promise.resolve();
+    await flush();
 
     // Back to the first algorithm: its scores are known, no new run.
     scores.setOptions({ algorithm: 'cncur', params: { delta: 1.8 } });
@@ -138,20 +167,43 @@ describe('CaseScores', () => {
     expect(scores.busy).toBe(false);
   });
 
+  it('asks again for a case superseded by another request on its channel', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    const seen: [string, Score | string][] = [];
+    scores.onScore = (name, s) => seen.push([name, s]);
+    scores.setOptions({ algorithm: 'auto' });
+    scores.want(fakeCase('a'));
+    calls[0].answer(null);
+    await flush();
+    expect(calls.map((c) => c.name)).toEqual(['a', 'a']);
+    calls[1].answer(scoreWithF1(1));
+    await flush();
+    expect(seen).toEqual([['a', scoreWithF1(1)]]);
+  });
+
   it('reports a failed case with its message and goes on', async () => {
     let n = 0;
-    const scores = new CaseScores(() =>
-      ++n === 1 ? Promise.reject(new Error('bad case')) : Promise.resolve(scoreWithF1(1)),
-    );
+    const client: ReconstructionClient = {
+      reconstruct: () =>
+        ++n === 1
+          ? Promise.reject(new Error('bad case'))
+          : n === 2
+            ? Promise.resolve(scored(Promise.reject(new Error('truth does not fit'))))
+            : Promise.resolve(scored(Promise.resolve(scoreWithF1(1)))),
+    };
+    const scores = new CaseScores(client);
     const seen: [string, Score | string][] = [];
     scores.onScore = (name, s) => seen.push([name, s]);
     scores.setOptions({ algorithm: 'auto' });
     scores.want(fakeCase('a'));
     scores.want(fakeCase('b'));
-    for (let k = 0; k < 6; ++k) await Promise.resolve();
+    scores.want(fakeCase('c'));
+    await flush();
     expect(seen).toEqual([
       ['a', 'bad case'],
-      ['b', scoreWithF1(1)],
+      ['b', 'truth does not fit'],
+      ['c', scoreWithF1(1)],
     ]);
   });
 });

@@ -42,6 +42,18 @@ export interface RequestOptions {
   truth?: Uint32Array | null;
 }
 
+/** What every consumer of reconstructions needs of the worker client (RecurveClient has
+ * it; the tests give fakes). */
+export interface ReconstructionClient {
+  reconstruct(
+    xy: Float64Array,
+    options: ReconstructOptions,
+    request?: RequestOptions,
+  ): Promise<Outcome>;
+  /** Stops a channel's work. */
+  cancel?(channel?: string): void;
+}
+
 export interface ClientOptions {
   /** A superseded run older than this is cancelled by restarting the worker. */
   cancelAfterMs?: number;
@@ -79,7 +91,7 @@ export function createDefaultWorker(): WorkerLike {
   return new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
 }
 
-export class RecurveClient {
+export class RecurveClient implements ReconstructionClient {
   /** The list the page was built with; every worker's core must list the same. */
   readonly algorithms: AlgorithmInfo[];
   /** Called with true when work starts and false when the worker is idle. */

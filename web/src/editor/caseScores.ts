@@ -1,11 +1,13 @@
 // The gallery's score for each benchmark case under the current algorithm: computed on
 // request, one case at a time (the worker's other work goes first), kept per algorithm
 // and parameters, and superseded when they change: answers for the old options are
-// dropped and the cases asked for again are scored under the new ones.
+// dropped and the cases asked for again are scored under the new ones. The cases run on a
+// channel of their own, so they never supersede the drawing's run.
+import type { ReconstructionClient } from '../core/client';
+import { RunQueue } from '../core/runQueue';
 import type { DatasetCase, ReconstructOptions, Score } from '../core/types';
 
-/** Scores one case: its score, or null when the request was superseded. */
-export type ScoreCase = (c: DatasetCase, options: ReconstructOptions) => Promise<Score | null>;
+export const galleryChannel = 'gallery';
 
 export class CaseScores {
   /** Called with each case's score (or error message) under the current options. */
@@ -17,9 +19,12 @@ export class CaseScores {
   private readonly queue: DatasetCase[] = [];
   private readonly queued = new Set<string>();
   private running: string | null = null;
-  private generation = 0;
+  /** The options' generations: a change of options supersedes the case running. */
+  private readonly runs: RunQueue;
 
-  constructor(private readonly scoreCase: ScoreCase) {}
+  constructor(client: ReconstructionClient) {
+    this.runs = new RunQueue(client, galleryChannel);
+  }
 
   /** The options cases are scored under. A change drops the work queued for the old ones. */
   setOptions(options: ReconstructOptions): void {
@@ -27,7 +32,7 @@ export class CaseScores {
     if (key === this.key) return;
     this.key = key;
     this.options = { algorithm: options.algorithm, params: { ...(options.params ?? {}) } };
-    ++this.generation;
+    this.runs.supersede();
     this.queue.length = 0;
     this.queued.clear();
     this.running = null;
@@ -68,10 +73,10 @@ export class CaseScores {
     if (!c) return;
     this.queued.delete(c.name);
     this.running = c.name;
-    const generation = this.generation;
+    const ticket = this.runs.ticket();
     const key = this.key;
     const settle = (result: Score | string | null) => {
-      if (generation !== this.generation) {
+      if (!ticket.current()) {
         // Superseded by new options: their first case may already wait.
         this.pump();
         return;
@@ -88,9 +93,12 @@ export class CaseScores {
       }
       this.pump();
     };
-    this.scoreCase(c, this.options).then(settle, (error: unknown) =>
-      settle(error instanceof Error ? error.message : String(error)),
-    );
+    this.runs
+      .run(ticket, c.xy, this.options, { truth: c.truth })
+      .then((outcome) => (outcome.status === 'done' ? outcome.score : null))
+      .then(settle, (error: unknown) =>
+        settle(error instanceof Error ? error.message : String(error)),
+      );
   }
 }
 

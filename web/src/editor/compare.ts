@@ -5,8 +5,9 @@
 // reconstructed on a channel of its own after each change of the drawing. Selecting the
 // other side swaps them: the editor takes its options, and its current result becomes
 // this side's. Nothing here runs while compare mode is off. No DOM.
-import type { Outcome, RequestOptions } from '../core/client';
-import type { AlgorithmInfo, Reconstruction, ReconstructOptions, Score } from '../core/types';
+import type { Outcome, ReconstructionClient } from '../core/client';
+import { RunQueue } from '../core/runQueue';
+import type { AlgorithmInfo, Reconstruction, Score } from '../core/types';
 import type { CompareLink } from '../io/url';
 import { DirtyRange } from '../model/dirtyRange';
 import type { Scene } from '../model/scene';
@@ -32,17 +33,6 @@ export interface SideSummary {
   stale: boolean;
   /** Why there is no result (a slow run that was not wanted), or ''. */
   note: string;
-}
-
-/** What compare mode needs of the reconstruction client. */
-export interface CompareService {
-  reconstruct(
-    xy: Float64Array,
-    options: ReconstructOptions,
-    request?: RequestOptions,
-  ): Promise<Outcome>;
-  /** Stops a channel's work (RecurveClient.cancel). */
-  cancel?(channel?: string): void;
 }
 
 /** What compare mode reads of the editor and asks it to do (Editor has it). */
@@ -93,19 +83,23 @@ export class Comparison {
   private optionsVersion = 0;
   private readonly pointChanges = new DirtyRange();
   private readonly editor: CompareEditor;
-  private readonly client: CompareService;
+  private readonly runs: RunQueue;
   private readonly stopListening: () => void;
-  private queued = false;
   private closed = false;
 
   constructor(
     editor: CompareEditor,
-    client: CompareService,
+    client: ReconstructionClient,
     mode: CompareMode,
     other: SideOptions | null = null,
   ) {
     this.editor = editor;
-    this.client = client;
+    // A run is stale once the drawing or this side's options changed.
+    this.runs = new RunQueue(
+      client,
+      compareChannel,
+      () => `${editor.drawing.version}/${this.optionsVersion}`,
+    );
     this.mode = mode;
     this.other = other ?? this.defaultOther();
     this.pointChanges.markAll();
@@ -235,9 +229,9 @@ export class Comparison {
    * next change, and the next run of that algorithm at this size asks first. */
   stop(): void {
     const run = this.running;
-    if (!run || !this.client.cancel) return;
+    if (!run || !this.runs.canCancel) return;
     this.running = null;
-    this.client.cancel(compareChannel);
+    this.runs.cancel();
     this.editor.costs.recordAtLeast(run.algorithm, run.points, Date.now() - run.startedAt);
     this.result = null;
     this.score = null;
@@ -254,6 +248,7 @@ export class Comparison {
 
   close(): void {
     this.closed = true;
+    this.runs.supersede();
     this.stopListening();
   }
 
@@ -287,15 +282,14 @@ export class Comparison {
   }
 
   private request(): void {
-    if (this.queued || this.closed) return;
-    this.queued = true;
-    queueMicrotask(() => {
-      this.queued = false;
+    if (this.closed) return;
+    this.runs.soon(() => {
       if (!this.closed) void this.reconstruct();
     });
   }
 
   private async reconstruct(): Promise<void> {
+    const ticket = this.runs.ticket();
     const version = this.editor.drawing.version;
     const optionsVersion = this.optionsVersion;
     const xy = this.editor.drawing.points.view();
@@ -305,8 +299,7 @@ export class Comparison {
     // A slow run is asked about, as the editor's own are; a "no" leaves this side empty.
     if (!this.editor.runApproved(options.algorithm, points)) {
       const yes = await this.editor.askToRun(options.algorithm, points);
-      if (this.closed) return;
-      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
+      if (!ticket.current()) return;
       if (!yes) {
         this.result = null;
         this.score = null;
@@ -323,13 +316,9 @@ export class Comparison {
     this.onChange?.();
     let outcome: Outcome;
     try {
-      outcome = await this.client.reconstruct(xy, options, {
-        channel: compareChannel,
-        truth: this.editor.applicableTruth,
-      });
+      outcome = await this.runs.run(ticket, xy, options, { truth: this.editor.applicableTruth });
     } catch {
       if (this.running === run) this.running = null;
-      if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
       this.result = null;
       this.score = null;
       this.resultVersion = version;
@@ -338,11 +327,10 @@ export class Comparison {
       return;
     }
     if (this.running === run) this.running = null;
-    if (this.closed || outcome.status !== 'done') {
+    if (outcome.status !== 'done') {
       this.onChange?.();
       return;
     }
-    if (version !== this.editor.drawing.version || optionsVersion !== this.optionsVersion) return;
     this.editor.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
     const result = outcome.result;
     this.result = result;

@@ -4,19 +4,11 @@
 // after a pause; the pass in progress stops at its next step and its request is
 // superseded. Algorithms whose expected time at this size is too long are skipped with a
 // note until run anyway. No DOM.
-import type { Outcome, RequestOptions } from '../core/client';
-import type { AlgorithmInfo, ReconstructOptions, Score } from '../core/types';
+import type { Outcome, ReconstructionClient } from '../core/client';
+import { RunQueue, type QueueTimers } from '../core/runQueue';
+import type { AlgorithmInfo, Score } from '../core/types';
 import { formatDuration, type CostModel } from './costModel';
 import { formatCount } from '../model/format';
-
-/** What the table needs of the reconstruction client (RecurveClient has it). */
-export interface TableService {
-  reconstruct(
-    xy: Float64Array,
-    options: ReconstructOptions,
-    request?: RequestOptions,
-  ): Promise<Outcome>;
-}
 
 /** What the table reads of the editor. */
 export interface TableSource {
@@ -28,10 +20,7 @@ export interface TableSource {
   params(algorithm: string): Record<string, number>;
 }
 
-export interface TableTimers {
-  setTimeout(run: () => void, ms: number): unknown;
-  clearTimeout(handle: unknown): void;
-}
+export type TableTimers = QueueTimers;
 
 export type RowState = 'waiting' | 'running' | 'done' | 'skipped' | 'failed';
 
@@ -66,25 +55,22 @@ export class ResultsTableModel {
   /** Called whenever a row changes. */
   onChange: (() => void) | null = null;
 
-  private readonly client: TableService;
   private readonly source: TableSource;
-  private readonly timers: TableTimers;
+  /** A pass is one generation of the queue: a newer pass supersedes it. */
+  private readonly runs: RunQueue;
   private readonly debounceMs: number;
   private readonly skipAboveMs: number;
   private readonly forced = new Set<string>();
-  private timer: unknown = null;
-  private pass = 0;
   private opened = false;
 
   constructor(
-    client: TableService,
+    client: ReconstructionClient,
     source: TableSource,
     timers: TableTimers,
     options: TableOptions = {},
   ) {
-    this.client = client;
+    this.runs = new RunQueue(client, tableChannel, undefined, timers);
     this.source = source;
-    this.timers = timers;
     this.debounceMs = options.debounceMs ?? 400;
     this.skipAboveMs = options.skipAboveMs ?? 2_000;
     this.rows = source.algorithms.map((a) => ({
@@ -108,41 +94,38 @@ export class ResultsTableModel {
   /** Starts following the drawing, with a pass at once. */
   open(): void {
     this.opened = true;
-    this.cancelTimer();
+    this.runs.unschedule();
     void this.runPass();
   }
 
   /** Stops following the drawing; a pass in progress ends at its next step. */
   close(): void {
     this.opened = false;
-    this.cancelTimer();
-    ++this.pass;
+    this.runs.unschedule();
+    this.runs.supersede();
   }
 
   /** The drawing or parameters changed: the figures are stale; a pass follows shortly. */
   changed(): void {
     if (!this.opened) return;
-    ++this.pass;
+    this.runs.supersede();
     for (const row of this.rows) row.stale = row.state === 'done' || row.stale;
     this.notify();
-    this.cancelTimer();
-    this.timer = this.timers.setTimeout(() => {
-      this.timer = null;
-      void this.runPass();
-    }, this.debounceMs);
+    this.runs.after(this.debounceMs, () => void this.runPass());
   }
 
   /** Runs a skipped algorithm on this and later drawings whatever its expected time. */
   runAnyway(id: string): void {
     this.forced.add(id);
     if (this.opened) {
-      this.cancelTimer();
+      this.runs.unschedule();
       void this.runPass();
     }
   }
 
   private async runPass(): Promise<void> {
-    const pass = ++this.pass;
+    this.runs.supersede();
+    const pass = this.runs.ticket();
     const xy = this.source.points();
     const n = xy.length / 2;
     const truth = this.source.truth();
@@ -151,7 +134,7 @@ export class ResultsTableModel {
     }
     this.notify();
     for (const row of this.rows) {
-      if (pass !== this.pass) return;
+      if (!pass.current()) return;
       const expected = this.source.costs.estimate(row.id, n);
       if (expected > this.skipAboveMs && !this.forced.has(row.id)) {
         this.set(row, {
@@ -169,13 +152,13 @@ export class ResultsTableModel {
       this.set(row, { state: 'running' });
       let outcome: Outcome;
       try {
-        outcome = await this.client.reconstruct(
+        outcome = await this.runs.run(
+          pass,
           xy,
           { algorithm: row.id, params: this.source.params(row.id) },
-          { channel: tableChannel, truth },
+          { truth },
         );
       } catch (error) {
-        if (pass !== this.pass) return;
         this.set(row, {
           state: 'failed',
           stale: false,
@@ -183,7 +166,7 @@ export class ResultsTableModel {
         });
         continue;
       }
-      if (pass !== this.pass || outcome.status !== 'done') return;
+      if (outcome.status !== 'done') return;
       const r = outcome.result;
       this.source.costs.record(row.id, n, r.stats.milliseconds);
       const open = r.polylines.filter((p) => !p.closed).length;
@@ -207,10 +190,5 @@ export class ResultsTableModel {
 
   private notify(): void {
     this.onChange?.();
-  }
-
-  private cancelTimer(): void {
-    if (this.timer !== null) this.timers.clearTimeout(this.timer);
-    this.timer = null;
   }
 }

@@ -20,11 +20,7 @@ export interface GalleryEditor {
 }
 
 export function connectGallery(gallery: Gallery, service: CaseService, editor: GalleryEditor) {
-  const scores = new CaseScores((c, options) =>
-    service
-      .reconstruct(c.xy, options, { channel: 'gallery', truth: c.truth })
-      .then((outcome) => (outcome.status === 'done' ? outcome.score : null)),
-  );
+  const scores = new CaseScores(service);
   gallery.useScores(scores);
   gallery.onPick = (id) => editor.loadExample(id, true);
   gallery.onPickCase = (c) => editor.loadCase(c);

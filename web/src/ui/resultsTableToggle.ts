@@ -1,6 +1,7 @@
 // Opens and closes the results table. Only while it is open does a table model exist and
 // follow the drawing, so a closed table costs the worker nothing.
-import { ResultsTableModel, type TableService, type TableSource } from '../editor/resultsTable';
+import type { ReconstructionClient } from '../core/client';
+import { ResultsTableModel, type TableSource } from '../editor/resultsTable';
 import type { ResultsTablePanel } from './panels/resultsTable';
 
 /** What the table reads from the editor, and the algorithm a row's click shows. */
@@ -18,7 +19,7 @@ export class ResultsTableToggle {
 
   constructor(
     private readonly panel: ResultsTablePanel,
-    private readonly service: TableService,
+    private readonly service: ReconstructionClient,
     private readonly editor: ResultsTableEditor,
   ) {
     panel.onPick = (id) => editor.setAlgorithm(id);
