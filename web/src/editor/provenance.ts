@@ -3,7 +3,9 @@
 // points the drawing holds (an origin, in Drawing's terms: a load, a link, a clear, an
 // import) is one saved drawing once changed, so opening a link or clearing never
 // overwrites an earlier drawing, and undo back to it goes on saving into it. Two tabs
-// that change one saved drawing each keep their own version, and are told so.
+// that change one saved drawing each keep their own version, and are told so. What went
+// with each set of points besides them (its truth and view, the editor's `Shown`) is kept
+// too, so that undoing or redoing a replacement brings that back, not only the points.
 import {
   DrawingStore,
   type DrawingRef,
@@ -53,9 +55,13 @@ interface OriginRecord {
   written: number;
 }
 
-export class Provenance {
+export class Provenance<Shown = unknown> {
   readonly store: DrawingStore | null;
   private readonly records = new Map<number, OriginRecord>();
+  /** What went with each set of points the drawing replaced, by origin. */
+  private readonly replaced = new Map<number, Shown>();
+  /** The origin of the points on show. */
+  private shownOrigin = 0;
   private timer: unknown = null;
   /** Saves run one after another, so each knows the revision the last one wrote. */
   private chain: Promise<void> = Promise.resolve();
@@ -124,9 +130,14 @@ export class Provenance {
     if (this.current().changed) this.schedule();
   }
 
-  /** Other points are on show (a replacement, or its undo or redo). With no history left,
-   * only the records of the points on show can matter again. */
-  originChanged(historyEmpty: boolean): void {
+  /** Other points are on show (a replacement, or its undo or redo); `leaving` went with
+   * the points before. Returns what went with the points now on show when they were
+   * replaced, if they were. With no history left, only the records of the points on
+   * show can matter again. */
+  originChanged(historyEmpty: boolean, leaving: Shown): Shown | undefined {
+    if (historyEmpty) this.replaced.clear();
+    else this.replaced.set(this.shownOrigin, leaving);
+    this.shownOrigin = this.host.origin();
     if (historyEmpty) {
       const keep = this.records.get(this.host.origin());
       this.records.clear();
@@ -135,6 +146,7 @@ export class Provenance {
     const ref = this.current().ref;
     if (ref) this.write(tabDrawingKey, ref.id);
     this.refresh();
+    return this.replaced.get(this.shownOrigin);
   }
 
   /** Saves a pending change now, from the points on show (before they are replaced). */

@@ -1,5 +1,5 @@
 // Text shown in the status bar.
-import type { Score, Stats } from '../core/types';
+import type { Reconstruction, Score, Stats } from '../core/types';
 
 /** An integer with thousands separators, as "1,000,000". Written out rather than with
  * toLocaleString, whose first call loads the locale data: tens of milliseconds of the
@@ -30,6 +30,23 @@ export function formatStats(stats: Stats): string {
     plural(stats.curves, 'curve'),
     formatMilliseconds(stats.milliseconds),
   ].join(' · ');
+}
+
+/** The status bar's detail on a result: its curves, merged duplicates, outliers left out
+ * and warnings, and whether each edit recomputes in full (a global algorithm). */
+export function describeResult(r: Reconstruction, recomputesInFull: boolean): string {
+  const parts: string[] = [];
+  const open = r.polylines.filter((p) => !p.closed).length;
+  if (r.polylines.length > 0) {
+    parts.push(`${r.polylines.length - open} closed, ${open} open`);
+  }
+  if (r.stats.duplicatesMerged > 0) {
+    parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
+  }
+  if (r.outliers?.length) parts.push(`${plural(r.outliers.length, 'outlier')} left out`);
+  parts.push(...r.warnings);
+  if (recomputesInFull) parts.push('each edit recomputes in full');
+  return parts.join(' · ');
 }
 
 /** The score panel's figures: edge F1 to three decimals, Hausdorff as a percentage of

@@ -1,0 +1,66 @@
+// Where the editor reports to (the page, or a fake in the tests) and what it is built
+// with. No DOM: the page's panels implement these.
+import type { ReconstructionClient } from '../core/client';
+import type { SessionClient } from '../core/sessionClient';
+import type { AlgorithmInfo } from '../core/types';
+import type { StateStorage } from '../io/autosave';
+import type { Layers } from '../model/scene';
+import type { Comparison } from './compare';
+import type { ParamValue } from './parameters';
+import type { TabStorage, Timers } from './provenance';
+import type { RunState, SlowRunQuestion } from './runs';
+import type { ScoreView } from './scoring';
+import type { StageView } from './stages';
+
+/** What the editor needs of the reconstruction client (RecurveClient has it). */
+export interface ReconstructionService extends ReconstructionClient {
+  readonly algorithms: AlgorithmInfo[];
+}
+
+/** The status bar (StatusBar has it). */
+export interface StatusView {
+  readonly score: ScoreView;
+  setStats(text: string): void;
+  setDetail(text: string): void;
+  showMessage(text: string, kind: 'error' | 'note'): void;
+  clearMessage(): void;
+}
+
+/** Where the editor reports to: the page, or a fake in the tests. */
+export interface EditorHost {
+  readonly status: StatusView;
+  /** What a frame shows changed: draw one soon (once, however often this is called). */
+  requestDraw(): void;
+  /** The algorithm on show, or its parameter values, changed. */
+  showAlgorithm(info: AlgorithmInfo, params: Record<string, ParamValue>): void;
+  showLayers(layers: Layers, available: Partial<Record<keyof Layers, boolean>>): void;
+  showHistory(canUndo: boolean, canRedo: boolean): void;
+  /** How many points are selected (the page enables Delete for them). */
+  showSelection?(count: number): void;
+  /** The state a link describes changed (the view, or a new result): update the link. */
+  stateChanged(): void;
+  /** Whether "Restore my drawing" can bring back the user's own autosaved drawing. */
+  showOwnDrawing(available: boolean): void;
+  /** The main run's state changed (running, done, cancelled, not run). */
+  showRun?(run: RunState): void;
+  /** Asks whether to start a slow run; without it runs start unasked. */
+  confirmSlowRun?(question: SlowRunQuestion): Promise<boolean>;
+  /** Compare mode was turned on (with its state) or off (null). */
+  showCompare?(comparison: Comparison | null): void;
+  /** The stage bar's state changed (on or off, new stages, another step on show). */
+  showStages?(view: StageView): void;
+}
+
+export interface EditorOptions {
+  client: ReconstructionService;
+  host: EditorHost;
+  /** The incremental session worker, or null: every edit then reconstructs in full. */
+  sessions?: SessionClient | null;
+  /** Where the autosave goes, or null for none. */
+  storage?: StateStorage | null;
+  /** This tab's own storage (sessionStorage), so a reload continues its drawing. */
+  tabStorage?: TabStorage | null;
+  timers?: Timers;
+  /** The clock for run times (performance.now by default). */
+  now?: () => number;
+}
