@@ -1,0 +1,212 @@
+// The main run's scheduling on its own, with a fake host and a client whose requests wait
+// to be answered by hand: one run per event, a stale answer never shown, a slow run asked
+// about first (a "no" goes back to the last algorithm that completed), and cancel.
+import { describe, expect, it } from 'vitest';
+import type { Outcome, ReconstructionClient } from '../../web/src/core/client';
+import type { AlgorithmInfo, Reconstruction, ReconstructOptions } from '../../web/src/core/types';
+import { Runs, slowRunMs, type RunState, type RunsHost } from '../../web/src/editor/runs';
+import { flush } from './fixtures/editorFixture';
+
+const algorithms = [
+  { id: 'quick', name: 'Quick' },
+  { id: 'otr', name: 'OTR' },
+] as AlgorithmInfo[];
+
+function setUp(options: { ask?: boolean; answer?: boolean } = {}) {
+  const requests: { options: ReconstructOptions; answer(o: Outcome | Error): void }[] = [];
+  const cancelled: (string | undefined)[] = [];
+  const client: ReconstructionClient = {
+    reconstruct: (_xy, opts) =>
+      new Promise((resolve, reject) =>
+        requests.push({
+          options: opts,
+          answer: (o) => (o instanceof Error ? reject(o) : resolve(o)),
+        }),
+      ),
+    // The worker is not stopped: a cancelled run may still answer, late.
+    cancel: (channel) => void cancelled.push(channel),
+  };
+  const state = { algorithm: 'quick', points: 10, version: 0, editing: false, live: false };
+  const seen = {
+    done: [] as number[],
+    failed: [] as string[],
+    runs: [] as RunState[],
+    questions: [] as string[],
+    messages: [] as string[],
+    stats: '',
+  };
+  let clock = 0;
+  const host: RunsHost = {
+    algorithms,
+    algorithm: () => state.algorithm,
+    points: () => state.points,
+    stamp: () => `${state.version}/${state.algorithm}`,
+    gesture: () => state.editing,
+    waitsForGesture: () => state.editing && state.live,
+    resultIsCurrent: () => false,
+    job: () => ({
+      xy: new Float64Array(2 * state.points),
+      options: { algorithm: state.algorithm },
+      request: {},
+    }),
+    done: (outcome) => seen.done.push(outcome.result.stats.points),
+    failed: (message) => seen.failed.push(message),
+    // As the editor's: a change of algorithm asks for a run.
+    setAlgorithm: (id) => {
+      state.algorithm = id;
+      ++state.version;
+      runs.request();
+    },
+    showRun: (run) => seen.runs.push(run),
+    confirmSlowRun: options.ask
+      ? (q) => {
+          seen.questions.push(q.name);
+          return Promise.resolve(options.answer ?? true);
+        }
+      : undefined,
+    showMessage: (text) => seen.messages.push(text),
+    setStats: (text) => (seen.stats = text),
+  };
+  const runs = new Runs(client, host, () => clock);
+  const advance = (ms: number) => (clock += ms);
+  return { runs, requests, cancelled, state, seen, advance };
+}
+
+const done = (points: number, ms = 1): Outcome => ({
+  status: 'done',
+  result: { stats: { points, milliseconds: ms } } as Reconstruction,
+  delaunayEdges: null,
+  score: Promise.resolve(null),
+  elapsedMs: 0,
+});
+
+describe('Runs', () => {
+  it('makes one run of the requests of one event', async () => {
+    const { runs, requests } = setUp();
+    runs.request();
+    runs.request();
+    await flush();
+    expect(requests).toHaveLength(1);
+  });
+
+  it('never shows a stale answer over a newer one', async () => {
+    const { runs, requests, state, seen } = setUp();
+    runs.request();
+    await flush();
+    state.points = 11;
+    ++state.version;
+    runs.request();
+    await flush();
+    requests[1].answer(done(11));
+    await flush();
+    requests[0].answer(done(10));
+    await flush();
+    expect(seen.done).toEqual([11]);
+    // A stale failure is not shown either.
+    state.points = 12;
+    ++state.version;
+    runs.request();
+    await flush();
+    ++state.version;
+    requests[2].answer(new Error('worker failed'));
+    await flush();
+    expect(seen.failed).toEqual([]);
+  });
+
+  it('holds a run back while a gesture goes on with the live session, until it ends', async () => {
+    const { runs, requests, state } = setUp();
+    state.editing = true;
+    state.live = true;
+    runs.request();
+    await flush();
+    expect(requests).toHaveLength(0);
+    state.editing = false;
+    runs.gestureEnded();
+    await flush();
+    expect(requests).toHaveLength(1);
+    // Without a held-back run, the end of a gesture starts nothing.
+    runs.gestureEnded();
+    await flush();
+    expect(requests).toHaveLength(1);
+  });
+
+  it('asks before a slow run, once, and runs on a yes', async () => {
+    const { runs, requests, state, seen } = setUp({ ask: true, answer: true });
+    state.algorithm = 'otr';
+    state.points = 100_000;
+    expect(runs.costs.estimate('otr', state.points)).toBeGreaterThanOrEqual(slowRunMs);
+    expect(runs.approved('otr', state.points)).toBe(false);
+    runs.request();
+    await flush();
+    expect(seen.questions).toEqual(['OTR']);
+    expect(requests).toHaveLength(1);
+    // Approved at this size: the next edit runs unasked.
+    expect(runs.approved('otr', state.points + 1)).toBe(true);
+    ++state.version;
+    runs.request();
+    await flush();
+    expect(seen.questions).toHaveLength(1);
+    expect(requests).toHaveLength(2);
+  });
+
+  it('on a "no" goes back to the last algorithm that completed, and runs it', async () => {
+    const { runs, requests, state, seen } = setUp({ ask: true, answer: false });
+    state.points = 100_000;
+    runs.request();
+    await flush();
+    requests[0].answer(done(100_000));
+    await flush();
+    state.algorithm = 'otr';
+    ++state.version;
+    runs.request();
+    await flush();
+    expect(seen.questions).toEqual(['OTR']);
+    expect(state.algorithm).toBe('quick');
+    expect(seen.runs).toContainEqual(
+      expect.objectContaining({ phase: 'declined', algorithm: 'otr', revertedTo: 'Quick' }),
+    );
+    expect(seen.messages.at(-1)).toMatch(/^OTR was not run: .*; back to Quick\.$/);
+    expect(requests.map((r) => r.options.algorithm)).toEqual(['quick', 'quick']);
+    // "Run anyway" approves it at this size.
+    state.algorithm = 'otr';
+    ++state.version;
+    runs.runAnyway();
+    await flush();
+    expect(requests.at(-1)?.options.algorithm).toBe('otr');
+    expect(seen.questions).toHaveLength(1);
+  });
+
+  it('cancels the running run: its answer is dropped, the last completed algorithm comes back, and the next run asks', async () => {
+    const { runs, requests, cancelled, state, seen, advance } = setUp({ ask: true });
+    runs.request();
+    await flush();
+    requests[0].answer(done(10));
+    await flush();
+    state.algorithm = 'otr';
+    ++state.version;
+    runs.request();
+    await flush();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'running', algorithm: 'otr' });
+    advance(6_000);
+    runs.cancel();
+    expect(cancelled).toEqual(['main']);
+    expect(seen.runs.at(-1)).toMatchObject({
+      phase: 'cancelled',
+      ranMs: 6_000,
+      revertedTo: 'Quick',
+    });
+    expect(state.algorithm).toBe('quick');
+    await flush();
+    requests[1].answer(done(99));
+    expect(requests.at(-1)?.options.algorithm).toBe('quick');
+    requests.at(-1)!.answer(done(10));
+    await flush();
+    // The cancelled run's answer never arrives as a result; the reverted one's does.
+    expect(seen.done).toEqual([10, 10]);
+    expect(runs.costs.estimate('otr', 10)).toBeGreaterThanOrEqual(6_000);
+    expect(runs.approved('otr', 10)).toBe(false);
+    // Nothing runs: a second cancel does nothing.
+    runs.cancel();
+    expect(cancelled).toHaveLength(1);
+  });
+});
