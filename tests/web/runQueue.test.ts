@@ -92,7 +92,9 @@ describe('RunQueue', () => {
     requests[0].answer(done(1));
     expect(await run).toEqual({ status: 'superseded' });
     expect(queue.canCancel).toBe(true);
-    expect(new RunQueue({ reconstruct: client.reconstruct }, 'x').canCancel).toBe(false);
+    expect(
+      new RunQueue({ reconstruct: (...args) => client.reconstruct(...args) }, 'x').canCancel,
+    ).toBe(false);
   });
 
   it('starts once for the requests of one task, and again for a later one', async () => {
