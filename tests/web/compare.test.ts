@@ -195,7 +195,7 @@ describe('slow runs', () => {
     // What is on show is auto's result, no longer the current one.
     expect(editor.currentResult()).toBeNull();
     clock.now = 7_000;
-    editor.cancelRun();
+    editor.runs.cancel();
     expect(client.cancelled).toEqual(['main']);
     expect(host.runs.at(-1)).toMatchObject({
       phase: 'cancelled',

@@ -129,7 +129,7 @@ export class App implements CommandHost {
     connectGallery(this.gallery, client, editor);
     installCanvasPress(this.view.canvas, () => this.toolbar.closeMenus());
     client.onBusyChange = (busy) => this.status.setBusy(busy);
-    this.runStatus.controls = editor;
+    this.runStatus.controls = editor.runs;
     this.runStatus.markStale([this.view.element, this.status.element]);
 
     this.toolbar.setSpacing(editor.spacing);

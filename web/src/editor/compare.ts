@@ -11,9 +11,9 @@ import type { AlgorithmInfo, Reconstruction, Score } from '../core/types';
 import type { CompareLink } from '../io/url';
 import { DirtyRange } from '../model/dirtyRange';
 import type { Scene } from '../model/scene';
-import type { CostModel } from './costModel';
 import type { Drawing } from './drawing';
 import { enabledParams, type ParamValue } from './parameters';
+import type { Runs } from './runs';
 
 export type CompareMode = CompareLink['mode'];
 /** 0: the left side (A), 1: the right side (B). */
@@ -39,15 +39,13 @@ export interface SideSummary {
 export interface CompareEditor {
   readonly algorithms: AlgorithmInfo[];
   readonly drawing: Drawing;
-  readonly costs: CostModel;
   readonly algorithm: string;
   readonly applicableTruth: Uint32Array | null;
   paramsFor(algorithm: string): Record<string, ParamValue>;
   /** Makes these the editor's algorithm and parameters (the active side). */
   useOptions(algorithm: string, params: Record<string, ParamValue>): void;
-  /** Whether a run may start unasked, and asking (editor.ts: the slow-run question). */
-  runApproved(algorithm: string, points: number): boolean;
-  askToRun(algorithm: string, points: number): Promise<boolean>;
+  /** The cost model, whether a run may start unasked, and the slow-run question. */
+  readonly runs: Pick<Runs, 'costs' | 'approved' | 'ask'>;
   /** The editor's result and score when they are the current drawing's and options'. */
   currentResult(): { result: Reconstruction; score: Score | null } | null;
   scene(): Scene;
@@ -232,7 +230,7 @@ export class Comparison {
     if (!run || !this.runs.canCancel) return;
     this.running = null;
     this.runs.cancel();
-    this.editor.costs.recordAtLeast(run.algorithm, run.points, Date.now() - run.startedAt);
+    this.editor.runs.costs.recordAtLeast(run.algorithm, run.points, Date.now() - run.startedAt);
     this.result = null;
     this.score = null;
     this.note = 'stopped';
@@ -297,8 +295,8 @@ export class Comparison {
     const points = xy.length / 2;
     this.onChange?.();
     // A slow run is asked about, as the editor's own are; a "no" leaves this side empty.
-    if (!this.editor.runApproved(options.algorithm, points)) {
-      const yes = await this.editor.askToRun(options.algorithm, points);
+    if (!this.editor.runs.approved(options.algorithm, points)) {
+      const yes = await this.editor.runs.ask(options.algorithm, points);
       if (!ticket.current()) return;
       if (!yes) {
         this.result = null;
@@ -331,7 +329,7 @@ export class Comparison {
       this.onChange?.();
       return;
     }
-    this.editor.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
+    this.editor.runs.costs.record(options.algorithm, points, outcome.result.stats.milliseconds);
     const result = outcome.result;
     this.result = result;
     this.score = null;

@@ -11,12 +11,10 @@ import type { SavedDrawing } from '../io/autosave';
 import { viewProblem, type ShareState } from '../io/url';
 import { pointColours } from '../model/colours';
 import { DirtyRange } from '../model/dirtyRange';
-import type { EdgeErrors } from '../model/edgeErrors';
 import { describeResult, formatStats, plural } from '../model/format';
 import type { Layers, Scene } from '../model/scene';
 import { boundsOf, Viewport } from '../model/viewport';
 import { Comparison, copyParams, type CompareMode, type SideOptions } from './compare';
-import type { CostModel } from './costModel';
 import { Drawing, type DrawingChange } from './drawing';
 import type { EditorHost, EditorOptions, ReconstructionService } from './editorHost';
 import { LiveSession } from './liveSession';
@@ -76,7 +74,8 @@ export class Editor {
   readonly stages: StageStepper;
   readonly provenance: Provenance<Shown>;
   readonly scoring: Scoring;
-  private readonly runs: Runs;
+  /** The main run: scheduling, slow-run approval, cancel and the cost model. */
+  readonly runs: Runs;
   private readonly loader: Loader;
   private readonly frames: SceneBuilder;
   private readonly client: ReconstructionService;
@@ -159,7 +158,7 @@ export class Editor {
       live: () =>
         this.live?.active ? { edges: this.live.edges, delaunay: this.live.delaunayEdges } : null,
       truth: () => this.applicableTruth,
-      errors: () => this.edgeErrors(),
+      errors: () => this.scoring.edgeErrors(),
       selection: () => this.selection,
       hover: () => this.hover,
       stage: () => this.stages.current,
@@ -296,15 +295,6 @@ export class Editor {
     return this.scoring.applicableTruth;
   }
 
-  edgeErrors(): EdgeErrors | null {
-    return this.scoring.edgeErrors();
-  }
-
-  /** Expected run times, from the times measured in this session. */
-  get costs(): CostModel {
-    return this.runs.costs;
-  }
-
   /** The state a link or the autosave records (in compare mode, `algorithm` and `params`
    * are the left side's). */
   snapshotState(): ShareState {
@@ -381,29 +371,11 @@ export class Editor {
   tableSource(): TableSource {
     return {
       algorithms: this.algorithms,
-      costs: this.costs,
+      costs: this.runs.costs,
       points: () => this.drawing.points.view(),
       truth: () => this.applicableTruth,
       params: (id) => enabledParams(this.paramsFor(id)),
     };
-  }
-
-  // ---- runs (see Runs) ----
-
-  cancelRun(): void {
-    this.runs.cancel();
-  }
-
-  runApproved(algorithm: string, points = this.drawing.points.count): boolean {
-    return this.runs.approved(algorithm, points);
-  }
-
-  askToRun(algorithm: string, points = this.drawing.points.count): Promise<boolean> {
-    return this.runs.ask(algorithm, points);
-  }
-
-  runAnyway(): void {
-    this.runs.runAnyway();
   }
 
   // ---- compare mode ----

@@ -11,7 +11,7 @@ const showAfterMs = 300;
 
 /** What Cancel and Run anyway ask for (the editor does it). */
 export interface RunControls {
-  cancelRun(): void;
+  cancel(): void;
   runAnyway(): void;
 }
 
@@ -37,7 +37,7 @@ export class RunStatus {
   private ticker: ReturnType<typeof setInterval> | null = null;
 
   constructor() {
-    this.cancel.addEventListener('click', () => this.controls?.cancelRun());
+    this.cancel.addEventListener('click', () => this.controls?.cancel());
     this.anyway.addEventListener('click', () => this.controls?.runAnyway());
     this.element.append(this.text, this.cancel, this.anyway);
   }
