@@ -97,6 +97,7 @@ if(EMSCRIPTEN)
   set_source_files_properties(
     ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_SRC}/algorithms/stray_points.cpp
     ${RECURVE_SRC}/algorithms/sig/sig_connect2d.cpp ${RECURVE_SRC}/algorithms/sig/region.cpp
+    ${RECURVE_SRC}/algorithms/crust.cpp ${RECURVE_SRC}/algorithms/nn_crust.cpp
     PROPERTIES COMPILE_OPTIONS -Oz)
   add_executable(recurve_wasm ${RECURVE_WASM_SOURCES})
   target_link_libraries(recurve_wasm PRIVATE recurve_eval)

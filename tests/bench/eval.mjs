@@ -43,9 +43,10 @@ const defaultAlgorithms = () =>
     .flatMap((id) =>
       id === 'cncur'
         ? [id, `cncur:delta=${cncurAppDelta}`]
-        : // auto's stray-point rule is off by default; its row with the rule on shows it.
+        : // auto leaves stray points out by default; its row with the rule off shows what
+          // that changes.
           id === 'auto'
-          ? [id, 'auto:outliers=1']
+          ? [id, 'auto:outliers=0']
           : [id],
     )
     .join(',');
@@ -170,7 +171,7 @@ Machine: ${machine}. Native build, one thread, every algorithm with its default 
     ? ''
     : `, and CNCUR also with δ = ${cncurAppDelta} (\`cncur (delta=${cncurAppDelta})\`), the app's default
 (measured by tests/bench/default-delta.mjs); the registry leaves δ unset, closed curves only;
-and \`auto\` also with its stray-point rule on (\`auto (outliers=1)\`, docs/auto.md)`
+and \`auto\` also with its stray-point rule off (\`auto (outliers=0)\`, docs/auto.md)`
 }.
 
 ## The dataset
