@@ -647,6 +647,7 @@ int runEval(int argc, char** argv) {
       c.name = std::filesystem::path(input).stem().string();
       c.points = loadPoints(input).points;
       c.truth = loadEdges(truthFile);
+      c.outliers = truthOutliers(c.points, c.truth);
       cases.push_back(std::move(c));
     }
   } catch (const FileError& e) {

@@ -43,8 +43,10 @@ val generateDatasetJs(double seed) {
 // Metrics of `edges` against `truthEdges` (both flat pairs) over the points `xy`.
 val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
   return guarded([&] {
+    const std::vector<Point> points = pointsFromJs(xy);
+    const std::vector<Edge> truth = edgesFromJs(truthEdges);
     const Metrics m =
-        evaluateReconstruction(pointsFromJs(xy), edgesFromJs(edges), edgesFromJs(truthEdges));
+        evaluateReconstruction(points, edgesFromJs(edges), truth, truthOutliers(points, truth));
     val out = val::object();
     out.set("exact", m.exact);
     out.set("edges", static_cast<double>(m.edges));
@@ -65,6 +67,9 @@ val evaluateJs(const val& xy, const val& edges, const val& truthEdges) {
     out.set("cycles", static_cast<double>(m.cycles));
     out.set("truthCycles", static_cast<double>(m.truthCycles));
     out.set("topologyCorrect", m.topologyCorrect);
+    out.set("truthOutliers", static_cast<double>(m.truthOutliers));
+    out.set("outliersLeftOut", static_cast<double>(m.outliersLeftOut));
+    out.set("outlierPrecision", m.outlierPrecision);
     return out;
   });
 }

@@ -128,6 +128,38 @@ if (!args.includes('--no-degenerate')) {
   }
 }
 
+// Stray points: auto on a curve of N samples, alone and with N / 20 stray points over its
+// box (the shape curve-outliers), native and wasm, best of 3. --stray-size N (1e5 by
+// default); --no-stray skips it.
+if (!args.includes('--no-stray')) {
+  const n = Number(option('stray-size', '100000'));
+  const rows = [];
+  for (const shape of ['curve', 'curve-outliers']) {
+    const nativeLine = execFileSync(
+      path.join(root, 'build/native/recurve'),
+      ['bench', '--sizes', String(n), '--algorithms', 'auto', '--repeats', '3', '--shape', shape],
+      { encoding: 'utf8' },
+    );
+    const web = wasm.benchmarkShape(shape, n, 'auto', {}, 3);
+    if (web.error) throw new Error(`auto on ${shape} at ${n}: ${web.error}`);
+    rows.push({ shape, native: JSON.parse(nativeLine.trim()), web });
+  }
+  const [alone, strays] = rows;
+  console.log('');
+  console.log(`Stray points, auto at ${n} curve samples (best of 3):`);
+  console.log('');
+  console.log('| input | native ms | wasm ms |');
+  console.log('|---|---:|---:|');
+  for (const { shape, native, web } of rows)
+    console.log(
+      `| ${shape} | ${fmt(native.reconstructMilliseconds)} | ${fmt(web.reconstructMilliseconds)} |`,
+    );
+  console.log(
+    `| with strays / alone | ${(strays.native.reconstructMilliseconds / alone.native.reconstructMilliseconds).toFixed(2)} | ` +
+      `${(strays.web.reconstructMilliseconds / alone.web.reconstructMilliseconds).toFixed(2)} |`,
+  );
+}
+
 // The edit benchmark (tests/bench/edits.mjs): Session moves, inserts and removes
 // against reconstruct() from scratch. Options: --edit-sizes 10000,100000,1000000
 // --edit-algorithms cncur,nn-crust --edits 1000, or --no-edits to skip it.

@@ -144,6 +144,20 @@ TEST(Metrics, TopologyComparesPiecesAndCyclesOverAllPoints) {
   EXPECT_TRUE(evaluateReconstruction(repeated, kSquareSides, kSquareSides).topologyCorrect);
 }
 
+TEST(Metrics, ATruthImpliesItsOutliersThePointsOnNoTrueEdge) {
+  // A triangle, a duplicate of its first corner and two lone points.
+  const std::vector<Point> pts = {{0, 0}, {1, 0}, {0, 1}, {0, 0}, {5, 5}, {6, 6}};
+  const std::vector<Edge> truth = {{0, 1}, {1, 2}, {0, 2}};
+  EXPECT_EQ(truthOutliers(pts, truth), (std::vector<std::uint32_t>{4, 5}));
+  EXPECT_TRUE(truthOutliers(pts, {}).empty());
+  const Metrics left = evaluateReconstruction(pts, truth, truth, truthOutliers(pts, truth));
+  EXPECT_TRUE(left.exact);
+  EXPECT_EQ(left.outliersLeftOut, 2u);
+  const Metrics joined = evaluateReconstruction(pts, {{0, 1}, {1, 2}, {0, 2}, {2, 4}}, truth,
+                                                truthOutliers(pts, truth));
+  EXPECT_EQ(joined.outliersLeftOut, 1u);
+}
+
 TEST(Metrics, DuplicatePointsStandForTheirFirstOccurrence) {
   // Point 4 repeats point 0; reconstruct() reports edges at 0, the truth may use 4.
   std::vector<Point> points = kSquare;

@@ -258,6 +258,9 @@ describe('RecurveClient', () => {
       cycles: 0,
       truthCycles: 0,
       topologyCorrect: true,
+      truthOutliers: 0,
+      outliersLeftOut: 0,
+      outlierPrecision: 1,
     };
     w.answer(w.received[0].id, 3);
     // The result is there before its score: the curves need not wait for it.

@@ -448,6 +448,15 @@ describe('stray points through the module and the worker protocol', () => {
     expect(r.polylines).toHaveLength(1);
     const { packed } = packReconstruction(r, null);
     expect([...(unpackReconstruction(structuredClone(packed)).outliers ?? [])]).toEqual([120, 121]);
+    // Scored against the circle's truth, the two points on no true edge are its outliers:
+    // both left out, and the circle itself exact.
+    const truth = new Uint32Array(240);
+    for (let k = 0; k < 120; ++k) truth.set([k, (k + 1) % 120], 2 * k);
+    const score = engine.evaluate(xy, r.edges, truth);
+    expect(score).toMatchObject({ exact: true, truthOutliers: 2, outliersLeftOut: 2 });
+    expect(score.outlierPrecision).toBe(1);
+    const joined = engine.reconstruct(xy, { algorithm: 'auto', params: { outliers: 0 } });
+    expect(engine.evaluate(xy, joined.edges, truth)).toMatchObject({ outliersLeftOut: 0 });
   });
 
   it('gives every case of the outliers class its stray points, and no other case any', () => {

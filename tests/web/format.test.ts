@@ -56,6 +56,9 @@ describe('status text', () => {
     cycles: 0,
     truthCycles: 1,
     topologyCorrect: false,
+    truthOutliers: 0,
+    outliersLeftOut: 0,
+    outlierPrecision: 1,
   };
 
   it('shows a score as exact or not, F1 and Hausdorff as a share of the diagonal', () => {
@@ -64,6 +67,7 @@ describe('status text', () => {
       topology: '✗ 2 pieces, 0 loops (truth 1, 1)',
       f1: 'F1 0.818',
       hausdorff: 'Hausdorff 1.23 %',
+      outliers: null,
     });
     const right = { components: 1, cycles: 1, topologyCorrect: true };
     expect(formatScore({ ...score, ...right, exact: true, f1: 1, hausdorff: 0 })).toEqual({
@@ -71,7 +75,18 @@ describe('status text', () => {
       topology: '✓ 1 piece, 1 loop',
       f1: 'F1 1.000',
       hausdorff: 'Hausdorff 0.00 %',
+      outliers: null,
     });
+    const stray = { truthOutliers: 3, outlierPrecision: 1 };
+    expect(formatScore({ ...score, ...stray, outliersLeftOut: 2 }).outliers).toBe(
+      '✗ 2 of 3 outliers left out',
+    );
+    expect(formatScore({ ...score, ...stray, outliersLeftOut: 3 }).outliers).toBe(
+      '✓ 3 of 3 outliers left out',
+    );
+    expect(describeScore({ ...score, ...stray, outliersLeftOut: 2 })).toMatch(
+      /2 of the truth's 3 outliers .* left out/,
+    );
     expect(formatScore({ ...score, hausdorff: 0.5 }).hausdorff).toBe('Hausdorff 50.0 %');
   });
 

@@ -68,4 +68,10 @@ Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vect
                                const std::vector<Edge>& truth,
                                const std::vector<std::uint32_t>& outliers = {});
 
+// The outliers a truth implies: the points (first occurrences) that none of its edges
+// touches, sorted; none when the truth has no edge at all. For a truth read without its
+// list of outliers (a lone .gt file, the app's score).
+std::vector<std::uint32_t> truthOutliers(const std::vector<Point>& points,
+                                         const std::vector<Edge>& truth);
+
 }  // namespace recurve

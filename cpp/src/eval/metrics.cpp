@@ -152,6 +152,21 @@ Topology topology(std::size_t vertexCount, std::size_t distinct, const std::vect
 
 }  // namespace
 
+std::vector<std::uint32_t> truthOutliers(const std::vector<Point>& points,
+                                         const std::vector<Edge>& truth) {
+  if (truth.empty()) return {};
+  const std::vector<std::uint32_t> first = firstOccurrences(points);
+  std::vector<char> touched(points.size(), 0);
+  for (const auto& [a, b] : truth) {
+    if (a < points.size()) touched[first[a]] = 1;
+    if (b < points.size()) touched[first[b]] = 1;
+  }
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < points.size(); ++i)
+    if (first[i] == i && !touched[i]) out.push_back(i);
+  return out;
+}
+
 Metrics evaluateReconstruction(const std::vector<Point>& points, const std::vector<Edge>& edges,
                                const std::vector<Edge>& truth,
                                const std::vector<std::uint32_t>& outliers) {

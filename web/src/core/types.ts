@@ -105,6 +105,12 @@ export interface Score {
   truthCycles: number;
   /** As many pieces and cycles as the truth: one circle, not fragments or extra loops. */
   topologyCorrect: boolean;
+  /** The truth's outliers (its points on no truth edge; exactness and topology above set
+   * them aside), how many of them the result left with no edge, and the share of points
+   * left with no edge that are outliers. */
+  truthOutliers: number;
+  outliersLeftOut: number;
+  outlierPrecision: number;
 }
 
 /** One case of the core's ground-truth benchmark dataset (dataset.hpp). */

@@ -56,6 +56,8 @@ export function formatScore(score: Score): {
   topology: string;
   f1: string;
   hausdorff: string;
+  /** Null when the truth has no outliers. */
+  outliers: string | null;
 } {
   const percent = score.hausdorff * 100;
   const shape = `${plural(score.components, 'piece')}, ${plural(score.cycles, 'loop')}`;
@@ -66,6 +68,10 @@ export function formatScore(score: Score): {
       : `✗ ${shape} (truth ${score.truthComponents}, ${score.truthCycles})`,
     f1: `F1 ${score.f1.toFixed(3)}`,
     hausdorff: `Hausdorff ${percent < 10 ? percent.toFixed(2) : percent.toFixed(1)} %`,
+    outliers:
+      score.truthOutliers > 0
+        ? `${score.outliersLeftOut === score.truthOutliers ? '✓' : '✗'} ${formatCount(score.outliersLeftOut)} of ${plural(score.truthOutliers, 'outlier')} left out`
+        : null,
   };
 }
 
@@ -78,6 +84,10 @@ export function describeScore(score: Score): string {
     `Topology ${score.topologyCorrect ? 'right' : 'wrong'}: ${plural(score.components, 'piece')} and ${plural(score.cycles, 'independent loop')} (truth ${score.truthComponents} and ${score.truthCycles}).`,
     `${plural(score.curves, 'curve')} (truth ${score.truthCurves}), ${plural(score.openEnds, 'open end')} (truth ${score.truthOpenEnds})${score.manifold ? '' : ', some points with more than two edges'}.`,
   ];
+  if (score.truthOutliers > 0)
+    lines.push(
+      `${formatCount(score.outliersLeftOut)} of the truth's ${plural(score.truthOutliers, 'outlier')} (points on no true edge) left out; exactness and topology set them aside. Of the points left out, ${(100 * score.outlierPrecision).toFixed(0)}% are outliers.`,
+    );
   return lines.join('\n');
 }
 

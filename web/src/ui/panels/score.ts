@@ -32,6 +32,8 @@ export class ScorePanel {
       el('span', { 'data-testid': 'score-hausdorff', text: text.hausdorff }),
       ...this.edgeCounts(score),
     ];
+    if (text.outliers)
+      parts.push(el('span', { 'data-testid': 'score-outliers', text: text.outliers }));
     if (moved) parts.push(el('span', { class: 'score-note', text: 'points moved' }));
     this.element.replaceChildren(...parts);
     this.element.title =
