@@ -4,10 +4,12 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
   amberPixels,
+  canvasBox,
   openReadyPage,
   parseStats,
   screenshot,
   useServerAndBrowser,
+  waitForPixels,
   waitForStats,
 } from './harness.mjs';
 
@@ -56,6 +58,32 @@ test('a link that names no algorithm opens with the default one', async () => {
   await waitForStats(page, (s) => s.startsWith('160 points'));
   assert.equal(await page.getByTestId('algorithm').inputValue(), 'auto');
   assert.equal(await page.getByTestId('message').isVisible(), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a stray click beside a drawing is left out, counted, and ringed on its own layer', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, `${app.server.url}#ex=blob`);
+  const before = await waitForStats(page, (s) => s.startsWith('160 points'));
+  // The rings' grey (#8b93a3): mid-bright, a little bluer than red.
+  const grey = [
+    [1, 0, 0, 100],
+    [-1, 0, 0, -175],
+    [-1, 0, 1, 8],
+    [1, 0, -1, -45],
+  ];
+  // Antialiased curves have some pixels of that colour too: the ring adds to them.
+  const { count: base } = await waitForPixels(page, grey, () => true);
+  const box = await canvasBox(page);
+  await page.mouse.click(box.x + 30, box.y + 30);
+  const after = await waitForStats(page, (s) => s.startsWith('161 points'));
+  assert.equal(parseStats(after).edges, parseStats(before).edges, after);
+  assert.match((await page.getByTestId('detail').textContent()) ?? '', /1 outlier left out/);
+  await waitForPixels(page, grey, (p) => p.count > base + 25);
+  await screenshot(page, 'auto-stray-point-ringed');
+  // O hides the layer; the point stays left out, as its dot.
+  await page.keyboard.press('o');
+  await waitForPixels(page, grey, (p) => p.count < base + 12);
   assert.deepEqual(errors, []);
   await context.close();
 });
