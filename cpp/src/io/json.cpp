@@ -47,4 +47,24 @@ std::ostream& ObjectWriter::key(std::string_view name) {
 
 void ObjectWriter::close() { out_ << '}'; }
 
+ArrayWriter::ArrayWriter(std::ostream& out, Layout layout) : out_(out), layout_(layout) {
+  out_ << '[';
+}
+
+ArrayWriter& ArrayWriter::value(std::string_view text) {
+  writeString(item(), text);
+  return *this;
+}
+
+std::ostream& ArrayWriter::item() {
+  if (layout_ == Layout::onePerLine)
+    out_ << (first_ ? "\n" : ",\n");
+  else if (!first_)
+    out_ << ',';
+  first_ = false;
+  return out_;
+}
+
+void ArrayWriter::close() { out_ << (layout_ == Layout::onePerLine ? "\n]" : "]"); }
+
 }  // namespace recurve::json

@@ -1,6 +1,6 @@
-// The one JSON writer: string escaping and objects written field by field, so no caller
-// hand-writes quotes or separators. Numbers go through the stream as `out << value`, so
-// the stream's precision and flags decide their digits.
+// The one JSON writer: string escaping, objects written field by field and arrays item by
+// item, so no caller hand-writes quotes or separators. Numbers go through the stream as `out <<
+// value`, so the stream's precision and flags decide their digits.
 #pragma once
 
 #include <ostream>
@@ -47,5 +47,41 @@ class ObjectWriter {
   Spacing spacing_;
   bool first_ = true;
 };
+
+// One array, `[` on construction and `]` on close(). Compact gives `[1,2]`; one per line
+// gives `[\n1,\n2\n]`, for arrays of records that a person reads or diffs line by line.
+class ArrayWriter {
+ public:
+  enum class Layout { compact, onePerLine };
+
+  explicit ArrayWriter(std::ostream& out, Layout layout = Layout::compact);
+
+  ArrayWriter& value(std::string_view text);
+  ArrayWriter& value(const std::string& text) { return value(std::string_view(text)); }
+  ArrayWriter& value(const char* text) { return value(std::string_view(text)); }
+  template <
+      class Number,
+      std::enable_if_t<std::is_arithmetic_v<Number> && !std::is_same_v<Number, bool>, int> = 0>
+  ArrayWriter& value(Number number) {
+    item() << number;
+    return *this;
+  }
+  // Writes the separator; the caller then writes the item itself (an array, an object).
+  std::ostream& item();
+  void close();
+
+ private:
+  std::ostream& out_;
+  Layout layout_;
+  bool first_ = true;
+};
+
+// `values` (numbers or strings) as one compact array.
+template <class Values>
+void writeArray(std::ostream& out, const Values& values) {
+  ArrayWriter array(out);
+  for (const auto& v : values) array.value(v);
+  array.close();
+}
 
 }  // namespace recurve::json

@@ -1,0 +1,19 @@
+// How `recurve reconstruct` writes a result: edges, polylines, json or svg.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "recurve/types.hpp"
+
+namespace recurve::cli {
+
+// True for the names --format takes.
+bool isResultFormat(const std::string& format);
+
+// `result` of `points` in `format`, one of the above.
+void writeResult(std::ostream& out, const std::string& format, const std::vector<Point>& points,
+                 const Result& result);
+
+}  // namespace recurve::cli
