@@ -1,6 +1,7 @@
 // `recurve eval`: every chosen algorithm on every case of a dataset, or on one point set
 // with its truth, scored against the truth.
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -50,6 +51,74 @@ EvaluationRun parseEvaluationRun(const std::string& spec) {
   return run;
 }
 
+// A dataset folder's cases, or, with a truth file, the one case of `input` and its truth.
+std::vector<DatasetCase> loadCases(const std::string& input, const std::string& truthFile) {
+  if (truthFile.empty()) return loadDataset(input);
+  DatasetCase c;
+  c.name = std::filesystem::path(input).stem().string();
+  c.points = loadPoints(input).points;
+  c.truth = loadEdges(truthFile);
+  c.outliers = truthOutliers(c.points, c.truth);
+  return {std::move(c)};
+}
+
+// The cases each run is scored on, by index into `cases`. Asked for by name (`chosen`),
+// otr over its limit stops the command, naming the case by `where`; in the default list
+// (every algorithm) it is left out of those cases only, with a note, and scored on the rest.
+std::vector<std::vector<std::size_t>> casesPerRun(
+    const std::vector<EvaluationRun>& runs, const std::vector<DatasetCase>& cases, bool chosen,
+    const std::function<std::string(const DatasetCase&)>& where) {
+  std::vector<std::vector<std::size_t>> caseSets(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<std::string> skipped;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const DatasetCase& c = cases[i];
+      if (chosen || runs[r].options.algorithm != "otr" || c.points.size() <= kOtrMaxPoints)
+        caseSets[r].push_back(i);
+      else
+        skipped.push_back(c.name + " (" + std::to_string(c.points.size()) + " points)");
+      if (chosen) checkOtrSize(runs[r].options.algorithm, c.points.size(), where(c));
+    }
+    if (!skipped.empty()) {
+      std::cerr << "note: " << runs[r].label << " skipped on " << skipped.size() << " of "
+                << cases.size() << " cases, over the " << kOtrMaxPoints
+                << " points it takes on the command line:";
+      for (const std::string& name : skipped) std::cerr << " " << name;
+      std::cerr << "\n";
+    }
+  }
+  return caseSets;
+}
+
+// Every run on its cases (casesPerRun), run by run, with each result's caseIndex into
+// `cases`; a run failing on a case is warned about as it happens.
+std::vector<CaseEvaluation> evaluateRuns(const std::vector<EvaluationRun>& runs,
+                                         const std::vector<DatasetCase>& cases,
+                                         const std::vector<std::vector<std::size_t>>& caseSets) {
+  // With no cases this only checks every run's id and parameters, so that a bad one
+  // stops the command before any algorithm runs.
+  evaluateDataset({}, runs);
+  std::vector<CaseEvaluation> results;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<DatasetCase> subset;
+    const bool all = caseSets[r].size() == cases.size();
+    if (!all)
+      for (const std::size_t i : caseSets[r]) subset.push_back(cases[i]);
+    const std::vector<DatasetCase>& these = all ? cases : subset;
+    auto part = evaluateDataset(these, {runs[r]}, [&](const CaseEvaluation& e) {
+      if (!e.error.empty()) {
+        std::cerr << "warning: " << e.algorithm << " failed on " << these[e.caseIndex].name << ": "
+                  << e.error << "\n";
+      }
+    });
+    for (CaseEvaluation& e : part) {
+      e.caseIndex = caseSets[r][e.caseIndex];
+      results.push_back(std::move(e));
+    }
+  }
+  return results;
+}
+
 }  // namespace
 
 int runEval(int argc, char** argv) {
@@ -89,68 +158,17 @@ int runEval(int argc, char** argv) {
 
   std::vector<DatasetCase> cases;
   try {
-    if (truthFile.empty()) {
-      cases = loadDataset(input);
-    } else {
-      DatasetCase c;
-      c.name = std::filesystem::path(input).stem().string();
-      c.points = loadPoints(input).points;
-      c.truth = loadEdges(truthFile);
-      c.outliers = truthOutliers(c.points, c.truth);
-      cases.push_back(std::move(c));
-    }
+    cases = loadCases(input, truthFile);
   } catch (const FileError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }
-  // Asked for by name, otr over its limit stops the run; in the default list (every
-  // algorithm) it is left out of those cases only, with a note, and scored on the rest.
-  const bool chosen = !idsOption.empty();
-  std::vector<std::vector<std::size_t>> caseSets(runs.size());
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    std::vector<std::string> skipped;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const DatasetCase& c = cases[i];
-      if (chosen || runs[r].options.algorithm != "otr" || c.points.size() <= kOtrMaxPoints)
-        caseSets[r].push_back(i);
-      else
-        skipped.push_back(c.name + " (" + std::to_string(c.points.size()) + " points)");
-      if (chosen)
-        checkOtrSize(runs[r].options.algorithm, c.points.size(),
-                     truthFile.empty() ? input + ": case " + c.name : input);
-    }
-    if (!skipped.empty()) {
-      std::cerr << "note: " << runs[r].label << " skipped on " << skipped.size() << " of "
-                << cases.size() << " cases, over the " << kOtrMaxPoints
-                << " points it takes on the command line:";
-      for (const std::string& name : skipped) std::cerr << " " << name;
-      std::cerr << "\n";
-    }
-  }
-
+  const auto caseSets = casesPerRun(runs, cases, !idsOption.empty(), [&](const DatasetCase& c) {
+    return truthFile.empty() ? input + ": case " + c.name : input;
+  });
   std::vector<CaseEvaluation> results;
   try {
-    // With no cases this only checks every run's id and parameters, so that a bad one
-    // stops the command before any algorithm runs.
-    evaluateDataset({}, runs);
-    // Run by run, each on its own cases, with indices mapped back into `cases`.
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      std::vector<DatasetCase> subset;
-      const bool all = caseSets[r].size() == cases.size();
-      if (!all)
-        for (const std::size_t i : caseSets[r]) subset.push_back(cases[i]);
-      const std::vector<DatasetCase>& these = all ? cases : subset;
-      auto part = evaluateDataset(these, {runs[r]}, [&](const CaseEvaluation& e) {
-        if (!e.error.empty()) {
-          std::cerr << "warning: " << e.algorithm << " failed on " << these[e.caseIndex].name
-                    << ": " << e.error << "\n";
-        }
-      });
-      for (CaseEvaluation& e : part) {
-        e.caseIndex = caseSets[r][e.caseIndex];
-        results.push_back(std::move(e));
-      }
-    }
+    results = evaluateRuns(runs, cases, caseSets);
   } catch (const InputError& e) {  // bad points or truth: name the file
     std::cerr << (truthFile.empty() ? input : input + " / " + truthFile) << ": " << e.what()
               << "\n";
