@@ -35,8 +35,13 @@ if [[ ! -f node_modules/.package-lock.json || "$(cat node_modules/.recurve-lock 
 fi
 
 jobs=$(nproc)
-if [[ ! -f build/native/CMakeCache.txt ]]; then
-  cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Warnings are errors in CI (CI set), warnings elsewhere: passed at every run, so a tree
+# first configured outside CI does not keep its choice when CI builds it.
+werror=OFF
+[[ -n "${CI:-}" ]] && werror=ON
+if [[ ! -f build/native/CMakeCache.txt ]] ||
+  ! grep -q "^RECURVE_WERROR:BOOL=$werror$" build/native/CMakeCache.txt; then
+  cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release -DRECURVE_WERROR=$werror >/dev/null
 fi
 cmake --build build/native -j"$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\]' || true
 test -x build/native/recurve || { echo "setup: native build failed"; exit 1; }
