@@ -47,6 +47,23 @@ class Recorder implements PathContext {
   }
 }
 
+/** A scene with nothing on it but what `parts` gives. */
+function sceneOf(parts: Partial<Scene> & Pick<Scene, 'xy' | 'layers'>): Scene {
+  return {
+    pointChanges: new DirtyRange(),
+    result: null,
+    live: null,
+    delaunay: null,
+    liveDelaunay: null,
+    graph: null,
+    proxy: null,
+    truth: null,
+    errors: null,
+    selection: null,
+    ...parts,
+  };
+}
+
 /** Drawing units as CSS pixels, y down: screen = (x, y). */
 const identity = { toScreenX: (x: number) => x, toScreenY: (y: number) => y };
 
@@ -243,22 +260,13 @@ describe('paintScene', () => {
 
   /** A closed triangle through points 0-2, and points 3 and 4 left out as stray. */
   function sceneWithOutliers(outliers: boolean): Scene {
-    return {
+    return sceneOf({
       xy: new Float64Array([10, 10, 30, 10, 20, 30, 80, 80, 90, 20]),
-      pointChanges: new DirtyRange(),
       result: {
         edges: new Uint32Array([0, 1, 1, 2, 0, 2]),
         polylines: [{ indices: new Uint32Array([0, 1, 2]), closed: true }],
         outliers: new Uint32Array([3, 4]),
       } as unknown as Scene['result'],
-      live: null,
-      delaunay: null,
-      liveDelaunay: null,
-      graph: null,
-      proxy: null,
-      truth: null,
-      errors: null,
-      selection: null,
       layers: {
         points: true,
         delaunay: false,
@@ -269,7 +277,7 @@ describe('paintScene', () => {
         truth: false,
         errors: false,
       },
-    };
+    });
   }
 
   /** The rings stroked in the outlier colour: [x, y, radius] of each arc in that path. */
@@ -416,20 +424,7 @@ describe('PartialFrames', () => {
       xy[2 * i + 1] = 50;
       if (i > 0) live.add(i - 1, i, i - 1, i, 0);
     }
-    return {
-      xy,
-      pointChanges: new DirtyRange(),
-      result: null,
-      live,
-      delaunay: null,
-      liveDelaunay: null,
-      graph: null,
-      proxy: null,
-      truth: null,
-      errors: null,
-      selection: null,
-      layers,
-    };
+    return sceneOf({ xy, live, layers });
   }
 
   const view = new Viewport();
