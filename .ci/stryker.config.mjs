@@ -26,6 +26,12 @@ export default {
     ...folders.map((folder) => `web/src/${folder}/**/*.ts`),
     '!web/src/core/generated/**',
     '!**/*.d.ts',
+    // Code that needs a browser: the worker's message loop (a Web Worker scope), the Share
+    // dialog and the file pickers (DOM dialogs, downloads, drag and drop). Vitest cannot
+    // run them; the E2E tests in tests/e2e do, which Stryker does not run.
+    '!web/src/core/worker.ts',
+    '!web/src/io/sharing.ts',
+    '!web/src/io/fileActions.ts',
   ],
   // What the tests need is web/, tests/ and the built wasm in web/src/core/generated; the
   // native build, the C++ and the docs stay out of the sandbox. The case-file tests run
@@ -35,9 +41,11 @@ export default {
   tempDirName: 'build/stryker-tmp',
   incremental: true,
   incrementalFile: `build/stryker/${name}-incremental.json`,
-  // Two slow shared cores: one test process each, with room for a busy machine.
-  concurrency: 2,
-  timeoutMS: 20_000,
+  // Two slow shared cores: one test process each; RECURVE_MUTATE_JOBS=1 on a busy machine.
+  concurrency: Number(process.env.RECURVE_MUTATE_JOBS ?? 2),
+  // Added to 1.5 times a mutant's tests' own time: a mutant that loops is given up on
+  // after that (counted as detected) and its test process restarted.
+  timeoutMS: 10_000,
   reporters: ['clear-text', 'progress', 'html', 'json'],
   htmlReporter: { fileName: `build/stryker/${name}-report.html` },
   jsonReporter: { fileName: `build/stryker/${name}-report.json` },

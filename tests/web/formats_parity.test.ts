@@ -12,7 +12,8 @@ import { decodeText, FileFormatError, parsePointFile, readFileText } from '../..
 import { loadEngine } from './wasmModule';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
-const cli = join(root, 'build/native/recurve');
+// RECURVE_CLI names another build of the CLI (the mutation run's sandbox has none).
+const cli = process.env.RECURVE_CLI ?? join(root, 'build/native/recurve');
 const dir = join(root, 'tests/data/formats');
 
 interface Expected {
