@@ -3,7 +3,12 @@
 // algorithm without error and without changing what a later reconstruction returns.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
-import { runWarmUp, warmHeapMegabytes, warmUpSteps } from '../../web/src/core/warmUp';
+import {
+  runWarmUp,
+  warmHeapMegabytes,
+  warmUpDrawing,
+  warmUpSteps,
+} from '../../web/src/core/warmUp';
 import { loadEngine, loadNodeModule } from './wasmModule';
 
 /** A scheduler that keeps the tasks until the test runs them. */
@@ -127,5 +132,33 @@ describe('warmUpSteps on the real module', () => {
     // Touching again reuses the freed block: the heap does not grow.
     engine.prefaultHeap(warmHeapMegabytes);
     expect(module.HEAP8?.buffer.byteLength).toBe(heapBytes);
+  });
+});
+
+describe('warmUpDrawing', () => {
+  let engine: Engine;
+  beforeAll(async () => {
+    engine = await loadEngine();
+  });
+
+  it('is the same for a seed, and seeds differ only in the noisy stretch', () => {
+    const a = warmUpDrawing(1);
+    expect(a).toHaveLength(2000);
+    expect([...warmUpDrawing(1)]).toEqual([...a]);
+    const b = warmUpDrawing(2);
+    // The last 300 points are the noisy circle; the curves before it do not change.
+    expect([...b.subarray(0, 1400)]).toEqual([...a.subarray(0, 1400)]);
+    for (let k = 1400; k < 2000; ++k) expect(b[k]).not.toBe(a[k]);
+  });
+
+  it('holds what auto treats differently: a closed curve, open curves and noise', () => {
+    const r = engine.reconstruct(warmUpDrawing(1), { algorithm: 'auto' });
+    const closed = r.polylines.filter((p) => p.closed).map((p) => p.indices.length);
+    const open = r.polylines.filter((p) => !p.closed);
+    // The five-lobed flower, all 400 of its points in one closed curve.
+    expect(closed).toContain(400);
+    expect(open.length).toBeGreaterThan(0);
+    // The noisy stretch sends auto down its denoising path.
+    expect(r.proxyPoints?.length).toBeGreaterThan(0);
   });
 });
