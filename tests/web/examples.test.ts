@@ -62,9 +62,4 @@ describe('examples gallery', () => {
     expect(r.polylines.filter((p) => p.closed).length).toBe(100);
     expect(edgeKeys(r.edges)).toEqual(edgeKeys(truth));
   });
-
-  it('builds the large example with a million points', () => {
-    const { xy } = findExample('large')!.build();
-    expect(xy.length).toBe(2_000_000);
-  });
 });

@@ -1,8 +1,10 @@
-// The core's point limit, checked while a file is read: 4,000,001 points, so seconds per
-// test. Kept apart from files.test.ts so that the mutation run, which would rerun them
-// for every mutant of the readers (minutes each there), can leave them out.
+// The tests at a million points and more: the core's point limit, checked while a file
+// is read (4,000,001 points), and the gallery's large example. Seconds each, so kept
+// apart: the mutation run, which would rerun them for every mutant of the file readers
+// and the example builders (up to minutes each there), leaves this file out.
 import { describe, expect, it } from 'vitest';
 import { parseCaseJSON } from '../../web/src/io/caseFiles';
+import { findExample } from '../../web/src/editor/examples';
 import { FileFormatError, parsePointFile } from '../../web/src/io/files';
 
 function errorOf(name: string, text: string): FileFormatError {
@@ -28,5 +30,12 @@ describe("the core's point limit, checked while reading", () => {
     expect(() => parseCaseJSON('big.json', text)).toThrow(
       'big.json: "points" holds 4,000,001 points, more than the 4,000,000 the core takes',
     );
+  }, 60_000);
+});
+
+describe('the large example', () => {
+  it('is built with a million points', () => {
+    const { xy } = findExample('large')!.build();
+    expect(xy.length).toBe(2_000_000);
   }, 60_000);
 });
