@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   DrawingStore,
   type DrawingRef,
@@ -134,5 +134,153 @@ describe('autosave', () => {
       params: {},
       example: 'blob',
     });
+  });
+});
+
+describe('autosave entries read back only when whole', () => {
+  /** A saved square's entry, as stored: compressed (save) or raw (saveNow, on closing). */
+  async function entryOf(compressed: boolean) {
+    const storage = new MapStorage();
+    const store = storeOn(storage);
+    const result = compressed ? await store.save(null, square) : store.saveNow(null, square);
+    if (result.outcome !== 'saved') throw new Error(result.outcome);
+    const key = DrawingStore.keyOf(result.ref.id);
+    const entry = JSON.parse(storage.getItem(key)!) as Record<string, unknown>;
+    /** Loads the entry with `change` applied to it. */
+    const loadWith = async (change: Record<string, unknown>) => {
+      storage.setItem(key, JSON.stringify({ ...entry, ...change }));
+      return (await store.load(result.ref.id))?.state ?? null;
+    };
+    /** Loads the entry as `text`. */
+    const loadText = async (text: string) => {
+      storage.setItem(key, text);
+      return (await store.load(result.ref.id))?.state ?? null;
+    };
+    return { storage, store, entry, loadWith, loadText };
+  }
+
+  it('compresses the points of a save, and writes them as they are when the tab closes', async () => {
+    const compressed = await entryOf(true);
+    expect(compressed.entry).toHaveProperty('pts');
+    expect(compressed.entry).not.toHaveProperty('raw');
+    const raw = await entryOf(false);
+    expect(raw.entry).toHaveProperty('raw');
+    expect(raw.entry).not.toHaveProperty('pts');
+    for (const { loadWith } of [compressed, raw]) {
+      expect((await loadWith({}))?.points).toEqual(square.points);
+    }
+  });
+
+  it('refuses parameters that are not finite numbers, or not an object', async () => {
+    const { entry, loadWith, loadText } = await entryOf(true);
+    expect(await loadWith({ params: { delta: 1.5 } })).toMatchObject({ params: { delta: 1.5 } });
+    // A number too large for a double reads as Infinity.
+    const text = JSON.stringify({ ...entry, params: { delta: 0 } });
+    expect(await loadText(text.replace('"delta":0', '"delta":1e999'))).toBeNull();
+    for (const params of [{ delta: '1' }, [], null, undefined]) {
+      expect(await loadWith({ params }), JSON.stringify(params)).toBeNull();
+    }
+  });
+
+  it('refuses a point count that is missing, fractional, negative or past the limit', async () => {
+    const { loadWith } = await entryOf(true);
+    for (const n of [undefined, '4', 4.5, -4, 4_000_001]) {
+      expect(await loadWith({ n }), String(n)).toBeNull();
+    }
+    // A count that does not match the points.
+    expect(await loadWith({ n: 3 })).toBeNull();
+    expect(await loadWith({ n: 5 })).toBeNull();
+  });
+
+  it('reads an empty drawing, which has no points to refuse', async () => {
+    const { loadWith } = await entryOf(false);
+    expect((await loadWith({ n: 0, raw: '' }))?.points).toEqual(new Float64Array(0));
+  });
+
+  it('refuses points that are not base64url, not deflate, missing, or not finite', async () => {
+    const { loadWith } = await entryOf(true);
+    expect(await loadWith({ pts: 'not*base64' })).toBeNull();
+    expect(await loadWith({ pts: '____' })).toBeNull();
+    expect(await loadWith({ pts: undefined })).toBeNull();
+    const raw = await entryOf(false);
+    expect(await raw.loadWith({ raw: 'not*base64' })).toBeNull();
+    expect(await raw.loadWith({ raw: 17 })).toBeNull();
+    const withNaN = Float64Array.of(0, 0, 1, 0, 1, NaN, 0, 1);
+    const bytes = new Uint8Array(withNaN.buffer);
+    expect(await raw.loadWith({ raw: Buffer.from(bytes).toString('base64url') })).toBeNull();
+  });
+
+  it('lists an example saved by name with its name, and points without one', async () => {
+    const storage = new MapStorage();
+    const store = storeOn(storage);
+    await saved(store, { example: 'blob', algorithm: 'crust', params: {} });
+    await saved(store, square);
+    const [points, example] = store.list();
+    expect(example).toMatchObject({ example: 'blob', points: 0, algorithm: 'crust' });
+    expect(points).not.toHaveProperty('example');
+    expect(points.points).toBe(4);
+  });
+
+  it('leaves damaged entries out of the list', async () => {
+    const storage = new MapStorage();
+    const store = storeOn(storage);
+    const { ref } = await saved(store, square);
+    storage.setItem(DrawingStore.keyOf('broken'), 'not json');
+    storage.setItem(DrawingStore.keyOf('no-algorithm'), '{"params":{},"ex":"blob"}');
+    storage.setItem('another app', '{"alg":"cncur","params":{},"ex":"blob"}');
+    expect(store.list().map((d) => d.id)).toEqual([ref.id]);
+  });
+
+  it('lists drawings saved in the same millisecond in one order, by id', async () => {
+    const storage = new MapStorage();
+    const store = new DrawingStore(storage, () => 5000);
+    const ids: string[] = [];
+    for (let k = 0; k < 4; ++k) ids.push((await saved(store, { ...square, params: { k } })).ref.id);
+    expect(new Set(ids).size).toBe(4);
+    expect(store.list().map((d) => d.id)).toEqual([...ids].sort());
+  });
+
+  it('gives a new drawing an id of its own even when time and random digits repeat', async () => {
+    const storage = new MapStorage();
+    const store = new DrawingStore(storage, () => 5000);
+    const random = vi.spyOn(Math, 'random');
+    try {
+      random.mockReturnValueOnce(0.5).mockReturnValueOnce(0.5).mockReturnValueOnce(0.25);
+      const first = await saved(store, square);
+      const second = await saved(store, { ...square, algorithm: 'crust' });
+      expect(second.ref.id).not.toBe(first.ref.id);
+      expect((await store.load(first.ref.id))?.state.algorithm).toBe('cncur');
+    } finally {
+      random.mockRestore();
+    }
+  });
+
+  it('drops a state whose save was overtaken while it was compressed', async () => {
+    const storage = new MapStorage();
+    const store = storeOn(storage);
+    expect(await store.save(null, square, () => false)).toEqual({ outcome: 'superseded' });
+    expect(storage.length).toBe(0);
+  });
+
+  it('refuses a drawing too large for the storage', () => {
+    // 300,000 points written as they are (as a closing tab does): 6.4 M characters, past
+    // the 4.5 M the storage is given.
+    let seed = 1;
+    const points = Float64Array.from(
+      { length: 600_000 },
+      () => (seed = (seed * 48271) % 2147483647),
+    );
+    const state = { points, algorithm: 'cncur', params: {} };
+    const storage = new MapStorage();
+    const store = storeOn(storage);
+    expect(store.saveNow(null, state)).toEqual({ outcome: 'too-large' });
+    expect(storage.length).toBe(0);
+  });
+
+  it('drops a damaged entry of earlier versions instead of taking it over', () => {
+    const storage = new MapStorage();
+    storage.setItem(legacyAutosaveKey, '{"params":{}}');
+    expect(storeOn(storage).list()).toEqual([]);
+    expect(storage.length).toBe(0);
   });
 });
