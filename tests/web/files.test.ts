@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   checkFileSize,
+  decodeText,
   exportJSON,
   exportSVG,
   exportXY,
@@ -382,5 +383,52 @@ describe('export: the exact files written', () => {
     expect(exportSVG(new Float64Array(0), null, colours)).toContain(
       'width="1040" height="1040" viewBox="0 0 1040.00 1040.00"',
     );
+  });
+});
+
+describe('point file text', () => {
+  it('is UTF-16 only after a whole byte-order mark, else UTF-8', () => {
+    const utf16le = Uint8Array.of(0xff, 0xfe, 0x31, 0, 0x20, 0, 0x32, 0);
+    expect(decodeText(utf16le)).toBe('1 2');
+    expect(decodeText(Uint8Array.of(0xfe, 0xff, 0, 0x31, 0, 0x20, 0, 0x32))).toBe('1 2');
+    // Half a mark is a byte UTF-8 cannot read, not a switch of encoding.
+    for (const bytes of [
+      [0xff, 0x31, 0x20, 0x32],
+      [0x31, 0xfe, 0x20, 0x32],
+      [0xfe, 0x31, 0x20, 0x32],
+      [0x31, 0xff, 0x20, 0x32],
+    ]) {
+      const text = decodeText(Uint8Array.from(bytes));
+      expect(text.replace('\ufffd', ''), bytes.join(' ')).toBe('1 2');
+    }
+  });
+
+  it('drops a byte-order mark left in the text', () => {
+    expect(pts('\uFEFF1 2\n')).toEqual([1, 2]);
+    expect(pts('\uFEFFx,y\n1,2\n', 'a.csv')).toEqual([1, 2]);
+  });
+
+  it('is binary with a single NUL anywhere in its first 4 KiB', () => {
+    expect(errorOf('nul.xy', '1 2\n'.repeat(200) + '\0').message).toBe(
+      'nul.xy: this is a binary file, not a text point list',
+    );
+  });
+
+  it('is judged text or binary by its first 4 KiB: damage past them is named by its line', () => {
+    const e = errorOf('tail.xy', '1 2\n'.repeat(1100) + '\x01'.repeat(400));
+    expect(e.line).toBe(1101);
+  });
+});
+
+describe('indexed (N 2 0 0) files', () => {
+  it('take attribute columns and a marker column after x and y', () => {
+    expect(pts('2 2 1 1\n0 1 2 9 0\n1 3 4 9 1\n', 'a.node')).toEqual([1, 2, 3, 4]);
+    expect(errorOf('a.node', '1 2 1 0\n0 1 2\n').message).toBe(
+      'a.node:2: expected 4 values (index x y…), found 3',
+    );
+  });
+
+  it('skip comments and blank lines among the points', () => {
+    expect(pts('2 2 0 0\n# first\n0 1 2\n\n1 3 4\n', 'a.node')).toEqual([1, 2, 3, 4]);
   });
 });
