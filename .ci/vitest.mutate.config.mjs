@@ -9,6 +9,10 @@ export default mergeConfig(
   base,
   defineConfig({
     test: {
+      // A mutant that leaves a promise pending makes its test wait for the timeout; the
+      // tests take well under a second each here, so 10 s is ample and keeps such
+      // mutants from costing half a minute each. (Tests that name a timeout keep it.)
+      testTimeout: 10_000,
       exclude: [
         'tests/web/heap.test.ts',
         'tests/web/cli_parity.test.ts',
