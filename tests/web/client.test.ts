@@ -341,3 +341,120 @@ describe('RecurveClient', () => {
     expect(states).toEqual([true, false]);
   });
 });
+
+describe('RecurveClient: ending, failing and what a request carries', () => {
+  it('settles everything outstanding as superseded on dispose, and ends the worker', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const states: boolean[] = [];
+    client.onBusyChange = (b) => states.push(b);
+    const scored = client.reconstruct(xy(2), options, { truth: Uint32Array.of(0, 1) });
+    w.answer(w.received[0].id, 2);
+    const outcome = await scored;
+    const running = client.reconstruct(xy(2), options);
+    const waiting = client.reconstruct(xy(2), options, { channel: 'table' });
+    client.dispose();
+    expect(w.terminated).toBe(true);
+    expect(await running).toEqual({ status: 'superseded' });
+    expect(await waiting).toEqual({ status: 'superseded' });
+    expect(outcome.status === 'done' && (await outcome.score)).toBeNull();
+    expect(states.at(-1)).toBe(false);
+  });
+
+  it('fails everything outstanding and every later request when the worker crashes', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const scored = client.reconstruct(xy(2), options, { truth: Uint32Array.of(0, 1) });
+    w.answer(w.received[0].id, 2);
+    const outcome = await scored;
+    const running = client.reconstruct(xy(2), options);
+    const waiting = client.reconstruct(xy(2), options, { channel: 'table' });
+    const cases = client.dataset(1);
+    let prevented = false;
+    w.onerror!({
+      message: 'out of memory',
+      preventDefault: () => (prevented = true),
+    } as ErrorEvent);
+    expect(prevented).toBe(true);
+    const message = 'the reconstruction worker failed: out of memory';
+    await expect(running).rejects.toThrow(message);
+    await expect(waiting).rejects.toThrow(message);
+    await expect(cases).rejects.toThrow(message);
+    if (outcome.status !== 'done') throw new Error('expected a result');
+    await expect(outcome.score).rejects.toThrow(message);
+    await expect(client.reconstruct(xy(2), options)).rejects.toThrow(message);
+    await expect(client.dataset(1)).rejects.toThrow(message);
+
+    const other = new FakeWorker();
+    const silent = RecurveClient.open(fakeAlgorithms, () => other);
+    other.onerror!({ message: '' } as ErrorEvent);
+    await expect(silent.started).rejects.toThrow('the reconstruction worker failed: unknown error');
+    await silent.booted;
+  });
+
+  it('is booted by the worker’s first message, before its core is ready', async () => {
+    const w = new FakeWorker();
+    const client = RecurveClient.open(fakeAlgorithms, () => w);
+    let booted = false;
+    void client.booted.then(() => (booted = true));
+    await Promise.resolve();
+    expect(booted).toBe(false);
+    w.reply({ kind: 'booting' });
+    await client.booted;
+    let started = false;
+    void client.started.then(() => (started = true));
+    await Promise.resolve();
+    expect(started).toBe(false);
+  });
+
+  it('copies the options it sends, and asks for stages only when wanted', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const params = { delta: 1.5 };
+    void client.reconstruct(xy(2), { algorithm: 'cncur', params, stages: false });
+    params.delta = 3;
+    expect(w.received[0].options).toEqual({ algorithm: 'cncur', params: { delta: 1.5 } });
+    expect(w.received[0].delaunay).toBe(false);
+    w.answer(w.received[0].id, 2);
+    void client.reconstruct(xy(2), { algorithm: 'cncur', stages: true }, { delaunay: true });
+    expect(w.received[1].options).toEqual({ algorithm: 'cncur', params: {}, stages: true });
+    expect(w.received[1].delaunay).toBe(true);
+  });
+
+  it('runs the main channel first when several wait', async () => {
+    const { client, workers } = await startClient();
+    const w = workers[0];
+    const first = client.reconstruct(xy(1), options, { channel: 'table' });
+    const table = client.reconstruct(xy(2), options, { channel: 'table' });
+    const compare = client.reconstruct(xy(3), options, { channel: 'compare' });
+    const main = client.reconstruct(xy(4), options);
+    // The first is running (and now stale); the rest wait, main to go next.
+    expect(w.received.map((r) => r.xy.length / 2)).toEqual([1]);
+    w.answer(w.received[0].id, 1);
+    expect(await first).toEqual({ status: 'superseded' });
+    expect(w.received.map((r) => r.xy.length / 2)).toEqual([1, 4]);
+    w.answer(w.received[1].id, 4);
+    expect((await main).status).toBe('done');
+    expect(w.received.map((r) => r.xy.length / 2)).toEqual([1, 4, 2]);
+    w.answer(w.received[2].id, 2);
+    w.answer(w.received[3].id, 3);
+    expect((await table).status).toBe('done');
+    expect((await compare).status).toBe('done');
+  });
+
+  it('times a run from when the worker can start it, and ignores replies it did not ask for', async () => {
+    let now = 100;
+    const w = new FakeWorker();
+    const client = RecurveClient.open(fakeAlgorithms, () => w, { now: () => now });
+    const pending = client.reconstruct(xy(2), options);
+    now = 400;
+    w.ready();
+    await client.started;
+    now = 450;
+    w.answer(9999, 2);
+    w.reply({ kind: 'score', id: 9999, score: null, message: null });
+    w.answer(w.received[0].id, 2);
+    const outcome = await pending;
+    expect(outcome.status === 'done' && outcome.elapsedMs).toBe(50);
+  });
+});
