@@ -11,7 +11,8 @@ import type { Engine } from '../../web/src/core/engine';
 import { loadEngine } from './wasmModule';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
-const cli = join(root, 'build/native/recurve');
+// RECURVE_CLI names another build of the CLI (as in the other tests that run it).
+const cli = process.env.RECURVE_CLI ?? join(root, 'build/native/recurve');
 const realDir = join(root, 'tests/data/real');
 
 let engine: Engine;
