@@ -373,7 +373,7 @@ describe('RecurveClient: ending, failing and what a request carries', () => {
     let prevented = false;
     w.onerror!({
       message: 'out of memory',
-      preventDefault: () => (prevented = true),
+      preventDefault: () => void (prevented = true),
     } as ErrorEvent);
     expect(prevented).toBe(true);
     const message = 'the reconstruction worker failed: out of memory';

@@ -71,7 +71,10 @@ describe('SessionClient', () => {
     const crashing = new HandWorker();
     const crashed = SessionClient.start(() => crashing);
     let prevented = false;
-    crashing.onerror!({ message: 'boom', preventDefault: () => (prevented = true) } as ErrorEvent);
+    crashing.onerror!({
+      message: 'boom',
+      preventDefault: () => void (prevented = true),
+    } as ErrorEvent);
     await expect(crashed).rejects.toThrow('the session worker failed: boom');
     expect(prevented).toBe(true);
 
