@@ -87,15 +87,18 @@ if(EMSCRIPTEN)
   target_compile_options(recurve_core PUBLIC -O3 -fwasm-exceptions)
 
   file(GLOB RECURVE_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cpp/wasm/*.cpp)
-  # The wasm has a size budget (300 KB gzipped). The code off the reconstruction path
-  # (datasets, metrics, benchmarks, the bindings' conversions) is compiled for size, and
-  # the link optimises for size (-Os: binaryen's passes; the C++ is still -O3). Measured
-  # against -O3 throughout: 12 KB smaller gzipped, reconstructions about 1.5% slower.
-  # So are SIG-connect2D (there to compare with; measured 47 against 49 ms at 2e4 points)
-  # and the stray-point rule (off by default). Not OTR or alpha: for size, OTR ran 13x and
-  # alpha 2.5x slower.
+  # The wasm has a size budget (300 KB gzipped, as .ci/pack.mjs measures it). The code off
+  # the reconstruction path (datasets, metrics, benchmarks, file reading, the bindings'
+  # conversions) is compiled for size, and the link optimises for size (-Oz: binaryen's
+  # passes; the C++ is still -O3). So are SIG-connect2D (there to compare with; 47 against
+  # 49 ms at 2e4 points), Crust, NN-Crust and the stray-point rule. The link at -Oz rather
+  # than -Os saved 5 KB and costs about 5% (CNCUR and auto at 1e5 in Node) and 27% on OTR.
+  # Not OTR's or alpha's C++: for size, OTR ran 13x and alpha 2.5x slower; nor CNCUR's or
+  # the registry's (23% and 10% slower for 1.3 KB each).
+  file(GLOB RECURVE_IO_SOURCES CONFIGURE_DEPENDS ${RECURVE_SRC}/io/*.cpp)
   set_source_files_properties(
-    ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_SRC}/algorithms/stray_points.cpp
+    ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_IO_SOURCES}
+    ${RECURVE_SRC}/algorithms/stray_points.cpp
     ${RECURVE_SRC}/algorithms/sig/sig_connect2d.cpp ${RECURVE_SRC}/algorithms/sig/region.cpp
     ${RECURVE_SRC}/algorithms/crust.cpp ${RECURVE_SRC}/algorithms/nn_crust.cpp
     PROPERTIES COMPILE_OPTIONS -Oz)
@@ -104,7 +107,7 @@ if(EMSCRIPTEN)
   recurve_target(recurve_wasm)
   set_target_properties(recurve_wasm PROPERTIES OUTPUT_NAME recurve SUFFIX .mjs)
   target_link_options(recurve_wasm PRIVATE
-    -Os -fwasm-exceptions --bind
+    -Oz -fwasm-exceptions --bind
     -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sMODULARIZE=1 -sEXPORT_ES6=1
     -sENVIRONMENT=web,worker -sEXPORT_NAME=createRecurveModule
     -sEXPORTED_RUNTIME_METHODS=[] -sFILESYSTEM=0)
