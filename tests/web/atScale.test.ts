@@ -6,17 +6,8 @@
 import { describe, expect, it } from 'vitest';
 import { maxTruthEdges, parseCaseJSON } from '../../web/src/io/caseFiles';
 import { findExample } from '../../web/src/editor/examples';
-import { FileFormatError, parsePointFile } from '../../web/src/io/files';
-
-function errorOf(name: string, text: string): FileFormatError {
-  try {
-    parsePointFile(name, text);
-  } catch (error) {
-    expect(error).toBeInstanceOf(FileFormatError);
-    return error as FileFormatError;
-  }
-  throw new Error('expected an error');
-}
+import { parsePointFile } from '../../web/src/io/files';
+import { pointFileError as errorOf } from './fixtures/pointFileErrors';
 
 describe("the core's point limit, checked while reading", () => {
   it('refuses the 4,000,001st point of a file on its line, before anything is imported', () => {

@@ -9,6 +9,7 @@ import {
   maxFileBytes,
   parsePointFile,
 } from '../../web/src/io/files';
+import { pointFileError as errorOf } from './fixtures/pointFileErrors';
 
 // The part of exportJSON's document these tests read.
 interface CurveDocument {
@@ -18,16 +19,6 @@ interface CurveDocument {
 }
 
 const pts = (text: string, name = 'a.xy') => Array.from(parsePointFile(name, text).xy);
-
-function errorOf(name: string, text: string): FileFormatError {
-  try {
-    parsePointFile(name, text);
-  } catch (error) {
-    expect(error).toBeInstanceOf(FileFormatError);
-    return error as FileFormatError;
-  }
-  throw new Error('expected an error');
-}
 
 describe('point file import', () => {
   it("refuses a point past the core's coordinate limit, naming the file, line and point", () => {

@@ -1,8 +1,7 @@
 // The incremental session through the real wasm module and its TS wrapper: after every
 // random edit the result equals a fresh reconstruct() of the live points in id order, and
 // changes() is the exact difference between two calls.
-import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { Engine } from '../../web/src/core/engine';
+import { describe, expect, it } from 'vitest';
 import { RecurveError } from '../../web/src/core/errors';
 import type { EdgeChanges, Session } from '../../web/src/core/session';
 import { SessionClient } from '../../web/src/core/sessionClient';
@@ -11,22 +10,10 @@ import { diffSortedPairs, SessionHost } from '../../web/src/core/sessionHost';
 import type { ReconstructOptions } from '../../web/src/core/types';
 import { InProcessWorker } from './inProcessWorker';
 import { random } from './shapes';
-import { loadEngine, loadNodeModule } from './wasmModule';
+import { useEngineSessions } from './fixtures/engineSessions';
+import { loadNodeModule } from './wasmModule';
 
-let engine: Engine;
-beforeAll(async () => {
-  engine = await loadEngine();
-});
-
-const open: Session[] = [];
-function createSession(options: ReconstructOptions): Session {
-  const session = engine.createSession(options);
-  open.push(session);
-  return session;
-}
-afterEach(() => {
-  for (const session of open.splice(0)) session.dispose();
-});
+const { engine, createSession } = useEngineSessions();
 
 function pairs(flat: Uint32Array): string[] {
   const out: string[] = [];
@@ -40,7 +27,7 @@ type Points = Map<number, [number, number]>;
 function expectMatchesFromScratch(session: Session, points: Points, context: string): void {
   const ids = [...points.keys()].sort((a, b) => a - b);
   const xy = new Float64Array(ids.flatMap((id) => points.get(id)!));
-  const expected = engine.reconstruct(xy, session.options);
+  const expected = engine().reconstruct(xy, session.options);
   const got = session.result();
   const mapped = Uint32Array.from(expected.edges, (i) => ids[i]);
   expect(pairs(got.edges), context).toEqual(pairs(mapped));
@@ -50,7 +37,7 @@ function expectMatchesFromScratch(session: Session, points: Points, context: str
   ).toEqual(expected.polylines.map((p) => [p.closed, Array.from(p.indices, (i) => ids[i])]));
   expect(got.stats.points, context).toBe(expected.stats.points);
   expect(got.stats.duplicatesMerged, context).toBe(expected.stats.duplicatesMerged);
-  const delaunay = Uint32Array.from(engine.delaunayEdges(xy), (i) => ids[i]);
+  const delaunay = Uint32Array.from(engine().delaunayEdges(xy), (i) => ids[i]);
   expect(new Set(pairs(session.delaunayEdges())), context).toEqual(new Set(pairs(delaunay)));
 }
 
@@ -189,7 +176,7 @@ describe('session over the wasm module', () => {
     expect(() => session.move(0, Infinity, 0)).toThrow(RecurveError);
     expect(() => session.remove([1, 1])).toThrow(/listed twice/);
     expect(() => session.setOptions({ algorithm: 'nope' })).toThrow(RecurveError);
-    expect(() => engine.createSession({ algorithm: 'cncur', params: { delta: 0.1 } })).toThrow(
+    expect(() => engine().createSession({ algorithm: 'cncur', params: { delta: 0.1 } })).toThrow(
       RecurveError,
     );
     expect(session.options.algorithm).toBe('cncur');
@@ -234,17 +221,17 @@ describe('session over the wasm module', () => {
   });
 
   it('frees the core session on dispose, and refuses calls afterwards', () => {
-    const first = engine.createSession({ algorithm: 'cncur' });
+    const first = engine().createSession({ algorithm: 'cncur' });
     first.insert(new Float64Array(20000).map(() => Math.random()));
     first.dispose();
-    const heap = engine.heapBytes();
+    const heap = engine().heapBytes();
     for (let k = 0; k < 30; ++k) {
-      const session = engine.createSession({ algorithm: 'cncur' });
+      const session = engine().createSession({ algorithm: 'cncur' });
       session.insert(new Float64Array(20000).map(() => Math.random()));
       session.dispose();
     }
     // 30 sessions of 10,000 points would need tens of megabytes if none were freed.
-    expect(engine.heapBytes()).toBe(heap);
+    expect(engine().heapBytes()).toBe(heap);
     first.dispose();
     expect(first.disposed).toBe(true);
     expect(() => first.insert(new Float64Array([0, 0]))).toThrow(/disposed/);
@@ -267,7 +254,7 @@ describe('sessions in a worker (protocol, host and client)', () => {
   });
 
   it('reports a failing edit with its index after applying the ones before it', () => {
-    const host = new SessionHost(engine);
+    const host = new SessionHost(engine());
     const { reply } = host.handle({
       kind: 'session',
       id: 1,
@@ -292,7 +279,7 @@ describe('sessions in a worker (protocol, host and client)', () => {
 
   it('drives a session through the client: ids at once, coalesced drags, changes that add up', async () => {
     let worker: InProcessWorker | null = null;
-    const client = await SessionClient.start(() => (worker = new InProcessWorker(engine)));
+    const client = await SessionClient.start(() => (worker = new InProcessWorker(engine())));
     const remote = client.open({ algorithm: 'cncur' });
     const known = new Set<string>();
     let replies = 0;
@@ -330,7 +317,7 @@ describe('sessions in a worker (protocol, host and client)', () => {
     expect([...known].sort()).toEqual(pairs(full!).sort());
     // The same as reconstructing the page's final points from scratch.
     const order = [...points.keys()].sort((a, b) => a - b);
-    const fresh = engine.reconstruct(new Float64Array(order.flatMap((id) => points.get(id)!)), {
+    const fresh = engine().reconstruct(new Float64Array(order.flatMap((id) => points.get(id)!)), {
       algorithm: 'cncur',
     });
     expect(pairs(full!)).toEqual(pairs(Uint32Array.from(fresh.edges, (i) => order[i])));

@@ -2,27 +2,11 @@
 // results against reconstruct()): moveMany's pairing of ids and points, what info()
 // reports of the last edit, options that cannot be changed from outside, and every call
 // after dispose() refused.
-import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import type { Engine } from '../../web/src/core/engine';
+import { describe, expect, it } from 'vitest';
 import { RecurveError } from '../../web/src/core/errors';
-import type { Session } from '../../web/src/core/session';
-import type { ReconstructOptions } from '../../web/src/core/types';
-import { loadEngine } from './wasmModule';
+import { useEngineSessions } from './fixtures/engineSessions';
 
-let engine: Engine;
-beforeAll(async () => {
-  engine = await loadEngine();
-});
-
-const open: Session[] = [];
-function createSession(options: ReconstructOptions): Session {
-  const session = engine.createSession(options);
-  open.push(session);
-  return session;
-}
-afterEach(() => {
-  for (const session of open.splice(0)) session.dispose();
-});
+const { engine, createSession } = useEngineSessions();
 
 /** A circle of n points, as flat coordinates. */
 function circle(n: number): Float64Array {
@@ -121,7 +105,7 @@ describe('Session', () => {
   });
 
   it('refuses every call after dispose(), and a second dispose() is harmless', () => {
-    const session = engine.createSession({ algorithm: 'cncur' });
+    const session = engine().createSession({ algorithm: 'cncur' });
     session.insert(circle(6));
     expect(session.disposed).toBe(false);
     session.dispose();
