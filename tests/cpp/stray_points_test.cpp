@@ -194,6 +194,24 @@ TEST(StrayPoints, AScatterAroundNoisyCurvesIsNotTakenForTheirNoise) {
   EXPECT_EQ(r.polylines.size(), 2u);
 }
 
+TEST(StrayPoints, TheCurvesAreWhatTheyWouldBeWithoutTheStrayPoints) {
+  // The scatter is appended, so the curve samples keep their indices in both runs. A few
+  // scatter points may chain into a sparse curve of their own (as seed 4's do, at twenty
+  // times the curves' spacing); the curves' own edges must be those of the curves alone.
+  for (const double noise : {0.0, 0.3})
+    for (const unsigned seed : {4u, 6u}) {
+      const std::vector<Point> pts = curvesInAScatter(2, 1000, noise, 200, seed);
+      std::vector<Edge> curveEdges;
+      for (const Edge& e : withOutliers(pts).edges)
+        if (e.second < 2000) curveEdges.push_back(e);
+      const Result alone = withOutliers({pts.begin(), pts.begin() + 2000});
+      EXPECT_TRUE(alone.outliers.empty());
+      EXPECT_EQ(curveEdges, alone.edges) << noise << " " << seed;
+    }
+  const std::vector<Point> pts = circleWith({{1.6, 0.2}, {1.62, 0.21}, {0, 1 - 4.5 * kSpacing}});
+  EXPECT_EQ(withOutliers(pts).edges, withOutliers(test::circle(120)).edges);
+}
+
 TEST(StrayPoints, DoNotDependOnInputOrderRotationOrScale) {
   const std::vector<Point> pts =
       circleWith({{1.6, 0.2}, {1.62, 0.21}, {-1.5, 0.7}, {0, 1 - 4.5 * kSpacing}});

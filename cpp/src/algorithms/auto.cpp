@@ -403,15 +403,20 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
                    {}, {}, std::move(marked));
   }
   if (strays.empty()) return runCurves(g, mode, stages);
-  // The rest as a triangulation of its own: the stray points' Delaunay edges are gone, and
-  // the curves' neighbourhoods are what they would be without them.
-  std::vector<char> isStray(g.vertexCount(), 0);
-  for (const std::uint32_t v : strays) isStray[v] = 1;
+  // The curves are read from the Delaunay graph with the stray points and their edges taken
+  // out, not from a new triangulation of the rest. Taking a point out of a triangulation
+  // only adds edges inside its star, across the empty space it leaves; a stray point is
+  // more than its reach from every curve, so what is added there spans that space, and the
+  // clean rule, which joins samples at their own spacing, does not take it. (On every case
+  // of seeds 1 to 8 and on the vendored real sets the edges are the same as with a new
+  // triangulation.) A new triangulation would cost as much as the first one on samples
+  // along a curve, whose near co-circular fans need exact in-circle tests.
+  std::vector<char> keep(g.vertexCount(), 1);
+  for (const std::uint32_t v : strays) keep[v] = 0;
   std::vector<std::uint32_t> kept;
-  std::vector<Point> points;
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
-    if (!isStray[v]) kept.push_back(v), points.push_back(g.points[v]);
-  const DelaunayGraph part = triangulate(points, false, VertexOrder::spatial);
+    if (keep[v]) kept.push_back(v);
+  const DelaunayGraph part = withoutVertices(g, keep);
   StageRecorder partStages;
   AlgorithmOutput out = runCurves(part, mode, stages ? &partStages : nullptr);
   toWhole(part, kept, out.edges);

@@ -189,20 +189,10 @@ std::size_t delaunayOnly(const std::vector<Point>& points) {
   return dt.number_of_vertices();
 }
 
-DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, VertexOrder order) {
-  if (allCollinear(points)) return collinearGraph(points, order);
-  DelaunayGraph g;
-  Triangulation dt;
-  {
-    auto input = cgalPoints(points);
-    dt.insert(input.begin(), input.end());
-  }
-  if (order == VertexOrder::spatial) {
-    numberSpatially(points, dt, g);
-  } else {
-    numberByInput(points, dt, g);
-  }
-  g.duplicates = points.size() - g.points.size();
+namespace {
+
+// Edges, adjacency and (when asked) triangles of a numbered triangulation.
+void readTriangulation(Triangulation& dt, bool withTriangles, DelaunayGraph& g) {
   g.dimension = dt.dimension();
   const std::size_t m = g.points.size();
 
@@ -228,6 +218,45 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, 
           {f->neighbor(0)->info(), f->neighbor(1)->info(), f->neighbor(2)->info()});
     }
   }
+}
+
+}  // namespace
+
+DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, VertexOrder order) {
+  if (allCollinear(points)) return collinearGraph(points, order);
+  DelaunayGraph g;
+  Triangulation dt;
+  {
+    auto input = cgalPoints(points);
+    dt.insert(input.begin(), input.end());
+  }
+  if (order == VertexOrder::spatial) {
+    numberSpatially(points, dt, g);
+  } else {
+    numberByInput(points, dt, g);
+  }
+  g.duplicates = points.size() - g.points.size();
+  readTriangulation(dt, withTriangles, g);
+  return g;
+}
+
+DelaunayGraph withoutVertices(const DelaunayGraph& whole, const std::vector<char>& keep) {
+  constexpr std::uint32_t kGone = static_cast<std::uint32_t>(-1);
+  std::vector<std::uint32_t> id(whole.vertexCount(), kGone);
+  std::vector<Point> points;
+  for (std::uint32_t v = 0; v < whole.vertexCount(); ++v)
+    if (keep[v])
+      id[v] = static_cast<std::uint32_t>(points.size()), points.push_back(whole.points[v]);
+  if (whole.dimension < 2 || allCollinear(points))
+    return collinearGraph(points, VertexOrder::spatial);
+  DelaunayGraph g;
+  g.points = std::move(points);
+  g.inputIndex.resize(g.points.size());
+  std::iota(g.inputIndex.begin(), g.inputIndex.end(), 0u);
+  g.dimension = 2;
+  for (const auto& [a, b] : whole.edges)
+    if (id[a] != kGone && id[b] != kGone) g.edges.emplace_back(id[a], id[b]);
+  buildAdjacency(g);
   return g;
 }
 

@@ -52,6 +52,11 @@ struct DelaunayGraph {
 DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles,
                           VertexOrder order = VertexOrder::input);
 
+// `g` with the vertices for which keep[v] is not set, and their edges, taken out: a
+// subgraph of the kept points' Delaunay triangulation, renumbered in g's id order
+// (inputIndex gives each vertex's rank among the kept ones).
+DelaunayGraph withoutVertices(const DelaunayGraph& g, const std::vector<char>& keep);
+
 // The vertex ids sorted by inputIndex (the identity for VertexOrder::input), for steps
 // whose result depends on the order they visit vertices in.
 std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g);
