@@ -45,6 +45,9 @@ struct Floor {
   double noise;
   double exactPercent;
   double topologyPercent;
+  // Outliers left with no edge over all, and points left with no edge that are outliers.
+  double outlierRecall = 1;
+  double outlierPrecision = 1;
 };
 
 void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
@@ -59,12 +62,16 @@ void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
                  std::to_string(floor.noise));
     EXPECT_GE(row->exactPercent, floor.exactPercent);
     EXPECT_GE(row->topologyPercent, floor.topologyPercent);
+    EXPECT_GE(row->outlierRecall, floor.outlierRecall);
+    EXPECT_GE(row->outlierPrecision, floor.outlierPrecision);
   }
 }
 
 TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
   // Measured: every clean class 100% exact (crossings too, where the best single
-  // algorithm, sigdt, has 77.8%); noisy topology 100 / 100 / 75% at the three levels.
+  // algorithm, sigdt, has 77.8%); noisy topology 100 / 100 / 75% at the three levels;
+  // with outliers, all of them left out and only they, curves 91.7% exact and 95.8% right
+  // in topology, as on the same cases without their outliers.
   expectFloors(1, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
@@ -74,6 +81,9 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 40, 93},
                    {"noise", 0.03, 0, 70},
+                   {"outliers", 0, 100, 100},
+                   {"outliers", 0.003, 83, 91},
+                   {kAllWithOutliers, 0, 91, 95},
                    {kAllClean, 0, 100, 100},
                    {kAllNoisy, 0, 45, 89}});
 }
@@ -81,6 +91,7 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
   // Measured at seed 2: clean 100% exact, noisy topology 100 / 93.8 / 75%. (Seeds 3 to 6,
   // never tuned on, give the same clean figures and 93.8, 93.8, 93.8 and 100% at 0.01.)
+  // With outliers: all left out and only they, curves 95.8% exact and right in topology.
   expectFloors(2, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
@@ -90,6 +101,9 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 30, 90},
                    {"noise", 0.03, 0, 70},
+                   {"outliers", 0, 100, 100},
+                   {"outliers", 0.003, 91, 91},
+                   {kAllWithOutliers, 0, 95, 95},
                    {kAllClean, 0, 100, 100},
                    {kAllNoisy, 0, 40, 87}});
 }
@@ -250,6 +264,21 @@ TEST(Auto, AClosedCurveStaysClosedAcrossAGapAimedAtFromBothSides) {
     }
 }
 
+// A circle of n even samples with sample 0 left out and a sample added halfway along each
+// end edge, the first of them moved inward by `inward` of the radius: that end's last edge
+// then turns by more than 30 degrees into the gap, as noise makes it do.
+std::vector<Point> loopWithAGap(int n, double inward) {
+  const double pi = 3.14159265358979323846, step = 2 * pi / n;
+  auto at = [&](double i) { return Point{std::cos(i * step), std::sin(i * step)}; };
+  const double mid = (1 - inward) * std::cos(step / 2);
+  std::vector<Point> pts{at(1), {mid * std::cos(1.5 * step), mid * std::sin(1.5 * step)}};
+  for (int i = 2; i < n - 1; ++i) pts.push_back(at(i));
+  const double half = std::cos(step / 2);
+  pts.push_back({half * std::cos((n - 1.5) * step), half * std::sin((n - 1.5) * step)});
+  pts.push_back(at(n - 1));
+  return pts;
+}
+
 // A fixed pseudo-random value in [-1, 1] for sample i, the same on every platform's libm
 // to far better than the offsets need.
 double jitter(int i) {
@@ -307,6 +336,37 @@ void everyPlacement(const std::vector<Point>& pts, Check expect) {
                      ", order " + std::to_string(seed));
         expect(runAuto(test::shuffle(placed(pts, turn, scale), seed).points));
       }
+}
+
+TEST(Auto, ALoopStaysClosedWhereNoiseTurnsAnEndByUpTo60Degrees) {
+  // 17 samples: one end's last edge turns by 50 degrees into a gap of about two spacings
+  // (the other by 32), within the 60 a curve sampled at epsilon < 1/2 may turn.
+  const std::vector<Point> pts = loopWithAGap(17, 0.06);
+  everyPlacement(pts, [&](const Result& r) {
+    ASSERT_EQ(r.polylines.size(), 1u);
+    EXPECT_TRUE(r.polylines[0].closed);
+    EXPECT_EQ(r.edges.size(), pts.size());
+  });
+}
+
+TEST(Auto, AHairpinsEndsAcrossAGapOfTwoSpacingsStayOpen) {
+  // Two parallel strokes 1.9 spacings apart, joined by a half circle at one end, with a
+  // sample added half a spacing in from each open end: the ends are Delaunay neighbours
+  // under two spacings apart that their spheres of influence do not join, and each turns
+  // by 90 degrees into the gap.
+  const double pi = 3.14159265358979323846, h = 0.1, r = 0.95 * h;
+  std::vector<Point> pts{{0, r}, {0.5 * h, r}};
+  for (int i = 1; i < 12; ++i) pts.push_back({i * h, r});
+  for (int i = 1; i < 3; ++i)
+    pts.push_back({11 * h + r * std::sin(i * pi / 3), r * std::cos(i * pi / 3)});
+  for (int i = 11; i >= 1; --i) pts.push_back({i * h, -r});
+  pts.push_back({0.5 * h, -r});
+  pts.push_back({0, -r});
+  everyPlacement(pts, [&](const Result& r) {
+    ASSERT_EQ(r.polylines.size(), 1u);
+    EXPECT_FALSE(r.polylines[0].closed);
+    EXPECT_EQ(r.edges.size(), pts.size() - 1);
+  });
 }
 
 TEST(Auto, ATinyLoopBesideANoisyOpenCurveJoinsItsEnd) {

@@ -44,6 +44,11 @@ constexpr std::uint32_t kMinLoopSamples = 7;
 // rule turns far less per sample.
 constexpr double kStraightCos = -0.8660254037844386;  // cos(150 degrees)
 
+// A loop's two ends are one curve's when each end's last edge turns by at most 60 degrees
+// into the gap: a curve sampled at epsilon < 1/2 turns by at most 2 arcsin(epsilon) = 60
+// degrees from one chord to the next.
+constexpr double kLoopEndCos = -0.5;  // cos(120 degrees)
+
 // The cosine of the angle at v between the directions to p and q (-1: straight through).
 double cosineAt(const Point& v, const Point& p, const Point& q) {
   const double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
@@ -197,8 +202,8 @@ std::size_t closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& s
     const double median = lengths[lengths.size() / 2];
     const double gap = std::sqrt(squaredDistance(g.points[u], g.points[v]));
     if (gap > 2 * median) continue;
-    if (cosineAt(g.points[u], g.points[nbr[u][0]], g.points[v]) > kStraightCos ||
-        cosineAt(g.points[v], g.points[nbr[v][0]], g.points[u]) > kStraightCos)
+    if (cosineAt(g.points[u], g.points[nbr[u][0]], g.points[v]) > kLoopEndCos ||
+        cosineAt(g.points[v], g.points[nbr[v][0]], g.points[u]) > kLoopEndCos)
       continue;
     closing.emplace_back(u, v);
   }
