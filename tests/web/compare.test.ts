@@ -31,7 +31,7 @@ async function setUp(clock = { now: 0 }) {
   const host = new SlowRunAskingHost();
   const editor = new Editor({ client, host, timers: new ManualTimers(), now: () => clock.now });
   editor.viewport.resize(800, 600);
-  await editor.start('');
+  await editor.loader.start('');
   await flush();
   return { client, host, editor, clock };
 }
@@ -39,9 +39,9 @@ async function setUp(clock = { now: 0 }) {
 describe('compare mode', () => {
   it('reconstructs the other side on its own channel after each edit', async () => {
     const { client, editor } = await setUp();
-    const c = editor.openCompare('split', {
+    const c = editor.compare.open('split', {
       algorithm: 'alpha',
-      params: editor.paramsFor('alpha'),
+      params: editor.choice.paramsFor('alpha'),
     });
     await flush();
     expect(c.summary(0).algorithm?.id).toBe('auto');
@@ -61,34 +61,34 @@ describe('compare mode', () => {
     expect(c.summary(1).result?.stats.points).toBe(n + 1);
     expect(c.scene().result).toBe(c.summary(1).result);
     // Off: no more requests on the compare channel.
-    editor.closeCompare();
+    editor.compare.close();
     const count = client.on(compareChannel).length;
     editor.drawing.add([6, 6]);
     await flush();
     expect(client.on(compareChannel)).toHaveLength(count);
-    expect(editor.comparison).toBeNull();
+    expect(editor.compare.comparison).toBeNull();
   });
 
   it('selecting the other side swaps it with the editor, which edits it from then on', async () => {
     const { editor, host } = await setUp();
-    editor.setAlgorithm('cncur');
-    editor.setParam('delta', { value: 1.2, enabled: true });
+    editor.choice.select('cncur');
+    editor.choice.setParam('delta', { value: 1.2, enabled: true });
     await flush();
     // One algorithm with two parameter sets.
-    const c = editor.openCompare('overlay', {
+    const c = editor.compare.open('overlay', {
       algorithm: 'cncur',
       params: { delta: { value: 2.5, enabled: true } },
     });
     await flush();
-    const leftResult = editor.currentResult()!.result;
+    const leftResult = editor.shown.current()!.result;
     c.select(1);
     expect(c.active).toBe(1);
     expect(host.algorithm).toBe('cncur');
-    expect(editor.currentParams()).toEqual({ delta: 2.5 });
+    expect(editor.choice.options().params).toEqual({ delta: 2.5 });
     // The editor's result became the left side's without a new run.
     expect(c.summary(0).result).toBe(leftResult);
     expect(enabledParams(c.side(0).params)).toEqual({ delta: 1.2 });
-    editor.setParam('delta', { value: 3, enabled: true });
+    editor.choice.setParam('delta', { value: 3, enabled: true });
     expect(enabledParams(c.side(1).params)).toEqual({ delta: 3 });
     expect(enabledParams(c.side(0).params)).toEqual({ delta: 1.2 });
     // The link holds the left side as its own algorithm and the right in cmp.
@@ -105,7 +105,7 @@ describe('compare mode', () => {
   it('stops the other side’s run in the worker, leaving that side empty', async () => {
     const { client, editor } = await setUp();
     client.held.add(compareChannel);
-    const c = editor.openCompare('split', { algorithm: 'crust', params: {} });
+    const c = editor.compare.open('split', { algorithm: 'crust', params: {} });
     await flush();
     expect(c.busy).toBe(true);
     c.stop();
@@ -128,9 +128,9 @@ describe('compare mode', () => {
       params: {},
       compare: { mode: 'split', algorithm: 'crust', params: {}, active: 1 },
     });
-    expect(await editor.openHash(hash, true)).toBe(true);
+    expect(await editor.loader.openHash(hash, true)).toBe(true);
     await flush();
-    const c = editor.comparison!;
+    const c = editor.compare.comparison!;
     expect(c.mode).toBe('split');
     expect(c.active).toBe(1);
     expect(host.algorithm).toBe('crust');
@@ -141,24 +141,24 @@ describe('compare mode', () => {
     expect(back?.algorithm).toBe('auto');
 
     const bad = '#ex=blob&alg=auto&cmp=split&cmp.alg=nope';
-    expect(await editor.openHash(bad, true)).toBe(false);
+    expect(await editor.loader.openHash(bad, true)).toBe(false);
     expect(host.messages.at(-1)?.text).toMatch(/compares with an unknown algorithm/);
-    expect(editor.comparison).toBe(c);
+    expect(editor.compare.comparison).toBe(c);
     // A link without compare mode turns it off.
-    expect(await editor.openHash('#ex=blob&alg=cncur', true)).toBe(true);
-    expect(editor.comparison).toBeNull();
+    expect(await editor.loader.openHash('#ex=blob&alg=cncur', true)).toBe(true);
+    expect(editor.compare.comparison).toBeNull();
   });
 });
 
 describe('slow runs', () => {
   it('asks before a run expected to take seconds; no goes back to the last algorithm', async () => {
     const { client, editor, host } = await setUp();
-    editor.importPoints(circle(20_000), 'big circle');
+    editor.loader.importPoints(circle(20_000), 'big circle');
     await flush();
     expect(host.questions).toEqual([]);
     host.answer = false;
     const before = client.on('main').length;
-    editor.setAlgorithm('otr');
+    editor.choice.select('otr');
     await flush();
     expect(host.questions).toHaveLength(1);
     expect(host.questions[0]).toMatchObject({ algorithm: 'otr', name: 'OTR', points: 20_000 });
@@ -174,16 +174,16 @@ describe('slow runs', () => {
     expect(host.messages.at(-1)?.text).toMatch(
       /OTR was not run: about .* on 20,000 points; back to Auto/,
     );
-    expect(editor.freshResult()?.stats.points).toBe(20_000);
+    expect(editor.shown.fresh()?.stats.points).toBe(20_000);
   });
 
   it('shows a run in progress over a stale result, and Cancel stops it in the worker', async () => {
     const clock = { now: 0 };
     const { client, editor, host } = await setUp(clock);
-    editor.importPoints(circle(20_000), 'big circle');
+    editor.loader.importPoints(circle(20_000), 'big circle');
     await flush();
     client.held.add('main');
-    editor.setAlgorithm('otr');
+    editor.choice.select('otr');
     await flush();
     const running = host.runs.at(-1)!;
     expect(running).toMatchObject({
@@ -193,7 +193,7 @@ describe('slow runs', () => {
       stale: true,
     });
     // What is on show is auto's result, no longer the current one.
-    expect(editor.currentResult()).toBeNull();
+    expect(editor.shown.current()).toBeNull();
     clock.now = 7_000;
     editor.runs.cancel();
     expect(client.cancelled).toEqual(['main']);
@@ -210,20 +210,23 @@ describe('slow runs', () => {
     client.reply(auto);
     await flush();
     expect(host.runs.at(-1)).toMatchObject({ phase: 'idle', stale: false });
-    expect(editor.currentResult()?.result.stats.points).toBe(20_000);
+    expect(editor.shown.current()?.result.stats.points).toBe(20_000);
     // The cancelled algorithm is asked about again next time.
     host.answer = false;
-    editor.setAlgorithm('otr');
+    editor.choice.select('otr');
     await flush();
     expect(host.questions.map((q) => q.algorithm)).toEqual(['otr', 'otr']);
   });
 
   it('asks before a slow run on the compared side too; no leaves that side empty', async () => {
     const { client, editor, host } = await setUp();
-    editor.importPoints(circle(20_000), 'big circle');
+    editor.loader.importPoints(circle(20_000), 'big circle');
     await flush();
     host.answer = false;
-    const c = editor.openCompare('split', { algorithm: 'otr', params: editor.paramsFor('otr') });
+    const c = editor.compare.open('split', {
+      algorithm: 'otr',
+      params: editor.choice.paramsFor('otr'),
+    });
     await flush();
     expect(host.questions.map((q) => q.algorithm)).toEqual(['otr']);
     expect(client.on(compareChannel)).toHaveLength(0);
@@ -242,10 +245,10 @@ describe('slow runs', () => {
 
   it('asks once per algorithm and size: a yes covers later edits', async () => {
     const { editor, host, client } = await setUp();
-    editor.importPoints(circle(20_000), 'big circle');
+    editor.loader.importPoints(circle(20_000), 'big circle');
     await flush();
     client.held.add('main');
-    editor.setAlgorithm('otr');
+    editor.choice.select('otr');
     await flush();
     expect(host.questions).toHaveLength(1);
     editor.drawing.add([3, 3]);
@@ -267,13 +270,13 @@ describe('results table', () => {
     const { model } = table(editor, client);
     model.open();
     await flush();
-    expect(model.rows.map((r) => r.id)).toEqual(editor.algorithms.map((a) => a.id));
+    expect(model.rows.map((r) => r.id)).toEqual(editor.choice.algorithms.map((a) => a.id));
     const n = editor.drawing.points.count;
     for (const r of model.rows) {
       expect(r.state, r.id).toBe('done');
       const request = client.on(tableChannel).find((q) => q.options.algorithm === r.id)!;
       expect(request.xy.length / 2).toBe(n);
-      expect(request.options.params).toEqual(enabledParams(editor.paramsFor(r.id)));
+      expect(request.options.params).toEqual(enabledParams(editor.choice.paramsFor(r.id)));
       const direct = engine.reconstruct(request.xy, request.options);
       expect(r.edges, r.id).toBe(direct.stats.edges);
       expect(r.closed! + r.open!).toBe(direct.polylines.length);
@@ -314,7 +317,7 @@ describe('results table', () => {
 
   it('skips an algorithm expected to be slow at this size until run anyway', async () => {
     const { editor, client } = await setUp();
-    editor.importPoints(circle(20_000), 'big circle');
+    editor.loader.importPoints(circle(20_000), 'big circle');
     await flush();
     const { model } = table(editor, client);
     model.open();

@@ -30,7 +30,7 @@ async function dragLive(
   steps: number,
 ): Promise<number> {
   const before = client.requests.length;
-  editor.gesture(true);
+  editor.pointer.gesture(true);
   for (let k = 0; k < steps; ++k) {
     const { points } = editor.drawing;
     editor.drawing.move(index, points.x(index) + 0.002, points.y(index), 99);
@@ -40,18 +40,18 @@ async function dragLive(
   await flush();
   expect(client.requests.length).toBe(before);
   expect(host.stats).toMatch(/^Editing · 210 points · \d+ edges$/);
-  expect(editor.scene().live).not.toBeNull();
+  expect(editor.frames.scene().live).not.toBeNull();
   return before;
 }
 
 describe('Editor', () => {
   it('starts on the default example with the app defaults, reconstructed and scored', async () => {
     const { client, host, editor } = setUp();
-    await editor.start('');
+    await editor.loader.start('');
     await flush();
     const example = findExample(defaultExampleId)!.build();
     expect(editor.drawing.points.view()).toEqual(example.xy);
-    expect(editor.unmodifiedExample).toBe(defaultExampleId);
+    expect(editor.scoring.unmodifiedExample).toBe(defaultExampleId);
     expect(host.algorithm).toBe('auto');
     expect(host.params.denoise).toEqual({ value: 1, enabled: true });
     expect(client.requests).toHaveLength(1);
@@ -59,7 +59,7 @@ describe('Editor', () => {
       algorithm: 'auto',
       params: { denoise: 1, outliers: 1 },
     });
-    expect(client.requests[0].request.truth).toBe(editor.applicableTruth);
+    expect(client.requests[0].request.truth).toBe(editor.scoring.applicableTruth);
     expect(host.stats).toMatch(/210 points/);
     expect(host.detail).toMatch(/1 closed, 1 open/);
     expect(host.score).toMatchObject({ state: 'shown', moved: false });
@@ -71,32 +71,32 @@ describe('Editor', () => {
       truth: true,
       errors: true,
     });
-    expect(editor.freshResult()).toBe(editor.result);
+    expect(editor.shown.fresh()).toBe(editor.shown.result);
   });
 
   it('leaves a stray point out by default, says so, and offers the layer that rings it', async () => {
     const { editor, host } = setUp();
-    await editor.start('');
+    await editor.loader.start('');
     await flush();
     const xy: number[] = [];
     for (let k = 0; k < 120; ++k)
       xy.push(Math.cos((2 * Math.PI * k) / 120), Math.sin((2 * Math.PI * k) / 120));
     xy.push(1.6, 0.2);
-    editor.importPoints(Float64Array.from(xy), 'a circle and a stray point');
+    editor.loader.importPoints(Float64Array.from(xy), 'a circle and a stray point');
     await flush();
-    expect([...(editor.result?.outliers ?? [])]).toEqual([120]);
+    expect([...(editor.shown.result?.outliers ?? [])]).toEqual([120]);
     expect(host.detail).toMatch(/1 outlier left out/);
     expect(host.layers.available?.outliers).toBe(true);
-    editor.setParam('outliers', { value: 0, enabled: true });
+    editor.choice.setParam('outliers', { value: 0, enabled: true });
     await flush();
-    expect(editor.result?.outliers).toBeUndefined();
+    expect(editor.shown.result?.outliers).toBeUndefined();
     expect(host.detail).not.toMatch(/left out/);
     expect(host.layers.available?.outliers).toBe(false);
   });
 
   it('sends the edits of one event as one request and drops a superseded answer', async () => {
     const { client, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     client.hold = true;
     editor.drawing.add([5, 5]);
@@ -111,26 +111,26 @@ describe('Editor', () => {
     const latest = client.requests[2];
     client.reply(latest);
     await flush();
-    const shown = editor.result;
+    const shown = editor.shown.result;
     expect(shown?.stats.points).toBe(213);
     client.reply(stale);
     await flush();
-    expect(editor.result).toBe(shown);
-    expect(editor.freshResult()).toBe(shown);
+    expect(editor.shown.result).toBe(shown);
+    expect(editor.shown.fresh()).toBe(shown);
   });
 
   it('keeps the truth while points move, drops it when points are added, and undo brings it back', async () => {
     const { host, editor } = setUp();
-    editor.loadExample(defaultExampleId, true);
+    editor.loader.loadExample(defaultExampleId, true);
     await flush();
     expect(host.score.state).toBe('shown');
     editor.drawing.move(0, editor.drawing.points.x(0) + 0.01, editor.drawing.points.y(0));
     await flush();
-    expect(editor.applicableTruth).not.toBeNull();
+    expect(editor.scoring.applicableTruth).not.toBeNull();
     expect(host.score).toMatchObject({ state: 'shown', moved: true });
     editor.drawing.add([9, 9]);
     await flush();
-    expect(editor.applicableTruth).toBeNull();
+    expect(editor.scoring.applicableTruth).toBeNull();
     expect(host.score.state).toBe('unavailable');
     expect(host.layers.available?.truth).toBe(false);
     editor.undo();
@@ -144,16 +144,16 @@ describe('Editor', () => {
 
   it('opens an imported case with its truth and score, one undo step from the drawing before', async () => {
     const { client, host, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     const before = editor.drawing.points.view().slice();
     const xy = Float64Array.from([0, 0, 1, 0, 1, 1, 0, 1]);
     const truth = Uint32Array.from([0, 1, 1, 2, 2, 3, 0, 3]);
-    editor.importCase(xy, truth, 'square');
+    editor.loader.importCase(xy, truth, 'square');
     await flush();
     expect(editor.drawing.points.view()).toEqual(xy);
-    expect(editor.applicableTruth).toBe(truth);
-    expect(editor.example?.title).toBe('square');
+    expect(editor.scoring.applicableTruth).toBe(truth);
+    expect(editor.scoring.example?.title).toBe('square');
     expect(client.requests.at(-1)?.request.truth).toBe(truth);
     expect(host.score.state).toBe('shown');
     expect(host.layers.available?.truth).toBe(true);
@@ -164,7 +164,7 @@ describe('Editor', () => {
 
   it('refuses a state with anything wrong in it and changes nothing', async () => {
     const { host, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     const version = editor.drawing.version;
     const points = new Float64Array([0, 0, 1, 0, 1, 1]);
@@ -176,30 +176,30 @@ describe('Editor', () => {
     ] as const;
     for (const [state, message] of bad) {
       host.messages = [];
-      expect(editor.applyState(state, true, 'this link')).toBe(false);
+      expect(editor.loader.applyState(state, true, 'this link')).toBe(false);
       expect(host.messages).toHaveLength(1);
       expect(host.messages[0].kind).toBe('error');
       expect(host.messages[0].text).toMatch(message);
       expect(editor.drawing.version).toBe(version);
     }
-    expect(await editor.openHash('#v=1&pts=%%%', true)).toBe(false);
+    expect(await editor.loader.openHash('#v=1&pts=%%%', true)).toBe(false);
     expect(host.messages.at(-1)?.text).toMatch(/The drawing was left as it was\.$/);
     expect(editor.drawing.version).toBe(version);
   });
 
   it('opens a link: its points, algorithm, parameters and view, as one undo step', async () => {
     const { client, host, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     const points = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
     const view = { cx: 0.5, cy: 0.5, span: 3 };
     const hash = await encodeHash({ algorithm: 'crust', params: {}, points, view }, 24);
-    expect(await editor.openHash(hash, true)).toBe(true);
+    expect(await editor.loader.openHash(hash, true)).toBe(true);
     await flush();
-    expect(editor.algorithm).toBe('crust');
+    expect(editor.choice.algorithm).toBe('crust');
     expect(host.algorithm).toBe('crust');
     expect(editor.drawing.points.count).toBe(4);
-    expect(editor.example).toBeNull();
+    expect(editor.scoring.example).toBeNull();
     expect(editor.viewport.describe().span).toBeCloseTo(3, 9);
     expect(client.requests.at(-1)?.options.algorithm).toBe('crust');
     editor.undo();
@@ -208,13 +208,13 @@ describe('Editor', () => {
 
   it("refuses links past the core's limits, keeping the drawing, its stats and its result", async () => {
     const { host, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     const before = {
       points: editor.drawing.points.snapshot(),
       version: editor.drawing.version,
       stats: host.stats,
-      result: editor.result,
+      result: editor.shown.result,
     };
     // Each a hash a person could paste: views no viewport can show, points the core refuses.
     const linkOf = (...xy: number[]) =>
@@ -227,17 +227,17 @@ describe('Editor', () => {
     ];
     for (const hash of hashes) {
       host.messages = [];
-      expect(await editor.openHash(hash, true), hash).toBe(false);
+      expect(await editor.loader.openHash(hash, true), hash).toBe(false);
       await flush();
       expect(host.messages.at(-1)?.kind, hash).toBe('error');
       expect(editor.drawing.version).toBe(before.version);
       expect(editor.drawing.points.snapshot()).toEqual(before.points);
       expect(host.stats).toBe(before.stats);
-      expect(editor.result).toBe(before.result);
+      expect(editor.shown.result).toBe(before.result);
     }
     // The same check holds for any state, an autosaved one included.
     const saved = { algorithm: 'cncur', params: {}, points: Float64Array.of(0, 0, 1e151, 0) };
-    expect(editor.applyState(saved, true, 'the autosaved drawing')).toBe(false);
+    expect(editor.loader.applyState(saved, true, 'the autosaved drawing')).toBe(false);
     expect(host.messages.at(-1)?.text).toMatch(/point 1 beyond/);
     expect(editor.drawing.version).toBe(before.version);
   });
@@ -245,7 +245,7 @@ describe('Editor', () => {
   it('never records a view it could not show again', async () => {
     const tab = setUp();
     const { storage, editor } = tab;
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     editor.drawing.add([3, 3]);
     // A viewport pushed to an infinite scale describes itself with NaN and a zero span.
@@ -258,12 +258,12 @@ describe('Editor', () => {
     expect(storage.drawings()[0]).not.toHaveProperty('view');
     // The link for it opens (and fits the drawing).
     const other = setUp();
-    expect(await other.editor.openHash(await encodeHash(state), false)).toBe(true);
+    expect(await other.editor.loader.openHash(await encodeHash(state), false)).toBe(true);
   });
 
   it('keeps the autosaved drawing when a link opens, and restores it on request', async () => {
     const first = setUp();
-    first.editor.loadExample(defaultExampleId, false);
+    first.editor.loader.loadExample(defaultExampleId, false);
     await flush();
     first.editor.drawing.add([3, 3]);
     await autosave(first);
@@ -278,16 +278,16 @@ describe('Editor', () => {
       params: {},
       points: Float64Array.of(0, 0, 1, 0, 1, 1, 0, 1),
     });
-    await tab.editor.start(link);
+    await tab.editor.loader.start(link);
     await autosave(tab);
     expect(tab.editor.drawing.points.count).toBe(4);
     expect(tab.host.ownDrawing).toBe(true);
     expect(first.storage.drawings()).toEqual([own]);
 
-    expect(await tab.editor.restoreOwnDrawing()).toBe(true);
+    expect(await tab.editor.loader.restoreOwnDrawing()).toBe(true);
     await flush();
     expect(tab.editor.drawing.points.snapshot()).toEqual(ownPoints);
-    expect(tab.editor.algorithm).toBe('auto'); // the own drawing's algorithm, the default
+    expect(tab.editor.choice.algorithm).toBe('auto'); // the own drawing's algorithm, the default
     expect(tab.host.ownDrawing).toBe(false);
     tab.editor.undo();
     expect(tab.editor.drawing.points.count).toBe(4);
@@ -296,14 +296,14 @@ describe('Editor', () => {
 
   it('saves a link drawing once it is changed, as a drawing of its own', async () => {
     const first = setUp();
-    first.editor.loadExample(defaultExampleId, false);
+    first.editor.loader.loadExample(defaultExampleId, false);
     await flush();
     first.editor.drawing.add([3, 3]);
     await autosave(first);
     const [own] = first.storage.drawings();
 
     const tab = setUp({ storage: first.storage });
-    await tab.editor.start(
+    await tab.editor.loader.start(
       await encodeHash({
         algorithm: 'crust',
         params: {},
@@ -322,14 +322,14 @@ describe('Editor', () => {
 
     // A new tab at the bare address opens the newest drawing: the edited link.
     const next = setUp({ storage: first.storage });
-    await next.editor.start('');
+    await next.editor.loader.start('');
     expect(next.editor.drawing.points.count).toBe(4);
-    expect(next.editor.algorithm).toBe('crust');
+    expect(next.editor.choice.algorithm).toBe('crust');
   });
 
   it('after a link, a cleared and redrawn drawing is autosaved and opens in a new tab', async () => {
     const tab = setUp();
-    await tab.editor.start('#ex=blob&alg=cncur');
+    await tab.editor.loader.start('#ex=blob&alg=cncur');
     await flush();
     tab.editor.clear();
     await autosave(tab);
@@ -342,13 +342,13 @@ describe('Editor', () => {
     await autosave(tab);
     expect(tab.storage.drawings().map((d) => d.n)).toEqual([12]);
     const next = setUp({ storage: tab.storage });
-    await next.editor.start('');
+    await next.editor.loader.start('');
     expect(next.editor.drawing.points.snapshot()).toEqual(tab.editor.drawing.points.snapshot());
   });
 
   it('undo back from a link to the own drawing goes on saving into it', async () => {
     const tab = setUp();
-    await tab.editor.start('');
+    await tab.editor.loader.start('');
     await flush();
     tab.editor.clear();
     for (let k = 0; k < 14; ++k) tab.editor.drawing.add([k, (k * k) % 5]);
@@ -357,7 +357,7 @@ describe('Editor', () => {
     const id = tab.storage.drawings()[0].id;
 
     const link = await encodeHash({ algorithm: 'cncur', params: {}, example: 'blob' });
-    expect(await tab.editor.openHash(link, true)).toBe(true);
+    expect(await tab.editor.loader.openHash(link, true)).toBe(true);
     await flush();
     expect(tab.host.ownDrawing).toBe(true);
     tab.editor.undo();
@@ -371,32 +371,32 @@ describe('Editor', () => {
 
   it('saves the points on show before a replacement, however soon it follows the edit', async () => {
     const tab = setUp();
-    await tab.editor.start('');
+    await tab.editor.loader.start('');
     await flush();
     tab.editor.clear();
     for (let k = 0; k < 5; ++k) tab.editor.drawing.add([k, k * k]);
     // No pause before the clear: the five points are written all the same.
     tab.editor.clear();
-    await tab.editor.saved();
+    await tab.editor.provenance.settled();
     expect(tab.storage.drawings().map((d) => d.n)).toEqual([5]);
     // Three points drawn on the cleared canvas and, at once, a link opened over them.
     for (let k = 0; k < 3; ++k) tab.editor.drawing.add([k, -k]);
     const link = await encodeHash({ algorithm: 'cncur', params: {}, example: 'blob' });
-    expect(await tab.editor.openHash(link, true)).toBe(true);
-    await tab.editor.saved();
+    expect(await tab.editor.loader.openHash(link, true)).toBe(true);
+    await tab.editor.provenance.settled();
     expect(tab.storage.drawings().map((d) => d.n)).toEqual([5, 3]);
     // A point added to the link and an undo back past it, with no pause between.
     tab.editor.drawing.add([7, 7]);
     tab.editor.undo();
     tab.editor.undo();
-    await tab.editor.saved();
+    await tab.editor.provenance.settled();
     expect(tab.editor.drawing.points.count).toBe(3);
     expect(tab.storage.drawings()).toContainEqual(expect.objectContaining({ ex: 'blob' }));
   });
 
   it('a tab closed right after an edit writes it at once, and no older state over it', async () => {
     const tab = setUp();
-    await tab.editor.start('');
+    await tab.editor.loader.start('');
     await flush();
     tab.editor.clear();
     tab.editor.drawing.add([1, 2]);
@@ -404,19 +404,19 @@ describe('Editor', () => {
     // the tab closes before its pause is over.
     tab.timers.runAll();
     tab.editor.drawing.add([3, 4]);
-    tab.editor.closing();
+    tab.editor.provenance.closing();
     expect(tab.storage.drawings().map((d) => d.n)).toEqual([2]);
-    await tab.editor.saved();
+    await tab.editor.provenance.settled();
     await flush();
     expect(tab.storage.drawings().map((d) => d.n)).toEqual([2]);
     const next = setUp({ storage: tab.storage });
-    await next.editor.start('');
+    await next.editor.loader.start('');
     expect([...next.editor.drawing.points.view()]).toEqual([1, 2, 3, 4]);
   });
 
   it('two tabs that change one saved drawing each keep their version, and say so', async () => {
     const first = setUp();
-    await first.editor.start('');
+    await first.editor.loader.start('');
     await flush();
     first.editor.clear();
     for (let k = 0; k < 8; ++k) first.editor.drawing.add([k, k % 3]);
@@ -424,7 +424,7 @@ describe('Editor', () => {
 
     // A second tab opens the same drawing (the newest) and both go on editing.
     const second = setUp({ storage: first.storage });
-    await second.editor.start('');
+    await second.editor.loader.start('');
     await flush();
     expect(second.editor.drawing.points.count).toBe(8);
     first.editor.drawing.add([20, 0]);
@@ -454,15 +454,15 @@ describe('Editor', () => {
 
   it('a storage event for the drawing on show says at once that another tab changed it', async () => {
     const first = setUp();
-    await first.editor.start('');
+    await first.editor.loader.start('');
     await flush();
     first.editor.drawing.add([3, 3]);
     await autosave(first);
     const second = setUp({ storage: first.storage });
-    await second.editor.start('');
+    await second.editor.loader.start('');
     first.editor.drawing.add([4, 4]);
     await autosave(first);
-    second.editor.storageChanged(`recurve.drawing.${first.storage.drawings()[0].id}`);
+    second.editor.provenance.storageChanged(`recurve.drawing.${first.storage.drawings()[0].id}`);
     expect(second.host.messages.filter((m) => /changed in another tab/.test(m.text))).toHaveLength(
       1,
     );
@@ -476,7 +476,7 @@ describe('Editor', () => {
 
   it("takes a reload of its own drawing's link as the user's own, restored exactly", async () => {
     const first = setUp();
-    first.editor.loadExample(defaultExampleId, false);
+    first.editor.loader.loadExample(defaultExampleId, false);
     await flush();
     first.editor.drawing.add([3.123456789, 3]);
     await autosave(first);
@@ -484,7 +484,7 @@ describe('Editor', () => {
 
     // The same tab, reloaded: its session storage names the drawing.
     const reloaded = setUp({ storage: first.storage, tab: first.tab });
-    await reloaded.editor.start(hash);
+    await reloaded.editor.loader.start(hash);
     await flush();
     expect(reloaded.editor.drawing.points.snapshot()).toEqual(
       first.editor.drawing.points.snapshot(),
@@ -498,7 +498,7 @@ describe('Editor', () => {
 
   it('autosaves a change after a pause, and starts from it next time', async () => {
     const first = setUp();
-    first.editor.loadExample(defaultExampleId, false);
+    first.editor.loader.loadExample(defaultExampleId, false);
     await flush();
     // An example as loaded is not the person's drawing.
     await autosave(first);
@@ -511,15 +511,15 @@ describe('Editor', () => {
     expect(first.storage.drawings()).toHaveLength(1);
 
     const second = setUp({ storage: first.storage });
-    await second.editor.start('');
+    await second.editor.loader.start('');
     expect(second.editor.drawing.points.view()).toEqual(first.editor.drawing.points.view());
-    expect(second.editor.example).toBeNull();
+    expect(second.editor.scoring.example).toBeNull();
 
     // A change of algorithm on an example is saved, by the example's name.
     const third = setUp();
-    await third.editor.start('');
+    await third.editor.loader.start('');
     await flush();
-    third.editor.setAlgorithm('cncur');
+    third.editor.choice.select('cncur');
     await autosave(third);
     expect(third.storage.drawings()).toMatchObject([{ ex: defaultExampleId, alg: 'cncur' }]);
   });
@@ -528,7 +528,7 @@ describe('Editor', () => {
     const storage = new MapStorage();
     storage.refuse = true;
     const tab = setUp({ storage });
-    tab.editor.loadExample(defaultExampleId, false);
+    tab.editor.loader.loadExample(defaultExampleId, false);
     await flush();
     for (let k = 0; k < 2; ++k) {
       tab.editor.drawing.add([k, k]);
@@ -540,9 +540,9 @@ describe('Editor', () => {
   it('reports a failed reconstruction and clears the message on the next success', async () => {
     const { client, host, editor } = setUp();
     client.failWith = 'the worker fell over';
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    expect(editor.result).toBeNull();
+    expect(editor.shown.result).toBeNull();
     expect(host.stats).toBe('210 points · no result');
     expect(host.messages.at(-1)).toEqual({
       text: 'The reconstruction failed: the worker fell over',
@@ -551,75 +551,75 @@ describe('Editor', () => {
     client.failWith = null;
     editor.drawing.add([4, 4]);
     await flush();
-    expect(editor.result?.stats.points).toBe(211);
+    expect(editor.shown.result?.stats.points).toBe(211);
     expect(host.messages).toEqual([]);
   });
 
   it('asks for the Delaunay edges when the layer is first shown, and shows them fresh only', async () => {
     const { client, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    expect(editor.scene().delaunay).toBeNull();
+    expect(editor.frames.scene().delaunay).toBeNull();
     editor.setLayer('delaunay', true);
     await flush();
     expect(client.requests.at(-1)?.request.delaunay).toBe(true);
-    expect(editor.scene().delaunay?.length).toBeGreaterThan(0);
+    expect(editor.frames.scene().delaunay?.length).toBeGreaterThan(0);
     client.hold = true;
     editor.drawing.add([8, 8]);
     // Stale: the old triangulation is not drawn over the new points.
-    expect(editor.scene().delaunay).toBeNull();
+    expect(editor.frames.scene().delaunay).toBeNull();
   });
 
   it('draws a stale result only while it fits the points', async () => {
     const { client, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     client.hold = true;
     editor.drawing.add([8, 8]);
-    expect(editor.scene().result).toBe(editor.result);
+    expect(editor.frames.scene().result).toBe(editor.shown.result);
     editor.drawing.remove([0, 1, 2]);
-    expect(editor.scene().result).toBeNull();
+    expect(editor.frames.scene().result).toBeNull();
   });
 
   it('selects all, deletes the selection, and clears it', async () => {
     const { editor, host } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    editor.selectAll();
-    expect(editor.scene().selection?.length).toBe(210);
-    editor.clearSelection();
-    expect(editor.scene().selection).toBeNull();
-    editor.deleteSelection();
+    editor.pointer.selectAll();
+    expect(editor.frames.scene().selection?.length).toBe(210);
+    editor.pointer.clearSelection();
+    expect(editor.frames.scene().selection).toBeNull();
+    editor.pointer.deleteSelection();
     expect(editor.drawing.points.count).toBe(210);
-    editor.selectAll();
-    editor.deleteSelection();
+    editor.pointer.selectAll();
+    editor.pointer.deleteSelection();
     expect(editor.drawing.points.count).toBe(0);
     expect(host.history.canUndo).toBe(true);
   });
 
   it('applies a parameter change and an algorithm switch to the next request', async () => {
     const { client, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    editor.setAlgorithm('cncur');
+    editor.choice.select('cncur');
     await flush();
-    editor.setParam('delta', { value: 1.8, enabled: false });
+    editor.choice.setParam('delta', { value: 1.8, enabled: false });
     await flush();
     expect(client.requests.at(-1)?.options).toEqual({ algorithm: 'cncur', params: {} });
-    editor.setAlgorithm('nn-crust');
+    editor.choice.select('nn-crust');
     await flush();
     expect(client.requests.at(-1)?.options.algorithm).toBe('nn-crust');
-    editor.setAlgorithm('no-such-algorithm');
-    expect(editor.algorithm).toBe('nn-crust');
+    editor.choice.select('no-such-algorithm');
+    expect(editor.choice.algorithm).toBe('nn-crust');
   });
 
   it('says when the first curves are shown, and edits live once given sessions later', async () => {
     const { client, host, editor } = setUp();
     let shown = false;
-    void editor.firstShown().then(() => (shown = true));
+    void editor.shown.firstShown.then(() => (shown = true));
     client.hold = true;
-    editor.loadExample(defaultExampleId, false);
-    editor.setAlgorithm('cncur');
+    editor.loader.loadExample(defaultExampleId, false);
+    editor.choice.select('cncur');
     await flush();
     expect(shown).toBe(false);
     client.hold = false;
@@ -627,19 +627,19 @@ describe('Editor', () => {
     await flush();
     expect(shown).toBe(true);
     // Without sessions a drag reconstructs in full.
-    editor.gesture(true);
+    editor.pointer.gesture(true);
     editor.drawing.move(3, editor.drawing.points.x(3) + 0.002, editor.drawing.points.y(3), 99);
     await flush();
-    editor.gesture(false);
+    editor.pointer.gesture(false);
     await flush();
-    expect(editor.scene().live).toBeNull();
+    expect(editor.frames.scene().live).toBeNull();
     // Sessions given now mirror the drawing as it is, and take over the next drag.
     const sessions = await SessionClient.start(() => new InProcessWorker(engine));
     editor.useSessions(sessions);
     await editor.settled();
     await flush();
     await dragLive({ client, host, editor }, 5, 1);
-    editor.gesture(false);
+    editor.pointer.gesture(false);
     editor.dispose();
     sessions.dispose();
   });
@@ -647,18 +647,18 @@ describe('Editor', () => {
   it('holds the full reconstruction back during a live drag and runs it once on release', async () => {
     const sessions = await SessionClient.start(() => new InProcessWorker(engine));
     const { client, host, editor } = setUp({ sessions });
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     // A local algorithm: its session patches the result while the drag lasts.
-    editor.setAlgorithm('cncur');
+    editor.choice.select('cncur');
     await flush();
     await editor.settled();
     await flush();
     const before = await dragLive({ client, host, editor }, 3, 5);
-    editor.gesture(false);
+    editor.pointer.gesture(false);
     await flush();
     expect(client.requests.length).toBe(before + 1);
-    expect(editor.freshResult()).not.toBeNull();
+    expect(editor.shown.fresh()).not.toBeNull();
     editor.dispose();
     sessions.dispose();
   });
@@ -667,23 +667,23 @@ describe('Editor', () => {
 describe('Editor: undo of a replacement, loading, links without an algorithm, errors', () => {
   it('undoing an import brings back the example: its truth, score, link and view', async () => {
     const { host, editor } = setUp();
-    editor.loadExample('blob', true);
+    editor.loader.loadExample('blob', true);
     await flush();
     editor.zoomCentre(3);
     const view = editor.viewport.describe();
-    const truth = editor.applicableTruth;
+    const truth = editor.scoring.applicableTruth;
     expect(truth).not.toBeNull();
-    editor.importPoints(Float64Array.from([10, 10, 20, 10, 20, 20, 10, 20]), 'import a.xy');
+    editor.loader.importPoints(Float64Array.from([10, 10, 20, 10, 20, 20, 10, 20]), 'import a.xy');
     await flush();
-    expect(editor.applicableTruth).toBeNull();
+    expect(editor.scoring.applicableTruth).toBeNull();
     expect(host.score.state).toBe('hidden');
     expect(editor.snapshotState().example).toBeUndefined();
     expect(editor.viewport.describe()).not.toEqual(view);
 
     editor.undo();
     await flush();
-    expect(editor.unmodifiedExample).toBe('blob');
-    expect(editor.applicableTruth).toBe(truth);
+    expect(editor.scoring.unmodifiedExample).toBe('blob');
+    expect(editor.scoring.applicableTruth).toBe(truth);
     expect(editor.snapshotState()).toMatchObject({ example: 'blob' });
     expect(editor.snapshotState().points).toBeUndefined();
     expect(editor.viewport.describe()).toEqual(view);
@@ -695,51 +695,51 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
     const importedView = { ...editor.viewport.describe() };
     editor.redo();
     await flush();
-    expect(editor.applicableTruth).toBeNull();
+    expect(editor.scoring.applicableTruth).toBeNull();
     expect(host.score.state).toBe('hidden');
     expect(editor.viewport.describe()).not.toEqual(importedView);
     editor.undo();
     await flush();
-    expect(editor.unmodifiedExample).toBe('blob');
+    expect(editor.scoring.unmodifiedExample).toBe('blob');
   });
 
   it('undoing a gallery pick or a benchmark case brings back what was shown before', async () => {
     const { host, editor } = setUp();
-    editor.loadExample('spiral', false);
+    editor.loader.loadExample('spiral', false);
     await flush();
     const spiralView = editor.viewport.describe();
-    editor.loadExample('blob', true);
+    editor.loader.loadExample('blob', true);
     await flush();
     const c = engine.generateDataset(1)[0];
-    editor.loadCase(c);
+    editor.loader.loadCase(c);
     await flush();
-    expect(editor.applicableTruth).toBe(c.truth);
+    expect(editor.scoring.applicableTruth).toBe(c.truth);
     editor.undo();
     await flush();
-    expect(editor.unmodifiedExample).toBe('blob');
+    expect(editor.scoring.unmodifiedExample).toBe('blob');
     editor.undo();
     await flush();
-    expect(editor.unmodifiedExample).toBe('spiral');
+    expect(editor.scoring.unmodifiedExample).toBe('spiral');
     expect(editor.viewport.describe()).toEqual(spiralView);
     expect(host.score.state).toBe('shown');
     editor.redo();
     editor.redo();
     await flush();
-    expect(editor.example?.id).toBe(c.name);
-    expect(editor.applicableTruth).toBe(c.truth);
+    expect(editor.scoring.example?.id).toBe(c.name);
+    expect(editor.scoring.applicableTruth).toBe(c.truth);
     expect(host.score.state).toBe('shown');
   });
 
   it('while new points are reconstructed, shows their count, not the old result', async () => {
     const { client, host, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    expect(editor.scene().result).not.toBeNull();
+    expect(editor.frames.scene().result).not.toBeNull();
     client.hold = true;
-    editor.loadExample('blob', true);
+    editor.loader.loadExample('blob', true);
     await flush();
     // The old drawing's result (and its open-end rings) is gone, its counts too.
-    expect(editor.scene().result).toBeNull();
+    expect(editor.frames.scene().result).toBeNull();
     expect(host.stats).toBe('Reconstructing 160 points…');
     expect(host.detail).toBe('');
     const pending = client.requests.at(-1)!;
@@ -751,35 +751,35 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
   it('opens the README link #ex=hundred-thousand, with no algorithm, on the default one', async () => {
     const { client, host, editor } = setUp();
     client.hold = true;
-    await editor.start('#ex=hundred-thousand');
+    await editor.loader.start('#ex=hundred-thousand');
     await flush();
     expect(host.messages).toEqual([]);
-    expect(editor.unmodifiedExample).toBe('hundred-thousand');
+    expect(editor.scoring.unmodifiedExample).toBe('hundred-thousand');
     expect(editor.drawing.points.count).toBe(100_000);
-    expect(editor.algorithm).toBe(client.algorithms[0].id);
+    expect(editor.choice.algorithm).toBe(client.algorithms[0].id);
     expect(client.requests.at(-1)?.options.algorithm).toBe('auto');
   });
 
   it('splits the fresh result against the truth, and only while the truth applies', async () => {
     const { client, editor } = setUp();
-    editor.setAlgorithm('cncur');
-    editor.setParam('delta', { value: 1.8, enabled: false });
-    editor.loadExample('spiral', false, false);
+    editor.choice.select('cncur');
+    editor.choice.setParam('delta', { value: 1.8, enabled: false });
+    editor.loader.loadExample('spiral', false, false);
     await flush();
     // Without δ CNCUR closes the open spiral: extra edges, none missing.
-    const errors = editor.scene().errors!;
+    const errors = editor.frames.scene().errors!;
     const answer = client.answer(client.requests.at(-1)!) as { score: Promise<Score> };
     const score = await answer.score;
     expect(errors.correct.length / 2).toBe(score.matchedEdges);
     expect(errors.missing.length / 2).toBe(score.truthEdges - score.matchedEdges);
     expect(errors.extra.length / 2).toBe(score.edges - score.matchedEdges);
     expect(errors.extra.length).toBeGreaterThan(0);
-    expect(editor.scene().errors).toBe(errors);
+    expect(editor.frames.scene().errors).toBe(errors);
     editor.setLayer('errors', false);
-    expect(editor.scene().errors).toBeNull();
+    expect(editor.frames.scene().errors).toBeNull();
     editor.setLayer('errors', true);
     editor.drawing.add([9, 9]);
     await flush();
-    expect(editor.scene().errors).toBeNull();
+    expect(editor.frames.scene().errors).toBeNull();
   });
 });

@@ -19,9 +19,9 @@ function setUp(options: { storage?: MapStorage; tab?: MapStorage } = {}) {
 describe('Editor: a reload whose link differs from the autosave', () => {
   it('opens with the link’s algorithm when only the algorithm differs', async () => {
     const first = setUp();
-    first.editor.loadExample(defaultExampleId, false);
+    first.editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    first.editor.setAlgorithm('crust');
+    first.editor.choice.select('crust');
     first.editor.drawing.add([3.123456789, 3]);
     await autosave(first);
     // Same points, another algorithm (neither has parameters).
@@ -30,7 +30,7 @@ describe('Editor: a reload whose link differs from the autosave', () => {
     const hash = await encodeHash({ ...state, algorithm: 'nn-crust' }, 12);
 
     const reloaded = setUp({ storage: first.storage, tab: first.tab });
-    await reloaded.editor.start(hash);
+    await reloaded.editor.loader.start(hash);
     await flush();
     expect(reloaded.host.algorithm).toBe('nn-crust');
     expect(reloaded.client.requests.at(-1)?.options.algorithm).toBe('nn-crust');
@@ -43,15 +43,15 @@ describe('Editor: a reload whose link differs from the autosave', () => {
 
   it('is restored from the autosave when everything matches (the same check, as a control)', async () => {
     const first = setUp();
-    first.editor.loadExample(defaultExampleId, false);
+    first.editor.loader.loadExample(defaultExampleId, false);
     await flush();
-    first.editor.setAlgorithm('crust');
+    first.editor.choice.select('crust');
     first.editor.drawing.add([3.123456789, 3]);
     await autosave(first);
     const hash = await encodeHash(first.editor.snapshotState(), 12);
 
     const reloaded = setUp({ storage: first.storage, tab: first.tab });
-    await reloaded.editor.start(hash);
+    await reloaded.editor.loader.start(hash);
     await flush();
     expect(reloaded.host.algorithm).toBe('crust');
     expect(reloaded.editor.drawing.points.snapshot()).toEqual(

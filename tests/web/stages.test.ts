@@ -197,15 +197,15 @@ function setUp() {
 describe('Editor with the stage bar', () => {
   it('asks for stages only while the bar is on, and draws the stage in place of the result', async () => {
     const { client, editor, views } = setUp();
-    editor.loadExample(defaultExampleId, false);
-    editor.setAlgorithm('sig-connect2d');
+    editor.loader.loadExample(defaultExampleId, false);
+    editor.choice.select('sig-connect2d');
     await flush();
     // Off: the requests are exactly what they were without the feature.
     for (const { options } of client.requests)
       expect(Object.keys(options).sort()).toEqual(['algorithm', 'params']);
-    expect(editor.result?.stages).toBeUndefined();
-    const plain = editor.scene();
-    expect(plain.result).toBe(editor.result);
+    expect(editor.shown.result?.stages).toBeUndefined();
+    const plain = editor.frames.scene();
+    expect(plain.result).toBe(editor.shown.result);
 
     editor.setStagesOn(true);
     await flush();
@@ -217,7 +217,7 @@ describe('Editor with the stage bar', () => {
     expect(ids).toBeGreaterThanOrEqual(10);
     expect(views.at(-1)).toMatchObject({ on: true, index: 0 });
     expect(editor.stages.current?.id).toBe('delaunay');
-    let scene = editor.scene();
+    let scene = editor.frames.scene();
     expect(scene.result).toBeNull();
     expect(scene.live).toBeNull();
     expect(scene.graph).toBe(editor.stages.current!.edges);
@@ -226,9 +226,9 @@ describe('Editor with the stage bar', () => {
 
     editor.stages.next(); // spheres of influence: circles on the overlay, no edges
     expect(editor.stages.current?.id).toBe('spheres');
-    expect(editor.stageMarks()?.circles.length).toBe(3 * editor.drawing.points.count);
+    expect(editor.frames.stageMarks()?.circles.length).toBe(3 * editor.drawing.points.count);
     editor.stages.go(editor.stages.view().count - 1);
-    expect(editor.scene().graph).toEqual(editor.result!.edges);
+    expect(editor.frames.scene().graph).toEqual(editor.shown.result!.edges);
 
     // The drawing changes while stepping: the stages are asked again and the last stays on show.
     const before = client.requests.length;
@@ -236,14 +236,14 @@ describe('Editor with the stage bar', () => {
     await flush();
     expect(client.requests.length).toBe(before + 1);
     expect(client.requests.at(-1)!.options.stages).toBe(true);
-    scene = editor.scene();
-    expect(scene.graph).toEqual(editor.result!.edges);
+    scene = editor.frames.scene();
+    expect(scene.graph).toEqual(editor.shown.result!.edges);
     expect(editor.stages.current?.id).toBe('sculpt');
 
     editor.setStagesOn(false);
     expect(views.at(-1)).toMatchObject({ on: false });
-    expect(editor.scene().result).toBe(editor.result);
-    expect(editor.stageMarks()).toBeNull();
+    expect(editor.frames.scene().result).toBe(editor.shown.result);
+    expect(editor.frames.stageMarks()).toBeNull();
     editor.drawing.add([0.6, -0.5]);
     await flush();
     expect(Object.keys(client.requests.at(-1)!.options).sort()).toEqual(['algorithm', 'params']);
@@ -251,7 +251,7 @@ describe('Editor with the stage bar', () => {
 
   it('turning the bar on again reuses the stages of the result on show', async () => {
     const { client, editor } = setUp();
-    editor.loadExample(defaultExampleId, false);
+    editor.loader.loadExample(defaultExampleId, false);
     await flush();
     editor.setStagesOn(true);
     await flush();

@@ -120,10 +120,10 @@ export class App implements CommandHost {
 
     this.toolbar.onTool = (t) => this.setTool(t);
     this.toolbar.onAction = (a) => runAction(this, a);
-    this.toolbar.onAlgorithm = (id) => editor.setAlgorithm(id);
+    this.toolbar.onAlgorithm = (id) => editor.choice.select(id);
     this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
-    this.toolbar.onSpacing = (px) => (editor.spacing = px);
-    this.toolbar.params.onChange = (name, value) => editor.setParam(name, value);
+    this.toolbar.onSpacing = (px) => (editor.pointer.spacing = px);
+    this.toolbar.params.onChange = (name, value) => editor.choice.setParam(name, value);
     this.toolbar.params.reserveFor(client.algorithms);
     this.stageBar.controls = editor.stages;
     connectGallery(this.gallery, client, editor);
@@ -132,7 +132,7 @@ export class App implements CommandHost {
     this.runStatus.controls = editor.runs;
     this.runStatus.markStale([this.view.element, this.status.element]);
 
-    this.toolbar.setSpacing(editor.spacing);
+    this.toolbar.setSpacing(editor.pointer.spacing);
     this.setTool(embed === 'view' ? 'pan' : 'add');
     editor.showAll();
     if (embed !== 'view') {
@@ -143,7 +143,7 @@ export class App implements CommandHost {
     }
     window.addEventListener('hashchange', (e) => {
       // The hash as changed, not as it is now: a pending link update may have replaced it.
-      void editor.openHash(new URL(e.newURL).hash, true).then((opened) => {
+      void editor.loader.openHash(new URL(e.newURL).hash, true).then((opened) => {
         // A link that did not open leaves the drawing as it was: so does the address, so
         // that a reload brings back what is on show, not the bad link.
         if (!opened) void this.sharing.write();
@@ -151,12 +151,12 @@ export class App implements CommandHost {
     });
     if (!embed) {
       window.addEventListener('storage', (e) => {
-        if (e.storageArea === localStorage) editor.storageChanged(e.key);
+        if (e.storageArea === localStorage) editor.provenance.storageChanged(e.key);
       });
       // A change made just before the tab closes is saved without waiting.
-      window.addEventListener('pagehide', () => editor.closing());
+      window.addEventListener('pagehide', () => editor.provenance.closing());
       document.addEventListener('visibilitychange', () => {
-        if (document.visibilityState === 'hidden') void editor.flushAutosave();
+        if (document.visibilityState === 'hidden') void editor.provenance.flush();
       });
     }
     onThemeChange(() => {
@@ -168,12 +168,12 @@ export class App implements CommandHost {
 
   /** Restores the state from the link, else the autosave, else the default example. */
   start(): Promise<void> {
-    return this.editor.start(location.hash);
+    return this.editor.loader.start(location.hash);
   }
 
   /** Resolves once the first curves (or the first failure) are on the page. */
   firstShown(): Promise<void> {
-    return this.editor.firstShown();
+    return this.editor.shown.firstShown;
   }
 
   /** Edits go through live sessions from now on. */
@@ -186,11 +186,11 @@ export class App implements CommandHost {
   setTool(tool: ToolId): void {
     this.view.setTool(tool);
     this.toolbar.setTool(tool);
-    this.editor.setHover(-1);
+    this.editor.pointer.setHover(-1);
   }
 
   setSpacing(px: number): void {
-    this.editor.spacing = px;
+    this.editor.pointer.spacing = px;
     this.toolbar.setSpacing(px);
   }
 
@@ -203,7 +203,7 @@ export class App implements CommandHost {
   }
 
   toggleAbout(): void {
-    this.about.toggle(this.editor.algorithms.find((a) => a.id === this.editor.algorithm));
+    this.about.toggle(this.editor.choice.info());
   }
 
   closeOverlays(): void {

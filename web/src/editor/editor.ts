@@ -1,30 +1,35 @@
-// The editor: the drawing, the view, the algorithm and its parameters, and the layers,
-// composed with the managers that do the rest: Runs (when to reconstruct, slow-run
-// approval, cancel, the cost model), Provenance (where the points came from, their
-// autosave and what went with replaced ones), Loader (examples, cases, imports, links and
-// saved drawings), Scoring (the truth, score and edge errors), SceneBuilder (what a frame
-// shows), the stage bar, compare mode and the live session. It reports through a small
-// host interface and never touches the DOM, so Vitest drives it in Node with fakes.
+// The editor: the drawing, the view and the layers, composed with the managers that do
+// the rest, each public so that callers use the one they need: choice (the algorithm and
+// its parameters), pointer (what the tools edit besides the points), runs (when to
+// reconstruct, slow-run approval, cancel, the cost model), shown (the result on show and
+// what the status says of it), scoring (the truth, score and edge errors), provenance
+// (where the points came from, their autosave and what went with replaced ones), loader
+// (examples, cases, imports, links and saved drawings), frames (what a frame shows),
+// compare (compare mode), stages (the stage bar), and the live session. What is left here
+// is how they follow each other: an edit, a new result, a replacement of the points. It
+// reports through a small host interface and never touches the DOM, so Vitest drives it
+// in Node with fakes.
 import type { SessionClient } from '../core/sessionClient';
-import type { AlgorithmInfo, DatasetCase, Reconstruction, Score } from '../core/types';
-import type { SavedDrawing } from '../io/autosave';
+import type { Reconstruction, Score } from '../core/types';
 import { viewProblem, type ShareState } from '../io/url';
 import { pointColours } from '../model/colours';
 import { DirtyRange } from '../model/dirtyRange';
-import { describeResult, formatStats, plural } from '../model/format';
-import type { Layers, Scene } from '../model/scene';
+import { plural } from '../model/format';
+import type { Layers } from '../model/scene';
 import { boundsOf, Viewport } from '../model/viewport';
-import { Comparison, copyParams, type CompareMode, type SideOptions } from './compare';
+import { AlgorithmChoice } from './algorithmChoice';
+import { CompareControl } from './compareControl';
 import { Drawing, type DrawingChange } from './drawing';
-import type { EditorHost, EditorOptions, ReconstructionService } from './editorHost';
+import type { EditorHost, EditorOptions } from './editorHost';
 import { LiveSession } from './liveSession';
 import { Loader } from './loader';
-import { defaultParams, enabledParams, type ParamValue } from './parameters';
+import { PointerState } from './pointer';
 import { Provenance, type Timers } from './provenance';
 import type { TableSource } from './resultsTable';
-import { Runs } from './runs';
+import { Runs, type RunsHost } from './runs';
 import { SceneBuilder } from './sceneBuilder';
 import { Scoring, type TruthSource } from './scoring';
+import { ShownResult } from './shownResult';
 import { StageStepper } from './stages';
 
 export type { EditorHost, EditorOptions, ReconstructionService, StatusView } from './editorHost';
@@ -47,8 +52,6 @@ const globalTimers: Timers = {
 export class Editor {
   readonly drawing = new Drawing();
   readonly viewport = new Viewport();
-  readonly algorithms: AlgorithmInfo[];
-  algorithm: string;
   readonly layers: Layers = {
     points: true,
     delaunay: false,
@@ -60,249 +63,159 @@ export class Editor {
     // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
     errors: true,
   };
-  result: Reconstruction | null = null;
-  /** Drawing version that `result` was computed for. */
-  resultVersion = -1;
-  /** Distance between stroke points, in CSS pixels. */
-  spacing = 12;
-  /** The lasso being dragged, as flat screen coordinates, or null. */
-  lasso: number[] | null = null;
-  /** The point under the pointer, or -1. */
-  hover = -1;
-  /** Compare mode, or null when it is off. */
-  comparison: Comparison | null = null;
+  readonly choice: AlgorithmChoice;
+  readonly pointer: PointerState;
+  readonly shown: ShownResult;
+  readonly scoring: Scoring;
+  readonly provenance: Provenance<Shown>;
+  readonly runs: Runs;
+  readonly loader: Loader;
+  readonly frames: SceneBuilder;
+  readonly compare: CompareControl;
   /** The stage bar: off by default, and then reconstructions ask for no stages. */
   readonly stages: StageStepper;
-  readonly provenance: Provenance<Shown>;
-  readonly scoring: Scoring;
-  /** The main run: scheduling, slow-run approval, cancel and the cost model. */
-  readonly runs: Runs;
-  private readonly loader: Loader;
-  private readonly frames: SceneBuilder;
-  private readonly client: ReconstructionService;
   private readonly host: EditorHost;
   /** The drawing mirrored into an incremental session, or null without a session worker. */
   private live: LiveSession | null = null;
   private readonly pointChanges = new DirtyRange();
-  private readonly paramState = new Map<string, Record<string, ParamValue>>();
-  /** A stroke or drag is in progress. */
-  private editing = false;
-  private delaunay: Uint32Array | null = null;
-  private selection: Uint8Array | null = null;
-  /** Grows on every change of the algorithm or its parameters. */
-  private paramsVersion = 0;
-  /** Parameter version that `result` was computed for. */
-  private resultParamsVersion = -1;
-  /** Whether the message on show is a reconstruction error (cleared by the next success). */
-  private coreErrorShown = false;
   /** Told of every edit and parameter change (the results table); empty when unused. */
   private readonly watchers = new Set<() => void>();
-  private markShown: () => void = () => {};
-  private readonly shown = new Promise<void>((resolve) => (this.markShown = resolve));
 
   constructor(options: EditorOptions) {
     const { client, host } = options;
     const status = host.status;
-    this.client = client;
+    const showMessage = (text: string, kind: 'error' | 'note') => status.showMessage(text, kind);
+    const requestDraw = () => host.requestDraw();
     this.host = host;
     const timers = options.timers ?? globalTimers;
     this.provenance = new Provenance(options.storage ?? null, options.tabStorage ?? null, timers, {
       origin: () => this.drawing.origin,
       snapshot: () => this.snapshotState(),
-      showMessage: (text, kind) => status.showMessage(text, kind),
+      showMessage,
       showRestore: (available) => host.showOwnDrawing(available),
     });
-    this.algorithms = client.algorithms;
-    this.algorithm = this.algorithms[0]?.id ?? 'cncur';
-    for (const a of this.algorithms) this.paramState.set(a.id, defaultParams(a));
+    this.choice = new AlgorithmChoice(client.algorithms, {
+      show: (info, params) => host.showAlgorithm(info, params),
+      changed: () => this.optionsChanged(),
+      edited: () => this.provenance.markChanged(),
+    });
+    this.pointer = new PointerState(this.drawing, this.viewport, {
+      requestDraw,
+      viewChanged: () => this.viewChanged(),
+      gestureEnded: () => this.runs.gestureEnded(),
+      showSelection: (count) => host.showSelection?.(count),
+    });
+    this.shown = new ShownResult({
+      drawing: this.drawing,
+      status,
+      optionsVersion: () => this.choice.version,
+      score: () => this.scoring.score,
+      notIncremental: () => this.live?.isLocal(this.choice.algorithm) === false,
+      arrived: (result, score) => this.resultArrived(result, score),
+      requestDraw,
+    });
     this.scoring = new Scoring(this.drawing, {
       score: status.score,
-      showMessage: (text, kind) => status.showMessage(text, kind),
-      result: () => this.result,
-      freshResult: () => this.freshResult(),
-      scored: () => this.comparison?.refresh(),
+      showMessage,
+      result: () => this.shown.result,
+      freshResult: () => this.shown.fresh(),
+      scored: () => this.compare.refresh(),
     });
     this.runs = new Runs(client, this.runsHost(), options.now ?? (() => performance.now()));
-    this.loader = new Loader({
-      algorithms: this.algorithms,
-      drawing: this.drawing,
-      provenance: this.provenance,
-      scoring: this.scoring,
-      algorithm: () => this.algorithm,
-      setOptions: (algorithm, params) => {
-        this.algorithm = algorithm;
-        if (params) this.paramState.set(algorithm, params);
-      },
-      paramsFor: (algorithm) => this.paramsFor(algorithm),
-      optionsChanged: () => {
-        this.showAlgorithm();
-        this.paramsChanged();
-      },
-      refreshLayers: () => this.refreshLayers(),
-      showView: (view) => {
-        if (!view) return this.fit();
-        this.viewport.restore(view);
-        this.viewChanged();
-      },
-      openCompare: (mode, other, active) => (this.openCompare(mode, other).active = active),
-      closeCompare: () => this.closeCompare(),
-      showMessage: (text, kind) => status.showMessage(text, kind),
-    });
+    this.stages = new StageStepper(timers);
+    this.stages.onChange = () => {
+      requestDraw();
+      host.showStages?.(this.stages.view());
+    };
     this.frames = new SceneBuilder({
       drawing: this.drawing,
       viewport: this.viewport,
       layers: this.layers,
       pointChanges: this.pointChanges,
-      result: () => this.result,
-      fresh: () => this.resultVersion === this.drawing.version,
-      delaunay: () => this.delaunay,
+      shown: this.shown,
+      scoring: this.scoring,
+      pointer: this.pointer,
+      stages: this.stages,
       live: () =>
         this.live?.active ? { edges: this.live.edges, delaunay: this.live.delaunayEdges } : null,
-      truth: () => this.applicableTruth,
-      errors: () => this.scoring.edgeErrors(),
-      selection: () => this.selection,
-      hover: () => this.hover,
-      stage: () => this.stages.current,
+    });
+    this.compare = new CompareControl(this, client, host);
+    this.loader = new Loader({
+      drawing: this.drawing,
+      provenance: this.provenance,
+      scoring: this.scoring,
+      choice: this.choice,
+      compare: this.compare,
+      refreshLayers: () => this.refreshLayers(),
+      showView: (view) => this.showView(view),
+      showMessage,
     });
     if (options.sessions) this.useSessions(options.sessions);
     this.drawing.onChange((change) => this.drawingChanged(change));
-    this.stages = new StageStepper(timers);
-    this.stages.onChange = () => {
-      this.requestDraw();
-      host.showStages?.(this.stages.view());
-    };
   }
 
-  private runsHost(): ConstructorParameters<typeof Runs>[1] {
-    const host = this.host;
-    const confirm = host.confirmSlowRun?.bind(host);
+  private runsHost(): RunsHost {
+    const { host, choice, drawing, pointer } = this;
     return {
-      algorithms: this.algorithms,
-      algorithm: () => this.algorithm,
-      points: () => this.drawing.points.count,
-      stamp: () => `${this.drawing.version}/${this.paramsVersion}`,
-      gesture: () => this.editing,
+      algorithms: choice.algorithms,
+      algorithm: () => choice.algorithm,
+      points: () => drawing.points.count,
+      stamp: () => `${drawing.version}/${choice.version}`,
+      gesture: () => pointer.editing,
       // While a stroke or drag goes on, the live session shows the curves; the full
       // reconstruction (polylines, score, Delaunay layer) runs once it ends. Stages come
       // only from a full reconstruction, so with the stage bar on it runs on every edit.
-      waitsForGesture: () => this.editing && this.live?.active === true && !this.stages.on,
-      resultIsCurrent: () => this.currentResult() !== null,
+      waitsForGesture: () => pointer.editing && this.live?.active === true && !this.stages.on,
+      resultIsCurrent: () => this.shown.current() !== null,
       job: () => {
-        const options = this.options();
+        const options = choice.options();
         return {
-          xy: this.drawing.points.view(),
+          xy: drawing.points.view(),
           options: this.stages.on ? { ...options, stages: true } : options,
-          request: { delaunay: this.layers.delaunay, truth: this.applicableTruth },
+          request: { delaunay: this.layers.delaunay, truth: this.scoring.applicableTruth },
         };
       },
-      done: (outcome) => this.resultArrived(outcome.result, outcome.delaunayEdges, outcome.score),
-      failed: (message) => this.runFailed(message),
-      setAlgorithm: (id) => this.setAlgorithm(id),
+      done: (outcome) => this.shown.arrived(outcome.result, outcome.delaunayEdges, outcome.score),
+      failed: (message) => this.shown.failed(message),
+      setAlgorithm: (id) => choice.select(id),
       showRun: host.showRun ? (run) => host.showRun!(run) : undefined,
-      confirmSlowRun: confirm,
+      confirmSlowRun: host.confirmSlowRun?.bind(host),
       showMessage: (text, kind) => host.status.showMessage(text, kind),
       setStats: (text) => host.status.setStats(text),
     };
   }
 
-  /** Restores the state from the link (a location hash), else the autosave, else the
-   * default example. */
-  start(hash: string): Promise<void> {
-    return this.loader.start(hash);
-  }
-
-  /** Another tab wrote the autosave (a storage event's key, null when all was cleared). */
-  storageChanged(key: string | null): void {
-    this.provenance.storageChanged(key);
-  }
-
   /** Shows the current algorithm, its parameters and the layers (once the page is up). */
   showAll(): void {
-    this.showAlgorithm();
+    this.choice.show();
     this.refreshLayers();
   }
 
-  // ---- What the pointer tools call (ToolHost in input/tools.ts) ----
-
-  strokeSpacing(): number {
-    return this.spacing;
-  }
-
-  setLasso(lasso: number[] | null): void {
-    this.lasso = lasso;
-    this.requestDraw();
-  }
-
-  setHover(index: number): void {
-    if (index === this.hover) return;
-    this.hover = index;
-    this.requestDraw();
-  }
-
+  /** The view moved: redraw, and the link and the autosave follow. */
   viewChanged(): void {
-    this.requestDraw();
+    this.host.requestDraw();
     this.host.stateChanged();
     this.provenance.viewChanged();
   }
 
-  gesture(active: boolean): void {
-    this.editing = active;
-    if (!active) this.runs.gestureEnded();
+  /** Zooms about the middle of the view. */
+  zoomCentre(factor: number): void {
+    this.viewport.zoomAt(this.viewport.width / 2, this.viewport.height / 2, factor);
+    this.viewChanged();
   }
 
-  requestDraw(): void {
-    this.host.requestDraw();
-  }
-
-  // ---- state ----
-
-  paramsFor(algorithm: string): Record<string, ParamValue> {
-    let p = this.paramState.get(algorithm);
-    if (!p) this.paramState.set(algorithm, (p = {}));
-    return p;
-  }
-
-  /** The algorithm and the parameters sent to the core (enabled ones only). */
-  options(): { algorithm: string; params: Record<string, number> } {
-    return { algorithm: this.algorithm, params: this.currentParams() };
-  }
-
-  currentParams(): Record<string, number> {
-    return enabledParams(this.paramsFor(this.algorithm));
-  }
-
-  /** The result, when it is the current drawing's. */
-  freshResult(): Reconstruction | null {
-    return this.resultVersion === this.drawing.version ? this.result : null;
-  }
-
-  /** The result and its score while they are the current drawing's and options'. */
-  currentResult(): { result: Reconstruction; score: Score | null } | null {
-    if (this.resultVersion !== this.drawing.version) return null;
-    if (this.resultParamsVersion !== this.paramsVersion || !this.result) return null;
-    return { result: this.result, score: this.scoring.score };
-  }
-
-  /** The truth that goes with the points on show (see Scoring). */
-  get example(): TruthSource | null {
-    return this.scoring.example;
-  }
-
-  get unmodifiedExample(): string | null {
-    return this.scoring.unmodifiedExample;
-  }
-
-  get applicableTruth(): Uint32Array | null {
-    return this.scoring.applicableTruth;
+  fit(): void {
+    this.viewport.fit(boundsOf(this.drawing.points.view()));
+    this.viewChanged();
   }
 
   /** The state a link or the autosave records (in compare mode, `algorithm` and `params`
    * are the left side's). */
   snapshotState(): ShareState {
-    const example = this.unmodifiedExample;
+    const example = this.scoring.unmodifiedExample;
     const view = this.viewport.describe();
-    const c = this.comparison;
-    const left = c ? c.leftOptions() : this.options();
+    const c = this.compare.comparison;
+    const left = c ? c.leftOptions() : this.choice.options();
     return {
       ...(example ? { example } : { points: this.drawing.points.snapshot() }),
       algorithm: left.algorithm,
@@ -314,50 +227,21 @@ export class Editor {
     };
   }
 
-  setAlgorithm(id: string): void {
-    if (!this.algorithms.some((a) => a.id === id)) return;
-    this.algorithm = id;
-    this.showAlgorithm();
-    this.paramsChanged();
-    this.provenance.markChanged();
-  }
-
-  /** Makes these the algorithm and parameters (compare mode swapping sides). */
-  useOptions(algorithm: string, params: Record<string, ParamValue>): void {
-    if (!this.algorithms.some((a) => a.id === algorithm)) return;
-    this.paramState.set(algorithm, copyParams(params));
-    this.algorithm = algorithm;
-    this.showAlgorithm();
-    this.paramsChanged();
-  }
-
-  /** Sets one parameter of the current algorithm (from its control). */
-  setParam(name: string, value: ParamValue): void {
-    this.paramsFor(this.algorithm)[name] = value;
-    this.paramsChanged();
-    this.provenance.markChanged();
-  }
-
   setLayer(layer: keyof Layers, on: boolean): void {
     this.layers[layer] = on;
     if (layer === 'delaunay') this.live?.setDelaunay(on);
     this.refreshLayers();
     // The Delaunay edges come with a reconstruction; fetch them when first shown.
-    if (layer === 'delaunay' && on && !this.delaunay) this.runs.request();
-    this.requestDraw();
+    if (layer === 'delaunay' && on && !this.shown.delaunay) this.runs.request();
+    this.host.requestDraw();
   }
 
   /** Shows or hides the stage bar; on, the reconstruction is asked again with stages. */
   setStagesOn(on: boolean): void {
     this.stages.setOn(on);
-    const stages = this.freshResult()?.stages;
+    const stages = this.shown.fresh()?.stages;
     if (on && stages) this.stages.setStages(stages);
     else if (on) this.runs.request();
-  }
-
-  /** The state a link records changed outside the editor's own fields (compare mode). */
-  stateChanged(): void {
-    this.host.stateChanged();
   }
 
   /** Calls `listener` after every edit of the drawing and change of the options, until
@@ -371,39 +255,13 @@ export class Editor {
    * and each algorithm's parameters as the editor keeps them. */
   tableSource(): TableSource {
     return {
-      algorithms: this.algorithms,
+      algorithms: this.choice.algorithms,
       costs: this.runs.costs,
       points: () => this.drawing.points.view(),
-      truth: () => this.applicableTruth,
-      params: (id) => enabledParams(this.paramsFor(id)),
+      truth: () => this.scoring.applicableTruth,
+      params: (id) => this.choice.enabled(id),
     };
   }
-
-  // ---- compare mode ----
-
-  /** Turns compare mode on (or changes its mode); `other` is the side not edited. */
-  openCompare(mode: CompareMode, other: SideOptions | null = null): Comparison {
-    if (this.comparison && !other) this.comparison.setMode(mode);
-    else {
-      this.comparison?.close();
-      this.comparison = new Comparison(this, this.client, mode, other);
-      this.host.showCompare?.(this.comparison);
-    }
-    this.requestDraw();
-    this.host.stateChanged();
-    return this.comparison;
-  }
-
-  closeCompare(): void {
-    if (!this.comparison) return;
-    this.comparison.close();
-    this.comparison = null;
-    this.host.showCompare?.(null);
-    this.requestDraw();
-    this.host.stateChanged();
-  }
-
-  // ---- edits the commands make ----
 
   undo(): void {
     // A step back to other points first saves the ones on show.
@@ -421,107 +279,18 @@ export class Editor {
     this.drawing.clear();
   }
 
-  selectAll(): void {
-    this.select(new Uint8Array(this.drawing.points.count).fill(1));
-  }
-
-  clearSelection(): void {
-    this.select(null);
-  }
-
-  deleteSelection(): void {
-    const s = this.selection;
-    if (!s) return;
-    const indices: number[] = [];
-    s.forEach((v, i) => v && indices.push(i));
-    this.drawing.remove(indices);
-  }
-
-  /** Zooms about the middle of the view. */
-  zoomCentre(factor: number): void {
-    this.viewport.zoomAt(this.viewport.width / 2, this.viewport.height / 2, factor);
-    this.viewChanged();
-  }
-
-  fit(): void {
-    this.viewport.fit(boundsOf(this.drawing.points.view()));
-    this.viewChanged();
-  }
-
-  // ---- what a frame shows (see SceneBuilder) ----
-
-  scene(): Scene {
-    return this.frames.scene();
-  }
-
-  stageMarks(): { circles: Float64Array; points: Float64Array } | null {
-    return this.frames.stageMarks();
-  }
-
-  hoverOnScreen(): [number, number] | null {
-    return this.frames.hoverOnScreen();
-  }
-
-  // ---- loading (see Loader) ----
-
-  loadExample(id: string, undoable: boolean, withParams = true): boolean {
-    return this.loader.loadExample(id, undoable, withParams);
-  }
-
-  loadCase(c: DatasetCase): void {
-    this.loader.loadCase(c);
-  }
-
-  importCase(xy: Float64Array, truth: Uint32Array, title: string): void {
-    this.loader.importCase(xy, truth, title);
-  }
-
-  importPoints(xy: Float64Array, label: string): void {
-    this.loader.importPoints(xy, label);
-  }
-
-  /** The user's own drawing stays in the autosave (see restoreOwnDrawing). */
-  openHash(hash: string, undoable: boolean): Promise<boolean> {
-    return this.loader.openHash(hash, undoable);
-  }
-
-  restoreOwnDrawing(): Promise<boolean> {
-    return this.loader.restoreOwnDrawing();
-  }
-
-  openSaved(id: string, note?: string): Promise<boolean> {
-    return this.loader.openSaved(id, note);
-  }
-
-  applyState(state: ShareState, undoable: boolean, source: string): boolean {
-    return this.loader.applyState(state, undoable, source);
-  }
-
-  /** The drawings autosaved in this browser, newest first. */
-  savedDrawings(): SavedDrawing[] {
-    return this.provenance.candidates().sort((a, b) => b.savedAt - a.savedAt);
-  }
-
-  /** The id of the saved drawing on show, or null when it is not one (yet). */
-  savedDrawingOnShow(): string | null {
-    return this.provenance.onShow();
-  }
-
   /** Mirrors the drawing into live sessions from now on (edits before this reconstruct
    * in full). The page starts the session worker only after the first curves are shown,
    * so that its start does not compete with the first reconstruction. */
   useSessions(sessions: SessionClient): void {
     if (this.live) return;
-    const live = new LiveSession(sessions, this.drawing, this.options(), this.algorithms);
+    const { choice, drawing } = this;
+    const live = new LiveSession(sessions, drawing, choice.options(), choice.algorithms);
     live.onUpdate = () => this.liveUpdated();
     live.setDelaunay(this.layers.delaunay);
-    if (this.result) live.setColours(pointColours(this.result, this.drawing.points.count));
+    const result = this.shown.result;
+    if (result) live.setColours(pointColours(result, drawing.points.count));
     this.live = live;
-  }
-
-  /** Resolves once the first reconstruction's result or failure has been shown. */
-  firstShown(): Promise<void> {
-    return this.shown;
   }
 
   /** Resolves when the live session has answered every edit so far (for tests). */
@@ -529,54 +298,35 @@ export class Editor {
     await this.live?.settled();
   }
 
-  /** Resolves when every autosave started so far has been written (for tests). */
-  saved(): Promise<void> {
-    return this.provenance.settled();
-  }
-
-  /** Saves a pending change now (the page is being hidden). */
-  flushAutosave(): Promise<void> {
-    return this.provenance.flush();
-  }
-
-  /** The page is going away: a pending change is written at once. */
-  closing(): void {
-    this.provenance.closing();
-  }
-
   dispose(): void {
-    this.comparison?.close();
+    this.compare.dispose();
     this.live?.dispose();
     this.stages.dispose();
     this.provenance.dispose();
   }
 
-  // ---- internals ----
-
-  private select(selection: Uint8Array | null): void {
-    this.selection = selection;
-    this.host.showSelection?.(selection?.length ?? 0);
-    this.requestDraw();
-  }
-
-  private showAlgorithm(): void {
-    const info = this.algorithms.find((a) => a.id === this.algorithm);
-    if (info) this.host.showAlgorithm(info, this.paramsFor(this.algorithm));
+  /** Makes this the view, or fits the drawing without one. */
+  private showView(view: ShareState['view'] | null): void {
+    if (!view) return this.fit();
+    this.viewport.restore(view);
+    this.viewChanged();
   }
 
   private refreshLayers(): void {
+    const result = this.shown.result;
+    const truth = this.scoring.applicableTruth !== null;
     this.host.showLayers(this.layers, {
-      graph: Boolean(this.result?.graphEdges),
-      proxy: Boolean(this.result?.proxyPoints),
-      outliers: Boolean(this.result?.outliers?.length),
-      truth: this.applicableTruth !== null,
-      errors: this.applicableTruth !== null,
+      graph: Boolean(result?.graphEdges),
+      proxy: Boolean(result?.proxyPoints),
+      outliers: Boolean(result?.outliers?.length),
+      truth,
+      errors: truth,
     });
   }
 
-  private paramsChanged(): void {
-    ++this.paramsVersion;
-    this.live?.setOptions(this.options());
+  /** The algorithm or its parameters changed (see AlgorithmChoice). */
+  private optionsChanged(): void {
+    this.live?.setOptions(this.choice.options());
     this.runs.request();
     for (const watcher of this.watchers) watcher();
   }
@@ -590,14 +340,12 @@ export class Editor {
       this.pointChanges.mark(change.start, change.start + change.count);
     } else this.pointChanges.markAll();
     this.live?.apply(change);
-    if (this.selection) this.host.showSelection?.(0);
-    this.selection = null;
-    this.hover = -1;
+    this.pointer.drawingChanged();
     this.host.showHistory(this.drawing.canUndo, this.drawing.canRedo);
     this.refreshLayers();
     this.scoring.show(null);
     this.runs.request();
-    this.requestDraw();
+    this.host.requestDraw();
     for (const watcher of this.watchers) watcher();
   }
 
@@ -610,63 +358,27 @@ export class Editor {
     const back = this.provenance.originChanged(!d.canUndo && !d.canRedo, leaving);
     // A new replacement has none until its loader sets its own (then fits the view).
     this.scoring.example = back?.example ?? null;
-    if (back) {
-      this.viewport.restore(back.view);
-      this.viewChanged();
-    }
-    this.result = null;
-    this.delaunay = null;
-    this.host.status.setStats(`Reconstructing ${plural(d.points.count, 'point')}…`);
-    this.host.status.setDetail('');
+    if (back) this.showView(back.view);
+    this.shown.replaced();
   }
 
   private liveUpdated(): void {
     const live = this.live!;
     // While a stroke or drag goes on the full result waits; count what the session has.
-    if (this.editing && live.active) {
-      this.host.status.setStats(
-        `Editing · ${plural(this.drawing.points.count, 'point')} · ${plural(live.edges.count, 'edge')}`,
-      );
+    if (this.pointer.editing && live.active) {
+      const points = plural(this.drawing.points.count, 'point');
+      this.host.status.setStats(`Editing · ${points} · ${plural(live.edges.count, 'edge')}`);
     }
-    this.requestDraw();
+    this.host.requestDraw();
   }
 
-  /** A run's result, for the drawing and options as they are. */
-  private resultArrived(
-    result: Reconstruction,
-    delaunay: Uint32Array | null,
-    score: Promise<Score | null>,
-  ): void {
-    const status = this.host.status;
-    this.result = result;
-    this.resultParamsVersion = this.paramsVersion;
-    this.resultVersion = this.drawing.version;
-    this.delaunay = delaunay;
+  /** What follows a new result on show (see ShownResult). */
+  private resultArrived(result: Reconstruction, score: Promise<Score | null>): void {
     if (result.stages) this.stages.setStages(result.stages);
     this.live?.setColours(pointColours(result, this.drawing.points.count));
     this.refreshLayers();
-    status.setStats(formatStats(result.stats));
-    // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
-    status.setDetail(describeResult(result, this.live?.isLocal(this.algorithm) === false));
     void this.scoring.resultShown(result, score);
-    if (this.coreErrorShown) status.clearMessage();
-    this.coreErrorShown = false;
-    this.comparison?.refresh();
-    this.requestDraw();
+    this.compare.refresh();
     this.host.stateChanged();
-    this.markShown();
-  }
-
-  private runFailed(message: string): void {
-    const status = this.host.status;
-    this.result = null;
-    this.resultVersion = this.drawing.version;
-    this.delaunay = null;
-    status.setStats(`${plural(this.drawing.points.count, 'point')} · no result`);
-    status.score.hide();
-    status.showMessage(`The reconstruction failed: ${message}`, 'error');
-    this.coreErrorShown = true;
-    this.requestDraw();
-    this.markShown();
   }
 }

@@ -3,35 +3,34 @@
 // new points with their truth, options and view; a link or saved state is checked whole
 // first, so that a bad one changes nothing. Starting restores the link, else this tab's
 // or the newest autosave, else the default example. No DOM.
-import type { AlgorithmInfo, DatasetCase } from '../core/types';
+import type { DatasetCase } from '../core/types';
 import { firstOutOfRange } from '../core/limits';
 import type { SavedDrawing, SavedState } from '../io/autosave';
 import { decodeHash, LinkError, viewProblem, type CompareLink, type ShareState } from '../io/url';
 import { boundsOf } from '../model/viewport';
-import { copyParams, type CompareMode, type SideOptions } from './compare';
+import type { AlgorithmChoice } from './algorithmChoice';
+import { copyParams, type SideOptions } from './compare';
+import type { CompareControl } from './compareControl';
 import type { Drawing } from './drawing';
 import { defaultExampleId, findExample } from './examples';
-import { paramsFromState, type ParamValue } from './parameters';
+import { paramsFromState } from './parameters';
 import type { Provenance } from './provenance';
 import type { Scoring } from './scoring';
 
 /** What loading needs of the editor. */
 export interface LoaderHost {
-  readonly algorithms: AlgorithmInfo[];
   readonly drawing: Drawing;
   readonly provenance: Provenance<unknown>;
   readonly scoring: Scoring;
-  algorithm(): string;
-  /** Sets the algorithm and its parameters without telling anyone (optionsChanged does). */
-  setOptions(algorithm: string, params?: Record<string, ParamValue>): void;
-  paramsFor(algorithm: string): Record<string, ParamValue>;
-  /** The algorithm or its parameters changed: show them and reconstruct. */
-  optionsChanged(): void;
+  /** The algorithm and parameters: a load sets them quietly, then calls `changed` once. */
+  readonly choice: Pick<
+    AlgorithmChoice,
+    'algorithms' | 'algorithm' | 'set' | 'paramsFor' | 'changed'
+  >;
+  readonly compare: Pick<CompareControl, 'open' | 'close'>;
   refreshLayers(): void;
   /** Makes this the view, or fits the drawing without one. */
   showView(view: ShareState['view'] | null): void;
-  openCompare(mode: CompareMode, other: SideOptions, active: 0 | 1): void;
-  closeCompare(): void;
   showMessage(text: string, kind: 'error' | 'note'): void;
 }
 
@@ -77,14 +76,14 @@ export class Loader {
     // A fresh build, which nothing else holds.
     else drawing.reset(data.xy, true);
     host.scoring.example = host.scoring.source(ex.id, ex.title, true, data.truth);
-    const algorithm = host.algorithm();
-    const info = host.algorithms.find((a) => a.id === algorithm);
+    const { choice } = host;
+    const info = choice.algorithms.find((a) => a.id === choice.algorithm);
     for (const [name, value] of Object.entries(withParams ? ex.params : {})) {
       if (info?.params.some((p) => p.name === name)) {
-        host.paramsFor(algorithm)[name] = { value, enabled: true };
+        choice.paramsFor(info.id)[name] = { value, enabled: true };
       }
     }
-    host.optionsChanged();
+    choice.changed();
     host.refreshLayers();
     host.showView(null);
     return true;
@@ -163,8 +162,9 @@ export class Loader {
       return false;
     };
     // A link that names no algorithm gets the default, the first in the registry.
-    const id = state.algorithm || host.algorithms[0]?.id;
-    const info = host.algorithms.find((a) => a.id === id);
+    const { choice } = host;
+    const id = state.algorithm || choice.algorithms[0]?.id;
+    const info = choice.algorithms.find((a) => a.id === id);
     if (!info) {
       return refuse(
         `${source} uses an unknown algorithm (“${state.algorithm}”); nothing was changed.`,
@@ -183,12 +183,12 @@ export class Loader {
     }
     const compared = state.compare ? this.comparedSide(state.compare, source) : null;
     if (typeof compared === 'string') return refuse(compared);
-    host.setOptions(info.id, params);
+    choice.set(info.id, params);
     let other: SideOptions | null = null;
     if (compared && state.compare?.active === 1) {
       // The right side is the one being edited: it is the editor's; the left one waits.
       other = { algorithm: info.id, params: copyParams(params) };
-      host.setOptions(compared.algorithm, copyParams(compared.params));
+      choice.set(compared.algorithm, copyParams(compared.params));
     } else if (compared) other = compared;
     if (state.example !== undefined) this.loadExample(state.example, undoable, false);
     else {
@@ -196,11 +196,12 @@ export class Loader {
       if (undoable) host.drawing.replace(xy, 'link');
       else host.drawing.reset(xy);
     }
-    host.optionsChanged();
+    choice.changed();
     host.refreshLayers();
     host.showView(state.view && !viewProblem(state.view) ? state.view : null);
-    if (state.compare && other) host.openCompare(state.compare.mode, other, state.compare.active);
-    else host.closeCompare();
+    if (state.compare && other) {
+      host.compare.open(state.compare.mode, other).active = state.compare.active;
+    } else host.compare.close();
     return true;
   }
 
@@ -230,7 +231,7 @@ export class Loader {
 
   /** A link's compared side, checked: its options, or a sentence saying what is wrong. */
   private comparedSide(link: CompareLink, source: string): SideOptions | string {
-    const info = this.host.algorithms.find((a) => a.id === link.algorithm);
+    const info = this.host.choice.algorithms.find((a) => a.id === link.algorithm);
     if (!info) {
       return `${source} compares with an unknown algorithm (“${link.algorithm}”); nothing was changed.`;
     }

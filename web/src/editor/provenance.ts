@@ -92,6 +92,11 @@ export class Provenance<Shown = unknown> {
     return [...all.filter((d) => d.id === mine), ...all.filter((d) => d.id !== mine)];
   }
 
+  /** The drawings saved in this browser, newest first (the saved-drawings list). */
+  savedDrawings(): SavedDrawing[] {
+    return this.candidates().sort((a, b) => b.savedAt - a.savedAt);
+  }
+
   /** The id of the saved drawing on show, or null. */
   onShow(): string | null {
     return this.current().ref?.id ?? null;

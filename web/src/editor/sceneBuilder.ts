@@ -2,33 +2,33 @@
 // while its indices still exist, and not while the live session's edges follow the
 // edits), the live edges, the Delaunay edges, the truth and its errors, the selection, and
 // with a stage on show its edges in place of the result. No DOM.
-import type { Reconstruction, Stage } from '../core/types';
+import type { Stage } from '../core/types';
 import type { DirtyRange } from '../model/dirtyRange';
-import type { EdgeErrors } from '../model/edgeErrors';
 import type { LiveEdges } from '../model/liveEdges';
 import type { Layers, Scene } from '../model/scene';
 import type { Viewport } from '../model/viewport';
 import type { Drawing } from './drawing';
+import type { PointerState } from './pointer';
+import type { Scoring } from './scoring';
+import type { ShownResult } from './shownResult';
+import type { StageStepper } from './stages';
 
 /** What a frame is built from (the editor has it). */
 export interface SceneSource {
   readonly drawing: Drawing;
   readonly viewport: Viewport;
   readonly layers: Layers;
+  /** The points changed since the last frame (the renderer takes them). */
   readonly pointChanges: DirtyRange;
-  /** The last result, and whether it is the current drawing's. */
-  result(): Reconstruction | null;
-  fresh(): boolean;
-  /** The Delaunay edges that came with the result. */
-  delaunay(): Uint32Array | null;
+  /** The last result with its Delaunay edges, and whether it is the current drawing's. */
+  readonly shown: Pick<ShownResult, 'result' | 'delaunay' | 'isFresh'>;
+  /** The truth and the fresh result's errors against it. */
+  readonly scoring: Pick<Scoring, 'applicableTruth' | 'edgeErrors'>;
+  readonly pointer: Pick<PointerState, 'selection' | 'hover'>;
+  /** The stage the stage bar shows, if any. */
+  readonly stages: Pick<StageStepper, 'current'>;
   /** The live session's edges and Delaunay edges while it follows the drawing, else null. */
   live(): { edges: LiveEdges; delaunay: LiveEdges | null } | null;
-  truth(): Uint32Array | null;
-  errors(): EdgeErrors | null;
-  selection(): Uint8Array | null;
-  hover(): number;
-  /** The stage the stage bar shows, or null. */
-  stage(): Stage | null;
 }
 
 export class SceneBuilder {
@@ -36,9 +36,9 @@ export class SceneBuilder {
 
   scene(): Scene {
     const s = this.source;
-    const fresh = s.fresh();
+    const fresh = s.shown.isFresh();
     const live = s.live();
-    const last = s.result();
+    const last = s.shown.result;
     // A stale result may index points that no longer exist; draw it only when safe, and
     // not at all when the live session's edges follow the edits.
     const result = last && (fresh || (!live && this.resultFits())) ? last : null;
@@ -47,16 +47,16 @@ export class SceneBuilder {
       pointChanges: s.pointChanges,
       result,
       live: live?.edges ?? null,
-      delaunay: fresh ? s.delaunay() : null,
+      delaunay: fresh ? s.shown.delaunay : null,
       liveDelaunay: fresh ? null : (live?.delaunay ?? null),
       graph: result?.graphEdges ?? null,
       proxy:
         result?.proxyPoints && result.proxyEdges
           ? { points: result.proxyPoints, edges: result.proxyEdges }
           : null,
-      truth: s.truth(),
-      errors: fresh && s.layers.errors && s.layers.result ? s.errors() : null,
-      selection: s.selection(),
+      truth: s.scoring.applicableTruth,
+      errors: fresh && s.layers.errors && s.layers.result ? s.scoring.edgeErrors() : null,
+      selection: s.pointer.selection,
       layers: s.layers,
     };
     return this.withStage(scene);
@@ -71,7 +71,7 @@ export class SceneBuilder {
   /** The hovered point in screen coordinates, or null. */
   hoverOnScreen(): [number, number] | null {
     const { drawing, viewport } = this.source;
-    const h = this.source.hover();
+    const h = this.source.pointer.hover;
     if (h < 0 || h >= drawing.points.count) return null;
     return [viewport.toScreenX(drawing.points.x(h)), viewport.toScreenY(drawing.points.y(h))];
   }
@@ -92,13 +92,13 @@ export class SceneBuilder {
   }
 
   private stageOnShow(): Stage | null {
-    const stage = this.source.stage();
+    const stage = this.source.stages.current;
     // Like a stale result, stale stages are drawn only while their indices still exist.
     return stage && this.resultFits() ? stage : null;
   }
 
   private resultFits(): boolean {
-    const result = this.source.result();
+    const result = this.source.shown.result;
     return result !== null && result.stats.points <= this.source.drawing.points.count;
   }
 }

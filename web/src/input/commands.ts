@@ -55,13 +55,13 @@ export function runAction(host: CommandHost, action: Action): void {
       host.share();
       break;
     case 'restore':
-      void editor.restoreOwnDrawing();
+      void editor.loader.restoreOwnDrawing();
       break;
     case 'select-all':
-      editor.selectAll();
+      editor.pointer.selectAll();
       break;
     case 'delete-selection':
-      editor.deleteSelection();
+      editor.pointer.deleteSelection();
       break;
     case 'about':
       host.toggleAbout();
@@ -84,7 +84,7 @@ export function runAction(host: CommandHost, action: Action): void {
 export function shortcuts(host: CommandHost): Shortcut[] {
   const editor = host.editor;
   const spacing = (step: number) => () =>
-    host.setSpacing(Math.min(maxSpacing, Math.max(minSpacing, editor.spacing + step)));
+    host.setSpacing(Math.min(maxSpacing, Math.max(minSpacing, editor.pointer.spacing + step)));
   const list: Shortcut[] = toolInfo.map((t) => ({
     keys: t.key,
     action: `${t.label} tool: ${t.hint.toLowerCase()}`,
@@ -114,13 +114,13 @@ export function shortcuts(host: CommandHost): Shortcut[] {
       keys: 'Ctrl+A',
       action: 'Select all points',
       match: key('a', { mod: true }),
-      run: () => editor.selectAll(),
+      run: () => editor.pointer.selectAll(),
     },
     {
       keys: 'Delete',
       action: 'Delete the selected points',
       match: (e) => e.key === 'Delete' || e.key === 'Backspace',
-      run: () => editor.deleteSelection(),
+      run: () => editor.pointer.deleteSelection(),
     },
     { keys: 'F', action: 'Fit the view to all points', match: key('f'), run: () => editor.fit() },
     {
@@ -151,12 +151,12 @@ export function shortcuts(host: CommandHost): Shortcut[] {
       run: () => editor.setLayer(l.id, !editor.layers[l.id]),
     });
   }
-  editor.algorithms.slice(0, 9).forEach((a, i) => {
+  editor.choice.algorithms.slice(0, 9).forEach((a, i) => {
     list.push({
       keys: String(i + 1),
       action: `Algorithm: ${a.name}`,
       match: key(String(i + 1)),
-      run: () => editor.setAlgorithm(a.id),
+      run: () => editor.choice.select(a.id),
     });
   });
   list.push(
@@ -203,7 +203,7 @@ export function shortcuts(host: CommandHost): Shortcut[] {
       match: (e) => e.key === 'Escape',
       run: () => {
         host.closeOverlays();
-        editor.clearSelection();
+        editor.pointer.clearSelection();
       },
     },
   );

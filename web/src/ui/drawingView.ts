@@ -7,6 +7,7 @@ import { ToolController, type ToolHost, type ToolId } from '../input/tools';
 import { Overlay, type StageMarks } from '../render/overlay';
 import { pickRenderer } from '../render/pickRenderer';
 import { takeFrameChanges, type Scene } from '../model/scene';
+import type { Viewport } from '../model/viewport';
 import type { SceneRenderer } from '../render/sceneRenderer';
 import { currentPalette } from '../render/theme';
 import { el } from './dom';
@@ -16,15 +17,22 @@ import { CompareView } from './panels/compareView';
 const viewRestMs = 150;
 
 /** What the drawing area shows of the editor, and what its tools and compare bar edit. */
-export interface DrawingEditor extends ToolHost {
-  readonly comparison: Comparison | null;
-  readonly lasso: number[] | null;
-  scene(): Scene;
-  hoverOnScreen(): [number, number] | null;
-  stageMarks(): StageMarks | null;
+export interface DrawingEditor {
+  readonly viewport: Viewport;
+  /** What the tools edit besides the points, with the lasso they drag. */
+  readonly pointer: ToolHost & { readonly lasso: number[] | null };
+  /** What a frame shows. */
+  readonly frames: {
+    scene(): Scene;
+    hoverOnScreen(): [number, number] | null;
+    stageMarks(): StageMarks | null;
+  };
+  readonly compare: {
+    readonly comparison: Comparison | null;
+    open(mode: CompareMode): unknown;
+    close(): void;
+  };
   fit(): void;
-  openCompare(mode: CompareMode): unknown;
-  closeCompare(): void;
 }
 
 export interface DrawingViewOptions {
@@ -67,7 +75,7 @@ export class DrawingView {
       'aria-hidden': 'true',
     });
     this.overlay = new Overlay(overlayCanvas);
-    this.tools = new ToolController(this.canvas, editor);
+    this.tools = new ToolController(this.canvas, editor.pointer);
     this.tools.onViewMotion = (moving) => this.viewMotion(moving);
     this.element = el('main', { class: 'stage' }, [this.canvas, overlayCanvas, options.message]);
     this.compare = new CompareView({
@@ -75,15 +83,15 @@ export class DrawingView {
       stage: this.element,
       mainCanvas: this.canvas,
       createRenderer: (canvas) => pickRenderer(canvas, options.renderer),
-      createTools: (canvas) => new ToolController(canvas, editor),
+      createTools: (canvas) => new ToolController(canvas, editor.pointer),
       requestDraw: () => this.requestDraw(),
     });
     this.element.append(this.compare.canvas, this.compare.layerCanvas, this.compare.captions);
     this.compare.onMode = (mode) => this.setCompareMode(mode);
-    this.compare.onAlgorithm = (side, id) => editor.comparison?.setAlgorithm(side, id);
-    this.compare.onSelect = (side) => editor.comparison?.select(side);
+    this.compare.onAlgorithm = (side, id) => editor.compare.comparison?.setAlgorithm(side, id);
+    this.compare.onSelect = (side) => editor.compare.comparison?.select(side);
     this.compare.onClose = () => this.setCompareMode(null);
-    this.compare.onStop = () => editor.comparison?.stop();
+    this.compare.onStop = () => editor.compare.comparison?.stop();
     new ResizeObserver(() => this.resize()).observe(this.canvas);
   }
 
@@ -101,13 +109,14 @@ export class DrawingView {
   }
 
   toggleCompare(): void {
-    this.setCompareMode(this.editor.comparison ? null : 'split');
+    this.setCompareMode(this.editor.compare.comparison ? null : 'split');
   }
 
   setCompareMode(mode: CompareMode | null): void {
-    const before = this.editor.comparison?.mode ?? null;
-    if (mode) this.editor.openCompare(mode);
-    else this.editor.closeCompare();
+    const compare = this.editor.compare;
+    const before = compare.comparison?.mode ?? null;
+    if (mode) compare.open(mode);
+    else compare.close();
     if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
   }
 
@@ -149,20 +158,20 @@ export class DrawingView {
   private draw(): void {
     const editor = this.editor;
     const palette = currentPalette();
-    const scene = editor.scene();
-    if (editor.comparison) {
+    const scene = editor.frames.scene();
+    if (editor.compare.comparison) {
       this.compare.draw(this.renderer, scene, editor.viewport, palette);
     } else {
       const changes = takeFrameChanges(scene);
       this.renderer.draw(scene, changes, editor.viewport, palette, this.viewMoving);
     }
     this.overlay.draw(
-      editor.lasso,
-      editor.hoverOnScreen(),
+      editor.pointer.lasso,
+      editor.frames.hoverOnScreen(),
       palette,
       scene.layers.proxy ? scene.proxy : null,
       editor.viewport,
-      editor.stageMarks(),
+      editor.frames.stageMarks(),
     );
   }
 }

@@ -1,36 +1,31 @@
 // The share link and the file actions, fed from the editor: what ui/sharing.ts and
 // ui/fileActions.ts ask of their hosts, answered from the editor's state.
-import type { RecurveClient } from '../core/client';
+import type { ReconstructionClient } from '../core/client';
 import type { Editor } from '../editor/editor';
 import { FileActions } from './fileActions';
 import { Sharing } from './sharing';
 
 /** What links and files read and replace in the editor. */
-export type IoEditor = Pick<
-  Editor,
-  | 'drawing'
-  | 'applicableTruth'
-  | 'example'
-  | 'snapshotState'
-  | 'freshResult'
-  | 'options'
-  | 'importPoints'
-  | 'importCase'
->;
+export interface IoEditor extends Pick<Editor, 'drawing' | 'snapshotState'> {
+  readonly scoring: Pick<Editor['scoring'], 'applicableTruth' | 'example'>;
+  readonly shown: Pick<Editor['shown'], 'fresh'>;
+  readonly choice: Pick<Editor['choice'], 'options'>;
+  readonly loader: Pick<Editor['loader'], 'importPoints' | 'importCase'>;
+}
 
 export type ShowMessage = (text: string, kind: 'error' | 'note') => void;
 
 /** The share dialog and the link kept in step with the editor's state. */
 export function sharingFor(
   editor: IoEditor,
-  service: Pick<RecurveClient, 'reconstruct'>,
+  service: ReconstructionClient,
   showMessage: ShowMessage,
 ): Sharing {
   return new Sharing({
     snapshotState: () => editor.snapshotState(),
     points: () => editor.drawing.points.view(),
     drawingVersion: () => editor.drawing.version,
-    freshResult: () => editor.freshResult(),
+    freshResult: () => editor.shown.fresh(),
     reconstruct: (xy, options, request) => service.reconstruct(xy, options, request),
     showMessage,
   });
@@ -44,13 +39,13 @@ export function fileActionsFor(
 ): FileActions {
   return new FileActions({
     points: () => editor.drawing.points.view(),
-    freshResult: () => editor.freshResult(),
-    options: () => editor.options(),
+    freshResult: () => editor.shown.fresh(),
+    options: () => editor.choice.options(),
     canvas,
-    importPoints: (xy, label) => editor.importPoints(xy, label),
-    truth: () => editor.applicableTruth,
-    caseName: () => editor.example?.title ?? null,
-    importCase: (xy, truth, title) => editor.importCase(xy, truth, title),
+    importPoints: (xy, label) => editor.loader.importPoints(xy, label),
+    truth: () => editor.scoring.applicableTruth,
+    caseName: () => editor.scoring.example?.title ?? null,
+    importCase: (xy, truth, title) => editor.loader.importCase(xy, truth, title),
     showMessage,
   });
 }

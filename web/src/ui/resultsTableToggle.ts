@@ -6,12 +6,11 @@ import type { ResultsTablePanel } from './panels/resultsTable';
 
 /** What the table reads from the editor, and the algorithm a row's click shows. */
 export interface ResultsTableEditor {
-  /** The algorithm on show. */
-  readonly algorithm: string;
+  /** The algorithm on show, and picking another. */
+  readonly choice: { readonly algorithm: string; select(id: string): void };
   tableSource(): TableSource;
   /** Calls `listener` on every change of the drawing or the options; returns the stop. */
   watch(listener: () => void): () => void;
-  setAlgorithm(id: string): void;
 }
 
 export class ResultsTableToggle {
@@ -22,7 +21,7 @@ export class ResultsTableToggle {
     private readonly service: ReconstructionClient,
     private readonly editor: ResultsTableEditor,
   ) {
-    panel.onPick = (id) => editor.setAlgorithm(id);
+    panel.onPick = (id) => editor.choice.select(id);
     panel.onClose = () => this.toggle();
   }
 
@@ -38,7 +37,7 @@ export class ResultsTableToggle {
     const model = new ResultsTableModel(this.service, editor.tableSource(), window);
     this.open = { model, stop: editor.watch(() => model.changed()) };
     this.panel.show(model);
-    this.panel.setCurrent(editor.algorithm);
+    this.panel.setCurrent(editor.choice.algorithm);
     model.open();
   }
 }

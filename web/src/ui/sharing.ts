@@ -1,8 +1,8 @@
 // Keeps the URL hash in step with the state (debounced, history.replaceState) and runs
 // the Share dialog. For custom points the link uses the fewest bits of precision whose
 // quantised points reconstruct to exactly the same edges.
-import type { Outcome, RequestOptions } from '../core/client';
-import type { Reconstruction, ReconstructOptions } from '../core/types';
+import type { ReconstructionClient } from '../core/client';
+import type { Reconstruction } from '../core/types';
 import { download, el } from './dom';
 import type { SavedState } from '../io/autosave';
 import { embedSnippet } from '../io/embed';
@@ -31,11 +31,8 @@ export interface SharingHost {
   drawingVersion(): number;
   /** The reconstruction of the points as they are, or null. */
   freshResult(): Reconstruction | null;
-  reconstruct(
-    xy: Float64Array,
-    options: ReconstructOptions,
-    request: RequestOptions,
-  ): Promise<Outcome>;
+  /** Reconstructs a link's quantised points, to check them (on a channel of its own). */
+  reconstruct: ReconstructionClient['reconstruct'];
   showMessage(text: string, kind: 'error' | 'note'): void;
 }
 

@@ -7,11 +7,15 @@ import type { SavedDrawing } from '../../io/autosave';
 import { formatCount, plural } from '../../model/format';
 import { el } from '../dom';
 
-/** What the list needs of the editor. */
+/** What the list needs of the editor: its provenance lists them, its loader opens one. */
 export interface SavedDrawingsHost {
-  savedDrawings(): SavedDrawing[];
-  savedDrawingOnShow(): string | null;
-  openSaved(id: string): Promise<boolean>;
+  readonly provenance: {
+    /** Newest first. */
+    savedDrawings(): SavedDrawing[];
+    /** The id of the one on show, or null. */
+    onShow(): string | null;
+  };
+  readonly loader: { openSaved(id: string): Promise<boolean> };
 }
 
 /** "today 14:05", "yesterday 09:12" or the date, in the reader's time zone. */
@@ -47,8 +51,8 @@ export class SavedDrawingsList {
 
   /** Lists the saved drawings as they are now; the section hides when there are none. */
   refresh(): void {
-    const onShow = this.host.savedDrawingOnShow();
-    const saved = this.host.savedDrawings();
+    const onShow = this.host.provenance.onShow();
+    const saved = this.host.provenance.savedDrawings();
     this.element.hidden = saved.length === 0;
     this.list.replaceChildren(
       ...saved.map((d) => {
@@ -62,7 +66,7 @@ export class SavedDrawingsList {
         });
         open.addEventListener('click', () => {
           this.onPick?.();
-          void this.host.openSaved(d.id);
+          void this.host.loader.openSaved(d.id);
         });
         return el('li', {}, [open]);
       }),
