@@ -29,7 +29,13 @@ function circle(n: number, r = 1): Float64Array {
 async function setUp(clock = { now: 0 }) {
   const client = new FakeClient(engine, { supersede: true });
   const host = new SlowRunAskingHost();
-  const editor = new Editor({ client, host, timers: new ManualTimers(), now: () => clock.now });
+  const editor = new Editor({
+    client,
+    algorithms: client.algorithms,
+    host,
+    timers: new ManualTimers(),
+    now: () => clock.now,
+  });
   editor.viewport.resize(800, 600);
   await editor.loader.start('');
   await flush();

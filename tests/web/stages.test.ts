@@ -189,7 +189,13 @@ describe('StageStepper', () => {
 function setUp() {
   const client = new FakeClient(engine);
   const host = new RecordingHost();
-  const editor = new Editor({ client, host, timers: new ManualTimers(), storage: null });
+  const editor = new Editor({
+    client,
+    algorithms: client.algorithms,
+    host,
+    timers: new ManualTimers(),
+    storage: null,
+  });
   editor.viewport.resize(800, 600);
   return { client, editor, views: host.stageViews };
 }

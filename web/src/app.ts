@@ -77,6 +77,7 @@ export class App implements CommandHost {
     };
     const editor = new Editor({
       client,
+      algorithms: client.algorithms,
       host,
       storage: embed ? null : localStorage,
       tabStorage: embed ? null : sessionStorage,

@@ -32,7 +32,7 @@ import { Scoring, type TruthSource } from './scoring';
 import { ShownResult } from './shownResult';
 import { StageStepper } from './stages';
 
-export type { EditorHost, EditorOptions, ReconstructionService, StatusView } from './editorHost';
+export type { EditorHost, EditorOptions, StatusView } from './editorHost';
 export type { Timers } from './provenance';
 export { slowRunMs, type RunState, type SlowRunQuestion } from './runs';
 export type { ScoreView, TruthSource } from './scoring';
@@ -94,7 +94,7 @@ export class Editor {
       showMessage,
       showRestore: (available) => host.showOwnDrawing(available),
     });
-    this.choice = new AlgorithmChoice(client.algorithms, {
+    this.choice = new AlgorithmChoice(options.algorithms, {
       show: (info, params) => host.showAlgorithm(info, params),
       changed: () => this.optionsChanged(),
       edited: () => this.provenance.markChanged(),

@@ -12,11 +12,6 @@ import type { RunState, SlowRunQuestion } from './runs';
 import type { ScoreView } from './scoring';
 import type { StageView } from './stages';
 
-/** What the editor needs of the reconstruction client (RecurveClient has it). */
-export interface ReconstructionService extends ReconstructionClient {
-  readonly algorithms: AlgorithmInfo[];
-}
-
 /** The status bar (StatusBar has it). */
 export interface StatusView {
   readonly score: ScoreView;
@@ -52,7 +47,10 @@ export interface EditorHost {
 }
 
 export interface EditorOptions {
-  client: ReconstructionService;
+  /** The worker's client (RecurveClient), for every run the editor and its managers make. */
+  client: ReconstructionClient;
+  /** The core's registry: the algorithms offered, the first the default. */
+  algorithms: AlgorithmInfo[];
   host: EditorHost;
   /** The incremental session worker, or null: every edit then reconstructs in full. */
   sessions?: SessionClient | null;
