@@ -2,7 +2,8 @@
 // modules together just the same), and the layering the layout promises: each folder
 // imports only from the layers below it, the page's side of the session protocol never
 // imports the worker's, and the editor and the model stay free of the DOM so that these
-// tests can drive them in Node.
+// tests can drive them in Node. Above core, every run consumer reconstructs through the
+// one run queue, and the worker client's interface is declared once.
 import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -126,5 +127,36 @@ describe('the module graph of web/src', () => {
           from,
         ).toEqual([]);
     }
+  });
+});
+
+describe('the reconstruction runs above core', () => {
+  const text = (file: string) => readFileSync(file, 'utf8');
+
+  it('go through the one run queue in each of the four run consumers', () => {
+    for (const consumer of [
+      'editor/runs',
+      'editor/compare',
+      'editor/resultsTable',
+      'editor/caseScores',
+    ]) {
+      expect(graph.get(consumer), consumer).toContain('core/runQueue');
+    }
+    // Besides them only the share link's check reconstructs, once, on a channel of its own.
+    const direct = files
+      .filter((file) => !/^(core|lib)\//.test(name(file)))
+      .filter((file) => /(?<!\bthis\s*)\.reconstruct\(/.test(text(file)));
+    expect(direct.map(name).sort()).toEqual(['ui/editorIo', 'ui/sharing']);
+  });
+
+  it('declare the reconstruction client interface once', () => {
+    // An interface with a reconstruct(xy, ...) method answered by an Outcome: a client of
+    // the worker (the wasm module's own reconstruct answers at once, in the worker).
+    const client =
+      /interface\s+\w+[^{]*\{[^}]*?\n\s*reconstruct\??\(\s*xy\b[^;]*\):\s*Promise<Outcome>/;
+    const declaring = files
+      .filter((file) => !name(file).startsWith('lib/'))
+      .filter((file) => client.test(text(file)));
+    expect(declaring.map(name)).toEqual(['core/client']);
   });
 });
