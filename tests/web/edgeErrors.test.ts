@@ -72,4 +72,60 @@ describe('classifyEdges', () => {
     expect(pairs(b.missing)).toEqual(pairs(rename(a.missing)));
     expect(pairs(b.extra)).toEqual(pairs(rename(a.extra)));
   });
+
+  it('leaves out loops and edges past the points, and lists each pair ascending, by its smaller end', () => {
+    const xy = Float64Array.from([0, 0, 1, 0, 2, 0, 3, 0]);
+    const truth = Uint32Array.from([3, 2, 1, 0, 2, 1, 0, 4, 4, 5]);
+    const result = Uint32Array.from([2, 3, 3, 1, 1, 1, 0, 1, 9, 0, 2, 2]);
+    const e = classifyEdges(xy, result, truth);
+    expect([...e.correct]).toEqual([0, 1, 2, 3]);
+    expect([...e.extra]).toEqual([1, 3]);
+    expect([...e.missing]).toEqual([1, 2]);
+  });
+
+  it('agrees with a plain set comparison on random points with many duplicates', () => {
+    let seed = 99;
+    const next = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32;
+    for (let trial = 0; trial < 200; ++trial) {
+      const n = 1 + Math.floor(next() * 40);
+      // Coordinates from a 4 x 4 grid, some written as -0: duplicates are common.
+      const xy = new Float64Array(2 * n);
+      for (let k = 0; k < 2 * n; ++k) {
+        const v = Math.floor(next() * 4);
+        xy[k] = v === 0 && next() < 0.5 ? -0 : v;
+      }
+      const randomEdges = () => {
+        const m = Math.floor(next() * 60);
+        const out = new Uint32Array(2 * m);
+        for (let k = 0; k < 2 * m; ++k) out[k] = Math.floor(next() * (n + 2));
+        return out;
+      };
+      const result = randomEdges();
+      const truth = randomEdges();
+      const firstOf = (i: number) => {
+        for (let j = 0; j < i; ++j)
+          if (xy[2 * j] === xy[2 * i] && xy[2 * j + 1] === xy[2 * i + 1]) return j;
+        return i;
+      };
+      const keyed = (edges: Uint32Array) => {
+        const out = new Set<string>();
+        for (let k = 0; k < edges.length; k += 2) {
+          if (edges[k] >= n || edges[k + 1] >= n) continue;
+          const a = firstOf(edges[k]);
+          const b = firstOf(edges[k + 1]);
+          if (a !== b) out.add(a < b ? `${a}-${b}` : `${b}-${a}`);
+        }
+        return out;
+      };
+      const mine = keyed(result);
+      const theirs = keyed(truth);
+      const e = classifyEdges(xy, result, truth);
+      const context = `trial ${trial}`;
+      expect(pairs(e.correct), context).toEqual(new Set([...mine].filter((k) => theirs.has(k))));
+      expect(pairs(e.extra), context).toEqual(new Set([...mine].filter((k) => !theirs.has(k))));
+      expect(pairs(e.missing), context).toEqual(new Set([...theirs].filter((k) => !mine.has(k))));
+      expect(e.correct.length + e.extra.length, context).toBe(2 * mine.size);
+      expect(e.correct.length + e.missing.length, context).toBe(2 * theirs.size);
+    }
+  });
 });

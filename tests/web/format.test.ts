@@ -1,8 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import type { Score } from '../../web/src/core/types';
 import {
+  describeResult,
   describeScore,
   formatCount,
+  formatEdgeCounts,
   formatMilliseconds,
   formatScore,
   formatStats,
@@ -97,5 +99,102 @@ describe('status text', () => {
     expect(text).toContain('2 curves (truth 1), 2 open ends (truth 0)');
     expect(text).toContain('Topology wrong: 2 pieces and 0 independent loops (truth 1 and 1).');
     expect(describeScore({ ...score, manifold: false })).toMatch(/more than two edges/);
+  });
+
+  it('explains the distances and the outliers in full, exactly', () => {
+    const lines = describeScore({
+      ...score,
+      truthOutliers: 4,
+      outliersLeftOut: 3,
+      outlierPrecision: 0.75,
+    }).split('\n');
+    expect(lines).toEqual([
+      '9 of 12 true edges found, 1 extra edge.',
+      'Precision 0.900, recall 0.750.',
+      'Hausdorff 0.0123 and RMS 0.00400 of the bounding-box diagonal.',
+      'Topology wrong: 2 pieces and 0 independent loops (truth 1 and 1).',
+      '2 curves (truth 1), 2 open ends (truth 0).',
+      "3 of the truth's 4 outliers (points on no true edge) left out; exactness and topology set them aside. Of the points left out, 75% are outliers.",
+    ]);
+    expect(describeScore({ ...score, topologyCorrect: true }).split('\n')).toHaveLength(5);
+    expect(describeScore({ ...score, topologyCorrect: true })).toContain('Topology right:');
+  });
+
+  it('shows Hausdorff with two decimals below 10% and one from 10%', () => {
+    expect(formatScore({ ...score, hausdorff: 0.0999 }).hausdorff).toBe('Hausdorff 9.99 %');
+    expect(formatScore({ ...score, hausdorff: 0.1 }).hausdorff).toBe('Hausdorff 10.0 %');
+  });
+
+  it('counts the edges against the truth as the errors layer colours them', () => {
+    expect(
+      formatEdgeCounts({ ...score, matchedEdges: 1234, truthEdges: 2000, edges: 1300 }),
+    ).toEqual({
+      correct: '1,234 correct',
+      missing: '766 missing',
+      extra: '66 extra',
+      precision: 'precision 0.900',
+      recall: 'recall 0.750',
+    });
+  });
+});
+
+describe('time and counts', () => {
+  it('switches from tenths of a millisecond to whole ones at 10 ms, and to seconds at 10 s', () => {
+    expect(formatMilliseconds(9.96)).toBe('10.0 ms');
+    expect(formatMilliseconds(9.94)).toBe('9.9 ms');
+    expect(formatMilliseconds(10)).toBe('10 ms');
+    expect(formatMilliseconds(9999.4)).toBe('9999 ms');
+    expect(formatMilliseconds(10_000)).toBe('10.0 s');
+    expect(formatMilliseconds(12_345)).toBe('12.3 s');
+  });
+
+  it('writes negative counts with one minus sign, and minus zero as 0', () => {
+    expect(formatCount(-1)).toBe('-1');
+    expect(formatCount(-1_234_567)).toBe('-1,234,567');
+    expect(formatCount(-0)).toBe('0');
+    expect(formatCount(-0.4)).toBe('0');
+    expect(formatCount(123)).toBe('123');
+  });
+});
+
+describe('describeResult', () => {
+  const base = {
+    edges: new Uint32Array(0),
+    stats: { points: 9, edges: 7, curves: 3, milliseconds: 1, duplicatesMerged: 0 },
+    warnings: [] as string[],
+  };
+  const lines = [
+    { closed: true, indices: Uint32Array.of(0, 1, 2) },
+    { closed: false, indices: Uint32Array.of(3, 4) },
+    { closed: false, indices: Uint32Array.of(5, 6) },
+  ];
+
+  it('says how many curves are closed and open, then duplicates, outliers and warnings', () => {
+    expect(
+      describeResult(
+        {
+          ...base,
+          polylines: lines,
+          stats: { ...base.stats, duplicatesMerged: 2 },
+          outliers: Uint32Array.of(7, 8),
+          warnings: ['auto: a warning'],
+        },
+        false,
+      ),
+    ).toBe('1 closed, 2 open · 2 duplicates merged · 2 outliers left out · auto: a warning');
+    expect(
+      describeResult(
+        { ...base, polylines: lines, stats: { ...base.stats, duplicatesMerged: 1 } },
+        false,
+      ),
+    ).toBe('1 closed, 2 open · 1 duplicate merged');
+  });
+
+  it('is empty for no curves and nothing to say, and notes a global algorithm', () => {
+    expect(describeResult({ ...base, polylines: [] }, false)).toBe('');
+    expect(describeResult({ ...base, polylines: [] }, true)).toBe('each edit recomputes in full');
+    expect(describeResult({ ...base, polylines: lines.slice(0, 1) }, true)).toBe(
+      '1 closed, 0 open · each edit recomputes in full',
+    );
   });
 });

@@ -60,6 +60,61 @@ describe('viewport', () => {
   });
 });
 
+describe('viewport, more', () => {
+  it('fits a horizontal or a vertical line by its length alone', () => {
+    const v = view();
+    v.fit({ minX: 0, minY: 1, maxX: 10, maxY: 1 }, 50);
+    expect(v.scale).toBeCloseTo(70); // (800 - 100) / 10
+    expect(v.toWorld(400, 300)).toEqual([5, 1]);
+    v.fit({ minX: 2, minY: -5, maxX: 2, maxY: 5 }, 50);
+    expect(v.scale).toBeCloseTo(50); // (600 - 100) / 10
+    const [x, y] = v.toWorld(400, 300);
+    expect(x).toBe(2);
+    expect(y).toBeCloseTo(0);
+  });
+
+  it('fits the wider side when the width limits, and leaves nothing to fit alone', () => {
+    const v = view();
+    v.fit({ minX: 0, minY: 0, maxX: 70, maxY: 1 }, 50);
+    expect(v.scale).toBeCloseTo(10);
+    v.scale = 3;
+    v.fit(null);
+    expect(v.scale).toBe(3);
+  });
+
+  it('pans by screen pixels, moving the drawing with the pointer', () => {
+    const v = view();
+    v.scale = 10;
+    v.centerOn(0, 0);
+    v.pan(30, -20);
+    expect([v.toScreenX(0), v.toScreenY(0)]).toEqual([430, 280]);
+  });
+
+  it('keeps the world point at the centre through a resize', () => {
+    const v = view();
+    v.scale = 20;
+    v.centerOn(3, -4);
+    v.resize(300, 900);
+    const [x, y] = v.toWorld(150, 450);
+    expect(x).toBeCloseTo(3);
+    expect(y).toBeCloseTo(-4);
+  });
+
+  it('takes every point into the bounds, and none when a coordinate is not finite', () => {
+    expect(boundsOf(Float64Array.of(0, 0, 4, -1, -3, 6, 2, 2))).toEqual({
+      minX: -3,
+      minY: -1,
+      maxX: 4,
+      maxY: 6,
+    });
+    expect(boundsOf(Float64Array.of(5, 7))).toEqual({ minX: 5, minY: 7, maxX: 5, maxY: 7 });
+    expect(boundsOf(Float64Array.of(0, 0, NaN, 1))).toBeNull();
+    expect(boundsOf(Float64Array.of(0, 0, 1, Infinity))).toBeNull();
+    expect(boundsOf(Float64Array.of(0, -Infinity, 1, 1))).toBeNull();
+    expect(boundsOf([3])).toBeNull();
+  });
+});
+
 describe('tool geometry', () => {
   it('picks the nearest point within the radius', () => {
     const v = view();

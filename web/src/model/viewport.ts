@@ -90,6 +90,8 @@ export function boundsOf(xy: ArrayLike<number>): Bounds | null {
   for (let i = 0; i < xy.length; i += 2) {
     const x = xy[i];
     const y = xy[i + 1];
+    // NaN fails every comparison below, so it would go unseen.
+    if (Number.isNaN(x) || Number.isNaN(y)) return null;
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;
