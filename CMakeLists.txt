@@ -30,20 +30,19 @@ if(DEFINED ENV{CI} AND NOT "$ENV{CI}" STREQUAL "")
 else()
   set(RECURVE_WERROR_DEFAULT OFF)
 endif()
-option(RECURVE_WERROR "Treat warnings as errors in the project's own targets (native only)"
+option(RECURVE_WERROR "Treat warnings as errors in the project's own targets"
        ${RECURVE_WERROR_DEFAULT})
 
 set(RECURVE_SRC ${CMAKE_SOURCE_DIR}/cpp/src)
 
-# The project's own targets: warnings on (em++ builds CGAL headers it warns about, so the
-# wasm build keeps its defaults), cpp/src as a private include root.
+# The project's own targets: warnings on, in the native and the wasm build alike (CGAL's
+# and Boost's headers are system includes, whose warnings are not ours), cpp/src as a
+# private include root.
 function(recurve_target target)
   target_include_directories(${target} PRIVATE ${RECURVE_SRC})
-  if(NOT EMSCRIPTEN)
-    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
-    if(RECURVE_WERROR)
-      target_compile_options(${target} PRIVATE -Werror)
-    endif()
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(RECURVE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
 

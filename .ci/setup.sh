@@ -48,8 +48,9 @@ test -x build/native/recurve || { echo "setup: native build failed"; exit 1; }
 
 # Debian's em++ loads acorn from the system node modules.
 export NODE_PATH=/usr/share/nodejs
-if [[ ! -f build/wasm/CMakeCache.txt ]]; then
-  emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release >/dev/null
+if [[ ! -f build/wasm/CMakeCache.txt ]] ||
+  ! grep -q "^RECURVE_WERROR:BOOL=$werror$" build/wasm/CMakeCache.txt; then
+  emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release -DRECURVE_WERROR=$werror >/dev/null
 fi
 cmake --build build/wasm -j"$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\]' || true
 generated=web/src/core/generated
