@@ -5,11 +5,11 @@ import { RecurveClient, type WorkerLike } from '../../web/src/core/client';
 import { RecurveError } from '../../web/src/core/errors';
 import type {
   DatasetRequest,
-  PackedReconstruction,
   ReconstructRequest,
   WorkerReply,
   WorkerRequest,
 } from '../../web/src/core/protocol';
+import type { FlatReconstruction } from '../../web/src/core/types';
 
 /** What the fake worker's core lists. */
 const fakeAlgorithms = [
@@ -44,7 +44,7 @@ class FakeWorker implements WorkerLike {
   }
 
   /** Answers the request with the given id with an empty result for `points`. */
-  answer(id: number, points: number, extra: Partial<PackedReconstruction> = {}): void {
+  answer(id: number, points: number, extra: Partial<FlatReconstruction> = {}): void {
     this.reply({
       kind: 'result',
       id,
@@ -55,12 +55,9 @@ class FakeWorker implements WorkerLike {
         polylineClosed: new Uint8Array(0),
         stats: { points, duplicatesMerged: 0, edges: 0, curves: 0, milliseconds: 1 },
         warnings: [],
-        delaunayEdges: null,
-        graphEdges: null,
-        proxyPoints: null,
-        proxyEdges: null,
         ...extra,
       },
+      delaunayEdges: null,
     });
   }
 }

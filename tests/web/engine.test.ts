@@ -446,7 +446,7 @@ describe('stray points through the module and the worker protocol', () => {
     const r = engine.reconstruct(xy, { algorithm: 'auto' });
     expect([...(r.outliers ?? [])]).toEqual([120, 121]);
     expect(r.polylines).toHaveLength(1);
-    const { packed } = packReconstruction(r, null);
+    const { packed } = packReconstruction(r);
     expect([...(unpackReconstruction(structuredClone(packed)).outliers ?? [])]).toEqual([120, 121]);
     // Scored against the circle's truth, the two points on no true edge are its outliers:
     // both left out, and the circle itself exact.

@@ -1,12 +1,12 @@
 // The session worker's SessionHost run in-process, answering asynchronously as a worker
 // would, so SessionClient and what is built on it can be tested in Node.
 import type { Engine } from '../../web/src/core/engine';
-import type { AnyWorkerReply, AnyWorkerRequest } from '../../web/src/core/protocol';
+import type { WorkerReply, WorkerRequest } from '../../web/src/core/protocol';
 import type { SessionWorkerLike } from '../../web/src/core/sessionClient';
 import { SessionHost } from '../../web/src/core/sessionHost';
 
 export class InProcessWorker implements SessionWorkerLike {
-  onmessage: ((event: MessageEvent<AnyWorkerReply>) => void) | null = null;
+  onmessage: ((event: MessageEvent<WorkerReply>) => void) | null = null;
   onerror: ((event: ErrorEvent) => void) | null = null;
   requests = 0;
   private readonly host: SessionHost;
@@ -16,7 +16,7 @@ export class InProcessWorker implements SessionWorkerLike {
     setTimeout(() => this.send({ kind: 'ready', algorithms: [] }), 0);
   }
 
-  postMessage(message: AnyWorkerRequest): void {
+  postMessage(message: WorkerRequest): void {
     if (message.kind !== 'session') return;
     ++this.requests;
     setTimeout(() => {
@@ -33,7 +33,7 @@ export class InProcessWorker implements SessionWorkerLike {
     this.host.closeAll();
   }
 
-  private send(reply: AnyWorkerReply): void {
-    this.onmessage?.({ data: reply } as MessageEvent<AnyWorkerReply>);
+  private send(reply: WorkerReply): void {
+    this.onmessage?.({ data: reply } as MessageEvent<WorkerReply>);
   }
 }

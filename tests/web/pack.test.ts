@@ -57,8 +57,8 @@ function plain(r: Reconstruction) {
   };
 }
 
-function cross(r: Reconstruction, delaunay: Uint32Array | null) {
-  const { packed, transfer } = packReconstruction(r, delaunay);
+function cross(r: Reconstruction) {
+  const { packed, transfer } = packReconstruction(r);
   const moved = structuredClone(packed, { transfer });
   return { moved, back: unpackReconstruction(moved), transfer };
 }
@@ -67,9 +67,10 @@ describe('a reconstruction across the worker boundary', () => {
   for (const extras of [false, true]) {
     it(`arrives whole and in order (${extras ? 'with' : 'without'} the optional fields)`, () => {
       const expected = plain(sample(extras));
-      const { back, moved } = cross(sample(extras), extras ? Uint32Array.of(0, 1, 1, 2) : null);
+      const { back, moved } = cross(sample(extras));
       expect(plain(back)).toEqual(expected);
-      expect(moved.delaunayEdges && [...moved.delaunayEdges]).toEqual(extras ? [0, 1, 1, 2] : null);
+      // The flat form lists only the fields the result has, as the module's own does.
+      expect(Object.keys(moved).length).toBe(extras ? 11 : 6);
       // Each polyline is its own stretch of the one index buffer.
       expect(back.polylines.map((p) => p.indices.length)).toEqual([3, 3, 0]);
     });
@@ -77,15 +78,13 @@ describe('a reconstruction across the worker boundary', () => {
 
   it('moves every buffer, leaving the worker none of them', () => {
     const r = sample(true);
-    const delaunay = Uint32Array.of(0, 1);
-    const { transfer } = cross(r, delaunay);
+    const { transfer } = cross(r);
     const held = [
       r.edges,
       r.graphEdges!,
       r.proxyPoints!,
       r.proxyEdges!,
       r.outliers!,
-      delaunay,
       r.stages![0].edges,
       r.stages![0].circles,
       r.stages![0].points,
@@ -99,7 +98,7 @@ describe('a reconstruction across the worker boundary', () => {
   it('drops a proxy that comes without its edges', () => {
     const r = sample(false);
     r.proxyPoints = Float64Array.of(1, 2);
-    const { back } = cross(r, null);
+    const { back } = cross(r);
     expect(back.proxyPoints).toBeUndefined();
     expect(back.proxyEdges).toBeUndefined();
   });

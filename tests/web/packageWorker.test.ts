@@ -2,28 +2,31 @@
 // message goes through structuredClone as postMessage would, so what a real worker
 // refuses (a detached buffer) is refused here too, and must come back as RecurveError.
 import { describe, expect, it } from 'vitest';
+import type { WorkerPort } from '../../web/src/core/connection';
 import { RecurveError } from '../../web/src/core/errors';
-import { RecurveWorker, type WorkerPort } from '../../web/src/lib/workerClient';
-import { serveRequests } from '../../web/src/lib/workerHost';
-import type { LibReply, LibRequest } from '../../web/src/lib/workerProtocol';
+import type { WorkerReply, WorkerRequest } from '../../web/src/core/protocol';
+import { serveWorker } from '../../web/src/core/workerHost';
+import { RecurveWorker } from '../../web/src/lib/workerClient';
 import { loadEngine } from './wasmModule';
 
-function inProcessPort(post?: (request: LibRequest) => void): WorkerPort {
-  let deliver: (reply: LibReply) => void = () => {};
-  const serve = serveRequests(loadEngine, (reply, transfer) =>
-    setTimeout(() => deliver(structuredClone(reply, { transfer }))),
-  );
-  return {
-    post: (request) => {
-      post?.(request);
-      const copy = structuredClone(request);
-      setTimeout(() => serve(copy));
-    },
-    listen: (onReply) => {
-      deliver = onReply;
-    },
-    hold: () => {},
-    terminate: () => {},
+function inProcessPort(post?: (request: WorkerRequest) => void): () => WorkerPort {
+  return () => {
+    let deliver: (reply: WorkerReply) => void = () => {};
+    const serve = serveWorker(loadEngine, (reply, transfer) =>
+      setTimeout(() => deliver(structuredClone(reply, { transfer }))),
+    );
+    return {
+      post: (request, transfer) => {
+        post?.(request);
+        const copy = structuredClone(request, { transfer });
+        setTimeout(() => serve(copy));
+      },
+      listen: (onReply) => {
+        deliver = onReply;
+      },
+      hold: () => {},
+      terminate: () => {},
+    };
   };
 }
 
@@ -62,7 +65,7 @@ describe('the package worker', () => {
   it('turns a message the structured clone refuses into RecurveError', async () => {
     const worker = new RecurveWorker(
       inProcessPort((request) => {
-        if (request.method === 'evaluate') {
+        if (request.kind === 'evaluate') {
           // A buffer detached between the checks and the post, e.g. by another thread.
           structuredClone(request.edges.buffer, { transfer: [request.edges.buffer] });
         }

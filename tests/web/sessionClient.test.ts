@@ -4,8 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { RecurveError } from '../../web/src/core/errors';
 import type {
-  AnyWorkerReply,
-  AnyWorkerRequest,
+  WorkerReply,
+  WorkerRequest,
   SessionReply,
   SessionRequest,
 } from '../../web/src/core/protocol';
@@ -15,10 +15,10 @@ import { SessionClient, type SessionWorkerLike } from '../../web/src/core/sessio
 class HandWorker implements SessionWorkerLike {
   readonly sent: { message: SessionRequest; transfer: Transferable[] }[] = [];
   terminated = false;
-  onmessage: ((event: MessageEvent<AnyWorkerReply>) => void) | null = null;
+  onmessage: ((event: MessageEvent<WorkerReply>) => void) | null = null;
   onerror: ((event: ErrorEvent) => void) | null = null;
 
-  postMessage(message: AnyWorkerRequest, transfer: Transferable[]): void {
+  postMessage(message: WorkerRequest, transfer: Transferable[]): void {
     this.sent.push({ message: message as SessionRequest, transfer });
   }
 
@@ -26,8 +26,8 @@ class HandWorker implements SessionWorkerLike {
     this.terminated = true;
   }
 
-  deliver(reply: AnyWorkerReply): void {
-    this.onmessage?.({ data: reply } as MessageEvent<AnyWorkerReply>);
+  deliver(reply: WorkerReply): void {
+    this.onmessage?.({ data: reply } as MessageEvent<WorkerReply>);
   }
 
   /** Answers request `k` (in order sent) as a session reply. */

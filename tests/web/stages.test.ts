@@ -80,7 +80,7 @@ describe('engine stages', () => {
 
   it('cross the worker boundary with every array transferred', () => {
     const r = engine.reconstruct(circle(30), { algorithm: 'crust', stages: true });
-    const { packed, transfer } = packReconstruction(r, null);
+    const { packed, transfer } = packReconstruction(r);
     for (const s of r.stages!) {
       expect(transfer).toContain(s.edges.buffer);
       expect(transfer).toContain(s.circles.buffer);
@@ -94,7 +94,7 @@ describe('engine stages', () => {
     expect(unpacked.stages![1].points.length).toBeGreaterThan(0);
     expect(
       unpackReconstruction(
-        packReconstruction(engine.reconstruct(circle(30), { algorithm: 'crust' }), null).packed,
+        packReconstruction(engine.reconstruct(circle(30), { algorithm: 'crust' })).packed,
       ).stages,
     ).toBeUndefined();
   });

@@ -2,9 +2,15 @@
 // only the newest request is kept, so a burst of edits never builds a queue of stale
 // work. A newer request on the same channel supersedes the running one (its result is
 // dropped), and if that run is already long the worker is restarted to cancel it.
+import {
+  webWorkerPort,
+  WorkerConnection,
+  WorkerRestarted,
+  type Settled,
+  type WorkerLike,
+} from './connection';
 import { RecurveError } from './errors';
 import { unpackReconstruction } from './pack';
-import type { WorkerReply, WorkerRequest } from './protocol';
 import type {
   AlgorithmInfo,
   DatasetCase,
@@ -13,12 +19,7 @@ import type {
   Score,
 } from './types';
 
-export interface WorkerLike {
-  postMessage(message: WorkerRequest, transfer: Transferable[]): void;
-  terminate(): void;
-  onmessage: ((event: MessageEvent<WorkerReply>) => void) | null;
-  onerror: ((event: ErrorEvent) => void) | null;
-}
+export type { WorkerLike } from './connection';
 
 export type Outcome =
   | {
@@ -61,7 +62,6 @@ export interface ClientOptions {
 }
 
 interface Job {
-  id: number;
   channel: string;
   xy: Float64Array;
   options: ReconstructOptions;
@@ -70,13 +70,6 @@ interface Job {
   startedAt: number;
   stale: boolean;
   resolve(outcome: Outcome): void;
-  reject(error: Error): void;
-}
-
-/** A request outside the reconstruction queue (e.g. the dataset), answered by id. */
-interface Call {
-  request: WorkerRequest;
-  resolve(value: unknown): void;
   reject(error: Error): void;
 }
 
@@ -97,21 +90,19 @@ export class RecurveClient implements ReconstructionClient {
   /** Called with true when work starts and false when the worker is idle. */
   onBusyChange: ((busy: boolean) => void) | null = null;
 
-  private worker!: WorkerLike;
+  private readonly connection: WorkerConnection;
   private ready = false;
-  private broken: string | null = null;
-  private nextId = 1;
   private running: Job | null = null;
   private readonly waiting = new Map<string, Job>();
-  private readonly calls = new Map<number, Call>();
   /** Scores still to come, by the id of the request whose result has arrived. */
   private readonly scores = new Map<number, ScoreWaiter>();
   private readonly cancelAfterMs: number;
   private warmUpWanted = false;
   private readonly now: () => number;
-  private readonly createWorker: () => WorkerLike;
-  private firstReady!: Promise<void>;
-  private firstBooted!: Promise<void>;
+  private readonly firstReady: Promise<void>;
+  private readonly firstBooted: Promise<void>;
+  private onFirstReady: (() => void) | null = null;
+  private onFirstFailure: ((error: Error) => void) | null = null;
   private onFirstBooted: (() => void) | null = null;
   private busy = false;
 
@@ -121,10 +112,33 @@ export class RecurveClient implements ReconstructionClient {
     options: ClientOptions,
   ) {
     this.algorithms = algorithms;
-    this.createWorker = createWorker;
     this.cancelAfterMs = options.cancelAfterMs ?? 300;
     this.now = options.now ?? (() => performance.now());
-    this.spawn();
+    this.firstReady = new Promise<void>((resolve, reject) => {
+      this.onFirstReady = resolve;
+      this.onFirstFailure = reject;
+    });
+    this.firstBooted = new Promise<void>((resolve) => (this.onFirstBooted = resolve));
+    this.connection = new WorkerConnection(() => {
+      this.ready = false;
+      return webWorkerPort(
+        createWorker(),
+        (message) => `the reconstruction worker failed: ${message || 'unknown error'}`,
+      );
+    });
+    this.connection.onBooted = () => {
+      this.onFirstBooted?.();
+      this.onFirstBooted = null;
+    };
+    this.connection.onReady = (listed) => this.workerReady(listed);
+    this.connection.onOtherReply = (reply) => {
+      if (reply.kind !== 'score') return;
+      const waiter = this.scores.get(reply.id);
+      this.scores.delete(reply.id);
+      if (reply.message !== null) waiter?.reject(new RecurveError(reply.message));
+      else waiter?.resolve(reply.score);
+    };
+    this.connection.onFailure = (error) => this.failed(error);
   }
 
   /** Starts the worker and returns at once, with the algorithm list the page was built
@@ -159,7 +173,7 @@ export class RecurveClient implements ReconstructionClient {
   warmUp(): void {
     if (this.warmUpWanted) return;
     this.warmUpWanted = true;
-    if (this.ready) this.worker.postMessage({ kind: 'warm-up' }, []);
+    if (this.ready) this.connection.notify({ kind: 'warm-up' });
   }
 
   /** The points are copied, so the caller may keep editing its array. */
@@ -168,11 +182,11 @@ export class RecurveClient implements ReconstructionClient {
     options: ReconstructOptions,
     request: RequestOptions = {},
   ): Promise<Outcome> {
-    if (this.broken) return Promise.reject(new RecurveError(this.broken));
+    const broken = this.connection.failed;
+    if (broken !== null) return Promise.reject(new RecurveError(broken));
     const channel = request.channel ?? 'main';
     return new Promise<Outcome>((resolve, reject) => {
       const job: Job = {
-        id: this.nextId++,
         channel,
         xy: xy.slice(),
         options: {
@@ -212,141 +226,84 @@ export class RecurveClient implements ReconstructionClient {
 
   /** The core's benchmark cases for a seed. Not superseded by reconstructions; if the
    * worker is restarted meanwhile, the request is sent again. */
-  dataset(seed: number): Promise<DatasetCase[]> {
-    if (this.broken) return Promise.reject(new RecurveError(this.broken));
-    return new Promise<DatasetCase[]>((resolve, reject) => {
-      const id = this.nextId++;
-      const call: Call = {
-        request: { kind: 'dataset', id, seed },
-        resolve,
-        reject,
-      };
-      this.calls.set(id, call);
-      if (this.ready) this.worker.postMessage(call.request, []);
-    });
+  async dataset(seed: number): Promise<DatasetCase[]> {
+    const reply = await this.connection.call({ kind: 'dataset', seed }, { resend: true });
+    return reply.cases;
   }
 
   dispose(): void {
-    this.worker.terminate();
     this.running?.resolve(superseded);
-    for (const job of this.waiting.values()) job.resolve(superseded);
-    for (const waiter of this.scores.values()) waiter.resolve(null);
     this.running = null;
+    for (const job of this.waiting.values()) job.resolve(superseded);
     this.waiting.clear();
-    this.scores.clear();
+    this.dropScores();
+    this.connection.dispose('the reconstruction client was disposed');
     this.setBusy(false);
   }
 
-  private spawn(): void {
-    this.ready = false;
-    this.worker = this.createWorker();
-    this.firstReady ??= new Promise<void>((resolve, reject) => {
-      this.onFirstReady = resolve;
-      this.onFirstFailure = reject;
-    });
-    this.firstBooted ??= new Promise<void>((resolve) => (this.onFirstBooted = resolve));
-    this.worker.onmessage = (event) => this.receive(event.data);
-    this.worker.onerror = (event) => {
-      event.preventDefault?.();
-      this.fail(`the reconstruction worker failed: ${event.message || 'unknown error'}`);
-    };
+  private workerReady(listed: AlgorithmInfo[]): void {
+    if (JSON.stringify(listed) !== JSON.stringify(this.algorithms)) {
+      this.connection.fail(
+        'the page and its reconstruction core come from different builds: reload',
+      );
+      return;
+    }
+    this.ready = true;
+    // A request sent while the core loaded starts running now.
+    if (this.running) this.running.startedAt = this.now();
+    this.onFirstReady?.();
+    this.onFirstReady = null;
+    this.onFirstFailure = null;
+    // After the waiting work, so that the warm-up only runs when there is none.
+    if (this.warmUpWanted) this.connection.notify({ kind: 'warm-up' });
   }
-
-  private onFirstReady: (() => void) | null = null;
-  private onFirstFailure: ((error: Error) => void) | null = null;
 
   /** Cancels the running job by replacing the worker. */
   private restart(): void {
-    this.worker.onmessage = null;
-    this.worker.onerror = null;
-    this.worker.terminate();
-    this.running?.resolve(superseded);
-    this.running = null;
     // A replaced worker's scores never come.
-    for (const waiter of this.scores.values()) waiter.resolve(null);
-    this.scores.clear();
-    this.spawn();
+    this.dropScores();
+    this.connection.restart();
   }
 
-  private fail(message: string): void {
-    this.broken = message;
-    const error = new RecurveError(message);
+  private dropScores(): void {
+    for (const waiter of this.scores.values()) waiter.resolve(null);
+    this.scores.clear();
+  }
+
+  private failed(error: RecurveError): void {
     this.running?.reject(error);
+    this.running = null;
     for (const job of this.waiting.values()) job.reject(error);
-    for (const call of this.calls.values()) call.reject(error);
+    this.waiting.clear();
     for (const waiter of this.scores.values()) waiter.reject(error);
     this.scores.clear();
-    this.running = null;
-    this.waiting.clear();
-    this.calls.clear();
     this.onFirstFailure?.(error);
     this.onFirstFailure = null;
-    this.onFirstBooted?.();
-    this.onFirstBooted = null;
     this.setBusy(false);
   }
 
-  private receive(reply: WorkerReply): void {
-    this.onFirstBooted?.();
-    this.onFirstBooted = null;
-    if (reply.kind === 'booting') return;
-    if (reply.kind === 'ready') {
-      if (JSON.stringify(reply.algorithms) !== JSON.stringify(this.algorithms)) {
-        this.fail('the page and its reconstruction core come from different builds: reload');
-        return;
-      }
-      this.ready = true;
-      // A request sent while the core loaded starts running now.
-      if (this.running) this.running.startedAt = this.now();
-      this.onFirstReady?.();
-      this.onFirstReady = null;
-      this.onFirstFailure = null;
-      // Calls made before this worker was ready, or lost with a replaced one.
-      for (const call of this.calls.values()) this.worker.postMessage(call.request, []);
-      this.pump();
-      // After the waiting work, so that the warm-up only runs when there is none.
-      if (this.warmUpWanted) this.worker.postMessage({ kind: 'warm-up' }, []);
-      return;
-    }
-    if (reply.kind === 'fatal') {
-      this.fail(reply.message);
-      return;
-    }
-    if (reply.kind === 'score') {
-      const waiter = this.scores.get(reply.id);
-      this.scores.delete(reply.id);
-      if (reply.message !== null) waiter?.reject(new RecurveError(reply.message));
-      else waiter?.resolve(reply.score);
-      return;
-    }
-    const call = this.calls.get(reply.id);
-    if (call) {
-      this.calls.delete(reply.id);
-      if (reply.kind === 'dataset') call.resolve(reply.cases);
-      else if (reply.kind === 'error') call.reject(new RecurveError(reply.message, reply.index));
-      return;
-    }
-    const job = this.running;
-    if (!job || job.id !== reply.id) return;
+  private finish(job: Job, outcome: Settled<'reconstruct'>): void {
+    if (this.running !== job) return;
     this.running = null;
-    if (job.stale) job.resolve(superseded);
-    else if (reply.kind === 'result') {
+    if (job.stale || ('error' in outcome && outcome.error instanceof WorkerRestarted)) {
+      job.resolve(superseded);
+    } else if ('error' in outcome) {
+      job.reject(outcome.error);
+    } else {
       const score = job.truth
         ? new Promise<Score | null>((resolve, reject) =>
-            this.scores.set(job.id, { resolve, reject }),
+            this.scores.set(outcome.reply.id, { resolve, reject }),
           )
         : Promise.resolve(null);
       // A caller that ignores the score should not see an unhandled rejection.
       score.catch(() => {});
       job.resolve({
         status: 'done',
-        result: unpackReconstruction(reply.result),
-        delaunayEdges: reply.result.delaunayEdges,
+        result: unpackReconstruction(outcome.reply.result),
+        delaunayEdges: outcome.reply.delaunayEdges,
         score,
         elapsedMs: this.now() - job.startedAt,
       });
-    } else if (reply.kind === 'error') {
-      job.reject(new RecurveError(reply.message, reply.index));
     }
     this.pump();
   }
@@ -355,24 +312,26 @@ export class RecurveClient implements ReconstructionClient {
     // A worker still loading its core keeps the request until it can run it: sent now,
     // it does not wait for this thread to see the worker's 'ready' (which may be busy
     // building the page).
-    if (!this.broken && !this.running && this.waiting.size > 0) {
+    if (this.connection.failed === null && !this.running && this.waiting.size > 0) {
       // The main channel (what the person sees) goes first.
       const channel = this.waiting.has('main') ? 'main' : this.waiting.keys().next().value!;
       const job = this.waiting.get(channel)!;
       this.waiting.delete(channel);
       job.startedAt = this.now();
       this.running = job;
-      const request: WorkerRequest = {
-        kind: 'reconstruct',
-        id: job.id,
-        xy: job.xy,
-        options: job.options,
-        delaunay: job.delaunay,
-        truth: job.truth,
-      };
       const transfer: Transferable[] = [job.xy.buffer];
       if (job.truth) transfer.push(job.truth.buffer);
-      this.worker.postMessage(request, transfer);
+      this.connection.send(
+        {
+          kind: 'reconstruct',
+          xy: job.xy,
+          options: job.options,
+          delaunay: job.delaunay,
+          truth: job.truth,
+        },
+        (outcome) => this.finish(job, outcome),
+        { transfer },
+      );
     }
     this.setBusy(this.running !== null || this.waiting.size > 0);
   }

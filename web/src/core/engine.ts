@@ -1,7 +1,8 @@
 // A typed, synchronous wrapper over a loaded wasm module. Everything that crosses the
 // boundary goes through here; the UI never calls the module directly.
 import { checkCoordinates, checkOptions, checkPairs } from './checks';
-import { fromRawResult, RecurveError, throwIfError } from './errors';
+import { RecurveError, throwIfError } from './errors';
+import { unpackReconstruction } from './pack';
 import { Session } from './session';
 import type {
   AlgorithmInfo,
@@ -33,7 +34,7 @@ export class Engine {
     const raw = stages
       ? this.module.reconstructWithStages(points, algorithm, params)
       : this.module.reconstruct(points, algorithm, params);
-    return fromRawResult(throwIfError(raw));
+    return unpackReconstruction(throwIfError(raw));
   }
 
   /** A new, empty session; the caller owns it and must dispose() it. Throws RecurveError

@@ -1,11 +1,15 @@
-// Flattening a Reconstruction for postMessage and rebuilding it on the other side.
-import type { PackedReconstruction } from './protocol';
-import type { Reconstruction } from './types';
+// A Reconstruction and its flat form (FlatReconstruction), both ways. The module returns
+// the flat form, and it is what crosses postMessage: the worker flattens its result again
+// with its buffers transferred, the client rebuilds it with the same function the engine
+// uses on the module's results.
+import type { FlatReconstruction, Polyline, Reconstruction } from './types';
 
-export function packReconstruction(
-  r: Reconstruction,
-  delaunayEdges: Uint32Array | null,
-): { packed: PackedReconstruction; transfer: ArrayBuffer[] } {
+/** The flat form of `r`, sharing its typed arrays, and the buffers to transfer with it
+ * (each once). */
+export function packReconstruction(r: Reconstruction): {
+  packed: FlatReconstruction;
+  transfer: ArrayBuffer[];
+} {
   const offsets = new Uint32Array(r.polylines.length + 1);
   let total = 0;
   for (let k = 0; k < r.polylines.length; ++k) {
@@ -18,42 +22,72 @@ export function packReconstruction(
     indices.set(line.indices, offsets[k]);
     closed[k] = line.closed ? 1 : 0;
   });
-  const packed: PackedReconstruction = {
+  const packed: FlatReconstruction = {
     edges: r.edges,
     polylineOffsets: offsets,
     polylineIndices: indices,
     polylineClosed: closed,
     stats: r.stats,
     warnings: r.warnings,
-    delaunayEdges,
-    graphEdges: r.graphEdges ?? null,
-    proxyPoints: r.proxyPoints ?? null,
-    proxyEdges: r.proxyEdges ?? null,
-    outliers: r.outliers ?? null,
-    stages: r.stages ?? null,
   };
   const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
-  if (r.graphEdges) transfer.push(r.graphEdges.buffer);
-  if (r.proxyPoints) transfer.push(r.proxyPoints.buffer);
-  if (r.proxyEdges) transfer.push(r.proxyEdges.buffer);
-  if (r.outliers) transfer.push(r.outliers.buffer);
-  if (delaunayEdges) transfer.push(delaunayEdges.buffer);
-  for (const s of r.stages ?? []) transfer.push(s.edges.buffer, s.circles.buffer, s.points.buffer);
+  if (r.graphEdges) {
+    packed.graphEdges = r.graphEdges;
+    transfer.push(r.graphEdges.buffer);
+  }
+  if (r.proxyPoints && r.proxyEdges) {
+    packed.proxyPoints = r.proxyPoints;
+    packed.proxyEdges = r.proxyEdges;
+    transfer.push(r.proxyPoints.buffer, r.proxyEdges.buffer);
+  }
+  if (r.outliers) {
+    packed.outliers = r.outliers;
+    transfer.push(r.outliers.buffer);
+  }
+  if (r.stages) {
+    packed.stages = r.stages;
+    for (const s of r.stages) transfer.push(s.edges.buffer, s.circles.buffer, s.points.buffer);
+  }
   return { packed, transfer: transfer as ArrayBuffer[] };
 }
 
-export function unpackReconstruction(p: PackedReconstruction): Reconstruction {
-  const polylines = Array.from(p.polylineClosed, (closed, k) => ({
-    indices: p.polylineIndices.subarray(p.polylineOffsets[k], p.polylineOffsets[k + 1]),
-    closed: closed === 1,
-  }));
-  const out: Reconstruction = { edges: p.edges, polylines, stats: p.stats, warnings: p.warnings };
-  if (p.graphEdges) out.graphEdges = p.graphEdges;
-  if (p.proxyPoints && p.proxyEdges) {
-    out.proxyPoints = p.proxyPoints;
-    out.proxyEdges = p.proxyEdges;
+/** Splits the flat polyline arrays into one view per polyline (no copies). */
+function splitPolylines(flat: FlatReconstruction): Polyline[] {
+  const count = flat.polylineClosed.length;
+  const out = new Array<Polyline>(count);
+  for (let k = 0; k < count; ++k) {
+    out[k] = {
+      indices: flat.polylineIndices.subarray(flat.polylineOffsets[k], flat.polylineOffsets[k + 1]),
+      closed: flat.polylineClosed[k] === 1,
+    };
   }
-  if (p.outliers) out.outliers = p.outliers;
-  if (p.stages) out.stages = p.stages;
+  return out;
+}
+
+/** The reconstruction a flat one holds, over the same typed arrays: a module result as the
+ * UI sees it (the arrays are the module's own copies), or one that crossed postMessage.
+ * A proxy without its edges is dropped. */
+export function unpackReconstruction(flat: FlatReconstruction): Reconstruction {
+  const out: Reconstruction = {
+    edges: flat.edges,
+    polylines: splitPolylines(flat),
+    stats: { ...flat.stats },
+    warnings: [...flat.warnings],
+  };
+  if (flat.graphEdges instanceof Uint32Array) out.graphEdges = flat.graphEdges;
+  if (flat.outliers instanceof Uint32Array) out.outliers = flat.outliers;
+  if (flat.proxyPoints instanceof Float64Array && flat.proxyEdges instanceof Uint32Array) {
+    out.proxyPoints = flat.proxyPoints;
+    out.proxyEdges = flat.proxyEdges;
+  }
+  if (Array.isArray(flat.stages)) {
+    out.stages = flat.stages.map(({ id, caption, edges, circles, points }) => ({
+      id,
+      caption,
+      edges,
+      circles,
+      points,
+    }));
+  }
   return out;
 }

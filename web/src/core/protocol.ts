@@ -1,16 +1,35 @@
-// Messages between the client (page) and the worker that hosts the engine, and the
-// merging of queued session edits, which both sides rely on.
-import type { AlgorithmInfo, DatasetCase, ReconstructOptions, Score, Stage, Stats } from './types';
+// The one protocol between a client and the worker that hosts the engine (workerHost.ts):
+// the app's reconstruction and session workers and the npm package's createWorker() all
+// speak it. Every request but the warm-up carries an id, and every reply to it carries the
+// same id; typed arrays travel in transfer lists. Also the merging of queued session
+// edits, which both sides rely on.
+import type {
+  AlgorithmInfo,
+  DatasetCase,
+  FlatReconstruction,
+  ReconstructOptions,
+  Score,
+} from './types';
 
+/** Answered with 'result' (then 'score' when `truth` is given) or 'error'. */
 export interface ReconstructRequest {
   kind: 'reconstruct';
   id: number;
   xy: Float64Array;
   options: ReconstructOptions;
   /** Also return the Delaunay triangulation's edges (for the Delaunay layer). */
-  delaunay: boolean;
+  delaunay?: boolean;
   /** Ground-truth edges (flat pairs) to score the result against, or null. */
-  truth: Uint32Array | null;
+  truth?: Uint32Array | null;
+}
+
+/** Scores `edges` against `truth` over the points; answered with 'evaluation' or 'error'. */
+export interface EvaluateRequest {
+  kind: 'evaluate';
+  id: number;
+  xy: Float64Array;
+  edges: Uint32Array;
+  truth: Uint32Array;
 }
 
 /** The core's benchmark dataset for a seed; answered with 'dataset' or 'error'. */
@@ -34,7 +53,7 @@ export type SessionEdit =
 export interface SessionRequest {
   kind: 'session';
   id: number;
-  /** The page's number for the session. */
+  /** The client's number for the session. */
   session: number;
   /** Create the session, empty, with these options before the edits (replacing one with
    * the same number). */
@@ -66,7 +85,7 @@ export interface SessionReply {
   delaunayAdded: Uint32Array | null;
   delaunayRemoved: Uint32Array | null;
   /** With `full`: the whole reconstruction over ids. */
-  result: PackedReconstruction | null;
+  result: FlatReconstruction | null;
   /** Whether the algorithm is local: edits are cheap and changes are incremental. */
   incremental: boolean;
   points: number;
@@ -82,41 +101,34 @@ export interface WarmUpRequest {
   kind: 'warm-up';
 }
 
-export type WorkerRequest = ReconstructRequest | DatasetRequest | WarmUpRequest;
+export type WorkerRequest =
+  ReconstructRequest | EvaluateRequest | DatasetRequest | SessionRequest | WarmUpRequest;
 
-/** A reconstruction as it crosses postMessage: the polylines stay flat so that their
- * indices travel in one transferred buffer. */
-export interface PackedReconstruction {
-  edges: Uint32Array;
-  polylineOffsets: Uint32Array;
-  polylineIndices: Uint32Array;
-  polylineClosed: Uint8Array;
-  stats: Stats;
-  warnings: string[];
-  delaunayEdges: Uint32Array | null;
-  graphEdges: Uint32Array | null;
-  proxyPoints: Float64Array | null;
-  proxyEdges: Uint32Array | null;
-  outliers?: Uint32Array | null;
-  /** The algorithm's stages, when the options asked for them (typed arrays transferred). */
-  stages?: Stage[] | null;
-}
+/** The requests that are answered, by the id they carry. */
+export type AnsweredRequest = Exclude<WorkerRequest, WarmUpRequest>;
 
 export type WorkerReply =
   /** The worker's script runs (it loads the core next). */
   | { kind: 'booting' }
+  /** The core is loaded; sent once per worker (not again after a reload). */
   | { kind: 'ready'; algorithms: AlgorithmInfo[] }
+  /** The core could not be loaded: the worker answers nothing more. */
   | { kind: 'fatal'; message: string }
-  | { kind: 'result'; id: number; result: PackedReconstruction }
+  | { kind: 'result'; id: number; result: FlatReconstruction; delaunayEdges: Uint32Array | null }
   /** After the result of a request with truth: its score, or why it has none. */
   | { kind: 'score'; id: number; score: Score | null; message: string | null }
+  | { kind: 'evaluation'; id: number; score: Score }
   | { kind: 'dataset'; id: number; cases: DatasetCase[] }
+  | SessionReply
   | { kind: 'error'; id: number; message: string; index: number | null };
 
-/** Everything the worker accepts and sends. Sessions run on a worker of their own (see
- * sessionClient.ts), so RecurveClient's restarts never discard one. */
-export type AnyWorkerRequest = WorkerRequest | SessionRequest;
-export type AnyWorkerReply = WorkerReply | SessionReply;
+/** The reply that settles a request, by the request's kind. */
+export interface AnswerOf {
+  reconstruct: Extract<WorkerReply, { kind: 'result' }>;
+  evaluate: Extract<WorkerReply, { kind: 'evaluation' }>;
+  dataset: Extract<WorkerReply, { kind: 'dataset' }>;
+  session: SessionReply;
+}
 
 /** Merges a queue of edits waiting to be sent: consecutive moves become one move edit in
  * which each point keeps only its last position. What the session ends up with is the

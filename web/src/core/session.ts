@@ -17,7 +17,8 @@
 // involved. dispose() frees it (a finalizer does too, as a safety net, if a wrapper is
 // dropped without it). Every method after dispose() throws.
 import { checkCoordinates, checkId, checkIds, checkNumber, checkOptions } from './checks';
-import { fromRawResult, RecurveError, throwIfError } from './errors';
+import { RecurveError, throwIfError } from './errors';
+import { unpackReconstruction } from './pack';
 import type { RawSessionInfo, Reconstruction, ReconstructOptions, SessionModule } from './types';
 
 export interface EdgeChanges {
@@ -139,7 +140,7 @@ export class Session {
   /** The whole reconstruction over ids (edges, polylines, stats with points = live
    * points). O(n) for a local algorithm; a full recompute for a global one. */
   result(): Reconstruction {
-    return fromRawResult(throwIfError(this.module.sessionResult(this.live())));
+    return unpackReconstruction(throwIfError(this.module.sessionResult(this.live())));
   }
 
   /** The edges added and removed since the previous call (or since the session began). */

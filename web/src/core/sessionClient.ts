@@ -11,61 +11,58 @@
 // Ids need no round trip: a session gives the k-th point ever inserted into it id k, so
 // insert() returns the ids at once. Every insert is checked here first (finite
 // coordinates) so that the prediction holds; the reply's `inserted` confirms it.
+import { webWorkerPort, WorkerConnection, type WorkerLike } from './connection';
 import { RecurveError } from './errors';
 import {
   coalesceEdits,
-  type AnyWorkerReply,
-  type AnyWorkerRequest,
   type SessionEdit,
   type SessionReply,
   type SessionRequest,
 } from './protocol';
 import type { ReconstructOptions } from './types';
 
-export interface SessionWorkerLike {
-  postMessage(message: AnyWorkerRequest, transfer: Transferable[]): void;
-  terminate(): void;
-  onmessage: ((event: MessageEvent<AnyWorkerReply>) => void) | null;
-  onerror: ((event: ErrorEvent) => void) | null;
-}
+/** The session worker: the same as the reconstruction worker's. */
+export type SessionWorkerLike = WorkerLike;
 
 export function createSessionWorker(): SessionWorkerLike {
   return new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
 }
 
-type Pending = { resolve(reply: SessionReply): void; reject(error: Error): void };
+/** A session request without what the client fills in. */
+export type SessionCall = Omit<SessionRequest, 'kind' | 'id'>;
+
+/** The buffers of a request's edits, each once (an array may be in two edits). */
+export function editTransfer(edits: readonly SessionEdit[]): ArrayBuffer[] {
+  const transfer = new Set<ArrayBuffer>();
+  for (const edit of edits) {
+    if (edit.op === 'insert' || edit.op === 'move') transfer.add(edit.xy.buffer as ArrayBuffer);
+    if (edit.op === 'move' || edit.op === 'remove') transfer.add(edit.ids.buffer as ArrayBuffer);
+  }
+  return [...transfer];
+}
 
 export class SessionClient {
-  private readonly worker: SessionWorkerLike;
-  private readonly pending = new Map<number, Pending>();
-  private nextRequest = 1;
+  private readonly connection: WorkerConnection;
   private nextSession = 1;
-  private broken: string | null = null;
 
-  private constructor(worker: SessionWorkerLike) {
-    this.worker = worker;
+  private constructor(connection: WorkerConnection) {
+    this.connection = connection;
   }
 
   /** Starts the worker and resolves once its core is loaded. */
   static start(
     createWorker: () => SessionWorkerLike = createSessionWorker,
   ): Promise<SessionClient> {
-    const client = new SessionClient(createWorker());
+    const connection = new WorkerConnection(() =>
+      webWorkerPort(
+        createWorker(),
+        (message) => `the session worker failed: ${message || 'unknown error'}`,
+      ),
+    );
+    const client = new SessionClient(connection);
     return new Promise((resolve, reject) => {
-      client.worker.onerror = (event) => {
-        event.preventDefault?.();
-        const message = `the session worker failed: ${event.message || 'unknown error'}`;
-        client.fail(message);
-        reject(new RecurveError(message));
-      };
-      client.worker.onmessage = (event) => {
-        const reply = event.data;
-        if (reply.kind === 'ready') resolve(client);
-        else if (reply.kind === 'fatal') {
-          client.fail(reply.message);
-          reject(new RecurveError(reply.message));
-        } else client.receive(reply);
-      };
+      connection.onReady = () => resolve(client);
+      connection.onFailure = reject;
     });
   }
 
@@ -74,43 +71,17 @@ export class SessionClient {
     return new RemoteSession(this, this.nextSession++, options);
   }
 
-  /** Sends one request; resolves with its reply or rejects with the worker's error. */
-  request(request: Omit<SessionRequest, 'kind' | 'id'>): Promise<SessionReply> {
-    if (this.broken) return Promise.reject(new RecurveError(this.broken));
-    const id = this.nextRequest++;
-    const message: SessionRequest = { kind: 'session', id, ...request };
-    const transfer: ArrayBuffer[] = [];
-    for (const edit of request.edits) {
-      if (edit.op === 'insert') transfer.push(edit.xy.buffer as ArrayBuffer);
-      if (edit.op === 'move')
-        transfer.push(edit.xy.buffer as ArrayBuffer, edit.ids.buffer as ArrayBuffer);
-      if (edit.op === 'remove') transfer.push(edit.ids.buffer as ArrayBuffer);
-    }
-    return new Promise((resolve, reject) => {
-      this.pending.set(id, { resolve, reject });
-      this.worker.postMessage(message, [...new Set(transfer)]);
-    });
+  /** Sends one request, the edits' buffers moved; resolves with its reply or rejects with
+   * the worker's error. */
+  request(request: SessionCall): Promise<SessionReply> {
+    return this.connection.call(
+      { kind: 'session', ...request },
+      { transfer: editTransfer(request.edits) },
+    );
   }
 
   dispose(): void {
-    this.worker.terminate();
-    this.fail('the session client was disposed');
-  }
-
-  private receive(reply: AnyWorkerReply): void {
-    if (reply.kind !== 'session' && reply.kind !== 'error') return;
-    const call = this.pending.get(reply.id);
-    if (!call) return;
-    this.pending.delete(reply.id);
-    if (reply.kind === 'session') call.resolve(reply);
-    else call.reject(new RecurveError(reply.message, reply.index));
-  }
-
-  private fail(message: string): void {
-    this.broken ??= message;
-    const error = new RecurveError(message);
-    for (const call of this.pending.values()) call.reject(error);
-    this.pending.clear();
+    this.connection.dispose('the session client was disposed');
   }
 }
 
@@ -226,7 +197,7 @@ export class RemoteSession {
       return;
     }
     if (!this.settle) this.idle = new Promise((resolve) => (this.settle = resolve));
-    const request: Omit<SessionRequest, 'kind' | 'id'> = {
+    const request: SessionCall = {
       session: this.number,
       edits: coalesceEdits(this.queue),
       full: this.wantFull,

@@ -67,7 +67,7 @@ export class SessionHost {
     } else this.sentDelaunay.delete(request.session);
     let result: SessionReply['result'] = null;
     if (request.full) {
-      const packed = packReconstruction(session.result(), null);
+      const packed = packReconstruction(session.result());
       result = packed.packed;
       transfer.push(...packed.transfer);
     }

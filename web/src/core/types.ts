@@ -130,8 +130,12 @@ export interface DatasetCase {
   outliers: Uint32Array;
 }
 
-/** What the module's reconstruct() returns on success. */
-export interface RawResult {
+/** A reconstruction with its polylines flat: what the module's reconstruct() returns, and
+ * what crosses postMessage between the worker and its client (all the polylines' indices
+ * in one buffer, transferred, and no array per polyline to clone). Polyline k is
+ * polylineIndices[polylineOffsets[k] .. polylineOffsets[k + 1]], closed when
+ * polylineClosed[k] is 1. The optional fields are absent when the result has none. */
+export interface FlatReconstruction {
   edges: Uint32Array;
   polylineOffsets: Uint32Array;
   polylineIndices: Uint32Array;
@@ -182,7 +186,7 @@ export interface SessionModule {
     algorithm: string,
     params: Record<string, number>,
   ): null | RawError;
-  sessionResult(handle: number): RawResult | RawError;
+  sessionResult(handle: number): FlatReconstruction | RawError;
   sessionChanges(handle: number): RawSessionChanges | RawError;
   sessionInfo(handle: number): RawSessionInfo | RawError;
   sessionDelaunayEdges(handle: number): Uint32Array | RawError;
@@ -194,13 +198,13 @@ export interface RecurveModule extends SessionModule {
     xy: Float64Array,
     algorithm: string,
     params: Record<string, number>,
-  ): RawResult | RawError;
+  ): FlatReconstruction | RawError;
   /** reconstruct() that also reports the algorithm's stages. */
   reconstructWithStages(
     xy: Float64Array,
     algorithm: string,
     params: Record<string, number>,
-  ): RawResult | RawError;
+  ): FlatReconstruction | RawError;
   algorithms(): AlgorithmInfo[];
   /** Touches that much fresh heap once, so that later runs find it committed. */
   prefaultHeap(megabytes: number): void;

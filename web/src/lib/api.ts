@@ -88,5 +88,6 @@ export function generateDataset(seed = 1): DatasetCase[] {
 /** The same API, asynchronous, on a worker of its own (a Web Worker in browsers, a
  * worker thread in Node), so long reconstructions never block the caller's thread. */
 export function createWorker(): RecurveWorker {
-  return new RecurveWorker(currentPlatform().startWorker());
+  const chosen = currentPlatform();
+  return new RecurveWorker(() => chosen.startWorker());
 }

@@ -1,15 +1,15 @@
-// The Web Worker behind the browser entry's createWorker().
+// The Web Worker behind the browser entry's createWorker(): the core's one host.
 import { Engine } from '../core/engine';
+import type { WorkerReply, WorkerRequest } from '../core/protocol';
+import { serveWorker } from '../core/workerHost';
 import { loadBrowserCore } from './browserLoad';
-import { serveRequests } from './workerHost';
-import type { LibReply, LibRequest } from './workerProtocol';
 
 const scope = self as unknown as {
-  postMessage(message: LibReply, transfer: Transferable[]): void;
-  onmessage: ((event: MessageEvent<LibRequest>) => void) | null;
+  postMessage(message: WorkerReply, transfer: Transferable[]): void;
+  onmessage: ((event: MessageEvent<WorkerRequest>) => void) | null;
 };
 
-const serve = serveRequests(
+const serve = serveWorker(
   async () => new Engine(await loadBrowserCore()),
   (reply, transfer) => scope.postMessage(reply, transfer),
 );

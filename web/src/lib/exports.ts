@@ -19,7 +19,7 @@ export {
 } from './convert';
 export type { EdgeList, PointList, RecurveOptions } from './convert';
 export type { InitOptions } from './platform';
-export type { RecurveWorker } from './workerClient';
+export type { RecurveWorker, WorkerSession } from './workerClient';
 export type { EdgeChanges, EditInfo, Session, SessionInfo } from '../core/session';
 export type {
   AlgorithmInfo,

@@ -1,15 +1,15 @@
-// The worker thread behind the Node entry's createWorker().
+// The worker thread behind the Node entry's createWorker(): the core's one host.
 import { parentPort } from 'node:worker_threads';
 import { Engine } from '../core/engine';
+import type { WorkerRequest } from '../core/protocol';
+import { serveWorker } from '../core/workerHost';
 import { loadNodeCore } from './nodeLoad';
-import { serveRequests } from './workerHost';
-import type { LibRequest } from './workerProtocol';
 
 const port = parentPort;
 if (port) {
-  const serve = serveRequests(
+  const serve = serveWorker(
     async () => new Engine(await loadNodeCore()),
-    (reply, transfer) => port.postMessage(reply, transfer),
+    (reply, transfer) => port.postMessage(reply, transfer as ArrayBuffer[]),
   );
-  port.on('message', (request: LibRequest) => serve(request));
+  port.on('message', (request: WorkerRequest) => serve(request));
 }

@@ -1,7 +1,7 @@
 // What differs between the package's environments: how the wasm is loaded and how a
 // worker is started. Each entry point installs its own.
 import type { RecurveModule } from '../core/types';
-import type { WorkerPort } from './workerClient';
+import type { WorkerPort } from '../core/connection';
 
 /** Where the wasm comes from: its URL (in Node also a file path), or its bytes. By
  * default, recurve.wasm in the package, found relative to the module. */
