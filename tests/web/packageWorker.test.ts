@@ -75,3 +75,63 @@ describe('the package worker', () => {
     expect(refused.message).toMatch(/^evaluate: could not send the arguments to the worker: /);
   });
 });
+
+describe('the package worker: cancel and sessions', () => {
+  it('cancels the calls in flight with a RecurveError, and serves the next on a fresh worker', async () => {
+    let started = 0;
+    const start = inProcessPort();
+    const worker = new RecurveWorker(() => (++started, start()));
+    const session = await worker.createSession({ algorithm: 'cncur' });
+    await session.insert(square);
+    const running = worker.reconstruct(square);
+    const cases = worker.generateDataset(1);
+    worker.cancel();
+    await expect(running).rejects.toThrow(new RecurveError('reconstruct was cancelled'));
+    await expect(cases).rejects.toThrow(new RecurveError('generateDataset was cancelled'));
+    expect((await worker.reconstruct(square)).stats.points).toBe(4);
+    // The main worker twice, the sessions' once: the session survived the cancel.
+    expect(started).toBe(3);
+    expect((await session.changes()).added).toHaveLength(8);
+    expect((await worker.algorithms()).map((a) => a.id)).toContain('cncur');
+  });
+
+  it('runs a session as createSession() does, each call answered in order', async () => {
+    const worker = new RecurveWorker(inProcessPort());
+    const session = await worker.createSession({ algorithm: 'cncur' });
+    // Not awaited one by one: the calls apply in the order they were made.
+    const inserted = session.insert(square);
+    const moved = session.move(3, 50, 50);
+    const changes = session.changes();
+    expect([...(await inserted)]).toEqual([0, 1, 2, 3]);
+    await moved;
+    // The same net changes as the synchronous session's after the same edits.
+    const local = (await loadEngine()).createSession({ algorithm: 'cncur' });
+    local.insert(square);
+    local.move(3, 50, 50);
+    const expected = local.changes();
+    local.dispose();
+    const { added, removed } = await changes;
+    expect([...added]).toEqual([...expected.added]);
+    expect([...removed]).toEqual([...expected.removed]);
+    expect(added.length).toBeGreaterThan(0);
+    await session.moveMany([3], Float64Array.of(0, 2));
+    await session.remove(Uint32Array.of(0));
+    await session.setOptions({ algorithm: 'nn-crust' });
+    expect((await session.result()).stats.points).toBe(3);
+    await session.dispose();
+    expect(session.disposed).toBe(true);
+    await expect(session.changes()).rejects.toThrow('this session has been disposed');
+  });
+
+  it('rejects a session call as the synchronous session throws, naming the argument', async () => {
+    const worker = new RecurveWorker(inProcessPort());
+    await expect(worker.createSession({ algorithm: 'nope' })).rejects.toBeInstanceOf(RecurveError);
+    const session = await worker.createSession({ algorithm: 'cncur' });
+    const bad = await rejection(session.insert(Float64Array.of(0, 0, 1, Infinity)));
+    expect(bad.index).toBe(1);
+    await expect(session.move(7, 0, 0)).rejects.toThrow(RecurveError);
+    await expect(session.remove(null as never)).rejects.toThrow(/^session\.remove: ids must be/);
+    // Nothing went in, and the session still answers.
+    expect([...(await session.insert(square))]).toEqual([0, 1, 2, 3]);
+  });
+});
