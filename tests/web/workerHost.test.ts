@@ -12,7 +12,7 @@ import { loadNodeModule } from './wasmModule';
 
 /** An engine that traps (as wasm does on `unreachable`) on the algorithm "trap". */
 class TrappingEngine extends Engine {
-  reconstruct(xy: Float64Array, options: ReconstructOptions) {
+  override reconstruct(xy: Float64Array, options: ReconstructOptions) {
     if (options.algorithm === 'trap') throw new WebAssembly.RuntimeError('unreachable');
     return super.reconstruct(xy, options);
   }
@@ -94,9 +94,8 @@ describe('the worker host', () => {
     expect((await h.until('error', 2)).reply).toMatchObject({ message: 'unreachable' });
     await h.until('result', 3);
     expect(loads).toBe(2);
-    expect((await h.until('error', 4)).reply).toMatchObject({
-      message: expect.stringMatching(/^no session 1 in the worker/),
-    });
+    const lost = (await h.until('error', 4)).reply;
+    expect(lost.kind === 'error' && lost.message).toMatch(/^no session 1 in the worker/);
     // Announced once: a client's requests are not held up by a second 'ready'.
     expect(h.replies.filter((r) => r.reply.kind === 'ready')).toHaveLength(1);
   });
