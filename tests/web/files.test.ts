@@ -3,12 +3,12 @@ import { exportSVG } from '../../web/src/render/svgExport';
 import {
   checkFileSize,
   decodeText,
-  exportJSON,
   exportXY,
   FileFormatError,
   maxFileBytes,
   parsePointFile,
 } from '../../web/src/io/files';
+import { exportCurvesJSON as exportJSON } from '../../web/src/io/curveFiles';
 import { pointFileError as errorOf } from './fixtures/pointFileErrors';
 
 // The part of exportJSON's document these tests read.
@@ -314,6 +314,11 @@ describe('export: the exact files written', () => {
         [1, 1],
         [5, 0.5],
       ],
+      edges: [
+        [0, 1],
+        [1, 2],
+        [0, 2],
+      ],
       polylines: [
         {
           closed: true,
@@ -333,12 +338,16 @@ describe('export: the exact files written', () => {
           ],
         },
       ],
+      outliers: [],
       stats: result.stats,
+      warnings: [],
     });
     const none = JSON.parse(exportJSON(xy, null, { algorithm: 'auto', params: {} })) as {
+      edges: unknown[];
       polylines: unknown[];
       stats: unknown;
     };
+    expect(none.edges).toEqual([]);
     expect(none.polylines).toEqual([]);
     expect(none.stats).toBeNull();
   });

@@ -71,7 +71,7 @@ export function exportTruthEdges(truth: Uint32Array): string {
 }
 
 /** Checks one truth edge against the point count; returns it as i < j. */
-function checkEdge(
+export function checkEdge(
   file: string,
   line: number | null,
   where: string,
@@ -122,6 +122,38 @@ export function parseTruthFile(file: string, text: string, points: number): Uint
   return Uint32Array.from(out);
 }
 
+/** A JSON file's "points": a non-empty array of [x, y], flat; every problem names the
+ * entry. */
+export function parsePointArray(file: string, points: unknown): Float64Array {
+  if (!Array.isArray(points) || points.length === 0) {
+    throw new FileFormatError(file, null, '"points" must be a non-empty array of [x, y]');
+  }
+  if (points.length > pointLimit) {
+    throw new FileFormatError(
+      file,
+      null,
+      `"points" holds ${points.length.toLocaleString('en-US')} points, more than the ${pointLimit.toLocaleString('en-US')} the core takes`,
+    );
+  }
+  const xy = new Float64Array(2 * points.length);
+  points.forEach((p: unknown, i) => {
+    const [x, y] = Array.isArray(p) && p.length === 2 ? (p as unknown[]) : [];
+    if (typeof x !== 'number' || typeof y !== 'number') {
+      throw new FileFormatError(file, null, `points[${i}] must be [x, y], two numbers`);
+    }
+    if (!(Math.abs(x) <= coordinateLimit && Math.abs(y) <= coordinateLimit)) {
+      throw new FileFormatError(
+        file,
+        null,
+        `points[${i}] (${x}, ${y}) lies beyond ±${coordinateLimit}, the largest coordinate the core accepts`,
+      );
+    }
+    xy[2 * i] = x;
+    xy[2 * i + 1] = y;
+  });
+  return xy;
+}
+
 /** Parses a "recurve-case" JSON file; every problem names the field and entry. */
 export function parseCaseJSON(file: string, text: string): CaseFile {
   let data: unknown;
@@ -146,41 +178,16 @@ export function parseCaseJSON(file: string, text: string): CaseFile {
     );
   }
   const { points, truth } = record;
-  if (!Array.isArray(points) || points.length === 0) {
-    throw new FileFormatError(file, null, '"points" must be a non-empty array of [x, y]');
-  }
-  if (points.length > pointLimit) {
-    throw new FileFormatError(
-      file,
-      null,
-      `"points" holds ${points.length.toLocaleString('en-US')} points, more than the ${pointLimit.toLocaleString('en-US')} the core takes`,
-    );
-  }
+  const xy = parsePointArray(file, points);
   if (!Array.isArray(truth))
     throw new FileFormatError(file, null, '"truth" must be an array of [i, j]');
   if (truth.length > maxTruthEdges) {
     throw new FileFormatError(file, null, `more than ${maxTruthEdges} truth edges, the limit`);
   }
-  const xy = new Float64Array(2 * points.length);
-  points.forEach((p: unknown, i) => {
-    const [x, y] = Array.isArray(p) && p.length === 2 ? (p as unknown[]) : [];
-    if (typeof x !== 'number' || typeof y !== 'number') {
-      throw new FileFormatError(file, null, `points[${i}] must be [x, y], two numbers`);
-    }
-    if (!(Math.abs(x) <= coordinateLimit && Math.abs(y) <= coordinateLimit)) {
-      throw new FileFormatError(
-        file,
-        null,
-        `points[${i}] (${x}, ${y}) lies beyond ±${coordinateLimit}, the largest coordinate the core accepts`,
-      );
-    }
-    xy[2 * i] = x;
-    xy[2 * i + 1] = y;
-  });
   const flat = new Uint32Array(2 * truth.length);
   truth.forEach((e: unknown, k) => {
     const [a, b] = Array.isArray(e) && e.length === 2 ? (e as unknown[]) : [];
-    const pair = checkEdge(file, null, `truth[${k}]: `, a as number, b as number, points.length);
+    const pair = checkEdge(file, null, `truth[${k}]: `, a as number, b as number, xy.length / 2);
     flat[2 * k] = pair[0];
     flat[2 * k + 1] = pair[1];
   });

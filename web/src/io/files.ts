@@ -1,9 +1,8 @@
 // Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
-// and the `N 2 0 0` header format with `index x y` lines. Export: .xy and JSON (SVG:
-// render/svgExport.ts). Every import error names the file and line.
+// and the `N 2 0 0` header format with `index x y` lines. Export: .xy (curves as JSON:
+// curveFiles.ts, SVG: render/svgExport.ts). Every import error names the file and line.
 import { coordinateLimit, pointLimit } from '../core/limits';
-import type { Reconstruction } from '../core/types';
 
 export class FileFormatError extends Error {
   readonly file: string;
@@ -345,31 +344,4 @@ export function exportXY(xy: Float64Array): string {
   const lines: string[] = ['# x y (Recurve)'];
   for (let i = 0; i < xy.length; i += 2) lines.push(`${num(xy[i])} ${num(xy[i + 1])}`);
   return lines.join('\n') + '\n';
-}
-
-export interface CurveExport {
-  algorithm: string;
-  params: Record<string, number>;
-}
-
-export function exportJSON(xy: Float64Array, r: Reconstruction | null, meta: CurveExport): string {
-  const points: [number, number][] = [];
-  for (let i = 0; i < xy.length; i += 2) points.push([xy[i], xy[i + 1]]);
-  return JSON.stringify(
-    {
-      format: 'recurve-curves',
-      version: 1,
-      algorithm: meta.algorithm,
-      params: meta.params,
-      points,
-      polylines: (r?.polylines ?? []).map((p) => ({
-        closed: p.closed,
-        indices: Array.from(p.indices),
-        points: Array.from(p.indices, (i) => [xy[2 * i], xy[2 * i + 1]]),
-      })),
-      stats: r?.stats ?? null,
-    },
-    null,
-    1,
-  );
 }

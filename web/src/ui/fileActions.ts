@@ -4,7 +4,6 @@ import type { Reconstruction } from '../core/types';
 import { download, el } from './dom';
 import {
   checkFileSize,
-  exportJSON,
   exportXY,
   FileFormatError,
   importExtensions,
@@ -16,11 +15,11 @@ import {
   exportTruthEdges,
   isCaseFile,
   isTruthFile,
-  parseCaseJSON,
   parseCasePair,
   truthExtensions,
   type CaseFile,
 } from '../io/caseFiles';
+import { exportCurvesJSON, parseCurvesPair, parseJSONDrawing } from '../io/curveFiles';
 import { plural } from '../model/format';
 import { exportSVG } from '../render/svgExport';
 import { currentPalette } from '../render/theme';
@@ -132,7 +131,7 @@ export class FileActions {
       case 'export-json':
         download(
           'recurve-curves.json',
-          new Blob([exportJSON(xy, fresh, host.options())], {
+          new Blob([exportCurvesJSON(xy, fresh, host.options())], {
             type: 'application/json',
           }),
         );
@@ -176,11 +175,13 @@ export class FileActions {
     }
   }
 
-  /** Imports dropped or picked files: a case file (.json), a point file with its truth
-   * file (.gt), or one point file. */
+  /** Imports dropped or picked files: a case file or curves with their points (.json), a
+   * point file with its truth file (.gt) or with curves over it (the CLI's .json), or one
+   * point file. */
   async importFiles(files: readonly File[]): Promise<void> {
     const truthFiles = files.filter((f) => isTruthFile(f.name));
     const pointFiles = files.filter((f) => !isTruthFile(f.name));
+    const jsonFiles = files.filter((f) => isCaseFile(f.name));
     if (files.length === 2 && truthFiles.length === 1 && !isCaseFile(pointFiles[0].name)) {
       await this.importCase(files, () =>
         Promise.all([readFileText(pointFiles[0]), readFileText(truthFiles[0])]).then(
@@ -191,9 +192,20 @@ export class FileActions {
             ),
         ),
       );
+    } else if (files.length === 2 && jsonFiles.length === 1 && truthFiles.length === 0) {
+      // Curves (the CLI's --format json) with the point file they were made from.
+      const points = files.find((f) => !isCaseFile(f.name))!;
+      await this.importCase(files, () =>
+        Promise.all([readFileText(points), readFileText(jsonFiles[0])]).then(([xy, curves]) =>
+          parseCurvesPair(
+            { name: points.name, text: xy },
+            { name: jsonFiles[0].name, text: curves },
+          ),
+        ),
+      );
     } else if (files.length === 1 && isCaseFile(files[0].name)) {
       await this.importCase(files, async () =>
-        parseCaseJSON(files[0].name, await readFileText(files[0])),
+        parseJSONDrawing(files[0].name, await readFileText(files[0])),
       );
     } else if (files.length === 1 && truthFiles.length === 1) {
       this.host.showMessage(
