@@ -208,6 +208,50 @@ TEST(PointIo, InputSizeAndPointCountAreCapped) {
   EXPECT_NE(message.find("more than 4000000 points"), std::string::npos) << message;
 }
 
+TEST(PointIo, JsonPointsAreReadWithTheirLines) {
+  // As the app writes curves (one value a line), with fields before and after the points
+  // that are skipped, nested values and strings with escapes among them.
+  const auto parsed = parse(
+      "{\n \"format\": \"recurve-curves\",\n \"params\": {\"delta\": 1.5, \"x\": [1, [2]]},\n"
+      " \"name\": \"a \\\"quoted\\\" name\",\n \"points\": [\n  [\n   0.5,\n   -2e-3\n  ],\n"
+      "  [1, 2]\n ],\n \"stats\": null, \"ok\": true\n}\n");
+  ASSERT_EQ(parsed.points.size(), 2u);
+  EXPECT_EQ(parsed.points[0].x, 0.5);
+  EXPECT_EQ(parsed.points[0].y, -2e-3);
+  EXPECT_EQ(parsed.points[1].y, 2);
+  EXPECT_EQ(parsed.lines, (std::vector<std::size_t>{6, 10}));
+  // After comments and blank lines, and UTF-16 like the text format.
+  EXPECT_EQ(parse("# made by hand\n\n{\"points\": []}").points.size(), 0u);
+  EXPECT_EQ(
+      parse(std::string("\xFF\xFE{\0\"\0p\0o\0i\0n\0t\0s\0\"\0:\0[\0[\0001\0,\0002\0]\0]\0}\0", 38))
+          .points.size(),
+      1u);
+}
+
+TEST(PointIo, BadJsonPointsAreRefusedWithTheLine) {
+  EXPECT_EQ(parseFailure("{\"points\": [[0, 0],\n[1, \"x\"]]}").first, 2u);
+  EXPECT_EQ(parseFailure("{\"points\": [[0, 0],\n[1, \"x\"]]}").second,
+            "points[1]: y is not a number: '\"x\"'");
+  EXPECT_EQ(parseFailure("{\"points\": [[0, 0, 1]]}").second,
+            "points[0] must be [x, y], two numbers");
+  EXPECT_EQ(parseFailure("{\"points\": [[0x10, 1]]}").second,
+            "points[0]: x is not a number: '0x10'");
+  EXPECT_EQ(parseFailure("\n{\"a\": 1,\n\"b\": 2}").first, 2u);
+  EXPECT_EQ(parseFailure("{\"a\": 1}").second,
+            "a JSON point file needs \"points\": [[x, y], ...], as the app writes them");
+  EXPECT_EQ(parseFailure("{\"points\": [], \"points\": []}").second, "\"points\" is given twice");
+  EXPECT_EQ(parseFailure("{\"points\": []} 1 2").second, "text after the JSON object");
+  EXPECT_EQ(parseFailure("{\"points\": [[1, 2]").second,
+            "expected ',' or ']' in \"points\" in the JSON");
+  EXPECT_EQ(parseFailure("{\"a\": " + std::string(100, '[')).second,
+            "nested deeper than 64 levels");
+  // A document on one line longer than a text line may be (as the CLI writes its own).
+  std::string wide = "{\"x\": \"" + std::string(10000, 'a') + "\", \"points\": [[1, 2]]}";
+  EXPECT_EQ(parse(wide).points.size(), 1u);
+  // A text file whose later line looks like JSON is read as text.
+  EXPECT_EQ(parseFailure("0 0\n{\"points\": []}").first, 2u);
+}
+
 // ---- the CLI ----------------------------------------------------------------------------
 
 TEST(Cli, SquareEdgesInInputOrder) {
@@ -238,6 +282,19 @@ TEST(Cli, JsonAndPolylinesFormats) {
   EXPECT_NE(json.out.find("\"edges\":[[0,1],[0,2],[1,2]]"), std::string::npos) << json.out;
   const CliRun lines = run("reconstruct --format polylines " + path);
   EXPECT_EQ(lines.out, "closed 0 1 2\n");
+}
+
+TEST(Cli, JsonPointsAreReconstructedAndTheirErrorsNameTheLine) {
+  const auto path = writeTemp("curves.json",
+                              "{\n \"format\": \"recurve-curves\",\n \"points\": [\n  [0, 0],\n"
+                              "  [1, 0],\n  [1, 1],\n  [0, 1]\n ],\n \"polylines\": []\n}\n");
+  const CliRun r = run("reconstruct " + path);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, "0 1\n0 3\n1 2\n2 3\n");
+  const auto bad = writeTemp("bad.json", "{\"points\": [\n[0, 0],\n[1, 1e999]\n]}");
+  const CliRun refused = run("reconstruct " + bad);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.out.find(bad + ":3: point 1"), std::string::npos) << refused.out;
 }
 
 TEST(Cli, UnknownAlgorithmIsReported) {

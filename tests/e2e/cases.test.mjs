@@ -2,7 +2,7 @@
 // CLI scores, or as one JSON file, and opened again in the app with their score.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
@@ -97,5 +97,47 @@ test('a drawing exported as a JSON case keeps its curves as the truth and reopen
   await dropFiles(b.page, [{ name: 'lonely.gt', text: '0 1\n' }]);
   assert.match(await messageText(b.page), /lonely\.gt holds truth edges only/);
   assert.equal(await stats(b.page), before);
+  await b.context.close();
+});
+
+test("curves move between the app and the CLI as JSON: the export runs in the CLI, the CLI's opens with its points", async () => {
+  const dir = mkdtempSync(path.join(tmpdir(), 'recurve-e2e-curves-'));
+  const a = await openReadyPage(app.browser, app.server.url);
+  await a.page.getByTestId('examples').click();
+  await a.page.getByTestId('example-blob').click();
+  const shown = parseStats(await waitForStats(a.page, (s) => s.startsWith('160 points')));
+  const [curves] = await exportFiles(a.page, 'export-json', 1, dir);
+  // The CLI reads the export's points and reconstructs the same curves.
+  const edges = execFileSync(cli, ['reconstruct', curves], { encoding: 'utf8' });
+  assert.equal(edges.trim().split('\n').length, shown.edges);
+  const exported = JSON.parse(readFileSync(curves, 'utf8'));
+  assert.equal(edges, exported.edges.map(([i, j]) => `${i} ${j}\n`).join(''));
+  await a.context.close();
+
+  // The export reopens alone; the CLI's JSON, which has no points, with its point file.
+  const b = await openReadyPage(app.browser, app.server.url);
+  await dropFiles(b.page, [asDropped(curves)]);
+  await waitForStats(b.page, (s) => s.startsWith('160 points'));
+  await waitForScore(b.page, (s) => s.includes('✓ exact'));
+  const xy = path.join(dir, 'blob.xy');
+  writeFileSync(xy, exported.points.map(([x, y]) => `${x} ${y}\n`).join(''));
+  const fromCli = path.join(dir, 'blob.json');
+  writeFileSync(
+    fromCli,
+    execFileSync(cli, ['reconstruct', '--format', 'json', xy], { encoding: 'utf8' }),
+  );
+  await dropFiles(b.page, [asDropped(fromCli)]);
+  assert.match(
+    await messageText(b.page),
+    /blob\.json: holds curves over point indices but not the points/,
+  );
+  await clearDrawing(b.page);
+  await dropFiles(b.page, [asDropped(fromCli), asDropped(xy)]);
+  await waitForStats(b.page, (s) => s.startsWith('160 points'));
+  await waitForScore(b.page, (s) => s.includes('✓ exact'));
+  assert.match(
+    await messageText(b.page),
+    /160 points and 160 truth edges from blob\.json and blob\.xy/,
+  );
   await b.context.close();
 });

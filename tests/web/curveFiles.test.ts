@@ -4,7 +4,7 @@
 // the CLI's document for the same points with the points and options added, so whatever
 // reads the one reads the other. The app's reader refuses what it cannot place, naming
 // the file and the entry.
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -159,6 +159,39 @@ describe("the app's curves export and the CLI", () => {
         expect([...reopened.truth]).toEqual([...result.edges]);
       }
     }
+  });
+
+  it('reads back in the CLI: `recurve reconstruct` of the export gives the same curves', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'recurve-readback-'));
+    const xy = parsePointFile('m.txt', readFileSync(real('Mouse0.txt'), 'utf8')).xy;
+    for (const [algorithm, params] of [
+      ['auto', {}],
+      ['cncur', { delta: 1.8 }],
+      ['crust', {}],
+    ] as [string, Record<string, number>][]) {
+      const result = engine.reconstruct(xy, { algorithm, params });
+      const file = join(dir, `${algorithm}.json`);
+      writeFileSync(file, exportCurvesJSON(xy, result, { algorithm, params }));
+      const flags = Object.entries(params).flatMap(([k, v]) => [`--${k}`, String(v)]);
+      const edges = run(['reconstruct', '--algorithm', algorithm, ...flags, file]);
+      expect(edgeLines(edges), algorithm).toEqual([...result.edges]);
+      // `recurve eval --truth` reads it as the points too: its own curves score exact.
+      if (flags.length > 0) continue;
+      writeFileSync(join(dir, 'truth.gt'), edges);
+      const args = ['eval', '--truth', join(dir, 'truth.gt'), '--algorithm', algorithm];
+      const scored = JSON.parse(run([...args, '--format', 'json', file])) as {
+        cases: { exact: boolean }[];
+      };
+      expect(scored.cases[0].exact, algorithm).toBe(true);
+    }
+    // The CLI's own JSON has no points: it says what it needs, naming the file.
+    const own = join(dir, 'cli.json');
+    writeFileSync(own, run(['reconstruct', '--format', 'json', real('Mouse0.txt')]));
+    const refused = spawnSync(cli, ['reconstruct', own], { encoding: 'utf8' });
+    expect(refused.status).toBe(2);
+    expect(refused.stderr).toBe(
+      `${own}:1: a JSON point file needs "points": [[x, y], ...], as the app writes them\n`,
+    );
   });
 
   it('reads an export from before it wrote "edges", by the polylines', () => {

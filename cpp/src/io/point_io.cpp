@@ -40,7 +40,9 @@ class LineReader {
         if (after != '\n' && after != kEnd) lookahead_ = after;
         return true;
       }
-      if (line.size() == kMaxLineBytes)
+      if (line.size() == maxLineBytes_ && jsonMayStart_ && opensObject(line))
+        maxLineBytes_ = kMaxInputBytes;
+      if (line.size() == maxLineBytes_)
         throw ParseError("line is longer than " + std::to_string(kMaxLineBytes) +
                              " bytes, the limit: '" + excerptLine(line) + "'",
                          lineNo_);
@@ -49,6 +51,13 @@ class LineReader {
   }
 
   std::size_t lineNo() const { return lineNo_; }
+
+  // Lines of any length from here on, the input's own limit still holding: a JSON
+  // document is held whole anyway, and many are written on one line.
+  void unlimitLines() { maxLineBytes_ = kMaxInputBytes; }
+  // Whether a line that opens a JSON object may pass the line limit (it then starts a
+  // JSON document): only until the first text point line.
+  void allowJsonStart(bool allowed) { jsonMayStart_ = allowed; }
 
  private:
   static constexpr int kEnd = std::char_traits<char>::eof();
@@ -140,6 +149,14 @@ class LineReader {
   bool ended_ = false;
   std::size_t lineNo_ = 0;
   std::uint64_t bytes_ = 0;
+  std::uint64_t maxLineBytes_ = kMaxLineBytes;
+  bool jsonMayStart_ = false;
+
+  bool opensObject(const std::string& line) const {
+    std::size_t at = lineNo_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    at = line.find_first_not_of(" \t", at);
+    return at != std::string::npos && line[at] == '{';
+  }
 };
 
 bool isControl(unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7F; }
@@ -240,6 +257,201 @@ void forEachDataLine(std::istream& in, Line line) {
   }
 }
 
+// One `x y` line of the text format.
+void readPointLine(ParsedPoints& out, const std::string& line, std::size_t lineNo) {
+  const auto f = fields(line);
+  if (f.size() != 2) {
+    throw ParseError("expected two numbers `x y`, found " + std::to_string(f.size()) +
+                         " fields: '" + excerptLine(line) + "'",
+                     lineNo);
+  }
+  Point p;
+  if (!parseNumber(f[0], p.x) || !parseNumber(f[1], p.y)) {
+    throw ParseError("not a number pair: '" + excerptLine(line) + "'", lineNo);
+  }
+  if (out.points.size() == kMaxInputPoints)
+    throw ParseError("more than " + std::to_string(kMaxInputPoints) + " points, the limit", lineNo);
+  out.points.push_back(p);
+  out.lines.push_back(lineNo);
+}
+
+// The points of a JSON document: its top-level "points", an array of [x, y] (the app's
+// curves and case files hold the drawing's points there); every other field is skipped
+// unread. `text` holds the document's lines from `firstLine` on, each ended by '\n'; a
+// point's line is where its '[' stands. Numbers follow the decimal rule of the text
+// format. Errors are ParseErrors on the line where the scan stopped.
+class JsonPoints {
+ public:
+  JsonPoints(const std::string& text, std::size_t firstLine)
+      : text_(text), firstLine_(firstLine), line_(firstLine) {}
+
+  ParsedPoints parse() {
+    ParsedPoints out;
+    bool found = false;
+    space();
+    expect('{', "a JSON object");
+    space();
+    if (peek() != '}') {
+      for (;;) {
+        space();
+        const std::string key = string();
+        space();
+        expect(':', "':' after a key");
+        space();
+        if (key == "points") {
+          if (found) fail("\"points\" is given twice");
+          found = true;
+          points(out);
+        } else {
+          skipValue(1);
+        }
+        space();
+        if (peek() == ',') {
+          ++at_;
+          continue;
+        }
+        break;
+      }
+    }
+    expect('}', "',' or '}' after a field");
+    space();
+    if (at_ != text_.size()) fail("text after the JSON object");
+    if (!found)
+      throw ParseError("a JSON point file needs \"points\": [[x, y], ...], as the app writes them",
+                       firstLine_);
+    return out;
+  }
+
+ private:
+  static constexpr int kMaxDepth = 64;
+
+  [[noreturn]] void fail(const std::string& message) const { throw ParseError(message, line_); }
+
+  char peek() const { return at_ < text_.size() ? text_[at_] : '\0'; }
+
+  void space() {
+    for (; at_ < text_.size(); ++at_) {
+      const char c = text_[at_];
+      if (c == '\n')
+        ++line_;
+      else if (c != ' ' && c != '\t' && c != '\r')
+        return;
+    }
+  }
+
+  void expect(char c, const char* what) {
+    if (peek() != c) fail(std::string("expected ") + what + " in the JSON");
+    ++at_;
+  }
+
+  // A string's text, escapes kept as written (only keys are compared, and only in ASCII).
+  std::string string() {
+    expect('"', "a string");
+    std::string out;
+    for (;;) {
+      if (at_ >= text_.size()) fail("a JSON string does not end");
+      const char c = text_[at_++];
+      if (c == '"') return out;
+      if (static_cast<unsigned char>(c) < 0x20) fail("a control byte in a JSON string");
+      out += c;
+      if (c == '\\' && at_ < text_.size()) out += text_[at_++];
+    }
+  }
+
+  std::string token() {
+    const std::size_t from = at_;
+    while (at_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[at_])) ||
+                                  text_[at_] == '-' || text_[at_] == '+' || text_[at_] == '.'))
+      ++at_;
+    return text_.substr(from, at_ - from);
+  }
+
+  double number(std::size_t point, const char* axis) {
+    const std::string t = token();
+    double v = 0;
+    if (t.empty() || !parseNumber(t, v)) {
+      const std::size_t end = std::min(text_.find_first_of(",]}\n", at_), at_ + 20);
+      fail("points[" + std::to_string(point) + "]: " + axis + " is not a number: '" +
+           excerptLine(t.empty() ? text_.substr(at_, end - at_) : t) + "'");
+    }
+    return v;
+  }
+
+  void points(ParsedPoints& out) {
+    expect('[', "\"points\" to be an array of [x, y]");
+    space();
+    if (peek() == ']') {
+      ++at_;
+      return;
+    }
+    for (;;) {
+      space();
+      const std::size_t k = out.points.size();
+      const std::size_t line = line_;
+      if (peek() != '[') fail("points[" + std::to_string(k) + "] must be [x, y]");
+      ++at_;
+      space();
+      Point p;
+      p.x = number(k, "x");
+      space();
+      expect(',', "',' between x and y");
+      space();
+      p.y = number(k, "y");
+      space();
+      if (peek() != ']') fail("points[" + std::to_string(k) + "] must be [x, y], two numbers");
+      ++at_;
+      if (k == kMaxInputPoints)
+        fail("more than " + std::to_string(kMaxInputPoints) + " points, the limit");
+      out.points.push_back(p);
+      out.lines.push_back(line);
+      space();
+      if (peek() == ',') {
+        ++at_;
+        continue;
+      }
+      expect(']', "',' or ']' in \"points\"");
+      return;
+    }
+  }
+
+  void skipValue(int depth) {
+    if (depth > kMaxDepth) fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    const char c = peek();
+    if (c == '"') {
+      string();
+    } else if (c == '{' || c == '[') {
+      const char close = c == '{' ? '}' : ']';
+      ++at_;
+      space();
+      if (peek() == close) {
+        ++at_;
+        return;
+      }
+      for (;;) {
+        space();
+        if (c == '{') {
+          string();
+          space();
+          expect(':', "':' after a key");
+          space();
+        }
+        skipValue(depth + 1);
+        space();
+        if (peek() != ',') break;
+        ++at_;
+      }
+      expect(close, c == '{' ? "',' or '}'" : "',' or ']'");
+    } else if (token().empty()) {
+      fail("expected a JSON value");
+    }
+  }
+
+  const std::string& text_;
+  std::size_t firstLine_;
+  std::size_t at_ = 0;
+  std::size_t line_;
+};
+
 }  // namespace
 
 std::string excerptLine(const std::string& line) {
@@ -263,24 +475,33 @@ std::string excerptLine(const std::string& line) {
 
 ParsedPoints parsePoints(std::istream& in) {
   ParsedPoints out;
-  forEachDataLine(in, [&](const std::string& line, std::size_t lineNo) {
-    const auto f = fields(line);
-    if (f.size() != 2) {
-      throw ParseError("expected two numbers `x y`, found " + std::to_string(f.size()) +
-                           " fields: '" + excerptLine(line) + "'",
-                       lineNo);
+  // A first data line that opens a JSON object makes the input a JSON document: its
+  // lines are gathered as they are and its "points" read at the end.
+  std::string json;
+  std::size_t jsonLine = 0;
+  LineReader reader(in);
+  reader.allowJsonStart(true);
+  std::string text;
+  while (reader.next(text)) {
+    const std::size_t lineNo = reader.lineNo();
+    if (jsonLine != 0) {
+      json += text;
+      json += '\n';
+      continue;
     }
-    Point p;
-    if (!parseNumber(f[0], p.x) || !parseNumber(f[1], p.y)) {
-      throw ParseError("not a number pair: '" + excerptLine(line) + "'", lineNo);
+    if (skippable(text)) continue;
+    normaliseLine(text, lineNo);
+    if (skippable(text)) continue;  // a BOM alone
+    if (out.points.empty() && text[text.find_first_not_of(" \t")] == '{') {
+      jsonLine = lineNo;
+      json = text + '\n';
+      reader.unlimitLines();
+      continue;
     }
-    if (out.points.size() == kMaxInputPoints)
-      throw ParseError("more than " + std::to_string(kMaxInputPoints) + " points, the limit",
-                       lineNo);
-    out.points.push_back(p);
-    out.lines.push_back(lineNo);
-  });
-  return out;
+    reader.allowJsonStart(false);
+    readPointLine(out, text, lineNo);
+  }
+  return jsonLine != 0 ? JsonPoints(json, jsonLine).parse() : out;
 }
 
 std::vector<Edge> parseEdges(std::istream& in) {
