@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { Engine } from '../../web/src/core/engine';
 import type { WorkerReply, WorkerRequest } from '../../web/src/core/protocol';
 import type { ReconstructOptions } from '../../web/src/core/types';
-import { serveWorker } from '../../web/src/core/workerHost';
+import { serveWorker, type WarmUp } from '../../web/src/core/workerHost';
 import { loadNodeModule } from './wasmModule';
 
 /** An engine that traps (as wasm does on `unreachable`) on the algorithm "trap". */
@@ -18,13 +18,17 @@ class TrappingEngine extends Engine {
   }
 }
 
-function host(load: () => Promise<Engine>) {
+function host(load: () => Promise<Engine>, warmUp?: WarmUp) {
   const replies: { reply: WorkerReply; transfer: Transferable[] }[] = [];
   let waiter: (() => void) | null = null;
-  const serve = serveWorker(load, (reply, transfer) => {
-    replies.push({ reply, transfer });
-    waiter?.();
-  });
+  const serve = serveWorker(
+    load,
+    (reply, transfer) => {
+      replies.push({ reply, transfer });
+      waiter?.();
+    },
+    warmUp,
+  );
   /** Resolves once a reply of `kind` (for `id`, if given) has come. */
   const until = async (kind: WorkerReply['kind'], id?: number) => {
     const found = () =>
@@ -98,6 +102,27 @@ describe('the worker host', () => {
     expect(lost.kind === 'error' && lost.message).toMatch(/^no session 1 in the worker/);
     // Announced once: a client's requests are not held up by a second 'ready'.
     expect(h.replies.filter((r) => r.reply.kind === 'ready')).toHaveLength(1);
+  });
+
+  it('warms the module up when asked, until a trap replaces it', async () => {
+    const warmed: { engine: Engine; current: () => boolean }[] = [];
+    const h = host(
+      async () => new TrappingEngine(await loadNodeModule()),
+      (engine, current) => warmed.push({ engine, current }),
+    );
+    h.serve({ kind: 'warm-up' });
+    h.serve({ kind: 'reconstruct', id: 1, xy: square(), options: cncur });
+    await h.until('result', 1);
+    expect(warmed).toHaveLength(1);
+    expect(warmed[0].current()).toBe(true);
+    h.serve({ kind: 'reconstruct', id: 2, xy: square(), options: { algorithm: 'trap' } });
+    await h.until('error', 2);
+    expect(warmed[0].current()).toBe(false);
+    // Without a warm-up to run (the package's worker), the request is passed over.
+    const plain = host(async () => new Engine(await loadNodeModule()));
+    plain.serve({ kind: 'warm-up' });
+    plain.serve({ kind: 'dataset', id: 1, seed: 1 });
+    await plain.until('dataset', 1);
   });
 
   it('tells the client once when the core cannot be loaded, and answers nothing more', async () => {

@@ -4,6 +4,7 @@
 import { Engine } from './engine';
 import { loadBrowserModule } from './loadModule';
 import type { WorkerReply, WorkerRequest } from './protocol';
+import { runWarmUp, warmUpSteps } from './warmUp';
 import { serveWorker } from './workerHost';
 
 const scope = self as unknown as {
@@ -14,5 +15,6 @@ const scope = self as unknown as {
 const serve = serveWorker(
   async () => new Engine(await loadBrowserModule()),
   (reply, transfer) => scope.postMessage(reply, transfer),
+  (engine, current) => runWarmUp(warmUpSteps(engine, engine.algorithms()), current),
 );
 scope.onmessage = (event) => serve(event.data);

@@ -15,16 +15,20 @@ import type {
   WorkerRequest,
 } from './protocol';
 import { SessionHost } from './sessionHost';
-import { runWarmUp, warmUpSteps } from './warmUp';
 
 export type SendReply = (reply: WorkerReply, transfer: Transferable[]) => void;
 
+/** Readies an idle engine's module (the app's warmUp.ts), as long as `current()` holds. */
+export type WarmUp = (engine: Engine, current: () => boolean) => void;
+
 /** Starts loading an engine with `load` and returns the function that takes each request.
  * Tells the client 'booting' from its first task, 'ready' once the first engine is up,
- * and 'fatal' if one cannot be loaded. */
+ * and 'fatal' if one cannot be loaded. A 'warm-up' runs `warmUp` (none: ignored), passed
+ * in so that a worker whose clients never ask (the package's) does not carry it. */
 export function serveWorker(
   load: () => Promise<Engine>,
   send: SendReply,
+  warmUp?: WarmUp,
 ): (request: WorkerRequest) => void {
   let engine: Engine | null = null;
   // Sessions live in the module they were created in; a reloaded module starts without any.
@@ -36,7 +40,7 @@ export function serveWorker(
   const handle = (request: WorkerRequest, current: Engine) => {
     if (request.kind === 'warm-up') {
       // A module replaced after a failure is not warmed any further.
-      runWarmUp(warmUpSteps(current, current.algorithms()), () => engine === current);
+      warmUp?.(current, () => engine === current);
       return;
     }
     try {
