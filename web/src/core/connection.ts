@@ -118,11 +118,6 @@ export class WorkerConnection {
     return this.failure;
   }
 
-  /** Requests waiting for their answer. */
-  get pending(): number {
-    return this.calls.size;
-  }
-
   /** Sends a request (numbered here) and returns its number; `settle` is called, from
    * the reply's own message event, with the reply that answers it or the error (the
    * worker's, a failure, WorkerRestarted). */
