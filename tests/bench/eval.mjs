@@ -38,7 +38,8 @@ const cncurAppDelta = 1.8;
 const defaultAlgorithms = () =>
   run(['algorithms'])
     .split('\n')
-    .filter(Boolean)
+    // A line that starts with a tab is a parameter of the algorithm above it.
+    .filter((line) => line && !line.startsWith('\t'))
     .map((line) => line.split('\t')[0])
     .flatMap((id) =>
       id === 'cncur'

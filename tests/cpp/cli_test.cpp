@@ -11,6 +11,7 @@
 
 #include "cli_runner.hpp"
 #include "recurve/point_io.hpp"
+#include "recurve/reconstruct.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define RECURVE_TEST_ASAN 1
@@ -326,10 +327,29 @@ TEST(Cli, AlgorithmsSaysWhichAreIncremental) {
   EXPECT_NE(r.out.find("cncur\tCNCUR\t"), std::string::npos);
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);) {
+    if (line.rfind('\t', 0) == 0) continue;  // a parameter of the algorithm above
     const std::string last = line.substr(line.rfind('\t') + 1);
     const bool local = line.rfind("cncur\t", 0) == 0 || line.rfind("nn-crust\t", 0) == 0;
     EXPECT_EQ(last, local ? "incremental" : "global") << line;
   }
+}
+
+TEST(Cli, AlgorithmsListsEachParameterUnderItsAlgorithm) {
+  const std::string out = run("algorithms").out;
+  const auto cncur = out.find("cncur\tCNCUR\t");
+  ASSERT_NE(cncur, std::string::npos);
+  const auto delta = out.find("\n\t--delta\t", cncur);
+  ASSERT_NE(delta, std::string::npos);
+  EXPECT_LT(delta, out.find("\ncrust\t", cncur));
+  const std::string line = out.substr(delta + 1, out.find('\n', delta + 1) - delta - 1);
+  EXPECT_NE(line.find("off when absent"), std::string::npos) << line;
+  // Every registered parameter is listed, with its default where it has one.
+  for (const recurve::AlgorithmInfo& a : recurve::algorithms())
+    for (const recurve::ParamInfo& p : a.params)
+      EXPECT_NE(out.find("\t--" + p.name + "\t" + p.label + "\t"), std::string::npos)
+          << a.id << " " << p.name;
+  EXPECT_NE(out.find("\t--outliers\t"), std::string::npos);
+  EXPECT_NE(out.find("default 1, 0 to 1"), std::string::npos);
 }
 
 TEST(Cli, LastLineWithoutNewlineIsRead) {
