@@ -4,6 +4,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
   drag,
+  dropFile,
   matchingPixels,
   openPage,
   openReadyPage,
@@ -193,4 +194,56 @@ test('the link keeps compare mode, both algorithms and the side being edited', a
   assert.match(hash, /alg=alpha/);
   assert.deepEqual(opened.errors, []);
   await opened.context.close();
+});
+
+/** An open chain whose first end is a near tie for CNCUR's δ = 1.8: its two shortest
+ * edges are 9.6 and 17.46 long (dropped at 1.8), and 10 and 17.03 (kept) once rounded to
+ * whole units. The drawing is 4,095 units wide, so 12 bits of precision are exactly whole
+ * units; every other point lies on them, and δ = 5 is far from any tie. */
+function nearTieChain() {
+  const bend = [
+    [27, 1],
+    [37, 3],
+    [47, 6],
+    [57, 10],
+    [66, 15],
+    [75, 21],
+  ];
+  const far = [...bend, [85, 28], [95, 36]].map(([x, y]) => [x + 4000, y]);
+  const xy = [[0, 0], [9.6, 0], [17.4, 1.4], ...bend, ...far];
+  return xy.map(([x, y]) => `${x} ${y}`).join('\n') + '\n';
+}
+
+test('a compare link shows both sides as the sender saw them', async () => {
+  const sender = await openReadyPage(
+    app.browser,
+    `${app.server.url}#ex=blob&alg=cncur&p.delta=5&cmp=split&cmp.alg=cncur&cmp.p.delta=1.8`,
+  );
+  const { page } = sender;
+  await dropFile(page, 'chain.xy', nearTieChain());
+  await waitForStats(page, (s) => s.startsWith('17 points') && / curves? · /.test(s));
+  const figures = (s) => s.match(/\d+ edges? · \d+ closed, \d+ open/)?.[0] ?? '';
+  const settled = (s) => figures(s) !== '' && !/updating|running/.test(s);
+  const sent = [await waitForCaption(page, 0, settled), await waitForCaption(page, 1, settled)];
+  // The hash follows the state after a short pause, once both sides are checked.
+  await page.getByTestId('share').click();
+  await page.waitForFunction(() =>
+    /** @type {HTMLInputElement} */ (
+      document.querySelector('[data-testid="share-link"]')
+    ).value.includes('pts='),
+  );
+  const link = await page.getByTestId('share-link').inputValue();
+  assert.match(link, /alg=cncur&p\.delta=5&.*cmp=split&cmp\.alg=cncur&cmp\.p\.delta=1\.8/);
+
+  const receiver = await openPage(app.browser, link);
+  const got = [
+    await waitForCaption(receiver.page, 0, settled),
+    await waitForCaption(receiver.page, 1, settled),
+  ];
+  assert.equal(figures(got[0]), figures(sent[0]), `left: ${sent[0]} vs ${got[0]}`);
+  assert.equal(figures(got[1]), figures(sent[1]), `right: ${sent[1]} vs ${got[1]}`);
+  assert.deepEqual(sender.errors, []);
+  assert.deepEqual(receiver.errors, []);
+  await sender.context.close();
+  await receiver.context.close();
 });

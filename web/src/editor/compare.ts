@@ -218,6 +218,22 @@ export class Comparison {
     return { algorithm: left.algorithm, params: enabledParams(left.params) };
   }
 
+  /** Each side, left first, with the options sent to the core and its result while that
+   * is the current drawing's and options' (else null): what a link must reproduce. */
+  sideResults(): {
+    options: { algorithm: string; params: Record<string, number> };
+    result: Reconstruction | null;
+  }[] {
+    return ([0, 1] as const).map((index) => {
+      const side = this.side(index);
+      const summary = this.summary(index);
+      return {
+        options: { algorithm: side.algorithm, params: enabledParams(side.params) },
+        result: summary.stale ? null : summary.result,
+      };
+    });
+  }
+
   /** Whether the other side is being reconstructed. */
   get busy(): boolean {
     return this.running !== null;
@@ -337,6 +353,8 @@ export class Comparison {
     this.resultOptions = optionsVersion;
     this.onChange?.();
     this.editor.requestDraw();
+    // The link is checked against this side's result too.
+    this.editor.stateChanged();
     const score = await outcome.score.catch(() => null);
     if (this.result !== result) return;
     this.score = score;

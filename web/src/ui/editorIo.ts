@@ -13,6 +13,8 @@ export type IoEditor = Pick<
   | 'example'
   | 'snapshotState'
   | 'freshResult'
+  | 'currentResult'
+  | 'comparison'
   | 'options'
   | 'importPoints'
   | 'importCase'
@@ -30,7 +32,10 @@ export function sharingFor(
     snapshotState: () => editor.snapshotState(),
     points: () => editor.drawing.points.view(),
     drawingVersion: () => editor.drawing.version,
-    freshResult: () => editor.freshResult(),
+    linkedResults: () =>
+      editor.comparison?.sideResults() ?? [
+        { options: editor.options(), result: editor.currentResult()?.result ?? null },
+      ],
     reconstruct: (xy, options, request) => service.reconstruct(xy, options, request),
     showMessage,
   });

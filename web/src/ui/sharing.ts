@@ -1,6 +1,7 @@
 // Keeps the URL hash in step with the state (debounced, history.replaceState) and runs
 // the Share dialog. For custom points the link uses the fewest bits of precision whose
-// quantised points reconstruct to exactly the same edges.
+// quantised points reconstruct to exactly the same edges, under every algorithm the link
+// shows (both sides in compare mode).
 import type { Outcome, RequestOptions } from '../core/client';
 import type { Reconstruction, ReconstructOptions } from '../core/types';
 import { download, el } from './dom';
@@ -22,6 +23,12 @@ function sameEdges(a: Uint32Array, b: Uint32Array): boolean {
   return true;
 }
 
+/** A reconstruction that a link's quantised points must reproduce. */
+export interface LinkedResult {
+  options: ReconstructOptions;
+  result: Reconstruction | null;
+}
+
 /** What sharing reads: the state to link, and a reconstruction to check a link with. */
 export interface SharingHost {
   snapshotState(): SavedState;
@@ -29,8 +36,10 @@ export interface SharingHost {
   points(): Float64Array;
   /** Grows on every edit: a link computed for an older drawing is dropped. */
   drawingVersion(): number;
-  /** The reconstruction of the points as they are, or null. */
-  freshResult(): Reconstruction | null;
+  /** What the link's receiver must see again: the reconstruction on show, or in compare
+   * mode each side's, with the options it was made with; a null result is not known yet
+   * (still running, or for other options). */
+  linkedResults(): LinkedResult[];
   reconstruct(
     xy: Float64Array,
     options: ReconstructOptions,
@@ -195,19 +204,24 @@ export class Sharing {
     if (count > hopelessPoints)
       return tooLarge(`the limit is about ${formatCount(linkLimits.maxShareChars)} characters`);
     const version = host.drawingVersion();
-    const reference = host.freshResult();
+    const references = host.linkedResults();
+    // With every result known, the fewest bits that reproduce them all; with one still
+    // unknown nothing can be checked, so the most bits that fit.
+    const checked = references.every((r) => r.result !== null);
     let hash = '';
     for (const bits of precisions) {
-      hash = await encodeHash(state, bits);
+      const candidate = await encodeHash(state, bits);
       if (
-        location.origin.length + location.pathname.length + hash.length >
+        location.origin.length + location.pathname.length + candidate.length >
         linkLimits.maxShareChars
       ) {
+        if (!checked && hash) break;
         return tooLarge(
-          `${formatCount(hash.length)} characters, over ${formatCount(linkLimits.maxShareChars)}`,
+          `${formatCount(candidate.length)} characters, over ${formatCount(linkLimits.maxShareChars)}`,
         );
       }
-      if (!reference) break;
+      hash = candidate;
+      if (!checked) continue;
       // The state's own view and points are valid, so this decodes; if it ever did not,
       // the link is still worth offering unchecked rather than not at all.
       const quantised = await decodeHash(hash).then(
@@ -215,16 +229,17 @@ export class Sharing {
         () => null,
       );
       if (!quantised) break;
-      const outcome = await host
-        .reconstruct(
-          quantised,
-          { algorithm: state.algorithm, params: state.params },
-          { channel: 'link' },
-        )
-        .catch(() => null);
-      if (host.drawingVersion() !== version) return null;
-      if (outcome?.status === 'superseded') return null;
-      if (outcome?.status === 'done' && sameEdges(outcome.result.edges, reference.edges)) break;
+      let same = true;
+      for (const { options, result } of references) {
+        const outcome = await host
+          .reconstruct(quantised, options, { channel: 'link' })
+          .catch(() => null);
+        if (host.drawingVersion() !== version) return null;
+        if (outcome?.status === 'superseded') return null;
+        same = outcome?.status === 'done' && sameEdges(outcome.result.edges, result!.edges);
+        if (!same) break;
+      }
+      if (same) break;
     }
     return { kind: 'link', hash };
   }
