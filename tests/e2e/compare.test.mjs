@@ -247,3 +247,75 @@ test('a compare link shows both sides as the sender saw them', async () => {
   await sender.context.close();
   await receiver.context.close();
 });
+
+/** The hash once it satisfies the predicate (it follows the state after a short pause). */
+async function waitForHash(page, predicate, timeout = 10_000) {
+  const started = Date.now();
+  let hash = await page.evaluate(() => location.hash);
+  while (!predicate(hash)) {
+    if (Date.now() - started > timeout) throw new Error(`the hash never matched: ${hash}`);
+    await page.waitForTimeout(50);
+    hash = await page.evaluate(() => location.hash);
+  }
+  return hash;
+}
+
+test('a compare link opens at the view the sender saw', async () => {
+  const sender = await openReadyPage(app.browser, app.server.url);
+  await sender.page.keyboard.press('c');
+  await sender.page.getByTestId('compare-bar').waitFor();
+  const half = await sender.page.getByTestId('canvas').boundingBox();
+  await sender.page.mouse.move(half.x + half.width / 2, half.y + half.height / 2);
+  // Zoomed out a little: the whole drawing stays on the canvas.
+  await sender.page.mouse.wheel(0, 200);
+  const sent = await matchingPixels(sender.page, dark, 'canvas');
+  const hash = await waitForHash(
+    sender.page,
+    (h) => h.includes('cmp=split') && h.includes('view='),
+  );
+  const view = hash.match(/view=([^&]+)/)[1];
+
+  const receiver = await openPage(app.browser, `${app.server.url}${hash}`);
+  await waitForCaption(receiver.page, 1, (s) => / edges? /.test(s));
+  const got = await waitForPixels(receiver.page, dark, (b) => b.count > 100, 'canvas');
+  assertSameBox(got, sent, 'the receiver against the sender');
+  // And its own link describes the same view.
+  assert.equal((await receiver.page.evaluate(() => location.hash)).match(/view=([^&]+)/)[1], view);
+  assert.deepEqual(receiver.errors, []);
+  await sender.context.close();
+  await receiver.context.close();
+});
+
+test('switching between split and overlay keeps the zoom and the centre', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await page.keyboard.press('c');
+  await page.getByTestId('compare-bar').waitFor();
+  const half = await page.getByTestId('canvas').boundingBox();
+  await page.mouse.move(half.x + half.width / 3, half.y + half.height / 3);
+  // Zoomed out about a point off the centre: the whole drawing stays on the canvas.
+  await page.mouse.wheel(0, 300);
+  const split = await matchingPixels(page, dark, 'canvas');
+  const centre = (box, width) => (box.minX + box.maxX) / 2 - width / 2;
+  await page.getByTestId('compare-mode-overlay').click();
+  await page.getByTestId('canvas-right').waitFor({ state: 'hidden' });
+  const full = await page.getByTestId('canvas').boundingBox();
+  const overlay = await matchingPixels(page, dark, 'canvas');
+  // The same size on screen, and the same world point at the canvas's centre.
+  for (const [a, b] of [
+    [overlay.maxX - overlay.minX, split.maxX - split.minX],
+    [overlay.maxY - overlay.minY, split.maxY - split.minY],
+    [centre(overlay, full.width), centre(split, half.width)],
+    [overlay.minY, split.minY],
+  ]) {
+    assert.ok(
+      Math.abs(a - b) <= 2,
+      `overlay ${JSON.stringify(overlay)} vs split ${JSON.stringify(split)}`,
+    );
+  }
+  await page.getByTestId('compare-mode-split').click();
+  await page.getByTestId('canvas-right').waitFor();
+  const back = await matchingPixels(page, dark, 'canvas');
+  assertSameBox(back, split, 'back in the split view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

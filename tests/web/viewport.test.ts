@@ -54,6 +54,26 @@ describe('viewport', () => {
     expect(b.describe().span).toBeCloseTo(d.span);
   });
 
+  it('shows a restored view at the size the canvas settles at, until it is moved', () => {
+    const v = view();
+    const d = { cx: 3, cy: -2, span: 12 };
+    v.restore(d);
+    // The split view halves the canvas after the link opened: still the same description.
+    v.resize(400, 600);
+    expect(v.describe().span).toBeCloseTo(12);
+    expect(v.toWorld(200, 300)[0]).toBeCloseTo(3);
+    // Once panned, a resize keeps the zoom instead (the span follows the shorter side).
+    v.pan(10, 0);
+    const scale = v.scale;
+    v.resize(800, 600);
+    expect(v.scale).toBe(scale);
+    // And so it does once released.
+    v.restore(d);
+    v.release();
+    v.resize(400, 600);
+    expect(v.scale).toBeCloseTo(600 / 12);
+  });
+
   it('finds bounds, or none for no points', () => {
     expect(boundsOf(Float64Array.of(1, 5, -2, 3))).toEqual({ minX: -2, minY: 3, maxX: 1, maxY: 5 });
     expect(boundsOf(new Float64Array(0))).toBeNull();

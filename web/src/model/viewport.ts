@@ -14,13 +14,26 @@ export class Viewport {
   offsetY = 0;
   width = 1;
   height = 1;
+  /** The description last restored, until the view is moved (panned, zoomed, fitted or
+   * released): the canvas may still change size after a link or saved drawing opened
+   * (the split view halving it, a panel appearing), and the view opened must be the
+   * described one at the size the canvas settles at. */
+  private described: { cx: number; cy: number; span: number } | null = null;
 
   resize(width: number, height: number): void {
-    // Keep the world point at the centre where it was.
+    // Keep the world point at the centre where it was, and the zoom, unless a
+    // description is still to be shown as such.
     const [cx, cy] = this.toWorld(this.width / 2, this.height / 2);
     this.width = Math.max(1, width);
     this.height = Math.max(1, height);
-    this.centerOn(cx, cy);
+    if (this.described) this.apply(this.described);
+    else this.centerOn(cx, cy);
+  }
+
+  /** From now on a resize keeps the zoom, even of a view just restored (the person
+   * changing the layout keeps what they see at the size they see it). */
+  release(): void {
+    this.described = null;
   }
 
   toScreenX(x: number): number {
@@ -43,6 +56,7 @@ export class Viewport {
   /** Shows `bounds` with `margin` CSS pixels around it; a point or nothing keeps the zoom. */
   fit(bounds: Bounds | null, margin = 40): void {
     if (!bounds) return;
+    this.described = null;
     const w = bounds.maxX - bounds.minX;
     const h = bounds.maxY - bounds.minY;
     const availableW = Math.max(1, this.width - 2 * margin);
@@ -54,12 +68,14 @@ export class Viewport {
   }
 
   pan(dx: number, dy: number): void {
+    this.described = null;
     this.offsetX += dx;
     this.offsetY += dy;
   }
 
   /** Zooms by `factor` keeping the world point under (sx, sy) in place. */
   zoomAt(sx: number, sy: number, factor: number): void {
+    this.described = null;
     const next = Math.min(1e12, Math.max(1e-12, this.scale * factor));
     const applied = next / this.scale;
     this.offsetX = sx - (sx - this.offsetX) * applied;
@@ -75,6 +91,11 @@ export class Viewport {
   }
 
   restore(view: { cx: number; cy: number; span: number }): void {
+    this.described = { ...view };
+    this.apply(view);
+  }
+
+  private apply(view: { cx: number; cy: number; span: number }): void {
     this.scale = Math.min(this.width, this.height) / view.span;
     this.centerOn(view.cx, view.cy);
   }

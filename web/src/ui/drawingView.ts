@@ -108,7 +108,11 @@ export class DrawingView {
     const before = this.editor.comparison?.mode ?? null;
     if (mode) this.editor.openCompare(mode);
     else this.editor.closeCompare();
-    if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
+    // Entering or leaving the split view fits the drawing to the canvas's new width;
+    // switching between split and overlay keeps the view as it is, at the new width.
+    if ((before === null) !== (mode === null)) {
+      if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
+    } else this.editor.viewport.release();
   }
 
   /** The view moves (true) or a pan or pinch ended (false); rests after a pause too. */
