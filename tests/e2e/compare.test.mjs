@@ -319,3 +319,47 @@ test('switching between split and overlay keeps the zoom and the centre', async 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** The errors layer's extra edges (#e11d48) and missing edges (#c026d3, dashed). */
+const extraRed = [
+  [1, 0, 0, 180],
+  [0, -1, 0, -70],
+  [0, 0, 1, 40],
+  [0, 0, -1, -120],
+];
+const missingMagenta = [
+  [1, 0, 0, 150],
+  [0, 0, 1, 170],
+  [0, -1, 0, -80],
+];
+
+test('each half shows its own errors against the truth, whichever side is edited', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, `${app.server.url}#ex=noise`);
+  await page.keyboard.press('c');
+  await page.getByTestId('compare-alg-1').selectOption('cncur');
+  const settled = (s) => / edges? /.test(s) && !/updating|running/.test(s) && /[✓✗]/.test(s);
+  assert.match(await waitForCaption(page, 0, settled), /✓ exact/);
+  assert.match(await waitForCaption(page, 1, settled), /✗ not exact/);
+  const wrong = async (which) => ({
+    extra: (await matchingPixels(page, extraRed, which)).count,
+    missing: (await matchingPixels(page, missingMagenta, which)).count,
+  });
+  const check = async (when) => {
+    const right = await waitForPixels(page, extraRed, (b) => b.count > 30, 'canvas-right');
+    assert.ok(right.count > 30, `${when}: the right half shows CNCUR's extra edges`);
+    assert.deepEqual(
+      await wrong('canvas'),
+      { extra: 0, missing: 0 },
+      `${when}: the left half is exact`,
+    );
+  };
+  await check('editing the left side');
+  // The right side edited: the editor's result is CNCUR's now, still on the right half.
+  await page.getByTestId('compare-side-1').click();
+  await waitForCaption(page, 0, settled);
+  await waitForCaption(page, 1, settled);
+  await check('editing the right side');
+  await screenshot(page, 'compare-errors-right-edited');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

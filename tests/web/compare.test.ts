@@ -9,6 +9,7 @@ import { Editor } from '../../web/src/editor/editor';
 import { enabledParams } from '../../web/src/editor/parameters';
 import { ResultsTableModel, tableChannel } from '../../web/src/editor/resultsTable';
 import { decodeHash, encodeHash } from '../../web/src/io/url';
+import type { EdgeErrors } from '../../web/src/model/edgeErrors';
 import { FakeClient, flush, ManualTimers, SlowRunAskingHost } from './fixtures/editorFixture';
 import { loadEngine } from './wasmModule';
 
@@ -67,6 +68,24 @@ describe('compare mode', () => {
     await flush();
     expect(client.on(compareChannel)).toHaveLength(count);
     expect(editor.comparison).toBeNull();
+  });
+
+  it('draws each side with its own errors against the truth, whichever side is edited', async () => {
+    const { editor } = await setUp();
+    const c = editor.openCompare('split', {
+      algorithm: 'alpha',
+      params: editor.paramsFor('alpha'),
+    });
+    await flush();
+    const wrong = (e: EdgeErrors | null) => (e ? e.extra.length + e.missing.length : -1);
+    // Auto is exact on the default example, alpha is not.
+    expect(wrong(editor.scene().errors)).toBe(0);
+    expect(wrong(c.scene().errors)).toBeGreaterThan(0);
+    c.select(1);
+    await flush();
+    // The editor has alpha now; the other side (auto, on the left) keeps its own errors.
+    expect(wrong(editor.scene().errors)).toBeGreaterThan(0);
+    expect(wrong(c.scene().errors)).toBe(0);
   });
 
   it('selecting the other side swaps it with the editor, which edits it from then on', async () => {

@@ -10,6 +10,7 @@ import { RunQueue } from '../core/runQueue';
 import type { AlgorithmInfo, Reconstruction, Score } from '../core/types';
 import type { CompareLink } from '../io/url';
 import { DirtyRange } from '../model/dirtyRange';
+import { classifyEdges, type EdgeErrors } from '../model/edgeErrors';
 import type { Scene } from '../model/scene';
 import type { Drawing } from './drawing';
 import { enabledParams, type ParamValue } from './parameters';
@@ -80,6 +81,9 @@ export class Comparison {
   private resultOptions = -1;
   private optionsVersion = 0;
   private readonly pointChanges = new DirtyRange();
+  /** The other side's errors against the truth, and the result and truth they are of. */
+  private errorsCache: { result: Reconstruction; truth: Uint32Array; errors: EdgeErrors } | null =
+    null;
   private readonly editor: CompareEditor;
   private readonly runs: RunQueue;
   private readonly stopListening: () => void;
@@ -190,10 +194,14 @@ export class Comparison {
     const count = this.editor.drawing.points.count;
     const r =
       this.result && (this.fresh() || this.result.stats.points <= count) ? this.result : null;
+    // The errors layer is this side's own: the editor's scene has the edited side's.
+    const truth = this.editor.applicableTruth;
+    const showErrors = base.layers.errors && base.layers.result && this.fresh();
     return {
       ...base,
       pointChanges: this.pointChanges,
       result: r,
+      errors: showErrors && r && truth ? this.errorsOf(r, truth) : null,
       live: null,
       liveDelaunay: null,
       graph: r?.graphEdges ?? null,
@@ -264,6 +272,15 @@ export class Comparison {
     this.closed = true;
     this.runs.supersede();
     this.stopListening();
+  }
+
+  private errorsOf(result: Reconstruction, truth: Uint32Array): EdgeErrors {
+    const cached = this.errorsCache;
+    if (cached?.result === result && cached.truth === truth) return cached.errors;
+    const xy = this.editor.drawing.points.view();
+    const errors = classifyEdges(xy, result.edges, truth, result.stats.duplicatesMerged > 0);
+    this.errorsCache = { result, truth, errors };
+    return errors;
   }
 
   private fresh(): boolean {
