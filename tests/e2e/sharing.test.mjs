@@ -14,6 +14,7 @@ import {
   screenshot,
   useServerAndBrowser,
   stats,
+  waitForScore,
   waitForStats,
 } from './harness.mjs';
 
@@ -146,5 +147,27 @@ test('a malformed or truncated link shows a message and keeps the drawing', asyn
   assert.match(await messageText(b.page), /damaged/);
   await waitForStats(b.page, (s) => s.startsWith('210 points'));
   assert.equal(await b.page.locator('script:not([src])').count(), 0);
+  await b.context.close();
+});
+
+test('a benchmark case link carries its truth: the receiver is scored the same', async () => {
+  const a = await freshPage();
+  await a.page.getByTestId('examples').click();
+  const star = a.page.getByTestId('bench-corners-star5-sparse');
+  await star.waitFor({ timeout: 20_000 });
+  await star.click();
+  await waitForStats(a.page, (s) => !s.startsWith('210 points') && / curves? · /.test(s));
+  // The score panel, without the Hausdorff distance (the quantised points may move it).
+  const figures = (s) => s.replace(/Hausdorff [\d.]+ ?%?/, '');
+  const sent = await waitForScore(a.page, (s) => /F1 \d\.\d{3}/.test(s));
+  const link = await shareLink(a.page);
+  assert.match(link, /case=corners-star5-sparse&truth=/);
+
+  const b = await openPage(app.browser, link);
+  const got = await waitForScore(b.page, (s) => /F1 \d\.\d{3}/.test(s));
+  assert.equal(figures(got), figures(sent));
+  assert.equal(shape(await stats(b.page)).edges, shape(await stats(a.page)).edges);
+  assert.deepEqual(b.errors, []);
+  await a.context.close();
   await b.context.close();
 });

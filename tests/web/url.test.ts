@@ -149,6 +149,61 @@ describe('share links: hash', () => {
     expect(back?.params).toEqual({ delta: 1.2 });
   });
 
+  it('round-trips a truth with the points: a case’s name and its edges', async () => {
+    const points = strokes(20);
+    const edges = Uint32Array.from([0, 1, 1, 2, 7, 3, 19, 0, 5, 18]);
+    const state = {
+      algorithm: 'auto',
+      params: {},
+      points,
+      truth: { name: 'corners-star5-sparse', edges },
+    };
+    const hash = await encodeHash(state);
+    expect(hash).toMatch(/&case=corners-star5-sparse&truth=[\w-]+&pts=/);
+    const back = await decodeHash(hash);
+    expect(back?.truth).toEqual(state.truth);
+    // A title that is not a name is written as one.
+    const titled = await encodeHash({ ...state, truth: { name: 'my case (2).json', edges } });
+    expect((await decodeHash(titled))?.truth?.name).toBe('my-case--2-.json');
+    // Links without a truth carry none, as before.
+    expect(
+      (await decodeHash(await encodeHash({ ...state, truth: undefined })))?.truth,
+    ).toBeUndefined();
+  });
+
+  it('refuses a truth that joins points the link does not have, naming the field', async () => {
+    const points = strokes(4);
+    const hash = await encodeHash({
+      algorithm: 'auto',
+      params: {},
+      points,
+      truth: { name: 'c', edges: Uint32Array.from([0, 1, 2, 4]) },
+    });
+    await expect(decodeHash(hash)).rejects.toThrow(
+      'field truth: edge 1 joins point 4, but the link has 4 points',
+    );
+    const self = await encodeHash({
+      algorithm: 'auto',
+      params: {},
+      points,
+      truth: { name: 'c', edges: Uint32Array.from([2, 2]) },
+    });
+    await expect(decodeHash(self)).rejects.toThrow('field truth: edge 0 joins point 2 to itself');
+    const truth = hash.match(/truth=([^&]+)/)![1];
+    for (const [bad, message] of [
+      [hash.replace(/&case=[^&]+/, ''), 'case and truth go together'],
+      [hash.replace(/&truth=[^&]+/, ''), 'case and truth go together'],
+      [`#ex=blob&alg=auto&case=c&truth=${truth}`, 'a truth without points'],
+      [hash.replace(/case=c/, 'case=a/b'), 'bad case name'],
+      [hash.replace(/truth=[^&]+/, 'truth=@@'), 'field truth: not valid base64url'],
+      [hash.replace(/truth=[^&]+/, 'truth=_____w'), 'field truth: does not decompress'],
+    ] as const) {
+      const error = await decodeHash(bad).catch((e: unknown) => e);
+      expect(error).toBeInstanceOf(LinkError);
+      expect((error as LinkError).message).toContain(message);
+    }
+  });
+
   it('opens links written before compare mode as before, without compare', async () => {
     const old = await decodeHash('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
     expect(old).toEqual({

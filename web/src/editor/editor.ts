@@ -304,7 +304,7 @@ export class Editor {
     const c = this.comparison;
     const left = c ? c.leftOptions() : this.options();
     return {
-      ...(example ? { example } : { points: this.drawing.points.snapshot() }),
+      ...(example ? { example } : this.pointsState()),
       algorithm: left.algorithm,
       params: left.params,
       ...(c ? { compare: c.linkState() } : {}),
@@ -312,6 +312,12 @@ export class Editor {
       // fits the drawing, instead of failing to open at all.
       ...(viewProblem(view) ? {} : { view }),
     };
+  }
+
+  /** Custom points for a link, with the truth that applies to them (a case's). */
+  private pointsState(): Pick<ShareState, 'points' | 'truth'> {
+    const truth = this.scoring.linkTruth;
+    return { points: this.drawing.points.snapshot(), ...(truth ? { truth } : {}) };
   }
 
   setAlgorithm(id: string): void {

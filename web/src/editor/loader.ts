@@ -52,9 +52,10 @@ export class Loader {
         if (c.example !== state!.example || c.points !== count) continue;
         const saved = await provenance.store!.load(c.id);
         if (!saved || !sameDrawing(state!, saved.state)) continue;
-        const s = saved.state;
-        if (this.applySaved(state!.compare ? { ...s, compare: state!.compare } : s, saved.drawing))
-          return;
+        // What the autosave does not keep comes from the link: compare mode, the truth.
+        const { compare, truth } = state!;
+        const s = { ...saved.state, ...(compare ? { compare } : {}), ...(truth ? { truth } : {}) };
+        if (this.applySaved(s, saved.drawing)) return;
       }
       if (state && this.applyLink(state, false)) return;
     }
@@ -181,6 +182,12 @@ export class Loader {
     if (state.example !== undefined && !findExample(state.example)) {
       return refuse(`${source} names an example that does not exist; nothing was changed.`);
     }
+    const count = (state.points?.length ?? 0) / 2;
+    if (state.truth && state.truth.edges.some((p) => p >= count)) {
+      return refuse(
+        `${source} has a ground truth joining points it does not have; nothing was changed.`,
+      );
+    }
     const compared = state.compare ? this.comparedSide(state.compare, source) : null;
     if (typeof compared === 'string') return refuse(compared);
     host.setOptions(info.id, params);
@@ -195,6 +202,9 @@ export class Loader {
       const xy = state.points ?? new Float64Array(0);
       if (undoable) host.drawing.replace(xy, 'link');
       else host.drawing.reset(xy);
+      const truth = state.truth;
+      if (truth)
+        host.scoring.example = host.scoring.source(truth.name, truth.name, false, truth.edges);
     }
     host.optionsChanged();
     host.refreshLayers();

@@ -3,6 +3,7 @@
 // errors layer). Edges of a truth join points by index, so moving points keeps it, and
 // adding or removing points (until undone) drops it. No DOM.
 import type { Reconstruction, Score } from '../core/types';
+import type { LinkTruth } from '../io/url';
 import { classifyEdges, type EdgeErrors } from '../model/edgeErrors';
 import type { Drawing } from './drawing';
 
@@ -75,6 +76,14 @@ export class Scoring {
   get unmodifiedExample(): string | null {
     const ex = this.example;
     return ex && ex.gallery && ex.content === this.drawing.content ? ex.id : null;
+  }
+
+  /** The truth a link carries with the points: any that applies, unless the points are
+   * an unchanged gallery example (which the link names instead). */
+  get linkTruth(): LinkTruth | null {
+    const truth = this.applicableTruth;
+    if (!truth || !this.example || this.unmodifiedExample) return null;
+    return { name: this.example.title, edges: truth };
   }
 
   /** The ground truth, while it still fits the points. */

@@ -4,6 +4,9 @@
 // Compare mode adds cmp=split|overlay&cmp.alg=<id>&cmp.p.<name>=<value>[&cmp.edit=right]:
 // the right side's algorithm and parameters (alg and p.* are the left side's) and, when
 // it is the right one, the side the toolbar edits. Links without cmp open as before.
+// Points with a ground truth other than an unchanged gallery example (a benchmark case,
+// an imported case, moved points) add case=<name>&truth=<payload>: the truth's edges,
+// so that the receiver is scored too.
 // The payload is the points quantised on their bounding box (`bits` per coordinate),
 // delta-encoded as zigzag varints, deflate-raw compressed and base64url encoded.
 // Decoding checks every field and caps sizes before allocating, so a hostile link
@@ -51,6 +54,15 @@ export interface ShareState {
   view?: ViewState;
   /** Compare mode, when on. */
   compare?: CompareLink;
+  /** The ground truth that goes with the points (never with an example). */
+  truth?: LinkTruth;
+}
+
+/** A ground truth in a link: its name (a case's) and its edges over the link's points. */
+export interface LinkTruth {
+  name: string;
+  /** Flat pairs of point indices. */
+  edges: Uint32Array;
 }
 
 /** A view's span (the world size of the canvas's shorter side) lies in this range: wide
@@ -193,7 +205,71 @@ export async function decodePoints(payload: string): Promise<Float64Array> {
   return xy;
 }
 
+const truthVersion = 1;
+
+/** The truth's edges as a payload: each edge as the change of its first point from the
+ * last edge's and the step to its second, zigzag varints, deflate-raw, base64url. */
+export async function encodeTruth(edges: Uint32Array): Promise<string> {
+  const w = new ByteWriter();
+  w.byte(truthVersion);
+  w.varint(edges.length / 2);
+  let last = 0;
+  for (let i = 0; i + 1 < edges.length; i += 2) {
+    w.signed(edges[i] - last);
+    w.signed(edges[i + 1] - edges[i]);
+    last = edges[i];
+  }
+  return toBase64Url(await deflateRaw(w.bytes()));
+}
+
+/** The edges of a truth payload over `points` points; throws LinkError naming the field. */
+export async function decodeTruth(payload: string, points: number): Promise<Uint32Array> {
+  const failTruth = (message: string): never => fail(`field truth: ${message}`);
+  const compressed = fromBase64Url(payload);
+  if (!compressed) failTruth('not valid base64url');
+  // An edge costs two to ten bytes; a truth has about one edge per point.
+  const maxEdges = 2 * linkLimits.maxPoints;
+  let raw: Uint8Array | null;
+  try {
+    raw = await inflateRaw(compressed!, 2 + 5 + 10 * maxEdges);
+  } catch {
+    return failTruth('does not decompress (truncated or corrupt)');
+  }
+  if (!raw) return failTruth('holds more edges than the app accepts');
+  const r = new ByteReader(raw, failTruth);
+  const version = r.byte();
+  if (version !== truthVersion) failTruth(`unknown format ${version}`);
+  const count = r.varint();
+  if (count > maxEdges) failTruth(`claims ${count} edges`);
+  if (r.remaining < 2 * count) failTruth(`claims ${count} edges but holds fewer`);
+  const edges = new Uint32Array(2 * count);
+  let last = 0;
+  for (let k = 0; k < count; ++k) {
+    const a = last + r.signed();
+    const b = a + r.signed();
+    for (const p of [a, b]) {
+      if (!(p >= 0 && p < points)) {
+        failTruth(`edge ${k} joins point ${p}, but the link has ${points} points`);
+      }
+    }
+    if (a === b) failTruth(`edge ${k} joins point ${a} to itself`);
+    edges[2 * k] = a;
+    edges[2 * k + 1] = b;
+    last = a;
+  }
+  if (r.remaining !== 0) failTruth('unexpected bytes after the edges');
+  return edges;
+}
+
 const idPattern = /^[A-Za-z0-9_-]{1,64}$/;
+/** A truth's name in a link: a case's name, or a file name with its dots. */
+const truthNamePattern = /^[A-Za-z0-9_.-]{1,64}$/;
+
+/** A truth's title as a link can name it (other characters become '-'). */
+export function linkTruthName(title: string): string {
+  const name = title.replace(/[^A-Za-z0-9_.-]/g, '-').slice(0, 64);
+  return name || 'truth';
+}
 const numberPattern = /^-?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i;
 
 function formatNumber(value: number): string {
@@ -227,6 +303,10 @@ export async function encodeHash(state: ShareState, bits = 16): Promise<string> 
       parts.push(`cmp.p.${name}=${formatNumber(c.params[name])}`);
     }
     if (c.active === 1) parts.push('cmp.edit=right');
+  }
+  if (state.example === undefined && state.truth) {
+    parts.push(`case=${linkTruthName(state.truth.name)}`);
+    parts.push(`truth=${await encodeTruth(state.truth.edges)}`);
   }
   if (state.example === undefined) {
     parts.push(`pts=${await encodePoints(state.points ?? new Float64Array(0), bits)}`);
@@ -294,6 +374,10 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
       state.view = { cx, cy, span };
     } else if (name === 'pts') {
       hasPoints = true;
+    } else if (name === 'case') {
+      if (!truthNamePattern.test(value)) fail('bad case name');
+    } else if (name === 'truth') {
+      // Decoded with the points, which it indexes.
     } else if (name.startsWith('p.')) {
       const param = name.slice(2);
       if (!idPattern.test(param)) fail('bad parameter name');
@@ -316,9 +400,16 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
   }
   if (state.example !== undefined && hasPoints) fail('both an example and points');
   if (state.example === undefined && !hasPoints) fail('no points and no example');
+  const truthName = fields.get('case');
+  const truth = fields.get('truth');
+  if ((truthName === undefined) !== (truth === undefined)) fail('case and truth go together');
+  if (truth !== undefined && !hasPoints) fail('a truth without points');
   if (hasPoints) {
     if (!fields.has('v')) fail('no version');
     state.points = await decodePoints(fields.get('pts')!);
+    if (truth !== undefined) {
+      state.truth = { name: truthName!, edges: await decodeTruth(truth, state.points.length / 2) };
+    }
   }
   return state;
 }
