@@ -171,3 +171,27 @@ test('a benchmark case link carries its truth: the receiver is scored the same',
   await a.context.close();
   await b.context.close();
 });
+
+test('a link naming an algorithm opens with its app preset, unless it turns it off', async () => {
+  // CNCUR picked in the app: δ = 1.8.
+  const picked = await freshPage(`${app.server.url}#ex=noise`);
+  const before = await stats(picked.page);
+  await picked.page.getByTestId('algorithm').selectOption('cncur');
+  const inApp = await waitForStats(picked.page, (s) => s !== before && / curves? · /.test(s));
+  const linked = await freshPage(`${app.server.url}#ex=noise&alg=cncur`);
+  assert.equal(await linked.page.getByTestId('param-delta-on').isChecked(), true);
+  assert.match((await linked.page.getByTestId('param-delta-value').textContent()) ?? '', /^1\.8$/);
+  assert.equal(shape(await stats(linked.page)).edges, shape(inApp).edges);
+  // Turned off, the link says so and the receiver has it off too.
+  await linked.page.getByTestId('param-delta-on').uncheck();
+  await waitForStats(linked.page, (s) => shape(s).edges !== shape(inApp).edges);
+  const link = await shareLink(linked.page);
+  assert.match(link, /p\.delta=off/);
+  const off = await freshPage(link);
+  assert.equal(await off.page.getByTestId('param-delta-on').isChecked(), false);
+  assert.equal(shape(await stats(off.page)).edges, shape(await stats(linked.page)).edges);
+  for (const p of [picked, linked, off]) {
+    assert.deepEqual(p.errors, []);
+    await p.context.close();
+  }
+});

@@ -783,3 +783,36 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
     expect(editor.scene().errors).toBeNull();
   });
 });
+
+describe('Editor: parameters a link names or leaves out', () => {
+  it('gives an algorithm a link names its app preset, unless the link turns it off', async () => {
+    const { editor } = setUp();
+    await editor.start('#ex=noise&alg=cncur');
+    await flush();
+    expect(editor.options()).toEqual({ algorithm: 'cncur', params: { delta: 1.8 } });
+    // Turned off in the app, the link says so, and opens so.
+    editor.setParam('delta', { value: 1.8, enabled: false });
+    const hash = await encodeHash(editor.snapshotState());
+    expect(hash).toContain('alg=cncur&p.delta=off');
+    const other = setUp().editor;
+    await other.start(hash);
+    await flush();
+    expect(other.options()).toEqual({ algorithm: 'cncur', params: {} });
+    // A value the link names is kept.
+    const third = setUp().editor;
+    await third.start('#ex=noise&alg=cncur&p.delta=3');
+    expect(third.options()).toEqual({ algorithm: 'cncur', params: { delta: 3 } });
+  });
+
+  it('turns off, on the compared side too, what the link turns off', async () => {
+    const { editor } = setUp();
+    await editor.start('#ex=noise&alg=auto&cmp=split&cmp.alg=cncur');
+    await flush();
+    expect(editor.comparison?.inactive.params.delta).toEqual({ value: 1.8, enabled: true });
+    const off = setUp().editor;
+    await off.start('#ex=noise&alg=auto&cmp=split&cmp.alg=cncur&cmp.p.delta=off');
+    await flush();
+    expect(off.comparison?.inactive.params.delta.enabled).toBe(false);
+    expect(await encodeHash(off.snapshotState())).toContain('cmp.alg=cncur&cmp.p.delta=off');
+  });
+});

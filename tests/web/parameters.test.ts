@@ -6,7 +6,9 @@ import { describe, expect, it } from 'vitest';
 import type { AlgorithmInfo, ParamInfo } from '../../web/src/core/types';
 import {
   defaultParams,
+  disabledParams,
   enabledParams,
+  linkParams,
   paramsFromState,
   sliderStep,
 } from '../../web/src/editor/parameters';
@@ -82,6 +84,46 @@ describe('parameter values from a link', () => {
     expect(paramsFromState(made, { size: 0.5 }, 'The autosave')).toBe(
       'The autosave sets Size to 0.5, outside 1–5; nothing was changed.',
     );
+  });
+
+  it('take the app’s presets for what a link leaves out, and turn off what it says', () => {
+    // A made-up CNCUR: the app presets its optional δ to 1.8 (on).
+    const cncur = algorithm('cncur', [
+      param({ name: 'delta', label: 'δ', defaultValue: 1.5, min: 1, optional: true }),
+    ]);
+    expect(paramsFromState(cncur, {}, 'The link', { presets: true })).toEqual({
+      delta: { value: 1.8, enabled: true },
+    });
+    // An autosave lists every parameter that was on: left out is off.
+    expect(paramsFromState(cncur, {}, 'The autosave')).toEqual({
+      delta: { value: 1.5, enabled: false },
+    });
+    expect(paramsFromState(cncur, {}, 'The link', { presets: true, off: ['delta'] })).toEqual({
+      delta: { value: 1.8, enabled: false },
+    });
+    expect(paramsFromState(cncur, { delta: 3 }, 'The link', { presets: true })).toEqual({
+      delta: { value: 3, enabled: true },
+    });
+    expect(paramsFromState(made, {}, 'The link', { presets: true })).toEqual(defaultParams(made));
+  });
+
+  it('refuse turning off a parameter that is always on, or one the link also sets', () => {
+    expect(paramsFromState(made, {}, 'The link', { off: ['size'] })).toBe(
+      'The link turns Size off, which is always on; nothing was changed.',
+    );
+    expect(paramsFromState(made, { limit: 3 }, 'The link', { off: ['limit'] })).toBe(
+      'The link turns Limit off, and sets it; nothing was changed.',
+    );
+    expect(paramsFromState(made, {}, 'The link', { off: ['speed'] })).toBe(
+      'The link has unknown parameters (speed); nothing was changed.',
+    );
+  });
+
+  it('are written to a link as the values on and the names off', () => {
+    const values = { size: { value: 2, enabled: true }, limit: { value: 7, enabled: false } };
+    expect(disabledParams(values)).toEqual(['limit']);
+    expect(linkParams(values)).toEqual({ params: { size: 2 }, off: ['limit'] });
+    expect(linkParams({ size: { value: 2, enabled: true } })).toEqual({ params: { size: 2 } });
   });
 
   it('refuse parameters the algorithm does not have, naming them all', () => {

@@ -204,6 +204,30 @@ describe('share links: hash', () => {
     }
   });
 
+  it('round-trips parameters turned off, on either side', async () => {
+    const state = {
+      example: 'noise',
+      algorithm: 'cncur',
+      params: {},
+      off: ['delta'],
+      compare: {
+        mode: 'split' as const,
+        algorithm: 'alpha',
+        params: {},
+        off: ['alpha'],
+        active: 0 as const,
+      },
+    };
+    const hash = await encodeHash(state);
+    expect(hash).toBe('#ex=noise&alg=cncur&p.delta=off&cmp=split&cmp.alg=alpha&cmp.p.alpha=off');
+    expect(await decodeHash(hash)).toEqual(state);
+    // Without any off, a link reads as before.
+    expect((await decodeHash('#ex=noise&alg=cncur&p.delta=2'))?.off).toBeUndefined();
+    await expect(decodeHash('#ex=noise&alg=cncur&p.delta=of')).rejects.toThrow(
+      'parameter delta is not a number',
+    );
+  });
+
   it('opens links written before compare mode as before, without compare', async () => {
     const old = await decodeHash('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
     expect(old).toEqual({

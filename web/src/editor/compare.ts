@@ -13,7 +13,7 @@ import { DirtyRange } from '../model/dirtyRange';
 import { classifyEdges, type EdgeErrors } from '../model/edgeErrors';
 import type { Scene } from '../model/scene';
 import type { Drawing } from './drawing';
-import { enabledParams, type ParamValue } from './parameters';
+import { enabledParams, linkParams, type ParamValue } from './parameters';
 import type { Runs } from './runs';
 
 export type CompareMode = CompareLink['mode'];
@@ -215,15 +215,15 @@ export class Comparison {
     return {
       mode: this.mode,
       algorithm: right.algorithm,
-      params: enabledParams(right.params),
+      ...linkParams(right.params),
       active: this.active,
     };
   }
 
   /** The left side's options as the link's own algorithm and parameters. */
-  leftOptions(): { algorithm: string; params: Record<string, number> } {
+  leftOptions(): { algorithm: string; params: Record<string, number>; off?: string[] } {
     const left = this.side(0);
-    return { algorithm: left.algorithm, params: enabledParams(left.params) };
+    return { algorithm: left.algorithm, ...linkParams(left.params) };
   }
 
   /** Each side, left first, with the options sent to the core and its result while that

@@ -19,7 +19,7 @@ import { Drawing, type DrawingChange } from './drawing';
 import type { EditorHost, EditorOptions, ReconstructionService } from './editorHost';
 import { LiveSession } from './liveSession';
 import { Loader } from './loader';
-import { defaultParams, enabledParams, type ParamValue } from './parameters';
+import { defaultParams, enabledParams, linkParams, type ParamValue } from './parameters';
 import { Provenance, type Timers } from './provenance';
 import type { TableSource } from './resultsTable';
 import { Runs } from './runs';
@@ -302,11 +302,13 @@ export class Editor {
     const example = this.unmodifiedExample;
     const view = this.viewport.describe();
     const c = this.comparison;
-    const left = c ? c.leftOptions() : this.options();
+    const own = { algorithm: this.algorithm, ...linkParams(this.paramsFor(this.algorithm)) };
+    const left = c ? c.leftOptions() : own;
     return {
       ...(example ? { example } : this.pointsState()),
       algorithm: left.algorithm,
       params: left.params,
+      ...(left.off ? { off: left.off } : {}),
       ...(c ? { compare: c.linkState() } : {}),
       // A view that could not be opened again is left out: the link or the autosave then
       // fits the drawing, instead of failing to open at all.

@@ -157,7 +157,7 @@ export class Loader {
   }
 
   /** Applies a link or autosave state after checking all of it. Returns success. */
-  applyState(state: ShareState, undoable: boolean, source: string): boolean {
+  applyState(state: ShareState, undoable: boolean, source: string, link = false): boolean {
     const host = this.host;
     const refuse = (message: string) => {
       host.showMessage(message, 'error');
@@ -171,7 +171,9 @@ export class Loader {
         `${source} uses an unknown algorithm (“${state.algorithm}”); nothing was changed.`,
       );
     }
-    const params = paramsFromState(info, state.params, source);
+    // A link that names an algorithm but not its parameters gets the app's presets; an
+    // autosave lists every parameter that was on.
+    const params = paramsFromState(info, state.params, source, { off: state.off, presets: link });
     if (typeof params === 'string') return refuse(params);
     const bad = state.points ? firstOutOfRange(state.points) : -1;
     if (bad >= 0) {
@@ -188,7 +190,7 @@ export class Loader {
         `${source} has a ground truth joining points it does not have; nothing was changed.`,
       );
     }
-    const compared = state.compare ? this.comparedSide(state.compare, source) : null;
+    const compared = state.compare ? this.comparedSide(state.compare, source, link) : null;
     if (typeof compared === 'string') return refuse(compared);
     host.setOptions(info.id, params);
     let other: SideOptions | null = null;
@@ -222,7 +224,7 @@ export class Loader {
   }
 
   private applyLink(state: ShareState, undoable: boolean): boolean {
-    if (!this.applyState(state, undoable, 'this link')) return false;
+    if (!this.applyState(state, undoable, 'this link', true)) return false;
     this.host.provenance.markLink();
     return true;
   }
@@ -239,12 +241,12 @@ export class Loader {
   }
 
   /** A link's compared side, checked: its options, or a sentence saying what is wrong. */
-  private comparedSide(link: CompareLink, source: string): SideOptions | string {
+  private comparedSide(link: CompareLink, source: string, presets: boolean): SideOptions | string {
     const info = this.host.algorithms.find((a) => a.id === link.algorithm);
     if (!info) {
       return `${source} compares with an unknown algorithm (“${link.algorithm}”); nothing was changed.`;
     }
-    const params = paramsFromState(info, link.params, source);
+    const params = paramsFromState(info, link.params, source, { off: link.off, presets });
     return typeof params === 'string' ? params : { algorithm: info.id, params };
   }
 }

@@ -31,26 +31,63 @@ export function enabledParams(values: Record<string, ParamValue>): Record<string
   return out;
 }
 
+/** The optional parameters that are off (a link says so, as its receiver would
+ * otherwise take the app's preset). */
+export function disabledParams(values: Record<string, ParamValue>): string[] {
+  return Object.keys(values).filter((name) => !values[name].enabled);
+}
+
+/** Parameters as a link writes them: the values of those on, and the names of those off
+ * (only when there are any). */
+export function linkParams(values: Record<string, ParamValue>): {
+  params: Record<string, number>;
+  off?: string[];
+} {
+  const off = disabledParams(values);
+  return { params: enabledParams(values), ...(off.length > 0 ? { off } : {}) };
+}
+
+/** How a state's parameters read. */
+export interface StateParams {
+  /** Optional parameters the state turns off. */
+  off?: readonly string[];
+  /** Parameters the state leaves out take the app's presets (a link: picking the
+   * algorithm in the app would give them), instead of the core's defaults (an autosave,
+   * which lists every parameter that was on). */
+  presets?: boolean;
+}
+
 /** Parameter values from a link or an autosave, checked against the algorithm: the
- * values, or a sentence saying what is wrong (`source` names where they came from).
- * Parameters the state leaves out take the core's defaults. */
+ * values, or a sentence saying what is wrong (`source` names where they came from). */
 export function paramsFromState(
   info: AlgorithmInfo,
   given: Record<string, number>,
   source: string,
+  how: StateParams = {},
 ): Record<string, ParamValue> | string {
+  const off = how.off ?? [];
+  const start = how.presets ? defaultParams(info) : null;
   const params: Record<string, ParamValue> = {};
   for (const p of info.params) {
     const v = given[p.name];
     if (v !== undefined && (v < p.min || v > p.max)) {
       return `${source} sets ${p.label} to ${v}, outside ${p.min}–${p.max}; nothing was changed.`;
     }
+    if (off.includes(p.name)) {
+      if (!p.optional || v !== undefined) {
+        return `${source} turns ${p.label} off, ${p.optional ? 'and sets it' : 'which is always on'}; nothing was changed.`;
+      }
+      params[p.name] = { value: start?.[p.name].value ?? p.defaultValue, enabled: false };
+      continue;
+    }
     params[p.name] =
       v !== undefined
         ? { value: v, enabled: true }
-        : { value: p.defaultValue, enabled: !p.optional };
+        : (start?.[p.name] ?? { value: p.defaultValue, enabled: !p.optional });
   }
-  const unknown = Object.keys(given).filter((k) => !info.params.some((p) => p.name === k));
+  const unknown = [...Object.keys(given), ...off].filter(
+    (k) => !info.params.some((p) => p.name === k),
+  );
   if (unknown.length > 0) {
     return `${source} has unknown parameters (${unknown.join(', ')}); nothing was changed.`;
   }

@@ -1,6 +1,8 @@
 // Share links: the whole state in the URL hash.
 //   #ex=<id>&alg=<id>&p.<name>=<value>&view=<cx>,<cy>,<span>        a gallery example
 //   #v=1&pts=<payload>&alg=...&p.<name>=...&view=...                  custom points
+// A parameter the link turns off reads p.<name>=off (cmp.p.<name>=off); one it leaves
+// out takes the app's preset, as picking the algorithm in the app would.
 // Compare mode adds cmp=split|overlay&cmp.alg=<id>&cmp.p.<name>=<value>[&cmp.edit=right]:
 // the right side's algorithm and parameters (alg and p.* are the left side's) and, when
 // it is the right one, the side the toolbar edits. Links without cmp open as before.
@@ -40,6 +42,8 @@ export interface CompareLink {
   mode: 'split' | 'overlay';
   algorithm: string;
   params: Record<string, number>;
+  /** Optional parameters turned off, when any. */
+  off?: string[];
   /** 0: the left side is edited, 1: the right. */
   active: 0 | 1;
 }
@@ -51,6 +55,8 @@ export interface ShareState {
   /** An algorithm id; empty when a link names none, which means the app's default. */
   algorithm: string;
   params: Record<string, number>;
+  /** Optional parameters turned off, when any (left out, they take the app's preset). */
+  off?: string[];
   view?: ViewState;
   /** Compare mode, when on. */
   compare?: CompareLink;
@@ -283,15 +289,25 @@ function parseNumber(text: string, what: string): number {
   return value;
 }
 
+/** The fields of parameters, by name: their values, and `off` for those turned off. */
+function paramFields(
+  prefix: string,
+  params: Record<string, number>,
+  off: readonly string[] = [],
+): string[] {
+  const names = [...new Set([...Object.keys(params), ...off])].sort();
+  return names.map(
+    (name) => `${prefix}${name}=${name in params ? formatNumber(params[name]) : 'off'}`,
+  );
+}
+
 /** The hash (with its leading '#') for a state; `bits` sets the points' precision. */
 export async function encodeHash(state: ShareState, bits = 16): Promise<string> {
   const parts: string[] = [];
   if (state.example !== undefined) parts.push(`ex=${state.example}`);
   else parts.push(`v=${payloadVersion}`);
   parts.push(`alg=${state.algorithm}`);
-  for (const name of Object.keys(state.params).sort()) {
-    parts.push(`p.${name}=${formatNumber(state.params[name])}`);
-  }
+  parts.push(...paramFields('p.', state.params, state.off));
   if (state.view) {
     const { cx, cy, span } = state.view;
     parts.push(`view=${[cx, cy, span].map(formatNumber).join(',')}`);
@@ -299,9 +315,7 @@ export async function encodeHash(state: ShareState, bits = 16): Promise<string> 
   if (state.compare) {
     const c = state.compare;
     parts.push(`cmp=${c.mode}`, `cmp.alg=${c.algorithm}`);
-    for (const name of Object.keys(c.params).sort()) {
-      parts.push(`cmp.p.${name}=${formatNumber(c.params[name])}`);
-    }
+    parts.push(...paramFields('cmp.p.', c.params, c.off));
     if (c.active === 1) parts.push('cmp.edit=right');
   }
   if (state.example === undefined && state.truth) {
@@ -336,6 +350,8 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
   const state: ShareState = { algorithm: '', params };
   let hasPoints = false;
   const compareParams = Object.create(null) as Record<string, number>;
+  const off: string[] = [];
+  const compareOff: string[] = [];
   let compareFields = false;
   for (const [name, value] of fields) {
     if (name === 'cmp' || name.startsWith('cmp.')) {
@@ -350,7 +366,8 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
       } else if (name.startsWith('cmp.p.')) {
         const param = name.slice(6);
         if (!idPattern.test(param)) fail('bad compare parameter name');
-        compareParams[param] = parseNumber(value, `compare parameter ${param}`);
+        if (value === 'off') compareOff.push(param);
+        else compareParams[param] = parseNumber(value, `compare parameter ${param}`);
       } else fail(`unknown field “${name.slice(0, 20)}”`);
     } else if (name === 'ex') {
       if (!idPattern.test(value)) fail('bad example name');
@@ -381,7 +398,8 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
     } else if (name.startsWith('p.')) {
       const param = name.slice(2);
       if (!idPattern.test(param)) fail('bad parameter name');
-      state.params[param] = parseNumber(value, `parameter ${param}`);
+      if (value === 'off') off.push(param);
+      else state.params[param] = parseNumber(value, `parameter ${param}`);
     } else {
       fail(`unknown field “${name.slice(0, 20)}”`);
     }
@@ -395,9 +413,11 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
       mode: mode as CompareLink['mode'],
       algorithm: algorithm!,
       params: compareParams,
+      ...(compareOff.length > 0 ? { off: compareOff } : {}),
       active: fields.get('cmp.edit') === 'right' ? 1 : 0,
     };
   }
+  if (off.length > 0) state.off = off;
   if (state.example !== undefined && hasPoints) fail('both an example and points');
   if (state.example === undefined && !hasPoints) fail('no points and no example');
   const truthName = fields.get('case');
