@@ -1,6 +1,7 @@
 // Regressions a new user hit: shortcuts after using a control, undo of an import, a link
 // without an algorithm, slider values, the status while a large example loads, menus and
-// dialogs, a steady toolbar, a phone-sized toolbar, touch select/delete, empty exports.
+// dialogs, a steady toolbar, a phone-sized toolbar, touch select/delete, empty exports,
+// Space on focused controls.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
@@ -295,5 +296,62 @@ test('exporting an empty drawing says there is nothing to export', async () => {
   await page.waitForTimeout(300);
   assert.equal(downloads, 0);
   await screenshot(page, 'export-empty');
+  await context.close();
+});
+
+test('Space activates the focused control; it pans only from the canvas or the page', async () => {
+  const { context, page, errors } = await freshPage();
+  await page.getByTestId('algorithm').selectOption('cncur');
+  const on = page.getByTestId('param-delta-on');
+  await on.waitFor();
+  // The δ check box, from the keyboard alone.
+  await on.focus();
+  await page.keyboard.press('Space');
+  assert.equal(await on.isChecked(), false);
+  assert.equal(await page.getByTestId('param-delta-value').textContent(), 'off');
+  await page.keyboard.press('Space');
+  assert.equal(await on.isChecked(), true);
+  // A menu opens and a button acts.
+  await page.locator('[data-testid="layers-menu"] summary').focus();
+  await page.keyboard.press('Space');
+  assert.equal(await page.getByTestId('layers-menu').getAttribute('open'), '');
+  await page.keyboard.press('Escape');
+  await page.getByTestId('compare').focus();
+  await page.keyboard.press('Space');
+  await page.getByTestId('compare-bar').waitFor();
+  await page.getByTestId('compare-close').focus();
+  await page.keyboard.press('Space');
+  await page.getByTestId('compare-bar').waitFor({ state: 'hidden' });
+  // A results table row shows its algorithm.
+  await page.getByTestId('results').click();
+  const row = page.getByTestId('results-row-crust');
+  await row.waitFor();
+  await row.focus();
+  await page.keyboard.press('Space');
+  await page.waitForFunction(
+    () =>
+      /** @type {HTMLSelectElement} */ (document.querySelector('[data-testid="algorithm"]'))
+        .value === 'crust',
+  );
+  await page.getByTestId('results-close').click();
+
+  // With nothing focused, Space and a drag pan the view (the add tool adds no point).
+  const dark = [[-1, -1, -1, -200]];
+  const points = await pointsShown(page);
+  await page.evaluate(() => /** @type {HTMLElement} */ (document.activeElement)?.blur());
+  const before = await waitForPixels(page, dark, (b) => b.count > 100);
+  const box = await canvasBox(page);
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.keyboard.down('Space');
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 30, y + 20, { steps: 3 });
+  await page.mouse.move(x + 60, y + 40, { steps: 3 });
+  await page.mouse.up();
+  await page.keyboard.up('Space');
+  const after = await waitForPixels(page, dark, (b) => Math.abs(b.minX - before.minX - 60) <= 3);
+  assert.ok(Math.abs(after.minY - before.minY - 40) <= 3, `${after.minY} vs ${before.minY}`);
+  assert.equal(await pointsShown(page), points);
+  assert.deepEqual(errors, []);
   await context.close();
 });

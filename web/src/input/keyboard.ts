@@ -33,13 +33,28 @@ export function isTyping(target: EventTarget | null): boolean {
   return target.tagName === 'SELECT' || target.tagName === 'TEXTAREA' || target.isContentEditable;
 }
 
-/** Listens on window; typing in a form field is left alone (except Escape). */
+/** What Space activates when it has the focus: controls, links, menus, and anything made
+ * focusable (a results table row). */
+const spaceOwners =
+  'button, a[href], input, select, textarea, summary, [contenteditable], [tabindex], [role="button"], [role="checkbox"], [role="menuitem"], [role="option"], [role="row"], [role="switch"], [role="tab"]';
+
+/** Whether Space at `target` is the focused control's own key (it activates it) rather
+ * than the pan: the canvas and the page itself (nothing focused) leave it to the pan. */
+export function ownsSpace(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement) || target instanceof HTMLCanvasElement) return false;
+  if (target === document.body || target === document.documentElement) return false;
+  return isTyping(target) || target.closest(spaceOwners) !== null;
+}
+
+/** Listens on window; typing in a form field is left alone (except Escape), and Space on a
+ * focused control activates it instead of panning. */
 export function installShortcuts(
   shortcuts: () => Shortcut[],
   space: (held: boolean) => void,
 ): void {
   window.addEventListener('keydown', (e) => {
-    if (e.key === ' ' && !isTyping(e.target)) {
+    if (e.key === ' ') {
+      if (ownsSpace(e.target)) return;
       space(true);
       e.preventDefault();
       return;

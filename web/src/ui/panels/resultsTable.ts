@@ -114,7 +114,10 @@ export class ResultsTablePanel {
       pick();
     });
     tr.addEventListener('keydown', (e) => {
-      if (e.key === 'Enter') pick();
+      // Enter or Space, as on a button; the key only when the row itself has the focus.
+      if (e.target !== tr || (e.key !== 'Enter' && e.key !== ' ')) return;
+      e.preventDefault();
+      pick();
     });
     return tr;
   }
