@@ -82,3 +82,21 @@ test('a slow run shows it is running over a stale result, and Cancel stops it', 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('after Cancel on a million points, the counts and the run status agree', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await page.getByTestId('examples').click();
+  await page.getByTestId('example-large').click();
+  // Auto was the last algorithm to complete, so there is nothing to go back to.
+  const status = page.getByTestId('run-status');
+  await status.waitFor({ state: 'visible', timeout: 30_000 });
+  assert.match(await status.textContent(), /Running Auto on 1,000,000 points…/);
+  assert.match(await stats(page), /^Reconstructing 1,000,000 points…/);
+  await page.getByTestId('run-cancel').click();
+  await waitForStats(page, (s) => !s.startsWith('Reconstructing'), 5_000);
+  assert.match(await status.textContent(), /Auto cancelled after/);
+  assert.equal(await stats(page), '1,000,000 points · Auto cancelled');
+  await screenshot(page, 'large-cancelled');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -209,4 +209,22 @@ describe('Runs', () => {
     runs.cancel();
     expect(cancelled).toHaveLength(1);
   });
+
+  it('says in the counts that nothing runs after a cancel with nothing to go back to', async () => {
+    const { runs, requests, state, seen, advance } = setUp();
+    state.points = 1_000_000;
+    seen.stats = 'Reconstructing 1,000,000 points…';
+    runs.request();
+    await flush();
+    expect(requests).toHaveLength(1);
+    advance(3_000);
+    runs.cancel();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'cancelled', revertedTo: null });
+    expect(seen.stats).toBe('1,000,000 points · Quick cancelled');
+    // A late answer of the cancelled run changes nothing.
+    requests[0].answer(done(1_000_000));
+    await flush();
+    expect(seen.done).toEqual([]);
+    expect(seen.stats).toBe('1,000,000 points · Quick cancelled');
+  });
 });

@@ -128,6 +128,9 @@ export class Runs {
     const ran = `Cancelled ${state.name} after ${formatDuration(ranMs)}`;
     this.host.showMessage(back ? `${ran}; back to ${back.name}.` : `${ran}.`, 'note');
     if (back) this.host.setAlgorithm(back.id);
+    // Nothing runs now: the counts say so, as the run status does, instead of the
+    // "Reconstructing…" of the run just stopped.
+    else this.host.setStats(`${plural(state.points, 'point')} · ${state.name} cancelled`);
   }
 
   /** Whether `algorithm` may run on `points` points without asking: it is expected to be
