@@ -325,7 +325,7 @@ test('Space activates the focused control; it pans only from the canvas or the p
   // A results table row shows its algorithm.
   await page.getByTestId('results').click();
   const row = page.getByTestId('results-row-crust');
-  await row.waitFor();
+  await page.locator('[data-testid="results-row-crust"][data-state="done"]').waitFor();
   await row.focus();
   await page.keyboard.press('Space');
   await page.waitForFunction(

@@ -144,6 +144,9 @@ test('overlay draws the two sides in their own colours on one canvas', async () 
   await page.getByTestId('compare-mode-overlay').click();
   assert.equal(await page.getByTestId('canvas-right').isVisible(), false);
   assert.ok(await page.getByTestId('compare-layer').isVisible());
+  // The overlay keeps the split view's zoom; fitted to the whole canvas, the edges show
+  // between the points.
+  await page.getByTestId('fit').click();
   const right = await waitForPixels(page, orange, (b) => b.count > 200, 'compare-layer');
   const left = await waitForPixels(page, blue, (b) => b.count > 200, 'canvas');
   assert.ok(right.count > 200, `orange right side: ${right.count}`);

@@ -78,12 +78,13 @@ test('a gallery example is shared by name, with its parameters', async () => {
   );
   await b.context.close();
 
-  // With δ switched off the link says so, and the curves change accordingly.
+  // With δ switched off the link says so (left out, δ would take the app's 1.8), and the
+  // curves change accordingly.
   await a.page.keyboard.press('Escape');
   await a.page.getByTestId('param-delta-on').uncheck();
   const closedOnly = await waitForStats(a.page, (s) => shape(s).edges !== shape(text).edges);
   const offLink = await shareLink(a.page);
-  assert.doesNotMatch(offLink, /p\.delta/);
+  assert.match(offLink, /p\.delta=off/);
   const c = await openPage(app.browser, offLink);
   assert.deepEqual(
     shape(await waitForStats(c.page, (s) => s.startsWith('150 points'))),

@@ -79,7 +79,16 @@ export class ResultsTablePanel {
 
   private render(): void {
     const rows = this.model?.rows ?? [];
+    // The rows are rebuilt as results come in: a row with the keyboard focus keeps it.
+    const active = document.activeElement;
+    const focused =
+      active && this.body.contains(active) ? active.getAttribute('data-testid') : null;
     this.body.replaceChildren(...rows.map((r) => this.row(r)));
+    if (focused) {
+      for (const tr of this.body.children) {
+        if (tr.getAttribute('data-testid') === focused) (tr as HTMLElement).focus();
+      }
+    }
   }
 
   private row(r: ResultRow): HTMLTableRowElement {
