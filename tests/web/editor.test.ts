@@ -816,3 +816,29 @@ describe('Editor: parameters a link names or leaves out', () => {
     expect(await encodeHash(off.snapshotState())).toContain('cmp.alg=cncur&cmp.p.delta=off');
   });
 });
+
+describe('Editor: a link of points with a truth', () => {
+  it('carries a benchmark case’s truth, so that the receiver is scored', async () => {
+    const { editor } = setUp();
+    await editor.start('');
+    const c = engine.generateDataset(1)[0];
+    editor.loadCase(c);
+    await flush();
+    const state = editor.snapshotState();
+    expect(state.truth).toEqual({ name: c.name, edges: c.truth });
+    const other = setUp();
+    await other.editor.start(await encodeHash(state, 24));
+    await flush();
+    expect(other.editor.applicableTruth).toEqual(c.truth);
+    expect(other.editor.example?.title).toBe(c.name);
+    expect(other.host.score.state).toBe('shown');
+    // An unchanged gallery example is named instead; moved, its points carry its truth;
+    // added points drop it.
+    editor.loadExample('blob', true);
+    expect(editor.snapshotState().truth).toBeUndefined();
+    editor.drawing.move(0, 0.5, 0.5);
+    expect(editor.snapshotState().truth?.edges).toBe(editor.applicableTruth);
+    editor.drawing.add([5, 5]);
+    expect(editor.snapshotState().truth).toBeUndefined();
+  });
+});
