@@ -4,6 +4,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
   drag,
+  dropFile,
   matchingPixels,
   openPage,
   openReadyPage,
@@ -143,6 +144,9 @@ test('overlay draws the two sides in their own colours on one canvas', async () 
   await page.getByTestId('compare-mode-overlay').click();
   assert.equal(await page.getByTestId('canvas-right').isVisible(), false);
   assert.ok(await page.getByTestId('compare-layer').isVisible());
+  // The overlay keeps the split view's zoom; fitted to the whole canvas, the edges show
+  // between the points.
+  await page.getByTestId('fit').click();
   const right = await waitForPixels(page, orange, (b) => b.count > 200, 'compare-layer');
   const left = await waitForPixels(page, blue, (b) => b.count > 200, 'canvas');
   assert.ok(right.count > 200, `orange right side: ${right.count}`);
@@ -193,4 +197,172 @@ test('the link keeps compare mode, both algorithms and the side being edited', a
   assert.match(hash, /alg=alpha/);
   assert.deepEqual(opened.errors, []);
   await opened.context.close();
+});
+
+/** An open chain whose first end is a near tie for CNCUR's δ = 1.8: its two shortest
+ * edges are 9.6 and 17.46 long (dropped at 1.8), and 10 and 17.03 (kept) once rounded to
+ * whole units. The drawing is 4,095 units wide, so 12 bits of precision are exactly whole
+ * units; every other point lies on them, and δ = 5 is far from any tie. */
+function nearTieChain() {
+  const bend = [
+    [27, 1],
+    [37, 3],
+    [47, 6],
+    [57, 10],
+    [66, 15],
+    [75, 21],
+  ];
+  const far = [...bend, [85, 28], [95, 36]].map(([x, y]) => [x + 4000, y]);
+  const xy = [[0, 0], [9.6, 0], [17.4, 1.4], ...bend, ...far];
+  return xy.map(([x, y]) => `${x} ${y}`).join('\n') + '\n';
+}
+
+test('a compare link shows both sides as the sender saw them', async () => {
+  const sender = await openReadyPage(
+    app.browser,
+    `${app.server.url}#ex=blob&alg=cncur&p.delta=5&cmp=split&cmp.alg=cncur&cmp.p.delta=1.8`,
+  );
+  const { page } = sender;
+  await dropFile(page, 'chain.xy', nearTieChain());
+  await waitForStats(page, (s) => s.startsWith('17 points') && / curves? · /.test(s));
+  const figures = (s) => s.match(/\d+ edges? · \d+ closed, \d+ open/)?.[0] ?? '';
+  const settled = (s) => figures(s) !== '' && !/updating|running/.test(s);
+  const sent = [await waitForCaption(page, 0, settled), await waitForCaption(page, 1, settled)];
+  // The hash follows the state after a short pause, once both sides are checked.
+  await page.getByTestId('share').click();
+  await page.waitForFunction(() =>
+    /** @type {HTMLInputElement} */ (
+      document.querySelector('[data-testid="share-link"]')
+    ).value.includes('pts='),
+  );
+  const link = await page.getByTestId('share-link').inputValue();
+  assert.match(link, /alg=cncur&p\.delta=5&.*cmp=split&cmp\.alg=cncur&cmp\.p\.delta=1\.8/);
+
+  const receiver = await openPage(app.browser, link);
+  const got = [
+    await waitForCaption(receiver.page, 0, settled),
+    await waitForCaption(receiver.page, 1, settled),
+  ];
+  assert.equal(figures(got[0]), figures(sent[0]), `left: ${sent[0]} vs ${got[0]}`);
+  assert.equal(figures(got[1]), figures(sent[1]), `right: ${sent[1]} vs ${got[1]}`);
+  assert.deepEqual(sender.errors, []);
+  assert.deepEqual(receiver.errors, []);
+  await sender.context.close();
+  await receiver.context.close();
+});
+
+/** The hash once it satisfies the predicate (it follows the state after a short pause). */
+async function waitForHash(page, predicate, timeout = 10_000) {
+  const started = Date.now();
+  let hash = await page.evaluate(() => location.hash);
+  while (!predicate(hash)) {
+    if (Date.now() - started > timeout) throw new Error(`the hash never matched: ${hash}`);
+    await page.waitForTimeout(50);
+    hash = await page.evaluate(() => location.hash);
+  }
+  return hash;
+}
+
+test('a compare link opens at the view the sender saw', async () => {
+  const sender = await openReadyPage(app.browser, app.server.url);
+  await sender.page.keyboard.press('c');
+  await sender.page.getByTestId('compare-bar').waitFor();
+  const half = await sender.page.getByTestId('canvas').boundingBox();
+  await sender.page.mouse.move(half.x + half.width / 2, half.y + half.height / 2);
+  // Zoomed out a little: the whole drawing stays on the canvas.
+  await sender.page.mouse.wheel(0, 200);
+  const sent = await matchingPixels(sender.page, dark, 'canvas');
+  const hash = await waitForHash(
+    sender.page,
+    (h) => h.includes('cmp=split') && h.includes('view='),
+  );
+  const view = hash.match(/view=([^&]+)/)[1];
+
+  const receiver = await openPage(app.browser, `${app.server.url}${hash}`);
+  await waitForCaption(receiver.page, 1, (s) => / edges? /.test(s));
+  const got = await waitForPixels(receiver.page, dark, (b) => b.count > 100, 'canvas');
+  assertSameBox(got, sent, 'the receiver against the sender');
+  // And its own link describes the same view.
+  assert.equal((await receiver.page.evaluate(() => location.hash)).match(/view=([^&]+)/)[1], view);
+  assert.deepEqual(receiver.errors, []);
+  await sender.context.close();
+  await receiver.context.close();
+});
+
+test('switching between split and overlay keeps the zoom and the centre', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
+  await page.keyboard.press('c');
+  await page.getByTestId('compare-bar').waitFor();
+  const half = await page.getByTestId('canvas').boundingBox();
+  await page.mouse.move(half.x + half.width / 3, half.y + half.height / 3);
+  // Zoomed out about a point off the centre: the whole drawing stays on the canvas.
+  await page.mouse.wheel(0, 300);
+  const split = await matchingPixels(page, dark, 'canvas');
+  const centre = (box, width) => (box.minX + box.maxX) / 2 - width / 2;
+  await page.getByTestId('compare-mode-overlay').click();
+  await page.getByTestId('canvas-right').waitFor({ state: 'hidden' });
+  const full = await page.getByTestId('canvas').boundingBox();
+  const overlay = await matchingPixels(page, dark, 'canvas');
+  // The same size on screen, and the same world point at the canvas's centre.
+  for (const [a, b] of [
+    [overlay.maxX - overlay.minX, split.maxX - split.minX],
+    [overlay.maxY - overlay.minY, split.maxY - split.minY],
+    [centre(overlay, full.width), centre(split, half.width)],
+    [overlay.minY, split.minY],
+  ]) {
+    assert.ok(
+      Math.abs(a - b) <= 2,
+      `overlay ${JSON.stringify(overlay)} vs split ${JSON.stringify(split)}`,
+    );
+  }
+  await page.getByTestId('compare-mode-split').click();
+  await page.getByTestId('canvas-right').waitFor();
+  const back = await matchingPixels(page, dark, 'canvas');
+  assertSameBox(back, split, 'back in the split view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** The errors layer's extra edges (#e11d48) and missing edges (#c026d3, dashed). */
+const extraRed = [
+  [1, 0, 0, 180],
+  [0, -1, 0, -70],
+  [0, 0, 1, 40],
+  [0, 0, -1, -120],
+];
+const missingMagenta = [
+  [1, 0, 0, 150],
+  [0, 0, 1, 170],
+  [0, -1, 0, -80],
+];
+
+test('each half shows its own errors against the truth, whichever side is edited', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, `${app.server.url}#ex=noise`);
+  await page.keyboard.press('c');
+  await page.getByTestId('compare-alg-1').selectOption('cncur');
+  const settled = (s) => / edges? /.test(s) && !/updating|running/.test(s) && /[✓✗]/.test(s);
+  assert.match(await waitForCaption(page, 0, settled), /✓ exact/);
+  assert.match(await waitForCaption(page, 1, settled), /✗ not exact/);
+  const wrong = async (which) => ({
+    extra: (await matchingPixels(page, extraRed, which)).count,
+    missing: (await matchingPixels(page, missingMagenta, which)).count,
+  });
+  const check = async (when) => {
+    const right = await waitForPixels(page, extraRed, (b) => b.count > 30, 'canvas-right');
+    assert.ok(right.count > 30, `${when}: the right half shows CNCUR's extra edges`);
+    assert.deepEqual(
+      await wrong('canvas'),
+      { extra: 0, missing: 0 },
+      `${when}: the left half is exact`,
+    );
+  };
+  await check('editing the left side');
+  // The right side edited: the editor's result is CNCUR's now, still on the right half.
+  await page.getByTestId('compare-side-1').click();
+  await waitForCaption(page, 0, settled);
+  await waitForCaption(page, 1, settled);
+  await check('editing the right side');
+  await screenshot(page, 'compare-errors-right-edited');
+  assert.deepEqual(errors, []);
+  await context.close();
 });

@@ -14,6 +14,7 @@ import {
   screenshot,
   useServerAndBrowser,
   stats,
+  waitForScore,
   waitForStats,
 } from './harness.mjs';
 
@@ -77,12 +78,13 @@ test('a gallery example is shared by name, with its parameters', async () => {
   );
   await b.context.close();
 
-  // With δ switched off the link says so, and the curves change accordingly.
+  // With δ switched off the link says so (left out, δ would take the app's 1.8), and the
+  // curves change accordingly.
   await a.page.keyboard.press('Escape');
   await a.page.getByTestId('param-delta-on').uncheck();
   const closedOnly = await waitForStats(a.page, (s) => shape(s).edges !== shape(text).edges);
   const offLink = await shareLink(a.page);
-  assert.doesNotMatch(offLink, /p\.delta/);
+  assert.match(offLink, /p\.delta=off/);
   const c = await openPage(app.browser, offLink);
   assert.deepEqual(
     shape(await waitForStats(c.page, (s) => s.startsWith('150 points'))),
@@ -147,4 +149,50 @@ test('a malformed or truncated link shows a message and keeps the drawing', asyn
   await waitForStats(b.page, (s) => s.startsWith('210 points'));
   assert.equal(await b.page.locator('script:not([src])').count(), 0);
   await b.context.close();
+});
+
+test('a benchmark case link carries its truth: the receiver is scored the same', async () => {
+  const a = await freshPage();
+  await a.page.getByTestId('examples').click();
+  const star = a.page.getByTestId('bench-corners-star5-sparse');
+  await star.waitFor({ timeout: 20_000 });
+  await star.click();
+  await waitForStats(a.page, (s) => !s.startsWith('210 points') && / curves? · /.test(s));
+  // The score panel, without the Hausdorff distance (the quantised points may move it).
+  const figures = (s) => s.replace(/Hausdorff [\d.]+ ?%?/, '');
+  const sent = await waitForScore(a.page, (s) => /F1 \d\.\d{3}/.test(s));
+  const link = await shareLink(a.page);
+  assert.match(link, /case=corners-star5-sparse&truth=/);
+
+  const b = await openPage(app.browser, link);
+  const got = await waitForScore(b.page, (s) => /F1 \d\.\d{3}/.test(s));
+  assert.equal(figures(got), figures(sent));
+  assert.equal(shape(await stats(b.page)).edges, shape(await stats(a.page)).edges);
+  assert.deepEqual(b.errors, []);
+  await a.context.close();
+  await b.context.close();
+});
+
+test('a link naming an algorithm opens with its app preset, unless it turns it off', async () => {
+  // CNCUR picked in the app: δ = 1.8.
+  const picked = await freshPage(`${app.server.url}#ex=noise`);
+  const before = await stats(picked.page);
+  await picked.page.getByTestId('algorithm').selectOption('cncur');
+  const inApp = await waitForStats(picked.page, (s) => s !== before && / curves? · /.test(s));
+  const linked = await freshPage(`${app.server.url}#ex=noise&alg=cncur`);
+  assert.equal(await linked.page.getByTestId('param-delta-on').isChecked(), true);
+  assert.match((await linked.page.getByTestId('param-delta-value').textContent()) ?? '', /^1\.8$/);
+  assert.equal(shape(await stats(linked.page)).edges, shape(inApp).edges);
+  // Turned off, the link says so and the receiver has it off too.
+  await linked.page.getByTestId('param-delta-on').uncheck();
+  await waitForStats(linked.page, (s) => shape(s).edges !== shape(inApp).edges);
+  const link = await shareLink(linked.page);
+  assert.match(link, /p\.delta=off/);
+  const off = await freshPage(link);
+  assert.equal(await off.page.getByTestId('param-delta-on').isChecked(), false);
+  assert.equal(shape(await stats(off.page)).edges, shape(await stats(linked.page)).edges);
+  for (const p of [picked, linked, off]) {
+    assert.deepEqual(p.errors, []);
+    await p.context.close();
+  }
 });

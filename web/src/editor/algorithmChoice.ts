@@ -3,7 +3,7 @@
 // change moves its version on, so a run asked for before it is known to be stale. No DOM.
 import type { AlgorithmInfo } from '../core/types';
 import { copyParams } from './compare';
-import { defaultParams, enabledParams, type ParamValue } from './parameters';
+import { defaultParams, enabledParams, linkParams, type ParamValue } from './parameters';
 
 /** What the choice tells the editor. */
 export interface ChoiceHost {
@@ -49,6 +49,12 @@ export class AlgorithmChoice {
   /** The algorithm on show and the parameters sent to the core. */
   options(): { algorithm: string; params: Record<string, number> } {
     return { algorithm: this.algorithm, params: this.enabled(this.algorithm) };
+  }
+
+  /** The algorithm on show and its parameters as a link writes them: those off are named,
+   * as the link's receiver would otherwise take the app's presets for them. */
+  linkOptions(): { algorithm: string; params: Record<string, number>; off?: string[] } {
+    return { algorithm: this.algorithm, ...linkParams(this.paramsFor(this.algorithm)) };
   }
 
   /** Makes `algorithm` the one on show (with `params` as its values, if given) without

@@ -8,8 +8,9 @@ import { Sharing } from './sharing';
 /** What links and files read and replace in the editor. */
 export interface IoEditor extends Pick<Editor, 'drawing' | 'snapshotState'> {
   readonly scoring: Pick<Editor['scoring'], 'applicableTruth' | 'example'>;
-  readonly shown: Pick<Editor['shown'], 'fresh'>;
+  readonly shown: Pick<Editor['shown'], 'fresh' | 'current'>;
   readonly choice: Pick<Editor['choice'], 'options'>;
+  readonly compare: Pick<Editor['compare'], 'comparison'>;
   readonly loader: Pick<Editor['loader'], 'importPoints' | 'importCase'>;
 }
 
@@ -25,7 +26,10 @@ export function sharingFor(
     snapshotState: () => editor.snapshotState(),
     points: () => editor.drawing.points.view(),
     drawingVersion: () => editor.drawing.version,
-    freshResult: () => editor.shown.fresh(),
+    linkedResults: () =>
+      editor.compare.comparison?.sideResults() ?? [
+        { options: editor.choice.options(), result: editor.shown.current()?.result ?? null },
+      ],
     reconstruct: (xy, options, request) => service.reconstruct(xy, options, request),
     showMessage,
   });

@@ -79,7 +79,16 @@ export class ResultsTablePanel {
 
   private render(): void {
     const rows = this.model?.rows ?? [];
+    // The rows are rebuilt as results come in: a row with the keyboard focus keeps it.
+    const active = document.activeElement;
+    const focused =
+      active && this.body.contains(active) ? active.getAttribute('data-testid') : null;
     this.body.replaceChildren(...rows.map((r) => this.row(r)));
+    if (focused) {
+      for (const tr of this.body.children) {
+        if (tr.getAttribute('data-testid') === focused) (tr as HTMLElement).focus();
+      }
+    }
   }
 
   private row(r: ResultRow): HTMLTableRowElement {
@@ -114,7 +123,10 @@ export class ResultsTablePanel {
       pick();
     });
     tr.addEventListener('keydown', (e) => {
-      if (e.key === 'Enter') pick();
+      // Enter or Space, as on a button; the key only when the row itself has the focus.
+      if (e.target !== tr || (e.key !== 'Enter' && e.key !== ' ')) return;
+      e.preventDefault();
+      pick();
     });
     return tr;
   }
