@@ -251,18 +251,6 @@ test('a compare link shows both sides as the sender saw them', async () => {
   await receiver.context.close();
 });
 
-/** The hash once it satisfies the predicate (it follows the state after a short pause). */
-async function waitForHash(page, predicate, timeout = 10_000) {
-  const started = Date.now();
-  let hash = await page.evaluate(() => location.hash);
-  while (!predicate(hash)) {
-    if (Date.now() - started > timeout) throw new Error(`the hash never matched: ${hash}`);
-    await page.waitForTimeout(50);
-    hash = await page.evaluate(() => location.hash);
-  }
-  return hash;
-}
-
 test('a compare link opens at the view the sender saw', async () => {
   const sender = await openReadyPage(app.browser, app.server.url);
   await sender.page.keyboard.press('c');
@@ -271,14 +259,20 @@ test('a compare link opens at the view the sender saw', async () => {
   await sender.page.mouse.move(half.x + half.width / 2, half.y + half.height / 2);
   // Zoomed out a little: the whole drawing stays on the canvas.
   await sender.page.mouse.wheel(0, 200);
-  const sent = await matchingPixels(sender.page, dark, 'canvas');
-  const hash = await waitForHash(
-    sender.page,
-    (h) => h.includes('cmp=split') && h.includes('view='),
+  // The Share dialog's link is the state as it is now; the hash follows only after a
+  // pause, so one written before the zoom would still hold the view before it.
+  await sender.page.getByTestId('share').click();
+  await sender.page.waitForFunction(() =>
+    /** @type {HTMLInputElement} */ (
+      document.querySelector('[data-testid="share-link"]')
+    ).value.includes('view='),
   );
-  const view = hash.match(/view=([^&]+)/)[1];
+  const link = await sender.page.getByTestId('share-link').inputValue();
+  assert.match(link, /cmp=split/);
+  const view = link.match(/view=([^&]+)/)[1];
+  const sent = await matchingPixels(sender.page, dark, 'canvas');
 
-  const receiver = await openPage(app.browser, `${app.server.url}${hash}`);
+  const receiver = await openPage(app.browser, link);
   await waitForCaption(receiver.page, 1, (s) => / edges? /.test(s));
   const got = await waitForPixels(receiver.page, dark, (b) => b.count > 100, 'canvas');
   assertSameBox(got, sent, 'the receiver against the sender');
