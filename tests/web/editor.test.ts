@@ -783,3 +783,62 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
     expect(editor.frames.scene().errors).toBeNull();
   });
 });
+
+describe('Editor: parameters a link names or leaves out', () => {
+  it('gives an algorithm a link names its app preset, unless the link turns it off', async () => {
+    const { editor } = setUp();
+    await editor.loader.start('#ex=noise&alg=cncur');
+    await flush();
+    expect(editor.choice.options()).toEqual({ algorithm: 'cncur', params: { delta: 1.8 } });
+    // Turned off in the app, the link says so, and opens so.
+    editor.choice.setParam('delta', { value: 1.8, enabled: false });
+    const hash = await encodeHash(editor.snapshotState());
+    expect(hash).toContain('alg=cncur&p.delta=off');
+    const other = setUp().editor;
+    await other.loader.start(hash);
+    await flush();
+    expect(other.choice.options()).toEqual({ algorithm: 'cncur', params: {} });
+    // A value the link names is kept.
+    const third = setUp().editor;
+    await third.loader.start('#ex=noise&alg=cncur&p.delta=3');
+    expect(third.choice.options()).toEqual({ algorithm: 'cncur', params: { delta: 3 } });
+  });
+
+  it('turns off, on the compared side too, what the link turns off', async () => {
+    const { editor } = setUp();
+    await editor.loader.start('#ex=noise&alg=auto&cmp=split&cmp.alg=cncur');
+    await flush();
+    expect(editor.compare.comparison?.inactive.params.delta).toEqual({ value: 1.8, enabled: true });
+    const off = setUp().editor;
+    await off.loader.start('#ex=noise&alg=auto&cmp=split&cmp.alg=cncur&cmp.p.delta=off');
+    await flush();
+    expect(off.compare.comparison?.inactive.params.delta.enabled).toBe(false);
+    expect(await encodeHash(off.snapshotState())).toContain('cmp.alg=cncur&cmp.p.delta=off');
+  });
+});
+
+describe('Editor: a link of points with a truth', () => {
+  it('carries a benchmark case’s truth, so that the receiver is scored', async () => {
+    const { editor } = setUp();
+    await editor.loader.start('');
+    const c = engine.generateDataset(1)[0];
+    editor.loader.loadCase(c);
+    await flush();
+    const state = editor.snapshotState();
+    expect(state.truth).toEqual({ name: c.name, edges: c.truth });
+    const other = setUp();
+    await other.editor.loader.start(await encodeHash(state, 24));
+    await flush();
+    expect(other.editor.scoring.applicableTruth).toEqual(c.truth);
+    expect(other.editor.scoring.example?.title).toBe(c.name);
+    expect(other.host.score.state).toBe('shown');
+    // An unchanged gallery example is named instead; moved, its points carry its truth;
+    // added points drop it.
+    editor.loader.loadExample('blob', true);
+    expect(editor.snapshotState().truth).toBeUndefined();
+    editor.drawing.move(0, 0.5, 0.5);
+    expect(editor.snapshotState().truth?.edges).toBe(editor.scoring.applicableTruth);
+    editor.drawing.add([5, 5]);
+    expect(editor.snapshotState().truth).toBeUndefined();
+  });
+});

@@ -10,9 +10,10 @@ import { RunQueue } from '../core/runQueue';
 import type { AlgorithmInfo, Reconstruction, Score } from '../core/types';
 import type { CompareLink } from '../io/url';
 import { DirtyRange } from '../model/dirtyRange';
+import { classifyEdges, type EdgeErrors } from '../model/edgeErrors';
 import type { Scene } from '../model/scene';
 import type { Drawing } from './drawing';
-import { enabledParams, type ParamValue } from './parameters';
+import { enabledParams, linkParams, type ParamValue } from './parameters';
 import type { Runs } from './runs';
 
 export type CompareMode = CompareLink['mode'];
@@ -80,6 +81,9 @@ export class Comparison {
   private resultOptions = -1;
   private optionsVersion = 0;
   private readonly pointChanges = new DirtyRange();
+  /** The other side's errors against the truth, and the result and truth they are of. */
+  private errorsCache: { result: Reconstruction; truth: Uint32Array; errors: EdgeErrors } | null =
+    null;
   private readonly editor: CompareEditor;
   private readonly runs: RunQueue;
   private readonly stopListening: () => void;
@@ -190,10 +194,14 @@ export class Comparison {
     const count = this.editor.drawing.points.count;
     const r =
       this.result && (this.fresh() || this.result.stats.points <= count) ? this.result : null;
+    // The errors layer is this side's own: the editor's scene has the edited side's.
+    const truth = this.editor.applicableTruth;
+    const showErrors = base.layers.errors && base.layers.result && this.fresh();
     return {
       ...base,
       pointChanges: this.pointChanges,
       result: r,
+      errors: showErrors && r && truth ? this.errorsOf(r, truth) : null,
       live: null,
       liveDelaunay: null,
       graph: r?.graphEdges ?? null,
@@ -207,15 +215,31 @@ export class Comparison {
     return {
       mode: this.mode,
       algorithm: right.algorithm,
-      params: enabledParams(right.params),
+      ...linkParams(right.params),
       active: this.active,
     };
   }
 
   /** The left side's options as the link's own algorithm and parameters. */
-  leftOptions(): { algorithm: string; params: Record<string, number> } {
+  leftOptions(): { algorithm: string; params: Record<string, number>; off?: string[] } {
     const left = this.side(0);
-    return { algorithm: left.algorithm, params: enabledParams(left.params) };
+    return { algorithm: left.algorithm, ...linkParams(left.params) };
+  }
+
+  /** Each side, left first, with the options sent to the core and its result while that
+   * is the current drawing's and options' (else null): what a link must reproduce. */
+  sideResults(): {
+    options: { algorithm: string; params: Record<string, number> };
+    result: Reconstruction | null;
+  }[] {
+    return ([0, 1] as const).map((index) => {
+      const side = this.side(index);
+      const summary = this.summary(index);
+      return {
+        options: { algorithm: side.algorithm, params: enabledParams(side.params) },
+        result: summary.stale ? null : summary.result,
+      };
+    });
   }
 
   /** Whether the other side is being reconstructed. */
@@ -248,6 +272,15 @@ export class Comparison {
     this.closed = true;
     this.runs.supersede();
     this.stopListening();
+  }
+
+  private errorsOf(result: Reconstruction, truth: Uint32Array): EdgeErrors {
+    const cached = this.errorsCache;
+    if (cached?.result === result && cached.truth === truth) return cached.errors;
+    const xy = this.editor.drawing.points.view();
+    const errors = classifyEdges(xy, result.edges, truth, result.stats.duplicatesMerged > 0);
+    this.errorsCache = { result, truth, errors };
+    return errors;
   }
 
   private fresh(): boolean {
@@ -337,6 +370,8 @@ export class Comparison {
     this.resultOptions = optionsVersion;
     this.onChange?.();
     this.editor.requestDraw();
+    // The link is checked against this side's result too.
+    this.editor.stateChanged();
     const score = await outcome.score.catch(() => null);
     if (this.result !== result) return;
     this.score = score;

@@ -215,11 +215,12 @@ export class Editor {
     const example = this.scoring.unmodifiedExample;
     const view = this.viewport.describe();
     const c = this.compare.comparison;
-    const left = c ? c.leftOptions() : this.choice.options();
+    const left = c ? c.leftOptions() : this.choice.linkOptions();
     return {
-      ...(example ? { example } : { points: this.drawing.points.snapshot() }),
+      ...(example ? { example } : this.scoring.linkPoints()),
       algorithm: left.algorithm,
       params: left.params,
+      ...(left.off ? { off: left.off } : {}),
       ...(c ? { compare: c.linkState() } : {}),
       // A view that could not be opened again is left out: the link or the autosave then
       // fits the drawing, instead of failing to open at all.

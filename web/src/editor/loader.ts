@@ -51,9 +51,10 @@ export class Loader {
         if (c.example !== state!.example || c.points !== count) continue;
         const saved = await provenance.store!.load(c.id);
         if (!saved || !sameDrawing(state!, saved.state)) continue;
-        const s = saved.state;
-        if (this.applySaved(state!.compare ? { ...s, compare: state!.compare } : s, saved.drawing))
-          return;
+        // What the autosave does not keep comes from the link: compare mode, the truth.
+        const { compare, truth } = state!;
+        const s = { ...saved.state, ...(compare ? { compare } : {}), ...(truth ? { truth } : {}) };
+        if (this.applySaved(s, saved.drawing)) return;
       }
       if (state && this.applyLink(state, false)) return;
     }
@@ -155,7 +156,7 @@ export class Loader {
   }
 
   /** Applies a link or autosave state after checking all of it. Returns success. */
-  applyState(state: ShareState, undoable: boolean, source: string): boolean {
+  applyState(state: ShareState, undoable: boolean, source: string, link = false): boolean {
     const host = this.host;
     const refuse = (message: string) => {
       host.showMessage(message, 'error');
@@ -170,7 +171,9 @@ export class Loader {
         `${source} uses an unknown algorithm (“${state.algorithm}”); nothing was changed.`,
       );
     }
-    const params = paramsFromState(info, state.params, source);
+    // A link that names an algorithm but not its parameters gets the app's presets; an
+    // autosave lists every parameter that was on.
+    const params = paramsFromState(info, state.params, source, { off: state.off, presets: link });
     if (typeof params === 'string') return refuse(params);
     const bad = state.points ? firstOutOfRange(state.points) : -1;
     if (bad >= 0) {
@@ -181,7 +184,13 @@ export class Loader {
     if (state.example !== undefined && !findExample(state.example)) {
       return refuse(`${source} names an example that does not exist; nothing was changed.`);
     }
-    const compared = state.compare ? this.comparedSide(state.compare, source) : null;
+    const count = (state.points?.length ?? 0) / 2;
+    if (state.truth && state.truth.edges.some((p) => p >= count)) {
+      return refuse(
+        `${source} has a ground truth joining points it does not have; nothing was changed.`,
+      );
+    }
+    const compared = state.compare ? this.comparedSide(state.compare, source, link) : null;
     if (typeof compared === 'string') return refuse(compared);
     choice.set(info.id, params);
     let other: SideOptions | null = null;
@@ -195,6 +204,9 @@ export class Loader {
       const xy = state.points ?? new Float64Array(0);
       if (undoable) host.drawing.replace(xy, 'link');
       else host.drawing.reset(xy);
+      const truth = state.truth;
+      if (truth)
+        host.scoring.example = host.scoring.source(truth.name, truth.name, false, truth.edges);
     }
     choice.changed();
     host.refreshLayers();
@@ -213,7 +225,7 @@ export class Loader {
   }
 
   private applyLink(state: ShareState, undoable: boolean): boolean {
-    if (!this.applyState(state, undoable, 'this link')) return false;
+    if (!this.applyState(state, undoable, 'this link', true)) return false;
     this.host.provenance.markLink();
     return true;
   }
@@ -230,12 +242,12 @@ export class Loader {
   }
 
   /** A link's compared side, checked: its options, or a sentence saying what is wrong. */
-  private comparedSide(link: CompareLink, source: string): SideOptions | string {
+  private comparedSide(link: CompareLink, source: string, presets: boolean): SideOptions | string {
     const info = this.host.choice.algorithms.find((a) => a.id === link.algorithm);
     if (!info) {
       return `${source} compares with an unknown algorithm (“${link.algorithm}”); nothing was changed.`;
     }
-    const params = paramsFromState(info, link.params, source);
+    const params = paramsFromState(info, link.params, source, { off: link.off, presets });
     return typeof params === 'string' ? params : { algorithm: info.id, params };
   }
 }
