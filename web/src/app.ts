@@ -7,6 +7,7 @@ import { Editor, type EditorHost } from './editor/editor';
 import { examples } from './editor/examples';
 import { runAction, shortcuts, type CommandHost } from './input/commands';
 import { installShortcuts, type Shortcut } from './input/keyboard';
+import { installPaste } from './input/paste';
 import type { ToolId } from './input/tools';
 import type { FileActions } from './ui/fileActions';
 import { embedModeOf } from './io/embed';
@@ -14,6 +15,7 @@ import type { Sharing } from './ui/sharing';
 import { onThemeChange } from './render/theme';
 import { connectGallery } from './ui/benchmarkGallery';
 import { installCanvasPress } from './ui/canvasPress';
+import { CursorReadout } from './ui/cursorReadout';
 import { DrawingView } from './ui/drawingView';
 import { fileActionsFor, sharingFor } from './ui/editorIo';
 import { AboutPanel } from './ui/panels/about';
@@ -32,6 +34,7 @@ import { ResultsTableToggle } from './ui/resultsTableToggle';
 export class App implements CommandHost {
   readonly editor: Editor;
   private readonly status = new StatusBar();
+  private readonly cursor = new CursorReadout();
   private readonly view: DrawingView;
   private readonly toolbar: Toolbar;
   private readonly help: HelpOverlay;
@@ -88,18 +91,24 @@ export class App implements CommandHost {
       algorithms: client.algorithms,
       renderer: new URLSearchParams(location.search).get('renderer'),
       message: this.status.message,
+      emptyHint: embed !== 'view',
+      cursor: this.cursor.show,
     });
     const showMessage = (text: string, kind: 'error' | 'note') =>
       this.status.showMessage(text, kind);
     this.shortcutList = shortcuts(this);
-    this.help = new HelpOverlay(this.shortcutList);
+    // Pasting is an event of its own, not a key: the help lists it beside the keys.
+    const paste = { keys: 'Ctrl+V', action: 'Paste points (x y lines) into the drawing' };
+    this.help = new HelpOverlay(
+      embed === 'view' ? this.shortcutList : [...this.shortcutList, paste],
+    );
     this.sharing = sharingFor(editor, client, showMessage);
     this.files = fileActionsFor(editor, this.view.canvas, showMessage);
     this.results = new ResultsTableToggle(this.resultsPanel, client, editor);
     const saved = new SavedDrawingsList(editor, client.algorithms);
     this.gallery.showSaved(saved.element, () => saved.refresh());
     saved.onPick = () => this.gallery.hide();
-    this.status.element.append(this.runStatus.element);
+    this.status.element.append(this.cursor.element, this.runStatus.element);
     root.replaceChildren(
       this.toolbar.element,
       this.view.compare.bar,
@@ -140,6 +149,17 @@ export class App implements CommandHost {
       installShortcuts(
         () => this.activeShortcuts(),
         (held) => this.view.holdSpace(held),
+      );
+      installPaste(
+        {
+          addPoints: (xy) => {
+            editor.loader.addPoints(xy);
+            // Pasted points off the canvas would seem lost: then show them all.
+            if (!editor.viewport.showsAll(xy)) editor.fit();
+          },
+          showMessage,
+        },
+        () => !this.help.visible && !this.about.visible && !this.gallery.visible,
       );
     }
     window.addEventListener('hashchange', (e) => {

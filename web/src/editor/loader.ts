@@ -4,7 +4,7 @@
 // first, so that a bad one changes nothing. Starting restores the link, else this tab's
 // or the newest autosave, else the default example. No DOM.
 import type { DatasetCase } from '../core/types';
-import { firstOutOfRange } from '../core/limits';
+import { firstOutOfRange, pointLimit } from '../core/limits';
 import type { SavedDrawing, SavedState } from '../io/autosave';
 import { decodeHash, LinkError, viewProblem, type CompareLink, type ShareState } from '../io/url';
 import { boundsOf } from '../model/viewport';
@@ -108,6 +108,19 @@ export class Loader {
     this.host.refreshLayers();
     this.host.showView(null);
     provenance.markChanged();
+  }
+
+  /** Adds points to the drawing (a paste) as one undo step; the drawing keeps its truth
+   * rule, as any added point does. Throws, changing nothing, when the points would take
+   * the drawing past the core's limit. */
+  addPoints(xy: Float64Array): void {
+    const total = this.host.drawing.points.count + xy.length / 2;
+    if (total > pointLimit) {
+      throw new Error(
+        `${total.toLocaleString('en-US')} points would be more than the ${pointLimit.toLocaleString('en-US')} the core takes`,
+      );
+    }
+    this.host.drawing.add(xy);
   }
 
   /** Replaces the points with imported ones (one undo step). */

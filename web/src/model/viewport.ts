@@ -53,6 +53,16 @@ export class Viewport {
     this.centerOn((bounds.minX + bounds.maxX) / 2, (bounds.minY + bounds.maxY) / 2);
   }
 
+  /** Whether every point of flat `xy` lies on the canvas. */
+  showsAll(xy: ArrayLike<number>): boolean {
+    for (let i = 0; i < xy.length; i += 2) {
+      const sx = this.toScreenX(xy[i]);
+      const sy = this.toScreenY(xy[i + 1]);
+      if (!(sx >= 0 && sx <= this.width && sy >= 0 && sy <= this.height)) return false;
+    }
+    return true;
+  }
+
   pan(dx: number, dy: number): void {
     this.offsetX += dx;
     this.offsetY += dy;

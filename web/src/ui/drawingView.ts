@@ -42,6 +42,22 @@ export interface DrawingViewOptions {
   renderer: string | null;
   /** Shown over the drawing (the status bar's message). */
   message: HTMLElement;
+  /** Whether an empty drawing says how to start one (not in a view-only embed). */
+  emptyHint: boolean;
+  /** Told the world point under the pointer, or null once it leaves the canvas. */
+  cursor?: CursorListener;
+}
+
+/** Gets the pointer's world point with the size of a pixel in world units. */
+export type CursorListener = (at: { x: number; y: number; pixelSize: number } | null) => void;
+
+/** How to start a drawing, over the empty canvas. A DOM element, so that screen readers
+ * read it; it lets every press through to the canvas below. */
+function emptyHint(): HTMLElement {
+  return el('div', { class: 'empty-hint', 'data-testid': 'empty-hint', hidden: true }, [
+    el('p', { text: 'Click to add points, drag with the Stroke tool (S) to draw a stroke' }),
+    el('p', { text: 'or paste x y lines (Ctrl+V, ⌘V on a Mac) or drop a point file' }),
+  ]);
 }
 
 export class DrawingView {
@@ -58,6 +74,10 @@ export class DrawingView {
   /** A pan, pinch or wheel zoom is moving the view (see SceneRenderer.draw). */
   private viewMoving = false;
   private viewRestTimer: ReturnType<typeof setTimeout> | null = null;
+  private readonly hint: HTMLElement | null;
+  private readonly cursor: CursorListener | null;
+  /** The pointer over the canvas (CSS pixels from its corner), or null. */
+  private pointerAt: [number, number] | null = null;
 
   constructor(options: DrawingViewOptions) {
     const editor = options.editor;
@@ -77,7 +97,15 @@ export class DrawingView {
     this.overlay = new Overlay(overlayCanvas);
     this.tools = new ToolController(this.canvas, editor.pointer);
     this.tools.onViewMotion = (moving) => this.viewMotion(moving);
-    this.element = el('main', { class: 'stage' }, [this.canvas, overlayCanvas, options.message]);
+    this.hint = options.emptyHint ? emptyHint() : null;
+    this.element = el('main', { class: 'stage' }, [
+      this.canvas,
+      overlayCanvas,
+      this.hint,
+      options.message,
+    ]);
+    this.cursor = options.cursor ?? null;
+    if (this.cursor) this.followCursor();
     this.compare = new CompareView({
       algorithms: options.algorithms,
       stage: this.element,
@@ -120,6 +148,29 @@ export class DrawingView {
     if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
   }
 
+  /** Tells the cursor listener where the pointer is, as it moves and as the view moves
+   * under it (see draw). */
+  private followCursor(): void {
+    const at = (e: PointerEvent) => {
+      this.pointerAt = [e.offsetX, e.offsetY];
+      this.showCursor();
+    };
+    this.canvas.addEventListener('pointermove', at);
+    this.canvas.addEventListener('pointerenter', at);
+    this.canvas.addEventListener('pointerleave', () => {
+      this.pointerAt = null;
+      this.showCursor();
+    });
+  }
+
+  private showCursor(): void {
+    if (!this.cursor) return;
+    if (!this.pointerAt) return this.cursor(null);
+    const viewport = this.editor.viewport;
+    const [x, y] = viewport.toWorld(this.pointerAt[0], this.pointerAt[1]);
+    this.cursor({ x, y, pixelSize: 1 / viewport.scale });
+  }
+
   /** The view moves (true) or a pan or pinch ended (false); rests after a pause too. */
   private viewMotion(moving: boolean): void {
     if (this.viewRestTimer !== null) clearTimeout(this.viewRestTimer);
@@ -159,6 +210,9 @@ export class DrawingView {
     const editor = this.editor;
     const palette = currentPalette();
     const scene = editor.frames.scene();
+    if (this.hint) this.hint.hidden = editor.pointer.drawing.points.count > 0;
+    // A wheel zoom or a pan moves the world under a still pointer.
+    if (this.pointerAt) this.showCursor();
     if (editor.compare.comparison) {
       this.compare.draw(this.renderer, scene, editor.viewport, palette);
     } else {
