@@ -9,7 +9,11 @@ import {
   messageText,
   openPage,
   openReadyPage,
+  parseStats,
+  savedDrawings,
+  stats,
   useServerAndBrowser,
+  waitForSavedCounts,
   waitForStats,
 } from './harness.mjs';
 
@@ -62,6 +66,17 @@ test('pasted x y lines add their points as one undo step', async () => {
   await page.keyboard.press('Control+Shift+z');
   await waitForStats(page, (s) => s.startsWith('7 points'));
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('points pasted onto an example make it the person’s drawing, autosaved', async () => {
+  const { context, page } = await freshPage();
+  const before = parseStats(await stats(page)).points;
+  // The example as it opened is not saved: it is not the person's yet.
+  assert.deepEqual(await savedDrawings(page), []);
+  await paste(page, '0 0\n0.5 0.5\n');
+  await waitForStats(page, (s) => parseStats(s).points === before + 2);
+  await waitForSavedCounts(page, [before + 2]);
   await context.close();
 });
 

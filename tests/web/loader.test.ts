@@ -5,6 +5,7 @@
 // autosave, else the default example.
 import { describe, expect, it } from 'vitest';
 import { builtAlgorithms } from '../../web/src/core/builtAlgorithms';
+import { pointLimit } from '../../web/src/core/limits';
 import type { DatasetCase } from '../../web/src/core/types';
 import { AlgorithmChoice } from '../../web/src/editor/algorithmChoice';
 import type { Comparison, SideOptions } from '../../web/src/editor/compare';
@@ -139,6 +140,27 @@ describe('Loader: examples, cases and imports', () => {
     expect(xyOf(drawing)).toEqual([1, 1, 2, 2]);
     expect(drawing.canUndo).toBe(true);
     expect(timers.pending).toBe(1);
+  });
+
+  it('adds pasted points to the drawing as one undo step, keeping what was there', () => {
+    const { drawing, seen, loader } = setUp();
+    drawing.add([9, 9]);
+    loader.addPoints(Float64Array.of(1, 1, 2, 2, 3, 3));
+    expect(xyOf(drawing)).toEqual([9, 9, 1, 1, 2, 2, 3, 3]);
+    expect(seen.views).toEqual([]);
+    drawing.undo();
+    expect(xyOf(drawing)).toEqual([9, 9]);
+  });
+
+  it('refuses points past the core’s limit, changing nothing', () => {
+    const { drawing, loader } = setUp();
+    drawing.add([9, 9]);
+    const version = drawing.version;
+    expect(() => loader.addPoints(new Float64Array(2 * pointLimit))).toThrow(
+      '4,000,001 points would be more than the 4,000,000 the core takes',
+    );
+    expect(drawing.version).toBe(version);
+    expect(xyOf(drawing)).toEqual([9, 9]);
   });
 });
 

@@ -17,6 +17,16 @@ describe('viewport', () => {
     expect(v.toWorld(410, 290)).toEqual([1, 1]);
   });
 
+  it('says whether points all lie on the canvas', () => {
+    const v = view();
+    v.scale = 10;
+    v.centerOn(0, 0);
+    expect(v.showsAll(Float64Array.of(0, 0, 39, -29))).toBe(true);
+    expect(v.showsAll(Float64Array.of(0, 0, 41, 0))).toBe(false);
+    expect(v.showsAll(Float64Array.of(0, 31))).toBe(false);
+    expect(v.showsAll(Float64Array.of(NaN, 0))).toBe(false);
+  });
+
   it('fits bounds inside the margin, centred', () => {
     const v = view();
     v.fit({ minX: -1, minY: -2, maxX: 3, maxY: 2 }, 50);
