@@ -38,7 +38,8 @@ async function waitForRows(page, predicate = () => true, timeout = 60_000) {
 }
 
 const row = (list, id) => list.find((r) => r.id === id);
-// Columns: algorithm, edges, curves, time, exact, F1, Hausdorff, topology, note.
+// Columns: algorithm, edges, curves, pieces and loops, time, exact, F1, Hausdorff, topology,
+// note.
 
 test('lists every algorithm with edges, curves, time and the score; a click shows one', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
@@ -53,15 +54,16 @@ test('lists every algorithm with edges, curves, time and the score; a click show
   );
   // The default example has a truth: auto reconstructs it exactly, the alpha shape not.
   const auto = row(list, 'auto');
-  assert.equal(auto.cells[4], '✓');
-  assert.equal(auto.cells[5], '1.000');
+  assert.equal(auto.cells[5], '✓');
+  assert.equal(auto.cells[6], '1.000');
   assert.match(auto.cells[2], /^1 closed, 1 open$/);
-  assert.match(auto.cells[3], /ms$/);
-  assert.match(auto.cells[7], /^✓ 2 pieces, 1 loop$/);
+  assert.match(auto.cells[3], /^2 pieces, 1 loop$/);
+  assert.match(auto.cells[4], /ms$/);
+  assert.equal(auto.cells[8], '✓');
   assert.ok(auto.current);
   const alpha = row(list, 'alpha');
-  assert.equal(alpha.cells[4], '✗');
-  assert.ok(Number(alpha.cells[5]) < 1);
+  assert.equal(alpha.cells[5], '✗');
+  assert.ok(Number(alpha.cells[6]) < 1);
   // The auto row's edges are what the status bar shows for it.
   const shown = await waitForStats(page, (s) => / edges? /.test(s));
   assert.equal(`${auto.cells[1]} edges`, shown.match(/([\d,]+) edges/)[0]);
@@ -82,9 +84,9 @@ test('follows the drawing: an added point makes the rows stale, then recomputed'
   const box = await page.getByTestId('canvas').boundingBox();
   await page.mouse.click(box.x + 20, box.y + 20);
   // Once points are added the truth no longer applies: no score columns.
-  const after = await waitForRows(page, (l) => row(l, 'auto').cells[4] === '—');
+  const after = await waitForRows(page, (l) => row(l, 'auto').cells[5] === '—');
   assert.notEqual(row(after, 'cncur').cells[1], '');
-  assert.equal(row(after, 'cncur').cells[5], '—');
+  assert.equal(row(after, 'cncur').cells[6], '—');
   assert.ok(before.length === after.length);
   // Closing the table stops it following the drawing.
   await page.getByTestId('results-close').click();
@@ -101,7 +103,7 @@ test('skips an algorithm that would take minutes on 100,000 points, with a note'
   const list = await waitForRows(page, () => true, 120_000);
   const otr = row(list, 'otr');
   assert.equal(otr.state, 'skipped');
-  assert.match(otr.cells[8], /skipped: about .* on 100,000 points/);
+  assert.match(otr.cells[9], /skipped: about .* on 100,000 points/);
   assert.ok(await page.getByTestId('results-run-otr').isVisible());
   // The fast ones ran on every point.
   assert.equal(row(list, 'auto').state, 'done');

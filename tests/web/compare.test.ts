@@ -285,7 +285,7 @@ describe('results table', () => {
       expect(request.options.params).toEqual(enabledParams(editor.choice.paramsFor(r.id)));
       const direct = engine.reconstruct(request.xy, request.options);
       expect(r.edges, r.id).toBe(direct.stats.edges);
-      expect(r.closed! + r.open!).toBe(direct.polylines.length);
+      expect(r.shape!.closed + r.shape!.open).toBe(direct.polylines.length);
       expect(r.ms).toBeGreaterThanOrEqual(0);
       expect(r.score, r.id).not.toBeNull();
     }

@@ -6,9 +6,38 @@ import {
   formatCount,
   formatEdgeCounts,
   formatMilliseconds,
+  countTerms,
+  describeCountTerms,
+  formatCurves,
+  formatPieces,
   formatScore,
   formatStats,
 } from '../../web/src/model/format';
+
+const score: Score = {
+  exact: false,
+  edges: 10,
+  truthEdges: 12,
+  matchedEdges: 9,
+  precision: 0.9,
+  recall: 0.75,
+  f1: 0.8181818,
+  hausdorff: 0.0123,
+  rms: 0.004,
+  curves: 2,
+  truthCurves: 1,
+  openEnds: 2,
+  truthOpenEnds: 0,
+  manifold: true,
+  components: 2,
+  truthComponents: 1,
+  cycles: 0,
+  truthCycles: 1,
+  topologyCorrect: false,
+  truthOutliers: 0,
+  outliersLeftOut: 0,
+  outlierPrecision: 1,
+};
 
 describe('status text', () => {
   it('reads like "120 points · 120 edges · 1 curve · 0.4 ms"', () => {
@@ -38,35 +67,10 @@ describe('status text', () => {
       expect(formatCount(n), String(n)).toBe(n.toLocaleString('en'));
   });
 
-  const score: Score = {
-    exact: false,
-    edges: 10,
-    truthEdges: 12,
-    matchedEdges: 9,
-    precision: 0.9,
-    recall: 0.75,
-    f1: 0.8181818,
-    hausdorff: 0.0123,
-    rms: 0.004,
-    curves: 2,
-    truthCurves: 1,
-    openEnds: 2,
-    truthOpenEnds: 0,
-    manifold: true,
-    components: 2,
-    truthComponents: 1,
-    cycles: 0,
-    truthCycles: 1,
-    topologyCorrect: false,
-    truthOutliers: 0,
-    outliersLeftOut: 0,
-    outlierPrecision: 1,
-  };
-
   it('shows a score as exact or not, F1 and Hausdorff as a share of the diagonal', () => {
     expect(formatScore(score)).toEqual({
       exact: '✗ not exact',
-      topology: '✗ 2 pieces, 0 loops (truth 1, 1)',
+      topology: '✗ 2 pieces, 0 loops (truth 1 piece, 1 loop)',
       f1: 'F1 0.818',
       hausdorff: 'Hausdorff 1.23 %',
       outliers: null,
@@ -97,7 +101,9 @@ describe('status text', () => {
     expect(text).toContain('9 of 12 true edges found, 1 extra edge.');
     expect(text).toContain('Precision 0.900, recall 0.750.');
     expect(text).toContain('2 curves (truth 1), 2 open ends (truth 0)');
-    expect(text).toContain('Topology wrong: 2 pieces and 0 independent loops (truth 1 and 1).');
+    expect(text).toContain(
+      'Topology wrong: 2 pieces, 0 loops (truth 1 piece, 1 loop); a loop is an independent cycle.',
+    );
     expect(describeScore({ ...score, manifold: false })).toMatch(/more than two edges/);
   });
 
@@ -112,7 +118,7 @@ describe('status text', () => {
       '9 of 12 true edges found, 1 extra edge.',
       'Precision 0.900, recall 0.750.',
       'Hausdorff 0.0123 and RMS 0.00400 of the bounding-box diagonal.',
-      'Topology wrong: 2 pieces and 0 independent loops (truth 1 and 1).',
+      'Topology wrong: 2 pieces, 0 loops (truth 1 piece, 1 loop); a loop is an independent cycle.',
       '2 curves (truth 1), 2 open ends (truth 0).',
       "3 of the truth's 4 outliers (points on no true edge) left out; exactness and topology set them aside. Of the points left out, 75% are outliers.",
     ]);
@@ -158,9 +164,10 @@ describe('time and counts', () => {
 });
 
 describe('describeResult', () => {
+  // A triangle (0 1 2) and two segments (3 4, 5 6) over points 0..6.
   const base = {
-    edges: new Uint32Array(0),
-    stats: { points: 9, edges: 7, curves: 3, milliseconds: 1, duplicatesMerged: 0 },
+    edges: Uint32Array.of(0, 1, 0, 2, 1, 2, 3, 4, 5, 6),
+    stats: { points: 7, edges: 5, curves: 3, milliseconds: 1, duplicatesMerged: 0 },
     warnings: [] as string[],
   };
   const lines = [
@@ -169,32 +176,79 @@ describe('describeResult', () => {
     { closed: false, indices: Uint32Array.of(5, 6) },
   ];
 
-  it('says how many curves are closed and open, then duplicates, outliers and warnings', () => {
+  it('says how many curves are closed and open, the pieces and loops, then duplicates, outliers and warnings', () => {
+    // Points 7 and 8 are outliers left out, 9 and 10 merged copies: none is a piece.
     expect(
       describeResult(
         {
           ...base,
           polylines: lines,
-          stats: { ...base.stats, duplicatesMerged: 2 },
+          stats: { ...base.stats, points: 11, duplicatesMerged: 2 },
           outliers: Uint32Array.of(7, 8),
           warnings: ['auto: a warning'],
         },
         false,
       ),
-    ).toBe('1 closed, 2 open · 2 duplicates merged · 2 outliers left out · auto: a warning');
+    ).toBe(
+      '1 closed, 2 open · 3 pieces, 1 loop · 2 duplicates merged · 2 outliers left out · auto: a warning',
+    );
     expect(
       describeResult(
-        { ...base, polylines: lines, stats: { ...base.stats, duplicatesMerged: 1 } },
+        { ...base, polylines: lines, stats: { ...base.stats, points: 8, duplicatesMerged: 1 } },
         false,
       ),
-    ).toBe('1 closed, 2 open · 1 duplicate merged');
+    ).toBe('1 closed, 2 open · 3 pieces, 1 loop · 1 duplicate merged');
+  });
+
+  it('says which pieces are not one curve: those that branch, and lone points', () => {
+    // A figure eight through point 0 (two closed curves, one piece, two loops) and a
+    // lone point 5.
+    const eight = {
+      ...base,
+      edges: Uint32Array.of(0, 1, 0, 2, 0, 3, 0, 4, 1, 2, 3, 4),
+      polylines: [
+        { closed: true, indices: Uint32Array.of(0, 1, 2) },
+        { closed: true, indices: Uint32Array.of(0, 3, 4) },
+      ],
+      stats: { ...base.stats, points: 6, edges: 6, curves: 2 },
+    };
+    expect(describeResult(eight, false)).toBe(
+      '2 closed, 0 open · 2 pieces, 2 loops · 1 piece branches · 1 lone point',
+    );
   });
 
   it('is empty for no curves and nothing to say, and notes a global algorithm', () => {
-    expect(describeResult({ ...base, polylines: [] }, false)).toBe('');
-    expect(describeResult({ ...base, polylines: [] }, true)).toBe('each edit recomputes in full');
-    expect(describeResult({ ...base, polylines: lines.slice(0, 1) }, true)).toBe(
-      '1 closed, 0 open · each edit recomputes in full',
+    const none = { ...base, edges: new Uint32Array(0), polylines: [] };
+    expect(describeResult(none, false)).toBe('');
+    expect(describeResult(none, true)).toBe('each edit recomputes in full');
+    const triangle = {
+      ...base,
+      edges: Uint32Array.of(0, 1, 0, 2, 1, 2),
+      polylines: lines.slice(0, 1),
+      stats: { ...base.stats, points: 3 },
+    };
+    expect(describeResult(triangle, true)).toBe(
+      '1 closed, 0 open · 1 piece, 1 loop · each edit recomputes in full',
+    );
+  });
+});
+
+describe('the counts are defined once', () => {
+  it('explains curve, closed and open, piece and loop, in the order shown', () => {
+    expect(countTerms.map((t) => t.term)).toEqual(['curve', 'closed, open', 'piece', 'loop']);
+    const text = describeCountTerms();
+    expect(text).toMatch(/^curve: .*junction/m);
+    expect(text).toMatch(/^piece: .*connected component.*branches/m);
+    expect(text).toMatch(/^loop: .*independent cycle.*edges − points \+ pieces/m);
+  });
+
+  it('words curves and pieces the same wherever they are shown', () => {
+    expect(formatCurves({ curves: 23, closed: 6, open: 17 })).toBe('6 closed, 17 open');
+    expect(formatPieces(1, 1)).toBe('1 piece, 1 loop');
+    expect(formatPieces(12, 8)).toBe('12 pieces, 8 loops');
+    // The score's topology uses the same words as the status bar.
+    expect(formatScore({ ...score, components: 12, cycles: 8 }).topology).toBe(
+      '✗ 12 pieces, 8 loops (truth 1 piece, 1 loop)',
     );
   });
 });

@@ -20,9 +20,9 @@ const info = (id: string): AlgorithmInfo => ({
   incremental: true,
 });
 
-/** A result of one closed and two open curves. */
+/** A result of one closed and two open curves: three pieces, one loop. */
 const result = (ms: number): Reconstruction => ({
-  edges: new Uint32Array(0),
+  edges: Uint32Array.of(0, 1, 0, 2, 1, 2, 3, 4, 5, 6),
   polylines: [
     { indices: Uint32Array.of(0, 1, 2), closed: true },
     { indices: Uint32Array.of(3, 4), closed: false },
@@ -124,8 +124,17 @@ describe('ResultsTableModel', () => {
       state: 'done',
       stale: false,
       edges: 5,
-      closed: 1,
-      open: 2,
+      shape: {
+        curves: 3,
+        closed: 1,
+        open: 2,
+        pieces: 3,
+        loops: 1,
+        paths: 2,
+        cycles: 1,
+        branching: 0,
+        lonePoints: 0,
+      },
       ms: 4,
       score: null,
       note: 'one · two',

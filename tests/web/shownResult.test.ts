@@ -58,7 +58,7 @@ describe('ShownResult', () => {
     shown.arrived(result, delaunay, Promise.resolve(null));
     expect(shown.delaunay).toBe(delaunay);
     expect(page.stats).toBe('3 points · 2 edges · 1 curve · 1.5 ms');
-    expect(page.detail).toBe('0 closed, 1 open · each edit recomputes in full');
+    expect(page.detail).toBe('0 closed, 1 open · 1 piece, 0 loops · each edit recomputes in full');
     expect(seen.arrived).toEqual([result]);
     expect(seen.draws).toBe(1);
   });

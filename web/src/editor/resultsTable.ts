@@ -9,6 +9,7 @@ import { RunQueue, type QueueTimers } from '../core/runQueue';
 import type { AlgorithmInfo, Score } from '../core/types';
 import { formatDuration, type CostModel } from './costModel';
 import { formatCount } from '../model/format';
+import { shapeOf, type ShapeCounts } from '../model/shape';
 
 /** What the table reads of the editor. */
 export interface TableSource {
@@ -31,8 +32,8 @@ export interface ResultRow {
   /** The figures are of an earlier drawing (a new pass has not reached this row yet). */
   stale: boolean;
   edges: number | null;
-  closed: number | null;
-  open: number | null;
+  /** Its curves (closed and open), pieces and loops, as the status bar counts them. */
+  shape: ShapeCounts | null;
   /** Time in the core. */
   ms: number | null;
   score: Score | null;
@@ -79,8 +80,7 @@ export class ResultsTableModel {
       state: 'waiting',
       stale: false,
       edges: null,
-      closed: null,
-      open: null,
+      shape: null,
       ms: null,
       score: null,
       note: '',
@@ -141,8 +141,7 @@ export class ResultsTableModel {
           state: 'skipped',
           stale: false,
           edges: null,
-          closed: null,
-          open: null,
+          shape: null,
           ms: null,
           score: null,
           note: `skipped: about ${formatDuration(expected)} on ${formatCount(n)} points`,
@@ -169,13 +168,11 @@ export class ResultsTableModel {
       if (outcome.status !== 'done') return;
       const r = outcome.result;
       this.source.costs.record(row.id, n, r.stats.milliseconds);
-      const open = r.polylines.filter((p) => !p.closed).length;
       this.set(row, {
         state: 'done',
         stale: false,
         edges: r.stats.edges,
-        closed: r.polylines.length - open,
-        open,
+        shape: shapeOf(r),
         ms: r.stats.milliseconds,
         score: await outcome.score.catch(() => null),
         note: r.warnings.join(' · '),

@@ -1,5 +1,57 @@
-// Text shown in the status bar.
+// Text shown in the status bar, the score panel, the results table and the compare
+// captions, and the one definition of the counts they share (see shape.ts): curves,
+// closed and open, pieces and loops, with the words the About dialog and the tooltips use.
 import type { Reconstruction, Score, Stats } from '../core/types';
+import { shapeOf, type CurveCounts, type ShapeCounts } from './shape';
+
+/** What each count means, in the order the About dialog explains them. */
+export const countTerms: readonly { term: string; meaning: string }[] = [
+  {
+    term: 'curve',
+    meaning:
+      'A chain of edges through points that have two edges each. It ends where a point has one edge (an end) or three or more (a junction).',
+  },
+  {
+    term: 'closed, open',
+    meaning:
+      'A closed curve comes back to its first point: a cycle, drawn in the closed colours. An open curve does not: it has two ends (ringed) or ends at junctions.',
+  },
+  {
+    term: 'piece',
+    meaning:
+      'Points joined to each other by edges (a connected component of the edges). A point with no edge is a piece of its own, a lone point; outliers left out are not counted. A piece with no junction is one curve, open or closed; a piece with a junction branches: several curves meet there, so there are more curves than pieces.',
+  },
+  {
+    term: 'loop',
+    meaning:
+      'An independent cycle: the edges that could be cut without splitting a piece, edges − points + pieces. A closed curve is one loop; a figure eight is one piece with two loops, and three curves between two junctions.',
+  },
+];
+
+/** The counts' meanings as lines of text (for tooltips). */
+export function describeCountTerms(): string {
+  return countTerms.map((t) => `${t.term}: ${t.meaning}`).join('\n');
+}
+
+/** "6 closed, 17 open": a result's curves, everywhere they are shown. */
+export function formatCurves(c: CurveCounts): string {
+  return `${formatCount(c.closed)} closed, ${formatCount(c.open)} open`;
+}
+
+/** "12 pieces, 8 loops", everywhere pieces and loops are shown. */
+export function formatPieces(pieces: number, loops: number): string {
+  return `${plural(pieces, 'piece')}, ${plural(loops, 'loop')}`;
+}
+
+/** What sets pieces apart from curves, e.g. ["5 pieces branch", "2 lone points"]; empty
+ * when every piece is one curve. */
+export function describePieces(c: ShapeCounts): string[] {
+  const out: string[] = [];
+  if (c.branching > 0)
+    out.push(`${plural(c.branching, 'piece')} ${c.branching === 1 ? 'branches' : 'branch'}`);
+  if (c.lonePoints > 0) out.push(plural(c.lonePoints, 'lone point'));
+  return out;
+}
 
 /** An integer with thousands separators, as "1,000,000". Written out rather than with
  * toLocaleString, whose first call loads the locale data: tens of milliseconds of the
@@ -32,13 +84,18 @@ export function formatStats(stats: Stats): string {
   ].join(' · ');
 }
 
-/** The status bar's detail on a result: its curves, merged duplicates, outliers left out
- * and warnings, and whether each edit recomputes in full (a global algorithm). */
-export function describeResult(r: Reconstruction, recomputesInFull: boolean): string {
+/** The status bar's detail on a result: its curves, pieces and loops (and which pieces
+ * are not one curve), merged duplicates, outliers left out and warnings, and whether each
+ * edit recomputes in full (a global algorithm). */
+export function describeResult(
+  r: Reconstruction,
+  recomputesInFull: boolean,
+  shape: ShapeCounts = shapeOf(r),
+): string {
   const parts: string[] = [];
-  const open = r.polylines.filter((p) => !p.closed).length;
   if (r.polylines.length > 0) {
-    parts.push(`${r.polylines.length - open} closed, ${open} open`);
+    parts.push(formatCurves(shape), formatPieces(shape.pieces, shape.loops));
+    parts.push(...describePieces(shape));
   }
   if (r.stats.duplicatesMerged > 0) {
     parts.push(`${plural(r.stats.duplicatesMerged, 'duplicate')} merged`);
@@ -60,12 +117,12 @@ export function formatScore(score: Score): {
   outliers: string | null;
 } {
   const percent = score.hausdorff * 100;
-  const shape = `${plural(score.components, 'piece')}, ${plural(score.cycles, 'loop')}`;
+  const shape = formatPieces(score.components, score.cycles);
   return {
     exact: score.exact ? '✓ exact' : '✗ not exact',
     topology: score.topologyCorrect
       ? `✓ ${shape}`
-      : `✗ ${shape} (truth ${score.truthComponents}, ${score.truthCycles})`,
+      : `✗ ${shape} (truth ${formatPieces(score.truthComponents, score.truthCycles)})`,
     f1: `F1 ${score.f1.toFixed(3)}`,
     hausdorff: `Hausdorff ${percent < 10 ? percent.toFixed(2) : percent.toFixed(1)} %`,
     outliers:
@@ -81,7 +138,7 @@ export function describeScore(score: Score): string {
     `${formatCount(score.matchedEdges)} of ${plural(score.truthEdges, 'true edge')} found, ${plural(score.edges - score.matchedEdges, 'extra edge')}.`,
     `Precision ${score.precision.toFixed(3)}, recall ${score.recall.toFixed(3)}.`,
     `Hausdorff ${score.hausdorff.toPrecision(3)} and RMS ${score.rms.toPrecision(3)} of the bounding-box diagonal.`,
-    `Topology ${score.topologyCorrect ? 'right' : 'wrong'}: ${plural(score.components, 'piece')} and ${plural(score.cycles, 'independent loop')} (truth ${score.truthComponents} and ${score.truthCycles}).`,
+    `Topology ${score.topologyCorrect ? 'right' : 'wrong'}: ${formatPieces(score.components, score.cycles)} (truth ${formatPieces(score.truthComponents, score.truthCycles)}); a loop is an independent cycle.`,
     `${plural(score.curves, 'curve')} (truth ${score.truthCurves}), ${plural(score.openEnds, 'open end')} (truth ${score.truthOpenEnds})${score.manifold ? '' : ', some points with more than two edges'}.`,
   ];
   if (score.truthOutliers > 0)

@@ -1,8 +1,10 @@
 // "About this algorithm": what the algorithm on show does, what each of its parameters
-// means and when to change it, and the paper it comes from. Opened from the toolbar
-// beside the algorithm selector; a modal dialog (Esc or Close closes it).
+// means and when to change it, the paper it comes from, and what the counts the status
+// bar, score and results table show mean. Opened from the toolbar beside the algorithm
+// selector; a modal dialog (Esc or Close closes it).
 import type { AlgorithmInfo } from '../../core/types';
 import { algorithmNotes } from '../../editor/algorithmNotes';
+import { countTerms } from '../../model/format';
 import { el } from '../dom';
 import { Modal } from '../modal';
 
@@ -70,6 +72,14 @@ export class AboutPanel {
         ]),
       );
     }
+    parts.push(
+      el('h3', { text: 'What the counts mean' }),
+      el(
+        'dl',
+        { class: 'about-counts', 'data-testid': 'about-counts' },
+        countTerms.flatMap((t) => [el('dt', { text: t.term }), el('dd', { text: t.meaning })]),
+      ),
+    );
     this.body.replaceChildren(...parts);
     this.modal.show();
   }

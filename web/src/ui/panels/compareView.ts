@@ -4,7 +4,8 @@
 // side with its figures. Only draws while compare mode is on.
 import type { AlgorithmInfo } from '../../core/types';
 import type { Comparison, CompareMode, SideIndex } from '../../editor/compare';
-import { formatMilliseconds, formatScore, plural } from '../../model/format';
+import { formatCurves, formatMilliseconds, formatScore, plural } from '../../model/format';
+import { curveCounts } from '../../model/shape';
 import type { Viewport } from '../../model/viewport';
 import type { ToolController } from '../../input/tools';
 import { CompareLayer, sideColours } from '../../render/compareLayer';
@@ -216,10 +217,9 @@ export class CompareView {
     const b = this.captionButtons[side];
     const parts = [`${sideNames[side]} · ${s.algorithm?.name ?? '?'}`];
     if (s.result) {
-      const open = s.result.polylines.filter((p) => !p.closed).length;
       parts.push(
         plural(s.result.stats.edges, 'edge'),
-        `${s.result.polylines.length - open} closed, ${open} open`,
+        formatCurves(curveCounts(s.result.polylines)),
         formatMilliseconds(s.result.stats.milliseconds),
       );
     } else parts.push(s.note || 'running…');

@@ -1,20 +1,36 @@
 // The results table: every algorithm on the current drawing, with its edges, curves,
-// time and, with a ground truth, its score. Rows follow the table model
-// (editor/resultsTable.ts); clicking a row shows that algorithm.
+// pieces and loops, time and, with a ground truth, its score. Rows follow the table model
+// (editor/resultsTable.ts); clicking a row shows that algorithm. On a narrow screen the
+// table scrolls sideways in its panel, the algorithm's name staying in view.
 import type { ResultRow, ResultsTableModel } from '../../editor/resultsTable';
-import { formatCount, formatMilliseconds, formatScore } from '../../model/format';
+import {
+  countTerms,
+  describePieces,
+  formatCount,
+  formatCurves,
+  formatMilliseconds,
+  formatPieces,
+  formatScore,
+} from '../../model/format';
 import { el } from '../dom';
 
-const headings = [
-  'Algorithm',
-  'Edges',
-  'Curves',
-  'Time',
-  'Exact',
-  'F1',
-  'Hausdorff',
-  'Topology',
-  '',
+const meaning = (term: string) => countTerms.find((t) => t.term === term)?.meaning;
+
+/** The column headings, with what the counts mean as their tooltips. */
+const headings: { text: string; title?: string }[] = [
+  { text: 'Algorithm' },
+  { text: 'Edges' },
+  { text: 'Curves', title: `${meaning('curve')} ${meaning('closed, open')}` },
+  { text: 'Pieces, loops', title: `${meaning('piece')} Loop: ${meaning('loop')}` },
+  { text: 'Time' },
+  { text: 'Exact', title: 'The edges are exactly the ground truth’s' },
+  { text: 'F1', title: 'Edge F1 against the ground truth' },
+  {
+    text: 'Hausdorff',
+    title: 'The largest distance between the result and the truth, as a share of the diagonal',
+  },
+  { text: 'Topology', title: 'As many pieces and loops as the ground truth' },
+  { text: '' },
 ];
 
 export class ResultsTablePanel {
@@ -43,14 +59,16 @@ export class ResultsTablePanel {
     const head = el(
       'tr',
       {},
-      headings.map((h) => el('th', { scope: 'col', text: h })),
+      headings.map((h) => el('th', { scope: 'col', text: h.text, title: h.title })),
     );
     this.element.append(
       el('div', { class: 'results-head' }, [
         el('h2', { text: 'All algorithms on this drawing' }),
         close,
       ]),
-      el('table', {}, [el('thead', {}, [head]), this.body]),
+      el('div', { class: 'results-scroll', 'data-testid': 'results-scroll' }, [
+        el('table', {}, [el('thead', {}, [head]), this.body]),
+      ]),
     );
   }
 
@@ -85,15 +103,22 @@ export class ResultsTablePanel {
   private row(r: ResultRow): HTMLTableRowElement {
     const score = r.score ? formatScore(r.score) : null;
     const dash = r.state === 'done' ? '—' : '';
+    const shape = r.shape;
+    const s = r.score;
     const cells: (string | Node)[] = [
       r.name,
       r.edges == null ? '' : formatCount(r.edges),
-      r.closed !== null ? `${r.closed} closed, ${r.open} open` : '',
+      shape ? formatCurves(shape) : '',
+      shape ? [formatPieces(shape.pieces, shape.loops), ...describePieces(shape)].join(' · ') : '',
       r.ms !== null ? formatMilliseconds(r.ms) : '',
-      score ? (r.score!.exact ? '✓' : '✗') : dash,
-      score ? r.score!.f1.toFixed(3) : dash,
+      score && s ? (s.exact ? '✓' : '✗') : dash,
+      score && s ? s.f1.toFixed(3) : dash,
       score ? score.hausdorff.replace('Hausdorff ', '') : dash,
-      score ? score.topology : dash,
+      score && s
+        ? s.topologyCorrect
+          ? '✓'
+          : `✗ truth ${formatPieces(s.truthComponents, s.truthCycles)}`
+        : dash,
       this.noteCell(r),
     ];
     const tr = el(

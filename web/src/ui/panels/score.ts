@@ -3,7 +3,12 @@
 // the errors layer colours: correct, missing and extra, with precision and recall.
 import type { Score } from '../../core/types';
 import { el } from '../dom';
-import { describeScore, formatEdgeCounts, formatScore } from '../../model/format';
+import {
+  describeCountTerms,
+  describeScore,
+  formatEdgeCounts,
+  formatScore,
+} from '../../model/format';
 
 export class ScorePanel {
   readonly element = el('span', {
@@ -27,7 +32,11 @@ export class ScorePanel {
     const parts = [
       el('span', { class: 'score-label', text: 'Ground truth' }),
       el('span', { class: 'score-exact', 'data-testid': 'score-exact', text: text.exact }),
-      el('span', { 'data-testid': 'score-topology', text: text.topology }),
+      el('span', {
+        'data-testid': 'score-topology',
+        text: text.topology,
+        title: describeCountTerms(),
+      }),
       el('span', { 'data-testid': 'score-f1', text: text.f1 }),
       el('span', { 'data-testid': 'score-hausdorff', text: text.hausdorff }),
       ...this.edgeCounts(score),

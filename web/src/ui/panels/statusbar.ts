@@ -1,5 +1,6 @@
 // The bottom bar: reconstruction stats, the ground-truth score, a busy indicator, and
 // messages (errors, notes).
+import { describeCountTerms } from '../../model/format';
 import { el } from '../dom';
 import { ScorePanel } from './score';
 
@@ -32,12 +33,14 @@ export class StatusBar {
 
   setStats(text: string): void {
     this.stats.textContent = text;
+    this.stats.title = describeCountTerms();
   }
 
   setDetail(text: string): void {
     this.detail.textContent = text;
-    // Wide screens cut a long detail line short; the whole of it stays at hand.
-    this.detail.title = text;
+    // Wide screens cut a long detail line short; the whole of it stays at hand, with what
+    // the counts mean.
+    this.detail.title = text ? `${text}\n\n${describeCountTerms()}` : '';
   }
 
   /** Shows the indicator only for work that takes a noticeable time. */
