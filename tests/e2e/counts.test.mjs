@@ -7,6 +7,9 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import {
+  clearDrawing,
+  clickCircle,
+  drag,
   openReadyPage,
   screenshot,
   useServerAndBrowser,
@@ -115,3 +118,64 @@ test('the About dialog explains curves, closed and open, pieces and loops', asyn
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/**
+ * Clicks a circle of n points, then lasso-erases all but the three around its right-most
+ * point (at 0 degrees). Returns the status bar's stats and detail once they say 3 points.
+ */
+async function eraseToRemnant(page, algorithm, n = 16) {
+  await page.getByTestId('algorithm').selectOption(algorithm);
+  await clearDrawing(page);
+  const [cx, cy] = await clickCircle(page, n, 200);
+  await waitForStats(page, (s) => s.startsWith(`${n} points`) && / 1 curve /.test(s));
+  await page.getByTestId('tool-erase').click();
+  // Around everything but a notch at the right that holds the points at -1, 0, +1 steps.
+  const a = (3 * Math.PI) / n;
+  const x = cx + 200 * Math.cos(a) - 10;
+  const y = 200 * Math.sin(a) + 5;
+  await drag(page, [
+    [x, cy - 260],
+    [cx - 260, cy - 260],
+    [cx - 260, cy + 260],
+    [x, cy + 260],
+    [x, cy + y],
+    [cx + 150, cy + y],
+    [cx + 150, cy - y],
+    [x, cy - y],
+    [x, cy - 255],
+  ]);
+  const text = await waitForStats(page, (s) => s.startsWith('3 points') && / curves? · /.test(s));
+  return { text, detail: (await page.getByTestId('detail').textContent()) ?? '' };
+}
+
+test('a 3-point remnant of a lasso-erased circle is open with CNCUR (the live session path)', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
+    viewport: desktop,
+  });
+  const { text, detail } = await eraseToRemnant(page, 'cncur');
+  assert.match(text, /^3 points · 2 edges · 1 curve · /);
+  assert.match(detail, /^0 closed, 1 open · 1 piece, 0 loops/);
+  await screenshot(page, 'remnant-cncur');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// Auto joins the three into a triangle (its SIG rule does so for any three points that
+// are not collinear, and the open-end caps do not cut a triangle that is a whole piece),
+// so "1 closed" is true of what is drawn. The fix is in the core (sig::openCappedEnds) and
+// needs the wasm rebuilt: until then this runs as a todo.
+test(
+  'a 3-point remnant of a lasso-erased circle is open with auto',
+  { todo: 'needs the core fix in sig::openCappedEnds and a wasm rebuild' },
+  async () => {
+    const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
+      viewport: desktop,
+    });
+    const { text, detail } = await eraseToRemnant(page, 'auto');
+    await screenshot(page, 'remnant-auto');
+    assert.match(text, /^3 points · 2 edges · 1 curve · /);
+    assert.match(detail, /^0 closed, 1 open · 1 piece, 0 loops/);
+    assert.deepEqual(errors, []);
+    await context.close();
+  },
+);
