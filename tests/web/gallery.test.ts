@@ -1,11 +1,13 @@
-// The gallery's parts that need no page: thumbnails fitted from the points, and the
-// benchmark cases' scores, one at a time and superseded when the algorithm changes.
+// The gallery's parts that need no page: thumbnails fitted from the points and drawn at
+// the screen's resolution, the cases' labels, and the benchmark cases' scores, one at a
+// time and superseded when the algorithm changes.
 import { describe, expect, it } from 'vitest';
 import type { Outcome, ReconstructionClient } from '../../web/src/core/client';
 import type { DatasetCase, Reconstruction, Score } from '../../web/src/core/types';
 import { CaseScores, galleryChannel } from '../../web/src/editor/caseScores';
 import { examples } from '../../web/src/editor/examples';
-import { thumbnail } from '../../web/src/editor/thumbnail';
+import { thumbnail, thumbnailBacking } from '../../web/src/editor/thumbnail';
+import { describeCase, formatNoise } from '../../web/src/model/format';
 import { flush } from './fixtures/editorFixture';
 
 /** The bounding box of the set pixels. */
@@ -62,6 +64,27 @@ describe('thumbnail', () => {
     const t = thumbnail(preview.xy, preview.truth, 96, 64, { maxEdges: 1000 });
     expect(t.segments).toBeNull();
     expect(inked(t).count).toBeGreaterThan(100);
+  });
+
+  it('is drawn at its laid-out size times the pixel ratio, not scaled up', () => {
+    const fallback = { width: 96, height: 64 };
+    // A card shows it 220 CSS pixels wide; a 2x screen has two device pixels to each.
+    expect(thumbnailBacking({ width: 220, height: 146.67 }, 2, fallback)).toEqual({
+      width: 440,
+      height: 293,
+      scale: 2,
+    });
+    expect(thumbnailBacking({ width: 96, height: 64 }, 1, fallback)).toEqual({
+      ...fallback,
+      scale: 1,
+    });
+    expect(thumbnailBacking({ width: 96, height: 64 }, 1.5, fallback).width).toBe(144);
+    // Not laid out (a closed gallery), or a bad ratio: the default size, unscaled.
+    expect(thumbnailBacking({ width: 0, height: 0 }, 2, fallback)).toEqual({
+      ...fallback,
+      scale: 1,
+    });
+    expect(thumbnailBacking({ width: 96, height: 64 }, NaN, fallback).scale).toBe(1);
   });
 
   it('has a cheap preview for every example above 10,000 points', () => {
@@ -205,5 +228,45 @@ describe('CaseScores', () => {
       ['b', 'truth does not fit'],
       ['c', scoreWithF1(1)],
     ]);
+  });
+});
+
+describe('benchmark case labels', () => {
+  const noisy = (name: string, noise: number) => ({
+    name,
+    shape: 'circle',
+    sampling: 'dense',
+    noise,
+    xy: new Float64Array(2 * 111),
+  });
+
+  it('say the noise level, so that the three levels of a shape differ', () => {
+    const levels = [
+      describeCase(noisy('noise-low-circle-dense', 0.003)),
+      describeCase(noisy('noise-mid-circle-dense', 0.01)),
+      describeCase(noisy('noise-high-circle-dense', 0.03)),
+    ];
+    expect(levels.map((l) => l.detail)).toEqual([
+      'dense · σ 0.3 %',
+      'dense · σ 1 %',
+      'dense · σ 3 %',
+    ]);
+    expect(levels.map((l) => l.shape)).toEqual(['circle', 'circle', 'circle']);
+    expect(levels[0].title).toBe(
+      'noise-low-circle-dense: 111 points, gaussian noise σ 0.3 % of the diagonal',
+    );
+  });
+
+  it('say only the sampling of a clean case, and count the outliers in the title', () => {
+    const clean = { ...noisy('smooth-circle-sparse', 0), sampling: 'sparse' };
+    expect(describeCase(clean)).toEqual({
+      shape: 'circle',
+      detail: 'sparse',
+      title: 'smooth-circle-sparse: 111 points',
+    });
+    expect(describeCase({ ...clean, outliers: Uint32Array.of(1, 2) }).title).toBe(
+      'smooth-circle-sparse: 111 points, 2 outliers',
+    );
+    expect(formatNoise(0.0025)).toBe('σ 0.25 %');
   });
 });

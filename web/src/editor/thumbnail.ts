@@ -15,6 +15,21 @@ export interface Thumbnail {
   segments: Float32Array | null;
 }
 
+/** The backing store of a thumbnail drawn `css` CSS pixels large on a screen of
+ * `pixelRatio` device pixels per CSS pixel (devicePixelRatio), so that it is drawn at the
+ * screen's own resolution, not scaled up and blurred. `fallback` when not laid out. */
+export function thumbnailBacking(
+  css: { width: number; height: number },
+  pixelRatio: number,
+  fallback: { width: number; height: number },
+): { width: number; height: number; scale: number } {
+  const ratio = Number.isFinite(pixelRatio) && pixelRatio > 0 ? pixelRatio : 1;
+  if (!(css.width > 0 && css.height > 0)) return { ...fallback, scale: 1 };
+  const width = Math.max(1, Math.round(css.width * ratio));
+  const height = Math.max(1, Math.round(css.height * ratio));
+  return { width, height, scale: width / css.width };
+}
+
 export function thumbnail(
   xy: Float64Array,
   truth: Uint32Array | null,

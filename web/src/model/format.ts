@@ -165,3 +165,25 @@ export function formatEdgeCounts(score: Score): {
     recall: `recall ${score.recall.toFixed(3)}`,
   };
 }
+
+/** A noise level, σ as a share of the bounding-box diagonal: "σ 0.3 %", "σ 1 %". */
+export function formatNoise(sigma: number): string {
+  return `σ ${Number((sigma * 100).toPrecision(2))} %`;
+}
+
+/** A benchmark case's gallery label in full: its shape, then its sampling and noise level
+ * (so the three noise levels of a shape differ on screen), and a title with the rest. */
+export function describeCase(c: {
+  name: string;
+  shape: string;
+  sampling: string;
+  noise: number;
+  xy: Float64Array;
+  outliers?: Uint32Array;
+}): { shape: string; detail: string; title: string } {
+  const detail = c.noise > 0 ? `${c.sampling} · ${formatNoise(c.noise)}` : c.sampling;
+  const parts = [plural(c.xy.length / 2, 'point')];
+  if (c.noise > 0) parts.push(`gaussian noise ${formatNoise(c.noise)} of the diagonal`);
+  if (c.outliers?.length) parts.push(plural(c.outliers.length, 'outlier'));
+  return { shape: c.shape, detail, title: `${c.name}: ${parts.join(', ')}` };
+}

@@ -2,12 +2,13 @@
 // core's ground-truth benchmark cases, grouped by feature class (fetched on first open).
 // Every card has a thumbnail of its points, painted once it scrolls into view; each case
 // shows its score under the current algorithm as it arrives. The title and Close stay in
-// view while the sheet scrolls.
+// view above the part that scrolls, which ends inside the sheet's border: no card is cut
+// at the sheet's edge. A case's label gives its shape, sampling and noise level in full.
 import type { DatasetCase, Score } from '../../core/types';
 import type { CaseScores } from '../../editor/caseScores';
 import { el } from '../dom';
 import type { Example } from '../../editor/examples';
-import { plural } from '../../model/format';
+import { describeCase, plural } from '../../model/format';
 import { Modal } from '../modal';
 import { LazyThumbnails } from './thumbnails';
 
@@ -36,7 +37,9 @@ export class Gallery {
   ]);
   private hasBenchmark = false;
   private readonly sheet = el('div', { class: 'sheet wide gallery-sheet' });
-  private readonly thumbnails = new LazyThumbnails(this.sheet);
+  /** What scrolls under the header. */
+  private readonly body = el('div', { class: 'gallery-body', 'data-testid': 'gallery-body' });
+  private readonly thumbnails = new LazyThumbnails(this.body);
   private readonly modal: Modal;
   private readonly scoreLabels = new Map<string, HTMLElement>();
   private scores: CaseScores | null = null;
@@ -70,11 +73,14 @@ export class Gallery {
     });
     const close = el('button', { class: 'close', text: 'Close', 'data-testid': 'gallery-close' });
     close.addEventListener('click', () => this.hide());
-    this.sheet.append(
-      el('div', { class: 'sheet-header' }, [el('h2', { text: 'Examples' }), close]),
+    this.body.append(
       el('div', { class: 'cards' }, cards),
       el('h2', { text: 'Benchmark cases' }),
       this.benchmark,
+    );
+    this.sheet.append(
+      el('div', { class: 'sheet-header' }, [el('h2', { text: 'Examples' }), close]),
+      this.body,
     );
     this.element = el(
       'div',
@@ -96,7 +102,7 @@ export class Gallery {
   /** Puts a section above the examples, brought up to date each time the gallery opens
    * (the person's saved drawings). */
   showSaved(section: HTMLElement, refresh: () => void): void {
-    this.sheet.querySelector('.sheet-header')?.after(section);
+    this.body.prepend(section);
     this.refreshSaved = refresh;
   }
 
@@ -190,8 +196,7 @@ export class Gallery {
   }
 
   private caseButton(c: DatasetCase): HTMLButtonElement {
-    const parts = [c.shape, c.sampling];
-    if (c.noise > 0) parts.push(`σ ${c.noise}`);
+    const label = describeCase(c);
     const score = el('span', { class: 'case-score pending', 'data-testid': `score-${c.name}` });
     this.renderScore(score, this.scores?.get(c.name));
     this.scoreLabels.set(c.name, score);
@@ -206,9 +211,14 @@ export class Gallery {
         type: 'button',
         class: 'chip case',
         'data-testid': `bench-${c.name}`,
-        title: `${c.name}: ${plural(c.xy.length / 2, 'point')}`,
+        title: label.title,
       },
-      [thumb, el('span', { class: 'case-name', text: parts.join(' · ') }), score],
+      [
+        thumb,
+        el('span', { class: 'case-name', text: label.shape }),
+        el('span', { class: 'case-detail', text: label.detail }),
+        score,
+      ],
     );
     b.addEventListener('click', () => {
       this.hide();

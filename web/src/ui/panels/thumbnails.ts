@@ -1,7 +1,10 @@
 // Gallery thumbnails, painted lazily: a thumbnail is computed and painted only once its
 // canvas scrolls into view, one per task so that opening the gallery never waits for
-// them, and kept (a theme change repaints the kept ones without recomputing).
-import { thumbnail, type Thumbnail } from '../../editor/thumbnail';
+// them, and kept (a theme change repaints the kept ones without recomputing). Each is
+// drawn at its laid-out size times devicePixelRatio, so it is sharp on a 2x screen and on
+// a card that shows it wider than its default size, and drawn again when that size
+// changes (the sheet's width, a scroll bar coming or going).
+import { thumbnail, thumbnailBacking, type Thumbnail } from '../../editor/thumbnail';
 import { currentPalette } from '../../render/theme';
 import { el } from '../dom';
 
@@ -13,6 +16,8 @@ interface Entry {
   /** Called each time the canvas comes into view. */
   onVisible?: () => void;
   shape?: Thumbnail;
+  /** Device pixels per CSS pixel of `shape`. */
+  scale?: number;
 }
 
 export class LazyThumbnails {
@@ -20,11 +25,16 @@ export class LazyThumbnails {
   private readonly waiting: Entry[] = [];
   private pumping = false;
   private readonly observer: IntersectionObserver | null;
+  private readonly resizes: ResizeObserver | null;
 
   constructor(root: HTMLElement | null) {
     this.observer =
       typeof IntersectionObserver === 'function'
         ? new IntersectionObserver((seen) => this.seen(seen), { root, rootMargin: '120px' })
+        : null;
+    this.resizes =
+      typeof ResizeObserver === 'function'
+        ? new ResizeObserver((records) => this.resized(records))
         : null;
   }
 
@@ -41,12 +51,20 @@ export class LazyThumbnails {
     this.entries.set(canvas, entry);
     if (this.observer) this.observer.observe(canvas);
     else this.request(entry);
+    this.resizes?.observe(canvas);
     return canvas;
   }
 
-  /** Repaints the thumbnails painted so far (after a theme change). */
+  /** Repaints the thumbnails painted so far (after a theme change); one now laid out at
+   * another size or pixel ratio is computed again. */
   repaint(): void {
-    for (const entry of this.entries.values()) if (entry.shape) paint(entry.canvas, entry.shape);
+    for (const entry of this.entries.values()) {
+      if (!entry.shape) continue;
+      const backing = backingOf(entry.canvas);
+      if (backing.width !== entry.shape.width || backing.height !== entry.shape.height) {
+        this.compute(entry);
+      } else paint(entry.canvas, entry.shape, entry.scale ?? 1);
+    }
   }
 
   /** How many thumbnails have been painted. */
@@ -61,6 +79,18 @@ export class LazyThumbnails {
       if (!record.isIntersecting) continue;
       const entry = this.entries.get(record.target);
       if (entry) this.request(entry);
+    }
+  }
+
+  /** A painted thumbnail laid out at another size is drawn again at that size. */
+  private resized(records: ResizeObserverEntry[]): void {
+    for (const record of records) {
+      const entry = this.entries.get(record.target);
+      if (!entry?.shape || this.waiting.includes(entry)) continue;
+      const backing = backingOf(entry.canvas);
+      if (backing.width === entry.shape.width && backing.height === entry.shape.height) continue;
+      this.waiting.push(entry);
+      this.pump();
     }
   }
 
@@ -79,16 +109,35 @@ export class LazyThumbnails {
       this.pumping = false;
       const entry = this.waiting.shift();
       if (!entry) return;
-      const { xy, truth } = entry.make();
-      entry.shape = thumbnail(xy, truth, thumbnailSize.width, thumbnailSize.height);
-      paint(entry.canvas, entry.shape);
+      this.compute(entry);
       entry.canvas.dataset.painted = 'true';
       if (this.waiting.length > 0) this.pump();
     }, 0);
   }
+
+  /** Computes the entry's thumbnail at its canvas's laid-out size and paints it. */
+  private compute(entry: Entry): void {
+    const backing = backingOf(entry.canvas);
+    const { xy, truth } = entry.make();
+    entry.canvas.width = backing.width;
+    entry.canvas.height = backing.height;
+    entry.shape = thumbnail(xy, truth, backing.width, backing.height, {
+      padding: Math.round(4 * backing.scale),
+    });
+    entry.scale = backing.scale;
+    paint(entry.canvas, entry.shape, backing.scale);
+  }
 }
 
-function paint(canvas: HTMLCanvasElement, shape: Thumbnail): void {
+/** The device-pixel size to draw a thumbnail canvas at. */
+function backingOf(canvas: HTMLCanvasElement) {
+  const rect = canvas.getBoundingClientRect();
+  return thumbnailBacking(rect, window.devicePixelRatio, thumbnailSize);
+}
+
+/** Paints a thumbnail computed `scale` device pixels per CSS pixel: lines and points keep
+ * their size in CSS pixels. */
+function paint(canvas: HTMLCanvasElement, shape: Thumbnail, scale: number): void {
   const ctx = canvas.getContext('2d');
   if (!ctx) return;
   const palette = currentPalette();
@@ -96,7 +145,7 @@ function paint(canvas: HTMLCanvasElement, shape: Thumbnail): void {
   ctx.fillRect(0, 0, shape.width, shape.height);
   if (shape.segments) {
     ctx.strokeStyle = palette.closed[0];
-    ctx.lineWidth = 1.25;
+    ctx.lineWidth = 1.25 * scale;
     ctx.beginPath();
     const s = shape.segments;
     for (let k = 0; k + 3 < s.length; k += 4) {
@@ -107,7 +156,10 @@ function paint(canvas: HTMLCanvasElement, shape: Thumbnail): void {
   }
   ctx.fillStyle = palette.point;
   const { pixels, width } = shape;
+  // A point is a dot of about 1.5 CSS pixels (one device pixel at the least).
+  const dot = Math.max(1, Math.round(1.5 * scale));
+  const back = Math.floor(dot / 2);
   for (let i = 0; i < pixels.length; ++i) {
-    if (pixels[i]) ctx.fillRect(i % width, Math.floor(i / width), 1, 1);
+    if (pixels[i]) ctx.fillRect((i % width) - back, Math.floor(i / width) - back, dot, dot);
   }
 }
