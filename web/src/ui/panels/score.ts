@@ -65,8 +65,10 @@ export class ScorePanel {
         count('missing'),
         count('extra'),
       ]),
-      el('span', { 'data-testid': 'score-precision', text: text.precision }),
-      el('span', { 'data-testid': 'score-recall', text: text.recall }),
+      // Between 641 and 1150 px these two give way (style.css), so that the panel keeps one
+      // row; the counts before them show the same, and the tooltip has them.
+      el('span', { class: 'score-rate', 'data-testid': 'score-precision', text: text.precision }),
+      el('span', { class: 'score-rate', 'data-testid': 'score-recall', text: text.recall }),
     ];
   }
 
