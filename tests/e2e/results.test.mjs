@@ -1,8 +1,16 @@
 // The results table: every algorithm on the current drawing with its figures and score,
-// following edits, a row click shows that algorithm, slow ones skipped on large inputs.
+// following edits, a row click shows that algorithm, slow ones skipped on large inputs; the
+// drawing refitted to the area the table leaves free and put back when it closes, and on
+// a phone the columns scroll sideways with the algorithm's name kept in view.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { openReadyPage, screenshot, useServerAndBrowser, waitForStats } from './harness.mjs';
+import {
+  matchingPixels,
+  openReadyPage,
+  screenshot,
+  useServerAndBrowser,
+  waitForStats,
+} from './harness.mjs';
 
 const app = useServerAndBrowser();
 
@@ -112,3 +120,137 @@ test('skips an algorithm that would take minutes on 100,000 points, with a note'
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** The canvas pixels of the points (the light theme's near-black), with the canvas's size
+ * in device pixels. */
+async function drawnPoints(page) {
+  const box = await matchingPixels(page, [[-1, -1, -1, -250]]);
+  const size = await page
+    .getByTestId('canvas')
+    .evaluate((c) => [
+      /** @type {HTMLCanvasElement} */ (c).width,
+      /** @type {HTMLCanvasElement} */ (c).height,
+    ]);
+  return { ...box, width: size[0], height: size[1] };
+}
+
+/** Whether every point is drawn inside the canvas, clear of its edges. */
+const inside = (p, margin = 8) =>
+  p.count > 0 &&
+  p.minX >= margin &&
+  p.minY >= margin &&
+  p.maxX <= p.width - 1 - margin &&
+  p.maxY <= p.height - 1 - margin;
+
+/** Polls drawnPoints until the predicate holds; returns the last reading. */
+async function waitForPoints(page, predicate, timeout = 10_000) {
+  const started = Date.now();
+  let last = await drawnPoints(page);
+  while (!predicate(last) && Date.now() - started < timeout) {
+    await page.waitForTimeout(100);
+    last = await drawnPoints(page);
+  }
+  return last;
+}
+
+for (const [name, viewport] of [
+  ['desktop', { width: 1366, height: 800 }],
+  ['phone', { width: 390, height: 844 }],
+]) {
+  test(`the table refits the drawing to the area it leaves, and puts it back on closing (${name})`, async () => {
+    const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
+      viewport,
+      hasTouch: name === 'phone',
+    });
+    const before = await waitForPoints(page, (p) => inside(p));
+    assert.ok(inside(before), JSON.stringify(before));
+    await page.getByTestId('results').click();
+    await page.getByTestId('results-table').waitFor({ state: 'visible' });
+    // The canvas gave the table its room, and the drawing was fitted to what is left:
+    // every point drawn, none under the table or cut at an edge.
+    const fitted = await waitForPoints(
+      page,
+      (p) => p.height < before.height && inside(p) && p.count > 0.8 * before.count,
+    );
+    assert.ok(fitted.height < before.height, `canvas ${fitted.height} of ${before.height}`);
+    assert.ok(inside(fitted), JSON.stringify(fitted));
+    assert.ok(fitted.count > 0.8 * before.count, `${fitted.count} of ${before.count} pixels`);
+    const [canvasBox, tableBox] = await Promise.all([
+      page.getByTestId('canvas').boundingBox(),
+      page.getByTestId('results-table').boundingBox(),
+    ]);
+    assert.ok(
+      canvasBox.y + canvasBox.height <= tableBox.y + 1,
+      JSON.stringify([canvasBox, tableBox]),
+    );
+    await screenshot(page, `results-table-refit-${name}`);
+
+    if (name === 'phone') {
+      // The columns scroll sideways inside the panel: its title and Close stay put, the
+      // algorithm's name stays in view, and Exact, F1 and Hausdorff come on screen.
+      await waitForRows(page);
+      const scroller = page.getByTestId('results-scroll');
+      const widths = await scroller.evaluate((e) => [e.scrollWidth, e.clientWidth]);
+      assert.ok(widths[0] > widths[1], `the table fits (${widths}): nothing to scroll`);
+      // Scrolled as far as it goes the last columns show; scrolled to Exact, the score's.
+      await scroller.evaluate((e) => (e.scrollLeft = e.scrollWidth));
+      await page.waitForTimeout(100);
+      const last = await page.evaluate(() => {
+        const heads = document.querySelectorAll('[data-testid="results-table"] th');
+        return heads[heads.length - 2].getBoundingClientRect().right;
+      });
+      assert.ok(last <= 390, `the last column ends at ${last}`);
+      await scroller.evaluate((e) => {
+        const heads = [...e.querySelectorAll('th')];
+        const exact = heads.find((h) => h.textContent === 'Exact');
+        e.scrollLeft += exact.getBoundingClientRect().left - heads[0].getBoundingClientRect().right;
+      });
+      await page.waitForTimeout(100);
+      const seen = await page.evaluate(() => {
+        const heads = [...document.querySelectorAll('[data-testid="results-table"] th')];
+        const box = (e) => e.getBoundingClientRect().toJSON();
+        const panel = document.querySelector('[data-testid="results-table"]');
+        return {
+          heads: Object.fromEntries(heads.map((h) => [h.textContent, box(h)])),
+          name: box(document.querySelector('[data-testid="results-row-auto"] td')),
+          close: box(document.querySelector('[data-testid="results-close"]')),
+          panelScrolls: panel.scrollWidth > panel.clientWidth + 1,
+        };
+      });
+      for (const column of ['Exact', 'F1', 'Hausdorff']) {
+        const h = seen.heads[column];
+        const clear = h.left >= seen.name.right - 1 && h.right <= 390;
+        assert.ok(clear, `${column}: ${JSON.stringify(h)}, name ${JSON.stringify(seen.name)}`);
+      }
+      assert.ok(seen.name.left >= 0 && seen.name.left < 20, JSON.stringify(seen.name));
+      assert.ok(seen.close.right <= 390 && seen.close.left >= 0, JSON.stringify(seen.close));
+      assert.equal(seen.panelScrolls, false);
+      assert.equal(
+        await page
+          .getByTestId('results-row-auto')
+          .evaluate((tr) => tr.querySelectorAll('td')[5].textContent),
+        '✓',
+      );
+      await screenshot(page, 'results-table-phone-scrolled');
+    }
+
+    // Closed: the view is as it was before the table opened.
+    await page.getByTestId('results-close').click();
+    const after = await waitForPoints(
+      page,
+      (p) =>
+        p.height === before.height &&
+        Math.abs(p.minX - before.minX) <= 2 &&
+        Math.abs(p.maxY - before.maxY) <= 2,
+    );
+    assert.deepEqual(
+      [after.width, after.height, after.minX, after.minY, after.maxX, after.maxY].map(Math.round),
+      [before.width, before.height, before.minX, before.minY, before.maxX, before.maxY].map(
+        Math.round,
+      ),
+    );
+    await screenshot(page, `results-table-closed-${name}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}

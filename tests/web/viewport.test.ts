@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { insidePolygon, layAlong, nearestPoint, pointsInside } from '../../web/src/input/geometry';
-import { boundsOf, Viewport } from '../../web/src/model/viewport';
+import { boundsOf, FreeAreaFit, Viewport } from '../../web/src/model/viewport';
 
 function view(): Viewport {
   const v = new Viewport();
@@ -112,6 +112,83 @@ describe('viewport, more', () => {
     expect(boundsOf(Float64Array.of(0, 0, 1, Infinity))).toBeNull();
     expect(boundsOf(Float64Array.of(0, -Infinity, 1, 1))).toBeNull();
     expect(boundsOf([3])).toBeNull();
+  });
+});
+
+describe('FreeAreaFit: the drawing fitted to what a panel leaves, and put back', () => {
+  const bounds = { minX: -1, minY: -1, maxX: 1, maxY: 1 };
+  /** A canvas of 800 x 600 showing the square zoomed in on its corner (the person's view). */
+  function setUp() {
+    const v = view();
+    v.scale = 500;
+    v.centerOn(1, 1);
+    const fit = new FreeAreaFit();
+    const seen = { fits: 0, restores: 0 };
+    const resize = (width: number, height: number) => {
+      const untouched = fit.untouched(v);
+      v.resize(width, height);
+      fit.resized(
+        v,
+        untouched,
+        () => (++seen.fits, v.fit(bounds)),
+        (view) => (++seen.restores, v.restore(view)),
+      );
+    };
+    return { v, fit, seen, resize };
+  }
+
+  it('fits the drawing into the smaller canvas, and restores the view on closing', () => {
+    const { v, fit, seen, resize } = setUp();
+    const before = v.describe();
+    fit.panel(true, v);
+    expect(fit.open).toBe(true);
+    resize(800, 300);
+    expect(seen.fits).toBe(1);
+    // The whole square shows in the 300 pixels left, with the margin.
+    expect(v.toScreenY(1)).toBeCloseTo(40);
+    expect(v.toScreenY(-1)).toBeCloseTo(260);
+    // The table grew a little: still fitted, the view being untouched.
+    resize(800, 280);
+    expect(seen.fits).toBe(2);
+    expect(v.toScreenY(-1)).toBeCloseTo(240);
+    fit.panel(false, v);
+    expect(fit.open).toBe(false);
+    resize(800, 600);
+    expect(seen.restores).toBe(1);
+    expect(v.describe()).toEqual(before);
+    // Later resizes are the window's own: nothing more happens.
+    resize(700, 600);
+    expect([seen.fits, seen.restores]).toEqual([2, 1]);
+  });
+
+  it('leaves a view the person moved while the panel was open', () => {
+    const { v, fit, seen, resize } = setUp();
+    fit.panel(true, v);
+    resize(800, 300);
+    v.pan(30, 0);
+    const moved = v.describe();
+    // A resize now keeps their view (no refit)...
+    resize(800, 290);
+    expect(seen.fits).toBe(1);
+    fit.panel(false, v);
+    resize(800, 600);
+    // ...and so does closing: the centre they chose stays.
+    expect(seen.restores).toBe(0);
+    expect(v.describe().cx).toBeCloseTo(moved.cx);
+    expect(v.describe().cy).toBeCloseTo(moved.cy);
+  });
+
+  it('reopened before the canvas resized, still puts back the view from before the first', () => {
+    const { v, fit, resize } = setUp();
+    const before = v.describe();
+    fit.panel(true, v);
+    resize(800, 300);
+    fit.panel(false, v);
+    fit.panel(true, v);
+    resize(800, 300);
+    fit.panel(false, v);
+    resize(800, 600);
+    expect(v.describe()).toEqual(before);
   });
 });
 

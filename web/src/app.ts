@@ -95,7 +95,9 @@ export class App implements CommandHost {
     this.help = new HelpOverlay(this.shortcutList);
     this.sharing = sharingFor(editor, client, showMessage);
     this.files = fileActionsFor(editor, this.view.canvas, showMessage);
-    this.results = new ResultsTableToggle(this.resultsPanel, client, editor);
+    this.results = new ResultsTableToggle(this.resultsPanel, client, editor, (open) =>
+      this.view.panelShown(open),
+    );
     const saved = new SavedDrawingsList(editor, client.algorithms);
     this.gallery.showSaved(saved.element, () => saved.refresh());
     saved.onPick = () => this.gallery.hide();

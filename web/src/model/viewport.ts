@@ -99,3 +99,70 @@ export function boundsOf(xy: ArrayLike<number>): Bounds | null {
   }
   return Number.isFinite(minX + maxX + minY + maxY) ? { minX, minY, maxX, maxY } : null;
 }
+
+export type ViewDescription = ReturnType<Viewport['describe']>;
+
+/**
+ * Keeps the drawing fitted to the part of the canvas a panel leaves free (the results
+ * table below it), and puts the view back as it was when the panel closes, unless the
+ * person moved the view meanwhile (then it stays theirs). The canvas's size changes after
+ * the panel opens or closes: `untouched` is asked before each resize of the viewport and
+ * `resized` after it.
+ */
+export class FreeAreaFit {
+  /** The view before the panel opened. */
+  private before: ViewDescription | null = null;
+  /** The view this fitted, while the panel is open. */
+  private fitted: ViewDescription | null = null;
+  private next: 'fit' | 'restore' | null = null;
+
+  /** Whether a panel that takes part of the canvas is open. */
+  get open(): boolean {
+    return this.fitted !== null || this.next === 'fit';
+  }
+
+  /** The panel opened (true) or closed (false); the canvas resizes next. */
+  panel(open: boolean, viewport: Viewport): void {
+    if (open) {
+      // Reopened before the canvas grew back: the view to go back to is still the first.
+      if (!this.open && this.next !== 'restore') this.before = viewport.describe();
+      this.next = 'fit';
+      return;
+    }
+    const back = this.before !== null && this.untouched(viewport);
+    this.next = back ? 'restore' : null;
+    if (!back) this.before = null;
+    this.fitted = null;
+  }
+
+  /** Whether the view is still the one fitted to the free area (ask before a resize). */
+  untouched(viewport: Viewport): boolean {
+    return this.fitted !== null && sameView(viewport.describe(), this.fitted);
+  }
+
+  /** After the viewport took the canvas's new size: fits the free area (on opening, and
+   * again while the view is untouched), or restores the view from before (on closing). */
+  resized(
+    viewport: Viewport,
+    wasUntouched: boolean,
+    fit: () => void,
+    restore: (view: ViewDescription) => void,
+  ): void {
+    if (this.next === 'fit' || (wasUntouched && this.fitted !== null)) {
+      this.next = null;
+      fit();
+      this.fitted = viewport.describe();
+    } else if (this.next === 'restore' && this.before) {
+      const view = this.before;
+      this.next = null;
+      this.before = null;
+      restore(view);
+    }
+  }
+}
+
+function sameView(a: ViewDescription, b: ViewDescription): boolean {
+  const close = (x: number, y: number) =>
+    Math.abs(x - y) <= 1e-9 * Math.max(1, Math.abs(x), Math.abs(y));
+  return close(a.cx, b.cx) && close(a.cy, b.cy) && close(a.span, b.span);
+}

@@ -1,13 +1,15 @@
 // The drawing area, the page's <main>: the main canvas with its renderer and tools, the
 // overlay for what follows the pointer, and compare mode's canvases and captions. It
-// draws at most one frame per animation frame and follows the canvas's size.
+// draws at most one frame per animation frame and follows the canvas's size; while a
+// panel below it (the results table) takes part of the page, the drawing is fitted to
+// what is left, and the view goes back when the panel closes.
 import type { AlgorithmInfo } from '../core/types';
 import type { CompareMode, Comparison } from '../editor/compare';
 import { ToolController, type ToolHost, type ToolId } from '../input/tools';
 import { Overlay, type StageMarks } from '../render/overlay';
 import { pickRenderer } from '../render/pickRenderer';
 import { takeFrameChanges, type Scene } from '../model/scene';
-import type { Viewport } from '../model/viewport';
+import { FreeAreaFit, type Viewport } from '../model/viewport';
 import type { SceneRenderer } from '../render/sceneRenderer';
 import { currentPalette } from '../render/theme';
 import { el } from './dom';
@@ -33,6 +35,8 @@ export interface DrawingEditor {
     close(): void;
   };
   fit(): void;
+  /** The view moved (the link and the autosave follow). */
+  viewChanged(): void;
 }
 
 export interface DrawingViewOptions {
@@ -54,6 +58,8 @@ export class DrawingView {
   private readonly tools: ToolController;
   /** The canvas is about to change width (split view on or off): fit once it has. */
   private fitAfterResize = false;
+  /** The drawing fitted to the area a panel leaves free (see FreeAreaFit). */
+  private readonly freeArea = new FreeAreaFit();
   private drawQueued = false;
   /** A pan, pinch or wheel zoom is moving the view (see SceneRenderer.draw). */
   private viewMoving = false;
@@ -120,6 +126,12 @@ export class DrawingView {
     if ((before === 'split') !== (mode === 'split')) this.fitAfterResize = true;
   }
 
+  /** A panel below the drawing opened or closed (the canvas resizes next): the drawing is
+   * fitted to the area left, and put back as it was on closing. */
+  panelShown(open: boolean): void {
+    this.freeArea.panel(open, this.editor.viewport);
+  }
+
   /** The view moves (true) or a pan or pinch ended (false); rests after a pause too. */
   private viewMotion(moving: boolean): void {
     if (this.viewRestTimer !== null) clearTimeout(this.viewRestTimer);
@@ -145,13 +157,24 @@ export class DrawingView {
   /** Matches the viewport and the backing stores to the canvas's size, then draws. */
   resize(): void {
     const rect = this.canvas.getBoundingClientRect();
-    this.editor.viewport.resize(rect.width, rect.height);
+    const viewport = this.editor.viewport;
+    const untouched = this.freeArea.untouched(viewport);
+    viewport.resize(rect.width, rect.height);
     this.renderer.resize(rect.width, rect.height);
     this.overlay.resize(rect.width, rect.height);
     if (this.fitAfterResize) {
       this.fitAfterResize = false;
       this.editor.fit();
     }
+    this.freeArea.resized(
+      viewport,
+      untouched,
+      () => this.editor.fit(),
+      (view) => {
+        viewport.restore(view);
+        this.editor.viewChanged();
+      },
+    );
     this.draw();
   }
 

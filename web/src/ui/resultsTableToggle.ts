@@ -16,10 +16,13 @@ export interface ResultsTableEditor {
 export class ResultsTableToggle {
   private open: { model: ResultsTableModel; stop: () => void } | null = null;
 
+  /** `onToggle` hears the table open (true) and close (false), e.g. to refit the drawing
+   * to the area the table leaves free. */
   constructor(
     private readonly panel: ResultsTablePanel,
     private readonly service: ReconstructionClient,
     private readonly editor: ResultsTableEditor,
+    private readonly onToggle: (open: boolean) => void = () => {},
   ) {
     panel.onPick = (id) => editor.choice.select(id);
     panel.onClose = () => this.toggle();
@@ -31,12 +34,14 @@ export class ResultsTableToggle {
       this.open.model.close();
       this.open = null;
       this.panel.hide();
+      this.onToggle(false);
       return;
     }
     const editor = this.editor;
     const model = new ResultsTableModel(this.service, editor.tableSource(), window);
     this.open = { model, stop: editor.watch(() => model.changed()) };
     this.panel.show(model);
+    this.onToggle(true);
     this.panel.setCurrent(editor.choice.algorithm);
     model.open();
   }
