@@ -1,8 +1,16 @@
 // The results table: every algorithm on the current drawing with its figures and score,
-// following edits, a row click shows that algorithm, slow ones skipped on large inputs.
+// following edits, a row click shows that algorithm, slow ones skipped on large inputs; the
+// drawing refitted to the area the table leaves free and put back when it closes, and on
+// a phone the columns scroll sideways with the algorithm's name kept in view.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { openReadyPage, screenshot, useServerAndBrowser, waitForStats } from './harness.mjs';
+import {
+  matchingPixels,
+  openReadyPage,
+  screenshot,
+  useServerAndBrowser,
+  waitForStats,
+} from './harness.mjs';
 
 const app = useServerAndBrowser();
 
@@ -38,7 +46,8 @@ async function waitForRows(page, predicate = () => true, timeout = 60_000) {
 }
 
 const row = (list, id) => list.find((r) => r.id === id);
-// Columns: algorithm, edges, curves, time, exact, F1, Hausdorff, topology, note.
+// Columns: algorithm, edges, curves, pieces and loops, time, exact, F1, Hausdorff, topology,
+// note.
 
 test('lists every algorithm with edges, curves, time and the score; a click shows one', async () => {
   const { context, page, errors } = await openReadyPage(app.browser, app.server.url);
@@ -53,15 +62,16 @@ test('lists every algorithm with edges, curves, time and the score; a click show
   );
   // The default example has a truth: auto reconstructs it exactly, the alpha shape not.
   const auto = row(list, 'auto');
-  assert.equal(auto.cells[4], '✓');
-  assert.equal(auto.cells[5], '1.000');
+  assert.equal(auto.cells[5], '✓');
+  assert.equal(auto.cells[6], '1.000');
   assert.match(auto.cells[2], /^1 closed, 1 open$/);
-  assert.match(auto.cells[3], /ms$/);
-  assert.match(auto.cells[7], /^✓ 2 pieces, 1 loop$/);
+  assert.match(auto.cells[3], /^2 pieces, 1 loop$/);
+  assert.match(auto.cells[4], /ms$/);
+  assert.equal(auto.cells[8], '✓');
   assert.ok(auto.current);
   const alpha = row(list, 'alpha');
-  assert.equal(alpha.cells[4], '✗');
-  assert.ok(Number(alpha.cells[5]) < 1);
+  assert.equal(alpha.cells[5], '✗');
+  assert.ok(Number(alpha.cells[6]) < 1);
   // The auto row's edges are what the status bar shows for it.
   const shown = await waitForStats(page, (s) => / edges? /.test(s));
   assert.equal(`${auto.cells[1]} edges`, shown.match(/([\d,]+) edges/)[0]);
@@ -82,9 +92,9 @@ test('follows the drawing: an added point makes the rows stale, then recomputed'
   const box = await page.getByTestId('canvas').boundingBox();
   await page.mouse.click(box.x + 20, box.y + 20);
   // Once points are added the truth no longer applies: no score columns.
-  const after = await waitForRows(page, (l) => row(l, 'auto').cells[4] === '—');
+  const after = await waitForRows(page, (l) => row(l, 'auto').cells[5] === '—');
   assert.notEqual(row(after, 'cncur').cells[1], '');
-  assert.equal(row(after, 'cncur').cells[5], '—');
+  assert.equal(row(after, 'cncur').cells[6], '—');
   assert.ok(before.length === after.length);
   // Closing the table stops it following the drawing.
   await page.getByTestId('results-close').click();
@@ -101,7 +111,7 @@ test('skips an algorithm that would take minutes on 100,000 points, with a note'
   const list = await waitForRows(page, () => true, 120_000);
   const otr = row(list, 'otr');
   assert.equal(otr.state, 'skipped');
-  assert.match(otr.cells[8], /skipped: about .* on 100,000 points/);
+  assert.match(otr.cells[9], /skipped: about .* on 100,000 points/);
   assert.ok(await page.getByTestId('results-run-otr').isVisible());
   // The fast ones ran on every point.
   assert.equal(row(list, 'auto').state, 'done');
@@ -110,3 +120,137 @@ test('skips an algorithm that would take minutes on 100,000 points, with a note'
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** The canvas pixels of the points (the light theme's near-black), with the canvas's size
+ * in device pixels. */
+async function drawnPoints(page) {
+  const box = await matchingPixels(page, [[-1, -1, -1, -250]]);
+  const size = await page
+    .getByTestId('canvas')
+    .evaluate((c) => [
+      /** @type {HTMLCanvasElement} */ (c).width,
+      /** @type {HTMLCanvasElement} */ (c).height,
+    ]);
+  return { ...box, width: size[0], height: size[1] };
+}
+
+/** Whether every point is drawn inside the canvas, clear of its edges. */
+const inside = (p, margin = 8) =>
+  p.count > 0 &&
+  p.minX >= margin &&
+  p.minY >= margin &&
+  p.maxX <= p.width - 1 - margin &&
+  p.maxY <= p.height - 1 - margin;
+
+/** Polls drawnPoints until the predicate holds; returns the last reading. */
+async function waitForPoints(page, predicate, timeout = 10_000) {
+  const started = Date.now();
+  let last = await drawnPoints(page);
+  while (!predicate(last) && Date.now() - started < timeout) {
+    await page.waitForTimeout(100);
+    last = await drawnPoints(page);
+  }
+  return last;
+}
+
+for (const [name, viewport] of [
+  ['desktop', { width: 1366, height: 800 }],
+  ['phone', { width: 390, height: 844 }],
+]) {
+  test(`the table refits the drawing to the area it leaves, and puts it back on closing (${name})`, async () => {
+    const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
+      viewport,
+      hasTouch: name === 'phone',
+    });
+    const before = await waitForPoints(page, (p) => inside(p));
+    assert.ok(inside(before), JSON.stringify(before));
+    await page.getByTestId('results').click();
+    await page.getByTestId('results-table').waitFor({ state: 'visible' });
+    // The canvas gave the table its room, and the drawing was fitted to what is left:
+    // every point drawn, none under the table or cut at an edge.
+    const fitted = await waitForPoints(
+      page,
+      (p) => p.height < before.height && inside(p) && p.count > 0.8 * before.count,
+    );
+    assert.ok(fitted.height < before.height, `canvas ${fitted.height} of ${before.height}`);
+    assert.ok(inside(fitted), JSON.stringify(fitted));
+    assert.ok(fitted.count > 0.8 * before.count, `${fitted.count} of ${before.count} pixels`);
+    const [canvasBox, tableBox] = await Promise.all([
+      page.getByTestId('canvas').boundingBox(),
+      page.getByTestId('results-table').boundingBox(),
+    ]);
+    assert.ok(
+      canvasBox.y + canvasBox.height <= tableBox.y + 1,
+      JSON.stringify([canvasBox, tableBox]),
+    );
+    await screenshot(page, `results-table-refit-${name}`);
+
+    if (name === 'phone') {
+      // The columns scroll sideways inside the panel: its title and Close stay put, the
+      // algorithm's name stays in view, and Exact, F1 and Hausdorff come on screen.
+      await waitForRows(page);
+      const scroller = page.getByTestId('results-scroll');
+      const widths = await scroller.evaluate((e) => [e.scrollWidth, e.clientWidth]);
+      assert.ok(widths[0] > widths[1], `the table fits (${widths}): nothing to scroll`);
+      // Scrolled as far as it goes the last columns show; scrolled to Exact, the score's.
+      await scroller.evaluate((e) => (e.scrollLeft = e.scrollWidth));
+      await page.waitForTimeout(100);
+      const last = await page.evaluate(() => {
+        const heads = document.querySelectorAll('[data-testid="results-table"] th');
+        return heads[heads.length - 2].getBoundingClientRect().right;
+      });
+      assert.ok(last <= 390, `the last column ends at ${last}`);
+      await scroller.evaluate((e) => {
+        const heads = [...e.querySelectorAll('th')];
+        const exact = heads.find((h) => h.textContent === 'Exact');
+        e.scrollLeft += exact.getBoundingClientRect().left - heads[0].getBoundingClientRect().right;
+      });
+      await page.waitForTimeout(100);
+      const seen = await page.evaluate(() => {
+        const heads = [...document.querySelectorAll('[data-testid="results-table"] th')];
+        const box = (e) => e.getBoundingClientRect().toJSON();
+        const panel = document.querySelector('[data-testid="results-table"]');
+        return {
+          heads: Object.fromEntries(heads.map((h) => [h.textContent, box(h)])),
+          name: box(document.querySelector('[data-testid="results-row-auto"] td')),
+          close: box(document.querySelector('[data-testid="results-close"]')),
+          panelScrolls: panel.scrollWidth > panel.clientWidth + 1,
+        };
+      });
+      for (const column of ['Exact', 'F1', 'Hausdorff']) {
+        const h = seen.heads[column];
+        const clear = h.left >= seen.name.right - 1 && h.right <= 390;
+        assert.ok(clear, `${column}: ${JSON.stringify(h)}, name ${JSON.stringify(seen.name)}`);
+      }
+      assert.ok(seen.name.left >= 0 && seen.name.left < 20, JSON.stringify(seen.name));
+      assert.ok(seen.close.right <= 390 && seen.close.left >= 0, JSON.stringify(seen.close));
+      assert.equal(seen.panelScrolls, false);
+      assert.equal(
+        await page
+          .getByTestId('results-row-auto')
+          .evaluate((tr) => tr.querySelectorAll('td')[5].textContent),
+        '✓',
+      );
+      await screenshot(page, 'results-table-phone-scrolled');
+    }
+
+    // Closed: the view is as it was before the table opened.
+    await page.getByTestId('results-close').click();
+    const after = await waitForPoints(
+      page,
+      (p) =>
+        p.height === before.height &&
+        Math.abs(p.minX - before.minX) <= 2 &&
+        Math.abs(p.maxY - before.maxY) <= 2,
+    );
+    assert.deepEqual(
+      [after.width, after.height, after.minX, after.minY, after.maxX, after.maxY].map(Math.round),
+      [before.width, before.height, before.minX, before.minY, before.maxX, before.maxY].map(
+        Math.round,
+      ),
+    );
+    await screenshot(page, `results-table-closed-${name}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}
