@@ -244,6 +244,10 @@ TEST(PointIo, BadJsonPointsAreRefusedWithTheLine) {
   EXPECT_EQ(parseFailure("{\"points\": []} 1 2").second, "text after the JSON object");
   EXPECT_EQ(parseFailure("{\"points\": [[1, 2]").second,
             "expected ',' or ']' in \"points\" in the JSON");
+  // A document cut short is wrong on its last line, not on one past the input.
+  EXPECT_EQ(parseFailure("{\"points\": [[1, 2]").first, 1u);
+  EXPECT_EQ(parseFailure("{\"points\":\n[[1, 2]\n").first, 2u);
+  EXPECT_EQ(parseFailure("{\"a\": [1,").first, 1u);
   EXPECT_EQ(parseFailure("{\"a\": " + std::string(100, '[')).second,
             "nested deeper than 64 levels");
   // A document on one line longer than a text line may be (as the CLI writes its own).

@@ -283,7 +283,10 @@ void readPointLine(ParsedPoints& out, const std::string& line, std::size_t lineN
 class JsonPoints {
  public:
   JsonPoints(const std::string& text, std::size_t firstLine)
-      : text_(text), firstLine_(firstLine), line_(firstLine) {}
+      : text_(text),
+        firstLine_(firstLine),
+        lastLine_(firstLine + std::count(text.begin(), text.end(), '\n') - 1),
+        line_(firstLine) {}
 
   ParsedPoints parse() {
     ParsedPoints out;
@@ -325,7 +328,11 @@ class JsonPoints {
  private:
   static constexpr int kMaxDepth = 64;
 
-  [[noreturn]] void fail(const std::string& message) const { throw ParseError(message, line_); }
+  // A scan that ran off the end stands past the '\n' that ends the last line: the error
+  // is on the last line.
+  [[noreturn]] void fail(const std::string& message) const {
+    throw ParseError(message, std::min(line_, lastLine_));
+  }
 
   char peek() const { return at_ < text_.size() ? text_[at_] : '\0'; }
 
@@ -448,6 +455,7 @@ class JsonPoints {
 
   const std::string& text_;
   std::size_t firstLine_;
+  std::size_t lastLine_;
   std::size_t at_ = 0;
   std::size_t line_;
 };
