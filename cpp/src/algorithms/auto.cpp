@@ -22,6 +22,7 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include "algorithms/algorithm.hpp"
+#include "algorithms/crossings.hpp"
 #include "algorithms/noisy_order.hpp"
 #include "algorithms/sig/sig_graph.hpp"
 #include "algorithms/stray_points.hpp"
@@ -39,30 +40,30 @@ constexpr double kNoisyReach = 2.0;
 // at least seven.
 constexpr std::uint32_t kMinLoopSamples = 7;
 
-// A pass through a vertex is straight enough to be one curve when the angle there is at
-// least 150 degrees (a turn of 30 at most): a curve sampled densely enough for the clean
-// rule turns far less per sample.
-constexpr double kStraightCos = -0.8660254037844386;  // cos(150 degrees)
-
 // A loop's two ends are one curve's when each end's last edge turns by at most 60 degrees
 // into the gap: a curve sampled at epsilon < 1/2 turns by at most 2 arcsin(epsilon) = 60
 // degrees from one chord to the next.
 constexpr double kLoopEndCos = -0.5;  // cos(120 degrees)
 
-// The cosine of the angle at v between the directions to p and q (-1: straight through).
-double cosineAt(const Point& v, const Point& p, const Point& q) {
-  const double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
-  return (ux * wx + uy * wy) / std::sqrt((ux * ux + uy * uy) * (wx * wx + wy * wy));
-}
+using crossing::Adjacency;
+using crossing::cosineAt;
+using crossing::kStraightCos;
 
 // The graph's neighbours of each vertex, built once from the clean rule's edges and kept
 // up to date by the repairs that change them.
-using Adjacency = std::vector<std::vector<std::uint32_t>>;
-
 Adjacency adjacency(std::size_t n, const std::vector<Edge>& edges) {
   Adjacency nbr(n);
   for (const auto& [a, b] : edges) nbr[a].push_back(b), nbr[b].push_back(a);
   return nbr;
+}
+
+// The edges of an adjacency, each once, in vertex order.
+std::vector<Edge> edgesOf(const Adjacency& nbr) {
+  std::vector<Edge> edges;
+  for (std::uint32_t v = 0; v < nbr.size(); ++v)
+    for (const std::uint32_t w : nbr[v])
+      if (v < w) edges.emplace_back(v, w);
+  return edges;
 }
 
 // Two curves crossing at a shared sample x: the SIG keeps every short edge around x, and
@@ -162,10 +163,7 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
     ++joined;
   }
   if (joined == 0) return 0;
-  edges.clear();
-  for (std::uint32_t v = 0; v < n; ++v)
-    for (const std::uint32_t w : nbr[v])
-      if (v < w) edges.emplace_back(v, w);
+  edges = edgesOf(nbr);
   return joined;
 }
 
@@ -320,6 +318,8 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
     for (const std::uint32_t v : region) noisy[v] = 1;
     Adjacency nbr = adjacency(g.vertexCount(), out.edges);
     const std::size_t crossings = joinCrossings(g, noisy, nbr, out.edges);
+    const std::size_t between = crossing::crossBetweenSamples(g, noisy, nbr);
+    if (between > 0) out.edges = edgesOf(nbr);
     const std::size_t gaps = closeStraightGaps(g, noisy, nbr, out.edges);
     if (stages)
       stages->record("repairs",
