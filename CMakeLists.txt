@@ -91,7 +91,7 @@ if(EMSCRIPTEN)
   # conversions) is compiled for size, and the link optimises for size (-Oz: binaryen's
   # passes; the C++ is still -O3). So are SIG-connect2D (there to compare with; 47 against
   # 49 ms at 2e4 points), Crust, NN-Crust, and the linear passes of polyline extraction,
-  # validation and the Delaunay-edges call. The link at -Oz rather than -Os saved 5 KB and
+  # validation, the Delaunay-edges call and auto's crossings between samples. The link at -Oz rather than -Os saved 5 KB and
   # costs about 5% (CNCUR and auto at 1e5 in Node) and 27% on OTR. The stray-point rule is
   # -O1: at -Os or -Oz, auto on 1e5 curve samples with 5% strays took 1.2 to 1.9 times as
   # long as on the curve alone, at -O1 0.75 times (0.4 KB more than -Os).
@@ -103,7 +103,7 @@ if(EMSCRIPTEN)
     ${RECURVE_SRC}/algorithms/sig/sig_connect2d.cpp ${RECURVE_SRC}/algorithms/sig/region.cpp
     ${RECURVE_SRC}/algorithms/crust.cpp ${RECURVE_SRC}/algorithms/nn_crust.cpp
     ${RECURVE_SRC}/core/polylines.cpp ${RECURVE_SRC}/core/delaunay_edges.cpp
-    ${RECURVE_SRC}/core/validation.cpp
+    ${RECURVE_SRC}/core/validation.cpp ${RECURVE_SRC}/algorithms/crossings.cpp
     PROPERTIES COMPILE_OPTIONS -Oz)
   set_source_files_properties(${RECURVE_SRC}/algorithms/stray_points.cpp PROPERTIES COMPILE_OPTIONS -O1)
   add_executable(recurve_wasm ${RECURVE_WASM_SOURCES})

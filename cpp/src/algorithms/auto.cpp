@@ -312,14 +312,20 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
   AlgorithmOutput out;
   const sig::Lengths lengths = sig::measure(g);
   out.edges = sig::initialGraph(g, lengths, kCleanReach, stages).edges(g);
+  std::size_t between = 0;
+  if (g.dimension == 2) {
+    Adjacency nbr = adjacency(g.vertexCount(), out.edges);
+    between = crossing::crossBetweenSamples(g, std::vector<char>(g.vertexCount(), 0), nbr);
+    if (between > 0) out.edges = edgesOf(nbr);
+  }
   const std::vector<std::uint32_t> region = noisyRegion(g, lengths, out.edges, mode);
   if (g.dimension == 2) {
     std::vector<char> noisy(g.vertexCount(), 0);
     for (const std::uint32_t v : region) noisy[v] = 1;
     Adjacency nbr = adjacency(g.vertexCount(), out.edges);
     const std::size_t crossings = joinCrossings(g, noisy, nbr, out.edges);
-    const std::size_t between = crossing::crossBetweenSamples(g, noisy, nbr);
-    if (between > 0) out.edges = edgesOf(nbr);
+    const std::size_t after = crossing::crossBetweenSamples(g, noisy, nbr);
+    if (after > 0) out.edges = edgesOf(nbr);
     const std::size_t gaps = closeStraightGaps(g, noisy, nbr, out.edges);
     if (stages)
       stages->record("repairs",

@@ -22,6 +22,11 @@ bool properlyCross(const Point& a, const Point& b, const Point& c, const Point& 
          b2 != CGAL::COLLINEAR && a2 != b2;
 }
 
+// The most samples a zone may have to be rejoined. Two branches crossing at an angle theta
+// run within a spacing of each other for about 2 / sin(theta) samples each, so 64 takes
+// crossings down to about 4 degrees; a zone larger than that is left as it is.
+constexpr std::size_t kMaxZone = 64;
+
 class Repair {
  public:
   Repair(const DelaunayGraph& g, const std::vector<char>& skip, Adjacency& nbr)
@@ -57,39 +62,80 @@ class Repair {
     return true;
   }
 
-  // Edge p-q and another r-s become p-r and q-s; see crossBetweenSamples.
-  bool swapAt(std::uint32_t p) {
-    if (!inPass(p)) return false;
+  // Whether v is a sample where the clean rule's curve does not run on straight: a pass
+  // that turns by more than 30 degrees, or three or more edges. Without roots, as it runs
+  // on every vertex.
+  bool isBent(std::uint32_t v) const {
+    if (skip_[v] || nbr_[v].size() < 2) return false;
+    if (nbr_[v].size() > 2) return true;
+    const Point &o = at(v), &p = at(nbr_[v][0]), &q = at(nbr_[v][1]);
+    const double ux = p.x - o.x, uy = p.y - o.y, wx = q.x - o.x, wy = q.y - o.y;
+    const double dot = ux * wx + uy * wy;
+    return dot >= 0 ||
+           dot * dot < kStraightCos * kStraightCos * (ux * ux + uy * uy) * (wx * wx + wy * wy);
+  }
+
+  // Rejoins the samples of one zone (see crossBetweenSamples), given in lexicographic
+  // order: drops the edges between them and joins them again, straightest join first, each
+  // join running straight on from the edge its ends keep. Keeps the new joins only where
+  // every sample of the zone ends with a straight pass and two of the new edges cross;
+  // otherwise puts the old edges back. Returns whether it kept them.
+  bool rejoin(const std::vector<std::uint32_t>& zone, const std::vector<std::uint32_t>& zoneOf,
+              std::uint32_t id) {
+    std::vector<Edge> old;
+    for (const std::uint32_t v : zone)
+      for (const std::uint32_t w : nbr_[v])
+        if (zoneOf[w] == id && v < w) old.emplace_back(v, w);
+    for (const auto& [v, w] : old) unlink(v, w);
+    std::vector<Edge> made;
+    // The join of u (an end) to w that is straightest at its worse end, ties to the
+    // lexicographically first.
     double best = kStraightCos;
-    std::array<std::uint32_t, 4> chosen{kNone, kNone, kNone, kNone};
-    for (const std::uint32_t q : nbr_[p]) {
-      if (!inPass(q)) continue;
-      const std::uint32_t pBack = other(p, q), qBack = other(q, p);
-      const double oldP = cos(p, pBack, q), oldQ = cos(q, qBack, p);
-      for (const std::uint32_t near : {p, q})
-        for (std::uint32_t i = g_.adjOffset[near]; i < g_.adjOffset[near + 1]; ++i) {
-          const std::uint32_t r = g_.adj[i];
-          if (r == p || r == q || r == pBack || !inPass(r) || linked(p, r)) continue;
-          for (const std::uint32_t s : nbr_[r]) {
-            if (s == p || s == q || s == qBack || !inPass(s) || linked(q, s)) continue;
-            const std::uint32_t rBack = other(r, s), sBack = other(s, r);
-            if (rBack == p || sBack == q) continue;
-            const double newP = cos(p, pBack, r), newR = cos(r, rBack, p);
-            const double newQ = cos(q, qBack, s), newS = cos(s, sBack, q);
-            const double worst = std::max({newP, newR, newQ, newS});
-            if (worst > best || newP >= oldP || newQ >= oldQ || newR >= cos(r, rBack, s) ||
-                newS >= cos(s, sBack, r))
-              continue;
-            if (!oneStep(p, pBack, r, rBack) || !oneStep(q, qBack, s, sBack)) continue;
-            if (!properlyCross(at(p), at(r), at(q), at(s))) continue;
-            best = worst, chosen = {p, q, r, s};
-          }
+    Edge chosen{kNone, kNone};
+    auto consider = [&](std::uint32_t u, std::uint32_t w) {
+      if (w == u || zoneOf[w] != id || nbr_[w].size() > 1 || linked(u, w)) return;
+      const std::uint32_t back = nbr_[u][0];
+      double worst = cos(u, back, w);
+      if (nbr_[w].size() == 1) {
+        const std::uint32_t wBack = nbr_[w][0];
+        worst = std::max(worst, cos(w, wBack, u));
+        if (!oneStep(u, back, w, wBack)) return;
+      } else if (!oneStep(u, back, w, w)) {  // w has no edge: u's alone gives the spacing
+        return;
+      }
+      const Edge e{std::min(u, w), std::max(u, w)};
+      if (worst > best) return;
+      if (worst == best && chosen.first != kNone && !lexicographicallyFirst(e, chosen)) return;
+      best = worst, chosen = e;
+    };
+    for (;;) {
+      best = kStraightCos, chosen = {kNone, kNone};
+      for (const std::uint32_t u : zone) {
+        if (nbr_[u].size() != 1) continue;  // only ends with a direction lead a join
+        // The Delaunay neighbours of u and theirs: a step across a crossing may have the
+        // other branch's sample between its ends.
+        for (std::uint32_t i = g_.adjOffset[u]; i < g_.adjOffset[u + 1]; ++i) {
+          const std::uint32_t a = g_.adj[i];
+          consider(u, a);
+          for (std::uint32_t j = g_.adjOffset[a]; j < g_.adjOffset[a + 1]; ++j)
+            consider(u, g_.adj[j]);
         }
+      }
+      if (chosen.first == kNone) break;
+      link(chosen.first, chosen.second);
+      made.push_back(chosen);
     }
-    if (chosen[0] == kNone) return false;
-    const auto [a, b, c, d] = chosen;
-    unlink(a, b), unlink(c, d), link(a, c), link(b, d);
-    return true;
+    bool straight = true;
+    for (const std::uint32_t v : zone) straight &= nbr_[v].size() == 2 && !isBent(v);
+    bool crossed = false;
+    for (std::size_t i = 0; straight && !crossed && i < made.size(); ++i)
+      for (std::size_t j = i + 1; !crossed && j < made.size(); ++j)
+        crossed = properlyCross(at(made[i].first), at(made[i].second), at(made[j].first),
+                                at(made[j].second));
+    if (straight && crossed) return true;
+    for (const auto& [v, w] : made) unlink(v, w);
+    for (const auto& [v, w] : old) link(v, w);
+    return false;
   }
 
  private:
@@ -110,17 +156,24 @@ class Repair {
   bool linked(std::uint32_t u, std::uint32_t v) const {
     return std::find(nbr_[u].begin(), nbr_[u].end(), v) != nbr_[u].end();
   }
+  bool lexicographicallyFirst(const Edge& e, const Edge& f) const {
+    const bool eFirst = pointLess(at(e.first), at(e.second));
+    const Point &e0 = at(eFirst ? e.first : e.second), &e1 = at(eFirst ? e.second : e.first);
+    const bool fFirst = pointLess(at(f.first), at(f.second));
+    const Point &f0 = at(fFirst ? f.first : f.second), &f1 = at(fFirst ? f.second : f.first);
+    return pointLess(e0, f0) || (!pointLess(f0, e0) && pointLess(e1, f1));
+  }
   void link(std::uint32_t u, std::uint32_t v) { nbr_[u].push_back(v), nbr_[v].push_back(u); }
   void unlink(std::uint32_t u, std::uint32_t v) {
     nbr_[u].erase(std::find(nbr_[u].begin(), nbr_[u].end(), v));
     nbr_[v].erase(std::find(nbr_[v].begin(), nbr_[v].end(), u));
   }
   // Whether u-v is one step along a curve whose samples before u and after v are uBack and
-  // vBack: closer to one spacing there than to two (on a log scale, the midpoint is the
-  // square root of two), so that it does not span a sample of its own curve.
+  // vBack (v itself when v has none): closer to one spacing there than to two (on a log scale, the
+  // midpoint is the square root of two), so that it does not span a sample of its own curve.
   bool oneStep(std::uint32_t u, std::uint32_t uBack, std::uint32_t v, std::uint32_t vBack) const {
     const double step = length(u, v);
-    return step * step < 2 * length(u, uBack) * length(v, vBack);
+    return step * step < 2 * length(u, uBack) * (vBack == v ? length(u, uBack) : length(v, vBack));
   }
 
   const DelaunayGraph& g_;
@@ -133,14 +186,49 @@ class Repair {
 std::size_t crossBetweenSamples(const DelaunayGraph& g, const std::vector<char>& skip,
                                 Adjacency& nbr) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
   Repair repair(g, skip, nbr);
+  // Each repair looks only at the vertices that can take part in it, and visits them in
+  // lexicographic order; finding them is one cheap pass over all vertices.
+  auto inOrder = [&](std::vector<std::uint32_t>& vertices) {
+    std::sort(vertices.begin(), vertices.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return pointLess(g.points[a], g.points[b]);
+    });
+    return vertices;
+  };
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!skip[v] && nbr[v].size() == 4) candidates.push_back(v);
   std::size_t made = 0;
-  for (const std::uint32_t x : order) made += repair.unthread(x);
-  for (const std::uint32_t p : order) made += repair.swapAt(p);
+  for (const std::uint32_t x : inOrder(candidates)) made += repair.unthread(x);
+  // Zones: the bent samples and their neighbours, joined by Delaunay edges (the two bent
+  // curves at a crossing need not touch).
+  std::vector<char> inZone(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (repair.isBent(v)) {
+      inZone[v] = 1;
+      for (const std::uint32_t w : nbr[v]) inZone[w] |= !skip[w];
+    }
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> zoneOf(n, none);
+  std::vector<std::uint32_t> zone, stack;
+  candidates.clear();
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (inZone[v]) candidates.push_back(v);
+  std::uint32_t id = 0;
+  for (const std::uint32_t start : inOrder(candidates)) {
+    if (zoneOf[start] != none) continue;
+    zone.clear(), stack.assign(1, start), zoneOf[start] = id;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back(), zone.push_back(v);
+      for (std::uint32_t i = g.adjOffset[v]; i < g.adjOffset[v + 1]; ++i)
+        if (const std::uint32_t w = g.adj[i]; inZone[w] && zoneOf[w] == none)
+          zoneOf[w] = id, stack.push_back(w);
+    }
+    if (zone.size() >= 4 && zone.size() <= kMaxZone)
+      made += repair.rejoin(inOrder(zone), zoneOf, id);
+    ++id;
+  }
   return made;
 }
 
