@@ -30,7 +30,7 @@ constexpr std::size_t kMaxZone = 64;
 class Repair {
  public:
   Repair(const DelaunayGraph& g, const std::vector<char>& skip, Adjacency& nbr)
-      : g_(g), skip_(skip), nbr_(nbr) {}
+      : g_(g), skip_(skip), nbr_(nbr), slot_(g.vertexCount(), 0) {}
 
   // x's neighbours p and q join each other instead of x; see crossBetweenSamples.
   bool unthread(std::uint32_t x) {
@@ -77,16 +77,84 @@ class Repair {
 
   // Rejoins the samples of one zone (see crossBetweenSamples), given in lexicographic
   // order: drops the edges between them and joins them again, straightest join first, each
-  // join running straight on from the edge its ends keep. Keeps the new joins only where
-  // every sample of the zone ends with a straight pass and two of the new edges cross;
-  // otherwise puts the old edges back. Returns whether it kept them.
-  bool rejoin(const std::vector<std::uint32_t>& zone, const std::vector<std::uint32_t>& zoneOf,
-              std::uint32_t id) {
+  // join running straight on, one step, from the edge its ends keep; then puts back the old
+  // edges whose ends are both still short of theirs (a true corner in the zone keeps its
+  // edges). The zone's parts (joined by old or new edges) are judged apart: a part keeps
+  // its new edges where two of its new joins cross, none of its samples is left with fewer
+  // edges than it had (or two), and each sample whose edges changed runs straight through;
+  // otherwise it gets its old edges back. Returns how many parts kept new edges.
+  std::size_t rejoin(const std::vector<std::uint32_t>& zone,
+                     const std::vector<std::uint32_t>& zoneOf, std::uint32_t id) {
+    for (std::uint32_t i = 0; i < zone.size(); ++i) slot_[zone[i]] = i;
     std::vector<Edge> old;
     for (const std::uint32_t v : zone)
       for (const std::uint32_t w : nbr_[v])
         if (zoneOf[w] == id && v < w) old.emplace_back(v, w);
+    std::vector<std::vector<std::uint32_t>> before;
+    for (const std::uint32_t v : zone) before.push_back(sorted(nbr_[v]));
     for (const auto& [v, w] : old) unlink(v, w);
+    const std::vector<Edge> made = joinStraight(zone, zoneOf, id);
+    for (const auto& [v, w] : old)
+      if (!linked(v, w) && nbr_[v].size() < before[slot_[v]].size() &&
+          nbr_[w].size() < before[slot_[w]].size())
+        link(v, w);
+    // The parts, and whether each is kept.
+    std::vector<std::uint32_t> part(zone.size());
+    std::iota(part.begin(), part.end(), 0u);
+    auto find = [&](std::uint32_t i) {
+      while (part[i] != i) i = part[i] = part[part[i]];
+      return i;
+    };
+    for (const std::vector<Edge>* edges : std::array<const std::vector<Edge>*, 2>{&old, &made})
+      for (const auto& [v, w] : *edges) part[find(slot_[v])] = find(slot_[w]);
+    std::vector<char> fits(zone.size(), 1), crossed(zone.size(), 0);
+    for (std::uint32_t i = 0; i < zone.size(); ++i) {
+      const std::uint32_t v = zone[i];
+      const bool changed = sorted(nbr_[v]) != before[i];
+      if (nbr_[v].size() < std::min<std::size_t>(before[i].size(), 2) ||
+          (changed && (nbr_[v].size() != 2 || isBent(v))))
+        fits[find(i)] = 0;
+    }
+    for (std::size_t i = 0; i < made.size(); ++i)
+      for (std::size_t j = i + 1; j < made.size(); ++j)
+        if (properlyCross(at(made[i].first), at(made[i].second), at(made[j].first),
+                          at(made[j].second)))
+          crossed[find(slot_[made[i].first])] = 1;
+    std::size_t kept = 0;
+    for (std::uint32_t i = 0; i < zone.size(); ++i) {
+      const std::uint32_t root = find(i);
+      if (fits[root] && crossed[root]) {
+        kept += root == i;
+        continue;
+      }
+      // Back to its old edges: those to the rest of its part are dropped from both ends
+      // (the part is the same for both), so each vertex just takes its old list back.
+      nbr_[zone[i]] = before[i];
+    }
+    return kept;
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  const Point& at(std::uint32_t v) const { return g_.points[v]; }
+  double cos(std::uint32_t v, std::uint32_t p, std::uint32_t q) const {
+    return cosineAt(at(v), at(p), at(q));
+  }
+  double length(std::uint32_t u, std::uint32_t v) const {
+    return std::sqrt(squaredDistance(at(u), at(v)));
+  }
+  // A sample inside a curve: two edges, outside `skip`.
+  bool inPass(std::uint32_t v) const { return !skip_[v] && nbr_[v].size() == 2; }
+  std::uint32_t other(std::uint32_t v, std::uint32_t w) const {
+    return nbr_[v][0] == w ? nbr_[v][1] : nbr_[v][0];
+  }
+  bool linked(std::uint32_t u, std::uint32_t v) const {
+    return std::find(nbr_[u].begin(), nbr_[u].end(), v) != nbr_[u].end();
+  }
+  // The greedy joins of rejoin, made in nbr_ and returned.
+  std::vector<Edge> joinStraight(const std::vector<std::uint32_t>& zone,
+                                 const std::vector<std::uint32_t>& zoneOf, std::uint32_t id) {
     std::vector<Edge> made;
     // The join of u (an end) to w that is straightest at its worse end, ties to the
     // lexicographically first.
@@ -121,40 +189,15 @@ class Repair {
             consider(u, g_.adj[j]);
         }
       }
-      if (chosen.first == kNone) break;
+      if (chosen.first == kNone) return made;
       link(chosen.first, chosen.second);
       made.push_back(chosen);
     }
-    bool straight = true;
-    for (const std::uint32_t v : zone) straight &= nbr_[v].size() == 2 && !isBent(v);
-    bool crossed = false;
-    for (std::size_t i = 0; straight && !crossed && i < made.size(); ++i)
-      for (std::size_t j = i + 1; !crossed && j < made.size(); ++j)
-        crossed = properlyCross(at(made[i].first), at(made[i].second), at(made[j].first),
-                                at(made[j].second));
-    if (straight && crossed) return true;
-    for (const auto& [v, w] : made) unlink(v, w);
-    for (const auto& [v, w] : old) link(v, w);
-    return false;
   }
 
- private:
-  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-
-  const Point& at(std::uint32_t v) const { return g_.points[v]; }
-  double cos(std::uint32_t v, std::uint32_t p, std::uint32_t q) const {
-    return cosineAt(at(v), at(p), at(q));
-  }
-  double length(std::uint32_t u, std::uint32_t v) const {
-    return std::sqrt(squaredDistance(at(u), at(v)));
-  }
-  // A sample inside a curve: two edges, outside `skip`.
-  bool inPass(std::uint32_t v) const { return !skip_[v] && nbr_[v].size() == 2; }
-  std::uint32_t other(std::uint32_t v, std::uint32_t w) const {
-    return nbr_[v][0] == w ? nbr_[v][1] : nbr_[v][0];
-  }
-  bool linked(std::uint32_t u, std::uint32_t v) const {
-    return std::find(nbr_[u].begin(), nbr_[u].end(), v) != nbr_[u].end();
+  static std::vector<std::uint32_t> sorted(std::vector<std::uint32_t> list) {
+    std::sort(list.begin(), list.end());
+    return list;
   }
   bool lexicographicallyFirst(const Edge& e, const Edge& f) const {
     const bool eFirst = pointLess(at(e.first), at(e.second));
@@ -179,6 +222,7 @@ class Repair {
   const DelaunayGraph& g_;
   const std::vector<char>& skip_;
   Adjacency& nbr_;
+  std::vector<std::uint32_t> slot_;  // a zone vertex's place in its zone
 };
 
 }  // namespace
