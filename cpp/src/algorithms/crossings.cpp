@@ -152,49 +152,95 @@ class Repair {
   bool linked(std::uint32_t u, std::uint32_t v) const {
     return std::find(nbr_[u].begin(), nbr_[u].end(), v) != nbr_[u].end();
   }
-  // The greedy joins of rejoin, made in nbr_ and returned.
+  // The greedy joins of rejoin, made in nbr_ and returned. A join is an end run on to a
+  // sample with no edge (the inner samples of a long shallow crossing), to another end, or
+  // through a sample with no edge to another end. Each round makes the join whose worst
+  // end strays least from the direction its curve was heading (see heading), ties to the
+  // lexicographically first; every pass it makes turns by 30 degrees at most.
   std::vector<Edge> joinStraight(const std::vector<std::uint32_t>& zone,
                                  const std::vector<std::uint32_t>& zoneOf, std::uint32_t id) {
-    std::vector<Edge> made;
-    // The join of u (an end) to w that is straightest at its worse end, ties to the
-    // lexicographically first.
-    double best = kStraightCos;
-    Edge chosen{kNone, kNone};
-    auto consider = [&](std::uint32_t u, std::uint32_t w) {
-      if (w == u || zoneOf[w] != id || nbr_[w].size() > 1 || linked(u, w)) return;
-      const std::uint32_t back = nbr_[u][0];
-      double worst = cos(u, back, w);
-      if (nbr_[w].size() == 1) {
-        const std::uint32_t wBack = nbr_[w][0];
-        worst = std::max(worst, cos(w, wBack, u));
-        if (!oneStep(u, back, w, wBack)) return;
-      } else if (!oneStep(u, back, w, w)) {  // w has no edge: u's alone gives the spacing
-        return;
-      }
-      const Edge e{std::min(u, w), std::max(u, w)};
-      if (worst > best) return;
-      if (worst == best && chosen.first != kNone && !lexicographicallyFirst(e, chosen)) return;
-      best = worst, chosen = e;
+    struct Join {
+      double worst = kStraightCos;
+      Edge first{kNone, kNone};
+      Edge second{kNone, kNone};  // a threaded sample's other join
     };
+    auto better = [&](const Join& a, const Join& b) {
+      if (b.first.first == kNone) return true;
+      return a.worst < b.worst || (a.worst == b.worst && lexicographicallyFirst(a.first, b.first));
+    };
+    auto offer = [&](Join& best, const Join& join) {
+      if (join.worst <= kStraightCos && better(join, best)) best = join;
+    };
+    auto open = [&](std::uint32_t w) { return zoneOf[w] == id && nbr_[w].size() < 2; };
+    // The Delaunay neighbours of u and theirs: a step across a crossing may have the other
+    // branch's sample between its ends.
+    auto around = [&](std::uint32_t u, auto&& visit) {
+      for (std::uint32_t i = g_.adjOffset[u]; i < g_.adjOffset[u + 1]; ++i) {
+        const std::uint32_t a = g_.adj[i];
+        if (a != u) visit(a);
+        for (std::uint32_t j = g_.adjOffset[a]; j < g_.adjOffset[a + 1]; ++j)
+          if (g_.adj[j] != u) visit(g_.adj[j]);
+      }
+    };
+    std::vector<Edge> made;
     for (;;) {
-      best = kStraightCos, chosen = {kNone, kNone};
+      Join best;
       for (const std::uint32_t u : zone) {
         if (nbr_[u].size() != 1) continue;  // only ends with a direction lead a join
-        // The Delaunay neighbours of u and theirs: a step across a crossing may have the
-        // other branch's sample between its ends.
-        for (std::uint32_t i = g_.adjOffset[u]; i < g_.adjOffset[u + 1]; ++i) {
-          const std::uint32_t a = g_.adj[i];
-          consider(u, a);
-          for (std::uint32_t j = g_.adjOffset[a]; j < g_.adjOffset[a + 1]; ++j)
-            consider(u, g_.adj[j]);
-        }
+        const std::uint32_t back = nbr_[u][0];
+        around(u, [&](std::uint32_t w) {
+          if (!open(w) || linked(u, w)) return;
+          if (cos(u, back, w) > kStraightCos) return;
+          const double atU = heading(u, back, w);
+          const Edge uw{std::min(u, w), std::max(u, w)};
+          if (nbr_[w].size() == 1) {
+            const std::uint32_t wBack = nbr_[w][0];
+            if (cos(w, wBack, u) <= kStraightCos && oneStep(u, back, w, wBack))
+              offer(best, {std::max(atU, heading(w, wBack, u)), uw});
+            return;
+          }
+          if (!oneStep(u, back, w, w)) return;  // w has no edge: u's alone gives the spacing
+          offer(best, {atU, uw});
+          around(w, [&](std::uint32_t v) {
+            if (v == u || !open(v) || nbr_[v].size() != 1 || linked(v, w)) return;
+            const std::uint32_t vBack = nbr_[v][0];
+            if (vBack == u || cos(v, vBack, w) > kStraightCos || !oneStep(v, vBack, w, w)) return;
+            offer(best, {std::max({atU, heading(v, vBack, w), cos(w, u, v)}),
+                         uw,
+                         {std::min(v, w), std::max(v, w)}});
+          });
+        });
       }
-      if (chosen.first == kNone) return made;
-      link(chosen.first, chosen.second);
-      made.push_back(chosen);
+      const Join& join = best;
+      if (join.first.first == kNone) return made;
+      link(join.first.first, join.first.second);
+      made.push_back(join.first);
+      if (join.second.first != kNone) {
+        link(join.second.first, join.second.second);
+        made.push_back(join.second);
+      }
     }
   }
 
+  // How well a step from end u (whose edge is to back) to w keeps the curve's heading: the
+  // cosine, negated, between u -> w and the direction u -> back turned around and on by
+  // the turn the curve made at back (so a circle's next sample scores -1, as a line's
+  // does). Where back has no pass to read a turn from, the straight direction.
+  double heading(std::uint32_t u, std::uint32_t back, std::uint32_t w) const {
+    double dx = at(u).x - at(back).x, dy = at(u).y - at(back).y;
+    if (nbr_[back].size() == 2) {
+      const std::uint32_t before = other(back, u);
+      const double ex = at(back).x - at(before).x, ey = at(back).y - at(before).y;
+      // The turn at back, as a rotation (cosine, sine) from its incoming to its outgoing
+      // direction, applied once more.
+      const double norm = std::sqrt((ex * ex + ey * ey) * (dx * dx + dy * dy));
+      const double c = (ex * dx + ey * dy) / norm, s = (ex * dy - ey * dx) / norm;
+      const double rx = c * dx - s * dy, ry = s * dx + c * dy;
+      dx = rx, dy = ry;
+    }
+    const double wx = at(w).x - at(u).x, wy = at(w).y - at(u).y;
+    return -(dx * wx + dy * wy) / std::sqrt((dx * dx + dy * dy) * (wx * wx + wy * wy));
+  }
   static std::vector<std::uint32_t> sorted(std::vector<std::uint32_t> list) {
     std::sort(list.begin(), list.end());
     return list;
