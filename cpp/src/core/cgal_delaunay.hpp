@@ -4,7 +4,6 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Random.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_hierarchy_2.h>
 #include <CGAL/Triangulation_hierarchy_vertex_base_2.h>
@@ -81,11 +80,5 @@ using HierarchyVertexBase = CGAL::Triangulation_hierarchy_vertex_base_2<VertexBa
 using HierarchyTds = CGAL::Triangulation_data_structure_2<HierarchyVertexBase, FaceBase>;
 using HierarchyTriangulation =
     CGAL::Triangulation_hierarchy_2<CGAL::Delaunay_triangulation_2<DelaunayTraits, HierarchyTds>>;
-
-// CGAL's range insertion spatially sorts the points with a shuffle drawn from its default
-// random generator, which is seeded from the clock. The triangulation is the same either
-// way, but the order of its faces and edges, which the graph is read in, is not. So every
-// range insertion first reseeds it: the same points give the same graph in every run.
-inline void seedSpatialSort() { CGAL::get_default_random() = CGAL::Random(0); }
 
 }  // namespace recurve::cgal

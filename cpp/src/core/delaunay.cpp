@@ -10,7 +10,6 @@ namespace recurve {
 namespace {
 
 using cgal::Kernel;
-using cgal::seedSpatialSort;
 using cgal::Triangulation;
 
 std::vector<std::pair<Kernel::Point_2, std::uint32_t>> cgalPoints(
@@ -186,7 +185,6 @@ std::size_t delaunayOnly(const std::vector<Point>& points) {
   if (allCollinear(points)) return collinearGraph(points, VertexOrder::spatial).vertexCount();
   auto input = cgalPoints(points);
   Triangulation dt;
-  seedSpatialSort();
   dt.insert(input.begin(), input.end());
   return dt.number_of_vertices();
 }
@@ -230,7 +228,6 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles, 
   Triangulation dt;
   {
     auto input = cgalPoints(points);
-    seedSpatialSort();
     dt.insert(input.begin(), input.end());
   }
   if (order == VertexOrder::spatial) {

@@ -134,7 +134,6 @@ bool removeHighDegree(Level0& tr, VertexHandle v) {
   points.reserve(d);
   for (std::size_t k = 0; k < d; ++k)
     points.emplace_back(link[k]->point(), static_cast<std::uint32_t>(k));
-  cgal::seedSpatialSort();
   hole.insert(points.begin(), points.end());
   if (hole.number_of_vertices() != d || hole.dimension() != 2) return false;
 
@@ -405,7 +404,6 @@ struct Session::Impl {
       for (const Point& p : points) cps.emplace_back(p.x, p.y);
       using Map = CGAL::Pointer_property_map<CgalPoint>::type;
       using Traits = CGAL::Spatial_sort_traits_adapter_2<cgal::Kernel, Map>;
-      cgal::seedSpatialSort();
       CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(cps)));
     }
     // The first point is located through the hierarchy, each next one from its predecessor.
