@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -367,6 +368,125 @@ TEST(Auto, AHairpinsEndsAcrossAGapOfTwoSpacingsStayOpen) {
     EXPECT_FALSE(r.polylines[0].closed);
     EXPECT_EQ(r.edges.size(), pts.size() - 1);
   });
+}
+
+// Across three turns, three scales and two input orders, the edges of auto's result for
+// `pts` (placed as above), named by the indices of `pts`.
+template <typename Check>
+void everyPlacedEdgeSet(const std::vector<Point>& pts, Check expect) {
+  for (const double turn : {0.0, 1.3, 3.9})
+    for (const double scale : {1.0, 1e-3, 250.0})
+      for (const unsigned seed : {1u, 2u}) {
+        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
+                     ", order " + std::to_string(seed));
+        const auto s = test::shuffle(placed(pts, turn, scale), seed);
+        expect(test::unshuffle(runAuto(s.points).edges, s));
+      }
+}
+
+// n samples of a circle of radius r about (x, y), the first at `phase` of a spacing.
+std::vector<Point> circleSamples(double x, double y, double r, int n, double phase) {
+  const double pi = 3.14159265358979323846;
+  std::vector<Point> pts;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * pi * (i + phase) / n;
+    pts.push_back({x + r * std::cos(t), y + r * std::sin(t)});
+  }
+  return pts;
+}
+
+std::set<Edge> unionOf(std::set<Edge> a, const std::set<Edge>& b) {
+  a.insert(b.begin(), b.end());
+  return a;
+}
+
+TEST(Auto, CurvesCrossingBetweenSamplesRunStraightThroughAsAnX) {
+  // Two segments of 16 samples at unequal spacings (1 and 0.8) from unequal phases, so that
+  // no sample lies at the crossing: the edges through it cross, which no Delaunay edges do.
+  // Without the repair the two curves bend into each other there and touch.
+  const double pi = 3.14159265358979323846;
+  constexpr int k = 8;
+  for (const double degrees : {30.0, 45.0, 60.0, 75.0, 90.0}) {
+    SCOPED_TRACE("crossing at " + std::to_string(degrees) + " degrees");
+    const double c = std::cos(degrees * pi / 180), s = std::sin(degrees * pi / 180);
+    std::vector<Point> pts;
+    for (int i = -k; i < k; ++i) pts.push_back({i + 0.5, 0});
+    for (int i = -k; i < k; ++i) pts.push_back({0.8 * (i + 0.3) * c, 0.8 * (i + 0.3) * s});
+    const std::set<Edge> expected =
+        unionOf(test::chainEdges(2 * k, false), test::chainEdges(2 * k, false, 2 * k));
+    everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+  }
+}
+
+TEST(Auto, OverlappingCirclesCrossTwiceBetweenSamplesAndStayTwoLoops) {
+  // Two circles of 40 and 36 samples overlapping by different amounts: curved branches
+  // crossing at 35 to 145 degrees, twice each.
+  for (const double apart : {0.6, 1.0, 1.4}) {
+    SCOPED_TRACE("centres " + std::to_string(apart) + " apart");
+    std::vector<Point> pts = circleSamples(0, 0, 1, 40, 0.1);
+    for (const Point& p : circleSamples(apart, 0.05, 1, 36, 0.37)) pts.push_back(p);
+    const std::set<Edge> expected =
+        unionOf(test::chainEdges(40, true), test::chainEdges(36, true, 40));
+    everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+  }
+}
+
+TEST(Auto, ACurveCrossingAHairFromAnotherCurvesSampleCrossesItsEdgeInstead) {
+  // A curve of 7 samples (spacing 1, bending more to one side) and another of 8 crossing it
+  // at about 65 degrees, whose sample 11 lies between the first curve's samples 3 and 4,
+  // 0.013 spacings off their edge. Joining crossings at shared samples threads the first
+  // curve through it (3-11-4, each half a spacing); that curve's spacing says 3-4 is one
+  // step across the second curve.
+  const std::vector<Point> pts{{-2.9165, 0.6138},
+                               {-1.9772, 0.2739},
+                               {-0.9965, 0.0813},
+                               {0, 0},
+                               {1, 0},
+                               {1.9984, 0.0586},
+                               {2.9935, 0.1591},
+                               {1.9068, 3.7984},
+                               {1.6489, 2.8194},
+                               {1.3286, 1.8589},
+                               {0.9585, 0.9165},
+                               {0.5566, -0.0129},
+                               {0.1441, -0.9376},
+                               {-0.2568, -1.8675},
+                               {-0.6249, -2.8107}};
+  const std::set<Edge> expected =
+      unionOf(test::chainEdges(7, false), test::chainEdges(8, false, 7));
+  everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+}
+
+TEST(Auto, SharpCornersAndCurvesThatTouchWithoutCrossingStayAsTheyAre) {
+  // Two V shapes, the second upside down, a little steeper and more densely sampled, whose
+  // sampled corners face each other across 0.7 or 1.3 spacings: read through their corners
+  // they would make an X with a bend at each corner, but each keeps its corner. And two
+  // circles that come within one and two spacings of each other.
+  const double pi = 3.14159265358979323846;
+  for (const auto& [degrees, gap] : std::vector<std::pair<double, double>>{
+           {30, 0.7}, {30, 1.3}, {45, 0.7}, {45, 1.3}, {60, 1.3}}) {
+    SCOPED_TRACE("corners of " + std::to_string(degrees) + " degrees, " + std::to_string(gap) +
+                 " apart");
+    std::vector<Point> pts;
+    for (const auto& [side, slope, spacing] :
+         {std::array{1.0, degrees, 1.0}, std::array{-1.0, degrees + 4, 0.9}}) {
+      const double c = std::cos(slope * pi / 180), s = std::sin(slope * pi / 180);
+      for (int i = -6; i <= 6; ++i)
+        pts.push_back({i * spacing * c, side * (gap / 2 + std::abs(i) * spacing * s)});
+    }
+    const std::set<Edge> expected =
+        unionOf(test::chainEdges(13, false), test::chainEdges(13, false, 13));
+    everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+  }
+  const double step = 2 * pi / 40;
+  for (const double gap : {1.0, 2.0}) {
+    SCOPED_TRACE("circles touching across " + std::to_string(gap) + " spacings");
+    std::vector<Point> pts = circleSamples(0, 0, 1, 40, 0);
+    for (const Point& p : circleSamples(2 + gap * step, 0, 1, 40, 0.5)) pts.push_back(p);
+    const std::set<Edge> expected =
+        unionOf(test::chainEdges(40, true), test::chainEdges(40, true, 40));
+    everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+  }
 }
 
 TEST(Auto, ATinyLoopBesideANoisyOpenCurveJoinsItsEnd) {

@@ -22,6 +22,10 @@ bool properlyCross(const Point& a, const Point& b, const Point& c, const Point& 
          b2 != CGAL::COLLINEAR && a2 != b2;
 }
 
+// Scores (cosines) closer than this are a tie: far above the rounding of a cosine of
+// coordinates of any magnitude, far below any difference of angle that means something.
+constexpr double kTie = 1e-9;
+
 // The most samples a zone may have to be rejoined. Two branches crossing at an angle theta
 // run within a spacing of each other for about 2 / sin(theta) samples each, so 64 takes
 // crossings down to about 4 degrees; a zone larger than that is left as it is.
@@ -164,9 +168,12 @@ class Repair {
       Edge first{kNone, kNone};
       Edge second{kNone, kNone};  // a threaded sample's other join
     };
+    // Scores that differ only by rounding (the straight runs of a sampled line all score
+    // -1) are ties, so that the choice does not depend on where or how large the drawing is.
     auto better = [&](const Join& a, const Join& b) {
       if (b.first.first == kNone) return true;
-      return a.worst < b.worst || (a.worst == b.worst && lexicographicallyFirst(a.first, b.first));
+      if (std::abs(a.worst - b.worst) > kTie) return a.worst < b.worst;
+      return lexicographicallyFirst(a.first, b.first);
     };
     auto offer = [&](Join& best, const Join& join) {
       if (join.worst <= kStraightCos && better(join, best)) best = join;
