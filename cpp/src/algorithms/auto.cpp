@@ -117,8 +117,7 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
   std::vector<std::uint32_t> order;
   for (std::uint32_t v = 0; v < n; ++v)
     if (!skip[v] && (nbr[v].size() == 2 || nbr[v].size() == 3)) order.push_back(v);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
+  sortByPosition(g.points, order);
   std::size_t joined = 0;
   std::vector<std::uint32_t> arms;
   for (const std::uint32_t x : order) {
@@ -127,9 +126,7 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
     arms.clear();
     for (std::uint32_t i = g.adjOffset[x]; i < g.adjOffset[x + 1]; ++i)
       if (replaced(x, g.adj[i]) != none) arms.push_back(g.adj[i]);
-    std::sort(arms.begin(), arms.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return pointLess(g.points[a], g.points[b]);
-    });
+    sortByPosition(g.points, arms);
     double best = std::numeric_limits<double>::infinity();
     std::array<std::uint32_t, 2> chosen{none, none};
     for (std::size_t i = 0; i < arms.size(); ++i)

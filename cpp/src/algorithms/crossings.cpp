@@ -1,7 +1,5 @@
 #include "algorithms/crossings.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -10,16 +8,20 @@
 namespace recurve::crossing {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// The sign of the orientation of a, b, c (+1 counter-clockwise, -1 clockwise), or 0 where
+// rounding could have decided it (Shewchuk's first error bound for the determinant). A
+// crossing that close to degenerate is not told apart from touching, and is left alone.
+int orientation(const Point& a, const Point& b, const Point& c) {
+  const double left = (b.x - a.x) * (c.y - a.y), right = (b.y - a.y) * (c.x - a.x);
+  const double det = left - right;
+  const double bound = 3.3306690738754716e-16 * (std::abs(left) + std::abs(right));
+  return det > bound ? 1 : det < -bound ? -1 : 0;
+}
 
-// Whether segments ab and cd cross at a point inside both (CGAL's exact orientation test).
+// Whether segments ab and cd cross at a point inside both, for certain.
 bool properlyCross(const Point& a, const Point& b, const Point& c, const Point& d) {
-  const auto orientation = Kernel().orientation_2_object();
-  const Kernel::Point_2 pa(a.x, a.y), pb(b.x, b.y), pc(c.x, c.y), pd(d.x, d.y);
-  const auto c1 = orientation(pa, pb, pc), d1 = orientation(pa, pb, pd);
-  const auto a2 = orientation(pc, pd, pa), b2 = orientation(pc, pd, pb);
-  return c1 != CGAL::COLLINEAR && d1 != CGAL::COLLINEAR && c1 != d1 && a2 != CGAL::COLLINEAR &&
-         b2 != CGAL::COLLINEAR && a2 != b2;
+  return orientation(a, b, c) * orientation(a, b, d) == -1 &&
+         orientation(c, d, a) * orientation(c, d, b) == -1;
 }
 
 // Scores (cosines) closer than this are a tie: far above the rounding of a cosine of
@@ -287,9 +289,7 @@ std::size_t crossBetweenSamples(const DelaunayGraph& g, const std::vector<char>&
   // Each repair looks only at the vertices that can take part in it, and visits them in
   // lexicographic order; finding them is one cheap pass over all vertices.
   auto inOrder = [&](std::vector<std::uint32_t>& vertices) {
-    std::sort(vertices.begin(), vertices.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return pointLess(g.points[a], g.points[b]);
-    });
+    sortByPosition(g.points, vertices);
     return vertices;
   };
   std::vector<std::uint32_t> candidates;

@@ -272,9 +272,13 @@ std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g) {
 std::vector<std::uint32_t> verticesByPosition(const DelaunayGraph& g) {
   std::vector<std::uint32_t> order(g.vertexCount());
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t u, std::uint32_t v) { return pointLess(g.points[u], g.points[v]); });
+  sortByPosition(g.points, order);
   return order;
+}
+
+void sortByPosition(const std::vector<Point>& points, std::vector<std::uint32_t>& ids) {
+  std::sort(ids.begin(), ids.end(),
+            [&](std::uint32_t u, std::uint32_t v) { return pointLess(points[u], points[v]); });
 }
 
 }  // namespace recurve

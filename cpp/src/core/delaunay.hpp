@@ -66,6 +66,12 @@ std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g);
 // result depends on the point set alone.
 std::vector<std::uint32_t> verticesByPosition(const DelaunayGraph& g);
 
+// Sorts `ids`, indices into `points`, into the lexicographic order of their points
+// (pointLess): the order in which rules visit vertices, so that results do not depend on
+// the order of the input. (One instance of the sort for the whole library, as it is used
+// in many places.)
+void sortByPosition(const std::vector<Point>& points, std::vector<std::uint32_t>& ids);
+
 // For each index, the index of the first occurrence of its point (exact duplicates).
 std::vector<std::uint32_t> firstOccurrences(const std::vector<Point>& points);
 

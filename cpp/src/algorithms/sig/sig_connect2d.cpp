@@ -533,9 +533,7 @@ std::size_t sculpt(Region& region, StageRecorder* stages) {
   for (std::uint32_t v = 0; v < m; ++v) {
     if (region.interior(v)) interior.push_back(v);
   }
-  std::sort(interior.begin(), interior.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return pointLess(region.points()[a], region.points()[b]);
-  });
+  sortByPosition(region.points(), interior);
   for (;;) {
     interior.erase(std::remove_if(interior.begin(), interior.end(),
                                   [&](std::uint32_t v) { return !region.interior(v); }),

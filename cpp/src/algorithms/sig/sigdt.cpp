@@ -159,8 +159,7 @@ std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths&
   for (std::uint32_t v = 0; v < g.vertexCount(); ++v) {
     if (graph.degree[v] == 3) threes.push_back(v);
   }
-  std::sort(threes.begin(), threes.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return pointLess(g.points[a], g.points[b]); });
+  sortByPosition(g.points, threes);
   std::vector<std::uint32_t> removed;
   for (const std::uint32_t v : threes) {
     if (graph.degree[v] != 3) continue;
