@@ -344,6 +344,29 @@ TEST(CrustStages, VoronoiVerticesAreTheDelaunayCircumcentres) {
 
 // ---- auto --------------------------------------------------------------------------------
 
+TEST(AutoStages, TheCrossingsStageHasTheEdgesThatCrossBetweenSamples) {
+  // Two segments crossing at 70 degrees with no sample at the crossing: the stage after the
+  // open ends puts in the two edges that cross there (caller indices 7-8 and 23-24), and
+  // says so; before it no two edges cross.
+  std::vector<Point> points;
+  for (int i = -8; i < 8; ++i) points.push_back({i + 0.5, 0});
+  const double c = std::cos(70 * 3.14159265358979323846 / 180),
+               s = std::sin(70 * 3.14159265358979323846 / 180);
+  for (int i = -8; i < 8; ++i) points.push_back({0.8 * (i + 0.3) * c, 0.8 * (i + 0.3) * s});
+  const Result r = run(points, "auto", true);
+  const Stage *caps = find(r, "caps"), *crossings = find(r, "crossings");
+  ASSERT_TRUE(caps && crossings);
+  EXPECT_NE(crossings->caption.find(": 1 found"), std::string::npos) << crossings->caption;
+  auto has = [](const Stage& stage, Edge e) {
+    return std::find(stage.edges.begin(), stage.edges.end(), e) != stage.edges.end();
+  };
+  for (const Edge& e : {Edge{7, 8}, Edge{23, 24}}) {
+    EXPECT_FALSE(has(*caps, e));
+    EXPECT_TRUE(has(*crossings, e));
+  }
+  EXPECT_EQ(ids(r).back(), "regions");
+}
+
 TEST(AutoStages, RegionsMarkTheNoisySamplesAndTheProxyIsTheResultsProxy) {
   const auto all = shapes();
   const Result clean = run(all.at("blob"), "auto", true);

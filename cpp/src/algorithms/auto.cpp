@@ -309,11 +309,17 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
   AlgorithmOutput out;
   const sig::Lengths lengths = sig::measure(g);
   out.edges = sig::initialGraph(g, lengths, kCleanReach, stages).edges(g);
-  std::size_t between = 0;
   if (g.dimension == 2) {
     Adjacency nbr = adjacency(g.vertexCount(), out.edges);
-    between = crossing::crossBetweenSamples(g, std::vector<char>(g.vertexCount(), 0), nbr);
+    const std::size_t between =
+        crossing::crossBetweenSamples(g, std::vector<char>(g.vertexCount(), 0), nbr);
     if (between > 0) out.edges = edgesOf(nbr);
+    if (stages)
+      stages->record("crossings",
+                     "Crossings between samples: " + std::to_string(between) +
+                         " found; each gets the two edges that cross there, which no Delaunay "
+                         "edges can be",
+                     out.edges);
   }
   const std::vector<std::uint32_t> region = noisyRegion(g, lengths, out.edges, mode);
   if (g.dimension == 2) {
@@ -327,7 +333,9 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
     if (stages)
       stages->record("repairs",
                      "Repairs: " + std::to_string(crossings) +
-                         " crossing samples get both curves' passes back, " + std::to_string(gaps) +
+                         " crossing samples get both curves' passes back, " +
+                         std::to_string(after) + " more crossings between samples are made, " +
+                         std::to_string(gaps) +
                          " gaps aimed at from both ends are closed (clean samples only)",
                      out.edges);
   }
