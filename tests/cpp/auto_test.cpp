@@ -70,14 +70,17 @@ void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
 
 TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
   // Measured: every clean class 100% exact (crossings too, where the best single
-  // algorithm, sigdt, has 77.8%); noisy topology 100 / 100 / 75% at the three levels;
-  // with outliers, all of them left out and only they, curves 91.7% exact and 95.8% right
-  // in topology, as on the same cases without their outliers.
+  // algorithm, sigdt, has 77.8%) but crossings between samples, 75% (0% without the
+  // repair; the misses are shallow X's, sparse hatching and sparse crossing waves), so all
+  // clean 96.8%; noisy topology 100 / 100 / 75% at the three levels; with outliers, all of
+  // them left out and only they, curves 91.7% exact and 95.8% right in topology, as on the
+  // same cases without their outliers.
   expectFloors(1, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
                    {"corners", 0, 100, 100},
                    {"crossings", 0, 100, 100},
+                   {"crossings-between", 0, 75, 75},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 40, 93},
@@ -85,19 +88,22 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"outliers", 0, 100, 100},
                    {"outliers", 0.003, 83, 91},
                    {kAllWithOutliers, 0, 91, 95},
-                   {kAllClean, 0, 100, 100},
+                   {kAllClean, 0, 96, 96},
                    {kAllNoisy, 0, 45, 89}});
 }
 
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
-  // Measured at seed 2: clean 100% exact, noisy topology 100 / 93.8 / 75%. (Seeds 3 to 6,
-  // never tuned on, give the same clean figures and 93.8, 93.8, 93.8 and 100% at 0.01.)
+  // Measured at seed 2: clean 100% exact but crossings between samples, 68.8% (75% right in
+  // topology; 0% and 25% without the repair); noisy topology 100 / 93.8 / 75%. (Seeds 3 to
+  // 6, never tuned on, give the same figures for the older clean classes and 93.8, 93.8,
+  // 93.8 and 100% at 0.01.)
   // With outliers: all left out and only they, curves 95.8% exact and right in topology.
   expectFloors(2, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
                    {"corners", 0, 100, 100},
                    {"crossings", 0, 100, 100},
+                   {"crossings-between", 0, 68, 75},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 30, 90},
@@ -105,7 +111,7 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"outliers", 0, 100, 100},
                    {"outliers", 0.003, 91, 91},
                    {kAllWithOutliers, 0, 95, 95},
-                   {kAllClean, 0, 100, 100},
+                   {kAllClean, 0, 95, 96},
                    {kAllNoisy, 0, 40, 87}});
 }
 

@@ -98,11 +98,44 @@ double cross(const Point& o, const Point& a, const Point& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+// Whether the truth of a case has two edges that cross at a point inside both.
+std::size_t crossingTruthEdges(const DatasetCase& c) {
+  std::size_t count = 0;
+  const auto& p = c.points;
+  for (std::size_t i = 0; i < c.truth.size(); ++i) {
+    for (std::size_t j = i + 1; j < c.truth.size(); ++j) {
+      const auto [a, b] = c.truth[i];
+      const auto [u, v] = c.truth[j];
+      if (a == u || a == v || b == u || b == v) continue;
+      // Proper crossings only: rounding makes collinear neighbours look like +-1e-18.
+      auto side = [](double c) { return std::abs(c) < 1e-12 ? 0 : c < 0 ? -1 : 1; };
+      count += side(cross(p[a], p[b], p[u])) * side(cross(p[a], p[b], p[v])) < 0 &&
+               side(cross(p[u], p[v], p[a])) * side(cross(p[u], p[v], p[b])) < 0;
+    }
+  }
+  return count;
+}
+
+TEST(Dataset, CrossingsBetweenSamplesHaveTruthEdgesThatCrossAndNoSharedSample) {
+  // Each curve is sampled apart (no sample of degree 4 or 3) and the curves pass through
+  // each other between samples, so some truth edges cross.
+  std::size_t cases = 0;
+  for (const DatasetCase& c : dataset()) {
+    if (c.featureClass != "crossings-between") continue;
+    ++cases;
+    EXPECT_GT(crossingTruthEdges(c), 0u) << c.name;
+    std::vector<std::size_t> degree(c.points.size(), 0);
+    for (const auto& [a, b] : c.truth) ++degree[a], ++degree[b];
+    EXPECT_LE(*std::max_element(degree.begin(), degree.end()), 2u) << c.name;
+  }
+  EXPECT_EQ(cases, 16u);
+}
+
 TEST(Dataset, CleanTruthEdgesNeverCross) {
   // Crossings of curves are shared samples, so the clean truth is a plane graph (and can
-  // be a subgraph of the Delaunay triangulation).
+  // be a subgraph of the Delaunay triangulation), except in the class drawn to have none.
   for (const DatasetCase& c : dataset()) {
-    if (c.noise > 0) continue;
+    if (c.noise > 0 || c.featureClass == "crossings-between") continue;
     const auto& p = c.points;
     for (std::size_t i = 0; i < c.truth.size(); ++i) {
       for (std::size_t j = i + 1; j < c.truth.size(); ++j) {
@@ -120,8 +153,9 @@ TEST(Dataset, CleanTruthEdgesNeverCross) {
 }
 
 TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
-  const std::vector<std::string> expected{"smooth",    "open",    "components", "corners",
-                                          "crossings", "density", "noise",      "outliers"};
+  const std::vector<std::string> expected{"smooth",  "open",      "components",
+                                          "corners", "crossings", "density",
+                                          "noise",   "outliers",  "crossings-between"};
   EXPECT_EQ(datasetClasses(), expected);
   for (const std::string& featureClass : datasetClasses()) {
     std::map<std::string, std::set<std::pair<std::string, double>>> shapes;

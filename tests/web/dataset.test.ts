@@ -60,6 +60,7 @@ describe('dataset generator in wasm', () => {
       'density',
       'noise',
       'outliers',
+      'crossings-between',
     ]);
   });
 

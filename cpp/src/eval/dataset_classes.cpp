@@ -3,6 +3,7 @@
 // parametric curves (shapes.cpp); each curve is sampled at (possibly varying) arc-length
 // spacing with its corners, ends and crossings as samples, and the truth joins
 // consecutive samples (sampling.cpp).
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct ClassDefinition {
   // Sampled densely only: four sparse spacings are a quarter of the diagonal, which leaves
   // most shapes no room for a stray point.
   bool denseOnly = false;
+  // Crossings between samples: the shapes' pinned parameters (their crossings) are not
+  // samples, and each open curve starts a random part of a spacing in, so that no sample
+  // lies at a crossing by construction.
+  bool betweenSamples = false;
 };
 
 const std::vector<ClassDefinition>& classDefinitions() {
@@ -77,6 +82,17 @@ const std::vector<ClassDefinition>& classDefinitions() {
        0.01,
        0.10,
        true},
+      // Crossings drawn with no sample at the crossing: the true edges there cross. (Last, so
+      // that adding it left the other classes' random draws as they were.)
+      {"crossings-between",
+       {"figure-eight", "x-cross", "shallow-x", "limacon-loop", "two-circles", "hash", "hatch",
+        "crossing-waves"},
+       false,
+       {{"", 0}},
+       0,
+       0,
+       false,
+       true},
   };
   return classes;
 }
@@ -90,6 +106,29 @@ const std::vector<std::string>& datasetClasses() {
     return out;
   }();
   return names;
+}
+
+// The shape with no pinned samples, each open curve started `start` spacings in (a
+// fraction drawn per curve): its length is measured on 1024 chords.
+Shape unpinned(const Shape& shape, double spacing, Random& random) {
+  Shape out;
+  for (const Curve& curve : shape) {
+    Curve c{curve.at, curve.closed, {}};
+    if (!curve.closed) {
+      double length = 0;
+      Point last = curve.at(0);
+      for (int j = 1; j <= 1024; ++j) {
+        const Point p = curve.at(j / 1024.0);
+        length += std::sqrt((p.x - last.x) * (p.x - last.x) + (p.y - last.y) * (p.y - last.y));
+        last = p;
+      }
+      const double start = random.uniform(0.1, 0.9) * spacing / length;
+      const CurveFunction at = curve.at;
+      c.at = [at, start](double t) { return at(start + (1 - start) * t); };
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 std::vector<DatasetCase> generateDataset(std::uint64_t seed) {
@@ -109,7 +148,9 @@ std::vector<DatasetCase> generateDataset(std::uint64_t seed) {
           const double rate = definition.maxOutliers > 0
                                   ? random.uniform(definition.minOutliers, definition.maxOutliers)
                                   : 0.0;
-          DatasetCase item = makeCase(shape, samplings[d].spacing, definition.variableDensity,
+          const Shape drawn =
+              definition.betweenSamples ? unpinned(shape, samplings[d].spacing, random) : shape;
+          DatasetCase item = makeCase(drawn, samplings[d].spacing, definition.variableDensity,
                                       definition.noise[k].sigma, random, rate);
           item.featureClass = definition.name;
           item.shape = definition.shapes[s];

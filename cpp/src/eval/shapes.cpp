@@ -290,6 +290,33 @@ Shape crossShape(Random& r) {
   const Point a = polar(1, half), b = polar(1, -half);
   return {segmentCurve({-a.x, -a.y}, a, {0.5}), segmentCurve({-b.x, -b.y}, b, {0.5})};
 }
+// An X at a shallow angle: the branches run within a spacing of each other for several
+// samples.
+Shape shallowCrossShape(Random& r) {
+  const double half = degrees(r.uniform(15, 45)) / 2;
+  const Point a = polar(1, half), b = polar(1, -half);
+  return {segmentCurve({-a.x, -a.y}, a, {0.5}), segmentCurve({-b.x, -b.y}, b, {0.5})};
+}
+// Hatching: four short strokes across a long one, each at its own angle and place.
+Shape hatchShape(Random& r) {
+  Shape shape{segmentCurve({-1, 0}, {1, 0})};
+  for (int k = 0; k < 4; ++k) {
+    const double x = -0.75 + 0.5 * k + r.uniform(-0.1, 0.1);
+    const Point d = polar(r.uniform(0.25, 0.35), degrees(r.uniform(55, 125)));
+    shape.back().pins.push_back((x + 1) / 2);
+    shape.push_back(segmentCurve({x - d.x, -d.y}, {x + d.x, d.y}, {0.5}));
+  }
+  return shape;
+}
+// Two waves that cross each other four times, at 40 to 90 degrees.
+Shape crossingWavesShape(Random& r) {
+  const double a = r.uniform(0.25, 0.35);
+  // y = a sin(pi x) and y = -a sin(pi x) cross where sin(pi x) = 0: x = 0, 1, 2, 3, 4.
+  Shape shape{graphCurve([a](double x) { return a * sinCos(kPi * x).sin; }, -0.5, 4.5),
+              graphCurve([a](double x) { return -a * sinCos(kPi * x).sin; }, -0.5, 4.5)};
+  for (Curve& curve : shape) curve.pins = {0.1, 0.3, 0.5, 0.7, 0.9};
+  return shape;
+}
 Shape tJunctionShape(Random& r) {
   const double at = r.uniform(0.35, 0.65), height = r.uniform(0.8, 1.2);
   const Point foot{-1 + 2 * at, 0};
@@ -377,6 +404,9 @@ const ShapeMaker& shapeNamed(const std::string& name) {
       {"zigzag", zigzagShape},
       {"figure-eight", figureEightShape},
       {"x-cross", crossShape},
+      {"shallow-x", shallowCrossShape},
+      {"hatch", hatchShape},
+      {"crossing-waves", crossingWavesShape},
       {"t-junction", tJunctionShape},
       {"theta", thetaShape},
       {"y-junction", yJunctionShape},

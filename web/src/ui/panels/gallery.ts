@@ -19,6 +19,7 @@ const classTitles: Record<string, string> = {
   components: 'Several components',
   corners: 'Sharp corners',
   crossings: 'Crossings and junctions',
+  'crossings-between': 'Crossings between samples',
   density: 'Variable density',
   noise: 'Noise',
   outliers: 'Stray points (outliers)',
