@@ -302,7 +302,9 @@ Shape hatchShape(Random& r) {
   Shape shape{segmentCurve({-1, 0}, {1, 0})};
   for (int k = 0; k < 4; ++k) {
     const double x = -0.75 + 0.5 * k + r.uniform(-0.1, 0.1);
-    const Point d = polar(r.uniform(0.25, 0.35), degrees(r.uniform(55, 125)));
+    // One draw per statement: the order of evaluation of arguments is the compiler's.
+    const double half = r.uniform(0.25, 0.35), angle = degrees(r.uniform(55, 125));
+    const Point d = polar(half, angle);
     shape.back().pins.push_back((x + 1) / 2);
     shape.push_back(segmentCurve({x - d.x, -d.y}, {x + d.x, d.y}, {0.5}));
   }
