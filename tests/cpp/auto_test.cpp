@@ -463,6 +463,21 @@ TEST(Auto, ACurveCrossingAHairFromAnotherCurvesSampleCrossesItsEdgeInstead) {
   everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
 }
 
+TEST(Auto, ThreeSamplesOfACurveAreAnOpenPathAndThreeCornersATriangle) {
+  // Three consecutive samples of a circle (the middle one turns by 45 degrees) are what is
+  // left of a clicked circle: an open path, without a warning. Three corners of a
+  // triangle (each turning by more than 60) stay one closed curve.
+  const double pi = 3.14159265358979323846;
+  std::vector<Point> arc;
+  for (int i = 0; i < 3; ++i) arc.push_back({std::cos(i * pi / 4), std::sin(i * pi / 4)});
+  everyPlacedEdgeSet(
+      arc, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, test::chainEdges(3, false)); });
+  EXPECT_TRUE(runAuto(arc).warnings.empty());
+  everyPlacedEdgeSet({{0, 0}, {2, 0}, {1, 1.7}}, [&](const std::set<Edge>& edges) {
+    EXPECT_EQ(edges, test::chainEdges(3, true));
+  });
+}
+
 TEST(Auto, SharpCornersAndCurvesThatTouchWithoutCrossingStayAsTheyAre) {
   // Two V shapes, the second upside down, a little steeper and more densely sampled, whose
   // sampled corners face each other across 0.7 or 1.3 spacings: read through their corners

@@ -160,22 +160,16 @@ test('a 3-point remnant of a lasso-erased circle is open with CNCUR (the live se
   await context.close();
 });
 
-// Auto joins the three into a triangle (its SIG rule does so for any three points that
-// are not collinear, and the open-end caps do not cut a triangle that is a whole piece),
-// so "1 closed" is true of what is drawn. The fix is in the core (sig::openCappedEnds) and
-// needs the wasm rebuilt: until then this runs as a todo.
-test(
-  'a 3-point remnant of a lasso-erased circle is open with auto',
-  { todo: 'needs the core fix in sig::openCappedEnds and a wasm rebuild' },
-  async () => {
-    const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
-      viewport: desktop,
-    });
-    const { text, detail } = await eraseToRemnant(page, 'auto');
-    await screenshot(page, 'remnant-auto');
-    assert.match(text, /^3 points · 2 edges · 1 curve · /);
-    assert.match(detail, /^0 closed, 1 open · 1 piece, 0 loops/);
-    assert.deepEqual(errors, []);
-    await context.close();
-  },
-);
+// Auto's open-end caps cut the chord of a three-sample piece whose middle sample turns
+// by at most 60 degrees, so what is left of a clicked circle is an open curve.
+test('a 3-point remnant of a lasso-erased circle is open with auto', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, app.server.url, {
+    viewport: desktop,
+  });
+  const { text, detail } = await eraseToRemnant(page, 'auto');
+  await screenshot(page, 'remnant-auto');
+  assert.match(text, /^3 points · 2 edges · 1 curve · /);
+  assert.match(detail, /^0 closed, 1 open · 1 piece, 0 loops/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -87,15 +87,10 @@ describe('a curve is called closed only when it is a cycle', () => {
     }
   });
 
-  // Fails until the core is fixed and the wasm rebuilt; then make it an `it`. The fix:
-  // sig::openCappedEnds (cpp/src/algorithms/sig/sigdt.cpp, step 3b of initialGraph, run by
-  // auto and by sigdt with a finite rho) cuts a cap only from a vertex of degree 3, so a
-  // triangle whose three points have degree 2 (a piece of its own) is never looked at.
-  // After its loop, a triangle u, v, w of degree-2 points with an angle of at least 120
-  // degrees at u (a turn of at most 60, auto's kLoopEndCos bound for one curve) should
-  // lose its side vw, leaving the open path v, u, w. A triangle of three clicked corners
-  // (angles under 120) stays closed, as the test above checks.
-  it.fails('auto leaves the 3-point remnant of a clicked circle open (needs the core fix)', () => {
+  // sig::openCappedEnds cuts the side opposite an angle of 120 degrees or more of a
+  // three-sample piece (a turn of at most 60, as along a curve), leaving v, u, w open; the
+  // triangle of three clicked corners above (angles under 120) stays closed.
+  it('auto leaves the 3-point remnant of a clicked circle open', () => {
     for (const n of [8, 12, 16, 20]) {
       const r = engine.reconstruct(clickedCircle(n).slice(0, 6), options('auto'));
       expect(r.edges.length / 2, `${n}`).toBe(2);

@@ -340,7 +340,10 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
                      out.edges);
   }
   if (stages) recordRegions(g, out.edges, region, mode, *stages);
-  if (region.empty() || g.dimension < 2) return out;
+  // Fewer than four samples have nothing to order along a proxy (the clusters of one
+  // need more), so they keep the clean rule's edges without a word: three clicks are not
+  // noise.
+  if (region.size() < stray::kMinCurveSamples || g.dimension < 2) return out;
 
   // The region as a triangulation of its own, unless it is everything.
   const bool whole = region.size() == g.vertexCount();

@@ -178,6 +178,33 @@ std::vector<std::uint32_t> openCappedEnds(const DelaunayGraph& g, const Lengths&
       break;  // v has degree 2 now
     }
   }
+  // A piece of three samples, each of degree 2, is a triangle: three corners, or three
+  // consecutive samples of a curve (what is left of a curve drawn with a few clicks) with
+  // the chord between the outer two. Where the angle at one sample is 120 degrees or more
+  // (the path through it turns by at most 60, as a curve sampled at epsilon < 1/2 does),
+  // its opposite side is that chord, and it goes. A triangle has at most one such angle,
+  // so the order of the visits does not matter.
+  for (std::uint32_t u = 0; u < g.vertexCount(); ++u) {
+    if (graph.degree[u] != 2) continue;
+    std::array<std::uint32_t, 2> side{}, via{};
+    int count = 0;
+    for (std::uint32_t k = g.adjOffset[u]; k < g.adjOffset[u + 1] && count < 2; ++k) {
+      if (graph.contains[g.adjEdge[k]]) side[count] = g.adj[k], via[count++] = g.adjEdge[k];
+    }
+    const std::uint32_t v = side[0], w = side[1];
+    if (graph.degree[v] != 2 || graph.degree[w] != 2 || !linked(g, graph, v, w)) continue;
+    const Point &o = g.points[u], &p = g.points[v], &q = g.points[w];
+    const double ax = p.x - o.x, ay = p.y - o.y, bx = q.x - o.x, by = q.y - o.y;
+    const double dot = ax * bx + ay * by;
+    if (dot >= 0 || dot * dot < 0.25 * (ax * ax + ay * ay) * (bx * bx + by * by)) continue;
+    for (std::uint32_t k = g.adjOffset[v]; k < g.adjOffset[v + 1]; ++k) {
+      if (g.adj[k] == w && graph.contains[g.adjEdge[k]]) {
+        graph.remove(g, g.adjEdge[k]);
+        removed.push_back(g.adjEdge[k]);
+        break;
+      }
+    }
+  }
   return removed;
 }
 
