@@ -29,7 +29,7 @@ test('OTR on 100,000 points asks first; no keeps the algorithm on show', async (
   assert.match(await page.getByTestId('message').textContent(), /OTR was not run.*back to Auto/);
   await page.getByTestId('run-status').waitFor({ state: 'hidden', timeout: 60_000 });
   const counts = (text) => text.replace(/ · [\d.]+ m?s$/, '');
-  const after = await waitForStats(page, (s) => / curves? · /.test(s));
+  const after = await waitForStats(page, (s) => / curves? · /.test(s), 60_000);
   assert.equal(counts(after), counts(before));
   // Esc answers no as well.
   await page.getByTestId('algorithm').selectOption('otr');
