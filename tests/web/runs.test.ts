@@ -12,7 +12,16 @@ const algorithms = [
   { id: 'otr', name: 'OTR' },
 ] as AlgorithmInfo[];
 
-function setUp(options: { ask?: boolean; answer?: boolean } = {}) {
+interface SetUpOptions {
+  ask?: boolean;
+  answer?: boolean;
+  /** Questions wait in `pending` until answered by hand. */
+  holdAnswers?: boolean;
+  /** The host has no run status to show. */
+  noStatus?: boolean;
+}
+
+function setUp(options: SetUpOptions = {}) {
   const requests: { options: ReconstructOptions; answer(o: Outcome | Error): void }[] = [];
   const cancelled: (string | undefined)[] = [];
   const client: ReconstructionClient = {
@@ -35,6 +44,7 @@ function setUp(options: { ask?: boolean; answer?: boolean } = {}) {
     messages: [] as string[],
     stats: '',
   };
+  const pending: ((yes: boolean) => void)[] = [];
   let clock = 0;
   const host: RunsHost = {
     algorithms,
@@ -57,10 +67,11 @@ function setUp(options: { ask?: boolean; answer?: boolean } = {}) {
       ++state.version;
       runs.request();
     },
-    showRun: (run) => seen.runs.push(run),
+    showRun: options.noStatus ? undefined : (run) => seen.runs.push(run),
     confirmSlowRun: options.ask
       ? (q) => {
           seen.questions.push(q.name);
+          if (options.holdAnswers) return new Promise((resolve) => pending.push(resolve));
           return Promise.resolve(options.answer ?? true);
         }
       : undefined,
@@ -69,7 +80,7 @@ function setUp(options: { ask?: boolean; answer?: boolean } = {}) {
   };
   const runs = new Runs(client, host, () => clock);
   const advance = (ms: number) => (clock += ms);
-  return { runs, requests, cancelled, state, seen, advance };
+  return { runs, requests, cancelled, state, seen, advance, pending };
 }
 
 const done = (points: number, ms = 1): Outcome => ({
@@ -226,5 +237,212 @@ describe('Runs', () => {
     await flush();
     expect(seen.done).toEqual([]);
     expect(seen.stats).toBe('1,000,000 points · Quick cancelled');
+  });
+
+  it('starts nothing at the end of a gesture that held no run back', async () => {
+    const { runs, requests } = setUp();
+    runs.gestureEnded();
+    await flush();
+    expect(requests).toHaveLength(0);
+  });
+
+  it('times a cancelled run from its start, and says so when nothing came before it', async () => {
+    const { runs, state, seen, advance } = setUp();
+    advance(500);
+    runs.request();
+    await flush();
+    advance(3_000);
+    runs.cancel();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'cancelled', startedAt: 500, ranMs: 3_000 });
+    expect(seen.messages).toEqual(['Cancelled Quick after 3 s.']);
+    expect(state.algorithm).toBe('quick');
+  });
+
+  it('keeps the algorithm on a cancel when it is the one that last completed', async () => {
+    const { runs, requests, state, seen, advance } = setUp();
+    runs.request();
+    await flush();
+    requests[0].answer(done(10));
+    await flush();
+    ++state.version;
+    runs.request();
+    await flush();
+    advance(2_000);
+    runs.cancel();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'cancelled', revertedTo: null });
+    expect(seen.messages).toEqual(['Cancelled Quick after 2 s.']);
+    expect(seen.stats).toBe('10 points · Quick cancelled');
+    expect(requests).toHaveLength(2);
+  });
+
+  it('goes back to the algorithm that last completed, wherever it is in the list', async () => {
+    const { runs, requests, state, seen } = setUp();
+    state.algorithm = 'otr';
+    runs.request();
+    await flush();
+    requests[0].answer(done(10));
+    await flush();
+    state.algorithm = 'quick';
+    ++state.version;
+    runs.request();
+    await flush();
+    runs.cancel();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'cancelled', revertedTo: 'OTR' });
+    expect(seen.messages.at(-1)).toMatch(/^Cancelled Quick after .*; back to OTR\.$/);
+    expect(state.algorithm).toBe('otr');
+  });
+
+  it('runs a slow run unasked when the host has no way to ask', async () => {
+    const { runs, requests, state } = setUp();
+    state.algorithm = 'otr';
+    state.points = 100_000;
+    expect(runs.costs.estimate('otr', state.points)).toBeGreaterThanOrEqual(slowRunMs);
+    expect(runs.approved('otr', state.points)).toBe(true);
+    runs.request();
+    await flush();
+    expect(requests).toHaveLength(1);
+  });
+
+  it('asks about a run expected to take exactly the slow-run threshold', () => {
+    const { runs } = setUp({ ask: true });
+    // A measurement at this very size is the estimate as it stands.
+    runs.costs.record('quick', 1_000, slowRunMs);
+    expect(runs.costs.estimate('quick', 1_000)).toBe(slowRunMs);
+    expect(runs.approved('quick', 1_000)).toBe(false);
+  });
+
+  it('takes a yes as approval for up to a quarter more points, not beyond', async () => {
+    const { runs } = setUp({ ask: true, answer: true });
+    expect(await runs.ask('otr', 100_000)).toBe(true);
+    expect(runs.approved('otr', 125_000)).toBe(true);
+    expect(runs.approved('otr', 125_001)).toBe(false);
+  });
+
+  it('shows one question for asks about the same algorithm while it is open', async () => {
+    const { runs, seen, pending } = setUp({ ask: true, holdAnswers: true });
+    const first = runs.ask('otr', 100_000);
+    const second = runs.ask('otr', 100_000);
+    await flush();
+    expect(seen.questions).toEqual(['OTR']);
+    pending[0](false);
+    expect(await first).toBe(false);
+    await flush();
+    expect(seen.questions).toEqual(['OTR']);
+    // Let a second dialog, were there one, end the test instead of hanging it.
+    for (const answer of pending.slice(1)) answer(false);
+    expect(await second).toBe(false);
+  });
+
+  it('does not ask again about a size already approved', async () => {
+    const { runs, seen } = setUp({ ask: true, answer: true });
+    expect(await runs.ask('otr', 100_000)).toBe(true);
+    expect(await runs.ask('otr', 100_000)).toBe(true);
+    expect(seen.questions).toEqual(['OTR']);
+  });
+
+  it('runs unasked at a size where a completed run took seconds', async () => {
+    const { runs, requests, state, seen } = setUp({ ask: true, answer: false });
+    state.algorithm = 'otr';
+    state.points = 500;
+    expect(runs.approved('otr', 500)).toBe(true);
+    runs.request();
+    await flush();
+    requests[0].answer(done(500, 6_000));
+    await flush();
+    expect(runs.costs.estimate('otr', 500)).toBeGreaterThanOrEqual(slowRunMs);
+    expect(runs.approved('otr', 500)).toBe(true);
+    ++state.version;
+    runs.request();
+    await flush();
+    expect(seen.questions).toEqual([]);
+    expect(requests).toHaveLength(2);
+  });
+
+  it('on a "no" with nothing to go back to runs nothing and says so in the counts', async () => {
+    const { runs, requests, state, seen } = setUp({ ask: true, answer: false });
+    state.algorithm = 'otr';
+    state.points = 100_000;
+    runs.request();
+    await flush();
+    expect(seen.questions).toEqual(['OTR']);
+    expect(requests).toHaveLength(0);
+    expect(state.algorithm).toBe('otr');
+    expect(seen.runs.at(-1)).toMatchObject({
+      phase: 'declined',
+      stale: true,
+      algorithm: 'otr',
+      points: 100_000,
+      revertedTo: null,
+    });
+    expect(seen.messages).toHaveLength(1);
+    expect(seen.messages[0]).toMatch(/^OTR was not run: about \d+ (s|min|h) on 100,000 points\.$/);
+    expect(seen.stats).toBe('100,000 points · not run');
+  });
+
+  it('shows a failed run as idle and current, with nothing left to cancel', async () => {
+    const { runs, requests, cancelled, seen } = setUp();
+    runs.request();
+    await flush();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'running', stale: true });
+    requests[0].answer(new Error('worker failed'));
+    await flush();
+    expect(seen.failed).toEqual(['worker failed']);
+    expect(seen.runs.at(-1)).toMatchObject({
+      phase: 'idle',
+      stale: false,
+      algorithm: 'quick',
+      points: 10,
+    });
+    runs.cancel();
+    expect(cancelled).toEqual([]);
+    expect(seen.messages).toEqual([]);
+  });
+
+  for (const end of ['completes', 'fails'] as const) {
+    it(`keeps a later run cancellable when an earlier run of the same drawing ${end}`, async () => {
+      const { runs, requests, cancelled } = setUp();
+      runs.request();
+      await flush();
+      // A second event asks again with nothing changed: both runs are current.
+      runs.request();
+      await flush();
+      expect(requests).toHaveLength(2);
+      requests[0].answer(end === 'completes' ? done(10) : new Error('worker failed'));
+      await flush();
+      runs.cancel();
+      expect(cancelled).toEqual(['main']);
+    });
+  }
+
+  it('runs, fails, asks, declines and cancels for a host with no run status', async () => {
+    const { runs, requests, state, seen } = setUp({ ask: true, answer: false, noStatus: true });
+    runs.request();
+    await flush();
+    requests[0].answer(done(10));
+    await flush();
+    ++state.version;
+    runs.request();
+    await flush();
+    requests[1].answer(new Error('worker failed'));
+    await flush();
+    state.algorithm = 'otr';
+    state.points = 100_000;
+    ++state.version;
+    runs.request();
+    await flush();
+    expect(state.algorithm).toBe('quick');
+    runs.cancel();
+    expect(seen.done).toEqual([10]);
+    expect(seen.failed).toEqual(['worker failed']);
+    expect(seen.messages[0]).toMatch(/^OTR was not run: .*; back to Quick\.$/);
+    expect(seen.messages[1]).toMatch(/^Cancelled Quick after /);
+  });
+
+  it('names an algorithm the list does not have by its id', async () => {
+    const { runs, state, seen } = setUp();
+    state.algorithm = 'mystery';
+    runs.request();
+    await flush();
+    expect(seen.runs.at(-1)).toMatchObject({ phase: 'running', name: 'mystery' });
   });
 });
