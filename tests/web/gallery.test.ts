@@ -3,7 +3,12 @@
 // time and superseded when the algorithm changes.
 import { describe, expect, it } from 'vitest';
 import type { Outcome, ReconstructionClient } from '../../web/src/core/client';
-import type { DatasetCase, Reconstruction, Score } from '../../web/src/core/types';
+import type {
+  DatasetCase,
+  ReconstructOptions,
+  Reconstruction,
+  Score,
+} from '../../web/src/core/types';
 import { CaseScores, galleryChannel } from '../../web/src/editor/caseScores';
 import { examples } from '../../web/src/editor/examples';
 import { thumbnail, thumbnailBacking } from '../../web/src/editor/thumbnail';
@@ -130,7 +135,9 @@ function heldClient() {
   const calls: {
     name: string;
     algorithm: string;
+    params: ReconstructOptions['params'];
     channel: string | undefined;
+    truth: Uint32Array | null | undefined;
     answer(score: Score | null): void;
   }[] = [];
   const client: ReconstructionClient = {
@@ -139,7 +146,9 @@ function heldClient() {
         calls.push({
           name: String.fromCharCode(xy[0]),
           algorithm: options.algorithm,
+          params: options.params,
           channel: request.channel,
+          truth: request.truth,
           answer: (s) => resolve(s ? scored(Promise.resolve(s)) : { status: 'superseded' }),
         }),
       ),
@@ -228,6 +237,124 @@ describe('CaseScores', () => {
       ['b', 'truth does not fit'],
       ['c', scoreWithF1(1)],
     ]);
+  });
+});
+
+describe('CaseScores, asked more than once', () => {
+  it('is idle until a case is asked for, busy while one runs or waits, idle once done', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    expect(scores.busy).toBe(false);
+    // Asked for before any options: it waits (and is dropped once options are set).
+    scores.want(fakeCase('a'));
+    expect(scores.busy).toBe(true);
+    expect(calls).toHaveLength(0);
+    scores.setOptions({ algorithm: 'auto' });
+    expect(scores.busy).toBe(false);
+    scores.want(fakeCase('a'));
+    expect(scores.busy).toBe(true);
+    scores.want(fakeCase('b'));
+    calls[0].answer(scoreWithF1(1));
+    await flush();
+    // a is done, b runs with nothing queued behind it.
+    expect(calls.map((c) => c.name)).toEqual(['a', 'b']);
+    expect(scores.busy).toBe(true);
+    calls[1].answer(scoreWithF1(1));
+    await flush();
+    expect(scores.busy).toBe(false);
+  });
+
+  it('scores a case asked for again while it runs or waits only once', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    scores.setOptions({ algorithm: 'auto' });
+    scores.want(fakeCase('a'));
+    scores.want(fakeCase('a'));
+    scores.want(fakeCase('b'));
+    scores.want(fakeCase('b'));
+    calls[0].answer(scoreWithF1(1));
+    await flush();
+    calls[1].answer(scoreWithF1(0.5));
+    await flush();
+    expect(calls.map((c) => c.name)).toEqual(['a', 'b']);
+    expect(scores.busy).toBe(false);
+  });
+
+  it('keeps every case scored under the options, not only the latest', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    scores.setOptions({ algorithm: 'auto' });
+    scores.want(fakeCase('a'));
+    scores.want(fakeCase('b'));
+    calls[0].answer(scoreWithF1(1));
+    await flush();
+    calls[1].answer(scoreWithF1(0.5));
+    await flush();
+    expect(scores.get('a')).toEqual(scoreWithF1(1));
+    expect(scores.get('b')).toEqual(scoreWithF1(0.5));
+  });
+
+  it('sends the case with its truth under the options’ parameters', () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    scores.setOptions({ algorithm: 'cncur', params: { delta: 2.5 } });
+    const c = fakeCase('a');
+    scores.want(c);
+    expect(calls[0]).toMatchObject({ algorithm: 'cncur', params: { delta: 2.5 } });
+    expect(calls[0].truth).toBe(c.truth);
+  });
+
+  it('keeps the case running when the same options are set again, in any order', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    const seen: string[] = [];
+    scores.onScore = (name) => seen.push(name);
+    scores.setOptions({ algorithm: 'cncur', params: { delta: 2, tau: 1, alpha: 3 } });
+    scores.want(fakeCase('a'));
+    scores.want(fakeCase('b'));
+    // The gallery sets the options on each refresh: the same ones supersede nothing.
+    scores.setOptions({ algorithm: 'cncur', params: { delta: 2, tau: 1, alpha: 3 } });
+    scores.setOptions({ algorithm: 'cncur', params: { tau: 1, alpha: 3, delta: 2 } });
+    scores.setOptions({ algorithm: 'cncur', params: { alpha: 3, delta: 2, tau: 1 } });
+    calls[0].answer(scoreWithF1(1));
+    await flush();
+    expect(seen).toEqual(['a']);
+    expect(calls.map((c) => c.name)).toEqual(['a', 'b']);
+  });
+
+  it('scores the cases without anyone listening, and reports them when asked later', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    scores.setOptions({ algorithm: 'auto' });
+    scores.want(fakeCase('a'));
+    scores.want(fakeCase('b'));
+    calls[0].answer(scoreWithF1(1));
+    await flush();
+    calls[1].answer(scoreWithF1(0.5));
+    await flush();
+    expect(scores.get('b')).toEqual(scoreWithF1(0.5));
+    scores.want(fakeCase('a'));
+    const seen: [string, Score | string][] = [];
+    scores.onScore = (name, s) => seen.push([name, s]);
+    scores.want(fakeCase('a'));
+    expect(seen).toEqual([['a', scoreWithF1(1)]]);
+  });
+
+  it('drops the cases waiting when the queue is cleared, finishing the one running', async () => {
+    const { client, calls } = heldClient();
+    const scores = new CaseScores(client);
+    scores.setOptions({ algorithm: 'auto' });
+    scores.want(fakeCase('a'));
+    scores.want(fakeCase('b'));
+    scores.clearQueue();
+    calls[0].answer(scoreWithF1(1));
+    await flush();
+    expect(calls.map((c) => c.name)).toEqual(['a']);
+    expect(scores.get('a')).toEqual(scoreWithF1(1));
+    expect(scores.busy).toBe(false);
+    // Asked for again, b is scored.
+    scores.want(fakeCase('b'));
+    expect(calls.map((c) => c.name)).toEqual(['a', 'b']);
   });
 });
 

@@ -186,6 +186,151 @@ describe('StageStepper', () => {
   });
 });
 
+describe('StageStepper, edge cases', () => {
+  function onWith(ids: string[], timers = new ManualTimers()) {
+    const stepper = new StageStepper(timers);
+    stepper.setOn(true);
+    stepper.setStages(ids.map((id) => stage(id)));
+    return { stepper, timers };
+  }
+
+  it('forgets the stages it was given while off once turned on', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    stepper.setStages([stage('a'), stage('b')]);
+    stepper.setOn(true);
+    expect(stepper.current).toBeNull();
+    expect(stepper.view()).toMatchObject({ count: 0, index: 0 });
+  });
+
+  it('turning on when on already neither stops playing nor reports a change', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.play();
+    let changes = 0;
+    stepper.onChange = () => ++changes;
+    stepper.setOn(true);
+    expect(changes).toBe(0);
+    expect(stepper.view().playing).toBe(true);
+    expect(timers.pending).toBe(1);
+  });
+
+  it('turning off goes back to the first step', () => {
+    const { stepper } = onWith(['a', 'b', 'c']);
+    stepper.go(2);
+    stepper.setOn(false);
+    expect(stepper.view().index).toBe(0);
+    stepper.setOn(true);
+    stepper.setStages([stage('a'), stage('b'), stage('c')]);
+    expect(stepper.current?.id).toBe('a');
+  });
+
+  it('follows the last stage when more stages arrive while it is on show', () => {
+    const { stepper } = onWith(['a', 'b', 'c']);
+    stepper.go(2);
+    stepper.setStages([stage('a'), stage('b'), stage('c'), stage('d')]);
+    expect(stepper.current?.id).toBe('d');
+  });
+
+  it('keeps the stage by id when it moves to the front', () => {
+    const { stepper } = onWith(['a', 'b', 'c']);
+    stepper.go(1);
+    stepper.setStages([stage('b'), stage('c')]);
+    expect(stepper.current?.id).toBe('b');
+  });
+
+  it('keeps the position, within the new list, when the stage on show is gone', () => {
+    const { stepper } = onWith(['a', 'b', 'c', 'd']);
+    stepper.go(2);
+    stepper.setStages([stage('x'), stage('y')]);
+    expect(stepper.current?.id).toBe('y');
+    expect(stepper.view()).toMatchObject({ index: 1, count: 2 });
+  });
+
+  it('shows the first stage of a list that follows an empty one', () => {
+    const { stepper } = onWith(['a', 'b', 'c']);
+    stepper.go(1);
+    stepper.setStages([]);
+    expect(stepper.view()).toMatchObject({ index: 0, count: 0, stage: null });
+    stepper.setStages([stage('a'), stage('b'), stage('c')]);
+    expect(stepper.current?.id).toBe('a');
+  });
+
+  it('stops playing when new stages put the last one on show, and plays on otherwise', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.play();
+    stepper.setStages([stage('a'), stage('b'), stage('c'), stage('d')]);
+    expect(stepper.view()).toMatchObject({ index: 0, playing: true });
+    expect(timers.pending).toBe(1);
+    timers.runAll();
+    expect(stepper.view()).toMatchObject({ index: 1, playing: true });
+    stepper.setStages([stage('a'), stage('b')]);
+    expect(stepper.view()).toMatchObject({ index: 1, playing: false });
+    expect(timers.pending).toBe(0);
+  });
+
+  it('does not play a single stage, and plays two', () => {
+    const one = onWith(['a']);
+    one.stepper.play();
+    expect(one.stepper.view().playing).toBe(false);
+    expect(one.timers.pending).toBe(0);
+    const two = onWith(['a', 'b']);
+    two.stepper.play();
+    expect(two.stepper.view().playing).toBe(true);
+    two.timers.runAll();
+    expect(two.stepper.view()).toMatchObject({ index: 1, playing: false });
+  });
+
+  it('play while playing keeps one timer', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.play();
+    stepper.play();
+    expect(timers.pending).toBe(1);
+  });
+
+  it('plays on from the stage on show when it is not the last', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.go(1);
+    stepper.play();
+    expect(stepper.view()).toMatchObject({ index: 1, playing: true });
+    timers.runAll();
+    expect(stepper.view()).toMatchObject({ index: 2, playing: false });
+  });
+
+  it('pause when not playing reports no change', () => {
+    const { stepper } = onWith(['a', 'b', 'c']);
+    let changes = 0;
+    stepper.onChange = () => ++changes;
+    stepper.pause();
+    expect(changes).toBe(0);
+  });
+
+  it('toggling starts playing, and toggling again pauses', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.togglePlay();
+    expect(stepper.view().playing).toBe(true);
+    expect(timers.pending).toBe(1);
+    stepper.togglePlay();
+    expect(stepper.view().playing).toBe(false);
+    expect(timers.pending).toBe(0);
+  });
+
+  it('dispose stops playing', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.play();
+    stepper.dispose();
+    expect(timers.pending).toBe(0);
+  });
+
+  it('stays on the last stage when stepped there while playing', () => {
+    const { stepper, timers } = onWith(['a', 'b', 'c']);
+    stepper.play();
+    stepper.go(2);
+    timers.runAll();
+    expect(stepper.view()).toMatchObject({ index: 2, playing: false });
+    expect(stepper.current?.id).toBe('c');
+    expect(timers.pending).toBe(0);
+  });
+});
+
 function setUp() {
   const client = new FakeClient(engine);
   const host = new RecordingHost();
