@@ -108,14 +108,24 @@ function spread(g: number[]): number {
   return g.reduce((a, b) => Math.max(a, b)) / g.reduce((a, b) => Math.min(a, b));
 }
 
-/** Whether the segments pq and rs cross at a point inside both. */
-function cross(p: number[], q: number[], r: number[], s: number[]): boolean {
-  const side = (a: number[], b: number[], c: number[]) =>
-    Math.sign((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-  return side(p, q, r) * side(p, q, s) < 0 && side(r, s, p) * side(r, s, q) < 0;
+/** Whether the segments pq and rs meet, touching included: a curve through the same
+ * point twice meets itself there, whichever way rounding puts its samples. */
+function meet(p: number[], q: number[], r: number[], s: number[]): boolean {
+  const side = (a: number[], b: number[], c: number[]) => {
+    const v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return Math.abs(v) < 1e-12 ? 0 : Math.sign(v);
+  };
+  const [d1, d2, d3, d4] = [side(p, q, r), side(p, q, s), side(r, s, p), side(r, s, q)];
+  if (d1 * d2 > 0 || d3 * d4 > 0) return false;
+  if (d1 || d2 || d3 || d4) return true;
+  // On one line: they meet where their extents overlap.
+  const overlap = (k: number) =>
+    Math.max(Math.min(p[k], q[k]), Math.min(r[k], s[k])) <=
+    Math.min(Math.max(p[k], q[k]), Math.max(r[k], s[k]));
+  return overlap(0) && overlap(1);
 }
 
-/** The pairs of truth edges that cross each other. */
+/** The pairs of truth edges without a common end that meet. */
 function crossings({ xy, truth }: { xy: Float64Array; truth: Uint32Array }): number {
   const at = (i: number) => [xy[2 * i], xy[2 * i + 1]];
   let count = 0;
@@ -123,7 +133,7 @@ function crossings({ xy, truth }: { xy: Float64Array; truth: Uint32Array }): num
     for (let f = e + 2; f < truth.length; f += 2) {
       const ends = [truth[e], truth[e + 1], truth[f], truth[f + 1]];
       if (new Set(ends).size < 4) continue;
-      if (cross(at(ends[0]), at(ends[1]), at(ends[2]), at(ends[3]))) ++count;
+      if (meet(at(ends[0]), at(ends[1]), at(ends[2]), at(ends[3]))) ++count;
     }
   }
   return count;
