@@ -260,3 +260,222 @@ describe('Drawing: what merges into one undo step, and what is ignored', () => {
     expect(d.points.count).toBe(0);
   });
 });
+
+describe('Drawing: what listeners are told, and what the history reports', () => {
+  it('tells listeners exactly which points each edit, undo and redo changed', () => {
+    const d = new Drawing();
+    const changes: unknown[] = [];
+    d.onChange((c) =>
+      changes.push(
+        c.kind === 'remove' || c.kind === 'insert' ? { ...c, indices: [...c.indices] } : c,
+      ),
+    );
+    d.add([0, 0, 1, 1, 2, 2]);
+    d.add([3, 3], 5);
+    d.add([4, 4, 5, 5], 5);
+    d.move(1, 9, 9);
+    d.remove([2, 0]);
+    d.replace(Float64Array.of(7, 7), 'import');
+    d.undo();
+    d.undo();
+    d.undo();
+    d.undo();
+    d.redo();
+    expect(changes).toEqual([
+      { kind: 'append', start: 0, count: 3 },
+      { kind: 'append', start: 3, count: 1 },
+      { kind: 'append', start: 4, count: 2 },
+      { kind: 'move', index: 1 },
+      { kind: 'remove', indices: [0, 2] },
+      { kind: 'replace' },
+      { kind: 'replace' },
+      { kind: 'insert', indices: [0, 2] },
+      { kind: 'move', index: 1 },
+      { kind: 'truncate', count: 3 },
+      { kind: 'append', start: 3, count: 3 },
+    ]);
+  });
+
+  it('stops telling a listener once it unsubscribes', () => {
+    const d = new Drawing();
+    let calls = 0;
+    const unsubscribe = d.onChange(() => ++calls);
+    d.add([1, 1]);
+    unsubscribe();
+    d.add([2, 2]);
+    d.undo();
+    expect(calls).toBe(1);
+  });
+
+  it('makes no undo step and tells no one for an add of no points or a clear of nothing', () => {
+    const d = new Drawing();
+    let calls = 0;
+    d.onChange(() => ++calls);
+    d.add([]);
+    d.add([], 4);
+    d.clear();
+    expect(calls).toBe(0);
+    expect(d.version).toBe(0);
+    expect(d.canUndo).toBe(false);
+  });
+
+  it('has nothing to redo when new, and says whether undo or redo did anything', () => {
+    const d = new Drawing();
+    expect(d.canRedo).toBe(false);
+    expect(d.redo()).toBe(false);
+    expect(d.undo()).toBe(false);
+    d.add([1, 1]);
+    expect(d.undo()).toBe(true);
+    expect(d.redo()).toBe(true);
+    expect(d.redo()).toBe(false);
+    expect(d.points.count).toBe(1);
+  });
+
+  it('undoes and redoes a single move to its target', () => {
+    const d = new Drawing();
+    d.add([0, 0, 1, 1]);
+    d.move(1, 4, 5);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0, 1, 1]);
+    d.redo();
+    expect(coords(d)).toEqual([0, 0, 4, 5]);
+  });
+
+  it('keeps ungrouped moves of the same point as separate undo steps', () => {
+    const d = new Drawing();
+    d.add([0, 0]);
+    d.move(0, 1, 1);
+    d.move(0, 2, 2);
+    d.undo();
+    expect(coords(d)).toEqual([1, 1]);
+  });
+
+  it('names new content with every piece of a stroke and every step of a drag', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0));
+    const seen = [d.content];
+    for (let k = 1; k <= 4; ++k) {
+      d.add([k, k], 6);
+      seen.push(d.content);
+    }
+    for (let k = 1; k <= 4; ++k) {
+      d.move(0, -k, 0, 8);
+      seen.push(d.content);
+    }
+    expect(new Set(seen).size).toBe(seen.length);
+  });
+
+  it('names a reset state anew, unlike any state before it', () => {
+    const d = new Drawing();
+    const seen = {
+      content: new Set([d.content]),
+      indexing: new Set([d.indexing]),
+      origin: new Set([d.origin]),
+    };
+    const check = () => {
+      expect(seen.content.has(d.content)).toBe(false);
+      expect(seen.indexing.has(d.indexing)).toBe(false);
+      expect(seen.origin.has(d.origin)).toBe(false);
+      seen.content.add(d.content);
+      seen.indexing.add(d.indexing);
+      seen.origin.add(d.origin);
+    };
+    for (let k = 0; k < 3; ++k) {
+      d.add([k, k]);
+      seen.content.add(d.content);
+      seen.indexing.add(d.indexing);
+      d.reset(Float64Array.of(k, 1));
+      check();
+      d.replace(Float64Array.of(k, 0), 'import');
+      check();
+    }
+  });
+
+  it('forgets the redo branch on reset', () => {
+    const d = new Drawing();
+    d.add([1, 1]);
+    d.undo();
+    d.reset(Float64Array.of(2, 2));
+    expect(d.canRedo).toBe(false);
+    expect(d.redo()).toBe(false);
+    expect(coords(d)).toEqual([2, 2]);
+  });
+
+  it('copies the points given to reset unless it is told to keep them', () => {
+    const d = new Drawing();
+    const given = Float64Array.of(1, 1, 2, 2);
+    d.reset(given);
+    given[0] = 99;
+    expect(coords(d)).toEqual([1, 1, 2, 2]);
+    // Owned, the array itself becomes the points (a million points are not copied).
+    const owned = Float64Array.of(3, 3);
+    d.reset(owned, true);
+    expect(d.points.view().buffer).toBe(owned.buffer);
+    expect(coords(d)).toEqual([3, 3]);
+  });
+
+  it('says whether the next undo or redo replaces all points', () => {
+    const d = new Drawing();
+    expect(d.undoReplaces).toBe(false);
+    expect(d.redoReplaces).toBe(false);
+    d.add([1, 1]);
+    expect(d.undoReplaces).toBe(false);
+    d.replace(Float64Array.of(2, 2), 'import');
+    expect(d.undoReplaces).toBe(true);
+    expect(d.redoReplaces).toBe(false);
+    d.undo();
+    // Next to redo: the replacement; below it in the history, the add.
+    expect(d.redoReplaces).toBe(true);
+    expect(d.undoReplaces).toBe(false);
+    d.undo();
+    expect(d.redoReplaces).toBe(false);
+    d.redo();
+    expect(d.redoReplaces).toBe(true);
+  });
+});
+
+describe('Drawing: how much history it keeps', () => {
+  const undoAll = (d: Drawing) => {
+    let steps = 0;
+    while (d.undo()) ++steps;
+    return steps;
+  };
+
+  it('keeps the last 500 steps', () => {
+    const d = new Drawing();
+    for (let k = 0; k < 500; ++k) d.add([k, k]);
+    expect(undoAll(d)).toBe(500);
+    expect(d.points.count).toBe(0);
+    for (let k = 0; k < 500; ++k) d.redo();
+    d.add([500, 500]);
+    expect(undoAll(d)).toBe(500);
+    expect(d.points.count).toBe(1);
+  });
+
+  it('keeps steps up to 16 million stored coordinates, and drops the oldest past that', () => {
+    const d = new Drawing();
+    d.add([0, 0, 1, 1]); // 4 coordinates kept
+    d.remove([0]); // 2
+    d.move(0, 5, 5); // 4 (from and to)
+    // An import keeps the points before (2) and after; the clear keeps them again.
+    const big = new Float64Array(7_999_994);
+    d.replace(big, 'import');
+    d.clear();
+    // 12 + 2 × 7,999,994 = 16,000,000: at the bound, everything is kept.
+    expect(undoAll(d)).toBe(5);
+    expect(d.points.count).toBe(0);
+    for (let k = 0; k < 5; ++k) d.redo();
+    // Two more coordinates: the oldest step goes.
+    d.add([1, 1]);
+    expect(undoAll(d)).toBe(5);
+    expect(coords(d)).toEqual([0, 0, 1, 1]);
+  });
+
+  it('keeps a single step larger than the bound', () => {
+    const d = new Drawing();
+    d.replace(new Float64Array(16_000_002), 'import');
+    expect(d.canUndo).toBe(true);
+    d.undo();
+    expect(d.points.count).toBe(0);
+  });
+});
