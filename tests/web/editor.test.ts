@@ -7,8 +7,18 @@ import type { Engine } from '../../web/src/core/engine';
 import { SessionClient } from '../../web/src/core/sessionClient';
 import type { Score } from '../../web/src/core/types';
 import { defaultExampleId, findExample } from '../../web/src/editor/examples';
+import { Editor } from '../../web/src/editor/editor';
 import { encodeHash } from '../../web/src/io/url';
-import { flush, MapStorage, autosave, setUpEditor } from './fixtures/editorFixture';
+import { takeFrameChanges } from '../../web/src/model/scene';
+import {
+  autosave,
+  FakeClient,
+  flush,
+  ManualTimers,
+  MapStorage,
+  RecordingHost,
+  setUpEditor,
+} from './fixtures/editorFixture';
 import { InProcessWorker } from './inProcessWorker';
 import { loadEngine } from './wasmModule';
 
@@ -840,5 +850,247 @@ describe('Editor: a link of points with a truth', () => {
     expect(editor.snapshotState().truth?.edges).toBe(editor.scoring.applicableTruth);
     editor.drawing.add([5, 5]);
     expect(editor.snapshotState().truth).toBeUndefined();
+  });
+});
+
+/** An Editor on the default example with a host of one's own (setUpEditor's is fixed). */
+async function onExampleWith(host: RecordingHost) {
+  const client = new FakeClient(engine);
+  const editor = new Editor({
+    client,
+    algorithms: client.algorithms,
+    host,
+    timers: new ManualTimers(),
+    storage: null,
+  });
+  editor.viewport.resize(800, 600);
+  editor.loader.loadExample(defaultExampleId, false);
+  await flush();
+  return { client, editor };
+}
+
+async function onExample(options: Parameters<typeof setUp>[0] = {}) {
+  const set = setUp(options);
+  set.editor.loader.loadExample(defaultExampleId, false);
+  await flush();
+  return set;
+}
+
+describe('Editor: layers, view and what the renderer is told', () => {
+  it('starts with the points, result, outliers and errors layers on and the rest off', () => {
+    const { editor, host } = setUp();
+    editor.showAll();
+    expect(host.layers.layers).toEqual({
+      points: true,
+      delaunay: false,
+      graph: false,
+      proxy: false,
+      result: true,
+      outliers: true,
+      truth: false,
+      errors: true,
+    });
+  });
+
+  it('zooms about the middle of the view, and the link follows', async () => {
+    const { editor, host } = await onExample();
+    const before = editor.viewport.describe();
+    const changes = host.stateChanges;
+    editor.zoomCentre(2);
+    const after = editor.viewport.describe();
+    expect(after.cx).toBeCloseTo(before.cx, 9);
+    expect(after.cy).toBeCloseTo(before.cy, 9);
+    expect(after.span).toBeCloseTo(before.span / 2, 9);
+    expect(host.stateChanges).toBe(changes + 1);
+  });
+
+  it('asks for a reconstruction only when the Delaunay layer is turned on without its edges', async () => {
+    const { client, editor } = await onExample();
+    const asked = client.requests.length;
+    editor.setLayer('graph', true);
+    editor.setLayer('delaunay', false);
+    await flush();
+    expect(client.requests.length).toBe(asked);
+    editor.setLayer('delaunay', true);
+    await flush();
+    expect(client.requests.length).toBe(asked + 1);
+    expect(client.requests.at(-1)?.request.delaunay).toBe(true);
+    // Off and on again: the edges are still there.
+    editor.setLayer('delaunay', false);
+    editor.setLayer('delaunay', true);
+    await flush();
+    expect(client.requests.length).toBe(asked + 1);
+  });
+
+  it('tells the renderer which points changed: the moved one, the added ones, or all', async () => {
+    const { editor } = await onExample();
+    const changed = () => takeFrameChanges(editor.frames.scene()).points;
+    changed();
+    expect(changed()).toBeNull();
+    editor.drawing.move(5, 0.1, 0.2);
+    expect(changed()).toEqual({ from: 5, to: 6 });
+    editor.drawing.add([1, 1, 2, 2]);
+    expect(changed()).toEqual({ from: 210, to: 212 });
+    editor.drawing.remove([0]);
+    expect(changed()).toBe('all');
+    editor.undo();
+    expect(changed()).toBe('all');
+  });
+
+  it('says a run is of the result on show and of a gesture when they are', async () => {
+    const { host, editor } = await onExample();
+    editor.setLayer('delaunay', true);
+    await flush();
+    expect(host.runs.filter((r) => r.phase === 'running').at(-1)).toMatchObject({
+      stale: false,
+      gesture: false,
+    });
+    editor.pointer.gesture(true);
+    editor.drawing.move(3, 0.5, 0.5, 9);
+    await flush();
+    expect(host.runs.filter((r) => r.phase === 'running').at(-1)).toMatchObject({
+      stale: true,
+      gesture: true,
+    });
+    editor.pointer.gesture(false);
+  });
+
+  it('shows the layers a case’s truth makes available before its result arrives', async () => {
+    const { client, host, editor } = await onExample();
+    client.hold = true;
+    const xy = Float64Array.from([0, 0, 1, 0, 1, 1, 0, 1]);
+    editor.loader.importCase(xy, Uint32Array.from([0, 1, 1, 2, 2, 3, 0, 3]), 'square');
+    expect(host.layers.available).toMatchObject({ truth: true, errors: true });
+  });
+});
+
+describe('Editor: watchers, the stage bar and the host’s optional parts', () => {
+  it('tells a watcher of edits and option changes until it stops watching', async () => {
+    const { editor } = await onExample();
+    let calls = 0;
+    const stop = editor.watch(() => ++calls);
+    editor.drawing.add([1, 1]);
+    editor.choice.select('crust');
+    expect(calls).toBe(2);
+    stop();
+    editor.drawing.add([2, 2]);
+    editor.choice.select('cncur');
+    expect(calls).toBe(2);
+  });
+
+  it('asks for stages when the bar is turned on before any result, and keeps an answer without them', async () => {
+    const { client, host, editor } = setUp();
+    client.hold = true;
+    editor.loader.loadExample(defaultExampleId, false);
+    await flush();
+    const plain = client.requests.at(-1)!;
+    editor.setStagesOn(true);
+    await flush();
+    const staged = client.requests.at(-1)!;
+    expect(staged).not.toBe(plain);
+    expect(staged.options.stages).toBe(true);
+    // The answer asked for before the bar was on comes first: shown, with no stages yet.
+    const changes = host.stateChanges;
+    client.reply(plain);
+    await flush();
+    expect(editor.shown.result?.stages).toBeUndefined();
+    expect(editor.stages.view().count).toBe(0);
+    expect(host.stateChanges).toBe(changes + 1);
+    client.reply(staged);
+    await flush();
+    expect(editor.stages.view().count).toBeGreaterThan(2);
+  });
+
+  it('works with a host that shows no stage bar and one that shows the selection', async () => {
+    class SelectionHost extends RecordingHost {
+      selections: number[] = [];
+      showSelection(count: number): void {
+        this.selections.push(count);
+      }
+    }
+    const host = new SelectionHost();
+    (host as { showStages?: unknown }).showStages = undefined;
+    const { editor } = await onExampleWith(host);
+    editor.pointer.selectAll();
+    editor.pointer.clearSelection();
+    expect(host.selections).toEqual([210, 0]);
+    editor.setStagesOn(true);
+    await flush();
+    expect(editor.stages.view()).toMatchObject({ on: true });
+    expect(editor.stages.view().count).toBeGreaterThan(2);
+  });
+
+  it('without a live session, settles at once and on dispose drops the pending autosave', async () => {
+    const tab = await onExample();
+    const { editor, timers, storage } = tab;
+    editor.drawing.add([3, 3]);
+    await editor.settled();
+    expect(timers.pending).toBe(1);
+    editor.dispose();
+    expect(timers.pending).toBe(0);
+    await editor.provenance.settled();
+    expect(storage.drawings()).toEqual([]);
+  });
+});
+
+describe('Editor: when undo and redo save at once', () => {
+  it('leaves a pending change to the pause when an undo or a redo steps within the same points', async () => {
+    const { editor, storage } = await onExample();
+    editor.drawing.add([3, 3]);
+    editor.undo();
+    editor.choice.select('crust');
+    editor.redo();
+    await editor.provenance.settled();
+    // An ordinary step: the change waits for the pause.
+    expect(storage.drawings()).toEqual([]);
+  });
+
+  it('saves a pending change at once before a redo brings other points', async () => {
+    const { editor, storage } = await onExample();
+    editor.loader.importPoints(Float64Array.of(0, 0, 1, 0, 1, 1), 'import a.xy');
+    await flush();
+    editor.undo();
+    await flush();
+    editor.choice.select('cncur');
+    editor.redo();
+    await editor.provenance.settled();
+    // The change made on the points a redo replaced is saved before they go.
+    expect(storage.drawings()).toContainEqual(
+      expect.objectContaining({ ex: defaultExampleId, alg: 'cncur' }),
+    );
+  });
+
+  it('saves a pending change at once before an undo brings other points back', async () => {
+    const { editor, storage } = await onExample();
+    editor.loader.importPoints(Float64Array.of(0, 0, 1, 0, 1, 1), 'import a.xy');
+    await flush();
+    editor.drawing.add([2, 2]);
+    await flush();
+    editor.undo();
+    await editor.provenance.settled();
+    expect(storage.drawings()).toEqual([]);
+    editor.choice.select('crust');
+    editor.undo();
+    await editor.provenance.settled();
+    expect(storage.drawings()).toMatchObject([{ n: 3, alg: 'crust' }]);
+  });
+});
+
+describe('Editor: a reload of the same tab', () => {
+  it('opens the drawing this tab had on show, not the newest of another tab', async () => {
+    const first = await onExample();
+    first.editor.drawing.add([3, 3]);
+    await autosave(first);
+    const other = await onExample({ storage: first.storage });
+    other.editor.drawing.add([4, 4]);
+    other.editor.drawing.add([5, 5]);
+    await autosave(other);
+    expect(first.storage.drawings()).toHaveLength(2);
+
+    const reloaded = setUp({ storage: first.storage, tab: first.tab });
+    await reloaded.editor.loader.start('');
+    expect(reloaded.editor.drawing.points.snapshot()).toEqual(
+      first.editor.drawing.points.snapshot(),
+    );
   });
 });
