@@ -1094,3 +1094,83 @@ describe('Editor: a reload of the same tab', () => {
     );
   });
 });
+
+describe('Editor with a live session: what it says and mirrors', () => {
+  it('says that each edit recomputes in full only for an algorithm the session cannot patch', async () => {
+    const auto = engine.algorithms().find((a) => a.id === 'auto');
+    expect(auto?.incremental).toBe(false);
+    // Without sessions nothing is incremental, so there is nothing to say.
+    const plain = await onExample();
+    expect(plain.host.detail).not.toMatch(/recomputes in full/);
+    const sessions = await SessionClient.start(() => new InProcessWorker(engine));
+    const { host, editor } = await onExample({ sessions });
+    expect(host.detail).toMatch(/each edit recomputes in full/);
+    editor.choice.select('cncur');
+    await flush();
+    expect(host.detail).not.toMatch(/recomputes in full/);
+    editor.dispose();
+    sessions.dispose();
+  });
+
+  it('counts the live edges only while a gesture goes on', async () => {
+    const sessions = await SessionClient.start(() => new InProcessWorker(engine));
+    const { client, host, editor } = await onExample({ sessions });
+    editor.choice.select('cncur');
+    await flush();
+    await editor.settled();
+    client.hold = true;
+    const stats = host.stats;
+    editor.drawing.add([0.3, 0.3]);
+    await editor.settled();
+    await flush();
+    expect(host.stats).toBe(stats);
+    editor.dispose();
+    sessions.dispose();
+  });
+
+  it('mirrors the Delaunay layer into the session, and no other layer', async () => {
+    const sessions = await SessionClient.start(() => new InProcessWorker(engine));
+    const { editor } = await onExample({ sessions });
+    editor.choice.select('cncur');
+    await flush();
+    await editor.settled();
+    const dragged = async () => {
+      await flush();
+      await editor.settled();
+      editor.pointer.gesture(true);
+      editor.drawing.move(4, editor.drawing.points.x(4) + 0.002, editor.drawing.points.y(4), 5);
+      await editor.settled();
+      await flush();
+      const scene = editor.frames.scene();
+      editor.pointer.gesture(false);
+      await flush();
+      return scene;
+    };
+    editor.setLayer('delaunay', true);
+    expect((await dragged()).liveDelaunay).not.toBeNull();
+    editor.setLayer('delaunay', false);
+    editor.setLayer('graph', true);
+    expect((await dragged()).liveDelaunay).toBeNull();
+    editor.dispose();
+    sessions.dispose();
+  });
+
+  it('with the stage bar on, reconstructs in full during a live drag', async () => {
+    const sessions = await SessionClient.start(() => new InProcessWorker(engine));
+    const { client, editor } = await onExample({ sessions });
+    editor.choice.select('cncur');
+    editor.setStagesOn(true);
+    await flush();
+    await editor.settled();
+    const before = client.requests.length;
+    editor.pointer.gesture(true);
+    editor.drawing.move(4, editor.drawing.points.x(4) + 0.002, editor.drawing.points.y(4), 5);
+    await editor.settled();
+    await flush();
+    expect(client.requests.length).toBe(before + 1);
+    expect(client.requests.at(-1)?.options.stages).toBe(true);
+    editor.pointer.gesture(false);
+    editor.dispose();
+    sessions.dispose();
+  });
+});
