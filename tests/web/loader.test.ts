@@ -21,7 +21,7 @@ import { flush, ManualTimers, MapStorage } from './fixtures/editorFixture';
 const points = Float64Array.of(0, 0, 4, 0, 4, 3, 0, 3, 2, 5);
 const view: ViewState = { cx: 2, cy: 1.5, span: 8 };
 
-function setUp(storage = new MapStorage()) {
+function setUp(storage = new MapStorage(), options: { noStorage?: boolean } = {}) {
   const drawing = new Drawing();
   const timers = new ManualTimers();
   const seen = {
@@ -38,7 +38,7 @@ function setUp(storage = new MapStorage()) {
     changed: () => ++seen.changed,
     edited: () => {},
   });
-  const provenance = new Provenance(storage, new MapStorage(), timers, {
+  const provenance = new Provenance(options.noStorage ? null : storage, new MapStorage(), timers, {
     origin: () => drawing.origin,
     snapshot: () => ({
       points: drawing.points.snapshot(),
@@ -105,6 +105,13 @@ describe('Loader: examples, cases and imports', () => {
     expect(choice.paramsFor('cncur').delta).toEqual({ value: 3, enabled: false });
   });
 
+  it('gives an example’s parameters only to an algorithm that has them', () => {
+    const { choice, loader } = setUp();
+    choice.set('crust');
+    expect(loader.loadExample('blob', true)).toBe(true);
+    expect(choice.paramsFor('crust')).toEqual({});
+  });
+
   it('refuses an unknown example, changing nothing', () => {
     const { drawing, seen, loader } = setUp();
     const version = drawing.version;
@@ -152,6 +159,13 @@ describe('Loader: examples, cases and imports', () => {
     expect(xyOf(drawing)).toEqual([9, 9]);
   });
 
+  it('takes pasted points up to exactly the core’s limit', () => {
+    const { drawing, loader } = setUp();
+    drawing.add([9, 9]);
+    loader.addPoints(new Float64Array(2 * (pointLimit - 1)));
+    expect(drawing.points.count).toBe(pointLimit);
+  });
+
   it('refuses points past the core’s limit, changing nothing', () => {
     const { drawing, loader } = setUp();
     drawing.add([9, 9]);
@@ -176,10 +190,23 @@ describe('Loader: states from links and the autosave', () => {
       [{ ...good, params: { tolerance: -1 } }, 'outside'],
       [{ ...good, params: { speed: 1 } }, 'unknown parameters (speed)'],
       [{ ...good, points: Float64Array.of(0, 0, 1e300, 0) }, 'has point 1 beyond'],
+      [{ ...good, points: Float64Array.of(-1e300, 0, 1, 1) }, 'has point 0 beyond'],
+      // Five points: index 5 is one past the last.
+      [
+        { ...good, truth: { name: 'walk', edges: Uint32Array.of(0, 1, 4, 5) } },
+        'has a ground truth joining points it does not have',
+      ],
       [{ ...good, points: undefined, example: 'no-such' }, 'names an example that does not'],
       [
         { ...good, compare: { mode: 'split', algorithm: 'nope', params: {}, active: 0 } },
         'compares with an unknown algorithm',
+      ],
+      [
+        {
+          ...good,
+          compare: { mode: 'split', algorithm: 'crust', params: { speed: 1 }, active: 0 },
+        },
+        'unknown parameters (speed)',
       ],
     ];
     for (const [state, why] of bad) {
@@ -210,6 +237,25 @@ describe('Loader: states from links and the autosave', () => {
     expect(choice.algorithm).toBe(builtAlgorithms[0].id);
     expect(drawing.canUndo).toBe(false);
     expect(seen.views.at(-1)).toBeNull();
+  });
+
+  it('takes a state’s ground truth over its own points, not as a gallery example', () => {
+    const { seen, scoring, loader } = setUp();
+    const truth = { name: 'walk', edges: Uint32Array.of(0, 1, 3, 4) };
+    expect(loader.applyState({ ...good, truth }, false, 'this link')).toBe(true);
+    expect(seen.messages).toEqual([]);
+    expect(scoring.example).toMatchObject({ id: 'walk', title: 'walk', gallery: false });
+    expect(scoring.unmodifiedExample).toBeNull();
+    expect(scoring.applicableTruth).toEqual(truth.edges);
+  });
+
+  it('leaves the optional parameters an autosave does not list off, unlike a link', () => {
+    const { choice, loader } = setUp();
+    const state = { points, algorithm: 'cncur', params: {} };
+    expect(loader.applyState(state, false, 'the autosaved drawing')).toBe(true);
+    expect(choice.paramsFor('cncur').delta.enabled).toBe(false);
+    expect(loader.applyState(state, false, 'this link', true)).toBe(true);
+    expect(choice.paramsFor('cncur').delta).toEqual({ value: 1.8, enabled: true });
   });
 
   it('opens compare mode with the side being edited as the editor’s', () => {
@@ -264,9 +310,11 @@ describe('Loader: starting and saved drawings', () => {
   }
 
   it('starts on the default example without a link or an autosave', async () => {
-    const { scoring, loader } = setUp();
+    const { drawing, scoring, loader } = setUp();
     await loader.start('');
     expect(scoring.example?.id).toBe(defaultExampleId);
+    // A fresh start: nothing to undo back to.
+    expect(drawing.canUndo).toBe(false);
   });
 
   it('starts from the newest autosave, as that saved drawing', async () => {
@@ -276,6 +324,76 @@ describe('Loader: starting and saved drawings', () => {
     expect(xyOf(drawing)).toEqual([...points]);
     expect(choice.algorithm).toBe('crust');
     expect(provenance.onShow()).toBe(id);
+    expect(drawing.canUndo).toBe(false);
+  });
+
+  it('starts on the default example when the autosave does not check out', async () => {
+    const { storage } = await savedStorage({ points, algorithm: 'nope', params: {} });
+    const { seen, scoring, provenance, loader } = setUp(storage);
+    await loader.start('');
+    expect(seen.messages).toEqual([
+      'the autosaved drawing uses an unknown algorithm (“nope”); nothing was changed.',
+    ]);
+    expect(scoring.example?.id).toBe(defaultExampleId);
+    expect(provenance.onShow()).toBeNull();
+  });
+
+  it('starts from the autosave when the link does not check out, saying so', async () => {
+    const { storage, id } = await savedStorage({ points, algorithm: 'crust', params: {} });
+    const malformed = setUp(storage);
+    await malformed.loader.start('#v=1&alg=otr&pts=!!');
+    expect(malformed.seen.messages.at(-1)).toMatch(/The drawing was left as it was\.$/);
+    expect(malformed.provenance.onShow()).toBe(id);
+    const unknown = setUp(storage);
+    await unknown.loader.start(await encodeHash({ ...anotherLink, algorithm: 'nope' }));
+    expect(unknown.seen.messages).toEqual([
+      'this link uses an unknown algorithm (“nope”); nothing was changed.',
+    ]);
+    expect(unknown.provenance.onShow()).toBe(id);
+  });
+
+  it('starts from a link of an example', async () => {
+    const { storage } = await savedStorage({ points, algorithm: 'crust', params: {} });
+    const { drawing, scoring, provenance, loader } = setUp(storage);
+    await loader.start(await encodeHash({ example: 'spiral', algorithm: 'otr', params: {} }));
+    expect(scoring.unmodifiedExample).toBe('spiral');
+    expect(provenance.onShow()).toBeNull();
+    expect(drawing.canUndo).toBe(false);
+  });
+
+  it('restores a reloaded link as the saved drawing, with the link’s compare mode and truth', async () => {
+    const state = { points, algorithm: 'crust', params: {} };
+    const { storage, id } = await savedStorage(state);
+    const { seen, scoring, provenance, loader } = setUp(storage);
+    const compare = { mode: 'split' as const, algorithm: 'otr', params: {}, active: 0 as const };
+    const truth = { name: 'walk', edges: Uint32Array.of(0, 1, 1, 2) };
+    await loader.start(await encodeHash({ ...state, compare, truth }, 12));
+    expect(provenance.onShow()).toBe(id);
+    expect(seen.compare).toHaveLength(1);
+    expect(seen.compare[0]).toMatchObject({ mode: 'split', other: { algorithm: 'otr' } });
+    expect(scoring.example).toMatchObject({ title: 'walk', gallery: false });
+    expect(scoring.applicableTruth).toEqual(truth.edges);
+  });
+
+  it('opens a saved drawing, or the person’s own over a link, as one undo step', async () => {
+    const { storage, id } = await savedStorage({ points, algorithm: 'crust', params: {} });
+    const { drawing, seen, provenance, loader } = setUp(storage);
+    await loader.start(await encodeHash(anotherLink));
+    expect(await loader.openSaved(id)).toBe(true);
+    expect(seen.messages.at(-1)).toBe('Opened the saved drawing (undo returns to the one before).');
+    expect(xyOf(drawing)).toEqual([...points]);
+    expect(provenance.onShow()).toBe(id);
+    drawing.undo();
+    expect(xyOf(drawing)).toEqual([...anotherLink.points!]);
+    expect(await loader.restoreOwnDrawing()).toBe(true);
+    expect(seen.messages.at(-1)).toBe('Your drawing is back (undo returns to the link).');
+    expect(drawing.canUndo).toBe(true);
+  });
+
+  it('has no saved drawing to open without storage', async () => {
+    const { seen, loader } = setUp(new MapStorage(), { noStorage: true });
+    expect(await loader.openSaved('any')).toBe(false);
+    expect(seen.messages.at(-1)).toMatch(/gone or damaged; nothing was changed\.$/);
   });
 
   it('starts from a link over the autosave, and from the autosave when the link is it', async () => {
@@ -285,6 +403,7 @@ describe('Loader: starting and saved drawings', () => {
     await other.loader.start(await encodeHash(anotherLink));
     expect(other.choice.algorithm).toBe('otr');
     expect(other.provenance.onShow()).toBeNull();
+    expect(other.drawing.canUndo).toBe(false);
     // A reload keeps the drawing's own link: it is restored exactly, as the saved drawing.
     const reload = setUp(storage);
     await reload.loader.start(await encodeHash(state, 12));
@@ -314,6 +433,36 @@ describe('sameDrawing', () => {
     expect(sameDrawing({ ...saved, params: {} }, saved)).toBe(false);
     expect(sameDrawing({ ...saved, algorithm: 'crust' }, saved)).toBe(false);
     expect(sameDrawing({ ...saved, points: points.subarray(2) }, saved)).toBe(false);
+  });
+
+  it('matches points that all lie at one place, and no points', () => {
+    const one = { algorithm: 'otr', params: {} };
+    const twice = Float64Array.of(3, 3, 3, 3);
+    expect(sameDrawing({ ...one, points: twice }, { ...one, points: twice })).toBe(true);
+    expect(sameDrawing({ ...one, points: new Float64Array(0) }, one)).toBe(true);
+    expect(sameDrawing(one, one)).toBe(true);
+  });
+
+  it('tells apart fewer points that start the same', () => {
+    expect(sameDrawing({ ...saved, points: points.subarray(0, 8) }, saved)).toBe(false);
+  });
+
+  it('allows one step of 12 bits over the larger side of the box, wherever it lies', () => {
+    // The box is 5 high: a step of 5 / 4095 ≈ 0.0012210.
+    const moved = (d: number) => Float64Array.from(points, (v, i) => (i === 3 ? v + d : v));
+    expect(sameDrawing({ ...saved, points: moved(0.0012207) }, saved)).toBe(true);
+    expect(sameDrawing({ ...saved, points: moved(0.0012213) }, saved)).toBe(false);
+    // Far from the origin the step is still that of the box's size.
+    const far = Float64Array.from(points, (v) => v + 100);
+    const farSaved = { ...saved, points: far };
+    const nudged = Float64Array.from(far, (v, i) => (i === 3 ? v + 0.01 : v));
+    expect(sameDrawing({ ...saved, points: nudged }, farSaved)).toBe(false);
+  });
+
+  it('allows parameters to differ by rounding relative to their size', () => {
+    const large = { ...saved, params: { relevance: 800 } };
+    expect(sameDrawing({ ...large, params: { relevance: 800.000000004 } }, large)).toBe(true);
+    expect(sameDrawing({ ...large, params: { relevance: 800.00000002 } }, large)).toBe(false);
   });
 
   it('matches an example by name', () => {
