@@ -117,7 +117,7 @@ test('the gallery offers every benchmark class of the core, each case with its t
       cases: s.querySelectorAll('button').length,
     })),
   );
-  assert.equal(classes.length, 8, JSON.stringify(classes));
+  assert.equal(classes.length, 9, JSON.stringify(classes));
   for (const c of classes) assert.ok(c.cases >= 16, JSON.stringify(c));
   await screenshot(page, 'benchmark-gallery');
   await star.click();
