@@ -98,7 +98,7 @@ double cross(const Point& o, const Point& a, const Point& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
-// Whether the truth of a case has two edges that cross at a point inside both.
+// How many pairs of the truth's edges cross at a point inside both.
 std::size_t crossingTruthEdges(const DatasetCase& c) {
   std::size_t count = 0;
   const auto& p = c.points;
@@ -136,19 +136,7 @@ TEST(Dataset, CleanTruthEdgesNeverCross) {
   // be a subgraph of the Delaunay triangulation), except in the class drawn to have none.
   for (const DatasetCase& c : dataset()) {
     if (c.noise > 0 || c.featureClass == "crossings-between") continue;
-    const auto& p = c.points;
-    for (std::size_t i = 0; i < c.truth.size(); ++i) {
-      for (std::size_t j = i + 1; j < c.truth.size(); ++j) {
-        const auto [a, b] = c.truth[i];
-        const auto [u, v] = c.truth[j];
-        if (a == u || a == v || b == u || b == v) continue;
-        // Proper crossings only: rounding makes collinear neighbours look like +-1e-18.
-        auto side = [](double c) { return std::abs(c) < 1e-12 ? 0 : c < 0 ? -1 : 1; };
-        const bool crosses = side(cross(p[a], p[b], p[u])) * side(cross(p[a], p[b], p[v])) < 0 &&
-                             side(cross(p[u], p[v], p[a])) * side(cross(p[u], p[v], p[b])) < 0;
-        EXPECT_FALSE(crosses) << c.name << ": edges " << i << " and " << j;
-      }
-    }
+    EXPECT_EQ(crossingTruthEdges(c), 0u) << c.name;
   }
 }
 
