@@ -332,17 +332,23 @@ std::vector<Point> noisyArc(int n, double sweep) {
   return pts;
 }
 
-// Across three turns, three scales and two input orders, checks `expect` on auto's result
-// for `pts` (placed as above).
-template <typename Check>
-void everyPlacement(const std::vector<Point>& pts, Check expect) {
+// Across three turns, three scales and two input orders, calls `visit` with each placement
+// of `pts` (placed as above), shuffled.
+template <typename Visit>
+void forEachPlacement(const std::vector<Point>& pts, Visit visit) {
   for (const double turn : {0.0, 1.3, 3.9})
     for (const double scale : {1.0, 1e-3, 250.0})
       for (const unsigned seed : {1u, 2u}) {
         SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
                      ", order " + std::to_string(seed));
-        expect(runAuto(test::shuffle(placed(pts, turn, scale), seed).points));
+        visit(test::shuffle(placed(pts, turn, scale), seed));
       }
+}
+
+// Checks `expect` on auto's result for every placement of `pts`.
+template <typename Check>
+void everyPlacement(const std::vector<Point>& pts, Check expect) {
+  forEachPlacement(pts, [&](const test::Shuffled& s) { expect(runAuto(s.points)); });
 }
 
 TEST(Auto, ALoopStaysClosedWhereNoiseTurnsAnEndByUpTo60Degrees) {
@@ -376,18 +382,12 @@ TEST(Auto, AHairpinsEndsAcrossAGapOfTwoSpacingsStayOpen) {
   });
 }
 
-// Across three turns, three scales and two input orders, the edges of auto's result for
-// `pts` (placed as above), named by the indices of `pts`.
+// Checks `expect` on the edges of auto's result for every placement of `pts`, named by the
+// indices of `pts`.
 template <typename Check>
 void everyPlacedEdgeSet(const std::vector<Point>& pts, Check expect) {
-  for (const double turn : {0.0, 1.3, 3.9})
-    for (const double scale : {1.0, 1e-3, 250.0})
-      for (const unsigned seed : {1u, 2u}) {
-        SCOPED_TRACE("turned " + std::to_string(turn) + ", scaled " + std::to_string(scale) +
-                     ", order " + std::to_string(seed));
-        const auto s = test::shuffle(placed(pts, turn, scale), seed);
-        expect(test::unshuffle(runAuto(s.points).edges, s));
-      }
+  forEachPlacement(
+      pts, [&](const test::Shuffled& s) { expect(test::unshuffle(runAuto(s.points).edges, s)); });
 }
 
 // n samples of a circle of radius r about (x, y), the first at `phase` of a spacing.
