@@ -6,7 +6,14 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { after, before, test } from 'node:test';
-import { openReadyPage, screenshot, stats, useServerAndBrowser, waitForStats } from './harness.mjs';
+import {
+  openReadyPage,
+  screenshot,
+  stats,
+  useServerAndBrowser,
+  waitForPixels,
+  waitForStats,
+} from './harness.mjs';
 
 const app = useServerAndBrowser();
 
@@ -159,5 +166,95 @@ test('embed=edit keeps the tools in dark mode; the full editor refuses to run in
   await full.getByTestId('framed').waitFor({ timeout: 30_000 });
   assert.equal(await full.getByTestId('canvas').count(), 0);
   await screenshot(post, 'embed-edit-and-framed-editor');
+  await context.close();
+});
+
+/** Visible elements in a frame that a person could use to change something. */
+const visibleControls = (frame) =>
+  frame.evaluate(() =>
+    [...document.querySelectorAll('button, select, input, textarea, summary, [role="button"]')]
+      .filter((e) => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden')
+      .map((e) => e.getAttribute('data-testid') ?? e.tagName),
+  );
+
+test('a view-only embed of a compare link shows both sides, offers no control, and fits a 320x200 frame', async () => {
+  const link = '#ex=spiral&alg=auto&cmp=split&cmp.alg=cncur';
+  host.html = page(
+    `<iframe src="${app.server.url}?embed=1${link}" width="320" height="200" title="small"` +
+      ` style="border: 0"></iframe>`,
+  );
+  const context = await app.browser.newContext({ viewport: { width: 600, height: 400 } });
+  const post = await context.newPage();
+  const errors = [];
+  post.on('pageerror', (error) => errors.push(String(error)));
+  await post.goto(host.url);
+  const frame = post.frameLocator('iframe');
+  const settled = (name) => (text) => text.includes(name) && /[✓✗]/.test(text);
+  for (const [side, name] of [
+    [0, 'Auto'],
+    [1, 'CNCUR'],
+  ]) {
+    await frame
+      .getByTestId(`compare-side-${side}`)
+      .filter({ hasText: new RegExp(`${name}.*[✓✗]`) })
+      .waitFor({ timeout: 30_000 });
+    assert.ok(settled(name)(await frame.getByTestId(`compare-side-${side}`).textContent()));
+  }
+  const embedded = post.frames().find((f) => f.url().includes('embed=1'));
+  assert.ok(embedded, 'the embed frame');
+  // What the link shows: both sides, each with the drawing.
+  assert.ok(await frame.getByTestId('canvas-right').isVisible());
+  // View only: no compare bar, and nothing else that changes the drawing, the algorithm or
+  // the compare setup (the captions are figures, not buttons that pick a side).
+  assert.equal(await frame.getByTestId('compare-bar').isVisible(), false);
+  assert.deepEqual(await visibleControls(embedded), []);
+  await frame.getByTestId('compare-side-1').click();
+  assert.doesNotMatch(await embedded.evaluate(() => location.hash), /cmp\.edit/);
+
+  // The canvases take most of the 200 px frame, side by side across its width.
+  const left = await frame.getByTestId('canvas').boundingBox();
+  const right = await frame.getByTestId('canvas-right').boundingBox();
+  const frameBox = await post.locator('iframe').boundingBox();
+  assert.ok(left.height >= 0.7 * frameBox.height, `canvas ${left.height} px of ${frameBox.height}`);
+  assert.equal(right.height, left.height);
+  assert.ok(Math.abs(left.width + right.width - frameBox.width) <= 1);
+  // The drawing is fitted on each side: all of it inside the canvas, and filling most of it.
+  const dark = [[-1, -1, -1, -200]];
+  for (const which of ['canvas', 'canvas-right']) {
+    const box = which === 'canvas' ? left : right;
+    const ink = await waitForPixels(embedded, dark, (b) => b.count > 100, which);
+    const where = `${which}: ${JSON.stringify(ink)} in ${box.width}x${box.height}`;
+    assert.ok(ink.minX > 0 && ink.minY > 0, where);
+    assert.ok(ink.maxX < box.width - 1 && ink.maxY < box.height - 1, where);
+    assert.ok(Math.max(ink.maxX - ink.minX, ink.maxY - ink.minY) >= 0.6 * box.height, where);
+  }
+  await screenshot(post, 'embed-320x200-compare');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a 320x200 embed of one algorithm gives the canvas most of the frame, the drawing fitted', async () => {
+  host.html = page(
+    `<iframe src="${app.server.url}?embed=1#ex=spiral&alg=auto" width="320" height="200"` +
+      ` title="small" style="border: 0"></iframe>`,
+  );
+  const context = await app.browser.newContext({ viewport: { width: 600, height: 400 } });
+  const post = await context.newPage();
+  await post.goto(host.url);
+  const frame = post.frameLocator('iframe');
+  // Once the score is in, the status bar is as tall as it gets.
+  await frame.getByTestId('score-exact').waitFor({ timeout: 30_000 });
+  const embedded = post.frames().find((f) => f.url().includes('embed=1'));
+  const canvas = await frame.getByTestId('canvas').boundingBox();
+  assert.ok(canvas.height >= 0.7 * 200, `canvas ${canvas.height} px of 200`);
+  assert.equal(canvas.width, 320);
+  const ink = await waitForPixels(embedded, [[-1, -1, -1, -200]], (b) => b.count > 100);
+  const where = `${JSON.stringify(ink)} in ${canvas.width}x${canvas.height}`;
+  assert.ok(ink.minX > 0 && ink.minY > 0, where);
+  assert.ok(ink.maxX < canvas.width - 1 && ink.maxY < canvas.height - 1, where);
+  assert.ok(ink.maxY - ink.minY >= 0.6 * canvas.height, where);
+  // The score's headline stays in the bar.
+  assert.ok(await frame.getByTestId('score-exact').isVisible());
+  await screenshot(post, 'embed-320x200');
   await context.close();
 });

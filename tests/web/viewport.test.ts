@@ -84,6 +84,38 @@ describe('viewport', () => {
     expect(v.scale).toBeCloseTo(600 / 12);
   });
 
+  it('keeps a fitted drawing fitted as the canvas settles, until the view is moved', () => {
+    const v = view();
+    const bounds = { minX: 0, minY: 0, maxX: 10, maxY: 10 };
+    v.fit(bounds, 20);
+    // The status bar grows once the first result is in: the drawing is fitted again.
+    v.resize(800, 300);
+    expect(v.scale).toBeCloseTo((300 - 40) / 10);
+    expect(v.toWorld(400, 150)[0]).toBeCloseTo(5);
+    expect(v.toWorld(400, 150)[1]).toBeCloseTo(5);
+    // Once zoomed, a resize keeps the zoom.
+    v.zoomAt(0, 0, 2);
+    const scale = v.scale;
+    v.resize(800, 600);
+    expect(v.scale).toBe(scale);
+    // A restored view is not refitted either.
+    v.fit(bounds, 20);
+    v.restore({ cx: 1, cy: 1, span: 4 });
+    v.resize(400, 400);
+    expect(v.scale).toBeCloseTo(100);
+  });
+
+  it('fits with a margin that shrinks on a small canvas', () => {
+    const v = new Viewport();
+    v.resize(320, 160);
+    v.fit({ minX: 0, minY: 0, maxX: 10, maxY: 10 });
+    // A sixth of the shorter side, not 40 px of its 160.
+    expect(v.scale).toBeCloseTo((160 - 2 * (160 / 6)) / 10);
+    const big = view();
+    big.fit({ minX: 0, minY: 0, maxX: 10, maxY: 10 });
+    expect(big.scale).toBeCloseTo((600 - 80) / 10);
+  });
+
   it('finds bounds, or none for no points', () => {
     expect(boundsOf(Float64Array.of(1, 5, -2, 3))).toEqual({ minX: -2, minY: 3, maxX: 1, maxY: 5 });
     expect(boundsOf(new Float64Array(0))).toBeNull();

@@ -92,6 +92,7 @@ export class App implements CommandHost {
       renderer: new URLSearchParams(location.search).get('renderer'),
       message: this.status.message,
       emptyHint: embed !== 'view',
+      viewOnly: embed === 'view',
       cursor: this.cursor.show,
     });
     const showMessage = (text: string, kind: 'error' | 'note') =>

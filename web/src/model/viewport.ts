@@ -19,6 +19,9 @@ export class Viewport {
    * (the split view halving it, a panel appearing), and the view opened must be the
    * described one at the size the canvas settles at. */
   private described: { cx: number; cy: number; span: number } | null = null;
+  /** Likewise the bounds last fitted, until the view is moved: a fitted drawing stays
+   * fitted as the canvas settles (a status bar growing once the first result is in). */
+  private fitted: { bounds: Bounds; margin: number | undefined } | null = null;
 
   resize(width: number, height: number): void {
     // Keep the world point at the centre where it was, and the zoom, unless a
@@ -27,6 +30,7 @@ export class Viewport {
     this.width = Math.max(1, width);
     this.height = Math.max(1, height);
     if (this.described) this.apply(this.described);
+    else if (this.fitted) this.fit(this.fitted.bounds, this.fitted.margin);
     else this.centerOn(cx, cy);
   }
 
@@ -34,6 +38,7 @@ export class Viewport {
    * changing the layout keeps what they see at the size they see it). */
   release(): void {
     this.described = null;
+    this.fitted = null;
   }
 
   toScreenX(x: number): number {
@@ -53,10 +58,13 @@ export class Viewport {
     this.offsetY = this.height / 2 + y * this.scale;
   }
 
-  /** Shows `bounds` with `margin` CSS pixels around it; a point or nothing keeps the zoom. */
-  fit(bounds: Bounds | null, margin = 40): void {
+  /** Shows `bounds` with `margin` CSS pixels around it (by default 40, less on a small
+   * canvas, which a fixed margin would mostly fill); a point or nothing keeps the zoom. */
+  fit(bounds: Bounds | null, margin?: number): void {
     if (!bounds) return;
     this.described = null;
+    this.fitted = { bounds: { ...bounds }, margin };
+    margin ??= Math.min(40, Math.min(this.width, this.height) / 6);
     const w = bounds.maxX - bounds.minX;
     const h = bounds.maxY - bounds.minY;
     const availableW = Math.max(1, this.width - 2 * margin);
@@ -78,14 +86,14 @@ export class Viewport {
   }
 
   pan(dx: number, dy: number): void {
-    this.described = null;
+    this.release();
     this.offsetX += dx;
     this.offsetY += dy;
   }
 
   /** Zooms by `factor` keeping the world point under (sx, sy) in place. */
   zoomAt(sx: number, sy: number, factor: number): void {
-    this.described = null;
+    this.release();
     const next = Math.min(1e12, Math.max(1e-12, this.scale * factor));
     const applied = next / this.scale;
     this.offsetX = sx - (sx - this.offsetX) * applied;
@@ -101,6 +109,7 @@ export class Viewport {
   }
 
   restore(view: { cx: number; cy: number; span: number }): void {
+    this.fitted = null;
     this.described = { ...view };
     this.apply(view);
   }

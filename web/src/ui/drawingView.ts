@@ -48,6 +48,9 @@ export interface DrawingViewOptions {
   message: HTMLElement;
   /** Whether an empty drawing says how to start one (not in a view-only embed). */
   emptyHint: boolean;
+  /** A view-only page (the embed): compare mode shows both sides but offers no control
+   * that changes them. */
+  viewOnly?: boolean;
   /** Told the world point under the pointer, or null once it leaves the canvas. */
   cursor?: CursorListener;
 }
@@ -119,6 +122,7 @@ export class DrawingView {
       createRenderer: (canvas) => pickRenderer(canvas, options.renderer),
       createTools: (canvas) => new ToolController(canvas, editor.pointer),
       requestDraw: () => this.requestDraw(),
+      viewOnly: options.viewOnly ?? false,
     });
     this.element.append(this.compare.canvas, this.compare.layerCanvas, this.compare.captions);
     this.compare.onMode = (mode) => this.setCompareMode(mode);

@@ -25,6 +25,9 @@ export interface CompareViewOptions {
   createRenderer(canvas: HTMLCanvasElement): SceneRenderer;
   createTools(canvas: HTMLCanvasElement): ToolController;
   requestDraw(): void;
+  /** A view-only page (the embed): the sides as the link set them, with no control that
+   * changes them; the captions only show their figures. */
+  viewOnly?: boolean;
 }
 
 export class CompareView {
@@ -48,7 +51,9 @@ export class CompareView {
   private readonly selects: HTMLSelectElement[] = [];
   private readonly editButtons: HTMLButtonElement[] = [];
   private readonly modeButtons = new Map<CompareMode, HTMLButtonElement>();
-  private readonly captionButtons: HTMLButtonElement[] = [];
+  /** One caption per side: buttons that pick the side to edit, or plain text when view-only. */
+  private readonly captionButtons: HTMLElement[] = [];
+  private readonly viewOnly: boolean;
   private comparison: Comparison | null = null;
   private stopTimer: ReturnType<typeof setTimeout> | null = null;
   private readonly stopButton = el('button', {
@@ -61,6 +66,7 @@ export class CompareView {
 
   constructor(options: CompareViewOptions) {
     this.stage = options.stage;
+    this.viewOnly = options.viewOnly ?? false;
     this.mainCanvas = options.mainCanvas;
     this.requestDraw = () => options.requestDraw();
     this.canvas = el('canvas', {
@@ -134,12 +140,11 @@ export class CompareView {
       close,
     ]);
     for (const side of [0, 1] as const) {
-      const b = el('button', {
-        type: 'button',
-        class: 'caption',
-        'data-testid': `compare-side-${side}`,
-      });
-      b.addEventListener('click', () => this.onSelect?.(side));
+      const testid = `compare-side-${side}`;
+      const b = this.viewOnly
+        ? el('div', { class: 'caption', 'data-testid': testid })
+        : el('button', { type: 'button', class: 'caption', 'data-testid': testid });
+      if (!this.viewOnly) b.addEventListener('click', () => this.onSelect?.(side));
       this.captionButtons.push(b);
       this.captions.append(b);
     }
@@ -149,7 +154,7 @@ export class CompareView {
   /** Shows compare mode's state, or hides it all (null). */
   show(comparison: Comparison | null): void {
     this.comparison = comparison;
-    this.bar.hidden = comparison === null;
+    this.bar.hidden = comparison === null || this.viewOnly;
     if (comparison) comparison.onChange = () => this.update();
     else {
       delete this.stage.dataset.compare;
@@ -232,12 +237,17 @@ export class CompareView {
     if (s.stale && s.result) parts.push('updating…');
     b.textContent = parts.join(' · ');
     b.classList.toggle('stale', s.stale);
+    b.style.borderColor = sideColours[side];
+    // A view-only caption may be cut short to one line: its title holds all of it.
+    if (this.viewOnly) {
+      b.title = b.textContent;
+      return;
+    }
     b.setAttribute('aria-pressed', String(side === c.active));
     b.title =
       side === c.active
         ? 'The toolbar edits this side'
         : 'Click to edit this side with the toolbar';
-    b.style.borderColor = sideColours[side];
   }
 
   /** Sizes the right canvas and the layer like the main canvas (the same viewport). */
