@@ -174,3 +174,38 @@ test('the help lists the stage bar keys', async () => {
     assert.ok(text.includes(expected), expected);
   await context.close();
 });
+
+test('a link shares the stage on show and the layers on: the receiver opens at that stage', async () => {
+  const sender = await openReadyPage(app.browser, app.server.url);
+  const { page } = sender;
+  await page.getByTestId('examples').click();
+  await page.getByTestId('example-noise').click();
+  await waitForStats(page, (s) => s.startsWith('120 points'));
+  await page.getByTestId('algorithm').selectOption('sig-connect2d');
+  await page.locator('[data-testid="layers-menu"] summary').click();
+  await page.getByTestId('layer-delaunay').check();
+  await page.keyboard.press('Escape');
+  await page.getByTestId('stages').click();
+  await waitForStages(page);
+  await page.getByTestId('stage-next').click();
+  await page.getByTestId('stage-next').click();
+  const shown = await waitForStages(page, (s) => s.index === 3);
+  // The address follows what is on show once it has rested.
+  await page.waitForFunction(() => /&stage=3(&|$)/.test(location.hash), null, { timeout: 20_000 });
+  const link = page.url();
+  assert.match(link, /&layers=[a-z,]*delaunay/);
+  await sender.context.close();
+
+  const receiver = await openReadyPage(app.browser, link);
+  const opened = await waitForStages(receiver.page, (s) => s.index === 3);
+  assert.equal(opened.id, shown.id);
+  assert.equal(opened.count, shown.count);
+  assert.equal(opened.edges, shown.edges);
+  assert.equal(await receiver.page.getByTestId('stages').getAttribute('aria-pressed'), 'true');
+  await receiver.page.locator('[data-testid="layers-menu"] summary').click();
+  assert.equal(await receiver.page.getByTestId('layer-delaunay').isChecked(), true);
+  assert.equal(await receiver.page.getByTestId('layer-points').isChecked(), true);
+  await screenshot(receiver.page, 'stages-opened-from-link');
+  assert.deepEqual(receiver.errors, []);
+  await receiver.context.close();
+});

@@ -270,6 +270,7 @@ describe('paintScene', () => {
       layers: {
         points: true,
         delaunay: false,
+        voronoi: false,
         graph: false,
         proxy: false,
         result: true,
@@ -395,6 +396,7 @@ describe('PartialFrames', () => {
   const layers: Layers = {
     points: true,
     delaunay: false,
+    voronoi: false,
     graph: false,
     proxy: false,
     result: true,

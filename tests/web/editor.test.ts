@@ -883,6 +883,7 @@ describe('Editor: layers, view and what the renderer is told', () => {
     expect(host.layers.layers).toEqual({
       points: true,
       delaunay: false,
+      voronoi: false,
       graph: false,
       proxy: false,
       result: true,

@@ -16,6 +16,7 @@ import { Provenance } from '../../web/src/editor/provenance';
 import { Scoring } from '../../web/src/editor/scoring';
 import type { SavedState } from '../../web/src/io/autosave';
 import { encodeHash, type ShareState, type ViewState } from '../../web/src/io/url';
+import { defaultLayers, layerNames } from '../../web/src/model/scene';
 import { flush, ManualTimers, MapStorage } from './fixtures/editorFixture';
 
 const points = Float64Array.of(0, 0, 4, 0, 4, 3, 0, 3, 2, 5);
@@ -32,6 +33,9 @@ function setUp(storage = new MapStorage(), options: { noStorage?: boolean } = {}
     changed: 0,
     compare: [] as { mode: string; other: SideOptions; comparison: { active: number } }[],
     closed: 0,
+    /** The layers and stage each link or state opened with. */
+    layersOn: [] as string[][],
+    stages: [] as (number | null)[],
   };
   const choice = new AlgorithmChoice(builtAlgorithms, {
     show: (info) => seen.shown.push(info.id),
@@ -69,6 +73,8 @@ function setUp(storage = new MapStorage(), options: { noStorage?: boolean } = {}
       close: () => ++seen.closed,
     },
     refreshLayers: () => ++seen.layers,
+    showLayers: (on) => seen.layersOn.push([...on]),
+    showStage: (stage) => seen.stages.push(stage),
     showView: (v) => seen.views.push(v),
     showMessage: (text) => seen.messages.push(text),
   });
@@ -279,6 +285,28 @@ describe('Loader: states from links and the autosave', () => {
     expect(seen.compare[1].other.algorithm).toBe('otr');
     expect(seen.compare[1].other.params.tolerance).toEqual({ value: 0.5, enabled: true });
     expect(seen.compare[1].comparison.active).toBe(1);
+  });
+
+  it('shows a link’s layers and stage, or the defaults without them; an autosave keeps them', () => {
+    const { seen, loader } = setUp();
+    const shown = { ...good, layers: ['points' as const, 'voronoi' as const], stage: 3 };
+    expect(loader.applyState(shown, false, 'this link', true)).toBe(true);
+    expect(seen.layersOn).toEqual([['points', 'voronoi']]);
+    expect(seen.stages).toEqual([3]);
+    expect(loader.applyState(good, false, 'this link', true)).toBe(true);
+    expect(seen.layersOn[1]).toEqual(layerNames.filter((name) => defaultLayers[name]));
+    expect(seen.stages[1]).toBeNull();
+    expect(loader.applyState(good, false, 'the autosaved drawing')).toBe(true);
+    expect(seen.layersOn).toHaveLength(2);
+    expect(seen.stages).toHaveLength(2);
+  });
+
+  it('shows nothing of a link that does not check out', () => {
+    const { seen, loader } = setUp();
+    const bad = { ...good, algorithm: 'nope', layers: ['voronoi' as const], stage: 2 };
+    expect(loader.applyState(bad, false, 'this link', true)).toBe(false);
+    expect(seen.layersOn).toEqual([]);
+    expect(seen.stages).toEqual([]);
   });
 
   it('opens a link, and leaves everything as it was for a malformed one', async () => {

@@ -34,6 +34,7 @@ function setUp() {
   const layers: Layers = {
     points: true,
     delaunay: true,
+    voronoi: false,
     graph: false,
     proxy: false,
     result: true,

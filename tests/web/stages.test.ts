@@ -9,6 +9,8 @@ import type { ReconstructOptions, Stage } from '../../web/src/core/types';
 import { Editor } from '../../web/src/editor/editor';
 import { defaultExampleId } from '../../web/src/editor/examples';
 import { playIntervalMs, StageStepper } from '../../web/src/editor/stages';
+import { encodeHash } from '../../web/src/io/url';
+import { defaultLayers } from '../../web/src/model/scene';
 import { FakeClient, flush, ManualTimers, RecordingHost } from './fixtures/editorFixture';
 import { loadEngine } from './wasmModule';
 
@@ -183,6 +185,43 @@ describe('StageStepper', () => {
     expect(stepper.view()).toMatchObject({ on: false, count: 0, stage: null, playing: false });
     stepper.setOn(true);
     expect(stepper.current).toBeNull();
+  });
+});
+
+describe('StageStepper opened at a stage (a link names it)', () => {
+  it('shows that stage once the stages arrive, and reports it meanwhile', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    stepper.openAt(2);
+    expect(stepper.view()).toMatchObject({ on: true, stage: null });
+    expect(stepper.position).toBe(2);
+    stepper.setStages([stage('a'), stage('b'), stage('c'), stage('d')]);
+    expect(stepper.current?.id).toBe('c');
+    expect(stepper.position).toBe(2);
+    // Later stages keep the one on show by id, as usual.
+    stepper.setStages([stage('z'), stage('c'), stage('d')]);
+    expect(stepper.current?.id).toBe('c');
+  });
+
+  it('shows the last stage when there are fewer, and moves at once with stages on hand', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    stepper.openAt(7);
+    stepper.setStages([stage('a'), stage('b')]);
+    expect(stepper.current?.id).toBe('b');
+    stepper.openAt(0);
+    expect(stepper.current?.id).toBe('a');
+    stepper.setOn(false);
+    expect(stepper.position).toBe(0);
+  });
+
+  it('a step taken before the stages arrive replaces the stage asked for', () => {
+    const stepper = new StageStepper(new ManualTimers());
+    stepper.openAt(2);
+    stepper.setStages([]);
+    expect(stepper.position).toBe(2);
+    stepper.setStages([stage('a'), stage('b'), stage('c'), stage('d')]);
+    stepper.go(0);
+    stepper.setStages([stage('a'), stage('b'), stage('c'), stage('d')]);
+    expect(stepper.current?.id).toBe('a');
   });
 });
 
@@ -398,6 +437,37 @@ describe('Editor with the stage bar', () => {
     editor.drawing.add([0.6, -0.5]);
     await flush();
     expect(Object.keys(client.requests.at(-1)!.options).sort()).toEqual(['algorithm', 'params']);
+  });
+
+  it('a link carries the stage on show and the layers on to an editor that opens it', async () => {
+    const sender = setUp();
+    sender.editor.loader.loadExample(defaultExampleId, false);
+    sender.editor.choice.select('sig-connect2d');
+    sender.editor.setLayer('delaunay', true);
+    sender.editor.setLayer('points', false);
+    sender.editor.setStagesOn(true);
+    await flush();
+    sender.editor.stages.go(2);
+    const hash = await encodeHash(sender.editor.snapshotState());
+    expect(hash).toMatch(/&stage=3(&|$)/);
+
+    const receiver = setUp();
+    expect(await receiver.editor.loader.openHash(hash, false)).toBe(true);
+    // The stage is asked for with the first reconstruction, and on show once it is in.
+    expect(receiver.editor.snapshotState().stage).toBe(3);
+    await flush();
+    expect(receiver.client.requests.at(-1)!.options.stages).toBe(true);
+    expect(receiver.client.requests.at(-1)!.request.delaunay).toBe(true);
+    expect(receiver.editor.stages.view()).toMatchObject({ on: true, index: 2 });
+    expect(receiver.editor.stages.current?.id).toBe(sender.editor.stages.current?.id);
+    expect(receiver.views.at(-1)).toMatchObject({ on: true, index: 2 });
+    expect(receiver.editor.layers).toEqual(sender.editor.layers);
+
+    // A link without them turns the bar off and brings back the default layers.
+    const plain = { example: defaultExampleId, algorithm: 'sig-connect2d', params: {} };
+    expect(await receiver.editor.loader.openHash(await encodeHash(plain), false)).toBe(true);
+    expect(receiver.editor.stages.on).toBe(false);
+    expect(receiver.editor.layers).toEqual(defaultLayers);
   });
 
   it('turning the bar on again reuses the stages of the result on show', async () => {

@@ -4,13 +4,16 @@ import { ByteWriter, deflateRaw, toBase64Url } from '../../web/src/io/bytes';
 import {
   decodeHash,
   decodePoints,
+  defaultLayersOn,
   encodeHash,
   encodePoints,
   LinkError,
   linkLimits,
+  maxLinkStage,
   viewLimits,
   viewProblem,
 } from '../../web/src/io/url';
+import { defaultLayers, layerNames } from '../../web/src/model/scene';
 import { random } from './shapes';
 
 /** A drawing of `n` points laid along hand-drawn-like strokes, in drawing order. */
@@ -240,6 +243,47 @@ describe('share links: hash', () => {
     expect(await encodeHash(old!)).toBe('#ex=blob&alg=cncur&p.delta=1.8&view=0,0,2');
   });
 
+  it('round-trips the layers on and the stage on show', async () => {
+    const state = { example: 'spiral', algorithm: 'sigdt', params: {} };
+    const hash = await encodeHash({ ...state, layers: ['points', 'delaunay', 'result'], stage: 3 });
+    expect(hash).toContain('&layers=points,delaunay,result');
+    expect(hash).toContain('&stage=3');
+    const back = await decodeHash(hash);
+    expect(back!.layers).toEqual(['points', 'delaunay', 'result']);
+    expect(back!.stage).toBe(3);
+    // Every layer off is a state of its own, not the default.
+    expect((await decodeHash(await encodeHash({ ...state, layers: [] })))!.layers).toEqual([]);
+  });
+
+  it('leaves the default layers and no stage out of a link, and reads none as such', async () => {
+    const state = { example: 'spiral', algorithm: 'sigdt', params: {} };
+    const defaults = layerNames.filter((name) => defaultLayers[name]);
+    const hash = await encodeHash({ ...state, layers: [...defaults].reverse() });
+    expect(hash).not.toMatch(/layers=|stage=/);
+    const back = await decodeHash(hash);
+    expect(back!.layers).toBeUndefined();
+    expect(back!.stage).toBeUndefined();
+    expect(defaultLayersOn(defaults)).toBe(true);
+    expect(defaultLayersOn([...defaults, 'voronoi'])).toBe(false);
+  });
+
+  const badShows: [string, RegExp][] = [
+    ['layers=points,sparkles', /field layers: “sparkles” is not a layer/],
+    ['layers=points,points', /field layers: points appears twice/],
+    ['layers=points,', /field layers: “” is not a layer/],
+    ['stage=0', /field stage: “0” is not a stage number from 1 to 9999/],
+    ['stage=2.5', /field stage: “2\.5” is not a stage number/],
+    ['stage=10000', /field stage: “10000” is not a stage number/],
+    ['stage=', /field stage/],
+  ];
+  for (const [field, message] of badShows) {
+    it(`refuses ${field}, naming the field`, async () => {
+      const decoded = decodeHash(`#ex=blob&alg=cncur&${field}`);
+      await expect(decoded).rejects.toBeInstanceOf(LinkError);
+      await expect(decoded).rejects.toThrow(message);
+    });
+  }
+
   it('treats an empty hash as no state', async () => {
     expect(await decodeHash('')).toBeNull();
     expect(await decodeHash('#')).toBeNull();
@@ -430,6 +474,8 @@ describe('share links: properties', () => {
               params: fc.dictionary(id, finite, { maxKeys: 4 }),
               active: fc.constantFrom(0 as const, 1 as const),
             }),
+            layers: fc.subarray([...layerNames]),
+            stage: fc.integer({ min: 1, max: maxLinkStage }),
           },
           { requiredKeys: ['algorithm', 'params'] },
         ),
@@ -461,6 +507,10 @@ describe('share links: properties', () => {
               expect(close(c.params[name], value), name).toBe(true);
             }
           } else expect(back!.compare).toBeUndefined();
+          // The layers come back as the set that was on, left out when it is the default.
+          const layers = state.layers && !defaultLayersOn(state.layers) ? state.layers : undefined;
+          expect(back!.layers).toEqual(layers && layerNames.filter((l) => layers.includes(l)));
+          expect(back!.stage).toBe(state.stage);
           expect(back!.points?.length).toBe(points?.length);
         },
       ),

@@ -15,7 +15,7 @@ import { viewProblem, type ShareState } from '../io/url';
 import { pointColours } from '../model/colours';
 import { DirtyRange } from '../model/dirtyRange';
 import { plural } from '../model/format';
-import type { Layers } from '../model/scene';
+import { defaultLayers, layerNames, layersOn, type Layers } from '../model/scene';
 import { boundsOf, Viewport } from '../model/viewport';
 import { AlgorithmChoice } from './algorithmChoice';
 import { CompareControl } from './compareControl';
@@ -52,17 +52,7 @@ const globalTimers: Timers = {
 export class Editor {
   readonly drawing = new Drawing();
   readonly viewport = new Viewport();
-  readonly layers: Layers = {
-    points: true,
-    delaunay: false,
-    graph: false,
-    proxy: false,
-    result: true,
-    outliers: true,
-    truth: false,
-    // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
-    errors: true,
-  };
+  readonly layers: Layers = { ...defaultLayers };
   readonly choice: AlgorithmChoice;
   readonly pointer: PointerState;
   readonly shown: ShownResult;
@@ -126,6 +116,8 @@ export class Editor {
     this.stages.onChange = () => {
       requestDraw();
       host.showStages?.(this.stages.view());
+      // The link names the stage on show.
+      host.stateChanged();
     };
     this.frames = new SceneBuilder({
       drawing: this.drawing,
@@ -147,6 +139,8 @@ export class Editor {
       choice: this.choice,
       compare: this.compare,
       refreshLayers: () => this.refreshLayers(),
+      showLayers: (on) => this.setLayers(on),
+      showStage: (stage) => this.showStage(stage),
       showView: (view) => this.showView(view),
       showMessage,
     });
@@ -172,7 +166,7 @@ export class Editor {
         return {
           xy: drawing.points.view(),
           options: this.stages.on ? { ...options, stages: true } : options,
-          request: { delaunay: this.layers.delaunay, truth: this.scoring.applicableTruth },
+          request: { delaunay: this.wantsDelaunay, truth: this.scoring.applicableTruth },
         };
       },
       done: (outcome) => this.shown.arrived(outcome.result, outcome.delaunayEdges, outcome.score),
@@ -222,6 +216,8 @@ export class Editor {
       params: left.params,
       ...(left.off ? { off: left.off } : {}),
       ...(c ? { compare: c.linkState() } : {}),
+      layers: layersOn(this.layers),
+      ...(this.stages.on ? { stage: this.stages.position + 1 } : {}),
       // A view that could not be opened again is left out: the link or the autosave then
       // fits the drawing, instead of failing to open at all.
       ...(viewProblem(view) ? {} : { view }),
@@ -229,12 +225,35 @@ export class Editor {
   }
 
   setLayer(layer: keyof Layers, on: boolean): void {
-    this.layers[layer] = on;
-    if (layer === 'delaunay') this.live?.setDelaunay(on);
+    this.setLayers(layersOn({ ...this.layers, [layer]: on }));
+  }
+
+  /** Turns on exactly the layers `on` (the others off). */
+  setLayers(on: readonly (keyof Layers)[]): void {
+    for (const name of layerNames) this.layers[name] = on.includes(name);
+    const triangulation = this.wantsDelaunay;
+    this.live?.setDelaunay(triangulation);
     this.refreshLayers();
     // The Delaunay edges come with a reconstruction; fetch them when first shown.
-    if (layer === 'delaunay' && on && !this.shown.delaunay) this.runs.request();
+    if (triangulation && !this.shown.delaunay) this.runs.request();
     this.host.requestDraw();
+    // The link names the layers on.
+    this.host.stateChanged();
+  }
+
+  /** Whether a layer on is drawn from the Delaunay edges (the triangulation, or the
+   * Voronoi diagram dual to it). */
+  private get wantsDelaunay(): boolean {
+    return this.layers.delaunay || this.layers.voronoi;
+  }
+
+  /** Shows stage `stage` (1 for the first) with the stage bar, or turns the bar off. */
+  showStage(stage: number | null): void {
+    if (stage === null) return this.setStagesOn(false);
+    this.stages.openAt(stage - 1);
+    const stages = this.shown.fresh()?.stages;
+    if (stages) this.stages.setStages(stages);
+    else this.runs.request();
   }
 
   /** Shows or hides the stage bar; on, the reconstruction is asked again with stages. */
@@ -288,7 +307,7 @@ export class Editor {
     const { choice, drawing } = this;
     const live = new LiveSession(sessions, drawing, choice.options(), choice.algorithms);
     live.onUpdate = () => this.liveUpdated();
-    live.setDelaunay(this.layers.delaunay);
+    live.setDelaunay(this.wantsDelaunay);
     const result = this.shown.result;
     if (result) live.setColours(pointColours(result, drawing.points.count));
     this.live = live;

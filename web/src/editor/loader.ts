@@ -8,6 +8,7 @@ import { firstOutOfRange, pointLimit } from '../core/limits';
 import type { SavedDrawing, SavedState } from '../io/autosave';
 import { decodeHash, LinkError, viewProblem, type CompareLink, type ShareState } from '../io/url';
 import { boundsOf } from '../model/viewport';
+import { defaultLayers, layersOn, type Layers } from '../model/scene';
 import type { AlgorithmChoice } from './algorithmChoice';
 import { copyParams, type SideOptions } from './compare';
 import type { CompareControl } from './compareControl';
@@ -29,6 +30,10 @@ export interface LoaderHost {
   >;
   readonly compare: Pick<CompareControl, 'open' | 'close'>;
   refreshLayers(): void;
+  /** Turns on exactly these layers (a link's). */
+  showLayers(on: readonly (keyof Layers)[]): void;
+  /** Shows this stage (1 for the first) with the stage bar, or turns the bar off (null). */
+  showStage(stage: number | null): void;
   /** Makes this the view, or fits the drawing without one. */
   showView(view: ShareState['view'] | null): void;
   showMessage(text: string, kind: 'error' | 'note'): void;
@@ -51,9 +56,16 @@ export class Loader {
         if (c.example !== state!.example || c.points !== count) continue;
         const saved = await provenance.store!.load(c.id);
         if (!saved || !sameDrawing(state!, saved.state)) continue;
-        // What the autosave does not keep comes from the link: compare mode, the truth.
-        const { compare, truth } = state!;
-        const s = { ...saved.state, ...(compare ? { compare } : {}), ...(truth ? { truth } : {}) };
+        // What the autosave does not keep comes from the link: compare mode, the truth,
+        // the layers and the stage.
+        const { compare, truth, layers, stage } = state!;
+        const s = {
+          ...saved.state,
+          ...(compare ? { compare } : {}),
+          ...(truth ? { truth } : {}),
+          layers: layers ?? layersOn(defaultLayers),
+          ...(stage !== undefined ? { stage } : {}),
+        };
         if (this.applySaved(s, saved.drawing)) return;
       }
       if (state && this.applyLink(state, false)) return;
@@ -227,6 +239,10 @@ export class Loader {
     if (state.compare && other) {
       host.compare.open(state.compare.mode, other).active = state.compare.active;
     } else host.compare.close();
+    // A link shows what its sender saw: its layers and stage, else the defaults (an
+    // autosave keeps neither, and leaves them as they are).
+    if (link || state.layers) host.showLayers(state.layers ?? layersOn(defaultLayers));
+    if (link || state.stage !== undefined) host.showStage(state.stage ?? null);
     return true;
   }
 

@@ -30,6 +30,8 @@ export class StageStepper {
   private enabled = false;
   private stages: Stage[] = [];
   private index = 0;
+  /** The position to show once the stages arrive (a link names it), or null. */
+  private wanted: number | null = null;
   private timer: unknown = null;
   private readonly timers: StepTimers;
 
@@ -44,6 +46,11 @@ export class StageStepper {
   /** The stage on show while the bar is on, else null. */
   get current(): Stage | null {
     return this.enabled ? (this.stages[this.index] ?? null) : null;
+  }
+
+  /** The position on show (0-based), or the one waiting for the stages to arrive. */
+  get position(): number {
+    return this.wanted ?? this.index;
   }
 
   view(): StageView {
@@ -64,8 +71,19 @@ export class StageStepper {
     if (!on) {
       this.stages = [];
       this.index = 0;
+      this.wanted = null;
     }
     this.changed();
+  }
+
+  /** Turns the bar on at stage `index` (0-based): shown as soon as the stages arrive,
+   * or the last one when there are fewer. */
+  openAt(index: number): void {
+    this.setOn(true);
+    this.stopTimer();
+    this.wanted = Math.max(0, Math.round(index));
+    if (this.stages.length > 0) this.setStages(this.stages);
+    else this.changed();
   }
 
   /** The stages of a new reconstruction. The step on show stays where it was: the same
@@ -75,6 +93,12 @@ export class StageStepper {
     const was = this.stages[this.index]?.id;
     const atLast = this.stages.length > 0 && this.index === this.stages.length - 1;
     this.stages = [...stages];
+    if (this.wanted !== null) {
+      this.index = Math.max(0, Math.min(this.wanted, this.stages.length - 1));
+      if (this.stages.length > 0) this.wanted = null;
+      this.changed();
+      return;
+    }
     const same = was === undefined ? -1 : this.stages.findIndex((s) => s.id === was);
     if (atLast || this.stages.length === 0) this.index = Math.max(0, this.stages.length - 1);
     else if (same >= 0) this.index = same;
@@ -85,6 +109,7 @@ export class StageStepper {
 
   go(index: number): void {
     if (!this.enabled || this.stages.length === 0) return;
+    this.wanted = null;
     const clamped = Math.max(0, Math.min(this.stages.length - 1, Math.round(index)));
     if (clamped === this.index) return;
     this.index = clamped;

@@ -6,6 +6,9 @@
 // Compare mode adds cmp=split|overlay&cmp.alg=<id>&cmp.p.<name>=<value>[&cmp.edit=right]:
 // the right side's algorithm and parameters (alg and p.* are the left side's) and, when
 // it is the right one, the side the toolbar edits. Links without cmp open as before.
+// What is on show adds layers=<name>,<name>... (the layers on, when they are not the
+// ones a drawing opens with) and stage=<n> (the stage bar on, at its n-th stage, from 1):
+// a link without them opens with the default layers and no stage bar.
 // Points with a ground truth other than an unchanged gallery example (a benchmark case,
 // an imported case, moved points) add case=<name>&truth=<payload>: the truth's edges,
 // so that the receiver is scored too.
@@ -23,6 +26,7 @@ import {
   toBase64Url,
 } from './bytes';
 import { formatCount } from '../model/format';
+import { defaultLayers, layerNames, type Layers } from '../model/scene';
 
 export class LinkError extends Error {
   constructor(message: string) {
@@ -62,6 +66,18 @@ export interface ShareState {
   compare?: CompareLink;
   /** The ground truth that goes with the points (never with an example). */
   truth?: LinkTruth;
+  /** The layers on, when not the default ones (see `defaultLayers`). */
+  layers?: (keyof Layers)[];
+  /** The stage on show (1 for the first), with the stage bar on; absent with it off. */
+  stage?: number;
+}
+
+/** The highest stage number a link may name. */
+export const maxLinkStage = 9999;
+
+/** Whether `on` lists exactly the layers a drawing opens with. */
+export function defaultLayersOn(on: readonly (keyof Layers)[]): boolean {
+  return layerNames.every((name) => defaultLayers[name] === on.includes(name));
 }
 
 /** A ground truth in a link: its name (a case's) and its edges over the link's points. */
@@ -318,6 +334,11 @@ export async function encodeHash(state: ShareState, bits = 16): Promise<string> 
     parts.push(...paramFields('cmp.p.', c.params, c.off));
     if (c.active === 1) parts.push('cmp.edit=right');
   }
+  if (state.layers && !defaultLayersOn(state.layers)) {
+    const on = layerNames.filter((name) => state.layers!.includes(name));
+    parts.push(`layers=${on.join(',')}`);
+  }
+  if (state.stage !== undefined) parts.push(`stage=${state.stage}`);
   if (state.example === undefined && state.truth) {
     parts.push(`case=${linkTruthName(state.truth.name)}`);
     parts.push(`truth=${await encodeTruth(state.truth.edges)}`);
@@ -326,6 +347,18 @@ export async function encodeHash(state: ShareState, bits = 16): Promise<string> 
     parts.push(`pts=${await encodePoints(state.points ?? new Float64Array(0), bits)}`);
   }
   return `#${parts.join('&')}`;
+}
+
+/** The layers a link's `layers` field turns on (all others off); throws LinkError. */
+function parseLayers(value: string): (keyof Layers)[] {
+  const on: (keyof Layers)[] = [];
+  for (const name of value === '' ? [] : value.split(',')) {
+    const layer = layerNames.find((l) => l === name);
+    if (!layer) fail(`field layers: “${name.slice(0, 20)}” is not a layer`);
+    if (on.includes(layer!)) fail(`field layers: ${name} appears twice`);
+    on.push(layer!);
+  }
+  return on;
 }
 
 /** Parses a hash; null when it holds no state. Throws LinkError for anything malformed. */
@@ -389,6 +422,15 @@ export async function decodeHash(hash: string): Promise<ShareState | null> {
       const problem = viewProblem({ cx, cy, span });
       if (problem) fail(problem);
       state.view = { cx, cy, span };
+    } else if (name === 'layers') {
+      state.layers = parseLayers(value);
+    } else if (name === 'stage') {
+      if (!/^[1-9]\d{0,3}$/.test(value)) {
+        fail(
+          `field stage: “${value.slice(0, 20)}” is not a stage number from 1 to ${maxLinkStage}`,
+        );
+      }
+      state.stage = Number(value);
     } else if (name === 'pts') {
       hasPoints = true;
     } else if (name === 'case') {

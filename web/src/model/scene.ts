@@ -7,6 +7,8 @@ import type { LiveEdges } from './liveEdges';
 export interface Layers {
   points: boolean;
   delaunay: boolean;
+  /** The Voronoi diagram, dual to the Delaunay triangulation (derived from its edges). */
+  voronoi: boolean;
   graph: boolean;
   /** The denoised proxy an algorithm ordered noisy samples along (auto). */
   proxy: boolean;
@@ -17,6 +19,28 @@ export interface Layers {
   /** The result's edges coloured against the truth (correct, extra), plus the missing
    * ones; drawn with the result layer only. */
   errors: boolean;
+}
+
+/** The layers a drawing opens with. */
+export const defaultLayers: Readonly<Layers> = {
+  points: true,
+  delaunay: false,
+  voronoi: false,
+  graph: false,
+  proxy: false,
+  result: true,
+  outliers: true,
+  truth: false,
+  // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
+  errors: true,
+};
+
+/** Every layer's name, in a fixed order (a link lists them so). */
+export const layerNames = Object.keys(defaultLayers) as (keyof Layers)[];
+
+/** The layers on, in `layerNames` order. */
+export function layersOn(layers: Readonly<Layers>): (keyof Layers)[] {
+  return layerNames.filter((name) => layers[name]);
 }
 
 export interface Scene {
