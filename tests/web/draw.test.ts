@@ -55,6 +55,7 @@ function sceneOf(parts: Partial<Scene> & Pick<Scene, 'xy' | 'layers'>): Scene {
     live: null,
     delaunay: null,
     liveDelaunay: null,
+    voronoi: null,
     graph: null,
     proxy: null,
     truth: null,

@@ -923,6 +923,22 @@ describe('Editor: layers, view and what the renderer is told', () => {
     expect(client.requests.length).toBe(asked + 1);
   });
 
+  it('asks for the Delaunay edges for the Voronoi layer too, and draws its diagram from them', async () => {
+    const { client, editor, host } = await onExample();
+    const asked = client.requests.length;
+    const changes = host.stateChanges;
+    editor.setLayer('voronoi', true);
+    await flush();
+    expect(client.requests.length).toBe(asked + 1);
+    expect(client.requests.at(-1)?.request.delaunay).toBe(true);
+    const scene = editor.frames.scene();
+    expect(scene.voronoi?.vertices.length).toBeGreaterThan(0);
+    // The triangulation itself stays off; the link names the layer.
+    expect(scene.layers.delaunay).toBe(false);
+    expect(host.stateChanges).toBeGreaterThan(changes);
+    expect(editor.snapshotState().layers).toContain('voronoi');
+  });
+
   it('tells the renderer which points changed: the moved one, the added ones, or all', async () => {
     const { editor } = await onExample();
     const changed = () => takeFrameChanges(editor.frames.scene()).points;

@@ -195,3 +195,24 @@ describe('SceneBuilder', () => {
     expect(builder.hoverOnScreen()).toBeNull();
   });
 });
+
+describe('SceneBuilder: the Voronoi layer', () => {
+  it('derives the diagram from fresh Delaunay edges while its layer is on, once per edge set', () => {
+    const { state, builder, layers } = setUp();
+    // The square's triangulation: its four sides and one diagonal.
+    const delaunay = Uint32Array.of(0, 1, 0, 2, 0, 3, 1, 2, 2, 3);
+    state.shown.delaunay = delaunay;
+    expect(builder.scene().voronoi).toBeNull();
+    layers.voronoi = true;
+    const first = builder.scene().voronoi;
+    // Both triangles of the square have its centre as circumcentre; four rays leave it.
+    expect([...first!.vertices]).toEqual([0.5, 0.5, 0.5, 0.5]);
+    expect(first!.rays.length / 4).toBe(4);
+    expect(builder.scene().voronoi).toBe(first);
+    state.shown.delaunay = Uint32Array.from(delaunay);
+    expect(builder.scene().voronoi).not.toBe(first);
+    // Stale edges are not the points' any more: no diagram.
+    state.shown.fresh = false;
+    expect(builder.scene().voronoi).toBeNull();
+  });
+});

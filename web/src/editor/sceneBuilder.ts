@@ -7,6 +7,7 @@ import type { DirtyRange } from '../model/dirtyRange';
 import type { LiveEdges } from '../model/liveEdges';
 import type { Layers, Scene } from '../model/scene';
 import type { Viewport } from '../model/viewport';
+import { voronoiFromDelaunay, type VoronoiDiagram } from '../model/voronoi';
 import type { Drawing } from './drawing';
 import type { PointerState } from './pointer';
 import type { Scoring } from './scoring';
@@ -32,6 +33,9 @@ export interface SceneSource {
 }
 
 export class SceneBuilder {
+  /** The last diagram made, and the Delaunay edges it was made from. */
+  private voronoiCache: { from: Uint32Array; diagram: VoronoiDiagram } | null = null;
+
   constructor(private readonly source: SceneSource) {}
 
   scene(): Scene {
@@ -42,12 +46,15 @@ export class SceneBuilder {
     // A stale result may index points that no longer exist; draw it only when safe, and
     // not at all when the live session's edges follow the edits.
     const result = last && (fresh || (!live && this.resultFits())) ? last : null;
+    const xy = s.drawing.points.view();
+    const delaunay = fresh ? s.shown.delaunay : null;
     const scene: Scene = {
-      xy: s.drawing.points.view(),
+      xy,
       pointChanges: s.pointChanges,
       result,
       live: live?.edges ?? null,
-      delaunay: fresh ? s.shown.delaunay : null,
+      delaunay,
+      voronoi: s.layers.voronoi && delaunay ? this.voronoi(xy, delaunay) : null,
       liveDelaunay: fresh ? null : (live?.delaunay ?? null),
       graph: result?.graphEdges ?? null,
       proxy:
@@ -60,6 +67,14 @@ export class SceneBuilder {
       layers: s.layers,
     };
     return this.withStage(scene);
+  }
+
+  /** The Voronoi diagram of fresh Delaunay edges, made again only when they change. */
+  private voronoi(xy: Float64Array, delaunay: Uint32Array): VoronoiDiagram {
+    if (this.voronoiCache?.from !== delaunay) {
+      this.voronoiCache = { from: delaunay, diagram: voronoiFromDelaunay(xy, delaunay) };
+    }
+    return this.voronoiCache.diagram;
   }
 
   /** The circles and points of the stage on show (for the overlay), or null. */

@@ -37,6 +37,7 @@ export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[
 export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
   { id: 'points', label: 'Points', key: 'P' },
   { id: 'delaunay', label: 'Delaunay triangulation', key: 'D' },
+  { id: 'voronoi', label: 'Voronoi diagram', key: 'V' },
   { id: 'graph', label: 'Intermediate graph', key: 'G' },
   { id: 'proxy', label: 'Denoised proxy', key: 'N' },
   { id: 'result', label: 'Result curves', key: 'R' },

@@ -11,6 +11,7 @@ export interface Palette {
   point: string;
   pointSelected: string;
   delaunay: string;
+  voronoi: string;
   graph: string;
   proxy: string;
   truth: string;

@@ -3,6 +3,7 @@ import type { Reconstruction } from '../core/types';
 import type { EdgeErrors } from './edgeErrors';
 import type { ChangedRange, DirtyRange } from './dirtyRange';
 import type { LiveEdges } from './liveEdges';
+import type { VoronoiDiagram } from './voronoi';
 
 export interface Layers {
   points: boolean;
@@ -54,6 +55,8 @@ export interface Scene {
   delaunay: Uint32Array | null;
   /** The session's Delaunay edges while editing; drawn when `delaunay` is null. */
   liveDelaunay: LiveEdges | null;
+  /** The Voronoi diagram of the points, from `delaunay`, while its layer is on; else null. */
+  voronoi: VoronoiDiagram | null;
   graph: Uint32Array | null;
   /** The denoised proxy: its own points (flat x, y) and edges over them, or null. */
   proxy: { points: Float64Array; edges: Uint32Array } | null;

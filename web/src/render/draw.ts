@@ -69,6 +69,18 @@ export function traceEdges(
   }
 }
 
+/** Adds segments given by their ends in drawing coordinates, flat [x0, y0, x1, y1, ...]. */
+export function traceSegments(
+  path: PathContext,
+  segments: ArrayLike<number>,
+  view: Projection,
+): void {
+  for (let k = 0; k + 3 < segments.length; k += 4) {
+    path.moveTo(view.toScreenX(segments[k]), view.toScreenY(segments[k + 1]));
+    path.lineTo(view.toScreenX(segments[k + 2]), view.toScreenY(segments[k + 3]));
+  }
+}
+
 /** Adds one polyline, skipping inner vertices within `minStep` CSS pixels of the last
  * one drawn (0 keeps them all). */
 export function tracePolyline(

@@ -1,10 +1,11 @@
 // A 2D canvas over the drawing for what follows the pointer (the lasso, the ring around
 // the point under it), so those redraw without touching the drawing's layers, and for the
-// denoised proxy and an algorithm stage's circles and points, which are not the drawing's
-// own points and so fit neither renderer's point buffers.
+// denoised proxy, the Voronoi diagram and an algorithm stage's circles and points, which
+// are not the drawing's own points and so fit neither renderer's point buffers.
 import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
-import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon } from './draw';
+import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon, traceSegments } from './draw';
+import { voronoiSegments, type VoronoiDiagram } from '../model/voronoi';
 import type { Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
 
@@ -32,12 +33,23 @@ export class Overlay extends Canvas2D {
     proxy: Scene['proxy'] = null,
     view: Viewport | null = null,
     marks: StageMarks | null = null,
+    voronoi: VoronoiDiagram | null = null,
   ): void {
     const ctx = this.ctx;
-    if (!lasso && !hover && !proxy && !marks && !this.drawn) return;
+    if (!lasso && !hover && !proxy && !marks && !voronoi && !this.drawn) return;
     this.clearAll();
     this.drawn = false;
     this.useCssPixels();
+    if (voronoi && view) {
+      // Its rays run off to infinity: only what the canvas shows, and a little around it.
+      const [minX, maxY] = view.toWorld(-2, -2);
+      const [maxX, minY] = view.toWorld(view.width + 2, view.height + 2);
+      const segments = voronoiSegments(voronoi, { minX, minY, maxX, maxY });
+      strokePath(ctx, { colour: palette.voronoi, width: 1.25, caps: 'butt' }, (path) =>
+        traceSegments(path, segments, view),
+      );
+      this.drawn = true;
+    }
     if (proxy && view) {
       const { points, edges } = proxy;
       strokePath(ctx, { colour: palette.proxy, width: 2, caps: 'butt' }, (path) =>

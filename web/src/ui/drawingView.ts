@@ -257,6 +257,7 @@ export class DrawingView {
       scene.layers.proxy ? scene.proxy : null,
       editor.viewport,
       editor.frames.stageMarks(),
+      scene.layers.voronoi ? scene.voronoi : null,
     );
   }
 }
