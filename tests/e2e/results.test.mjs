@@ -3,6 +3,7 @@
 // drawing refitted to the area the table leaves free and put back when it closes, and on
 // a phone the columns scroll sideways with the algorithm's name kept in view.
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { test } from 'node:test';
 import {
   matchingPixels,
@@ -254,3 +255,111 @@ for (const [name, viewport] of [
     await context.close();
   });
 }
+
+test('the table sorts by a column from the keyboard, exports as CSV, and sweeps CNCUR’s δ', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, `${app.server.url}#ex=noise`);
+  await page.getByTestId('results').click();
+  await waitForRows(page, (list) => list.every((r) => r.state === 'done'));
+  const f1 = (list) => list.map((r) => Number(r.cells[6]));
+
+  // Sorting: the heading's button, from the keyboard; aria-sort says how.
+  const sortF1 = page.getByTestId('results-sort-f1');
+  const heading = page.locator('th', { has: sortF1 });
+  assert.equal(await heading.getAttribute('aria-sort'), 'none');
+  await sortF1.focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await heading.getAttribute('aria-sort'), 'ascending');
+  const ascending = f1(await rows(page));
+  assert.deepEqual(
+    ascending,
+    [...ascending].sort((a, b) => a - b),
+  );
+  assert.notDeepEqual(ascending, [...ascending].reverse(), 'the F1 values differ');
+  await page.keyboard.press('Enter');
+  assert.equal(await heading.getAttribute('aria-sort'), 'descending');
+  const shown = await rows(page);
+  assert.deepEqual(
+    f1(shown),
+    [...ascending].sort((a, b) => b - a),
+  );
+  assert.equal(
+    await page.getByTestId('results-sort-edges').locator('..').getAttribute('aria-sort'),
+    'none',
+  );
+
+  // CSV: a header and one row per algorithm, in the order shown, with the same figures.
+  const downloading = page.waitForEvent('download');
+  await page.getByTestId('results-csv').click();
+  const file = await downloading;
+  assert.equal(file.suggestedFilename(), 'recurve-results.csv');
+  const lines = readFileSync(await file.path(), 'utf8')
+    .trimEnd()
+    .split('\r\n');
+  assert.match(lines[0], /^algorithm,id,state,edges,.*,f1,hausdorff,/);
+  const header = lines[0].split(',');
+  const records = lines.slice(1).map((line) => line.split(','));
+  assert.deepEqual(
+    records.map((r) => r[1]),
+    shown.map((r) => r.id),
+  );
+  for (const [k, r] of records.entries()) {
+    assert.equal(Number(r[header.indexOf('f1')]).toFixed(3), shown[k].cells[6]);
+    assert.equal(r[header.indexOf('edges')], shown[k].cells[1]);
+  }
+
+  // The sweep: CNCUR's δ from 1 to 3 in five values, F1 plotted against it.
+  await page.getByTestId('sweep-open').click();
+  await page.getByTestId('sweep-algorithm').selectOption('cncur');
+  assert.equal(await page.getByTestId('sweep-param').inputValue(), 'delta');
+  await page.getByTestId('sweep-from').fill('0');
+  await page.getByTestId('sweep-run').click();
+  assert.match(
+    await page.getByTestId('sweep-problem').textContent(),
+    /^From \(0\) lies outside δ \(open curves\)’s range, 1 to 10\.$/,
+  );
+  await page.getByTestId('sweep-from').fill('1');
+  await page.getByTestId('sweep-to').fill('3');
+  await page.getByTestId('sweep-count').fill('5');
+  await page.getByTestId('sweep-measure').selectOption('f1');
+  await page.getByTestId('sweep-run').click();
+  await page
+    .getByTestId('sweep-status')
+    .filter({ hasText: /^CNCUR: 5 of 5$/ })
+    .waitFor();
+  assert.equal(await page.getByTestId('sweep-problem').isVisible(), false);
+  const plot = page.getByTestId('sweep-plot');
+  assert.equal(await plot.getAttribute('aria-label'), 'Edge F1 against δ (open curves)');
+  assert.equal(await plot.locator('[data-testid="sweep-dot"]').count(), 5);
+  const labels = await plot.locator('text').allTextContents();
+  assert.ok(labels.includes('δ (open curves)') && labels.includes('Edge F1'), String(labels));
+  const sweepRows = await page
+    .getByTestId('sweep-row')
+    .evaluateAll((trs) => trs.map((tr) => [...tr.children].map((td) => td.textContent)));
+  assert.deepEqual(
+    sweepRows.map((r) => r[0]),
+    ['1', '1.5', '2', '2.5', '3'],
+  );
+  // The dots rise with F1: higher on the plot for a higher score.
+  const dots = await plot
+    .locator('[data-testid="sweep-dot"]')
+    .evaluateAll((cs) => cs.map((c) => Number(c.getAttribute('cy'))));
+  const scores = sweepRows.map((r) => Number(r[1]));
+  for (let i = 0; i < 5; ++i) {
+    for (let j = 0; j < 5; ++j) if (scores[i] > scores[j]) assert.ok(dots[i] < dots[j]);
+  }
+  await screenshot(page, 'results-sorted-and-swept');
+
+  // At the app's δ, the sweep and the table agree.
+  await page.getByTestId('sweep-from').fill('1.8');
+  await page.getByTestId('sweep-count').fill('2');
+  await page.getByTestId('sweep-run').click();
+  await page
+    .getByTestId('sweep-status')
+    .filter({ hasText: /^CNCUR: 2 of 2$/ })
+    .waitFor();
+  const atPreset = await page.getByTestId('sweep-row').first().locator('td').nth(1).textContent();
+  const tableF1 = Number(row(await rows(page), 'cncur').cells[6]);
+  assert.equal(Number(atPreset).toFixed(2), tableF1.toFixed(2));
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -54,6 +54,7 @@ function setUp(estimates: Record<string, number> = {}) {
     points: () => xy,
     truth: () => truth,
     params: (id) => ({ [`${id}-param`]: 1 }),
+    drawingVersion: () => 0,
   };
   const client = {
     reconstruct: (

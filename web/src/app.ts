@@ -46,11 +46,12 @@ export class App implements CommandHost {
   private readonly shortcutList: Shortcut[];
   private readonly runStatus = new RunStatus();
   private readonly slowRunDialog = new SlowRunDialog();
-  private readonly resultsPanel = new ResultsTablePanel();
+  private readonly resultsPanel: ResultsTablePanel;
   private readonly results: ResultsTableToggle;
 
   constructor(root: HTMLElement, client: RecurveClient) {
     this.toolbar = new Toolbar(client.algorithms);
+    this.resultsPanel = new ResultsTablePanel(client.algorithms);
     // The embeddable viewer (?embed=1, or ?embed=edit): no autosave, the toolbar hidden
     // (edit keeps its tools), the algorithm and an "Open in Recurve" link in the bar.
     const embed = embedModeOf(location.search);

@@ -280,6 +280,7 @@ export class Editor {
       points: () => this.drawing.points.view(),
       truth: () => this.scoring.applicableTruth,
       params: (id) => this.choice.enabled(id),
+      drawingVersion: () => this.drawing.version,
     };
   }
 

@@ -19,6 +19,8 @@ export interface TableSource {
   truth(): Uint32Array | null;
   /** The enabled parameters of an algorithm as the editor keeps them. */
   params(algorithm: string): Record<string, number>;
+  /** Grows on every edit of the drawing. */
+  drawingVersion(): number;
 }
 
 export type TableTimers = QueueTimers;
@@ -188,4 +190,94 @@ export class ResultsTableModel {
   private notify(): void {
     this.onChange?.();
   }
+}
+
+/** The columns the table sorts by. */
+export type SortKey =
+  'name' | 'edges' | 'curves' | 'pieces' | 'ms' | 'exact' | 'f1' | 'hausdorff' | 'topology';
+
+export interface TableSort {
+  key: SortKey;
+  direction: 'ascending' | 'descending';
+}
+
+/** A row's value in a column, or null when it has none (not run, skipped, no truth). */
+function sortValue(row: ResultRow, key: SortKey): string | number | null {
+  const { shape, score } = row;
+  switch (key) {
+    case 'name':
+      return row.name.toLowerCase();
+    case 'edges':
+      return row.edges;
+    case 'curves':
+      return shape ? shape.closed + shape.open : null;
+    case 'pieces':
+      return shape ? shape.pieces : null;
+    case 'ms':
+      return row.ms;
+    case 'exact':
+      return score ? Number(score.exact) : null;
+    case 'f1':
+      return score ? score.f1 : null;
+    case 'hausdorff':
+      return score ? score.hausdorff : null;
+    case 'topology':
+      return score ? Number(score.topologyCorrect) : null;
+  }
+}
+
+/** The rows in the order of `sort` (the registry's without one). Rows with no value in the
+ * column go last either way; ties keep the registry's order. */
+export function sortRows(rows: readonly ResultRow[], sort: TableSort | null): ResultRow[] {
+  if (!sort) return [...rows];
+  const sign = sort.direction === 'ascending' ? 1 : -1;
+  const keyed = rows.map((row, index) => ({ row, index, value: sortValue(row, sort.key) }));
+  keyed.sort((a, b) => {
+    if (a.value === null || b.value === null) {
+      return a.value === b.value ? a.index - b.index : a.value === null ? 1 : -1;
+    }
+    const order =
+      typeof a.value === 'string' ? a.value.localeCompare(String(b.value)) : a.value - +b.value;
+    return sign * order || a.index - b.index;
+  });
+  return keyed.map((k) => k.row);
+}
+
+/** The next sort on pressing a column's heading: ascending first, then each way in turn. */
+export function nextSort(sort: TableSort | null, key: SortKey): TableSort {
+  if (sort?.key === key) {
+    return { key, direction: sort.direction === 'ascending' ? 'descending' : 'ascending' };
+  }
+  return { key, direction: 'ascending' };
+}
+
+/** One CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break. */
+function csvField(value: string | number | boolean | null): string {
+  const text = value === null ? '' : String(value);
+  return /[",\r\n]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text;
+}
+
+/** The columns of the CSV export, with the numbers in full (not as the table rounds them). */
+const csvColumns: [string, (row: ResultRow) => string | number | boolean | null][] = [
+  ['algorithm', (r) => r.name],
+  ['id', (r) => r.id],
+  ['state', (r) => r.state],
+  ['edges', (r) => r.edges],
+  ['closed_curves', (r) => r.shape?.closed ?? null],
+  ['open_curves', (r) => r.shape?.open ?? null],
+  ['pieces', (r) => r.shape?.pieces ?? null],
+  ['loops', (r) => r.shape?.loops ?? null],
+  ['time_ms', (r) => r.ms],
+  ['exact', (r) => r.score?.exact ?? null],
+  ['f1', (r) => r.score?.f1 ?? null],
+  ['hausdorff', (r) => r.score?.hausdorff ?? null],
+  ['topology_correct', (r) => r.score?.topologyCorrect ?? null],
+  ['note', (r) => r.note],
+];
+
+/** The table as CSV, its rows in the order given; fields a row has no value for are empty. */
+export function resultsCsv(rows: readonly ResultRow[]): string {
+  const lines = [csvColumns.map(([name]) => name).join(',')];
+  for (const row of rows) lines.push(csvColumns.map(([, value]) => csvField(value(row))).join(','));
+  return `${lines.join('\r\n')}\r\n`;
 }

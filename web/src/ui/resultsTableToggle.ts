@@ -1,6 +1,7 @@
 // Opens and closes the results table. Only while it is open does a table model exist and
 // follow the drawing, so a closed table costs the worker nothing.
 import type { ReconstructionClient } from '../core/client';
+import { ParameterSweep } from '../editor/parameterSweep';
 import { ResultsTableModel, type TableSource } from '../editor/resultsTable';
 import type { ResultsTablePanel } from './panels/resultsTable';
 
@@ -14,7 +15,7 @@ export interface ResultsTableEditor {
 }
 
 export class ResultsTableToggle {
-  private open: { model: ResultsTableModel; stop: () => void } | null = null;
+  private open: { model: ResultsTableModel; sweep: ParameterSweep; stop: () => void } | null = null;
 
   /** `onToggle` hears the table open (true) and close (false), e.g. to refit the drawing
    * to the area the table leaves free. */
@@ -32,15 +33,23 @@ export class ResultsTableToggle {
     if (this.open) {
       this.open.stop();
       this.open.model.close();
+      this.open.sweep.stop();
       this.open = null;
       this.panel.hide();
       this.onToggle(false);
       return;
     }
     const editor = this.editor;
-    const model = new ResultsTableModel(this.service, editor.tableSource(), window);
-    this.open = { model, stop: editor.watch(() => model.changed()) };
-    this.panel.show(model);
+    const source = editor.tableSource();
+    const model = new ResultsTableModel(this.service, source, window);
+    const sweep = new ParameterSweep(this.service, source, window);
+    const stop = editor.watch(() => {
+      model.changed();
+      sweep.changed();
+      this.panel.sweep.setTruth(source.truth() !== null);
+    });
+    this.open = { model, sweep, stop };
+    this.panel.show(model, sweep, source.truth() !== null);
     this.onToggle(true);
     this.panel.setCurrent(editor.choice.algorithm);
     model.open();
