@@ -78,6 +78,8 @@ describe('Editor', () => {
       graph: false,
       proxy: false,
       outliers: false,
+      // Offered up to the points it can be derived for without holding up the page.
+      voronoi: true,
       truth: true,
       errors: true,
     });

@@ -11,6 +11,7 @@ import type { EdgeErrors } from '../../web/src/model/edgeErrors';
 import { LiveEdges } from '../../web/src/model/liveEdges';
 import type { Layers } from '../../web/src/model/scene';
 import { Viewport } from '../../web/src/model/viewport';
+import { voronoiPointLimit } from '../../web/src/model/voronoi';
 
 const square = [0, 0, 1, 0, 1, 1, 0, 1];
 
@@ -198,7 +199,7 @@ describe('SceneBuilder', () => {
 
 describe('SceneBuilder: the Voronoi layer', () => {
   it('derives the diagram from fresh Delaunay edges while its layer is on, once per edge set', () => {
-    const { state, builder, layers } = setUp();
+    const { state, builder, layers, drawing } = setUp();
     // The square's triangulation: its four sides and one diagonal.
     const delaunay = Uint32Array.of(0, 1, 0, 2, 0, 3, 1, 2, 2, 3);
     state.shown.delaunay = delaunay;
@@ -213,6 +214,11 @@ describe('SceneBuilder: the Voronoi layer', () => {
     expect(builder.scene().voronoi).not.toBe(first);
     // Stale edges are not the points' any more: no diagram.
     state.shown.fresh = false;
+    expect(builder.scene().voronoi).toBeNull();
+    // Past the limit there is none either (it would hold up the page).
+    state.shown.fresh = true;
+    const many = new Float64Array(2 * (voronoiPointLimit + 1)).map(Math.random);
+    drawing.reset(many);
     expect(builder.scene().voronoi).toBeNull();
   });
 });

@@ -17,6 +17,7 @@ import { DirtyRange } from '../model/dirtyRange';
 import { plural } from '../model/format';
 import { defaultLayers, layerNames, layersOn, type Layers } from '../model/scene';
 import { boundsOf, Viewport } from '../model/viewport';
+import { voronoiPointLimit } from '../model/voronoi';
 import { AlgorithmChoice } from './algorithmChoice';
 import { CompareControl } from './compareControl';
 import { Drawing, type DrawingChange } from './drawing';
@@ -340,6 +341,7 @@ export class Editor {
       graph: Boolean(result?.graphEdges),
       proxy: Boolean(result?.proxyPoints),
       outliers: Boolean(result?.outliers?.length),
+      voronoi: this.drawing.points.count <= voronoiPointLimit,
       truth,
       errors: truth,
     });

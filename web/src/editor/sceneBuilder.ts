@@ -7,7 +7,7 @@ import type { DirtyRange } from '../model/dirtyRange';
 import type { LiveEdges } from '../model/liveEdges';
 import type { Layers, Scene } from '../model/scene';
 import type { Viewport } from '../model/viewport';
-import { voronoiFromDelaunay, type VoronoiDiagram } from '../model/voronoi';
+import { voronoiFromDelaunay, voronoiPointLimit, type VoronoiDiagram } from '../model/voronoi';
 import type { Drawing } from './drawing';
 import type { PointerState } from './pointer';
 import type { Scoring } from './scoring';
@@ -54,7 +54,10 @@ export class SceneBuilder {
       result,
       live: live?.edges ?? null,
       delaunay,
-      voronoi: s.layers.voronoi && delaunay ? this.voronoi(xy, delaunay) : null,
+      voronoi:
+        s.layers.voronoi && delaunay && xy.length / 2 <= voronoiPointLimit
+          ? this.voronoi(xy, delaunay)
+          : null,
       liveDelaunay: fresh ? null : (live?.delaunay ?? null),
       graph: result?.graphEdges ?? null,
       proxy:

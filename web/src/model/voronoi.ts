@@ -7,6 +7,10 @@
 // whole line. Rays and lines are clipped to a box (the view) only when drawn.
 import type { Bounds } from './viewport';
 
+/** Most points the diagram is derived for: it is made on the page's thread, in about a
+ * second per 100,000 points, so larger drawings do without it. */
+export const voronoiPointLimit = 50_000;
+
 export interface VoronoiDiagram {
   /** The circumcentres, one per Delaunay triangle, flat [x0, y0, x1, y1, ...]. */
   vertices: Float64Array;
@@ -47,10 +51,12 @@ function neighbours(xy: ArrayLike<number>, edges: ArrayLike<number>, n: number):
       const j = list[s];
       angle[s] = Math.atan2(xy[2 * j + 1] - xy[2 * i + 1], xy[2 * j] - xy[2 * i]);
     }
-    const row = Array.from(list.subarray(start[i], start[i + 1]));
-    const at = new Map(row.map((j, k) => [j, angle[start[i] + k]]));
-    row.sort((p, q) => at.get(p)! - at.get(q)! || p - q);
-    list.set(row, start[i]);
+    const slots = Array.from({ length: start[i + 1] - start[i] }, (_, k) => start[i] + k);
+    slots.sort((p, q) => angle[p] - angle[q] || list[p] - list[q]);
+    list.set(
+      slots.map((slot) => list[slot]),
+      start[i],
+    );
   }
   return { start, list };
 }
