@@ -363,3 +363,29 @@ test('the table sorts by a column from the keyboard, exports as CSV, and sweeps 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('on a phone the sweep and its plot fit the screen’s width', async () => {
+  const { context, page, errors } = await openReadyPage(app.browser, `${app.server.url}#ex=noise`, {
+    viewport: { width: 390, height: 844 },
+    hasTouch: true,
+  });
+  await page.getByTestId('results').click();
+  await page.getByTestId('sweep-open').click();
+  assert.equal(await page.getByTestId('sweep-open').getAttribute('aria-expanded'), 'true');
+  await page.getByTestId('sweep-algorithm').selectOption('cncur');
+  await page.getByTestId('sweep-to').fill('3');
+  await page.getByTestId('sweep-count').fill('3');
+  await page.getByTestId('sweep-run').click();
+  await page
+    .getByTestId('sweep-status')
+    .filter({ hasText: /^CNCUR: 3 of 3$/ })
+    .waitFor();
+  await page.getByTestId('sweep-plot').scrollIntoViewIfNeeded();
+  for (const id of ['sweep-plot', 'sweep-run', 'sweep-measure', 'sweep-count']) {
+    const box = await page.getByTestId(id).boundingBox();
+    assert.ok(box.x >= 0 && box.x + box.width <= 390, `${id}: ${JSON.stringify(box)}`);
+  }
+  await screenshot(page, 'results-sweep-phone');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
