@@ -70,17 +70,17 @@ void expectFloors(std::uint64_t seed, const std::vector<Floor>& floors) {
 
 TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
   // Measured: every clean class 100% exact (crossings too, where the best single
-  // algorithm, sigdt, has 77.8%) but crossings between samples, 75% (0% without the
-  // repair; the misses are shallow X's, sparse hatching and sparse crossing waves), so all
-  // clean 96.8%; noisy topology 100 / 100 / 75% at the three levels; with outliers, all of
-  // them left out and only they, curves 91.7% exact and 95.8% right in topology, as on the
-  // same cases without their outliers.
+  // algorithm, sigdt, has 77.8%) but crossings between samples, 87.5% (0% without the
+  // repair; the misses are sparse hatching and sparse crossing waves, which turn by more
+  // than 30 degrees a sample), so all clean 98.4%; noisy topology 100 / 100 / 75% at the three
+  // levels; with outliers, all of them left out and only they, curves 91.7% exact and 95.8% right
+  // in topology, as on the same cases without their outliers.
   expectFloors(1, {{"smooth", 0, 100, 100},
                    {"open", 0, 100, 100},
                    {"components", 0, 100, 100},
                    {"corners", 0, 100, 100},
                    {"crossings", 0, 100, 100},
-                   {"crossings-between", 0, 75, 75},
+                   {"crossings-between", 0, 87, 87},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 40, 93},
@@ -88,13 +88,13 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"outliers", 0, 100, 100},
                    {"outliers", 0.003, 83, 91},
                    {kAllWithOutliers, 0, 91, 95},
-                   {kAllClean, 0, 96, 96},
+                   {kAllClean, 0, 98, 98},
                    {kAllNoisy, 0, 45, 89}});
 }
 
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
-  // Measured at seed 2: clean 100% exact but crossings between samples, 68.8% (75% right in
-  // topology; 0% and 25% without the repair); noisy topology 100 / 93.8 / 75%. (Seeds 3 to
+  // Measured at seed 2: clean 100% exact but crossings between samples, 81.3% (right in
+  // topology too; 0% and 25% without the repair); noisy topology 100 / 93.8 / 75%. (Seeds 3 to
   // 6, never tuned on, give the same figures for the older clean classes and 93.8, 93.8,
   // 93.8 and 100% at 0.01.)
   // With outliers: all left out and only they, curves 95.8% exact and right in topology.
@@ -103,7 +103,7 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"components", 0, 100, 100},
                    {"corners", 0, 100, 100},
                    {"crossings", 0, 100, 100},
-                   {"crossings-between", 0, 68, 75},
+                   {"crossings-between", 0, 81, 81},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 30, 90},
@@ -111,7 +111,7 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"outliers", 0, 100, 100},
                    {"outliers", 0.003, 91, 91},
                    {kAllWithOutliers, 0, 95, 95},
-                   {kAllClean, 0, 95, 96},
+                   {kAllClean, 0, 97, 97},
                    {kAllNoisy, 0, 40, 87}});
 }
 
@@ -422,6 +422,55 @@ TEST(Auto, CurvesCrossingBetweenSamplesRunStraightThroughAsAnX) {
         unionOf(test::chainEdges(2 * k, false), test::chainEdges(2 * k, false, 2 * k));
     everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
   }
+}
+
+TEST(Auto, ShallowCrossingsBetweenSamplesRunStraightThrough) {
+  // Two segments of 24 samples crossing at 15 to 25 degrees, at spacings 1 and 0.9 or 1.1.
+  // Near the crossing the clean rule makes a ladder of rungs between the branches and cuts
+  // the samples nearest the crossing off as a short piece of their own; those samples
+  // belong to the repair's zone too, or the branches cannot be run through them.
+  const double pi = 3.14159265358979323846;
+  constexpr int k = 12;
+  for (const double degrees : {15.0, 20.0, 25.0})
+    for (const auto& [spacing, phase] : {std::pair{0.9, 0.3}, std::pair{1.1, 0.45}}) {
+      SCOPED_TRACE("crossing at " + std::to_string(degrees) + " degrees, spacing " +
+                   std::to_string(spacing));
+      const double c = std::cos(degrees * pi / 180), s = std::sin(degrees * pi / 180);
+      std::vector<Point> pts;
+      for (int i = -k; i < k; ++i) pts.push_back({i + 0.5, 0});
+      for (int i = -k; i < k; ++i)
+        pts.push_back({spacing * (i + phase) * c, spacing * (i + phase) * s});
+      const std::set<Edge> expected =
+          unionOf(test::chainEdges(2 * k, false), test::chainEdges(2 * k, false, 2 * k));
+      everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+    }
+}
+
+TEST(Auto, ASampleJustPastACrossingStaysOnItsOwnBranch) {
+  // Two gently waving curves crossing at about 90 degrees. The first has a sample 0.07
+  // spacings past the crossing, the second one 0.1 past it. From the second curve's end
+  // above, the first curve's sample lies straighter ahead than its own, but it has no way
+  // on from there; the join is made where the curve can go on.
+  const std::vector<Point> pts{{-3.9696, -0.3238},
+                               {-2.9952, -0.1043},
+                               {-1.9997, -0.014},
+                               {-1.0, 0.0075},
+                               {0, 0},
+                               {1.0, -0.0053},
+                               {1.9995, 0.0235},
+                               {2.9935, 0.1284},
+                               {3.9614, 0.374},
+                               {-0.1321, -3.8739},
+                               {0.0166, -2.8869},
+                               {0.0379, -1.8882},
+                               {-0.0081, -0.89},
+                               {-0.082, 0.1067},
+                               {-0.1526, 1.1035},
+                               {-0.1881, 2.1021},
+                               {-0.1458, 3.1001}};
+  const std::set<Edge> expected =
+      unionOf(test::chainEdges(9, false), test::chainEdges(8, false, 9));
+  everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
 }
 
 TEST(Auto, OverlappingCirclesCrossTwiceBetweenSamplesAndStayTwoLoops) {

@@ -169,11 +169,15 @@ class Repair {
       double worst = kStraightCos;
       Edge first{kNone, kNone};
       Edge second{kNone, kNone};  // a threaded sample's other join
+      bool deadEnd = false;       // onto a sample with no straight way on
     };
     // Scores that differ only by rounding (the straight runs of a sampled line all score
     // -1) are ties, so that the choice does not depend on where or how large the drawing is.
+    // A join onto a sample with no way on comes after every other: where the branches run
+    // close, the other branch's sample may lie straighter ahead than the own one does.
     auto better = [&](const Join& a, const Join& b) {
       if (b.first.first == kNone) return true;
+      if (a.deadEnd != b.deadEnd) return b.deadEnd;
       if (std::abs(a.worst - b.worst) > kTie) return a.worst < b.worst;
       return lexicographicallyFirst(a.first, b.first);
     };
@@ -209,7 +213,16 @@ class Repair {
             return;
           }
           if (!oneStep(u, back, w, w)) return;  // w has no edge: u's alone gives the spacing
-          offer(best, {atU, uw});
+          // Scored with its straightest way on from w, to an end or a sample with no edge.
+          double onward = 1;
+          around(w, [&](std::uint32_t v) {
+            if (v != u && open(v) && !linked(v, w) && oneStep(w, u, v, v))
+              onward = std::min(onward, carried(back, u, w, v));
+          });
+          if (onward <= kStraightCos)
+            offer(best, {std::max(atU, onward), uw});
+          else
+            offer(best, {atU, uw, {kNone, kNone}, true});
           around(w, [&](std::uint32_t v) {
             if (v == u || !open(v) || nbr_[v].size() != 1 || linked(v, w)) return;
             const std::uint32_t vBack = nbr_[v][0];
@@ -236,18 +249,21 @@ class Repair {
   // the turn the curve made at back (so a circle's next sample scores -1, as a line's
   // does). Where back has no pass to read a turn from, the straight direction.
   double heading(std::uint32_t u, std::uint32_t back, std::uint32_t w) const {
-    double dx = at(u).x - at(back).x, dy = at(u).y - at(back).y;
-    if (nbr_[back].size() == 2) {
-      const std::uint32_t before = other(back, u);
-      const double ex = at(back).x - at(before).x, ey = at(back).y - at(before).y;
-      // The turn at back, as a rotation (cosine, sine) from its incoming to its outgoing
-      // direction, applied once more.
-      const double norm = std::sqrt((ex * ex + ey * ey) * (dx * dx + dy * dy));
-      const double c = (ex * dx + ey * dy) / norm, s = (ex * dy - ey * dx) / norm;
-      const double rx = c * dx - s * dy, ry = s * dx + c * dy;
-      dx = rx, dy = ry;
-    }
-    const double wx = at(w).x - at(u).x, wy = at(w).y - at(u).y;
+    if (nbr_[back].size() == 2) return carried(other(back, u), back, u, w);
+    return cos(u, back, w);
+  }
+  // The same for a curve a -> b -> c going on to d: the negated cosine between c -> d and
+  // b -> c turned by the turn the curve made at b.
+  double carried(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+    double dx = at(c).x - at(b).x, dy = at(c).y - at(b).y;
+    const double ex = at(b).x - at(a).x, ey = at(b).y - at(a).y;
+    // The turn at b, as a rotation (cosine, sine) from its incoming to its outgoing
+    // direction, applied once more.
+    const double norm = std::sqrt((ex * ex + ey * ey) * (dx * dx + dy * dy));
+    const double co = (ex * dx + ey * dy) / norm, si = (ex * dy - ey * dx) / norm;
+    const double rx = co * dx - si * dy, ry = si * dx + co * dy;
+    dx = rx, dy = ry;
+    const double wx = at(d).x - at(c).x, wy = at(d).y - at(c).y;
     return -(dx * wx + dy * wy) / std::sqrt((dx * dx + dy * dy) * (wx * wx + wy * wy));
   }
   static std::vector<std::uint32_t> sorted(std::vector<std::uint32_t> list) {
@@ -299,12 +315,23 @@ std::size_t crossBetweenSamples(const DelaunayGraph& g, const std::vector<char>&
   for (const std::uint32_t x : inOrder(candidates)) made += repair.unthread(x);
   // Zones: the bent samples and their neighbours, joined by Delaunay edges (the two bent
   // curves at a crossing need not touch).
+  // Curve ends and lone samples reached from a bent sample through Delaunay edges and
+  // other such ends belong to it too: at a shallow crossing the samples nearest the
+  // crossing are often cut off as short pieces of their own.
   std::vector<char> inZone(n, 0);
+  std::vector<std::uint32_t> reach;
   for (std::uint32_t v = 0; v < n; ++v)
     if (repair.isBent(v)) {
-      inZone[v] = 1;
+      inZone[v] = 1, reach.push_back(v);
       for (const std::uint32_t w : nbr[v]) inZone[w] |= !skip[w];
     }
+  while (!reach.empty()) {
+    const std::uint32_t v = reach.back();
+    reach.pop_back();
+    for (std::uint32_t i = g.adjOffset[v]; i < g.adjOffset[v + 1]; ++i)
+      if (const std::uint32_t w = g.adj[i]; !skip[w] && nbr[w].size() < 2 && !inZone[w])
+        inZone[w] = 1, reach.push_back(w);
+  }
   constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> zoneOf(n, none);
   std::vector<std::uint32_t> zone, stack;
