@@ -72,7 +72,10 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
   // Measured: every clean class 100% exact (crossings too, where the best single
   // algorithm, sigdt, has 77.8%) but crossings between samples, 87.5% (0% without the
   // repair; the misses are sparse hatching and sparse crossing waves, which turn by more
-  // than 30 degrees a sample), so all clean 98.4%; noisy topology 100 / 100 / 75% at the three
+  // than 30 degrees a sample). The crossings' variations: shared samples at uneven steps
+  // 83.3%, branches stopping short of a curve 50%, noisy crossings 42.9 /
+  // 7.1% exact and 50 / 21.4% topology at 0.003 / 0.01, noisy crossings between samples 25 /
+  // 0% exact and 50 / 41.7% topology. All clean 94.6%; noisy topology 100 / 100 / 75% at the three
   // levels; with outliers, all of them left out and only they, curves 91.7% exact and 95.8% right
   // in topology, as on the same cases without their outliers.
   expectFloors(1, {{"smooth", 0, 100, 100},
@@ -81,6 +84,12 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"corners", 0, 100, 100},
                    {"crossings", 0, 100, 100},
                    {"crossings-between", 0, 87, 87},
+                   {"crossings-uneven", 0, 83, 83},
+                   {"junctions-short", 0, 50, 50},
+                   {"crossings-noisy", 0.003, 42, 50},
+                   {"crossings-noisy", 0.01, 7, 21},
+                   {"crossings-between-noisy", 0.003, 25, 50},
+                   {"crossings-between-noisy", 0.01, 0, 41},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 40, 93},
@@ -88,13 +97,15 @@ TEST(Auto, ReachesItsFloorsOnEveryClassOfTheTunedSeed) {
                    {"outliers", 0, 100, 100},
                    {"outliers", 0.003, 83, 91},
                    {kAllWithOutliers, 0, 91, 95},
-                   {kAllClean, 0, 98, 98},
-                   {kAllNoisy, 0, 45, 89}});
+                   {kAllClean, 0, 94, 94},
+                   {kAllNoisy, 0, 33, 65}});
 }
 
 TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
   // Measured at seed 2: clean 100% exact but crossings between samples, 81.3% (right in
-  // topology too; 0% and 25% without the repair); noisy topology 100 / 93.8 / 75%. (Seeds 3 to
+  // topology too; 0% and 25% without the repair); its variations 77.8% (uneven
+  // steps), 50 (short branches), noisy crossings 50 / 14.3% exact at 0.003 / 0.01, noisy
+  // crossings between samples 33.3 / 0%; noisy topology 100 / 93.8 / 75%. (Seeds 3 to
   // 6, never tuned on, give the same figures for the older clean classes and 93.8, 93.8,
   // 93.8 and 100% at 0.01.)
   // With outliers: all left out and only they, curves 95.8% exact and right in topology.
@@ -104,6 +115,12 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"corners", 0, 100, 100},
                    {"crossings", 0, 100, 100},
                    {"crossings-between", 0, 81, 81},
+                   {"crossings-uneven", 0, 77, 77},
+                   {"junctions-short", 0, 50, 50},
+                   {"crossings-noisy", 0.003, 50, 57},
+                   {"crossings-noisy", 0.01, 14, 14},
+                   {"crossings-between-noisy", 0.003, 33, 58},
+                   {"crossings-between-noisy", 0.01, 0, 25},
                    {"density", 0, 100, 100},
                    {"noise", 0.003, 90, 100},
                    {"noise", 0.01, 30, 90},
@@ -111,8 +128,8 @@ TEST(Auto, ReachesItsFloorsOnAnUntunedSeed) {
                    {"outliers", 0, 100, 100},
                    {"outliers", 0.003, 91, 91},
                    {kAllWithOutliers, 0, 95, 95},
-                   {kAllClean, 0, 97, 97},
-                   {kAllNoisy, 0, 40, 87}});
+                   {kAllClean, 0, 93, 93},
+                   {kAllNoisy, 0, 34, 63}});
 }
 
 std::vector<Point> readReal(const std::string& name) {
@@ -471,6 +488,37 @@ TEST(Auto, ASampleJustPastACrossingStaysOnItsOwnBranch) {
   const std::set<Edge> expected =
       unionOf(test::chainEdges(9, false), test::chainEdges(8, false, 9));
   everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+}
+
+TEST(Auto, ABranchStoppingJustShortOfACurveLeavesItStraight) {
+  // A straight bar of 13 samples, and a slanting branch of 7 at spacing 0.9 whose end stops
+  // 0.25 or 0.4 spacings short of the bar, between two of its samples. The clean rule bends
+  // the bar through the branch's end; the bar's samples either side are one step apart.
+  for (const double gap : {0.25, 0.4})
+    for (const double along : {0.3, 0.5}) {
+      SCOPED_TRACE("gap " + std::to_string(gap) + ", at " + std::to_string(along));
+      std::vector<Point> pts;
+      for (int i = -6; i <= 6; ++i) pts.push_back({static_cast<double>(i), 0});
+      for (int j = 0; j < 7; ++j) pts.push_back({along + 0.06 * j, -gap - 0.9 * j});
+      const std::set<Edge> expected =
+          unionOf(test::chainEdges(13, false), test::chainEdges(7, false, 13));
+      everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+    }
+}
+
+TEST(Auto, AJunctionAtASharedSampleStaysAJunctionWithUnequalSteps) {
+  // A T whose foot is a sample of the bar, with the bar's next sample 0.35, 0.6 or 1 step
+  // on: the bar runs straight through the foot, so it is the junction's shared sample.
+  for (const double first : {0.35, 0.6, 1.0}) {
+    SCOPED_TRACE("first step " + std::to_string(first));
+    std::vector<Point> pts;
+    for (int i = -6; i <= 0; ++i) pts.push_back({static_cast<double>(i), 0});
+    for (int i = 0; i < 6; ++i) pts.push_back({first + i, 0});
+    for (int j = 1; j <= 6; ++j) pts.push_back({0.05 * j, -0.9 * j});
+    std::set<Edge> expected = unionOf(test::chainEdges(13, false), test::chainEdges(6, false, 13));
+    expected.insert({6, 13});
+    everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+  }
 }
 
 TEST(Auto, OverlappingCirclesCrossTwiceBetweenSamplesAndStayTwoLoops) {

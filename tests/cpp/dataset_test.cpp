@@ -131,26 +131,103 @@ TEST(Dataset, CrossingsBetweenSamplesHaveTruthEdgesThatCrossAndNoSharedSample) {
   EXPECT_EQ(cases, 16u);
 }
 
+double distanceBetween(const Point& a, const Point& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+TEST(Dataset, UnevenBranchesShareTheirSamplesAtUnequalSteps) {
+  // Every case keeps its shared samples (degree 3 or 4), and in most the nearest and
+  // farthest neighbours of one differ by more than 10%: they are neither symmetric nor all
+  // a spacing away.
+  std::size_t cases = 0, uneven = 0;
+  for (const DatasetCase& c : dataset()) {
+    if (c.featureClass != "crossings-uneven") continue;
+    ++cases;
+    std::vector<std::vector<std::uint32_t>> around(c.points.size());
+    for (const auto& [a, b] : c.truth) around[a].push_back(b), around[b].push_back(a);
+    bool shared = false, unequal = false;
+    for (std::uint32_t v = 0; v < around.size(); ++v) {
+      if (around[v].size() < 3) continue;
+      shared = true;
+      double nearest = 1e300, farthest = 0;
+      for (const std::uint32_t w : around[v]) {
+        const double d = distanceBetween(c.points[v], c.points[w]);
+        nearest = std::min(nearest, d), farthest = std::max(farthest, d);
+      }
+      unequal |= farthest > 1.1 * nearest;
+    }
+    EXPECT_TRUE(shared) << c.name;
+    uneven += unequal;
+  }
+  EXPECT_EQ(cases, 18u);
+  EXPECT_GE(uneven, 14u);
+}
+
+TEST(Dataset, ShortBranchesEndWithinASpacingOfTheCurveTheyMeet) {
+  // No sample is shared (every degree at most 2), and some open end lies within a spacing
+  // of another curve's edge, but off it.
+  std::size_t cases = 0;
+  for (const DatasetCase& c : dataset()) {
+    if (c.featureClass != "junctions-short") continue;
+    ++cases;
+    const double spacing = c.sampling == "dense" ? 1.0 / 50 : 1.0 / 16;
+    std::vector<std::size_t> degree(c.points.size(), 0);
+    for (const auto& [a, b] : c.truth) ++degree[a], ++degree[b];
+    EXPECT_LE(*std::max_element(degree.begin(), degree.end()), 2u) << c.name;
+    double closest = 1e300;
+    for (std::uint32_t v = 0; v < degree.size(); ++v) {
+      if (degree[v] != 1) continue;
+      for (const auto& [a, b] : c.truth) {
+        if (a == v || b == v) continue;
+        // Distance from the end to the segment a-b.
+        const Point &p = c.points[v], &s = c.points[a], &e = c.points[b];
+        const double ux = e.x - s.x, uy = e.y - s.y;
+        const double t =
+            std::clamp(((p.x - s.x) * ux + (p.y - s.y) * uy) / (ux * ux + uy * uy), 0.0, 1.0);
+        const double d = std::hypot(p.x - s.x - t * ux, p.y - s.y - t * uy);
+        // Edges of the end's own curve near it are a spacing or more away along it.
+        if (d < spacing * 0.95) closest = std::min(closest, d);
+      }
+    }
+    EXPECT_LT(closest, spacing) << c.name;
+    EXPECT_GT(closest, 0.05 * spacing) << c.name;
+  }
+  EXPECT_EQ(cases, 6u);
+}
+
 TEST(Dataset, CleanTruthEdgesNeverCross) {
   // Crossings of curves are shared samples, so the clean truth is a plane graph (and can
   // be a subgraph of the Delaunay triangulation), except in the class drawn to have none.
   for (const DatasetCase& c : dataset()) {
-    if (c.noise > 0 || c.featureClass == "crossings-between") continue;
+    if (c.noise > 0 || c.featureClass.rfind("crossings-between", 0) == 0) continue;
     EXPECT_EQ(crossingTruthEdges(c), 0u) << c.name;
   }
 }
 
-TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
-  const std::vector<std::string> expected{"smooth",  "open",      "components",
-                                          "corners", "crossings", "density",
-                                          "noise",   "outliers",  "crossings-between"};
-  EXPECT_EQ(datasetClasses(), expected);
-  for (const std::string& featureClass : datasetClasses()) {
+TEST(Dataset, EveryClassHasItsShapesAtTwoDensities) {
+  // The classes, and how many shapes each draws: eight or more, but the variations of the
+  // crossings (the short junctions have three shapes, the noisy crossings seven and six).
+  const std::vector<std::pair<std::string, std::size_t>> expected{{"smooth", 9},
+                                                                  {"open", 9},
+                                                                  {"components", 9},
+                                                                  {"corners", 9},
+                                                                  {"crossings", 9},
+                                                                  {"density", 9},
+                                                                  {"noise", 8},
+                                                                  {"outliers", 12},
+                                                                  {"crossings-between", 8},
+                                                                  {"crossings-uneven", 9},
+                                                                  {"junctions-short", 3},
+                                                                  {"crossings-noisy", 7},
+                                                                  {"crossings-between-noisy", 6}};
+  std::vector<std::string> names;
+  for (const auto& [name, count] : expected) names.push_back(name);
+  EXPECT_EQ(datasetClasses(), names);
+  for (const auto& [featureClass, count] : expected) {
     std::map<std::string, std::set<std::pair<std::string, double>>> shapes;
     for (const DatasetCase& c : dataset()) {
       if (c.featureClass == featureClass) shapes[c.shape].insert({c.sampling, c.noise});
     }
-    EXPECT_GE(shapes.size(), 8u) << featureClass;
+    EXPECT_EQ(shapes.size(), count) << featureClass;
+    const bool noisyCrossings = featureClass.find("-noisy") != std::string::npos;
     for (const auto& [shape, variants] : shapes) {
       std::set<std::pair<std::string, double>> want;
       for (const char* sampling : {"dense", "sparse"}) {
@@ -159,6 +236,8 @@ TEST(Dataset, EveryClassHasEightShapesAtTwoDensities) {
           if (std::string(sampling) == "dense") want = {{sampling, 0.0}, {sampling, 0.003}};
         } else if (featureClass == "noise") {
           for (double sigma : {0.003, 0.01, 0.03}) want.insert({sampling, sigma});
+        } else if (noisyCrossings) {
+          for (double sigma : {0.003, 0.01}) want.insert({sampling, sigma});
         } else {
           want.insert({sampling, 0.0});
         }

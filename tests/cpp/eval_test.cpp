@@ -48,11 +48,27 @@ TEST(EvalCli, DatasetTableHasARowPerClassAndNoiseLevel) {
     EXPECT_EQ(algorithm, "cncur");
     labels.push_back(featureClass + "@" + noise);
   }
-  const std::vector<std::string> expected{"smooth@0",    "open@0",         "components@0",
-                                          "corners@0",   "crossings@0",    "density@0",
-                                          "noise@0.003", "noise@0.01",     "noise@0.03",
-                                          "outliers@0",  "outliers@0.003", "crossings-between@0",
-                                          "all clean@0", "all noisy@0",    "all with outliers@0"};
+  const std::vector<std::string> expected{"smooth@0",
+                                          "open@0",
+                                          "components@0",
+                                          "corners@0",
+                                          "crossings@0",
+                                          "density@0",
+                                          "noise@0.003",
+                                          "noise@0.01",
+                                          "noise@0.03",
+                                          "outliers@0",
+                                          "outliers@0.003",
+                                          "crossings-between@0",
+                                          "crossings-uneven@0",
+                                          "junctions-short@0",
+                                          "crossings-noisy@0.003",
+                                          "crossings-noisy@0.01",
+                                          "crossings-between-noisy@0.003",
+                                          "crossings-between-noisy@0.01",
+                                          "all clean@0",
+                                          "all noisy@0",
+                                          "all with outliers@0"};
   EXPECT_EQ(labels, expected);
 }
 

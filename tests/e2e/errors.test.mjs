@@ -192,7 +192,7 @@ test('the gallery: thumbnails painted as they come into view, case scores, Close
   const firstCase = page.locator('.chip.case').first();
   await firstCase.waitFor({ timeout: 30_000 });
   const cases = await page.locator('.chip.case').count();
-  assert.equal(cases, 196);
+  assert.equal(cases, 272);
   await firstCase.scrollIntoViewIfNeeded();
   await page.waitForFunction(
     () => document.querySelectorAll('.case-score.exact, .case-score.inexact').length >= 5,

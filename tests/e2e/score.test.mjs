@@ -117,8 +117,13 @@ test('the gallery offers every benchmark class of the core, each case with its t
       cases: s.querySelectorAll('button').length,
     })),
   );
-  assert.equal(classes.length, 9, JSON.stringify(classes));
-  for (const c of classes) assert.ok(c.cases >= 16, JSON.stringify(c));
+  assert.equal(classes.length, 13, JSON.stringify(classes));
+  // Each class has a section with its cases (the short junctions have the fewest, six).
+  for (const c of classes) assert.ok(c.cases >= 6, JSON.stringify(c));
+  assert.equal(
+    classes.reduce((sum, c) => sum + c.cases, 0),
+    272,
+  );
   await screenshot(page, 'benchmark-gallery');
   await star.click();
   await waitForStats(page, (s) => !s.startsWith('210 points') && / curves? · /.test(s));

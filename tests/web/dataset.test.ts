@@ -61,6 +61,10 @@ describe('dataset generator in wasm', () => {
       'noise',
       'outliers',
       'crossings-between',
+      'crossings-uneven',
+      'junctions-short',
+      'crossings-noisy',
+      'crossings-between-noisy',
     ]);
   });
 

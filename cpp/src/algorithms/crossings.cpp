@@ -33,6 +33,9 @@ constexpr double kTie = 1e-9;
 // crossings down to about 4 degrees; a zone larger than that is left as it is.
 constexpr std::size_t kMaxZone = 64;
 
+// Half a step on the log scale of oneStep: the log of the square root of two.
+constexpr double kHalfStep = 0.34657359027997264;
+
 class Repair {
  public:
   Repair(const DelaunayGraph& g, const std::vector<char>& skip, Adjacency& nbr)
@@ -40,12 +43,13 @@ class Repair {
 
   // x's neighbours p and q join each other instead of x; see crossBetweenSamples.
   bool unthread(std::uint32_t x) {
-    if (skip_[x] || nbr_[x].size() != 4) return false;
+    const std::size_t degree = nbr_[x].size();
+    if (skip_[x] || (degree != 3 && degree != 4)) return false;
     const std::vector<std::uint32_t> around = nbr_[x];
     double best = kStraightCos;
     std::array<std::uint32_t, 2> chosen{kNone, kNone};
-    for (std::size_t i = 0; i < 4; ++i)
-      for (std::size_t j = i + 1; j < 4; ++j) {
+    for (std::size_t i = 0; i < degree; ++i)
+      for (std::size_t j = i + 1; j < degree; ++j) {
         const std::uint32_t p = around[i], q = around[j];
         if (!inPass(p) || !inPass(q) || linked(p, q)) continue;
         const std::uint32_t pBack = other(p, x), qBack = other(q, x);
@@ -56,11 +60,19 @@ class Repair {
         const double between = std::abs(std::log(length(p, q) / spacing));
         const double shared = std::max(std::abs(std::log(length(p, x) / spacing)),
                                        std::abs(std::log(length(x, q) / spacing)));
-        if (between >= shared) continue;
-        bool crosses = false;
-        for (const std::uint32_t y : around)
-          if (y != p && y != q) crosses |= properlyCross(at(p), at(q), at(x), at(y));
-        if (!crosses) continue;
+        // A sample between two samples of a curve splits one step of it (p-q under the
+        // square root of two times the spacing) into parts of which one is under a spacing
+        // over that root; where p-q spans more, or p-x and x-q are both steps, x is a
+        // sample of their curve (at uneven steps, one of them short).
+        if (between >= kHalfStep || shared <= kHalfStep) continue;
+        if (degree == 4) {
+          bool crosses = false;
+          for (const std::uint32_t y : around)
+            if (y != p && y != q) crosses |= properlyCross(at(p), at(q), at(x), at(y));
+          if (!crosses) continue;
+        } else if (cos(x, p, q) <= kStraightCos) {
+          continue;  // x lies on p's and q's curve: a junction at a shared sample
+        }
         best = std::max(atP, atQ), chosen = {p, q};
       }
     if (chosen[0] == kNone) return false;
@@ -353,6 +365,12 @@ std::size_t crossBetweenSamples(const DelaunayGraph& g, const std::vector<char>&
       made += repair.rejoin(inOrder(zone), zoneOf, id);
     ++id;
   }
+  // Branch ends a curve was bent through, last: at a crossing between samples a sample of
+  // three edges is part of a zone's V's, which the rejoining mends as a whole.
+  candidates.clear();
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!skip[v] && nbr[v].size() == 3) candidates.push_back(v);
+  for (const std::uint32_t x : inOrder(candidates)) made += repair.unthread(x);
   return made;
 }
 

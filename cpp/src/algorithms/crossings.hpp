@@ -31,9 +31,13 @@ inline double cosineAt(const Point& v, const Point& p, const Point& q) {
 // made. Two shapes of the clean rule's result are repaired:
 //  - One branch bent through a sample x of the other: x has degree 4, and two of its
 //    neighbours p and q would run straight on into each other. The edge p-q is taken
-//    instead of p-x-q where it crosses x's other pass and its length matches the spacing
-//    of p's and q's branch better than p-x and x-q do (a shared sample at a crossing is a
-//    spacing from each: p-q would span two).
+//    instead of p-x-q where it crosses x's other pass, is one step of p's and q's branch
+//    and x splits it (a shared sample at a crossing is a step from each: p-q would span
+//    two, or one and a short one).
+//  - One branch bent through the end x of another that stops just short of it: x has
+//    degree 3, and p-x-q turns by more than 30 degrees where p-q runs straight on and
+//    x splits one step as above (a junction's shared sample lies on its curve). This
+//    runs after the zones below.
 //  - Two bent curves that touch: edges p-q and r-s, where p-r and q-s cross each other and
 //    each of the four samples runs straighter on along its new edge than along its old.
 // Every new edge keeps each end's pass straight (kStraightCos). Vertices are visited in

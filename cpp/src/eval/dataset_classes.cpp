@@ -44,10 +44,15 @@ struct ClassDefinition {
   // Sampled densely only: four sparse spacings are a quarter of the diagonal, which leaves
   // most shapes no room for a stray point.
   bool denseOnly = false;
-  // Crossings between samples: the shapes' pinned parameters (their crossings) are not
-  // samples, and each open curve starts a random part of a spacing in, so that no sample
-  // lies at a crossing by construction.
-  bool betweenSamples = false;
+  // How the curves are drawn beyond their shape (ends that stop short, see Curve, always):
+  //  - pinned: crossings, junctions and corners are samples, the spacing the class's;
+  //  - betweenSamples: the shapes' pinned parameters (their crossings) are not samples,
+  //    and each open curve starts a random part of a spacing in, so that no sample lies at
+  //    a crossing by construction;
+  //  - unevenBranches: pinned, but each curve at its own spacing (0.7 to 1.3 times the
+  //    class's) and with its first sample after each pin a random 0.35 to 1 step on, so
+  //    that a shared sample's neighbours are neither symmetric nor a spacing away.
+  enum class Drawing { pinned, betweenSamples, unevenBranches } drawing = Drawing::pinned;
 };
 
 const std::vector<ClassDefinition>& classDefinitions() {
@@ -92,7 +97,34 @@ const std::vector<ClassDefinition>& classDefinitions() {
        0,
        0,
        false,
-       true},
+       ClassDefinition::Drawing::betweenSamples},
+      // The crossings class's shared-sample crossings and junctions, each curve sampled at
+      // its own spacing and phase.
+      {"crossings-uneven",
+       {"figure-eight", "x-cross", "t-junction", "theta", "y-junction", "limacon-loop",
+        "two-circles", "hash", "pentagram"},
+       false,
+       {{"", 0}},
+       0,
+       0,
+       false,
+       ClassDefinition::Drawing::unevenBranches},
+      // T, Y and theta junctions whose branch stops a part of a spacing short of the curve
+      // it meets: an open end beside a curve, not a junction.
+      {"junctions-short", {"t-short", "y-short", "theta-short"}},
+      // Crossings and junctions with noise: shared samples, then between samples.
+      {"crossings-noisy",
+       {"figure-eight", "x-cross", "t-junction", "theta", "y-junction", "two-circles", "hash"},
+       false,
+       {{"low", 0.003}, {"mid", 0.01}}},
+      {"crossings-between-noisy",
+       {"figure-eight", "x-cross", "two-circles", "hash", "hatch", "crossing-waves"},
+       false,
+       {{"low", 0.003}, {"mid", 0.01}},
+       0,
+       0,
+       false,
+       ClassDefinition::Drawing::betweenSamples},
   };
   return classes;
 }
@@ -108,26 +140,43 @@ const std::vector<std::string>& datasetClasses() {
   return names;
 }
 
-// The shape with no pinned samples, each open curve started `start` spacings in (a
-// fraction drawn per curve): its length is measured on 1024 chords.
+// The open curve with its start and/or end moved in by a random 0.1 to 0.9 spacings each
+// (one draw per end moved, start first); its length is measured on 1024 chords.
+Curve trimmed(const Curve& curve, bool start, bool end, double spacing, Random& random) {
+  double length = 0;
+  Point last = curve.at(0);
+  for (int j = 1; j <= 1024; ++j) {
+    const Point p = curve.at(j / 1024.0);
+    length += std::sqrt((p.x - last.x) * (p.x - last.x) + (p.y - last.y) * (p.y - last.y));
+    last = p;
+  }
+  const double from = start ? random.uniform(0.1, 0.9) * spacing / length : 0;
+  const double to = end ? 1 - random.uniform(0.1, 0.9) * spacing / length : 1;
+  Curve out = curve;
+  out.at = [at = curve.at, from, to](double t) { return at(from + (to - from) * t); };
+  // A pin keeps its place on the curve.
+  for (double& pin : out.pins) pin = (pin - from) / (to - from);
+  out.startsShort = out.endsShort = false;
+  return out;
+}
+
+// The shape with no pinned samples, each open curve started a part of a spacing in.
 Shape unpinned(const Shape& shape, double spacing, Random& random) {
   Shape out;
   for (const Curve& curve : shape) {
     Curve c{curve.at, curve.closed, {}};
-    if (!curve.closed) {
-      double length = 0;
-      Point last = curve.at(0);
-      for (int j = 1; j <= 1024; ++j) {
-        const Point p = curve.at(j / 1024.0);
-        length += std::sqrt((p.x - last.x) * (p.x - last.x) + (p.y - last.y) * (p.y - last.y));
-        last = p;
-      }
-      const double start = random.uniform(0.1, 0.9) * spacing / length;
-      const CurveFunction at = curve.at;
-      c.at = [at, start](double t) { return at(start + (1 - start) * t); };
-    }
-    out.push_back(std::move(c));
+    out.push_back(curve.closed ? std::move(c) : trimmed(c, true, false, spacing, random));
   }
+  return out;
+}
+
+// The shape with the branches that stop short of another curve moved in (see Curve).
+Shape withShortEnds(const Shape& shape, double spacing, Random& random) {
+  Shape out;
+  for (const Curve& curve : shape)
+    out.push_back(curve.startsShort || curve.endsShort
+                      ? trimmed(curve, curve.startsShort, curve.endsShort, spacing, random)
+                      : curve);
   return out;
 }
 
@@ -148,10 +197,13 @@ std::vector<DatasetCase> generateDataset(std::uint64_t seed) {
           const double rate = definition.maxOutliers > 0
                                   ? random.uniform(definition.minOutliers, definition.maxOutliers)
                                   : 0.0;
-          const Shape drawn =
-              definition.betweenSamples ? unpinned(shape, samplings[d].spacing, random) : shape;
+          using Drawing = ClassDefinition::Drawing;
+          const Shape drawn = definition.drawing == Drawing::betweenSamples
+                                  ? unpinned(shape, samplings[d].spacing, random)
+                                  : withShortEnds(shape, samplings[d].spacing, random);
           DatasetCase item = makeCase(drawn, samplings[d].spacing, definition.variableDensity,
-                                      definition.noise[k].sigma, random, rate);
+                                      definition.noise[k].sigma, random, rate,
+                                      definition.drawing == Drawing::unevenBranches);
           item.featureClass = definition.name;
           item.shape = definition.shapes[s];
           item.sampling = samplings[d].name;

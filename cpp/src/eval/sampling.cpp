@@ -58,7 +58,7 @@ double distance(const Point& a, const Point& b) {
 // samples are equally spaced in "arc length / local spacing", so the spacing follows the
 // profile and each interval gets a whole number of steps.
 void sampleCurve(const Curve& curve, double spacing, const SpacingProfile& profile, double phase,
-                 GraphBuilder& out) {
+                 double firstStep, GraphBuilder& out) {
   std::vector<double> breaks;
   for (double p : curve.pins) breaks.push_back(curve.closed ? p - std::floor(p) : p);
   if (curve.closed && breaks.empty()) breaks.push_back(phase);
@@ -107,8 +107,10 @@ void sampleCurve(const Curve& curve, double spacing, const SpacingProfile& profi
     const int count = std::max(1, static_cast<int>(std::floor(steps[tableSteps] + 0.5)));
     chain.push_back(out.add(curve.at(t0), true));
     int j = 0;
+    // The first sample after the pin `firstStep` of a step on, the others a step apart
+    // (exactly k / count of the way when firstStep is 1).
     for (int k = 1; k < count; ++k) {
-      const double target = steps[tableSteps] * k / count;
+      const double target = steps[tableSteps] * (k - 1 + firstStep) / (count - 1 + firstStep);
       while (steps[j + 1] < target) ++j;
       const double f = (target - steps[j]) / (steps[j + 1] - steps[j]);
       const double t = t0 + (t1 - t0) * (j + f) / tableSteps;
@@ -159,7 +161,7 @@ std::vector<Point> strayPoints(const GraphBuilder& clean, std::size_t count, dou
 }  // namespace
 
 DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, double noise,
-                     Random& random, double outlierRate) {
+                     Random& random, double outlierRate, bool unevenBranches) {
   SpacingProfile profile = [](double) { return 1.0; };
   if (variableDensity) {
     // Spacing from 0.5x to 1.5x the base along the curve: a 3x variation.
@@ -167,7 +169,14 @@ DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, d
     profile = [offset](double s) { return (2 - sinCos(2 * kPi * (s + offset)).cos) / 2; };
   }
   GraphBuilder graph;
-  for (const Curve& curve : shape) sampleCurve(curve, spacing, profile, random.uniform(), graph);
+  for (const Curve& curve : shape) {
+    double own = spacing, firstStep = 1;
+    if (unevenBranches) {
+      own = spacing * random.uniform(0.7, 1.3);
+      firstStep = random.uniform(0.35, 1);
+    }
+    sampleCurve(curve, own, profile, random.uniform(), firstStep, graph);
+  }
   const std::size_t curveSamples = graph.points.size();
   std::vector<Point> strays;
   if (outlierRate > 0) {

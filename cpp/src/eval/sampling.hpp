@@ -20,7 +20,9 @@ constexpr double kOutlierClearance = 4;
 // Samples, adds noise and `outlierRate` times as many stray points (uniform over the
 // bounding box grown by 10%, each at least kOutlierClearance spacings from every curve),
 // shuffles: one finished case (its points, truth, outliers and noise; the caller names it).
+// With unevenBranches, each curve gets its own spacing (0.7 to 1.3 times `spacing`) and its
+// first sample after each pin a random 0.35 to 1 step on.
 DatasetCase makeCase(const Shape& shape, double spacing, bool variableDensity, double noise,
-                     Random& random, double outlierRate = 0);
+                     Random& random, double outlierRate = 0, bool unevenBranches = false);
 
 }  // namespace recurve::datagen

@@ -324,6 +324,28 @@ Shape tJunctionShape(Random& r) {
   const Point foot{-1 + 2 * at, 0};
   return {segmentCurve({-1, 0}, {1, 0}, {at}), segmentCurve(foot, {foot.x, -height})};
 }
+// The junctions with the branch that meets another curve stopping short of it.
+Shape tShortShape(Random& r) {
+  const double at = r.uniform(0.35, 0.65), height = r.uniform(0.8, 1.2);
+  const Point foot{-1 + 2 * at, 0};
+  Shape shape{segmentCurve({-1, 0}, {1, 0}), segmentCurve(foot, {foot.x, -height})};
+  shape.back().startsShort = true;
+  return shape;
+}
+// An oblique T: the branch meets the bar at 40 to 70 degrees.
+Shape yShortShape(Random& r) {
+  const double at = r.uniform(0.35, 0.65), angle = r.uniform(40, 70);
+  const Point foot{-1 + 2 * at, 0};
+  const Point tip = polar(1, degrees(-angle));
+  Shape shape{segmentCurve({-1, 0}, {1, 0}), segmentCurve(foot, {foot.x + tip.x, tip.y})};
+  shape.back().startsShort = true;
+  return shape;
+}
+Shape thetaShortShape(Random&) {
+  Shape shape{circleCurve({0, 0}, 1), segmentCurve({1, 0}, {-1, 0})};
+  shape.back().startsShort = shape.back().endsShort = true;
+  return shape;
+}
 Shape thetaShape(Random&) {
   return {circleCurve({0, 0}, 1, {0, 0.5}), segmentCurve({1, 0}, {-1, 0})};
 }
@@ -411,6 +433,9 @@ const ShapeMaker& shapeNamed(const std::string& name) {
       {"crossing-waves", crossingWavesShape},
       {"t-junction", tJunctionShape},
       {"theta", thetaShape},
+      {"t-short", tShortShape},
+      {"y-short", yShortShape},
+      {"theta-short", thetaShortShape},
       {"y-junction", yJunctionShape},
       {"limacon-loop", limaconLoopShape},
       {"two-circles", twoCirclesShape},

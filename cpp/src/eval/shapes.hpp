@@ -17,6 +17,9 @@ struct Curve {
   CurveFunction at;
   bool closed = false;       // closed curves have at(1) == at(0)
   std::vector<double> pins;  // parameters that must be samples (corners, crossings, ...)
+  // A branch that stops a random part of a spacing short of where `at` starts or ends
+  // (another curve there): a junction whose branch ends just before it.
+  bool startsShort = false, endsShort = false;
 };
 
 using Shape = std::vector<Curve>;
