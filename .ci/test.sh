@@ -23,6 +23,8 @@ npx vitest run --config web/vite.config.ts || status=1
 echo "== End to end in headless Chromium (node --test)"
 npx vite build --config web/vite.config.ts --logLevel warn || status=1
 node --test --test-concurrency=1 tests/e2e/ || status=1
+echo "== Docs: every picture the docs show exists and regenerates (npm run docs, recorded benchmark data)"
+node --test --test-concurrency=1 tests/docs/ || status=1
 echo "== The npm package: packed, installed into a throwaway project, used from Node, a Vite build and a plain page"
 node --test --test-concurrency=1 tests/package/ || status=1
 exit $status
