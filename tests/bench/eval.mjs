@@ -5,6 +5,9 @@
 // published figures of other methods.
 // By default every registered algorithm runs with its registry defaults, and CNCUR runs a
 // second time with the app's δ (see cncurAppDelta below).
+// It also records the seed's exact and topology figures per class in figures/quality.json
+// beside the doc and draws their charts there (tests/docs/figures.mjs; `npm run docs`
+// redraws them from that record).
 // Usage: node tests/bench/eval.mjs [--algorithms a,b,...] [--out docs/benchmark.md]
 // (--algorithms items may carry parameters, e.g. cncur:delta=1.8; RECURVE_CLI=path picks
 // another build of the CLI than build/native/recurve.)
@@ -13,6 +16,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { drawQualityCharts } from '../docs/figures.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const cli = process.env.RECURVE_CLI
@@ -225,6 +229,21 @@ ${pivot((r) => r.exactPercent)}
 
 ${pivot((r) => r.topologyPercent)}
 
+![Exact reconstructions (%) per class and algorithm, seed ${index.seed}](figures/benchmark-exact.svg)
+
+![Right topology (%) per class and algorithm, seed ${index.seed}](figures/benchmark-topology.svg)
+
+## Speed against size
+
+\`reconstruct()\` on points along a closed five-lobed curve, shuffled, native (the CLI's
+\`bench\`) and wasm (the module in Node), from the record docs/figures/speed.json of
+\`npm run docs -- --measure\` (the main table of \`npm run bench\` at its sizes, 1e3 to 1e6
+points; the slow global baselines stop early: otr at 1e4, crust and alpha at 1e5). The
+chart names the machine and the date of that run; README.md's "Speed" section has the
+tables.
+
+![reconstruct() time against points, log-log, every algorithm, native and wasm](figures/benchmark-speed.svg)
+
 ## Results at seed ${untunedSeed} (not tuned on)
 
 The same generator with another seed: other rotations, other random spacing and noise. No
@@ -254,6 +273,26 @@ The run times above are for cases of ${Math.min(...sizes)} to ${Math.max(...size
 (100k points along one closed curve) see \`npm run bench\`.
 `;
 
-fs.mkdirSync(path.dirname(out), { recursive: true });
+// The seed's figures that the charts plot, without the times (which differ between runs),
+// so that the same evaluation gives the same record and the same pictures.
+const figures = path.join(path.dirname(out), 'figures');
+const quality = {
+  seed: index.seed,
+  cases: index.cases.length,
+  command: `recurve dataset DIR --seed ${index.seed}; recurve ${['eval', 'DIR', ...algorithmArgs, '--format', 'json'].join(' ')}`,
+  summary: summary.map((r) => ({
+    algorithm: r.algorithm,
+    class: r.class,
+    noise: r.noise,
+    cases: r.cases,
+    exactPercent: r.exactPercent,
+    topologyPercent: r.topologyPercent,
+  })),
+};
+fs.mkdirSync(figures, { recursive: true });
+fs.writeFileSync(path.join(figures, 'quality.json'), JSON.stringify(quality, null, 1) + '\n');
+for (const [name, svg] of drawQualityCharts(quality))
+  fs.writeFileSync(path.join(figures, name), svg);
+
 fs.writeFileSync(out, doc);
 console.error(`eval: wrote ${path.relative(root, out)}`);

@@ -1,6 +1,8 @@
 // npm run bench: reconstruct() and the Delaunay triangulation alone on points along a
 // closed curve, native (the CLI's `bench`) and wasm (the module in Node), in one run.
 // Usage: node tests/bench/run.mjs [--sizes 1000,10000] [--algorithms cncur,sigdt]
+// [--json FILE]: also records the main table's rows, with the machine and the command, as
+// JSON (docs/figures/speed.json is such a record; `npm run docs` plots it).
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -13,6 +15,9 @@ const option = (name, fallback) => {
   const i = args.indexOf(`--${name}`);
   return i >= 0 ? args[i + 1] : fallback;
 };
+// The 1-minute load average before and after, recorded with --json: other work on the
+// machine slows every row.
+const loadBefore = os.loadavg()[0];
 const sizes = option('sizes', '1000,10000,100000,1000000').split(',').map(Number);
 // Slow global baselines stop at the size given here; the rest run at every size.
 const limits = { otr: 1e4, crust: 1e5, alpha: 1e5 };
@@ -76,6 +81,29 @@ for (const { n, id, native, web } of rows) {
 // The default algorithm against CNCUR and the Delaunay floor, per size, in wasm (what the
 // app runs): auto's budget is 1.5x CNCUR and 1.8x the triangulation alone.
 const byKey = new Map(rows.map((r) => [`${r.id}@${r.n}`, r]));
+const jsonOut = option('json');
+if (jsonOut) {
+  const record = {
+    machine: `${cpu}, ${os.cpus().length} cores, ${os.type()} ${os.release()}`,
+    node: process.version,
+    date: new Date().toISOString().slice(0, 10),
+    command: `node tests/bench/run.mjs ${args.join(' ')}`,
+    repeats: 'best of 3 runs, 1 at 1e6',
+    loadAverage: [loadBefore, os.loadavg()[0]].map((v) => Math.round(v * 10) / 10),
+    rows: rows.map(({ n, id, native, web }) => ({
+      algorithm: id,
+      points: n,
+      nativeMilliseconds: native.reconstructMilliseconds,
+      wasmMilliseconds: web.reconstructMilliseconds,
+      nativeDelaunayMilliseconds: native.delaunayMilliseconds,
+      wasmDelaunayMilliseconds: web.delaunayMilliseconds,
+    })),
+  };
+  fs.mkdirSync(path.dirname(path.resolve(jsonOut)), { recursive: true });
+  fs.writeFileSync(jsonOut, JSON.stringify(record, null, 1) + '\n');
+  console.error(`bench: wrote ${jsonOut}`);
+}
+
 const autoLines = rows
   .filter((r) => r.id === 'auto' && byKey.has(`cncur@${r.n}`))
   .map((r) => {
