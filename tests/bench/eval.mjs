@@ -239,8 +239,9 @@ ${pivot((r) => r.topologyPercent)}
 \`bench\`) and wasm (the module in Node), from the record docs/figures/speed.json of
 \`npm run docs -- --measure\` (the main table of \`npm run bench\` at its sizes, 1e3 to 1e6
 points; the slow global baselines stop early: otr at 1e4, crust and alpha at 1e5). The
-chart names the machine and the date of that run; README.md's "Speed" section has the
-tables.
+chart names the machine, the date and the load average of that run: other work on the
+machine slows every row, so compare the algorithms within one run; README.md's "Speed"
+section has the tables of an idle machine.
 
 ![reconstruct() time against points, log-log, every algorithm, native and wasm](figures/benchmark-speed.svg)
 
