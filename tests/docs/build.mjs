@@ -4,7 +4,8 @@
 // `npm run eval`, and docs/figures/speed.json), and the app on its default example from the
 // built dist/ in headless Chromium. The SVGs are the same bytes for the same CLI and data.
 // Usage: node tests/docs/build.mjs [--out DIR] [--measure] [--no-screenshot]
-//   --measure       first times reconstruct() again (speedCommand below) into speed.json
+//   --measure       first times reconstruct() again (speedArguments below) into
+//                   docs/figures/speed.json, whatever --out says
 //   --no-screenshot leaves the app's picture out (no dist/ needed)
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
