@@ -521,6 +521,18 @@ TEST(Auto, AJunctionAtASharedSampleStaysAJunctionWithUnequalSteps) {
   }
 }
 
+TEST(Auto, AStrokeEndingJustPastACrossingLosesTheChordFromItsEnd) {
+  // A line of 12 samples, and a stroke of 8 at spacing 0.9 crossing it at 56 degrees
+  // between samples, with its end two samples past the crossing. The clean rule draws a
+  // chord from that end across to the line, 2.6 spacings long; the end may lose it.
+  std::vector<Point> pts;
+  for (int i = 0; i < 12; ++i) pts.push_back({static_cast<double>(i), 0});
+  for (int j = 0; j < 8; ++j) pts.push_back({2.4373 + 0.5077 * j, -3.5275 + 0.7447 * j});
+  const std::set<Edge> expected =
+      unionOf(test::chainEdges(12, false), test::chainEdges(8, false, 12));
+  everyPlacedEdgeSet(pts, [&](const std::set<Edge>& edges) { EXPECT_EQ(edges, expected); });
+}
+
 TEST(Auto, OverlappingCirclesCrossTwiceBetweenSamplesAndStayTwoLoops) {
   // Two circles of 40 and 36 samples overlapping by different amounts: curved branches
   // crossing at 35 to 145 degrees, twice each.

@@ -129,8 +129,11 @@ class Repair {
     for (std::uint32_t i = 0; i < zone.size(); ++i) {
       const std::uint32_t v = zone[i];
       const bool changed = sorted(nbr_[v]) != before[i];
-      if (nbr_[v].size() < std::min<std::size_t>(before[i].size(), 2) ||
-          (changed && (nbr_[v].size() != 2 || isBent(v))))
+      // A curve's end may lose a chord; otherwise no sample loses edges, and every one
+      // whose edges changed runs straight through.
+      const bool end = nbr_[v].size() == 1 && lostOnlyChords(v, before[i]);
+      if ((nbr_[v].size() < std::min<std::size_t>(before[i].size(), 2) && !end) ||
+          (changed && !end && (nbr_[v].size() != 2 || isBent(v))))
         fits[find(i)] = 0;
     }
     for (std::size_t i = 0; i < made.size(); ++i)
@@ -161,6 +164,17 @@ class Repair {
   }
   double length(std::uint32_t u, std::uint32_t v) const {
     return std::sqrt(squaredDistance(at(u), at(v)));
+  }
+  // Whether every edge v had (`had`) and lost is longer than the square root of two times
+  // each edge it keeps: not a step of its curve, but a chord the clean rule drew from a
+  // curve's end across a crossing near it.
+  bool lostOnlyChords(std::uint32_t v, const std::vector<std::uint32_t>& had) const {
+    double kept = 0;
+    for (const std::uint32_t w : nbr_[v]) kept = std::max(kept, squaredDistance(at(v), at(w)));
+    if (kept == 0) return false;
+    for (const std::uint32_t w : had)
+      if (!linked(v, w) && squaredDistance(at(v), at(w)) <= 2 * kept) return false;
+    return true;
   }
   // A sample inside a curve: two edges, outside `skip`.
   bool inPass(std::uint32_t v) const { return !skip_[v] && nbr_[v].size() == 2; }
