@@ -367,6 +367,34 @@ TEST(AutoStages, TheCrossingsStageHasTheEdgesThatCrossBetweenSamples) {
   EXPECT_EQ(ids(r).back(), "regions");
 }
 
+TEST(AutoStages, TheRepairsStageMarksTheEndsOfEachGapItCloses) {
+  // A circle of 40 even samples with sample 0 left out, and a sample added half a spacing
+  // inside each end of the gap: the clean rule leaves the gap between caller indices 0 and
+  // 38 open and the gap repair closes it, so the repairs stage has that one edge more than
+  // the crossings stage, and marks its two ends.
+  const double pi = 3.14159265358979323846, step = 2 * pi / 40;
+  std::vector<Point> pts;
+  for (int i = 1; i < 40; ++i) pts.push_back({std::cos(i * step), std::sin(i * step)});
+  for (const double t : {1.5 * step, 38.5 * step}) pts.push_back({std::cos(t), std::sin(t)});
+  const Result r = run(pts, "auto", true);
+  const Stage *crossings = find(r, "crossings"), *repairs = find(r, "repairs");
+  ASSERT_TRUE(crossings && repairs);
+  std::vector<Edge> added;
+  const std::set<Edge> before = asSet(crossings->edges);
+  for (const Edge& e : repairs->edges)
+    if (!before.count(e)) added.push_back(e);
+  EXPECT_EQ(added, (std::vector<Edge>{{0, 38}}));
+  std::set<std::pair<double, double>> marked;
+  for (const Point& p : repairs->points) marked.insert({p.x, p.y});
+  EXPECT_EQ(repairs->points.size(), 2u);
+  EXPECT_EQ(marked,
+            (std::set<std::pair<double, double>>{{pts[0].x, pts[0].y}, {pts[38].x, pts[38].y}}));
+  EXPECT_NE(repairs->caption.find("1 gaps"), std::string::npos) << repairs->caption;
+
+  // A clean closed curve needs no gap closed: nothing is marked.
+  EXPECT_TRUE(find(run(shapes().at("blob"), "auto", true), "repairs")->points.empty());
+}
+
 TEST(AutoStages, RegionsMarkTheNoisySamplesAndTheProxyIsTheResultsProxy) {
   const auto all = shapes();
   const Result clean = run(all.at("blob"), "auto", true);

@@ -169,11 +169,11 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
 // (the same 30 degree bound as at crossings), and the gap no longer than twice the
 // path's median edge. The true ends of an open curve are never both aimed at each other
 // that close; a gap in a closed curve is, because the curve goes on across it. Such a
-// path is closed by its gap. Returns how many were closed. Only paths outside `skip` are
+// path is closed by its gap. Returns the closing edges. Only paths outside `skip` are
 // looked at. `nbr` is the adjacency of `edges` on entry; the closing edges are only added
 // to `edges`.
-std::size_t closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
-                              const Adjacency& nbr, std::vector<Edge>& edges) {
+std::vector<Edge> closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
+                                    const Adjacency& nbr, std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
   std::vector<double> lengths;
   std::vector<Edge> closing;
@@ -203,7 +203,7 @@ std::size_t closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& s
     closing.emplace_back(u, v);
   }
   edges.insert(edges.end(), closing.begin(), closing.end());
-  return closing.size();
+  return closing;
 }
 
 enum class Denoise { off = 0, automatic = 1, on = 2 };
@@ -329,15 +329,21 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
     const std::size_t crossings = joinCrossings(g, noisy, nbr, out.edges);
     const std::size_t after = crossing::crossBetweenSamples(g, noisy, nbr);
     if (after > 0) out.edges = edgesOf(nbr);
-    const std::size_t gaps = closeStraightGaps(g, noisy, nbr, out.edges);
-    if (stages)
+    const std::vector<Edge> gaps = closeStraightGaps(g, noisy, nbr, out.edges);
+    if (stages) {
+      // The two ends of each gap closed, in pairs, so that a curve's inspection can say
+      // which of its edges this repair made.
+      std::vector<Point> ends;
+      for (const auto& [u, v] : gaps) ends.push_back(g.points[u]), ends.push_back(g.points[v]);
       stages->record("repairs",
                      "Repairs: " + std::to_string(crossings) +
                          " crossing samples get both curves' passes back, " +
                          std::to_string(after) + " more crossings between samples are made, " +
-                         std::to_string(gaps) +
-                         " gaps aimed at from both ends are closed (clean samples only)",
-                     out.edges);
+                         std::to_string(gaps.size()) +
+                         " gaps aimed at from both ends are closed (their ends marked; clean "
+                         "samples only)",
+                     out.edges, {}, std::move(ends));
+    }
   }
   if (stages) recordRegions(g, out.edges, region, mode, *stages);
   // Fewer than four samples have nothing to order along a proxy (the clusters of one
