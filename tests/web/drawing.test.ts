@@ -479,3 +479,51 @@ describe('Drawing: how much history it keeps', () => {
     expect(d.points.count).toBe(0);
   });
 });
+
+describe('Drawing.moveMany', () => {
+  it('moves several points as one undo step, merging a drag of the same points', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 1, 2, 2));
+    const seen: string[] = [];
+    d.onChange((c) => seen.push(c.kind === 'moveMany' ? `moveMany ${c.indices.join()}` : c.kind));
+    const indexing = d.indexing;
+    d.moveMany(Uint32Array.of(0, 2), [5, 5, 7, 7], 4);
+    d.moveMany(Uint32Array.of(0, 2), [6, 5, 8, 7], 4);
+    expect(coords(d)).toEqual([6, 5, 1, 1, 8, 7]);
+    expect(seen).toEqual(['moveMany 0,2', 'moveMany 0,2']);
+    // A move keeps which point is at which index (an example's truth still applies).
+    expect(d.indexing).toBe(indexing);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0, 1, 1, 2, 2]);
+    expect(d.canUndo).toBe(false);
+    d.redo();
+    expect(coords(d)).toEqual([6, 5, 1, 1, 8, 7]);
+  });
+
+  it('keeps separate steps for other groups, other points, or no group', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 1));
+    d.moveMany(Uint32Array.of(0, 1), [1, 0, 2, 1], 1);
+    d.moveMany(Uint32Array.of(0), [3, 0], 1);
+    d.moveMany(Uint32Array.of(0), [4, 0]);
+    d.moveMany(Uint32Array.of(0), [5, 0]);
+    d.undo();
+    expect(coords(d)).toEqual([4, 0, 2, 1]);
+    d.undo();
+    expect(coords(d)).toEqual([3, 0, 2, 1]);
+    d.undo();
+    expect(coords(d)).toEqual([1, 0, 2, 1]);
+    d.undo();
+    expect(coords(d)).toEqual([0, 0, 1, 1]);
+  });
+
+  it('refuses positions that do not match the points, and indices out of range or order', () => {
+    const d = new Drawing();
+    d.reset(Float64Array.of(0, 0, 1, 1));
+    expect(() => d.moveMany(Uint32Array.of(0, 1), [1, 1])).toThrow(/2 points but 1 positions/);
+    expect(() => d.moveMany(Uint32Array.of(2), [1, 1])).toThrow(/index 2/);
+    expect(() => d.moveMany(Uint32Array.of(1, 0), [1, 1, 2, 2])).toThrow(/index 0 at 1/);
+    expect(coords(d)).toEqual([0, 0, 1, 1]);
+    expect(d.canUndo).toBe(false);
+  });
+});

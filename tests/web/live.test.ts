@@ -145,6 +145,20 @@ describe('LiveSession', () => {
           label = 'stroke';
           const g = group++;
           for (let k = 0; k < 4; ++k) drawing.add([rand() * 4 - 1, rand() * 3 - 1.5], g);
+        } else if (r < 0.38) {
+          label = 'drag of a selection';
+          const picked = new Set<number>();
+          for (let k = 0; k < 4; ++k) picked.add(Math.floor(rand() * n));
+          const indices = Uint32Array.from([...picked].sort((p, q) => p - q));
+          const g = group++;
+          for (let k = 1; k <= 3; ++k) {
+            const xy = new Float64Array(2 * indices.length);
+            indices.forEach((i, j) => {
+              xy[2 * j] = drawing.points.x(i) + 0.02 * k;
+              xy[2 * j + 1] = drawing.points.y(i) - 0.01 * k;
+            });
+            drawing.moveMany(indices, xy, g);
+          }
         } else if (r < 0.5) {
           label = 'drag';
           const i = Math.floor(rand() * n);

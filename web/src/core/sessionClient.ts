@@ -133,6 +133,11 @@ export class RemoteSession {
     this.push({ op: 'move', ids: Uint32Array.of(id), xy: Float64Array.of(x, y) });
   }
 
+  /** Moves several points at once: `xy` holds the new x, y of each of `ids`. */
+  moveMany(ids: Uint32Array, xy: Float64Array): void {
+    this.push({ op: 'move', ids: ids.slice(), xy: xy.slice() });
+  }
+
   remove(ids: Uint32Array | readonly number[]): void {
     this.push({ op: 'remove', ids: Uint32Array.from(ids) });
   }

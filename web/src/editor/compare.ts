@@ -107,6 +107,8 @@ export class Comparison {
     this.pointChanges.markAll();
     this.stopListening = editor.drawing.onChange((change) => {
       if (change.kind === 'move') this.pointChanges.mark(change.index);
+      else if (change.kind === 'moveMany')
+        this.pointChanges.mark(change.indices[0], change.indices[change.indices.length - 1] + 1);
       else if (change.kind === 'append')
         this.pointChanges.mark(change.start, change.start + change.count);
       else this.pointChanges.markAll();

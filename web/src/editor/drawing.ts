@@ -8,6 +8,8 @@ import { PointStore } from './points';
 export type DrawingChange =
   | { kind: 'append'; start: number; count: number }
   | { kind: 'move'; index: number }
+  /** These points (ascending indices) moved together. */
+  | { kind: 'moveMany'; indices: Uint32Array }
   /** The points from `count` on were dropped. */
   | { kind: 'truncate'; count: number }
   /** The points at these ascending former indices were deleted. */
@@ -20,6 +22,14 @@ export type DrawingChange =
 type Edit =
   | { kind: 'add'; start: number; xy: Float64Array; group: number }
   | { kind: 'move'; index: number; from: [number, number]; to: [number, number]; group: number }
+  | {
+      kind: 'moveMany';
+      indices: Uint32Array;
+      /** Flat x, y of each point before and after, in the order of `indices`. */
+      from: Float64Array;
+      to: Float64Array;
+      group: number;
+    }
   | { kind: 'remove'; indices: Uint32Array; xy: Float64Array }
   | { kind: 'replace'; before: Float64Array; after: Float64Array; label: string };
 
@@ -44,6 +54,8 @@ function storedNumbers(c: Command): number {
       return c.xy.length;
     case 'move':
       return 4;
+    case 'moveMany':
+      return c.indices.length + c.from.length + c.to.length;
     case 'replace':
       return c.before.length + c.after.length;
   }
@@ -117,6 +129,42 @@ export class Drawing {
     this.push({ kind: 'move', index, from, to: [x, y], group });
   }
 
+  /** Moves several points at once: `xy` holds the new x, y of each of `indices`
+   * (ascending, each once). Calls with the same non-zero group and the same points merge
+   * into one undo step, so that a dragged selection is one. */
+  moveMany(indices: Uint32Array, xy: ArrayLike<number>, group = 0): void {
+    if (xy.length !== 2 * indices.length) {
+      throw new Error(`moveMany: ${indices.length} points but ${xy.length / 2} positions`);
+    }
+    for (let k = 0; k < indices.length; ++k) {
+      if (indices[k] >= this.points.count || (k > 0 && indices[k] <= indices[k - 1])) {
+        throw new Error(`moveMany: index ${indices[k]} at ${k} is out of range or out of order`);
+      }
+    }
+    if (indices.length === 0) return;
+    const from = new Float64Array(xy.length);
+    indices.forEach((i, k) => {
+      from[2 * k] = this.points.x(i);
+      from[2 * k + 1] = this.points.y(i);
+      this.points.set(i, xy[2 * k], xy[2 * k + 1]);
+    });
+    const to = Float64Array.from(xy);
+    const top = this.undoStack[this.undoStack.length - 1];
+    if (
+      group !== 0 &&
+      top?.kind === 'moveMany' &&
+      top.group === group &&
+      sameIndices(top.indices, indices)
+    ) {
+      top.to = to;
+      this.redoStack = [];
+      top.idsAfter = { ...top.idsAfter, content: (this.content = this.nextId++) };
+      this.changed({ kind: 'moveMany', indices: top.indices });
+      return;
+    }
+    this.push({ kind: 'moveMany', indices: indices.slice(), from, to, group });
+  }
+
   /** Deletes the given points (any order, duplicates ignored). */
   remove(indices: Iterable<number>): void {
     const sorted = Uint32Array.from(new Set(indices))
@@ -172,6 +220,10 @@ export class Drawing {
         this.points.set(c.index, c.from[0], c.from[1]);
         change = { kind: 'move', index: c.index };
         break;
+      case 'moveMany':
+        this.setMany(c.indices, c.from);
+        change = { kind: 'moveMany', indices: c.indices };
+        break;
       case 'remove':
         this.points.insertSorted(c.indices, c.xy);
         change = { kind: 'insert', indices: c.indices };
@@ -200,6 +252,10 @@ export class Drawing {
         this.points.set(c.index, c.to[0], c.to[1]);
         change = { kind: 'move', index: c.index };
         break;
+      case 'moveMany':
+        this.setMany(c.indices, c.to);
+        change = { kind: 'moveMany', indices: c.indices };
+        break;
       case 'remove':
         this.points.removeSorted(c.indices);
         change = { kind: 'remove', indices: c.indices };
@@ -215,6 +271,10 @@ export class Drawing {
     return true;
   }
 
+  private setMany(indices: Uint32Array, xy: Float64Array): void {
+    indices.forEach((i, k) => this.points.set(i, xy[2 * k], xy[2 * k + 1]));
+  }
+
   private get ids(): Ids {
     return { content: this.content, indexing: this.indexing, origin: this.origin };
   }
@@ -228,7 +288,7 @@ export class Drawing {
     const idsBefore = this.ids;
     this.setIds({
       content: this.nextId++,
-      indexing: edit.kind === 'move' ? this.indexing : this.nextId++,
+      indexing: edit.kind === 'move' || edit.kind === 'moveMany' ? this.indexing : this.nextId++,
       origin: edit.kind === 'replace' ? this.nextId++ : this.origin,
     });
     const c: Command = { ...edit, idsBefore, idsAfter: this.ids };
@@ -257,9 +317,15 @@ function describe(edit: Edit): DrawingChange {
       return { kind: 'append', start: edit.start, count: edit.xy.length / 2 };
     case 'move':
       return { kind: 'move', index: edit.index };
+    case 'moveMany':
+      return { kind: 'moveMany', indices: edit.indices };
     case 'remove':
       return { kind: 'remove', indices: edit.indices };
     case 'replace':
       return { kind: 'replace' };
   }
+}
+
+function sameIndices(a: Uint32Array, b: Uint32Array): boolean {
+  return a.length === b.length && a.every((v, k) => v === b[k]);
 }

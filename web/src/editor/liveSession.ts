@@ -122,6 +122,17 @@ export class LiveSession {
         remote.move(this.idOfIndex[change.index], points.x(change.index), points.y(change.index));
         break;
       }
+      case 'moveMany': {
+        const ids = new Uint32Array(change.indices.length);
+        const xy = new Float64Array(2 * ids.length);
+        change.indices.forEach((i, k) => {
+          ids[k] = this.idOfIndex[i];
+          xy[2 * k] = points.x(i);
+          xy[2 * k + 1] = points.y(i);
+        });
+        remote.moveMany(ids, xy);
+        break;
+      }
       case 'truncate': {
         this.removeIds(this.idOfIndex.slice(change.count, this.size));
         this.size = change.count;
