@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import type { Reconstruction, Stage } from '../../web/src/core/types';
 import { Drawing } from '../../web/src/editor/drawing';
 import { SceneBuilder } from '../../web/src/editor/sceneBuilder';
+import type { Inspection } from '../../web/src/model/curveInspection';
 import { DirtyRange } from '../../web/src/model/dirtyRange';
 import type { EdgeErrors } from '../../web/src/model/edgeErrors';
 import { LiveEdges } from '../../web/src/model/liveEdges';
@@ -55,6 +56,7 @@ function setUp() {
     },
     pointer: { selection: null as Uint8Array | null, hover: -1 },
     stages: { current: null as Stage | null },
+    inspector: { report: null as Inspection | null },
     live: null as { edges: LiveEdges; delaunay: LiveEdges | null } | null,
   };
   const builder = new SceneBuilder({
@@ -66,6 +68,7 @@ function setUp() {
     scoring: state.scoring,
     pointer: state.pointer,
     stages: state.stages,
+    inspector: state.inspector,
     live: () => state.live,
   });
   return { drawing, viewport, layers, errors, state, builder };
@@ -192,5 +195,39 @@ describe('SceneBuilder', () => {
     ]);
     state.pointer.hover = 4;
     expect(builder.hoverOnScreen()).toBeNull();
+  });
+
+  it('gives the inspected curve and its ends in drawing coordinates while its points exist', () => {
+    const { drawing, state, builder } = setUp();
+    expect(builder.inspected()).toBeNull();
+    drawing.reset(Float64Array.of(0, 0, 1, 0, 2, 1, 5, 5));
+    const end = (point: number) => ({ point, edges: 1, rule: 'open' as const, outliersBeside: [] });
+    state.inspector.report = {
+      kind: 'curve',
+      curve: 0,
+      curves: 1,
+      indices: Uint32Array.of(0, 1, 2),
+      length: 1 + Math.SQRT2,
+      closed: false,
+      ends: [end(0), end(2)],
+      closedBy: null,
+      gaps: [],
+      noisy: 0,
+      staged: true,
+    };
+    expect(builder.inspected()).toEqual({
+      path: Float64Array.of(0, 0, 1, 0, 2, 1),
+      closed: false,
+      ends: Float64Array.of(0, 0, 2, 1),
+    });
+    state.inspector.report = { kind: 'outlier', point: 3 };
+    expect(builder.inspected()).toEqual({
+      path: Float64Array.of(5, 5),
+      closed: false,
+      ends: Float64Array.of(5, 5),
+    });
+    // A point that is gone draws nothing.
+    drawing.reset(Float64Array.of(0, 0));
+    expect(builder.inspected()).toBeNull();
   });
 });

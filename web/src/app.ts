@@ -20,6 +20,7 @@ import { DrawingView } from './ui/drawingView';
 import { fileActionsFor, sharingFor } from './ui/editorIo';
 import { AboutPanel } from './ui/panels/about';
 import { SlowRunDialog } from './ui/panels/confirmDialog';
+import { CurveInspectorPanel } from './ui/panels/curveInspector';
 import { ResultsTablePanel } from './ui/panels/resultsTable';
 import { SavedDrawingsList } from './ui/panels/savedDrawings';
 import { RunStatus } from './ui/panels/runStatus';
@@ -41,6 +42,7 @@ export class App implements CommandHost {
   private readonly gallery = new Gallery(examples);
   private readonly about = new AboutPanel();
   private readonly stageBar = new StageBar();
+  private readonly inspectorPanel = new CurveInspectorPanel();
   private readonly sharing: Sharing;
   private readonly files: FileActions;
   private readonly shortcutList: Shortcut[];
@@ -77,6 +79,7 @@ export class App implements CommandHost {
         this.stageBar.show(view);
         this.toolbar.setStagesOn(view.on);
       },
+      showInspection: (lines) => this.inspectorPanel.show(lines),
     };
     const editor = new Editor({
       client,
@@ -111,6 +114,8 @@ export class App implements CommandHost {
     this.gallery.showSaved(saved.element, () => saved.refresh());
     saved.onPick = () => this.gallery.hide();
     this.status.element.append(this.cursor.element, this.runStatus.element);
+    this.view.element.append(this.inspectorPanel.element);
+    this.inspectorPanel.onClose = () => editor.inspector.close();
     root.replaceChildren(
       this.toolbar.element,
       this.view.compare.bar,
@@ -135,6 +140,7 @@ export class App implements CommandHost {
     this.toolbar.onAlgorithm = (id) => editor.choice.select(id);
     this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
     this.toolbar.onSpacing = (px) => (editor.pointer.spacing = px);
+    this.toolbar.onPerturb = (action) => editor.robustness.apply(action);
     this.toolbar.params.onChange = (name, value) => editor.choice.setParam(name, value);
     this.toolbar.params.reserveFor(client.algorithms);
     this.stageBar.controls = editor.stages;

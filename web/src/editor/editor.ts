@@ -21,11 +21,13 @@ import { AlgorithmChoice } from './algorithmChoice';
 import { CompareControl } from './compareControl';
 import { Drawing, type DrawingChange } from './drawing';
 import type { EditorHost, EditorOptions } from './editorHost';
+import { CurveInspector } from './inspector';
 import { LiveSession } from './liveSession';
 import { Loader } from './loader';
 import { PointerState } from './pointer';
 import { Provenance, type Timers } from './provenance';
 import type { TableSource } from './resultsTable';
+import { Robustness } from './robustness';
 import { Runs, type RunsHost } from './runs';
 import { SceneBuilder } from './sceneBuilder';
 import { Scoring, type TruthSource } from './scoring';
@@ -33,6 +35,7 @@ import { ShownResult } from './shownResult';
 import { StageStepper } from './stages';
 
 export type { EditorHost, EditorOptions, StatusView } from './editorHost';
+export type { Perturbation } from './robustness';
 export type { Timers } from './provenance';
 export { slowRunMs, type RunState, type SlowRunQuestion } from './runs';
 export type { ScoreView, TruthSource } from './scoring';
@@ -74,6 +77,10 @@ export class Editor {
   readonly compare: CompareControl;
   /** The stage bar: off by default, and then reconstructions ask for no stages. */
   readonly stages: StageStepper;
+  /** The curve clicked with the select tool: what it is and which rule made its ends. */
+  readonly inspector: CurveInspector;
+  /** Noise, outliers and resampling of the drawing (each one undo step). */
+  readonly robustness: Robustness;
   private readonly host: EditorHost;
   /** The drawing mirrored into an incremental session, or null without a session worker. */
   private live: LiveSession | null = null;
@@ -104,6 +111,15 @@ export class Editor {
       viewChanged: () => this.viewChanged(),
       gestureEnded: () => this.runs.gestureEnded(),
       showSelection: (count) => host.showSelection?.(count),
+      inspectAt: (sx, sy) => this.inspector.inspectAt(sx, sy),
+    });
+    this.inspector = new CurveInspector({
+      fresh: () => this.shown.fresh(),
+      points: () => this.drawing.points.view(),
+      viewport: this.viewport,
+      requestStages: () => this.runs.request(),
+      show: (lines) => host.showInspection?.(lines),
+      requestDraw,
     });
     this.shown = new ShownResult({
       drawing: this.drawing,
@@ -136,6 +152,7 @@ export class Editor {
       scoring: this.scoring,
       pointer: this.pointer,
       stages: this.stages,
+      inspector: this.inspector,
       live: () =>
         this.live?.active ? { edges: this.live.edges, delaunay: this.live.delaunayEdges } : null,
     });
@@ -148,6 +165,14 @@ export class Editor {
       compare: this.compare,
       refreshLayers: () => this.refreshLayers(),
       showView: (view) => this.showView(view),
+      showMessage,
+    });
+    this.robustness = new Robustness({
+      drawing: this.drawing,
+      fresh: () => this.shown.fresh(),
+      addPoints: (xy) => this.loader.addPoints(xy),
+      flush: () => void this.provenance.flush(),
+      markChanged: () => this.provenance.markChanged(),
       showMessage,
     });
     if (options.sessions) this.useSessions(options.sessions);
@@ -171,7 +196,9 @@ export class Editor {
         const options = choice.options();
         return {
           xy: drawing.points.view(),
-          options: this.stages.on ? { ...options, stages: true } : options,
+          // The stages name the rules an inspected curve's ends come from.
+          options:
+            this.stages.on || this.inspector.wantsStages ? { ...options, stages: true } : options,
           request: { delaunay: this.layers.delaunay, truth: this.scoring.applicableTruth },
         };
       },
@@ -337,11 +364,14 @@ export class Editor {
     // An edit of the points on show, or its undo or redo: they are the person's now.
     else this.provenance.markChanged();
     if (change.kind === 'move') this.pointChanges.mark(change.index);
+    else if (change.kind === 'moveMany')
+      this.pointChanges.mark(change.indices[0], change.indices[change.indices.length - 1] + 1);
     else if (change.kind === 'append') {
       this.pointChanges.mark(change.start, change.start + change.count);
     } else this.pointChanges.markAll();
     this.live?.apply(change);
-    this.pointer.drawingChanged();
+    this.pointer.drawingChanged(change);
+    this.inspector.drawingChanged(change);
     this.host.showHistory(this.drawing.canUndo, this.drawing.canRedo);
     this.refreshLayers();
     this.scoring.show(null);
@@ -376,6 +406,7 @@ export class Editor {
   /** What follows a new result on show (see ShownResult). */
   private resultArrived(result: Reconstruction, score: Promise<Score | null>): void {
     if (result.stages) this.stages.setStages(result.stages);
+    this.inspector.resultArrived(result);
     this.live?.setColours(pointColours(result, this.drawing.points.count));
     this.refreshLayers();
     void this.scoring.resultShown(result, score);

@@ -44,6 +44,8 @@ export interface EditorHost {
   showCompare?(comparison: Comparison | null): void;
   /** The stage bar's state changed (on or off, new stages, another step on show). */
   showStages?(view: StageView): void;
+  /** Shows the inspected curve as lines of text, or hides it (null). */
+  showInspection?(lines: string[] | null): void;
 }
 
 export interface EditorOptions {

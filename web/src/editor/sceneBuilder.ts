@@ -8,6 +8,7 @@ import type { LiveEdges } from '../model/liveEdges';
 import type { Layers, Scene } from '../model/scene';
 import type { Viewport } from '../model/viewport';
 import type { Drawing } from './drawing';
+import type { CurveInspector } from './inspector';
 import type { PointerState } from './pointer';
 import type { Scoring } from './scoring';
 import type { ShownResult } from './shownResult';
@@ -27,6 +28,8 @@ export interface SceneSource {
   readonly pointer: Pick<PointerState, 'selection' | 'hover'>;
   /** The stage the stage bar shows, if any. */
   readonly stages: Pick<StageStepper, 'current'>;
+  /** What the select tool inspects, if anything. */
+  readonly inspector: Pick<CurveInspector, 'report'>;
   /** The live session's edges and Delaunay edges while it follows the drawing, else null. */
   live(): { edges: LiveEdges; delaunay: LiveEdges | null } | null;
 }
@@ -66,6 +69,29 @@ export class SceneBuilder {
   stageMarks(): { circles: Float64Array; points: Float64Array } | null {
     const stage = this.stageOnShow();
     return stage ? { circles: stage.circles, points: stage.points } : null;
+  }
+
+  /** The inspected curve (or outlier) in drawing coordinates, flat x, y, with its ends,
+   * or null. */
+  inspected(): { path: Float64Array; closed: boolean; ends: Float64Array } | null {
+    const report = this.source.inspector.report;
+    const points = this.source.drawing.points;
+    if (!report) return null;
+    const indices = report.kind === 'curve' ? report.indices : Uint32Array.of(report.point);
+    const ends = report.kind === 'curve' ? report.ends.map((e) => e.point) : [report.point];
+    const at = (ix: ArrayLike<number>) => {
+      const out = new Float64Array(2 * ix.length);
+      for (let k = 0; k < ix.length; ++k) {
+        if (ix[k] >= points.count) return null;
+        out[2 * k] = points.x(ix[k]);
+        out[2 * k + 1] = points.y(ix[k]);
+      }
+      return out;
+    };
+    const path = at(indices);
+    const endXy = at(ends);
+    if (!path || !endXy) return null;
+    return { path, closed: report.kind === 'curve' && report.closed, ends: endXy };
   }
 
   /** The hovered point in screen coordinates, or null. */

@@ -30,6 +30,12 @@ export const toolInfo: { id: ToolId; label: string; key: string; hint: string }[
   { id: 'add', label: 'Add', key: 'A', hint: 'Click to add a point' },
   { id: 'stroke', label: 'Stroke', key: 'S', hint: 'Drag to lay points along a stroke' },
   { id: 'move', label: 'Move', key: 'M', hint: 'Drag a point to move it' },
+  {
+    id: 'select',
+    label: 'Select',
+    key: 'V',
+    hint: 'Drag a box to select points (Alt: a lasso, Shift: add), drag the selection to move it, click a curve to inspect it',
+  },
   { id: 'erase', label: 'Erase', key: 'E', hint: 'Click a point or drag a lasso to delete' },
   { id: 'pan', label: 'Pan', key: 'H', hint: 'Drag to pan the view' },
 ];

@@ -199,11 +199,12 @@ export function shortcuts(host: CommandHost): Shortcut[] {
     },
     {
       keys: 'Esc',
-      action: 'Close overlays, clear the selection',
+      action: 'Close overlays, clear the selection and the curve inspection',
       match: (e) => e.key === 'Escape',
       run: () => {
         host.closeOverlays();
         editor.pointer.clearSelection();
+        editor.inspector.close();
       },
     },
   );

@@ -4,7 +4,7 @@ import type { Drawing } from '../editor/drawing';
 import { layAlong, nearestPoint, pointsInside } from './geometry';
 import type { Viewport } from '../model/viewport';
 
-export type ToolId = 'add' | 'stroke' | 'move' | 'erase' | 'pan';
+export type ToolId = 'add' | 'stroke' | 'move' | 'select' | 'erase' | 'pan';
 
 /** What the tools edit and tell; the canvas they listen on is passed on its own. */
 export interface ToolHost {
@@ -20,6 +20,14 @@ export interface ToolHost {
   requestDraw(): void;
   /** A stroke or a drag began (true) or ended (false): edits come fast until it ends. */
   gesture(active: boolean): void;
+  /** Selects these points; with `add`, on top of those already selected. */
+  selectPoints(indices: Iterable<number>, add: boolean): void;
+  clearSelection(): void;
+  isSelected(index: number): boolean;
+  /** Moves the selection by (dx, dy) drawing units from where the drag of `group` began. */
+  dragSelection(dx: number, dy: number, group: number): void;
+  /** A click with the select tool at (sx, sy), CSS pixels: inspect the curve there. */
+  inspectAt(sx: number, sy: number): void;
 }
 
 /** Hit radius for picking a point, in CSS pixels. */
@@ -36,6 +44,10 @@ type Gesture =
   | { kind: 'stroke'; group: number; last: [number, number]; carry: number }
   | { kind: 'move'; index: number; group: number }
   | { kind: 'erase'; x: number; y: number; lasso: number[]; target: number }
+  /** A box (or with Alt a lasso) that selects what it encloses; with Shift it adds. */
+  | { kind: 'select'; x: number; y: number; lasso: number[]; freeform: boolean; add: boolean }
+  /** The selection dragged from the world point (x, y); `moved` once it left the slop. */
+  | { kind: 'drag'; x: number; y: number; sx: number; sy: number; group: number; moved: boolean }
   | { kind: 'pinch' };
 
 let nextGroup = 1;
@@ -116,6 +128,26 @@ export class ToolController {
         this.gesture = { kind: 'erase', x: p[0], y: p[1], lasso: [p[0], p[1]], target };
         break;
       }
+      case 'select': {
+        const index = nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius);
+        if (index < 0) {
+          this.gesture = {
+            kind: 'select',
+            x: p[0],
+            y: p[1],
+            lasso: [p[0], p[1]],
+            freeform: e.altKey,
+            add: e.shiftKey,
+          };
+          break;
+        }
+        // A press on a point drags the selection; on one not selected yet, it becomes
+        // the selection (or joins it, with Shift) first.
+        if (!this.host.isSelected(index)) this.host.selectPoints([index], e.shiftKey);
+        const [x, y] = viewport.toWorld(p[0], p[1]);
+        this.gesture = { kind: 'drag', x, y, sx: p[0], sy: p[1], group: nextGroup++, moved: false };
+        break;
+      }
     }
   }
 
@@ -126,7 +158,10 @@ export class ToolController {
     const g = this.gesture;
     switch (g.kind) {
       case 'none':
-        if ((this.tool === 'move' || this.tool === 'erase') && drawing.points.count <= hoverLimit) {
+        if (
+          (this.tool === 'move' || this.tool === 'erase' || this.tool === 'select') &&
+          drawing.points.count <= hoverLimit
+        ) {
           this.host.setHover(nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius));
         }
         return;
@@ -166,6 +201,19 @@ export class ToolController {
         g.lasso.push(p[0], p[1]);
         if (Math.hypot(p[0] - g.x, p[1] - g.y) > clickSlop) this.host.setLasso(g.lasso);
         return;
+      case 'select':
+        if (g.freeform) g.lasso.push(p[0], p[1]);
+        else g.lasso = box(g.x, g.y, p[0], p[1]);
+        if (Math.hypot(p[0] - g.x, p[1] - g.y) > clickSlop) this.host.setLasso(g.lasso);
+        return;
+      case 'drag': {
+        if (!g.moved && Math.hypot(p[0] - g.sx, p[1] - g.sy) <= clickSlop) return;
+        if (!g.moved) this.host.gesture(true);
+        g.moved = true;
+        const [x, y] = viewport.toWorld(p[0], p[1]);
+        this.host.dragSelection(x - g.x, y - g.y, g.group);
+        return;
+      }
       case 'pinch':
         this.pinch();
         return;
@@ -198,6 +246,19 @@ export class ToolController {
       if (moved) drawing.remove(pointsInside(drawing.points.view(), viewport, g.lasso));
       else if (g.target >= 0) drawing.remove([g.target]);
       this.host.setHover(-1);
+    } else if (g.kind === 'select') {
+      this.host.setLasso(null);
+      if (Math.hypot(p[0] - g.x, p[1] - g.y) > clickSlop || g.lasso.length > 8) {
+        const shape = g.freeform ? g.lasso : box(g.x, g.y, p[0], p[1]);
+        this.host.selectPoints(pointsInside(drawing.points.view(), viewport, shape), g.add);
+      } else {
+        // A click off the points: the selection goes (unless Shift), and the curve under
+        // the click, if any, is inspected.
+        if (!g.add) this.host.clearSelection();
+        this.host.inspectAt(g.x, g.y);
+      }
+    } else if (g.kind === 'drag' && !g.moved) {
+      this.host.inspectAt(g.sx, g.sy);
     }
   }
 
@@ -205,14 +266,17 @@ export class ToolController {
     this.pointers.delete(e.pointerId);
     this.endEdit();
     const g = this.gesture;
-    if (g.kind === 'erase') this.host.setLasso(null);
+    if (g.kind === 'erase' || g.kind === 'select') this.host.setLasso(null);
     if (g.kind === 'pan' || g.kind === 'pinch') this.onViewMotion?.(false);
     this.gesture = { kind: 'none' };
   }
 
   /** Tells the host a stroke or drag in progress is over. */
   private endEdit(): void {
-    if (this.gesture.kind === 'stroke' || this.gesture.kind === 'move') this.host.gesture(false);
+    const g = this.gesture;
+    if (g.kind === 'stroke' || g.kind === 'move' || (g.kind === 'drag' && g.moved)) {
+      this.host.gesture(false);
+    }
   }
 
   private wheel(e: WheelEvent): void {
@@ -243,4 +307,9 @@ export class ToolController {
     this.onViewMotion?.(true);
     this.host.viewChanged();
   }
+}
+
+/** The rectangle with corners (x0, y0) and (x1, y1) as a polygon, flat x, y. */
+function box(x0: number, y0: number, x1: number, y1: number): number[] {
+  return [x0, y0, x1, y0, x1, y1, x0, y1];
 }

@@ -41,6 +41,16 @@ export interface ShapeSource {
   readonly outliers?: Uint32Array;
 }
 
+/** Where a curve stops: an open curve's first and last points (each an end or a
+ * junction); a closed curve has none. */
+export function curveEnds(line: {
+  readonly indices: ArrayLike<number>;
+  readonly closed: boolean;
+}): number[] {
+  const n = line.indices.length;
+  return line.closed || n === 0 ? [] : [line.indices[0], line.indices[n - 1]];
+}
+
 export function curveCounts(polylines: readonly { readonly closed: boolean }[]): CurveCounts {
   let closed = 0;
   for (const line of polylines) if (line.closed) ++closed;

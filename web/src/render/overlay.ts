@@ -4,7 +4,7 @@
 // own points and so fit neither renderer's point buffers.
 import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
-import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon } from './draw';
+import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon, tracePolyline } from './draw';
 import type { Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
 
@@ -12,6 +12,13 @@ import type { Palette } from '../model/colours';
 export interface StageMarks {
   circles: Float64Array;
   points: Float64Array;
+}
+
+/** The inspected curve (or a single outlier), in drawing coordinates, with its ends. */
+export interface InspectedMarks {
+  path: Float64Array;
+  closed: boolean;
+  ends: Float64Array;
 }
 
 export class Overlay extends Canvas2D {
@@ -32,9 +39,10 @@ export class Overlay extends Canvas2D {
     proxy: Scene['proxy'] = null,
     view: Viewport | null = null,
     marks: StageMarks | null = null,
+    inspected: InspectedMarks | null = null,
   ): void {
     const ctx = this.ctx;
-    if (!lasso && !hover && !proxy && !marks && !this.drawn) return;
+    if (!lasso && !hover && !proxy && !marks && !inspected && !this.drawn) return;
     this.clearAll();
     this.drawn = false;
     this.useCssPixels();
@@ -55,6 +63,10 @@ export class Overlay extends Canvas2D {
       this.drawMarks(marks, view, palette);
       this.drawn = true;
     }
+    if (inspected && view) {
+      this.drawInspected(inspected, view, palette);
+      this.drawn = true;
+    }
     if (hover) {
       strokePath(ctx, { colour: palette.pointSelected, width: 2, caps: 'butt' }, (path) =>
         traceCircle(path, hover[0], hover[1], 7),
@@ -66,6 +78,32 @@ export class Overlay extends Canvas2D {
       strokePath(ctx, style, (path) => tracePolygon(path, lasso));
       this.drawn = true;
     }
+  }
+
+  /** The inspected curve as a wide translucent band under its edges, and a ring at each
+   * of its ends (or at the outlier). */
+  private drawInspected(inspected: InspectedMarks, view: Viewport, palette: Palette): void {
+    const ctx = this.ctx;
+    const n = inspected.path.length / 2;
+    if (n >= 2) {
+      const order = new Uint32Array(n);
+      for (let k = 0; k < n; ++k) order[k] = k;
+      ctx.globalAlpha = 0.45;
+      strokePath(ctx, { colour: palette.pointSelected, width: 8, caps: 'round' }, (path) =>
+        tracePolyline(path, order, inspected.closed, inspected.path, view),
+      );
+      ctx.globalAlpha = 1;
+    }
+    strokePath(ctx, { colour: palette.pointSelected, width: 2.5, caps: 'butt' }, (path) => {
+      for (let i = 0; i + 1 < inspected.ends.length; i += 2) {
+        traceCircle(
+          path,
+          view.toScreenX(inspected.ends[i]),
+          view.toScreenY(inspected.ends[i + 1]),
+          10,
+        );
+      }
+    });
   }
 
   /** Circles as thin rings and points as dots in the proxy's colour; those off screen or

@@ -6,7 +6,7 @@
 import type { AlgorithmInfo } from '../core/types';
 import type { CompareMode, Comparison } from '../editor/compare';
 import { ToolController, type ToolHost, type ToolId } from '../input/tools';
-import { Overlay, type StageMarks } from '../render/overlay';
+import { Overlay, type InspectedMarks, type StageMarks } from '../render/overlay';
 import { pickRenderer } from '../render/pickRenderer';
 import { takeFrameChanges, type Scene } from '../model/scene';
 import { FreeAreaFit, type Viewport } from '../model/viewport';
@@ -28,6 +28,7 @@ export interface DrawingEditor {
     scene(): Scene;
     hoverOnScreen(): [number, number] | null;
     stageMarks(): StageMarks | null;
+    inspected(): InspectedMarks | null;
   };
   readonly compare: {
     readonly comparison: Comparison | null;
@@ -253,6 +254,7 @@ export class DrawingView {
       scene.layers.proxy ? scene.proxy : null,
       editor.viewport,
       editor.frames.stageMarks(),
+      editor.frames.inspected(),
     );
   }
 }

@@ -1,6 +1,7 @@
 // The top toolbar: tools, history, view, algorithm and its parameters, and the menus
 // for examples, layers, files, sharing and help. It only raises actions; the app acts.
 import type { AlgorithmInfo } from '../../core/types';
+import type { Perturbation } from '../../editor/robustness';
 import { el } from '../dom';
 import { layerInfo, toolInfo, type Action } from '../../input/commandTables';
 import type { Layers } from '../../model/scene';
@@ -19,6 +20,8 @@ export class Toolbar {
   onAlgorithm: ((id: string) => void) | null = null;
   onLayer: ((layer: keyof Layers, on: boolean) => void) | null = null;
   onSpacing: ((px: number) => void) | null = null;
+  /** A robustness action with the settings in its menu (percentages as fractions). */
+  onPerturb: ((action: Perturbation) => void) | null = null;
 
   private readonly toolButtons = new Map<ToolId, HTMLButtonElement>();
   private readonly actionButtons = new Map<Action, HTMLButtonElement>();
@@ -118,6 +121,7 @@ export class Toolbar {
     ]);
     const menus = el('div', { class: 'group' }, [
       action('examples', 'Examples', 'Open the examples gallery'),
+      this.robustnessMenu(),
       el('details', { class: 'menu', 'data-testid': 'layers-menu' }, [
         el('summary', { text: 'Layers' }),
         layerList,
@@ -160,6 +164,67 @@ export class Toolbar {
         .querySelectorAll('button')
         .forEach((b) => b.addEventListener('click', () => (menu.open = false)));
     }
+  }
+
+  /** The robustness menu: noise σ, outliers and resampling, each with its setting, and
+   * the seed noise and outliers are drawn from (it moves on after each use, and the
+   * message names the one used, so that typing it again repeats the action). */
+  private robustnessMenu(): HTMLElement {
+    const number = (testid: string, value: number, step: number, min: number, max: number) =>
+      el('input', { type: 'number', 'data-testid': testid, value, step, min, max });
+    const sigma = number('noise-sigma', 0.5, 0.1, 0, 10);
+    const share = number('outlier-share', 5, 1, 0, 100);
+    const spacing = number('resample-spacing', 2, 0.5, 0, 100);
+    const seed = number('perturb-seed', 1, 1, 0, 4294967295);
+    const field = (label: string, input: HTMLInputElement, unit: string) =>
+      el('label', { class: 'field' }, [
+        el('span', { text: label }),
+        input,
+        el('span', { text: unit }),
+      ]);
+    const go = (testid: string, label: string, title: string, make: () => Perturbation) => {
+      const b = button(label, testid, title);
+      b.addEventListener('click', () => {
+        const action = make();
+        this.onPerturb?.(action);
+        if (action.kind !== 'resample') seed.value = String((Number(seed.value) + 1) >>> 0);
+      });
+      return b;
+    };
+    const seedValue = () => Number(seed.value === '' ? NaN : seed.value);
+    const percent = (input: HTMLInputElement) =>
+      input.value === '' ? NaN : Number(input.value) / 100;
+    return el('details', { class: 'menu', 'data-testid': 'robustness-menu' }, [
+      el('summary', { text: 'Robustness', title: 'Add noise or outliers, or resample the curves' }),
+      el('div', { class: 'menu-body robustness' }, [
+        field('Noise σ', sigma, '% of the diagonal'),
+        go(
+          'add-noise',
+          'Add noise',
+          'Move every point by gaussian noise of this σ (undoable)',
+          () => ({
+            kind: 'noise',
+            sigma: percent(sigma),
+            seed: seedValue(),
+          }),
+        ),
+        field('Outliers', share, '% of the points'),
+        go(
+          'add-outliers',
+          'Add outliers',
+          'Add stray points anywhere in the bounding box, padded by 5 % (undoable)',
+          () => ({ kind: 'outliers', share: percent(share), seed: seedValue() }),
+        ),
+        field('Seed', seed, 'noise and outliers'),
+        field('Spacing', spacing, '% of the diagonal'),
+        go(
+          'resample',
+          'Resample',
+          'Put points at this even spacing along each curve on show, in place of its own (undoable)',
+          () => ({ kind: 'resample', spacing: percent(spacing) }),
+        ),
+      ]),
+    ]);
   }
 
   /** Closes the layers and export menus. Returns whether one was open. */
