@@ -276,6 +276,7 @@ describe('paintScene', () => {
         outliers,
         truth: false,
         errors: false,
+        grid: false,
       },
     });
   }
@@ -401,6 +402,7 @@ describe('PartialFrames', () => {
     outliers: true,
     truth: false,
     errors: false,
+    grid: false,
   };
   const g = { dpr: 1, width: 200, height: 100 };
   const saved = (globalThis as { document?: unknown }).document;

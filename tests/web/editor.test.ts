@@ -889,6 +889,7 @@ describe('Editor: layers, view and what the renderer is told', () => {
       outliers: true,
       truth: false,
       errors: true,
+      grid: false,
     });
   });
 

@@ -40,6 +40,7 @@ function setUp() {
     outliers: true,
     truth: true,
     errors: true,
+    grid: false,
   };
   const errors = { correct: new Uint32Array(0) } as unknown as EdgeErrors;
   const state = {

@@ -7,7 +7,9 @@ import { unknownColour } from './liveEdges';
 /** The canvas's colours in one theme (render/theme.ts holds the light and the dark one). */
 export interface Palette {
   background: string;
+  /** The grid layer's lines, and its axes and their labels. */
   grid: string;
+  axis: string;
   point: string;
   pointSelected: string;
   delaunay: string;

@@ -17,6 +17,8 @@ export interface Layers {
   /** The result's edges coloured against the truth (correct, extra), plus the missing
    * ones; drawn with the result layer only. */
   errors: boolean;
+  /** A grid in drawing coordinates with the axes through 0, drawn faint on the overlay. */
+  grid: boolean;
 }
 
 export interface Scene {

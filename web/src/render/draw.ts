@@ -149,6 +149,68 @@ export function traceMarkers(
   }
 }
 
+/** The lines of a grid over the view, in drawing coordinates: every `step` units, a
+ * round step (1, 2 or 5 times a power of ten) that keeps lines at least `minGap` CSS
+ * pixels apart. `xs` are the vertical lines' x and `ys` the horizontal lines' y, each
+ * ascending; the axes are the lines at 0, when on the view. */
+export interface GridLines {
+  step: number;
+  xs: number[];
+  ys: number[];
+}
+
+/** Lines of the grid at least this far apart, in CSS pixels. */
+export const gridGap = 64;
+
+/** The grid lines over `view` (see GridLines). */
+export function gridLines(
+  view: Pick<Viewport, 'width' | 'height' | 'scale' | 'toWorld'>,
+  minGap = gridGap,
+): GridLines {
+  const span = minGap / view.scale;
+  let step = Math.pow(10, Math.floor(Math.log10(span)));
+  for (const m of [1, 2, 5, 10]) {
+    if (m * step >= span * (1 - 1e-9)) {
+      step *= m;
+      break;
+    }
+  }
+  const [x0, y1] = view.toWorld(0, 0);
+  const [x1, y0] = view.toWorld(view.width, view.height);
+  const along = (from: number, to: number) => {
+    const out: number[] = [];
+    const first = Math.ceil(from / step);
+    const last = Math.floor(to / step);
+    // Multiples of the step, so that 0 is exactly 0 and the labels read round.
+    for (let k = first; k <= last && out.length < 1000; ++k) out.push(k === 0 ? 0 : k * step);
+    return out;
+  };
+  return { step, xs: along(x0, x1), ys: along(y0, y1) };
+}
+
+/** Adds the grid's lines (those in `which`: the axes at 0, or the others) across the view. */
+export function traceGrid(
+  path: PathContext,
+  grid: GridLines,
+  view: Pick<Viewport, 'width' | 'height' | 'toScreenX' | 'toScreenY'>,
+  which: 'axes' | 'lines',
+): void {
+  const wanted = (v: number) => (v === 0) === (which === 'axes');
+  for (const x of grid.xs) {
+    if (!wanted(x)) continue;
+    // On the pixel's middle, so that a one-pixel line stays sharp.
+    const sx = Math.round(view.toScreenX(x)) + 0.5;
+    path.moveTo(sx, 0);
+    path.lineTo(sx, view.height);
+  }
+  for (const y of grid.ys) {
+    if (!wanted(y)) continue;
+    const sy = Math.round(view.toScreenY(y)) + 0.5;
+    path.moveTo(0, sy);
+    path.lineTo(view.width, sy);
+  }
+}
+
 /** A stroke's look. `caps` round: round caps and joins; butt: butt caps and mitre joins
  * (the canvas's defaults, and what hairlines use, which Skia draws faster). */
 export interface StrokeStyle {

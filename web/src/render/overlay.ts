@@ -1,10 +1,20 @@
 // A 2D canvas over the drawing for what follows the pointer (the lasso, the ring around
 // the point under it), so those redraw without touching the drawing's layers, and for the
 // denoised proxy and an algorithm stage's circles and points, which are not the drawing's
-// own points and so fit neither renderer's point buffers.
+// own points and so fit neither renderer's point buffers. The grid and axes are drawn
+// here too, faint, over whichever renderer draws the drawing, and the keyboard's cursor.
+import { formatCoordinate } from '../model/coordinateText';
 import type { Viewport } from '../model/viewport';
 import { Canvas2D } from './canvas2d';
-import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon } from './draw';
+import {
+  fillPath,
+  gridLines,
+  strokePath,
+  traceCircle,
+  traceEdges,
+  traceGrid,
+  tracePolygon,
+} from './draw';
 import type { Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
 
@@ -13,6 +23,15 @@ export interface StageMarks {
   circles: Float64Array;
   points: Float64Array;
 }
+
+/** What else the overlay shows: the grid and axes, and the keyboard's cursor (CSS pixels). */
+export interface OverlayExtras {
+  grid?: boolean;
+  cursor?: [number, number] | null;
+}
+
+/** Half the width of the keyboard cursor's cross, in CSS pixels. */
+const cursorArm = 10;
 
 export class Overlay extends Canvas2D {
   private drawn = false;
@@ -32,12 +51,19 @@ export class Overlay extends Canvas2D {
     proxy: Scene['proxy'] = null,
     view: Viewport | null = null,
     marks: StageMarks | null = null,
+    extras: OverlayExtras = {},
   ): void {
     const ctx = this.ctx;
-    if (!lasso && !hover && !proxy && !marks && !this.drawn) return;
+    const grid = extras.grid === true && view !== null;
+    const cursor = extras.cursor ?? null;
+    if (!lasso && !hover && !proxy && !marks && !grid && !cursor && !this.drawn) return;
     this.clearAll();
     this.drawn = false;
     this.useCssPixels();
+    if (grid && view) {
+      this.drawGrid(view, palette);
+      this.drawn = true;
+    }
     if (proxy && view) {
       const { points, edges } = proxy;
       strokePath(ctx, { colour: palette.proxy, width: 2, caps: 'butt' }, (path) =>
@@ -66,6 +92,44 @@ export class Overlay extends Canvas2D {
       strokePath(ctx, style, (path) => tracePolygon(path, lasso));
       this.drawn = true;
     }
+    if (cursor) {
+      // A cross with a gap in the middle, so that the point under it stays visible.
+      const [x, y] = cursor;
+      strokePath(ctx, { colour: palette.lasso, width: 2, caps: 'butt' }, (path) => {
+        for (const [dx, dy] of [
+          [1, 0],
+          [-1, 0],
+          [0, 1],
+          [0, -1],
+        ]) {
+          path.moveTo(x + 3 * dx, y + 3 * dy);
+          path.lineTo(x + cursorArm * dx, y + cursorArm * dy);
+        }
+      });
+      this.drawn = true;
+    }
+  }
+
+  /** The grid's lines, the axes over them, and each line's value at the view's left and
+   * bottom edges. */
+  private drawGrid(view: Viewport, palette: Palette): void {
+    const ctx = this.ctx;
+    const grid = gridLines(view);
+    strokePath(ctx, { colour: palette.grid, width: 1, caps: 'butt' }, (path) =>
+      traceGrid(path, grid, view, 'lines'),
+    );
+    strokePath(ctx, { colour: palette.axis, width: 1, caps: 'butt' }, (path) =>
+      traceGrid(path, grid, view, 'axes'),
+    );
+    ctx.fillStyle = palette.axis;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'bottom';
+    ctx.textAlign = 'left';
+    for (const x of grid.xs) {
+      ctx.fillText(formatCoordinate(x, grid.step), view.toScreenX(x) + 3, view.height - 2);
+    }
+    ctx.textBaseline = 'top';
+    for (const y of grid.ys) ctx.fillText(formatCoordinate(y, grid.step), 3, view.toScreenY(y) + 2);
   }
 
   /** Circles as thin rings and points as dots in the proxy's colour; those off screen or

@@ -4,7 +4,8 @@ import type { Palette } from '../model/colours';
 
 const light: Palette = {
   background: '#fbfbfd',
-  grid: '#eceef3',
+  grid: '#dde1e8',
+  axis: '#6b7385',
   point: '#1f2430',
   pointSelected: '#e11d48',
   delaunay: 'rgba(100, 116, 139, 0.35)',
@@ -23,7 +24,8 @@ const light: Palette = {
 
 const dark: Palette = {
   background: '#12141a',
-  grid: '#1c1f27',
+  grid: '#2a2e38',
+  axis: '#8b93a3',
   point: '#e7e9ee',
   pointSelected: '#fb7185',
   delaunay: 'rgba(148, 163, 184, 0.3)',
