@@ -1,7 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import type { Score } from '../../web/src/core/types';
+import type { Reconstruction, Score } from '../../web/src/core/types';
+import type { ShapeCounts } from '../../web/src/model/shape';
 import {
+  describeForReader,
   describeResult,
+  listedCurves,
   describeScore,
   formatCount,
   formatEdgeCounts,
@@ -250,5 +253,48 @@ describe('the counts are defined once', () => {
     expect(formatScore({ ...score, components: 12, cycles: 8 }).topology).toBe(
       '✗ 12 pieces, 8 loops (truth 1 piece, 1 loop)',
     );
+  });
+});
+
+describe('describeForReader', () => {
+  const result = (polylines: { n: number; closed: boolean }[], extra: object = {}) =>
+    ({
+      edges: new Uint32Array(0),
+      polylines: polylines.map((p) => ({ indices: new Uint32Array(p.n), closed: p.closed })),
+      stats: {
+        points: 120,
+        edges: 0,
+        curves: polylines.length,
+        milliseconds: 1,
+        duplicatesMerged: 0,
+      },
+      warnings: [],
+      ...extra,
+    }) as unknown as Reconstruction;
+  const shape = { curves: 2, closed: 1, open: 1, pieces: 2, loops: 1 } as ShapeCounts;
+
+  it('says what the algorithm made of the points in the counts’ words, then each curve', () => {
+    const r = result([
+      { n: 80, closed: true },
+      { n: 1, closed: false },
+    ]);
+    expect(describeForReader('Auto', r, shape)).toBe(
+      'Auto: 120 points, 2 curves (1 closed, 1 open), 2 pieces, 1 loop. Curve 1: closed, 80 points. Curve 2: open, 1 point.',
+    );
+  });
+
+  it('says when there is no curve, and counts the outliers left out', () => {
+    const r = result([], { outliers: Uint32Array.of(3, 4) });
+    expect(describeForReader('Crust', r)).toBe(
+      'Crust: 120 points, no curves, 2 outliers left out.',
+    );
+  });
+
+  it('lists the first curves and counts the rest', () => {
+    const r = result(Array.from({ length: listedCurves + 3 }, () => ({ n: 2, closed: false })));
+    const text = describeForReader('Crust', r);
+    expect(text).toContain(`Curve ${listedCurves}: open, 2 points.`);
+    expect(text).not.toContain(`Curve ${listedCurves + 1}:`);
+    expect(text.endsWith('And 3 more curves.')).toBe(true);
   });
 });

@@ -20,6 +20,7 @@ function setUp() {
     optionsVersion: () => state.options,
     score: () => state.score,
     notIncremental: () => state.global,
+    algorithmName: () => 'Crust',
     arrived: (result) => seen.arrived.push(result),
     requestDraw: () => ++seen.draws,
   });
@@ -28,7 +29,7 @@ function setUp() {
 
 const result = {
   edges: Uint32Array.of(0, 1, 1, 2),
-  polylines: [{ closed: false }],
+  polylines: [{ indices: Uint32Array.of(0, 1, 2), closed: false }],
   warnings: [],
   stats: { points: 3, edges: 2, curves: 1, milliseconds: 1.5, duplicatesMerged: 0 },
 } as unknown as Reconstruction;
@@ -59,6 +60,10 @@ describe('ShownResult', () => {
     expect(shown.delaunay).toBe(delaunay);
     expect(page.stats).toBe('3 points · 2 edges · 1 curve · 1.5 ms');
     expect(page.detail).toBe('0 closed, 1 open · 1 piece, 0 loops · each edit recomputes in full');
+    // The text alternative says the same, with the algorithm and each curve.
+    expect(page.description).toBe(
+      'Crust: 3 points, 1 curve (0 closed, 1 open), 1 piece, 0 loops. Curve 1: open, 3 points.',
+    );
     expect(seen.arrived).toEqual([result]);
     expect(seen.draws).toBe(1);
   });
@@ -71,6 +76,7 @@ describe('ShownResult', () => {
     expect(shown.result).toBeNull();
     expect(shown.isFresh()).toBe(true);
     expect(page.stats).toBe('3 points · no result');
+    expect(page.description).toBe('3 points, no result: out of memory');
     expect(page.score.state).toBe('hidden');
     expect(page.messages.at(-1)).toEqual({
       text: 'The reconstruction failed: out of memory',

@@ -62,6 +62,7 @@ export class Editor {
     truth: false,
     // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
     errors: true,
+    grid: false,
   };
   readonly choice: AlgorithmChoice;
   readonly pointer: PointerState;
@@ -111,6 +112,7 @@ export class Editor {
       optionsVersion: () => this.choice.version,
       score: () => this.scoring.score,
       notIncremental: () => this.live?.isLocal(this.choice.algorithm) === false,
+      algorithmName: () => this.choice.info()?.name ?? this.choice.algorithm,
       arrived: (result, score) => this.resultArrived(result, score),
       requestDraw,
     });

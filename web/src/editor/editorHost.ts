@@ -19,6 +19,8 @@ export interface StatusView {
   setDetail(text: string): void;
   showMessage(text: string, kind: 'error' | 'note'): void;
   clearMessage(): void;
+  /** Gives the drawing's text alternative (what the result is, for screen readers). */
+  describe?(text: string): void;
 }
 
 /** Where the editor reports to: the page, or a fake in the tests. */

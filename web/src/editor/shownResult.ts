@@ -3,7 +3,8 @@
 // the result's description, a failure). A failure's message goes at the next success; a
 // replacement of the points drops the old result at once. No DOM.
 import type { Reconstruction, Score } from '../core/types';
-import { describeResult, formatStats, plural } from '../model/format';
+import { describeForReader, describeResult, formatStats, plural } from '../model/format';
+import { shapeOf } from '../model/shape';
 import type { Drawing } from './drawing';
 import type { StatusView } from './editorHost';
 
@@ -17,6 +18,8 @@ export interface ShownResultHost {
   score(): Score | null;
   /** Whether editing with the algorithm on show cannot be incremental (a global one). */
   notIncremental(): boolean;
+  /** The name of the algorithm on show. */
+  algorithmName(): string;
   /** A result is on show: what follows from it (stages, layers, score, the link). */
   arrived(result: Reconstruction, score: Promise<Score | null>): void;
   requestDraw(): void;
@@ -69,8 +72,10 @@ export class ShownResult {
     this.version = drawing.version;
     this.optionsVersion = this.host.optionsVersion();
     status.setStats(formatStats(result.stats));
+    const shape = shapeOf(result);
     // Say when editing cannot be incremental (a global algorithm, see liveSession.ts).
-    status.setDetail(describeResult(result, this.host.notIncremental()));
+    status.setDetail(describeResult(result, this.host.notIncremental(), shape));
+    status.describe?.(describeForReader(this.host.algorithmName(), result, shape));
     this.host.arrived(result, score);
     if (this.errorShown) status.clearMessage();
     this.errorShown = false;
@@ -85,6 +90,7 @@ export class ShownResult {
     this.delaunay = null;
     this.version = drawing.version;
     status.setStats(`${plural(drawing.points.count, 'point')} · no result`);
+    status.describe?.(`${plural(drawing.points.count, 'point')}, no result: ${message}`);
     status.score.hide();
     status.showMessage(`The reconstruction failed: ${message}`, 'error');
     this.errorShown = true;

@@ -106,6 +106,37 @@ export function describeResult(
   return parts.join(' · ');
 }
 
+/** Curves the text alternative lists one by one; past this it counts the rest. */
+export const listedCurves = 12;
+
+/** The drawing's text alternative, for screen readers: what `algorithm` made of the
+ * points, in the counts' own words, then each curve with its points, e.g. "Auto: 120
+ * points, 2 curves (1 closed, 1 open), 1 piece, 1 loop. Curve 1: closed, 80 points.
+ * Curve 2: open, 40 points." */
+export function describeForReader(
+  algorithm: string,
+  r: Reconstruction,
+  shape: ShapeCounts = shapeOf(r),
+): string {
+  const counts = [plural(r.stats.points, 'point')];
+  if (r.polylines.length === 0) counts.push('no curves');
+  else {
+    counts.push(
+      `${plural(shape.curves, 'curve')} (${formatCurves(shape)})`,
+      formatPieces(shape.pieces, shape.loops),
+    );
+  }
+  if (r.outliers?.length) counts.push(`${plural(r.outliers.length, 'outlier')} left out`);
+  const sentences = [`${algorithm}: ${counts.join(', ')}.`];
+  r.polylines.slice(0, listedCurves).forEach((line, k) => {
+    const kind = line.closed ? 'closed' : 'open';
+    sentences.push(`Curve ${k + 1}: ${kind}, ${plural(line.indices.length, 'point')}.`);
+  });
+  const rest = r.polylines.length - listedCurves;
+  if (rest > 0) sentences.push(`And ${plural(rest, 'more curve')}.`);
+  return sentences.join(' ');
+}
+
 /** The score panel's figures: edge F1 to three decimals, Hausdorff as a percentage of
  * the bounding-box diagonal. */
 export function formatScore(score: Score): {

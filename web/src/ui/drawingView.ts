@@ -2,9 +2,12 @@
 // overlay for what follows the pointer, and compare mode's canvases and captions. It
 // draws at most one frame per animation frame and follows the canvas's size; while a
 // panel below it (the results table) takes part of the page, the drawing is fitted to
-// what is left, and the view goes back when the panel closes.
+// what is left, and the view goes back when the panel closes. The canvas takes the
+// keyboard focus: a cursor then stands in for the pointer (input/keyboardCursor.ts), and
+// what it does is said in a live region for screen readers.
 import type { AlgorithmInfo } from '../core/types';
 import type { CompareMode, Comparison } from '../editor/compare';
+import { KeyboardCursor } from '../input/keyboardCursor';
 import { ToolController, type ToolHost, type ToolId } from '../input/tools';
 import { Overlay, type StageMarks } from '../render/overlay';
 import { pickRenderer } from '../render/pickRenderer';
@@ -50,6 +53,9 @@ export interface DrawingViewOptions {
   emptyHint: boolean;
   /** Told the world point under the pointer, or null once it leaves the canvas. */
   cursor?: CursorListener;
+  /** The text alternative of what the drawing shows, kept up to date by its owner: the
+   * canvas names it as its description. */
+  description?: HTMLElement;
 }
 
 /** Gets the pointer's world point with the size of a pixel in world units. */
@@ -63,6 +69,12 @@ function emptyHint(): HTMLElement {
     el('p', { text: 'or paste x y lines (Ctrl+V, ⌘V on a Mac) or drop a point file' }),
   ]);
 }
+
+/** What the keyboard does on the canvas, as its description says it. */
+const canvasKeys =
+  'With the keyboard: arrows move a cursor (Shift for bigger steps) and Enter does what a click does with the current tool: Add adds a point, Erase deletes the point under the cursor, Move picks it up and puts it down, the arrows moving it between. With Pan the arrows pan the view. Press ? for every shortcut.';
+
+const cursorKeys = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Enter']);
 
 export class DrawingView {
   readonly element: HTMLElement;
@@ -84,14 +96,28 @@ export class DrawingView {
   private readonly cursor: CursorListener | null;
   /** The pointer over the canvas (CSS pixels from its corner), or null. */
   private pointerAt: [number, number] | null = null;
+  private readonly keyboard: KeyboardCursor;
+  /** Says what the keyboard did, for screen readers. */
+  private readonly announcer = el('p', {
+    class: 'visually-hidden',
+    'aria-live': 'polite',
+    'data-testid': 'canvas-announcer',
+  });
 
   constructor(options: DrawingViewOptions) {
     const editor = options.editor;
     this.editor = editor;
+    const keys = el('p', { id: 'canvas-keys', class: 'visually-hidden', text: canvasKeys });
+    const description = options.description ?? null;
+    if (description) description.id ||= 'drawing-description';
     this.canvas = el('canvas', {
       class: 'canvas',
       'data-testid': 'canvas',
+      // An application: a screen reader passes the arrows and Enter on to it.
+      role: 'application',
       'aria-label': 'Drawing',
+      'aria-describedby': description ? `${description.id} canvas-keys` : 'canvas-keys',
+      tabindex: 0,
     });
     this.renderer = pickRenderer(this.canvas, options.renderer);
     this.canvas.dataset.renderer = this.renderer.kind;
@@ -109,9 +135,22 @@ export class DrawingView {
       overlayCanvas,
       this.hint,
       options.message,
+      description,
+      keys,
+      this.announcer,
     ]);
     this.cursor = options.cursor ?? null;
     if (this.cursor) this.followCursor();
+    this.keyboard = new KeyboardCursor({
+      viewport: editor.viewport,
+      drawing: editor.pointer.drawing,
+      tool: () => this.tools.tool,
+      setHover: (index) => editor.pointer.setHover(index),
+      viewChanged: () => editor.viewChanged(),
+      requestDraw: () => this.requestDraw(),
+      announce: (text) => (this.announcer.textContent = text),
+    });
+    this.followKeyboard();
     this.compare = new CompareView({
       algorithms: options.algorithms,
       stage: this.element,
@@ -158,6 +197,37 @@ export class DrawingView {
     } else this.editor.viewport.release();
   }
 
+  /** Shows the keyboard's cursor while the canvas has the focus from the keyboard (a
+   * click that focuses it leaves the pointer in charge, until an arrow or Enter). */
+  private followKeyboard(): void {
+    const canvas = this.canvas;
+    canvas.addEventListener('focus', () => {
+      if (canvas.matches(':focus-visible')) this.keyboard.show();
+      this.showCursor();
+    });
+    canvas.addEventListener('blur', () => {
+      this.keyboard.hide();
+      this.showCursor();
+    });
+    canvas.addEventListener('pointerdown', () => {
+      if (this.keyboard.visible) this.keyboard.hide();
+    });
+    canvas.addEventListener('keydown', (e) => {
+      const modified = e.ctrlKey || e.metaKey || e.altKey;
+      let handled = false;
+      if (!this.keyboard.visible) {
+        if (!modified && cursorKeys.has(e.key)) {
+          this.keyboard.show();
+          handled = true;
+        }
+      } else handled = this.keyboard.key(e);
+      if (!handled) return;
+      e.preventDefault();
+      e.stopPropagation();
+      this.showCursor();
+    });
+  }
+
   /** Tells the cursor listener where the pointer is, as it moves and as the view moves
    * under it (see draw). */
   private followCursor(): void {
@@ -173,11 +243,13 @@ export class DrawingView {
     });
   }
 
+  /** The readout follows the pointer over the canvas, else the keyboard's cursor. */
   private showCursor(): void {
     if (!this.cursor) return;
-    if (!this.pointerAt) return this.cursor(null);
+    const at = this.pointerAt ?? this.keyboard.onScreen();
+    if (!at) return this.cursor(null);
     const viewport = this.editor.viewport;
-    const [x, y] = viewport.toWorld(this.pointerAt[0], this.pointerAt[1]);
+    const [x, y] = viewport.toWorld(at[0], at[1]);
     this.cursor({ x, y, pixelSize: 1 / viewport.scale });
   }
 
@@ -239,7 +311,7 @@ export class DrawingView {
     const scene = editor.frames.scene();
     if (this.hint) this.hint.hidden = editor.pointer.drawing.points.count > 0;
     // A wheel zoom or a pan moves the world under a still pointer.
-    if (this.pointerAt) this.showCursor();
+    if (this.pointerAt || this.keyboard.visible) this.showCursor();
     if (editor.compare.comparison) {
       this.compare.draw(this.renderer, scene, editor.viewport, palette);
     } else {
@@ -253,6 +325,7 @@ export class DrawingView {
       scene.layers.proxy ? scene.proxy : null,
       editor.viewport,
       editor.frames.stageMarks(),
+      { grid: scene.layers.grid, cursor: this.keyboard.onScreen() },
     );
   }
 }

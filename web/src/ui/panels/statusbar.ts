@@ -18,6 +18,13 @@ export class StatusBar {
     hidden: true,
   });
   readonly score = new ScorePanel();
+  /** The drawing's text alternative: the canvas names it as its description, and it is
+   * read out as it changes. Not painted: the stats and detail show the same. */
+  readonly description = el('p', {
+    class: 'visually-hidden',
+    'data-testid': 'drawing-description',
+    'aria-live': 'polite',
+  });
   readonly element = el('footer', { class: 'statusbar' }, [
     this.stats,
     this.score.element,
@@ -34,6 +41,10 @@ export class StatusBar {
   setStats(text: string): void {
     this.stats.textContent = text;
     this.stats.title = describeCountTerms();
+  }
+
+  describe(text: string): void {
+    this.description.textContent = text;
   }
 
   setDetail(text: string): void {
