@@ -1,7 +1,7 @@
 // Pasted text goes through the point-file parser: the same rules and the same
 // line-numbered messages, and a bad paste adds nothing.
 import { describe, expect, it } from 'vitest';
-import { pastePoints, type PasteHost } from '../../web/src/input/paste';
+import { pastePoints, typedText, type PasteHost } from '../../web/src/input/paste';
 
 function host(refuse: string | null = null) {
   const seen = { added: [] as number[][], messages: [] as [string, string][] };
@@ -42,5 +42,18 @@ describe('pasting points', () => {
     const { h, seen } = host('too many');
     expect(pastePoints(h, '1 2\n')).toBe(false);
     expect(seen.messages).toEqual([['too many', 'error']]);
+  });
+});
+
+describe('typing points', () => {
+  it('reads them as a paste, and names typed points in its messages', () => {
+    const { h, seen } = host();
+    expect(pastePoints(h, '1 2\n3 4\n', typedText)).toBe(true);
+    expect(seen.added).toEqual([[1, 2, 3, 4]]);
+    expect(pastePoints(h, '1 2\nx 4\n', typedText)).toBe(false);
+    expect(seen.messages).toEqual([
+      ['Added 2 points', 'note'],
+      ['typed points:2: x “x” is not a number', 'error'],
+    ]);
   });
 });

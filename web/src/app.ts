@@ -7,7 +7,8 @@ import { Editor, type EditorHost } from './editor/editor';
 import { examples } from './editor/examples';
 import { runAction, shortcuts, type CommandHost } from './input/commands';
 import { installShortcuts, type Shortcut } from './input/keyboard';
-import { installPaste } from './input/paste';
+import { cursorHelp } from './input/keyboardCursor';
+import { installPaste, type PasteHost } from './input/paste';
 import type { ToolId } from './input/tools';
 import type { FileActions } from './ui/fileActions';
 import { embedModeOf } from './io/embed';
@@ -29,7 +30,28 @@ import { HelpOverlay } from './ui/panels/help';
 import { StageBar } from './ui/panels/stageBar';
 import { StatusBar } from './ui/panels/statusbar';
 import { Toolbar } from './ui/panels/toolbar';
+import { TypedPointsDialog } from './ui/panels/typedPoints';
 import { ResultsTableToggle } from './ui/resultsTableToggle';
+
+/** Whether the toolbar is folded on a phone, kept from visit to visit. */
+const toolbarCollapsedKey = 'recurve.toolbarCollapsed';
+
+/** A remembered setting; false where storage is unavailable (private mode, blocked). */
+function readFlag(key: string): boolean {
+  try {
+    return localStorage.getItem(key) === 'true';
+  } catch {
+    return false;
+  }
+}
+
+function writeFlag(key: string, on: boolean): void {
+  try {
+    localStorage.setItem(key, String(on));
+  } catch {
+    // Not remembered: the setting still applies to this visit.
+  }
+}
 
 export class App implements CommandHost {
   readonly editor: Editor;
@@ -48,6 +70,7 @@ export class App implements CommandHost {
   private readonly slowRunDialog = new SlowRunDialog();
   private readonly resultsPanel = new ResultsTablePanel();
   private readonly results: ResultsTableToggle;
+  private readonly typed: TypedPointsDialog;
 
   constructor(root: HTMLElement, client: RecurveClient) {
     this.toolbar = new Toolbar(client.algorithms);
@@ -93,14 +116,26 @@ export class App implements CommandHost {
       message: this.status.message,
       emptyHint: embed !== 'view',
       cursor: this.cursor.show,
+      description: this.status.description,
     });
     const showMessage = (text: string, kind: 'error' | 'note') =>
       this.status.showMessage(text, kind);
+    // Pasted and typed points go in as one undo step; off the canvas they would seem
+    // lost, so then the view shows them all.
+    const pointText: PasteHost = {
+      addPoints: (xy) => {
+        editor.loader.addPoints(xy);
+        if (!editor.viewport.showsAll(xy)) editor.fit();
+      },
+      showMessage,
+    };
+    this.typed = new TypedPointsDialog(pointText);
     this.shortcutList = shortcuts(this);
-    // Pasting is an event of its own, not a key: the help lists it beside the keys.
+    // Pasting is an event of its own, not a key, and the drawing's own keys are the
+    // keyboard cursor's: the help lists them beside the shortcuts.
     const paste = { keys: 'Ctrl+V', action: 'Paste points (x y lines) into the drawing' };
     this.help = new HelpOverlay(
-      embed === 'view' ? this.shortcutList : [...this.shortcutList, paste],
+      embed === 'view' ? this.shortcutList : [...this.shortcutList, paste, ...cursorHelp],
     );
     this.sharing = sharingFor(editor, client, showMessage);
     this.files = fileActionsFor(editor, this.view.canvas, showMessage);
@@ -122,6 +157,7 @@ export class App implements CommandHost {
       this.help.element,
       this.about.element,
       this.gallery.element,
+      this.typed.element,
       this.sharing.element,
       this.files.element,
     );
@@ -135,6 +171,10 @@ export class App implements CommandHost {
     this.toolbar.onAlgorithm = (id) => editor.choice.select(id);
     this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
     this.toolbar.onSpacing = (px) => (editor.pointer.spacing = px);
+    if (!embed) {
+      this.toolbar.setCollapsed(readFlag(toolbarCollapsedKey));
+      this.toolbar.onCollapse = (collapsed) => writeFlag(toolbarCollapsedKey, collapsed);
+    }
     this.toolbar.params.onChange = (name, value) => editor.choice.setParam(name, value);
     this.toolbar.params.reserveFor(client.algorithms);
     this.stageBar.controls = editor.stages;
@@ -152,17 +192,7 @@ export class App implements CommandHost {
         () => this.activeShortcuts(),
         (held) => this.view.holdSpace(held),
       );
-      installPaste(
-        {
-          addPoints: (xy) => {
-            editor.loader.addPoints(xy);
-            // Pasted points off the canvas would seem lost: then show them all.
-            if (!editor.viewport.showsAll(xy)) editor.fit();
-          },
-          showMessage,
-        },
-        () => !this.help.visible && !this.about.visible && !this.gallery.visible,
-      );
+      installPaste(pointText, () => !this.dialogOpen());
     }
     window.addEventListener('hashchange', (e) => {
       // The hash as changed, not as it is now: a pending link update may have replaced it.
@@ -230,6 +260,7 @@ export class App implements CommandHost {
   }
 
   closeOverlays(): void {
+    this.typed.hide();
     this.help.hide();
     this.about.hide();
     this.gallery.hide();
@@ -240,12 +271,18 @@ export class App implements CommandHost {
   /** While a dialog is open the page behind it takes no shortcuts: Esc closes it, and `?`
    * the help. */
   private activeShortcuts(): Shortcut[] {
-    if (!this.help.visible && !this.about.visible && !this.gallery.visible) {
-      return this.shortcutList;
-    }
+    if (!this.dialogOpen()) return this.shortcutList;
     return this.shortcutList.filter(
       (s) => s.keys === 'Esc' || (s.keys === '?' && this.help.visible),
     );
+  }
+
+  private dialogOpen(): boolean {
+    return this.help.visible || this.about.visible || this.gallery.visible || this.typed.visible;
+  }
+
+  typePoints(): void {
+    this.typed.toggle();
   }
 
   share(): void {

@@ -10,6 +10,7 @@ export type Action =
   | 'clear'
   | 'examples'
   | 'import'
+  | 'type-points'
   | 'export-xy'
   | 'export-svg'
   | 'export-json'
@@ -43,4 +44,5 @@ export const layerInfo: { id: keyof Layers; label: string; key: string }[] = [
   { id: 'outliers', label: 'Stray points left out', key: 'O' },
   { id: 'truth', label: 'Ground truth', key: 'T' },
   { id: 'errors', label: 'Result against the truth: missing and extra edges', key: 'W' },
+  { id: 'grid', label: 'Grid and axes', key: 'L' },
 ];

@@ -24,6 +24,8 @@ export interface CommandHost {
   toggleCompare?(): void;
   /** The results table on or off. */
   toggleResults?(): void;
+  /** Opens the dialog to type points in. */
+  typePoints?(): void;
 }
 
 const minSpacing = 4;
@@ -74,6 +76,9 @@ export function runAction(host: CommandHost, action: Action): void {
       break;
     case 'stages':
       editor.setStagesOn(!editor.stages.on);
+      break;
+    case 'type-points':
+      host.typePoints?.();
       break;
     default:
       host.fileAction(action);

@@ -1,5 +1,7 @@
 // The top toolbar: tools, history, view, algorithm and its parameters, and the menus
 // for examples, layers, files, sharing and help. It only raises actions; the app acts.
+// On a phone it folds down to the tools, Undo and Redo behind a "More" button, so that
+// the drawing gets the screen; the app remembers whether it was folded.
 import type { AlgorithmInfo } from '../../core/types';
 import { el } from '../dom';
 import { layerInfo, toolInfo, type Action } from '../../input/commandTables';
@@ -19,6 +21,8 @@ export class Toolbar {
   onAlgorithm: ((id: string) => void) | null = null;
   onLayer: ((layer: keyof Layers, on: boolean) => void) | null = null;
   onSpacing: ((px: number) => void) | null = null;
+  /** The toolbar was folded (true) or unfolded (false) on a phone. */
+  onCollapse: ((collapsed: boolean) => void) | null = null;
 
   private readonly toolButtons = new Map<ToolId, HTMLButtonElement>();
   private readonly actionButtons = new Map<Action, HTMLButtonElement>();
@@ -40,6 +44,13 @@ export class Toolbar {
     'data-testid': 'spacing-value',
   });
   private readonly spacingControl: HTMLElement;
+  /** Folds the toolbar on a phone (hidden on wider screens, which show everything). */
+  private readonly collapse = el('button', {
+    type: 'button',
+    class: 'toolbar-toggle',
+    'data-testid': 'toolbar-toggle',
+    'aria-controls': 'toolbar',
+  });
 
   constructor(algorithms: AlgorithmInfo[]) {
     const tools = el('div', { class: 'group tools', role: 'toolbar', 'aria-label': 'Tools' });
@@ -127,6 +138,7 @@ export class Toolbar {
         'Import',
         'Import a point file, a case with truth (.json, or .xy with its .gt), or drop them on the page',
       ),
+      action('type-points', 'Type', 'Type points as x y lines'),
       el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
         el('summary', { text: 'Export' }),
         exportList,
@@ -137,8 +149,14 @@ export class Toolbar {
       action('share', 'Share', 'Copy a link to this drawing'),
       action('help', '?', 'Keyboard shortcuts (?)'),
     ]);
-    this.element = el('header', { class: 'toolbar' }, [
+    this.collapse.addEventListener('click', () => {
+      const collapsed = this.element.dataset.collapsed !== 'true';
+      this.setCollapsed(collapsed);
+      this.onCollapse?.(collapsed);
+    });
+    this.element = el('header', { class: 'toolbar', id: 'toolbar' }, [
       el('h1', { class: 'brand', text: 'Recurve' }),
+      this.collapse,
       tools,
       history,
       el('div', { class: 'group algorithm' }, [
@@ -149,6 +167,7 @@ export class Toolbar {
       this.spacingControl,
       menus,
     ]);
+    this.setCollapsed(false);
     // Close an open menu when another one opens or a choice is made.
     for (const menu of this.element.querySelectorAll('details')) {
       menu.addEventListener('toggle', () => {
@@ -160,6 +179,15 @@ export class Toolbar {
         .querySelectorAll('button')
         .forEach((b) => b.addEventListener('click', () => (menu.open = false)));
     }
+  }
+
+  /** Folds the toolbar down to the tools, Undo and Redo (on a phone), or unfolds it. */
+  setCollapsed(collapsed: boolean): void {
+    this.element.dataset.collapsed = String(collapsed);
+    this.collapse.setAttribute('aria-expanded', String(!collapsed));
+    this.collapse.textContent = collapsed ? 'More ▾' : 'Less ▴';
+    this.collapse.title = collapsed ? 'Show every control' : 'Show only the tools, Undo and Redo';
+    if (collapsed) this.closeMenus();
   }
 
   /** Closes the layers and export menus. Returns whether one was open. */
