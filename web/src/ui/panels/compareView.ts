@@ -126,13 +126,17 @@ export class CompareView {
     });
     close.addEventListener('click', () => this.onClose?.());
     this.stopButton.addEventListener('click', () => this.onStop?.());
-    this.bar = el('div', { class: 'compare-bar', 'data-testid': 'compare-bar', hidden: true }, [
-      el('strong', { text: 'Compare' }),
-      modes,
-      ...sides,
-      this.stopButton,
-      close,
-    ]);
+    // A landmark of its own (a named section), between the toolbar and the drawing.
+    this.bar = el(
+      'section',
+      {
+        class: 'compare-bar',
+        'data-testid': 'compare-bar',
+        'aria-label': 'Compare',
+        hidden: true,
+      },
+      [el('strong', { text: 'Compare' }), modes, ...sides, this.stopButton, close],
+    );
     for (const side of [0, 1] as const) {
       const b = el('button', {
         type: 'button',
