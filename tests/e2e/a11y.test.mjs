@@ -173,7 +173,7 @@ test('the drawing takes the focus from the keyboard, and points are added, moved
   assert.equal(await canvas.getAttribute('aria-describedby'), 'drawing-description canvas-keys');
   assert.match(
     (await page.locator('#canvas-keys').textContent()) ?? '',
-    /Enter does what a click does/,
+    /Enter does what a click does with the current tool/,
   );
   assert.deepEqual(errors, []);
   await context.close();

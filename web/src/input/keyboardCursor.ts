@@ -226,6 +226,11 @@ export class KeyboardCursor {
   }
 }
 
+/** What the keys do on the drawing, in a sentence: the canvas's description and the
+ * help's. */
+export const cursorKeysText =
+  'From the keyboard: Tab to the drawing, and a cursor stands in for the pointer. The arrows move it (Shift for bigger steps) and Enter does what a click does with the current tool: Add adds a point, Erase deletes the point under the cursor, and Move picks it up, the arrows move it and Enter puts it down. With Pan the arrows pan the view. Each change is one undo step.';
+
 /** The cursor's keys, as the help lists them beside the shortcuts. */
 export const cursorHelp: readonly { keys: string; action: string }[] = [
   { keys: 'Tab', action: 'Focus the drawing: a keyboard cursor stands in for the pointer' },

@@ -7,7 +7,7 @@
 // what it does is said in a live region for screen readers.
 import type { AlgorithmInfo } from '../core/types';
 import type { CompareMode, Comparison } from '../editor/compare';
-import { KeyboardCursor } from '../input/keyboardCursor';
+import { cursorKeysText, KeyboardCursor } from '../input/keyboardCursor';
 import { ToolController, type ToolHost, type ToolId } from '../input/tools';
 import { Overlay, type StageMarks } from '../render/overlay';
 import { pickRenderer } from '../render/pickRenderer';
@@ -70,10 +70,6 @@ function emptyHint(): HTMLElement {
   ]);
 }
 
-/** What the keyboard does on the canvas, as its description says it. */
-const canvasKeys =
-  'With the keyboard: arrows move a cursor (Shift for bigger steps) and Enter does what a click does with the current tool: Add adds a point, Erase deletes the point under the cursor, Move picks it up and puts it down, the arrows moving it between. With Pan the arrows pan the view. Press ? for every shortcut.';
-
 const cursorKeys = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Enter']);
 
 export class DrawingView {
@@ -107,7 +103,7 @@ export class DrawingView {
   constructor(options: DrawingViewOptions) {
     const editor = options.editor;
     this.editor = editor;
-    const keys = el('p', { id: 'canvas-keys', class: 'visually-hidden', text: canvasKeys });
+    const keys = el('p', { id: 'canvas-keys', class: 'visually-hidden', text: cursorKeysText });
     const description = options.description ?? null;
     if (description) description.id ||= 'drawing-description';
     this.canvas = el('canvas', {

@@ -1,4 +1,5 @@
 // The `?` overlay listing every keyboard shortcut.
+import { cursorKeysText } from '../../input/keyboardCursor';
 import type { ShortcutHelp } from '../../input/keyboard';
 import { el } from '../dom';
 import { Modal } from '../modal';
@@ -35,9 +36,7 @@ export class HelpOverlay {
           el('p', {
             text: 'Click to add points, drag with the stroke tool to draw, drag a point with the move tool, and drag a lasso with the erase tool. Wheel or pinch zooms; space-drag, middle-drag or two fingers pan. Drop a point file anywhere to import it, or type points with Type in the toolbar.',
           }),
-          el('p', {
-            text: 'From the keyboard: Tab to the drawing, and a cursor stands in for the pointer. The arrows move it (Shift for bigger steps) and Enter does what a click does with the current tool; with Move, Enter picks up the point under the cursor, the arrows move it, and Enter puts it down. Each change is one undo step.',
-          }),
+          el('p', { text: cursorKeysText }),
           el('p', {
             text: 'Examples and benchmark cases come with ground truth: the score beside the stats says whether the curves match it exactly, their edge F1 and their Hausdorff distance (as a share of the bounding-box diagonal). Moving points keeps the truth; adding or removing points turns the score off until you undo.',
           }),
