@@ -1,4 +1,5 @@
 // The `?` overlay listing every keyboard shortcut.
+import { cursorKeysText } from '../../input/keyboardCursor';
 import type { ShortcutHelp } from '../../input/keyboard';
 import { el } from '../dom';
 import { Modal } from '../modal';
@@ -33,8 +34,9 @@ export class HelpOverlay {
         el('div', { class: 'sheet wide' }, [
           el('h2', { text: 'Keyboard shortcuts' }),
           el('p', {
-            text: 'Click to add points, drag with the stroke tool to draw, drag a point with the move tool, and drag a lasso with the erase tool. Wheel or pinch zooms; space-drag, middle-drag or two fingers pan. Drop a point file anywhere to import it.',
+            text: 'Click to add points, drag with the stroke tool to draw, drag a point with the move tool, and drag a lasso with the erase tool. Wheel or pinch zooms; space-drag, middle-drag or two fingers pan. Drop a point file anywhere to import it, or type points with Type in the toolbar.',
           }),
+          el('p', { text: cursorKeysText }),
           el('p', {
             text: 'Examples and benchmark cases come with ground truth: the score beside the stats says whether the curves match it exactly, their edge F1 and their Hausdorff distance (as a share of the bounding-box diagonal). Moving points keeps the truth; adding or removing points turns the score off until you undo.',
           }),
