@@ -1,10 +1,9 @@
 #include "result_formats.hpp"
 
-#include <algorithm>
 #include <iomanip>
-#include <limits>
 
 #include "io/json.hpp"
+#include "recurve/svg.hpp"
 
 namespace recurve::cli {
 
@@ -77,30 +76,6 @@ void writeJson(std::ostream& out, const Result& r) {
   out << "\n";
 }
 
-void writeSvg(std::ostream& out, const std::vector<Point>& pts, const Result& r) {
-  double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
-  for (const auto& p : pts) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  if (pts.empty()) minX = minY = 0, maxX = maxY = 1;
-  const double size = std::max({maxX - minX, maxY - minY, 1e-300});
-  const double scale = 1000 / size, pad = 20;
-  auto X = [&](double x) { return pad + (x - minX) * scale; };
-  auto Y = [&](double y) { return pad + (maxY - y) * scale; };  // y up, as in the data
-  out << std::setprecision(10) << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 "
-      << (maxX - minX) * scale + 2 * pad << " " << (maxY - minY) * scale + 2 * pad << "\">\n";
-  for (const auto& line : r.polylines) {
-    out << "<" << (line.closed ? "polygon" : "polyline") << " fill=\"none\" stroke=\""
-        << (line.closed ? "#1565c0" : "#c62828") << "\" stroke-width=\"2\" points=\"";
-    for (auto i : line.indices) out << X(pts[i].x) << "," << Y(pts[i].y) << " ";
-    out << "\"/>\n";
-  }
-  for (const auto& p : pts)
-    out << "<circle cx=\"" << X(p.x) << "\" cy=\"" << Y(p.y) << "\" r=\"2.5\"/>\n";
-  out << "</svg>\n";
-}
-
 }  // namespace
 
 bool isResultFormat(const std::string& format) {
@@ -108,7 +83,7 @@ bool isResultFormat(const std::string& format) {
 }
 
 void writeResult(std::ostream& out, const std::string& format, const std::vector<Point>& points,
-                 const Result& result) {
+                 const Result& result, const SvgLegend& legend) {
   if (format == "edges") {
     for (const auto& [a, b] : result.edges) out << a << " " << b << "\n";
   } else if (format == "polylines") {
@@ -120,7 +95,7 @@ void writeResult(std::ostream& out, const std::string& format, const std::vector
   } else if (format == "json") {
     writeJson(out, result);
   } else {
-    writeSvg(out, points, result);
+    out << curvesSvg(points, result.polylines, &legend);
   }
 }
 

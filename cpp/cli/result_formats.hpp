@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "recurve/svg.hpp"
 #include "recurve/types.hpp"
 
 namespace recurve::cli {
@@ -12,8 +13,9 @@ namespace recurve::cli {
 // True for the names --format takes.
 bool isResultFormat(const std::string& format);
 
-// `result` of `points` in `format`, one of the above.
+// `result` of `points` in `format`, one of the above; svg carries `legend` (the library's
+// one SVG writer, svg.hpp).
 void writeResult(std::ostream& out, const std::string& format, const std::vector<Point>& points,
-                 const Result& result);
+                 const Result& result, const SvgLegend& legend);
 
 }  // namespace recurve::cli

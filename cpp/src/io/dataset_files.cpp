@@ -22,21 +22,12 @@
 #include <boost/property_tree/ptree.hpp>
 
 #include "io/json.hpp"
+#include "io/shortest_decimal.hpp"
 #include "recurve/dataset.hpp"
 #include "recurve/point_io.hpp"
 
 namespace recurve {
 namespace {
-
-// Shortest decimal text that reads back as the same double.
-std::string formatDouble(double v) {
-  char buffer[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-    if (std::strtod(buffer, nullptr) == v) break;
-  }
-  return buffer;
-}
 
 std::string reason(int error) { return error ? std::strerror(error) : "input/output error"; }
 
@@ -200,7 +191,7 @@ void writeDatasetIndex(std::ostream& out, const std::vector<DatasetCase>& cases,
         .field("class", c.featureClass)
         .field("shape", c.shape)
         .field("sampling", c.sampling);
-    entry.key("noise") << formatDouble(c.noise);
+    entry.key("noise") << shortestDecimal(c.noise);
     entry.field("points", c.points.size()).field("edges", c.truth.size());
     entry.key("outliers") << "[";
     for (std::size_t k = 0; k < c.outliers.size(); ++k) out << (k ? ", " : "") << c.outliers[k];
@@ -216,7 +207,7 @@ std::vector<DatasetIndexEntry> parseDatasetIndex(std::istream& in) {
 }
 
 void writeDatasetPoints(std::ostream& out, const std::vector<Point>& points) {
-  for (const Point& p : points) out << formatDouble(p.x) << " " << formatDouble(p.y) << "\n";
+  for (const Point& p : points) out << shortestDecimal(p.x) << " " << shortestDecimal(p.y) << "\n";
 }
 
 void writeDatasetEdges(std::ostream& out, const std::vector<Edge>& edges) {

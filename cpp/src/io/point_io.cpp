@@ -506,6 +506,12 @@ ParsedPoints parsePoints(std::istream& in) {
       reader.unlimitLines();
       continue;
     }
+    // Markup (an SVG, an HTML page) is named as such rather than misread as numbers.
+    if (out.points.empty() && text[text.find_first_not_of(" \t")] == '<')
+      throw ParseError(
+          "this is SVG or other XML/HTML markup, not a point list: the command line reads `x "
+          "y` lines or JSON (the app imports SVG)",
+          lineNo);
     reader.allowJsonStart(false);
     readPointLine(out, text, lineNo);
   }
