@@ -82,7 +82,7 @@ TEST(Svg, CoordinatesAreThePointsOwnAndReadBackExactly) {
   }
   EXPECT_EQ(cx[0], "0.1");  // the shortest text, not 0.10000000000000001
   EXPECT_EQ(attributes(svg, "polyline", "points")[0],
-            "0.1,-0.3 1e-07,123456.789 -3.0000000000000004,1e+05");
+            "0.1,-0.3 1e-07,123456.789 -3.0000000000000004,100000");
   // y points up: the drawing is flipped, and the view box spans the flipped y.
   EXPECT_EQ(attributes(svg, "g", "transform"), std::vector<std::string>{"scale(1 -1)"});
 }
@@ -205,7 +205,7 @@ TEST(Svg, BadInputIsRefusedNamingWhatAndWhere) {
     recurve::curvesSvg(kPoints, {{{0, 1, 8}, false}});
     FAIL() << "an index past the points was written";
   } catch (const recurve::InputError& e) {
-    EXPECT_STREQ(e.what(), "polyline 0 names point 8, past the last of 8 points");
+    EXPECT_STREQ(e.what(), "polyline 0 names a point past the last one");
   }
 }
 

@@ -6,8 +6,11 @@
 
 namespace recurve {
 
-// Appends `value` (finite) as printf's %g with the fewest significant digits, 1 to 17,
-// that strtod reads back exactly.
+// The fewest significant digits, 1 to 17, with which printf's %g of `value` (finite) reads
+// back exactly through strtod.
+int shortestPrecision(double value);
+
+// Appends `value` as %g with shortestPrecision digits.
 void appendShortestDecimal(std::string& out, double value);
 std::string shortestDecimal(double value);
 
