@@ -23,7 +23,6 @@ import {
   type PathContext,
 } from '../../web/src/render/draw';
 import { PartialFrames } from '../../web/src/render/partialFrame';
-import { SvgShapes } from '../../web/src/render/svgExport';
 
 type Call = [string, ...number[]];
 
@@ -353,34 +352,6 @@ describe('dotPlotter', () => {
     const pixels = image();
     dotPlotter(pixels, { x0: 0, y0: 0, x1: 4, y1: 3 }, 4, 3, 7, [3, 0], identity, 1)(0);
     expect(rows(pixels)).toEqual(['0000', '0000', '0000']);
-  });
-});
-
-describe('SvgShapes', () => {
-  it('writes closed subpaths as polygons, open ones as polylines, circles and rects', () => {
-    const svg = new SvgShapes();
-    svg.moveTo(1, 2);
-    svg.lineTo(3.456, 4);
-    svg.closePath();
-    svg.moveTo(0, 0);
-    svg.lineTo(1, 1);
-    svg.moveTo(7, 8);
-    svg.arc(5, 8, 2, 0, 2 * Math.PI);
-    svg.rect(1, 2, 3, 4);
-    expect(svg.take('stroke="#00f"')).toEqual([
-      '<polygon stroke="#00f" points="1.00,2.00 3.46,4.00"/>',
-      '<polyline stroke="#00f" points="0.00,0.00 1.00,1.00"/>',
-      '<circle stroke="#00f" cx="5.00" cy="8.00" r="2"/>',
-      '<rect stroke="#00f" x="1.00" y="2.00" width="3.00" height="4.00"/>',
-    ]);
-    expect(svg.take()).toEqual([]);
-  });
-
-  it('writes a lone point as a polyline of one point, and refuses part of a circle', () => {
-    const svg = new SvgShapes();
-    svg.moveTo(1, 1);
-    expect(svg.take()).toEqual(['<polyline points="1.00,1.00"/>']);
-    expect(() => svg.arc(0, 0, 1, 0, Math.PI)).toThrow(/full circles/);
   });
 });
 

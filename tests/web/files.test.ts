@@ -1,5 +1,4 @@
 import { describe, expect, it } from 'vitest';
-import { exportSVG } from '../../web/src/render/svgExport';
 import {
   checkFileSize,
   decodeText,
@@ -93,8 +92,12 @@ describe('point file import', () => {
   });
 
   it('keeps markup in an error as plain text content', () => {
+    expect(errorOf('x.xy', '1 <b>bold</b>\n').message).toBe(
+      'x.xy:1: y “<b>bold</b>” is not a number',
+    );
+    // Markup where the numbers should start is named as markup (svgPoints.ts).
     expect(errorOf('x.xy', '<b>bold</b> 2\n').message).toBe(
-      'x.xy:1: x “<b>bold</b>” is not a number',
+      'x.xy:1: this is <b> markup, not SVG (an SVG file starts with <svg>) nor a point list',
     );
   });
 });
@@ -127,13 +130,6 @@ describe('export', () => {
       ],
     });
     expect(doc.points).toHaveLength(3);
-  });
-
-  it('writes SVG with one polygon per closed curve and a circle per point', () => {
-    const svg = exportSVG(xy, result, { closed: '#00f', open: '#f80', point: '#000' });
-    expect(svg.startsWith('<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
-    expect(svg.match(/<polygon /g)).toHaveLength(1);
-    expect(svg.match(/<circle /g)).toHaveLength(3);
   });
 });
 
@@ -294,7 +290,6 @@ describe('export: the exact files written', () => {
     stats: { points: 4, duplicatesMerged: 0, edges: 4, curves: 2, milliseconds: 0.5 },
     warnings: [],
   };
-  const colours = { closed: '#00f', open: '#f80', point: '#000' };
 
   it('writes .xy with its header line', () => {
     expect(exportXY(xy)).toBe('# x y (Recurve)\n0 0\n2 0\n1 1\n5 0.5\n');
@@ -350,39 +345,6 @@ describe('export: the exact files written', () => {
     expect(none.edges).toEqual([]);
     expect(none.polylines).toEqual([]);
     expect(none.stats).toBeNull();
-  });
-
-  it('writes SVG scaled to 1000 units on the longer side, y up, with a 20 unit margin', () => {
-    // x spans 5 and y 1: 200 units per unit.
-    expect(exportSVG(xy, result, colours)).toBe(
-      [
-        '<svg xmlns="http://www.w3.org/2000/svg" width="1040" height="240" viewBox="0 0 1040.00 240.00">',
-        '<g fill="none" stroke-width="2" stroke-linejoin="round" stroke-linecap="round">',
-        '<polygon stroke="#00f" points="20.00,220.00 420.00,220.00 220.00,20.00"/>',
-        '<polyline stroke="#f80" points="220.00,20.00 1020.00,120.00"/>',
-        '</g>',
-        '<g fill="#000">',
-        '<circle cx="20.00" cy="220.00" r="2"/>',
-        '<circle cx="420.00" cy="220.00" r="2"/>',
-        '<circle cx="220.00" cy="20.00" r="2"/>',
-        '<circle cx="1020.00" cy="120.00" r="2"/>',
-        '</g>',
-        '</svg>',
-        '',
-      ].join('\n'),
-    );
-  });
-
-  it('writes SVG of one point, or none, at the unit scale', () => {
-    expect(exportSVG(Float64Array.of(3, 4), null, colours)).toContain(
-      'width="40" height="40" viewBox="0 0 40.00 40.00"',
-    );
-    expect(exportSVG(Float64Array.of(3, 4), null, colours)).toContain(
-      '<circle cx="20.00" cy="20.00" r="2"/>',
-    );
-    expect(exportSVG(new Float64Array(0), null, colours)).toContain(
-      'width="1040" height="1040" viewBox="0 0 1040.00 1040.00"',
-    );
   });
 });
 

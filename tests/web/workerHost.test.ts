@@ -5,6 +5,7 @@
 // sessions and all, for the next request.
 import { describe, expect, it } from 'vitest';
 import { Engine } from '../../web/src/core/engine';
+import { packPolylines } from '../../web/src/core/pack';
 import type { WorkerReply, WorkerRequest } from '../../web/src/core/protocol';
 import type { ReconstructOptions } from '../../web/src/core/types';
 import { serveWorker, type WarmUp } from '../../web/src/core/workerHost';
@@ -73,6 +74,22 @@ describe('the worker host', () => {
     h.serve({ kind: 'evaluate', id: 2, xy: square(), edges: Uint32Array.of(0, 1), truth });
     const evaluation = (await h.until('evaluation', 2)).reply;
     expect(evaluation.kind === 'evaluation' && evaluation.score.recall).toBe(0.25);
+  });
+
+  it('writes SVG with the core, and answers a bad polyline with the core’s error', async () => {
+    const h = host(async () => new Engine(await loadNodeModule()));
+    const polylines = packPolylines([{ indices: Uint32Array.of(0, 1, 2, 3), closed: true }]);
+    const legend = { algorithm: 'cncur', params: {}, score: null, visible: true };
+    h.serve({ kind: 'svg', id: 1, xy: square(), polylines, legend });
+    const svg = (await h.until('svg', 1)).reply;
+    if (svg.kind !== 'svg') throw new Error('expected the svg');
+    expect(svg.svg).toContain('<polygon stroke="#2563eb" points="0,0 1,0 1,1 0,1"/>');
+    expect(svg.svg).toContain('>Parameters: delta off</text>');
+    const past = packPolylines([{ indices: Uint32Array.of(0, 4), closed: false }]);
+    h.serve({ kind: 'svg', id: 2, xy: square(), polylines: past, legend: null });
+    expect((await h.until('error', 2)).reply).toMatchObject({
+      message: 'polyline 0 names a point past the last one',
+    });
   });
 
   it('answers a core error and keeps the module', async () => {

@@ -103,7 +103,7 @@ export class App implements CommandHost {
       embed === 'view' ? this.shortcutList : [...this.shortcutList, paste],
     );
     this.sharing = sharingFor(editor, client, showMessage);
-    this.files = fileActionsFor(editor, this.view.canvas, showMessage);
+    this.files = fileActionsFor(editor, client, this.view.canvas, showMessage);
     this.results = new ResultsTableToggle(this.resultsPanel, client, editor, (open) =>
       this.view.panelShown(open),
     );

@@ -10,13 +10,15 @@ import {
   type WorkerLike,
 } from './connection';
 import { RecurveError } from './errors';
-import { unpackReconstruction } from './pack';
+import { packPolylines, unpackReconstruction } from './pack';
 import type {
   AlgorithmInfo,
   DatasetCase,
+  Polyline,
   Reconstruction,
   ReconstructOptions,
   Score,
+  SvgLegend,
 } from './types';
 
 export type { WorkerLike } from './connection';
@@ -222,6 +224,21 @@ export class RecurveClient implements ReconstructionClient {
     this.waiting.delete(channel);
     if (this.running?.channel === channel) this.restart();
     this.pump();
+  }
+
+  /** The curves over the points as SVG, by the core's one writer. Not superseded by
+   * reconstructions; if the worker is restarted meanwhile, the request is sent again. */
+  async curvesSvg(
+    xy: Float64Array,
+    polylines: readonly Polyline[],
+    legend: SvgLegend | null,
+  ): Promise<string> {
+    // Copied by the structured clone, not transferred: a resent request posts them again.
+    const reply = await this.connection.call(
+      { kind: 'svg', xy, polylines: packPolylines(polylines), legend },
+      { resend: true },
+    );
+    return reply.svg;
   }
 
   /** The core's benchmark cases for a seed. Not superseded by reconstructions; if the

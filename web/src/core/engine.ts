@@ -2,7 +2,7 @@
 // boundary goes through here; the UI never calls the module directly.
 import { checkCoordinates, checkOptions, checkPairs } from './checks';
 import { RecurveError, throwIfError } from './errors';
-import { unpackReconstruction } from './pack';
+import { unpackReconstruction, type FlatPolylines } from './pack';
 import { Session } from './session';
 import type {
   AlgorithmInfo,
@@ -11,6 +11,7 @@ import type {
   ReconstructOptions,
   RecurveModule,
   Score,
+  SvgLegend,
 } from './types';
 
 export class Engine {
@@ -60,6 +61,17 @@ export class Engine {
     const points = checkCoordinates(xy);
     const checked = [checkPairs(edges, 'edges'), checkPairs(truth, 'truth')] as const;
     return { ...throwIfError(this.module.evaluate(points, ...checked)) };
+  }
+
+  /** The curves over the points as SVG in the points' own coordinates, by the core's one
+   * SVG writer (the CLI's --format svg). Throws RecurveError for a non-finite point or a
+   * polyline index past the points. */
+  curvesSvg(xy: Float64Array, polylines: FlatPolylines, legend: SvgLegend | null): string {
+    const points = checkCoordinates(xy);
+    const { polylineOffsets, polylineIndices, polylineClosed } = polylines;
+    return throwIfError(
+      this.module.curvesSvg(points, polylineOffsets, polylineIndices, polylineClosed, legend),
+    );
   }
 
   /** The core's ground-truth benchmark cases for a seed (the same bit for bit as

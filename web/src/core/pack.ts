@@ -4,33 +4,48 @@
 // uses on the module's results.
 import type { FlatReconstruction, Polyline, Reconstruction } from './types';
 
+/** Polylines in the flat form: offsets[k] to offsets[k + 1] are the indices of line k. */
+export type FlatPolylines = Pick<
+  FlatReconstruction,
+  'polylineOffsets' | 'polylineIndices' | 'polylineClosed'
+>;
+
+/** The polylines' flat form, in new arrays. */
+export function packPolylines(polylines: readonly Polyline[]): FlatPolylines {
+  const offsets = new Uint32Array(polylines.length + 1);
+  let total = 0;
+  for (let k = 0; k < polylines.length; ++k) {
+    total += polylines[k].indices.length;
+    offsets[k + 1] = total;
+  }
+  const indices = new Uint32Array(total);
+  const closed = new Uint8Array(polylines.length);
+  polylines.forEach((line, k) => {
+    indices.set(line.indices, offsets[k]);
+    closed[k] = line.closed ? 1 : 0;
+  });
+  return { polylineOffsets: offsets, polylineIndices: indices, polylineClosed: closed };
+}
+
 /** The flat form of `r`, sharing its typed arrays, and the buffers to transfer with it
  * (each once). */
 export function packReconstruction(r: Reconstruction): {
   packed: FlatReconstruction;
   transfer: ArrayBuffer[];
 } {
-  const offsets = new Uint32Array(r.polylines.length + 1);
-  let total = 0;
-  for (let k = 0; k < r.polylines.length; ++k) {
-    total += r.polylines[k].indices.length;
-    offsets[k + 1] = total;
-  }
-  const indices = new Uint32Array(total);
-  const closed = new Uint8Array(r.polylines.length);
-  r.polylines.forEach((line, k) => {
-    indices.set(line.indices, offsets[k]);
-    closed[k] = line.closed ? 1 : 0;
-  });
+  const lines = packPolylines(r.polylines);
   const packed: FlatReconstruction = {
     edges: r.edges,
-    polylineOffsets: offsets,
-    polylineIndices: indices,
-    polylineClosed: closed,
+    ...lines,
     stats: r.stats,
     warnings: r.warnings,
   };
-  const transfer = [r.edges.buffer, offsets.buffer, indices.buffer, closed.buffer];
+  const transfer = [
+    r.edges.buffer,
+    lines.polylineOffsets.buffer,
+    lines.polylineIndices.buffer,
+    lines.polylineClosed.buffer,
+  ];
   if (r.graphEdges) {
     packed.graphEdges = r.graphEdges;
     transfer.push(r.graphEdges.buffer);

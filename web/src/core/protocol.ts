@@ -9,7 +9,9 @@ import type {
   FlatReconstruction,
   ReconstructOptions,
   Score,
+  SvgLegend,
 } from './types';
+import type { FlatPolylines } from './pack';
 
 /** Answered with 'result' (then 'score' when `truth` is given) or 'error'. */
 export interface ReconstructRequest {
@@ -30,6 +32,15 @@ export interface EvaluateRequest {
   xy: Float64Array;
   edges: Uint32Array;
   truth: Uint32Array;
+}
+
+/** The curves over the points as SVG (the core's writer); answered with 'svg' or 'error'. */
+export interface SvgRequest {
+  kind: 'svg';
+  id: number;
+  xy: Float64Array;
+  polylines: FlatPolylines;
+  legend: SvgLegend | null;
 }
 
 /** The core's benchmark dataset for a seed; answered with 'dataset' or 'error'. */
@@ -102,7 +113,12 @@ export interface WarmUpRequest {
 }
 
 export type WorkerRequest =
-  ReconstructRequest | EvaluateRequest | DatasetRequest | SessionRequest | WarmUpRequest;
+  | ReconstructRequest
+  | EvaluateRequest
+  | SvgRequest
+  | DatasetRequest
+  | SessionRequest
+  | WarmUpRequest;
 
 /** The requests that are answered, by the id they carry. */
 export type AnsweredRequest = Exclude<WorkerRequest, WarmUpRequest>;
@@ -118,6 +134,7 @@ export type WorkerReply =
   /** After the result of a request with truth: its score, or why it has none. */
   | { kind: 'score'; id: number; score: Score | null; message: string | null }
   | { kind: 'evaluation'; id: number; score: Score }
+  | { kind: 'svg'; id: number; svg: string }
   | { kind: 'dataset'; id: number; cases: DatasetCase[] }
   | SessionReply
   | { kind: 'error'; id: number; message: string; index: number | null };
@@ -126,6 +143,7 @@ export type WorkerReply =
 export interface AnswerOf {
   reconstruct: Extract<WorkerReply, { kind: 'result' }>;
   evaluate: Extract<WorkerReply, { kind: 'evaluation' }>;
+  svg: Extract<WorkerReply, { kind: 'svg' }>;
   dataset: Extract<WorkerReply, { kind: 'dataset' }>;
   session: SessionReply;
 }

@@ -77,6 +77,16 @@ export interface ReconstructOptions {
   stages?: boolean;
 }
 
+/** What made the curves, for an SVG export's legend (the core's svg.hpp). */
+export interface SvgLegend {
+  algorithm: string;
+  params: Record<string, number>;
+  /** Against the ground truth on show, or null. */
+  score: Score | null;
+  /** Drawn below the curves; otherwise it is only the file's description. */
+  visible: boolean;
+}
+
 /** How a reconstruction compares with ground-truth edges (the core's metrics.hpp). */
 export interface Score {
   /** The edge set equals the truth's. */
@@ -216,6 +226,14 @@ export interface RecurveModule extends SessionModule {
   generateDataset(seed: number): DatasetCase[] | RawError;
   /** The dataset's feature classes in display order. */
   datasetClasses(): string[];
+  /** The curves (polylines packed as a result packs them) over the points as SVG. */
+  curvesSvg(
+    xy: Float64Array,
+    polylineOffsets: Uint32Array,
+    polylineIndices: Uint32Array,
+    polylineClosed: Uint8Array,
+    legend: SvgLegend | null,
+  ): string | RawError;
   // The two below come from the Emscripten runtime, not from the bindings, and depend on
   // its version and link flags.
   /** Emscripten's view of the whole wasm memory (its buffer is the heap). */

@@ -66,6 +66,15 @@ export function serveWorker(
           },
           [],
         );
+      case 'svg':
+        return send(
+          {
+            kind: 'svg',
+            id: request.id,
+            svg: current.curvesSvg(request.xy, request.polylines, request.legend),
+          },
+          [],
+        );
       case 'dataset':
         return dataset(current, request, send);
       case 'session': {

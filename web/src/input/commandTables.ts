@@ -12,6 +12,7 @@ export type Action =
   | 'import'
   | 'export-xy'
   | 'export-svg'
+  | 'export-svg-legend'
   | 'export-json'
   | 'export-png'
   | 'export-case-json'

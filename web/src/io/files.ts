@@ -1,21 +1,15 @@
 // Point files in and out. Import: .xy/.txt (x y per line, under an optional header line
 // such as "x y"), .csv with or without a header, .p2d (optional count line, then x y),
-// and the `N 2 0 0` header format with `index x y` lines. Export: .xy (curves as JSON:
-// curveFiles.ts, SVG: render/svgExport.ts). Every import error names the file and line.
+// the `N 2 0 0` header format with `index x y` lines, and SVG (svgPoints.ts), recognised
+// by its extension or by markup where numbers should be, and the app's PNG export by the
+// points it carries (pngPoints.ts). Export: .xy (curves as JSON: curveFiles.ts; SVG: the
+// core's writer). Every import error names the file and line.
 import { coordinateLimit, pointLimit } from '../core/limits';
+import { FileFormatError } from './fileFormatError';
+import { isPng, pointsText } from './pngPoints';
+import { readSvgPoints } from './svgPoints';
 
-export class FileFormatError extends Error {
-  readonly file: string;
-  /** 1-based line, or null for whole-file problems. */
-  readonly line: number | null;
-
-  constructor(file: string, line: number | null, message: string) {
-    super(line === null ? `${file}: ${message}` : `${file}:${line}: ${message}`);
-    this.name = 'FileFormatError';
-    this.file = file;
-    this.line = line;
-  }
-}
+export { FileFormatError };
 
 /** Files above this size are refused before they are read. */
 export const maxFileBytes = 32 * 1024 * 1024;
@@ -46,18 +40,26 @@ export function decodeText(bytes: Uint8Array): string {
   return new TextDecoder(label).decode(bytes);
 }
 
+/** Parses a point file's bytes: the points a PNG export carries, else its text. */
+export function parsePointBytes(file: string, bytes: Uint8Array): ParsedFile {
+  if (!isPng(bytes)) return parsePointFile(file, decodeText(bytes));
+  return { ...parsePointFile(file, pointsText(file, bytes)), note: 'the points the PNG carries' };
+}
+
 /** A picked or dropped file's text (see decodeText). */
 export async function readFileText(file: Blob): Promise<string> {
   return decodeText(new Uint8Array(await file.arrayBuffer()));
 }
 
-export const importExtensions = ['.xy', '.txt', '.csv', '.p2d', '.node', '.pts'];
+export const importExtensions = ['.xy', '.txt', '.csv', '.p2d', '.node', '.pts', '.svg', '.png'];
 
-export type PointFormat = 'xy' | 'csv' | 'p2d' | 'indexed';
+export type PointFormat = 'xy' | 'csv' | 'p2d' | 'indexed' | 'svg';
 
 export interface ParsedFile {
   xy: Float64Array;
   format: PointFormat;
+  /** Where the points came from, when the format leaves a choice (SVG, PNG). */
+  note?: string;
 }
 
 const decimal = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/;
@@ -313,6 +315,13 @@ export function parsePointFile(file: string, text: string): ParsedFile {
     }
   }
   if (firstLine === null) throw new FileFormatError(file, null, 'the file holds no points');
+  if (ext === '.svg' || firstLine.trimStart().startsWith('<')) {
+    const out = new Builder();
+    const note = readSvgPoints(file, text.replace(/^\uFEFF/, ''), (line, x, y) =>
+      out.push(file, line, x, y),
+    );
+    return { xy: out.result(), format: 'svg', note };
+  }
   const head = tokens(firstLine);
   const lines = new Lines(text);
   if (head.length === 4 && head[1] === '2' && head.every((t) => /^\d+$/.test(t))) {

@@ -1,15 +1,15 @@
 // The one 2D drawing module: how every layer is drawn, as paths traced on a PathContext
-// (the part of a 2D canvas context that builds paths; svgExport.ts writes one as SVG).
-// Full frames, partial frames (the same calls under a clip), compare mode's layer, the
-// pointer overlay and the SVG export all draw through it, so a layer looks the same
-// wherever it appears. Tracing is separate from styling: trace* functions add geometry
+// (the part of a 2D canvas context that builds paths). Full frames, partial frames (the
+// same calls under a clip), compare mode's layer and the pointer overlay all draw
+// through it, so a layer looks the same wherever it appears. (SVG files are written by
+// the core, src/io/svg.cpp, which the CLI shares.) Tracing is separate from styling: trace* functions add geometry
 // to a path, strokePath and fillPath give it a style on a canvas.
 import type { Reconstruction } from '../core/types';
 import { polylineColours, resultColour, type Palette } from '../model/colours';
 import type { Scene } from '../model/scene';
 import type { Viewport } from '../model/viewport';
 
-/** What drawing needs of a path: CanvasRenderingContext2D has it, SvgShapes writes it. */
+/** What drawing needs of a path: CanvasRenderingContext2D has it. */
 export interface PathContext {
   moveTo(x: number, y: number): void;
   lineTo(x: number, y: number): void;

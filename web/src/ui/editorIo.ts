@@ -1,13 +1,13 @@
 // The share link and the file actions, fed from the editor: what ui/sharing.ts and
 // ui/fileActions.ts ask of their hosts, answered from the editor's state.
-import type { ReconstructionClient } from '../core/client';
+import type { ReconstructionClient, RecurveClient } from '../core/client';
 import type { Editor } from '../editor/editor';
 import { FileActions } from './fileActions';
 import { Sharing } from './sharing';
 
 /** What links and files read and replace in the editor. */
 export interface IoEditor extends Pick<Editor, 'drawing' | 'snapshotState'> {
-  readonly scoring: Pick<Editor['scoring'], 'applicableTruth' | 'example'>;
+  readonly scoring: Pick<Editor['scoring'], 'applicableTruth' | 'example' | 'score'>;
   readonly shown: Pick<Editor['shown'], 'fresh' | 'current'>;
   readonly choice: Pick<Editor['choice'], 'options'>;
   readonly compare: Pick<Editor['compare'], 'comparison'>;
@@ -35,9 +35,11 @@ export function sharingFor(
   });
 }
 
-/** Import (picker and drop) and the exports; `canvas` is what a PNG export captures. */
+/** Import (picker and drop) and the exports; `canvas` is what a PNG export captures,
+ * `writer` writes SVG. */
 export function fileActionsFor(
   editor: IoEditor,
+  writer: Pick<RecurveClient, 'curvesSvg'>,
   canvas: HTMLCanvasElement,
   showMessage: ShowMessage,
 ): FileActions {
@@ -45,6 +47,9 @@ export function fileActionsFor(
     points: () => editor.drawing.points.view(),
     freshResult: () => editor.shown.fresh(),
     options: () => editor.choice.options(),
+    // The score on show is the fresh result's whenever there is a fresh result.
+    score: () => (editor.shown.fresh() ? editor.scoring.score : null),
+    curvesSvg: (xy, polylines, legend) => writer.curvesSvg(xy, polylines, legend),
     canvas,
     importPoints: (xy, label) => editor.loader.importPoints(xy, label),
     truth: () => editor.scoring.applicableTruth,

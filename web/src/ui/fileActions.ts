@@ -1,15 +1,16 @@
 // File import (picker and drag-and-drop) and export (.xy, SVG, JSON, PNG). A failed
 // import reports file and line and leaves the drawing as it was.
-import type { Reconstruction } from '../core/types';
+import type { Polyline, Reconstruction, Score, SvgLegend } from '../core/types';
 import { download, el } from './dom';
 import {
   checkFileSize,
   exportXY,
   FileFormatError,
   importExtensions,
-  parsePointFile,
+  parsePointBytes,
   readFileText,
 } from '../io/files';
+import { pngPointLimit, withPoints } from '../io/pngPoints';
 import {
   exportCaseJSON,
   exportTruthEdges,
@@ -21,8 +22,6 @@ import {
 } from '../io/caseFiles';
 import { exportCurvesJSON, parseCurvesPair, parseJSONDrawing } from '../io/curveFiles';
 import { plural } from '../model/format';
-import { exportSVG } from '../render/svgExport';
-import { currentPalette } from '../render/theme';
 
 /** What the file actions read and change. */
 export interface FileHost {
@@ -31,6 +30,10 @@ export interface FileHost {
   /** The reconstruction of the points as they are, or null. */
   freshResult(): Reconstruction | null;
   options(): { algorithm: string; params: Record<string, number> };
+  /** The score of the fresh result against the truth on show, or null. */
+  score(): Score | null;
+  /** The curves over the points as SVG, written by the core (the CLI's writer). */
+  curvesSvg(xy: Float64Array, polylines: readonly Polyline[], legend: SvgLegend): Promise<string>;
   /** The canvas a PNG export captures. */
   readonly canvas: HTMLCanvasElement;
   /** Replaces the points with imported ones (one undo step). */
@@ -95,7 +98,6 @@ export class FileActions {
     const host = this.host;
     const xy = host.points();
     const fresh = host.freshResult();
-    const palette = currentPalette();
     if (action.startsWith('export-') && xy.length === 0) {
       // A download of nothing would look like a success.
       host.showMessage(
@@ -112,21 +114,8 @@ export class FileActions {
         download('recurve-points.xy', new Blob([exportXY(xy)], { type: 'text/plain' }));
         break;
       case 'export-svg':
-        download(
-          'recurve-curves.svg',
-          new Blob(
-            [
-              exportSVG(xy, fresh, {
-                closed: palette.closed[0],
-                open: palette.open[0],
-                point: palette.point,
-              }),
-            ],
-            {
-              type: 'image/svg+xml',
-            },
-          ),
-        );
+      case 'export-svg-legend':
+        void this.exportSvg(action === 'export-svg-legend');
         break;
       case 'export-json':
         download(
@@ -136,14 +125,55 @@ export class FileActions {
           }),
         );
         break;
-      case 'export-png':
-        host.canvas.toBlob((blob) => blob && download('recurve.png', blob), 'image/png');
+      case 'export-png': {
+        const points = xy.slice();
+        host.canvas.toBlob((blob) => blob && void this.exportPng(blob, points), 'image/png');
         break;
+      }
       case 'export-case-json':
       case 'export-case-xy':
         this.exportCase(action === 'export-case-json' ? 'json' : 'pair');
         break;
     }
+  }
+
+  /** The curves in the points' own coordinates, with the algorithm, its parameters and
+   * any score in the file's description, and drawn below the curves when `legend`. */
+  private async exportSvg(legend: boolean): Promise<void> {
+    const host = this.host;
+    const fresh = host.freshResult();
+    if (!fresh) {
+      host.showMessage('The curves are not ready yet: export again once they are drawn.', 'error');
+      return;
+    }
+    const { algorithm, params } = host.options();
+    const name = legend ? 'recurve-curves-legend.svg' : 'recurve-curves.svg';
+    try {
+      const svg = await host.curvesSvg(host.points().slice(), fresh.polylines, {
+        algorithm,
+        params,
+        score: host.score(),
+        visible: legend,
+      });
+      download(name, new Blob([svg], { type: 'image/svg+xml' }));
+    } catch (error) {
+      host.showMessage(`${name} was not written: ${(error as Error).message}`, 'error');
+    }
+  }
+
+  /** The canvas as PNG, carrying the points (up to pngPointLimit) so that it reads back. */
+  private async exportPng(picture: Blob, xy: Float64Array): Promise<void> {
+    const count = xy.length / 2;
+    if (count > pngPointLimit) {
+      download('recurve.png', picture);
+      this.host.showMessage(
+        `Downloaded recurve.png, the picture only: a PNG carries up to ${pngPointLimit.toLocaleString('en-US')} points, and ${count.toLocaleString('en-US')} are drawn. Export Points (.xy) to keep them.`,
+        'note',
+      );
+      return;
+    }
+    const png = withPoints(new Uint8Array(await picture.arrayBuffer()), exportXY(xy));
+    download('recurve.png', new Blob([png], { type: 'image/png' }));
   }
 
   /** The drawing with its ground truth, or, for a drawing without one, the curves on
@@ -244,11 +274,12 @@ export class FileActions {
     const skipped = ignored.length > 0 ? `; ignored ${names} (one file at a time)` : '';
     try {
       checkFileSize(file.name, file.size);
-      const parsed = parsePointFile(file.name, await readFileText(file));
+      const parsed = parsePointBytes(file.name, new Uint8Array(await file.arrayBuffer()));
       host.importPoints(parsed.xy, `import ${file.name}`);
       const imported = dropped ? `${dropped}imported` : 'Imported';
+      const note = parsed.note ? ` (${parsed.note})` : '';
       host.showMessage(
-        `${imported} ${plural(parsed.xy.length / 2, 'point')} from ${file.name}${skipped}.`,
+        `${imported} ${plural(parsed.xy.length / 2, 'point')} from ${file.name}${note}${skipped}.`,
         'note',
       );
     } catch (error) {

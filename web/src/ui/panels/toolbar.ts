@@ -102,7 +102,16 @@ export class Toolbar {
     }
     const exportList = el('div', { class: 'menu-body' }, [
       action('export-xy', 'Points (.xy)', 'Download the points as text'),
-      action('export-svg', 'Curves (SVG)', 'Download the curves as SVG'),
+      action(
+        'export-svg',
+        'Curves (SVG)',
+        'Download the curves as SVG, in the points’ coordinates',
+      ),
+      action(
+        'export-svg-legend',
+        'Curves with legend (SVG)',
+        'Download the curves as SVG with the algorithm, its parameters and the score below them',
+      ),
       action('export-json', 'Curves (JSON)', 'Download the polylines with indices and coordinates'),
       action('export-png', 'Picture (PNG)', 'Download the canvas as PNG'),
       action(
