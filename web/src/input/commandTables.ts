@@ -13,6 +13,7 @@ export type Action =
   | 'type-points'
   | 'export-xy'
   | 'export-svg'
+  | 'export-svg-legend'
   | 'export-json'
   | 'export-png'
   | 'export-case-json'
