@@ -38,7 +38,7 @@ test('the Voronoi layer draws the diagram of the points, and a link shows it', a
   const link = page.url();
 
   // The key turns it off.
-  await page.keyboard.press('v');
+  await page.keyboard.press('y');
   await waitForPixels(page, teal, (b) => b.count === 0, 'overlay');
 
   const receiver = await openReadyPage(app.browser, link);

@@ -7,7 +7,8 @@ import { Editor, type EditorHost } from './editor/editor';
 import { examples } from './editor/examples';
 import { runAction, shortcuts, type CommandHost } from './input/commands';
 import { installShortcuts, type Shortcut } from './input/keyboard';
-import { installPaste } from './input/paste';
+import { cursorHelp } from './input/keyboardCursor';
+import { installPaste, type PasteHost } from './input/paste';
 import type { ToolId } from './input/tools';
 import type { FileActions } from './ui/fileActions';
 import { embedModeOf } from './io/embed';
@@ -20,6 +21,7 @@ import { DrawingView } from './ui/drawingView';
 import { fileActionsFor, sharingFor } from './ui/editorIo';
 import { AboutPanel } from './ui/panels/about';
 import { SlowRunDialog } from './ui/panels/confirmDialog';
+import { CurveInspectorPanel } from './ui/panels/curveInspector';
 import { ResultsTablePanel } from './ui/panels/resultsTable';
 import { SavedDrawingsList } from './ui/panels/savedDrawings';
 import { RunStatus } from './ui/panels/runStatus';
@@ -29,7 +31,28 @@ import { HelpOverlay } from './ui/panels/help';
 import { StageBar } from './ui/panels/stageBar';
 import { StatusBar } from './ui/panels/statusbar';
 import { Toolbar } from './ui/panels/toolbar';
+import { TypedPointsDialog } from './ui/panels/typedPoints';
 import { ResultsTableToggle } from './ui/resultsTableToggle';
+
+/** Whether the toolbar is folded on a phone, kept from visit to visit. */
+const toolbarCollapsedKey = 'recurve.toolbarCollapsed';
+
+/** A remembered setting; false where storage is unavailable (private mode, blocked). */
+function readFlag(key: string): boolean {
+  try {
+    return localStorage.getItem(key) === 'true';
+  } catch {
+    return false;
+  }
+}
+
+function writeFlag(key: string, on: boolean): void {
+  try {
+    localStorage.setItem(key, String(on));
+  } catch {
+    // Not remembered: the setting still applies to this visit.
+  }
+}
 
 export class App implements CommandHost {
   readonly editor: Editor;
@@ -41,6 +64,7 @@ export class App implements CommandHost {
   private readonly gallery = new Gallery(examples);
   private readonly about = new AboutPanel();
   private readonly stageBar = new StageBar();
+  private readonly inspectorPanel = new CurveInspectorPanel();
   private readonly sharing: Sharing;
   private readonly files: FileActions;
   private readonly shortcutList: Shortcut[];
@@ -48,6 +72,7 @@ export class App implements CommandHost {
   private readonly slowRunDialog = new SlowRunDialog();
   private readonly resultsPanel: ResultsTablePanel;
   private readonly results: ResultsTableToggle;
+  private readonly typed: TypedPointsDialog;
 
   constructor(root: HTMLElement, client: RecurveClient) {
     this.toolbar = new Toolbar(client.algorithms);
@@ -78,6 +103,7 @@ export class App implements CommandHost {
         this.stageBar.show(view);
         this.toolbar.setStagesOn(view.on);
       },
+      showInspection: (lines) => this.inspectorPanel.show(lines),
     };
     const editor = new Editor({
       client,
@@ -95,17 +121,29 @@ export class App implements CommandHost {
       emptyHint: embed !== 'view',
       viewOnly: embed === 'view',
       cursor: this.cursor.show,
+      description: this.status.description,
     });
     const showMessage = (text: string, kind: 'error' | 'note') =>
       this.status.showMessage(text, kind);
+    // Pasted and typed points go in as one undo step; off the canvas they would seem
+    // lost, so then the view shows them all.
+    const pointText: PasteHost = {
+      addPoints: (xy) => {
+        editor.loader.addPoints(xy);
+        if (!editor.viewport.showsAll(xy)) editor.fit();
+      },
+      showMessage,
+    };
+    this.typed = new TypedPointsDialog(pointText);
     this.shortcutList = shortcuts(this);
-    // Pasting is an event of its own, not a key: the help lists it beside the keys.
+    // Pasting is an event of its own, not a key, and the drawing's own keys are the
+    // keyboard cursor's: the help lists them beside the shortcuts.
     const paste = { keys: 'Ctrl+V', action: 'Paste points (x y lines) into the drawing' };
     this.help = new HelpOverlay(
-      embed === 'view' ? this.shortcutList : [...this.shortcutList, paste],
+      embed === 'view' ? this.shortcutList : [...this.shortcutList, paste, ...cursorHelp],
     );
     this.sharing = sharingFor(editor, client, showMessage);
-    this.files = fileActionsFor(editor, this.view.canvas, showMessage);
+    this.files = fileActionsFor(editor, client, this.view.canvas, showMessage);
     this.results = new ResultsTableToggle(this.resultsPanel, client, editor, (open) =>
       this.view.panelShown(open),
     );
@@ -113,6 +151,8 @@ export class App implements CommandHost {
     this.gallery.showSaved(saved.element, () => saved.refresh());
     saved.onPick = () => this.gallery.hide();
     this.status.element.append(this.cursor.element, this.runStatus.element);
+    this.view.element.append(this.inspectorPanel.element);
+    this.inspectorPanel.onClose = () => editor.inspector.close();
     root.replaceChildren(
       this.toolbar.element,
       this.view.compare.bar,
@@ -124,6 +164,7 @@ export class App implements CommandHost {
       this.help.element,
       this.about.element,
       this.gallery.element,
+      this.typed.element,
       this.sharing.element,
       this.files.element,
     );
@@ -137,6 +178,11 @@ export class App implements CommandHost {
     this.toolbar.onAlgorithm = (id) => editor.choice.select(id);
     this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
     this.toolbar.onSpacing = (px) => (editor.pointer.spacing = px);
+    this.toolbar.onPerturb = (action) => editor.robustness.apply(action);
+    if (!embed) {
+      this.toolbar.setCollapsed(readFlag(toolbarCollapsedKey));
+      this.toolbar.onCollapse = (collapsed) => writeFlag(toolbarCollapsedKey, collapsed);
+    }
     this.toolbar.params.onChange = (name, value) => editor.choice.setParam(name, value);
     this.toolbar.params.reserveFor(client.algorithms);
     this.stageBar.controls = editor.stages;
@@ -154,17 +200,7 @@ export class App implements CommandHost {
         () => this.activeShortcuts(),
         (held) => this.view.holdSpace(held),
       );
-      installPaste(
-        {
-          addPoints: (xy) => {
-            editor.loader.addPoints(xy);
-            // Pasted points off the canvas would seem lost: then show them all.
-            if (!editor.viewport.showsAll(xy)) editor.fit();
-          },
-          showMessage,
-        },
-        () => !this.help.visible && !this.about.visible && !this.gallery.visible,
-      );
+      installPaste(pointText, () => !this.dialogOpen());
     }
     window.addEventListener('hashchange', (e) => {
       // The hash as changed, not as it is now: a pending link update may have replaced it.
@@ -232,6 +268,7 @@ export class App implements CommandHost {
   }
 
   closeOverlays(): void {
+    this.typed.hide();
     this.help.hide();
     this.about.hide();
     this.gallery.hide();
@@ -242,12 +279,18 @@ export class App implements CommandHost {
   /** While a dialog is open the page behind it takes no shortcuts: Esc closes it, and `?`
    * the help. */
   private activeShortcuts(): Shortcut[] {
-    if (!this.help.visible && !this.about.visible && !this.gallery.visible) {
-      return this.shortcutList;
-    }
+    if (!this.dialogOpen()) return this.shortcutList;
     return this.shortcutList.filter(
       (s) => s.keys === 'Esc' || (s.keys === '?' && this.help.visible),
     );
+  }
+
+  private dialogOpen(): boolean {
+    return this.help.visible || this.about.visible || this.gallery.visible || this.typed.visible;
+  }
+
+  typePoints(): void {
+    this.typed.toggle();
   }
 
   share(): void {

@@ -19,6 +19,8 @@ export interface StatusView {
   setDetail(text: string): void;
   showMessage(text: string, kind: 'error' | 'note'): void;
   clearMessage(): void;
+  /** Gives the drawing's text alternative (what the result is, for screen readers). */
+  describe?(text: string): void;
 }
 
 /** Where the editor reports to: the page, or a fake in the tests. */
@@ -44,6 +46,8 @@ export interface EditorHost {
   showCompare?(comparison: Comparison | null): void;
   /** The stage bar's state changed (on or off, new stages, another step on show). */
   showStages?(view: StageView): void;
+  /** Shows the inspected curve as lines of text, or hides it (null). */
+  showInspection?(lines: string[] | null): void;
 }
 
 export interface EditorOptions {

@@ -24,6 +24,8 @@ export interface CommandHost {
   toggleCompare?(): void;
   /** The results table on or off. */
   toggleResults?(): void;
+  /** Opens the dialog to type points in. */
+  typePoints?(): void;
 }
 
 const minSpacing = 4;
@@ -74,6 +76,9 @@ export function runAction(host: CommandHost, action: Action): void {
       break;
     case 'stages':
       editor.setStagesOn(!editor.stages.on);
+      break;
+    case 'type-points':
+      host.typePoints?.();
       break;
     default:
       host.fileAction(action);
@@ -199,11 +204,12 @@ export function shortcuts(host: CommandHost): Shortcut[] {
     },
     {
       keys: 'Esc',
-      action: 'Close overlays, clear the selection',
+      action: 'Close overlays, clear the selection and the curve inspection',
       match: (e) => e.key === 'Escape',
       run: () => {
         host.closeOverlays();
         editor.pointer.clearSelection();
+        editor.inspector.close();
       },
     },
   );

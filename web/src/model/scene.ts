@@ -20,6 +20,8 @@ export interface Layers {
   /** The result's edges coloured against the truth (correct, extra), plus the missing
    * ones; drawn with the result layer only. */
   errors: boolean;
+  /** A grid in drawing coordinates with the axes through 0, drawn faint on the overlay. */
+  grid: boolean;
 }
 
 /** The layers a drawing opens with. */
@@ -34,6 +36,7 @@ export const defaultLayers: Readonly<Layers> = {
   truth: false,
   // Shown whenever a truth applies: where the result goes wrong is what the truth is for.
   errors: true,
+  grid: false,
 };
 
 /** Every layer's name, in a fixed order (a link lists them so). */

@@ -1,11 +1,24 @@
 // A 2D canvas over the drawing for what follows the pointer (the lasso, the ring around
 // the point under it), so those redraw without touching the drawing's layers, and for the
 // denoised proxy, the Voronoi diagram and an algorithm stage's circles and points, which
-// are not the drawing's own points and so fit neither renderer's point buffers.
+// are not the drawing's own points and so fit neither renderer's point buffers. The grid
+// and axes are drawn here too, faint, over whichever renderer draws the drawing, and the
+// keyboard's cursor.
+import { formatCoordinate } from '../model/coordinateText';
 import type { Viewport } from '../model/viewport';
-import { Canvas2D } from './canvas2d';
-import { fillPath, strokePath, traceCircle, traceEdges, tracePolygon, traceSegments } from './draw';
 import { voronoiSegments, type VoronoiDiagram } from '../model/voronoi';
+import { Canvas2D } from './canvas2d';
+import {
+  fillPath,
+  gridLines,
+  strokePath,
+  traceCircle,
+  traceEdges,
+  traceGrid,
+  tracePolygon,
+  tracePolyline,
+  traceSegments,
+} from './draw';
 import type { Scene } from '../model/scene';
 import type { Palette } from '../model/colours';
 
@@ -14,6 +27,24 @@ export interface StageMarks {
   circles: Float64Array;
   points: Float64Array;
 }
+
+/** The inspected curve (or a single outlier), in drawing coordinates, with its ends. */
+export interface InspectedMarks {
+  path: Float64Array;
+  closed: boolean;
+  ends: Float64Array;
+}
+
+/** What else the overlay shows: the grid and axes, and the keyboard's cursor (CSS pixels). */
+export interface OverlayExtras {
+  grid?: boolean;
+  cursor?: [number, number] | null;
+  /** The Voronoi diagram, while its layer is on. */
+  voronoi?: VoronoiDiagram | null;
+}
+
+/** Half the width of the keyboard cursor's cross, in CSS pixels. */
+const cursorArm = 10;
 
 export class Overlay extends Canvas2D {
   private drawn = false;
@@ -33,13 +64,32 @@ export class Overlay extends Canvas2D {
     proxy: Scene['proxy'] = null,
     view: Viewport | null = null,
     marks: StageMarks | null = null,
-    voronoi: VoronoiDiagram | null = null,
+    inspected: InspectedMarks | null = null,
+    extras: OverlayExtras = {},
   ): void {
     const ctx = this.ctx;
-    if (!lasso && !hover && !proxy && !marks && !voronoi && !this.drawn) return;
+    const grid = extras.grid === true && view !== null;
+    const cursor = extras.cursor ?? null;
+    const voronoi = extras.voronoi ?? null;
+    if (
+      !lasso &&
+      !hover &&
+      !proxy &&
+      !marks &&
+      !inspected &&
+      !grid &&
+      !cursor &&
+      !voronoi &&
+      !this.drawn
+    )
+      return;
     this.clearAll();
     this.drawn = false;
     this.useCssPixels();
+    if (grid && view) {
+      this.drawGrid(view, palette);
+      this.drawn = true;
+    }
     if (voronoi && view) {
       // Its rays run off to infinity: only what the canvas shows, and a little around it.
       const [minX, maxY] = view.toWorld(-2, -2);
@@ -67,6 +117,10 @@ export class Overlay extends Canvas2D {
       this.drawMarks(marks, view, palette);
       this.drawn = true;
     }
+    if (inspected && view) {
+      this.drawInspected(inspected, view, palette);
+      this.drawn = true;
+    }
     if (hover) {
       strokePath(ctx, { colour: palette.pointSelected, width: 2, caps: 'butt' }, (path) =>
         traceCircle(path, hover[0], hover[1], 7),
@@ -78,6 +132,70 @@ export class Overlay extends Canvas2D {
       strokePath(ctx, style, (path) => tracePolygon(path, lasso));
       this.drawn = true;
     }
+    if (cursor) {
+      // A cross with a gap in the middle, so that the point under it stays visible.
+      const [x, y] = cursor;
+      strokePath(ctx, { colour: palette.lasso, width: 2, caps: 'butt' }, (path) => {
+        for (const [dx, dy] of [
+          [1, 0],
+          [-1, 0],
+          [0, 1],
+          [0, -1],
+        ]) {
+          path.moveTo(x + 3 * dx, y + 3 * dy);
+          path.lineTo(x + cursorArm * dx, y + cursorArm * dy);
+        }
+      });
+      this.drawn = true;
+    }
+  }
+
+  /** The grid's lines, the axes over them, and each line's value at the view's left and
+   * bottom edges. */
+  private drawGrid(view: Viewport, palette: Palette): void {
+    const ctx = this.ctx;
+    const grid = gridLines(view);
+    strokePath(ctx, { colour: palette.grid, width: 1, caps: 'butt' }, (path) =>
+      traceGrid(path, grid, view, 'lines'),
+    );
+    strokePath(ctx, { colour: palette.axis, width: 1, caps: 'butt' }, (path) =>
+      traceGrid(path, grid, view, 'axes'),
+    );
+    ctx.fillStyle = palette.axis;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'bottom';
+    ctx.textAlign = 'left';
+    for (const x of grid.xs) {
+      ctx.fillText(formatCoordinate(x, grid.step), view.toScreenX(x) + 3, view.height - 2);
+    }
+    ctx.textBaseline = 'top';
+    for (const y of grid.ys) ctx.fillText(formatCoordinate(y, grid.step), 3, view.toScreenY(y) + 2);
+  }
+
+  /** The inspected curve as a wide translucent band under its edges, and a ring at each
+   * of its ends (or at the outlier). */
+  private drawInspected(inspected: InspectedMarks, view: Viewport, palette: Palette): void {
+    const ctx = this.ctx;
+    const n = inspected.path.length / 2;
+    if (n >= 2) {
+      const order = new Uint32Array(n);
+      for (let k = 0; k < n; ++k) order[k] = k;
+      ctx.globalAlpha = 0.45;
+      strokePath(ctx, { colour: palette.pointSelected, width: 8, caps: 'round' }, (path) =>
+        tracePolyline(path, order, inspected.closed, inspected.path, view),
+      );
+      ctx.globalAlpha = 1;
+    }
+    strokePath(ctx, { colour: palette.pointSelected, width: 2.5, caps: 'butt' }, (path) => {
+      for (let i = 0; i + 1 < inspected.ends.length; i += 2) {
+        traceCircle(
+          path,
+          view.toScreenX(inspected.ends[i]),
+          view.toScreenY(inspected.ends[i + 1]),
+          10,
+        );
+      }
+    });
   }
 
   /** Circles as thin rings and points as dots in the proxy's colour; those off screen or

@@ -1,6 +1,9 @@
 // The top toolbar: tools, history, view, algorithm and its parameters, and the menus
 // for examples, layers, files, sharing and help. It only raises actions; the app acts.
+// On a phone it folds down to the tools, Undo and Redo behind a "More" button, so that
+// the drawing gets the screen; the app remembers whether it was folded.
 import type { AlgorithmInfo } from '../../core/types';
+import type { Perturbation } from '../../editor/robustness';
 import { el } from '../dom';
 import { layerInfo, toolInfo, type Action } from '../../input/commandTables';
 import type { Layers } from '../../model/scene';
@@ -19,6 +22,10 @@ export class Toolbar {
   onAlgorithm: ((id: string) => void) | null = null;
   onLayer: ((layer: keyof Layers, on: boolean) => void) | null = null;
   onSpacing: ((px: number) => void) | null = null;
+  /** A robustness action with the settings in its menu (percentages as fractions). */
+  onPerturb: ((action: Perturbation) => void) | null = null;
+  /** The toolbar was folded (true) or unfolded (false) on a phone. */
+  onCollapse: ((collapsed: boolean) => void) | null = null;
 
   private readonly toolButtons = new Map<ToolId, HTMLButtonElement>();
   private readonly actionButtons = new Map<Action, HTMLButtonElement>();
@@ -40,6 +47,13 @@ export class Toolbar {
     'data-testid': 'spacing-value',
   });
   private readonly spacingControl: HTMLElement;
+  /** Folds the toolbar on a phone (hidden on wider screens, which show everything). */
+  private readonly collapse = el('button', {
+    type: 'button',
+    class: 'toolbar-toggle',
+    'data-testid': 'toolbar-toggle',
+    'aria-controls': 'toolbar',
+  });
 
   constructor(algorithms: AlgorithmInfo[]) {
     const tools = el('div', { class: 'group tools', role: 'toolbar', 'aria-label': 'Tools' });
@@ -102,7 +116,16 @@ export class Toolbar {
     }
     const exportList = el('div', { class: 'menu-body' }, [
       action('export-xy', 'Points (.xy)', 'Download the points as text'),
-      action('export-svg', 'Curves (SVG)', 'Download the curves as SVG'),
+      action(
+        'export-svg',
+        'Curves (SVG)',
+        'Download the curves as SVG, in the points’ coordinates',
+      ),
+      action(
+        'export-svg-legend',
+        'Curves with legend (SVG)',
+        'Download the curves as SVG with the algorithm, its parameters and the score below them',
+      ),
       action('export-json', 'Curves (JSON)', 'Download the polylines with indices and coordinates'),
       action('export-png', 'Picture (PNG)', 'Download the canvas as PNG'),
       action(
@@ -118,6 +141,7 @@ export class Toolbar {
     ]);
     const menus = el('div', { class: 'group' }, [
       action('examples', 'Examples', 'Open the examples gallery'),
+      this.robustnessMenu(),
       el('details', { class: 'menu', 'data-testid': 'layers-menu' }, [
         el('summary', { text: 'Layers' }),
         layerList,
@@ -127,6 +151,7 @@ export class Toolbar {
         'Import',
         'Import a point file, a case with truth (.json, or .xy with its .gt), or drop them on the page',
       ),
+      action('type-points', 'Type', 'Type points as x y lines'),
       el('details', { class: 'menu', 'data-testid': 'export-menu' }, [
         el('summary', { text: 'Export' }),
         exportList,
@@ -137,8 +162,14 @@ export class Toolbar {
       action('share', 'Share', 'Copy a link to this drawing'),
       action('help', '?', 'Keyboard shortcuts (?)'),
     ]);
-    this.element = el('header', { class: 'toolbar' }, [
+    this.collapse.addEventListener('click', () => {
+      const collapsed = this.element.dataset.collapsed !== 'true';
+      this.setCollapsed(collapsed);
+      this.onCollapse?.(collapsed);
+    });
+    this.element = el('header', { class: 'toolbar', id: 'toolbar' }, [
       el('h1', { class: 'brand', text: 'Recurve' }),
+      this.collapse,
       tools,
       history,
       el('div', { class: 'group algorithm' }, [
@@ -149,6 +180,7 @@ export class Toolbar {
       this.spacingControl,
       menus,
     ]);
+    this.setCollapsed(false);
     // Close an open menu when another one opens or a choice is made.
     for (const menu of this.element.querySelectorAll('details')) {
       menu.addEventListener('toggle', () => {
@@ -160,6 +192,76 @@ export class Toolbar {
         .querySelectorAll('button')
         .forEach((b) => b.addEventListener('click', () => (menu.open = false)));
     }
+  }
+
+  /** The robustness menu: noise σ, outliers and resampling, each with its setting, and
+   * the seed noise and outliers are drawn from (it moves on after each use, and the
+   * message names the one used, so that typing it again repeats the action). */
+  private robustnessMenu(): HTMLElement {
+    const number = (testid: string, value: number, step: number, min: number, max: number) =>
+      el('input', { type: 'number', 'data-testid': testid, value, step, min, max });
+    const sigma = number('noise-sigma', 0.5, 0.1, 0, 10);
+    const share = number('outlier-share', 5, 1, 0, 100);
+    const spacing = number('resample-spacing', 2, 0.5, 0, 100);
+    const seed = number('perturb-seed', 1, 1, 0, 4294967295);
+    const field = (label: string, input: HTMLInputElement, unit: string) =>
+      el('label', { class: 'field' }, [
+        el('span', { text: label }),
+        input,
+        el('span', { text: unit }),
+      ]);
+    const go = (testid: string, label: string, title: string, make: () => Perturbation) => {
+      const b = button(label, testid, title);
+      b.addEventListener('click', () => {
+        const action = make();
+        this.onPerturb?.(action);
+        if (action.kind !== 'resample') seed.value = String((Number(seed.value) + 1) >>> 0);
+      });
+      return b;
+    };
+    const seedValue = () => Number(seed.value === '' ? NaN : seed.value);
+    const percent = (input: HTMLInputElement) =>
+      input.value === '' ? NaN : Number(input.value) / 100;
+    return el('details', { class: 'menu', 'data-testid': 'robustness-menu' }, [
+      el('summary', { text: 'Robustness', title: 'Add noise or outliers, or resample the curves' }),
+      el('div', { class: 'menu-body robustness' }, [
+        field('Noise σ', sigma, '% of the diagonal'),
+        go(
+          'add-noise',
+          'Add noise',
+          'Move every point by gaussian noise of this σ (undoable)',
+          () => ({
+            kind: 'noise',
+            sigma: percent(sigma),
+            seed: seedValue(),
+          }),
+        ),
+        field('Outliers', share, '% of the points'),
+        go(
+          'add-outliers',
+          'Add outliers',
+          'Add stray points anywhere in the bounding box, padded by 5 % (undoable)',
+          () => ({ kind: 'outliers', share: percent(share), seed: seedValue() }),
+        ),
+        field('Seed', seed, 'noise and outliers'),
+        field('Spacing', spacing, '% of the diagonal'),
+        go(
+          'resample',
+          'Resample',
+          'Put points at this even spacing along each curve on show, in place of its own (undoable)',
+          () => ({ kind: 'resample', spacing: percent(spacing) }),
+        ),
+      ]),
+    ]);
+  }
+
+  /** Folds the toolbar down to the tools, Undo and Redo (on a phone), or unfolds it. */
+  setCollapsed(collapsed: boolean): void {
+    this.element.dataset.collapsed = String(collapsed);
+    this.collapse.setAttribute('aria-expanded', String(!collapsed));
+    this.collapse.textContent = collapsed ? 'More ▾' : 'Less ▴';
+    this.collapse.title = collapsed ? 'Show every control' : 'Show only the tools, Undo and Redo';
+    if (collapsed) this.closeMenus();
   }
 
   /** Closes the layers and export menus. Returns whether one was open. */
