@@ -98,7 +98,7 @@ if(EMSCRIPTEN)
   # -O1: at -Os or -Oz, auto on 1e5 curve samples with 5% strays took 1.2 to 1.9 times as
   # long as on the curve alone, at -O1 0.75 times (0.4 KB more than -Os).
   # Not OTR's or alpha's C++: for size, OTR ran 13x and alpha 2.5x slower; nor CNCUR's or
-  # the registry's (23% and 10% slower for 1.3 KB each).
+  # the reconstruct() pipeline's (23% and 10% slower for 1.3 KB each).
   file(GLOB RECURVE_IO_SOURCES CONFIGURE_DEPENDS ${RECURVE_SRC}/io/*.cpp)
   set_source_files_properties(
     ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_IO_SOURCES}

@@ -44,9 +44,26 @@ val algorithmsJs() {
       param.set("min", p.min);
       param.set("max", p.max);
       param.set("optional", p.optional);
+      param.set("whenToChange", p.whenToChange);
+      if (p.preset) param.set("preset", *p.preset);
       params.call<void>("push", param);
     }
     info.set("params", params);
+    info.set("summary", a.summary);
+    info.set("source", a.source);
+    val cost = val::object();
+    cost.set("exponent", a.cost.exponent);
+    cost.set("prior", a.cost.prior);
+    info.set("cost", cost);
+    val limit = val::object();
+    limit.set("points", static_cast<double>(a.pointLimit.points));
+    limit.set("instead", a.pointLimit.instead);
+    info.set("pointLimit", limit);
+    val capabilities = val::object();
+    capabilities.set("dependsOnOrder", a.capabilities.dependsOnOrder);
+    capabilities.set("closedCurvesOnly", a.capabilities.closedCurvesOnly);
+    capabilities.set("simplifies", a.capabilities.simplifies);
+    info.set("capabilities", capabilities);
     list.call<void>("push", info);
   }
   return list;

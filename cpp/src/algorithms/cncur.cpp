@@ -71,14 +71,30 @@ AlgorithmOutput runCncur(const DelaunayGraph& g, const Params& params, StageReco
 
 const Algorithm& cncurAlgorithm() {
   static const Algorithm algorithm{
-      {"cncur",
-       "CNCUR",
-       "Keeps each point's two shortest Delaunay edges; delta drops the longer one at open "
-       "curve ends.",
-       {{"delta", "δ (open curves)",
-         "Drop a point's second edge when it is at least δ times its first; unset = closed "
-         "curves only.",
-         1.8, 1.0, 10.0, true}}},
+      {
+          "cncur",
+          "CNCUR",
+          "Keeps each point's two shortest Delaunay edges; delta drops the longer one at open "
+          "curve ends.",
+          {{"delta", "δ (open curves)",
+            "Drop a point's second edge when it is at least δ times its first; unset = closed "
+            "curves only.",
+            1.8, 1.0, 10.0, true,
+            "δ lets curves end: a point drops its second edge when that edge is at least δ times "
+            "as long as its first. Off, every curve is closed; lower δ (towards 1) opens more "
+            "ends, higher δ keeps more gaps joined. 1.8 suits the gallery’s open curves.",
+            1.8}},
+          "Each point keeps its two shortest edges of the Delaunay triangulation, and an edge "
+          "stays when both of its points keep it. It handles closed curves, several curves, sharp "
+          "corners and some noise with no preprocessing.",
+          "“CNCUR: A simple 2D Curve Reconstruction Algorithm based on constrained neighbours”.",
+          // Cost: near-linear (Delaunay plus local work): the wasm bench has it at about 0.2 s
+          // for 1e5 points and 2.3-2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s);
+          // n^1.1 so that extrapolating up from small drawings errs on the slow side.
+          {1.1, 7.5e-4},
+          {0, ""},               // no point limit
+          {false, false, false}  // dependsOnOrder, closedCurvesOnly, simplifies
+      },
       false,
       runCncur,
       local::makeRule<CncurRule>,

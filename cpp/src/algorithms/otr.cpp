@@ -158,23 +158,46 @@ AlgorithmOutput runOtr(const DelaunayGraph& g, const Params& params, StageRecord
 
 const Algorithm& otrAlgorithm() {
   static const Algorithm algorithm{
-      {"otr",
-       "OTR",
-       "CGAL's optimal-transport reconstruction: a simplified polyline through a subset of "
-       "the points, robust to noise; it may branch, and dropped points get no edges. "
-       "Refused when its work passes a budget (long straight runs such as crossing lines "
-       "cost it about n^3). Not reproducible across builds: CGAL decides some steps in "
-       "memory order, so native and wasm (and runs after other work) can differ.",
-       {{"tolerance", "Tolerance",
-         "Stop simplifying when the transport cost per point (a Wasserstein distance, as a "
-         "fraction of the bounding-box diagonal) would exceed this; larger = coarser, and "
-         "below about half the point spacing nothing is joined (the default joins points "
-         "1/16 of the diagonal apart).",
-         kDefaultTolerance, 0.0, 1.0, false},
-        {"relevance", "Relevance",
-         "Edges need mass times squared length over cost above this to be output; raise it "
-         "to ignore outliers.",
-         1.0, 0.01, 1000.0, false}}},
+      {
+          "otr",
+          "OTR",
+          "CGAL's optimal-transport reconstruction: a simplified polyline through a subset of the "
+          "points, robust to noise; it may branch, and dropped points get no edges. Refused when "
+          "its work passes a budget (long straight runs such as crossing lines cost it about n^3). "
+          "Not reproducible across builds: CGAL decides some steps in memory order, so native and "
+          "wasm (and runs after other work) can differ.",
+          {{"tolerance", "Tolerance",
+            "Stop simplifying when the transport cost per point (a Wasserstein distance, as a "
+            "fraction of the bounding-box diagonal) would exceed this; larger = coarser, and below "
+            "about half the point spacing nothing is joined (the default joins points 1/16 of the "
+            "diagonal apart).",
+            kDefaultTolerance, 0.0, 1.0, false,
+            "When simplification stops: the transport cost per point, as a fraction of the "
+            "bounding-box diagonal. Larger gives coarser curves; below about half the point "
+            "spacing nothing is joined.",
+            std::nullopt},
+           {"relevance", "Relevance",
+            "Edges need mass times squared length over cost above this to be output; raise it to "
+            "ignore outliers.",
+            1.0, 0.01, 1000.0, false,
+            "How much an edge must carry to be output (mass times squared length over cost). Leave "
+            "it at 1; raise it to drop edges to outliers.",
+            std::nullopt}},
+          "Simplifies a triangulation of the points by edge collapses chosen to keep the "
+          "optimal-transport cost between the points and the edges low, which makes it robust to "
+          "noise and outliers. Its output is a simplified polyline through a subset of the points: "
+          "points it drops get no edges, and it may branch.",
+          "de Goes, Cohen-Steiner, Alliez and Desbrun, “An optimal transport approach to robust "
+          "reconstruction and simplification of 2D shapes”, 2011 (CGAL’s Optimal Transportation "
+          "Curve Reconstruction).",
+          // Cost: super-linear and slow (0.44 s at 1e3 points, 11 s at 1e4 on a curve, 9 s
+          // for a 45 x 45 grid natively); n^2 fitted to the grid's figure, which overestimates
+          // curves, as a prior should. Past 5,000 points (a 100 x 100 grid takes 145 s) the
+          // command line refuses it.
+          {2, 2.2e-3},
+          {5000, "auto, sigdt or crust"},
+          {true, false, true}  // dependsOnOrder, closedCurvesOnly, simplifies
+      },
       false,
       runOtr,
       nullptr,

@@ -6,7 +6,9 @@
 //                  enclosedTriangles -> closeBoundaries -> fillHoles -> inflate ->
 //                  fillHoles -> sculpt
 //
-// Everything works on vertex and edge ids of one DelaunayGraph.
+// Everything works on vertex and edge ids of one DelaunayGraph. Steps 1 to 3b, which
+// sigdt, auto and auto's noisy ordering share, are defined in sig_graph.cpp; the
+// sig-connect2d steps after them in sig_connect2d.cpp.
 #pragma once
 
 #include <array>
