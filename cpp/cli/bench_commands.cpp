@@ -8,15 +8,24 @@
 #include "commands.hpp"
 #include "io/json.hpp"
 #include "recurve/benchmark.hpp"
+#include "recurve/reconstruct.hpp"
 
 namespace recurve::cli {
 
 namespace {
 
+// The algorithm both benchmarks time by default: the registry's first incremental one,
+// whose Session edits are worth timing.
+std::string defaultBenchAlgorithm() {
+  for (const AlgorithmInfo& a : algorithms())
+    if (a.incremental) return a.id;
+  return algorithms().front().id;
+}
+
 // Options shared by `bench` and `bench-edits`; `edits` is only accepted by the latter.
 struct BenchOptions {
   std::vector<std::size_t> sizes;
-  std::vector<std::string> ids{"cncur"};
+  std::vector<std::string> ids{defaultBenchAlgorithm()};
   int repeats = 3;
   int edits = 1000;
   std::string shape = "curve";

@@ -1,5 +1,5 @@
 // What the subcommands share: writing standard output with its errors caught, and the
-// command line's limit on otr.
+// command line's point limits (from the registry).
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -7,16 +7,33 @@
 
 #include "commands.hpp"
 #include "recurve/point_io.hpp"
+#include "recurve/reconstruct.hpp"
 #include "recurve/types.hpp"
 
 namespace recurve::cli {
 
-void checkOtrSize(const std::string& algorithm, std::size_t points, const std::string& what) {
-  if (algorithm != "otr" || points <= kOtrMaxPoints) return;
+namespace {
+
+const AlgorithmInfo* infoOf(const std::string& algorithm) {
+  for (const AlgorithmInfo& a : algorithms())
+    if (a.id == algorithm) return &a;
+  return nullptr;
+}
+
+}  // namespace
+
+std::size_t pointLimitOf(const std::string& algorithm) {
+  const AlgorithmInfo* info = infoOf(algorithm);
+  return info ? info->pointLimit.points : 0;
+}
+
+void checkPointLimit(const std::string& algorithm, std::size_t points, const std::string& what) {
+  const AlgorithmInfo* info = infoOf(algorithm);
+  if (!info || info->pointLimit.points == 0 || points <= info->pointLimit.points) return;
   throw Error(what + ": " + std::to_string(points) + " points, more than the " +
-              std::to_string(kOtrMaxPoints) +
-              " otr takes on the command line (it would run for minutes); use auto, sigdt or "
-              "crust");
+              std::to_string(info->pointLimit.points) + " " + algorithm +
+              " takes on the command line (it would run for minutes); use " +
+              info->pointLimit.instead);
 }
 
 void checkStdout() {

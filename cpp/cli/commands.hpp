@@ -19,13 +19,14 @@ int runEval(int argc, char** argv);
 // `recurve --help`, also shown by every subcommand's --help.
 void printHelp(std::ostream& out);
 
-// OTR's cost grows with about the square of the point count (a 45 x 45 grid takes 9 s, a
-// 100 x 100 one 145 s, with no progress to show), so the CLI refuses it past this.
-constexpr std::size_t kOtrMaxPoints = 5000;
+// The most points the command line runs `algorithm` on: the registry's advisory limit
+// (AlgorithmInfo::pointLimit), past which it would run for minutes with no progress to
+// show; 0 for none, and for an id the registry does not know (reconstruct() reports it).
+std::size_t pointLimitOf(const std::string& algorithm);
 
-// Throws Error when `algorithm` is otr and `points` is past kOtrMaxPoints; `what` names
-// the input.
-void checkOtrSize(const std::string& algorithm, std::size_t points, const std::string& what);
+// Throws Error when `points` is past the algorithm's limit, suggesting what to use
+// instead; `what` names the input.
+void checkPointLimit(const std::string& algorithm, std::size_t points, const std::string& what);
 
 // Flushes standard output and throws WriteError when anything written to it failed (a
 // full disk, /dev/full): the exit status must not claim success.

@@ -63,25 +63,27 @@ std::vector<DatasetCase> loadCases(const std::string& input, const std::string& 
 }
 
 // The cases each run is scored on, by index into `cases`. Asked for by name (`chosen`),
-// otr over its limit stops the command, naming the case by `where`; in the default list
-// (every algorithm) it is left out of those cases only, with a note, and scored on the rest.
+// an algorithm over its point limit (pointLimitOf) stops the command, naming the case by
+// `where`; in the default list (every algorithm) it is left out of those cases only, with
+// a note, and scored on the rest.
 std::vector<std::vector<std::size_t>> casesPerRun(
     const std::vector<EvaluationRun>& runs, const std::vector<DatasetCase>& cases, bool chosen,
     const std::function<std::string(const DatasetCase&)>& where) {
   std::vector<std::vector<std::size_t>> caseSets(runs.size());
   for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::size_t limit = pointLimitOf(runs[r].options.algorithm);
     std::vector<std::string> skipped;
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const DatasetCase& c = cases[i];
-      if (chosen || runs[r].options.algorithm != "otr" || c.points.size() <= kOtrMaxPoints)
+      if (chosen || limit == 0 || c.points.size() <= limit)
         caseSets[r].push_back(i);
       else
         skipped.push_back(c.name + " (" + std::to_string(c.points.size()) + " points)");
-      if (chosen) checkOtrSize(runs[r].options.algorithm, c.points.size(), where(c));
+      if (chosen) checkPointLimit(runs[r].options.algorithm, c.points.size(), where(c));
     }
     if (!skipped.empty()) {
       std::cerr << "note: " << runs[r].label << " skipped on " << skipped.size() << " of "
-                << cases.size() << " cases, over the " << kOtrMaxPoints
+                << cases.size() << " cases, over the " << limit
                 << " points it takes on the command line:";
       for (const std::string& name : skipped) std::cerr << " " << name;
       std::cerr << "\n";

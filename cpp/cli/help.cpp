@@ -2,17 +2,51 @@
 // algorithms with their parameters from the registry.
 #include <iomanip>
 #include <ostream>
+#include <sstream>
+#include <string>
 
 #include "commands.hpp"
 #include "recurve/reconstruct.hpp"
 
 namespace recurve::cli {
 
+namespace {
+
+// An eval item with parameters, from the registry: the first parameter the app presets
+// (e.g. ID:NAME=VALUE with CNCUR's delta), or the first parameter at its default.
+std::string evalItemExample() {
+  const ParamInfo* chosen = nullptr;
+  const AlgorithmInfo* of = nullptr;
+  for (const AlgorithmInfo& a : algorithms())
+    for (const ParamInfo& p : a.params)
+      if (!chosen || (p.preset && !chosen->preset)) chosen = &p, of = &a;
+  if (!chosen) return "";
+  std::ostringstream text;
+  text << " (e.g. " << of->id << ":" << chosen->name << "="
+       << chosen->preset.value_or(chosen->defaultValue) << ")";
+  return text.str();
+}
+
+// The registry's point limits, one sentence each.
+std::string pointLimits() {
+  std::string text;
+  for (const AlgorithmInfo& a : algorithms()) {
+    if (a.pointLimit.points == 0) continue;
+    text += a.id + " takes at most\n" + std::to_string(a.pointLimit.points) +
+            " points here; eval without --algorithms skips it on larger cases, with a note.\n";
+  }
+  return text;
+}
+
+}  // namespace
+
 void printHelp(std::ostream& out) {
   out << "Usage:\n"
          "  recurve reconstruct [--algorithm ID] [--delta D] [--PARAM VALUE ...]\n"
          "                      [--format edges|polylines|json|svg] [--stages] INPUT|-\n"
-         "                          ID defaults to auto, which needs no parameters; --stages\n"
+         "                          ID defaults to "
+      << Options().algorithm
+      << ", which needs no parameters; --stages\n"
          "                          (with --format json) adds the algorithm's named stages\n"
          "  recurve algorithms      list algorithms: id, name, description and whether a live\n"
          "                          session updates in place (incremental) or recomputes "
@@ -39,7 +73,9 @@ void printHelp(std::ostream& out) {
          "                          the truth's topology (pieces and cycles), mean F1,\n"
          "                          Hausdorff and RMS distance (fraction of the bounding-box\n"
          "                          diagonal) and time. An algorithm may carry parameters,\n"
-         "                          ID:NAME=VALUE[:NAME=VALUE...] (e.g. cncur:delta=1.8),\n"
+         "                          ID:NAME=VALUE[:NAME=VALUE...]"
+      << evalItemExample()
+      << ",\n"
          "                          reported as `ID (NAME=VALUE; ...)`; without, defaults\n"
          "  recurve eval --truth FILE.gt [--algorithm A] [--format ...] POINTS.xy\n"
          "                          the same metrics for one point set\n"
@@ -48,9 +84,9 @@ void printHelp(std::ostream& out) {
          "Blank lines and lines starting with '#' are skipped. '-' reads standard input.\n"
          "A line may hold 4096 bytes, an input 256 MiB and 4,000,000 points; control bytes in\n"
          "a point line are refused. Numbers are decimal (no hexadecimal). The text is UTF-8,\n"
-         "or UTF-16 with its byte order mark; LF, CRLF and CR end lines. otr takes at most\n"
-         "5000 points here; eval without --algorithms skips it on larger cases, with a note.\n"
-         "INPUT may also be JSON, an object whose \"points\" is [[x, y], ...], as the app's\n"
+         "or UTF-16 with its byte order mark; LF, CRLF and CR end lines. "
+      << pointLimits()
+      << "INPUT may also be JSON, an object whose \"points\" is [[x, y], ...], as the app's\n"
          "Curves (JSON) export and case files hold them; its other fields are skipped.\n\n"
          "Formats:\n"
          "  edges      `i j` per line: 0-based indices of the points in input order, i<j, sorted\n"

@@ -45,7 +45,7 @@ int runReconstruct(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 2;
   }
-  checkOtrSize(options.algorithm, parsed.points.size(), name);
+  checkPointLimit(options.algorithm, parsed.points.size(), name);
   Result result;
   try {
     result = reconstruct(parsed.points, options);
