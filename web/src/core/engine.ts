@@ -7,6 +7,7 @@ import { Session } from './session';
 import type {
   AlgorithmInfo,
   DatasetCase,
+  DefaultableOptions,
   Reconstruction,
   ReconstructOptions,
   RecurveModule,
@@ -27,10 +28,11 @@ export class Engine {
   }
 
   /** Throws RecurveError for bad points or options: arguments of the wrong type or shape
-   * before the core is called, the core's message for the rest. */
-  reconstruct(xy: Float64Array, options: ReconstructOptions): Reconstruction {
+   * before the core is called, the core's message for the rest. Without an algorithm, the
+   * registry's default. */
+  reconstruct(xy: Float64Array, options: DefaultableOptions): Reconstruction {
     const points = checkCoordinates(xy);
-    const { algorithm, params, stages } = checkOptions(options);
+    const { algorithm, params, stages } = checkOptions(this.withAlgorithm(options));
     const raw = stages
       ? this.module.reconstructWithStages(points, algorithm, params)
       : this.module.reconstruct(points, algorithm, params);
@@ -38,9 +40,18 @@ export class Engine {
   }
 
   /** A new, empty session; the caller owns it and must dispose() it. Throws RecurveError
-   * for bad options. */
-  createSession(options: ReconstructOptions): Session {
-    return Session.create(this.module, options);
+   * for bad options. Without an algorithm, the registry's default. */
+  createSession(options: DefaultableOptions): Session {
+    return Session.create(this.module, this.withAlgorithm(options));
+  }
+
+  /** The options with the algorithm filled in where absent: the registry's first, its
+   * default. */
+  private withAlgorithm(options: DefaultableOptions): ReconstructOptions {
+    if (typeof options !== 'object' || options === null || options.algorithm !== undefined)
+      return options as ReconstructOptions;
+    const [first] = this.algorithms();
+    return { ...options, algorithm: first.id };
   }
 
   /** Touches `megabytes` of fresh heap once (clamped to 0–1024), so that a later large

@@ -6,6 +6,7 @@
 import type {
   AlgorithmInfo,
   DatasetCase,
+  DefaultableOptions,
   FlatReconstruction,
   ReconstructOptions,
   Score,
@@ -16,7 +17,7 @@ export interface ReconstructRequest {
   kind: 'reconstruct';
   id: number;
   xy: Float64Array;
-  options: ReconstructOptions;
+  options: DefaultableOptions;
   /** Also return the Delaunay triangulation's edges (for the Delaunay layer). */
   delaunay?: boolean;
   /** Ground-truth edges (flat pairs) to score the result against, or null. */
@@ -57,7 +58,7 @@ export interface SessionRequest {
   session: number;
   /** Create the session, empty, with these options before the edits (replacing one with
    * the same number). */
-  create?: ReconstructOptions;
+  create?: DefaultableOptions;
   edits: SessionEdit[];
   /** Also send the whole result, e.g. to (re)build buffers or to resynchronise. */
   full?: boolean;

@@ -10,8 +10,38 @@ export interface ParamInfo {
   max: number;
   /** Absent means "off" (e.g. CNCUR's δ): the UI shows an on/off toggle. */
   optional: boolean;
+  /** What it means and when to change it (the About panel). */
+  whenToChange: string;
+  /** The value the app starts with, which turns an optional parameter on (CNCUR's δ);
+   * absent, the app starts at the default. */
+  preset?: number;
 }
 
+/** How an algorithm's time grows with the number of points n: about prior × n^exponent
+ * ms, at or above the wasm benchmark's figures (used until the algorithm is timed). */
+export interface CostGrowth {
+  exponent: number;
+  prior: number;
+}
+
+/** Advisory: past `points` (0: no limit) the algorithm would run for minutes, so the
+ * command line refuses it and suggests `instead`. */
+export interface PointLimit {
+  points: number;
+  instead: string;
+}
+
+export interface Capabilities {
+  /** Its result can depend on an order other than the points' own (memory order in
+   * CGAL's OTR), so the native and the wasm build can differ. */
+  dependsOnOrder: boolean;
+  /** Always one closed curve through every point, whatever the samples. */
+  closedCurvesOnly: boolean;
+  /** Its curves may pass through a subset of the points (the others get no edge). */
+  simplifies: boolean;
+}
+
+/** An algorithm's facts, from its descriptor in the core's registry. */
 export interface AlgorithmInfo {
   id: string;
   name: string;
@@ -19,6 +49,13 @@ export interface AlgorithmInfo {
   params: ParamInfo[];
   /** Local: an edit re-decides only its neighbourhood, so sessions update in place. */
   incremental: boolean;
+  /** Two or three sentences on the method (the About panel). */
+  summary: string;
+  /** The paper (or document) the method comes from. */
+  source: string;
+  cost: CostGrowth;
+  pointLimit: PointLimit;
+  capabilities: Capabilities;
 }
 
 export interface Stats {
@@ -76,6 +113,10 @@ export interface ReconstructOptions {
   /** Also report the algorithm's stages (Reconstruction.stages); off costs nothing. */
   stages?: boolean;
 }
+
+/** Options whose algorithm may be left out: the core's wrapper then takes the registry's
+ * default (the first it lists). The package's calls take this form. */
+export type DefaultableOptions = Omit<ReconstructOptions, 'algorithm'> & { algorithm?: string };
 
 /** How a reconstruction compares with ground-truth edges (the core's metrics.hpp). */
 export interface Score {

@@ -13,9 +13,9 @@ import type { AlgorithmInfo } from './types';
  * 1e5 points uses. */
 export const warmHeapMegabytes = 64;
 const heapStepMegabytes = 8;
-/** Runs of auto, the app's default, and of each other local algorithm: enough for V8 to
- * optimise the functions every run goes through. */
-const autoRounds = 8;
+/** Runs of the app's default (the registry's first algorithm, auto) and of each other
+ * local algorithm: enough for V8 to optimise the functions every run goes through. */
+const defaultRounds = 8;
 const localRounds = 3;
 
 /** A small drawing with what the algorithms treat differently: a closed smooth curve, an
@@ -38,7 +38,7 @@ export function warmUpDrawing(seed: number): Float64Array {
   return Float64Array.from(xy);
 }
 
-/** The steps, in order: touch the heap, then auto, then every other local algorithm,
+/** The steps, in order: touch the heap, then the default, then every other local algorithm,
  * each run on a drawing with its own noise. Global algorithms are left out: one of their
  * runs can take long enough to delay a request. */
 export function warmUpSteps(engine: Engine, algorithms: readonly AlgorithmInfo[]): (() => void)[] {
@@ -47,9 +47,10 @@ export function warmUpSteps(engine: Engine, algorithms: readonly AlgorithmInfo[]
   // reused.
   for (let mb = heapStepMegabytes; mb <= warmHeapMegabytes; mb += heapStepMegabytes)
     steps.push(() => engine.prefaultHeap(mb));
-  const local = algorithms.filter((a) => a.incremental && a.id !== 'auto').map((a) => a.id);
+  const [first] = algorithms;
+  const local = algorithms.filter((a) => a.incremental && a !== first).map((a) => a.id);
   const runs: [string, number][] = [
-    ...(algorithms.some((a) => a.id === 'auto') ? [['auto', autoRounds] as [string, number]] : []),
+    ...(first ? [[first.id, defaultRounds] as [string, number]] : []),
     ...local.map((id): [string, number] => [id, localRounds]),
   ];
   for (const [algorithm, rounds] of runs)

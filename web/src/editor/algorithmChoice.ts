@@ -16,7 +16,7 @@ export interface ChoiceHost {
 }
 
 export class AlgorithmChoice {
-  /** The algorithm on show; the registry's first by default. */
+  /** The algorithm on show; the registry's first (its default) to start with. */
   algorithm: string;
   /** Grows on every change of the algorithm or its parameters. */
   version = 0;
@@ -26,7 +26,8 @@ export class AlgorithmChoice {
     readonly algorithms: AlgorithmInfo[],
     private readonly host: ChoiceHost,
   ) {
-    this.algorithm = algorithms[0]?.id ?? 'cncur';
+    if (algorithms.length === 0) throw new Error('the registry lists no algorithm');
+    this.algorithm = algorithms[0].id;
     for (const a of algorithms) this.values.set(a.id, defaultParams(a));
   }
 

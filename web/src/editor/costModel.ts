@@ -1,31 +1,9 @@
 // How long an algorithm is likely to take on n points, from the times measured in this
 // session (each result reports its milliseconds in the core) and, for algorithms not run
-// yet, conservative figures from the wasm benchmark. Used to ask before a slow run and to
-// skip slow rows of the results table. No DOM.
-
-/** How the time grows with the number of points. */
-interface Growth {
-  /** Time ≈ coefficient × n^exponent (ms). */
-  exponent: number;
-  /** The prior coefficient, used until the algorithm has been measured. */
-  prior: number;
-}
-
-/** Near-linear algorithms (Delaunay plus local work): the wasm bench has them at about
- * 0.2 s for 1e5 points and 2.3–2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s).
- * Fitted as n^1.1 so that extrapolating up from small drawings errs on the slow side. */
-const nearLinear: Growth = { exponent: 1.1, prior: 7.5e-4 };
-
-/** Per algorithm: the exponent of its growth and a prior at or above the wasm bench's
- * figures (README speed table). OTR is super-linear and slow (0.44 s at 1e3 points, 11 s
- * at 1e4 on a curve, 9 s for a 45 × 45 grid natively); fitted as n^2 from the grid's
- * figure, which overestimates curves, as a prior should. */
-const growthById: Record<string, Growth> = {
-  otr: { exponent: 2, prior: 2.2e-3 },
-  // 0.62 s and 1.2 s at 1e5 points in wasm.
-  crust: { exponent: 1.1, prior: 2.2e-3 },
-  alpha: { exponent: 1.1, prior: 4e-3 },
-};
+// yet, the prior of its descriptor in the core's registry (AlgorithmInfo.cost), a
+// conservative figure from the wasm benchmark. Used to ask before a slow run and to skip
+// slow rows of the results table. No DOM.
+import type { AlgorithmInfo, CostGrowth } from '../core/types';
 
 /** Measured times are scaled up by this much before they are trusted for another size. */
 export const safetyMargin = 1.5;
@@ -44,6 +22,12 @@ interface Sample {
 export class CostModel {
   /** The latest measurement per algorithm and size class (powers of two of n). */
   private readonly samples = new Map<string, Map<number, Sample>>();
+  private readonly growth: Map<string, CostGrowth>;
+
+  /** `algorithms`: the registry's list, whose descriptors give each one's growth. */
+  constructor(algorithms: readonly AlgorithmInfo[]) {
+    this.growth = new Map(algorithms.map((a) => [a.id, a.cost]));
+  }
 
   /** Records a run's time in the core. */
   record(algorithm: string, points: number, ms: number): void {
@@ -64,8 +48,9 @@ export class CostModel {
    * extrapolated), else the prior. Quick runs on small drawings only inform sizes up to
    * a few times theirs. */
   estimate(algorithm: string, points: number): number {
-    if (points <= 0) return 0;
-    const growth = growthById[algorithm] ?? nearLinear;
+    const growth = this.growth.get(algorithm);
+    // An algorithm the registry does not list costs nothing: the core refuses it at once.
+    if (!growth || points <= 0) return 0;
     const scale = (n: number) => Math.pow(Math.max(n, minUsefulPoints), growth.exponent);
     const byClass = this.samples.get(algorithm);
     let best: Sample | null = null;

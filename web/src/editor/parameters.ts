@@ -7,17 +7,16 @@ export interface ParamValue {
   enabled: boolean;
 }
 
-/** δ for CNCUR measured on open and closed samples (tests/bench/default-delta.mjs). */
-export const appDefaults: Record<string, Record<string, number>> = { cncur: { delta: 1.8 } };
-
-/** The values an algorithm starts with: the app's presets, else the core's defaults;
+/** The values an algorithm starts with: the presets of its descriptor (the app's choice,
+ * e.g. CNCUR's δ, measured by tests/bench/default-delta.mjs), else the core's defaults;
  * optional parameters are off unless preset. */
 export function defaultParams(info: AlgorithmInfo): Record<string, ParamValue> {
   const out: Record<string, ParamValue> = {};
-  const preset = appDefaults[info.id] ?? {};
   for (const p of info.params) {
-    const value = preset[p.name] ?? p.defaultValue;
-    out[p.name] = { value, enabled: !p.optional || p.name in preset };
+    out[p.name] = {
+      value: p.preset ?? p.defaultValue,
+      enabled: !p.optional || p.preset !== undefined,
+    };
   }
   return out;
 }
@@ -98,7 +97,7 @@ export function paramsFromState(
  * divides the distance from the minimum to every value the app starts with (the core's
  * default, the app's preset): those show as themselves (a step of 1 from a minimum of 0.01
  * would turn 1 into 1.01). About 900 steps over the range, a nice decimal. */
-export function sliderStep(p: ParamInfo, algorithm = ''): number {
+export function sliderStep(p: ParamInfo): number {
   const span = p.max - p.min;
   let step =
     Number.isInteger(p.min) && Number.isInteger(p.max) && span >= 20
@@ -106,9 +105,7 @@ export function sliderStep(p: ParamInfo, algorithm = ''): number {
       : span > 0
         ? Number((span / 900).toPrecision(1))
         : 0.01;
-  const starts = [p.defaultValue, appDefaults[algorithm]?.[p.name]].filter(
-    (v): v is number => v !== undefined,
-  );
+  const starts = [p.defaultValue, p.preset].filter((v): v is number => v !== undefined);
   const onGrid = (v: number) => {
     const k = (v - p.min) / step;
     return Math.abs(k - Math.round(k)) < 1e-6;

@@ -77,7 +77,7 @@ export interface RunsHost {
 
 export class Runs {
   /** Expected run times, from the times measured in this session. */
-  readonly costs = new CostModel();
+  readonly costs: CostModel;
   private readonly queue: RunQueue;
   /** The run in progress with its ticket, or null. */
   private running: { state: RunState; ticket: RunTicket } | null = null;
@@ -96,6 +96,7 @@ export class Runs {
     private readonly host: RunsHost,
     private readonly now: () => number,
   ) {
+    this.costs = new CostModel(host.algorithms);
     this.queue = new RunQueue(client, 'main', () => host.stamp());
   }
 

@@ -3,15 +3,15 @@
 // offending entry; and helpers that turn flat results back into arrays of points.
 import { checkOwnKeys, isDetached } from '../core/checks';
 import { RecurveError } from '../core/errors';
-import type { Polyline, ReconstructOptions } from '../core/types';
+import type { DefaultableOptions, Polyline } from '../core/types';
 
 /** Points as flat [x0, y0, x1, y1, ...] or as an array of [x, y]. */
 export type PointList = Float64Array | ReadonlyArray<readonly [number, number]>;
 /** Edges as flat index pairs [i0, j0, i1, j1, ...] or as an array of [i, j]. */
 export type EdgeList = Uint32Array | ReadonlyArray<readonly [number, number]>;
 
-/** `algorithm` (default "auto") and the algorithm's numeric parameters by name, e.g.
- * `{ algorithm: 'cncur', delta: 1.8 }`. */
+/** `algorithm` (default: the registry's first, "auto") and the algorithm's numeric
+ * parameters by name, e.g. `{ algorithm: 'cncur', delta: 1.8 }`. */
 export interface RecurveOptions {
   algorithm?: string;
   [parameter: string]: string | number | undefined;
@@ -98,22 +98,23 @@ export function toFlatPairs(pairs: EdgeList, name: string): Uint32Array {
   return flat;
 }
 
-/** The core's options: the algorithm (default "auto") and the other keys as parameters.
+/** The core's options: the algorithm (absent: the registry's default, which the core's
+ * wrapper fills in) and the other keys as parameters.
  * Inherited keys and `__proto__` are refused by name, and so is `params` (the core's
  * nested form, which this flat form does not take); an unknown parameter name is refused
  * by the core. */
-export function toCoreOptions(options: RecurveOptions): ReconstructOptions {
+export function toCoreOptions(options: RecurveOptions): DefaultableOptions {
   if (typeof options !== 'object' || options === null) {
     throw new RecurveError(`options must be an object, got ${describe(options)}`);
   }
   checkOwnKeys(options, 'options');
-  const { algorithm = 'auto', ...rest } = options;
+  const { algorithm, ...rest } = options;
   const params: Record<string, number> = {};
   for (const [name, value] of Object.entries(rest)) {
     if (value === undefined) continue;
     if (name === 'params' || name === 'stages') {
       throw new RecurveError(
-        `option ${name} is not taken here: give the parameters by name beside the algorithm, e.g. { algorithm: 'cncur', delta: 1.8 }`,
+        `option ${name} is not taken here: give the parameters by name beside the algorithm, as { algorithm: ID, NAME: VALUE }`,
       );
     }
     if (typeof value !== 'number' || !Number.isFinite(value)) {
@@ -121,10 +122,10 @@ export function toCoreOptions(options: RecurveOptions): ReconstructOptions {
     }
     params[name] = value;
   }
-  if (typeof algorithm !== 'string') {
+  if (algorithm !== undefined && typeof algorithm !== 'string') {
     throw new RecurveError(`options.algorithm must be a string, got ${describe(algorithm)}`);
   }
-  return { algorithm, params };
+  return algorithm === undefined ? { params } : { algorithm, params };
 }
 
 /** Flat coordinates as an array of [x, y]. */

@@ -3,7 +3,6 @@
 // bar, score and results table show mean. Opened from the toolbar beside the algorithm
 // selector; a modal dialog (Esc or Close closes it).
 import type { AlgorithmInfo } from '../../core/types';
-import { algorithmNotes } from '../../editor/algorithmNotes';
 import { countTerms } from '../../model/format';
 import { el } from '../dom';
 import { Modal } from '../modal';
@@ -50,28 +49,20 @@ export class AboutPanel {
   }
 
   show(info: AlgorithmInfo): void {
-    const note = algorithmNotes[info.id];
     this.title.textContent = `About ${info.name}`;
     const params = info.params.map((p) =>
-      el('li', {}, [
-        el('strong', { text: p.label }),
-        ` — ${note?.params[p.name] ?? p.description}`,
-      ]),
+      el('li', {}, [el('strong', { text: p.label }), ` — ${p.whenToChange}`]),
     );
     const parts: HTMLElement[] = [
-      el('p', { text: note?.summary ?? info.description }),
+      el('p', { text: info.summary }),
       params.length > 0
         ? el('ul', { class: 'about-params', 'data-testid': 'about-params' }, params)
         : el('p', { class: 'description', text: 'It has no parameters.' }),
+      el('p', { class: 'about-source', 'data-testid': 'about-source' }, [
+        el('span', { class: 'score-label', text: 'From: ' }),
+        info.source,
+      ]),
     ];
-    if (note) {
-      parts.push(
-        el('p', { class: 'about-source', 'data-testid': 'about-source' }, [
-          el('span', { class: 'score-label', text: 'From: ' }),
-          note.source,
-        ]),
-      );
-    }
     parts.push(
       el('h3', { text: 'What the counts mean' }),
       el(

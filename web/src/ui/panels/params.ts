@@ -28,19 +28,17 @@ export class ParamControls {
 
   /** Rebuilds the controls for an algorithm with the given current values. */
   show(info: AlgorithmInfo, values: Record<string, ParamValue>): void {
-    this.element.replaceChildren(
-      ...info.params.map((p) => this.control(p, values[p.name], info.id)),
-    );
+    this.element.replaceChildren(...info.params.map((p) => this.control(p, values[p.name])));
   }
 
-  private control(p: ParamInfo, current: ParamValue, algorithm: string): HTMLElement {
+  private control(p: ParamInfo, current: ParamValue): HTMLElement {
     const id = `param-${p.name}`;
     const slider = el('input', {
       type: 'range',
       id,
       min: p.min,
       max: p.max,
-      step: sliderStep(p, algorithm),
+      step: sliderStep(p),
       'data-testid': id,
       'aria-label': p.label,
     });
