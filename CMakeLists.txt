@@ -83,6 +83,9 @@ if(EMSCRIPTEN)
   # catch internally, so exceptions must work.
   target_compile_definitions(recurve_core PUBLIC CGAL_ALWAYS_ROUND_TO_NEAREST CGAL_DISABLE_GMP=1
                                                  CGAL_NO_GMP=1 NDEBUG)
+  # The descriptors' About texts stay out of the wasm (see RECURVE_ABOUT in algorithm.hpp):
+  # the page has them from its generated list, and the wasm has a size budget.
+  target_compile_definitions(recurve_core PRIVATE RECURVE_WITHOUT_ABOUT_TEXT)
   # Link-time optimisation across the translation units: 9 KB less gzipped wasm, and auto
   # at 1e5 points 8% faster in Node (CNCUR's edits the same).
   target_compile_options(recurve_core PUBLIC -O3 -flto -fwasm-exceptions)

@@ -10,7 +10,7 @@
 namespace recurve::cli {
 
 int runReconstruct(int argc, char** argv);
-int runAlgorithms();
+int runAlgorithms(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runBenchEdits(int argc, char** argv);
 int runDataset(int argc, char** argv);

@@ -52,6 +52,8 @@ void printHelp(std::ostream& out) {
          "                          session updates in place (incremental) or recomputes "
          "(global),\n"
          "                          each followed by its parameters (one per line, after a tab)\n"
+         "  recurve algorithms --format json\n"
+         "                          every descriptor whole, its About texts included\n"
          "  recurve bench [--sizes N,N,...] [--algorithms a,b,...] [--repeats R]\n"
          "                [--shape curve|curve-outliers|collinear|grid]\n"
          "                          time reconstruct() and the Delaunay triangulation alone on\n"

@@ -21,7 +21,7 @@ int runCommand(int argc, char** argv) {
     return 0;
   }
   if (command == "reconstruct") return runReconstruct(argc, argv);
-  if (command == "algorithms") return runAlgorithms();
+  if (command == "algorithms") return runAlgorithms(argc, argv);
   if (command == "bench") return runBench(argc, argv);
   if (command == "bench-edits") return runBenchEdits(argc, argv);
   if (command == "dataset") return runDataset(argc, argv);

@@ -26,6 +26,8 @@ val reconstructWithStagesJs(const val& xy, const std::string& algorithm, const v
   });
 }
 
+// The descriptors without their About texts, which the wasm build leaves out (see
+// RECURVE_ABOUT); `recurve algorithms --format json` lists them with the same fields.
 val algorithmsJs() {
   val list = val::array();
   for (const auto& a : algorithms()) {
@@ -44,13 +46,10 @@ val algorithmsJs() {
       param.set("min", p.min);
       param.set("max", p.max);
       param.set("optional", p.optional);
-      param.set("whenToChange", p.whenToChange);
       if (p.preset) param.set("preset", *p.preset);
       params.call<void>("push", param);
     }
     info.set("params", params);
-    info.set("summary", a.summary);
-    info.set("source", a.source);
     val cost = val::object();
     cost.set("exponent", a.cost.exponent);
     cost.set("prior", a.cost.prior);

@@ -17,8 +17,10 @@ struct ParamInfo {
   double defaultValue = 0;  // used when the key is absent, unless optional is set
   double min = 0;
   double max = 0;
-  bool optional = false;     // absent means "off" (e.g. CNCUR's delta)
-  std::string whenToChange;  // what it means and when to change it, for a person choosing
+  bool optional = false;  // absent means "off" (e.g. CNCUR's delta)
+  // What it means and when to change it, for a person choosing (empty in the wasm build,
+  // whose page reads it from its generated list).
+  std::string whenToChange;
   // The value the app starts with, which turns an optional parameter on (CNCUR's delta);
   // nullopt, the app starts at the default (an optional one off). Stated in every
   // descriptor, as the facts of AlgorithmInfo are.
@@ -59,8 +61,10 @@ struct AlgorithmInfo {
   std::string name;         // e.g. "CNCUR"
   std::string description;  // one sentence for the UI and --help
   std::vector<ParamInfo> params;
-  std::string summary;  // two or three sentences on the method, for a person choosing
-  std::string source;   // the paper (or document) the method comes from
+  // Two or three sentences on the method, and the paper (or document) it comes from, for a
+  // person choosing (empty in the wasm build, whose page reads them from its generated list).
+  std::string summary;
+  std::string source;
   CostGrowth cost;
   PointLimit pointLimit;
   Capabilities capabilities;

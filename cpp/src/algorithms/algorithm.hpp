@@ -9,6 +9,16 @@
 #include "core/delaunay.hpp"
 #include "recurve/reconstruct.hpp"
 
+// A descriptor's About texts (AlgorithmInfo::summary and source, ParamInfo::whenToChange)
+// are for a person choosing an algorithm: the page reads them from its generated algorithm
+// list, which .ci/algorithm-list.mjs writes from the native CLI, so the wasm build leaves
+// them out (RECURVE_WITHOUT_ABOUT_TEXT, about 2 KB gzipped) and holds empty strings there.
+#ifdef RECURVE_WITHOUT_ABOUT_TEXT
+#define RECURVE_ABOUT(text) ""
+#else
+#define RECURVE_ABOUT(text) text
+#endif
+
 namespace recurve {
 
 struct AlgorithmOutput {

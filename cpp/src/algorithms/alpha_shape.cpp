@@ -139,15 +139,17 @@ const Algorithm& alphaAlgorithm() {
             "Radius of the carving disc as a fraction of the bounding-box diagonal (CGAL's alpha "
             "is its squared absolute value); unset = smallest alpha giving one solid component.",
             0.05, 0.0, 10.0, true,
-            "α radius, as a fraction of the bounding-box diagonal. Smaller carves deeper into the "
-            "shape (and splits it), larger gives a blobbier outline. Off, CGAL’s optimal alpha: "
-            "the smallest that keeps one solid component.",
+            RECURVE_ABOUT("α radius, as a fraction of the bounding-box diagonal. Smaller carves "
+                          "deeper into the shape (and splits it), larger gives a blobbier "
+                          "outline. Off, CGAL’s optimal alpha: the smallest that keeps one solid "
+                          "component."),
             std::nullopt}},
-          "Takes the boundary of the alpha shape: the union of the Delaunay triangles that a disc "
-          "of radius α cannot pass between, whose outline is returned. It outlines a region rather "
-          "than threading the samples, so it suits filled clusters more than curves.",
-          "Edelsbrunner, Kirkpatrick and Seidel, “On the shape of a set of points in the plane”, "
-          "1983 (CGAL’s Alpha_shape_2).",
+          RECURVE_ABOUT("Takes the boundary of the alpha shape: the union of the Delaunay "
+                        "triangles that a disc of radius α cannot pass between, whose outline is "
+                        "returned. It outlines a region rather than threading the samples, so it "
+                        "suits filled clusters more than curves."),
+          RECURVE_ABOUT("Edelsbrunner, Kirkpatrick and Seidel, “On the shape of a set of points "
+                        "in the plane”, 1983 (CGAL’s Alpha_shape_2)."),
           // Cost: 1.2 s at 1e5 points in wasm.
           {1.1, 4e-3},
           {0, ""},              // no point limit

@@ -463,30 +463,33 @@ const Algorithm& autoAlgorithm() {
             "Whether samples are ordered along the denoised proxy: never, only where the clean "
             "rule's curves end in a zigzag (auto), or everywhere.",
             1, 0, 2, false,
-            "Whether noisy stretches are ordered along the proxy: 0 never (only the clean rule), 1 "
-            "where the clean rule ends in a zigzag (the default; leave it there), 2 everywhere "
-            "(for samples you know are noisy throughout).",
+            RECURVE_ABOUT("Whether noisy stretches are ordered along the proxy: 0 never (only the "
+                          "clean rule), 1 where the clean rule ends in a zigzag (the default; "
+                          "leave it there), 2 everywhere (for samples you know are noisy "
+                          "throughout)."),
             std::nullopt},
            {"outliers", "outliers (0 off, 1 auto)",
             "Whether stray points, which no curve at the local spacing passes through, are left "
             "out (auto, the default) or taken to lie on a curve (off).",
             1, 0, 1, false,
-            "Whether stray points are left out: 1, the default, leaves out every point that no "
-            "curve at the local spacing passes through (more than three of a curve’s spacings from "
-            "it, or four where it does not continue the curve, and on no piece of four or more "
-            "samples that runs smoothly); they get no edge, are drawn as hollow grey rings, and "
-            "the status counts them. Where noise is as large as the spacing, no point is left out. "
-            "0 takes every point to lie on a curve.",
+            RECURVE_ABOUT("Whether stray points are left out: 1, the default, leaves out every "
+                          "point that no curve at the local spacing passes through (more than "
+                          "three of a curve’s spacings from it, or four where it does not "
+                          "continue the curve, and on no piece of four or more samples that runs "
+                          "smoothly); they get no edge, are drawn as hollow grey rings, and the "
+                          "status counts them. Where noise is as large as the spacing, no point "
+                          "is left out. 0 takes every point to lie on a curve."),
             std::nullopt}},
-          "Picks a rule from the points themselves: on clean samples it follows the "
-          "spheres-of-influence graph on the Delaunay triangulation and keeps an end open where "
-          "the edge that would close it is longer than the local spacing, so corners, junctions, "
-          "open curves and several curves come out right. Where a piece ends in a zigzag, the "
-          "samples are taken as noisy and ordered along a coarse, denoised proxy of the curve "
-          "instead (the N layer shows it).",
-          "This project’s own combination (docs/auto.md), built on the SIG rule of “SIG-based "
-          "Curve Reconstruction” and on CNCUR’s idea of comparing an edge with the spacing around "
-          "it.",
+          RECURVE_ABOUT("Picks a rule from the points themselves: on clean samples it follows the "
+                        "spheres-of-influence graph on the Delaunay triangulation and keeps an "
+                        "end open where the edge that would close it is longer than the local "
+                        "spacing, so corners, junctions, open curves and several curves come out "
+                        "right. Where a piece ends in a zigzag, the samples are taken as noisy "
+                        "and ordered along a coarse, denoised proxy of the curve instead (the N "
+                        "layer shows it)."),
+          RECURVE_ABOUT("This project’s own combination (docs/auto.md), built on the SIG rule of "
+                        "“SIG-based Curve Reconstruction” and on CNCUR’s idea of comparing an "
+                        "edge with the spacing around it."),
           // Cost: near-linear (Delaunay plus local work): the wasm bench has it at about 0.2 s
           // for 1e5 points and 2.3-2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s);
           // n^1.1 so that extrapolating up from small drawings errs on the slow side.

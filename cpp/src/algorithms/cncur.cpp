@@ -80,14 +80,17 @@ const Algorithm& cncurAlgorithm() {
             "Drop a point's second edge when it is at least δ times its first; unset = closed "
             "curves only.",
             1.8, 1.0, 10.0, true,
-            "δ lets curves end: a point drops its second edge when that edge is at least δ times "
-            "as long as its first. Off, every curve is closed; lower δ (towards 1) opens more "
-            "ends, higher δ keeps more gaps joined. 1.8 suits the gallery’s open curves.",
+            RECURVE_ABOUT("δ lets curves end: a point drops its second edge when that edge is at "
+                          "least δ times as long as its first. Off, every curve is closed; lower "
+                          "δ (towards 1) opens more ends, higher δ keeps more gaps joined. 1.8 "
+                          "suits the gallery’s open curves."),
             1.8}},
-          "Each point keeps its two shortest edges of the Delaunay triangulation, and an edge "
-          "stays when both of its points keep it. It handles closed curves, several curves, sharp "
-          "corners and some noise with no preprocessing.",
-          "“CNCUR: A simple 2D Curve Reconstruction Algorithm based on constrained neighbours”.",
+          RECURVE_ABOUT("Each point keeps its two shortest edges of the Delaunay triangulation, "
+                        "and an edge stays when both of its points keep it. It handles closed "
+                        "curves, several curves, sharp corners and some noise with no "
+                        "preprocessing."),
+          RECURVE_ABOUT("“CNCUR: A simple 2D Curve Reconstruction Algorithm based on constrained "
+                        "neighbours”."),
           // Cost: near-linear (Delaunay plus local work): the wasm bench has it at about 0.2 s
           // for 1e5 points and 2.3-2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s);
           // n^1.1 so that extrapolating up from small drawings errs on the slow side.

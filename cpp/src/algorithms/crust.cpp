@@ -98,11 +98,12 @@ const Algorithm& crustAlgorithm() {
           "Amenta-Bern-Eppstein crust: the Delaunay edges between samples that survive adding the "
           "Voronoi vertices; for closed, densely sampled curves.",
           {},
-          "Adds the Voronoi vertices of the samples to their Delaunay triangulation and keeps the "
-          "edges between two samples that survive. With dense enough sampling of a smooth closed "
-          "curve it is provably correct; sharp corners, open ends and sparse stretches break it.",
-          "Amenta, Bern and Eppstein, “The crust and the β-skeleton: combinatorial curve "
-          "reconstruction”, 1998.",
+          RECURVE_ABOUT("Adds the Voronoi vertices of the samples to their Delaunay triangulation "
+                        "and keeps the edges between two samples that survive. With dense enough "
+                        "sampling of a smooth closed curve it is provably correct; sharp corners, "
+                        "open ends and sparse stretches break it."),
+          RECURVE_ABOUT("Amenta, Bern and Eppstein, “The crust and the β-skeleton: combinatorial "
+                        "curve reconstruction”, 1998."),
           // Cost: 0.62 s at 1e5 points in wasm.
           {1.1, 2.2e-3},
           {0, ""},               // no point limit

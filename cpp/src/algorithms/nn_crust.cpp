@@ -61,10 +61,12 @@ const Algorithm& nnCrustAlgorithm() {
           "Dey-Kumar NN-crust: each point's nearest neighbour plus its nearest neighbour on the "
           "other side; for closed, densely sampled curves.",
           {},
-          "Joins each point to its nearest neighbour, then to the nearest neighbour on the other "
-          "side (across the first edge’s direction). It is fast and provably correct for dense "
-          "samples of smooth closed curves, and fails at sharp corners and open ends.",
-          "Dey and Kumar, “A simple provable algorithm for curve reconstruction”, 1999.",
+          RECURVE_ABOUT("Joins each point to its nearest neighbour, then to the nearest neighbour "
+                        "on the other side (across the first edge’s direction). It is fast and "
+                        "provably correct for dense samples of smooth closed curves, and fails at "
+                        "sharp corners and open ends."),
+          RECURVE_ABOUT("Dey and Kumar, “A simple provable algorithm for curve reconstruction”, "
+                        "1999."),
           // Cost: near-linear (Delaunay plus local work): the wasm bench has it at about 0.2 s
           // for 1e5 points and 2.3-2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s);
           // n^1.1 so that extrapolating up from small drawings errs on the slow side.

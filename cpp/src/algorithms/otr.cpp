@@ -172,24 +172,25 @@ const Algorithm& otrAlgorithm() {
             "about half the point spacing nothing is joined (the default joins points 1/16 of the "
             "diagonal apart).",
             kDefaultTolerance, 0.0, 1.0, false,
-            "When simplification stops: the transport cost per point, as a fraction of the "
-            "bounding-box diagonal. Larger gives coarser curves; below about half the point "
-            "spacing nothing is joined.",
+            RECURVE_ABOUT("When simplification stops: the transport cost per point, as a fraction "
+                          "of the bounding-box diagonal. Larger gives coarser curves; below about "
+                          "half the point spacing nothing is joined."),
             std::nullopt},
            {"relevance", "Relevance",
             "Edges need mass times squared length over cost above this to be output; raise it to "
             "ignore outliers.",
             1.0, 0.01, 1000.0, false,
-            "How much an edge must carry to be output (mass times squared length over cost). Leave "
-            "it at 1; raise it to drop edges to outliers.",
+            RECURVE_ABOUT("How much an edge must carry to be output (mass times squared length "
+                          "over cost). Leave it at 1; raise it to drop edges to outliers."),
             std::nullopt}},
-          "Simplifies a triangulation of the points by edge collapses chosen to keep the "
-          "optimal-transport cost between the points and the edges low, which makes it robust to "
-          "noise and outliers. Its output is a simplified polyline through a subset of the points: "
-          "points it drops get no edges, and it may branch.",
-          "de Goes, Cohen-Steiner, Alliez and Desbrun, “An optimal transport approach to robust "
-          "reconstruction and simplification of 2D shapes”, 2011 (CGAL’s Optimal Transportation "
-          "Curve Reconstruction).",
+          RECURVE_ABOUT("Simplifies a triangulation of the points by edge collapses chosen to "
+                        "keep the optimal-transport cost between the points and the edges low, "
+                        "which makes it robust to noise and outliers. Its output is a simplified "
+                        "polyline through a subset of the points: points it drops get no edges, "
+                        "and it may branch."),
+          RECURVE_ABOUT("de Goes, Cohen-Steiner, Alliez and Desbrun, “An optimal transport "
+                        "approach to robust reconstruction and simplification of 2D shapes”, 2011 "
+                        "(CGAL’s Optimal Transportation Curve Reconstruction)."),
           // Cost: super-linear and slow (0.44 s at 1e3 points, 11 s at 1e4 on a curve, 9 s
           // for a 45 x 45 grid natively); n^2 fitted to the grid's figure, which overestimates
           // curves, as a prior should. Past 5,000 points (a 100 x 100 grid takes 145 s) the

@@ -663,14 +663,14 @@ const Algorithm& sigConnect2dAlgorithm() {
           "The SIG initial graph joined into one component, then inflated and sculpted into one "
           "closed polygon through every point.",
           {},
-          "Starts from the same SIG-on-Delaunay graph, connects it into one component, closes "
-          "holes at its boundary, then inflates and sculpts the triangle region until its boundary "
-          "is one simple closed polygon through every point. It has no parameters and always "
-          "returns a single closed curve, so it suits one closed shape, not open or several "
-          "curves.",
-          "“SIG-based Curve Reconstruction”, after Ohrhallinger and Mudur’s Connect2D (“An "
-          "Efficient Algorithm for Determining an Aesthetic Shape Connecting Unorganized 2D "
-          "Points”, 2013).",
+          RECURVE_ABOUT("Starts from the same SIG-on-Delaunay graph, connects it into one "
+                        "component, closes holes at its boundary, then inflates and sculpts the "
+                        "triangle region until its boundary is one simple closed polygon through "
+                        "every point. It has no parameters and always returns a single closed "
+                        "curve, so it suits one closed shape, not open or several curves."),
+          RECURVE_ABOUT("“SIG-based Curve Reconstruction”, after Ohrhallinger and Mudur’s "
+                        "Connect2D (“An Efficient Algorithm for Determining an Aesthetic Shape "
+                        "Connecting Unorganized 2D Points”, 2013)."),
           // Cost: near-linear (Delaunay plus local work): the wasm bench has it at about 0.2 s
           // for 1e5 points and 2.3-2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s);
           // n^1.1 so that extrapolating up from small drawings errs on the slow side.

@@ -32,16 +32,18 @@ const Algorithm& sigdtAlgorithm() {
             "A curve end is joined on only by an edge within ρ times the sum of both points' "
             "nearest-neighbour distances; smaller ρ leaves more curves open.",
             kDefaultRho, 1.0, 20.0, false,
-            "ρ decides which leaves are joined: only by an edge within ρ times the sum of both "
-            "points’ nearest-neighbour distances. Lower ρ leaves more curves open; raise it when "
-            "gaps in sparse or noisy samples stay open that should close.",
+            RECURVE_ABOUT("ρ decides which leaves are joined: only by an edge within ρ times the "
+                          "sum of both points’ nearest-neighbour distances. Lower ρ leaves more "
+                          "curves open; raise it when gaps in sparse or noisy samples stay open "
+                          "that should close."),
             std::nullopt}},
-          "Keeps the Delaunay edges whose two points’ spheres of influence (discs as wide as each "
-          "point’s nearest-neighbour distance) overlap, then joins every leaf to a neighbour by "
-          "its shortest Delaunay edge and cuts points of degree above two back to two. It "
-          "reconstructs open curves and several curves, and keeps sharp corners.",
-          "“SIG-based Curve Reconstruction” (the spheres-of-influence graph is from Toussaint’s “A "
-          "graph-theoretical primal sketch”, 1988).",
+          RECURVE_ABOUT("Keeps the Delaunay edges whose two points’ spheres of influence (discs "
+                        "as wide as each point’s nearest-neighbour distance) overlap, then joins "
+                        "every leaf to a neighbour by its shortest Delaunay edge and cuts points "
+                        "of degree above two back to two. It reconstructs open curves and several "
+                        "curves, and keeps sharp corners."),
+          RECURVE_ABOUT("“SIG-based Curve Reconstruction” (the spheres-of-influence graph is from "
+                        "Toussaint’s “A graph-theoretical primal sketch”, 1988)."),
           // Cost: near-linear (Delaunay plus local work): the wasm bench has it at about 0.2 s
           // for 1e5 points and 2.3-2.8 s for 1e6 on a curve (this prior: 0.24 s and 3 s);
           // n^1.1 so that extrapolating up from small drawings errs on the slow side.
