@@ -49,11 +49,12 @@ function wasmEdges(xy: Float64Array, algorithm: string, params: Record<string, n
 
 function compareOn(file: string) {
   const xy = parseXY(readFileSync(file, 'utf8'));
-  for (const { id, params } of engine.algorithms()) {
-    // CGAL's optimal-transport simplification does not give the same output in the native
-    // and the wasm build (seen on bot.txt and Monitor0.txt; likely ties decided by memory
-    // order); its results are checked for well-formedness elsewhere (baselines_test).
-    if (id === 'otr') continue;
+  for (const { id, params, capabilities } of engine.algorithms()) {
+    // An algorithm whose result depends on memory order does not give the same output in
+    // the native and the wasm build (CGAL's optimal-transport simplification, seen on
+    // bot.txt and Monitor0.txt); its results are checked for well-formedness elsewhere
+    // (baselines_test).
+    if (capabilities.dependsOnOrder) continue;
     const settings: Record<string, number>[] = [{}];
     // Optional parameters (e.g. CNCUR's delta) are also compared switched on.
     const optional = params.filter((p) => p.optional);

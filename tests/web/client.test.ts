@@ -10,11 +10,10 @@ import type {
   WorkerRequest,
 } from '../../web/src/core/protocol';
 import type { FlatReconstruction } from '../../web/src/core/types';
+import { madeUpAlgorithm } from './fixtures/registry';
 
 /** What the fake worker's core lists. */
-const fakeAlgorithms = [
-  { id: 'cncur', name: 'CNCUR', description: '', params: [], incremental: true },
-];
+const fakeAlgorithms = [madeUpAlgorithm({ id: 'cncur', name: 'CNCUR' })];
 
 class FakeWorker implements WorkerLike {
   onmessage: ((event: MessageEvent<WorkerReply>) => void) | null = null;
@@ -113,7 +112,7 @@ describe('RecurveClient', () => {
 
   it('fails when the core lists other algorithms than the page was built with', async () => {
     const w = new FakeWorker();
-    const built = [{ id: 'sigdt', name: 'sigdt', description: '', params: [], incremental: true }];
+    const built = [madeUpAlgorithm({ id: 'sigdt' })];
     const client = RecurveClient.open(built, () => w);
     const pending = client.reconstruct(xy(2), options);
     w.ready();

@@ -9,7 +9,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
 import type { Reconstruction } from '../../web/src/core/types';
-import { appDefaults } from '../../web/src/editor/parameters';
+import { presetParams } from './fixtures/registry';
 import { loadEngine } from './wasmModule';
 
 let engine: Engine;
@@ -44,7 +44,7 @@ function clickedCircle(n: number): Float64Array {
 }
 
 const local = ['auto', 'cncur', 'nn-crust', 'sigdt', 'crust'];
-const options = (algorithm: string) => ({ algorithm, params: appDefaults[algorithm] ?? {} });
+const options = (algorithm: string) => ({ algorithm, params: presetParams(algorithm) });
 
 describe('a curve is called closed only when it is a cycle', () => {
   it('for every remnant of a clicked circle erased down point by point, batch and session', () => {

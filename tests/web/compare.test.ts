@@ -435,7 +435,7 @@ const squareTruth = Uint32Array.of(0, 1, 1, 2, 2, 3, 0, 3);
 function fakeEditor(algorithms: AlgorithmInfo[]) {
   const drawing = new Drawing();
   drawing.reset(square.slice());
-  const costs = new CostModel();
+  const costs = new CostModel(algorithms);
   const state = {
     algorithm: algorithms[0]?.id ?? 'none',
     params: {} as Record<string, Record<string, ParamValue>>,

@@ -35,7 +35,11 @@ function setUp() {
     {
       drawing,
       choice,
-      runs: { costs: new CostModel(), approved: () => true, ask: () => Promise.resolve(true) },
+      runs: {
+        costs: new CostModel(builtAlgorithms),
+        approved: () => true,
+        ask: () => Promise.resolve(true),
+      },
       shown: { current: () => ({ result, score: null }) },
       scoring: { applicableTruth: null },
       frames: { scene: () => ({ layers: {} }) as Scene },

@@ -109,7 +109,7 @@ describe('LiveSession', () => {
   }
 
   function expectFresh(drawing: Drawing, live: LiveSession, options: object, context: string) {
-    const expected = engine.reconstruct(drawing.points.view(), options as never);
+    const expected = engine.reconstruct(drawing.points.view(), options);
     expect(live.current, context).toBe(true);
     expect(keys(live.edges.pairs, live.edges.count), context).toEqual(keys(expected.edges));
     const d = live.delaunayEdges;

@@ -12,6 +12,7 @@ import {
   paramsFromState,
   sliderStep,
 } from '../../web/src/editor/parameters';
+import { madeUpAlgorithm } from './fixtures/registry';
 
 const param = (fields: Partial<ParamInfo>): ParamInfo => ({
   name: 'p',
@@ -24,13 +25,8 @@ const param = (fields: Partial<ParamInfo>): ParamInfo => ({
   ...fields,
 });
 
-const algorithm = (id: string, params: ParamInfo[]): AlgorithmInfo => ({
-  id,
-  name: id,
-  description: '',
-  params,
-  incremental: true,
-});
+const algorithm = (id: string, params: ParamInfo[]): AlgorithmInfo =>
+  madeUpAlgorithm({ id, params });
 
 const made = algorithm('made-up', [
   param({ name: 'size', label: 'Size', defaultValue: 2, min: 1, max: 5 }),
@@ -48,7 +44,7 @@ describe('parameter values', () => {
   it('start at the app’s preset where there is one, which turns an optional one on', () => {
     // CNCUR's δ is optional in the core and preset to 1.8 by the app.
     const cncur = algorithm('cncur', [
-      param({ name: 'delta', defaultValue: 1, min: 0.5, max: 3, optional: true }),
+      param({ name: 'delta', defaultValue: 1, min: 0.5, max: 3, optional: true, preset: 1.8 }),
       param({ name: 'other', defaultValue: 4, optional: true }),
     ]);
     expect(defaultParams(cncur)).toEqual({
@@ -89,7 +85,7 @@ describe('parameter values from a link', () => {
   it('take the app’s presets for what a link leaves out, and turn off what it says', () => {
     // A made-up CNCUR: the app presets its optional δ to 1.8 (on).
     const cncur = algorithm('cncur', [
-      param({ name: 'delta', label: 'δ', defaultValue: 1.5, min: 1, optional: true }),
+      param({ name: 'delta', label: 'δ', defaultValue: 1.5, min: 1, optional: true, preset: 1.8 }),
     ]);
     expect(paramsFromState(cncur, {}, 'The link', { presets: true })).toEqual({
       delta: { value: 1.8, enabled: true },
@@ -152,6 +148,6 @@ describe('slider steps', () => {
     // The app's preset counts as a starting value too: CNCUR's 1.8 is off a grid of 1.
     const delta = param({ name: 'delta', min: 0, max: 450, defaultValue: 1 });
     expect(sliderStep(delta)).toBe(1);
-    expect(sliderStep(delta, 'cncur')).toBe(0.1);
+    expect(sliderStep({ ...delta, preset: 1.8 })).toBe(0.1);
   });
 });

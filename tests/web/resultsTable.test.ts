@@ -11,14 +11,9 @@ import {
   type TableSource,
 } from '../../web/src/editor/resultsTable';
 import { flush, ManualTimers } from './fixtures/editorFixture';
+import { madeUpAlgorithm } from './fixtures/registry';
 
-const info = (id: string): AlgorithmInfo => ({
-  id,
-  name: id.toUpperCase(),
-  description: '',
-  params: [],
-  incremental: true,
-});
+const info = (id: string): AlgorithmInfo => madeUpAlgorithm({ id, name: id.toUpperCase() });
 
 /** A result of one closed and two open curves: three pieces, one loop. */
 const result = (ms: number): Reconstruction => ({

@@ -6,11 +6,13 @@ import type { Outcome, ReconstructionClient } from '../../web/src/core/client';
 import type { AlgorithmInfo, Reconstruction, ReconstructOptions } from '../../web/src/core/types';
 import { Runs, slowRunMs, type RunState, type RunsHost } from '../../web/src/editor/runs';
 import { flush } from './fixtures/editorFixture';
+import { infoOf, madeUpAlgorithm } from './fixtures/registry';
 
-const algorithms = [
-  { id: 'quick', name: 'Quick' },
-  { id: 'otr', name: 'OTR' },
-] as AlgorithmInfo[];
+// A near-linear algorithm and the registry's OTR, whose cost grows with the square.
+const algorithms: AlgorithmInfo[] = [
+  madeUpAlgorithm({ id: 'quick', name: 'Quick' }),
+  infoOf('otr'),
+];
 
 interface SetUpOptions {
   ask?: boolean;

@@ -6,9 +6,9 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../web/src/core/engine';
 import { findExample } from '../../web/src/editor/examples';
-import { appDefaults } from '../../web/src/editor/parameters';
 import { describeResult, formatScore } from '../../web/src/model/format';
 import { curveCounts, shapeOf, type ShapeSource } from '../../web/src/model/shape';
+import { presetParams } from './fixtures/registry';
 import { loadEngine } from './wasmModule';
 
 function graph(points: number, edges: number[], closed: boolean[] = []): ShapeSource {
@@ -85,7 +85,7 @@ describe('the counts agree with the score', () => {
   it('on the noisy circle with CNCUR: the status bar says the pieces and loops the score does', () => {
     const example = findExample('noise')!;
     const { xy, truth } = example.build();
-    const r = engine.reconstruct(xy, { algorithm: 'cncur', params: appDefaults.cncur });
+    const r = engine.reconstruct(xy, { algorithm: 'cncur', params: presetParams('cncur') });
     const score = engine.evaluate(xy, r.edges, truth);
     const shape = shapeOf(r);
     expect(shape.pieces).toBe(score.components);
@@ -114,7 +114,7 @@ describe('the counts agree with the score', () => {
     let compared = 0;
     let withOutliers = 0;
     for (const { c, algorithm } of runs) {
-      const r = engine.reconstruct(c.xy, { algorithm, params: appDefaults[algorithm] ?? {} });
+      const r = engine.reconstruct(c.xy, { algorithm, params: presetParams(algorithm) });
       if (Array.from(r.outliers ?? []).join() !== Array.from(c.outliers).join()) continue;
       const score = engine.evaluate(c.xy, r.edges, c.truth);
       const shape = shapeOf(r);

@@ -2,8 +2,8 @@
 // covers each of its parameters.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { AlgorithmInfo } from '../../web/src/core/types';
-import { algorithmNotes } from '../../web/src/editor/algorithmNotes';
-import { appDefaults, formatParamValue, sliderStep } from '../../web/src/editor/parameters';
+import { aboutOf } from '../../web/src/core/builtAlgorithms';
+import { formatParamValue, sliderStep } from '../../web/src/editor/parameters';
 import { loadEngine } from './wasmModule';
 
 let algorithms: AlgorithmInfo[];
@@ -22,15 +22,15 @@ describe('parameter sliders', () => {
     const otr = algorithms.find((a) => a.id === 'otr')!;
     const relevance = otr.params.find((p) => p.name === 'relevance')!;
     expect(relevance).toMatchObject({ min: 0.01, defaultValue: 1 });
-    const step = sliderStep(relevance, 'otr');
+    const step = sliderStep(relevance);
     expect(formatParamValue(snap(1, relevance.min, relevance.max, step))).toBe('1');
     for (const a of algorithms) {
       for (const p of a.params) {
-        const s = sliderStep(p, a.id);
+        const s = sliderStep(p);
         expect(s, `${a.id}.${p.name}`).toBeGreaterThan(0);
         // Fine enough to move smoothly, not so fine that the slider is all noise.
         expect((p.max - p.min) / s, `${a.id}.${p.name}`).toBeGreaterThanOrEqual(20);
-        for (const start of [p.defaultValue, appDefaults[a.id]?.[p.name]]) {
+        for (const start of [p.defaultValue, p.preset]) {
           if (start === undefined) continue;
           const shown = snap(start, p.min, p.max, s);
           expect(formatParamValue(shown), `${a.id}.${p.name}`).toBe(formatParamValue(start));
@@ -49,7 +49,7 @@ describe('parameter sliders', () => {
 describe('About this algorithm', () => {
   it('has a note for every algorithm, on each of its parameters, with its source', () => {
     for (const a of algorithms) {
-      const note = algorithmNotes[a.id];
+      const note = aboutOf(a.id);
       expect(note, a.id).toBeDefined();
       const sentences = note.summary.split(/(?<=[.!?])\s+/).length;
       expect(sentences, a.id).toBeGreaterThanOrEqual(2);

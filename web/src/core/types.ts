@@ -10,8 +10,6 @@ export interface ParamInfo {
   max: number;
   /** Absent means "off" (e.g. CNCUR's δ): the UI shows an on/off toggle. */
   optional: boolean;
-  /** What it means and when to change it (the About panel). */
-  whenToChange: string;
   /** The value the app starts with, which turns an optional parameter on (CNCUR's δ);
    * absent, the app starts at the default. */
   preset?: number;
@@ -41,7 +39,8 @@ export interface Capabilities {
   simplifies: boolean;
 }
 
-/** An algorithm's facts, from its descriptor in the core's registry. */
+/** An algorithm's facts, from its descriptor in the core's registry, as the wasm module
+ * lists them (its About texts come with the page's generated list: AlgorithmAbout). */
 export interface AlgorithmInfo {
   id: string;
   name: string;
@@ -49,13 +48,20 @@ export interface AlgorithmInfo {
   params: ParamInfo[];
   /** Local: an edit re-decides only its neighbourhood, so sessions update in place. */
   incremental: boolean;
-  /** Two or three sentences on the method (the About panel). */
-  summary: string;
-  /** The paper (or document) the method comes from. */
-  source: string;
   cost: CostGrowth;
   pointLimit: PointLimit;
   capabilities: Capabilities;
+}
+
+/** What the About panel says of an algorithm, from its descriptor: the wasm build leaves
+ * these texts out, and the page's generated list (core/builtAlgorithms) has them. */
+export interface AlgorithmAbout {
+  /** Two or three sentences on the method. */
+  summary: string;
+  /** The paper (or document) the method comes from. */
+  source: string;
+  /** Per parameter name: what it means and when to change it. */
+  params: Record<string, string>;
 }
 
 export interface Stats {

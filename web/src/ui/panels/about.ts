@@ -2,6 +2,7 @@
 // means and when to change it, the paper it comes from, and what the counts the status
 // bar, score and results table show mean. Opened from the toolbar beside the algorithm
 // selector; a modal dialog (Esc or Close closes it).
+import { aboutOf } from '../../core/builtAlgorithms';
 import type { AlgorithmInfo } from '../../core/types';
 import { countTerms } from '../../model/format';
 import { el } from '../dom';
@@ -49,18 +50,19 @@ export class AboutPanel {
   }
 
   show(info: AlgorithmInfo): void {
+    const about = aboutOf(info.id);
     this.title.textContent = `About ${info.name}`;
     const params = info.params.map((p) =>
-      el('li', {}, [el('strong', { text: p.label }), ` — ${p.whenToChange}`]),
+      el('li', {}, [el('strong', { text: p.label }), ` — ${about.params[p.name]}`]),
     );
     const parts: HTMLElement[] = [
-      el('p', { text: info.summary }),
+      el('p', { text: about.summary }),
       params.length > 0
         ? el('ul', { class: 'about-params', 'data-testid': 'about-params' }, params)
         : el('p', { class: 'description', text: 'It has no parameters.' }),
       el('p', { class: 'about-source', 'data-testid': 'about-source' }, [
         el('span', { class: 'score-label', text: 'From: ' }),
-        info.source,
+        about.source,
       ]),
     ];
     parts.push(
