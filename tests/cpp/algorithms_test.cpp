@@ -1,6 +1,6 @@
 // Shapes that every registered algorithm runs on, parameterised over the registry's ids,
 // so a new algorithm is tested here without new test code. Where an algorithm is meant
-// to give something else, an expectation table below says what and why.
+// to give something else, its descriptor's capabilities say what, and a comment why.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -34,24 +34,17 @@ enum class TwoCircles {
   anyWellFormed,  // no claim on the shape, only a well-formed result
 };
 
-// Every algorithm reconstructs both circles exactly unless listed here.
-const std::map<std::string, TwoCircles>& twoCirclesExceptions() {
-  static const std::map<std::string, TwoCircles> exceptions{
-      // Bridges the components on purpose: its output is one simple polygon through all.
-      {"sig-connect2d", TwoCircles::onePolygon},
-      // Simplifies at a tolerance of a fraction of the diagonal (not a sample spacing):
-      // each curve goes through a subset of the samples and may bridge close circles.
-      {"otr", TwoCircles::anyWellFormed},
-      // CGAL's optimal alpha is the smallest that makes the shape one solid component, so
-      // at the default the boundary spans both circles.
-      {"alpha", TwoCircles::anyWellFormed},
-  };
-  return exceptions;
-}
-
+// Every algorithm reconstructs both circles exactly unless its descriptor says otherwise.
 TwoCircles twoCirclesExpectation(const std::string& id) {
-  const auto found = twoCirclesExceptions().find(id);
-  return found == twoCirclesExceptions().end() ? TwoCircles::exact : found->second;
+  const AlgorithmInfo& info = test::infoOf(id);
+  // One closed polygon through every point: sig-connect2d bridges the components on purpose.
+  if (info.capabilities.closedCurvesOnly) return TwoCircles::onePolygon;
+  // Its curves go through a subset of the samples and may bridge close circles: OTR
+  // simplifies at a tolerance of a fraction of the diagonal (not a sample spacing), and
+  // CGAL's optimal alpha is the smallest that makes the shape one solid component, so at
+  // the default the boundary spans both circles.
+  if (info.capabilities.simplifies) return TwoCircles::anyWellFormed;
+  return TwoCircles::exact;
 }
 
 // Circles of radius 1, `n` samples each, centres `gap` apart, shuffled with `seed`.
@@ -137,6 +130,34 @@ TEST(Registry, CncurAndNnCrustAreLocalAndTheOthersGlobal) {
     ++found;
   }
   EXPECT_EQ(found, expected.size());
+}
+
+// ---- the descriptor -----------------------------------------------------------------------
+
+// Every fact the app and the CLI read from the registry is stated: none may fall back to a
+// default because a descriptor left it out.
+TEST_P(EveryAlgorithm, DescriptorStatesEveryFact) {
+  const AlgorithmInfo& info = test::infoOf(GetParam());
+  EXPECT_FALSE(info.name.empty());
+  EXPECT_FALSE(info.description.empty());
+  EXPECT_FALSE(info.summary.empty());
+  EXPECT_FALSE(info.source.empty());
+  EXPECT_GT(info.cost.exponent, 0);
+  EXPECT_GT(info.cost.prior, 0);
+  EXPECT_EQ(info.pointLimit.points == 0, info.pointLimit.instead.empty());
+  for (const ParamInfo& p : info.params) {
+    EXPECT_FALSE(p.whenToChange.empty()) << p.name;
+    if (p.preset) {
+      EXPECT_GE(*p.preset, p.min) << p.name;
+      EXPECT_LE(*p.preset, p.max) << p.name;
+    }
+  }
+}
+
+// The app, the package and the CLI start from the registry's first algorithm.
+TEST(Registry, ListsTheDefaultAlgorithmFirst) {
+  ASSERT_FALSE(algorithms().empty());
+  EXPECT_EQ(algorithms().front().id, Options().algorithm);
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(test::registeredIds()),

@@ -4,12 +4,14 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <streambuf>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "io/json.hpp"
 #include "recurve/point_io.hpp"
 #include "recurve/reconstruct.hpp"
 
@@ -354,6 +356,34 @@ TEST(Cli, AlgorithmsListsEachParameterUnderItsAlgorithm) {
           << a.id << " " << p.name;
   EXPECT_NE(out.find("\t--outliers\t"), std::string::npos);
   EXPECT_NE(out.find("default 1, 0 to 1"), std::string::npos);
+}
+
+// The page's algorithm list is written from this (.ci/algorithm-list.mjs): every
+// descriptor with its facts and About texts, which the wasm build leaves out.
+TEST(Cli, AlgorithmsAsJsonHoldEveryDescriptorWithItsAboutTexts) {
+  const CliRun r = run("algorithms --format json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const recurve::AlgorithmInfo& a : recurve::algorithms()) {
+    const auto at = r.out.find("{\"id\":\"" + a.id + "\",");
+    ASSERT_NE(at, std::string::npos) << a.id;
+    const std::string entry = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(entry.find("\"summary\":" + recurve::json::quote(a.summary)), std::string::npos)
+        << entry;
+    EXPECT_NE(entry.find("\"source\":" + recurve::json::quote(a.source)), std::string::npos);
+    EXPECT_NE(entry.find("\"pointLimit\":{\"points\":" + std::to_string(a.pointLimit.points)),
+              std::string::npos)
+        << entry;
+    for (const recurve::ParamInfo& p : a.params)
+      EXPECT_NE(entry.find("{\"name\":" + recurve::json::quote(p.name) +
+                           ",\"whenToChange\":" + recurve::json::quote(p.whenToChange) + "}"),
+                std::string::npos)
+          << a.id << " " << p.name;
+  }
+  // CNCUR's preset, exact after a round trip through the text.
+  const auto preset = r.out.find("\"preset\":");
+  ASSERT_NE(preset, std::string::npos);
+  EXPECT_EQ(std::strtod(r.out.c_str() + preset + 9, nullptr), 1.8);
+  EXPECT_EQ(run("algorithms --format yaml").status, 64);
 }
 
 TEST(Cli, LastLineWithoutNewlineIsRead) {
