@@ -83,6 +83,9 @@ if(EMSCRIPTEN)
   # catch internally, so exceptions must work.
   target_compile_definitions(recurve_core PUBLIC CGAL_ALWAYS_ROUND_TO_NEAREST CGAL_DISABLE_GMP=1
                                                  CGAL_NO_GMP=1 NDEBUG)
+  # The descriptors' About texts stay out of the wasm (see RECURVE_ABOUT in algorithm.hpp):
+  # the page has them from its generated list, and the wasm has a size budget.
+  target_compile_definitions(recurve_core PRIVATE RECURVE_WITHOUT_ABOUT_TEXT)
   # Link-time optimisation across the translation units: 9 KB less gzipped wasm, and auto
   # at 1e5 points 8% faster in Node (CNCUR's edits the same).
   target_compile_options(recurve_core PUBLIC -O3 -flto -fwasm-exceptions)
@@ -98,7 +101,7 @@ if(EMSCRIPTEN)
   # -O1: at -Os or -Oz, auto on 1e5 curve samples with 5% strays took 1.2 to 1.9 times as
   # long as on the curve alone, at -O1 0.75 times (0.4 KB more than -Os).
   # Not OTR's or alpha's C++: for size, OTR ran 13x and alpha 2.5x slower; nor CNCUR's or
-  # the registry's (23% and 10% slower for 1.3 KB each).
+  # the reconstruct() pipeline's (23% and 10% slower for 1.3 KB each).
   file(GLOB RECURVE_IO_SOURCES CONFIGURE_DEPENDS ${RECURVE_SRC}/io/*.cpp)
   set_source_files_properties(
     ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_IO_SOURCES}
