@@ -101,7 +101,9 @@ if(EMSCRIPTEN)
   # -O1: at -Os or -Oz, auto on 1e5 curve samples with 5% strays took 1.2 to 1.9 times as
   # long as on the curve alone, at -O1 0.75 times (0.4 KB more than -Os).
   # Not OTR's or alpha's C++: for size, OTR ran 13x and alpha 2.5x slower; nor CNCUR's or
-  # the reconstruct() pipeline's (23% and 10% slower for 1.3 KB each).
+  # the reconstruct() pipeline's (23% and 10% slower for 1.3 KB each). emmalloc instead of
+  # dlmalloc saves 3.2 KB at no cost measured (auto and CNCUR at 1e5 and CNCUR's edits, in
+  # Node: within noise); CGAL allocates its triangulation in blocks.
   file(GLOB RECURVE_IO_SOURCES CONFIGURE_DEPENDS ${RECURVE_SRC}/io/*.cpp)
   set_source_files_properties(
     ${RECURVE_EVAL_SOURCES} ${RECURVE_WASM_SOURCES} ${RECURVE_IO_SOURCES}
@@ -119,7 +121,7 @@ if(EMSCRIPTEN)
     -Oz -flto -fwasm-exceptions --bind
     -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sMODULARIZE=1 -sEXPORT_ES6=1
     -sENVIRONMENT=web,worker -sEXPORT_NAME=createRecurveModule
-    -sEXPORTED_RUNTIME_METHODS=[] -sFILESYSTEM=0)
+    -sEXPORTED_RUNTIME_METHODS=[] -sFILESYSTEM=0 -sMALLOC=emmalloc)
   return()
 endif()
 
