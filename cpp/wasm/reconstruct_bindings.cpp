@@ -26,6 +26,8 @@ val reconstructWithStagesJs(const val& xy, const std::string& algorithm, const v
   });
 }
 
+// The descriptors without their About texts, which the wasm build leaves out (see
+// RECURVE_ABOUT); `recurve algorithms --format json` lists them with the same fields.
 val algorithmsJs() {
   val list = val::array();
   for (const auto& a : algorithms()) {
@@ -44,9 +46,23 @@ val algorithmsJs() {
       param.set("min", p.min);
       param.set("max", p.max);
       param.set("optional", p.optional);
+      if (p.preset) param.set("preset", *p.preset);
       params.call<void>("push", param);
     }
     info.set("params", params);
+    val cost = val::object();
+    cost.set("exponent", a.cost.exponent);
+    cost.set("prior", a.cost.prior);
+    info.set("cost", cost);
+    val limit = val::object();
+    limit.set("points", static_cast<double>(a.pointLimit.points));
+    limit.set("instead", a.pointLimit.instead);
+    info.set("pointLimit", limit);
+    val capabilities = val::object();
+    capabilities.set("dependsOnOrder", a.capabilities.dependsOnOrder);
+    capabilities.set("closedCurvesOnly", a.capabilities.closedCurvesOnly);
+    capabilities.set("simplifies", a.capabilities.simplifies);
+    info.set("capabilities", capabilities);
     list.call<void>("push", info);
   }
   return list;

@@ -10,8 +10,37 @@ export interface ParamInfo {
   max: number;
   /** Absent means "off" (e.g. CNCUR's δ): the UI shows an on/off toggle. */
   optional: boolean;
+  /** The value the app starts with, which turns an optional parameter on (CNCUR's δ);
+   * absent, the app starts at the default. */
+  preset?: number;
 }
 
+/** How an algorithm's time grows with the number of points n: about prior × n^exponent
+ * ms, at or above the wasm benchmark's figures (used until the algorithm is timed). */
+export interface CostGrowth {
+  exponent: number;
+  prior: number;
+}
+
+/** Advisory: past `points` (0: no limit) the algorithm would run for minutes, so the
+ * command line refuses it and suggests `instead`. */
+export interface PointLimit {
+  points: number;
+  instead: string;
+}
+
+export interface Capabilities {
+  /** Its result can depend on an order other than the points' own (memory order in
+   * CGAL's OTR), so the native and the wasm build can differ. */
+  dependsOnOrder: boolean;
+  /** Always one closed curve through every point, whatever the samples. */
+  closedCurvesOnly: boolean;
+  /** Its curves may pass through a subset of the points (the others get no edge). */
+  simplifies: boolean;
+}
+
+/** An algorithm's facts, from its descriptor in the core's registry, as the wasm module
+ * lists them (its About texts come with the page's generated list: AlgorithmAbout). */
 export interface AlgorithmInfo {
   id: string;
   name: string;
@@ -19,6 +48,20 @@ export interface AlgorithmInfo {
   params: ParamInfo[];
   /** Local: an edit re-decides only its neighbourhood, so sessions update in place. */
   incremental: boolean;
+  cost: CostGrowth;
+  pointLimit: PointLimit;
+  capabilities: Capabilities;
+}
+
+/** What the About panel says of an algorithm, from its descriptor: the wasm build leaves
+ * these texts out, and the page's generated list (core/builtAlgorithms) has them. */
+export interface AlgorithmAbout {
+  /** Two or three sentences on the method. */
+  summary: string;
+  /** The paper (or document) the method comes from. */
+  source: string;
+  /** Per parameter name: what it means and when to change it. */
+  params: Record<string, string>;
 }
 
 export interface Stats {
@@ -86,6 +129,9 @@ export interface SvgLegend {
   /** Drawn below the curves; otherwise it is only the file's description. */
   visible: boolean;
 }
+/** Options whose algorithm may be left out: the core's wrapper then takes the registry's
+ * default (the first it lists). The package's calls take this form. */
+export type DefaultableOptions = Omit<ReconstructOptions, 'algorithm'> & { algorithm?: string };
 
 /** How a reconstruction compares with ground-truth edges (the core's metrics.hpp). */
 export interface Score {

@@ -2,8 +2,8 @@
 // means and when to change it, the paper it comes from, and what the counts the status
 // bar, score and results table show mean. Opened from the toolbar beside the algorithm
 // selector; a modal dialog (Esc or Close closes it).
+import { aboutOf } from '../../core/builtAlgorithms';
 import type { AlgorithmInfo } from '../../core/types';
-import { algorithmNotes } from '../../editor/algorithmNotes';
 import { countTerms } from '../../model/format';
 import { el } from '../dom';
 import { Modal } from '../modal';
@@ -50,28 +50,21 @@ export class AboutPanel {
   }
 
   show(info: AlgorithmInfo): void {
-    const note = algorithmNotes[info.id];
+    const about = aboutOf(info.id);
     this.title.textContent = `About ${info.name}`;
     const params = info.params.map((p) =>
-      el('li', {}, [
-        el('strong', { text: p.label }),
-        ` — ${note?.params[p.name] ?? p.description}`,
-      ]),
+      el('li', {}, [el('strong', { text: p.label }), ` — ${about.params[p.name]}`]),
     );
     const parts: HTMLElement[] = [
-      el('p', { text: note?.summary ?? info.description }),
+      el('p', { text: about.summary }),
       params.length > 0
         ? el('ul', { class: 'about-params', 'data-testid': 'about-params' }, params)
         : el('p', { class: 'description', text: 'It has no parameters.' }),
+      el('p', { class: 'about-source', 'data-testid': 'about-source' }, [
+        el('span', { class: 'score-label', text: 'From: ' }),
+        about.source,
+      ]),
     ];
-    if (note) {
-      parts.push(
-        el('p', { class: 'about-source', 'data-testid': 'about-source' }, [
-          el('span', { class: 'score-label', text: 'From: ' }),
-          note.source,
-        ]),
-      );
-    }
     parts.push(
       el('h3', { text: 'What the counts mean' }),
       el(
