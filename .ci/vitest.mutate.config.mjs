@@ -14,9 +14,9 @@ export default mergeConfig(
       // mutants from costing half a minute each. (Tests that name a timeout keep it.)
       testTimeout: 10_000,
       exclude: [
-        'tests/web/heap.test.ts',
-        'tests/web/cli_parity.test.ts',
-        'tests/web/atScale.test.ts',
+        'tests/web/core/heap.test.ts',
+        'tests/web/core/cli_parity.test.ts',
+        'tests/web/core/atScale.test.ts',
         '**/node_modules/**',
       ],
     },

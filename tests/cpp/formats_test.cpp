@@ -1,6 +1,6 @@
 // The shared point-file fixtures (tests/data/formats, described in its expected.json)
 // read by the CLI's parser: the same points bit for bit, or a ParseError on the same line
-// the app refuses. tests/web/formats_parity.test.ts runs the app's parser and the CLI on
+// the app refuses. tests/web/io/formats_parity.test.ts runs the app's parser and the CLI on
 // the same files.
 #include <gtest/gtest.h>
 
