@@ -176,7 +176,7 @@ export class App implements CommandHost {
     this.toolbar.onTool = (t) => this.setTool(t);
     this.toolbar.onAction = (a) => runAction(this, a);
     this.toolbar.onAlgorithm = (id) => editor.choice.select(id);
-    this.toolbar.onLayer = (layer, on) => editor.setLayer(layer, on);
+    this.toolbar.onLayer = (layer, on) => editor.layerControl.set(layer, on);
     this.toolbar.onSpacing = (px) => (editor.pointer.spacing = px);
     this.toolbar.onPerturb = (action) => editor.robustness.apply(action);
     if (!embed) {

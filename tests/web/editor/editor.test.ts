@@ -572,7 +572,7 @@ describe('Editor', () => {
     editor.loader.loadExample(defaultExampleId, false);
     await flush();
     expect(editor.frames.scene().delaunay).toBeNull();
-    editor.setLayer('delaunay', true);
+    editor.layerControl.set('delaunay', true);
     await flush();
     expect(client.requests.at(-1)?.request.delaunay).toBe(true);
     expect(editor.frames.scene().delaunay?.length).toBeGreaterThan(0);
@@ -787,9 +787,9 @@ describe('Editor: undo of a replacement, loading, links without an algorithm, er
     expect(errors.extra.length / 2).toBe(score.edges - score.matchedEdges);
     expect(errors.extra.length).toBeGreaterThan(0);
     expect(editor.frames.scene().errors).toBe(errors);
-    editor.setLayer('errors', false);
+    editor.layerControl.set('errors', false);
     expect(editor.frames.scene().errors).toBeNull();
-    editor.setLayer('errors', true);
+    editor.layerControl.set('errors', true);
     editor.drawing.add([9, 9]);
     await flush();
     expect(editor.frames.scene().errors).toBeNull();
@@ -911,17 +911,17 @@ describe('Editor: layers, view and what the renderer is told', () => {
   it('asks for a reconstruction only when the Delaunay layer is turned on without its edges', async () => {
     const { client, editor } = await onExample();
     const asked = client.requests.length;
-    editor.setLayer('graph', true);
-    editor.setLayer('delaunay', false);
+    editor.layerControl.set('graph', true);
+    editor.layerControl.set('delaunay', false);
     await flush();
     expect(client.requests.length).toBe(asked);
-    editor.setLayer('delaunay', true);
+    editor.layerControl.set('delaunay', true);
     await flush();
     expect(client.requests.length).toBe(asked + 1);
     expect(client.requests.at(-1)?.request.delaunay).toBe(true);
     // Off and on again: the edges are still there.
-    editor.setLayer('delaunay', false);
-    editor.setLayer('delaunay', true);
+    editor.layerControl.set('delaunay', false);
+    editor.layerControl.set('delaunay', true);
     await flush();
     expect(client.requests.length).toBe(asked + 1);
   });
@@ -930,7 +930,7 @@ describe('Editor: layers, view and what the renderer is told', () => {
     const { client, editor, host } = await onExample();
     const asked = client.requests.length;
     const changes = host.stateChanges;
-    editor.setLayer('voronoi', true);
+    editor.layerControl.set('voronoi', true);
     await flush();
     expect(client.requests.length).toBe(asked + 1);
     expect(client.requests.at(-1)?.request.delaunay).toBe(true);
@@ -959,7 +959,7 @@ describe('Editor: layers, view and what the renderer is told', () => {
 
   it('says a run is of the result on show and of a gesture when they are', async () => {
     const { host, editor } = await onExample();
-    editor.setLayer('delaunay', true);
+    editor.layerControl.set('delaunay', true);
     await flush();
     expect(host.runs.filter((r) => r.phase === 'running').at(-1)).toMatchObject({
       stale: false,
@@ -1166,10 +1166,10 @@ describe('Editor with a live session: what it says and mirrors', () => {
       await flush();
       return scene;
     };
-    editor.setLayer('delaunay', true);
+    editor.layerControl.set('delaunay', true);
     expect((await dragged()).liveDelaunay).not.toBeNull();
-    editor.setLayer('delaunay', false);
-    editor.setLayer('graph', true);
+    editor.layerControl.set('delaunay', false);
+    editor.layerControl.set('graph', true);
     expect((await dragged()).liveDelaunay).toBeNull();
     editor.dispose();
     sessions.dispose();

@@ -148,6 +148,6 @@ describe('Editor: options set from outside', () => {
     host.layers = {};
     editor.showAll();
     expect(host.algorithm).toBe(editor.choice.algorithm);
-    expect(host.layers.layers).toEqual(editor.layers);
+    expect(host.layers.layers).toEqual(editor.layerControl.layers);
   });
 });

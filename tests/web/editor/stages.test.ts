@@ -412,7 +412,7 @@ describe('Editor with the stage bar', () => {
     expect(scene.live).toBeNull();
     expect(scene.graph).toBe(editor.stages.current!.edges);
     expect(scene.layers).toMatchObject({ graph: true, result: false });
-    expect(editor.layers.result).toBe(true); // the user's layers are left as they were
+    expect(editor.layerControl.layers.result).toBe(true); // the user's layers are left as they were
 
     editor.stages.next(); // spheres of influence: circles on the overlay, no edges
     expect(editor.stages.current?.id).toBe('spheres');
@@ -443,8 +443,8 @@ describe('Editor with the stage bar', () => {
     const sender = setUp();
     sender.editor.loader.loadExample(defaultExampleId, false);
     sender.editor.choice.select('sig-connect2d');
-    sender.editor.setLayer('delaunay', true);
-    sender.editor.setLayer('points', false);
+    sender.editor.layerControl.set('delaunay', true);
+    sender.editor.layerControl.set('points', false);
     sender.editor.setStagesOn(true);
     await flush();
     sender.editor.stages.go(2);
@@ -461,13 +461,13 @@ describe('Editor with the stage bar', () => {
     expect(receiver.editor.stages.view()).toMatchObject({ on: true, index: 2 });
     expect(receiver.editor.stages.current?.id).toBe(sender.editor.stages.current?.id);
     expect(receiver.views.at(-1)).toMatchObject({ on: true, index: 2 });
-    expect(receiver.editor.layers).toEqual(sender.editor.layers);
+    expect(receiver.editor.layerControl.layers).toEqual(sender.editor.layerControl.layers);
 
     // A link without them turns the bar off and brings back the default layers.
     const plain = { example: defaultExampleId, algorithm: 'sig-connect2d', params: {} };
     expect(await receiver.editor.loader.openHash(await encodeHash(plain), false)).toBe(true);
     expect(receiver.editor.stages.on).toBe(false);
-    expect(receiver.editor.layers).toEqual(defaultLayers);
+    expect(receiver.editor.layerControl.layers).toEqual(defaultLayers);
   });
 
   it('turning the bar on again reuses the stages of the result on show', async () => {

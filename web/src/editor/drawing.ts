@@ -18,6 +18,15 @@ export type DrawingChange =
   | { kind: 'insert'; indices: Uint32Array }
   | { kind: 'replace' };
 
+/** The points a change may have moved or added, as a range [from, to), or 'all'. */
+export function changedRange(change: DrawingChange): [number, number] | 'all' {
+  if (change.kind === 'move') return [change.index, change.index + 1];
+  if (change.kind === 'append') return [change.start, change.start + change.count];
+  if (change.kind === 'moveMany' && change.indices.length > 0)
+    return [change.indices[0], change.indices[change.indices.length - 1] + 1];
+  return 'all';
+}
+
 /** One edit, as the edit methods describe it. */
 type Edit =
   | { kind: 'add'; start: number; xy: Float64Array; group: number }

@@ -5,7 +5,8 @@
 // what the status says of it), scoring (the truth, score and edge errors), provenance
 // (where the points came from, their autosave and what went with replaced ones), loader
 // (examples, cases, imports, links and saved drawings), frames (what a frame shows),
-// compare (compare mode), stages (the stage bar), and the live session. What is left here
+// compare (compare mode), stages (the stage bar), layerControl (the layers), inspector
+// (the curve inspected), robustness (noise, outliers, resampling) and the live session. What is left here
 // is how they follow each other: an edit, a new result, a replacement of the points. It
 // reports through a small host interface and never touches the DOM, so Vitest drives it
 // in Node with fakes.
@@ -15,18 +16,18 @@ import { viewProblem, type ShareState } from '../io/url';
 import { pointColours } from '../model/colours';
 import { DirtyRange } from '../model/dirtyRange';
 import { plural } from '../model/format';
-import { defaultLayers, layerNames, layersOn, type Layers } from '../model/scene';
+import { layersOn } from '../model/scene';
 import { boundsOf, Viewport } from '../model/viewport';
-import { voronoiPointLimit } from '../model/voronoi';
 import { AlgorithmChoice } from './algorithmChoice';
 import { CompareControl } from './compareControl';
-import { Drawing, type DrawingChange } from './drawing';
+import { changedRange, Drawing, type DrawingChange } from './drawing';
 import type { EditorHost, EditorOptions } from './editorHost';
 import { CurveInspector } from './inspector';
+import { LayerControl } from './layerControl';
 import { LiveSession } from './liveSession';
 import { Loader } from './loader';
 import { PointerState } from './pointer';
-import { Provenance, type Timers } from './provenance';
+import { globalTimers, Provenance } from './provenance';
 import type { TableSource } from './resultsTable';
 import { Robustness } from './robustness';
 import { Runs, type RunsHost } from './runs';
@@ -48,15 +49,11 @@ interface Shown {
   view: { cx: number; cy: number; span: number };
 }
 
-const globalTimers: Timers = {
-  setTimeout: (run, ms) => setTimeout(run, ms),
-  clearTimeout: (handle) => clearTimeout(handle as ReturnType<typeof setTimeout>),
-};
-
 export class Editor {
   readonly drawing = new Drawing();
   readonly viewport = new Viewport();
-  readonly layers: Layers = { ...defaultLayers };
+  /** The layers on, and those a result makes available. */
+  readonly layerControl: LayerControl;
   readonly choice: AlgorithmChoice;
   readonly pointer: PointerState;
   readonly shown: ShownResult;
@@ -86,6 +83,17 @@ export class Editor {
     const requestDraw = () => host.requestDraw();
     this.host = host;
     const timers = options.timers ?? globalTimers;
+    this.layerControl = new LayerControl({
+      result: () => this.shown.result,
+      hasDelaunay: () => Boolean(this.shown.delaunay),
+      pointCount: () => this.drawing.points.count,
+      hasTruth: () => this.scoring.applicableTruth !== null,
+      setLiveDelaunay: (on) => this.live?.setDelaunay(on),
+      requestRun: () => this.runs.request(),
+      showLayers: (layers, available) => host.showLayers(layers, available),
+      requestDraw,
+      stateChanged: () => host.stateChanged(),
+    });
     this.provenance = new Provenance(options.storage ?? null, options.tabStorage ?? null, timers, {
       origin: () => this.drawing.origin,
       snapshot: () => this.snapshotState(),
@@ -140,7 +148,7 @@ export class Editor {
     this.frames = new SceneBuilder({
       drawing: this.drawing,
       viewport: this.viewport,
-      layers: this.layers,
+      layers: this.layerControl.layers,
       pointChanges: this.pointChanges,
       shown: this.shown,
       scoring: this.scoring,
@@ -157,10 +165,11 @@ export class Editor {
       scoring: this.scoring,
       choice: this.choice,
       compare: this.compare,
-      refreshLayers: () => this.refreshLayers(),
-      showLayers: (on) => this.setLayers(on),
-      showStage: (stage) => this.showStage(stage),
-      showView: (view) => this.showView(view),
+      refreshLayers: () => this.layerControl.refresh(),
+      showLayers: (on) => this.layerControl.setOn(on),
+      showStage: (stage) =>
+        this.setStagesOn(stage !== null, stage === null ? undefined : stage - 1),
+      showView: (view) => this.fit(view),
       showMessage,
     });
     this.robustness = new Robustness({
@@ -195,7 +204,10 @@ export class Editor {
           // The stages name the rules an inspected curve's ends come from.
           options:
             this.stages.on || this.inspector.wantsStages ? { ...options, stages: true } : options,
-          request: { delaunay: this.wantsDelaunay, truth: this.scoring.applicableTruth },
+          request: {
+            delaunay: this.layerControl.wantsDelaunay,
+            truth: this.scoring.applicableTruth,
+          },
         };
       },
       done: (outcome) => this.shown.arrived(outcome.result, outcome.delaunayEdges, outcome.score),
@@ -211,7 +223,7 @@ export class Editor {
   /** Shows the current algorithm, its parameters and the layers (once the page is up). */
   showAll(): void {
     this.choice.show();
-    this.refreshLayers();
+    this.layerControl.refresh();
   }
 
   /** The view moved: redraw, and the link and the autosave follow. */
@@ -227,8 +239,10 @@ export class Editor {
     this.viewChanged();
   }
 
-  fit(): void {
-    this.viewport.fit(boundsOf(this.drawing.points.view()));
+  /** Makes `view` the view, or fits the drawing without one. */
+  fit(view: ShareState['view'] | null = null): void {
+    if (view) this.viewport.restore(view);
+    else this.viewport.fit(boundsOf(this.drawing.points.view()));
     this.viewChanged();
   }
 
@@ -245,7 +259,7 @@ export class Editor {
       params: left.params,
       ...(left.off ? { off: left.off } : {}),
       ...(c ? { compare: c.linkState() } : {}),
-      layers: layersOn(this.layers),
+      layers: layersOn(this.layerControl.layers),
       ...(this.stages.on ? { stage: this.stages.position + 1 } : {}),
       // A view that could not be opened again is left out: the link or the autosave then
       // fits the drawing, instead of failing to open at all.
@@ -253,41 +267,11 @@ export class Editor {
     };
   }
 
-  setLayer(layer: keyof Layers, on: boolean): void {
-    this.setLayers(layersOn({ ...this.layers, [layer]: on }));
-  }
-
-  /** Turns on exactly the layers `on` (the others off). */
-  setLayers(on: readonly (keyof Layers)[]): void {
-    for (const name of layerNames) this.layers[name] = on.includes(name);
-    const triangulation = this.wantsDelaunay;
-    this.live?.setDelaunay(triangulation);
-    this.refreshLayers();
-    // The Delaunay edges come with a reconstruction; fetch them when first shown.
-    if (triangulation && !this.shown.delaunay) this.runs.request();
-    this.host.requestDraw();
-    // The link names the layers on.
-    this.host.stateChanged();
-  }
-
-  /** Whether a layer on is drawn from the Delaunay edges (the triangulation, or the
-   * Voronoi diagram dual to it). */
-  private get wantsDelaunay(): boolean {
-    return this.layers.delaunay || this.layers.voronoi;
-  }
-
-  /** Shows stage `stage` (1 for the first) with the stage bar, or turns the bar off. */
-  showStage(stage: number | null): void {
-    if (stage === null) return this.setStagesOn(false);
-    this.stages.openAt(stage - 1);
-    const stages = this.shown.fresh()?.stages;
-    if (stages) this.stages.setStages(stages);
-    else this.runs.request();
-  }
-
-  /** Shows or hides the stage bar; on, the reconstruction is asked again with stages. */
-  setStagesOn(on: boolean): void {
-    this.stages.setOn(on);
+  /** Shows or hides the stage bar, at stage `at` (0 for the first) when given; on, the
+   * reconstruction is asked again with stages. */
+  setStagesOn(on: boolean, at?: number): void {
+    if (on && at !== undefined) this.stages.openAt(at);
+    else this.stages.setOn(on);
     const stages = this.shown.fresh()?.stages;
     if (on && stages) this.stages.setStages(stages);
     else if (on) this.runs.request();
@@ -337,7 +321,7 @@ export class Editor {
     const { choice, drawing } = this;
     const live = new LiveSession(sessions, drawing, choice.options(), choice.algorithms);
     live.onUpdate = () => this.liveUpdated();
-    live.setDelaunay(this.wantsDelaunay);
+    live.setDelaunay(this.layerControl.wantsDelaunay);
     const result = this.shown.result;
     if (result) live.setColours(pointColours(result, drawing.points.count));
     this.live = live;
@@ -355,26 +339,6 @@ export class Editor {
     this.provenance.dispose();
   }
 
-  /** Makes this the view, or fits the drawing without one. */
-  private showView(view: ShareState['view'] | null): void {
-    if (!view) return this.fit();
-    this.viewport.restore(view);
-    this.viewChanged();
-  }
-
-  private refreshLayers(): void {
-    const result = this.shown.result;
-    const truth = this.scoring.applicableTruth !== null;
-    this.host.showLayers(this.layers, {
-      graph: Boolean(result?.graphEdges),
-      proxy: Boolean(result?.proxyPoints),
-      outliers: Boolean(result?.outliers?.length),
-      voronoi: this.drawing.points.count <= voronoiPointLimit,
-      truth,
-      errors: truth,
-    });
-  }
-
   /** The algorithm or its parameters changed (see AlgorithmChoice). */
   private optionsChanged(): void {
     this.live?.setOptions(this.choice.options());
@@ -386,17 +350,14 @@ export class Editor {
     if (change.kind === 'replace') this.pointsReplaced();
     // An edit of the points on show, or its undo or redo: they are the person's now.
     else this.provenance.markChanged();
-    if (change.kind === 'move') this.pointChanges.mark(change.index);
-    else if (change.kind === 'moveMany')
-      this.pointChanges.mark(change.indices[0], change.indices[change.indices.length - 1] + 1);
-    else if (change.kind === 'append') {
-      this.pointChanges.mark(change.start, change.start + change.count);
-    } else this.pointChanges.markAll();
+    const range = changedRange(change);
+    if (range === 'all') this.pointChanges.markAll();
+    else this.pointChanges.mark(range[0], range[1]);
     this.live?.apply(change);
     this.pointer.drawingChanged(change);
     this.inspector.drawingChanged(change);
     this.host.showHistory(this.drawing.canUndo, this.drawing.canRedo);
-    this.refreshLayers();
+    this.layerControl.refresh();
     this.scoring.show(null);
     this.runs.request();
     this.host.requestDraw();
@@ -412,7 +373,7 @@ export class Editor {
     const back = this.provenance.originChanged(!d.canUndo && !d.canRedo, leaving);
     // A new replacement has none until its loader sets its own (then fits the view).
     this.scoring.example = back?.example ?? null;
-    if (back) this.showView(back.view);
+    if (back) this.fit(back.view);
     this.shown.replaced();
   }
 
@@ -431,7 +392,7 @@ export class Editor {
     if (result.stages) this.stages.setStages(result.stages);
     this.inspector.resultArrived(result);
     this.live?.setColours(pointColours(result, this.drawing.points.count));
-    this.refreshLayers();
+    this.layerControl.refresh();
     void this.scoring.resultShown(result, score);
     this.compare.refresh();
     this.host.stateChanged();

@@ -33,6 +33,12 @@ export interface Timers {
   clearTimeout(handle: unknown): void;
 }
 
+/** The page's own timers. */
+export const globalTimers: Timers = {
+  setTimeout: (run, ms) => setTimeout(run, ms),
+  clearTimeout: (handle) => clearTimeout(handle as ReturnType<typeof setTimeout>),
+};
+
 /** Per tab, the id of the saved drawing on show, so a reload continues in it. */
 export interface TabStorage {
   getItem(key: string): string | null;

@@ -153,7 +153,7 @@ export function shortcuts(host: CommandHost): Shortcut[] {
       keys: l.key,
       action: `Show or hide: ${l.label}`,
       match: key(l.key),
-      run: () => editor.setLayer(l.id, !editor.layers[l.id]),
+      run: () => editor.layerControl.set(l.id, !editor.layerControl.layers[l.id]),
     });
   }
   editor.choice.algorithms.slice(0, 9).forEach((a, i) => {
