@@ -323,6 +323,7 @@ test('Space activates the focused control; it pans only from the canvas or the p
   await page.keyboard.press('Space');
   await page.getByTestId('compare-bar').waitFor({ state: 'hidden' });
   // A results table row shows its algorithm.
+  const fullHeight = (await canvasBox(page)).height;
   await page.getByTestId('results').click();
   const row = page.getByTestId('results-row-crust');
   await page.locator('[data-testid="results-row-crust"][data-state="done"]').waitFor();
@@ -334,6 +335,16 @@ test('Space activates the focused control; it pans only from the canvas or the p
         .value === 'crust',
   );
   await page.getByTestId('results-close').click();
+  // The canvas has its room back, and the drawing its view, before the pan.
+  await page.waitForFunction(
+    (height) =>
+      Math.abs(
+        /** @type {HTMLElement} */ (
+          document.querySelector('[data-testid="canvas"]')
+        ).getBoundingClientRect().height - height,
+      ) < 1,
+    fullHeight,
+  );
 
   // With nothing focused, Space and a drag pan the view (the add tool adds no point).
   const dark = [[-1, -1, -1, -200]];

@@ -163,7 +163,8 @@ test('a binary file is refused as binary', async () => {
   await dropMadeFile(page, 'photo.xy', { kind: 'bytes', bytes: Array.from(binaryBytes(200_000)) });
   assert.match(
     await messageText(page),
-    /photo\.xy: this is a binary file, not a text point list\. The drawing was left as it was/,
+    // Its bytes start as a PNG's do: the message says it is a picture without points.
+    /photo\.xy: this is a PNG picture without points in it .*\. The drawing was left as it was/,
   );
   await assertSurvived(page, before, errors, 'binary-file');
   await context.close();

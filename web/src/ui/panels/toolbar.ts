@@ -169,9 +169,10 @@ export class Toolbar {
     });
     this.element = el('header', { class: 'toolbar', id: 'toolbar' }, [
       el('h1', { class: 'brand', text: 'Recurve' }),
-      this.collapse,
       tools,
       history,
+      // After Undo and Redo: folded, the tools take one row and these three the next.
+      this.collapse,
       el('div', { class: 'group algorithm' }, [
         this.algorithm,
         action('about', 'About', 'What this algorithm does, its parameters and its paper'),
