@@ -22,13 +22,20 @@ function scattered(n: number, seed: number, scale = 10): Float64Array {
 const dist = (xy: ArrayLike<number>, i: number, x: number, y: number) =>
   Math.hypot(xy[2 * i] - x, xy[2 * i + 1] - y);
 
-/** The diagram's vertices as sorted text, rounded to `digits` significant digits. */
-function vertexSet(vertices: Float64Array, digits = 8): string[] {
-  const out: string[] = [];
-  for (let i = 0; i < vertices.length; i += 2) {
-    out.push(`${vertices[i].toPrecision(digits)},${vertices[i + 1].toPrecision(digits)}`);
-  }
-  return out.sort();
+/** The largest distance from a vertex of `a` to the nearest of `b`, and back (both
+ * lists as x, y pairs): 0 for the same set of points. */
+function vertexSetDistance(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  const oneWay = (p: ArrayLike<number>, q: ArrayLike<number>) => {
+    let worst = 0;
+    for (let i = 0; i < p.length; i += 2) {
+      let nearest = Infinity;
+      for (let j = 0; j < q.length; j += 2)
+        nearest = Math.min(nearest, Math.hypot(p[i] - q[j], p[i + 1] - q[j + 1]));
+      worst = Math.max(worst, nearest);
+    }
+    return worst;
+  };
+  return Math.max(oneWay(a, b), oneWay(b, a));
 }
 
 describe('the Voronoi diagram from the Delaunay edges', () => {
@@ -121,12 +128,20 @@ describe('the Voronoi diagram from the Delaunay edges', () => {
           }
           const other = voronoiFromDelaunay(moved, engine.delaunayEdges(moved));
           const back = other.vertices.map((c, k) => (k % 2 === 0 ? c - shift : c + shift) / scale);
-          expect(vertexSet(back, 6)).toEqual(vertexSet(base.vertices, 6));
+          // The same vertices, up to the rounding of the moved coordinates: a shift of
+          // |shift| against a scale leaves |shift| / scale times the double's precision of
+          // the points' spread of 10, and far circumcentres (of thin triangles at the
+          // hull) magnify it as far as they are (the worst of 800 runs was 2% of this).
+          expect(back.length).toBe(base.vertices.length);
+          let far = 10;
+          for (const c of base.vertices) far = Math.max(far, Math.abs(c));
+          const tolerance = 1e-11 * (1 + Math.abs(shift) / scale) * (far / 10) ** 2;
+          expect(vertexSetDistance(back, base.vertices)).toBeLessThan(tolerance);
           expect(other.edges.length).toBe(base.edges.length);
           expect(other.rays.length).toBe(base.rays.length);
         },
       ),
-      { numRuns: 25 },
+      { numRuns: 50 },
     );
   });
 
