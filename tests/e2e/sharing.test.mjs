@@ -43,10 +43,16 @@ test('a shared drawing opens the same in a fresh browser', async () => {
   await clickCircle(a.page, 24, 180);
   await clickCircle(a.page, 10, 60, [300, 300]);
   const complete = (s) => s.startsWith('34 points') && / curves? · /.test(s);
-  const before = await waitForStats(a.page, complete);
+  await waitForStats(a.page, complete);
   await a.page.getByTestId('algorithm').selectOption('crust');
-  // Crust's own result: the stats read before it also start with 34 points.
-  const original = await waitForStats(a.page, (s) => s !== before && complete(s));
+  // Crust's own result: its stats can read as auto's did, so wait for the text alternative
+  // to name it.
+  await a.page.waitForFunction(() =>
+    document
+      .querySelector('[data-testid="drawing-description"]')
+      ?.textContent?.startsWith('Crust:'),
+  );
+  const original = await waitForStats(a.page, complete);
   const link = await shareLink(a.page);
   assert.match(link, /#v=1&alg=crust&/);
   await screenshot(a.page, 'share-dialog');
