@@ -4,7 +4,13 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../../web/src/core/engine';
 import { defaultExampleId } from '../../../web/src/editor/examples';
-import { autosave, flush, MapStorage, setUpEditor } from '../helpers/editorFixture';
+import {
+  autosave,
+  flush,
+  MapStorage,
+  setUpEditor,
+  setUpOnDefaultExample,
+} from '../helpers/editorFixture';
 import { loadEngine } from '../helpers/wasmModule';
 
 let engine: Engine;
@@ -12,12 +18,7 @@ beforeAll(async () => {
   engine = await loadEngine();
 });
 
-async function onExample() {
-  const set = setUpEditor(engine);
-  set.editor.loader.loadExample(defaultExampleId, false);
-  await flush();
-  return set;
-}
+const onExample = () => setUpOnDefaultExample(engine);
 
 describe('Editor: what the tools see', () => {
   it('gives the hovered point on screen, redrawing only when the hover changes', async () => {

@@ -3,9 +3,8 @@
 // points), and a bad setting is refused with a message that names it.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Engine } from '../../../web/src/core/engine';
-import { defaultExampleId } from '../../../web/src/editor/examples';
 import { outlierBounds } from '../../../web/src/model/perturb';
-import { autosave, flush, setUpEditor } from '../helpers/editorFixture';
+import { autosave, flush, setUpOnDefaultExample } from '../helpers/editorFixture';
 import { loadEngine } from '../helpers/wasmModule';
 
 let engine: Engine;
@@ -13,12 +12,7 @@ beforeAll(async () => {
   engine = await loadEngine();
 });
 
-async function onExample() {
-  const set = setUpEditor(engine);
-  set.editor.loader.loadExample(defaultExampleId, false);
-  await flush();
-  return set;
-}
+const onExample = () => setUpOnDefaultExample(engine);
 
 describe('Robustness', () => {
   it('adds noise as one undo step that keeps the truth, autosaved, the same for the same seed', async () => {
