@@ -8,6 +8,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { seededRandom } from '../../web/src/core/random.js';
+import { readNumberRows } from './numberFile.mjs';
 
 /** Edge F1 of ordering n samples of a unit circle, spaced h, with noise k·h, by angle. */
 function orderF1(k, n = 2000, trials = 4) {
@@ -32,18 +33,7 @@ function orderF1(k, n = 2000, trials = 4) {
   return sum / trials;
 }
 
-function numbers(file) {
-  return fs
-    .readFileSync(file, 'utf8')
-    .split('\n')
-    .filter((line) => line.trim() && !line.startsWith('#'))
-    .map((line) =>
-      line
-        .trim()
-        .split(/[\s,]+/)
-        .map(Number),
-    );
-}
+const numbers = readNumberRows;
 
 const dir = process.argv[2];
 if (!dir) throw new Error('usage: node tests/bench/order-ceiling.mjs <dataset dir>');

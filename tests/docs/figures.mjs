@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { barChart, figure, logLogChart } from './draw.mjs';
+import { readNumberRows } from '../bench/numberFile.mjs';
 
 const degrees = (d) => (d * Math.PI) / 180;
 
@@ -176,19 +177,6 @@ export const autoFigures = [
   },
 ];
 
-/** Reads an `x y` point file. */
-const readPoints = (file) =>
-  fs
-    .readFileSync(file, 'utf8')
-    .split('\n')
-    .filter((line) => line.trim() && !line.startsWith('#'))
-    .map((line) =>
-      line
-        .trim()
-        .split(/[\s,]+/)
-        .map(Number),
-    );
-
 /** Draws every figure of docs/auto.md with the CLI at `cli`; returns [name, svg] pairs. */
 export function drawAutoFigures(cli) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'recurve-docs-'));
@@ -196,7 +184,7 @@ export function drawAutoFigures(cli) {
     execFileSync(cli, ['dataset', dir, '--seed', '1'], { stdio: 'ignore' });
     return autoFigures.map((spec) => {
       const file = spec.input.case ? path.join(dir, `${spec.input.case}.xy`) : '-';
-      const points = spec.input.case ? readPoints(file) : spec.input.points;
+      const points = spec.input.case ? readNumberRows(file) : spec.input.points;
       const input = spec.input.case ? undefined : points.map(([x, y]) => `${x} ${y}`).join('\n');
       const reconstruct = (args) =>
         execFileSync(cli, ['reconstruct', file, ...args], {
