@@ -206,8 +206,9 @@ TEST(Auto, DenoiseOffIsTheCleanRuleAndOnAlwaysOrdersAlongTheProxy) {
   sig.algorithm = "sigdt";
   sig.params = {{"rho", 1}};
   // Off: the clean rule, which is sigdt's with the reach at 1, plus the passes put back
-  // through crossing samples: every edge added runs to a vertex of degree 4, and every edge
-  // removed has an end that now runs to one instead.
+  // through crossing samples and the gaps closed between ends aimed at each other: every
+  // edge added runs to a vertex of degree 4 or joins two of sigdt's ends, and every edge
+  // removed has an end that now runs to a vertex of degree 4 instead.
   const Result off = runAuto(noisy, {{"denoise", 0}});
   EXPECT_TRUE(off.proxyPoints.empty());
   const std::vector<Edge> clean = reconstruct(noisy, sig).edges;
@@ -222,7 +223,10 @@ TEST(Auto, DenoiseOffIsTheCleanRuleAndOnAlwaysOrdersAlongTheProxy) {
                       std::back_inserter(added));
   std::set_difference(clean.begin(), clean.end(), off.edges.begin(), off.edges.end(),
                       std::back_inserter(removed));
-  for (const auto& [a, b] : added) EXPECT_TRUE(d[a] == 4 || d[b] == 4) << a << " " << b;
+  const auto cleanDegree = degrees(noisy.size(), clean);
+  for (const auto& [a, b] : added)
+    EXPECT_TRUE(d[a] == 4 || d[b] == 4 || (cleanDegree[a] == 1 && cleanDegree[b] == 1))
+        << a << " " << b;
   for (const auto& [a, b] : removed) EXPECT_TRUE(besideCrossing[a] || besideCrossing[b]) << a;
   const std::vector<Point> smooth = test::blob(120);
   EXPECT_EQ(runAuto(smooth, {{"denoise", 0}}).edges, reconstruct(smooth, sig).edges);

@@ -335,7 +335,9 @@ TEST(Cli, AlgorithmsSaysWhichAreIncremental) {
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind('\t', 0) == 0) continue;  // a parameter of the algorithm above
     const std::string last = line.substr(line.rfind('\t') + 1);
-    const bool local = line.rfind("cncur\t", 0) == 0 || line.rfind("nn-crust\t", 0) == 0;
+    // The local rules, and auto, which a session updates a window at a time.
+    const bool local = line.rfind("cncur\t", 0) == 0 || line.rfind("nn-crust\t", 0) == 0 ||
+                       line.rfind("auto\t", 0) == 0;
     EXPECT_EQ(last, local ? "incremental" : "global") << line;
   }
 }

@@ -85,6 +85,14 @@ std::vector<Edge> edgeList(std::initializer_list<Edge> edges) { return edges; }
       got.stats.edges != expected.stats.edges || got.stats.curves != expected.stats.curves)
     return ::testing::AssertionFailure() << "stats differ";
   if (got.warnings != expected.warnings) return ::testing::AssertionFailure() << "warnings differ";
+  std::vector<PointId> outliers;
+  for (const std::uint32_t i : expected.outliers) outliers.push_back(ids[i]);
+  if (got.outliers != outliers)
+    return ::testing::AssertionFailure() << "outliers differ: session " << got.outliers.size()
+                                         << ", from scratch " << outliers.size();
+  if (got.proxyPoints.size() != expected.proxyPoints.size() ||
+      got.proxyEdges != expected.proxyEdges)
+    return ::testing::AssertionFailure() << "proxies differ";
   return ::testing::AssertionSuccess();
 }
 
@@ -416,6 +424,124 @@ TEST(Session, AMoveOrInsertReDecidesOnlyANeighbourhood) {
   s.move(1234, p);
   EXPECT_FALSE(s.lastEdit().incremental);
   EXPECT_EQ(s.lastEdit().recomputedVertices, 0u);
+}
+
+// auto updates a window around each edit (Algorithm::windowReach). On drawings a person
+// makes (clean and noisy curves, corners, crossings, stray clicks, several curves), every
+// edit of a random sequence gives what reconstruct() gives, and on the clean ones most
+// edits were windows, not whole runs.
+struct AutoDrawing {
+  const char* name;
+  std::vector<Point> points;
+  double spacing;
+  // A smooth curve, unevenly sampled: drags, inserts and removals keep it clean, so the
+  // edits should stay windows. (On the evenly spaced square and lines, a nudge of a fifth
+  // of a spacing already breaks the spheres' tangency and makes a short noisy piece, which
+  // is run whole; on noisy curves every edit is run whole.)
+  bool clean;
+};
+
+std::vector<AutoDrawing> autoDrawings() {
+  std::vector<AutoDrawing> out;
+  const double tau = 2 * M_PI;
+  {
+    std::vector<Point> p = test::blob(1500);
+    out.push_back({"clean closed curve", p, 8.3 / 1500, true});
+  }
+  {
+    std::vector<Point> p;  // a square (corners) beside an open arc
+    for (int k = 0; k < 400; ++k) {
+      const double t = k / 100.0;
+      const int side = k / 100;
+      const double u = t - side;
+      const Point corner[5] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+      p.push_back({corner[side].x + u * (corner[side + 1].x - corner[side].x),
+                   corner[side].y + u * (corner[side + 1].y - corner[side].y)});
+    }
+    for (int k = 0; k < 300; ++k) {
+      const double t = 0.45 * tau * k / 299;  // ends far from facing each other
+      p.push_back({2.5 + 0.6 * std::cos(t), 0.5 + 0.6 * std::sin(t)});
+    }
+    out.push_back({"square and open arc", p, 0.01, false});
+  }
+  {
+    std::vector<Point> p;  // two strokes crossing between samples, and one through a sample
+    for (int k = -200; k <= 200; ++k) {
+      p.push_back({k * 0.005, k * 0.005 * 0.7 + 0.0013});
+      p.push_back({k * 0.005, -k * 0.005 * 0.9});
+    }
+    out.push_back({"crossing strokes", p, 0.0061, false});
+  }
+  {
+    std::vector<Point> p = test::noisyBlob(1200, 0.004, 3);
+    out.push_back({"noisy curve", p, 8.3 / 1200, false});
+  }
+  {
+    std::vector<Point> p = test::circle(800);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    for (int k = 0; k < 12; ++k) p.push_back({u(rng), u(rng)});
+    out.push_back({"circle with stray points", p, tau / 800, false});
+  }
+  return out;
+}
+
+TEST(Session, AutoEditsAreWindowsThatMatchReconstruct) {
+  for (const AutoDrawing& drawing : autoDrawings()) {
+    SCOPED_TRACE(drawing.name);
+    Session s(algorithm("auto"));
+    ASSERT_TRUE(s.incremental());
+    s.insert(test::shuffle(drawing.points, 5).points);
+    std::set<Edge> known;
+    ASSERT_TRUE(applyChanges(s.changes(), known));
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int windows = 0, edits = 0;
+    for (int step = 1; step <= 150; ++step) {
+      const std::vector<PointId> live = s.ids();
+      const PointId id = live[rng() % live.size()];
+      const Point p = s.point(id);
+      const double a = 2 * M_PI * unit(rng);
+      const double r = 0.2 * drawing.spacing * unit(rng);
+      std::string what;
+      switch (rng() % 6) {
+        case 0:
+        case 1:  // a nudge, as a drag moves a point between frames
+          s.move(id, {p.x + r * std::cos(a), p.y + r * std::sin(a)}), what = "move";
+          break;
+        case 2: {  // a point between two joined ones
+          const std::vector<Edge> edges = s.result().edges;
+          if (edges.empty()) continue;
+          const Edge e = edges[rng() % edges.size()];
+          const Point q = s.point(e.first), t = s.point(e.second);
+          s.insert({{(q.x + t.x) / 2, (q.y + t.y) / 2}});
+          what = "insert";
+          break;
+        }
+        case 3:
+          s.remove({id}), what = "remove";
+          break;
+        case 4:  // a drag away from the curve, by a few spacings (then it is no longer clean)
+          if (drawing.clean) continue;
+          s.move(id, {p.x + 6 * drawing.spacing * std::cos(a),
+                      p.y + 6 * drawing.spacing * std::sin(a)});
+          what = "drag off";
+          break;
+        default:  // onto another point
+          s.move(id, s.point(live[rng() % live.size()])), what = "onto another";
+      }
+      ++edits;
+      windows += s.lastEdit().incremental && s.lastEdit().recomputedVertices < s.size() / 4;
+      ASSERT_TRUE(matchesFromScratch(s)) << "step " << step << " (" << what << ")";
+      if (step % 7 == 0) {
+        ASSERT_TRUE(applyChanges(s.changes(), known)) << "step " << step;
+        ASSERT_EQ(std::vector<Edge>(known.begin(), known.end()), s.result().edges);
+      }
+    }
+    if (drawing.clean) {
+      EXPECT_GE(windows, edits * 3 / 4) << windows << " of " << edits;
+    }
+  }
 }
 
 TEST(Session, BadEditsAreErrorsAndChangeNothing) {

@@ -32,6 +32,10 @@ struct AlgorithmOutput {
   std::vector<Edge> proxyEdges;
   // Optional: vertex ids left out as stray points (they have no edge).
   std::vector<std::uint32_t> outliers;
+  // Set by an algorithm with a window reach (Algorithm::windowReach) when some decision
+  // read more than a neighbourhood: a whole piece's median, or a count over all samples.
+  // A Session then cannot take a window's result for the whole one, and recomputes all.
+  bool readsWholePieces = false;
 };
 
 namespace local {
@@ -39,7 +43,7 @@ class Rule;
 }
 
 struct Algorithm {
-  AlgorithmInfo info;  // the registry sets info.incremental from localRule
+  AlgorithmInfo info;  // the registry sets info.incremental from localRule and windowReach
   bool needsTriangles = false;
   // `stages` is null unless the caller asked for stages; an algorithm that records its own
   // ends with the stage whose edges are its output (the registry records the Delaunay
@@ -57,7 +61,17 @@ struct Algorithm {
   // squared distances (k = 2) are resolved to 1e-150, CGAL's squared circumradii (k = 6)
   // to 1e-50, each a margin of 1e8 above where the products leave the normal range.
   double resolves = 1e-150;
+  // For an algorithm whose decisions, but for those it flags (readsWholePieces), look no
+  // further than a few local spacings: how many spacings from an edit its result can
+  // change. A Session then recomputes only a window of about this radius around an edit
+  // (session.cpp says how it checks the window was wide enough); 0 for the others.
+  double windowReach = 0;
 };
+
+// reconstruct() (recurve/reconstruct.hpp), also saying whether the algorithm flagged a
+// decision that read whole pieces (AlgorithmOutput::readsWholePieces).
+Result reconstructFlagged(const std::vector<Point>& points, const Options& options,
+                          bool& readsWholePieces);
 
 // The registered algorithm named by options.algorithm, after checking its parameters.
 // Throws Error for an unknown algorithm or a bad parameter, as reconstruct() does.

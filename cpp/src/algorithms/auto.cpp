@@ -30,6 +30,12 @@
 namespace recurve {
 namespace {
 
+// How far, in local spacings, an edit can change the result when no decision reads a
+// whole piece (AlgorithmOutput::readsWholePieces): the rules look at a sample's Delaunay
+// neighbours, their neighbours (crossings, caps) and chains of degree decisions at corners
+// and crossings, a few spacings in all. A Session checks each window against the result
+// it had (session.cpp) and widens it where that was not enough.
+constexpr double kWindowReach = 12;
 // The clean rule's reach: a leaf joins on only where the spheres of influence touch.
 constexpr double kCleanReach = 1.0;
 // Pieces this close to a noisy one (in the same measure) belong to the noisy region.
@@ -164,44 +170,71 @@ std::size_t joinCrossings(const DelaunayGraph& g, const std::vector<char>& skip,
   return joined;
 }
 
-// A closed curve the clean rule left open at one gap: a piece that is a single path
-// whose two ends are Delaunay neighbours, each end running straight on into the other
-// (the same 30 degree bound as at crossings), and the gap no longer than twice the
-// path's median edge. The true ends of an open curve are never both aimed at each other
-// that close; a gap in a closed curve is, because the curve goes on across it. Such a
-// path is closed by its gap. Returns the closing edges. Only paths outside `skip` are
-// looked at. `nbr` is the adjacency of `edges` on entry; the closing edges are only added
-// to `edges`.
+// A closed curve the clean rule left open at a gap: two curve ends u and v that are
+// Delaunay neighbours, each end running straight on into the other (within 60 degrees,
+// as a curve sampled at epsilon < 1/2 turns by at most that from one chord to the
+// next), and the gap no longer than twice the spacing beside it: the median of the
+// kGapSpacingEdges edges nearest each end. The true ends of open curves are never both
+// aimed at each other that close; a gap in a curve is, because the curve goes on across
+// it. A path of fewer than three edges is not closed into a loop (a triangle of three
+// samples is no curve). Each end is closed to at most one other: the nearest that passes
+// (ties by position), when that one's nearest is it too. Everything read lies within a
+// few spacings of the gap, so an edit further away cannot change the decision (a Session
+// relies on that, Algorithm::windowReach). Returns the closing edges. Only ends outside
+// `skip` are looked at. `nbr` is the adjacency of `edges` on entry; the closing edges are
+// only added to `edges`.
+constexpr std::size_t kGapSpacingEdges = 4;
+
 std::vector<Edge> closeStraightGaps(const DelaunayGraph& g, const std::vector<char>& skip,
                                     const Adjacency& nbr, std::vector<Edge>& edges) {
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
-  std::vector<double> lengths;
-  std::vector<Edge> closing;
-  for (std::uint32_t u = 0; u < n; ++u) {
-    if (skip[u] || nbr[u].size() != 1) continue;
-    // Walk the path from u to its other end.
-    lengths.clear();
+  constexpr auto none = std::numeric_limits<std::uint32_t>::max();
+  auto isEnd = [&](std::uint32_t v) { return !skip[v] && nbr[v].size() == 1; };
+  // The lengths of up to kGapSpacingEdges edges from end u along its path; whether the
+  // walk met `other` (the path is that short), and after how many edges.
+  auto walk = [&](std::uint32_t u, std::uint32_t other, std::vector<double>& lengths,
+                  std::size_t& metAfter) {
     std::uint32_t prev = u, at = nbr[u][0];
+    std::size_t steps = 1;
     lengths.push_back(std::sqrt(squaredDistance(g.points[u], g.points[at])));
-    while (nbr[at].size() == 2) {
+    while (at != other && nbr[at].size() == 2 && steps < kGapSpacingEdges) {
       const std::uint32_t next = nbr[at][0] == prev ? nbr[at][1] : nbr[at][0];
       lengths.push_back(std::sqrt(squaredDistance(g.points[at], g.points[next])));
-      prev = at, at = next;
+      prev = at, at = next, ++steps;
     }
-    const std::uint32_t v = at;
-    if (nbr[v].size() != 1 || v < u || lengths.size() < 3) continue;  // each path once
-    bool adjacent = false;
-    for (std::uint32_t i = g.adjOffset[u]; i < g.adjOffset[u + 1]; ++i) adjacent |= g.adj[i] == v;
-    if (!adjacent) continue;
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    const double median = lengths[lengths.size() / 2];
-    const double gap = std::sqrt(squaredDistance(g.points[u], g.points[v]));
-    if (gap > 2 * median) continue;
-    if (cosineAt(g.points[u], g.points[nbr[u][0]], g.points[v]) > kLoopEndCos ||
-        cosineAt(g.points[v], g.points[nbr[v][0]], g.points[u]) > kLoopEndCos)
-      continue;
-    closing.emplace_back(u, v);
+    metAfter = at == other ? steps : 0;
+  };
+  std::vector<double> lengths;
+  // For each end, the end it would close to.
+  std::vector<std::uint32_t> partner(n, none);
+  std::vector<double> partnerGap(n, 0);
+  for (std::uint32_t u = 0; u < n; ++u) {
+    if (!isEnd(u)) continue;
+    for (std::uint32_t i = g.adjOffset[u]; i < g.adjOffset[u + 1]; ++i) {
+      const std::uint32_t v = g.adj[i];
+      if (!isEnd(v) || nbr[u][0] == v) continue;
+      if (cosineAt(g.points[u], g.points[nbr[u][0]], g.points[v]) > kLoopEndCos ||
+          cosineAt(g.points[v], g.points[nbr[v][0]], g.points[u]) > kLoopEndCos)
+        continue;
+      lengths.clear();
+      std::size_t metAfter = 0;
+      walk(u, v, lengths, metAfter);
+      if (metAfter > 0 && metAfter < 3) continue;
+      if (metAfter == 0) walk(v, u, lengths, metAfter);
+      std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+      const double median = lengths[lengths.size() / 2];
+      const double gap = std::sqrt(squaredDistance(g.points[u], g.points[v]));
+      if (gap > 2 * median) continue;
+      const std::uint32_t best = partner[u];
+      if (best == none || gap < partnerGap[u] ||
+          (gap == partnerGap[u] && pointLess(g.points[v], g.points[best])))
+        partner[u] = v, partnerGap[u] = gap;
+    }
   }
+  std::vector<Edge> closing;
+  for (std::uint32_t u = 0; u < n; ++u)
+    if (partner[u] != none && u < partner[u] && partner[partner[u]] == u)
+      closing.emplace_back(u, partner[u]);
   edges.insert(edges.end(), closing.begin(), closing.end());
   return closing;
 }
@@ -322,6 +355,7 @@ AlgorithmOutput runCurves(const DelaunayGraph& g, Denoise mode, StageRecorder* s
                      out.edges);
   }
   const std::vector<std::uint32_t> region = noisyRegion(g, lengths, out.edges, mode);
+  out.readsWholePieces |= !region.empty();
   if (g.dimension == 2) {
     std::vector<char> noisy(g.vertexCount(), 0);
     for (const std::uint32_t v : region) noisy[v] = 1;
@@ -412,8 +446,9 @@ void toWhole(const DelaunayGraph& part, const std::vector<std::uint32_t>& kept,
 AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecorder* stages) {
   const auto mode = static_cast<Denoise>(static_cast<int>(paramOr(params, "denoise", 1)));
   const bool findStray = paramOr(params, "outliers", 1) != 0;
+  bool byMajority = false;
   std::vector<std::uint32_t> strays =
-      findStray ? stray::strayVertices(g) : std::vector<std::uint32_t>{};
+      findStray ? stray::strayVertices(g, &byMajority) : std::vector<std::uint32_t>{};
   if (stages && findStray) {
     std::vector<Point> marked;
     for (const std::uint32_t v : strays) marked.push_back(g.points[v]);
@@ -427,7 +462,11 @@ AlgorithmOutput runAuto(const DelaunayGraph& g, const Params& params, StageRecor
                                         " or more samples that runs smoothly, and are left out",
                    {}, {}, std::move(marked));
   }
-  if (strays.empty()) return runCurves(g, mode, stages);
+  if (strays.empty()) {
+    AlgorithmOutput out = runCurves(g, mode, stages);
+    out.readsWholePieces |= byMajority;
+    return out;
+  }
   // The curves are read from the Delaunay graph with the stray points and their edges taken
   // out, not from a new triangulation of the rest. Taking a point out of a triangulation
   // only adds edges inside its star, across the empty space it leaves; a stray point is
@@ -504,7 +543,10 @@ const Algorithm& autoAlgorithm() {
           {false, false, false}  // dependsOnOrder, closedCurvesOnly, simplifies
       },
       false,
-      runAuto};
+      runAuto,
+      nullptr,
+      1e-150,
+      kWindowReach};
   return algorithm;
 }
 

@@ -105,6 +105,12 @@ void checkScaleSpread(const Algorithm& algorithm, const DelaunayGraph& graph) {
 }  // namespace
 
 Result reconstruct(const std::vector<Point>& points, const Options& options) {
+  bool readsWholePieces = false;
+  return reconstructFlagged(points, options, readsWholePieces);
+}
+
+Result reconstructFlagged(const std::vector<Point>& points, const Options& options,
+                          bool& readsWholePieces) {
   const auto started = std::chrono::steady_clock::now();
   const Algorithm& algorithm = checkedAlgorithm(options);
   validatePoints(points);
@@ -153,6 +159,7 @@ Result reconstruct(const std::vector<Point>& points, const Options& options) {
   // Walked over the vertex ids, in the order extractPolylines gives over result.edges.
   result.polylines = extractPolylines(graph.vertexCount(), out.edges, graph.inputIndex);
   result.warnings = std::move(out.warnings);
+  readsWholePieces = out.readsWholePieces;
   if (stages) {
     for (Stage& stage : stages->stages()) {
       stage.edges = toCallerEdges(stage.edges);

@@ -29,15 +29,15 @@ RECURVE_ALGORITHMS(RECURVE_DECLARE)
 
 namespace {
 
-// Copies of the algorithms' entries, each with info.incremental derived from its rule so
-// the two cannot disagree.
+// Copies of the algorithms' entries, each with info.incremental derived from its rule or
+// window reach so the two cannot disagree.
 const std::vector<Algorithm>& entries() {
   static const std::vector<Algorithm> all = [] {
 #define RECURVE_ENTRY(name) &name##Algorithm(),
     std::vector<Algorithm> out;
     for (const Algorithm* a : {RECURVE_ALGORITHMS(RECURVE_ENTRY)}) {
       out.push_back(*a);
-      out.back().info.incremental = a->localRule != nullptr;
+      out.back().info.incremental = a->localRule != nullptr || a->windowReach > 0;
     }
 #undef RECURVE_ENTRY
     return out;

@@ -12,7 +12,8 @@
 
 namespace recurve::stray {
 
-std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
+std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g, bool* wholeDrawing) {
+  if (wholeDrawing) *wholeDrawing = false;
   const auto n = static_cast<std::uint32_t>(g.vertexCount());
   if (g.dimension < 2 || n < kMinCurveSamples + 1) return {};
   std::vector<double> squared(g.edges.size());
@@ -22,11 +23,20 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
     const double dx = a.x - b.x, dy = a.y - b.y;
     squared[e] = dx * dx + dy * dy;
   }
-  // Each vertex's two shortest edges (by length, then edge id: the same for any input
-  // order) and its spacing, squared: the second of them (the only one at degree 1).
+  // Each vertex's two shortest edges (by length, then by their far ends' coordinates, as
+  // edge ids follow the vertex numbering, which CGAL's storage order sets) and its
+  // spacing, squared: the second of them (the only one at degree 1). On integer grids and
+  // collinear runs many edges tie.
   constexpr auto none = std::numeric_limits<std::uint32_t>::max();
   auto shorter = [&](std::uint32_t e, std::uint32_t f) {
-    return f == none || squared[e] < squared[f] || (squared[e] == squared[f] && e < f);
+    if (f == none || squared[e] < squared[f]) return true;
+    if (squared[e] > squared[f]) return false;
+    const auto [ea, eb] = g.edges[e];
+    const auto [fa, fb] = g.edges[f];
+    // Both edges meet at the vertex being ranked: compare the other ends.
+    const std::uint32_t eo = ea == fa || ea == fb ? eb : ea;
+    const std::uint32_t fo = fa == ea || fa == eb ? fb : fa;
+    return pointLess(g.points[eo], g.points[fo]);
   };
   std::vector<std::array<std::uint32_t, 2>> shortest(n, {none, none});
   std::vector<double> spacing(n);
@@ -101,7 +111,10 @@ std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g) {
       reached[root[v]] = 1, ++onCurves;
   // Where most samples are on no such piece, the noise is as large as the spacing: the
   // curves are not resolved at their spacing, and a stray point is not told from noise.
-  if (2 * onCurves < n) return {};
+  if (2 * onCurves < n) {
+    if (wholeDrawing) *wholeDrawing = true;
+    return {};
+  }
   // Every sample on such a piece: nothing is left for any to reach, so all are curves.
   if (onCurves == n) return {};
   // Each piece's spacing: the median of its samples' (an end sample's own is about twice

@@ -46,7 +46,8 @@ constexpr double kMaxTurnDegrees = 60.0;
 // is). Every other piece is stray unless reached:
 // a sample b of a curve, or of a piece reached before, lies within kSpacingJump of b's
 // spacing (or of its piece's median, if smaller). Depends on the point set only, not on
-// its order, frame or scale.
-std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g);
+// its order, frame or scale. `wholeDrawing`, when given, is set to whether the answer was
+// decided by the count over all samples (fewer than half on curves).
+std::vector<std::uint32_t> strayVertices(const DelaunayGraph& g, bool* wholeDrawing = nullptr);
 
 }  // namespace recurve::stray

@@ -19,6 +19,7 @@
 #include <CGAL/spatial_sort.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <chrono>
 #include <cmath>
 #include <iterator>
@@ -26,6 +27,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -227,6 +229,31 @@ struct Session::Impl {
   // (edge over ids, +1 added or -1 removed). An edge's entries alternate, so their sum is
   // its net change.
   std::vector<std::pair<std::uint64_t, int>> log;
+  // Windowed algorithms (Algorithm::windowReach > 0): the result's edges as each site's
+  // neighbour sites (sorted) and its outliers by site, both always current, and what else
+  // the last whole run gave (proxy, warnings) while it read whole pieces: then every edit
+  // runs the whole algorithm again (recomputeWhole).
+  double windowReach = 0;
+  std::vector<std::vector<std::uint32_t>> linked;
+  std::vector<char> outlier;
+  std::optional<Result> wholeRun;
+  // The whole run's refusal (reconstruct() threw it), given again by result() and
+  // changes() until an edit makes the points acceptable.
+  std::optional<InputError> refusal;
+  // The sites' bounding box and closest pair, kept up to date by the edits (each site's
+  // nearest neighbour is a Delaunay neighbour, so only touched sites' can change): a
+  // window cannot see a refusal for a feature too small beside the whole drawing
+  // (Algorithm::resolves), so windows are used only far from that limit.
+  std::multiset<double> xs, ys, nearestSquares;
+  std::vector<Point> counted;          // by site: the position counted in xs and ys
+  std::vector<double> countedNearest;  // by site: the square counted, or -1
+
+  // Scratch of the window searches, by site: the searches' marks, each site's distance
+  // from the edit in units of the nearest edited site's spacing, its slot in the window.
+  std::vector<std::uint32_t> windowMark, searchMark, windowSlot;
+  std::vector<double> windowDepth;
+  std::uint32_t windowStamp = 0, searchStamp = 0;
+
   // Global algorithms: the edges as of the last changes().
   std::vector<Edge> reported;
   std::optional<Result> cached;
@@ -514,6 +541,8 @@ struct Session::Impl {
         sites[t.site].kept[1] = t.newKept[1];
       }
     }
+    stats.recomputedVertices = decided;
+    if (windowed()) finishWindowedEdit();
     for (const Touched& t : touched) {
       if (!t.deleted) continue;
       sites[t.site] = Site{};
@@ -521,8 +550,342 @@ struct Session::Impl {
     }
     touched.clear();
     cached.reset();
-    stats.incremental = rule != nullptr;
-    stats.recomputedVertices = decided;
+    stats.incremental = rule != nullptr || (windowed() && !wholeRun);
+  }
+
+  // ---- windowed algorithms ------------------------------------------------------------
+  //
+  // An edit changes the result only within a few spacings of the sites it touched
+  // (Algorithm::windowReach), unless some decision read whole pieces, which the algorithm
+  // flags. So the algorithm runs on the sites within windowReach spacings of the edit: the
+  // inner third of that window takes the window's edges, and the middle third must agree
+  // with the edges the session had there, or the window is doubled (twice) and then the
+  // whole algorithm runs. The middle third is where what the edit changed would show if it
+  // reached further than the inner third, and where the window's own cut-off edge would
+  // show if it reached in further than the outer third. The whole algorithm also runs when
+  // the window would hold half the sites, or the window's run or the last whole run read
+  // whole pieces.
+
+  bool windowed() const { return windowReach > 0; }
+
+  void growSiteArrays() {
+    const std::size_t n = sites.size();
+    if (linked.size() >= n) return;
+    linked.resize(n), outlier.resize(n, 0);
+    counted.resize(n), countedNearest.resize(n, -1);
+    windowMark.resize(n, 0), searchMark.resize(n, 0), windowSlot.resize(n, 0);
+    windowDepth.resize(n, 0);
+  }
+
+  bool liveSite(std::uint32_t s) const { return sites[s].vertex != VertexHandle(); }
+
+  void logLink(std::uint32_t a, std::uint32_t b, int delta) {
+    log.emplace_back(edgeKey(sites[a].first, sites[b].first), delta);
+  }
+
+  static void unlinkOne(std::vector<std::uint32_t>& list, std::uint32_t s) {
+    const auto at = std::lower_bound(list.begin(), list.end(), s);
+    if (at != list.end() && *at == s) list.erase(at);
+  }
+
+  // Replaces every live site's neighbours by `next`, logging the difference.
+  void relink(std::vector<std::vector<std::uint32_t>>& next) {
+    std::vector<std::uint32_t> gone, come;
+    for (std::uint32_t v = 0; v < sites.size(); ++v) {
+      if (!liveSite(v)) continue;
+      gone.clear(), come.clear();
+      std::set_difference(linked[v].begin(), linked[v].end(), next[v].begin(), next[v].end(),
+                          std::back_inserter(gone));
+      std::set_difference(next[v].begin(), next[v].end(), linked[v].begin(), linked[v].end(),
+                          std::back_inserter(come));
+      for (const std::uint32_t w : gone)
+        if (v < w) logLink(v, w, -1);
+      for (const std::uint32_t w : come)
+        if (v < w) logLink(v, w, +1);
+    }
+    linked.swap(next);
+  }
+
+  // Runs the algorithm on `window` (sites), in ascending order of their names as
+  // reconstruct() on the session's points would number them. Returns each window site's
+  // neighbours (sites, sorted) and outlier flags, or nothing when a decision read whole
+  // pieces; fills `extras` with the run's result when asked.
+  bool runOn(std::vector<std::uint32_t>& window, std::vector<std::vector<std::uint32_t>>& next,
+             std::vector<char>& strays, std::optional<Result>* extras) {
+    std::sort(window.begin(), window.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return sites[a].first < sites[b].first; });
+    std::vector<Point> points;
+    points.reserve(window.size());
+    for (const std::uint32_t s : window) points.push_back(toPoint(sites[s].vertex->point()));
+    bool readsWholePieces = false;
+    Result r = reconstructFlagged(points, options, readsWholePieces);
+    if (readsWholePieces && !extras) return false;
+    for (auto& [a, b] : r.edges) {
+      next[window[a]].push_back(window[b]);
+      next[window[b]].push_back(window[a]);
+    }
+    for (const std::uint32_t i : r.outliers) strays[window[i]] = 1;
+    for (const std::uint32_t s : window) std::sort(next[s].begin(), next[s].end());
+    if (extras) {
+      if (readsWholePieces) {
+        for (Edge& e : r.graphEdges)
+          e = {sites[window[e.first]].first, sites[window[e.second]].first};
+        *extras = std::move(r);
+      } else {
+        extras->reset();
+      }
+    }
+    return true;
+  }
+
+  // Runs the algorithm on all live points, duplicates included, as reconstruct() would be
+  // run on them, so that a refusal names the same points.
+  void recomputeWhole() {
+    const std::vector<PointId> ids = liveIds();
+    std::vector<Point> points;
+    points.reserve(ids.size());
+    for (const PointId id : ids) points.push_back(position[id]);
+    bool readsWholePieces = false;
+    Result r;
+    try {
+      r = reconstructFlagged(points, options, readsWholePieces);
+    } catch (const InputError& e) {
+      refusal = e;
+      wholeRun.reset();
+      stats.recomputedVertices = ids.size();
+      return;
+    }
+    refusal.reset();
+    std::vector<std::vector<std::uint32_t>> next(sites.size());
+    std::vector<char> strays(sites.size(), 0);
+    for (const auto& [a, b] : r.edges) {
+      const std::uint32_t p = siteOf[ids[a]], q = siteOf[ids[b]];
+      next[p].push_back(q), next[q].push_back(p);
+    }
+    for (auto& list : next) std::sort(list.begin(), list.end());
+    for (const std::uint32_t i : r.outliers) strays[siteOf[ids[i]]] = 1;
+    relink(next);
+    outlier.swap(strays);
+    if (readsWholePieces) {
+      for (Edge& e : r.graphEdges) e = {ids[e.first], ids[e.second]};
+      wholeRun = std::move(r);
+    } else {
+      wholeRun.reset();
+    }
+    stats.recomputedVertices = ids.size();
+  }
+
+  // Keeps the bounding box and closest pair in step with the touched sites.
+  void countTouched() {
+    for (const Touched& t : touched) {
+      const std::uint32_t s = t.site;
+      if (countedNearest[s] >= 0) {
+        xs.erase(xs.find(counted[s].x)), ys.erase(ys.find(counted[s].y));
+        nearestSquares.erase(nearestSquares.find(countedNearest[s]));
+        countedNearest[s] = -1;
+      }
+      if (!liveSite(s)) continue;
+      const CgalPoint& p = sites[s].vertex->point();
+      double nearest = std::numeric_limits<double>::infinity();
+      forEachNeighbour(sites[s].vertex, [&](VertexHandle w) {
+        nearest = std::min(nearest, CGAL::squared_distance(p, w->point()));
+      });
+      counted[s] = toPoint(p), countedNearest[s] = nearest;
+      xs.insert(p.x()), ys.insert(p.y()), nearestSquares.insert(nearest);
+    }
+  }
+
+  // Whether the closest pair is far enough above the smallest feature the algorithm
+  // resolves beside the bounding box that no window can miss a refusal: 1e10 times. The
+  // squares underflow to 0 only further below, which counts as too close.
+  bool farFromResolutionLimit() const {
+    if (xs.empty()) return true;
+    const double side = std::max(*xs.rbegin() - *xs.begin(), *ys.rbegin() - *ys.begin());
+    const double closest = std::sqrt(*nearestSquares.begin());
+    return closest >= 1e10 * checkedAlgorithm(options).resolves * side;
+  }
+
+  // The length that scales the window around edited site s: its nearest Delaunay
+  // neighbour's distance or its longest edge in the result, whichever is longer.
+  double windowUnit(std::uint32_t s) const {
+    const CgalPoint& p = sites[s].vertex->point();
+    double nearest = std::numeric_limits<double>::infinity(), longest = 0;
+    forEachNeighbour(sites[s].vertex, [&](VertexHandle w) {
+      nearest = std::min(nearest, CGAL::squared_distance(p, w->point()));
+    });
+    for (const std::uint32_t w : linked[s])
+      longest = std::max(longest, CGAL::squared_distance(p, sites[w].vertex->point()));
+    return std::sqrt(std::max(std::isinf(nearest) ? 0 : nearest, longest));
+  }
+
+  // The sites within `reach` units of the edited ones, each with its depth (distance over
+  // the nearest edited site's unit). Points inside a disk are connected by Delaunay edges
+  // inside it, so a search that expands only sites inside finds them all. Empty when the
+  // window would hold half the sites or more.
+  std::vector<std::uint32_t> windowAround(const std::vector<std::uint32_t>& edited, double reach) {
+    std::vector<std::uint32_t> window, queue;
+    const std::size_t most = dt.number_of_vertices() / 2;
+    if (++windowStamp == 0) std::fill(windowMark.begin(), windowMark.end(), 0), windowStamp = 1;
+    for (const std::uint32_t d : edited) {
+      const double unit = windowUnit(d);
+      const CgalPoint& centre = sites[d].vertex->point();
+      if (++searchStamp == 0) std::fill(searchMark.begin(), searchMark.end(), 0), searchStamp = 1;
+      queue.assign(1, d);
+      searchMark[d] = searchStamp;
+      for (std::size_t k = 0; k < queue.size(); ++k) {
+        const std::uint32_t v = queue[k];
+        const double distance = std::sqrt(CGAL::squared_distance(centre, sites[v].vertex->point()));
+        const double depth = unit > 0 ? distance / unit : (v == d ? 0 : reach + 1);
+        if (depth > reach) continue;
+        if (windowMark[v] != windowStamp) {
+          windowMark[v] = windowStamp, windowDepth[v] = depth;
+          window.push_back(v);
+          if (window.size() >= most) return {};
+        } else {
+          windowDepth[v] = std::min(windowDepth[v], depth);
+        }
+        forEachNeighbour(sites[v].vertex, [&](VertexHandle w) {
+          const std::uint32_t u = w->info();
+          if (searchMark[u] != searchStamp) searchMark[u] = searchStamp, queue.push_back(u);
+        });
+      }
+    }
+    return window;
+  }
+
+  // Updates the result from a window around the edited sites; false when that cannot be
+  // done, having changed nothing.
+  bool updateFromWindow(const std::vector<std::uint32_t>& edited, double reach) {
+    std::vector<std::uint32_t> window = windowAround(edited, reach);
+    if (window.empty()) return false;
+    const double inner = reach / 3, middle = 2 * reach / 3;
+    std::vector<std::vector<std::uint32_t>> next(sites.size());
+    std::vector<char> strays(sites.size(), 0);
+    if (!runOn(window, next, strays, nullptr)) return false;
+    auto depthOf = [&](std::uint32_t w) {
+      return windowMark[w] == windowStamp ? windowDepth[w] : reach + 1;
+    };
+    for (const std::uint32_t v : window) {
+      const double depth = windowDepth[v];
+      if (depth <= inner) {
+        for (const auto* list : {&linked[v], &next[v]})
+          for (const std::uint32_t w : *list)
+            if (depthOf(w) > middle) return false;
+      } else if (depth <= middle) {
+        if (next[v] != linked[v] || strays[v] != outlier[v]) return false;
+      }
+    }
+    std::vector<std::uint32_t> gone, come;
+    for (const std::uint32_t v : window) {
+      if (windowDepth[v] > inner) continue;
+      gone.clear(), come.clear();
+      std::set_difference(linked[v].begin(), linked[v].end(), next[v].begin(), next[v].end(),
+                          std::back_inserter(gone));
+      std::set_difference(next[v].begin(), next[v].end(), linked[v].begin(), linked[v].end(),
+                          std::back_inserter(come));
+      for (const std::uint32_t w : gone)
+        if (v < w) logLink(v, w, -1);
+      for (const std::uint32_t w : come)
+        if (v < w) logLink(v, w, +1);
+      linked[v].swap(next[v]);
+      outlier[v] = strays[v];
+    }
+    stats.recomputedVertices = window.size();
+    return true;
+  }
+
+  void finishWindowedEdit() {
+    growSiteArrays();
+    std::vector<std::uint32_t> edited;
+    // The edges of deleted sites go, under the names the caller was told.
+    for (const Touched& t : touched) {
+      if (!t.deleted) continue;
+      for (const std::uint32_t w : linked[t.site]) {
+        log.emplace_back(edgeKey(firstBefore(t.site), firstBefore(w)), -1);
+        unlinkOne(linked[w], t.site);
+        edited.push_back(w);
+      }
+      linked[t.site].clear();
+      outlier[t.site] = 0;
+    }
+    // A renamed site's edges are told again under its new name (once for an edge between
+    // two renamed sites).
+    auto renamed = [&](std::uint32_t s) {
+      const Site& site = sites[s];
+      return site.mark == edit && touched[site.slot].firstChanged && !touched[site.slot].deleted;
+    };
+    for (const Touched& t : touched) {
+      if (t.deleted || !t.firstChanged) continue;
+      for (const std::uint32_t w : linked[t.site]) {
+        if (renamed(w) && w < t.site) continue;
+        log.emplace_back(edgeKey(firstBefore(t.site), firstBefore(w)), -1);
+        logLink(t.site, w, +1);
+      }
+    }
+    // Renames change no decision (ties are broken by coordinates); the other touched sites,
+    // and their neighbours in the result, may change.
+    for (const Touched& t : touched) {
+      if (t.deleted) continue;
+      edited.push_back(t.site);
+      edited.insert(edited.end(), linked[t.site].begin(), linked[t.site].end());
+    }
+    std::sort(edited.begin(), edited.end());
+    edited.erase(std::unique(edited.begin(), edited.end()), edited.end());
+    edited.erase(
+        std::remove_if(edited.begin(), edited.end(), [&](std::uint32_t s) { return !liveSite(s); }),
+        edited.end());
+    countTouched();
+    // An edit of many sites (a batch insert, say) is cheaper run whole at once.
+    const bool many =
+        8 * edited.size() >= dt.number_of_vertices() || refusal || !farFromResolutionLimit();
+    bool done = edited.empty() && !wholeRun;
+    for (double reach = windowReach; !done && !many && !wholeRun && reach <= 4 * windowReach;
+         reach *= 2)
+      done = updateFromWindow(edited, reach);
+    if (!done) recomputeWhole();
+    if (log.size() > 4 * (live + 1024)) compactLog();
+  }
+
+  // The windowed algorithm's edges over ids, sorted.
+  std::vector<Edge> linkedEdges() const {
+    std::vector<Edge> edges;
+    for (std::uint32_t v = 0; v < linked.size() && v < sites.size(); ++v)
+      for (const std::uint32_t w : linked[v])
+        if (v < w) {
+          const PointId a = sites[v].first, b = sites[w].first;
+          edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    std::sort(edges.begin(), edges.end());
+    return edges;
+  }
+
+  // The edges as of the last changes(): the current ones less the changes not handed out.
+  std::vector<Edge> toldEdges() {
+    if (!rule && !windowed()) return reported;
+    const std::vector<Edge> now = rule ? localEdges() : linkedEdges();
+    std::vector<Edge> added, removed;
+    compactLog();
+    for (const auto& [key, delta] : log) (delta > 0 ? added : removed).push_back(keyEdge(key));
+    std::sort(added.begin(), added.end());
+    std::sort(removed.begin(), removed.end());
+    std::vector<Edge> withoutAdded, told;
+    std::set_difference(now.begin(), now.end(), added.begin(), added.end(),
+                        std::back_inserter(withoutAdded));
+    std::set_union(withoutAdded.begin(), withoutAdded.end(), removed.begin(), removed.end(),
+                   std::back_inserter(told));
+    return told;
+  }
+
+  // Sets the log to the difference between the current edges and `told`.
+  void logAgainst(const std::vector<Edge>& now, const std::vector<Edge>& told) {
+    std::vector<Edge> added, removed;
+    std::set_difference(now.begin(), now.end(), told.begin(), told.end(),
+                        std::back_inserter(added));
+    std::set_difference(told.begin(), told.end(), now.begin(), now.end(),
+                        std::back_inserter(removed));
+    log.clear();
+    for (const Edge& e : added) log.emplace_back(edgeKey(e.first, e.second), +1);
+    for (const Edge& e : removed) log.emplace_back(edgeKey(e.first, e.second), -1);
   }
 
   // ---- whole results --------------------------------------------------------------------
@@ -564,11 +927,21 @@ struct Session::Impl {
   Result computeResult() const {
     const auto started = Clock::now();
     Result out;
-    if (rule) {
-      out.edges = localEdges();
+    if (rule || windowed()) {
+      out.edges = rule ? localEdges() : linkedEdges();
       out.polylines = extractPolylines(siteOf.size(), out.edges);
       out.stats.points = live;
       out.stats.duplicatesMerged = live - dt.number_of_vertices();
+      for (std::uint32_t s = 0; s < outlier.size() && !rule; ++s)
+        if (outlier[s] && liveSite(s)) out.outliers.push_back(sites[s].first);
+      std::sort(out.outliers.begin(), out.outliers.end());
+      if (wholeRun && !rule) {
+        out.graphEdges = wholeRun->graphEdges;
+        std::sort(out.graphEdges.begin(), out.graphEdges.end());
+        out.proxyPoints = wholeRun->proxyPoints;
+        out.proxyEdges = wholeRun->proxyEdges;
+        out.warnings = wholeRun->warnings;
+      }
     } else {
       const std::vector<PointId> ids = liveIds();
       std::vector<Point> points;
@@ -588,16 +961,18 @@ struct Session::Impl {
   }
 
   const Result& currentResult() {
+    if (refusal && !rule && windowed()) throw *refusal;
     if (!cached) cached = computeResult();
     return *cached;
   }
 };
 
 Session::Session(const Options& options) : impl_(std::make_unique<Impl>()) {
-  checkedAlgorithm(options);
+  const Algorithm& algorithm = checkedAlgorithm(options);
   impl_->options = options;
   impl_->rule = local::localRule(options);
-  impl_->stats.incremental = impl_->rule != nullptr;
+  impl_->windowReach = impl_->rule ? 0 : algorithm.windowReach;
+  impl_->stats.incremental = impl_->rule != nullptr || impl_->windowed();
 }
 
 Session::~Session() = default;
@@ -659,7 +1034,7 @@ void Session::remove(const std::vector<PointId>& ids) {
 
 void Session::setOptions(const Options& options) {
   Impl& s = *impl_;
-  checkedAlgorithm(options);
+  const Algorithm& algorithm = checkedAlgorithm(options);
   const auto started = Clock::now();
   std::unique_ptr<const local::Rule> next = local::localRule(options);
   if (s.rule && next) {
@@ -669,50 +1044,48 @@ void Session::setOptions(const Options& options) {
     for (std::uint32_t site = 0; site < s.sites.size(); ++site)
       if (s.sites[site].vertex != VertexHandle()) s.touch(site);
     s.finishEdit();
-  } else if (s.rule) {
-    // To a global algorithm: remember what the caller has been told so far.
-    std::vector<Edge> told = s.localEdges();
-    std::vector<Edge> added, removed;
-    s.compactLog();
-    for (const auto& [key, delta] : s.log) (delta > 0 ? added : removed).push_back(keyEdge(key));
-    std::sort(added.begin(), added.end());
-    std::sort(removed.begin(), removed.end());
-    std::vector<Edge> withoutAdded;
-    std::set_difference(told.begin(), told.end(), added.begin(), added.end(),
-                        std::back_inserter(withoutAdded));
-    s.reported.clear();
-    std::set_union(withoutAdded.begin(), withoutAdded.end(), removed.begin(), removed.end(),
-                   std::back_inserter(s.reported));
-    s.log.clear();
-    s.rule.reset();
-    for (Site& site : s.sites) site.kept[0] = site.kept[1] = kNone;
-    s.stats.recomputedVertices = 0;
-  } else if (next) {
-    // From a global algorithm: decide every site, then report against what was told.
-    s.rule = std::move(next);
-    s.decideAll();
-    const std::vector<Edge> now = s.localEdges();
-    std::vector<Edge> added, removed;
-    std::set_difference(now.begin(), now.end(), s.reported.begin(), s.reported.end(),
-                        std::back_inserter(added));
-    std::set_difference(s.reported.begin(), s.reported.end(), now.begin(), now.end(),
-                        std::back_inserter(removed));
-    s.log.clear();
-    for (const Edge& e : added) s.log.emplace_back(edgeKey(e.first, e.second), +1);
-    for (const Edge& e : removed) s.log.emplace_back(edgeKey(e.first, e.second), -1);
-    s.reported.clear();
-    s.stats.recomputedVertices = s.dt.number_of_vertices();
   } else {
+    // Any other switch: compute the new result whole and report it against what the
+    // caller was told.
+    const std::vector<Edge> told = s.toldEdges();
+    s.options = options;
+    s.rule = std::move(next);
+    s.windowReach = s.rule ? 0 : algorithm.windowReach;
+    for (Site& site : s.sites) site.kept[0] = site.kept[1] = kNone;
+    s.linked.assign(s.sites.size(), {});
+    s.outlier.assign(s.sites.size(), 0);
+    s.wholeRun.reset();
+    s.refusal.reset();
+    s.reported.clear();
+    s.log.clear();
     s.stats.recomputedVertices = 0;
+    if (s.rule) {
+      s.decideAll();
+      s.logAgainst(s.localEdges(), told);
+      s.stats.recomputedVertices = s.dt.number_of_vertices();
+    } else if (s.windowed()) {
+      s.growSiteArrays();
+      s.xs.clear(), s.ys.clear(), s.nearestSquares.clear();
+      std::fill(s.countedNearest.begin(), s.countedNearest.end(), -1);
+      s.beginEdit();
+      for (std::uint32_t site = 0; site < s.sites.size(); ++site)
+        if (s.liveSite(site)) s.touch(site);
+      s.countTouched();
+      s.touched.clear();
+      s.recomputeWhole();
+      s.logAgainst(s.linkedEdges(), told);
+    } else {
+      s.reported = told;
+    }
   }
   s.options = options;
   s.cached.reset();
-  s.stats.incremental = s.rule != nullptr;
+  s.stats.incremental = s.rule != nullptr || (s.windowed() && !s.wholeRun);
   s.stats.milliseconds = millisecondsSince(started);
 }
 
 const Options& Session::options() const { return impl_->options; }
-bool Session::incremental() const { return impl_->rule != nullptr; }
+bool Session::incremental() const { return impl_->rule != nullptr || impl_->windowed(); }
 std::size_t Session::size() const { return impl_->live; }
 PointId Session::idBound() const { return static_cast<PointId>(impl_->siteOf.size()); }
 
@@ -732,7 +1105,8 @@ Result Session::result() { return impl_->currentResult(); }
 EdgeChanges Session::changes() {
   Impl& s = *impl_;
   EdgeChanges out;
-  if (s.rule) {
+  if (s.windowed() && s.refusal) throw *s.refusal;
+  if (s.rule || s.windowed()) {
     s.compactLog();
     for (const auto& [key, delta] : s.log)
       (delta > 0 ? out.added : out.removed).push_back(keyEdge(key));
