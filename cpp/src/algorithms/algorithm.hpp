@@ -73,6 +73,13 @@ struct Algorithm {
 Result reconstructFlagged(const std::vector<Point>& points, const Options& options,
                           bool& readsWholePieces);
 
+// The algorithm's run (no stages) on a part of a Delaunay triangulation that a Session
+// keeps: `points` (valid, distinct, not all on a line) and the triangulation's `edges`
+// among them (first < second), in the power-of-two frame reconstruct() would use for
+// these points. Output over indices into `points`, proxy points in their frame.
+AlgorithmOutput runOnPart(const std::vector<Point>& points, std::vector<Edge> edges,
+                          const Options& options);
+
 // The registered algorithm named by options.algorithm, after checking its parameters.
 // Throws Error for an unknown algorithm or a bad parameter, as reconstruct() does.
 const Algorithm& checkedAlgorithm(const Options& options);

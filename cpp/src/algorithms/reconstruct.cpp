@@ -104,6 +104,16 @@ void checkScaleSpread(const Algorithm& algorithm, const DelaunayGraph& graph) {
 
 }  // namespace
 
+AlgorithmOutput runOnPart(const std::vector<Point>& points, std::vector<Edge> edges,
+                          const Options& options) {
+  const Algorithm& algorithm = checkedAlgorithm(options);
+  const int e = unitExponent(points);
+  const DelaunayGraph graph = graphOfEdges(e == 0 ? points : scaled(points, e), std::move(edges));
+  AlgorithmOutput out = algorithm.run(graph, options.params, nullptr);
+  if (e != 0) out.proxyPoints = scaled(out.proxyPoints, -e);
+  return out;
+}
+
 Result reconstruct(const std::vector<Point>& points, const Options& options) {
   bool readsWholePieces = false;
   return reconstructFlagged(points, options, readsWholePieces);

@@ -260,6 +260,17 @@ DelaunayGraph withoutVertices(const DelaunayGraph& whole, const std::vector<char
   return g;
 }
 
+DelaunayGraph graphOfEdges(std::vector<Point> points, std::vector<Edge> edges) {
+  DelaunayGraph g;
+  g.points = std::move(points);
+  g.inputIndex.resize(g.points.size());
+  std::iota(g.inputIndex.begin(), g.inputIndex.end(), 0u);
+  g.dimension = 2;
+  g.edges = std::move(edges);
+  buildAdjacency(g);
+  return g;
+}
+
 std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g) {
   // inputIndex is injective into [0, vertices + duplicates): scatter, then compact.
   constexpr std::uint32_t kNone = static_cast<std::uint32_t>(-1);

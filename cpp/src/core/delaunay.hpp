@@ -57,6 +57,11 @@ DelaunayGraph triangulate(const std::vector<Point>& points, bool withTriangles,
 // (inputIndex gives each vertex's rank among the kept ones).
 DelaunayGraph withoutVertices(const DelaunayGraph& g, const std::vector<char>& keep);
 
+// The graph of `edges` (first < second, each once) over `points` (distinct, not all on a
+// line), numbered as given: a subgraph of some Delaunay triangulation, such as the part of
+// a Session's triangulation around an edit. inputIndex is the identity.
+DelaunayGraph graphOfEdges(std::vector<Point> points, std::vector<Edge> edges);
+
 // The vertex ids sorted by inputIndex (the identity for VertexOrder::input), for steps
 // whose result depends on the order they visit vertices in.
 std::vector<std::uint32_t> verticesByInputIndex(const DelaunayGraph& g);

@@ -27,7 +27,6 @@
 #include <memory>
 #include <numeric>
 #include <optional>
-#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -240,14 +239,14 @@ struct Session::Impl {
   // The whole run's refusal (reconstruct() threw it), given again by result() and
   // changes() until an edit makes the points acceptable.
   std::optional<InputError> refusal;
-  // The sites' bounding box and closest pair, kept up to date by the edits (each site's
-  // nearest neighbour is a Delaunay neighbour, so only touched sites' can change): a
-  // window cannot see a refusal for a feature too small beside the whole drawing
-  // (Algorithm::resolves), so windows are used only far from that limit.
-  std::multiset<double> xs, ys, nearestSquares;
-  std::vector<Point> counted;          // by site: the position counted in xs and ys
-  std::vector<double> countedNearest;  // by site: the square counted, or -1
-
+  // Bounds on the sites' bounding box (it holds them all) and closest pair (no two are
+  // closer), widened by every edit and made exact by every whole run; each site's nearest
+  // neighbour is a Delaunay neighbour, so only touched sites' can change. A window cannot
+  // see a refusal for a feature too small beside the whole drawing (Algorithm::resolves),
+  // so windows are used only where these bounds are far from that limit.
+  double boxMinX = 0, boxMaxX = 0, boxMinY = 0, boxMaxY = 0;
+  double closestSquare = std::numeric_limits<double>::infinity();
+  bool boxEmpty = true;
   // Scratch of the window searches, by site: the searches' marks, each site's distance
   // from the edit in units of the nearest edited site's spacing, its slot in the window.
   std::vector<std::uint32_t> windowMark, searchMark, windowSlot;
@@ -572,7 +571,6 @@ struct Session::Impl {
     const std::size_t n = sites.size();
     if (linked.size() >= n) return;
     linked.resize(n), outlier.resize(n, 0);
-    counted.resize(n), countedNearest.resize(n, -1);
     windowMark.resize(n, 0), searchMark.resize(n, 0), windowSlot.resize(n, 0);
     windowDepth.resize(n, 0);
   }
@@ -606,34 +604,38 @@ struct Session::Impl {
     linked.swap(next);
   }
 
-  // Runs the algorithm on `window` (sites), in ascending order of their names as
-  // reconstruct() on the session's points would number them. Returns each window site's
-  // neighbours (sites, sorted) and outlier flags, or nothing when a decision read whole
-  // pieces; fills `extras` with the run's result when asked.
+  // Runs the algorithm on `window` (sites) and the Delaunay edges among them, numbered in
+  // ascending order of their names as reconstruct() on the session's points would number
+  // them, and sets windowSlot of each. Fills each window site's neighbours (sites,
+  // sorted, by slot) and outlier flags (by slot); false when a decision read whole pieces.
   bool runOn(std::vector<std::uint32_t>& window, std::vector<std::vector<std::uint32_t>>& next,
-             std::vector<char>& strays, std::optional<Result>* extras) {
+             std::vector<char>& strays) {
     std::sort(window.begin(), window.end(),
               [&](std::uint32_t a, std::uint32_t b) { return sites[a].first < sites[b].first; });
     std::vector<Point> points;
     points.reserve(window.size());
-    for (const std::uint32_t s : window) points.push_back(toPoint(sites[s].vertex->point()));
-    bool readsWholePieces = false;
-    Result r = reconstructFlagged(points, options, readsWholePieces);
-    if (readsWholePieces && !extras) return false;
-    for (auto& [a, b] : r.edges) {
-      next[window[a]].push_back(window[b]);
-      next[window[b]].push_back(window[a]);
+    for (std::uint32_t k = 0; k < window.size(); ++k) {
+      points.push_back(toPoint(sites[window[k]].vertex->point()));
+      windowSlot[window[k]] = k;
     }
-    for (const std::uint32_t i : r.outliers) strays[window[i]] = 1;
-    for (const std::uint32_t s : window) std::sort(next[s].begin(), next[s].end());
-    if (extras) {
-      if (readsWholePieces) {
-        for (Edge& e : r.graphEdges)
-          e = {sites[window[e.first]].first, sites[window[e.second]].first};
-        *extras = std::move(r);
-      } else {
-        extras->reset();
-      }
+    std::vector<Edge> edges;
+    for (std::uint32_t k = 0; k < window.size(); ++k)
+      forEachNeighbour(sites[window[k]].vertex, [&](VertexHandle w) {
+        const std::uint32_t u = w->info();
+        if (windowMark[u] == windowStamp && windowSlot[u] > k) edges.emplace_back(k, windowSlot[u]);
+      });
+    const AlgorithmOutput out = runOnPart(points, std::move(edges), options);
+    if (out.readsWholePieces) return false;
+    next.assign(window.size(), {});
+    strays.assign(window.size(), 0);
+    for (const auto& [a, b] : out.edges) {
+      if (a == b) continue;
+      next[a].push_back(window[b]), next[b].push_back(window[a]);
+    }
+    for (const std::uint32_t i : out.outliers) strays[i] = 1;
+    for (auto& list : next) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
     }
     return true;
   }
@@ -641,6 +643,11 @@ struct Session::Impl {
   // Runs the algorithm on all live points, duplicates included, as reconstruct() would be
   // run on them, so that a refusal names the same points.
   void recomputeWhole() {
+    countAll();
+    if (dt.dimension() == 2 && farFromResolutionLimit()) {
+      recomputeOnTriangulation();
+      return;
+    }
     const std::vector<PointId> ids = liveIds();
     std::vector<Point> points;
     points.reserve(ids.size());
@@ -675,34 +682,93 @@ struct Session::Impl {
     stats.recomputedVertices = ids.size();
   }
 
-  // Keeps the bounding box and closest pair in step with the touched sites.
-  void countTouched() {
-    for (const Touched& t : touched) {
-      const std::uint32_t s = t.site;
-      if (countedNearest[s] >= 0) {
-        xs.erase(xs.find(counted[s].x)), ys.erase(ys.find(counted[s].y));
-        nearestSquares.erase(nearestSquares.find(countedNearest[s]));
-        countedNearest[s] = -1;
-      }
-      if (!liveSite(s)) continue;
-      const CgalPoint& p = sites[s].vertex->point();
-      double nearest = std::numeric_limits<double>::infinity();
-      forEachNeighbour(sites[s].vertex, [&](VertexHandle w) {
-        nearest = std::min(nearest, CGAL::squared_distance(p, w->point()));
-      });
-      counted[s] = toPoint(p), countedNearest[s] = nearest;
-      xs.insert(p.x()), ys.insert(p.y()), nearestSquares.insert(nearest);
+  // The whole run on the session's own triangulation, which is the one reconstruct()
+  // builds for these points (the tests check the two agree), so it is not built again.
+  // Only far from the resolution limit, where reconstruct() cannot refuse the points.
+  void recomputeOnTriangulation() {
+    refusal.reset();
+    std::vector<std::uint32_t> all;
+    all.reserve(dt.number_of_vertices());
+    for (std::uint32_t s = 0; s < sites.size(); ++s)
+      if (liveSite(s)) all.push_back(s);
+    std::sort(all.begin(), all.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return sites[a].first < sites[b].first; });
+    std::vector<Point> points;
+    points.reserve(all.size());
+    for (std::uint32_t k = 0; k < all.size(); ++k) {
+      points.push_back(toPoint(sites[all[k]].vertex->point()));
+      windowSlot[all[k]] = k;
     }
+    std::vector<Edge> edges;
+    edges.reserve(3 * all.size());
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+      const std::uint32_t a = windowSlot[e->first->vertex(Triangulation::cw(e->second))->info()];
+      const std::uint32_t b = windowSlot[e->first->vertex(Triangulation::ccw(e->second))->info()];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    AlgorithmOutput out = runOnPart(points, std::move(edges), options);
+    std::vector<std::vector<std::uint32_t>> next(sites.size());
+    std::vector<char> strays(sites.size(), 0);
+    for (const auto& [a, b] : out.edges) {
+      if (a == b) continue;
+      next[all[a]].push_back(all[b]), next[all[b]].push_back(all[a]);
+    }
+    for (auto& list : next) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    for (const std::uint32_t i : out.outliers) strays[all[i]] = 1;
+    relink(next);
+    outlier.swap(strays);
+    if (out.readsWholePieces) {
+      Result extras;
+      for (const auto& [a, b] : out.graphEdges) {
+        const PointId p = sites[all[a]].first, q = sites[all[b]].first;
+        if (p != q) extras.graphEdges.emplace_back(std::min(p, q), std::max(p, q));
+      }
+      std::sort(extras.graphEdges.begin(), extras.graphEdges.end());
+      extras.graphEdges.erase(std::unique(extras.graphEdges.begin(), extras.graphEdges.end()),
+                              extras.graphEdges.end());
+      extras.proxyPoints = std::move(out.proxyPoints);
+      extras.proxyEdges = std::move(out.proxyEdges);
+      extras.warnings = std::move(out.warnings);
+      wholeRun = std::move(extras);
+    } else {
+      wholeRun.reset();
+    }
+    stats.recomputedVertices = all.size();
   }
 
-  // Whether the closest pair is far enough above the smallest feature the algorithm
-  // resolves beside the bounding box that no window can miss a refusal: 1e10 times. The
-  // squares underflow to 0 only further below, which counts as too close.
+  // Widens the bounds by site s.
+  void countSite(std::uint32_t s) {
+    const CgalPoint& p = sites[s].vertex->point();
+    if (boxEmpty) boxMinX = boxMaxX = p.x(), boxMinY = boxMaxY = p.y(), boxEmpty = false;
+    boxMinX = std::min(boxMinX, p.x()), boxMaxX = std::max(boxMaxX, p.x());
+    boxMinY = std::min(boxMinY, p.y()), boxMaxY = std::max(boxMaxY, p.y());
+    forEachNeighbour(sites[s].vertex, [&](VertexHandle w) {
+      closestSquare = std::min(closestSquare, CGAL::squared_distance(p, w->point()));
+    });
+  }
+
+  void countTouched() {
+    for (const Touched& t : touched)
+      if (liveSite(t.site)) countSite(t.site);
+  }
+
+  void countAll() {
+    boxEmpty = true;
+    closestSquare = std::numeric_limits<double>::infinity();
+    for (std::uint32_t s = 0; s < sites.size(); ++s)
+      if (liveSite(s)) countSite(s);
+  }
+
+  // Whether the bounds are far enough from the smallest feature the algorithm resolves
+  // beside the bounding box that no window can miss a refusal: 1e10 times. The square
+  // underflows to 0 only further below, which counts as too close.
   bool farFromResolutionLimit() const {
-    if (xs.empty()) return true;
-    const double side = std::max(*xs.rbegin() - *xs.begin(), *ys.rbegin() - *ys.begin());
-    const double closest = std::sqrt(*nearestSquares.begin());
-    return closest >= 1e10 * checkedAlgorithm(options).resolves * side;
+    if (boxEmpty) return true;
+    const double side = std::max(boxMaxX - boxMinX, boxMaxY - boxMinY);
+    return std::sqrt(closestSquare) >= 1e10 * checkedAlgorithm(options).resolves * side;
   }
 
   // The length that scales the window around edited site s: its nearest Delaunay
@@ -718,37 +784,41 @@ struct Session::Impl {
     return std::sqrt(std::max(std::isinf(nearest) ? 0 : nearest, longest));
   }
 
-  // The sites within `reach` units of the edited ones, each with its depth (distance over
-  // the nearest edited site's unit). Points inside a disk are connected by Delaunay edges
-  // inside it, so a search that expands only sites inside finds them all. Empty when the
+  // The sites within `reach` units of an edited one, each with its depth: its distance
+  // from the nearest edited site d in units of d's windowUnit. The points inside a disk
+  // are connected by Delaunay edges inside it, so one search from all edited sites that
+  // expands only sites inside some disk finds every site of the union. Empty when the
   // window would hold half the sites or more.
   std::vector<std::uint32_t> windowAround(const std::vector<std::uint32_t>& edited, double reach) {
-    std::vector<std::uint32_t> window, queue;
+    std::vector<std::uint32_t> window;
+    std::vector<CgalPoint> centres;
+    std::vector<double> units;
+    for (const std::uint32_t d : edited) {
+      centres.push_back(sites[d].vertex->point());
+      units.push_back(windowUnit(d));
+    }
     const std::size_t most = dt.number_of_vertices() / 2;
     if (++windowStamp == 0) std::fill(windowMark.begin(), windowMark.end(), 0), windowStamp = 1;
-    for (const std::uint32_t d : edited) {
-      const double unit = windowUnit(d);
-      const CgalPoint& centre = sites[d].vertex->point();
-      if (++searchStamp == 0) std::fill(searchMark.begin(), searchMark.end(), 0), searchStamp = 1;
-      queue.assign(1, d);
-      searchMark[d] = searchStamp;
-      for (std::size_t k = 0; k < queue.size(); ++k) {
-        const std::uint32_t v = queue[k];
-        const double distance = std::sqrt(CGAL::squared_distance(centre, sites[v].vertex->point()));
-        const double depth = unit > 0 ? distance / unit : (v == d ? 0 : reach + 1);
-        if (depth > reach) continue;
-        if (windowMark[v] != windowStamp) {
-          windowMark[v] = windowStamp, windowDepth[v] = depth;
-          window.push_back(v);
-          if (window.size() >= most) return {};
-        } else {
-          windowDepth[v] = std::min(windowDepth[v], depth);
-        }
-        forEachNeighbour(sites[v].vertex, [&](VertexHandle w) {
-          const std::uint32_t u = w->info();
-          if (searchMark[u] != searchStamp) searchMark[u] = searchStamp, queue.push_back(u);
-        });
+    if (++searchStamp == 0) std::fill(searchMark.begin(), searchMark.end(), 0), searchStamp = 1;
+    std::vector<std::uint32_t> queue(edited);
+    for (const std::uint32_t d : edited) searchMark[d] = searchStamp;
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const std::uint32_t v = queue[k];
+      const CgalPoint& p = sites[v].vertex->point();
+      double depth = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < centres.size(); ++c) {
+        if (v == edited[c]) depth = 0;
+        if (units[c] > 0)
+          depth = std::min(depth, std::sqrt(CGAL::squared_distance(centres[c], p)) / units[c]);
       }
+      if (depth > reach) continue;
+      windowMark[v] = windowStamp, windowDepth[v] = depth;
+      window.push_back(v);
+      if (window.size() >= most) return {};
+      forEachNeighbour(sites[v].vertex, [&](VertexHandle w) {
+        const std::uint32_t u = w->info();
+        if (searchMark[u] != searchStamp) searchMark[u] = searchStamp, queue.push_back(u);
+      });
     }
     return window;
   }
@@ -759,36 +829,38 @@ struct Session::Impl {
     std::vector<std::uint32_t> window = windowAround(edited, reach);
     if (window.empty()) return false;
     const double inner = reach / 3, middle = 2 * reach / 3;
-    std::vector<std::vector<std::uint32_t>> next(sites.size());
-    std::vector<char> strays(sites.size(), 0);
-    if (!runOn(window, next, strays, nullptr)) return false;
+    std::vector<std::vector<std::uint32_t>> next;
+    std::vector<char> strays;
+    if (!runOn(window, next, strays)) return false;
     auto depthOf = [&](std::uint32_t w) {
       return windowMark[w] == windowStamp ? windowDepth[w] : reach + 1;
     };
-    for (const std::uint32_t v : window) {
+    for (std::uint32_t k = 0; k < window.size(); ++k) {
+      const std::uint32_t v = window[k];
       const double depth = windowDepth[v];
       if (depth <= inner) {
-        for (const auto* list : {&linked[v], &next[v]})
+        for (const auto* list : {&linked[v], &next[k]})
           for (const std::uint32_t w : *list)
             if (depthOf(w) > middle) return false;
       } else if (depth <= middle) {
-        if (next[v] != linked[v] || strays[v] != outlier[v]) return false;
+        if (next[k] != linked[v] || strays[k] != outlier[v]) return false;
       }
     }
     std::vector<std::uint32_t> gone, come;
-    for (const std::uint32_t v : window) {
+    for (std::uint32_t k = 0; k < window.size(); ++k) {
+      const std::uint32_t v = window[k];
       if (windowDepth[v] > inner) continue;
       gone.clear(), come.clear();
-      std::set_difference(linked[v].begin(), linked[v].end(), next[v].begin(), next[v].end(),
+      std::set_difference(linked[v].begin(), linked[v].end(), next[k].begin(), next[k].end(),
                           std::back_inserter(gone));
-      std::set_difference(next[v].begin(), next[v].end(), linked[v].begin(), linked[v].end(),
+      std::set_difference(next[k].begin(), next[k].end(), linked[v].begin(), linked[v].end(),
                           std::back_inserter(come));
       for (const std::uint32_t w : gone)
         if (v < w) logLink(v, w, -1);
       for (const std::uint32_t w : come)
         if (v < w) logLink(v, w, +1);
-      linked[v].swap(next[v]);
-      outlier[v] = strays[v];
+      linked[v].swap(next[k]);
+      outlier[v] = strays[k];
     }
     stats.recomputedVertices = window.size();
     return true;
@@ -836,8 +908,9 @@ struct Session::Impl {
         edited.end());
     countTouched();
     // An edit of many sites (a batch insert, say) is cheaper run whole at once.
-    const bool many =
-        8 * edited.size() >= dt.number_of_vertices() || refusal || !farFromResolutionLimit();
+    // Points all on a line are run whole too: the batch run takes them as a line.
+    const bool many = 8 * edited.size() >= dt.number_of_vertices() || refusal ||
+                      dt.dimension() < 2 || !farFromResolutionLimit();
     bool done = edited.empty() && !wholeRun;
     for (double reach = windowReach; !done && !many && !wholeRun && reach <= 4 * windowReach;
          reach *= 2)
@@ -1065,13 +1138,6 @@ void Session::setOptions(const Options& options) {
       s.stats.recomputedVertices = s.dt.number_of_vertices();
     } else if (s.windowed()) {
       s.growSiteArrays();
-      s.xs.clear(), s.ys.clear(), s.nearestSquares.clear();
-      std::fill(s.countedNearest.begin(), s.countedNearest.end(), -1);
-      s.beginEdit();
-      for (std::uint32_t site = 0; site < s.sites.size(); ++site)
-        if (s.liveSite(site)) s.touch(site);
-      s.countTouched();
-      s.touched.clear();
       s.recomputeWhole();
       s.logAgainst(s.linkedEdges(), told);
     } else {
