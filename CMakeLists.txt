@@ -100,7 +100,10 @@ if(EMSCRIPTEN)
   # costs about 5% (CNCUR and auto at 1e5 in Node) and 27% on OTR. The stray-point rule is
   # -O1: at -Os or -Oz, auto on 1e5 curve samples with 5% strays took 1.2 to 1.9 times as
   # long as on the curve alone, at -O1 0.75 times (0.4 KB more than -Os).
-  # Not OTR's or alpha's C++: for size, OTR ran 13x and alpha 2.5x slower; nor CNCUR's or
+  # So is the Session: with auto's windows its -O3 build made the module 9 KB larger
+  # (308 KB); at -Oz CNCUR's edits at 1e5 in wasm take 0.29 ms against 0.12 (median) and
+  # a load of 1e5 points 0.7 s against 0.3 (clang's minsize on the windows' functions
+  # alone saved nothing under LTO). Not OTR's or alpha's C++: for size, OTR ran 13x and alpha 2.5x slower; nor CNCUR's or
   # the reconstruct() pipeline's (23% and 10% slower for 1.3 KB each). emmalloc instead of
   # dlmalloc saves 3.2 KB at no cost measured (auto and CNCUR at 1e5 and CNCUR's edits, in
   # Node: within noise); CGAL allocates its triangulation in blocks.
@@ -111,6 +114,7 @@ if(EMSCRIPTEN)
     ${RECURVE_SRC}/algorithms/crust.cpp ${RECURVE_SRC}/algorithms/nn_crust.cpp
     ${RECURVE_SRC}/core/polylines.cpp ${RECURVE_SRC}/core/delaunay_edges.cpp
     ${RECURVE_SRC}/core/validation.cpp ${RECURVE_SRC}/algorithms/crossings.cpp
+    ${RECURVE_SRC}/session/session.cpp
     PROPERTIES COMPILE_OPTIONS -Oz)
   set_source_files_properties(${RECURVE_SRC}/algorithms/stray_points.cpp PROPERTIES COMPILE_OPTIONS -O1)
   add_executable(recurve_wasm ${RECURVE_WASM_SOURCES})

@@ -6,7 +6,7 @@
 // TS Session wrapper calls (so the embind crossing and the typed-array copies count).
 //
 // Called by run.mjs (npm run bench) or on its own:
-//   node tests/bench/edits.mjs [--edit-sizes 10000,100000,1000000] [--edit-algorithms cncur]
+//   node tests/bench/edits.mjs [--edit-sizes 10000,100000,1000000] [--edit-algorithms cncur,auto]
 //                              [--edits 1000] [--native build/native/recurve]
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -93,11 +93,17 @@ function timeThroughJs(wasm, n, algorithm, edits, spacing) {
  */
 export function editBenchmark({ wasm, native, sizes, algorithms, edits, log = console.error }) {
   wasm.benchmarkEdits(2e4, algorithms[0], {}, 200, 1); // warm-up: V8 tiers wasm up lazily
+  const incremental = new Set(
+    wasm
+      .algorithms()
+      .filter((a) => a.incremental)
+      .map((a) => a.id),
+  );
   const rows = [];
   for (const n of sizes) {
     for (const id of algorithms) {
       // A global algorithm recomputes everything per edit: a few rounds show it.
-      const rounds = ['cncur', 'nn-crust'].includes(id) ? edits : Math.min(edits, 5);
+      const rounds = incremental.has(id) ? edits : Math.min(edits, 5);
       const repeats = n >= 1e6 ? 1 : 3;
       const line = execFileSync(
         native,
@@ -145,6 +151,28 @@ export function editBenchmark({ wasm, native, sizes, algorithms, edits, log = co
     );
     out.push(row('wasm (calls from JS)', js, null, null));
   }
+  // The default algorithm against the local one, per size: edit medians as a multiple of
+  // CNCUR's (target 3x), p99 (target 16 ms at 1e5) and the load against one reconstruct()
+  // (target 1.3x).
+  const [first] = wasm.algorithms();
+  for (const n of sizes) {
+    const of = (id) => rows.find((r) => r.n === n && r.id === id);
+    const auto = of(first.id);
+    const local = of('cncur');
+    if (!auto || !local || auto.id === local.id) continue;
+    const size = n.toExponential(0).replace('+', '');
+    for (const [where, a, c] of [
+      ['native', auto.nat, local.nat],
+      ['wasm', auto.web, local.web],
+    ])
+      out.push(
+        '',
+        `${first.id} against cncur at ${size}, ${where}: move ${(a.move.median / c.move.median).toFixed(1)}x, ` +
+          `insert ${(a.insert.median / c.insert.median).toFixed(1)}x, remove ${(a.remove.median / c.remove.median).toFixed(1)}x ` +
+          `its median; p99 move ${f(a.move.p99)} ms, insert ${f(a.insert.p99)} ms, remove ${f(a.remove.p99)} ms; ` +
+          `load ${(a.loadMilliseconds / a.reconstructMilliseconds).toFixed(2)}x one reconstruct()`,
+      );
+  }
   return out;
 }
 
@@ -165,7 +193,7 @@ if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.me
     wasm,
     native: path.resolve(root, option('native', 'build/native/recurve')),
     sizes: option('edit-sizes', '10000,100000,1000000').split(',').map(Number),
-    algorithms: option('edit-algorithms', 'cncur,nn-crust').split(','),
+    algorithms: option('edit-algorithms', 'cncur,nn-crust,auto').split(','),
     edits: Number(option('edits', '1000')),
   });
   for (const line of lines) console.log(line);

@@ -4,9 +4,9 @@
 // 60 per second, as from a person. Prints the distribution of frame intervals per
 // gesture; at 60 fps every interval is about 16.7 ms, a dropped frame shows as ~33 ms.
 // Usage: node tests/bench/frames.mjs [--example hundred-thousand] [--seconds 3]
-//        [--algorithm cncur] (CNCUR by default: a local algorithm, whose edits go through the
-//        live session; with a global one, such as the app's default auto, each edit of a
-//        stroke or drag is a full reconstruction in the worker)
+//        [--algorithm cncur] (CNCUR by default: a local algorithm; auto, the app's default,
+//        is updated by windows; both go through the live session; with a global one, such
+//        as sigdt, each edit of a stroke or drag is a full reconstruction in the worker)
 //        [--renderer webgl2|2d] [--json]   (default: the renderer the app picks)
 // Needs a built dist/ (npm run build); npm run bench builds it.
 import { launchBrowser, startServer } from '../e2e/harness.mjs';

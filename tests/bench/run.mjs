@@ -190,14 +190,14 @@ if (!args.includes('--no-stray')) {
 
 // The edit benchmark (tests/bench/edits.mjs): Session moves, inserts and removes
 // against reconstruct() from scratch. Options: --edit-sizes 10000,100000,1000000
-// --edit-algorithms cncur,nn-crust --edits 1000, or --no-edits to skip it.
+// --edit-algorithms cncur,nn-crust,auto --edits 1000, or --no-edits to skip it.
 if (!args.includes('--no-edits')) {
   const { editBenchmark } = await import('./edits.mjs');
   const lines = editBenchmark({
     wasm,
     native: path.join(root, 'build/native/recurve'),
     sizes: option('edit-sizes', '10000,100000,1000000').split(',').map(Number),
-    algorithms: option('edit-algorithms', 'cncur,nn-crust').split(','),
+    algorithms: option('edit-algorithms', 'cncur,nn-crust,auto').split(','),
     edits: Number(option('edits', '1000')),
   });
   console.log('');
@@ -236,15 +236,17 @@ if (browserSection) {
 
 // Frame times in the app (tests/bench/frames.mjs): headless Chromium on the build,
 // panning, zooming, stroking and dragging on 100,000 points. --no-frames skips it.
-// Then the same on the million-point example (--frames-examples to choose).
+// Then the same on the million-point example (--frames-examples to choose), each with
+// CNCUR and with the default, auto (--frames-algorithms to choose).
 if (!args.includes('--no-frames')) {
-  for (const example of option('frames-examples', 'hundred-thousand,large').split(',')) {
-    const table = execFileSync(
-      'node',
-      [path.join(root, 'tests/bench/frames.mjs'), '--example', example],
-      { cwd: root, encoding: 'utf8' },
-    );
-    console.log('');
-    console.log(table.trimEnd());
-  }
+  for (const example of option('frames-examples', 'hundred-thousand,large').split(','))
+    for (const algorithm of option('frames-algorithms', 'cncur,auto').split(',')) {
+      const table = execFileSync(
+        'node',
+        [path.join(root, 'tests/bench/frames.mjs'), '--example', example, '--algorithm', algorithm],
+        { cwd: root, encoding: 'utf8' },
+      );
+      console.log('');
+      console.log(table.trimEnd());
+    }
 }

@@ -5,15 +5,26 @@
 // algorithms (cncur, nn-crust), whose output is the union of what each vertex keeps of
 // its own Delaunay edges, an edit re-decides only the vertices whose Delaunay
 // neighbourhood it changed: O(log n + neighbourhood) per edit instead of O(n log n).
-// Every other algorithm is global: an edit only updates the triangulation and the points,
-// and result() / changes() run the algorithm from scratch. incremental() says which case
-// applies, so the caller can throttle the expensive calls.
+// auto, whose rules look a few spacings around a sample, is updated a window at a time:
+// an edit runs auto on the samples within about 12 local spacings of the sites it
+// touched, takes the inner third, and checks the middle third against what it had, widening
+// the window where they differ; where a rule read a whole piece (a noisy region, which is
+// ordered as one, or the count of samples on curves behind the stray-point rule) every
+// edit runs auto on all points, as reconstruct() would (session.cpp). Every other
+// algorithm is global: an edit only updates the triangulation and the points, and
+// result() / changes() run the algorithm from scratch. incremental() says whether the
+// algorithm is local or windowed, so the caller can throttle the expensive calls.
 //
 // Cost of an edit with a local algorithm: O(log n) to locate the point (CGAL's
 // triangulation hierarchy) plus the size of the Delaunay change, which is small for most
 // edits but not all: a point nudged off a densely sampled curve can gain hundreds of
 // neighbours across the curve's inside, and removing a vertex of degree d costs O(d^2)
 // in CGAL's hole filling. `npm run bench` reports medians and 99th percentiles.
+//
+// Cost of an edit with auto: the local algorithms' plus auto on the window, which holds
+// the samples within 12 spacings of every site whose Delaunay neighbourhood changed (a
+// point nudged off a dense curve can gain neighbours across the curve's inside, and each
+// brings its own window). While some region is noisy, each edit costs a whole run, O(n log n).
 //
 // Why sigdt is global here: its steps after the SIG test are greedy sweeps over all
 // edges in length order (leaf elimination adds edges shortest first, degree reduction
@@ -30,6 +41,13 @@
 // represents duplicates by their first occurrence. Moving a point onto another makes it a
 // duplicate; moving it away (or removing the representative) hands the group's edges to the next
 // smallest id.
+//
+// One exception: OTR. CGAL's Optimal_transportation_reconstruction_2 decimates edges of
+// exactly equal cost in the order of their place in memory, so where costs tie
+// (symmetric samples, grids) two runs on the same points in one process can differ (2 distinct
+// results in 100 runs on 42 points of a circle; the fixed random seed in otr.cpp does not reach
+// that order). The session runs reconstruct() for OTR like any global algorithm, so its result is
+// one of those, not always the one a fresh call gives.
 #pragma once
 
 #include <cstddef>
@@ -56,8 +74,10 @@ struct EdgeChanges {
 
 // What the most recent edit (insert, move, remove or setOptions) cost.
 struct EditStats {
-  bool incremental = false;            // the algorithm is local and was updated in place
-  std::size_t recomputedVertices = 0;  // locations re-decided (0 for global algorithms)
+  // The algorithm is local or windowed and the result was updated in place (for auto:
+  // from windows, or whole because no edit before needed a whole run).
+  bool incremental = false;
+  std::size_t recomputedVertices = 0;  // locations re-decided or in the window; 0 for global
   double milliseconds = 0;             // time spent in the edit
 };
 

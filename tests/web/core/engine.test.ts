@@ -25,12 +25,12 @@ describe('engine over the wasm module', () => {
     expect(delta!.min).toBeLessThan(delta!.max);
   });
 
-  it('marks the local algorithms incremental, as the live session relies on', () => {
+  it('marks the local algorithms and auto incremental, as the live session relies on', () => {
     const local = engine
       .algorithms()
       .filter((a) => a.incremental)
       .map((a) => a.id);
-    expect(local.sort()).toEqual(['cncur', 'nn-crust']);
+    expect(local.sort()).toEqual(['auto', 'cncur', 'nn-crust']);
     for (const a of engine.algorithms()) expect(typeof a.incremental, a.id).toBe('boolean');
   });
 

@@ -1118,12 +1118,19 @@ describe('Editor: a reload of the same tab', () => {
 describe('Editor with a live session: what it says and mirrors', () => {
   it('says that each edit recomputes in full only for an algorithm the session cannot patch', async () => {
     const auto = engine.algorithms().find((a) => a.id === 'auto');
-    expect(auto?.incremental).toBe(false);
+    const sigdt = engine.algorithms().find((a) => a.id === 'sigdt');
+    expect(auto?.incremental).toBe(true);
+    expect(sigdt?.incremental).toBe(false);
     // Without sessions nothing is incremental, so there is nothing to say.
     const plain = await onExample();
+    plain.editor.choice.select('sigdt');
+    await flush();
     expect(plain.host.detail).not.toMatch(/recomputes in full/);
     const sessions = await SessionClient.start(() => new InProcessWorker(engine));
     const { host, editor } = await onExample({ sessions });
+    expect(host.detail).not.toMatch(/recomputes in full/);
+    editor.choice.select('sigdt');
+    await flush();
     expect(host.detail).toMatch(/each edit recomputes in full/);
     editor.choice.select('cncur');
     await flush();
