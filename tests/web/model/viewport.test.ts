@@ -1,10 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import {
-  insidePolygon,
-  layAlong,
-  nearestPoint,
-  pointsInside,
-} from '../../../web/src/input/geometry';
+import { insidePolygon, layAlong, pointsInside } from '../../../web/src/input/geometry';
 import { boundsOf, FreeAreaFit, Viewport } from '../../../web/src/model/viewport';
 
 function view(): Viewport {
@@ -260,15 +255,6 @@ describe('FreeAreaFit: the drawing fitted to what a panel leaves, and put back',
 });
 
 describe('tool geometry', () => {
-  it('picks the nearest point within the radius', () => {
-    const v = view();
-    v.scale = 1;
-    v.centerOn(400, -300); // world (x, -y) equals screen (x, y)
-    const xy = Float64Array.of(100, -100, 110, -100, 300, -300);
-    expect(nearestPoint(xy, v, 108, 100, 10)).toBe(1);
-    expect(nearestPoint(xy, v, 200, 200, 10)).toBe(-1);
-  });
-
   it('selects the points inside a lasso', () => {
     const v = view();
     v.scale = 1;

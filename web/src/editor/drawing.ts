@@ -1,6 +1,7 @@
 // The drawing being edited: its points plus an undo/redo history. Every edit is one
 // command; a stroke or a drag passes a group token so that all its moves merge into a
 // single undo step.
+import { PointIndex, type ScreenMapping } from '../model/pointIndex';
 import { PointStore } from './points';
 
 /** What one change did to the points, for listeners that mirror them (the live session,
@@ -72,6 +73,8 @@ function storedNumbers(c: Command): number {
 
 export class Drawing {
   readonly points = new PointStore();
+  /** Follows every change of the points, before any listener hears of it. */
+  private readonly spatial = new PointIndex(this.points);
   /** Increases on every change, including undo and redo. */
   version = 0;
   // Three ids name the state; undo and redo bring back the ids of the state they return
@@ -101,6 +104,12 @@ export class Drawing {
 
   get canRedo(): boolean {
     return this.redoStack.length > 0;
+  }
+
+  /** The point nearest to (sx, sy), CSS pixels on `view`, within `radius` of them, or -1;
+   * of equally near points the last. Its cost follows the points near (sx, sy), not all. */
+  nearestPoint(view: ScreenMapping, sx: number, sy: number, radius: number): number {
+    return this.spatial.nearest(view, sx, sy, radius);
   }
 
   /** Appends points. Calls with the same non-zero group merge into one undo step. */
@@ -315,7 +324,28 @@ export class Drawing {
 
   private changed(change: DrawingChange): void {
     ++this.version;
+    follow(this.spatial, change);
     for (const listener of this.listeners) listener(change);
+  }
+}
+
+/** Tells the spatial index what a change did. */
+function follow(index: PointIndex, change: DrawingChange): void {
+  switch (change.kind) {
+    case 'append':
+      return index.appended(change.start, change.count);
+    case 'move':
+      return index.moved(change.index);
+    case 'moveMany':
+      return index.movedMany(change.indices);
+    case 'truncate':
+      return index.truncated(change.count);
+    case 'remove':
+      return index.removed(change.indices);
+    case 'insert':
+      return index.inserted(change.indices);
+    case 'replace':
+      return index.replaced();
   }
 }
 

@@ -1,28 +1,6 @@
 // Small geometric helpers for the tools, in screen space.
 import { boundsOf, type Viewport } from '../model/viewport';
 
-/** Index of the point nearest to (sx, sy) within `radius` CSS pixels, or -1. */
-export function nearestPoint(
-  xy: Float64Array,
-  view: Viewport,
-  sx: number,
-  sy: number,
-  radius: number,
-): number {
-  let best = -1;
-  let bestD = radius * radius;
-  for (let i = 0; i < xy.length; i += 2) {
-    const dx = view.toScreenX(xy[i]) - sx;
-    const dy = view.toScreenY(xy[i + 1]) - sy;
-    const d = dx * dx + dy * dy;
-    if (d <= bestD) {
-      bestD = d;
-      best = i / 2;
-    }
-  }
-  return best;
-}
-
 /** Even-odd test of (x, y) against a closed polygon given as flat [x0, y0, x1, y1, ...]. */
 export function insidePolygon(polygon: ArrayLike<number>, x: number, y: number): boolean {
   let inside = false;

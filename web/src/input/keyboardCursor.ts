@@ -10,7 +10,6 @@ import type { Drawing } from '../editor/drawing';
 import { formatPoint } from '../model/coordinateText';
 import { plural } from '../model/format';
 import type { Viewport } from '../model/viewport';
-import { nearestPoint } from './geometry';
 import type { ToolId } from './tools';
 
 /** One arrow press moves this many CSS pixels; with Shift, `bigStep`. */
@@ -215,7 +214,7 @@ export class KeyboardCursor {
     const screen = this.onScreen();
     if (!screen) return -1;
     const { viewport, drawing } = this.host;
-    return nearestPoint(drawing.points.view(), viewport, screen[0], screen[1], keyboardPickRadius);
+    return drawing.nearestPoint(viewport, screen[0], screen[1], keyboardPickRadius);
   }
 
   /** Rings the point Enter acts on (the one held, or under the cursor with Move and Erase)

@@ -1,7 +1,7 @@
 // Pointer input on the canvas: the editing tools plus pan and zoom. Pointer events
 // cover mouse, pen and touch alike; two touching fingers pinch-zoom and pan.
 import type { Drawing } from '../editor/drawing';
-import { layAlong, nearestPoint, pointsInside } from './geometry';
+import { layAlong, pointsInside } from './geometry';
 import type { Viewport } from '../model/viewport';
 
 export type ToolId = 'add' | 'stroke' | 'move' | 'select' | 'erase' | 'pan';
@@ -34,8 +34,6 @@ export interface ToolHost {
 const pickRadius = 12;
 /** A press that moves less than this is a click. */
 const clickSlop = 5;
-/** Hover highlighting scans every point; skip it for huge drawings. */
-const hoverLimit = 200_000;
 
 type Gesture =
   | { kind: 'none' }
@@ -115,7 +113,7 @@ export class ToolController {
         break;
       }
       case 'move': {
-        const index = nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius);
+        const index = drawing.nearestPoint(viewport, p[0], p[1], pickRadius);
         this.gesture =
           index >= 0
             ? { kind: 'move', index, group: nextGroup++ }
@@ -124,12 +122,12 @@ export class ToolController {
         break;
       }
       case 'erase': {
-        const target = nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius);
+        const target = drawing.nearestPoint(viewport, p[0], p[1], pickRadius);
         this.gesture = { kind: 'erase', x: p[0], y: p[1], lasso: [p[0], p[1]], target };
         break;
       }
       case 'select': {
-        const index = nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius);
+        const index = drawing.nearestPoint(viewport, p[0], p[1], pickRadius);
         if (index < 0) {
           this.gesture = {
             kind: 'select',
@@ -158,11 +156,8 @@ export class ToolController {
     const g = this.gesture;
     switch (g.kind) {
       case 'none':
-        if (
-          (this.tool === 'move' || this.tool === 'erase' || this.tool === 'select') &&
-          drawing.points.count <= hoverLimit
-        ) {
-          this.host.setHover(nearestPoint(drawing.points.view(), viewport, p[0], p[1], pickRadius));
+        if (this.tool === 'move' || this.tool === 'erase' || this.tool === 'select') {
+          this.host.setHover(drawing.nearestPoint(viewport, p[0], p[1], pickRadius));
         }
         return;
       case 'click':
