@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { DirtyRange } from '../../../web/src/model/dirtyRange';
 import { edgeColour, LiveEdges, unknownColour } from '../../../web/src/model/liveEdges';
+import { random } from '../helpers/shapes';
 
 /** The slots as "ia-ib:colour" strings, in slot order. */
 function slots(live: LiveEdges): string[] {
@@ -245,6 +246,83 @@ describe('LiveEdges.openEnds', () => {
     expect([...live.openEnds(3)]).toEqual([0, 2]);
     live.clear();
     expect([...live.openEnds(3)]).toEqual([]);
+  });
+});
+
+describe('LiveEdges.openEnds kept up as edges change', () => {
+  /** The ends counted afresh from the edges as drawing-index pairs (-1: hidden). */
+  function recount(edges: Map<string, [number, number]>, points: number): number[] {
+    const degree = new Map<number, number>();
+    for (const [ia, ib] of edges.values()) {
+      if (ia < 0 || ib < 0 || ia === ib || ia >= points || ib >= points) continue;
+      degree.set(ia, (degree.get(ia) ?? 0) + 1);
+      degree.set(ib, (degree.get(ib) ?? 0) + 1);
+    }
+    const ends = [...degree].filter(([, d]) => d === 1).map(([i]) => i);
+    return ends.sort((p, q) => p - q);
+  }
+
+  it('matches a recount after random adds, removes, renumberings and clears', () => {
+    for (let seed = 1; seed <= 5; ++seed) {
+      const rand = random(seed);
+      const live = new LiveEdges();
+      /** Session id -> drawing index, or -1 for a point the drawing no longer has. */
+      let indexOfId = Int32Array.from({ length: 80 }, (_, id) => (id % 13 === 12 ? -1 : id));
+      const edges = new Map<string, [number, number]>();
+      const ids = new Map<string, [number, number]>();
+      for (let step = 0; step < 600; ++step) {
+        const op = rand();
+        if (op < 0.55) {
+          const a = Math.floor(rand() * 79);
+          const b = a + 1 + Math.floor(rand() * Math.min(6, 79 - a));
+          const key = `${a}-${b}`;
+          live.add(a, b, indexOfId[a], indexOfId[b], 0);
+          if (!edges.has(key)) {
+            edges.set(key, [indexOfId[a], indexOfId[b]]);
+            ids.set(key, [a, b]);
+          }
+        } else if (op < 0.9 && ids.size > 0) {
+          const keys = [...ids.keys()];
+          const key = keys[Math.floor(rand() * keys.length)];
+          const [a, b] = ids.get(key)!;
+          expect(live.remove(a, b)).toBe(true);
+          edges.delete(key);
+          ids.delete(key);
+        } else if (op < 0.98) {
+          // The drawing renumbered: some points gone, two sharing an index at times.
+          indexOfId = indexOfId.map(() => (rand() < 0.1 ? -1 : Math.floor(rand() * 90)));
+          live.remap(indexOfId);
+          for (const [key, [a, b]] of ids) edges.set(key, [indexOfId[a], indexOfId[b]]);
+        } else {
+          live.clear();
+          edges.clear();
+          ids.clear();
+        }
+        // Mostly every point; at times fewer (edges past them do not count).
+        const points = rand() < 0.8 ? 100 : Math.floor(rand() * 95);
+        const ends = live.openEnds(points);
+        const want = recount(edges, points);
+        expect([...ends], `seed ${seed} step ${step} points ${points}`).toEqual(want);
+        expect(live.openEnds(points)).toBe(ends);
+      }
+    }
+  });
+
+  it('hands out the same array after changes that leave the ends as they were', () => {
+    const live = new LiveEdges();
+    for (let i = 0; i < 4; ++i) live.add(i, i + 1, i, i + 1, 0);
+    const ends = live.openEnds(10);
+    expect([...ends]).toEqual([0, 4]);
+    // A chord between inner points (degrees 2 -> 3), a hidden edge, an edge whose ids
+    // share an index, a recolouring, more points asked about: no end comes or goes.
+    live.add(1, 3, 1, 3, 0);
+    live.add(6, 7, -1, 7, 0);
+    live.add(8, 9, 8, 8, 0);
+    live.recolour(Uint8Array.of(1, 1, 1, 1, 1));
+    expect(live.openEnds(10)).toBe(ends);
+    expect(live.openEnds(20)).toBe(ends);
+    live.remove(3, 4);
+    expect([...live.openEnds(20)]).toEqual([0]);
   });
 });
 

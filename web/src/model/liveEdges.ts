@@ -18,9 +18,28 @@ export class LiveEdges {
   readonly dirty = new DirtyRange();
   /** Grows on every change (for caches of derived data such as openEnds). */
   version = 0;
-  private ends: { version: number; points: number; indices: Uint32Array } | null = null;
-  /** Scratch for openEnds. */
-  private degree = new Uint8Array(0);
+  // The points of degree one, kept as edges come and go: an edit costs the edges it
+  // changes, not the drawing's size.
+  /** Edges at each drawing index (hidden edges have none). */
+  private degree = new Uint32Array(0);
+  /** The indices of degree one, in no order, and where each is in it, plus one (0: none). */
+  private endList = new Uint32Array(64);
+  private endCount = 0;
+  private endAt = new Uint32Array(0);
+  /** No index above this has an edge (a bound: tightened when asked). */
+  private top = -1;
+  /** Grows whenever the indices of degree one change. */
+  private endsVersion = 0;
+  private ends: {
+    /** Every edge lay below `points`: the list is all ends (see openEnds). */
+    complete: boolean;
+    version: number;
+    endsVersion: number;
+    points: number;
+    indices: Uint32Array;
+  } | null = null;
+  /** Scratch for openEnds when some edges lie past the points asked about. */
+  private partialDegree = new Uint8Array(0);
 
   /** Slot k's edge as session ids. */
   private ids = new Uint32Array(64);
@@ -48,6 +67,7 @@ export class LiveEdges {
   clear(): void {
     ++this.version;
     this.journal = null;
+    for (let s = 0; s < this.count; ++s) this.unlink(s);
     this.count = 0;
     this.table.fill(0);
     this.dirty.markAll();
@@ -66,6 +86,7 @@ export class LiveEdges {
     this.ids[2 * slot] = a;
     this.ids[2 * slot + 1] = b;
     this.setPair(slot, ia, ib);
+    this.link(slot);
     this.colours[slot] = colour;
     if (ia >= 0 && ib >= 0 && ia !== ib) this.journal?.push(ia, ib, colour, 1);
     let h = hash(a, b) & (this.table.length - 1);
@@ -83,6 +104,7 @@ export class LiveEdges {
     if (this.pairs[2 * slot] !== this.pairs[2 * slot + 1]) {
       this.journal?.push(this.pairs[2 * slot], this.pairs[2 * slot + 1], this.colours[slot], -1);
     }
+    this.unlink(slot);
     this.deleteEntry(entry);
     const last = --this.count;
     if (slot !== last) {
@@ -108,11 +130,13 @@ export class LiveEdges {
     for (let s = 0; s < this.count; ++s) {
       const a = this.ids[2 * s];
       const b = this.ids[2 * s + 1];
+      this.unlink(s);
       this.setPair(
         s,
         a < indexOfId.length ? indexOfId[a] : -1,
         b < indexOfId.length ? indexOfId[b] : -1,
       );
+      this.link(s);
     }
     this.dirty.markAll();
   }
@@ -126,15 +150,39 @@ export class LiveEdges {
     this.dirty.markAll();
   }
 
-  /** Drawing indices with exactly one edge (the ends of open curves), ascending; the same
-   * array while nothing changed. */
+  /** Drawing indices below `points` with exactly one edge there (the ends of open
+   * curves), ascending; the same array while they stay the same. */
   openEnds(points: number): Uint32Array {
+    while (this.top >= points && this.degree[this.top] === 0) --this.top;
+    // Edges past the points asked about (points the drawing just dropped) do not count.
+    const complete = this.top < points;
     const cached = this.ends;
-    if (cached && cached.version === this.version && cached.points === points)
+    if (
+      cached &&
+      (complete
+        ? cached.complete && cached.endsVersion === this.endsVersion
+        : !cached.complete && cached.version === this.version && cached.points === points)
+    ) {
       return cached.indices;
-    if (this.degree.length < points)
-      this.degree = new Uint8Array(Math.max(points, 2 * this.degree.length));
-    const degree = this.degree;
+    }
+    const indices = complete
+      ? this.endList.slice(0, this.endCount).sort()
+      : this.recountEnds(points);
+    this.ends = {
+      complete,
+      version: this.version,
+      endsVersion: this.endsVersion,
+      points,
+      indices,
+    };
+    return indices;
+  }
+
+  /** openEnds from every edge, for when some lie past `points`. */
+  private recountEnds(points: number): Uint32Array {
+    if (this.partialDegree.length < points)
+      this.partialDegree = new Uint8Array(Math.max(points, 2 * this.partialDegree.length));
+    const degree = this.partialDegree;
     degree.fill(0, 0, points);
     for (let k = 0; k < 2 * this.count; k += 2) {
       const a = this.pairs[k];
@@ -145,9 +193,60 @@ export class LiveEdges {
     }
     const out: number[] = [];
     for (let i = 0; i < points; ++i) if (degree[i] === 1) out.push(i);
-    const indices = Uint32Array.from(out);
-    this.ends = { version: this.version, points, indices };
-    return indices;
+    return Uint32Array.from(out);
+  }
+
+  /** Counts slot s's edge at its two points (none if hidden). */
+  private link(s: number): void {
+    const a = this.pairs[2 * s];
+    const b = this.pairs[2 * s + 1];
+    if (a === b) return;
+    this.changeDegree(a, 1);
+    this.changeDegree(b, 1);
+  }
+
+  /** Stops counting slot s's edge (before its pair changes). */
+  private unlink(s: number): void {
+    const a = this.pairs[2 * s];
+    const b = this.pairs[2 * s + 1];
+    if (a === b) return;
+    this.changeDegree(a, -1);
+    this.changeDegree(b, -1);
+  }
+
+  private changeDegree(i: number, by: 1 | -1): void {
+    if (i >= this.degree.length) {
+      const capacity = Math.max(i + 1, 2 * this.degree.length, 64);
+      const degree = new Uint32Array(capacity);
+      degree.set(this.degree);
+      this.degree = degree;
+      const endAt = new Uint32Array(capacity);
+      endAt.set(this.endAt);
+      this.endAt = endAt;
+    }
+    const before = this.degree[i];
+    const after = before + by;
+    this.degree[i] = after;
+    if (after > 0 && i > this.top) this.top = i;
+    if (before === 1) {
+      // Out of the list: the last entry takes its place.
+      const at = this.endAt[i] - 1;
+      const last = this.endList[--this.endCount];
+      this.endList[at] = last;
+      this.endAt[last] = at + 1;
+      this.endAt[i] = 0;
+      ++this.endsVersion;
+    }
+    if (after === 1) {
+      if (this.endCount === this.endList.length) {
+        const list = new Uint32Array(2 * this.endList.length);
+        list.set(this.endList);
+        this.endList = list;
+      }
+      this.endList[this.endCount++] = i;
+      this.endAt[i] = this.endCount;
+      ++this.endsVersion;
+    }
   }
 
   /** The edges as sorted flat id pairs (for tests and checks). */

@@ -89,8 +89,8 @@ export class PartialFrames {
   private adjStart = new Uint32Array(0);
   private adjEdge = new Uint32Array(0);
   private moved = new Uint8Array(0);
-  /** Edge count per point (for open-end rings), all points drawn. */
-  private degree = new Int32Array(0);
+  /** The open ends as last drawn (LiveEdges.openEnds: ascending). */
+  private drawnEnds: Uint32Array = new Uint32Array(0);
   // Screen grid (CSR): edges and points of the full frame per cell.
   private cols = 0;
   private rows = 0;
@@ -109,8 +109,6 @@ export class PartialFrames {
   private readonly byClass = new EdgesByClass();
   private cellMark = new Uint32Array(0);
   private cellFrame = 0;
-  /** Points with exactly one edge (the ends of open curves, ringed). */
-  private readonly openEnds = new Set<number>();
 
   /** Forget the baseline (a frame this class cannot follow was drawn). */
   reset(): void {
@@ -150,20 +148,14 @@ export class PartialFrames {
     this.removed = new Uint8Array(m);
     this.stamp = new Uint32Array(m);
     this.frame = 0;
-    // Adjacency and degrees.
+    this.drawnEnds = live.openEnds(n);
+    // Adjacency.
     const start = (this.adjStart = new Uint32Array(n + 1));
     for (let e = 0; e < m; ++e) {
       ++start[ea[e] + 1];
       ++start[eb[e] + 1];
     }
-    if (this.degree.length < n + 1024) this.degree = new Int32Array(n + 4096);
-    else this.degree.fill(0);
-    this.openEnds.clear();
-    for (let i = 0; i < n; ++i) {
-      this.degree[i] = start[i + 1];
-      if (start[i + 1] === 1) this.openEnds.add(i);
-      start[i + 1] += start[i];
-    }
+    for (let i = 0; i < n; ++i) start[i + 1] += start[i];
     const fill = start.slice(0, n);
     const adj = (this.adjEdge = new Uint32Array(2 * m));
     for (let e = 0; e < m; ++e) {
@@ -246,7 +238,11 @@ export class PartialFrames {
     const moves = pointChange ? pointChange.to - pointChange.from : 0;
     if (this.added.size + this.dynamicPoints.length + changes.length / 4 + moves > maxDynamic)
       return false;
-    if (2 * n > this.drawn.length || n > this.degree.length) return false;
+    if (2 * n > this.drawn.length) return false;
+    // Rings go where a point's being an end changed, and with a moved end.
+    const ends = live.openEnds(n);
+    const wasEnd = (i: number) => includes(this.drawnEnds, i);
+    const isEnd = (i: number) => includes(ends, i);
 
     const box = new Damage(g);
     const dpr = g.dpr;
@@ -270,11 +266,8 @@ export class PartialFrames {
       const y1 = view.toScreenY(by) * dpr;
       box.segment(x0, y0, x1, y1, 2);
     };
-    const degreeChanged = (i: number, before: number) => {
-      const after = this.degree[i];
-      if (after === 1) this.openEnds.add(i);
-      else this.openEnds.delete(i);
-      if ((before === 1) !== (after === 1)) {
+    const endChanged = (i: number) => {
+      if (wasEnd(i) !== isEnd(i)) {
         if (i < this.drawnCount) ring(drawnX(i), drawnY(i));
         ring(xy[2 * i], xy[2 * i + 1]);
       }
@@ -287,7 +280,7 @@ export class PartialFrames {
       const had = i < this.drawnCount;
       if (had) dot(drawnX(i), drawnY(i));
       dot(xy[2 * i], xy[2 * i + 1]);
-      if (this.degree[i] === 1) {
+      if (wasEnd(i) || isEnd(i)) {
         if (had) ring(drawnX(i), drawnY(i));
         ring(xy[2 * i], xy[2 * i + 1]);
       }
@@ -306,7 +299,6 @@ export class PartialFrames {
       const a = changes[k];
       const b = changes[k + 1];
       if (a >= n || b >= n) return false;
-      const before = [this.degree[a], this.degree[b]];
       const key = edgeKey(a, b);
       if (changes[k + 3] > 0) {
         this.added.set(key, [a, b, changes[k + 2]]);
@@ -315,8 +307,6 @@ export class PartialFrames {
           if (list) list.push(key);
           else this.addedAt.set(i, [key]);
         }
-        ++this.degree[a];
-        ++this.degree[b];
         segment(xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1]);
       } else {
         if (!this.added.delete(key)) {
@@ -324,13 +314,11 @@ export class PartialFrames {
           if (e < 0) return false;
           this.removed[e] = 1;
         }
-        --this.degree[a];
-        --this.degree[b];
         if (a < this.drawnCount && b < this.drawnCount)
           segment(drawnX(a), drawnY(a), drawnX(b), drawnY(b));
       }
-      degreeChanged(a, before[0]);
-      degreeChanged(b, before[1]);
+      endChanged(a);
+      endChanged(b);
     }
     for (let i = from; i < to; ++i) {
       this.drawn[2 * i] = xy[2 * i];
@@ -338,6 +326,7 @@ export class PartialFrames {
     }
     this.drawnCount = Math.max(this.drawnCount, to);
     if (box.area() > maxAreaFraction * g.width * g.height) return false;
+    this.drawnEnds = ends;
     this.repaint(ctx, scene, view, palette, g, box.rectangles());
     ++this.count;
     return true;
@@ -470,7 +459,7 @@ export class PartialFrames {
       this.byClass.sort(pairs, classes, classes.length);
       paintLiveEdges(ctx, this.byClass, xy, view, palette, true, dpr);
       // Open ends are few (the ends of open curves): all of them, the clip keeps the rest.
-      paintMarkers(ctx, this.openEnds, xy, view, openEndMarker, palette.openEnd);
+      paintMarkers(ctx, this.drawnEnds, xy, view, openEndMarker, palette.openEnd);
     }
     if (scene.layers.points) {
       // One image over the rectangles' bounding box; the clip keeps the rectangles.
@@ -493,6 +482,18 @@ export class PartialFrames {
     }
     ctx.restore();
   }
+}
+
+/** Whether ascending `sorted` holds i. */
+function includes(sorted: Uint32Array, i: number): boolean {
+  let lo = 0;
+  let hi = sorted.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >>> 1;
+    if (sorted[mid] < i) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < sorted.length && sorted[lo] === i;
 }
 
 /** Tile size of the damage mask, in device pixels. */
