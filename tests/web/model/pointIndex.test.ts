@@ -172,6 +172,33 @@ describe('the point under the pointer', () => {
     expectSameAnswers(drawing, rand, 200);
   });
 
+  it('takes points exactly on the radius at any zoom, as the scan does', () => {
+    // The pointer one radius from a point along an axis: the scan's rounding decides
+    // whether the point is in reach, and the box searched must never decide otherwise,
+    // even where the way back from the screen is a little off (as rounding can make it).
+    const rand = random(23);
+    for (let trial = 0; trial < 2000; ++trial) {
+      const view = new Viewport();
+      view.resize(800, 600);
+      view.scale = 10 ** (rand() * 12 - 4) * (1 + rand());
+      view.centerOn((rand() - 0.5) * 10 ** (rand() * 8), (rand() - 0.5) * 10 ** (rand() * 8));
+      const nudge = (v: number) => v + (rand() - 0.5) * 1e-9 * (Math.abs(v) + 1 / view.scale);
+      const mapping: ScreenMapping = {
+        toScreenX: (x) => view.toScreenX(x),
+        toScreenY: (y) => view.toScreenY(y),
+        toWorld: (sx, sy) => view.toWorld(sx, sy).map(nudge) as [number, number],
+      };
+      const [x, y] = view.toWorld(rand() * 800, rand() * 600);
+      const index = new PointIndex({ count: 1, view: () => Float64Array.of(x, y) });
+      const radius = [12, 0.5, rand() * 20][trial % 3];
+      const along = (trial & 2 ? 1 : -1) * radius;
+      const sx = view.toScreenX(x) + (trial & 1 ? along : 0);
+      const sy = view.toScreenY(y) + (trial & 1 ? 0 : along);
+      const want = scan(Float64Array.of(x, y), view, sx, sy, radius);
+      expect(index.nearest(mapping, sx, sy, radius)).toBe(want);
+    }
+  });
+
   it('never names a point whose coordinates are not finite', () => {
     const xy = Float64Array.of(5, -5, NaN, -5, 5, Infinity, 6, -5);
     const index = new PointIndex({ count: 4, view: () => xy });
