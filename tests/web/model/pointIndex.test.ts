@@ -174,20 +174,14 @@ describe('the point under the pointer', () => {
 
   it('takes points exactly on the radius at any zoom, as the scan does', () => {
     // The pointer one radius from a point along an axis: the scan's rounding decides
-    // whether the point is in reach, and the box searched must never decide otherwise,
-    // even where the way back from the screen is a little off (as rounding can make it).
+    // whether the point is in reach, and the search's reach must never decide otherwise,
+    // whatever the zoom and however far the view is panned (large offsets round coarsely).
     const rand = random(23);
     for (let trial = 0; trial < 2000; ++trial) {
       const view = new Viewport();
       view.resize(800, 600);
       view.scale = 10 ** (rand() * 12 - 4) * (1 + rand());
       view.centerOn((rand() - 0.5) * 10 ** (rand() * 8), (rand() - 0.5) * 10 ** (rand() * 8));
-      const nudge = (v: number) => v + (rand() - 0.5) * 1e-9 * (Math.abs(v) + 1 / view.scale);
-      const mapping: ScreenMapping = {
-        toScreenX: (x) => view.toScreenX(x),
-        toScreenY: (y) => view.toScreenY(y),
-        toWorld: (sx, sy) => view.toWorld(sx, sy).map(nudge) as [number, number],
-      };
       const [x, y] = view.toWorld(rand() * 800, rand() * 600);
       const index = new PointIndex({ count: 1, view: () => Float64Array.of(x, y) });
       const radius = [12, 0.5, rand() * 20][trial % 3];
@@ -195,7 +189,7 @@ describe('the point under the pointer', () => {
       const sx = view.toScreenX(x) + (trial & 1 ? along : 0);
       const sy = view.toScreenY(y) + (trial & 1 ? 0 : along);
       const want = scan(Float64Array.of(x, y), view, sx, sy, radius);
-      expect(index.nearest(mapping, sx, sy, radius)).toBe(want);
+      expect(index.nearest(view, sx, sy, radius)).toBe(want);
     }
   });
 

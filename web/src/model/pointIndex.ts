@@ -1,7 +1,9 @@
 // Which point lies under the pointer, without looking at every point: an R-tree (rbush)
 // of the points, kept in step with each edit and loaded afresh after a change of (nearly)
-// all of them. A query compares the points in a box around the pointer as a scan would.
+// all of them. A query takes the points nearest first (rbush-knn) and compares them as a
+// scan would, until no point left can be as near on screen as the best one found.
 import RBush, { type BBox } from 'rbush';
+import knn from 'rbush-knn';
 import type { Viewport } from './viewport';
 
 /** The points the index follows, read at each change (they are already changed). */
@@ -11,9 +13,13 @@ export interface IndexedPoints {
   view(): Float64Array;
 }
 
-/** Each axis's mapping must be monotonic (an affine map rounded to doubles is);
- * `toWorld` need only be close, as the box it gives is checked on screen. */
-export type ScreenMapping = Pick<Viewport, 'toScreenX' | 'toScreenY' | 'toWorld'>;
+/** The view's mapping, screen = (x * scale + offsetX, -y * scale + offsetY), one scale on
+ * both axes (as Viewport computes it): world distance orders points as the screen does,
+ * up to rounding. */
+export type ScreenMapping = Pick<
+  Viewport,
+  'scale' | 'offsetX' | 'offsetY' | 'toScreenX' | 'toScreenY'
+>;
 
 /** One point: its box is the point itself. */
 type Entry = BBox & { index: number };
@@ -21,6 +27,10 @@ type Entry = BBox & { index: number };
 /** A change of more points than this, and of a quarter of them or more, loads the whole
  * tree again at the next query instead of filing each point. */
 const wholesale = 1024;
+
+/** Relative rounding allowed for in a query's reach: far above the few units in the last
+ * place (2^-53 each) that the sums can lose, and still far below anything on screen. */
+const margin = 2 ** -40;
 
 export class PointIndex {
   private readonly tree = new RBush<Entry>();
@@ -37,32 +47,53 @@ export class PointIndex {
   nearest(view: ScreenMapping, sx: number, sy: number, radius: number): number {
     if (Number.isNaN(sx) || Number.isNaN(sy) || Number.isNaN(radius)) return -1;
     if (this.stale || this.entries.length !== this.points.count) this.load();
-    // Reaches from a sixteenth of the radius up, so that where points crowd only the few
-    // nearest are compared. A point found in reach is the answer: any nearer is inside.
-    for (let part = 16; ; part /= 2) {
-      const best = this.nearestWithin(view, sx, sy, Math.abs(radius) / part);
-      if (best >= 0 || part === 1) return best;
-    }
-  }
-
-  /** As `nearest`, for a reach no more than the radius. */
-  private nearestWithin(view: ScreenMapping, sx: number, sy: number, reach: number): number {
-    let bestD = reach * reach;
-    const [x0, y0] = view.toWorld(sx - reach, sy - reach);
-    const [x1, y1] = view.toWorld(sx + reach, sy + reach);
-    const [minX, maxX] = span((x) => view.toScreenX(x), sx, bestD, x0, x1);
-    const [minY, maxY] = span((y) => view.toScreenY(y), sy, bestD, y0, y1);
+    // The points come nearest first in the world from the pointer's world position, and
+    // are compared on screen as a scan does, until the next one lies beyond the world
+    // reach of the best screen distance so far, rounding allowed for.
+    const scale = Math.abs(view.scale);
+    const cx = (sx - view.offsetX) / view.scale;
+    const cy = -(sy - view.offsetY) / view.scale;
+    // What the screen sums can be off by, in pixels (a generous bound: a few units of
+    // rounding of the largest magnitudes they meet), and the centre by, in world units.
+    // A centre off the doubles leaves the reach unbounded: a scan, from the origin.
+    const centred = Number.isFinite(cx) && Number.isFinite(cy);
+    const slack = centred
+      ? margin *
+        (scale * (Math.abs(cx) + Math.abs(cy)) +
+          Math.abs(view.offsetX) +
+          Math.abs(view.offsetY) +
+          Math.abs(sx) +
+          Math.abs(sy))
+      : Infinity;
+    const off = centred ? margin * (Math.abs(cx) + Math.abs(cy)) : 0;
+    /** The squared world distance (as the search sums it) beyond which every point is
+     * farther than `d` on screen (as the scan sums it). */
+    const reach = (d: number): number => {
+      const r = ((Math.sqrt(d) + slack) * (1 + margin)) / scale + off;
+      return r * r * (1 + margin);
+    };
     const xy = this.points.view();
     let best = -1;
-    for (const { index: i } of this.tree.search({ minX, minY, maxX, maxY })) {
+    let bestD = radius * radius;
+    let reachD = reach(bestD);
+    const fromX = centred ? cx : 0;
+    const fromY = centred ? cy : 0;
+    knn(this.tree, fromX, fromY, 1, ({ minX, minY, index: i }) => {
+      // The search's own sums, by which no later point is nearer: the first point
+      // beyond reach ends it.
+      const ex = minX - fromX;
+      const ey = minY - fromY;
+      if (ex * ex + ey * ey > reachD) return true;
       const dx = view.toScreenX(xy[2 * i]) - sx;
       const dy = view.toScreenY(xy[2 * i + 1]) - sy;
       const d = dx * dx + dy * dy;
       if (d < bestD || (d === bestD && i > best)) {
+        if (d < bestD) reachD = reach(d);
         best = i;
         bestD = d;
       }
-    }
+      return false;
+    });
     return best;
   }
 
@@ -185,32 +216,5 @@ export class PointIndex {
   private unfile(i: number): void {
     const entry = this.entries[i];
     if (entry) this.tree.remove(entry);
-  }
-}
-
-/** The range [lo, hi] on one axis beyond which no point is within reach: widened from
- * the guesses a, b until its ends, as `toScreen` rounds them, lie on either side of
- * `centre` at squared distances above `limit`. The mapping being monotonic, anything
- * beyond an end is farther still by the scan's own sums, so the box loses none it takes. */
-function span(
-  toScreen: (v: number) => number,
-  centre: number,
-  limit: number,
-  a: number,
-  b: number,
-): [number, number] {
-  let lo = Math.min(a, b);
-  let hi = Math.max(a, b);
-  if (Number.isNaN(lo) || Number.isNaN(hi)) return [-Infinity, Infinity];
-  // A round or two as a rule; the whole axis after a few thousand at most.
-  let step = (hi - lo) * 2 ** -20 + (Math.abs(lo) + Math.abs(hi)) * 2 ** -52 + Number.MIN_VALUE;
-  for (;;) {
-    const dl = toScreen(lo) - centre;
-    const dh = toScreen(hi) - centre;
-    if (dl * dl > limit && dh * dh > limit && dl < 0 !== dh < 0) return [lo, hi];
-    if (lo === -Infinity && hi === Infinity) return [lo, hi];
-    lo -= step;
-    hi += step;
-    step *= 2;
   }
 }
