@@ -109,6 +109,7 @@ describe('session over the wasm module', () => {
     { algorithm: 'cncur' },
     { algorithm: 'cncur', params: { delta: 1.8 } },
     { algorithm: 'nn-crust' },
+    { algorithm: 'auto' },
   ];
   for (const options of local) {
     it(`matches reconstruct() after every random edit: ${JSON.stringify(options)}`, () => {
@@ -117,6 +118,55 @@ describe('session over the wasm module', () => {
       runRandomEdits(session, 11, 400);
     });
   }
+
+  it('updates auto a window at a time on a curve, matching reconstruct() after every edit', () => {
+    // Five lobes of 1,500 samples: drags of a fifth of a spacing, points put between two
+    // joined ones, removals. Each edit is checked against a fresh run, and most are windows.
+    const n = 1500;
+    const points: Points = new Map();
+    const xy: number[] = [];
+    for (let i = 0; i < n; ++i) {
+      const t = (2 * Math.PI * i) / n;
+      const r = 1 + 0.25 * Math.sin(5 * t);
+      xy.push(r * Math.cos(t), r * Math.sin(t));
+    }
+    const session = createSession({ algorithm: 'auto' });
+    session.insert(new Float64Array(xy)).forEach((id, k) => {
+      points.set(id, [xy[2 * k], xy[2 * k + 1]]);
+    });
+    const rand = random(3);
+    const spacing = 8.3 / n;
+    let windows = 0;
+    const steps = 60;
+    for (let step = 0; step < steps; ++step) {
+      const live = [...points.keys()];
+      const id = live[Math.floor(rand() * live.length)];
+      const [x, y] = points.get(id)!;
+      const kind = step % 3;
+      if (kind === 0) {
+        const a = 2 * Math.PI * rand();
+        const to: [number, number] = [
+          x + 0.2 * spacing * Math.cos(a),
+          y + 0.2 * spacing * Math.sin(a),
+        ];
+        session.move(id, to[0], to[1]);
+        points.set(id, to);
+      } else if (kind === 1) {
+        const edges = session.result().edges;
+        const e = 2 * Math.floor((rand() * edges.length) / 2);
+        const [p, q] = [points.get(edges[e])!, points.get(edges[e + 1])!];
+        const mid: [number, number] = [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2];
+        points.set(session.insert(new Float64Array(mid))[0], mid);
+      } else {
+        session.remove([id]);
+        points.delete(id);
+      }
+      const { incremental, recomputedVertices } = session.info().lastEdit;
+      if (incremental && recomputedVertices < points.size / 4) ++windows;
+      expectMatchesFromScratch(session, points, `step ${step}`);
+    }
+    expect(windows).toBeGreaterThanOrEqual((steps * 3) / 4);
+  });
 
   it('falls back to a full recompute for a global algorithm, and says so', () => {
     const session = createSession({ algorithm: 'sigdt' });
