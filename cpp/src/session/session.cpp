@@ -586,22 +586,25 @@ struct Session::Impl {
     if (at != list.end() && *at == s) list.erase(at);
   }
 
+  // Takes `next` (sorted) as site v's neighbours, logging each edge that comes or goes
+  // from its smaller end (the lists are symmetric, so each edge once).
+  void setLinks(std::uint32_t v, std::vector<std::uint32_t>& next) {
+    std::vector<std::uint32_t> gone, come;
+    std::set_difference(linked[v].begin(), linked[v].end(), next.begin(), next.end(),
+                        std::back_inserter(gone));
+    std::set_difference(next.begin(), next.end(), linked[v].begin(), linked[v].end(),
+                        std::back_inserter(come));
+    for (const std::uint32_t w : gone)
+      if (v < w) logLink(v, w, -1);
+    for (const std::uint32_t w : come)
+      if (v < w) logLink(v, w, +1);
+    linked[v].swap(next);
+  }
+
   // Replaces every live site's neighbours by `next`, logging the difference.
   void relink(std::vector<std::vector<std::uint32_t>>& next) {
-    std::vector<std::uint32_t> gone, come;
-    for (std::uint32_t v = 0; v < sites.size(); ++v) {
-      if (!liveSite(v)) continue;
-      gone.clear(), come.clear();
-      std::set_difference(linked[v].begin(), linked[v].end(), next[v].begin(), next[v].end(),
-                          std::back_inserter(gone));
-      std::set_difference(next[v].begin(), next[v].end(), linked[v].begin(), linked[v].end(),
-                          std::back_inserter(come));
-      for (const std::uint32_t w : gone)
-        if (v < w) logLink(v, w, -1);
-      for (const std::uint32_t w : come)
-        if (v < w) logLink(v, w, +1);
-    }
-    linked.swap(next);
+    for (std::uint32_t v = 0; v < sites.size(); ++v)
+      if (liveSite(v)) setLinks(v, next[v]);
   }
 
   // Runs the algorithm on `window` (sites) and the Delaunay edges among them, numbered in
@@ -846,20 +849,10 @@ struct Session::Impl {
         if (next[k] != linked[v] || strays[k] != outlier[v]) return false;
       }
     }
-    std::vector<std::uint32_t> gone, come;
     for (std::uint32_t k = 0; k < window.size(); ++k) {
       const std::uint32_t v = window[k];
       if (windowDepth[v] > inner) continue;
-      gone.clear(), come.clear();
-      std::set_difference(linked[v].begin(), linked[v].end(), next[k].begin(), next[k].end(),
-                          std::back_inserter(gone));
-      std::set_difference(next[k].begin(), next[k].end(), linked[v].begin(), linked[v].end(),
-                          std::back_inserter(come));
-      for (const std::uint32_t w : gone)
-        if (v < w) logLink(v, w, -1);
-      for (const std::uint32_t w : come)
-        if (v < w) logLink(v, w, +1);
-      linked[v].swap(next[k]);
+      setLinks(v, next[k]);
       outlier[v] = strays[k];
     }
     stats.recomputedVertices = window.size();
