@@ -899,11 +899,11 @@ struct Session::Impl {
     edited.erase(
         std::remove_if(edited.begin(), edited.end(), [&](std::uint32_t s) { return !liveSite(s); }),
         edited.end());
-    countTouched();
-    // An edit of many sites (a batch insert, say) is cheaper run whole at once.
-    // Points all on a line are run whole too: the batch run takes them as a line.
-    const bool many = 8 * edited.size() >= dt.number_of_vertices() || refusal ||
-                      dt.dimension() < 2 || !farFromResolutionLimit();
+    // An edit of many sites (a batch insert, say) is cheaper run whole at once (which
+    // measures the bounds afresh). Points all on a line are run whole too: the batch run
+    // takes them as a line.
+    bool many = 8 * edited.size() >= dt.number_of_vertices() || refusal || dt.dimension() < 2;
+    if (!many) countTouched(), many = !farFromResolutionLimit();
     bool done = edited.empty() && !wholeRun;
     for (double reach = windowReach; !done && !many && !wholeRun && reach <= 4 * windowReach;
          reach *= 2)
