@@ -16,6 +16,7 @@ import {
   useServerAndBrowser,
   waitForStats,
   waitForPixels,
+  waitForSteadyPixels,
 } from './harness.mjs';
 
 const app = useServerAndBrowser();
@@ -350,7 +351,7 @@ test('Space activates the focused control; it pans only from the canvas or the p
   const dark = [[-1, -1, -1, -200]];
   const points = await pointsShown(page);
   await page.evaluate(() => /** @type {HTMLElement} */ (document.activeElement)?.blur());
-  const before = await waitForPixels(page, dark, (b) => b.count > 100);
+  const before = await waitForSteadyPixels(page, dark, (b) => b.count > 100);
   const box = await canvasBox(page);
   const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
   await page.keyboard.down('Space');

@@ -131,6 +131,39 @@ export async function waitForPixels(page, rules, predicate, which = 'canvas', ti
   return last;
 }
 
+/** Like waitForPixels, then reads on until two reads in a row give the same count and
+ * bounding box: the frame has settled. A canvas that has just taken its size back draws
+ * once more when its view is restored or refitted, and a gesture measured from the frame
+ * before would be measured from the wrong view. */
+export async function waitForSteadyPixels(
+  page,
+  rules,
+  predicate,
+  which = 'canvas',
+  timeout = 20_000,
+) {
+  const started = Date.now();
+  const same = (a, b) =>
+    a.count === b.count &&
+    a.minX === b.minX &&
+    a.minY === b.minY &&
+    a.maxX === b.maxX &&
+    a.maxY === b.maxY;
+  let last = await waitForPixels(page, rules, predicate, which, timeout);
+  for (;;) {
+    // Two animation frames: a redraw the last one scheduled has been painted.
+    await page.evaluate(
+      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
+    );
+    const next = await readPixels(page, rules, which);
+    if (predicate(next) && same(next, last)) return next;
+    if (Date.now() - started > timeout) {
+      throw new Error(`${which} pixels never settled; last count ${next.count}`);
+    }
+    last = next;
+  }
+}
+
 function readPixels(page, rules, which) {
   return page.evaluate(([rules, which]) => {
     const canvas = /** @type {HTMLCanvasElement} */ (
