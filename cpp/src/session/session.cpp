@@ -607,20 +607,43 @@ struct Session::Impl {
       if (liveSite(v)) setLinks(v, next[v]);
   }
 
-  // Runs the algorithm on `window` (sites) and the Delaunay edges among them, numbered in
-  // ascending order of their names as reconstruct() on the session's points would number
-  // them, and sets windowSlot of each. Fills each window site's neighbours (sites,
-  // sorted, by slot) and outlier flags (by slot); false when a decision read whole pieces.
-  bool runOn(std::vector<std::uint32_t>& window, std::vector<std::vector<std::uint32_t>>& next,
-             std::vector<char>& strays) {
-    std::sort(window.begin(), window.end(),
+  // Numbers `part` (sites) in ascending order of their names, as reconstruct() on the
+  // session's points would number them, sets windowSlot of each, and returns their points.
+  std::vector<Point> numberByName(std::vector<std::uint32_t>& part) {
+    std::sort(part.begin(), part.end(),
               [&](std::uint32_t a, std::uint32_t b) { return sites[a].first < sites[b].first; });
     std::vector<Point> points;
-    points.reserve(window.size());
-    for (std::uint32_t k = 0; k < window.size(); ++k) {
-      points.push_back(toPoint(sites[window[k]].vertex->point()));
-      windowSlot[window[k]] = k;
+    points.reserve(part.size());
+    for (std::uint32_t k = 0; k < part.size(); ++k) {
+      points.push_back(toPoint(sites[part[k]].vertex->point()));
+      windowSlot[part[k]] = k;
     }
+    return points;
+  }
+
+  // The run's output over `part` (numbered by numberByName) as each site's neighbours
+  // (sites, sorted) and outlier flag, by slot.
+  void linksOf(const AlgorithmOutput& out, const std::vector<std::uint32_t>& part,
+               std::vector<std::vector<std::uint32_t>>& next, std::vector<char>& strays) {
+    next.assign(part.size(), {});
+    strays.assign(part.size(), 0);
+    for (const auto& [a, b] : out.edges) {
+      if (a == b) continue;
+      next[a].push_back(part[b]), next[b].push_back(part[a]);
+    }
+    for (const std::uint32_t i : out.outliers) strays[i] = 1;
+    for (auto& list : next) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+  }
+
+  // Runs the algorithm on `window` (sites) and the Delaunay edges among them. Fills each
+  // window site's neighbours and outlier flag (linksOf); false when a decision read whole
+  // pieces.
+  bool runOn(std::vector<std::uint32_t>& window, std::vector<std::vector<std::uint32_t>>& next,
+             std::vector<char>& strays) {
+    std::vector<Point> points = numberByName(window);
     std::vector<Edge> edges;
     for (std::uint32_t k = 0; k < window.size(); ++k)
       forEachNeighbour(sites[window[k]].vertex, [&](VertexHandle w) {
@@ -629,17 +652,7 @@ struct Session::Impl {
       });
     const AlgorithmOutput out = runOnPart(points, std::move(edges), options);
     if (out.readsWholePieces) return false;
-    next.assign(window.size(), {});
-    strays.assign(window.size(), 0);
-    for (const auto& [a, b] : out.edges) {
-      if (a == b) continue;
-      next[a].push_back(window[b]), next[b].push_back(window[a]);
-    }
-    for (const std::uint32_t i : out.outliers) strays[i] = 1;
-    for (auto& list : next) {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
+    linksOf(out, window, next, strays);
     return true;
   }
 
@@ -694,14 +707,7 @@ struct Session::Impl {
     all.reserve(dt.number_of_vertices());
     for (std::uint32_t s = 0; s < sites.size(); ++s)
       if (liveSite(s)) all.push_back(s);
-    std::sort(all.begin(), all.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return sites[a].first < sites[b].first; });
-    std::vector<Point> points;
-    points.reserve(all.size());
-    for (std::uint32_t k = 0; k < all.size(); ++k) {
-      points.push_back(toPoint(sites[all[k]].vertex->point()));
-      windowSlot[all[k]] = k;
-    }
+    std::vector<Point> points = numberByName(all);
     std::vector<Edge> edges;
     edges.reserve(3 * all.size());
     for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
@@ -710,19 +716,13 @@ struct Session::Impl {
       edges.emplace_back(std::min(a, b), std::max(a, b));
     }
     AlgorithmOutput out = runOnPart(points, std::move(edges), options);
-    std::vector<std::vector<std::uint32_t>> next(sites.size());
-    std::vector<char> strays(sites.size(), 0);
-    for (const auto& [a, b] : out.edges) {
-      if (a == b) continue;
-      next[all[a]].push_back(all[b]), next[all[b]].push_back(all[a]);
+    std::vector<std::vector<std::uint32_t>> next;
+    std::vector<char> strays;
+    linksOf(out, all, next, strays);
+    for (std::uint32_t k = 0; k < all.size(); ++k) {
+      setLinks(all[k], next[k]);
+      outlier[all[k]] = strays[k];
     }
-    for (auto& list : next) {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
-    for (const std::uint32_t i : out.outliers) strays[all[i]] = 1;
-    relink(next);
-    outlier.swap(strays);
     if (out.readsWholePieces) {
       Result extras;
       for (const auto& [a, b] : out.graphEdges) {
